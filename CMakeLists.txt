@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.16)
+project(kuka_kdl VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "KUKA KR 16 KS and KR 6 models, analytic kinematics and dynamics on orocos KDL")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build kuka_kdl as a shared library" ON)
+option(KUKA_KDL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(KUKA_KDL_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+
+if(KUKA_KDL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+
+# Dependencies: Debian packages only (see README "Dependencies").
+find_package(orocos_kdl 1.5 REQUIRED)        # liborocos-kdl-dev; target name is the plain library "orocos-kdl"
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # libeigen3-dev
+find_package(urdfdom REQUIRED)               # liburdfdom-dev
+find_package(nlohmann_json 3 REQUIRED)       # nlohmann-json3-dev (private, header-only)
+find_package(CLI11 REQUIRED)                 # libcli11-dev (command-line tool only)
+find_package(tinyxml2 REQUIRED)              # libtinyxml2-dev (private: well-formedness and line numbers)
+
+# ---------------------------------------------------------------- library
+add_library(kuka_kdl
+  src/model/robot_model.cpp
+  src/model/urdf_to_kdl.cpp
+  src/model/inertia.cpp
+  src/mass/solids.cpp
+  src/mass/solid_model.cpp
+  src/mass/urdf_links.cpp
+  src/kinematics/dh.cpp
+  src/conventions/kuka_pose.cpp
+  src/validation/report.cpp
+  src/validation/validate.cpp
+)
+add_library(kuka_kdl::kuka_kdl ALIAS kuka_kdl)
+target_include_directories(kuka_kdl PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(kuka_kdl
+  PUBLIC ${orocos_kdl_LIBRARIES} Eigen3::Eigen
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+target_compile_options(kuka_kdl PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(kuka_kdl PRIVATE
+  KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}")
+set_target_properties(kuka_kdl PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  EXPORT_NAME kuka_kdl)
+
+# ---------------------------------------------------------------- command-line tool
+add_executable(kuka-kdl
+  tools/kuka-kdl/main.cpp
+  tools/kuka-kdl/cli_common.cpp
+  tools/kuka-kdl/cmd_fk.cpp
+  tools/kuka-kdl/cmd_validate.cpp
+  tools/kuka-kdl/cmd_inertia.cpp
+)
+target_link_libraries(kuka-kdl PRIVATE kuka_kdl CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(kuka-kdl PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(kuka-kdl PRIVATE
+  KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}"
+  KUKA_KDL_SOURCE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf"
+  KUKA_KDL_INSTALL_URDF_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kuka_kdl/urdf")
+
+# ---------------------------------------------------------------- install and export
+include(CMakePackageConfigHelpers)
+install(TARGETS kuka_kdl kuka-kdl EXPORT kuka_kdlTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/kuka_kdl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT kuka_kdlTargets NAMESPACE kuka_kdl::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl)
+configure_package_config_file(cmake/kuka_kdlConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl
+  PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl)
+install(DIRECTORY urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
+
+# ---------------------------------------------------------------- tests
+if(KUKA_KDL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,175 @@
+/// \file
+/// \brief A URDF robot model loaded into a KDL::Tree, with what KDL does not keep (joint limits,
+///        link inertials as written, warnings) beside it.
+///
+/// Only this module and the validation module touch urdfdom, and only in src/: no urdfdom type
+/// appears in a public header.
+#pragma once
+
+#include <kdl/chain.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
+#include <kdl/tree.hpp>
+
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace kuka_kdl {
+
+/// \brief Error thrown by the model loader. Names the source (file or "<string>"), the URDF element
+///        at fault ("joint 'a3'", "link 'link_2'", "robot") and what is wrong.
+class ModelError : public std::runtime_error {
+ public:
+  enum class Code {
+    io,                 ///< the file cannot be read
+    xml,                ///< not well-formed XML, or no <robot> element
+    urdf,               ///< urdfdom rejected the document (missing attribute, broken tree, ...)
+    unsupported_joint,  ///< floating or planar joint: KDL has no such joint
+    invalid_value,      ///< NaN/Inf, zero-length axis or another value no KDL chain can hold
+    no_such_link,       ///< a requested chain end is not a link of the model
+    no_chain,           ///< no chain between the requested links
+  };
+
+  ModelError(Code code, std::string source, std::string element, std::string detail);
+
+  Code code() const noexcept { return code_; }
+  const std::string& source() const noexcept { return source_; }    ///< file path or "<string>"
+  const std::string& element() const noexcept { return element_; }  ///< e.g. "joint 'a3'"
+  const std::string& detail() const noexcept { return detail_; }
+
+ private:
+  Code code_;
+  std::string source_;
+  std::string element_;
+  std::string detail_;
+};
+
+/// \brief Short stable name of an error code ("io", "xml", ...), for reports and JSON.
+const char* toString(ModelError::Code code) noexcept;
+
+/// \brief Joint types a KDL chain can represent. URDF floating and planar joints are refused.
+enum class JointType { revolute, continuous, prismatic, fixed };
+
+const char* toString(JointType type) noexcept;
+
+/// \brief The limits of one joint as written in the URDF.
+/// \note Units: rad, rad/s, N·m for revolute joints; m, m/s, N for prismatic ones. "No limit" is
+///       ±infinity (never numeric_limits::min()). A continuous joint has no position limits.
+struct JointLimits {
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+  bool has_limit_element = false;    ///< a <limit> element was present
+  bool has_position_limits = false;  ///< lower/upper are meaningful (revolute, prismatic)
+  double lower = -inf;
+  double upper = inf;
+  double velocity = inf;
+  double effort = inf;
+};
+
+/// \brief One URDF joint, as written.
+struct JointInfo {
+  std::string name;
+  JointType type = JointType::fixed;
+  std::string parent_link;
+  std::string child_link;
+  KDL::Frame origin;                       ///< parent link frame -> joint frame (<origin>)
+  KDL::Vector axis = KDL::Vector(1, 0, 0);  ///< in the joint frame, as written (<axis>)
+  JointLimits limits;
+
+  bool movable() const noexcept { return type != JointType::fixed; }
+};
+
+/// \brief A link's <inertial> exactly as written (inertia about the centre of mass, in the frame
+///        given by origin.M; kdl_parser rotates it into the link frame).
+struct InertialInfo {
+  double mass = 0;
+  KDL::Frame origin;  ///< link frame -> inertial frame; origin.p is the centre of mass
+  double ixx = 0, ixy = 0, ixz = 0, iyy = 0, iyz = 0, izz = 0;
+};
+
+/// \brief Collision primitive of a link, for plausibility checks (mesh extents are unknown).
+struct CollisionShape {
+  enum class Kind { box, cylinder, sphere, mesh } kind = Kind::box;
+  KDL::Frame origin;       ///< link frame -> shape frame
+  KDL::Vector size;        ///< box edge lengths
+  double radius = 0;       ///< cylinder, sphere
+  double length = 0;       ///< cylinder (along the shape's z)
+};
+
+/// \brief One URDF link.
+struct LinkInfo {
+  std::string name;
+  std::string parent_joint;  ///< empty for the root link
+  std::optional<InertialInfo> inertial;
+  std::vector<CollisionShape> collisions;
+};
+
+/// \brief A KDL chain between two links, with the URDF data of its movable joints in chain order.
+/// \note A segment walked from child to parent (tip above base in the tree) has its joint axis
+///       reversed by KDL::Tree::getChain; its limits here are negated and swapped to match, and
+///       \c reversed is set.
+struct KinematicChain {
+  std::string base;
+  std::string tip;
+  KDL::Chain chain;
+  std::vector<JointInfo> joints;  ///< one per movable segment of \c chain, same order
+  std::vector<bool> reversed;     ///< per movable joint: walked against the URDF direction
+
+  unsigned int dof() const noexcept { return chain.getNrOfJoints(); }
+  KDL::JntArray lowerLimits() const;     ///< -inf where a joint has no position limit
+  KDL::JntArray upperLimits() const;     ///< +inf where a joint has no position limit
+  KDL::JntArray velocityLimits() const;  ///< +inf where none is given
+  std::vector<std::string> jointNames() const;
+};
+
+/// \brief A robot model: the KDL::Tree that kdl_parser would build from the URDF, plus the URDF
+///        data KDL does not keep.
+///
+/// The tree is built exactly as kdl_parser::treeFromUrdfModel does: one segment per non-root link,
+/// named after the link, hooked to the parent link's segment; revolute and continuous joints become
+/// KDL::Joint::RotAxis, prismatic TransAxis, fixed None, with origin and axis expressed in the parent
+/// link frame; the segment's f_tip is the joint's <origin>; the <inertial> is converted with its
+/// <origin> rotation applied to the inertia; the root link's inertia is dropped (KDL cannot hold it)
+/// and a warning says so. Unlike kdl_parser, joint types KDL cannot represent are refused instead of
+/// silently turned into fixed joints.
+///
+/// A RobotModel is immutable after loading; const access from several threads is safe.
+class RobotModel {
+ public:
+  /// \brief Load a URDF file. \throws ModelError (io, xml, urdf, unsupported_joint, invalid_value).
+  static RobotModel fromFile(const std::string& path);
+  /// \brief Load URDF text; \p source names it in messages. \throws ModelError.
+  static RobotModel fromString(const std::string& urdf_xml, const std::string& source = "<string>");
+
+  const std::string& name() const noexcept { return name_; }      ///< <robot name>
+  const std::string& source() const noexcept { return source_; }  ///< file path or "<string>"
+  const std::string& rootLink() const noexcept { return root_link_; }
+  const KDL::Tree& tree() const noexcept { return tree_; }
+  const std::vector<LinkInfo>& links() const noexcept { return links_; }     ///< tree order
+  const std::vector<JointInfo>& joints() const noexcept { return joints_; }  ///< tree order
+  /// Non-fatal remarks made while loading (e.g. the root link's inertia that KDL ignores).
+  const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+
+  const LinkInfo* findLink(const std::string& name) const noexcept;
+  const JointInfo* findJoint(const std::string& name) const noexcept;
+
+  /// \brief The chain from \p base to \p tip (either may be above the other in the tree).
+  /// \throws ModelError (no_such_link, no_chain).
+  KinematicChain chain(const std::string& base = "base_link", const std::string& tip = "tool0") const;
+
+ private:
+  RobotModel() = default;
+  friend class RobotModelBuilder;
+
+  std::string name_;
+  std::string source_;
+  std::string root_link_;
+  KDL::Tree tree_;
+  std::vector<LinkInfo> links_;
+  std::vector<JointInfo> joints_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace kuka_kdl

@@ -1,0 +1,252 @@
+#include <kuka_kdl/model/inertia.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
+
+#include "urdf_to_kdl.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+namespace kuka_kdl {
+
+namespace {
+
+std::string compose(const std::string& source, const std::string& element, const std::string& detail) {
+  std::string s = source;
+  if (!element.empty()) s += ": " + element;
+  return s + ": " + detail;
+}
+
+/// Collects what urdfdom logs through console_bridge while it parses, instead of letting it print.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+  }
+  std::vector<std::string> messages;
+};
+
+/// urdfdom reports through a process-wide console_bridge handler; serialise our parses so that the
+/// messages of one parse are not mixed with another's.
+std::mutex& parseMutex() {
+  static std::mutex m;
+  return m;
+}
+
+urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, std::vector<std::string>& messages) {
+  std::lock_guard<std::mutex> lock(parseMutex());
+  CapturingHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {  // urdfdom throws ParseError from a few helpers
+    handler.messages.push_back(e.what());
+    model.reset();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  messages = std::move(handler.messages);
+  return model;
+}
+
+bool finiteInertial(const InertialInfo& i) {
+  for (double v : {i.mass, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz, i.origin.p.x(), i.origin.p.y(), i.origin.p.z()})
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+}  // namespace
+
+ModelError::ModelError(Code code, std::string source, std::string element, std::string detail)
+    : std::runtime_error(compose(source, element, detail)),
+      code_(code),
+      source_(std::move(source)),
+      element_(std::move(element)),
+      detail_(std::move(detail)) {}
+
+const char* toString(ModelError::Code code) noexcept {
+  switch (code) {
+    case ModelError::Code::io: return "io";
+    case ModelError::Code::xml: return "xml";
+    case ModelError::Code::urdf: return "urdf";
+    case ModelError::Code::unsupported_joint: return "unsupported_joint";
+    case ModelError::Code::invalid_value: return "invalid_value";
+    case ModelError::Code::no_such_link: return "no_such_link";
+    case ModelError::Code::no_chain: return "no_chain";
+  }
+  return "unknown";
+}
+
+const char* toString(JointType type) noexcept {
+  switch (type) {
+    case JointType::revolute: return "revolute";
+    case JointType::continuous: return "continuous";
+    case JointType::prismatic: return "prismatic";
+    case JointType::fixed: return "fixed";
+  }
+  return "unknown";
+}
+
+/// Builds a RobotModel; kept out of the header so that the header needs no urdfdom type.
+class RobotModelBuilder {
+ public:
+  static RobotModel build(const std::string& xml, const std::string& source) {
+    checkWellFormed(xml, source);
+    std::vector<std::string> messages;
+    const urdf::ModelInterfaceSharedPtr urdf_model = parseWithUrdfdom(xml, messages);
+    if (!urdf_model || !urdf_model->getRoot()) {
+      std::string detail = "urdfdom rejected the model";
+      if (!messages.empty()) {
+        detail += ": ";
+        for (std::size_t i = 0; i < messages.size(); ++i) detail += (i ? "; " : "") + messages[i];
+      }
+      throw ModelError(ModelError::Code::urdf, source, "robot", detail);
+    }
+
+    RobotModel m;
+    m.name_ = urdf_model->getName();
+    m.source_ = source;
+    m.root_link_ = urdf_model->getRoot()->name;
+    m.tree_ = KDL::Tree(m.root_link_);
+    // Mirror kdl_parser::treeFromUrdfModel: the root link's inertia cannot be held by KDL.
+    const urdf::Link& root = *urdf_model->getRoot();
+    LinkInfo root_info = linkInfo(root, source);
+    if (root.inertial)
+      m.warnings_.push_back("link '" + root.name +
+                            "': the root link has an <inertial>, which KDL ignores (add a massless root "
+                            "link above it if the mass matters)");
+    m.links_.push_back(std::move(root_info));
+    for (const auto& child : root.child_links) addSubtree(*child, source, m);
+    return m;
+  }
+
+ private:
+  static void checkWellFormed(const std::string& xml, const std::string& source) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+      std::ostringstream s;
+      s << "not well-formed XML at line " << doc.ErrorLineNum() << ": " << doc.ErrorStr();
+      throw ModelError(ModelError::Code::xml, source, "", s.str());
+    }
+    const tinyxml2::XMLElement* robot = doc.RootElement();
+    if (!robot || std::string(robot->Name()) != "robot")
+      throw ModelError(ModelError::Code::xml, source, "", "the document element is not <robot>");
+  }
+
+  static LinkInfo linkInfo(const urdf::Link& link, const std::string& source) {
+    LinkInfo info;
+    info.name = link.name;
+    if (link.parent_joint) info.parent_joint = link.parent_joint->name;
+    if (link.inertial) {
+      info.inertial = detail::toInertialInfo(*link.inertial);
+      if (!finiteInertial(*info.inertial))
+        throw ModelError(ModelError::Code::invalid_value, source, "link '" + link.name + "' <inertial>",
+                         "value is not finite");
+    }
+    info.collisions = detail::toCollisionShapes(link);
+    return info;
+  }
+
+  // Same walk as kdl_parser's addChildrenToTree: depth first, children in urdfdom's order.
+  static void addSubtree(const urdf::Link& link, const std::string& source, RobotModel& m) {
+    const urdf::Joint& joint = *link.parent_joint;
+    JointInfo joint_info = detail::toJointInfo(joint, source);
+    LinkInfo link_info = linkInfo(link, source);
+    const KDL::RigidBodyInertia inertia =
+        link_info.inertial ? toRigidBodyInertia(*link_info.inertial) : KDL::RigidBodyInertia::Zero();
+    const KDL::Segment segment(link.name, detail::toKdlJoint(joint_info), joint_info.origin, inertia);
+    if (!m.tree_.addSegment(segment, joint.parent_link_name))
+      throw ModelError(ModelError::Code::urdf, source, "link '" + link.name + "'",
+                       "cannot be added to the KDL tree (duplicate name?)");
+    m.joints_.push_back(std::move(joint_info));
+    m.links_.push_back(std::move(link_info));
+    for (const auto& child : link.child_links) addSubtree(*child, source, m);
+  }
+};
+
+RobotModel RobotModel::fromString(const std::string& urdf_xml, const std::string& source) {
+  return RobotModelBuilder::build(urdf_xml, source);
+}
+
+RobotModel RobotModel::fromFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(ModelError::Code::io, path, "", "cannot open the file for reading");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw ModelError(ModelError::Code::io, path, "", "read error");
+  return RobotModelBuilder::build(buffer.str(), path);
+}
+
+const LinkInfo* RobotModel::findLink(const std::string& name) const noexcept {
+  for (const auto& l : links_)
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+const JointInfo* RobotModel::findJoint(const std::string& name) const noexcept {
+  for (const auto& j : joints_)
+    if (j.name == name) return &j;
+  return nullptr;
+}
+
+KinematicChain RobotModel::chain(const std::string& base, const std::string& tip) const {
+  for (const std::string* end : {&base, &tip})
+    if (!findLink(*end))
+      throw ModelError(ModelError::Code::no_such_link, source_, "link '" + *end + "'",
+                       "no such link in robot '" + name_ + "'");
+  KinematicChain kc;
+  kc.base = base;
+  kc.tip = tip;
+  if (!tree_.getChain(base, tip, kc.chain))
+    throw ModelError(ModelError::Code::no_chain, source_, "links '" + base + "' -> '" + tip + "'",
+                     "no chain between these links");
+  for (unsigned int s = 0; s < kc.chain.getNrOfSegments(); ++s) {
+    const KDL::Segment& seg = kc.chain.getSegment(s);
+    if (seg.getJoint().getType() == KDL::Joint::None) continue;
+    const JointInfo* j = findJoint(seg.getJoint().getName());
+    if (!j)  // cannot happen for a tree built by this class
+      throw ModelError(ModelError::Code::no_chain, source_, "joint '" + seg.getJoint().getName() + "'",
+                       "chain joint not found in the model");
+    JointInfo info = *j;
+    // getChain names a segment walked upwards after the parent link, and reverses its axis.
+    const bool reversed = seg.getName() != j->child_link;
+    if (reversed && info.limits.has_position_limits) {
+      const double lower = info.limits.lower;
+      info.limits.lower = -info.limits.upper;
+      info.limits.upper = -lower;
+    }
+    kc.joints.push_back(std::move(info));
+    kc.reversed.push_back(reversed);
+  }
+  return kc;
+}
+
+namespace {
+KDL::JntArray collect(const KinematicChain& kc, double (*get)(const JointLimits&)) {
+  KDL::JntArray a(static_cast<unsigned int>(kc.joints.size()));
+  for (std::size_t i = 0; i < kc.joints.size(); ++i) a(static_cast<unsigned int>(i)) = get(kc.joints[i].limits);
+  return a;
+}
+}  // namespace
+
+KDL::JntArray KinematicChain::lowerLimits() const {
+  return collect(*this, [](const JointLimits& l) { return l.has_position_limits ? l.lower : -JointLimits::inf; });
+}
+KDL::JntArray KinematicChain::upperLimits() const {
+  return collect(*this, [](const JointLimits& l) { return l.has_position_limits ? l.upper : JointLimits::inf; });
+}
+KDL::JntArray KinematicChain::velocityLimits() const {
+  return collect(*this, [](const JointLimits& l) { return l.velocity; });
+}
+std::vector<std::string> KinematicChain::jointNames() const {
+  std::vector<std::string> names;
+  for (const auto& j : joints) names.push_back(j.name);
+  return names;
+}
+
+}  // namespace kuka_kdl

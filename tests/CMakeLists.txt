@@ -1,0 +1,39 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per area, mirroring include/kuka_kdl/<area> and src/<area>.
+function(kuka_kdl_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE kuka_kdl GTest::gtest_main urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf"
+    KUKA_KDL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    KUKA_KDL_CLI="$<TARGET_FILE:kuka-kdl>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+kuka_kdl_test(test_model
+  model/test_loader.cpp
+  model/test_kdl_parser_equivalence.cpp
+  model/test_inertia_conversion.cpp)
+kuka_kdl_test(test_mass
+  mass/test_solids.cpp
+  mass/test_solid_models.cpp
+  mass/test_kr6_link2.cpp)
+kuka_kdl_test(test_kinematics
+  kinematics/test_fk_reference.cpp
+  kinematics/test_fk_dh.cpp)
+kuka_kdl_test(test_conventions conventions/test_kuka_pose.cpp)
+kuka_kdl_test(test_validation validation/test_validate.cpp)
+kuka_kdl_test(test_cli cli/test_cli.cpp)
+add_dependencies(test_cli kuka-kdl)
+
+# Packaging: install into a scratch prefix, then configure and build a consumer against it.
+add_test(NAME packaging.consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
+set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)

@@ -1,0 +1,158 @@
+// The kuka-kdl command line: output formats and exit codes (0 valid, 1 findings, 2 usage or I/O).
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace kuka_kdl {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("kuka_kdl_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RunResult run(const std::string& args, const std::string& stdin_text = "") const {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr", in = dir_ / "stdin";
+    std::ofstream(in) << stdin_text;
+    const std::string cmd = std::string(KUKA_KDL_CLI) + " " + args + " <" + in.string() + " >" + out.string() +
+                            " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, FkJsonAtHome) {
+  const RunResult r = run("fk " + test::urdfPath("kr16ks.urdf") + " --joints 0,-90,90,0,0,0 --deg --tip flange --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["position"][0].get<double>(), 1.088, 1e-12);
+  EXPECT_NEAR(j["position"][2].get<double>(), 1.320, 1e-12);
+  EXPECT_NEAR(j["frame"][0][3].get<double>(), 1.088, 1e-12);
+  EXPECT_EQ(j["frame"].size(), 4u);
+  EXPECT_EQ(j["frame"][3], nlohmann::json({0.0, 0.0, 0.0, 1.0}));
+  EXPECT_NEAR(j["kuka_xyzabc"]["x"].get<double>(), 1088, 1e-9);
+  EXPECT_NEAR(j["kuka_xyzabc"]["b"].get<double>(), 0, 1e-9);
+  EXPECT_EQ(j["in_limits"], true);
+  EXPECT_NEAR(j["q"][1].get<double>(), -M_PI / 2, 1e-15);
+}
+
+TEST_F(Cli, FkTextAndBuiltInModelNames) {
+  const RunResult r = run("fk kr6 -q 0,0,0,0,0,0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("KUKA"), std::string::npos);
+  EXPECT_NE(r.out.find("quaternion"), std::string::npos);
+  EXPECT_NE(r.out.find("1.725000"), std::string::npos) << r.out;  // tool0 = flange position
+}
+
+TEST_F(Cli, FkOutsideLimitsWarnsOnStderr) {
+  const RunResult r = run("fk kr16ks -q 0,60,0,0,0,0 --deg --json");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["in_limits"], false);
+  EXPECT_NE(r.err.find("joint 'a2' is outside its limits"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, FkUsageErrors) {
+  RunResult r = run("fk kr16ks -q 0,0,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--joints: 3 values given"), std::string::npos) << r.err;
+  r = run("fk kr16ks -q 0,x,0,0,0,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("'x' is not a finite number"), std::string::npos) << r.err;
+  r = run("fk /no/such.urdf -q 0,0,0,0,0,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/no/such.urdf"), std::string::npos) << r.err;
+  r = run("fk kr16ks -q 0,0,0,0,0,0 --tip nowhere");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("link 'nowhere'"), std::string::npos) << r.err;
+  EXPECT_EQ(run("fk").code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+}
+
+TEST_F(Cli, ValidateExitCodes) {
+  EXPECT_EQ(run("validate kr16ks").code, 0);
+  EXPECT_EQ(run("validate kr6 --strict").code, 0);
+  const fs::path bad = dir_ / "bad.urdf";
+  std::ofstream(bad) << R"(<robot name="b"><link name="base_link"/><link name="tool0"><inertial><mass value="-1"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    <joint name="j" type="revolute"><parent link="base_link"/><child link="tool0"/><axis xyz="0 0 1"/>
+    <limit lower="1" upper="0" velocity="1" effort="1"/></joint></robot>)";
+  const RunResult r = run("validate " + bad.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("[limits.order] joint 'j'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[inertia.mass_negative] link 'tool0'"), std::string::npos) << r.out;
+  EXPECT_EQ(run("validate /no/such.urdf").code, 2);
+  EXPECT_EQ(run("validate").code, 2);
+}
+
+TEST_F(Cli, ValidateJsonFromStdin) {
+  const RunResult r = run("validate - --json", slurp(test::urdfPath("kr6.urdf")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["source"], "-");
+  EXPECT_EQ(j["robot"], "kr6");
+  EXPECT_EQ(j["valid"], true);
+  const RunResult broken = run("validate - --json", "<robot name=");
+  EXPECT_EQ(broken.code, 1);
+  EXPECT_EQ(nlohmann::json::parse(broken.out)["findings"][0]["code"], "load.xml");
+}
+
+TEST_F(Cli, InertiaCheckAndWrite) {
+  EXPECT_EQ(run("inertia kr16ks --check").code, 0);
+  // A copy whose solid model changed: --check finds it, --write mends it, --check is then clean.
+  fs::create_directories(dir_ / "solids");
+  fs::copy_file(test::urdfPath("kr16ks.urdf"), dir_ / "r.urdf");
+  std::string solids = slurp(test::urdfPath("solids/kr16ks.json"));
+  const std::size_t at = solids.find("\"mass\": 20.0");
+  ASSERT_NE(at, std::string::npos);
+  solids.replace(at, 12, "\"mass\": 21.0");
+  std::ofstream(dir_ / "solids" / "r.json") << solids;
+  const fs::path urdf = dir_ / "r.urdf";
+  RunResult r = run("inertia " + urdf.string() + " --check");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("link 'link_4'"), std::string::npos) << r.err;
+  EXPECT_EQ(run("inertia " + urdf.string() + " --write").code, 0);
+  EXPECT_EQ(run("inertia " + urdf.string() + " --check").code, 0);
+  EXPECT_NE(slurp(urdf).find("<mass value=\"21\"/>"), std::string::npos);
+}
+
+TEST_F(Cli, InertiaWriteLeavesNoPartialFileOnError) {
+  fs::create_directories(dir_ / "solids");
+  fs::copy_file(test::urdfPath("kr6.urdf"), dir_ / "r.urdf");
+  std::ofstream(dir_ / "solids" / "r.json") << "{ \"model\": \"r\", \"links\": [";  // truncated
+  const std::string before = slurp(dir_ / "r.urdf");
+  const RunResult r = run("inertia " + (dir_ / "r.urdf").string() + " --write");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("r.json: not valid JSON"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir_ / "r.urdf"), before);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+}  // namespace
+}  // namespace kuka_kdl

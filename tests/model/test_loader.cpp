@@ -1,0 +1,218 @@
+// The loader: both shipped models, joint data beside the chain, typed errors, no printing.
+#include <kuka_kdl/model/robot_model.hpp>
+
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+
+#include <cmath>
+#include <random>
+#include <map>
+
+namespace kuka_kdl {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A small valid model whose pieces the error tests replace one at a time.
+std::string miniUrdf(const std::string& joint_type = "revolute", const std::string& axis = "0 0 1",
+                     const std::string& limit = R"(<limit lower="-1" upper="1" velocity="1" effort="10"/>)",
+                     const std::string& root_inertial = "") {
+  return R"(<?xml version="1.0"?>
+<robot name="mini">
+  <link name="base_link">)" + root_inertial + R"(</link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="tip"/>
+  <joint name="j1" type=")" + joint_type + R"(">
+    <parent link="base_link"/><child link="arm"/>
+    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz=")" + axis + R"("/>)" + limit + R"(
+  </joint>
+  <joint name="j2" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="1 0 0"/></joint>
+</robot>
+)";
+}
+
+ModelError::Code loadError(const std::string& xml, std::string* message = nullptr) {
+  try {
+    RobotModel::fromString(xml, "test.urdf");
+  } catch (const ModelError& e) {
+    if (message) *message = e.what();
+    return e.code();
+  }
+  ADD_FAILURE() << "expected a ModelError";
+  return ModelError::Code::io;
+}
+
+class ShippedModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedModel, LoadsWithNamedJointsAndPublishedLimits) {
+  const RobotModel m = RobotModel::fromFile(test::urdfPath(GetParam() + ".urdf"));
+  EXPECT_EQ(m.name(), GetParam());
+  EXPECT_EQ(m.rootLink(), "base_link");
+  EXPECT_TRUE(m.warnings().empty()) << m.warnings().front();
+  for (const char* link : {"base_link", "base", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6",
+                           "flange", "tool0"})
+    EXPECT_NE(m.findLink(link), nullptr) << link;
+
+  const KinematicChain kc = m.chain("base_link", "tool0");
+  ASSERT_EQ(kc.dof(), 6u);
+  EXPECT_EQ(kc.jointNames(), (std::vector<std::string>{"a1", "a2", "a3", "a4", "a5", "a6"}));
+
+  // Limits against kuka-data.md §2 (tests/data/axis_limits.csv), to the printed 1 deg.
+  int rows = 0;
+  for (const auto& r : test::readTable(test::dataPath("axis_limits.csv"))) {
+    if (r[0] != GetParam()) continue;
+    ++rows;
+    const int i = std::stoi(r[1].substr(1)) - 1;
+    const JointLimits& l = kc.joints[static_cast<std::size_t>(i)].limits;
+    EXPECT_TRUE(l.has_position_limits);
+    EXPECT_NEAR(l.lower, std::stod(r[2]) * kDeg, 1e-9) << r[1];
+    EXPECT_NEAR(l.upper, std::stod(r[3]) * kDeg, 1e-9) << r[1];
+    EXPECT_NEAR(l.velocity, std::stod(r[4]) * kDeg, 1e-9) << r[1];
+    EXPECT_GT(l.effort, 0) << r[1];
+    EXPECT_EQ(kc.lowerLimits()(static_cast<unsigned>(i)), l.lower);
+    EXPECT_EQ(kc.upperLimits()(static_cast<unsigned>(i)), l.upper);
+  }
+  EXPECT_EQ(rows, 6);
+}
+
+TEST_P(ShippedModel, ChainBetweenAnyTwoLinks) {
+  const RobotModel m = RobotModel::fromFile(test::urdfPath(GetParam() + ".urdf"));
+  EXPECT_EQ(m.chain("link_2", "link_5").dof(), 3u);
+  EXPECT_EQ(m.chain("base_link", "flange").dof(), 6u);
+  // Upwards: KDL reverses the joint axes, so the limits are negated and swapped.
+  const KinematicChain up = m.chain("tool0", "base_link");
+  ASSERT_EQ(up.dof(), 6u);
+  EXPECT_EQ(up.joints[0].name, "a6");
+  EXPECT_TRUE(up.reversed[0]);
+  const KinematicChain down = m.chain("base_link", "tool0");
+  EXPECT_DOUBLE_EQ(up.joints[4].limits.lower, -down.joints[1].limits.upper);  // a2
+  EXPECT_DOUBLE_EQ(up.joints[4].limits.upper, -down.joints[1].limits.lower);
+}
+
+TEST_P(ShippedModel, EffortLimitsCoverGravityWithRatedPayload) {
+  // The effort limits are an assumption (urdf/README.md: twice the larger of the peak static gravity
+  // torque with rated payload and the torque to reach full speed in 0.5 s). Whatever they are, they
+  // must hold the arm against gravity with its rated payload everywhere in the joint range.
+  SCOPED_TRACE(test::seedTrace());
+  double payload = 0;
+  for (const auto& r : test::readTable(test::dataPath("published_masses.csv")))
+    if (r[0] == GetParam()) payload = std::stod(r[2]);
+  ASSERT_GT(payload, 0);
+  const KinematicChain kc = RobotModel::fromFile(test::urdfPath(GetParam() + ".urdf")).chain("base_link", "flange");
+  KDL::Chain c = kc.chain;
+  c.addSegment(KDL::Segment("payload", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(),
+                            KDL::RigidBodyInertia(payload, KDL::Vector(0.1, 0, 0))));
+  KDL::ChainIdSolver_RNE rne(c, KDL::Vector(0, 0, -9.81));
+  std::mt19937_64 rng(test::testSeed());
+  KDL::JntArray q(6), zero(6), tau(6);
+  KDL::Wrenches none(c.getNrOfSegments(), KDL::Wrench::Zero());
+  for (int s = 0; s < test::testSamples(10000); ++s) {
+    for (unsigned i = 0; i < 6; ++i)
+      q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower, kc.joints[i].limits.upper)(rng);
+    ASSERT_GE(rne.CartToJnt(q, zero, zero, none, tau), 0);
+    for (unsigned i = 0; i < 6; ++i) ASSERT_LT(1.5 * std::abs(tau(i)), kc.joints[i].limits.effort) << kc.joints[i].name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ShippedModel, ::testing::Values("kr16ks", "kr6"));
+
+TEST(Loader, MissingFileIsAnIoErrorNamingTheFile) {
+  try {
+    RobotModel::fromFile("/nonexistent/dir/robot.urdf");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.code(), ModelError::Code::io);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/robot.urdf"), std::string::npos);
+  }
+}
+
+TEST(Loader, MalformedXmlGivesTheLine) {
+  std::string msg;
+  EXPECT_EQ(loadError("<robot name=\"x\">\n<link name=\"a\">\n</robot>", &msg), ModelError::Code::xml);
+  EXPECT_NE(msg.find("line"), std::string::npos) << msg;
+  EXPECT_EQ(loadError(""), ModelError::Code::xml);
+  EXPECT_EQ(loadError("<notarobot/>"), ModelError::Code::xml);
+  const std::string binary("\x7f" "ELF\x02\x01\x01\x00\x00\xff\xfe", 11);
+  EXPECT_EQ(loadError(binary), ModelError::Code::xml);
+}
+
+TEST(Loader, UnsupportedJointTypesAreRefusedNotMadeFixed) {
+  std::string msg;
+  EXPECT_EQ(loadError(miniUrdf("floating", "0 0 1", ""), &msg), ModelError::Code::unsupported_joint);
+  EXPECT_NE(msg.find("joint 'j1'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("test.urdf"), std::string::npos) << msg;
+  EXPECT_EQ(loadError(miniUrdf("planar", "0 0 1", "")), ModelError::Code::unsupported_joint);
+}
+
+TEST(Loader, ZeroAxisIsRefused) {
+  std::string msg;
+  EXPECT_EQ(loadError(miniUrdf("revolute", "0 0 0"), &msg), ModelError::Code::invalid_value);
+  EXPECT_NE(msg.find("joint 'j1' <axis>"), std::string::npos) << msg;
+}
+
+TEST(Loader, NanAndInfAreRefused) {
+  EXPECT_NE(loadError(miniUrdf("revolute", "0 nan 1")), ModelError::Code::io);
+  EXPECT_NE(loadError(miniUrdf("revolute", "0 0 1", R"(<limit lower="-inf" upper="1" velocity="1" effort="1"/>)")),
+            ModelError::Code::io);
+}
+
+TEST(Loader, BrokenTreeNamesTheJoint) {
+  std::string xml = miniUrdf();
+  xml.replace(xml.find("<child link=\"arm\"/>"), 19, "<child link=\"ghost\"/>");
+  std::string msg;
+  EXPECT_EQ(loadError(xml, &msg), ModelError::Code::urdf);
+  EXPECT_NE(msg.find("ghost"), std::string::npos) << msg;
+}
+
+TEST(Loader, RevoluteWithoutLimitIsRejectedByUrdfdom) {
+  EXPECT_EQ(loadError(miniUrdf("revolute", "0 0 1", "")), ModelError::Code::urdf);
+}
+
+TEST(Loader, ContinuousJointHasNoPositionLimits) {
+  const RobotModel m = RobotModel::fromString(miniUrdf("continuous", "0 0 1", ""));
+  const JointLimits& l = m.findJoint("j1")->limits;
+  EXPECT_FALSE(l.has_position_limits);
+  EXPECT_EQ(l.lower, -JointLimits::inf);
+  EXPECT_EQ(l.upper, JointLimits::inf);
+  EXPECT_EQ(m.chain("base_link", "tip").lowerLimits()(0), -JointLimits::inf);
+}
+
+TEST(Loader, RootInertiaIsIgnoredWithAWarning) {
+  const RobotModel m = RobotModel::fromString(miniUrdf(
+      "revolute", "0 0 1", R"(<limit lower="-1" upper="1" velocity="1" effort="10"/>)",
+      R"(<inertial><mass value="5"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"));
+  ASSERT_EQ(m.warnings().size(), 1u);
+  EXPECT_NE(m.warnings()[0].find("link 'base_link'"), std::string::npos);
+  // Not in the tree: the root segment of a KDL tree carries no inertia.
+  EXPECT_EQ(m.tree().getRootSegment()->second.segment.getInertia().getMass(), 0.0);
+}
+
+TEST(Loader, UnknownChainEndsAreTypedErrors) {
+  const RobotModel m = RobotModel::fromString(miniUrdf());
+  try {
+    m.chain("base_link", "nope");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.code(), ModelError::Code::no_such_link);
+    EXPECT_EQ(e.element(), "link 'nope'");
+  }
+}
+
+TEST(Loader, NeverPrints) {
+  ::testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStdout();
+  std::string xml = miniUrdf();
+  xml.replace(xml.find("<child link=\"arm\"/>"), 19, "<child link=\"ghost\"/>");
+  (void)loadError(xml);
+  (void)loadError("<robot name=\"x\"><link name=\"a\"/><link name=\"a\"/></robot>");
+  (void)RobotModel::fromFile(test::urdfPath("kr6.urdf"));
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(out, "");
+  EXPECT_EQ(err, "");
+}
+
+}  // namespace
+}  // namespace kuka_kdl

@@ -1,0 +1,32 @@
+# Packaging test: install kuka_kdl into a scratch prefix, then configure, build and run a tiny
+# consumer project against the installed tree only (find_package(kuka_kdl)).
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+
+function(run_step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run_step("install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+foreach(f lib/cmake/kuka_kdl/kuka_kdlConfig.cmake lib/cmake/kuka_kdl/kuka_kdlConfigVersion.cmake
+          share/kuka_kdl/package.xml share/kuka_kdl/urdf/kr16ks.urdf share/kuka_kdl/urdf/kr6.urdf
+          share/kuka_kdl/urdf/solids/kr6.json include/kuka_kdl/model/robot_model.hpp bin/kuka-kdl)
+  if(NOT EXISTS "${prefix}/${f}")
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+
+run_step("configure consumer" ${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${WORK_DIR}/consumer"
+         "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
+run_step("build consumer" ${CMAKE_COMMAND} --build "${WORK_DIR}/consumer")
+set(ENV{LD_LIBRARY_PATH} "${prefix}/lib:$ENV{LD_LIBRARY_PATH}")
+run_step("run consumer" "${WORK_DIR}/consumer/consumer")
+if(NOT step_output MATCHES "kr16ks flange at HOME: 1.088 0.000 1.320")
+  message(FATAL_ERROR "unexpected consumer output:\n${step_output}")
+endif()
+message(STATUS "consumer: ${step_output}")

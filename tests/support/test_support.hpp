@@ -1,0 +1,62 @@
+// Shared helpers of the test suite: seeded randomness, data-file reading, pose comparison.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <kdl/frames.hpp>
+
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace kuka_kdl::test {
+
+inline std::string urdfPath(const std::string& name) { return std::string(KUKA_KDL_URDF_DIR) + "/" + name; }
+inline std::string dataPath(const std::string& name) { return std::string(KUKA_KDL_TEST_DATA_DIR) + "/" + name; }
+
+/// The seed of every property test: $KUKA_KDL_TEST_SEED, or a fixed default. Tests print it in a
+/// SCOPED_TRACE so that a failure can be replayed.
+inline std::uint64_t testSeed() {
+  if (const char* s = std::getenv("KUKA_KDL_TEST_SEED")) return std::strtoull(s, nullptr, 10);
+  return 20261212;
+}
+
+/// How many random samples a property test draws: $KUKA_KDL_TEST_SAMPLES or \p fallback.
+inline int testSamples(int fallback) {
+  if (const char* s = std::getenv("KUKA_KDL_TEST_SAMPLES")) return std::atoi(s);
+  return fallback;
+}
+
+inline std::string seedTrace() { return "seed " + std::to_string(testSeed()) + " (set KUKA_KDL_TEST_SEED to replay)"; }
+
+/// Rows of a whitespace- or comma-separated data file; '#' starts a comment (citations live there).
+inline std::vector<std::vector<std::string>> readTable(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read test data " + path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    for (char& c : line)
+      if (c == ',' || c == '\t') c = ' ';
+    std::istringstream ss(line);
+    std::vector<std::string> row;
+    std::string cell;
+    while (ss >> cell) row.push_back(cell);
+    if (!row.empty()) rows.push_back(row);
+  }
+  return rows;
+}
+
+/// Translation distance (m) and rotation angle (rad) between two frames.
+inline double translationError(const KDL::Frame& a, const KDL::Frame& b) { return (a.p - b.p).Norm(); }
+inline double rotationError(const KDL::Frame& a, const KDL::Frame& b) {
+  KDL::Vector axis;
+  return (a.M.Inverse() * b.M).GetRotAngle(axis);
+}
+
+}  // namespace kuka_kdl::test

@@ -1,0 +1,59 @@
+// kuka-kdl validate: findings about a URDF model; exit 0 valid, 1 findings, 2 usage or I/O.
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+#include <kuka_kdl/validation/validate.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace kuka_kdl::cli {
+
+namespace {
+
+struct ValidateArgs {
+  std::string model;
+  std::string base = "base_link";
+  std::string tip = "tool0";
+  bool json = false;
+  bool strict = false;
+};
+
+int runValidate(const ValidateArgs& a) {
+  const std::string path = resolveModel(a.model);
+  validation::Options options;
+  options.base = a.base;
+  options.tip = a.tip;
+  const validation::Report report = path == "-" ? validation::validateString(readInput("-"), "-", options)
+                                                : validation::validateFile(path, options);
+  if (a.json) {
+    std::cout << report.toJson(a.strict) << "\n";
+  } else {
+    for (const auto& f : report.findings) {
+      std::cout << report.source << ": " << validation::toString(f.severity) << " [" << f.code << "]";
+      if (!f.element.empty()) std::cout << " " << f.element;
+      std::cout << ": " << f.message << "\n";
+    }
+    std::cout << report.source << ": " << (report.valid(a.strict) ? "valid" : "INVALID") << " ("
+              << report.count(validation::Severity::error) << " errors, "
+              << report.count(validation::Severity::warning) << " warnings"
+              << (a.strict ? ", strict" : "") << ")\n";
+  }
+  if (report.io_error) return kUsage;
+  return report.valid(a.strict) ? kOk : kFindings;
+}
+
+}  // namespace
+
+Action addValidateCommand(CLI::App& app) {
+  auto args = std::make_shared<ValidateArgs>();
+  CLI::App* sub = app.add_subcommand("validate", "Check a URDF model: parse, structure, limits, inertias");
+  sub->add_option("MODEL", args->model, "URDF file, '-' for stdin, or a built-in model (kr16ks, kr6)")->required();
+  sub->add_option("--base", args->base, "base link of the chain to check")->capture_default_str();
+  sub->add_option("--tip", args->tip, "tip link of the chain to check ('' for none)")->capture_default_str();
+  sub->add_flag("--json", args->json, "print the report as JSON");
+  sub->add_flag("--strict", args->strict, "warnings count as findings");
+  return [args] { return runValidate(*args); };
+}
+
+}  // namespace kuka_kdl::cli

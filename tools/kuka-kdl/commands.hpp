@@ -1,0 +1,17 @@
+// Subcommands of kuka-kdl. Each registers itself on the app and returns the action to run when it
+// was selected; the action returns the process exit code (see cli::Exit).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace kuka_kdl::cli {
+
+using Action = std::function<int()>;
+
+Action addFkCommand(CLI::App& app);
+Action addValidateCommand(CLI::App& app);
+Action addInertiaCommand(CLI::App& app);
+
+}  // namespace kuka_kdl::cli
