@@ -23,7 +23,8 @@ kuka_kdl_test(test_mass
   mass/test_kr6_link2.cpp)
 kuka_kdl_test(test_kinematics
   kinematics/test_fk_reference.cpp
-  kinematics/test_fk_dh.cpp)
+  kinematics/test_fk_dh.cpp
+  kinematics/test_paper_dh_table.cpp)
 kuka_kdl_test(test_conventions conventions/test_kuka_pose.cpp)
 kuka_kdl_test(test_validation validation/test_validate.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp)
@@ -35,5 +36,6 @@ add_test(NAME packaging.consumer
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer
+    -DSANITIZE=${KUKA_KDL_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
 set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)

@@ -3,6 +3,7 @@
 // chapter's Table 3 cannot be the pseudo-inertia of any real body.
 #include <kuka_kdl/mass/solid_model.hpp>
 #include <kuka_kdl/model/inertia.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
 
 #include "support/test_support.hpp"
 
@@ -143,6 +144,34 @@ TEST(Kr6Link2, TheRoundedIzzKeepsTheBodyPhysical) {
     const MassProperties mp = c.inLinkFrame();
     EXPECT_TRUE(checkInertia(mp.mass, mp.com, mp.inertia).physical()) << izz;
   }
+}
+
+TEST(Kr6Link2, TheChaptersOtherCentroidsAgainstTheSolidModel) {
+  // Where the chapter's centroid vectors fit our 6-link model, they are used as checks; where they do
+  // not, this test pins down by how much and urdf/README.md says why.
+  const auto d = chapterData();
+  const RobotModel model = RobotModel::fromFile(test::urdfPath("kr6.urdf"));
+  // 1r1: the column's centroid, 0.369 m above the floor on the A1 axis. link_1's frame is at c1 = 0.675.
+  const InertialInfo& l1 = *model.findLink("link_1")->inertial;
+  const Eigen::Vector3d r1 = v3(d.at("r1"));
+  EXPECT_LT(std::abs(l1.origin.p.z() + 0.675 - r1.z()), 0.05);  // within 5 cm: the model keeps its drives low
+  EXPECT_LT(std::hypot(l1.origin.p.x() - r1.x(), l1.origin.p.y() - r1.y()), 0.05);
+  // 3r3: links 3..6 lumped, 0.454 m from A3 along the forearm. Our links 3..6 carry the A4..A6 motors
+  // behind A3 as a counterweight, so their lumped centroid is much nearer A3: the chapter's CAD left
+  // the motors out (README errata). Pinned so that a change of the solid model shows up here.
+  double m = 0;
+  KDL::Vector first = KDL::Vector::Zero();
+  KDL::Frame t = KDL::Frame::Identity();  // link_3 frame, all joints at zero
+  for (const char* name : {"link_3", "link_4", "link_5", "link_6"}) {
+    const LinkInfo* link = model.findLink(name);
+    if (std::string(name) != "link_3") t = t * model.findJoint(link->parent_joint)->origin;
+    m += link->inertial->mass;
+    first = first + link->inertial->mass * (t * link->inertial->origin.p);
+  }
+  const double along = first.x() / m;
+  EXPECT_GT(along, 0.10);
+  EXPECT_LT(along, 0.20);
+  EXPECT_GT(v3(d.at("r3")).y() - along, 0.25);
 }
 
 }  // namespace

@@ -58,13 +58,15 @@ TEST_P(ShippedSolids, MassesAddUpToThePublishedArmMass) {
   EXPECT_NEAR(s.sumOfLinkMasses(), published, 1e-9);
   // And the URDF holds all of it.
   double urdf_mass = 0;
-  for (const LinkInfo& l : RobotModel::fromFile(urdf()).links())
+  const RobotModel model = RobotModel::fromFile(urdf());
+  for (const LinkInfo& l : model.links())
     if (l.inertial) urdf_mass += l.inertial->mass;
   EXPECT_NEAR(urdf_mass, published, 1e-6);
 }
 
 TEST_P(ShippedSolids, EveryInertiaIsPhysical) {
-  for (const LinkInfo& l : RobotModel::fromFile(urdf()).links()) {
+  const RobotModel model = RobotModel::fromFile(urdf());
+  for (const LinkInfo& l : model.links()) {
     if (!l.inertial) continue;
     const InertiaCheck c = checkInertia(*l.inertial);
     EXPECT_TRUE(c.physical()) << l.name << ": principal moments " << c.principal_moments.transpose();

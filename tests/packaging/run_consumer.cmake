@@ -1,5 +1,13 @@
 # Packaging test: install kuka_kdl into a scratch prefix, then configure, build and run a tiny
 # consumer project against the installed tree only (find_package(kuka_kdl)).
+# The README shows the consumer's main.cpp verbatim: keep the two in step.
+file(READ "${SOURCE_DIR}/README.md" readme)
+file(READ "${CONSUMER_DIR}/main.cpp" snippet)
+string(FIND "${readme}" "${snippet}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "README.md no longer shows tests/packaging/consumer/main.cpp verbatim")
+endif()
+
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
@@ -21,8 +29,12 @@ foreach(f lib/cmake/kuka_kdl/kuka_kdlConfig.cmake lib/cmake/kuka_kdl/kuka_kdlCon
   endif()
 endforeach()
 
+set(flags "")
+if(SANITIZE)  # the library was built with sanitizers: so must its consumer be
+  set(flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
 run_step("configure consumer" ${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${WORK_DIR}/consumer"
-         "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
+         "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release ${flags})
 run_step("build consumer" ${CMAKE_COMMAND} --build "${WORK_DIR}/consumer")
 set(ENV{LD_LIBRARY_PATH} "${prefix}/lib:$ENV{LD_LIBRARY_PATH}")
 run_step("run consumer" "${WORK_DIR}/consumer/consumer")

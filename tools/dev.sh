@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Set-up and entry points for developers and CI, on a fresh Debian bookworm machine.
+#
+#   bash tools/dev.sh main       install what the build needs, build, run the main job
+#   bash tools/dev.sh test       install, build, run the whole test suite (CTest)
+#   bash tools/dev.sh sanitize   the same suite built with AddressSanitizer + UBSan (build-asan/)
+#
+# Packages come from Debian only; apt-get runs only when one is missing (as root, or through sudo).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake pkg-config
+  liborocos-kdl-dev liburdfdom-dev liburdfdom-tools libeigen3-dev libtinyxml2-dev
+  nlohmann-json3-dev libcli11-dev
+  googletest libgtest-dev libbenchmark-dev
+)
+JOBS=2  # the reference machine has 2 cores
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "dev.sh: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build DIR TARGET [cmake options...]
+  local dir="$1" target="$2"
+  shift 2
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$dir" -j "$JOBS" --target "$target"
+}
+
+main_job() {
+  local cli=build/kuka-kdl
+  for model in urdf/kr16ks.urdf urdf/kr6.urdf; do
+    echo "== $cli validate $model"
+    "$cli" validate "$model"
+    echo "== $cli fk $model --joints 0,-90,90,0,0,0 --deg --tip flange   (HOME)"
+    "$cli" fk "$model" --joints 0,-90,90,0,0,0 --deg --tip flange
+  done
+}
+
+case "${1:-}" in
+  main)
+    install_packages
+    build build kuka-kdl >/dev/null
+    main_job
+    ;;
+  test)
+    install_packages
+    build build all
+    ctest --test-dir build --output-on-failure -j "$JOBS"
+    ;;
+  sanitize)
+    install_packages
+    build build-asan all -DKUKA_KDL_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+    ;;
+  *)
+    echo "usage: bash tools/dev.sh main|test|sanitize" >&2
+    exit 2
+    ;;
+esac
