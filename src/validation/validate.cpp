@@ -1,6 +1,7 @@
 #include <kuka_kdl/model/inertia.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -81,6 +82,24 @@ void checkInertias(const RobotModel& model, Report& report) {
   }
 }
 
+// "--" inside a comment is not well-formed XML (XML 1.0 §2.5): urdfdom and tinyxml2 accept it, but
+// strict parsers (libxml2, Python's, so xacro) reject the file.
+void checkComments(const std::string& xml, Report& report) {
+  std::size_t pos = 0;
+  while ((pos = xml.find("<!--", pos)) != std::string::npos) {
+    const std::size_t end = xml.find("-->", pos + 4);
+    const std::size_t body_end = end == std::string::npos ? xml.size() : end;
+    const std::size_t dash = xml.find("--", pos + 4);
+    if (dash < body_end) {
+      const auto line = 1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(dash), '\n');
+      report.add(Severity::warning, "xml.comment_double_hyphen", "line " + std::to_string(line),
+                 "'--' inside a comment is not well-formed XML; strict parsers (libxml2, xacro) reject the file");
+    }
+    if (end == std::string::npos) break;
+    pos = end + 3;
+  }
+}
+
 }  // namespace
 
 void checkModel(const RobotModel& model, const Options& options, Report& report) {
@@ -104,6 +123,7 @@ void checkModel(const RobotModel& model, const Options& options, Report& report)
 Report validateString(const std::string& urdf_xml, const std::string& source, const Options& options) {
   Report report;
   report.source = source;
+  checkComments(urdf_xml, report);
   try {
     const RobotModel model = RobotModel::fromString(urdf_xml, source);
     report.loaded = true;

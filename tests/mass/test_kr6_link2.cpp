@@ -80,10 +80,20 @@ TEST(Kr6Link2, SteinerTransferElementByElement) {
 
 TEST(Kr6Link2, InTheUrdfLinkFrame) {
   const MassProperties link = table1(CadMassReport::ProductConvention::integral).inLinkFrame();
-  // Centroid 0.2 m along the arm from A2 and 0.3661 m along the A2 axis (see urdf/README.md).
+  // Taken literally, Table 2's point puts the centroid 0.2 m along the arm from A2 and 0.3661 m along
+  // the A2 axis, outside the arm: its CAD x is only a point on the axis (urdf/README.md).
   EXPECT_NEAR(link.com.x(), 0.2, 1e-12);
   EXPECT_NEAR(link.com.y(), -0.3661, 1e-12);
   EXPECT_NEAR(link.com.z(), 0.0, 1e-12);
+  // The shipped model puts the link origin on the axis in the centroid's plane: same tensor, com (0.2, 0, 0).
+  const SolidModel shipped = SolidModel::fromFile(test::urdfPath("solids/kr6.json"));
+  const LinkSolids* l2 = shipped.findLink("link_2");
+  ASSERT_TRUE(l2 && l2->cad);
+  const MassProperties used = l2->massProperties();
+  EXPECT_NEAR(used.com.x(), 0.2, 1e-12);
+  EXPECT_NEAR(used.com.y(), 0.0, 1e-12);
+  EXPECT_NEAR(used.com.z(), 0.0, 1e-12);
+  EXPECT_LT((used.inertia - link.inertia).cwiseAbs().maxCoeff(), 1e-12);
   // Permuted axes: link (x, y, z) = CAD (z, x, y).
   const MassProperties cad = table1(CadMassReport::ProductConvention::integral).centroidalInCad();
   EXPECT_NEAR(link.inertia(0, 0), cad.inertia(2, 2), 1e-12);

@@ -83,6 +83,15 @@ TEST(Validate, LoadFailuresAndChainProblemsAreFindings) {
   EXPECT_TRUE(has(missing, "load.io"));
 }
 
+TEST(Validate, DoubleHyphenInACommentIsAWarning) {
+  std::string xml = model(kGoodInertial, kGoodLimit);
+  xml.insert(xml.find("<link name=\"arm\">"), "\n\n<!-- run tool --write first -->");
+  const Report r = validateString(xml, "t");
+  EXPECT_TRUE(has(r, "xml.comment_double_hyphen", "line 3"));
+  EXPECT_TRUE(r.valid(false));
+  EXPECT_FALSE(r.valid(true));
+}
+
 TEST(Validate, JsonReportHasTheDocumentedFields) {
   const Report r = validateString(model(kGoodInertial, R"(<limit lower="1" upper="-1" velocity="1" effort="5"/>)"), "t");
   const nlohmann::json j = nlohmann::json::parse(r.toJson());
