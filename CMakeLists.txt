@@ -38,6 +38,10 @@ add_library(kuka_kdl
   src/mass/urdf_links.cpp
   src/kinematics/dh.cpp
   src/conventions/kuka_pose.cpp
+  src/conventions/status_turn.cpp
+  src/ik/opw_model.cpp
+  src/ik/opw_kernel.cpp
+  src/ik/chainiksolverpos_opw.cpp
   src/validation/report.cpp
   src/validation/validate.cpp
 )

@@ -1,0 +1,36 @@
+/// \file
+/// \brief Inverse-kinematics results shared by kuka_kdl's analytic solvers: every branch in a fixed
+///        order with its KUKA Status and Turn, and the metrics that pick one for a seed.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace kuka_kdl::ik {
+
+/// \brief How CartToJnt measures the distance from the seed.
+enum class DistanceMetric {
+  l2,       ///< Σ (q_i − seed_i)²
+  max_abs,  ///< max |q_i − seed_i|: holds the branch, never trades one large move for small ones
+  time,     ///< max |q_i − seed_i| / v_max,i: the synchronous PTP time at full axis speed
+};
+
+/// \brief One inverse-kinematics branch.
+struct IkSolution {
+  std::array<double, 6> q{};  ///< rad, chain joint order; all zero when !valid
+  bool valid = false;         ///< the branch reaches the target
+  bool in_limits = false;     ///< q (or the 2π variant stored in q) is inside every joint limit
+  std::uint8_t branch = 0;    ///< 4·shoulder + 2·elbow + wrist (fixed order, see opw_kernel.hpp)
+  std::uint8_t status = 0;    ///< KUKA Status S (kuka-data.md §3)
+  std::uint8_t turn = 0;      ///< KUKA Turn T: bit i set when axis i+1 is negative
+  unsigned singular = 0;      ///< Singularity bits of this branch
+};
+
+/// \brief All eight branches of an analytic solver, in their fixed order.
+struct IkSolutionSet {
+  std::array<IkSolution, 8> solutions{};
+  int valid_count = 0;      ///< branches that reach the target
+  int in_limits_count = 0;  ///< of those, inside the limits
+};
+
+}  // namespace kuka_kdl::ik

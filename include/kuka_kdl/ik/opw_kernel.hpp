@@ -1,0 +1,46 @@
+/// \file
+/// \brief Closed-form inverse kinematics of the OPW model: all eight branches, noexcept, no
+///        allocation, no NaN. Derived for kuka_kdl from the canonical model of opw_model.hpp.
+#pragma once
+
+#include <kuka_kdl/ik/opw_model.hpp>
+
+#include <array>
+#include <cstdint>
+
+namespace kuka_kdl::ik {
+
+/// \brief Singularity bits reported by the kernel (also the low bits of the solver's warning codes).
+enum Singularity : unsigned {
+  kWristSingular = 1,     ///< |sin θ5| below the tolerance: A4 and A6 are aligned
+  kShoulderSingular = 2,  ///< the wrist centre is on the A1 axis (b = 0): A1 is free
+  kElbowSingular = 4,     ///< the arm is fully stretched or folded: the two elbow branches meet
+};
+
+/// \brief One branch of the closed form.
+struct OpwBranch {
+  std::array<double, 6> q{};  ///< chain joint values, each in (−π, π]; all zero if !valid
+  bool valid = false;         ///< this branch reaches the target
+  bool overhead = false;      ///< wrist centre at negative x in the A1 frame (KUKA Status bit 0)
+  unsigned singular = 0;      ///< Singularity bits of this branch
+};
+
+/// \brief Fixed branch order: index = 4·shoulder + 2·elbow + wrist, with shoulder 0 = wrist centre in
+///        front of A1 (KUKA Status bit 0 clear), elbow 0 = A3 below its stretched value (Status bit 1
+///        clear), wrist 0 = canonical θ5 ≥ 0.
+using OpwBranches = std::array<OpwBranch, 8>;
+
+struct OpwTolerances {
+  double singular = 1e-6;  ///< warn when |sin θ5|, the wrist centre's distance to A1 (relative to
+                           ///< the arm length) or the elbow's |sin| is below this
+  double reach = 1e-10;    ///< relative overshoot of the elbow cosine still clamped to ±1
+};
+
+/// \brief Solves for the chain tip frame \p tip (in the chain base frame). \p seed (6 chain joint
+///        values, may be nullptr for zeros) picks A1 at a shoulder singularity and A4 at a wrist
+///        singularity, where the closed form leaves them free.
+/// \return number of valid branches (0: out of reach). Never produces NaN for finite input.
+int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
+             const OpwTolerances& tol = {}) noexcept;
+
+}  // namespace kuka_kdl::ik

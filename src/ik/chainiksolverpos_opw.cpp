@@ -1,0 +1,156 @@
+#include <kuka_kdl/conventions/status_turn.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace kuka_kdl {
+
+namespace {
+constexpr double kTwoPi = 6.28318530717958647692;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::Isometry3d toEigen(const KDL::Frame& f) noexcept {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    t.translation()(i) = f.p(i);
+    for (int k = 0; k < 3; ++k) t.linear()(i, k) = f.M(i, k);
+  }
+  return t;
+}
+}  // namespace
+
+ChainIkSolverPos_OPW::ChainIkSolverPos_OPW(const KDL::Chain& chain, const KDL::JntArray& q_min,
+                                           const KDL::JntArray& q_max, const KDL::JntArray& v_max,
+                                           const Options& options)
+    : chain_(chain), options_(options) {
+  for (unsigned i = 0; i < 6; ++i) {
+    q_min_[i] = i < q_min.rows() ? q_min(i) : -kInf;
+    q_max_[i] = i < q_max.rows() ? q_max(i) : kInf;
+    v_max_[i] = i < v_max.rows() && v_max(i) > 0 ? v_max(i) : 1.0;
+  }
+  updateInternalDataStructures();
+}
+
+ChainIkSolverPos_OPW::ChainIkSolverPos_OPW(const KDL::Chain& chain, const Options& options)
+    : ChainIkSolverPos_OPW(chain, KDL::JntArray(), KDL::JntArray(), KDL::JntArray(), options) {}
+
+void ChainIkSolverPos_OPW::updateInternalDataStructures() {
+  nj_ = chain_.getNrOfJoints();
+  ns_ = chain_.getNrOfSegments();
+  extraction_ = ik::extractOpwModel(chain_);
+  error = extraction_.ok ? E_NOERROR : E_NOT_OPW_CHAIN;
+}
+
+const char* ChainIkSolverPos_OPW::strError(const int code) const {
+  for (const CodeInfo& c : kCodes)
+    if (c.code == code) return c.text;
+  if (code > W_SINGULAR && code < W_SINGULAR + 8) return "Solved at a combination of singularities (see the bits of code - 100)";
+  return KDL::ChainIkSolverPos::strError(code);
+}
+
+int ChainIkSolverPos_OPW::checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(p_in.p(i))) return E_NON_FINITE_INPUT;
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(p_in.M(i, k))) return E_NON_FINITE_INPUT;
+  }
+  if (seed)
+    for (int i = 0; i < 6; ++i)
+      if (!std::isfinite(seed[i])) return E_NON_FINITE_INPUT;
+  return E_NOERROR;
+}
+
+bool ChainIkSolverPos_OPW::nearestVariant(int j, double value, double seed, double* out) const noexcept {
+  // value + 2πk inside [q_min, q_max], with k nearest to the seed: |value + 2πk − seed| is convex in k.
+  const double lo = q_min_[j], hi = q_max_[j];
+  double k = std::round((seed - value) / kTwoPi);
+  if (std::isfinite(lo)) k = std::max(k, std::ceil((lo - value) / kTwoPi - 1e-12));
+  if (std::isfinite(hi)) k = std::min(k, std::floor((hi - value) / kTwoPi + 1e-12));
+  const double v = value + kTwoPi * k;
+  if (v < lo - 1e-12 || v > hi + 1e-12) return false;
+  *out = std::min(hi, std::max(lo, v));
+  return true;
+}
+
+void ChainIkSolverPos_OPW::describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept {
+  s = ik::IkSolution{};
+  s.branch = static_cast<std::uint8_t>(index);
+  s.valid = b.valid;
+  if (!b.valid) return;
+  s.singular = b.singular;
+  s.in_limits = true;
+  for (int i = 0; i < 6; ++i) {
+    double v = b.q[static_cast<std::size_t>(i)];
+    if (!(v >= q_min_[i] && v <= q_max_[i])) {
+      double w;
+      if (nearestVariant(i, v, v, &w))
+        v = w;
+      else
+        s.in_limits = false;
+    }
+    s.q[static_cast<std::size_t>(i)] = v;
+  }
+  s.turn = kukaTurn(s.q.data());
+  s.status = kukaStatus(b.overhead, s.q[2] >= extraction_.model.q3_stretched, s.q[4] < 0);
+}
+
+int ChainIkSolverPos_OPW::CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet& out, const KDL::JntArray* seed) {
+  out = ik::IkSolutionSet{};
+  if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
+  if (seed && seed->rows() != 6) return (error = E_SIZE_MISMATCH);
+  if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
+  const double* seed_data = seed ? seed->data.data() : nullptr;
+  if (const int e = checkInputs(p_in, seed_data)) return (error = e);
+  out.valid_count = ik::opwSolve(extraction_.model, toEigen(p_in), seed_data, branches_, options_.tolerances);
+  unsigned singular = 0;
+  for (int i = 0; i < 8; ++i) {
+    describe(branches_[static_cast<std::size_t>(i)], i, out.solutions[static_cast<std::size_t>(i)]);
+    if (out.solutions[static_cast<std::size_t>(i)].in_limits) ++out.in_limits_count;
+    singular |= out.solutions[static_cast<std::size_t>(i)].singular;
+  }
+  if (out.valid_count == 0) return (error = E_OUT_OF_REACH);
+  if (out.in_limits_count == 0) return (error = E_NO_SOLUTION_IN_LIMITS);
+  return (error = singular ? W_SINGULAR + static_cast<int>(singular) : E_NOERROR);
+}
+
+int ChainIkSolverPos_OPW::CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) {
+  if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
+  if (q_init.rows() != 6 || q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
+  if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
+  const double* seed = q_init.data.data();
+  if (const int e = checkInputs(p_in, seed)) return (error = e);
+  if (ik::opwSolve(extraction_.model, toEigen(p_in), seed, branches_, options_.tolerances) == 0)
+    return (error = E_OUT_OF_REACH);
+
+  double best_cost = kInf;
+  int best = -1;
+  double best_q[6] = {0, 0, 0, 0, 0, 0};
+  for (int b = 0; b < 8; ++b) {
+    const ik::OpwBranch& br = branches_[static_cast<std::size_t>(b)];
+    if (!br.valid) continue;
+    double q[6];
+    double cost = 0;
+    bool ok = true;
+    for (int i = 0; i < 6 && ok; ++i) {
+      ok = nearestVariant(i, br.q[static_cast<std::size_t>(i)], seed[i], &q[i]);
+      const double d = std::abs(q[i] - seed[i]);
+      switch (options_.metric) {
+        case ik::DistanceMetric::l2: cost += d * d; break;
+        case ik::DistanceMetric::max_abs: cost = std::max(cost, d); break;
+        case ik::DistanceMetric::time: cost = std::max(cost, d / v_max_[i]); break;
+      }
+    }
+    if (ok && cost < best_cost) {
+      best_cost = cost;
+      best = b;
+      for (int i = 0; i < 6; ++i) best_q[i] = q[i];
+    }
+  }
+  if (best < 0) return (error = E_NO_SOLUTION_IN_LIMITS);
+  for (unsigned i = 0; i < 6; ++i) q_out(i) = best_q[i];
+  const unsigned singular = branches_[static_cast<std::size_t>(best)].singular;
+  return (error = singular ? W_SINGULAR + static_cast<int>(singular) : E_NOERROR);
+}
+
+}  // namespace kuka_kdl

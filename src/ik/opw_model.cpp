@@ -1,0 +1,225 @@
+#include <kuka_kdl/ik/opw_model.hpp>
+
+#include <kdl/chainfksolverpos_recursive.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+namespace kuka_kdl::ik {
+
+namespace {
+
+Eigen::Vector3d toEigen(const KDL::Vector& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+Eigen::Isometry3d toEigen(const KDL::Frame& f) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    t.translation()(i) = f.p(i);
+    for (int k = 0; k < 3; ++k) t.linear()(i, k) = f.M(i, k);
+  }
+  return t;
+}
+
+Eigen::Matrix3d rotX(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+Eigen::Matrix3d rotY(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
+Eigen::Matrix3d rotZ(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+bool rotational(KDL::Joint::JointType t) {
+  return t == KDL::Joint::RotAxis || t == KDL::Joint::RotX || t == KDL::Joint::RotY || t == KDL::Joint::RotZ;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// Distance between two lines and the midpoint of their closest points.
+double lineDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& d1, const Eigen::Vector3d& p2,
+                    const Eigen::Vector3d& d2, Eigen::Vector3d* mid) {
+  const Eigen::Vector3d w = p1 - p2;
+  const double b = d1.dot(d2), d = d1.dot(w), e = d2.dot(w);
+  const double den = 1 - b * b;
+  double s = 0, t = e;
+  if (den > 1e-15) {
+    s = (b * e - d) / den;
+    t = (e - b * d) / den;
+  }
+  const Eigen::Vector3d c1 = p1 + s * d1, c2 = p2 + t * d2;
+  if (mid) *mid = 0.5 * (c1 + c2);
+  return (c1 - c2).norm();
+}
+
+OpwExtraction fail(const std::string& property, const std::string& message) {
+  OpwExtraction e;
+  e.property = property;
+  e.message = message;
+  return e;
+}
+
+}  // namespace
+
+Eigen::Isometry3d opwForward(const OpwModel& m, const double* q) noexcept {
+  double t[6];
+  for (int i = 0; i < 6; ++i) t[i] = m.sign[i] * q[i] + m.offset[i];
+  const OpwGeometry& g = m.g;
+  const double t23 = t[1] + t[2];
+  const Eigen::Vector3d arm(g.a1 + g.c2 * std::cos(t[1]) + m.len3 * std::cos(t23 + m.psi), g.b,
+                            g.c1 - g.c2 * std::sin(t[1]) - m.len3 * std::sin(t23 + m.psi));
+  const Eigen::Matrix3d r1 = rotZ(t[0]);
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+  f.linear() = r1 * rotY(t23) * rotX(t[3]) * rotY(t[4]) * rotX(t[5]);
+  f.translation() = r1 * arm + g.c4 * f.linear().col(0);
+  return m.base * f * m.tool;
+}
+
+OpwExtraction extractOpwModel(const KDL::Chain& chain, double tol) {
+  // Joint axes, joint points and segment frames at q = 0, in the chain's base frame.
+  std::vector<Eigen::Vector3d> p, d;
+  std::vector<unsigned> joint_segment;
+  KDL::Frame t = KDL::Frame::Identity();
+  for (unsigned s = 0; s < chain.getNrOfSegments(); ++s) {
+    const KDL::Segment& seg = chain.getSegment(s);
+    const KDL::Joint& j = seg.getJoint();
+    if (j.getType() != KDL::Joint::None) {
+      if (!rotational(j.getType()))
+        return fail("six_revolute_joints", "joint '" + j.getName() + "' is not revolute");
+      d.push_back(toEigen(t.M * j.JointAxis()).normalized());
+      p.push_back(toEigen(t * j.JointOrigin()));
+      joint_segment.push_back(s);
+    }
+    t = t * seg.pose(0.0);
+  }
+  if (d.size() != 6)
+    return fail("six_revolute_joints", "the chain has " + std::to_string(d.size()) + " joints, not 6");
+  const Eigen::Isometry3d tip0 = toEigen(t);
+
+  const auto perpendicular = [&](int i, int k) { return std::abs(d[i].dot(d[k])) <= tol; };
+  if (!perpendicular(0, 1))
+    return fail("axes_1_2_perpendicular", "axes 1 and 2 are not perpendicular (cos = " + fmt(d[0].dot(d[1])) + ")");
+  if (d[1].cross(d[2]).norm() > tol)
+    return fail("axes_2_3_parallel", "axes 2 and 3 are not parallel (sin = " + fmt(d[1].cross(d[2]).norm()) + ")");
+  if (!perpendicular(2, 3))
+    return fail("axes_3_4_perpendicular", "axes 3 and 4 are not perpendicular (cos = " + fmt(d[2].dot(d[3])) + ")");
+  if (!perpendicular(3, 4))
+    return fail("axes_4_5_perpendicular", "axes 4 and 5 are not perpendicular (cos = " + fmt(d[3].dot(d[4])) + ")");
+  if (!perpendicular(4, 5))
+    return fail("axes_5_6_perpendicular", "axes 5 and 6 are not perpendicular (cos = " + fmt(d[4].dot(d[5])) + ")");
+  Eigen::Vector3d w;
+  const double d45 = lineDistance(p[3], d[3], p[4], d[4], &w);
+  if (d45 > tol) return fail("spherical_wrist", "axes 4 and 5 do not intersect (" + fmt(d45) + " m apart)");
+  const double d6 = (w - p[5]).cross(d[5]).norm();
+  if (d6 > tol) return fail("spherical_wrist", "axis 6 misses the wrist centre by " + fmt(d6) + " m");
+
+  OpwModel m;
+  OpwGeometry& g = m.g;
+  // Canonical base: origin on axis 1 below the chain base origin, z along ±axis 1 with A2 above it,
+  // y along ±axis 2, x towards the A2 axis (towards the wrist when a1 = 0).
+  const Eigen::Vector3d origin = p[0] + (-p[0]).dot(d[0]) * d[0];
+  Eigen::Vector3d z0 = d[0];
+  if ((p[1] - origin).dot(z0) < -tol) z0 = -z0;
+  Eigen::Vector3d x0 = d[1].cross(z0).normalized();
+  const double a1_raw = (p[1] - origin).dot(x0);
+  if (a1_raw < -tol || (std::abs(a1_raw) <= tol && (w - origin).dot(x0) < 0)) x0 = -x0;
+  const Eigen::Vector3d y0 = z0.cross(x0);
+  Eigen::Matrix3d rb;
+  rb << x0, y0, z0;
+  const auto inPlane = [&](const Eigen::Vector3d& v) {  // (x, z) of a point relative to the origin
+    return Eigen::Vector2d((v - origin).dot(x0), (v - origin).dot(z0));
+  };
+  const Eigen::Vector2d a2pt = inPlane(p[1]), a3pt = inPlane(p[2]), wpt = inPlane(w);
+  g.a1 = a2pt.x();
+  g.c1 = a2pt.y();
+  g.b = (w - origin).dot(y0);
+  m.sign[0] = d[0].dot(z0) > 0 ? 1 : -1;
+  m.offset[0] = 0;
+  // Upper arm: A2 -> A3 in the arm plane; Ry(θ)·x̂ = (cos θ, 0, −sin θ).
+  const Eigen::Vector2d upper = a3pt - a2pt;
+  g.c2 = upper.norm();
+  const double theta2 = std::atan2(-upper.y(), upper.x());
+  m.sign[1] = d[1].dot(y0) > 0 ? 1 : -1;
+  m.offset[1] = theta2;
+  // Forearm: axis 4 from A3 outwards to the wrist centre.
+  Eigen::Vector2d f(d[3].dot(x0), d[3].dot(z0));
+  f.normalize();
+  const Eigen::Vector2d fore = wpt - a3pt;
+  if (fore.dot(f) < 0) f = -f;
+  const double theta23 = std::atan2(-f.y(), f.x());
+  const Eigen::Vector2d n(std::sin(theta23), std::cos(theta23));  // Ry(θ23)·ẑ in (x, z)
+  g.c3 = fore.dot(f);
+  g.a2 = -fore.dot(n);
+  m.sign[2] = d[2].dot(y0) > 0 ? 1 : -1;
+  m.offset[2] = theta23 - theta2;
+  const Eigen::Vector3d x_fore = f.x() * x0 + f.y() * z0;
+  m.sign[3] = d[3].dot(x_fore) > 0 ? 1 : -1;
+  // Wrist: θ4 aligns the canonical A5 direction (Rx(θ4)·ŷ) with axis 5, θ5 the canonical A6 direction
+  // (Ry(θ5)·x̂) with axis 6 pointing away from the wrist centre.
+  const Eigen::Matrix3d r03 = rb * rotY(theta23);
+  const Eigen::Vector3d d5l = r03.transpose() * d[4];
+  m.offset[3] = std::atan2(d5l.z(), d5l.y());
+  m.sign[4] = 1;
+  // The flange: the frame that ends the first fixed segment after joint 6, if any.
+  Eigen::Vector3d flange = tip0.translation();
+  {
+    KDL::Frame tf = KDL::Frame::Identity();
+    for (unsigned s = 0; s < chain.getNrOfSegments(); ++s) {
+      tf = tf * chain.getSegment(s).pose(0.0);
+      if (s == joint_segment[5] + 1) {
+        flange = toEigen(tf.p);
+        break;
+      }
+    }
+  }
+  Eigen::Vector3d d6_out = d[5];
+  const double along = (flange - w).dot(d[5]);
+  if (along < -tol || (std::abs(along) <= tol && d[5].dot(x_fore) < 0)) d6_out = -d6_out;
+  const Eigen::Matrix3d r04 = r03 * rotX(m.offset[3]);
+  const Eigen::Vector3d d6l = r04.transpose() * d6_out;
+  m.offset[4] = std::atan2(-d6l.z(), d6l.x());
+  m.sign[5] = d[5].dot(d6_out) > 0 ? 1 : -1;
+  m.offset[5] = 0;
+  g.c4 = (flange - w).dot(d6_out);
+  m.psi = std::atan2(g.a2, g.c3);
+  m.len3 = std::hypot(g.c3, g.a2);
+  m.q3_stretched = std::remainder(m.sign[2] * (-m.psi - m.offset[2]), 2 * M_PI);
+
+  // base and tool: the chain's tip = base · F(θ(0)) · tool.
+  m.base = Eigen::Isometry3d::Identity();
+  m.base.linear() = rb;
+  m.base.translation() = origin;
+  m.tool = Eigen::Isometry3d::Identity();
+  const double zero[6] = {0, 0, 0, 0, 0, 0};
+  m.tool = opwForward(m, zero).inverse() * tip0;
+  m.base_inv = m.base.inverse();
+  m.tool_inv = m.tool.inverse();
+
+  // Last word: the canonical model must reproduce KDL's forward kinematics.
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> dist(-M_PI, M_PI);
+  double residual = 0;
+  for (int k = 0; k < 64; ++k) {
+    KDL::JntArray q(6);
+    double qv[6];
+    for (unsigned i = 0; i < 6; ++i) q(i) = qv[i] = dist(rng);
+    KDL::Frame kf;
+    fk.JntToCart(q, kf);
+    const Eigen::Isometry3d a = toEigen(kf), b = opwForward(m, qv);
+    residual = std::max({residual, (a.translation() - b.translation()).norm(),
+                         (a.linear() - b.linear()).cwiseAbs().maxCoeff()});
+  }
+  OpwExtraction e;
+  e.fk_residual = residual;
+  e.model = m;
+  if (!(residual <= std::max(1e-9, 10 * tol))) {
+    e.property = "fk_residual";
+    e.message = "the OPW model does not reproduce the chain's forward kinematics (residual " + fmt(residual) + ")";
+    return e;
+  }
+  e.ok = true;
+  return e;
+}
+
+}  // namespace kuka_kdl::ik

@@ -1,0 +1,361 @@
+// ChainIkSolverPos_OPW: parameters measured on the chain, exact round trips on random configurations,
+// singularities, limits and 2π variants, metrics, and KDL's error-code contract.
+#include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
+
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+
+#include <cmath>
+#include <random>
+#include <thread>
+
+namespace kuka_kdl {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Arm {
+  KinematicChain kc;
+  explicit Arm(const std::string& model, const std::string& tip = "tool0")
+      : kc(RobotModel::fromFile(test::urdfPath(model + ".urdf")).chain("base_link", tip)) {}
+  ChainIkSolverPos_OPW solver(ik::DistanceMetric metric = ik::DistanceMetric::l2) const {
+    ChainIkSolverPos_OPW::Options o;
+    o.metric = metric;
+    return ChainIkSolverPos_OPW(kc.chain, kc.lowerLimits(), kc.upperLimits(), kc.velocityLimits(), o);
+  }
+  KDL::Frame fk(const double* q) const {
+    KDL::JntArray j(6);
+    for (unsigned i = 0; i < 6; ++i) j(i) = q[i];
+    KDL::Frame f;
+    KDL::ChainFkSolverPos_recursive(kc.chain).JntToCart(j, f);
+    return f;
+  }
+  KDL::Frame fk(const KDL::JntArray& q) const { return fk(q.data.data()); }
+};
+
+double angleDiff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
+
+class OpwModels : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OpwModels, ParametersAreMeasuredOnTheChain) {
+  const Arm arm(GetParam(), "flange");
+  const ik::OpwExtraction e = ik::extractOpwModel(arm.kc.chain);
+  ASSERT_TRUE(e.ok) << e.property << ": " << e.message;
+  const ik::OpwGeometry& g = e.model.g;
+  EXPECT_NEAR(g.c1, 0.675, 1e-12);
+  EXPECT_NEAR(g.a1, 0.260, 1e-12);
+  EXPECT_NEAR(g.c2, 0.680, 1e-12);
+  EXPECT_NEAR(g.a2, 0.035, 1e-12);
+  EXPECT_NEAR(g.c3, 0.670, 1e-12);
+  EXPECT_NEAR(g.b, 0.0, 1e-12);
+  EXPECT_NEAR(g.c4, GetParam() == "kr6" ? 0.115 : 0.158, 1e-12);
+  EXPECT_EQ(e.model.sign, (std::array<double, 6>{-1, 1, 1, -1, 1, -1}));
+  for (double o : e.model.offset) EXPECT_NEAR(o, 0.0, 1e-12);
+  EXPECT_LT(e.fk_residual, 1e-13);
+  // KUKA Status bit 1 flips at φ = atan2(−a2, c3) ≈ −2.99° (kuka-data.md §3).
+  EXPECT_NEAR(e.model.q3_stretched, std::atan2(-0.035, 0.670), 1e-12);
+  // To tool0 the same arm, and the REP-199 rotation becomes the tool transform.
+  const ik::OpwExtraction t = ik::extractOpwModel(Arm(GetParam(), "tool0").kc.chain);
+  ASSERT_TRUE(t.ok);
+  EXPECT_NEAR(t.model.g.c4, g.c4, 1e-12);
+  EXPECT_LT((t.model.tool.linear() - Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix())
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-12);
+}
+
+TEST_P(OpwModels, RandomRoundTripsAreExact) {
+  SCOPED_TRACE(test::seedTrace());
+  const Arm arm(GetParam());
+  ChainIkSolverPos_OPW solver = arm.solver();
+  std::mt19937_64 rng(test::testSeed() + 3);
+  const int n = test::testSamples(100000);
+  int regular = 0;
+  double worst_p = 0, worst_r = 0;
+  ik::IkSolutionSet all;
+  KDL::JntArray q(6), q_out(6);
+  for (int s = 0; s < n; ++s) {
+    for (unsigned i = 0; i < 6; ++i)
+      q(i) = std::uniform_real_distribution<double>(arm.kc.joints[i].limits.lower, arm.kc.joints[i].limits.upper)(rng);
+    const KDL::Frame target = arm.fk(q);
+    const int code = solver.CartToJntAll(target, all, &q);
+    ASSERT_GE(code, 0) << "sample " << s;
+    bool found = false;
+    for (const ik::IkSolution& sol : all.solutions) {
+      if (!sol.valid) continue;
+      const KDL::Frame f = arm.fk(sol.q.data());
+      worst_p = std::max(worst_p, test::translationError(f, target));
+      worst_r = std::max(worst_r, test::rotationError(f, target));
+      bool same = true;
+      for (unsigned i = 0; i < 6; ++i) same = same && angleDiff(sol.q[i], q(i)) < 1e-7;
+      found = found || same;
+    }
+    // Off the singular set, the generating configuration is one of the branches.
+    const bool near_singular = std::abs(std::sin(q(4))) < 1e-3 || all.solutions[0].singular || all.solutions[4].singular;
+    if (!near_singular) {
+      ++regular;
+      ASSERT_TRUE(found) << "sample " << s;
+      // And CartToJnt seeded with it gives it back.
+      ASSERT_GE(solver.CartToJnt(q, target, q_out), 0);
+      for (unsigned i = 0; i < 6; ++i) ASSERT_NEAR(q_out(i), q(i), 1e-7) << "sample " << s << " joint " << i;
+    }
+  }
+  EXPECT_LT(worst_p, 1e-10);
+  EXPECT_LT(worst_r, 1e-10);
+  EXPECT_GT(regular, n * 9 / 10);
+}
+
+TEST_P(OpwModels, StatusAndTurnAtHome) {
+  const Arm arm(GetParam());
+  ChainIkSolverPos_OPW solver = arm.solver();
+  const double home[6] = {0, -90 * kDeg, 90 * kDeg, 0, 30 * kDeg, 0};
+  ik::IkSolutionSet all;
+  ASSERT_GE(solver.CartToJntAll(arm.fk(home), all), 0);
+  int matches = 0;
+  for (const ik::IkSolution& s : all.solutions) {
+    bool same = s.valid;
+    for (int i = 0; i < 6 && same; ++i) same = angleDiff(s.q[i], home[i]) < 1e-9;
+    if (!same) continue;
+    ++matches;
+    EXPECT_EQ(s.status, 2);  // front, A3 above φ, A5 >= 0
+    EXPECT_EQ(s.turn, 2);    // A2 < 0
+    EXPECT_EQ(s.branch, 2);  // shoulder 0, elbow 1, wrist 0
+    EXPECT_TRUE(s.in_limits);
+  }
+  EXPECT_EQ(matches, 1);
+  // Every branch has a distinct status (off singularities).
+  for (int a = 0; a < 8; ++a)
+    for (int b = a + 1; b < 8; ++b)
+      if (all.solutions[a].valid && all.solutions[b].valid) EXPECT_NE(all.solutions[a].status, all.solutions[b].status);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, OpwModels, ::testing::Values("kr16ks", "kr6"));
+
+TEST(OpwSingularities, WristExactlyAndNearlySingular) {
+  const Arm arm("kr16ks");
+  ChainIkSolverPos_OPW solver = arm.solver();
+  for (const double a5 : {0.0, 1e-9, -1e-9, 1e-7}) {
+    const double q[6] = {0.3, -1.2, 1.1, 0.7, a5, -0.4};
+    const KDL::Frame target = arm.fk(q);
+    KDL::JntArray seed(6), out(6);
+    for (unsigned i = 0; i < 6; ++i) seed(i) = q[i];
+    const int code = solver.CartToJnt(seed, target, out);
+    EXPECT_EQ(code, ChainIkSolverPos_OPW::W_SINGULAR + ik::kWristSingular) << a5;
+    EXPECT_LT(test::translationError(arm.fk(out), target), 1e-10) << a5;
+    EXPECT_LT(test::rotationError(arm.fk(out), target), 1e-10) << a5;
+    EXPECT_NEAR(out(3) + out(5), q[3] + q[5], 1e-6) << a5;  // only A4 + A6 is defined
+    ik::IkSolutionSet all;
+    EXPECT_GT(solver.CartToJntAll(target, all, &seed), ChainIkSolverPos_OPW::W_SINGULAR);
+    for (const auto& s : all.solutions)
+      if (s.valid) {
+        for (double v : s.q) EXPECT_TRUE(std::isfinite(v));
+        EXPECT_LT(test::translationError(arm.fk(s.q.data()), target), 1e-10);
+        EXPECT_LT(test::rotationError(arm.fk(s.q.data()), target), 1e-10);
+      }
+  }
+}
+
+TEST(OpwSingularities, ShoulderWristCentreOnTheA1Axis) {
+  const Arm arm("kr16ks", "flange");
+  ChainIkSolverPos_OPW solver = arm.solver();
+  // Wrist centre straight above A1 at 1.6 m, tool pointing along +x: flange = W + c4·x.
+  const KDL::Frame target(KDL::Rotation::Identity(), KDL::Vector(0.158, 0, 1.6));
+  KDL::JntArray seed(6), out(6);
+  seed(0) = 0.4;
+  seed(1) = -1.5;
+  seed(2) = 0.5;
+  const int code = solver.CartToJnt(seed, target, out);
+  ASSERT_GT(code, ChainIkSolverPos_OPW::W_SINGULAR);
+  EXPECT_TRUE((code - ChainIkSolverPos_OPW::W_SINGULAR) & ik::kShoulderSingular);
+  EXPECT_NEAR(out(0), 0.4, 1e-12);  // A1 is free: the seed's
+  EXPECT_LT(test::translationError(arm.fk(out), target), 1e-10);
+  EXPECT_LT(test::rotationError(arm.fk(out), target), 1e-10);
+}
+
+TEST(OpwSingularities, ElbowFullyStretched) {
+  const Arm arm("kr6");
+  ChainIkSolverPos_OPW solver = arm.solver();
+  const double q[6] = {0.2, -0.8, std::atan2(-0.035, 0.670), 0.3, 0.9, 0.1};
+  const KDL::Frame target = arm.fk(q);
+  KDL::JntArray seed(6), out(6);
+  const int code = solver.CartToJnt(seed, target, out);
+  ASSERT_GT(code, ChainIkSolverPos_OPW::W_SINGULAR);
+  EXPECT_TRUE((code - ChainIkSolverPos_OPW::W_SINGULAR) & ik::kElbowSingular);
+  EXPECT_LT(test::translationError(arm.fk(out), target), 1e-10);
+}
+
+TEST(OpwLimits, OutOfReachAndOutsideLimits) {
+  const Arm arm("kr16ks");
+  ChainIkSolverPos_OPW solver = arm.solver();
+  KDL::JntArray seed(6), out(6);
+  out(0) = 42;
+  EXPECT_EQ(solver.CartToJnt(seed, KDL::Frame(KDL::Vector(3.0, 0, 1)), out), ChainIkSolverPos_OPW::E_OUT_OF_REACH);
+  EXPECT_EQ(out(0), 42);  // untouched
+  ik::IkSolutionSet all;
+  EXPECT_EQ(solver.CartToJntAll(KDL::Frame(KDL::Vector(0, 0, 3.0)), all), ChainIkSolverPos_OPW::E_OUT_OF_REACH);
+  EXPECT_EQ(all.valid_count, 0);
+  for (const auto& s : all.solutions)
+    for (double v : s.q) EXPECT_EQ(v, 0.0);
+  // Reachable, but only with A2 beyond +35 deg: the arm pointing far down in front.
+  const double low[6] = {0, 80 * kDeg, 0, 0, 0, 0};
+  EXPECT_EQ(solver.CartToJnt(seed, arm.fk(low), out), ChainIkSolverPos_OPW::E_NO_SOLUTION_IN_LIMITS);
+  ChainIkSolverPos_OPW unlimited(arm.kc.chain);
+  EXPECT_GE(unlimited.CartToJnt(seed, arm.fk(low), out), 0);
+}
+
+TEST(OpwLimits, TwoPiVariantsOfTheWristAxes) {
+  const Arm arm("kr16ks");
+  ChainIkSolverPos_OPW solver = arm.solver();
+  const double q[6] = {0.1, -1.0, 1.2, 300 * kDeg, 0.8, -320 * kDeg};
+  const KDL::Frame target = arm.fk(q);
+  KDL::JntArray seed(6), out(6);
+  for (unsigned i = 0; i < 6; ++i) seed(i) = q[i] + 0.05;
+  ASSERT_EQ(solver.CartToJnt(seed, target, out), 0);
+  for (unsigned i = 0; i < 6; ++i) EXPECT_NEAR(out(i), q[i], 1e-9) << i;
+  // From a seed at zero the wrapped values are nearer.
+  KDL::JntArray zero(6);
+  ASSERT_EQ(solver.CartToJnt(zero, target, out), 0);
+  EXPECT_NEAR(out(3), 300 * kDeg - 2 * M_PI, 1e-9);
+  EXPECT_NEAR(out(5), -320 * kDeg + 2 * M_PI, 1e-9);
+}
+
+// Brute force over the 8 branches and the 2π variants k ∈ {−2..2} of every joint: an independent
+// check of the nearest-seed selection for each metric.
+TEST(OpwMetrics, CartToJntIsTheBruteForceOptimum) {
+  SCOPED_TRACE(test::seedTrace());
+  const Arm arm("kr16ks");
+  const KDL::JntArray lo = arm.kc.lowerLimits(), hi = arm.kc.upperLimits(), v = arm.kc.velocityLimits();
+  std::mt19937_64 rng(test::testSeed() + 11);
+  for (const auto metric : {ik::DistanceMetric::l2, ik::DistanceMetric::max_abs, ik::DistanceMetric::time}) {
+    ChainIkSolverPos_OPW solver = arm.solver(metric);
+    for (int s = 0; s < test::testSamples(2000); ++s) {
+      KDL::JntArray q(6), seed(6), out(6);
+      for (unsigned i = 0; i < 6; ++i) {
+        q(i) = std::uniform_real_distribution<double>(lo(i), hi(i))(rng);
+        seed(i) = std::uniform_real_distribution<double>(lo(i), hi(i))(rng);
+      }
+      const KDL::Frame target = arm.fk(q);
+      ik::IkSolutionSet all;
+      solver.CartToJntAll(target, all, &seed);
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& sol : all.solutions) {
+        if (!sol.valid) continue;
+        double cost = 0;
+        bool ok = true;
+        for (unsigned i = 0; i < 6; ++i) {
+          double bd = std::numeric_limits<double>::infinity();
+          for (int k = -2; k <= 2; ++k) {
+            const double c = sol.q[i] + 2 * M_PI * k;
+            if (c >= lo(i) - 1e-12 && c <= hi(i) + 1e-12) bd = std::min(bd, std::abs(c - seed(i)));
+          }
+          ok = ok && std::isfinite(bd);
+          cost = metric == ik::DistanceMetric::l2        ? cost + bd * bd
+                 : metric == ik::DistanceMetric::max_abs ? std::max(cost, bd)
+                                                         : std::max(cost, bd / v(i));
+        }
+        if (ok) best = std::min(best, cost);
+      }
+      const int code = solver.CartToJnt(seed, target, out);
+      if (!std::isfinite(best)) {
+        EXPECT_EQ(code, ChainIkSolverPos_OPW::E_NO_SOLUTION_IN_LIMITS);
+        continue;
+      }
+      ASSERT_GE(code, 0);
+      double cost = 0;
+      for (unsigned i = 0; i < 6; ++i) {
+        const double d = std::abs(out(i) - seed(i));
+        cost = metric == ik::DistanceMetric::l2        ? cost + d * d
+               : metric == ik::DistanceMetric::max_abs ? std::max(cost, d)
+                                                       : std::max(cost, d / v(i));
+        EXPECT_GE(out(i), lo(i) - 1e-12);
+        EXPECT_LE(out(i), hi(i) + 1e-12);
+      }
+      EXPECT_NEAR(cost, best, 1e-9 * (1 + best));
+    }
+  }
+}
+
+TEST(OpwContract, KdlErrorCodes) {
+  Arm arm("kr16ks");
+  ChainIkSolverPos_OPW solver = arm.solver();
+  const double q[6] = {0.1, -1.0, 1.2, 0.3, 0.8, -0.2};
+  const KDL::Frame target = arm.fk(q);
+  KDL::JntArray seed(6), out(6), small(5);
+  EXPECT_EQ(solver.CartToJnt(small, target, out), KDL::SolverI::E_SIZE_MISMATCH);
+  EXPECT_EQ(solver.CartToJnt(seed, target, small), KDL::SolverI::E_SIZE_MISMATCH);
+  EXPECT_EQ(solver.getError(), KDL::SolverI::E_SIZE_MISMATCH);
+  KDL::JntArray nan_seed(6);
+  nan_seed(2) = std::nan("");
+  EXPECT_EQ(solver.CartToJnt(nan_seed, target, out), ChainIkSolverPos_OPW::E_NON_FINITE_INPUT);
+  KDL::Frame bad = target;
+  bad.p.x(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(solver.CartToJnt(seed, bad, out), ChainIkSolverPos_OPW::E_NON_FINITE_INPUT);
+  // Changing the chain makes the solver stale until updateInternalDataStructures().
+  arm.kc.chain.addSegment(KDL::Segment("extra", KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Vector(0, 0, 0.1))));
+  EXPECT_EQ(solver.CartToJnt(seed, target, out), KDL::SolverI::E_NOT_UP_TO_DATE);
+  solver.updateInternalDataStructures();
+  EXPECT_GE(solver.CartToJnt(seed, arm.fk(q), out), 0);
+  // Every code has its own text.
+  for (const auto& c : ChainIkSolverPos_OPW::kCodes) {
+    EXPECT_STREQ(solver.strError(c.code), c.text);
+    EXPECT_TRUE(c.code > 100 || c.code < -100) << c.name;
+  }
+  EXPECT_STRNE(solver.strError(ChainIkSolverPos_OPW::W_SINGULAR + 3), "UNKNOWN ERROR");
+  EXPECT_STREQ(solver.strError(KDL::SolverI::E_SIZE_MISMATCH), "The size of the input does not match the internal state");
+}
+
+TEST(OpwContract, NonOpwChainsAreNamed) {
+  const Arm arm("kr16ks");
+  // A wrist whose axis 6 is tilted: not spherical.
+  KDL::Chain tilted;
+  for (unsigned s = 0; s + 1 < arm.kc.chain.getNrOfSegments(); ++s) {
+    const KDL::Segment& seg = arm.kc.chain.getSegment(s);
+    if (seg.getJoint().getName() == "a6") {
+      tilted.addSegment(KDL::Segment("tilted", KDL::Joint("a6", KDL::Vector(0, 0.01, 0), KDL::Vector(-1, 0, 0), KDL::Joint::RotAxis)));
+    } else {
+      tilted.addSegment(seg);
+    }
+  }
+  const ik::OpwExtraction e = ik::extractOpwModel(tilted);
+  EXPECT_FALSE(e.ok);
+  EXPECT_EQ(e.property, "spherical_wrist") << e.message;
+  ChainIkSolverPos_OPW solver(tilted);
+  KDL::JntArray seed(6), out(6);
+  EXPECT_EQ(solver.CartToJnt(seed, KDL::Frame(), out), ChainIkSolverPos_OPW::E_NOT_OPW_CHAIN);
+  EXPECT_EQ(ik::extractOpwModel(RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "link_4").chain).property,
+            "six_revolute_joints");
+}
+
+TEST(OpwContract, DeterministicAndThreadSafe) {
+  const Arm arm("kr6");
+  const int n = 2000;
+  std::vector<KDL::Frame> targets;
+  std::mt19937_64 rng(5);
+  for (int s = 0; s < n; ++s) {
+    double q[6];
+    for (unsigned i = 0; i < 6; ++i)
+      q[i] = std::uniform_real_distribution<double>(arm.kc.joints[i].limits.lower, arm.kc.joints[i].limits.upper)(rng);
+    targets.push_back(arm.fk(q));
+  }
+  const auto run = [&](std::vector<double>* out) {
+    ChainIkSolverPos_OPW solver = arm.solver();
+    KDL::JntArray seed(6), q(6);
+    for (const auto& t : targets) {
+      solver.CartToJnt(seed, t, q);
+      for (unsigned i = 0; i < 6; ++i) out->push_back(q(i));
+    }
+  };
+  std::vector<double> a, b, c;
+  run(&a);
+  std::thread t1(run, &b), t2(run, &c);
+  t1.join();
+  t2.join();
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
+}
+
+}  // namespace
+}  // namespace kuka_kdl
