@@ -42,6 +42,7 @@ add_library(kuka_kdl
   src/ik/opw_model.cpp
   src/ik/opw_kernel.cpp
   src/ik/chainiksolverpos_opw.cpp
+  src/ik/factory.cpp
   src/validation/report.cpp
   src/validation/validate.cpp
 )
@@ -64,6 +65,7 @@ add_executable(kuka-kdl
   tools/kuka-kdl/main.cpp
   tools/kuka-kdl/cli_common.cpp
   tools/kuka-kdl/cmd_fk.cpp
+  tools/kuka-kdl/cmd_ik.cpp
   tools/kuka-kdl/cmd_validate.cpp
   tools/kuka-kdl/cmd_inertia.cpp
 )

@@ -114,6 +114,35 @@ int ChainIkSolverPos_OPW::CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet
   return (error = singular ? W_SINGULAR + static_cast<int>(singular) : E_NOERROR);
 }
 
+int ChainIkSolverPos_OPW::CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8_t status, std::uint8_t turn,
+                                              KDL::JntArray& q_out) {
+  if (q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
+  ik::IkSolutionSet all;
+  const int code = CartToJntAll(p_in, all);
+  if (code < 0 && code != E_NO_SOLUTION_IN_LIMITS) return code;
+  for (const ik::IkSolution& s : all.solutions) {
+    if (!s.valid || s.status != status) continue;
+    double q[6];
+    bool ok = true;
+    for (int i = 0; i < 6 && ok; ++i) {
+      // Among the 2π variants inside the limits, the one whose sign is the Turn bit's; the smallest in
+      // magnitude if several are (ranges wider than ±360°).
+      const bool negative = (turn >> i) & 1u;
+      ok = false;
+      for (int k = -2; k <= 2; ++k) {
+        const double c = s.q[static_cast<std::size_t>(i)] + k * kTwoPi;
+        if (c < q_min_[i] || c > q_max_[i] || (c < 0) != negative) continue;
+        if (!ok || std::abs(c) < std::abs(q[i])) q[i] = c;
+        ok = true;
+      }
+    }
+    if (!ok) continue;
+    for (unsigned i = 0; i < 6; ++i) q_out(i) = q[i];
+    return (error = s.singular ? W_SINGULAR + static_cast<int>(s.singular) : E_NOERROR);
+  }
+  return (error = E_NO_SOLUTION_IN_LIMITS);
+}
+
 int ChainIkSolverPos_OPW::CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) {
   if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
   if (q_init.rows() != 6 || q_out.rows() != 6) return (error = E_SIZE_MISMATCH);

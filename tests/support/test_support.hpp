@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <kdl/frames.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -54,9 +55,14 @@ inline std::vector<std::vector<std::string>> readTable(const std::string& path) 
 
 /// Translation distance (m) and rotation angle (rad) between two frames.
 inline double translationError(const KDL::Frame& a, const KDL::Frame& b) { return (a.p - b.p).Norm(); }
+/// The angle of a.M⁻¹·b.M as atan2(sin, cos), exact down to 1e-16 rad. (KDL's GetRotAngle returns 0
+/// below about 1e-6 rad, which would hide the errors these tests bound.)
 inline double rotationError(const KDL::Frame& a, const KDL::Frame& b) {
-  KDL::Vector axis;
-  return (a.M.Inverse() * b.M).GetRotAngle(axis);
+  const KDL::Rotation r = a.M.Inverse() * b.M;
+  const double s = 0.5 * std::sqrt(std::pow(r(2, 1) - r(1, 2), 2) + std::pow(r(0, 2) - r(2, 0), 2) +
+                                   std::pow(r(1, 0) - r(0, 1), 2));
+  const double c = 0.5 * (r(0, 0) + r(1, 1) + r(2, 2) - 1);
+  return std::atan2(s, c);
 }
 
 }  // namespace kuka_kdl::test

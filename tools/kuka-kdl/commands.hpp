@@ -11,6 +11,7 @@ namespace kuka_kdl::cli {
 using Action = std::function<int()>;
 
 Action addFkCommand(CLI::App& app);
+Action addIkCommand(CLI::App& app);
 Action addValidateCommand(CLI::App& app);
 Action addInertiaCommand(CLI::App& app);
 

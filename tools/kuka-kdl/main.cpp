@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     actions[app.get_subcommands({})[before]] = std::move(a);
   };
   add(addFkCommand);
+  add(addIkCommand);
   add(addValidateCommand);
   add(addInertiaCommand);
   try {

@@ -81,6 +81,12 @@ class ChainIkSolverPos_OPW : public KDL::ChainIkSolverPos {
   ///         (\p out still holds them).
   int CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet& out, const KDL::JntArray* seed = nullptr);
 
+  /// \brief The configuration a KUKA controller would take for an E6POS with Status \p status and
+  ///        Turn \p turn: the branch with that Status, each joint the 2π variant inside its limits
+  ///        whose sign matches its Turn bit.
+  /// \return as CartToJnt; E_NO_SOLUTION_IN_LIMITS when no branch has that Status and Turn in limits.
+  int CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8_t status, std::uint8_t turn, KDL::JntArray& q_out);
+
   void updateInternalDataStructures() override;
   const char* strError(const int error) const override;
 

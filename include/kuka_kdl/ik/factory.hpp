@@ -1,0 +1,46 @@
+/// \file
+/// \brief Position IK solvers by name, each a KDL::ChainIkSolverPos that owns a copy of its chain.
+#pragma once
+
+#include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
+
+#include <kdl/chainiksolver.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kuka_kdl {
+
+/// \brief Joint limits for a solver (rad, rad/s); empty arrays mean none.
+struct IkLimits {
+  KDL::JntArray lower, upper, velocity;
+};
+
+/// \brief A solver made by makeIkSolver, or why none could be made.
+struct IkSolverHandle {
+  std::unique_ptr<KDL::ChainIkSolverPos> solver;  ///< owns its chain copy; null on failure
+  std::string name;
+  std::string error;  ///< empty on success
+  explicit operator bool() const noexcept { return solver != nullptr; }
+  /// The analytic solver behind \c solver, for all-branch queries; null for numeric solvers.
+  ChainIkSolverPos_OPW* analytic() const noexcept { return dynamic_cast<ChainIkSolverPos_OPW*>(solver.get()); }
+};
+
+/// \brief The names makeIkSolver accepts, in a fixed order.
+const std::vector<std::string>& ikSolverNames();
+
+/// \brief Makes a solver by name:
+///   - "opw": ChainIkSolverPos_OPW (closed form, all branches, limits and 2π variants);
+///   - "kdl-nr-jl": KDL::ChainIkSolverPos_NR_JL with KDL::ChainIkSolverVel_pinv, 500 iterations,
+///     eps 1e-12 (the chapter's Newton/gradient method, Eq. 7–10, as KDL implements it);
+///   - "kdl-lma": KDL::ChainIkSolverPos_LMA, 500 iterations, eps 1e-12 (no joint limits).
+/// Never throws for a bad chain or name: the handle says why.
+IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, const IkLimits& limits = {},
+                            const ik::OpwSolverOptions& options = {});
+/// \brief The same with the chain's own URDF limits.
+IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain,
+                            const ik::OpwSolverOptions& options = {});
+
+}  // namespace kuka_kdl

@@ -1,0 +1,118 @@
+#include <kuka_kdl/ik/factory.hpp>
+
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+
+#include <limits>
+
+namespace kuka_kdl {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+KDL::JntArray filled(const KDL::JntArray& given, unsigned n, double fallback) {
+  if (given.rows() == n) return given;
+  KDL::JntArray a(n);
+  for (unsigned i = 0; i < n; ++i) a(i) = fallback;
+  return a;
+}
+
+// Holds the chain copy so that it is constructed before, and outlives, the solver that refers to it.
+struct ChainHolder {
+  explicit ChainHolder(const KDL::Chain& c) : chain(c) {}
+  KDL::Chain chain;
+};
+
+class OwningOpw : private ChainHolder, public ChainIkSolverPos_OPW {
+ public:
+  OwningOpw(const KDL::Chain& c, const IkLimits& l, const ik::OpwSolverOptions& o)
+      : ChainHolder(c),
+        ChainIkSolverPos_OPW(chain, filled(l.lower, 6, -kInf), filled(l.upper, 6, kInf), filled(l.velocity, 6, 1.0), o) {}
+};
+
+class OwningNrJl : private ChainHolder, public KDL::ChainIkSolverPos {
+ public:
+  OwningNrJl(const KDL::Chain& c, const IkLimits& l)
+      : ChainHolder(c),
+        fk_(chain),
+        vel_(chain),
+        nr_(chain, filled(l.lower, chain.getNrOfJoints(), -kInf), filled(l.upper, chain.getNrOfJoints(), kInf), fk_,
+            vel_, 500, 1e-12) {}
+  int CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) override {
+    return (error = nr_.CartToJnt(q_init, p_in, q_out));
+  }
+  void updateInternalDataStructures() override {
+    fk_.updateInternalDataStructures();
+    vel_.updateInternalDataStructures();
+    nr_.updateInternalDataStructures();
+  }
+  const char* strError(const int e) const override { return nr_.strError(e); }
+
+ private:
+  KDL::ChainFkSolverPos_recursive fk_;
+  KDL::ChainIkSolverVel_pinv vel_;
+  KDL::ChainIkSolverPos_NR_JL nr_;
+};
+
+class OwningLma : private ChainHolder, public KDL::ChainIkSolverPos {
+ public:
+  explicit OwningLma(const KDL::Chain& c) : ChainHolder(c), lma_(chain, 1e-12, 500) {}
+  int CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) override {
+    return (error = lma_.CartToJnt(q_init, p_in, q_out));
+  }
+  void updateInternalDataStructures() override { lma_.updateInternalDataStructures(); }
+  const char* strError(const int e) const override { return lma_.strError(e); }
+
+ private:
+  KDL::ChainIkSolverPos_LMA lma_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& ikSolverNames() {
+  static const std::vector<std::string> names{"opw", "kdl-nr-jl", "kdl-lma"};
+  return names;
+}
+
+IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, const IkLimits& limits,
+                            const ik::OpwSolverOptions& options) {
+  IkSolverHandle h;
+  h.name = name;
+  const unsigned n = chain.getNrOfJoints();
+  for (const KDL::JntArray* a : {&limits.lower, &limits.upper, &limits.velocity})
+    if (a->rows() != 0 && a->rows() != n) {
+      h.error = "limits have " + std::to_string(a->rows()) + " values for a chain of " + std::to_string(n) + " joints";
+      return h;
+    }
+  if (name == "opw") {
+    auto s = std::make_unique<OwningOpw>(chain, limits, options);
+    if (!s->extraction().ok) {
+      h.error = "chain is not OPW-class: " + s->extraction().property + ": " + s->extraction().message;
+      return h;
+    }
+    h.solver = std::move(s);
+  } else if (name == "kdl-nr-jl") {
+    h.solver = std::make_unique<OwningNrJl>(chain, limits);
+  } else if (name == "kdl-lma") {
+    if (n > 6) {
+      h.error = "KDL's LMA solver handles at most 6 joints";
+      return h;
+    }
+    h.solver = std::make_unique<OwningLma>(chain);
+  } else {
+    std::string known;
+    for (const auto& k : ikSolverNames()) known += (known.empty() ? "" : ", ") + k;
+    h.error = "unknown IK solver '" + name + "' (known: " + known + ")";
+  }
+  return h;
+}
+
+IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain, const ik::OpwSolverOptions& options) {
+  return makeIkSolver(name, chain.chain, IkLimits{chain.lowerLimits(), chain.upperLimits(), chain.velocityLimits()},
+                      options);
+}
+
+}  // namespace kuka_kdl

@@ -1,0 +1,191 @@
+// kuka-kdl ik: inverse kinematics by any of the library's solvers; exit 0 solved, 1 no solution.
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+#include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/conventions/status_turn.hpp>
+#include <kuka_kdl/ik/factory.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+namespace kuka_kdl::cli {
+
+namespace {
+
+struct IkArgs {
+  std::string model;
+  std::string pose, frame, xyz_rpy;
+  std::string base = "base_link";
+  std::string tip = "tool0";
+  std::string solver = "opw";
+  std::string seed;
+  std::string metric = "l2";
+  int status = -1, turn = -1;
+  bool all = false;
+  bool degrees = false;
+  bool json = false;
+};
+
+KDL::Frame parseTarget(const IkArgs& a) {
+  const int given = !a.pose.empty() + !a.frame.empty() + !a.xyz_rpy.empty();
+  if (given != 1) throw UsageError("give exactly one of --pose, --frame, --xyz-rpy");
+  if (!a.pose.empty()) {
+    const auto v = parseNumberList(a.pose, "--pose");
+    if (v.size() != 6) throw UsageError("--pose: expected X,Y,Z,A,B,C (mm, deg), got " + std::to_string(v.size()) + " values");
+    return fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
+  }
+  if (!a.xyz_rpy.empty()) {
+    const auto v = parseNumberList(a.xyz_rpy, "--xyz-rpy");
+    if (v.size() != 6) throw UsageError("--xyz-rpy: expected x,y,z,roll,pitch,yaw (m, rad), got " + std::to_string(v.size()) + " values");
+    return KDL::Frame(KDL::Rotation::RPY(v[3], v[4], v[5]), KDL::Vector(v[0], v[1], v[2]));
+  }
+  const auto v = parseNumberList(a.frame, "--frame");
+  if (v.size() != 16) throw UsageError("--frame: expected 16 row-major numbers, got " + std::to_string(v.size()));
+  if (std::abs(v[12]) + std::abs(v[13]) + std::abs(v[14]) + std::abs(v[15] - 1) > 1e-9)
+    throw UsageError("--frame: the last row must be 0,0,0,1");
+  KDL::Rotation r(v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10]);
+  double err = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      double dot = 0;
+      for (int j = 0; j < 3; ++j) dot += r(i, j) * r(k, j);
+      err = std::max(err, std::abs(dot - (i == k ? 1.0 : 0.0)));
+    }
+  if (err > 1e-6) throw UsageError("--frame: the rotation part is not orthonormal (error " + std::to_string(err) + ")");
+  return KDL::Frame(r, KDL::Vector(v[3], v[7], v[11]));
+}
+
+ik::DistanceMetric parseMetric(const std::string& m) {
+  if (m == "l2") return ik::DistanceMetric::l2;
+  if (m == "max-abs") return ik::DistanceMetric::max_abs;
+  if (m == "time") return ik::DistanceMetric::time;
+  throw UsageError("--metric: '" + m + "' is not one of l2, max-abs, time");
+}
+
+int runIk(const IkArgs& a) {
+  const std::string path = resolveModel(a.model);
+  std::unique_ptr<RobotModel> model;
+  KinematicChain kc;
+  try {
+    model = std::make_unique<RobotModel>(path == "-" ? RobotModel::fromString(readInput("-"), "-")
+                                                     : RobotModel::fromFile(path));
+    kc = model->chain(a.base, a.tip);
+  } catch (const ModelError& e) {
+    throw UsageError(e.what());
+  }
+  const KDL::Frame target = parseTarget(a);
+  ik::OpwSolverOptions options;
+  options.metric = parseMetric(a.metric);
+  IkSolverHandle handle = makeIkSolver(a.solver, kc, options);
+  if (!handle) throw UsageError("--solver " + a.solver + ": " + handle.error);
+  // Status and Turn need the closed form; for numeric solvers it classifies their result.
+  IkSolverHandle classifier = a.solver == "opw" ? IkSolverHandle{} : makeIkSolver("opw", kc);
+  ChainIkSolverPos_OPW* opw = handle.analytic() ? handle.analytic() : classifier.analytic();
+  if ((a.all || a.status >= 0 || a.turn >= 0) && !handle.analytic())
+    throw UsageError("--all, --status and --turn need an analytic solver (--solver opw)");
+  if ((a.status >= 0) != (a.turn >= 0)) throw UsageError("--status and --turn go together");
+
+  const unsigned n = kc.dof();
+  KDL::JntArray seed(n);
+  if (!a.seed.empty()) {
+    const auto v = parseNumberList(a.seed, "--seed");
+    if (v.size() != n) throw UsageError("--seed: " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
+    for (unsigned i = 0; i < n; ++i) seed(i) = a.degrees ? v[i] * M_PI / 180 : v[i];
+  }
+
+  nlohmann::ordered_json solutions = nlohmann::ordered_json::array();
+  int code;
+  const auto add = [&](const double* q, bool in_limits, int status, int turn, int branch) {
+    nlohmann::ordered_json s;
+    s["q"] = std::vector<double>(q, q + n);
+    s["status"] = status;
+    s["turn"] = turn;
+    s["in_limits"] = in_limits;
+    if (branch >= 0) s["branch"] = branch;
+    solutions.push_back(s);
+  };
+  const KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
+  const auto inLimits = [&](const double* q) {
+    for (unsigned i = 0; i < n; ++i)
+      if (q[i] < lo(i) || q[i] > hi(i)) return false;
+    return true;
+  };
+  if (a.all) {
+    ik::IkSolutionSet set;
+    code = opw->CartToJntAll(target, set, a.seed.empty() ? nullptr : &seed);
+    for (const auto& s : set.solutions)
+      if (s.valid) add(s.q.data(), s.in_limits, s.status, s.turn, s.branch);
+  } else {
+    KDL::JntArray q(n);
+    code = a.status >= 0 ? opw->CartToJntStatusTurn(target, static_cast<std::uint8_t>(a.status),
+                                                    static_cast<std::uint8_t>(a.turn), q)
+                         : handle.solver->CartToJnt(seed, target, q);
+    if (code >= 0) {
+      int status = -1;
+      if (opw) {  // classify: the branch of the closed form that this q is (mod 2π)
+        ik::IkSolutionSet set;
+        opw->CartToJntAll(target, set, &q);
+        for (const auto& s : set.solutions) {
+          bool same = s.valid;
+          for (unsigned i = 0; i < n && same; ++i) same = std::abs(std::remainder(s.q[i] - q(i), 2 * M_PI)) < 1e-6;
+          if (same) status = s.status;
+        }
+      }
+      add(q.data.data(), inLimits(q.data.data()), status, n == 6 ? kukaTurn(q.data.data()) : -1, -1);
+    }
+  }
+  const bool solved = code >= 0 && !solutions.empty();
+  const std::string message = handle.solver->strError(code);
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["model"] = path;
+    j["robot"] = model->name();
+    j["base"] = a.base;
+    j["tip"] = a.tip;
+    j["solver"] = a.solver;
+    j["joint_names"] = kc.jointNames();
+    j["target"] = frameToJson(target);
+    j["error_code"] = code;
+    j["message"] = message;
+    j["solutions"] = solved ? solutions : nlohmann::ordered_json::array();
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "solver " << a.solver << ": " << message << " (code " << code << ")\n";
+    if (solved)
+      for (const auto& s : solutions) {
+        std::cout << (s.contains("branch") ? "branch " + std::to_string(s["branch"].get<int>()) + "  " : std::string());
+        for (unsigned i = 0; i < n; ++i)
+          std::cout << kc.joints[i].name << "=" << fixed(s["q"][i].get<double>() * 180 / M_PI, 4) << " ";
+        std::cout << "deg  S=" << s["status"].get<int>() << " T=" << s["turn"].get<int>()
+                  << (s["in_limits"].get<bool>() ? "" : "  OUTSIDE LIMITS") << "\n";
+      }
+  }
+  return solved ? kOk : kFindings;
+}
+
+}  // namespace
+
+Action addIkCommand(CLI::App& app) {
+  auto args = std::make_shared<IkArgs>();
+  CLI::App* sub = app.add_subcommand("ik", "Inverse kinematics: joint values for a tip frame");
+  sub->add_option("MODEL", args->model, "URDF file, '-' for stdin, or a built-in model (kr16ks, kr6)")->required();
+  sub->add_option("--pose", args->pose, "target as KUKA X,Y,Z,A,B,C (mm, deg)");
+  sub->add_option("--frame", args->frame, "target as 16 row-major numbers of the 4x4 frame (m)");
+  sub->add_option("--xyz-rpy", args->xyz_rpy, "target as x,y,z (m), roll,pitch,yaw (rad)");
+  sub->add_option("--base", args->base, "base link of the chain")->capture_default_str();
+  sub->add_option("--tip", args->tip, "tip link of the chain")->capture_default_str();
+  sub->add_option("--solver", args->solver, "opw, kdl-nr-jl, kdl-lma")->capture_default_str();
+  sub->add_option("--seed", args->seed, "seed joint values (rad, or deg with --deg); default all 0");
+  sub->add_option("--metric", args->metric, "nearest-to-seed metric of opw: l2, max-abs, time")->capture_default_str();
+  sub->add_option("--status", args->status, "KUKA Status S: pick the branch as the controller does (with --turn)");
+  sub->add_option("--turn", args->turn, "KUKA Turn T (with --status)");
+  sub->add_flag("--all", args->all, "every branch of the closed form");
+  sub->add_flag("--deg", args->degrees, "--seed is in degrees");
+  sub->add_flag("--json", args->json, "print JSON");
+  return [args] { return runIk(*args); };
+}
+
+}  // namespace kuka_kdl::cli
