@@ -75,7 +75,10 @@ Eigen::Isometry3d opwForward(const OpwModel& m, const double* q) noexcept {
   return m.base * f * m.tool;
 }
 
-OpwExtraction extractOpwModel(const KDL::Chain& chain, double tol) {
+OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
+  // Work on a private copy: KDL::Joint::pose() writes a cache inside the joint, so evaluating the
+  // caller's chain would race with other threads reading it (e.g. building solvers in parallel).
+  const KDL::Chain chain(shared_chain);
   // Joint axes, joint points and segment frames at q = 0, in the chain's base frame.
   std::vector<Eigen::Vector3d> p, d;
   std::vector<unsigned> joint_segment;

@@ -80,9 +80,13 @@ TEST_P(AllSolvers, AgreeWithTheClosedFormFromNearbySeeds) {
       q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.15, kc.joints[i].limits.upper - 0.15)(rng);
       seed(i) = q(i) + (i % 2 ? 0.1 : -0.1);
     }
-    // Away from the wrist and elbow singularities, where another branch can be nearer the seed.
-    const double q3_stretched = opw.analytic()->model().q3_stretched;
-    if (std::abs(std::sin(q(4))) < 0.2 || std::abs(q(2) - q3_stretched) < 0.3) continue;
+    // Away from the wrist, elbow and shoulder singularities, where another branch can be nearer the
+    // seed and the numeric solvers' joint error grows: |sin A5| >= 0.2, A3 0.3 rad from stretched,
+    // the wrist centre 0.15 m from the A1 axis.
+    const ik::OpwModel& m = opw.analytic()->model();
+    const double t2 = m.sign[1] * q(1) + m.offset[1], t23 = t2 + m.sign[2] * q(2) + m.offset[2];
+    const double radius = m.g.a1 + m.g.c2 * std::cos(t2) + m.len3 * std::cos(t23 + m.psi);
+    if (std::abs(std::sin(q(4))) < 0.2 || std::abs(q(2) - m.q3_stretched) < 0.3 || std::abs(radius) < 0.15) continue;
     const KDL::Frame target = fk(kc.chain, q);
     ASSERT_GE(opw.solver->CartToJnt(seed, target, a), 0);
     const int rn = nr.solver->CartToJnt(seed, target, b);

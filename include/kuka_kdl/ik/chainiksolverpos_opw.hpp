@@ -30,7 +30,9 @@ struct OpwSolverOptions {
 /// \note KDL conventions: like KDL's solvers it keeps a reference to \p chain, which must outlive the
 ///       solver; after changing the chain call updateInternalDataStructures(), until then CartToJnt
 ///       returns E_NOT_UP_TO_DATE. CartToJnt allocates nothing and touches no shared state: separate
-///       instances may run on separate threads (also on the same chain).
+///       instances may run on separate threads, also on the same chain, and may be constructed in
+///       parallel (construction only reads the chain; it evaluates a private copy, since
+///       KDL::Joint::pose() writes a cache inside the joint).
 /// \note Units: m, rad. Frames: \p p_in is the chain's tip frame in the chain's base frame.
 class ChainIkSolverPos_OPW : public KDL::ChainIkSolverPos {
  public:
