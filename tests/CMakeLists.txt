@@ -42,3 +42,10 @@ add_test(NAME packaging.consumer
     -DSANITIZE=${KUKA_KDL_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
 set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)
+
+# Benchmarks (Google Benchmark): run by hand, see README "Benchmarks"; CTest only checks that they run.
+find_package(benchmark REQUIRED)
+add_executable(bench_ik bench/bench_ik.cpp)
+target_link_libraries(bench_ik PRIVATE kuka_kdl benchmark::benchmark)
+target_compile_definitions(bench_ik PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
+add_test(NAME bench_ik.smoke COMMAND bench_ik --benchmark_filter=Fk/opw_closed_form)

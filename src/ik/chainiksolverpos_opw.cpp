@@ -64,6 +64,10 @@ int ChainIkSolverPos_OPW::checkInputs(const KDL::Frame& p_in, const double* seed
 bool ChainIkSolverPos_OPW::nearestVariant(int j, double value, double seed, double* out) const noexcept {
   // value + 2πk inside [q_min, q_max], with k nearest to the seed: |value + 2πk − seed| is convex in k.
   const double lo = q_min_[j], hi = q_max_[j];
+  if (value >= lo && value <= hi && std::abs(value - seed) <= 0.5 * kTwoPi) {  // k = 0, the common case
+    *out = value;
+    return true;
+  }
   double k = std::round((seed - value) / kTwoPi);
   if (std::isfinite(lo)) k = std::max(k, std::ceil((lo - value) / kTwoPi - 1e-12));
   if (std::isfinite(hi)) k = std::min(k, std::floor((hi - value) / kTwoPi + 1e-12));
@@ -74,12 +78,13 @@ bool ChainIkSolverPos_OPW::nearestVariant(int j, double value, double seed, doub
 }
 
 void ChainIkSolverPos_OPW::describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept {
-  s = ik::IkSolution{};
+  // \p s is zero-initialised by the caller.
   s.branch = static_cast<std::uint8_t>(index);
-  s.valid = b.valid;
   if (!b.valid) return;
+  s.valid = true;
   s.singular = b.singular;
-  s.in_limits = true;
+  bool in_limits = true;
+  std::uint8_t turn = 0;
   for (int i = 0; i < 6; ++i) {
     double v = b.q[static_cast<std::size_t>(i)];
     if (!(v >= q_min_[i] && v <= q_max_[i])) {
@@ -87,11 +92,13 @@ void ChainIkSolverPos_OPW::describe(const ik::OpwBranch& b, int index, ik::IkSol
       if (nearestVariant(i, v, v, &w))
         v = w;
       else
-        s.in_limits = false;
+        in_limits = false;
     }
     s.q[static_cast<std::size_t>(i)] = v;
+    turn = static_cast<std::uint8_t>(turn | (v < 0 ? 1u << i : 0u));  // KUKA Turn
   }
-  s.turn = kukaTurn(s.q.data());
+  s.in_limits = in_limits;
+  s.turn = turn;
   s.status = kukaStatus(b.overhead, s.q[2] >= extraction_.model.q3_stretched, s.q[4] < 0);
 }
 

@@ -62,16 +62,32 @@ OpwExtraction fail(const std::string& property, const std::string& message) {
 }  // namespace
 
 Eigen::Isometry3d opwForward(const OpwModel& m, const double* q) noexcept {
-  double t[6];
-  for (int i = 0; i < 6; ++i) t[i] = m.sign[i] * q[i] + m.offset[i];
+  double c[6], s[6];
+  for (int i = 0; i < 6; ++i) {
+    const double t = m.sign[i] * q[i] + m.offset[i];
+    c[i] = std::cos(t);
+    s[i] = std::sin(t);
+  }
   const OpwGeometry& g = m.g;
-  const double t23 = t[1] + t[2];
-  const Eigen::Vector3d arm(g.a1 + g.c2 * std::cos(t[1]) + m.len3 * std::cos(t23 + m.psi), g.b,
-                            g.c1 - g.c2 * std::sin(t[1]) - m.len3 * std::sin(t23 + m.psi));
-  const Eigen::Matrix3d r1 = rotZ(t[0]);
-  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
-  f.linear() = r1 * rotY(t23) * rotX(t[3]) * rotY(t[4]) * rotX(t[5]);
-  f.translation() = r1 * arm + g.c4 * f.linear().col(0);
+  // θ2 + θ3 and θ2 + θ3 + ψ by the angle-sum rule.
+  const double c23 = c[1] * c[2] - s[1] * s[2], s23 = s[1] * c[2] + c[1] * s[2];
+  const double cp = std::cos(m.psi), sp = std::sin(m.psi);
+  const double c23p = c23 * cp - s23 * sp, s23p = s23 * cp + c23 * sp;
+  const double rx = g.a1 + g.c2 * c[1] + m.len3 * c23p;
+  const double rz = g.c1 - g.c2 * s[1] - m.len3 * s23p;
+  // R = Rz(θ1)·Ry(θ23)·Rx(θ4)·Ry(θ5)·Rx(θ6), written out.
+  Eigen::Matrix3d wrist;  // Rx(θ4)·Ry(θ5)·Rx(θ6)
+  wrist << c[4], s[4] * s[5], s[4] * c[5],                                          //
+      s[3] * s[4], c[3] * c[5] - s[3] * c[4] * s[5], -c[3] * s[5] - s[3] * c[4] * c[5],  //
+      -c[3] * s[4], s[3] * c[5] + c[3] * c[4] * s[5], -s[3] * s[5] + c[3] * c[4] * c[5];
+  Eigen::Matrix3d r03;
+  r03 << c[0] * c23, -s[0], c[0] * s23,  //
+      s[0] * c23, c[0], s[0] * s23,      //
+      -s23, 0, c23;
+  Eigen::Isometry3d f;
+  f.linear() = r03 * wrist;
+  f.translation() = Eigen::Vector3d(c[0] * rx - s[0] * g.b, s[0] * rx + c[0] * g.b, rz) + g.c4 * f.linear().col(0);
+  f.makeAffine();
   return m.base * f * m.tool;
 }
 
@@ -197,6 +213,7 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
   m.tool = opwForward(m, zero).inverse() * tip0;
   m.base_inv = m.base.inverse();
   m.tool_inv = m.tool.inverse();
+  m.base_is_identity = m.base.isApprox(Eigen::Isometry3d::Identity(), 0.0);
 
   // Last word: the canonical model must reproduce KDL's forward kinematics.
   KDL::ChainFkSolverPos_recursive fk(chain);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -120,6 +121,67 @@ TEST_F(Cli, ValidateJsonFromStdin) {
   const RunResult broken = run("validate - --json", "<robot name=");
   EXPECT_EQ(broken.code, 1);
   EXPECT_EQ(nlohmann::json::parse(broken.out)["findings"][0]["code"], "load.xml");
+}
+
+TEST_F(Cli, IkJsonAllBranchesAtAKukaPose) {
+  // HOME with A5 = +30 deg: the flange at X 1088 − ..., as fk prints it; ik must find HOME's branch.
+  const RunResult fk = run("fk kr16ks -q 0,-90,90,0,30,0 --deg --tip flange --json");
+  ASSERT_EQ(fk.code, 0);
+  const auto k = nlohmann::json::parse(fk.out)["kuka_xyzabc"];
+  char pose[256];
+  std::snprintf(pose, sizeof pose, "%.12f,%.12f,%.12f,%.12f,%.12f,%.12f", k["x"].get<double>(), k["y"].get<double>(),
+                k["z"].get<double>(), k["a"].get<double>(), k["b"].get<double>(), k["c"].get<double>());
+  const RunResult r = run(std::string("ik kr16ks --tip flange --all --json --pose ") + pose);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["error_code"], 0);
+  EXPECT_GE(j["solutions"].size(), 4u);
+  bool home = false;
+  for (const auto& s : j["solutions"]) {
+    ASSERT_EQ(s["q"].size(), 6u);
+    if (std::abs(s["q"][1].get<double>() + M_PI / 2) < 1e-9 && std::abs(s["q"][2].get<double>() - M_PI / 2) < 1e-9 &&
+        std::abs(s["q"][4].get<double>() - M_PI / 6) < 1e-9) {
+      home = true;
+      EXPECT_EQ(s["status"], 2);
+      EXPECT_EQ(s["turn"], 2);
+      EXPECT_EQ(s["in_limits"], true);
+    }
+  }
+  EXPECT_TRUE(home);
+  // The same through KUKA's Status and Turn, and through the 4x4 frame.
+  const RunResult st = run(std::string("ik kr16ks --tip flange --status 2 --turn 2 --json --pose ") + pose);
+  ASSERT_EQ(st.code, 0) << st.err;
+  EXPECT_NEAR(nlohmann::json::parse(st.out)["solutions"][0]["q"][4].get<double>(), M_PI / 6, 1e-9);
+  std::string frame;
+  const auto fk_json = nlohmann::json::parse(fk.out);
+  for (const auto& row : fk_json["frame"])
+    for (const auto& v : row) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%s%.15g", frame.empty() ? "" : ",", v.get<double>());
+      frame += buf;
+    }
+  const RunResult fr = run("ik kr16ks --tip flange --json --seed 0,-80,80,0,20,0 --deg --frame " + frame);
+  ASSERT_EQ(fr.code, 0) << fr.err << " (frame " << frame << ")";
+  EXPECT_NEAR(nlohmann::json::parse(fr.out)["solutions"][0]["q"][2].get<double>(), M_PI / 2, 1e-9);
+}
+
+TEST_F(Cli, IkNumericSolversAndFailures) {
+  const RunResult nr = run("ik kr6 --solver kdl-nr-jl --xyz-rpy 1.0,0.2,1.2,0,1.2,0 --seed 0,-1.4,1.4,0,0.3,0 --json");
+  ASSERT_EQ(nr.code, 0) << nr.err << nr.out;
+  EXPECT_EQ(nlohmann::json::parse(nr.out)["solutions"].size(), 1u);
+  const RunResult far = run("ik kr6 --xyz-rpy 4,0,0,0,0,0 --json");
+  EXPECT_EQ(far.code, 1);
+  const auto j = nlohmann::json::parse(far.out);
+  EXPECT_EQ(j["error_code"], -101);
+  EXPECT_TRUE(j["solutions"].empty());
+  EXPECT_FALSE(j["message"].get<std::string>().empty());
+  EXPECT_EQ(run("ik kr6").code, 2);                                              // no target
+  EXPECT_EQ(run("ik kr6 --pose 1,2,3 ").code, 2);                                // 3 values
+  EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --xyz-rpy 1,0,1,0,0,0").code, 2);  // two targets
+  EXPECT_EQ(run("ik kr6 --frame 1,0,0,0,0,2,0,0,0,0,1,0,0,0,0,1").code, 2);     // not a rotation
+  EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --solver ikfast").code, 2);
+  EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --solver kdl-lma --all").code, 2);
+  EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --seed 1,2").code, 2);
 }
 
 TEST_F(Cli, InertiaCheckAndWrite) {

@@ -37,6 +37,7 @@ struct OpwModel {
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  ///< canonical flange F -> chain tip
   Eigen::Isometry3d base_inv = Eigen::Isometry3d::Identity();  ///< base⁻¹ (kept for speed)
   Eigen::Isometry3d tool_inv = Eigen::Isometry3d::Identity();  ///< tool⁻¹
+  bool base_is_identity = true;  ///< skip the product (the common case: base_link is the A1 base)
   double psi = 0;    ///< atan2(a2, c3): the forearm's offset angle
   double len3 = 0;   ///< √(c3² + a2²): A3 to the wrist centre
   double q3_stretched = 0;  ///< the chain's A3 value with the wrist centre on the A2-A3 line (KUKA Status bit 1)
