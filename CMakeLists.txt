@@ -41,7 +41,9 @@ add_library(kuka_kdl
   src/conventions/status_turn.cpp
   src/ik/opw_model.cpp
   src/ik/opw_kernel.cpp
-  src/ik/chainiksolverpos_opw.cpp
+  src/ik/chainiksolverpos_analytic.cpp
+  src/ik/paul_kernel.cpp
+  src/ik/quadratic_kernel.cpp
   src/ik/factory.cpp
   src/validation/report.cpp
   src/validation/validate.cpp

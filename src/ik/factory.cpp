@@ -1,3 +1,5 @@
+#include <kuka_kdl/ik/chainiksolverpos_paul.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -26,12 +28,24 @@ struct ChainHolder {
   KDL::Chain chain;
 };
 
-class OwningOpw : private ChainHolder, public ChainIkSolverPos_OPW {
+template <class Solver>
+class OwningAnalytic : private ChainHolder, public Solver {
  public:
-  OwningOpw(const KDL::Chain& c, const IkLimits& l, const ik::OpwSolverOptions& o)
-      : ChainHolder(c),
-        ChainIkSolverPos_OPW(chain, filled(l.lower, 6, -kInf), filled(l.upper, 6, kInf), filled(l.velocity, 6, 1.0), o) {}
+  OwningAnalytic(const KDL::Chain& c, const IkLimits& l, const ik::OpwSolverOptions& o)
+      : ChainHolder(c), Solver(chain, filled(l.lower, 6, -kInf), filled(l.upper, 6, kInf), filled(l.velocity, 6, 1.0), o) {}
 };
+
+template <class Solver>
+IkSolverHandle makeAnalytic(IkSolverHandle h, const KDL::Chain& chain, const IkLimits& limits,
+                            const ik::OpwSolverOptions& options) {
+  auto s = std::make_unique<OwningAnalytic<Solver>>(chain, limits, options);
+  if (!s->extraction().ok) {
+    h.error = "chain is not OPW-class: " + s->extraction().property + ": " + s->extraction().message;
+    return h;
+  }
+  h.solver = std::move(s);
+  return h;
+}
 
 class OwningNrJl : private ChainHolder, public KDL::ChainIkSolverPos {
  public:
@@ -73,7 +87,7 @@ class OwningLma : private ChainHolder, public KDL::ChainIkSolverPos {
 }  // namespace
 
 const std::vector<std::string>& ikSolverNames() {
-  static const std::vector<std::string> names{"opw", "kdl-nr-jl", "kdl-lma"};
+  static const std::vector<std::string> names{"opw", "paul", "quadratic", "kdl-nr-jl", "kdl-lma"};
   return names;
 }
 
@@ -88,12 +102,11 @@ IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, co
       return h;
     }
   if (name == "opw") {
-    auto s = std::make_unique<OwningOpw>(chain, limits, options);
-    if (!s->extraction().ok) {
-      h.error = "chain is not OPW-class: " + s->extraction().property + ": " + s->extraction().message;
-      return h;
-    }
-    h.solver = std::move(s);
+    return makeAnalytic<ChainIkSolverPos_OPW>(std::move(h), chain, limits, options);
+  } else if (name == "paul") {
+    return makeAnalytic<ChainIkSolverPos_Paul>(std::move(h), chain, limits, options);
+  } else if (name == "quadratic") {
+    return makeAnalytic<ChainIkSolverPos_Quadratic>(std::move(h), chain, limits, options);
   } else if (name == "kdl-nr-jl") {
     h.solver = std::make_unique<OwningNrJl>(chain, limits);
   } else if (name == "kdl-lma") {

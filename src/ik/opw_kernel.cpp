@@ -44,6 +44,35 @@ struct Position {
 
 }  // namespace
 
+unsigned opwWrist(const Eigen::Matrix3d& fr, double c1, double s1, double c23, double s23, double seed4,
+                  double singular_tol, double* t4_out, double* t5_out, double* t6_out) noexcept {
+    // R03 = Rz(θ1)·Ry(θ23); M = R03ᵀ·R = Rx(θ4)·Ry(θ5)·Rx(θ6). Row i of R03ᵀ is column i of R03.
+    const Eigen::Vector3d col0(c1 * c23, s1 * c23, -s23), col1(-s1, c1, 0), col2(c1 * s23, s1 * s23, c23);
+    const double m00 = col0.dot(fr.col(0));
+    const double m10 = col1.dot(fr.col(0)), m11 = col1.dot(fr.col(1)), m12 = col1.dot(fr.col(2));
+    const double m20 = col2.dot(fr.col(0)), m21 = col2.dot(fr.col(1)), m22 = col2.dot(fr.col(2));
+    const double sb = std::sqrt(m10 * m10 + m20 * m20);  // |sin θ5|
+    const unsigned wrist_flag = sb < singular_tol ? kWristSingular : 0u;
+    double t4, c4, s4;
+    if (sb < 1e-12) {  // A4 and A6 aligned: A4 is free, keep the seed's
+      t4 = seed4;
+      c4 = std::cos(t4);
+      s4 = std::sin(t4);
+    } else {
+      t4 = fastAtan2(m10, -m20);
+      c4 = -m20 / sb;
+      s4 = m10 / sb;
+    }
+    // R' = Rx(−θ4)·M = Ry(θ5)·Rx(θ6): θ5 from column 0, θ6 from row 1 (robust at any θ5).
+    const double r20 = -s4 * m10 + c4 * m20;
+    const double r11 = c4 * m11 + s4 * m21;
+    const double r12 = c4 * m12 + s4 * m22;
+    *t4_out = t4;
+    *t5_out = fastAtan2(-r20, m00);
+    *t6_out = fastAtan2(-r12, r11);
+    return wrist_flag;
+}
+
 int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
              const OpwTolerances& tol) noexcept {
   for (auto& b : out) b = OpwBranch{};
@@ -121,30 +150,8 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
   for (int k = 0; k < 4; ++k) {
     if (!pos_ok[k]) continue;
     const Position& p = pos[k];
-    // R03 = Rz(θ1)·Ry(θ23); M = R03ᵀ·R = Rx(θ4)·Ry(θ5)·Rx(θ6). Row i of R03ᵀ is column i of R03.
-    const double c1 = p.u1.c, s1 = p.u1.s, c23 = p.u23.c, s23 = p.u23.s;
-    const Eigen::Vector3d col0(c1 * c23, s1 * c23, -s23), col1(-s1, c1, 0), col2(c1 * s23, s1 * s23, c23);
-    const double m00 = col0.dot(fr.col(0));
-    const double m10 = col1.dot(fr.col(0)), m11 = col1.dot(fr.col(1)), m12 = col1.dot(fr.col(2));
-    const double m20 = col2.dot(fr.col(0)), m21 = col2.dot(fr.col(1)), m22 = col2.dot(fr.col(2));
-    const double sb = std::sqrt(m10 * m10 + m20 * m20);  // |sin θ5|
-    const unsigned wrist_flag = sb < tol.singular ? kWristSingular : 0u;
-    double t4, c4, s4;
-    if (sb < 1e-12) {  // A4 and A6 aligned: A4 is free, keep the seed's
-      t4 = seed4;
-      c4 = std::cos(t4);
-      s4 = std::sin(t4);
-    } else {
-      t4 = fastAtan2(m10, -m20);
-      c4 = -m20 / sb;
-      s4 = m10 / sb;
-    }
-    // R' = Rx(−θ4)·M = Ry(θ5)·Rx(θ6): θ5 from column 0, θ6 from row 1 (robust at any θ5).
-    const double r20 = -s4 * m10 + c4 * m20;
-    const double r11 = c4 * m11 + s4 * m21;
-    const double r12 = c4 * m12 + s4 * m22;
-    const double t5 = fastAtan2(-r20, m00);
-    const double t6 = fastAtan2(-r12, r11);
+    double t4, t5, t6;
+    const unsigned wrist_flag = opwWrist(fr, p.u1.c, p.u1.s, p.u23.c, p.u23.s, seed4, tol.singular, &t4, &t5, &t6);
     for (int wr = 0; wr < 2; ++wr) {
       // The other wrist: θ4 + π, −θ5, θ6 + π.
       const double th[6] = {p.t1, p.t2, p.t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};

@@ -82,6 +82,7 @@ double clockOverheadNs() {
 
 struct Result {
   double mean_ns = 0, median_ns = 0, p99_ns = 0, success = 0;
+  double max_error_mm = -1;  // largest position error of a successful solution
 };
 std::map<std::string, Result> g_results;
 
@@ -114,9 +115,12 @@ void record(benchmark::State& state, const std::string& key, std::vector<double>
   state.counters["success_%"] = r.success;
 }
 
+double g_last_error = 0;  // position error (m) of the last reaches() call
+
 bool reaches(const KDL::Chain& chain, const KDL::JntArray& q, const KDL::Frame& target) {
   KDL::Frame f;
   KDL::ChainFkSolverPos_recursive(chain).JntToCart(q, f);
+  g_last_error = (f.p - target.p).Norm();
   const KDL::Rotation d = f.M.Inverse() * target.M;
   const double s = 0.5 * std::sqrt(std::pow(d(2, 1) - d(1, 2), 2) + std::pow(d(0, 2) - d(2, 0), 2) + std::pow(d(1, 0) - d(0, 1), 2));
   return (f.p - target.p).Norm() < 1e-6 && std::atan2(s, 0.5 * (d(0, 0) + d(1, 1) + d(2, 2) - 1)) < 1e-5;
@@ -144,15 +148,23 @@ void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near)
   state.SetItemsProcessed(batches * kTargets);
   std::vector<double> ns = latencies(call);
   int ok = 0;
-  for (int i = 0; i < kTargets; ++i)
-    ok += codes[static_cast<std::size_t>(i)] >= 0 && reaches(w.kc.chain, out[static_cast<std::size_t>(i)], w.targets[static_cast<std::size_t>(i)]);
-  record(state, solver + (near ? " CartToJnt, seed 0.1 rad away" : " CartToJnt, random seed"), ns, ok, mean);
+  double max_err = 0;
+  for (int i = 0; i < kTargets; ++i) {
+    const bool good = codes[static_cast<std::size_t>(i)] >= 0 &&
+                      reaches(w.kc.chain, out[static_cast<std::size_t>(i)], w.targets[static_cast<std::size_t>(i)]);
+    ok += good;
+    if (good) max_err = std::max(max_err, g_last_error);
+  }
+  const std::string key = solver + (near ? " CartToJnt, seed 0.1 rad away" : " CartToJnt, random seed");
+  record(state, key, ns, ok, mean);
+  g_results[key].max_error_mm = 1000 * max_err;
+  state.counters["max_error_mm"] = 1000 * max_err;
 }
 
 void BM_OpwAllSolutions(benchmark::State& state) {
   const Workload& w = workload();
   IkSolverHandle h = makeIkSolver("opw", w.kc);
-  ChainIkSolverPos_OPW& opw = *h.analytic();
+  ChainIkSolverPos_Analytic& opw = *h.analytic();
   ik::IkSolutionSet set;
   int ok = 0;
   const auto call = [&](int i) {
@@ -205,7 +217,8 @@ void BM_Fk(benchmark::State& state, bool closed_form) {
 void printSummary() {
   std::printf("\nmodel %s, %d targets (seed 20261212); latency: per call, clock overhead %.0f ns subtracted\n",
               g_model.c_str(), kTargets, clockOverheadNs());
-  std::printf("%-44s %9s %9s %11s %11s %12s\n", "case", "success%", "mean ns", "median ns", "p99 ns", "mean vs opw");
+  std::printf("%-44s %9s %9s %11s %11s %12s %12s\n", "case", "success%", "mean ns", "median ns", "p99 ns", "mean vs opw",
+              "max err mm");
   const auto opw_near = g_results.find("opw CartToJnt, seed 0.1 rad away");
   const auto opw_rand = g_results.find("opw CartToJnt, random seed");
   const auto opw_fk = g_results.find("opw closed-form FK");
@@ -217,8 +230,10 @@ void printSummary() {
       std::snprintf(buf, sizeof buf, "%.1fx", r.mean_ns / ref->second.mean_ns);
       ratio = buf;
     }
-    std::printf("%-44s %9.2f %9.0f %11.0f %11.0f %12s\n", k.c_str(), r.success, r.mean_ns, r.median_ns, r.p99_ns,
-                ratio.c_str());
+    char err[32] = "";
+    if (r.max_error_mm >= 0) std::snprintf(err, sizeof err, "%.1e", r.max_error_mm);
+    std::printf("%-44s %9.2f %9.0f %11.0f %11.0f %12s %12s\n", k.c_str(), r.success, r.mean_ns, r.median_ns, r.p99_ns,
+                ratio.c_str(), err);
   }
 }
 
@@ -233,11 +248,11 @@ int main(int argc, char** argv) {
       args.push_back(argv[i]);
   }
   int n = static_cast<int>(args.size());
-  for (const char* s : {"opw", "kdl-nr-jl", "kdl-lma"})
+  for (const char* s : {"opw", "paul", "quadratic", "kdl-nr-jl", "kdl-lma"})
     for (const bool near : {true, false})
       benchmark::RegisterBenchmark((std::string("CartToJnt/") + s + (near ? "/near_seed" : "/random_seed")).c_str(),
                                    [s, near](benchmark::State& st) { BM_CartToJnt(st, s, near); })
-          ->Iterations(std::string(s) == "opw" ? 20 : 1)
+          ->Iterations(std::string(s).rfind("kdl", 0) == 0 ? 1 : 20)
           ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("AllSolutions/opw", BM_OpwAllSolutions)->Iterations(20)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Fk/opw_closed_form", [](benchmark::State& st) { BM_Fk(st, true); })->Iterations(20)->Unit(benchmark::kMillisecond);

@@ -138,7 +138,7 @@ TEST_P(AllSolvers, StatusAndTurnGiveBackTheConfiguration) {
   SCOPED_TRACE(test::seedTrace());
   const KinematicChain kc = chainOf(GetParam());
   IkSolverHandle h = makeIkSolver("opw", kc);
-  ChainIkSolverPos_OPW& opw = *h.analytic();
+  ChainIkSolverPos_Analytic& opw = *h.analytic();
   std::mt19937_64 rng(test::testSeed() + 23);
   for (int s = 0; s < test::testSamples(5000); ++s) {
     KDL::JntArray q(6), out(6);

@@ -83,9 +83,9 @@ int runIk(const IkArgs& a) {
   if (!handle) throw UsageError("--solver " + a.solver + ": " + handle.error);
   // Status and Turn need the closed form; for numeric solvers it classifies their result.
   IkSolverHandle classifier = a.solver == "opw" ? IkSolverHandle{} : makeIkSolver("opw", kc);
-  ChainIkSolverPos_OPW* opw = handle.analytic() ? handle.analytic() : classifier.analytic();
+  ChainIkSolverPos_Analytic* opw = handle.analytic() ? handle.analytic() : classifier.analytic();
   if ((a.all || a.status >= 0 || a.turn >= 0) && !handle.analytic())
-    throw UsageError("--all, --status and --turn need an analytic solver (--solver opw)");
+    throw UsageError("--all, --status and --turn need an analytic solver (opw, paul, quadratic)");
   if ((a.status >= 0) != (a.turn >= 0)) throw UsageError("--status and --turn go together");
 
   const unsigned n = kc.dof();
@@ -177,7 +177,7 @@ Action addIkCommand(CLI::App& app) {
   sub->add_option("--xyz-rpy", args->xyz_rpy, "target as x,y,z (m), roll,pitch,yaw (rad)");
   sub->add_option("--base", args->base, "base link of the chain")->capture_default_str();
   sub->add_option("--tip", args->tip, "tip link of the chain")->capture_default_str();
-  sub->add_option("--solver", args->solver, "opw, kdl-nr-jl, kdl-lma")->capture_default_str();
+  sub->add_option("--solver", args->solver, "opw, paul, quadratic, kdl-nr-jl, kdl-lma")->capture_default_str();
   sub->add_option("--seed", args->seed, "seed joint values (rad, or deg with --deg); default all 0");
   sub->add_option("--metric", args->metric, "nearest-to-seed metric of opw: l2, max-abs, time")->capture_default_str();
   sub->add_option("--status", args->status, "KUKA Status S: pick the branch as the controller does (with --turn)");

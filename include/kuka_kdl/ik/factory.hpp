@@ -25,7 +25,7 @@ struct IkSolverHandle {
   std::string error;  ///< empty on success
   explicit operator bool() const noexcept { return solver != nullptr; }
   /// The analytic solver behind \c solver, for all-branch queries; null for numeric solvers.
-  ChainIkSolverPos_OPW* analytic() const noexcept { return dynamic_cast<ChainIkSolverPos_OPW*>(solver.get()); }
+  ChainIkSolverPos_Analytic* analytic() const noexcept { return dynamic_cast<ChainIkSolverPos_Analytic*>(solver.get()); }
 };
 
 /// \brief The names makeIkSolver accepts, in a fixed order.
@@ -33,6 +33,8 @@ const std::vector<std::string>& ikSolverNames();
 
 /// \brief Makes a solver by name:
 ///   - "opw": ChainIkSolverPos_OPW (closed form, all branches, limits and 2π variants);
+///   - "paul": ChainIkSolverPos_Paul (the welding paper's A_n⁻¹ method on a correct D-H model);
+///   - "quadratic": ChainIkSolverPos_Quadratic (the KR 6 chapter's Eq. 3–6, repaired, plus the wrist);
 ///   - "kdl-nr-jl": KDL::ChainIkSolverPos_NR_JL with KDL::ChainIkSolverVel_pinv, 500 iterations,
 ///     eps 1e-12 (the chapter's Newton/gradient method, Eq. 7–10, as KDL implements it);
 ///   - "kdl-lma": KDL::ChainIkSolverPos_LMA, 500 iterations, eps 1e-12 (no joint limits).

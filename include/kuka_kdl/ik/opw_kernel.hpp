@@ -36,6 +36,13 @@ struct OpwTolerances {
   double reach = 1e-10;    ///< relative overshoot of the elbow cosine still clamped to ±1
 };
 
+/// \brief The spherical wrist of the canonical model: given the canonical flange rotation \p fr and
+///        (cos, sin) of θ1 and θ2+θ3, the wrist angles with θ5 >= 0 (the other wrist is θ4 + π, −θ5,
+///        θ6 + π). \p seed4 (canonical θ4) is used when A4 and A6 are aligned.
+/// \return kWristSingular if |sin θ5| < \p singular_tol, else 0.
+unsigned opwWrist(const Eigen::Matrix3d& fr, double c1, double s1, double c23, double s23, double seed4,
+                  double singular_tol, double* t4, double* t5, double* t6) noexcept;
+
 /// \brief Solves for the chain tip frame \p tip (in the chain base frame). \p seed (6 chain joint
 ///        values, may be nullptr for zeros) picks A1 at a shoulder singularity and A4 at a wrist
 ///        singularity, where the closed form leaves them free.

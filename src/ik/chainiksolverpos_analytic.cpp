@@ -1,5 +1,5 @@
 #include <kuka_kdl/conventions/status_turn.hpp>
-#include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
 
 #include <cmath>
 #include <limits>
@@ -20,36 +20,38 @@ Eigen::Isometry3d toEigen(const KDL::Frame& f) noexcept {
 }
 }  // namespace
 
-ChainIkSolverPos_OPW::ChainIkSolverPos_OPW(const KDL::Chain& chain, const KDL::JntArray& q_min,
-                                           const KDL::JntArray& q_max, const KDL::JntArray& v_max,
-                                           const Options& options)
+ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(const KDL::Chain& chain, const KDL::JntArray& q_min,
+                                                     const KDL::JntArray& q_max, const KDL::JntArray& v_max,
+                                                     const Options& options)
     : chain_(chain), options_(options) {
   for (unsigned i = 0; i < 6; ++i) {
     q_min_[i] = i < q_min.rows() ? q_min(i) : -kInf;
     q_max_[i] = i < q_max.rows() ? q_max(i) : kInf;
     v_max_[i] = i < v_max.rows() && v_max(i) > 0 ? v_max(i) : 1.0;
   }
-  updateInternalDataStructures();
 }
 
-ChainIkSolverPos_OPW::ChainIkSolverPos_OPW(const KDL::Chain& chain, const Options& options)
-    : ChainIkSolverPos_OPW(chain, KDL::JntArray(), KDL::JntArray(), KDL::JntArray(), options) {}
-
-void ChainIkSolverPos_OPW::updateInternalDataStructures() {
+void ChainIkSolverPos_Analytic::updateInternalDataStructures() {
   nj_ = chain_.getNrOfJoints();
   ns_ = chain_.getNrOfSegments();
   extraction_ = ik::extractOpwModel(chain_);
+  rebuild_error_.clear();
+  if (extraction_.ok && !rebuild(&rebuild_error_)) {
+    extraction_.ok = false;
+    extraction_.property = "solver";
+    extraction_.message = rebuild_error_;
+  }
   error = extraction_.ok ? E_NOERROR : E_NOT_OPW_CHAIN;
 }
 
-const char* ChainIkSolverPos_OPW::strError(const int code) const {
+const char* ChainIkSolverPos_Analytic::strError(const int code) const {
   for (const CodeInfo& c : kCodes)
     if (c.code == code) return c.text;
   if (code > W_SINGULAR && code < W_SINGULAR + 8) return "Solved at a combination of singularities (see the bits of code - 100)";
   return KDL::ChainIkSolverPos::strError(code);
 }
 
-int ChainIkSolverPos_OPW::checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept {
+int ChainIkSolverPos_Analytic::checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(p_in.p(i))) return E_NON_FINITE_INPUT;
     for (int k = 0; k < 3; ++k)
@@ -61,7 +63,7 @@ int ChainIkSolverPos_OPW::checkInputs(const KDL::Frame& p_in, const double* seed
   return E_NOERROR;
 }
 
-bool ChainIkSolverPos_OPW::nearestVariant(int j, double value, double seed, double* out) const noexcept {
+bool ChainIkSolverPos_Analytic::nearestVariant(int j, double value, double seed, double* out) const noexcept {
   // value + 2πk inside [q_min, q_max], with k nearest to the seed: |value + 2πk − seed| is convex in k.
   const double lo = q_min_[j], hi = q_max_[j];
   if (value >= lo && value <= hi && std::abs(value - seed) <= 0.5 * kTwoPi) {  // k = 0, the common case
@@ -77,7 +79,7 @@ bool ChainIkSolverPos_OPW::nearestVariant(int j, double value, double seed, doub
   return true;
 }
 
-void ChainIkSolverPos_OPW::describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept {
+void ChainIkSolverPos_Analytic::describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept {
   // \p s is zero-initialised by the caller.
   s.branch = static_cast<std::uint8_t>(index);
   if (!b.valid) return;
@@ -94,6 +96,7 @@ void ChainIkSolverPos_OPW::describe(const ik::OpwBranch& b, int index, ik::IkSol
       else
         in_limits = false;
     }
+    if (std::abs(v) < 1e-12) v = 0.0;  // a rounding residue must not set a Turn bit
     s.q[static_cast<std::size_t>(i)] = v;
     turn = static_cast<std::uint8_t>(turn | (v < 0 ? 1u << i : 0u));  // KUKA Turn
   }
@@ -102,14 +105,14 @@ void ChainIkSolverPos_OPW::describe(const ik::OpwBranch& b, int index, ik::IkSol
   s.status = kukaStatus(b.overhead, s.q[2] >= extraction_.model.q3_stretched, s.q[4] < 0);
 }
 
-int ChainIkSolverPos_OPW::CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet& out, const KDL::JntArray* seed) {
+int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet& out, const KDL::JntArray* seed) {
   out = ik::IkSolutionSet{};
   if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
   if (seed && seed->rows() != 6) return (error = E_SIZE_MISMATCH);
   if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
   const double* seed_data = seed ? seed->data.data() : nullptr;
   if (const int e = checkInputs(p_in, seed_data)) return (error = e);
-  out.valid_count = ik::opwSolve(extraction_.model, toEigen(p_in), seed_data, branches_, options_.tolerances);
+  out.valid_count = solveBranches(toEigen(p_in), seed_data, branches_);
   unsigned singular = 0;
   for (int i = 0; i < 8; ++i) {
     describe(branches_[static_cast<std::size_t>(i)], i, out.solutions[static_cast<std::size_t>(i)]);
@@ -121,7 +124,7 @@ int ChainIkSolverPos_OPW::CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet
   return (error = singular ? W_SINGULAR + static_cast<int>(singular) : E_NOERROR);
 }
 
-int ChainIkSolverPos_OPW::CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8_t status, std::uint8_t turn,
+int ChainIkSolverPos_Analytic::CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8_t status, std::uint8_t turn,
                                               KDL::JntArray& q_out) {
   if (q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
   ik::IkSolutionSet all;
@@ -150,13 +153,13 @@ int ChainIkSolverPos_OPW::CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8
   return (error = E_NO_SOLUTION_IN_LIMITS);
 }
 
-int ChainIkSolverPos_OPW::CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) {
+int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) {
   if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
   if (q_init.rows() != 6 || q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
   if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
   const double* seed = q_init.data.data();
   if (const int e = checkInputs(p_in, seed)) return (error = e);
-  if (ik::opwSolve(extraction_.model, toEigen(p_in), seed, branches_, options_.tolerances) == 0)
+  if (solveBranches(toEigen(p_in), seed, branches_) == 0)
     return (error = E_OUT_OF_REACH);
 
   double best_cost = kInf;

@@ -1,0 +1,133 @@
+/// \file
+/// \brief The common part of kuka_kdl's closed-form position IK solvers for ortho-parallel arms with
+///        a spherical wrist: a drop-in KDL::ChainIkSolverPos (replaces KDL::ChainIkSolverPos_NR_JL for
+///        the KR 16 KS and KR 6). The solvers differ only in how they compute the eight branches:
+///        ChainIkSolverPos_OPW (chainiksolverpos_opw.hpp), ChainIkSolverPos_Paul and
+///        ChainIkSolverPos_Quadratic (the two papers' methods, done right).
+#pragma once
+
+#include <kuka_kdl/ik/ik_solution.hpp>
+#include <kuka_kdl/ik/opw_kernel.hpp>
+#include <kuka_kdl/ik/opw_model.hpp>
+
+#include <kdl/chainiksolver.hpp>
+
+#include <string>
+
+namespace kuka_kdl {
+
+namespace ik {
+/// \brief Options of the analytic solvers (ChainIkSolverPos_Analytic and its subclasses).
+struct OpwSolverOptions {
+  DistanceMetric metric = DistanceMetric::l2;  ///< how CartToJnt picks the solution nearest the seed
+  OpwTolerances tolerances;
+};
+}  // namespace ik
+
+/// \brief Closed-form IK of an OPW-class chain, with its parameters measured on the KDL chain itself
+///        (opw_model.hpp). Subclasses provide the branches (solveBranches); everything else is here.
+///
+/// CartToJnt returns the solution nearest to the seed, among all eight branches and all their 2π
+/// variants inside the joint limits (A4 and A6 of the KUKA arms have ±350°), by the chosen metric;
+/// ties go to the lower branch index, so the result is deterministic. CartToJntAll returns every
+/// branch in the fixed order of opw_kernel.hpp with its KUKA Status and Turn.
+///
+/// \note KDL conventions: like KDL's solvers it keeps a reference to \p chain, which must outlive the
+///       solver; after changing the chain call updateInternalDataStructures(), until then CartToJnt
+///       returns E_NOT_UP_TO_DATE. CartToJnt allocates nothing and touches no shared state: separate
+///       instances may run on separate threads, also on the same chain, and may be constructed in
+///       parallel (construction only reads the chain; it evaluates a private copy, since
+///       KDL::Joint::pose() writes a cache inside the joint).
+/// \note Units: m, rad. Frames: \p p_in is the chain's tip frame in the chain's base frame.
+class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
+ public:
+  // Solver-specific codes (beyond ±100, as KDL's own solvers do). One table, kCodes, drives strError.
+  static constexpr int E_OUT_OF_REACH = -101;           ///< no branch reaches the target
+  static constexpr int E_NO_SOLUTION_IN_LIMITS = -102;  ///< branches reach it, none inside the limits
+  static constexpr int E_NOT_OPW_CHAIN = -103;          ///< the chain is not OPW-class (see extraction())
+  static constexpr int E_NON_FINITE_INPUT = -104;       ///< NaN or Inf in the target or the seed
+  /// Success near a singularity: W_SINGULAR + Singularity bits (101 wrist, 102 shoulder, 104 elbow,
+  /// and their sums, e.g. 103 = wrist and shoulder). The solution is exact; a neighbourhood of the
+  /// seed may need large joint motion.
+  static constexpr int W_SINGULAR = 100;
+
+  struct CodeInfo {
+    int code;
+    const char* name;
+    const char* text;
+  };
+    /// Every code these solvers return besides KDL's E_NOERROR, E_SIZE_MISMATCH and E_NOT_UP_TO_DATE.
+  static constexpr CodeInfo kCodes[] = {
+      {E_OUT_OF_REACH, "E_OUT_OF_REACH", "Target out of reach: no IK branch reaches it"},
+      {E_NO_SOLUTION_IN_LIMITS, "E_NO_SOLUTION_IN_LIMITS", "Target reachable, but no IK solution is inside the joint limits"},
+      {E_NOT_OPW_CHAIN, "E_NOT_OPW_CHAIN", "Chain is not an ortho-parallel arm with a spherical wrist"},
+      {E_NON_FINITE_INPUT, "E_NON_FINITE_INPUT", "Target frame or seed contains NaN or Inf"},
+      {W_SINGULAR + ik::kWristSingular, "W_WRIST_SINGULAR", "Solved at a wrist singularity (A5 near 0): A4 taken from the seed"},
+      {W_SINGULAR + ik::kShoulderSingular, "W_SHOULDER_SINGULAR", "Solved at a shoulder singularity (wrist centre on the A1 axis): A1 taken from the seed"},
+      {W_SINGULAR + ik::kElbowSingular, "W_ELBOW_SINGULAR", "Solved at an elbow singularity (arm stretched or folded)"},
+  };
+
+  using Options = ik::OpwSolverOptions;
+
+  ~ChainIkSolverPos_Analytic() override = default;
+
+  /// \return E_NOERROR, W_SINGULAR + bits (success), E_NOT_UP_TO_DATE, E_SIZE_MISMATCH,
+  ///         E_NOT_OPW_CHAIN, E_NON_FINITE_INPUT, E_OUT_OF_REACH, E_NO_SOLUTION_IN_LIMITS. On error
+  ///         \p q_out is unchanged.
+  int CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) override;
+
+  /// \brief All eight branches. \p seed (optional, 6 values) picks the free joint at a singularity.
+  ///        Each solution's q is its branch value wrapped to (−π, π], or the 2π variant of a joint that
+  ///        is inside that joint's limits when the wrapped value is not.
+  /// \return as CartToJnt; E_NO_SOLUTION_IN_LIMITS when branches are valid but none is in limits
+  ///         (\p out still holds them).
+  int CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet& out, const KDL::JntArray* seed = nullptr);
+
+  /// \brief The configuration a KUKA controller would take for an E6POS with Status \p status and
+  ///        Turn \p turn: the branch with that Status, each joint the 2π variant inside its limits
+  ///        whose sign matches its Turn bit.
+  /// \return as CartToJnt; E_NO_SOLUTION_IN_LIMITS when no branch has that Status and Turn in limits.
+  int CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8_t status, std::uint8_t turn, KDL::JntArray& q_out);
+
+  /// Re-measures the chain (and lets the subclass rebuild what it derives from the model).
+  void updateInternalDataStructures() override;
+  const char* strError(const int error) const override;
+
+  void setMetric(ik::DistanceMetric metric) noexcept { options_.metric = metric; }
+  const ik::OpwExtraction& extraction() const noexcept { return extraction_; }
+  /// Empty, or why the subclass refused the measured chain (then CartToJnt returns E_NOT_OPW_CHAIN).
+  const std::string& rebuildError() const noexcept { return rebuild_error_; }
+  const ik::OpwModel& model() const noexcept { return extraction_.model; }
+  /// Short name, as makeIkSolver knows it ("opw", "paul", "quadratic").
+  virtual const char* name() const noexcept = 0;
+
+ protected:
+  /// \param q_min, q_max joint limits (rad, 6 values; ±infinity for none).
+  /// \param v_max axis speed limits (rad/s), used by DistanceMetric::time; empty: all 1.
+  /// Subclass constructors must call updateInternalDataStructures().
+  ChainIkSolverPos_Analytic(const KDL::Chain& chain, const KDL::JntArray& q_min, const KDL::JntArray& q_max,
+                            const KDL::JntArray& v_max, const Options& options);
+  /// The eight branches for the chain tip frame \p tip, in the fixed order of opw_kernel.hpp; \p seed
+  /// (6 values or nullptr) picks the free joints at singularities. Returns the number of valid branches.
+  virtual int solveBranches(const Eigen::Isometry3d& tip, const double* seed, ik::OpwBranches& out) noexcept = 0;
+  /// Called by updateInternalDataStructures() after a successful measurement; returns false (and
+  /// sets \p why) if the subclass cannot serve this chain.
+  virtual bool rebuild(std::string* why) { (void)why; return true; }
+
+  const Options& options() const noexcept { return options_; }
+
+ private:
+  int checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept;
+  bool nearestVariant(int joint, double value, double seed, double* out) const noexcept;
+  void describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept;
+
+  const KDL::Chain& chain_;
+  unsigned int nj_ = 0, ns_ = 0;
+  double q_min_[6], q_max_[6], v_max_[6];
+  Options options_;
+  ik::OpwExtraction extraction_;
+  std::string rebuild_error_;
+  ik::OpwBranches branches_;  // scratch, preallocated
+};
+
+}  // namespace kuka_kdl

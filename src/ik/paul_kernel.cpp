@@ -1,0 +1,132 @@
+#include <kuka_kdl/ik/chainiksolverpos_paul.hpp>
+
+#include <cmath>
+#include <random>
+
+namespace kuka_kdl::ik {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// (−π, π]
+double wrap(double a) noexcept {
+  const double r = std::remainder(a, 2 * kPi);
+  return r <= -kPi ? r + 2 * kPi : r;
+}
+
+// The tool rotation between D-H frame 6 (z along A6) and the canonical flange (x along A6).
+Eigen::Isometry3d frame6ToFlange() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return t;
+}
+
+}  // namespace
+
+bool dhArmFromOpw(const OpwModel& m, DhArm& out, std::string* why) {
+  const OpwGeometry& g = m.g;
+  if (std::abs(g.b) > 1e-12) {
+    if (why) *why = "Paul's method is implemented for arms without lateral offset (b = 0)";
+    return false;
+  }
+  const double d[6] = {g.c1, 0, 0, g.c3, 0, g.c4};
+  const double a[6] = {g.a1, g.c2, g.a2, 0, 0, 0};
+  const double alpha[6] = {-kPi / 2, 0, kPi / 2, -kPi / 2, kPi / 2, 0};
+  for (int i = 0; i < 6; ++i) {
+    out.rows[i].d = d[i];
+    out.rows[i].a = a[i];
+    out.rows[i].alpha = alpha[i];
+    out.rows[i].sign = m.sign[static_cast<std::size_t>(i)];
+    out.rows[i].offset = m.offset[static_cast<std::size_t>(i)] + (i == 2 ? kPi / 2 : 0.0);
+  }
+  out.base = m.base;
+  out.tool = frame6ToFlange() * m.tool;
+  out.q3_stretched = m.q3_stretched;
+  // Check against the OPW model (itself checked against the chain) on seeded random configurations.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> dist(-kPi, kPi);
+  for (int k = 0; k < 64; ++k) {
+    double q[6];
+    for (double& v : q) v = dist(rng);
+    const Eigen::Isometry3d a1 = kinematics::dhForward(out.rows, q, 6, out.base, out.tool), a2 = opwForward(m, q);
+    if ((a1.matrix() - a2.matrix()).cwiseAbs().maxCoeff() > 1e-9) {
+      if (why) *why = "the derived D-H table does not reproduce the chain's forward kinematics";
+      return false;
+    }
+  }
+  return true;
+}
+
+int paulSolve(const DhArm& arm, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
+              const OpwTolerances& tol) noexcept {
+  for (auto& b : out) b = OpwBranch{};
+  const kinematics::DhRow* r = arm.rows;
+  const double d1 = r[0].d, a1 = r[0].a, a2 = r[1].a, a3 = r[2].a, d4 = r[3].d, d6 = r[5].d;
+  const auto theta = [&](int i, double q) { return r[i].sign * q + r[i].offset; };
+  const auto joint = [&](int i, double th) { return wrap(r[i].sign * (th - r[i].offset)); };
+  const double seed1 = theta(0, seed ? seed[0] : 0.0), seed4 = theta(3, seed ? seed[3] : 0.0);
+
+  const Eigen::Isometry3d t06 = arm.base.inverse() * tip * arm.tool.inverse();
+  const Eigen::Matrix3d& r06 = t06.linear();
+  const Eigen::Vector3d pw = t06.translation() - d6 * r06.col(2);  // wrist centre: p − d6·a
+  if (!pw.allFinite() || !r06.allFinite()) return 0;
+  const double scale = a2 + std::hypot(a3, d4) + std::abs(a1);
+  const double rho = std::hypot(pw.x(), pw.y());
+  const unsigned shoulder_flag = rho < tol.singular * scale ? kShoulderSingular : 0u;
+  const double rho3 = std::hypot(d4, a3), gamma = std::atan2(a3, d4);
+
+  int count = 0;
+  for (int sh = 0; sh < 2; ++sh) {
+    // A1⁻¹·⁰T₆, element (3,4): −s1·px + c1·py = 0.
+    double t1 = rho < 1e-12 * scale ? seed1 : std::atan2(pw.y(), pw.x());
+    if (sh == 1) t1 += kPi;
+    const double c1 = std::cos(t1), s1 = std::sin(t1);
+    // Elements (1,4) and (2,4).
+    const double kappa = c1 * pw.x() + s1 * pw.y() - a1;
+    const double lambda = d1 - pw.z();
+    const double k = (kappa * kappa + lambda * lambda - a2 * a2 - a3 * a3 - d4 * d4) / (2 * a2);
+    if (!(std::abs(k) <= rho3 * (1 + tol.reach))) continue;
+    const double root = std::sqrt(std::max(0.0, rho3 * rho3 - k * k));
+    const unsigned elbow_flag = root < tol.singular * rho3 ? kElbowSingular : 0u;
+    int first_elbow = -1;
+    for (int e = 0; e < 2; ++e) {
+      const double t3 = std::atan2(k, e == 0 ? root : -root) - gamma;
+      const double s3 = std::sin(t3), c3 = std::cos(t3);
+      const double aa = d4 * s3 + a3 * c3 + a2, bb = d4 * c3 - a3 * s3;
+      const double t2 = std::atan2(bb * kappa + aa * lambda, aa * kappa - bb * lambda);
+      // (A1·A2·A3)⁻¹·⁰T₆ = A4·A5·A6.
+      const Eigen::Isometry3d t03 = kinematics::dhTransform(t1, r[0].d, r[0].a, r[0].alpha) *
+                                    kinematics::dhTransform(t2, r[1].d, r[1].a, r[1].alpha) *
+                                    kinematics::dhTransform(t3, r[2].d, r[2].a, r[2].alpha);
+      const Eigen::Matrix3d r36 = t03.linear().transpose() * r06;
+      const double s5 = std::hypot(r36(0, 2), r36(1, 2));
+      const unsigned wrist_flag = s5 < tol.singular ? kWristSingular : 0u;
+      double t4, t5, t6;
+      if (s5 < 1e-12) {  // A4 + A6 only: θ5 = 0, A4A5A6 = Rz(θ4 + θ6)
+        t4 = seed4;
+        t5 = 0;
+        t6 = std::atan2(r36(1, 0), r36(0, 0)) - t4;
+      } else {
+        t4 = std::atan2(r36(1, 2), r36(0, 2));
+        t5 = std::atan2(s5, r36(2, 2));
+        t6 = std::atan2(r36(2, 1), -r36(2, 0));
+      }
+      const double q3 = joint(2, t3);
+      const int elbow = first_elbow < 0 ? (q3 >= arm.q3_stretched ? 1 : 0) : 1 - first_elbow;
+      if (first_elbow < 0) first_elbow = elbow;
+      for (int wr = 0; wr < 2; ++wr) {
+        OpwBranch& b = out[static_cast<std::size_t>(4 * sh + 2 * elbow + wr)];
+        const double th[6] = {t1, t2, t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};
+        for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = joint(i, th[i]);
+        b.valid = true;
+        b.overhead = c1 * pw.x() + s1 * pw.y() < 0;
+        b.singular = shoulder_flag | elbow_flag | wrist_flag;
+        ++count;
+      }
+    }
+  }
+  return count;
+}
+
+}  // namespace kuka_kdl::ik
