@@ -63,6 +63,22 @@ int ChainIkSolverPos_Analytic::checkInputs(const KDL::Frame& p_in, const double*
   return E_NOERROR;
 }
 
+namespace {
+// Rounding without libm calls (the baseline x86-64 target has no roundsd): exact for |x| < 2⁵¹.
+inline double roundNearest(double x) noexcept {
+  constexpr double kRound = 6755399441055744.0;  // 1.5·2⁵²
+  return (x + kRound) - kRound;
+}
+inline double floorFast(double x) noexcept {
+  const double r = roundNearest(x);
+  return r > x ? r - 1 : r;
+}
+inline double ceilFast(double x) noexcept {
+  const double r = roundNearest(x);
+  return r < x ? r + 1 : r;
+}
+}  // namespace
+
 bool ChainIkSolverPos_Analytic::nearestVariant(int j, double value, double seed, double* out) const noexcept {
   // value + 2πk inside [q_min, q_max], with k nearest to the seed: |value + 2πk − seed| is convex in k.
   const double lo = q_min_[j], hi = q_max_[j];
@@ -70,9 +86,9 @@ bool ChainIkSolverPos_Analytic::nearestVariant(int j, double value, double seed,
     *out = value;
     return true;
   }
-  double k = std::round((seed - value) / kTwoPi);
-  if (std::isfinite(lo)) k = std::max(k, std::ceil((lo - value) / kTwoPi - 1e-12));
-  if (std::isfinite(hi)) k = std::min(k, std::floor((hi - value) / kTwoPi + 1e-12));
+  double k = roundNearest((seed - value) / kTwoPi);
+  if (std::isfinite(lo)) k = std::max(k, ceilFast((lo - value) / kTwoPi - 1e-12));
+  if (std::isfinite(hi)) k = std::min(k, floorFast((hi - value) / kTwoPi + 1e-12));
   const double v = value + kTwoPi * k;
   if (v < lo - 1e-12 || v > hi + 1e-12) return false;
   *out = std::min(hi, std::max(lo, v));

@@ -12,14 +12,13 @@ using kinematics::fastAtan2;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
 
-// (−π, π] for |a| < 5π, which covers every value formed below: ±(θ − offset) with θ an atan2 value
-// plus at most 2π and the offset in (−π, π].
+// (−π, π], without data-dependent branches: a − 2π·round(a/2π), rounding by the 1.5·2⁵² trick (exact for
+// |a/2π| < 2⁵¹ in the default rounding mode), then the rare −π moved to π.
 inline double wrap(double a) noexcept {
-  if (a > kPi) a -= kTwoPi;
-  if (a > kPi) a -= kTwoPi;
-  if (a <= -kPi) a += kTwoPi;
-  if (a <= -kPi) a += kTwoPi;
-  return a;
+  constexpr double kRound = 6755399441055744.0;  // 1.5·2⁵²
+  const double k = (a * (1.0 / kTwoPi) + kRound) - kRound;
+  const double r = a - kTwoPi * k;
+  return r <= -kPi ? r + kTwoPi : r;
 }
 
 inline double clampUnit(double x) noexcept { return std::min(1.0, std::max(-1.0, x)); }

@@ -38,7 +38,8 @@ run_step("configure consumer" ${CMAKE_COMMAND} -S "${CONSUMER_DIR}" -B "${WORK_D
 run_step("build consumer" ${CMAKE_COMMAND} --build "${WORK_DIR}/consumer")
 set(ENV{LD_LIBRARY_PATH} "${prefix}/lib:$ENV{LD_LIBRARY_PATH}")
 run_step("run consumer" "${WORK_DIR}/consumer/consumer")
-if(NOT step_output MATCHES "kr16ks flange at HOME: 1.088 0.000 1.320")
+if(NOT step_output MATCHES "kr16ks flange: 1.069 0.000 1.244" OR
+   NOT step_output MATCHES "ik: No error, A2 -1.570796 A3 1.570796 A5 0.500000")
   message(FATAL_ERROR "unexpected consumer output:\n${step_output}")
 endif()
 message(STATUS "consumer: ${step_output}")

@@ -82,7 +82,7 @@ int runIk(const IkArgs& a) {
   IkSolverHandle handle = makeIkSolver(a.solver, kc, options);
   if (!handle) throw UsageError("--solver " + a.solver + ": " + handle.error);
   // Status and Turn need the closed form; for numeric solvers it classifies their result.
-  IkSolverHandle classifier = a.solver == "opw" ? IkSolverHandle{} : makeIkSolver("opw", kc);
+  IkSolverHandle classifier = handle.analytic() ? IkSolverHandle{} : makeIkSolver("opw", kc);
   ChainIkSolverPos_Analytic* opw = handle.analytic() ? handle.analytic() : classifier.analytic();
   if ((a.all || a.status >= 0 || a.turn >= 0) && !handle.analytic())
     throw UsageError("--all, --status and --turn need an analytic solver (opw, paul, quadratic)");
