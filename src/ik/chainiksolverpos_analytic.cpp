@@ -86,9 +86,10 @@ bool ChainIkSolverPos_Analytic::nearestVariant(int j, double value, double seed,
     *out = value;
     return true;
   }
-  double k = roundNearest((seed - value) / kTwoPi);
-  if (std::isfinite(lo)) k = std::max(k, ceilFast((lo - value) / kTwoPi - 1e-12));
-  if (std::isfinite(hi)) k = std::min(k, floorFast((hi - value) / kTwoPi + 1e-12));
+  constexpr double kInvTwoPi = 1.0 / kTwoPi;
+  double k = roundNearest((seed - value) * kInvTwoPi);
+  if (std::isfinite(lo)) k = std::max(k, ceilFast((lo - value) * kInvTwoPi - 1e-12));
+  if (std::isfinite(hi)) k = std::min(k, floorFast((hi - value) * kInvTwoPi + 1e-12));
   const double v = value + kTwoPi * k;
   if (v < lo - 1e-12 || v > hi + 1e-12) return false;
   *out = std::min(hi, std::max(lo, v));

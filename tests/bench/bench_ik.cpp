@@ -131,17 +131,24 @@ void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near)
   const Workload& w = workload();
   IkSolverHandle h = makeIkSolver(solver, w.kc);
   const auto& seeds = near ? w.seed_near : w.seed_random;
-  std::vector<KDL::JntArray> out(kTargets, KDL::JntArray(6));
+  // Seeds and results in flat arrays, one KDL::JntArray each for the call (as a controller holds its
+  // last solution): the harness should not measure 20,000 scattered heap blocks.
+  std::vector<double> seed_flat(6 * kTargets), out_flat(6 * kTargets);
+  for (int i = 0; i < kTargets; ++i)
+    for (unsigned j = 0; j < 6; ++j) seed_flat[static_cast<std::size_t>(6 * i + j)] = seeds[static_cast<std::size_t>(i)](j);
+  KDL::JntArray seed(6), result(6);
   std::vector<int> codes(kTargets);
   const auto call = [&](int i) {
     const auto k = static_cast<std::size_t>(i);
-    codes[k] = h.solver->CartToJnt(seeds[k], w.targets[k], out[k]);
+    for (unsigned j = 0; j < 6; ++j) seed(j) = seed_flat[6 * k + j];
+    codes[k] = h.solver->CartToJnt(seed, w.targets[k], result);
+    for (unsigned j = 0; j < 6; ++j) out_flat[6 * k + j] = result(j);
   };
   const auto t0 = Clock::now();
   std::int64_t batches = 0;
   for (auto _ : state) {
     for (int i = 0; i < kTargets; ++i) call(i);
-    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(out_flat.data());
     ++batches;
   }
   const double mean = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / (batches * kTargets);
@@ -149,9 +156,10 @@ void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near)
   std::vector<double> ns = latencies(call);
   int ok = 0;
   double max_err = 0;
+  KDL::JntArray q(6);
   for (int i = 0; i < kTargets; ++i) {
-    const bool good = codes[static_cast<std::size_t>(i)] >= 0 &&
-                      reaches(w.kc.chain, out[static_cast<std::size_t>(i)], w.targets[static_cast<std::size_t>(i)]);
+    for (unsigned j = 0; j < 6; ++j) q(j) = out_flat[static_cast<std::size_t>(6 * i + j)];
+    const bool good = codes[static_cast<std::size_t>(i)] >= 0 && reaches(w.kc.chain, q, w.targets[static_cast<std::size_t>(i)]);
     ok += good;
     if (good) max_err = std::max(max_err, g_last_error);
   }
