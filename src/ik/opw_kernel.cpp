@@ -12,14 +12,7 @@ using kinematics::fastAtan2;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
 
-// (−π, π], without data-dependent branches: a − 2π·round(a/2π), rounding by the 1.5·2⁵² trick (exact for
-// |a/2π| < 2⁵¹ in the default rounding mode), then the rare −π moved to π.
-inline double wrap(double a) noexcept {
-  constexpr double kRound = 6755399441055744.0;  // 1.5·2⁵²
-  const double k = (a * (1.0 / kTwoPi) + kRound) - kRound;
-  const double r = a - kTwoPi * k;
-  return r <= -kPi ? r + kTwoPi : r;
-}
+using kinematics::wrapAngle;
 
 inline double clampUnit(double x) noexcept { return std::min(1.0, std::max(-1.0, x)); }
 
@@ -42,6 +35,15 @@ struct Position {
 };
 
 }  // namespace
+
+bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, CanonicalTarget& out) noexcept {
+  out.seed1 = seed ? m.sign[0] * seed[0] + m.offset[0] : m.offset[0];
+  out.seed4 = seed ? m.sign[3] * seed[3] + m.offset[3] : m.offset[3];
+  const Eigen::Isometry3d f = m.base_is_identity ? tip * m.tool_inv : m.base_inv * tip * m.tool_inv;
+  out.r = f.linear();
+  out.w = f.translation() - m.g.c4 * out.r.col(0);
+  return out.w.allFinite() && out.r.allFinite();
+}
 
 unsigned opwWrist(const Eigen::Matrix3d& fr, double c1, double s1, double c23, double s23, double seed4,
                   double singular_tol, double* t4_out, double* t5_out, double* t6_out) noexcept {
@@ -76,14 +78,11 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
              const OpwTolerances& tol) noexcept {
   for (auto& b : out) b = OpwBranch{};
   const OpwGeometry& g = m.g;
-  const double seed1 = seed ? m.sign[0] * seed[0] + m.offset[0] : m.offset[0];
-  const double seed4 = seed ? m.sign[3] * seed[3] + m.offset[3] : m.offset[3];
-
-  // Canonical flange and wrist centre.
-  const Eigen::Isometry3d f = m.base_is_identity ? tip * m.tool_inv : m.base_inv * tip * m.tool_inv;
-  const Eigen::Matrix3d& fr = f.linear();
-  const Eigen::Vector3d w = f.translation() - g.c4 * fr.col(0);
-  if (!w.allFinite() || !fr.allFinite()) return 0;
+  CanonicalTarget ct;
+  if (!canonicalTarget(m, tip, seed, ct)) return 0;
+  const Eigen::Matrix3d& fr = ct.r;
+  const Eigen::Vector3d& w = ct.w;
+  const double seed1 = ct.seed1, seed4 = ct.seed4;
 
   const double scale = g.c2 + m.len3 + std::abs(g.a1) + std::abs(g.b);
   const double rho2 = w.x() * w.x() + w.y() * w.y();
@@ -155,7 +154,7 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
       // The other wrist: θ4 + π, −θ5, θ6 + π.
       const double th[6] = {p.t1, p.t2, p.t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};
       OpwBranch& b = out[static_cast<std::size_t>(2 * k + wr)];
-      for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrap(m.sign[i] * (th[i] - m.offset[i]));
+      for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(m.sign[i] * (th[i] - m.offset[i]));
       b.valid = true;
       b.overhead = p.overhead;
       b.singular = p.singular | wrist_flag;

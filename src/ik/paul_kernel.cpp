@@ -1,4 +1,5 @@
 #include <kuka_kdl/ik/chainiksolverpos_paul.hpp>
+#include <kuka_kdl/kinematics/fast_math.hpp>
 
 #include <cmath>
 #include <random>
@@ -9,11 +10,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// (−π, π]
-double wrap(double a) noexcept {
-  const double r = std::remainder(a, 2 * kPi);
-  return r <= -kPi ? r + 2 * kPi : r;
-}
+using kinematics::wrapAngle;
 
 // The tool rotation between D-H frame 6 (z along A6) and the canonical flange (x along A6).
 Eigen::Isometry3d frame6ToFlange() {
@@ -64,7 +61,7 @@ int paulSolve(const DhArm& arm, const Eigen::Isometry3d& tip, const double* seed
   const kinematics::DhRow* r = arm.rows;
   const double d1 = r[0].d, a1 = r[0].a, a2 = r[1].a, a3 = r[2].a, d4 = r[3].d, d6 = r[5].d;
   const auto theta = [&](int i, double q) { return r[i].sign * q + r[i].offset; };
-  const auto joint = [&](int i, double th) { return wrap(r[i].sign * (th - r[i].offset)); };
+  const auto joint = [&](int i, double th) { return wrapAngle(r[i].sign * (th - r[i].offset)); };
   const double seed1 = theta(0, seed ? seed[0] : 0.0), seed4 = theta(3, seed ? seed[3] : 0.0);
 
   const Eigen::Isometry3d t06 = arm.base.inverse() * tip * arm.tool.inverse();

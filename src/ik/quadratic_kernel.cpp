@@ -1,4 +1,5 @@
 #include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
+#include <kuka_kdl/kinematics/fast_math.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +10,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double wrap(double a) noexcept {
-  const double r = std::remainder(a, 2 * kPi);
-  return r <= -kPi ? r + 2 * kPi : r;
-}
+using kinematics::wrapAngle;
 
 // The angles θ with x·cos θ + z·sin θ = k from the chapter's quadratic in sin θ (Eq. 3, 5):
 // a·s² + b·s + c = 0. The cosine comes from the linear relation the quadratic was squared from, not
@@ -82,12 +80,11 @@ int quadraticSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double
                    const OpwTolerances& tol) noexcept {
   for (auto& b : out) b = OpwBranch{};
   const OpwGeometry& g = m.g;
-  const double seed1 = seed ? m.sign[0] * seed[0] + m.offset[0] : m.offset[0];
-  const double seed4 = seed ? m.sign[3] * seed[3] + m.offset[3] : m.offset[3];
-  const Eigen::Isometry3d f = m.base_inv * tip * m.tool_inv;
-  const Eigen::Matrix3d& fr = f.linear();
-  const Eigen::Vector3d w = f.translation() - g.c4 * fr.col(0);
-  if (!w.allFinite() || !fr.allFinite()) return 0;
+  CanonicalTarget ct;
+  if (!canonicalTarget(m, tip, seed, ct)) return 0;
+  const Eigen::Matrix3d& fr = ct.r;
+  const Eigen::Vector3d& w = ct.w;
+  const double seed1 = ct.seed1, seed4 = ct.seed4;
   const double scale = g.c2 + m.len3 + std::abs(g.a1);
   const double rho = std::hypot(w.x(), w.y());
   const unsigned shoulder_flag = rho < tol.singular * scale ? kShoulderSingular : 0u;
@@ -115,13 +112,13 @@ int quadraticSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double
       double t4, t5, t6;
       const unsigned wrist_flag =
           opwWrist(fr, std::cos(t1), std::sin(t1), std::cos(t23), std::sin(t23), seed4, tol.singular, &t4, &t5, &t6);
-      const double q3 = wrap(m.sign[2] * (t3 - m.offset[2]));
+      const double q3 = wrapAngle(m.sign[2] * (t3 - m.offset[2]));
       const int elbow = first_elbow < 0 ? (q3 >= m.q3_stretched ? 1 : 0) : 1 - first_elbow;
       if (first_elbow < 0) first_elbow = elbow;
       for (int wr = 0; wr < 2; ++wr) {
         OpwBranch& b = out[static_cast<std::size_t>(4 * sh + 2 * elbow + wr)];
         const double th[6] = {t1, t2, t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};
-        for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrap(m.sign[i] * (th[i] - m.offset[i]));
+        for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(m.sign[i] * (th[i] - m.offset[i]));
         b.valid = true;
         b.overhead = r < 0;
         b.singular = shoulder_flag | elbow_flag | wrist_flag;

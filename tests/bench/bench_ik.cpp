@@ -99,6 +99,19 @@ std::vector<double> latencies(F&& call) {
   return ns;
 }
 
+// Google Benchmark's loop over batches of all targets; returns the mean ns per call.
+template <class F>
+double batchMean(benchmark::State& state, F&& call) {
+  const auto t0 = Clock::now();
+  std::int64_t batches = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < kTargets; ++i) call(i);
+    ++batches;
+  }
+  state.SetItemsProcessed(batches * kTargets);
+  return std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / static_cast<double>(batches * kTargets);
+}
+
 void record(benchmark::State& state, const std::string& key, std::vector<double>& ns, int ok, double mean_ns) {
   const double o = clockOverheadNs();
   for (double& v : ns) v = std::max(0.0, v - o);
@@ -143,16 +156,9 @@ void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near)
     for (unsigned j = 0; j < 6; ++j) seed(j) = seed_flat[6 * k + j];
     codes[k] = h.solver->CartToJnt(seed, w.targets[k], result);
     for (unsigned j = 0; j < 6; ++j) out_flat[6 * k + j] = result(j);
-  };
-  const auto t0 = Clock::now();
-  std::int64_t batches = 0;
-  for (auto _ : state) {
-    for (int i = 0; i < kTargets; ++i) call(i);
     benchmark::DoNotOptimize(out_flat.data());
-    ++batches;
-  }
-  const double mean = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / (batches * kTargets);
-  state.SetItemsProcessed(batches * kTargets);
+  };
+  const double mean = batchMean(state, call);
   std::vector<double> ns = latencies(call);
   int ok = 0;
   double max_err = 0;
@@ -180,14 +186,7 @@ void BM_OpwAllSolutions(benchmark::State& state) {
     benchmark::DoNotOptimize(set);
     ok += code >= 0 && set.valid_count > 0;
   };
-  const auto t0 = Clock::now();
-  std::int64_t batches = 0;
-  for (auto _ : state) {
-    for (int i = 0; i < kTargets; ++i) call(i);
-    ++batches;
-  }
-  const double mean = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / (batches * kTargets);
-  state.SetItemsProcessed(batches * kTargets);
+  const double mean = batchMean(state, call);
   ok = 0;
   std::vector<double> ns = latencies(call);
   record(state, "opw all solutions", ns, ok, mean);
@@ -210,14 +209,7 @@ void BM_Fk(benchmark::State& state, bool closed_form) {
       benchmark::DoNotOptimize(f);
     }
   };
-  const auto t0 = Clock::now();
-  std::int64_t batches = 0;
-  for (auto _ : state) {
-    for (int i = 0; i < kTargets; ++i) call(i);
-    ++batches;
-  }
-  const double mean = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / (batches * kTargets);
-  state.SetItemsProcessed(batches * kTargets);
+  const double mean = batchMean(state, call);
   std::vector<double> ns = latencies(call);
   record(state, closed_form ? "opw closed-form FK" : "KDL ChainFkSolverPos_recursive FK", ns, kTargets, mean);
 }

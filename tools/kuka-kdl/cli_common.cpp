@@ -37,6 +37,28 @@ std::string resolveModel(const std::string& arg) {
                    (bare_name ? " (nor a built-in model: kr16ks, kr6)" : std::string()));
 }
 
+LoadedChain loadChain(const std::string& model_arg, const std::string& base, const std::string& tip) {
+  LoadedChain l;
+  l.path = resolveModel(model_arg);
+  try {
+    l.model = std::make_unique<RobotModel>(l.path == "-" ? RobotModel::fromString(readInput("-"), "-")
+                                                         : RobotModel::fromFile(l.path));
+    l.chain = l.model->chain(base, tip);
+  } catch (const ModelError& e) {
+    throw UsageError(e.what());
+  }
+  return l;
+}
+
+nlohmann::ordered_json jsonHeader(const LoadedChain& loaded) {
+  nlohmann::ordered_json j;
+  j["model"] = loaded.path;
+  j["robot"] = loaded.model->name();
+  j["base"] = loaded.chain.base;
+  j["tip"] = loaded.chain.tip;
+  return j;
+}
+
 std::string readInput(const std::string& path) {
   if (path == "-") {
     std::ostringstream s;

@@ -1,9 +1,12 @@
 // Shared helpers of the kuka-kdl command-line tool. Only the tool prints; the library never does.
 #pragma once
 
+#include <kuka_kdl/model/robot_model.hpp>
+
 #include <kdl/frames.hpp>
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,6 +25,20 @@ class UsageError : public std::runtime_error {
 /// A MODEL argument: an existing file, "-" (stdin), or a built-in name ("kr16ks", "kr6") looked up
 /// in $KUKA_KDL_URDF_DIR, the installed share/kuka_kdl/urdf and the source tree's urdf/.
 std::string resolveModel(const std::string& arg);
+
+/// A model and one of its chains, loaded for a subcommand.
+struct LoadedChain {
+  std::string path;  ///< the resolved MODEL argument
+  std::unique_ptr<RobotModel> model;
+  KinematicChain chain;
+};
+
+/// Resolves \p model_arg (see resolveModel), loads it and takes the chain \p base -> \p tip.
+/// \throws UsageError with the loader's message (file and element) on any model error.
+LoadedChain loadChain(const std::string& model_arg, const std::string& base, const std::string& tip);
+
+/// The fields every chain subcommand's JSON starts with: model, robot, base, tip.
+nlohmann::ordered_json jsonHeader(const LoadedChain& loaded);
 
 /// Reads a whole file ("-" is stdin). \throws UsageError naming the file.
 std::string readInput(const std::string& path);

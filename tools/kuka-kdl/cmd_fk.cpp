@@ -26,16 +26,10 @@ struct FkArgs {
 };
 
 int runFk(const FkArgs& a) {
-  const std::string path = resolveModel(a.model);
-  std::unique_ptr<RobotModel> model;
-  KinematicChain kc;
-  try {
-    model = std::make_unique<RobotModel>(path == "-" ? RobotModel::fromString(readInput("-"), "-")
-                                                     : RobotModel::fromFile(path));
-    kc = model->chain(a.base, a.tip);
-  } catch (const ModelError& e) {
-    throw UsageError(e.what());
-  }
+  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
+  const std::string& path = loaded.path;
+  const RobotModel* model = loaded.model.get();
+  const KinematicChain& kc = loaded.chain;
   const std::vector<double> values = parseNumberList(a.joints, "--joints");
   if (values.size() != kc.dof())
     throw UsageError("--joints: " + std::to_string(values.size()) + " values given, the chain '" + a.base +
@@ -58,11 +52,7 @@ int runFk(const FkArgs& a) {
   const KukaXyzAbc k = toKukaXyzAbc(f);
 
   if (a.json) {
-    nlohmann::ordered_json j;
-    j["model"] = path;
-    j["robot"] = model->name();
-    j["base"] = a.base;
-    j["tip"] = a.tip;
+    nlohmann::ordered_json j = jsonHeader(loaded);
     j["joint_names"] = kc.jointNames();
     j["q"] = std::vector<double>(q.data.data(), q.data.data() + q.rows());
     j["in_limits"] = outside.empty();

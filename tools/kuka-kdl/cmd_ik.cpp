@@ -66,16 +66,10 @@ ik::DistanceMetric parseMetric(const std::string& m) {
 }
 
 int runIk(const IkArgs& a) {
-  const std::string path = resolveModel(a.model);
-  std::unique_ptr<RobotModel> model;
-  KinematicChain kc;
-  try {
-    model = std::make_unique<RobotModel>(path == "-" ? RobotModel::fromString(readInput("-"), "-")
-                                                     : RobotModel::fromFile(path));
-    kc = model->chain(a.base, a.tip);
-  } catch (const ModelError& e) {
-    throw UsageError(e.what());
-  }
+  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
+  const std::string& path = loaded.path;
+  const RobotModel* model = loaded.model.get();
+  const KinematicChain& kc = loaded.chain;
   const KDL::Frame target = parseTarget(a);
   ik::OpwSolverOptions options;
   options.metric = parseMetric(a.metric);
@@ -140,11 +134,7 @@ int runIk(const IkArgs& a) {
   const bool solved = code >= 0 && !solutions.empty();
   const std::string message = handle.solver->strError(code);
   if (a.json) {
-    nlohmann::ordered_json j;
-    j["model"] = path;
-    j["robot"] = model->name();
-    j["base"] = a.base;
-    j["tip"] = a.tip;
+    nlohmann::ordered_json j = jsonHeader(loaded);
     j["solver"] = a.solver;
     j["joint_names"] = kc.jointNames();
     j["target"] = frameToJson(target);

@@ -36,6 +36,16 @@ struct OpwTolerances {
   double reach = 1e-10;    ///< relative overshoot of the elbow cosine still clamped to ±1
 };
 
+/// \brief A target in the canonical frame of \p m: the flange rotation, the wrist centre, and the seed's
+///        canonical θ1 and θ4 (the free joints at the shoulder and wrist singularities).
+struct CanonicalTarget {
+  Eigen::Matrix3d r;
+  Eigen::Vector3d w;
+  double seed1 = 0, seed4 = 0;
+};
+/// \return false for non-finite input.
+bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, CanonicalTarget& out) noexcept;
+
 /// \brief The spherical wrist of the canonical model: given the canonical flange rotation \p fr and
 ///        (cos, sin) of θ1 and θ2+θ3, the wrist angles with θ5 >= 0 (the other wrist is θ4 + π, −θ5,
 ///        θ6 + π). \p seed4 (canonical θ4) is used when A4 and A6 are aligned.

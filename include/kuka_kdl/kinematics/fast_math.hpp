@@ -1,6 +1,7 @@
 /// \file
-/// \brief A table-reduced atan2 for the closed-form kernels: the same result as std::atan2 to within
-///        4e-16 rad for finite input, about three times faster (no libm call). No state, noexcept.
+/// \brief Small math kernels for the closed forms: a table-reduced atan2 (the same result as
+///        std::atan2 to within 4e-16 rad for finite input, about twice as fast: no libm call) and an
+///        angle wrap. No state, noexcept.
 #pragma once
 
 #include <cmath>
@@ -47,6 +48,16 @@ inline double fastAtan2(double y, double x) noexcept {
   a = ax < ay ? kHalfPi - a : a;
   a = std::signbit(x) ? kPi - a : a;
   return std::copysign(a, y);
+}
+
+/// \brief An angle in (−π, π] without data-dependent branches: a − 2π·round(a/2π), rounding by the
+///        1.5·2⁵² trick (exact for |a| < 2⁵³ rad in the default rounding mode), the rare −π moved to π.
+inline double wrapAngle(double a) noexcept {
+  constexpr double kTwoPi = 6.28318530717958647692, kPi = 3.14159265358979323846;
+  constexpr double kRound = 6755399441055744.0;  // 1.5·2⁵²
+  const double k = (a * (1.0 / kTwoPi) + kRound) - kRound;
+  const double r = a - kTwoPi * k;
+  return r <= -kPi ? r + kTwoPi : r;
 }
 
 }  // namespace kuka_kdl::kinematics
