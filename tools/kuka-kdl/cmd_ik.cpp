@@ -67,8 +67,6 @@ ik::DistanceMetric parseMetric(const std::string& m) {
 
 int runIk(const IkArgs& a) {
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
-  const std::string& path = loaded.path;
-  const RobotModel* model = loaded.model.get();
   const KinematicChain& kc = loaded.chain;
   const KDL::Frame target = parseTarget(a);
   ik::OpwSolverOptions options;
