@@ -37,6 +37,7 @@ add_library(kuka_kdl
   src/mass/solid_model.cpp
   src/mass/urdf_links.cpp
   src/kinematics/dh.cpp
+  src/dynamics/lagrange_euler.cpp
   src/conventions/kuka_pose.cpp
   src/conventions/status_turn.cpp
   src/ik/opw_model.cpp

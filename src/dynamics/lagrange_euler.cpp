@@ -1,0 +1,181 @@
+#include <kuka_kdl/dynamics/lagrange_euler.hpp>
+
+#include <algorithm>
+
+namespace kuka_kdl::dynamics {
+
+namespace {
+
+Eigen::Matrix4d toMatrix(const KDL::Frame& f) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    m(i, 3) = f.p(i);
+    for (int k = 0; k < 3; ++k) m(i, k) = f.M(i, k);
+  }
+  return m;
+}
+
+Eigen::Matrix3d hat(const Eigen::Vector3d& w) {
+  Eigen::Matrix3d m;
+  m << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+  return m;
+}
+
+// Tr(A·J·Bᵀ) = Σ (A·J) ∘ B.
+double traceAJBt(const Eigen::Matrix4d& a, const Eigen::Matrix4d& j, const Eigen::Matrix4d& b) {
+  return (a * j).cwiseProduct(b).sum();
+}
+
+}  // namespace
+
+Eigen::Matrix4d pseudoInertia(const KDL::RigidBodyInertia& body) {
+  const KDL::RotationalInertia ri = body.getRotationalInertia();  // about the frame origin
+  Eigen::Matrix3d io;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) io(i, k) = ri.data[3 * i + k];
+  const double m = body.getMass();
+  const Eigen::Vector3d c(body.getCOG().x(), body.getCOG().y(), body.getCOG().z());
+  Eigen::Matrix4d j = Eigen::Matrix4d::Zero();
+  j.topLeftCorner<3, 3>() = 0.5 * io.trace() * Eigen::Matrix3d::Identity() - io;
+  j.topRightCorner<3, 1>() = m * c;
+  j.bottomLeftCorner<1, 3>() = m * c.transpose();
+  j(3, 3) = m;
+  return j;
+}
+
+LagrangeEuler::LagrangeEuler(const KDL::Chain& chain, const KDL::Vector& gravity) : chain_(chain) {
+  g_ << gravity.x(), gravity.y(), gravity.z(), 0;
+  n_ = chain_.getNrOfJoints();
+  for (unsigned s = 0; s < chain_.getNrOfSegments(); ++s) {
+    if (chain_.getSegment(s).getJoint().getType() != KDL::Joint::None) links_.emplace_back();
+    if (!links_.empty()) links_.back().segments.push_back(s);
+  }
+  rebuildPseudoInertias();
+}
+
+void LagrangeEuler::setPayload(const KDL::RigidBodyInertia& in_tip_frame) {
+  payload_ = in_tip_frame;
+  rebuildPseudoInertias();
+}
+
+void LagrangeEuler::rebuildPseudoInertias() {
+  // A pseudo-inertia moves between frames as J' = T·J·Tᵀ (it is ∫ r̄ r̄ᵀ dm).
+  for (Link& l : links_) {
+    l.pseudo.setZero();
+    Eigen::Matrix4d t = Eigen::Matrix4d::Identity();  // link frame -> current segment's frame
+    for (std::size_t k = 0; k < l.segments.size(); ++k) {
+      const KDL::Segment& seg = chain_.getSegment(l.segments[k]);
+      if (k > 0) t = t * toMatrix(seg.pose(0.0));  // fixed segment: its pose does not depend on q
+      l.pseudo += t * dynamics::pseudoInertia(seg.getInertia()) * t.transpose();
+    }
+    if (&l == &links_.back() && payload_.getMass() != 0) l.pseudo += t * dynamics::pseudoInertia(payload_) * t.transpose();
+  }
+}
+
+void LagrangeEuler::kinematics(const KDL::JntArray& q, State& st) const {
+  st.a.assign(n_, Eigen::Matrix4d::Identity());
+  st.s.assign(n_, Eigen::Matrix4d::Zero());
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  unsigned j = 0;
+  for (unsigned s = 0; s < chain_.getNrOfSegments(); ++s) {
+    const KDL::Segment& seg = chain_.getSegment(s);
+    const KDL::Joint& joint = seg.getJoint();
+    if (joint.getType() != KDL::Joint::None) {
+      // The joint's axis and origin in base coordinates, from the frame before the segment.
+      const Eigen::Matrix3d r = t.topLeftCorner<3, 3>();
+      const Eigen::Vector3d p = t.topRightCorner<3, 1>();
+      const KDL::Vector ax = joint.JointAxis(), org = joint.JointOrigin();
+      const Eigen::Vector3d axis = r * Eigen::Vector3d(ax.x(), ax.y(), ax.z());
+      const Eigen::Vector3d origin = p + r * Eigen::Vector3d(org.x(), org.y(), org.z());
+      Eigen::Matrix4d& sk = st.s[j];
+      const bool rotational = joint.getType() == KDL::Joint::RotAxis || joint.getType() == KDL::Joint::RotX ||
+                              joint.getType() == KDL::Joint::RotY || joint.getType() == KDL::Joint::RotZ;
+      if (rotational) {  // S = [[ω̂, −ω̂·p], [0, 0]]
+        sk.topLeftCorner<3, 3>() = hat(axis);
+        sk.topRightCorner<3, 1>() = -hat(axis) * origin;
+      } else {  // S = [[0, v], [0, 0]]
+        sk.topRightCorner<3, 1>() = axis;
+      }
+      t = t * toMatrix(seg.pose(q(j)));
+      st.a[j] = t;
+      ++j;
+    } else {
+      t = t * toMatrix(seg.pose(0.0));
+    }
+  }
+}
+
+int LagrangeEuler::massMatrix(const KDL::JntArray& q, Eigen::MatrixXd& d) const {
+  if (q.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  d.setZero(n_, n_);
+  for (unsigned j = 0; j < n_; ++j) {
+    for (unsigned i = 0; i <= j; ++i) {
+      const Eigen::Matrix4d uji = st.s[i] * st.a[j];
+      for (unsigned k = 0; k <= j; ++k) d(i, k) += traceAJBt(st.s[k] * st.a[j], links_[j].pseudo, uji);
+    }
+  }
+  return 0;
+}
+
+int LagrangeEuler::coriolisTensor(const KDL::JntArray& q, std::vector<Eigen::MatrixXd>& h) const {
+  if (q.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  h.assign(n_, Eigen::MatrixXd::Zero(n_, n_));
+  for (unsigned j = 0; j < n_; ++j)
+    for (unsigned i = 0; i <= j; ++i) {
+      const Eigen::Matrix4d uji = st.s[i] * st.a[j];
+      for (unsigned k = 0; k <= j; ++k)
+        for (unsigned m = 0; m <= j; ++m) {
+          const Eigen::Matrix4d ujkm = st.s[std::min(k, m)] * st.s[std::max(k, m)] * st.a[j];
+          h[i](k, m) += traceAJBt(ujkm, links_[j].pseudo, uji);
+        }
+    }
+  return 0;
+}
+
+int LagrangeEuler::coriolisCentrifugal(const KDL::JntArray& q, const KDL::JntArray& qd, Eigen::VectorXd& h) const {
+  if (qd.rows() != n_) return -1;
+  std::vector<Eigen::MatrixXd> tensor;
+  if (coriolisTensor(q, tensor) < 0) return -1;
+  h.resize(n_);
+  for (unsigned i = 0; i < n_; ++i) h(i) = qd.data.dot(tensor[i] * qd.data);
+  return 0;
+}
+
+int LagrangeEuler::gravity(const KDL::JntArray& q, Eigen::VectorXd& c) const {
+  if (q.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  c.setZero(n_);
+  for (unsigned j = 0; j < n_; ++j) {
+    // m_j·r̄_j = J_j·e4
+    const Eigen::Vector4d mr = links_[j].pseudo.col(3);
+    for (unsigned i = 0; i <= j; ++i) c(i) -= g_.dot(st.s[i] * st.a[j] * mr);
+  }
+  return 0;
+}
+
+int LagrangeEuler::inverseDynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd,
+                                   Eigen::VectorXd& tau) const {
+  if (q.rows() != n_ || qd.rows() != n_ || qdd.rows() != n_) return -1;
+  Eigen::MatrixXd d;
+  Eigen::VectorXd h, c;
+  massMatrix(q, d);
+  coriolisCentrifugal(q, qd, h);
+  gravity(q, c);
+  tau = d * qdd.data + h + c;
+  return 0;
+}
+
+double LagrangeEuler::potentialEnergy(const KDL::JntArray& q) const {
+  State st;
+  kinematics(q, st);
+  double p = 0;
+  for (unsigned j = 0; j < n_; ++j) p -= g_.dot(st.a[j] * links_[j].pseudo.col(3));
+  return p;
+}
+
+}  // namespace kuka_kdl::dynamics
