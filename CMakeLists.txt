@@ -69,6 +69,7 @@ add_executable(kuka-kdl
   tools/kuka-kdl/cli_common.cpp
   tools/kuka-kdl/cmd_fk.cpp
   tools/kuka-kdl/cmd_ik.cpp
+  tools/kuka-kdl/cmd_dynamics.cpp
   tools/kuka-kdl/cmd_validate.cpp
   tools/kuka-kdl/cmd_inertia.cpp
 )

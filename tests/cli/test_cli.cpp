@@ -184,6 +184,25 @@ TEST_F(Cli, IkNumericSolversAndFailures) {
   EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --seed 1,2").code, 2);
 }
 
+TEST_F(Cli, DynamicsJsonAgreesBetweenRneAndLagrangeEuler) {
+  const RunResult r = run("dynamics kr6 --q 0.1,-1.2,1.4,0.3,0.6,-0.2 --qd 0.5,-0.4,0.3,1,1,1 --qdd 1,2,3,4,5,6 --payload 6 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["tau_rne"].size(), 6u);
+  ASSERT_EQ(j["tau_lagrange"].size(), 6u);
+  EXPECT_LT(j["max_rel_diff"].get<double>(), 1e-10);
+  EXPECT_EQ(j["mass_matrix"].size(), 6u);
+  EXPECT_EQ(j["mass_matrix"][0].size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(j["gravity"][i].get<double>(), j["kdl"]["gravity"][i].get<double>(), 1e-9);
+    EXPECT_NEAR(j["coriolis"][i].get<double>(), j["kdl"]["coriolis"][i].get<double>(), 1e-9);
+  }
+  EXPECT_EQ(run("dynamics kr6").code, 2);
+  EXPECT_EQ(run("dynamics kr6 --q 1,2,3").code, 2);
+  EXPECT_EQ(run("dynamics kr6 --q 0,0,0,0,0,0 --payload -3").code, 2);
+  EXPECT_EQ(run("dynamics kr6 --q 0,0,0,0,0,0 --payload-cog 1,2").code, 2);
+}
+
 TEST_F(Cli, InertiaCheckAndWrite) {
   EXPECT_EQ(run("inertia kr16ks --check").code, 0);
   // A copy whose solid model changed: --check finds it, --write mends it, --check is then clean.

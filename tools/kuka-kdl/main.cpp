@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   };
   add(addFkCommand);
   add(addIkCommand);
+  add(addDynamicsCommand);
   add(addValidateCommand);
   add(addInertiaCommand);
   try {
