@@ -43,6 +43,17 @@ Eigen::Matrix4d pseudoInertia(const KDL::RigidBodyInertia& body) {
   return j;
 }
 
+KDL::RigidBodyInertia fromPseudoInertia(const Eigen::Matrix4d& j) {
+  const double m = j(3, 3);
+  const Eigen::Matrix3d sigma = j.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d io = sigma.trace() * Eigen::Matrix3d::Identity() - sigma;  // about the origin
+  const Eigen::Vector3d c = j.topRightCorner<3, 1>() / m;
+  // KDL's constructor takes the rotational inertia about the centre of mass.
+  const Eigen::Matrix3d ic = io - m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  return KDL::RigidBodyInertia(m, KDL::Vector(c.x(), c.y(), c.z()),
+                               KDL::RotationalInertia(ic(0, 0), ic(1, 1), ic(2, 2), ic(0, 1), ic(0, 2), ic(1, 2)));
+}
+
 LagrangeEuler::LagrangeEuler(const KDL::Chain& chain, const KDL::Vector& gravity) : chain_(chain) {
   g_ << gravity.x(), gravity.y(), gravity.z(), 0;
   n_ = chain_.getNrOfJoints();

@@ -72,4 +72,9 @@ class LagrangeEuler {
 ///        Σ = ½·tr(I_o)·1 − I_o with I_o the rotational inertia about the frame origin.
 Eigen::Matrix4d pseudoInertia(const KDL::RigidBodyInertia& body);
 
+/// \brief The rigid-body parameters (m, c, I about the origin) of a 4×4 pseudo-inertia: m = J₄₄,
+///        c = J₁:₃,₄/m, I_o = tr(Σ)·1 − Σ. Defined for any symmetric J with J₄₄ ≠ 0, physical or not
+///        (so that a printed, impossible J can still be put into a chain and its dynamics evaluated).
+KDL::RigidBodyInertia fromPseudoInertia(const Eigen::Matrix4d& j);
+
 }  // namespace kuka_kdl::dynamics
