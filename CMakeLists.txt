@@ -38,6 +38,7 @@ add_library(kuka_kdl
   src/mass/urdf_links.cpp
   src/kinematics/dh.cpp
   src/dynamics/lagrange_euler.cpp
+  src/dynamics/trajectory_study.cpp
   src/conventions/kuka_pose.cpp
   src/conventions/status_turn.cpp
   src/ik/opw_model.cpp
@@ -70,6 +71,7 @@ add_executable(kuka-kdl
   tools/kuka-kdl/cmd_fk.cpp
   tools/kuka-kdl/cmd_ik.cpp
   tools/kuka-kdl/cmd_dynamics.cpp
+  tools/kuka-kdl/cmd_trajectory.cpp
   tools/kuka-kdl/cmd_validate.cpp
   tools/kuka-kdl/cmd_inertia.cpp
 )
@@ -78,7 +80,9 @@ target_compile_options(kuka-kdl PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(kuka-kdl PRIVATE
   KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}"
   KUKA_KDL_SOURCE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf"
-  KUKA_KDL_INSTALL_URDF_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kuka_kdl/urdf")
+  KUKA_KDL_INSTALL_URDF_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kuka_kdl/urdf"
+  KUKA_KDL_SOURCE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools/scripts"
+  KUKA_KDL_INSTALL_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kuka_kdl/scripts")
 
 # ---------------------------------------------------------------- install and export
 include(CMakePackageConfigHelpers)
@@ -101,6 +105,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfig.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl)
 install(DIRECTORY urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
+install(PROGRAMS tools/scripts/plot_trajectory.py DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/scripts)
 
 # ---------------------------------------------------------------- tests
 if(KUKA_KDL_BUILD_TESTS)

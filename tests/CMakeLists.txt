@@ -30,7 +30,8 @@ kuka_kdl_test(test_ik ik/test_opw.cpp ik/test_factory.cpp ik/test_paper_methods.
 find_package(Threads REQUIRED)
 target_link_libraries(test_ik PRIVATE Threads::Threads)
 kuka_kdl_test(test_validation validation/test_validate.cpp)
-kuka_kdl_test(test_dynamics dynamics/test_lagrange_euler.cpp dynamics/test_kr6_chapter_model.cpp)
+kuka_kdl_test(test_dynamics dynamics/test_lagrange_euler.cpp dynamics/test_kr6_chapter_model.cpp
+  dynamics/test_trajectory_study.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli kuka-kdl)
 

@@ -14,6 +14,7 @@ PACKAGES=(
   liborocos-kdl-dev liburdfdom-dev liburdfdom-tools libeigen3-dev libtinyxml2-dev
   nlohmann-json3-dev libcli11-dev
   googletest libgtest-dev libbenchmark-dev
+  python3 python3-matplotlib
 )
 JOBS=2  # the reference machine has 2 cores
 

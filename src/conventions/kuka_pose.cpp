@@ -8,7 +8,9 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 // Maps atan2's [−180, 180] onto (−180, 180].
-double halfOpen(double deg) { return deg <= -180.0 ? deg + 360.0 : deg; }
+double halfOpen(double deg) {
+  return deg <= -180.0 ? deg + 360.0 : deg;
+}
 }  // namespace
 
 KukaXyzAbc toKukaXyzAbc(const KDL::Frame& f) noexcept {

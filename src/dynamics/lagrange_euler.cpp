@@ -79,7 +79,8 @@ void LagrangeEuler::rebuildPseudoInertias() {
       if (k > 0) t = t * toMatrix(seg.pose(0.0));  // fixed segment: its pose does not depend on q
       l.pseudo += t * dynamics::pseudoInertia(seg.getInertia()) * t.transpose();
     }
-    if (&l == &links_.back() && payload_.getMass() != 0) l.pseudo += t * dynamics::pseudoInertia(payload_) * t.transpose();
+    if (&l == &links_.back() && payload_.getMass() != 0)
+      l.pseudo += t * dynamics::pseudoInertia(payload_) * t.transpose();
   }
 }
 

@@ -47,7 +47,8 @@ void ChainIkSolverPos_Analytic::updateInternalDataStructures() {
 const char* ChainIkSolverPos_Analytic::strError(const int code) const {
   for (const CodeInfo& c : kCodes)
     if (c.code == code) return c.text;
-  if (code > W_SINGULAR && code < W_SINGULAR + 8) return "Solved at a combination of singularities (see the bits of code - 100)";
+  if (code > W_SINGULAR && code < W_SINGULAR + 8)
+    return "Solved at a combination of singularities (see the bits of code - 100)";
   return KDL::ChainIkSolverPos::strError(code);
 }
 
@@ -142,7 +143,7 @@ int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, ik::IkSoluti
 }
 
 int ChainIkSolverPos_Analytic::CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8_t status, std::uint8_t turn,
-                                              KDL::JntArray& q_out) {
+                                                   KDL::JntArray& q_out) {
   if (q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
   ik::IkSolutionSet all;
   const int code = CartToJntAll(p_in, all);
@@ -176,8 +177,7 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
   if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
   const double* seed = q_init.data.data();
   if (const int e = checkInputs(p_in, seed)) return (error = e);
-  if (solveBranches(toEigen(p_in), seed, branches_) == 0)
-    return (error = E_OUT_OF_REACH);
+  if (solveBranches(toEigen(p_in), seed, branches_) == 0) return (error = E_OUT_OF_REACH);
 
   double best_cost = kInf;
   int best = -1;
@@ -192,9 +192,15 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
       ok = nearestVariant(i, br.q[static_cast<std::size_t>(i)], seed[i], &q[i]);
       const double d = std::abs(q[i] - seed[i]);
       switch (options_.metric) {
-        case ik::DistanceMetric::l2: cost += d * d; break;
-        case ik::DistanceMetric::max_abs: cost = std::max(cost, d); break;
-        case ik::DistanceMetric::time: cost = std::max(cost, d / v_max_[i]); break;
+        case ik::DistanceMetric::l2:
+          cost += d * d;
+          break;
+        case ik::DistanceMetric::max_abs:
+          cost = std::max(cost, d);
+          break;
+        case ik::DistanceMetric::time:
+          cost = std::max(cost, d / v_max_[i]);
+          break;
       }
     }
     if (ok && cost < best_cost) {

@@ -32,7 +32,8 @@ template <class Solver>
 class OwningAnalytic : private ChainHolder, public Solver {
  public:
   OwningAnalytic(const KDL::Chain& c, const IkLimits& l, const ik::OpwSolverOptions& o)
-      : ChainHolder(c), Solver(chain, filled(l.lower, 6, -kInf), filled(l.upper, 6, kInf), filled(l.velocity, 6, 1.0), o) {}
+      : ChainHolder(c),
+        Solver(chain, filled(l.lower, 6, -kInf), filled(l.upper, 6, kInf), filled(l.velocity, 6, 1.0), o) {}
 };
 
 template <class Solver>

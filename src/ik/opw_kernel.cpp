@@ -14,7 +14,9 @@ constexpr double kTwoPi = 2 * kPi;
 
 using kinematics::wrapAngle;
 
-inline double clampUnit(double x) noexcept { return std::min(1.0, std::max(-1.0, x)); }
+inline double clampUnit(double x) noexcept {
+  return std::min(1.0, std::max(-1.0, x));
+}
 
 // A unit complex number e^{iθ} as (cos θ, sin θ); products add angles without trigonometry.
 struct Unit {
@@ -36,7 +38,8 @@ struct Position {
 
 }  // namespace
 
-bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, CanonicalTarget& out) noexcept {
+bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed,
+                     CanonicalTarget& out) noexcept {
   out.seed1 = seed ? m.sign[0] * seed[0] + m.offset[0] : m.offset[0];
   out.seed4 = seed ? m.sign[3] * seed[3] + m.offset[3] : m.offset[3];
   const Eigen::Isometry3d f = m.base_is_identity ? tip * m.tool_inv : m.base_inv * tip * m.tool_inv;
@@ -47,31 +50,31 @@ bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const doub
 
 unsigned opwWrist(const Eigen::Matrix3d& fr, double c1, double s1, double c23, double s23, double seed4,
                   double singular_tol, double* t4_out, double* t5_out, double* t6_out) noexcept {
-    // R03 = Rz(θ1)·Ry(θ23); M = R03ᵀ·R = Rx(θ4)·Ry(θ5)·Rx(θ6). Row i of R03ᵀ is column i of R03.
-    const Eigen::Vector3d col0(c1 * c23, s1 * c23, -s23), col1(-s1, c1, 0), col2(c1 * s23, s1 * s23, c23);
-    const double m00 = col0.dot(fr.col(0));
-    const double m10 = col1.dot(fr.col(0)), m11 = col1.dot(fr.col(1)), m12 = col1.dot(fr.col(2));
-    const double m20 = col2.dot(fr.col(0)), m21 = col2.dot(fr.col(1)), m22 = col2.dot(fr.col(2));
-    const double sb = std::sqrt(m10 * m10 + m20 * m20);  // |sin θ5|
-    const unsigned wrist_flag = sb < singular_tol ? kWristSingular : 0u;
-    double t4, c4, s4;
-    if (sb < 1e-12) {  // A4 and A6 aligned: A4 is free, keep the seed's
-      t4 = seed4;
-      c4 = std::cos(t4);
-      s4 = std::sin(t4);
-    } else {
-      t4 = fastAtan2(m10, -m20);
-      c4 = -m20 / sb;
-      s4 = m10 / sb;
-    }
-    // R' = Rx(−θ4)·M = Ry(θ5)·Rx(θ6): θ5 from column 0, θ6 from row 1 (robust at any θ5).
-    const double r20 = -s4 * m10 + c4 * m20;
-    const double r11 = c4 * m11 + s4 * m21;
-    const double r12 = c4 * m12 + s4 * m22;
-    *t4_out = t4;
-    *t5_out = fastAtan2(-r20, m00);
-    *t6_out = fastAtan2(-r12, r11);
-    return wrist_flag;
+  // R03 = Rz(θ1)·Ry(θ23); M = R03ᵀ·R = Rx(θ4)·Ry(θ5)·Rx(θ6). Row i of R03ᵀ is column i of R03.
+  const Eigen::Vector3d col0(c1 * c23, s1 * c23, -s23), col1(-s1, c1, 0), col2(c1 * s23, s1 * s23, c23);
+  const double m00 = col0.dot(fr.col(0));
+  const double m10 = col1.dot(fr.col(0)), m11 = col1.dot(fr.col(1)), m12 = col1.dot(fr.col(2));
+  const double m20 = col2.dot(fr.col(0)), m21 = col2.dot(fr.col(1)), m22 = col2.dot(fr.col(2));
+  const double sb = std::sqrt(m10 * m10 + m20 * m20);  // |sin θ5|
+  const unsigned wrist_flag = sb < singular_tol ? kWristSingular : 0u;
+  double t4, c4, s4;
+  if (sb < 1e-12) {  // A4 and A6 aligned: A4 is free, keep the seed's
+    t4 = seed4;
+    c4 = std::cos(t4);
+    s4 = std::sin(t4);
+  } else {
+    t4 = fastAtan2(m10, -m20);
+    c4 = -m20 / sb;
+    s4 = m10 / sb;
+  }
+  // R' = Rx(−θ4)·M = Ry(θ5)·Rx(θ6): θ5 from column 0, θ6 from row 1 (robust at any θ5).
+  const double r20 = -s4 * m10 + c4 * m20;
+  const double r11 = c4 * m11 + s4 * m21;
+  const double r12 = c4 * m12 + s4 * m22;
+  *t4_out = t4;
+  *t5_out = fastAtan2(-r20, m00);
+  *t6_out = fastAtan2(-r12, r11);
+  return wrist_flag;
 }
 
 int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,

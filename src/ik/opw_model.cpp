@@ -11,7 +11,9 @@ namespace kuka_kdl::ik {
 
 namespace {
 
-Eigen::Vector3d toEigen(const KDL::Vector& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+Eigen::Vector3d toEigen(const KDL::Vector& v) {
+  return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
 
 Eigen::Isometry3d toEigen(const KDL::Frame& f) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -22,9 +24,15 @@ Eigen::Isometry3d toEigen(const KDL::Frame& f) {
   return t;
 }
 
-Eigen::Matrix3d rotX(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-Eigen::Matrix3d rotY(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-Eigen::Matrix3d rotZ(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+Eigen::Matrix3d rotX(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+Eigen::Matrix3d rotY(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+Eigen::Matrix3d rotZ(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
 bool rotational(KDL::Joint::JointType t) {
   return t == KDL::Joint::RotAxis || t == KDL::Joint::RotX || t == KDL::Joint::RotY || t == KDL::Joint::RotZ;
@@ -76,8 +84,8 @@ Eigen::Isometry3d opwForward(const OpwModel& m, const double* q) noexcept {
   const double rx = g.a1 + g.c2 * c[1] + m.len3 * c23p;
   const double rz = g.c1 - g.c2 * s[1] - m.len3 * s23p;
   // R = Rz(θ1)·Ry(θ23)·Rx(θ4)·Ry(θ5)·Rx(θ6), written out.
-  Eigen::Matrix3d wrist;  // Rx(θ4)·Ry(θ5)·Rx(θ6)
-  wrist << c[4], s[4] * s[5], s[4] * c[5],                                          //
+  Eigen::Matrix3d wrist;                                                                 // Rx(θ4)·Ry(θ5)·Rx(θ6)
+  wrist << c[4], s[4] * s[5], s[4] * c[5],                                               //
       s[3] * s[4], c[3] * c[5] - s[3] * c[4] * s[5], -c[3] * s[5] - s[3] * c[4] * c[5],  //
       -c[3] * s[4], s[3] * c[5] + c[3] * c[4] * s[5], -s[3] * s[5] + c[3] * c[4] * c[5];
   Eigen::Matrix3d r03;
@@ -103,16 +111,14 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
     const KDL::Segment& seg = chain.getSegment(s);
     const KDL::Joint& j = seg.getJoint();
     if (j.getType() != KDL::Joint::None) {
-      if (!rotational(j.getType()))
-        return fail("six_revolute_joints", "joint '" + j.getName() + "' is not revolute");
+      if (!rotational(j.getType())) return fail("six_revolute_joints", "joint '" + j.getName() + "' is not revolute");
       d.push_back(toEigen(t.M * j.JointAxis()).normalized());
       p.push_back(toEigen(t * j.JointOrigin()));
       joint_segment.push_back(s);
     }
     t = t * seg.pose(0.0);
   }
-  if (d.size() != 6)
-    return fail("six_revolute_joints", "the chain has " + std::to_string(d.size()) + " joints, not 6");
+  if (d.size() != 6) return fail("six_revolute_joints", "the chain has " + std::to_string(d.size()) + " joints, not 6");
   const Eigen::Isometry3d tip0 = toEigen(t);
 
   const auto perpendicular = [&](int i, int k) { return std::abs(d[i].dot(d[k])) <= tol; };
@@ -227,8 +233,8 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
     KDL::Frame kf;
     fk.JntToCart(q, kf);
     const Eigen::Isometry3d a = toEigen(kf), b = opwForward(m, qv);
-    residual = std::max({residual, (a.translation() - b.translation()).norm(),
-                         (a.linear() - b.linear()).cwiseAbs().maxCoeff()});
+    residual = std::max(
+        {residual, (a.translation() - b.translation()).norm(), (a.linear() - b.linear()).cwiseAbs().maxCoeff()});
   }
   OpwExtraction e;
   e.fk_residual = residual;

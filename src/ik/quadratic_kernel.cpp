@@ -22,7 +22,8 @@ int anglesFromQuadratic(double x, double z, double k, double len, double reach_t
   const double u = by_sine ? z : x, v = by_sine ? x : z;  // solve for the component along u
   // With D' = −2·len·k (so that k = −D'/(2·len) as in Eq. 3–6):
   const double dd = -2 * len * k;
-  const double a = 4 * x * x * len * len + 4 * z * z * len * len, b = 4 * u * len * dd, c = dd * dd - 4 * v * v * len * len;
+  const double a = 4 * x * x * len * len + 4 * z * z * len * len, b = 4 * u * len * dd,
+               c = dd * dd - 4 * v * v * len * len;
   double disc = b * b - 4 * a * c;
   if (disc < -reach_tol * std::max(b * b, std::abs(4 * a * c))) return 0;
   disc = std::max(0.0, disc);
@@ -102,7 +103,8 @@ int quadraticSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double
     std::array<std::array<double, 2>, 2> arm{};
     if (quadraticArm(r - g.a1, w.z() - g.c1, g.c2, m.len3, arm, tol.reach) == 0) continue;
     const double x = r - g.a1, z = w.z() - g.c1;
-    const double cphi = std::min(1.0, std::max(-1.0, (x * x + z * z - g.c2 * g.c2 - m.len3 * m.len3) / (2 * g.c2 * m.len3)));
+    const double cphi =
+        std::min(1.0, std::max(-1.0, (x * x + z * z - g.c2 * g.c2 - m.len3 * m.len3) / (2 * g.c2 * m.len3)));
     const unsigned elbow_flag = std::sqrt(std::max(0.0, 1 - cphi * cphi)) < tol.singular ? kElbowSingular : 0u;
     int first_elbow = -1;
     for (int e = 0; e < 2; ++e) {

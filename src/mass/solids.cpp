@@ -12,7 +12,9 @@ Eigen::Matrix3d parallelAxis(double mass, const Eigen::Vector3d& d) {
 }
 }  // namespace
 
-Eigen::Matrix3d inertiaAboutOrigin(const MassProperties& mp) { return mp.inertia + parallelAxis(mp.mass, mp.com); }
+Eigen::Matrix3d inertiaAboutOrigin(const MassProperties& mp) {
+  return mp.inertia + parallelAxis(mp.mass, mp.com);
+}
 
 MassProperties operator+(const MassProperties& a, const MassProperties& b) {
   MassProperties s;
@@ -44,10 +46,14 @@ Eigen::Matrix3d rpyMatrix(const Eigen::Vector3d& rpy) {
 
 double Solid::volume() const noexcept {
   switch (shape) {
-    case Shape::box: return size.x() * size.y() * size.z();
-    case Shape::cylinder: return kPi * radius * radius * length;
-    case Shape::tube: return kPi * (radius * radius - inner_radius * inner_radius) * length;
-    case Shape::sphere: return 4.0 / 3.0 * kPi * radius * radius * radius;
+    case Shape::box:
+      return size.x() * size.y() * size.z();
+    case Shape::cylinder:
+      return kPi * radius * radius * length;
+    case Shape::tube:
+      return kPi * (radius * radius - inner_radius * inner_radius) * length;
+    case Shape::sphere:
+      return 4.0 / 3.0 * kPi * radius * radius * radius;
   }
   return 0;
 }

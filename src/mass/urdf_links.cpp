@@ -19,15 +19,19 @@ std::string num(double v) {
   return buf;
 }
 
-std::string triple(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+std::string triple(const Eigen::Vector3d& v) {
+  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+}
 
 std::string geometry(const Solid& s) {
   switch (s.shape) {
-    case Solid::Shape::box: return "<box size=\"" + triple(s.size) + "\"/>";
+    case Solid::Shape::box:
+      return "<box size=\"" + triple(s.size) + "\"/>";
     case Solid::Shape::cylinder:
     case Solid::Shape::tube:  // drawn as its outer cylinder
       return "<cylinder radius=\"" + num(s.radius) + "\" length=\"" + num(s.length) + "\"/>";
-    case Solid::Shape::sphere: return "<sphere radius=\"" + num(s.radius) + "\"/>";
+    case Solid::Shape::sphere:
+      return "<sphere radius=\"" + num(s.radius) + "\"/>";
   }
   return {};
 }

@@ -33,10 +33,9 @@ Eigen::Matrix3d inertiaInLinkAxes(const InertialInfo& inertial) {
 KDL::RigidBodyInertia toRigidBodyInertia(const InertialInfo& inertial) {
   // Same recipe as kdl_parser: rotate the tensor about the centre of mass into the link axes through a
   // massless RigidBodyInertia, then build the body with the centre of mass at origin.p.
-  const KDL::RotationalInertia written(inertial.ixx, inertial.iyy, inertial.izz, inertial.ixy,
-                                       inertial.ixz, inertial.iyz);
-  const KDL::RigidBodyInertia rotated =
-      inertial.origin.M * KDL::RigidBodyInertia(0, KDL::Vector::Zero(), written);
+  const KDL::RotationalInertia written(inertial.ixx, inertial.iyy, inertial.izz, inertial.ixy, inertial.ixz,
+                                       inertial.iyz);
+  const KDL::RigidBodyInertia rotated = inertial.origin.M * KDL::RigidBodyInertia(0, KDL::Vector::Zero(), written);
   return KDL::RigidBodyInertia(inertial.mass, inertial.origin.p, rotated.getRotationalInertia());
 }
 
@@ -66,12 +65,11 @@ InertiaCheck checkInertia(double mass, const Eigen::Vector3d& com, const Eigen::
   c.principal_moments = eig.eigenvalues();
   const double scale = std::max(1e-300, c.principal_moments.cwiseAbs().maxCoeff());
   const double tol = rel_tol * scale;
-  c.positive_definite = (inertia_com - inertia_com.transpose()).cwiseAbs().maxCoeff() <= tol &&
-                        c.principal_moments.minCoeff() > 0;
+  c.positive_definite =
+      (inertia_com - inertia_com.transpose()).cwiseAbs().maxCoeff() <= tol && c.principal_moments.minCoeff() > 0;
   const Eigen::Vector3d& p = c.principal_moments;
   c.triangle = p(0) + p(1) >= p(2) - tol;  // ascending order: the smallest pair is the binding one
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig4(pseudoInertia(mass, com, sym),
-                                                            Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig4(pseudoInertia(mass, com, sym), Eigen::EigenvaluesOnly);
   c.min_pseudo_eigenvalue = eig4.eigenvalues().minCoeff();
   c.pseudo_inertia_pd = c.mass_positive && c.min_pseudo_eigenvalue > 0;
   return c;

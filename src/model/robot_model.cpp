@@ -71,23 +71,34 @@ ModelError::ModelError(Code code, std::string source, std::string element, std::
 
 const char* toString(ModelError::Code code) noexcept {
   switch (code) {
-    case ModelError::Code::io: return "io";
-    case ModelError::Code::xml: return "xml";
-    case ModelError::Code::urdf: return "urdf";
-    case ModelError::Code::unsupported_joint: return "unsupported_joint";
-    case ModelError::Code::invalid_value: return "invalid_value";
-    case ModelError::Code::no_such_link: return "no_such_link";
-    case ModelError::Code::no_chain: return "no_chain";
+    case ModelError::Code::io:
+      return "io";
+    case ModelError::Code::xml:
+      return "xml";
+    case ModelError::Code::urdf:
+      return "urdf";
+    case ModelError::Code::unsupported_joint:
+      return "unsupported_joint";
+    case ModelError::Code::invalid_value:
+      return "invalid_value";
+    case ModelError::Code::no_such_link:
+      return "no_such_link";
+    case ModelError::Code::no_chain:
+      return "no_chain";
   }
   return "unknown";
 }
 
 const char* toString(JointType type) noexcept {
   switch (type) {
-    case JointType::revolute: return "revolute";
-    case JointType::continuous: return "continuous";
-    case JointType::prismatic: return "prismatic";
-    case JointType::fixed: return "fixed";
+    case JointType::revolute:
+      return "revolute";
+    case JointType::continuous:
+      return "continuous";
+    case JointType::prismatic:
+      return "prismatic";
+    case JointType::fixed:
+      return "fixed";
   }
   return "unknown";
 }

@@ -8,7 +8,9 @@ namespace kuka_kdl::detail {
 
 namespace {
 
-bool finite(const KDL::Vector& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+bool finite(const KDL::Vector& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
 bool finite(const urdf::Pose& p) {
   return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
@@ -18,11 +20,17 @@ bool finite(const urdf::Pose& p) {
 
 }  // namespace
 
-KDL::Vector toKdl(const urdf::Vector3& v) { return KDL::Vector(v.x, v.y, v.z); }
+KDL::Vector toKdl(const urdf::Vector3& v) {
+  return KDL::Vector(v.x, v.y, v.z);
+}
 
-KDL::Rotation toKdl(const urdf::Rotation& r) { return KDL::Rotation::Quaternion(r.x, r.y, r.z, r.w); }
+KDL::Rotation toKdl(const urdf::Rotation& r) {
+  return KDL::Rotation::Quaternion(r.x, r.y, r.z, r.w);
+}
 
-KDL::Frame toKdl(const urdf::Pose& p) { return KDL::Frame(toKdl(p.rotation), toKdl(p.position)); }
+KDL::Frame toKdl(const urdf::Pose& p) {
+  return KDL::Frame(toKdl(p.rotation), toKdl(p.position));
+}
 
 JointInfo toJointInfo(const urdf::Joint& joint, const std::string& source) {
   const std::string element = "joint '" + joint.name + "'";
@@ -31,10 +39,18 @@ JointInfo toJointInfo(const urdf::Joint& joint, const std::string& source) {
   info.parent_link = joint.parent_link_name;
   info.child_link = joint.child_link_name;
   switch (joint.type) {
-    case urdf::Joint::REVOLUTE: info.type = JointType::revolute; break;
-    case urdf::Joint::CONTINUOUS: info.type = JointType::continuous; break;
-    case urdf::Joint::PRISMATIC: info.type = JointType::prismatic; break;
-    case urdf::Joint::FIXED: info.type = JointType::fixed; break;
+    case urdf::Joint::REVOLUTE:
+      info.type = JointType::revolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      info.type = JointType::continuous;
+      break;
+    case urdf::Joint::PRISMATIC:
+      info.type = JointType::prismatic;
+      break;
+    case urdf::Joint::FIXED:
+      info.type = JointType::fixed;
+      break;
     case urdf::Joint::FLOATING:
       throw ModelError(ModelError::Code::unsupported_joint, source, element,
                        "type 'floating' has no KDL equivalent (kdl_parser would silently make it fixed)");
@@ -110,7 +126,9 @@ std::vector<CollisionShape> toCollisionShapes(const urdf::Link& link) {
         s.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
         break;
       }
-      default: s.kind = CollisionShape::Kind::mesh; break;
+      default:
+        s.kind = CollisionShape::Kind::mesh;
+        break;
     }
     shapes.push_back(s);
   }
@@ -124,7 +142,8 @@ KDL::Joint toKdlJoint(const JointInfo& info) {
       return KDL::Joint(info.name, info.origin.p, info.origin.M * info.axis, KDL::Joint::RotAxis);
     case JointType::prismatic:
       return KDL::Joint(info.name, info.origin.p, info.origin.M * info.axis, KDL::Joint::TransAxis);
-    case JointType::fixed: break;
+    case JointType::fixed:
+      break;
   }
   return KDL::Joint(info.name, KDL::Joint::None);
 }

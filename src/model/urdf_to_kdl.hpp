@@ -3,11 +3,11 @@
 
 #include <kuka_kdl/model/robot_model.hpp>
 
-#include <kdl/joint.hpp>
-#include <kdl/segment.hpp>
 #include <urdf_model/joint.h>
 #include <urdf_model/link.h>
 #include <urdf_model/pose.h>
+#include <kdl/joint.hpp>
+#include <kdl/segment.hpp>
 
 namespace kuka_kdl::detail {
 

@@ -6,9 +6,12 @@ namespace kuka_kdl::validation {
 
 const char* toString(Severity s) noexcept {
   switch (s) {
-    case Severity::info: return "info";
-    case Severity::warning: return "warning";
-    case Severity::error: return "error";
+    case Severity::info:
+      return "info";
+    case Severity::warning:
+      return "warning";
+    case Severity::error:
+      return "error";
   }
   return "unknown";
 }
@@ -34,9 +37,8 @@ std::string Report::toJson(bool strict, int indent) const {
   j["loaded"] = loaded;
   j["valid"] = valid(strict);
   j["strict"] = strict;
-  j["counts"] = {{"error", count(Severity::error)},
-                 {"warning", count(Severity::warning)},
-                 {"info", count(Severity::info)}};
+  j["counts"] = {
+      {"error", count(Severity::error)}, {"warning", count(Severity::warning)}, {"info", count(Severity::info)}};
   j["findings"] = nlohmann::ordered_json::array();
   for (const auto& f : findings)
     j["findings"].push_back(

@@ -16,8 +16,12 @@ std::string fmt(double v) {
   return buf;
 }
 
-std::string linkElement(const std::string& name) { return "link '" + name + "'"; }
-std::string jointElement(const std::string& name) { return "joint '" + name + "'"; }
+std::string linkElement(const std::string& name) {
+  return "link '" + name + "'";
+}
+std::string jointElement(const std::string& name) {
+  return "joint '" + name + "'";
+}
 
 void checkLimits(const RobotModel& model, Report& report) {
   for (const JointInfo& j : model.joints()) {
@@ -77,8 +81,8 @@ void checkInertias(const RobotModel& model, Report& report) {
                  "principal moments violate the triangle inequality I1 + I2 >= I3 (" + moments + ")");
     if (!c.pseudo_inertia_pd)
       report.add(Severity::error, "inertia.pseudo_inertia", el,
-                 "4x4 pseudo-inertia is not positive definite (smallest eigenvalue " +
-                     fmt(c.min_pseudo_eigenvalue) + "): no rigid body has these parameters");
+                 "4x4 pseudo-inertia is not positive definite (smallest eigenvalue " + fmt(c.min_pseudo_eigenvalue) +
+                     "): no rigid body has these parameters");
   }
 }
 
@@ -108,11 +112,11 @@ void checkModel(const RobotModel& model, const Options& options, Report& report)
     try {
       const KinematicChain kc = model.chain(options.base, options.tip);
       report.add(Severity::info, "structure.chain", "",
-                 "chain '" + options.base + "' -> '" + options.tip + "': " + std::to_string(kc.dof()) +
-                     " joints, " + std::to_string(kc.chain.getNrOfSegments()) + " segments");
+                 "chain '" + options.base + "' -> '" + options.tip + "': " + std::to_string(kc.dof()) + " joints, " +
+                     std::to_string(kc.chain.getNrOfSegments()) + " segments");
     } catch (const ModelError& e) {
-      report.add(Severity::error, e.code() == ModelError::Code::no_such_link ? "structure.no_such_link"
-                                                                             : "structure.no_chain",
+      report.add(Severity::error,
+                 e.code() == ModelError::Code::no_such_link ? "structure.no_such_link" : "structure.no_chain",
                  e.element(), e.detail());
     }
   }

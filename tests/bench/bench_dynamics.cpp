@@ -26,11 +26,12 @@ KDL::Chain randomChain(unsigned n) {
   KDL::Chain c;
   for (unsigned i = 0; i < n; ++i) {
     const KDL::Vector axis(d(rng), d(rng), d(rng));
-    c.addSegment(KDL::Segment("l" + std::to_string(i),
-                              KDL::Joint("j" + std::to_string(i), KDL::Vector(0, 0, 0), axis / axis.Norm(), KDL::Joint::RotAxis),
-                              KDL::Frame(KDL::Rotation::RPY(d(rng), d(rng), d(rng)), KDL::Vector(0.3 * d(rng), 0.3 * d(rng), 0.3)),
-                              KDL::RigidBodyInertia(2 + d(rng), KDL::Vector(0.1 * d(rng), 0.1 * d(rng), 0.1),
-                                                    KDL::RotationalInertia(0.1, 0.12, 0.08, 0.01, 0, 0.01))));
+    c.addSegment(KDL::Segment(
+        "l" + std::to_string(i),
+        KDL::Joint("j" + std::to_string(i), KDL::Vector(0, 0, 0), axis / axis.Norm(), KDL::Joint::RotAxis),
+        KDL::Frame(KDL::Rotation::RPY(d(rng), d(rng), d(rng)), KDL::Vector(0.3 * d(rng), 0.3 * d(rng), 0.3)),
+        KDL::RigidBodyInertia(2 + d(rng), KDL::Vector(0.1 * d(rng), 0.1 * d(rng), 0.1),
+                              KDL::RotationalInertia(0.1, 0.12, 0.08, 0.01, 0, 0.01))));
   }
   return c;
 }
@@ -94,11 +95,17 @@ class Collect : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   std::vector<std::pair<std::string, KDL::Chain>> chains;
   for (const char* m : {"kr16ks", "kr6"})
-    chains.emplace_back(m, RobotModel::fromFile(std::string(KUKA_KDL_URDF_DIR) + "/" + m + ".urdf").chain("base_link", "flange").chain);
-  for (unsigned n = 3; n <= 12; ++n) chains.emplace_back("random_n" + std::string(n < 10 ? "0" : "") + std::to_string(n), randomChain(n));
+    chains.emplace_back(
+        m, RobotModel::fromFile(std::string(KUKA_KDL_URDF_DIR) + "/" + m + ".urdf").chain("base_link", "flange").chain);
+  for (unsigned n = 3; n <= 12; ++n)
+    chains.emplace_back("random_n" + std::string(n < 10 ? "0" : "") + std::to_string(n), randomChain(n));
   for (const auto& [name, chain] : chains) {
-    benchmark::RegisterBenchmark(("LE/" + name).c_str(), [name = name, chain = chain](benchmark::State& s) { run(s, name, chain, true); })->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("RNE/" + name).c_str(), [name = name, chain = chain](benchmark::State& s) { run(s, name, chain, false); })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("LE/" + name).c_str(), [name = name, chain = chain](benchmark::State& s) {
+      run(s, name, chain, true);
+    })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("RNE/" + name).c_str(), [name = name, chain = chain](benchmark::State& s) {
+      run(s, name, chain, false);
+    })->Unit(benchmark::kMicrosecond);
   }
   benchmark::Initialize(&argc, argv);
   Collect reporter;

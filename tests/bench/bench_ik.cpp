@@ -14,9 +14,9 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include <algorithm>
-#include <cstdint>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -34,7 +34,7 @@ constexpr int kTargets = 10000;
 
 struct Workload {
   KinematicChain kc;
-  std::vector<KDL::JntArray> q;            // generating configurations
+  std::vector<KDL::JntArray> q;  // generating configurations
   std::vector<KDL::Frame> targets;
   std::vector<KDL::JntArray> seed_random;  // uniform in the limits
   std::vector<KDL::JntArray> seed_near;    // q ± 0.1 rad
@@ -135,7 +135,8 @@ bool reaches(const KDL::Chain& chain, const KDL::JntArray& q, const KDL::Frame& 
   KDL::ChainFkSolverPos_recursive(chain).JntToCart(q, f);
   g_last_error = (f.p - target.p).Norm();
   const KDL::Rotation d = f.M.Inverse() * target.M;
-  const double s = 0.5 * std::sqrt(std::pow(d(2, 1) - d(1, 2), 2) + std::pow(d(0, 2) - d(2, 0), 2) + std::pow(d(1, 0) - d(0, 1), 2));
+  const double s =
+      0.5 * std::sqrt(std::pow(d(2, 1) - d(1, 2), 2) + std::pow(d(0, 2) - d(2, 0), 2) + std::pow(d(1, 0) - d(0, 1), 2));
   return (f.p - target.p).Norm() < 1e-6 && std::atan2(s, 0.5 * (d(0, 0) + d(1, 1) + d(2, 2) - 1)) < 1e-5;
 }
 
@@ -148,7 +149,8 @@ void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near)
   // last solution): the harness should not measure 20,000 scattered heap blocks.
   std::vector<double> seed_flat(6 * kTargets), out_flat(6 * kTargets);
   for (int i = 0; i < kTargets; ++i)
-    for (unsigned j = 0; j < 6; ++j) seed_flat[static_cast<std::size_t>(6 * i + j)] = seeds[static_cast<std::size_t>(i)](j);
+    for (unsigned j = 0; j < 6; ++j)
+      seed_flat[static_cast<std::size_t>(6 * i + j)] = seeds[static_cast<std::size_t>(i)](j);
   KDL::JntArray seed(6), result(6);
   std::vector<int> codes(kTargets);
   const auto call = [&](int i) {
@@ -165,7 +167,8 @@ void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near)
   KDL::JntArray q(6);
   for (int i = 0; i < kTargets; ++i) {
     for (unsigned j = 0; j < 6; ++j) q(j) = out_flat[static_cast<std::size_t>(6 * i + j)];
-    const bool good = codes[static_cast<std::size_t>(i)] >= 0 && reaches(w.kc.chain, q, w.targets[static_cast<std::size_t>(i)]);
+    const bool good =
+        codes[static_cast<std::size_t>(i)] >= 0 && reaches(w.kc.chain, q, w.targets[static_cast<std::size_t>(i)]);
     ok += good;
     if (good) max_err = std::max(max_err, g_last_error);
   }
@@ -217,14 +220,16 @@ void BM_Fk(benchmark::State& state, bool closed_form) {
 void printSummary() {
   std::printf("\nmodel %s, %d targets (seed 20261212); latency: per call, clock overhead %.0f ns subtracted\n",
               g_model.c_str(), kTargets, clockOverheadNs());
-  std::printf("%-44s %9s %9s %11s %11s %12s %12s\n", "case", "success%", "mean ns", "median ns", "p99 ns", "mean vs opw",
-              "max err mm");
+  std::printf("%-44s %9s %9s %11s %11s %12s %12s\n", "case", "success%", "mean ns", "median ns", "p99 ns",
+              "mean vs opw", "max err mm");
   const auto opw_near = g_results.find("opw CartToJnt, seed 0.1 rad away");
   const auto opw_rand = g_results.find("opw CartToJnt, random seed");
   const auto opw_fk = g_results.find("opw closed-form FK");
   for (const auto& [k, r] : g_results) {
     std::string ratio;
-    auto ref = k.find("FK") != std::string::npos ? opw_fk : k.find("0.1 rad") != std::string::npos ? opw_near : opw_rand;
+    auto ref = k.find("FK") != std::string::npos        ? opw_fk
+               : k.find("0.1 rad") != std::string::npos ? opw_near
+                                                        : opw_rand;
     if (k.find("all solutions") == std::string::npos && ref != g_results.end() && ref->second.mean_ns > 0) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.1fx", r.mean_ns / ref->second.mean_ns);
@@ -255,8 +260,12 @@ int main(int argc, char** argv) {
           ->Iterations(std::string(s).rfind("kdl", 0) == 0 ? 1 : 20)
           ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("AllSolutions/opw", BM_OpwAllSolutions)->Iterations(20)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("Fk/opw_closed_form", [](benchmark::State& st) { BM_Fk(st, true); })->Iterations(20)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("Fk/kdl_recursive", [](benchmark::State& st) { BM_Fk(st, false); })->Iterations(20)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Fk/opw_closed_form", [](benchmark::State& st) { BM_Fk(st, true); })
+      ->Iterations(20)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Fk/kdl_recursive", [](benchmark::State& st) { BM_Fk(st, false); })
+      ->Iterations(20)
+      ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

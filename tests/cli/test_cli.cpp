@@ -4,12 +4,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 
 namespace kuka_kdl {
 namespace {
@@ -39,8 +40,8 @@ class Cli : public ::testing::Test {
   RunResult run(const std::string& args, const std::string& stdin_text = "") const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr", in = dir_ / "stdin";
     std::ofstream(in) << stdin_text;
-    const std::string cmd = std::string(KUKA_KDL_CLI) + " " + args + " <" + in.string() + " >" + out.string() +
-                            " 2>" + err.string();
+    const std::string cmd =
+        std::string(KUKA_KDL_CLI) + " " + args + " <" + in.string() + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
@@ -175,17 +176,18 @@ TEST_F(Cli, IkNumericSolversAndFailures) {
   EXPECT_EQ(j["error_code"], -101);
   EXPECT_TRUE(j["solutions"].empty());
   EXPECT_FALSE(j["message"].get<std::string>().empty());
-  EXPECT_EQ(run("ik kr6").code, 2);                                              // no target
-  EXPECT_EQ(run("ik kr6 --pose 1,2,3 ").code, 2);                                // 3 values
+  EXPECT_EQ(run("ik kr6").code, 2);                                                 // no target
+  EXPECT_EQ(run("ik kr6 --pose 1,2,3 ").code, 2);                                   // 3 values
   EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --xyz-rpy 1,0,1,0,0,0").code, 2);  // two targets
-  EXPECT_EQ(run("ik kr6 --frame 1,0,0,0,0,2,0,0,0,0,1,0,0,0,0,1").code, 2);     // not a rotation
+  EXPECT_EQ(run("ik kr6 --frame 1,0,0,0,0,2,0,0,0,0,1,0,0,0,0,1").code, 2);         // not a rotation
   EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --solver ikfast").code, 2);
   EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --solver kdl-lma --all").code, 2);
   EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --seed 1,2").code, 2);
 }
 
 TEST_F(Cli, DynamicsJsonAgreesBetweenRneAndLagrangeEuler) {
-  const RunResult r = run("dynamics kr6 --q 0.1,-1.2,1.4,0.3,0.6,-0.2 --qd 0.5,-0.4,0.3,1,1,1 --qdd 1,2,3,4,5,6 --payload 6 --json");
+  const RunResult r =
+      run("dynamics kr6 --q 0.1,-1.2,1.4,0.3,0.6,-0.2 --qd 0.5,-0.4,0.3,1,1,1 --qdd 1,2,3,4,5,6 --payload 6 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["tau_rne"].size(), 6u);
@@ -201,6 +203,28 @@ TEST_F(Cli, DynamicsJsonAgreesBetweenRneAndLagrangeEuler) {
   EXPECT_EQ(run("dynamics kr6 --q 1,2,3").code, 2);
   EXPECT_EQ(run("dynamics kr6 --q 0,0,0,0,0,0 --payload -3").code, 2);
   EXPECT_EQ(run("dynamics kr6 --q 0,0,0,0,0,0 --payload-cog 1,2").code, 2);
+}
+
+TEST_F(Cli, TrajectoryWritesCsvSummaryAndPlots) {
+  const fs::path out = dir_ / "traj";
+  const RunResult r = run("trajectory kr6 --speed 0.5 --dt 0.004 --json --plot --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_LT(j["max_rel_diff_rne_lagrange"].get<double>(), 1e-10);
+  EXPECT_EQ(j["max_abs_tau"].size(), 6u);
+  EXPECT_EQ(j["chapter"]["max_torque_nm"], 1250);
+  EXPECT_GT(j["ours"]["max_torque_nm"].get<double>(), 100);
+  for (const char* f : {"trajectory.csv", "summary.json", "summary.txt", "q.png", "qd.png", "qdd.png", "tau.png",
+                        "path_and_control.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string csv = slurp(out / "trajectory.csv");
+  EXPECT_EQ(csv.substr(0, 12), "t,x,y,z,q_a1");
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 700);
+  const RunResult bad = run("trajectory kr6 --to 3,0,1 --out " + (dir_ / "bad").string());
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("out of reach"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "trajectory.csv"));
+  EXPECT_EQ(run("trajectory kr6 --speed 0").code, 2);
 }
 
 TEST_F(Cli, InertiaCheckAndWrite) {

@@ -17,7 +17,8 @@ constexpr double kDeg = M_PI / 180.0;
 TEST(KukaPose, DefinitionRzRyRx) {
   const KukaXyzAbc p{100, -200, 300, 30, -20, 10};
   const KDL::Frame f = fromKukaXyzAbc(p);
-  const KDL::Rotation expected = KDL::Rotation::RotZ(30 * kDeg) * KDL::Rotation::RotY(-20 * kDeg) * KDL::Rotation::RotX(10 * kDeg);
+  const KDL::Rotation expected =
+      KDL::Rotation::RotZ(30 * kDeg) * KDL::Rotation::RotY(-20 * kDeg) * KDL::Rotation::RotX(10 * kDeg);
   EXPECT_LT(test::rotationError(f, KDL::Frame(expected)), 1e-15);
   EXPECT_NEAR(f.p.x(), 0.1, 1e-15);
   const KukaXyzAbc back = toKukaXyzAbc(f);

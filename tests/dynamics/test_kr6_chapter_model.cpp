@@ -6,8 +6,8 @@
 
 #include "support/test_support.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
@@ -40,9 +40,9 @@ Eigen::Matrix4d table3() {
 // The corrected J2 in the same frame (chapter link-2 axes, origin at A2): test_kr6_link2.cpp derives it.
 Eigen::Matrix4d correctedJ2() {
   Eigen::Matrix4d j;
-  j << 0.476146, 0.146231, 0.00293766, 0,  //
-      0.146231, 10.0629, 3.55509, 7.7534,  //
-      0.00293766, 3.55509, 5.6373, 14.1926, //
+  j << 0.476146, 0.146231, 0.00293766, 0,    //
+      0.146231, 10.0629, 3.55509, 7.7534,    //
+      0.00293766, 3.55509, 5.6373, 14.1926,  //
       0, 7.7534, 14.1926, 38.767;
   return j;
 }
@@ -74,10 +74,12 @@ KDL::Chain chapterChain(const Eigen::Matrix4d& j2_at_a2, double l4) {
   // Link 2: J2 is given in the link-2 axes at A2; the segment's tip frame is L3 further along its y.
   const Eigen::Matrix4d j2_tip = shifted(j2_at_a2, Eigen::Vector3d(0, l3, 0));
   // Link 3: r3 has y along the forearm; Eq. 2's frame after R(Z2,θ2) has x along it; the tip is L4 further.
-  const Eigen::Matrix4d j3_tip = shifted(pointMass(m3, Eigen::Vector3d(r3.y(), -r3.x(), r3.z())), Eigen::Vector3d(l4, 0, 0));
+  const Eigen::Matrix4d j3_tip =
+      shifted(pointMass(m3, Eigen::Vector3d(r3.y(), -r3.x(), r3.z())), Eigen::Vector3d(l4, 0, 0));
   KDL::Chain c;
-  c.addSegment(KDL::Segment("link1", KDL::Joint("theta0", KDL::Joint::RotZ), f1,
-                            dynamics::fromPseudoInertia(pointMass(m1, Eigen::Vector3d(r1_tip.x(), r1_tip.y(), r1_tip.z())))));
+  c.addSegment(
+      KDL::Segment("link1", KDL::Joint("theta0", KDL::Joint::RotZ), f1,
+                   dynamics::fromPseudoInertia(pointMass(m1, Eigen::Vector3d(r1_tip.x(), r1_tip.y(), r1_tip.z())))));
   c.addSegment(KDL::Segment("link2", KDL::Joint("theta1", KDL::Joint::RotZ),
                             KDL::Frame(KDL::Vector(l3, 0, 0)) * KDL::Frame(KDL::Rotation::RotZ(-M_PI / 2)),
                             dynamics::fromPseudoInertia(j2_tip)));
@@ -127,9 +129,11 @@ TEST(Kr6ChapterModel, PrintedTable3MakesTheMassMatrixIndefinite) {
     printed.massMatrix(q, dp);
     corrected.massMatrix(q, dc);
     min_printed = std::min(min_printed, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dp).eigenvalues().minCoeff());
-    min_corrected = std::min(min_corrected, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dc).eigenvalues().minCoeff());
+    min_corrected =
+        std::min(min_corrected, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dc).eigenvalues().minCoeff());
   }
-  std::printf("smallest eigenvalue of D: printed Table 3 %.4g kg m^2, corrected %.4g kg m^2\n", min_printed, min_corrected);
+  std::printf("smallest eigenvalue of D: printed Table 3 %.4g kg m^2, corrected %.4g kg m^2\n", min_printed,
+              min_corrected);
   EXPECT_LT(min_printed, 0);
   EXPECT_GT(min_corrected, 0);
 }

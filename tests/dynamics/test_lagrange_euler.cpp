@@ -5,8 +5,8 @@
 
 #include "support/test_support.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
@@ -21,7 +21,9 @@ struct Case {
   std::string model;
   double payload;  // kg, 0.1 m in front of the flange
 };
-void PrintTo(const Case& c, std::ostream* os) { *os << c.model << "_payload_" << c.payload; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.model << "_payload_" << c.payload;
+}
 
 KDL::RigidBodyInertia payloadBody(double kg) {
   return KDL::RigidBodyInertia(kg, KDL::Vector(0.1, 0, 0), KDL::RotationalInertia(0.02 * kg, 0.03 * kg, 0.03 * kg));
@@ -125,15 +127,23 @@ INSTANTIATE_TEST_SUITE_P(Models, LeVsRne,
 TEST(LagrangeEuler, PrismaticAndFixedSegmentsAndTheTensor) {
   // A chain with a prismatic joint, a rotated fixed segment with mass and a non-trivial base offset.
   KDL::Chain c;
-  c.addSegment(KDL::Segment("offset", KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Rotation::RPY(0.2, 0.1, 0.3), KDL::Vector(0.1, 0, 0.3))));
-  c.addSegment(KDL::Segment("a", KDL::Joint("j1", KDL::Vector(0, 0, 0), KDL::Vector(0, 0, 1), KDL::Joint::RotAxis),
-                            KDL::Frame(KDL::Vector(0.3, 0, 0.2)), KDL::RigidBodyInertia(3, KDL::Vector(0.1, 0.05, 0), KDL::RotationalInertia(0.1, 0.2, 0.15, 0.01, 0, 0.02))));
-  c.addSegment(KDL::Segment("b", KDL::Joint("j2", KDL::Vector(0, 0, 0), KDL::Vector(1, 1, 0), KDL::Joint::TransAxis),
-                            KDL::Frame(KDL::Vector(0, 0.2, 0)), KDL::RigidBodyInertia(2, KDL::Vector(0, 0.1, 0.05), KDL::RotationalInertia(0.05, 0.06, 0.07))));
-  c.addSegment(KDL::Segment("fixed", KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Rotation::RotX(0.7), KDL::Vector(0, 0, 0.3)),
-                            KDL::RigidBodyInertia(1, KDL::Vector(0.02, 0, 0.1), KDL::RotationalInertia(0.01, 0.02, 0.03))));
-  c.addSegment(KDL::Segment("d", KDL::Joint("j3", KDL::Vector(0.1, 0, 0), KDL::Vector(0, 1, 0), KDL::Joint::RotAxis),
-                            KDL::Frame(KDL::Vector(0.4, 0, 0)), KDL::RigidBodyInertia(1.5, KDL::Vector(0.2, 0, 0), KDL::RotationalInertia(0.02, 0.05, 0.05))));
+  c.addSegment(KDL::Segment("offset", KDL::Joint(KDL::Joint::None),
+                            KDL::Frame(KDL::Rotation::RPY(0.2, 0.1, 0.3), KDL::Vector(0.1, 0, 0.3))));
+  c.addSegment(KDL::Segment(
+      "a", KDL::Joint("j1", KDL::Vector(0, 0, 0), KDL::Vector(0, 0, 1), KDL::Joint::RotAxis),
+      KDL::Frame(KDL::Vector(0.3, 0, 0.2)),
+      KDL::RigidBodyInertia(3, KDL::Vector(0.1, 0.05, 0), KDL::RotationalInertia(0.1, 0.2, 0.15, 0.01, 0, 0.02))));
+  c.addSegment(
+      KDL::Segment("b", KDL::Joint("j2", KDL::Vector(0, 0, 0), KDL::Vector(1, 1, 0), KDL::Joint::TransAxis),
+                   KDL::Frame(KDL::Vector(0, 0.2, 0)),
+                   KDL::RigidBodyInertia(2, KDL::Vector(0, 0.1, 0.05), KDL::RotationalInertia(0.05, 0.06, 0.07))));
+  c.addSegment(
+      KDL::Segment("fixed", KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Rotation::RotX(0.7), KDL::Vector(0, 0, 0.3)),
+                   KDL::RigidBodyInertia(1, KDL::Vector(0.02, 0, 0.1), KDL::RotationalInertia(0.01, 0.02, 0.03))));
+  c.addSegment(
+      KDL::Segment("d", KDL::Joint("j3", KDL::Vector(0.1, 0, 0), KDL::Vector(0, 1, 0), KDL::Joint::RotAxis),
+                   KDL::Frame(KDL::Vector(0.4, 0, 0)),
+                   KDL::RigidBodyInertia(1.5, KDL::Vector(0.2, 0, 0), KDL::RotationalInertia(0.02, 0.05, 0.05))));
   dynamics::LagrangeEuler le(c, kGravity);
   KDL::ChainIdSolver_RNE rne(c, kGravity);
   std::mt19937_64 rng(9);

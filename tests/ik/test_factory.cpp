@@ -77,7 +77,8 @@ TEST_P(AllSolvers, AgreeWithTheClosedFormFromNearbySeeds) {
     KDL::JntArray q(6), seed(6), a(6), b(6), c(6);
     for (unsigned i = 0; i < 6; ++i) {
       // Stay 0.15 rad inside the limits so that the seed is in them too, and away from A5 = 0.
-      q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.15, kc.joints[i].limits.upper - 0.15)(rng);
+      q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.15,
+                                                    kc.joints[i].limits.upper - 0.15)(rng);
       seed(i) = q(i) + (i % 2 ? 0.1 : -0.1);
     }
     // Away from the wrist, elbow and shoulder singularities, where another branch can be nearer the
@@ -120,9 +121,10 @@ TEST_P(AllSolvers, AgreeWithTheClosedFormFromNearbySeeds) {
     ++agreed;
   }
   EXPECT_GT(agreed, n / 2);
-  std::printf("%d targets: kdl-nr-jl on the nearest branch %d times, worst error %.3g m %.3g rad; "
-              "kdl-lma %d times, %.3g m %.3g rad\n",
-              agreed, same_nr, worst_nr, worst_nr_rot, same_lma, worst_lma, worst_lma_rot);
+  std::printf(
+      "%d targets: kdl-nr-jl on the nearest branch %d times, worst error %.3g m %.3g rad; "
+      "kdl-lma %d times, %.3g m %.3g rad\n",
+      agreed, same_nr, worst_nr, worst_nr_rot, same_lma, worst_lma, worst_lma_rot);
   EXPECT_GT(same_nr, agreed * 95 / 100);
   EXPECT_GT(same_lma, agreed * 95 / 100);
   // What KDL's numeric solvers achieve even with eps = 1e-12: positions to 1e-12 m, orientations only

@@ -36,7 +36,9 @@ struct Arm {
   KDL::Frame fk(const KDL::JntArray& q) const { return fk(q.data.data()); }
 };
 
-double angleDiff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
+double angleDiff(double a, double b) {
+  return std::abs(std::remainder(a - b, 2 * M_PI));
+}
 
 class OpwModels : public ::testing::TestWithParam<std::string> {};
 
@@ -94,7 +96,8 @@ TEST_P(OpwModels, RandomRoundTripsAreExact) {
       found = found || same;
     }
     // Off the singular set, the generating configuration is one of the branches.
-    const bool near_singular = std::abs(std::sin(q(4))) < 1e-3 || all.solutions[0].singular || all.solutions[4].singular;
+    const bool near_singular =
+        std::abs(std::sin(q(4))) < 1e-3 || all.solutions[0].singular || all.solutions[4].singular;
     if (!near_singular) {
       ++regular;
       ASSERT_TRUE(found) << "sample " << s;
@@ -304,7 +307,8 @@ TEST(OpwContract, KdlErrorCodes) {
     EXPECT_TRUE(c.code > 100 || c.code < -100) << c.name;
   }
   EXPECT_STRNE(solver.strError(ChainIkSolverPos_OPW::W_SINGULAR + 3), "UNKNOWN ERROR");
-  EXPECT_STREQ(solver.strError(KDL::SolverI::E_SIZE_MISMATCH), "The size of the input does not match the internal state");
+  EXPECT_STREQ(solver.strError(KDL::SolverI::E_SIZE_MISMATCH),
+               "The size of the input does not match the internal state");
 }
 
 TEST(OpwContract, NonOpwChainsAreNamed) {
@@ -314,7 +318,8 @@ TEST(OpwContract, NonOpwChainsAreNamed) {
   for (unsigned s = 0; s + 1 < arm.kc.chain.getNrOfSegments(); ++s) {
     const KDL::Segment& seg = arm.kc.chain.getSegment(s);
     if (seg.getJoint().getName() == "a6") {
-      tilted.addSegment(KDL::Segment("tilted", KDL::Joint("a6", KDL::Vector(0, 0.01, 0), KDL::Vector(-1, 0, 0), KDL::Joint::RotAxis)));
+      tilted.addSegment(KDL::Segment(
+          "tilted", KDL::Joint("a6", KDL::Vector(0, 0.01, 0), KDL::Vector(-1, 0, 0), KDL::Joint::RotAxis)));
     } else {
       tilted.addSegment(seg);
     }
@@ -325,8 +330,9 @@ TEST(OpwContract, NonOpwChainsAreNamed) {
   ChainIkSolverPos_OPW solver(tilted);
   KDL::JntArray seed(6), out(6);
   EXPECT_EQ(solver.CartToJnt(seed, KDL::Frame(), out), ChainIkSolverPos_OPW::E_NOT_OPW_CHAIN);
-  EXPECT_EQ(ik::extractOpwModel(RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "link_4").chain).property,
-            "six_revolute_joints");
+  EXPECT_EQ(
+      ik::extractOpwModel(RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "link_4").chain).property,
+      "six_revolute_joints");
 }
 
 TEST(OpwContract, DeterministicAndThreadSafe) {

@@ -73,8 +73,8 @@ TEST_P(ThreeClosedForms, SameBranchesOnRandomTargets) {
         const KDL::Frame f = fk(kc.chain, set->solutions[k].q.data());
         const double ep = test::translationError(f, target);
         if (ep > 1e-10 && ep > 0.5 * worst_p)
-          std::printf("%s sample %d branch %d: %.3g m; q = %.6f %.6f %.6f\n", set == &b ? "paul" : "quadratic", s, k, ep,
-                      q[0], q[1], q[2]);
+          std::printf("%s sample %d branch %d: %.3g m; q = %.6f %.6f %.6f\n", set == &b ? "paul" : "quadratic", s, k,
+                      ep, q[0], q[1], q[2]);
         worst_p = std::max(worst_p, ep);
         worst_r = std::max(worst_r, test::rotationError(f, target));
       }
@@ -163,7 +163,8 @@ TEST(Kr6ChapterIk, SinInverseLosesTheQuadrant) {
   std::array<std::array<double, 2>, 2> sol{};
   ASSERT_EQ(ik::quadraticArm(x, z, l3, l4, sol), 2);
   bool repaired_finds_it = false;
-  for (const auto& s : sol) repaired_finds_it = repaired_finds_it || (std::abs(s[0] - t1) < 1e-9 && std::abs(s[1] - t12) < 1e-9);
+  for (const auto& s : sol)
+    repaired_finds_it = repaired_finds_it || (std::abs(s[0] - t1) < 1e-9 && std::abs(s[1] - t12) < 1e-9);
   EXPECT_TRUE(repaired_finds_it);
 }
 

@@ -42,7 +42,9 @@ struct Case {
   std::string model;
   double c4;
 };
-void PrintTo(const Case& c, std::ostream* os) { *os << c.model; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.model;
+}
 
 class DhVsKdl : public ::testing::TestWithParam<Case> {};
 

@@ -7,8 +7,8 @@
 
 #include "support/test_support.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <map>
 
@@ -25,7 +25,9 @@ std::map<std::string, std::vector<double>> chapterData() {
   return d;
 }
 
-Eigen::Vector3d v3(const std::vector<double>& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+Eigen::Vector3d v3(const std::vector<double>& v) {
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
 
 CadMassReport table1(CadMassReport::ProductConvention convention) {
   const auto d = chapterData();
@@ -58,7 +60,8 @@ TEST(Kr6Link2, SteinerTransferElementByElement) {
   // Independent of the library's matrix form: Ixx_c = Ixx − m(yc² + zc²), P_xy,c = P_xy − m·xc·yc.
   const auto d = chapterData();
   const double m = d.at("table1_mass")[0];
-  const Eigen::Vector3d I = v3(d.at("table1_moments")), P = v3(d.at("table1_products")), c = v3(d.at("table1_centroid"));
+  const Eigen::Vector3d I = v3(d.at("table1_moments")), P = v3(d.at("table1_products")),
+                        c = v3(d.at("table1_centroid"));
   const double ixx = I(0) - m * (c(1) * c(1) + c(2) * c(2));
   const double iyy = I(1) - m * (c(0) * c(0) + c(2) * c(2));
   const double izz = I(2) - m * (c(0) * c(0) + c(1) * c(1));

@@ -98,21 +98,24 @@ TEST(SolidModelFile, ErrorsNameTheFileAndTheEntry) {
   };
   const std::string head = R"({"model": "m", "urdf": "m.urdf", "total_mass": {"value": 1}, "links": [)";
   EXPECT_NE(message("{").find("bad.json: not valid JSON"), std::string::npos);
-  const std::string neg = message(head + R"({"name": "l", "mass": 1, "solids": [{"shape": "box", "size": [1, -1, 1]}]}]})");
+  const std::string neg =
+      message(head + R"({"name": "l", "mass": 1, "solids": [{"shape": "box", "size": [1, -1, 1]}]}]})");
   EXPECT_NE(neg.find("links[0] 'l'.solids[0]"), std::string::npos) << neg;
   const std::string shape = message(head + R"({"name": "l", "mass": 1, "solids": [{"shape": "cone"}]}]})");
   EXPECT_NE(shape.find("unknown shape"), std::string::npos) << shape;
   const std::string dup = message(head + R"({"name": "l", "mass": 1, "solids": [{"shape": "sphere", "radius": 1}]},
       {"name": "l", "mass": 1, "solids": [{"shape": "sphere", "radius": 1}]}]})");
   EXPECT_NE(dup.find("listed twice"), std::string::npos) << dup;
-  const std::string hollow = message(head + R"({"name": "l", "mass": 1, "solids": [{"shape": "sphere", "radius": 1, "sign": -1}]}]})");
+  const std::string hollow =
+      message(head + R"({"name": "l", "mass": 1, "solids": [{"shape": "sphere", "radius": 1, "sign": -1}]}]})");
   EXPECT_NE(hollow.find("net (signed) volume"), std::string::npos) << hollow;
 }
 
 TEST(SolidModelFile, RegenerationRefusesAUrdfWithoutTheLink) {
   const SolidModel m = SolidModel::fromString(
       R"({"model": "m", "urdf": "m.urdf", "total_mass": {"value": 1},
-          "links": [{"name": "arm", "mass": 1, "solids": [{"shape": "sphere", "radius": 0.1}]}]})", "m.json");
+          "links": [{"name": "arm", "mass": 1, "solids": [{"shape": "sphere", "radius": 0.1}]}]})",
+      "m.json");
   EXPECT_THROW(regenerateLinks("<robot name=\"m\"><link name=\"other\"/></robot>", m), SolidModelError);
   const LinkRegeneration r = regenerateLinks("<robot name=\"m\">\n  <link name=\"arm\"/>\n</robot>\n", m);
   EXPECT_EQ(r.changed, std::vector<std::string>{"arm"});

@@ -12,7 +12,8 @@
 namespace kuka_kdl::mass {
 namespace {
 
-Solid box(Eigen::Vector3d size, Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), Eigen::Vector3d rpy = Eigen::Vector3d::Zero(), int sign = 1) {
+Solid box(Eigen::Vector3d size, Eigen::Vector3d xyz = Eigen::Vector3d::Zero(),
+          Eigen::Vector3d rpy = Eigen::Vector3d::Zero(), int sign = 1) {
   Solid s;
   s.shape = Solid::Shape::box;
   s.size = size;
@@ -83,7 +84,8 @@ TEST(Solids, DefectsAreRefused) {
 Eigen::Vector3d samplePoint(const Solid& s, double u1, double u2, double u3) {
   constexpr double kTwoPi = 2 * M_PI;
   switch (s.shape) {
-    case Solid::Shape::box: return Eigen::Vector3d(u1 - 0.5, u2 - 0.5, u3 - 0.5).cwiseProduct(s.size);
+    case Solid::Shape::box:
+      return Eigen::Vector3d(u1 - 0.5, u2 - 0.5, u3 - 0.5).cwiseProduct(s.size);
     case Solid::Shape::cylinder:
     case Solid::Shape::tube: {
       const double ri2 = s.shape == Solid::Shape::tube ? s.inner_radius * s.inner_radius : 0.0;

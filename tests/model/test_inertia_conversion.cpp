@@ -1,8 +1,8 @@
 // Physical-consistency tests of rigid-body inertias and the pseudo-inertia.
 #include <kuka_kdl/model/inertia.hpp>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 namespace kuka_kdl {
 namespace {
@@ -79,8 +79,7 @@ TEST(InertiaConversion, UrdfInertialToKdlRotatesTheTensor) {
   const Eigen::Matrix3d about_origin =
       link_axes + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(rb.getRotationalInertia().data[3 * i + k], about_origin(i, k), 1e-15);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(rb.getRotationalInertia().data[3 * i + k], about_origin(i, k), 1e-15);
 }
 
 }  // namespace

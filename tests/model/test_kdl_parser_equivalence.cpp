@@ -4,10 +4,10 @@
 
 #include "support/test_support.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
-#include <kdl/treefksolverpos_recursive.hpp>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Geometry>
+#include <kdl/treefksolverpos_recursive.hpp>
 
 #include <cmath>
 #include <map>
@@ -94,7 +94,9 @@ void expectTreeMatchesUrdfdom(const std::string& xml, int samples, std::uint64_t
       // urdfdom: compose parent_to_joint_origin_transform and the joint motion up to the root.
       UPose pose;
       for (urdf::LinkConstSharedPtr l = link; l->parent_joint; l = l->getParent())
-        pose = compose(jointPose(*l->parent_joint, by_joint.count(l->parent_joint->name) ? by_joint[l->parent_joint->name] : 0.0), pose);
+        pose = compose(
+            jointPose(*l->parent_joint, by_joint.count(l->parent_joint->name) ? by_joint[l->parent_joint->name] : 0.0),
+            pose);
       KDL::Frame f;
       ASSERT_GE(fk.JntToCart(q, f, name), 0) << name;
       const Eigen::Matrix3d r = quatToMatrix(pose.r);

@@ -7,8 +7,8 @@
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
 #include <cmath>
-#include <random>
 #include <map>
+#include <random>
 
 namespace kuka_kdl {
 namespace {
@@ -21,12 +21,15 @@ std::string miniUrdf(const std::string& joint_type = "revolute", const std::stri
                      const std::string& root_inertial = "") {
   return R"(<?xml version="1.0"?>
 <robot name="mini">
-  <link name="base_link">)" + root_inertial + R"(</link>
+  <link name="base_link">)" +
+         root_inertial + R"(</link>
   <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
   <link name="tip"/>
-  <joint name="j1" type=")" + joint_type + R"(">
+  <joint name="j1" type=")" +
+         joint_type + R"(">
     <parent link="base_link"/><child link="arm"/>
-    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz=")" + axis + R"("/>)" + limit + R"(
+    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz=")" +
+         axis + R"("/>)" + limit + R"(
   </joint>
   <joint name="j2" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="1 0 0"/></joint>
 </robot>
@@ -51,8 +54,8 @@ TEST_P(ShippedModel, LoadsWithNamedJointsAndPublishedLimits) {
   EXPECT_EQ(m.name(), GetParam());
   EXPECT_EQ(m.rootLink(), "base_link");
   EXPECT_TRUE(m.warnings().empty()) << m.warnings().front();
-  for (const char* link : {"base_link", "base", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6",
-                           "flange", "tool0"})
+  for (const char* link :
+       {"base_link", "base", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6", "flange", "tool0"})
     EXPECT_NE(m.findLink(link), nullptr) << link;
 
   const KinematicChain kc = m.chain("base_link", "tool0");
@@ -134,7 +137,10 @@ TEST(Loader, MalformedXmlGivesTheLine) {
   EXPECT_NE(msg.find("line"), std::string::npos) << msg;
   EXPECT_EQ(loadError(""), ModelError::Code::xml);
   EXPECT_EQ(loadError("<notarobot/>"), ModelError::Code::xml);
-  const std::string binary("\x7f" "ELF\x02\x01\x01\x00\x00\xff\xfe", 11);
+  const std::string binary(
+      "\x7f"
+      "ELF\x02\x01\x01\x00\x00\xff\xfe",
+      11);
   EXPECT_EQ(loadError(binary), ModelError::Code::xml);
 }
 
@@ -180,9 +186,9 @@ TEST(Loader, ContinuousJointHasNoPositionLimits) {
 }
 
 TEST(Loader, RootInertiaIsIgnoredWithAWarning) {
-  const RobotModel m = RobotModel::fromString(miniUrdf(
-      "revolute", "0 0 1", R"(<limit lower="-1" upper="1" velocity="1" effort="10"/>)",
-      R"(<inertial><mass value="5"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"));
+  const RobotModel m = RobotModel::fromString(
+      miniUrdf("revolute", "0 0 1", R"(<limit lower="-1" upper="1" velocity="1" effort="10"/>)",
+               R"(<inertial><mass value="5"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"));
   ASSERT_EQ(m.warnings().size(), 1u);
   EXPECT_NE(m.warnings()[0].find("link 'base_link'"), std::string::npos);
   // Not in the tree: the root segment of a KDL tree carries no inertia.

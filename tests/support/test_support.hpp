@@ -15,8 +15,12 @@
 
 namespace kuka_kdl::test {
 
-inline std::string urdfPath(const std::string& name) { return std::string(KUKA_KDL_URDF_DIR) + "/" + name; }
-inline std::string dataPath(const std::string& name) { return std::string(KUKA_KDL_TEST_DATA_DIR) + "/" + name; }
+inline std::string urdfPath(const std::string& name) {
+  return std::string(KUKA_KDL_URDF_DIR) + "/" + name;
+}
+inline std::string dataPath(const std::string& name) {
+  return std::string(KUKA_KDL_TEST_DATA_DIR) + "/" + name;
+}
 
 /// The seed of every property test: $KUKA_KDL_TEST_SEED, or a fixed default. Tests print it in a
 /// SCOPED_TRACE so that a failure can be replayed.
@@ -31,7 +35,9 @@ inline int testSamples(int fallback) {
   return fallback;
 }
 
-inline std::string seedTrace() { return "seed " + std::to_string(testSeed()) + " (set KUKA_KDL_TEST_SEED to replay)"; }
+inline std::string seedTrace() {
+  return "seed " + std::to_string(testSeed()) + " (set KUKA_KDL_TEST_SEED to replay)";
+}
 
 /// Rows of a whitespace- or comma-separated data file; '#' starts a comment (citations live there).
 inline std::vector<std::vector<std::string>> readTable(const std::string& path) {
@@ -54,13 +60,15 @@ inline std::vector<std::vector<std::string>> readTable(const std::string& path) 
 }
 
 /// Translation distance (m) and rotation angle (rad) between two frames.
-inline double translationError(const KDL::Frame& a, const KDL::Frame& b) { return (a.p - b.p).Norm(); }
+inline double translationError(const KDL::Frame& a, const KDL::Frame& b) {
+  return (a.p - b.p).Norm();
+}
 /// The angle of a.M⁻¹·b.M as atan2(sin, cos), exact down to 1e-16 rad. (KDL's GetRotAngle returns 0
 /// below about 1e-6 rad, which would hide the errors these tests bound.)
 inline double rotationError(const KDL::Frame& a, const KDL::Frame& b) {
   const KDL::Rotation r = a.M.Inverse() * b.M;
-  const double s = 0.5 * std::sqrt(std::pow(r(2, 1) - r(1, 2), 2) + std::pow(r(0, 2) - r(2, 0), 2) +
-                                   std::pow(r(1, 0) - r(0, 1), 2));
+  const double s =
+      0.5 * std::sqrt(std::pow(r(2, 1) - r(1, 2), 2) + std::pow(r(0, 2) - r(2, 0), 2) + std::pow(r(1, 0) - r(0, 1), 2));
   const double c = 0.5 * (r(0, 0) + r(1, 1) + r(2, 2) - 1);
   return std::atan2(s, c);
 }

@@ -11,8 +11,9 @@ namespace {
 
 std::string model(const std::string& inertial, const std::string& limit, const std::string& extra = "") {
   return R"(<robot name="v"><link name="base_link"/><link name="arm">)" + inertial + R"(</link><link name="tool0"/>
-    <joint name="j1" type="revolute"><parent link="base_link"/><child link="arm"/><axis xyz="0 0 1"/>)" + limit +
-         R"(</joint><joint name="j2" type="fixed"><parent link="arm"/><child link="tool0"/></joint>)" + extra + "</robot>";
+    <joint name="j1" type="revolute"><parent link="base_link"/><child link="arm"/><axis xyz="0 0 1"/>)" +
+         limit + R"(</joint><joint name="j2" type="fixed"><parent link="arm"/><child link="tool0"/></joint>)" + extra +
+         "</robot>";
 }
 const std::string kGoodInertial =
     R"(<inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>)";
@@ -40,22 +41,27 @@ TEST(Validate, GoodMiniModel) {
 TEST(Validate, LimitDefects) {
   EXPECT_TRUE(has(validateString(model(kGoodInertial, R"(<limit lower="1" upper="-1" velocity="1" effort="5"/>)"), "t"),
                   "limits.order", "joint 'j1'"));
-  EXPECT_TRUE(has(validateString(model(kGoodInertial, R"(<limit lower="-1" upper="1" velocity="-2" effort="5"/>)"), "t"),
-                  "limits.velocity", "joint 'j1'"));
-  EXPECT_TRUE(has(validateString(model(kGoodInertial, R"(<limit lower="-1" upper="1" velocity="1" effort="-5"/>)"), "t"),
-                  "limits.effort", "joint 'j1'"));
+  EXPECT_TRUE(
+      has(validateString(model(kGoodInertial, R"(<limit lower="-1" upper="1" velocity="-2" effort="5"/>)"), "t"),
+          "limits.velocity", "joint 'j1'"));
+  EXPECT_TRUE(
+      has(validateString(model(kGoodInertial, R"(<limit lower="-1" upper="1" velocity="1" effort="-5"/>)"), "t"),
+          "limits.effort", "joint 'j1'"));
 }
 
 TEST(Validate, InertiaDefects) {
   const auto inertial = [](const std::string& mass, const std::string& i) {
     return "<inertial><mass value=\"" + mass + "\"/><inertia " + i + "/></inertial>";
   };
-  EXPECT_TRUE(has(validateString(model(inertial("-2", R"(ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1")"), kGoodLimit), "t"),
-                  "inertia.mass_negative", "link 'arm'"));
-  EXPECT_TRUE(has(validateString(model(inertial("2", R"(ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.5")"), kGoodLimit), "t"),
-                  "inertia.triangle", "link 'arm'"));
-  const Report indefinite =
-      validateString(model(inertial("2", R"(ixx="0.1" ixy="0.3" ixz="0" iyy="0.1" iyz="0" izz="0.1")"), kGoodLimit), "t");
+  EXPECT_TRUE(
+      has(validateString(model(inertial("-2", R"(ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1")"), kGoodLimit),
+                         "t"),
+          "inertia.mass_negative", "link 'arm'"));
+  EXPECT_TRUE(has(
+      validateString(model(inertial("2", R"(ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.5")"), kGoodLimit), "t"),
+      "inertia.triangle", "link 'arm'"));
+  const Report indefinite = validateString(
+      model(inertial("2", R"(ixx="0.1" ixy="0.3" ixz="0" iyy="0.1" iyz="0" izz="0.1")"), kGoodLimit), "t");
   EXPECT_TRUE(has(indefinite, "inertia.not_positive_definite", "link 'arm'"));
   EXPECT_TRUE(has(indefinite, "inertia.pseudo_inertia", "link 'arm'"));
   EXPECT_FALSE(indefinite.valid());
@@ -73,8 +79,12 @@ TEST(Validate, RootInertiaIsAWarning) {
 
 TEST(Validate, LoadFailuresAndChainProblemsAreFindings) {
   EXPECT_TRUE(has(validateString("<robot", "t"), "load.xml"));
-  EXPECT_TRUE(has(validateString(model(kGoodInertial, kGoodLimit, R"(<link name="x"/><joint name="f" type="floating"><parent link="tool0"/><child link="x"/></joint>)"), "t"),
-                  "load.unsupported_joint", "joint 'f'"));
+  EXPECT_TRUE(has(
+      validateString(
+          model(kGoodInertial, kGoodLimit,
+                R"(<link name="x"/><joint name="f" type="floating"><parent link="tool0"/><child link="x"/></joint>)"),
+          "t"),
+      "load.unsupported_joint", "joint 'f'"));
   Options o;
   o.tip = "flange";
   EXPECT_TRUE(has(validateString(model(kGoodInertial, kGoodLimit), "t", o), "structure.no_such_link", "link 'flange'"));
@@ -93,7 +103,8 @@ TEST(Validate, DoubleHyphenInACommentIsAWarning) {
 }
 
 TEST(Validate, JsonReportHasTheDocumentedFields) {
-  const Report r = validateString(model(kGoodInertial, R"(<limit lower="1" upper="-1" velocity="1" effort="5"/>)"), "t");
+  const Report r =
+      validateString(model(kGoodInertial, R"(<limit lower="1" upper="-1" velocity="1" effort="5"/>)"), "t");
   const nlohmann::json j = nlohmann::json::parse(r.toJson());
   EXPECT_EQ(j["source"], "t");
   EXPECT_EQ(j["robot"], "v");

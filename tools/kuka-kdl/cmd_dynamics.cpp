@@ -32,12 +32,15 @@ KDL::JntArray parseJoints(const std::string& text, const std::string& what, unsi
   KDL::JntArray a(n);
   if (text.empty()) return a;
   const auto v = parseNumberList(text, what);
-  if (v.size() != n) throw UsageError(what + ": " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
+  if (v.size() != n)
+    throw UsageError(what + ": " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
   for (unsigned i = 0; i < n; ++i) a(i) = degrees ? v[i] * M_PI / 180 : v[i];
   return a;
 }
 
-std::vector<double> toVector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+std::vector<double> toVector(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 int runDynamics(const DynamicsArgs& a) {
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
@@ -111,7 +114,8 @@ Action addDynamicsCommand(CLI::App& app) {
   sub->add_option("--base", args->base, "base link of the chain")->capture_default_str();
   sub->add_option("--tip", args->tip, "tip link of the chain (the payload is fixed to it)")->capture_default_str();
   sub->add_option("--payload", args->payload, "payload mass at the tip (kg)");
-  sub->add_option("--payload-cog", args->payload_cog, "payload centre of mass in the tip frame (m)")->capture_default_str();
+  sub->add_option("--payload-cog", args->payload_cog, "payload centre of mass in the tip frame (m)")
+      ->capture_default_str();
   sub->add_flag("--deg", args->degrees, "joint values in degrees");
   sub->add_flag("--json", args->json, "print JSON");
   return [args] { return runDynamics(*args); };

@@ -32,8 +32,8 @@ int runFk(const FkArgs& a) {
   const KinematicChain& kc = loaded.chain;
   const std::vector<double> values = parseNumberList(a.joints, "--joints");
   if (values.size() != kc.dof())
-    throw UsageError("--joints: " + std::to_string(values.size()) + " values given, the chain '" + a.base +
-                     "' -> '" + a.tip + "' has " + std::to_string(kc.dof()) + " joints");
+    throw UsageError("--joints: " + std::to_string(values.size()) + " values given, the chain '" + a.base + "' -> '" +
+                     a.tip + "' has " + std::to_string(kc.dof()) + " joints");
   KDL::JntArray q(kc.dof());
   for (unsigned int i = 0; i < kc.dof(); ++i) q(i) = a.degrees ? values[i] * M_PI / 180.0 : values[i];
 
@@ -67,7 +67,8 @@ int runFk(const FkArgs& a) {
     std::cout << "model      " << path << " (robot '" << model->name() << "')\n";
     std::cout << "chain      " << a.base << " -> " << a.tip << ", " << kc.dof() << " joints\n";
     std::cout << "q [deg]   ";
-    for (unsigned int i = 0; i < kc.dof(); ++i) std::cout << " " << kc.joints[i].name << "=" << fixed(q(i) * 180 / M_PI, 4);
+    for (unsigned int i = 0; i < kc.dof(); ++i)
+      std::cout << " " << kc.joints[i].name << "=" << fixed(q(i) * 180 / M_PI, 4);
     std::cout << "\nframe (" << a.tip << " in " << a.base << ")\n";
     for (int r = 0; r < 4; ++r) {
       std::cout << "  ";
@@ -77,12 +78,13 @@ int runFk(const FkArgs& a) {
       }
       std::cout << "\n";
     }
-    std::cout << "position   [m]        " << fixed(f.p.x(), 6) << " " << fixed(f.p.y(), 6) << " " << fixed(f.p.z(), 6) << "\n";
+    std::cout << "position   [m]        " << fixed(f.p.x(), 6) << " " << fixed(f.p.y(), 6) << " " << fixed(f.p.z(), 6)
+              << "\n";
     std::cout << "quaternion [x y z w]  " << fixed(qx, 6) << " " << fixed(qy, 6) << " " << fixed(qz, 6) << " "
               << fixed(qw, 6) << "\n";
     std::cout << "rpy        [rad]      " << fixed(roll, 6) << " " << fixed(pitch, 6) << " " << fixed(yaw, 6) << "\n";
-    std::cout << "KUKA       X " << fixed(k.x, 3) << "  Y " << fixed(k.y, 3) << "  Z " << fixed(k.z, 3)
-              << " mm   A " << fixed(k.a, 3) << "  B " << fixed(k.b, 3) << "  C " << fixed(k.c, 3) << " deg\n";
+    std::cout << "KUKA       X " << fixed(k.x, 3) << "  Y " << fixed(k.y, 3) << "  Z " << fixed(k.z, 3) << " mm   A "
+              << fixed(k.a, 3) << "  B " << fixed(k.b, 3) << "  C " << fixed(k.c, 3) << " deg\n";
   }
   for (const auto& n : outside) std::cerr << "kuka-kdl fk: warning: joint '" << n << "' is outside its limits\n";
   return kOk;

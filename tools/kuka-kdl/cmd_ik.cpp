@@ -34,12 +34,15 @@ KDL::Frame parseTarget(const IkArgs& a) {
   if (given != 1) throw UsageError("give exactly one of --pose, --frame, --xyz-rpy");
   if (!a.pose.empty()) {
     const auto v = parseNumberList(a.pose, "--pose");
-    if (v.size() != 6) throw UsageError("--pose: expected X,Y,Z,A,B,C (mm, deg), got " + std::to_string(v.size()) + " values");
+    if (v.size() != 6)
+      throw UsageError("--pose: expected X,Y,Z,A,B,C (mm, deg), got " + std::to_string(v.size()) + " values");
     return fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
   }
   if (!a.xyz_rpy.empty()) {
     const auto v = parseNumberList(a.xyz_rpy, "--xyz-rpy");
-    if (v.size() != 6) throw UsageError("--xyz-rpy: expected x,y,z,roll,pitch,yaw (m, rad), got " + std::to_string(v.size()) + " values");
+    if (v.size() != 6)
+      throw UsageError("--xyz-rpy: expected x,y,z,roll,pitch,yaw (m, rad), got " + std::to_string(v.size()) +
+                       " values");
     return KDL::Frame(KDL::Rotation::RPY(v[3], v[4], v[5]), KDL::Vector(v[0], v[1], v[2]));
   }
   const auto v = parseNumberList(a.frame, "--frame");
@@ -84,7 +87,8 @@ int runIk(const IkArgs& a) {
   KDL::JntArray seed(n);
   if (!a.seed.empty()) {
     const auto v = parseNumberList(a.seed, "--seed");
-    if (v.size() != n) throw UsageError("--seed: " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
+    if (v.size() != n)
+      throw UsageError("--seed: " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
     for (unsigned i = 0; i < n; ++i) seed(i) = a.degrees ? v[i] * M_PI / 180 : v[i];
   }
 

@@ -24,8 +24,8 @@ int runValidate(const ValidateArgs& a) {
   validation::Options options;
   options.base = a.base;
   options.tip = a.tip;
-  const validation::Report report = path == "-" ? validation::validateString(readInput("-"), "-", options)
-                                                : validation::validateFile(path, options);
+  const validation::Report report =
+      path == "-" ? validation::validateString(readInput("-"), "-", options) : validation::validateFile(path, options);
   if (a.json) {
     std::cout << report.toJson(a.strict) << "\n";
   } else {
@@ -35,9 +35,8 @@ int runValidate(const ValidateArgs& a) {
       std::cout << ": " << f.message << "\n";
     }
     std::cout << report.source << ": " << (report.valid(a.strict) ? "valid" : "INVALID") << " ("
-              << report.count(validation::Severity::error) << " errors, "
-              << report.count(validation::Severity::warning) << " warnings"
-              << (a.strict ? ", strict" : "") << ")\n";
+              << report.count(validation::Severity::error) << " errors, " << report.count(validation::Severity::warning)
+              << " warnings" << (a.strict ? ", strict" : "") << ")\n";
   }
   if (report.io_error) return kUsage;
   return report.valid(a.strict) ? kOk : kFindings;

@@ -13,6 +13,7 @@ using Action = std::function<int()>;
 Action addFkCommand(CLI::App& app);
 Action addIkCommand(CLI::App& app);
 Action addDynamicsCommand(CLI::App& app);
+Action addTrajectoryCommand(CLI::App& app);
 Action addValidateCommand(CLI::App& app);
 Action addInertiaCommand(CLI::App& app);
 

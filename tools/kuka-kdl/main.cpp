@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   add(addFkCommand);
   add(addIkCommand);
   add(addDynamicsCommand);
+  add(addTrajectoryCommand);
   add(addValidateCommand);
   add(addInertiaCommand);
   try {

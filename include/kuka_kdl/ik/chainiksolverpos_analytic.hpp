@@ -56,14 +56,17 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
     const char* name;
     const char* text;
   };
-    /// Every code these solvers return besides KDL's E_NOERROR, E_SIZE_MISMATCH and E_NOT_UP_TO_DATE.
+  /// Every code these solvers return besides KDL's E_NOERROR, E_SIZE_MISMATCH and E_NOT_UP_TO_DATE.
   static constexpr CodeInfo kCodes[] = {
       {E_OUT_OF_REACH, "E_OUT_OF_REACH", "Target out of reach: no IK branch reaches it"},
-      {E_NO_SOLUTION_IN_LIMITS, "E_NO_SOLUTION_IN_LIMITS", "Target reachable, but no IK solution is inside the joint limits"},
+      {E_NO_SOLUTION_IN_LIMITS, "E_NO_SOLUTION_IN_LIMITS",
+       "Target reachable, but no IK solution is inside the joint limits"},
       {E_NOT_OPW_CHAIN, "E_NOT_OPW_CHAIN", "Chain is not an ortho-parallel arm with a spherical wrist"},
       {E_NON_FINITE_INPUT, "E_NON_FINITE_INPUT", "Target frame or seed contains NaN or Inf"},
-      {W_SINGULAR + ik::kWristSingular, "W_WRIST_SINGULAR", "Solved at a wrist singularity (A5 near 0): A4 taken from the seed"},
-      {W_SINGULAR + ik::kShoulderSingular, "W_SHOULDER_SINGULAR", "Solved at a shoulder singularity (wrist centre on the A1 axis): A1 taken from the seed"},
+      {W_SINGULAR + ik::kWristSingular, "W_WRIST_SINGULAR",
+       "Solved at a wrist singularity (A5 near 0): A4 taken from the seed"},
+      {W_SINGULAR + ik::kShoulderSingular, "W_SHOULDER_SINGULAR",
+       "Solved at a shoulder singularity (wrist centre on the A1 axis): A1 taken from the seed"},
       {W_SINGULAR + ik::kElbowSingular, "W_ELBOW_SINGULAR", "Solved at an elbow singularity (arm stretched or folded)"},
   };
 
@@ -112,7 +115,10 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
   virtual int solveBranches(const Eigen::Isometry3d& tip, const double* seed, ik::OpwBranches& out) noexcept = 0;
   /// Called by updateInternalDataStructures() after a successful measurement; returns false (and
   /// sets \p why) if the subclass cannot serve this chain.
-  virtual bool rebuild(std::string* why) { (void)why; return true; }
+  virtual bool rebuild(std::string* why) {
+    (void)why;
+    return true;
+  }
 
   const Options& options() const noexcept { return options_; }
 

@@ -25,7 +25,9 @@ struct IkSolverHandle {
   std::string error;  ///< empty on success
   explicit operator bool() const noexcept { return solver != nullptr; }
   /// The analytic solver behind \c solver, for all-branch queries; null for numeric solvers.
-  ChainIkSolverPos_Analytic* analytic() const noexcept { return dynamic_cast<ChainIkSolverPos_Analytic*>(solver.get()); }
+  ChainIkSolverPos_Analytic* analytic() const noexcept {
+    return dynamic_cast<ChainIkSolverPos_Analytic*>(solver.get());
+  }
 };
 
 /// \brief The names makeIkSolver accepts, in a fixed order.

@@ -44,7 +44,8 @@ struct CanonicalTarget {
   double seed1 = 0, seed4 = 0;
 };
 /// \return false for non-finite input.
-bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, CanonicalTarget& out) noexcept;
+bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed,
+                     CanonicalTarget& out) noexcept;
 
 /// \brief The spherical wrist of the canonical model: given the canonical flange rotation \p fr and
 ///        (cos, sin) of θ1 and θ2+θ3, the wrist angles with θ5 >= 0 (the other wrist is θ4 + π, −θ5,

@@ -31,16 +31,16 @@ struct OpwGeometry {
 /// \brief A complete OPW description of a KDL chain.
 struct OpwModel {
   OpwGeometry g;
-  std::array<double, 6> sign{1, 1, 1, 1, 1, 1};    ///< θ_i = sign_i·q_i + offset_i
-  std::array<double, 6> offset{0, 0, 0, 0, 0, 0};  ///< rad
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< chain base frame -> canonical base B
-  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  ///< canonical flange F -> chain tip
+  std::array<double, 6> sign{1, 1, 1, 1, 1, 1};                ///< θ_i = sign_i·q_i + offset_i
+  std::array<double, 6> offset{0, 0, 0, 0, 0, 0};              ///< rad
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();      ///< chain base frame -> canonical base B
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();      ///< canonical flange F -> chain tip
   Eigen::Isometry3d base_inv = Eigen::Isometry3d::Identity();  ///< base⁻¹ (kept for speed)
   Eigen::Isometry3d tool_inv = Eigen::Isometry3d::Identity();  ///< tool⁻¹
   bool base_is_identity = true;  ///< skip the product (the common case: base_link is the A1 base)
-  double psi = 0;    ///< atan2(a2, c3): the forearm's offset angle
-  double len3 = 0;   ///< √(c3² + a2²): A3 to the wrist centre
-  double q3_stretched = 0;  ///< the chain's A3 value with the wrist centre on the A2-A3 line (KUKA Status bit 1)
+  double psi = 0;                ///< atan2(a2, c3): the forearm's offset angle
+  double len3 = 0;               ///< √(c3² + a2²): A3 to the wrist centre
+  double q3_stretched = 0;       ///< the chain's A3 value with the wrist centre on the A2-A3 line (KUKA Status bit 1)
 };
 
 /// \brief Canonical forward kinematics: the chain's tip frame for chain joint values \p q (6 values).

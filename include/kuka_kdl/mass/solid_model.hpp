@@ -21,11 +21,11 @@ class SolidModelError : public std::runtime_error {
 /// \brief One link of a solid model.
 struct LinkSolids {
   std::string name;
-  double mass = 0;         ///< kg; the primitives are scaled to it (ignored when \c cad is given)
-  std::string mass_note;   ///< why this mass
+  double mass = 0;                       ///< kg; the primitives are scaled to it (ignored when \c cad is given)
+  std::string mass_note;                 ///< why this mass
   std::string material = "kuka_orange";  ///< robot-level <material> of its visuals ("" for none)
-  std::vector<Solid> solids;        ///< drawn as visual and collision geometry
-  std::optional<CadMassReport> cad;  ///< when present, the inertial comes from it
+  std::vector<Solid> solids;             ///< drawn as visual and collision geometry
+  std::optional<CadMassReport> cad;      ///< when present, the inertial comes from it
   std::string cad_note;
 
   /// The link's mass properties in its URDF link frame.

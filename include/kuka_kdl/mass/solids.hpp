@@ -39,13 +39,13 @@ struct Solid {
   enum class Shape { box, cylinder, tube, sphere };
   Shape shape = Shape::box;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box
-  double radius = 0;        ///< cylinder, sphere; outer radius of a tube
-  double inner_radius = 0;  ///< tube
-  double length = 0;        ///< cylinder, tube
-  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  ///< centre of the primitive in the link frame
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  ///< orientation of the primitive in the link frame
-  int sign = +1;                 ///< −1: material removed from the other solids of the link
-  double relative_density = 1;   ///< density relative to the link's base density
+  double radius = 0;                               ///< cylinder, sphere; outer radius of a tube
+  double inner_radius = 0;                         ///< tube
+  double length = 0;                               ///< cylinder, tube
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();   ///< centre of the primitive in the link frame
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();   ///< orientation of the primitive in the link frame
+  int sign = +1;                                   ///< −1: material removed from the other solids of the link
+  double relative_density = 1;                     ///< density relative to the link's base density
   std::string note;
 
   /// Volume, m³ (always positive; \c sign is applied by the composition).
@@ -75,8 +75,8 @@ struct CadMassReport {
   Eigen::Vector3d moments = Eigen::Vector3d::Zero();   ///< Ixx, Iyy, Izz about the CAD origin
   Eigen::Vector3d products = Eigen::Vector3d::Zero();  ///< xy, xz, yz as printed
   ProductConvention convention = ProductConvention::integral;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();      ///< in CAD coordinates
-  Eigen::Vector3d link_origin = Eigen::Vector3d::Zero();   ///< link frame origin in CAD coordinates
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();           ///< in CAD coordinates
+  Eigen::Vector3d link_origin = Eigen::Vector3d::Zero();        ///< link frame origin in CAD coordinates
   Eigen::Matrix3d link_from_cad = Eigen::Matrix3d::Identity();  ///< rotation CAD axes -> link axes
 
   /// The inertia tensor about the CAD origin, in CAD axes, usual sign.

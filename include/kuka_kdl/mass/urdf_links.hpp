@@ -15,8 +15,8 @@ std::string renderLinkElement(const LinkSolids& link, int indent = 2);
 
 /// \brief The result of regenerating the links of a URDF document.
 struct LinkRegeneration {
-  std::string text;                     ///< the whole document with the links replaced
-  std::vector<std::string> changed;     ///< links whose element text changed
+  std::string text;                  ///< the whole document with the links replaced
+  std::vector<std::string> changed;  ///< links whose element text changed
 };
 
 /// \brief Replaces, in URDF text \p urdf_text, every <link> element named in \p model by its

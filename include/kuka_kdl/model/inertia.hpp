@@ -26,13 +26,13 @@ Eigen::Matrix4d pseudoInertia(double mass, const Eigen::Vector3d& com, const Eig
 
 /// \brief The result of the physical-consistency test of one rigid body.
 struct InertiaCheck {
-  bool finite = true;           ///< no NaN/Inf in mass, centre of mass or tensor
-  bool mass_positive = true;    ///< m > 0
+  bool finite = true;             ///< no NaN/Inf in mass, centre of mass or tensor
+  bool mass_positive = true;      ///< m > 0
   bool positive_definite = true;  ///< inertia about the centre of mass has eigenvalues > 0
-  bool triangle = true;         ///< principal moments satisfy I1 + I2 >= I3 for every permutation
+  bool triangle = true;           ///< principal moments satisfy I1 + I2 >= I3 for every permutation
   bool pseudo_inertia_pd = true;  ///< 4x4 pseudo-inertia positive definite (equivalent, given m>0)
   Eigen::Vector3d principal_moments = Eigen::Vector3d::Zero();  ///< ascending, kg·m²
-  double min_pseudo_eigenvalue = 0;  ///< smallest eigenvalue of the pseudo-inertia
+  double min_pseudo_eigenvalue = 0;                             ///< smallest eigenvalue of the pseudo-inertia
 
   bool physical() const noexcept {
     return finite && mass_positive && positive_definite && triangle && pseudo_inertia_pd;

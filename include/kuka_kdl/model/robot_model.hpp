@@ -74,7 +74,7 @@ struct JointInfo {
   JointType type = JointType::fixed;
   std::string parent_link;
   std::string child_link;
-  KDL::Frame origin;                       ///< parent link frame -> joint frame (<origin>)
+  KDL::Frame origin;                        ///< parent link frame -> joint frame (<origin>)
   KDL::Vector axis = KDL::Vector(1, 0, 0);  ///< in the joint frame, as written (<axis>)
   JointLimits limits;
 
@@ -92,10 +92,10 @@ struct InertialInfo {
 /// \brief Collision primitive of a link, for plausibility checks (mesh extents are unknown).
 struct CollisionShape {
   enum class Kind { box, cylinder, sphere, mesh } kind = Kind::box;
-  KDL::Frame origin;       ///< link frame -> shape frame
-  KDL::Vector size;        ///< box edge lengths
-  double radius = 0;       ///< cylinder, sphere
-  double length = 0;       ///< cylinder (along the shape's z)
+  KDL::Frame origin;  ///< link frame -> shape frame
+  KDL::Vector size;   ///< box edge lengths
+  double radius = 0;  ///< cylinder, sphere
+  double length = 0;  ///< cylinder (along the shape's z)
 };
 
 /// \brief One URDF link.

@@ -1,0 +1,60 @@
+/// \file
+/// \brief The KR 6 chapter's trajectory study (§4.3) and kinematic control (§3.1, Eq. 19–21), for any
+///        OPW-class chain: a straight ("oblique") Cartesian path at constant tool speed and fixed
+///        orientation; joint positions by closed-form IK (one branch, seeded by the previous sample),
+///        velocities by the Jacobian inverse, accelerations by central differences, torques by KDL's
+///        RNE with a payload, checked against the Lagrange–Euler model; and a simulated resolved-rate
+///        tracking u = ẋ_d + K·(x_d − x) along the same path.
+#pragma once
+
+#include <kuka_kdl/model/robot_model.hpp>
+
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
+
+#include <string>
+#include <vector>
+
+namespace kuka_kdl::dynamics {
+
+struct StudyOptions {
+  /// Path start and end, tip position in the base frame (m). The default oblique line takes the tip 0.17 m
+  /// and the wrist centre 0.09–0.12 m from the A1 axis, close to the shoulder singularity: A1 turns at up
+  /// to 79 % (KR 6) and 96 % (KR 16 KS) of its speed limit there.
+  KDL::Vector from{1.1, -0.4, 1.5};
+  KDL::Vector to{-0.2, 0.3, 1.7};
+  KDL::Rotation orientation = KDL::Rotation::Identity();  ///< tip orientation, fixed along the path
+  double speed = 0.25;       ///< tool speed along the path (m/s)
+  double dt = 0.002;         ///< sample period (s)
+  double payload = 16;       ///< kg at the tip frame (the chapter's 16 kg)
+  KDL::Vector payload_cog{0, 0, 0.1};  ///< in the tip frame (m)
+  double gain = 20;          ///< K of the resolved-rate control (1/s)
+  double initial_error = 0.005;  ///< the control run starts this far (m) off the path, along x
+};
+
+struct StudySample {
+  double t = 0;
+  KDL::Frame desired;
+  KDL::JntArray q, qd, qdd, tau, tau_le;
+  double manipulability = 0;  ///< √det(J·Jᵀ): small near singularities
+  double control_error = 0;   ///< position error of the simulated closed loop (m)
+};
+
+struct StudyResult {
+  bool ok = false;
+  std::string message;  ///< why not, when !ok
+  std::vector<StudySample> samples;
+  std::vector<std::string> joint_names;
+  std::vector<double> max_abs_tau;    ///< per joint (N·m)
+  std::vector<double> max_abs_qd;     ///< per joint (rad/s)
+  std::vector<double> velocity_limit; ///< per joint (rad/s)
+  double max_rel_diff_le = 0;         ///< RNE vs Lagrange–Euler over the path
+  double min_manipulability = 0;
+  double final_control_error = 0;
+};
+
+/// \brief Runs the study on \p chain (6 joints, OPW-class). Never throws for a bad path: ok = false
+///        and message say why (unreachable sample, branch lost, not OPW-class).
+StudyResult runTrajectoryStudy(const KinematicChain& chain, const StudyOptions& options = {});
+
+}  // namespace kuka_kdl::dynamics

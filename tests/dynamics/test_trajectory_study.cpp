@@ -1,0 +1,65 @@
+// The trajectory study: the path is followed exactly, velocities by J⁻¹ agree with differentiated IK
+// positions, RNE and Lagrange–Euler agree along it, the default path respects the speed limits, and
+// the resolved-rate control converges.
+#include <kuka_kdl/dynamics/trajectory_study.hpp>
+
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+
+#include <algorithm>
+
+namespace kuka_kdl {
+namespace {
+
+class Study : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Study, DefaultObliquePath) {
+  const KinematicChain kc = RobotModel::fromFile(test::urdfPath(GetParam() + ".urdf")).chain("base_link", "flange");
+  const dynamics::StudyOptions o;
+  const dynamics::StudyResult r = dynamics::runTrajectoryStudy(kc, o);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_GT(r.samples.size(), 2000u);
+  KDL::ChainFkSolverPos_recursive fk(kc.chain);
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const auto& s = r.samples[k];
+    KDL::Frame f;
+    fk.JntToCart(s.q, f);
+    ASSERT_LT(test::translationError(f, s.desired), 1e-9) << k;
+    ASSERT_LT(test::rotationError(f, s.desired), 1e-9) << k;
+    if (k > 0 && k + 1 < r.samples.size()) {
+      // q̇ = J⁻¹·ẋ against central differences of the IK positions: O(dt²) apart.
+      const auto& a = r.samples[k - 1];
+      const auto& b = r.samples[k + 1];
+      for (unsigned i = 0; i < 6; ++i) ASSERT_NEAR(s.qd(i), (b.q(i) - a.q(i)) / (b.t - a.t), 1e-3) << k << " " << i;
+    }
+  }
+  EXPECT_LT(r.max_rel_diff_le, 1e-10);
+  for (unsigned i = 0; i < 6; ++i) EXPECT_LT(r.max_abs_qd[i], r.velocity_limit[i]) << r.joint_names[i];
+  EXPECT_GT(r.max_abs_qd[0], 0.7 * r.velocity_limit[0]);  // close to the shoulder singularity
+  EXPECT_LT(r.min_manipulability, 0.06);
+  EXPECT_NEAR(r.samples.front().control_error, o.initial_error, 1e-6);
+  EXPECT_LT(r.final_control_error, 1e-4);
+  // Gravity dominates A2: its largest torque is the largest of all.
+  EXPECT_EQ(std::max_element(r.max_abs_tau.begin(), r.max_abs_tau.end()) - r.max_abs_tau.begin(), 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, Study, ::testing::Values("kr16ks", "kr6"));
+
+TEST(StudyErrors, UnreachablePathAndBadOptions) {
+  const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "flange");
+  dynamics::StudyOptions o;
+  o.to = KDL::Vector(3, 0, 1);
+  const dynamics::StudyResult r = dynamics::runTrajectoryStudy(kc, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
+  o = dynamics::StudyOptions();
+  o.speed = 0;
+  EXPECT_FALSE(dynamics::runTrajectoryStudy(kc, o).ok);
+  const KinematicChain short_chain = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "link_3");
+  EXPECT_FALSE(dynamics::runTrajectoryStudy(short_chain).ok);
+}
+
+}  // namespace
+}  // namespace kuka_kdl
