@@ -359,7 +359,7 @@
     <origin xyz="0 0 0.675" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
     <!-- A1: -185..185 deg, 156 deg/s; effort ASSUMED (urdf/README.md) -->
-    <limit lower="-3.228859116" upper="3.228859116" velocity="2.722713633" effort="1330"/>
+    <limit lower="-3.228859116" upper="3.228859116" velocity="2.722713633" effort="1270"/>
   </joint>
   <joint name="a2" type="revolute">
     <parent link="link_1"/>
@@ -367,7 +367,7 @@
     <origin xyz="0.26 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <!-- A2: -155..35 deg, 156 deg/s; effort ASSUMED (urdf/README.md) -->
-    <limit lower="-2.705260341" upper="0.6108652382" velocity="2.722713633" effort="1290"/>
+    <limit lower="-2.705260341" upper="0.6108652382" velocity="2.722713633" effort="1300"/>
   </joint>
   <joint name="a3" type="revolute">
     <parent link="link_2"/>
@@ -375,7 +375,7 @@
     <origin xyz="0.68 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <!-- A3: -130..154 deg, 156 deg/s; effort ASSUMED (urdf/README.md) -->
-    <limit lower="-2.268928028" upper="2.687807048" velocity="2.722713633" effort="280"/>
+    <limit lower="-2.268928028" upper="2.687807048" velocity="2.722713633" effort="290"/>
   </joint>
   <joint name="a4" type="revolute">
     <parent link="link_3"/>

@@ -4,8 +4,10 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -116,6 +118,39 @@ TEST_P(ShippedModel, EffortLimitsCoverGravityWithRatedPayload) {
       q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower, kc.joints[i].limits.upper)(rng);
     ASSERT_GE(rne.CartToJnt(q, zero, zero, none, tau), 0);
     for (unsigned i = 0; i < 6; ++i) ASSERT_LT(1.5 * std::abs(tau(i)), kc.joints[i].limits.effort) << kc.joints[i].name;
+  }
+}
+
+TEST_P(ShippedModel, EffortLimitsFollowTheStatedRule) {
+  // urdf/README.md: effort = 2·max(peak static gravity torque with rated payload, peak M_ii·v_max/0.5 s),
+  // rounded up to 10 N·m. Recomputed here on seeded samples (the URDF values came from more samples, so
+  // they may be one 10 N·m step higher).
+  double payload = 0;
+  for (const auto& r : test::readTable(test::dataPath("published_masses.csv")))
+    if (r[0] == GetParam()) payload = std::stod(r[2]);
+  const KinematicChain kc = RobotModel::fromFile(test::urdfPath(GetParam() + ".urdf")).chain("base_link", "flange");
+  KDL::Chain c = kc.chain;
+  c.addSegment(KDL::Segment("payload", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(),
+                            KDL::RigidBodyInertia(payload, KDL::Vector(0.1, 0, 0), KDL::RotationalInertia(0.05, 0.05, 0.05))));
+  KDL::ChainIdSolver_RNE rne(c, KDL::Vector(0, 0, -9.81));
+  KDL::ChainDynParam dyn(c, KDL::Vector(0, 0, -9.81));
+  std::mt19937_64 rng(1);
+  double peak[6] = {0, 0, 0, 0, 0, 0};
+  KDL::JntArray q(6), zero(6), tau(6);
+  KDL::JntSpaceInertiaMatrix m(6);
+  KDL::Wrenches none(c.getNrOfSegments(), KDL::Wrench::Zero());
+  for (int s = 0; s < test::testSamples(20000); ++s) {
+    for (unsigned i = 0; i < 6; ++i)
+      q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower, kc.joints[i].limits.upper)(rng);
+    rne.CartToJnt(q, zero, zero, none, tau);
+    dyn.JntToMass(q, m);
+    for (unsigned i = 0; i < 6; ++i)
+      peak[i] = std::max({peak[i], std::abs(tau(i)), m(i, i) * kc.joints[i].limits.velocity / 0.5});
+  }
+  for (unsigned i = 0; i < 6; ++i) {
+    const double rule = std::ceil(2 * peak[i] / 10) * 10;
+    const double effort = kc.joints[i].limits.effort;
+    EXPECT_TRUE(effort == rule || effort == rule + 10) << kc.joints[i].name << ": URDF " << effort << ", rule " << rule;
   }
 }
 
