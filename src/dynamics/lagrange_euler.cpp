@@ -1,5 +1,7 @@
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 
 namespace kuka_kdl::dynamics {
@@ -115,6 +117,38 @@ void LagrangeEuler::kinematics(const KDL::JntArray& q, State& st) const {
       t = t * toMatrix(seg.pose(0.0));
     }
   }
+  st.tip = t;
+}
+
+int LagrangeEuler::tipJacobian(const KDL::JntArray& q, Eigen::MatrixXd& jac) const {
+  if (q.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  const Eigen::Vector3d p = st.tip.topRightCorner<3, 1>();
+  jac.setZero(6, n_);
+  for (unsigned k = 0; k < n_; ++k) {
+    // S = [[ω̂, v0], [0, 0]]: the tip point moves with v = ω × p + v0.
+    const Eigen::Matrix3d& w = st.s[k].topLeftCorner<3, 3>();
+    const Eigen::Vector3d omega(w(2, 1), w(0, 2), w(1, 0));
+    jac.block<3, 1>(0, k) = omega.cross(p) + st.s[k].topRightCorner<3, 1>();
+    jac.block<3, 1>(3, k) = omega;
+  }
+  return 0;
+}
+
+int LagrangeEuler::inverseDynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd,
+                                   const KDL::Wrench& tip_wrench, Eigen::VectorXd& tau) const {
+  if (inverseDynamics(q, qd, qdd, tau) < 0) return -1;
+  Eigen::MatrixXd jac;
+  tipJacobian(q, jac);
+  State st;
+  kinematics(q, st);
+  const Eigen::Matrix3d r = st.tip.topLeftCorner<3, 3>();
+  Eigen::Matrix<double, 6, 1> f;
+  f << r * Eigen::Vector3d(tip_wrench.force.x(), tip_wrench.force.y(), tip_wrench.force.z()),
+      r * Eigen::Vector3d(tip_wrench.torque.x(), tip_wrench.torque.y(), tip_wrench.torque.z());
+  tau -= jac.transpose() * f;
+  return 0;
 }
 
 int LagrangeEuler::massMatrix(const KDL::JntArray& q, Eigen::MatrixXd& d) const {

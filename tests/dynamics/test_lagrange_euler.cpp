@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
 
 #include <random>
 
@@ -115,6 +116,33 @@ TEST_P(LeVsRne, IdentitiesThatNeedNoOtherSolver) {
     le.coriolisCentrifugal(q, qd, h);
     const double lhs = qd.data.dot(ddot * qd.data), rhs = 2 * qd.data.dot(h);
     EXPECT_NEAR(lhs, rhs, 1e-5 * (1 + std::abs(rhs)));
+  }
+}
+
+TEST_P(LeVsRne, TipWrenchIsJacobianTransposeTimesForce) {
+  // RNE with f_ext on the last segment against τ − Jᵀ·F of the Lagrange–Euler model (its own Jacobian),
+  // and that Jacobian against KDL's.
+  SCOPED_TRACE(test::seedTrace());
+  dynamics::LagrangeEuler le(with_payload_, kGravity);  // the payload as a fixed segment, the wrench on it
+  KDL::ChainIdSolver_RNE rne(with_payload_, kGravity);
+  KDL::ChainJntToJacSolver jac(with_payload_);
+  std::mt19937_64 rng(test::testSeed() + 47);
+  std::uniform_real_distribution<double> w(-200, 200);
+  KDL::JntArray q(6), qd(6), qdd(6), tau(6);
+  for (int s = 0; s < test::testSamples(2000); ++s) {
+    randomState(rng, q, qd, qdd);
+    const KDL::Wrench f(KDL::Vector(w(rng), w(rng), w(rng)), KDL::Vector(w(rng), w(rng), w(rng)) / 10);
+    KDL::Wrenches ext(with_payload_.getNrOfSegments(), KDL::Wrench::Zero());
+    ext.back() = f;
+    ASSERT_GE(rne.CartToJnt(q, qd, qdd, ext, tau), 0);
+    Eigen::VectorXd t;
+    le.inverseDynamics(q, qd, qdd, f, t);
+    ASSERT_LT((t - tau.data).cwiseAbs().maxCoeff(), 1e-10 * tau.data.cwiseAbs().maxCoeff()) << s;
+    KDL::Jacobian kj(6);
+    jac.JntToJac(q, kj);
+    Eigen::MatrixXd lj;
+    le.tipJacobian(q, lj);
+    ASSERT_LT((lj - kj.data).cwiseAbs().maxCoeff(), 1e-12) << s;
   }
 }
 

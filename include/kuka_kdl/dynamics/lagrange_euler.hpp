@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <kdl/chain.hpp>
+#include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 #include <kdl/rigidbodyinertia.hpp>
@@ -41,6 +42,13 @@ class LagrangeEuler {
   int gravity(const KDL::JntArray& q, Eigen::VectorXd& c) const;
   int inverseDynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd,
                       Eigen::VectorXd& tau) const;
+  /// \brief τ with an external wrench \p tip_wrench acting on the tip frame (force in N and moment in
+  ///        N·m about the tip origin, both in tip-frame coordinates, as KDL's RNE takes f_ext):
+  ///        τ = D·q̈ + h + c − Jᵀ·F, with the geometric Jacobian J built from the joint twists.
+  int inverseDynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd,
+                      const KDL::Wrench& tip_wrench, Eigen::VectorXd& tau) const;
+  /// \brief The geometric Jacobian of the tip (reference point: tip origin, base-frame coordinates).
+  int tipJacobian(const KDL::JntArray& q, Eigen::MatrixXd& jac) const;
   /// \brief The chapter's H_{i,v} matrices (Eq. 18): h[i](k, m) = h_ikm, so h_i = q̇ᵀ·H_i·q̇.
   int coriolisTensor(const KDL::JntArray& q, std::vector<Eigen::MatrixXd>& h) const;
 
@@ -57,6 +65,7 @@ class LagrangeEuler {
   struct State {
     std::vector<Eigen::Matrix4d> a;  // ⁰A_j
     std::vector<Eigen::Matrix4d> s;  // S_k
+    Eigen::Matrix4d tip = Eigen::Matrix4d::Identity();  // the chain's tip frame
   };
   void kinematics(const KDL::JntArray& q, State& st) const;
   void rebuildPseudoInertias();
