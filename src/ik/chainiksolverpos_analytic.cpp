@@ -190,6 +190,7 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
     bool ok = true;
     for (int i = 0; i < 6 && ok; ++i) {
       ok = nearestVariant(i, br.q[static_cast<std::size_t>(i)], seed[i], &q[i]);
+      if (!ok) break;
       const double d = std::abs(q[i] - seed[i]);
       switch (options_.metric) {
         case ik::DistanceMetric::l2:
@@ -202,8 +203,9 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
           cost = std::max(cost, d / v_max_[i]);
           break;
       }
+      ok = cost < best_cost;  // every metric only grows joint by joint: this branch can no longer win
     }
-    if (ok && cost < best_cost) {
+    if (ok) {
       best_cost = cost;
       best = b;
       for (int i = 0; i < 6; ++i) best_q[i] = q[i];
