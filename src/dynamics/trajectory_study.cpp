@@ -43,12 +43,18 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
   }
   const KDL::Vector path = o.to - o.from;
   const double length = path.Norm();
-  if (!(length > 0) || !(o.speed > 0) || !(o.dt > 0)) {
-    r.message = "the path needs distinct end points, speed > 0 and dt > 0";
+  if (!(length > 0) || !(o.speed > 0) || !(o.dt > 0) || !std::isfinite(length) || !std::isfinite(o.speed) ||
+      !std::isfinite(o.dt)) {
+    r.message = "the path needs distinct finite end points, a finite speed > 0 and a finite dt > 0";
+    return r;
+  }
+  const double samples = std::ceil(length / o.speed / o.dt) + 1;
+  if (samples < 3 || samples > 1e7) {
+    r.message = "the path would have " + std::to_string(samples) + " samples (3 to 10,000,000 allowed): adjust speed or dt";
     return r;
   }
   const KDL::Vector dir = path / length;
-  const int n = static_cast<int>(std::ceil(length / o.speed / o.dt)) + 1;
+  const int n = static_cast<int>(samples);
   const Eigen::Matrix<double, 6, 1> twist = (Eigen::Matrix<double, 6, 1>() << dir.x() * o.speed, dir.y() * o.speed,
                                              dir.z() * o.speed, 0, 0, 0)
                                                 .finished();

@@ -158,6 +158,7 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
   g.a1 = a2pt.x();
   g.c1 = a2pt.y();
   g.b = (w - origin).dot(y0);
+  if (std::abs(g.b) <= tol) g.b = 0;  // a measured zero: keep the b = 0 special cases exact
   m.sign[0] = d[0].dot(z0) > 0 ? 1 : -1;
   m.offset[0] = 0;
   // Upper arm: A2 -> A3 in the arm plane; Ry(θ)·x̂ = (cos θ, 0, −sin θ).

@@ -223,16 +223,10 @@ KinematicChain RobotModel::chain(const std::string& base, const std::string& tip
     if (!j)  // cannot happen for a tree built by this class
       throw ModelError(ModelError::Code::no_chain, source_, "joint '" + seg.getJoint().getName() + "'",
                        "chain joint not found in the model");
-    JointInfo info = *j;
-    // getChain names a segment walked upwards after the parent link, and reverses its axis.
-    const bool reversed = seg.getName() != j->child_link;
-    if (reversed && info.limits.has_position_limits) {
-      const double lower = info.limits.lower;
-      info.limits.lower = -info.limits.upper;
-      info.limits.upper = -lower;
-    }
-    kc.joints.push_back(std::move(info));
-    kc.reversed.push_back(reversed);
+    // getChain names a segment walked upwards after the parent link; it reverses the axis and inverts
+    // the transform, so that the same joint value is the same physical angle: the limits stay as written.
+    kc.joints.push_back(*j);
+    kc.reversed.push_back(seg.getName() != j->child_link);
   }
   return kc;
 }

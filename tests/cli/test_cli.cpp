@@ -183,6 +183,8 @@ TEST_F(Cli, IkNumericSolversAndFailures) {
   EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --solver ikfast").code, 2);
   EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --solver kdl-lma --all").code, 2);
   EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --seed 1,2").code, 2);
+  EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --status 258 --turn 2").code, 2);  // S has 3 bits
+  EXPECT_EQ(run("ik kr6 --pose 1000,0,1000,0,0,0 --status 2").code, 2);             // without --turn
 }
 
 TEST_F(Cli, DynamicsJsonAgreesBetweenRneAndLagrangeEuler) {
@@ -225,6 +227,12 @@ TEST_F(Cli, TrajectoryWritesCsvSummaryAndPlots) {
   EXPECT_NE(bad.err.find("out of reach"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "bad" / "trajectory.csv"));
   EXPECT_EQ(run("trajectory kr6 --speed 0").code, 2);
+  EXPECT_EQ(run("trajectory kr6 --speed inf").code, 2);
+  EXPECT_EQ(run("trajectory kr6 --dt 1e-12 --out " + (dir_ / "many").string()).code, 1);  // 10^12 samples
+  // An output folder with a quote in its name reaches the plot script intact.
+  const fs::path odd = dir_ / "it's here";
+  EXPECT_EQ(run("trajectory kr6 --speed 1 --dt 0.01 --plot --out \"" + odd.string() + "\"").code, 0);
+  EXPECT_TRUE(fs::exists(odd / "tau.png"));
 }
 
 TEST_F(Cli, InertiaCheckAndWrite) {

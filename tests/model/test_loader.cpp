@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
 #include <algorithm>
@@ -86,14 +87,27 @@ TEST_P(ShippedModel, ChainBetweenAnyTwoLinks) {
   const RobotModel m = RobotModel::fromFile(test::urdfPath(GetParam() + ".urdf"));
   EXPECT_EQ(m.chain("link_2", "link_5").dof(), 3u);
   EXPECT_EQ(m.chain("base_link", "flange").dof(), 6u);
-  // Upwards: KDL reverses the joint axes, so the limits are negated and swapped.
+  // Upwards: KDL reverses each axis and inverts each transform, so at the same joint values the chain
+  // is the inverse of the downward one, and the limits are the URDF's.
   const KinematicChain up = m.chain("tool0", "base_link");
   ASSERT_EQ(up.dof(), 6u);
   EXPECT_EQ(up.joints[0].name, "a6");
   EXPECT_TRUE(up.reversed[0]);
   const KinematicChain down = m.chain("base_link", "tool0");
-  EXPECT_DOUBLE_EQ(up.joints[4].limits.lower, -down.joints[1].limits.upper);  // a2
-  EXPECT_DOUBLE_EQ(up.joints[4].limits.upper, -down.joints[1].limits.lower);
+  EXPECT_FALSE(down.reversed[0]);
+  EXPECT_DOUBLE_EQ(up.joints[4].limits.lower, down.joints[1].limits.lower);  // a2
+  EXPECT_DOUBLE_EQ(up.joints[4].limits.upper, down.joints[1].limits.upper);
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> d(-2, 2);
+  for (int s = 0; s < 100; ++s) {
+    KDL::JntArray qd(6), qu(6);
+    for (unsigned i = 0; i < 6; ++i) qu(5 - i) = qd(i) = d(rng);
+    KDL::Frame fd, fu;
+    KDL::ChainFkSolverPos_recursive(down.chain).JntToCart(qd, fd);
+    KDL::ChainFkSolverPos_recursive(up.chain).JntToCart(qu, fu);
+    EXPECT_LT(test::translationError(fu, fd.Inverse()), 1e-12);
+    EXPECT_LT(test::rotationError(fu, fd.Inverse()), 1e-12);
+  }
 }
 
 TEST_P(ShippedModel, EffortLimitsCoverGravityWithRatedPayload) {

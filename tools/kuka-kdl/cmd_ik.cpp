@@ -82,6 +82,7 @@ int runIk(const IkArgs& a) {
   if ((a.all || a.status >= 0 || a.turn >= 0) && !handle.analytic())
     throw UsageError("--all, --status and --turn need an analytic solver (opw, paul, quadratic)");
   if ((a.status >= 0) != (a.turn >= 0)) throw UsageError("--status and --turn go together");
+  if (a.status > 7 || a.turn > 63) throw UsageError("--status takes 0..7 and --turn 0..63 (KUKA S and T bits)");
 
   const unsigned n = kc.dof();
   KDL::JntArray seed(n);

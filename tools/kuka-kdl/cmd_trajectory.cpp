@@ -55,8 +55,9 @@ int runTrajectory(const TrajectoryArgs& a) {
   o.to = vec3(a.to, "--to");
   const KDL::Vector rpy = vec3(a.rpy, "--rpy");
   o.orientation = KDL::Rotation::RPY(rpy.x(), rpy.y(), rpy.z());
-  if (!(a.speed > 0) || !(a.dt > 0) || !(a.payload >= 0) || !(a.gain >= 0))
-    throw UsageError("--speed and --dt must be > 0, --payload and --gain >= 0");
+  if (!(a.speed > 0) || !(a.dt > 0) || !(a.payload >= 0) || !(a.gain >= 0) || !std::isfinite(a.speed) ||
+      !std::isfinite(a.dt) || !std::isfinite(a.payload) || !std::isfinite(a.gain))
+    throw UsageError("--speed and --dt must be finite and > 0, --payload and --gain finite and >= 0");
   o.speed = a.speed;
   o.dt = a.dt;
   o.payload = a.payload;
@@ -130,7 +131,12 @@ int runTrajectory(const TrajectoryArgs& a) {
     // Debian's interpreter, where python3-matplotlib lives, before whatever python3 is first on PATH.
     struct stat st {};
     const std::string python = ::stat("/usr/bin/python3", &st) == 0 ? "/usr/bin/python3" : "python3";
-    const std::string cmd = python + " '" + plotScript() + "' '" + dir + "'";
+    const auto quoted = [](const std::string& s) {  // single-quoted for the shell, ' as '\''
+      std::string q = "'";
+      for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return q + "'";
+    };
+    const std::string cmd = python + " " + quoted(plotScript()) + " " + quoted(dir);
     if (std::system(cmd.c_str()) != 0) throw UsageError("--plot: " + cmd + " failed");
   }
   if (a.json)

@@ -27,7 +27,9 @@ struct OpwBranch {
 
 /// \brief Fixed branch order: index = 4·shoulder + 2·elbow + wrist, with shoulder 0 = wrist centre in
 ///        front of A1 (KUKA Status bit 0 clear), elbow 0 = A3 below its stretched value (Status bit 1
-///        clear), wrist 0 = canonical θ5 ≥ 0.
+///        clear), wrist 0 = canonical θ5 ≥ 0. Status bit 1 is KUKA's comparison of the A3 value with the
+///        stretched angle; it equals the elbow index while |A3 − stretched| < π, which the A3 range of
+///        the KUKA arms guarantees (near the fully folded arm, outside it, the two may differ).
 using OpwBranches = std::array<OpwBranch, 8>;
 
 struct OpwTolerances {

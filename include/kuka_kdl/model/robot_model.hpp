@@ -108,8 +108,8 @@ struct LinkInfo {
 
 /// \brief A KDL chain between two links, with the URDF data of its movable joints in chain order.
 /// \note A segment walked from child to parent (tip above base in the tree) has its joint axis
-///       reversed by KDL::Tree::getChain; its limits here are negated and swapped to match, and
-///       \c reversed is set.
+///       reversed and its transform inverted by KDL::Tree::getChain, so a joint value means the same
+///       physical angle either way and the URDF limits apply unchanged; \c reversed says which.
 struct KinematicChain {
   std::string base;
   std::string tip;
