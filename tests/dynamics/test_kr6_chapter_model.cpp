@@ -20,13 +20,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 std::map<std::string, std::vector<double>> data() {
-  std::map<std::string, std::vector<double>> d;
-  for (const auto& row : test::readTable(test::dataPath("kr6_chapter_link2.txt"))) {
-    std::vector<double> v;
-    for (std::size_t i = 1; i < row.size(); ++i) v.push_back(std::stod(row[i]));
-    d[row[0]] = v;
-  }
-  return d;
+  return test::readKeyedNumbers(test::dataPath("kr6_chapter_link2.txt"));
 }
 
 Eigen::Matrix4d table3() {

@@ -16,13 +16,7 @@ namespace kuka_kdl::mass {
 namespace {
 
 std::map<std::string, std::vector<double>> chapterData() {
-  std::map<std::string, std::vector<double>> d;
-  for (const auto& row : test::readTable(test::dataPath("kr6_chapter_link2.txt"))) {
-    std::vector<double> v;
-    for (std::size_t i = 1; i < row.size(); ++i) v.push_back(std::stod(row[i]));
-    d[row[0]] = v;
-  }
-  return d;
+  return test::readKeyedNumbers(test::dataPath("kr6_chapter_link2.txt"));
 }
 
 Eigen::Vector3d v3(const std::vector<double>& v) {

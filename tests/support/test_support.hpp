@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -57,6 +58,17 @@ inline std::vector<std::vector<std::string>> readTable(const std::string& path) 
     if (!row.empty()) rows.push_back(row);
   }
   return rows;
+}
+
+/// A data file of "key value value ..." rows as key -> numbers.
+inline std::map<std::string, std::vector<double>> readKeyedNumbers(const std::string& path) {
+  std::map<std::string, std::vector<double>> d;
+  for (const auto& row : readTable(path)) {
+    std::vector<double> v;
+    for (std::size_t i = 1; i < row.size(); ++i) v.push_back(std::stod(row[i]));
+    d[row[0]] = v;
+  }
+  return d;
 }
 
 /// Translation distance (m) and rotation angle (rad) between two frames.
