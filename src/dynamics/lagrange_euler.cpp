@@ -120,10 +120,9 @@ void LagrangeEuler::kinematics(const KDL::JntArray& q, State& st) const {
   st.tip = t;
 }
 
-int LagrangeEuler::tipJacobian(const KDL::JntArray& q, Eigen::MatrixXd& jac) const {
-  if (q.rows() != n_) return -1;
-  State st;
-  kinematics(q, st);
+// ---- the terms from one evaluation of the kinematics ----------------------------------------------
+
+void LagrangeEuler::tipJacobian(const State& st, Eigen::MatrixXd& jac) const {
   const Eigen::Vector3d p = st.tip.topRightCorner<3, 1>();
   jac.setZero(6, n_);
   for (unsigned k = 0; k < n_; ++k) {
@@ -133,28 +132,9 @@ int LagrangeEuler::tipJacobian(const KDL::JntArray& q, Eigen::MatrixXd& jac) con
     jac.block<3, 1>(0, k) = omega.cross(p) + st.s[k].topRightCorner<3, 1>();
     jac.block<3, 1>(3, k) = omega;
   }
-  return 0;
 }
 
-int LagrangeEuler::inverseDynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd,
-                                   const KDL::Wrench& tip_wrench, Eigen::VectorXd& tau) const {
-  if (inverseDynamics(q, qd, qdd, tau) < 0) return -1;
-  Eigen::MatrixXd jac;
-  tipJacobian(q, jac);
-  State st;
-  kinematics(q, st);
-  const Eigen::Matrix3d r = st.tip.topLeftCorner<3, 3>();
-  Eigen::Matrix<double, 6, 1> f;
-  f << r * Eigen::Vector3d(tip_wrench.force.x(), tip_wrench.force.y(), tip_wrench.force.z()),
-      r * Eigen::Vector3d(tip_wrench.torque.x(), tip_wrench.torque.y(), tip_wrench.torque.z());
-  tau -= jac.transpose() * f;
-  return 0;
-}
-
-int LagrangeEuler::massMatrix(const KDL::JntArray& q, Eigen::MatrixXd& d) const {
-  if (q.rows() != n_) return -1;
-  State st;
-  kinematics(q, st);
+void LagrangeEuler::massMatrix(const State& st, Eigen::MatrixXd& d) const {
   d.setZero(n_, n_);
   for (unsigned j = 0; j < n_; ++j) {
     for (unsigned i = 0; i <= j; ++i) {
@@ -162,13 +142,9 @@ int LagrangeEuler::massMatrix(const KDL::JntArray& q, Eigen::MatrixXd& d) const 
       for (unsigned k = 0; k <= j; ++k) d(i, k) += traceAJBt(st.s[k] * st.a[j], links_[j].pseudo, uji);
     }
   }
-  return 0;
 }
 
-int LagrangeEuler::coriolisTensor(const KDL::JntArray& q, std::vector<Eigen::MatrixXd>& h) const {
-  if (q.rows() != n_) return -1;
-  State st;
-  kinematics(q, st);
+void LagrangeEuler::coriolisTensor(const State& st, std::vector<Eigen::MatrixXd>& h) const {
   h.assign(n_, Eigen::MatrixXd::Zero(n_, n_));
   for (unsigned j = 0; j < n_; ++j)
     for (unsigned i = 0; i <= j; ++i) {
@@ -179,15 +155,65 @@ int LagrangeEuler::coriolisTensor(const KDL::JntArray& q, std::vector<Eigen::Mat
           h[i](k, m) += traceAJBt(ujkm, links_[j].pseudo, uji);
         }
     }
+}
+
+void LagrangeEuler::coriolisCentrifugal(const State& st, const KDL::JntArray& qd, Eigen::VectorXd& h) const {
+  std::vector<Eigen::MatrixXd> tensor;
+  coriolisTensor(st, tensor);
+  h.resize(n_);
+  for (unsigned i = 0; i < n_; ++i) h(i) = qd.data.dot(tensor[i] * qd.data);
+}
+
+void LagrangeEuler::gravity(const State& st, Eigen::VectorXd& c) const {
+  c.setZero(n_);
+  for (unsigned j = 0; j < n_; ++j) {
+    // m_j·r̄_j = J_j·e4
+    const Eigen::Vector4d mr = links_[j].pseudo.col(3);
+    for (unsigned i = 0; i <= j; ++i) c(i) -= g_.dot(st.s[i] * st.a[j] * mr);
+  }
+}
+
+void LagrangeEuler::inverseDynamics(const State& st, const KDL::JntArray& qd, const KDL::JntArray& qdd,
+                                    Eigen::VectorXd& tau) const {
+  Eigen::MatrixXd d;
+  Eigen::VectorXd h, c;
+  massMatrix(st, d);
+  coriolisCentrifugal(st, qd, h);
+  gravity(st, c);
+  tau = d * qdd.data + h + c;
+}
+
+// ---- the public calls: check sizes, evaluate the kinematics once ------------------------------------
+
+int LagrangeEuler::tipJacobian(const KDL::JntArray& q, Eigen::MatrixXd& jac) const {
+  if (q.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  tipJacobian(st, jac);
+  return 0;
+}
+
+int LagrangeEuler::massMatrix(const KDL::JntArray& q, Eigen::MatrixXd& d) const {
+  if (q.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  massMatrix(st, d);
+  return 0;
+}
+
+int LagrangeEuler::coriolisTensor(const KDL::JntArray& q, std::vector<Eigen::MatrixXd>& h) const {
+  if (q.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  coriolisTensor(st, h);
   return 0;
 }
 
 int LagrangeEuler::coriolisCentrifugal(const KDL::JntArray& q, const KDL::JntArray& qd, Eigen::VectorXd& h) const {
-  if (qd.rows() != n_) return -1;
-  std::vector<Eigen::MatrixXd> tensor;
-  if (coriolisTensor(q, tensor) < 0) return -1;
-  h.resize(n_);
-  for (unsigned i = 0; i < n_; ++i) h(i) = qd.data.dot(tensor[i] * qd.data);
+  if (q.rows() != n_ || qd.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  coriolisCentrifugal(st, qd, h);
   return 0;
 }
 
@@ -195,24 +221,32 @@ int LagrangeEuler::gravity(const KDL::JntArray& q, Eigen::VectorXd& c) const {
   if (q.rows() != n_) return -1;
   State st;
   kinematics(q, st);
-  c.setZero(n_);
-  for (unsigned j = 0; j < n_; ++j) {
-    // m_j·r̄_j = J_j·e4
-    const Eigen::Vector4d mr = links_[j].pseudo.col(3);
-    for (unsigned i = 0; i <= j; ++i) c(i) -= g_.dot(st.s[i] * st.a[j] * mr);
-  }
+  gravity(st, c);
   return 0;
 }
 
 int LagrangeEuler::inverseDynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd,
                                    Eigen::VectorXd& tau) const {
   if (q.rows() != n_ || qd.rows() != n_ || qdd.rows() != n_) return -1;
-  Eigen::MatrixXd d;
-  Eigen::VectorXd h, c;
-  massMatrix(q, d);
-  coriolisCentrifugal(q, qd, h);
-  gravity(q, c);
-  tau = d * qdd.data + h + c;
+  State st;
+  kinematics(q, st);
+  inverseDynamics(st, qd, qdd, tau);
+  return 0;
+}
+
+int LagrangeEuler::inverseDynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd,
+                                   const KDL::Wrench& tip_wrench, Eigen::VectorXd& tau) const {
+  if (q.rows() != n_ || qd.rows() != n_ || qdd.rows() != n_) return -1;
+  State st;
+  kinematics(q, st);
+  inverseDynamics(st, qd, qdd, tau);
+  Eigen::MatrixXd jac;
+  tipJacobian(st, jac);
+  const Eigen::Matrix3d r = st.tip.topLeftCorner<3, 3>();
+  Eigen::Matrix<double, 6, 1> f;
+  f << r * Eigen::Vector3d(tip_wrench.force.x(), tip_wrench.force.y(), tip_wrench.force.z()),
+      r * Eigen::Vector3d(tip_wrench.torque.x(), tip_wrench.torque.y(), tip_wrench.torque.z());
+  tau -= jac.transpose() * f;
   return 0;
 }
 

@@ -68,6 +68,13 @@ class LagrangeEuler {
     Eigen::Matrix4d tip = Eigen::Matrix4d::Identity();  // the chain's tip frame
   };
   void kinematics(const KDL::JntArray& q, State& st) const;
+  // The terms from one evaluation of the kinematics (the public calls check sizes and evaluate it once).
+  void tipJacobian(const State& st, Eigen::MatrixXd& jac) const;
+  void massMatrix(const State& st, Eigen::MatrixXd& d) const;
+  void coriolisTensor(const State& st, std::vector<Eigen::MatrixXd>& h) const;
+  void coriolisCentrifugal(const State& st, const KDL::JntArray& qd, Eigen::VectorXd& h) const;
+  void gravity(const State& st, Eigen::VectorXd& c) const;
+  void inverseDynamics(const State& st, const KDL::JntArray& qd, const KDL::JntArray& qdd, Eigen::VectorXd& tau) const;
   void rebuildPseudoInertias();
 
   KDL::Chain chain_;
