@@ -50,19 +50,20 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
   }
   const double samples = std::ceil(length / o.speed / o.dt) + 1;
   if (samples < 3 || samples > 1e7) {
-    r.message = "the path would have " + std::to_string(samples) + " samples (3 to 10,000,000 allowed): adjust speed or dt";
+    r.message =
+        "the path would have " + std::to_string(samples) + " samples (3 to 10,000,000 allowed): adjust speed or dt";
     return r;
   }
   const KDL::Vector dir = path / length;
   const int n = static_cast<int>(samples);
-  const Eigen::Matrix<double, 6, 1> twist = (Eigen::Matrix<double, 6, 1>() << dir.x() * o.speed, dir.y() * o.speed,
-                                             dir.z() * o.speed, 0, 0, 0)
-                                                .finished();
+  const Eigen::Matrix<double, 6, 1> twist =
+      (Eigen::Matrix<double, 6, 1>() << dir.x() * o.speed, dir.y() * o.speed, dir.z() * o.speed, 0, 0, 0).finished();
   KDL::ChainJntToJacSolver jac(kc.chain);
   KDL::ChainFkSolverPos_recursive fk(kc.chain);
   KDL::Chain loaded = kc.chain;
   const KDL::RigidBodyInertia payload(o.payload, o.payload_cog);
-  if (o.payload > 0) loaded.addSegment(KDL::Segment("payload", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(), payload));
+  if (o.payload > 0)
+    loaded.addSegment(KDL::Segment("payload", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(), payload));
   KDL::ChainIdSolver_RNE rne(loaded, KDL::Vector(0, 0, -9.81));
   LagrangeEuler le(kc.chain, KDL::Vector(0, 0, -9.81));
   if (o.payload > 0) le.setPayload(payload);
@@ -84,7 +85,8 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
       for (unsigned i = 0; i < 6; ++i)
         if (std::abs(s.q(i) - seed(i)) > 0.5) {
           r.message = "sample " + std::to_string(k) + ": joint " + r.joint_names[i] + " jumps " +
-                      std::to_string(s.q(i) - seed(i)) + " rad: the path leaves the seed's branch (a singularity or a joint limit)";
+                      std::to_string(s.q(i) - seed(i)) +
+                      " rad: the path leaves the seed's branch (a singularity or a joint limit)";
           return r;
         }
     seed = s.q;
@@ -111,8 +113,8 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
     le.inverseDynamics(s.q, s.qd, s.qdd, t);
     s.tau_le.resize(6);
     s.tau_le.data = t;
-    r.max_rel_diff_le = std::max(r.max_rel_diff_le, (t - s.tau.data).cwiseAbs().maxCoeff() /
-                                                        std::max(1e-9, s.tau.data.cwiseAbs().maxCoeff()));
+    r.max_rel_diff_le = std::max(
+        r.max_rel_diff_le, (t - s.tau.data).cwiseAbs().maxCoeff() / std::max(1e-9, s.tau.data.cwiseAbs().maxCoeff()));
     for (unsigned i = 0; i < 6; ++i) {
       r.max_abs_tau[i] = std::max(r.max_abs_tau[i], std::abs(s.tau(i)));
       r.max_abs_qd[i] = std::max(r.max_abs_qd[i], std::abs(s.qd(i)));

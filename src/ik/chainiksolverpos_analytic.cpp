@@ -9,15 +9,6 @@ namespace kuka_kdl {
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Eigen::Isometry3d toEigen(const KDL::Frame& f) noexcept {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    t.translation()(i) = f.p(i);
-    for (int k = 0; k < 3; ++k) t.linear()(i, k) = f.M(i, k);
-  }
-  return t;
-}
 }  // namespace
 
 ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(const KDL::Chain& chain, const KDL::JntArray& q_min,
@@ -130,7 +121,7 @@ int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, ik::IkSoluti
   if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
   const double* seed_data = seed ? seed->data.data() : nullptr;
   if (const int e = checkInputs(p_in, seed_data)) return (error = e);
-  out.valid_count = solveBranches(toEigen(p_in), seed_data, branches_);
+  out.valid_count = solveBranches(ik::toIsometry(p_in), seed_data, branches_);
   unsigned singular = 0;
   for (int i = 0; i < 8; ++i) {
     describe(branches_[static_cast<std::size_t>(i)], i, out.solutions[static_cast<std::size_t>(i)]);
@@ -177,7 +168,7 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
   if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
   const double* seed = q_init.data.data();
   if (const int e = checkInputs(p_in, seed)) return (error = e);
-  if (solveBranches(toEigen(p_in), seed, branches_) == 0) return (error = E_OUT_OF_REACH);
+  if (solveBranches(ik::toIsometry(p_in), seed, branches_) == 0) return (error = E_OUT_OF_REACH);
 
   double best_cost = kInf;
   int best = -1;

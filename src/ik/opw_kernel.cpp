@@ -10,7 +10,6 @@ namespace {
 
 using kinematics::fastAtan2;
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2 * kPi;
 
 using kinematics::wrapAngle;
 

@@ -15,23 +15,11 @@ Eigen::Vector3d toEigen(const KDL::Vector& v) {
   return Eigen::Vector3d(v.x(), v.y(), v.z());
 }
 
-Eigen::Isometry3d toEigen(const KDL::Frame& f) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    t.translation()(i) = f.p(i);
-    for (int k = 0; k < 3; ++k) t.linear()(i, k) = f.M(i, k);
-  }
-  return t;
-}
-
 Eigen::Matrix3d rotX(double a) {
   return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
 }
 Eigen::Matrix3d rotY(double a) {
   return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
-}
-Eigen::Matrix3d rotZ(double a) {
-  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
 bool rotational(KDL::Joint::JointType t) {
@@ -119,7 +107,7 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
     t = t * seg.pose(0.0);
   }
   if (d.size() != 6) return fail("six_revolute_joints", "the chain has " + std::to_string(d.size()) + " joints, not 6");
-  const Eigen::Isometry3d tip0 = toEigen(t);
+  const Eigen::Isometry3d tip0 = toIsometry(t);
 
   const auto perpendicular = [&](int i, int k) { return std::abs(d[i].dot(d[k])) <= tol; };
   if (!perpendicular(0, 1))
@@ -233,7 +221,7 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
     for (unsigned i = 0; i < 6; ++i) q(i) = qv[i] = dist(rng);
     KDL::Frame kf;
     fk.JntToCart(q, kf);
-    const Eigen::Isometry3d a = toEigen(kf), b = opwForward(m, qv);
+    const Eigen::Isometry3d a = toIsometry(kf), b = opwForward(m, qv);
     residual = std::max(
         {residual, (a.translation() - b.translation()).norm(), (a.linear() - b.linear()).cwiseAbs().maxCoeff()});
   }

@@ -63,8 +63,8 @@ class LagrangeEuler {
     Eigen::Matrix4d pseudo = Eigen::Matrix4d::Zero();
   };
   struct State {
-    std::vector<Eigen::Matrix4d> a;  // ⁰A_j
-    std::vector<Eigen::Matrix4d> s;  // S_k
+    std::vector<Eigen::Matrix4d> a;                     // ⁰A_j
+    std::vector<Eigen::Matrix4d> s;                     // S_k
     Eigen::Matrix4d tip = Eigen::Matrix4d::Identity();  // the chain's tip frame
   };
   void kinematics(const KDL::JntArray& q, State& st) const;

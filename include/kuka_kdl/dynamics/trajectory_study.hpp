@@ -24,12 +24,12 @@ struct StudyOptions {
   KDL::Vector from{1.1, -0.4, 1.5};
   KDL::Vector to{-0.2, 0.3, 1.7};
   KDL::Rotation orientation = KDL::Rotation::Identity();  ///< tip orientation, fixed along the path
-  double speed = 0.25;       ///< tool speed along the path (m/s)
-  double dt = 0.002;         ///< sample period (s)
-  double payload = 16;       ///< kg at the tip frame (the chapter's 16 kg)
-  KDL::Vector payload_cog{0, 0, 0.1};  ///< in the tip frame (m)
-  double gain = 20;          ///< K of the resolved-rate control (1/s)
-  double initial_error = 0.005;  ///< the control run starts this far (m) off the path, along x
+  double speed = 0.25;                                    ///< tool speed along the path (m/s)
+  double dt = 0.002;                                      ///< sample period (s)
+  double payload = 16;                                    ///< kg at the tip frame (the chapter's 16 kg)
+  KDL::Vector payload_cog{0, 0, 0.1};                     ///< in the tip frame (m)
+  double gain = 20;                                       ///< K of the resolved-rate control (1/s)
+  double initial_error = 0.005;                           ///< the control run starts this far (m) off the path, along x
 };
 
 struct StudySample {
@@ -45,10 +45,10 @@ struct StudyResult {
   std::string message;  ///< why not, when !ok
   std::vector<StudySample> samples;
   std::vector<std::string> joint_names;
-  std::vector<double> max_abs_tau;    ///< per joint (N·m)
-  std::vector<double> max_abs_qd;     ///< per joint (rad/s)
-  std::vector<double> velocity_limit; ///< per joint (rad/s)
-  double max_rel_diff_le = 0;         ///< RNE vs Lagrange–Euler over the path
+  std::vector<double> max_abs_tau;     ///< per joint (N·m)
+  std::vector<double> max_abs_qd;      ///< per joint (rad/s)
+  std::vector<double> velocity_limit;  ///< per joint (rad/s)
+  double max_rel_diff_le = 0;          ///< RNE vs Lagrange–Euler over the path
   double min_manipulability = 0;
   double final_control_error = 0;
 };

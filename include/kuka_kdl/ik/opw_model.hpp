@@ -16,6 +16,7 @@
 
 #include <Eigen/Geometry>
 #include <kdl/chain.hpp>
+#include <kdl/frames.hpp>
 
 #include <array>
 #include <string>
@@ -42,6 +43,16 @@ struct OpwModel {
   double len3 = 0;               ///< √(c3² + a2²): A3 to the wrist centre
   double q3_stretched = 0;       ///< the chain's A3 value with the wrist centre on the A2-A3 line (KUKA Status bit 1)
 };
+
+/// \brief A KDL frame as an Eigen isometry (the kernels work in Eigen).
+inline Eigen::Isometry3d toIsometry(const KDL::Frame& f) noexcept {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    t.translation()(i) = f.p(i);
+    for (int k = 0; k < 3; ++k) t.linear()(i, k) = f.M(i, k);
+  }
+  return t;
+}
 
 /// \brief Canonical forward kinematics: the chain's tip frame for chain joint values \p q (6 values).
 Eigen::Isometry3d opwForward(const OpwModel& m, const double* q) noexcept;
