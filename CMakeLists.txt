@@ -51,7 +51,6 @@ add_library(kuka_kdl
   src/dynamics/lagrange_euler.cpp
   src/dynamics/trajectory_study.cpp
   src/conventions/kuka_pose.cpp
-  src/conventions/status_turn.cpp
   src/ik/opw_model.cpp
   src/ik/opw_kernel.cpp
   src/ik/chainiksolverpos_analytic.cpp
@@ -83,7 +82,10 @@ target_include_directories(kuka_kdl PUBLIC
 target_link_libraries(kuka_kdl
   PUBLIC ${orocos_kdl_LIBRARIES} Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
-target_compile_options(kuka_kdl PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(kuka_kdl PRIVATE -Wall -Wextra -Wpedantic
+  # Calls inside the library need not go through the PLT (nothing interposes our symbols), and no
+  # code reads errno after a math call (lets sqrt stay one instruction).
+  -fno-semantic-interposition -fno-math-errno)
 target_compile_definitions(kuka_kdl PRIVATE
   KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(kuka_kdl PROPERTIES

@@ -27,7 +27,8 @@ kuka_kdl_test(test_kinematics
   kinematics/test_fk_dh.cpp
   kinematics/test_paper_dh_table.cpp)
 kuka_kdl_test(test_conventions conventions/test_kuka_pose.cpp)
-kuka_kdl_test(test_ik ik/test_opw.cpp ik/test_factory.cpp ik/test_paper_methods.cpp)
+kuka_kdl_test(test_ik ik/test_opw.cpp ik/test_factory.cpp ik/test_paper_methods.cpp ik/test_fast_math.cpp)
+target_include_directories(test_ik PRIVATE ${PROJECT_SOURCE_DIR})  # the private src/ik/fast_math.hpp
 find_package(Threads REQUIRED)
 target_link_libraries(test_ik PRIVATE Threads::Threads)
 kuka_kdl_test(test_validation validation/test_validate.cpp validation/test_fixtures.cpp

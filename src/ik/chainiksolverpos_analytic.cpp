@@ -7,7 +7,9 @@
 namespace kuka_kdl {
 
 namespace {
+constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 6.28318530717958647692;
+constexpr double kLimitTol = 1e-12;  // a value this far outside a limit is on it (rounding)
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -19,6 +21,9 @@ ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(const KDL::Chain& chain, co
     q_min_[i] = i < q_min.rows() ? q_min(i) : -kInf;
     q_max_[i] = i < q_max.rows() ? q_max(i) : kInf;
     v_max_[i] = i < v_max.rows() && v_max(i) > 0 ? v_max(i) : 1.0;
+    // A range that contains (−π, π] holds every wrapped value; one inside (−π, π) holds none of
+    // their 2π variants. Only the others need the variant search in describe().
+    wraps_[i] = !(q_min_[i] <= -kPi && q_max_[i] >= kPi) && !(q_min_[i] > -kPi && q_max_[i] < kPi);
   }
 }
 
@@ -71,60 +76,69 @@ inline double ceilFast(double x) noexcept {
 }
 }  // namespace
 
-bool ChainIkSolverPos_Analytic::nearestVariant(int j, double value, double seed, double* out) const noexcept {
-  // value + 2πk inside [q_min, q_max], with k nearest to the seed: |value + 2πk − seed| is convex in k.
-  const double lo = q_min_[j], hi = q_max_[j];
-  if (value >= lo && value <= hi && std::abs(value - seed) <= 0.5 * kTwoPi) {  // k = 0, the common case
+bool ik::nearestVariant(double value, double reference, double lo, double hi, double* out) noexcept {
+  // |value + 2πk − reference| is convex in k: the rounded k, moved into the limits' range of k.
+  if (value >= lo && value <= hi && std::abs(value - reference) <= 0.5 * kTwoPi) {  // k = 0, the common case
     *out = value;
     return true;
   }
   constexpr double kInvTwoPi = 1.0 / kTwoPi;
-  double k = roundNearest((seed - value) * kInvTwoPi);
+  double k = roundNearest((reference - value) * kInvTwoPi);
   if (std::isfinite(lo)) k = std::max(k, ceilFast((lo - value) * kInvTwoPi - 1e-12));
   if (std::isfinite(hi)) k = std::min(k, floorFast((hi - value) * kInvTwoPi + 1e-12));
   const double v = value + kTwoPi * k;
-  if (v < lo - 1e-12 || v > hi + 1e-12) return false;
+  if (v < lo - kLimitTol || v > hi + kLimitTol) return false;
   *out = std::min(hi, std::max(lo, v));
   return true;
 }
 
 void ChainIkSolverPos_Analytic::describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept {
-  // \p s is zero-initialised by the caller.
+  // Writes every field of \p s. Branch-free except for the variant search of a joint whose range
+  // reaches beyond ±π on one side only: which branches are in limits is data, not control flow.
   s.branch = static_cast<std::uint8_t>(index);
-  if (!b.valid) return;
+  if (!b.valid) {
+    s = ik::IkSolution{};
+    s.branch = static_cast<std::uint8_t>(index);
+    return;
+  }
   s.valid = true;
   s.singular = b.singular;
-  bool in_limits = true;
-  std::uint8_t turn = 0;
-  for (int i = 0; i < 6; ++i) {
-    double v = b.q[static_cast<std::size_t>(i)];
-    if (!(v >= q_min_[i] && v <= q_max_[i])) {
-      double w;
-      if (nearestVariant(i, v, v, &w))
-        v = w;
-      else
-        in_limits = false;
-    }
-    if (std::abs(v) < 1e-12) v = 0.0;  // a rounding residue must not set a Turn bit
-    s.q[static_cast<std::size_t>(i)] = v;
-    turn = static_cast<std::uint8_t>(turn | (v < 0 ? 1u << i : 0u));  // KUKA Turn
+  unsigned outside = 0, turn = 0;
+  for (unsigned i = 0; i < 6; ++i) {
+    const double v = b.q[i];
+    const bool in = (v >= q_min_[i] - kLimitTol) & (v <= q_max_[i] + kLimitTol);
+    double c = in ? std::min(q_max_[i], std::max(q_min_[i], v)) : v;
+    bool ok = in;
+    if (!in & wraps_[i]) ok = ik::nearestVariant(v, v, q_min_[i], q_max_[i], &c);
+    c = std::abs(c) < 1e-12 ? 0.0 : c;  // a rounding residue must not set a Turn bit
+    s.q[i] = c;
+    outside |= static_cast<unsigned>(!ok) << i;
+    turn |= static_cast<unsigned>(c < 0) << i;  // KUKA Turn
   }
-  s.in_limits = in_limits;
-  s.turn = turn;
+  s.in_limits = outside == 0;
+  s.turn = static_cast<std::uint8_t>(turn);
   s.status = kukaStatus(b.overhead, s.q[2] >= extraction_.model.q3_stretched, s.q[4] < 0);
 }
 
 int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet& out, const KDL::JntArray* seed) {
-  out = ik::IkSolutionSet{};
-  if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
-  if (seed && seed->rows() != 6) return (error = E_SIZE_MISMATCH);
-  if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
+  const auto fail = [&](int code) {
+    out = ik::IkSolutionSet{};
+    return (error = code);
+  };
+  if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return fail(E_NOT_UP_TO_DATE);
+  if (seed && seed->rows() != 6) return fail(E_SIZE_MISMATCH);
+  if (!extraction_.ok) return fail(E_NOT_OPW_CHAIN);
   const double* seed_data = seed ? seed->data.data() : nullptr;
-  if (const int e = checkInputs(p_in, seed_data)) return (error = e);
-  out.valid_count = solveBranches(ik::toIsometry(p_in), seed_data, branches_);
+  if (const int e = checkInputs(p_in, seed_data)) return fail(e);
+  // On the stack, beside the kernel's scratch. As a member it sat at a random 4 KiB offset from the
+  // stack (ASLR), and in about a third of the processes its loads aliased the kernel's stores (4K
+  // aliasing): all solutions took 410 ns instead of 340 ns.
+  ik::OpwBranches branches;
+  out.valid_count = solveBranches(ik::toIsometry(p_in), seed_data, branches);
+  out.in_limits_count = 0;
   unsigned singular = 0;
   for (int i = 0; i < 8; ++i) {
-    describe(branches_[static_cast<std::size_t>(i)], i, out.solutions[static_cast<std::size_t>(i)]);
+    describe(branches[static_cast<std::size_t>(i)], i, out.solutions[static_cast<std::size_t>(i)]);
     if (out.solutions[static_cast<std::size_t>(i)].in_limits) ++out.in_limits_count;
     singular |= out.solutions[static_cast<std::size_t>(i)].singular;
   }
@@ -168,19 +182,20 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
   if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
   const double* seed = q_init.data.data();
   if (const int e = checkInputs(p_in, seed)) return (error = e);
-  if (solveBranches(ik::toIsometry(p_in), seed, branches_) == 0) return (error = E_OUT_OF_REACH);
+  ik::OpwBranches branches;
+  if (solveBranches(ik::toIsometry(p_in), seed, branches) == 0) return (error = E_OUT_OF_REACH);
 
   double best_cost = kInf;
   int best = -1;
   double best_q[6] = {0, 0, 0, 0, 0, 0};
   for (int b = 0; b < 8; ++b) {
-    const ik::OpwBranch& br = branches_[static_cast<std::size_t>(b)];
+    const ik::OpwBranch& br = branches[static_cast<std::size_t>(b)];
     if (!br.valid) continue;
     double q[6];
     double cost = 0;
     bool ok = true;
     for (int i = 0; i < 6 && ok; ++i) {
-      ok = nearestVariant(i, br.q[static_cast<std::size_t>(i)], seed[i], &q[i]);
+      ok = ik::nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]);
       if (!ok) break;
       const double d = std::abs(q[i] - seed[i]);
       switch (options_.metric) {
@@ -204,7 +219,7 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
   }
   if (best < 0) return (error = E_NO_SOLUTION_IN_LIMITS);
   for (unsigned i = 0; i < 6; ++i) q_out(i) = best_q[i];
-  const unsigned singular = branches_[static_cast<std::size_t>(best)].singular;
+  const unsigned singular = branches[static_cast<std::size_t>(best)].singular;
   return (error = singular ? W_SINGULAR + static_cast<int>(singular) : E_NOERROR);
 }
 

@@ -1,5 +1,5 @@
 #include <kuka_kdl/ik/opw_kernel.hpp>
-#include <kuka_kdl/kinematics/fast_math.hpp>
+#include "fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,32 +8,57 @@ namespace kuka_kdl::ik {
 
 namespace {
 
-using kinematics::fastAtan2;
 constexpr double kPi = 3.14159265358979323846;
 
-using kinematics::wrapAngle;
-
-inline double clampUnit(double x) noexcept {
-  return std::min(1.0, std::max(-1.0, x));
-}
-
-// A unit complex number e^{iθ} as (cos θ, sin θ); products add angles without trigonometry.
-struct Unit {
+// A complex number x + iy; for a unit one, (cos θ, sin θ): products add angles without trigonometry.
+struct Cplx {
   double c, s;
-  Unit operator*(const Unit& o) const noexcept { return {c * o.c - s * o.s, s * o.c + c * o.s}; }
-  Unit conj() const noexcept { return {c, -s}; }
+  Cplx operator*(const Cplx& o) const noexcept { return {c * o.c - s * o.s, s * o.c + c * o.s}; }
+  Cplx operator*(double k) const noexcept { return {c * k, s * k}; }
+  Cplx conj() const noexcept { return {c, -s}; }
+  double norm2() const noexcept { return c * c + s * s; }
 };
-inline Unit unitOf(double x, double y) noexcept {
-  const double n = std::sqrt(x * x + y * y);
-  return n > 0 ? Unit{x / n, y / n} : Unit{1, 0};
+
+// The rows of N = Rz(θ1)ᵀ·R for the flange rotation R: shared by both elbows of a shoulder, since
+// M = R03ᵀ·R = Ry(θ2+θ3)ᵀ·N with R03 = Rz(θ1)·Ry(θ2+θ3).
+struct ShoulderRows {
+  double n0[3], n1[3], r2[3];
+};
+inline ShoulderRows shoulderRows(const Eigen::Matrix3d& fr, Cplx u1) noexcept {
+  ShoulderRows n;
+  for (int j = 0; j < 3; ++j) {
+    n.n0[j] = u1.c * fr(0, j) + u1.s * fr(1, j);
+    n.n1[j] = u1.c * fr(1, j) - u1.s * fr(0, j);
+    n.r2[j] = fr(2, j);
+  }
+  return n;
 }
 
-struct Position {
-  double t1, t2, t3;
-  Unit u1, u23;  // (cos, sin) of θ1 and θ2 + θ3
-  bool overhead;
-  unsigned singular;
-};
+// The (y, x) arguments of atan2 for θ4, θ5, θ6 of the arm position with rows \p n and (cos, sin) of
+// θ2 + θ3 \p u23, with θ5 >= 0 (the other wrist is θ4 + π, −θ5, θ6 + π), where M = Rx(θ4)·Ry(θ5)·Rx(θ6).
+// The caller evaluates the three atan2, which lets opwSolve batch those of all four arm positions.
+inline unsigned wristArgs(const ShoulderRows& n, Cplx u23, double seed4, double singular_tol, double* y,
+                          double* x) noexcept {
+  const double c = u23.c, s = u23.s;  // Ry(θ)ᵀ: row 0 = (c, 0, −s), row 2 = (s, 0, c)
+  const double m00 = c * n.n0[0] - s * n.r2[0];
+  const double m10 = n.n1[0], m11 = n.n1[1], m12 = n.n1[2];
+  const double m20 = s * n.n0[0] + c * n.r2[0], m21 = s * n.n0[1] + c * n.r2[1], m22 = s * n.n0[2] + c * n.r2[2];
+  // Column 0 of M is (c5, s4·s5, −c4·s5), so θ4 = atan2(m10, −m20) and |sin θ5| = |(m10, m20)|.
+  const double sb = std::sqrt(m10 * m10 + m20 * m20);
+  if (sb >= 1e-12) {
+    // θ6 from row 1 of R' = Rx(−θ4)·M = Ry(θ5)·Rx(θ6) (robust at any θ5), scaled by sb > 0, which atan2
+    // ignores: (c4, s4)·sb = (−m20, m10).
+    y[0] = m10, x[0] = -m20;
+    y[1] = sb, x[1] = m00;
+    y[2] = m20 * m12 - m10 * m22, x[2] = m10 * m21 - m20 * m11;
+  } else {  // A4 and A6 aligned: A4 is free, keep the seed's
+    const double c4 = std::cos(seed4), s4 = std::sin(seed4);
+    y[0] = s4, x[0] = c4;
+    y[1] = s4 * m10 - c4 * m20, x[1] = m00;
+    y[2] = -(c4 * m12 + s4 * m22), x[2] = c4 * m11 + s4 * m21;
+  }
+  return sb < singular_tol ? kWristSingular : 0u;
+}
 
 }  // namespace
 
@@ -48,120 +73,117 @@ bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const doub
 }
 
 unsigned opwWrist(const Eigen::Matrix3d& fr, double c1, double s1, double c23, double s23, double seed4,
-                  double singular_tol, double* t4_out, double* t5_out, double* t6_out) noexcept {
-  // R03 = Rz(θ1)·Ry(θ23); M = R03ᵀ·R = Rx(θ4)·Ry(θ5)·Rx(θ6). Row i of R03ᵀ is column i of R03.
-  const Eigen::Vector3d col0(c1 * c23, s1 * c23, -s23), col1(-s1, c1, 0), col2(c1 * s23, s1 * s23, c23);
-  const double m00 = col0.dot(fr.col(0));
-  const double m10 = col1.dot(fr.col(0)), m11 = col1.dot(fr.col(1)), m12 = col1.dot(fr.col(2));
-  const double m20 = col2.dot(fr.col(0)), m21 = col2.dot(fr.col(1)), m22 = col2.dot(fr.col(2));
-  const double sb = std::sqrt(m10 * m10 + m20 * m20);  // |sin θ5|
-  const unsigned wrist_flag = sb < singular_tol ? kWristSingular : 0u;
-  double t4, c4, s4;
-  if (sb < 1e-12) {  // A4 and A6 aligned: A4 is free, keep the seed's
-    t4 = seed4;
-    c4 = std::cos(t4);
-    s4 = std::sin(t4);
-  } else {
-    t4 = fastAtan2(m10, -m20);
-    c4 = -m20 / sb;
-    s4 = m10 / sb;
-  }
-  // R' = Rx(−θ4)·M = Ry(θ5)·Rx(θ6): θ5 from column 0, θ6 from row 1 (robust at any θ5).
-  const double r20 = -s4 * m10 + c4 * m20;
-  const double r11 = c4 * m11 + s4 * m21;
-  const double r12 = c4 * m12 + s4 * m22;
-  *t4_out = t4;
-  *t5_out = fastAtan2(-r20, m00);
-  *t6_out = fastAtan2(-r12, r11);
-  return wrist_flag;
+                  double singular_tol, double* t4, double* t5, double* t6) noexcept {
+  double y[4] = {0, 0, 0, 0}, x[4] = {0, 0, 0, 0}, t[4];
+  const unsigned flag = wristArgs(shoulderRows(fr, {c1, s1}), {c23, s23}, seed4, singular_tol, y, x);
+  fastAtan2x2(y, x, t);
+  fastAtan2x2(y + 2, x + 2, t + 2);
+  *t4 = t[0];
+  *t5 = t[1];
+  *t6 = t[2];
+  return flag;
 }
 
 int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
              const OpwTolerances& tol) noexcept {
-  for (auto& b : out) b = OpwBranch{};
+  // Every element of \p out is written exactly once (no blanket zero-fill: this is the hot path).
+  const auto none = [&out] {
+    for (auto& b : out) b = OpwBranch{};
+    return 0;
+  };
   const OpwGeometry& g = m.g;
   CanonicalTarget ct;
-  if (!canonicalTarget(m, tip, seed, ct)) return 0;
+  if (!canonicalTarget(m, tip, seed, ct)) return none();
   const Eigen::Matrix3d& fr = ct.r;
   const Eigen::Vector3d& w = ct.w;
-  const double seed1 = ct.seed1, seed4 = ct.seed4;
 
   const double scale = g.c2 + m.len3 + std::abs(g.a1) + std::abs(g.b);
   const double rho2 = w.x() * w.x() + w.y() * w.y();
   double r2 = rho2 - g.b * g.b;
-  if (r2 < -2 * tol.reach * scale * scale) return 0;  // inside the cylinder of radius |b| around A1
+  if (r2 < -2 * tol.reach * scale * scale) return none();  // inside the cylinder of radius |b| around A1
   r2 = std::max(0.0, r2);
   const double r = std::sqrt(r2);
-  const bool on_axis = std::sqrt(rho2) < 1e-12 * scale && g.b == 0;
+  // Rz(θ1)·(rr, b) = (Wx, Wy): e^{iθ1} ∝ (Wx + i·Wy)·(rr − i·b), of modulus √(ρ²·(r² + b²)). A1 is free
+  // when the wrist centre is on its axis (and b = 0, or within the reach tolerance of the cylinder).
+  const double mod1 = std::sqrt(rho2 * (r2 + g.b * g.b));
+  const bool on_axis = (std::sqrt(rho2) < 1e-12 * scale && g.b == 0) || !(mod1 > 0);
   const unsigned shoulder_flag = r < tol.singular * scale ? kShoulderSingular : 0u;
-  const double phi_xy = fastAtan2(w.y(), w.x());
-  const Unit u_xy = on_axis ? Unit{std::cos(seed1), std::sin(seed1)} : unitOf(w.x(), w.y());
-  const Unit u_psi{g.c3 / m.len3, g.a2 / m.len3};
 
-  Position pos[4];
+  // Every angle is an atan2 of values that need no other angle, so all twenty are evaluated in one
+  // batch at the end, two at a time. Slots: [sh] θ1 of shoulder sh; [2 + 3·sh] |φ| (the elbow angle),
+  // [3 + 3·sh + el] θ2; [8 + 3·k …] θ4, θ5, θ6 of arm position k = 2·sh + el.
+  double ys[20], xs[20], angle[20];
   bool pos_ok[4] = {false, false, false, false};
+  bool positive[4] = {false, false, false, false};
+  unsigned singular[4] = {0, 0, 0, 0};
+  const double seed1 = ct.seed1, seed4 = ct.seed4;
+  const double inv1 = on_axis ? 0.0 : 1.0 / mod1;
+  const Cplx u_psi{g.c3 / m.len3, g.a2 / m.len3};
+  const double inv_2c2l3 = 1.0 / (2 * g.c2 * m.len3);
   for (int sh = 0; sh < 2; ++sh) {
     const double rr = sh == 0 ? r : -r;
-    double t1;
-    Unit u1;
-    if (g.b == 0) {  // θ1 = atan2(Wy, Wx) in front, + π behind
-      t1 = on_axis ? seed1 : phi_xy;
-      u1 = u_xy;
-      if (sh == 1) {
-        t1 += kPi;
-        u1 = {-u1.c, -u1.s};
-      }
-    } else {  // Rz(θ1)·(rr, b) = (Wx, Wy)
-      t1 = phi_xy - fastAtan2(g.b, rr);
-      u1 = u_xy * unitOf(rr, g.b).conj();
+    Cplx u1;
+    if (on_axis) {  // A1 is free: keep the seed's (θ1 = seed, seed + π)
+      u1 = Cplx{std::cos(seed1), std::sin(seed1)} * (sh == 0 ? 1.0 : -1.0);
+      ys[sh] = u1.s, xs[sh] = u1.c;
+    } else {
+      const Cplx z1 = Cplx{w.x(), w.y()} * Cplx{rr, -g.b};
+      ys[sh] = z1.s, xs[sh] = z1.c;
+      u1 = z1 * inv1;
     }
     const double x = rr - g.a1;
     const double y = -(w.z() - g.c1);  // "down" is positive: Ry(θ) turns x̂ towards −ẑ
-    const double dd = (x * x + y * y - g.c2 * g.c2 - m.len3 * m.len3) / (2 * g.c2 * m.len3);
-    if (!(std::abs(dd) <= 1 + tol.reach)) continue;  // also rejects NaN
-    const double cphi = clampUnit(dd);
+    const double dd = (x * x + y * y - g.c2 * g.c2 - m.len3 * m.len3) * inv_2c2l3;
+    if (!(std::abs(dd) <= 1 + tol.reach)) {  // also rejects NaN
+      for (int i : {2 + 3 * sh, 3 + 3 * sh, 4 + 3 * sh}) ys[i] = xs[i] = 0;
+      for (int i = 8 + 6 * sh; i < 14 + 6 * sh; ++i) ys[i] = xs[i] = 0;
+      continue;
+    }
+    const double cphi = std::min(1.0, std::max(-1.0, dd));
     const double sphi_abs = std::sqrt(std::max(0.0, 1 - cphi * cphi));
-    const unsigned elbow_flag = sphi_abs < tol.singular ? kElbowSingular : 0u;
-    const double base = fastAtan2(y, x);
-    const double phi_abs = fastAtan2(sphi_abs, cphi);
-    const double beta_abs = fastAtan2(m.len3 * sphi_abs, g.c2 + m.len3 * cphi);
-    const Unit u_base = unitOf(x, y);
-    const Unit u_beta = unitOf(g.c2 + m.len3 * cphi, m.len3 * sphi_abs);
+    ys[2 + 3 * sh] = sphi_abs, xs[2 + 3 * sh] = cphi;
+    // Shoulder to wrist centre in the arm plane: z = |z|·e^{i(θ2 + β)}, with c2 + len3·e^{iφ} = |z|·e^{iβ}.
+    Cplx z{x, y}, v{g.c2 + m.len3 * cphi, m.len3 * sphi_abs};
+    if (z.norm2() == 0) z = {1, 0};  // the wrist centre on the A2 axis (c2 = len3, folded): θ2 free
+    if (v.norm2() == 0) v = {1, 0};
+    const double inv = 1.0 / std::sqrt(z.norm2() * v.norm2());
+    const ShoulderRows rows = shoulderRows(fr, u1);
     for (int el = 0; el < 2; ++el) {
       // Elbow index 1 = A3 at or above its stretched value (KUKA Status bit 1), whatever A3's sign.
-      const bool positive = (el == 1) == (m.sign[2] > 0);
-      const double phi = positive ? phi_abs : -phi_abs;
-      const double beta = positive ? beta_abs : -beta_abs;
-      const Unit u_phi{cphi, positive ? sphi_abs : -sphi_abs};
-      const Unit u_b = positive ? u_beta : u_beta.conj();
-      Position& p = pos[2 * sh + el];
-      p.t1 = t1;
-      p.t2 = base - beta;
-      p.t3 = phi - m.psi;
-      p.u1 = u1;
-      p.u23 = u_base * u_b.conj() * u_phi * u_psi.conj();  // θ2 + θ3 = base − β + φ − ψ
-      p.singular = shoulder_flag | elbow_flag;
-      p.overhead = rr < 0;
-      pos_ok[2 * sh + el] = true;
+      const int k = 2 * sh + el;
+      positive[k] = (el == 1) == (m.sign[2] > 0);
+      const Cplx e_phi{cphi, positive[k] ? sphi_abs : -sphi_abs};
+      const Cplx w2 = z * (positive[k] ? v : v.conj()).conj();  // ∝ e^{iθ2}
+      ys[3 + 3 * sh + el] = w2.s, xs[3 + 3 * sh + el] = w2.c;
+      const Cplx u23 = w2 * e_phi * u_psi.conj() * inv;  // e^{i(θ2 + θ3)}, θ3 = φ − ψ
+      singular[k] = shoulder_flag | (sphi_abs < tol.singular ? kElbowSingular : 0u) |
+                    wristArgs(rows, u23, seed4, tol.singular, ys + 8 + 3 * k, xs + 8 + 3 * k);
+      pos_ok[k] = true;
     }
   }
+  for (int i = 0; i < 20; i += 2) fastAtan2x2(ys + i, xs + i, angle + i);
 
   int count = 0;
   for (int k = 0; k < 4; ++k) {
-    if (!pos_ok[k]) continue;
-    const Position& p = pos[k];
-    double t4, t5, t6;
-    const unsigned wrist_flag = opwWrist(fr, p.u1.c, p.u1.s, p.u23.c, p.u23.s, seed4, tol.singular, &t4, &t5, &t6);
-    for (int wr = 0; wr < 2; ++wr) {
-      // The other wrist: θ4 + π, −θ5, θ6 + π.
-      const double th[6] = {p.t1, p.t2, p.t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};
-      OpwBranch& b = out[static_cast<std::size_t>(2 * k + wr)];
-      for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(m.sign[i] * (th[i] - m.offset[i]));
-      b.valid = true;
-      b.overhead = p.overhead;
-      b.singular = p.singular | wrist_flag;
-      ++count;
+    if (!pos_ok[k]) {
+      out[static_cast<std::size_t>(2 * k)] = out[static_cast<std::size_t>(2 * k + 1)] = OpwBranch{};
+      continue;
     }
+    const int sh = k / 2;
+    const double* t456 = angle + 8 + 3 * k;
+    const double th[6] = {angle[sh], angle[3 + k + sh],
+                          (positive[k] ? angle[2 + 3 * sh] : -angle[2 + 3 * sh]) - m.psi, t456[0], t456[1], t456[2]};
+    OpwBranch& b = out[static_cast<std::size_t>(2 * k)];
+    OpwBranch& f = out[static_cast<std::size_t>(2 * k + 1)];  // the other wrist: θ4 + π, −θ5, θ6 + π
+    for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(m.sign[i] * (th[i] - m.offset[i]));
+    f.q = b.q;
+    f.q[3] = b.q[3] > 0 ? b.q[3] - kPi : b.q[3] + kPi;  // q + π wrapped: q ∈ (−π, π] stays in it
+    f.q[4] = wrapAngle(m.sign[4] * (-th[4] - m.offset[4]));
+    f.q[5] = b.q[5] > 0 ? b.q[5] - kPi : b.q[5] + kPi;
+    b.valid = f.valid = true;
+    b.overhead = f.overhead = sh == 1 && r > 0;
+    b.singular = f.singular = singular[k];
+    count += 2;
   }
   return count;
 }

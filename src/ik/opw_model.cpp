@@ -67,7 +67,7 @@ Eigen::Isometry3d opwForward(const OpwModel& m, const double* q) noexcept {
   const OpwGeometry& g = m.g;
   // θ2 + θ3 and θ2 + θ3 + ψ by the angle-sum rule.
   const double c23 = c[1] * c[2] - s[1] * s[2], s23 = s[1] * c[2] + c[1] * s[2];
-  const double cp = std::cos(m.psi), sp = std::sin(m.psi);
+  const double cp = g.c3 / m.len3, sp = g.a2 / m.len3;  // ψ = atan2(a2, c3)
   const double c23p = c23 * cp - s23 * sp, s23p = s23 * cp + c23 * sp;
   const double rx = g.a1 + g.c2 * c[1] + m.len3 * c23p;
   const double rz = g.c1 - g.c2 * s[1] - m.len3 * s23p;
@@ -84,7 +84,7 @@ Eigen::Isometry3d opwForward(const OpwModel& m, const double* q) noexcept {
   f.linear() = r03 * wrist;
   f.translation() = Eigen::Vector3d(c[0] * rx - s[0] * g.b, s[0] * rx + c[0] * g.b, rz) + g.c4 * f.linear().col(0);
   f.makeAffine();
-  return m.base * f * m.tool;
+  return m.base_is_identity ? f * m.tool : m.base * f * m.tool;
 }
 
 OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
@@ -203,12 +203,12 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
   m.base = Eigen::Isometry3d::Identity();
   m.base.linear() = rb;
   m.base.translation() = origin;
+  m.base_is_identity = m.base.isApprox(Eigen::Isometry3d::Identity(), 0.0);  // before opwForward uses it
   m.tool = Eigen::Isometry3d::Identity();
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   m.tool = opwForward(m, zero).inverse() * tip0;
   m.base_inv = m.base.inverse();
   m.tool_inv = m.tool.inverse();
-  m.base_is_identity = m.base.isApprox(Eigen::Isometry3d::Identity(), 0.0);
 
   // Last word: the canonical model must reproduce KDL's forward kinematics.
   KDL::ChainFkSolverPos_recursive fk(chain);

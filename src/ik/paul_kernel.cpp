@@ -1,5 +1,5 @@
 #include <kuka_kdl/ik/chainiksolverpos_paul.hpp>
-#include <kuka_kdl/kinematics/fast_math.hpp>
+#include "fast_math.hpp"
 
 #include <cmath>
 #include <random>
@@ -9,8 +9,6 @@ namespace kuka_kdl::ik {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-using kinematics::wrapAngle;
 
 // The tool rotation between D-H frame 6 (z along A6) and the canonical flange (x along A6).
 Eigen::Isometry3d frame6ToFlange() {

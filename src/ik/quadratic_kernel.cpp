@@ -1,5 +1,5 @@
 #include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
-#include <kuka_kdl/kinematics/fast_math.hpp>
+#include "fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,6 @@ namespace kuka_kdl::ik {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-using kinematics::wrapAngle;
 
 // The angles θ with x·cos θ + z·sin θ = k from the chapter's quadratic in sin θ (Eq. 3, 5):
 // a·s² + b·s + c = 0. The cosine comes from the linear relation the quadratic was squared from, not

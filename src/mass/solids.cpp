@@ -60,7 +60,7 @@ double Solid::volume() const noexcept {
 
 Eigen::Matrix3d Solid::unitInertia() const noexcept {
   const double m = volume();
-  Eigen::Vector3d d;
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();  // every Shape sets it; an invalid enum value gets zeros
   switch (shape) {
     case Shape::box: {
       const Eigen::Vector3d s2 = size.cwiseProduct(size);

@@ -73,13 +73,8 @@ bool pickConfiguration(const ik::IkSolutionSet& set, int status, const Robot& ro
     if (!s.valid || !s.in_limits || s.status != status) continue;
     q.resize(6);
     for (unsigned i = 0; i < 6; ++i) {
-      double best = s.q[i], best_d = INFINITY;
-      for (int k = -2; k <= 2; ++k) {
-        const double v = s.q[i] + 2 * M_PI * k;
-        if (v < robot.lower[i] || v > robot.upper[i]) continue;
-        if (std::abs(v - prev(i)) < best_d) best = v, best_d = std::abs(v - prev(i));
-      }
-      q(i) = best;
+      q(i) = s.q[i];  // in limits (s.in_limits): a variant is always found
+      ik::nearestVariant(s.q[i], prev(i), robot.lower[i], robot.upper[i], &q(i));
     }
     if (chosen) *chosen = &s;
     return true;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <thread>
@@ -227,6 +228,31 @@ TEST(OpwLimits, TwoPiVariantsOfTheWristAxes) {
 
 // Brute force over the 8 branches and the 2π variants k ∈ {−2..2} of every joint: an independent
 // check of the nearest-seed selection for each metric.
+TEST(OpwLimits, NearestVariantIsTheBruteForceOne) {
+  SCOPED_TRACE(test::seedTrace());
+  std::mt19937_64 rng(test::testSeed() + 5);
+  std::uniform_real_distribution<double> value(-M_PI, M_PI), ref(-8.0, 8.0), bound(0.5, 7.0);
+  for (int s = 0; s < 20000; ++s) {
+    const double v = value(rng), r = ref(rng), lo = s % 5 == 0 ? -INFINITY : -bound(rng),
+                 hi = s % 7 == 0 ? INFINITY : bound(rng);
+    double best = NAN;
+    for (int k = -3; k <= 3; ++k) {
+      const double c = v + 2 * M_PI * k;
+      if (c >= lo && c <= hi && !(std::abs(c - r) >= std::abs(best - r))) best = c;
+    }
+    double got = 42;
+    ASSERT_EQ(ik::nearestVariant(v, r, lo, hi, &got), !std::isnan(best)) << v << " " << r << " " << lo << " " << hi;
+    if (std::isnan(best))
+      ASSERT_EQ(got, 42);  // unchanged
+    else
+      ASSERT_NEAR(got, best, 1e-12) << v << " " << r << " " << lo << " " << hi;
+  }
+  double out = 0;
+  EXPECT_TRUE(ik::nearestVariant(1.0 + 1e-13, 0.0, -1.0, 1.0, &out));  // rounding past a limit: on it
+  EXPECT_EQ(out, 1.0);
+  EXPECT_FALSE(ik::nearestVariant(2.0, 0.0, -1.0, 1.0, &out));
+}
+
 TEST(OpwMetrics, CartToJntIsTheBruteForceOptimum) {
   SCOPED_TRACE(test::seedTrace());
   const Arm arm("kr16ks");
@@ -361,6 +387,145 @@ TEST(OpwContract, DeterministicAndThreadSafe) {
   t2.join();
   EXPECT_EQ(a, b);
   EXPECT_EQ(a, c);
+}
+
+
+// Synthetic OPW arms beyond the two KUKA ones: a lateral offset b (the KUKA arms have b = 0, so the
+// b ≠ 0 branch of the kernel is only exercised here), a negative a1 and a2, reversed joint axes, a
+// joint whose zero is not the stretched arm (an offset), a rotated and shifted base and a tool.
+struct SyntheticArm {
+  const char* name;
+  ik::OpwGeometry g;
+  std::array<double, 6> axis_sign;  // +1: the canonical axis, −1: reversed
+  double q3_zero;                   // the forearm's canonical θ3 at chain q = 0 (offset)
+};
+void PrintTo(const SyntheticArm& a, std::ostream* os) {
+  *os << a.name;
+}
+
+KDL::Chain syntheticChain(const SyntheticArm& a) {
+  const ik::OpwGeometry& g = a.g;
+  const auto axis = [&](int i, const KDL::Vector& v) { return a.axis_sign[static_cast<std::size_t>(i)] * v; };
+  const KDL::Vector z(0, 0, 1), y(0, 1, 0), x(1, 0, 0);
+  KDL::Chain c;
+  c.addSegment(KDL::Segment("base", KDL::Joint("fixed_base", KDL::Joint::Fixed),
+                            KDL::Frame(KDL::Rotation::RPY(0.1, -0.2, 0.3), KDL::Vector(0.2, -0.1, 0.05))));
+  c.addSegment(KDL::Segment("l1", KDL::Joint("j1", KDL::Vector::Zero(), axis(0, z), KDL::Joint::RotAxis),
+                            KDL::Frame(KDL::Vector(g.a1, g.b, g.c1))));
+  // Link 2 ends rotated by the offset of joint 3 (canonical θ3 = q3 + q3_zero for a canonical axis), so
+  // at the chain's zero the forearm is bent.
+  c.addSegment(KDL::Segment("l2", KDL::Joint("j2", KDL::Vector::Zero(), axis(1, y), KDL::Joint::RotAxis),
+                            KDL::Frame(KDL::Rotation::RotY(a.q3_zero), KDL::Vector(g.c2, 0, 0))));
+  c.addSegment(KDL::Segment("l3", KDL::Joint("j3", KDL::Vector::Zero(), axis(2, y), KDL::Joint::RotAxis),
+                            KDL::Frame(KDL::Vector(g.c3, 0, -g.a2))));
+  c.addSegment(KDL::Segment("l4", KDL::Joint("j4", KDL::Vector::Zero(), axis(3, x), KDL::Joint::RotAxis)));
+  c.addSegment(KDL::Segment("l5", KDL::Joint("j5", KDL::Vector::Zero(), axis(4, y), KDL::Joint::RotAxis)));
+  c.addSegment(KDL::Segment("l6", KDL::Joint("j6", KDL::Vector::Zero(), axis(5, x), KDL::Joint::RotAxis),
+                            KDL::Frame(KDL::Vector(g.c4, 0, 0))));
+  c.addSegment(KDL::Segment("tool", KDL::Joint("fixed_tool", KDL::Joint::Fixed),
+                            KDL::Frame(KDL::Rotation::RPY(0.4, 0.2, -0.3), KDL::Vector(0.05, 0.02, 0.3))));
+  return c;
+}
+
+class OpwSynthetic : public ::testing::TestWithParam<SyntheticArm> {};
+
+TEST_P(OpwSynthetic, RandomRoundTripsAreExact) {
+  SCOPED_TRACE(test::seedTrace());
+  const SyntheticArm& a = GetParam();
+  const KDL::Chain chain = syntheticChain(a);
+  const ik::OpwExtraction e = ik::extractOpwModel(chain);
+  ASSERT_TRUE(e.ok) << e.property << ": " << e.message;
+  EXPECT_NEAR(std::abs(e.model.g.b), std::abs(a.g.b), 1e-12);
+  EXPECT_NEAR(std::abs(e.model.g.a1), std::abs(a.g.a1), 1e-12);
+  EXPECT_NEAR(e.model.len3, std::hypot(a.g.c3, a.g.a2), 1e-12);
+  EXPECT_FALSE(e.model.base_is_identity);
+  ChainIkSolverPos_OPW solver(chain);
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  std::mt19937_64 rng(test::testSeed() + 11);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  const int n = test::testSamples(20000);
+  int regular = 0;
+  double worst = 0;
+  ik::IkSolutionSet all;
+  KDL::JntArray q(6), q_out(6);
+  for (int s = 0; s < n; ++s) {
+    for (unsigned i = 0; i < 6; ++i) q(i) = angle(rng);
+    KDL::Frame target;
+    fk.JntToCart(q, target);
+    ASSERT_GE(solver.CartToJntAll(target, all, &q), 0) << "sample " << s;
+    bool found = false;
+    for (const ik::IkSolution& sol : all.solutions) {
+      if (!sol.valid) continue;
+      KDL::JntArray qs(6);
+      for (unsigned i = 0; i < 6; ++i) qs(i) = sol.q[i];
+      KDL::Frame f;
+      fk.JntToCart(qs, f);
+      worst = std::max({worst, test::translationError(f, target), test::rotationError(f, target)});
+      bool same = true;
+      for (unsigned i = 0; i < 6; ++i) same = same && angleDiff(sol.q[i], q(i)) < 1e-7;
+      found = found || same;
+    }
+    unsigned singular = 0;
+    for (const ik::IkSolution& sol : all.solutions) singular |= sol.singular;
+    if (singular || std::abs(std::sin(q(4))) < 1e-3) continue;
+    ++regular;
+    ASSERT_TRUE(found) << "sample " << s;
+    ASSERT_GE(solver.CartToJnt(q, target, q_out), 0);
+    for (unsigned i = 0; i < 6; ++i) ASSERT_LT(angleDiff(q_out(i), q(i)), 1e-7) << "sample " << s << " joint " << i;
+  }
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_GT(regular, n * 9 / 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Arms, OpwSynthetic,
+    ::testing::Values(
+        SyntheticArm{"lateral_offset", {0.15, 0.1, 0.12, 0.5, 0.6, 0.7, 0.1}, {1, 1, 1, 1, 1, 1}, 0.0},
+        SyntheticArm{"negative_offsets_reversed_axes",
+                     {-0.1, -0.05, -0.2, 0.4, 0.55, 0.5, 0.08},
+                     {-1, 1, -1, -1, 1, -1},
+                     0.0},
+        SyntheticArm{"forearm_zero_bent", {0.2, 0.0, 0.09, 0.45, 0.7, 0.65, 0.12}, {1, -1, 1, 1, -1, 1}, -M_PI / 2}),
+    [](const ::testing::TestParamInfo<SyntheticArm>& info) { return std::string(info.param.name); });
+
+
+// A lateral offset b within the reach tolerance and the wrist centre exactly on the A1 axis: the
+// modulus of e^{iθ1}'s numerator is 0, so A1 is free (from the seed) and nothing may be NaN.
+TEST(OpwSingularities, WristCentreOnTheAxisWithATinyLateralOffset) {
+  const KDL::Chain chain =
+      syntheticChain({"tiny_b", {0.2, 0.0, 1e-6, 0.45, 0.7, 0.65, 0.12}, {1, 1, 1, 1, 1, 1}, 0.0});
+  const ik::OpwExtraction e = ik::extractOpwModel(chain);
+  ASSERT_TRUE(e.ok) << e.message;
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();  // canonical flange: W on the A1 axis
+  f.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  f.translation() = Eigen::Vector3d(0, 0, e.model.g.c1 + 0.5) + e.model.g.c4 * f.linear().col(0);
+  const Eigen::Isometry3d tip = e.model.base * f * e.model.tool;
+  KDL::Frame target;
+  for (int i = 0; i < 3; ++i) {
+    target.p(i) = tip.translation()(i);
+    for (int k = 0; k < 3; ++k) target.M(i, k) = tip.linear()(i, k);
+  }
+  ChainIkSolverPos_OPW solver(chain);
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  ik::IkSolutionSet all;
+  KDL::JntArray seed(6);
+  seed(0) = 0.3;
+  const int code = solver.CartToJntAll(target, all, &seed);
+  ASSERT_GT(code, ChainIkSolverPos_OPW::W_SINGULAR) << solver.strError(code);
+  EXPECT_TRUE((code - ChainIkSolverPos_OPW::W_SINGULAR) & ik::kShoulderSingular);
+  ASSERT_GT(all.valid_count, 0);
+  for (const ik::IkSolution& sol : all.solutions) {
+    if (!sol.valid) continue;
+    KDL::JntArray q(6);
+    for (unsigned i = 0; i < 6; ++i) {
+      ASSERT_TRUE(std::isfinite(sol.q[i]));
+      q(i) = sol.q[i];
+    }
+    KDL::Frame got;
+    fk.JntToCart(q, got);
+    EXPECT_LT(test::translationError(got, target), 1e-5);  // b = 1 µm is the distance to the axis
+    EXPECT_LT(test::rotationError(got, target), 1e-10);
+  }
 }
 
 }  // namespace

@@ -124,16 +124,15 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
 
  private:
   int checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept;
-  bool nearestVariant(int joint, double value, double seed, double* out) const noexcept;
   void describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept;
 
   const KDL::Chain& chain_;
   unsigned int nj_ = 0, ns_ = 0;
   double q_min_[6], q_max_[6], v_max_[6];
+  bool wraps_[6];  // the joint's range reaches beyond ±π on one side only (describe() searches 2π variants)
   Options options_;
   ik::OpwExtraction extraction_;
   std::string rebuild_error_;
-  ik::OpwBranches branches_;  // scratch, preallocated
 };
 
 }  // namespace kuka_kdl

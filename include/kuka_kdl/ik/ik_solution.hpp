@@ -26,6 +26,12 @@ struct IkSolution {
   unsigned singular = 0;      ///< Singularity bits of this branch
 };
 
+/// \brief The 2π variant value + 2πk inside [\p lower, \p upper] nearest to \p reference (a value within
+///        1e-12 rad outside a limit counts as on it and is clamped onto it; ±infinity: no limit). The
+///        analytic solvers' CartToJnt picks each joint with it; use it to continue a motion on a branch.
+/// \return false (and \p out unchanged) if no variant is inside.
+bool nearestVariant(double value, double reference, double lower, double upper, double* out) noexcept;
+
 /// \brief All eight branches of an analytic solver, in their fixed order.
 struct IkSolutionSet {
   std::array<IkSolution, 8> solutions{};
