@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>kuka_kdl</name>
-  <version>0.1.0</version>
+  <version>0.2.0</version>
   <description>
     URDF models of the KUKA KR 16 KS and KR 6 arms with CAD-derived inertias, a urdfdom to KDL loader
     identical to kdl_parser, KUKA conventions (XYZABC), and the kuka-kdl command-line tool

@@ -1,6 +1,7 @@
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/dynamics/trajectory_study.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+#include <kuka_kdl/kinematics/norm.hpp>
 
 #include <Eigen/Dense>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -42,7 +43,7 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
     return r;
   }
   const KDL::Vector path = o.to - o.from;
-  const double length = path.Norm();
+  const double length = norm(path);
   if (!(length > 0) || !(o.speed > 0) || !(o.dt > 0) || !std::isfinite(length) || !std::isfinite(o.speed) ||
       !std::isfinite(o.dt)) {
     r.message = "the path needs distinct finite end points, a finite speed > 0 and a finite dt > 0";
@@ -134,7 +135,7 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
   for (StudySample& s : r.samples) {
     KDL::Frame x;
     fk.JntToCart(q, x);
-    s.control_error = (s.desired.p - x.p).Norm();
+    s.control_error = norm(s.desired.p - x.p);
     const KDL::Twist e = KDL::diff(x, s.desired);
     Eigen::Matrix<double, 6, 1> u = twist;
     for (int i = 0; i < 6; ++i) u(i) += o.gain * e(i);

@@ -22,8 +22,9 @@ ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(const KDL::Chain& chain, co
     q_max_[i] = i < q_max.rows() ? q_max(i) : kInf;
     v_max_[i] = i < v_max.rows() && v_max(i) > 0 ? v_max(i) : 1.0;
     // A range that contains (−π, π] holds every wrapped value; one inside (−π, π) holds none of
-    // their 2π variants. Only the others need the variant search in describe().
-    wraps_[i] = !(q_min_[i] <= -kPi && q_max_[i] >= kPi) && !(q_min_[i] > -kPi && q_max_[i] < kPi);
+    // their 2π variants (both up to kLimitTol). Only the others need the variant search in describe().
+    const double lo = q_min_[i] - kLimitTol, hi = q_max_[i] + kLimitTol;
+    wraps_[i] = !(lo <= -kPi && hi >= kPi) && !(lo > -kPi && hi <= kPi);
   }
 }
 
@@ -84,8 +85,8 @@ bool ik::nearestVariant(double value, double reference, double lo, double hi, do
   }
   constexpr double kInvTwoPi = 1.0 / kTwoPi;
   double k = roundNearest((reference - value) * kInvTwoPi);
-  if (std::isfinite(lo)) k = std::max(k, ceilFast((lo - value) * kInvTwoPi - 1e-12));
-  if (std::isfinite(hi)) k = std::min(k, floorFast((hi - value) * kInvTwoPi + 1e-12));
+  if (std::isfinite(lo)) k = std::max(k, ceilFast((lo - kLimitTol - value) * kInvTwoPi));
+  if (std::isfinite(hi)) k = std::min(k, floorFast((hi + kLimitTol - value) * kInvTwoPi));
   const double v = value + kTwoPi * k;
   if (v < lo - kLimitTol || v > hi + kLimitTol) return false;
   *out = std::min(hi, std::max(lo, v));

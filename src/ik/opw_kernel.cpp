@@ -144,9 +144,15 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
     ys[2 + 3 * sh] = sphi_abs, xs[2 + 3 * sh] = cphi;
     // Shoulder to wrist centre in the arm plane: z = |z|·e^{i(θ2 + β)}, with c2 + len3·e^{iφ} = |z|·e^{iβ}.
     Cplx z{x, y}, v{g.c2 + m.len3 * cphi, m.len3 * sphi_abs};
-    if (z.norm2() == 0) z = {1, 0};  // the wrist centre on the A2 axis (c2 = len3, folded): θ2 free
-    if (v.norm2() == 0) v = {1, 0};
-    const double inv = 1.0 / std::sqrt(z.norm2() * v.norm2());
+    double inv;  // 1 / (|z|·|v|)
+    if (z.norm2() * v.norm2() > 1e-200) {
+      inv = 1.0 / std::sqrt(z.norm2() * v.norm2());
+    } else {  // the wrist centre at or near the A2 axis (c2 ≈ len3, folded): normalise each, nothing underflows
+      const double nz = std::hypot(z.c, z.s), nv = std::hypot(v.c, v.s);
+      z = nz > 0 ? z * (1 / nz) : Cplx{1, 0};  // on the axis θ2 is free
+      v = nv > 0 ? v * (1 / nv) : Cplx{1, 0};
+      inv = 1;
+    }
     const ShoulderRows rows = shoulderRows(fr, u1);
     for (int el = 0; el < 2; ++el) {
       // Elbow index 1 = A3 at or above its stretched value (KUKA Status bit 1), whatever A3's sign.
@@ -177,9 +183,9 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
     OpwBranch& f = out[static_cast<std::size_t>(2 * k + 1)];  // the other wrist: θ4 + π, −θ5, θ6 + π
     for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(m.sign[i] * (th[i] - m.offset[i]));
     f.q = b.q;
-    f.q[3] = b.q[3] > 0 ? b.q[3] - kPi : b.q[3] + kPi;  // q + π wrapped: q ∈ (−π, π] stays in it
+    f.q[3] = wrapAngle(b.q[3] + kPi);  // ±π is the same turn whatever the joint's sign and offset
     f.q[4] = wrapAngle(m.sign[4] * (-th[4] - m.offset[4]));
-    f.q[5] = b.q[5] > 0 ? b.q[5] - kPi : b.q[5] + kPi;
+    f.q[5] = wrapAngle(b.q[5] + kPi);
     b.valid = f.valid = true;
     b.overhead = f.overhead = sh == 1 && r > 0;
     b.singular = f.singular = singular[k];

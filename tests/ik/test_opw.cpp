@@ -251,6 +251,36 @@ TEST(OpwLimits, NearestVariantIsTheBruteForceOne) {
   EXPECT_TRUE(ik::nearestVariant(1.0 + 1e-13, 0.0, -1.0, 1.0, &out));  // rounding past a limit: on it
   EXPECT_EQ(out, 1.0);
   EXPECT_FALSE(ik::nearestVariant(2.0, 0.0, -1.0, 1.0, &out));
+  // Past a limit by more than the tolerance, but another turn fits.
+  EXPECT_TRUE(ik::nearestVariant(-1.0 - 5e-12, 0.0, -1.0, 10.0, &out));
+  EXPECT_NEAR(out, -1.0 - 5e-12 + 2 * M_PI, 1e-15);
+  EXPECT_TRUE(ik::nearestVariant(1.0 + 5e-12, 0.0, -10.0, 1.0, &out));
+  EXPECT_NEAR(out, 1.0 + 5e-12 - 2 * M_PI, 1e-15);
+}
+
+// The other wrist is θ4 + π, −θ5, θ6 + π; with A4 or A6 at exactly 0 a rounding residue of either sign
+// must not put the flipped value at −π, outside (−π, π], which would also set its Turn bit.
+TEST(OpwLimits, FlippedWristStaysInsideMinusPiPi) {
+  SCOPED_TRACE(test::seedTrace());
+  const Arm arm("kr16ks");
+  ChainIkSolverPos_OPW solver = arm.solver();
+  std::mt19937_64 rng(test::testSeed() + 9);
+  ik::IkSolutionSet all;
+  KDL::JntArray q(6);
+  for (int s = 0; s < 2000; ++s) {
+    for (unsigned i = 0; i < 6; ++i)
+      q(i) = std::uniform_real_distribution<double>(arm.kc.joints[i].limits.lower, arm.kc.joints[i].limits.upper)(rng);
+    q(s % 2 == 0 ? 3 : 5) = 0.0;
+    ASSERT_GE(solver.CartToJntAll(arm.fk(q), all, &q), 0);
+    for (const ik::IkSolution& sol : all.solutions) {
+      if (!sol.valid) continue;
+      for (unsigned i : {3u, 5u}) {
+        ASSERT_GT(sol.q[i], -M_PI) << "sample " << s << " branch " << int(sol.branch) << " A" << i + 1;
+        ASSERT_LE(sol.q[i], M_PI);
+        ASSERT_EQ((sol.turn >> i) & 1u, sol.q[i] < 0 ? 1u : 0u);
+      }
+    }
+  }
 }
 
 TEST(OpwMetrics, CartToJntIsTheBruteForceOptimum) {
@@ -403,13 +433,15 @@ void PrintTo(const SyntheticArm& a, std::ostream* os) {
   *os << a.name;
 }
 
-KDL::Chain syntheticChain(const SyntheticArm& a) {
+// \p fixed_ends: a rotated and shifted base segment and a tool segment around the arm.
+KDL::Chain syntheticChain(const SyntheticArm& a, bool fixed_ends = true) {
   const ik::OpwGeometry& g = a.g;
   const auto axis = [&](int i, const KDL::Vector& v) { return a.axis_sign[static_cast<std::size_t>(i)] * v; };
   const KDL::Vector z(0, 0, 1), y(0, 1, 0), x(1, 0, 0);
   KDL::Chain c;
-  c.addSegment(KDL::Segment("base", KDL::Joint("fixed_base", KDL::Joint::Fixed),
-                            KDL::Frame(KDL::Rotation::RPY(0.1, -0.2, 0.3), KDL::Vector(0.2, -0.1, 0.05))));
+  if (fixed_ends)
+    c.addSegment(KDL::Segment("base", KDL::Joint("fixed_base", KDL::Joint::Fixed),
+                              KDL::Frame(KDL::Rotation::RPY(0.1, -0.2, 0.3), KDL::Vector(0.2, -0.1, 0.05))));
   c.addSegment(KDL::Segment("l1", KDL::Joint("j1", KDL::Vector::Zero(), axis(0, z), KDL::Joint::RotAxis),
                             KDL::Frame(KDL::Vector(g.a1, g.b, g.c1))));
   // Link 2 ends rotated by the offset of joint 3 (canonical θ3 = q3 + q3_zero for a canonical axis), so
@@ -422,8 +454,9 @@ KDL::Chain syntheticChain(const SyntheticArm& a) {
   c.addSegment(KDL::Segment("l5", KDL::Joint("j5", KDL::Vector::Zero(), axis(4, y), KDL::Joint::RotAxis)));
   c.addSegment(KDL::Segment("l6", KDL::Joint("j6", KDL::Vector::Zero(), axis(5, x), KDL::Joint::RotAxis),
                             KDL::Frame(KDL::Vector(g.c4, 0, 0))));
-  c.addSegment(KDL::Segment("tool", KDL::Joint("fixed_tool", KDL::Joint::Fixed),
-                            KDL::Frame(KDL::Rotation::RPY(0.4, 0.2, -0.3), KDL::Vector(0.05, 0.02, 0.3))));
+  if (fixed_ends)
+    c.addSegment(KDL::Segment("tool", KDL::Joint("fixed_tool", KDL::Joint::Fixed),
+                              KDL::Frame(KDL::Rotation::RPY(0.4, 0.2, -0.3), KDL::Vector(0.05, 0.02, 0.3))));
   return c;
 }
 
@@ -489,6 +522,37 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<SyntheticArm>& info) { return std::string(info.param.name); });
 
 
+// The chain tip frame whose canonical wrist centre is \p w (a fixed flange orientation).
+KDL::Frame targetWithWristCentre(const ik::OpwModel& m, const Eigen::Vector3d& w) {
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+  f.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  f.translation() = w + m.g.c4 * f.linear().col(0);
+  const Eigen::Isometry3d tip = m.base * f * m.tool;
+  KDL::Frame target;
+  for (int i = 0; i < 3; ++i) {
+    target.p(i) = tip.translation()(i);
+    for (int k = 0; k < 3; ++k) target.M(i, k) = tip.linear()(i, k);
+  }
+  return target;
+}
+
+// A forearm one ulp longer than the upper arm, folded onto the A2 axis with the wrist centre 1e-158 m
+// from it: |z|²·|v|² underflows to 0, so both factors are normalised separately (no NaN, no Inf). No base
+// or tool segment, so that the canonical wrist centre is exactly the one given.
+TEST(OpwSingularities, FoldedArmWithTheWristCentreOnTheA2Axis) {
+  const KDL::Chain chain = syntheticChain(
+      {"folded", {0.0, 0.0, 0.0, 0.45, 0.6, std::nextafter(0.6, 1.0), 0.0}, {1, 1, 1, 1, 1, 1}, 0.0}, false);
+  const ik::OpwExtraction e = ik::extractOpwModel(chain);
+  ASSERT_TRUE(e.ok) << e.message;
+  ASSERT_TRUE(e.model.base_is_identity);
+  ChainIkSolverPos_OPW solver(chain);
+  ik::IkSolutionSet all;
+  solver.CartToJntAll(targetWithWristCentre(e.model, Eigen::Vector3d(1e-158, 0, e.model.g.c1)), all);
+  ASSERT_GT(all.valid_count, 0);
+  for (const ik::IkSolution& sol : all.solutions)
+    for (double v : sol.q) ASSERT_TRUE(std::isfinite(v)) << "branch " << int(sol.branch);
+}
+
 // A lateral offset b within the reach tolerance and the wrist centre exactly on the A1 axis: the
 // modulus of e^{iθ1}'s numerator is 0, so A1 is free (from the seed) and nothing may be NaN.
 TEST(OpwSingularities, WristCentreOnTheAxisWithATinyLateralOffset) {
@@ -496,15 +560,7 @@ TEST(OpwSingularities, WristCentreOnTheAxisWithATinyLateralOffset) {
       syntheticChain({"tiny_b", {0.2, 0.0, 1e-6, 0.45, 0.7, 0.65, 0.12}, {1, 1, 1, 1, 1, 1}, 0.0});
   const ik::OpwExtraction e = ik::extractOpwModel(chain);
   ASSERT_TRUE(e.ok) << e.message;
-  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();  // canonical flange: W on the A1 axis
-  f.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  f.translation() = Eigen::Vector3d(0, 0, e.model.g.c1 + 0.5) + e.model.g.c4 * f.linear().col(0);
-  const Eigen::Isometry3d tip = e.model.base * f * e.model.tool;
-  KDL::Frame target;
-  for (int i = 0; i < 3; ++i) {
-    target.p(i) = tip.translation()(i);
-    for (int k = 0; k < 3; ++k) target.M(i, k) = tip.linear()(i, k);
-  }
+  const KDL::Frame target = targetWithWristCentre(e.model, Eigen::Vector3d(0, 0, e.model.g.c1 + 0.5));
   ChainIkSolverPos_OPW solver(chain);
   KDL::ChainFkSolverPos_recursive fk(chain);
   ik::IkSolutionSet all;
@@ -525,6 +581,8 @@ TEST(OpwSingularities, WristCentreOnTheAxisWithATinyLateralOffset) {
     fk.JntToCart(q, got);
     EXPECT_LT(test::translationError(got, target), 1e-5);  // b = 1 µm is the distance to the axis
     EXPECT_LT(test::rotationError(got, target), 1e-10);
+    // A1 is the seed's, on both shoulders (θ1 and θ1 + π).
+    EXPECT_LT(std::min(angleDiff(sol.q[0], 0.3), angleDiff(sol.q[0], 0.3 + M_PI)), 1e-12) << sol.q[0];
   }
 }
 

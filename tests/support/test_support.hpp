@@ -1,6 +1,8 @@
 // Shared helpers of the test suite: seeded randomness, data-file reading, pose comparison.
 #pragma once
 
+#include <kuka_kdl/kinematics/norm.hpp>
+
 #include <gtest/gtest.h>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -76,7 +78,7 @@ inline std::map<std::string, std::vector<double>> readKeyedNumbers(const std::st
 
 /// Translation distance (m) and rotation angle (rad) between two frames.
 inline double translationError(const KDL::Frame& a, const KDL::Frame& b) {
-  return (a.p - b.p).Norm();
+  return norm(a.p - b.p);
 }
 /// The angle of a.M⁻¹·b.M as atan2(sin, cos), exact down to 1e-16 rad. (KDL's GetRotAngle returns 0
 /// below about 1e-6 rad, which would hide the errors these tests bound.)
