@@ -91,13 +91,18 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
     for (auto& b : out) b = OpwBranch{};
     return 0;
   };
-  const OpwGeometry& g = m.g;
+  // The model's scalars as locals, read before the first store: a load from the solver (on the heap)
+  // that follows stores to the stack can alias them at a random 4 KiB offset (ASLR), which made about
+  // half of the processes 15 % slower.
+  const OpwGeometry g = m.g;
+  const double len3 = m.len3, psi = m.psi;
+  const std::array<double, 6> sign = m.sign, offset = m.offset;
   CanonicalTarget ct;
   if (!canonicalTarget(m, tip, seed, ct)) return none();
   const Eigen::Matrix3d& fr = ct.r;
   const Eigen::Vector3d& w = ct.w;
 
-  const double scale = g.c2 + m.len3 + std::abs(g.a1) + std::abs(g.b);
+  const double scale = g.c2 + len3 + std::abs(g.a1) + std::abs(g.b);
   const double rho2 = w.x() * w.x() + w.y() * w.y();
   double r2 = rho2 - g.b * g.b;
   if (r2 < -2 * tol.reach * scale * scale) return none();  // inside the cylinder of radius |b| around A1
@@ -118,8 +123,8 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
   unsigned singular[4] = {0, 0, 0, 0};
   const double seed1 = ct.seed1, seed4 = ct.seed4;
   const double inv1 = on_axis ? 0.0 : 1.0 / mod1;
-  const Cplx u_psi{g.c3 / m.len3, g.a2 / m.len3};
-  const double inv_2c2l3 = 1.0 / (2 * g.c2 * m.len3);
+  const Cplx u_psi{g.c3 / len3, g.a2 / len3};
+  const double inv_2c2l3 = 1.0 / (2 * g.c2 * len3);
   for (int sh = 0; sh < 2; ++sh) {
     const double rr = sh == 0 ? r : -r;
     Cplx u1;
@@ -133,7 +138,7 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
     }
     const double x = rr - g.a1;
     const double y = -(w.z() - g.c1);  // "down" is positive: Ry(θ) turns x̂ towards −ẑ
-    const double dd = (x * x + y * y - g.c2 * g.c2 - m.len3 * m.len3) * inv_2c2l3;
+    const double dd = (x * x + y * y - g.c2 * g.c2 - len3 * len3) * inv_2c2l3;
     if (!(std::abs(dd) <= 1 + tol.reach)) {  // also rejects NaN
       for (int i : {2 + 3 * sh, 3 + 3 * sh, 4 + 3 * sh}) ys[i] = xs[i] = 0;
       for (int i = 8 + 6 * sh; i < 14 + 6 * sh; ++i) ys[i] = xs[i] = 0;
@@ -143,7 +148,7 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
     const double sphi_abs = std::sqrt(std::max(0.0, 1 - cphi * cphi));
     ys[2 + 3 * sh] = sphi_abs, xs[2 + 3 * sh] = cphi;
     // Shoulder to wrist centre in the arm plane: z = |z|·e^{i(θ2 + β)}, with c2 + len3·e^{iφ} = |z|·e^{iβ}.
-    Cplx z{x, y}, v{g.c2 + m.len3 * cphi, m.len3 * sphi_abs};
+    Cplx z{x, y}, v{g.c2 + len3 * cphi, len3 * sphi_abs};
     double inv;  // 1 / (|z|·|v|)
     if (z.norm2() * v.norm2() > 1e-200) {
       inv = 1.0 / std::sqrt(z.norm2() * v.norm2());
@@ -157,7 +162,7 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
     for (int el = 0; el < 2; ++el) {
       // Elbow index 1 = A3 at or above its stretched value (KUKA Status bit 1), whatever A3's sign.
       const int k = 2 * sh + el;
-      positive[k] = (el == 1) == (m.sign[2] > 0);
+      positive[k] = (el == 1) == (sign[2] > 0);
       const Cplx e_phi{cphi, positive[k] ? sphi_abs : -sphi_abs};
       const Cplx w2 = z * (positive[k] ? v : v.conj()).conj();  // ∝ e^{iθ2}
       ys[3 + 3 * sh + el] = w2.s, xs[3 + 3 * sh + el] = w2.c;
@@ -178,13 +183,13 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
     const int sh = k / 2;
     const double* t456 = angle + 8 + 3 * k;
     const double th[6] = {angle[sh], angle[3 + k + sh],
-                          (positive[k] ? angle[2 + 3 * sh] : -angle[2 + 3 * sh]) - m.psi, t456[0], t456[1], t456[2]};
+                          (positive[k] ? angle[2 + 3 * sh] : -angle[2 + 3 * sh]) - psi, t456[0], t456[1], t456[2]};
     OpwBranch& b = out[static_cast<std::size_t>(2 * k)];
     OpwBranch& f = out[static_cast<std::size_t>(2 * k + 1)];  // the other wrist: θ4 + π, −θ5, θ6 + π
-    for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(m.sign[i] * (th[i] - m.offset[i]));
+    for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(sign[i] * (th[i] - offset[i]));
     f.q = b.q;
     f.q[3] = wrapAngle(b.q[3] + kPi);  // ±π is the same turn whatever the joint's sign and offset
-    f.q[4] = wrapAngle(m.sign[4] * (-th[4] - m.offset[4]));
+    f.q[4] = wrapAngle(sign[4] * (-th[4] - offset[4]));
     f.q[5] = wrapAngle(b.q[5] + kPi);
     b.valid = f.valid = true;
     b.overhead = f.overhead = sh == 1 && r > 0;
