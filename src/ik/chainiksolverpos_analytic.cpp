@@ -96,12 +96,12 @@ bool ik::nearestVariant(double value, double reference, double lo, double hi, do
 void ChainIkSolverPos_Analytic::describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept {
   // Writes every field of \p s. Branch-free except for the variant search of a joint whose range
   // reaches beyond ±π on one side only: which branches are in limits is data, not control flow.
-  s.branch = static_cast<std::uint8_t>(index);
   if (!b.valid) {
     s = ik::IkSolution{};
     s.branch = static_cast<std::uint8_t>(index);
     return;
   }
+  s.branch = static_cast<std::uint8_t>(index);
   s.valid = true;
   s.singular = b.singular;
   unsigned outside = 0, turn = 0;

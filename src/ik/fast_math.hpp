@@ -60,14 +60,6 @@ inline void fastAtan2x2(const double* y, const double* x, double* out) noexcept 
   out[1] = r[1];
 }
 
-/// \brief atan2(y, x), one lane of fastAtan2x2.
-inline double fastAtan2(double y, double x) noexcept {
-  const double ys[2] = {y, y}, xs[2] = {x, x};
-  double r[2];
-  fastAtan2x2(ys, xs, r);
-  return r[0];
-}
-
 /// \brief An angle in (−π, π] without data-dependent branches: a − 2π·round(a/2π), rounding by the
 ///        1.5·2⁵² trick (exact for |a| < 2⁵³ rad in the default rounding mode), the rare −π moved to π.
 inline double wrapAngle(double a) noexcept {

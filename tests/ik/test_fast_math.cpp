@@ -15,6 +15,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// atan2(y, x) in both lanes of fastAtan2x2, lane 0 returned.
+double fastAtan2(double y, double x) {
+  const double ys[2] = {y, y}, xs[2] = {x, x};
+  double r[2];
+  fastAtan2x2(ys, xs, r);
+  return r[0];
+}
+
 TEST(FastMath, TableIsAtan) {
   EXPECT_EQ(detail::kAtanTable[0], 0.0);
   EXPECT_EQ(detail::kAtanTable[16], kPi / 4);  // the double nearest π/4

@@ -41,6 +41,55 @@ double angleDiff(double a, double b) {
   return std::abs(std::remainder(a - b, 2 * M_PI));
 }
 
+// Round trips on \p n seeded random configurations, each joint uniform in [lo_i, hi_i]: every valid
+// branch reaches the target to 1e-10 m and rad, and off the singular set the generating configuration
+// is one of the branches and CartToJnt seeded with it gives it back.
+void expectExactRoundTrips(const KDL::Chain& chain, ChainIkSolverPos_OPW& solver, const double* lo, const double* hi,
+                           std::uint64_t seed, int n) {
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  const auto forward = [&fk](const double* q) {
+    KDL::JntArray j(6);
+    for (unsigned i = 0; i < 6; ++i) j(i) = q[i];
+    KDL::Frame f;
+    fk.JntToCart(j, f);
+    return f;
+  };
+  std::mt19937_64 rng(seed);
+  int regular = 0;
+  double worst_p = 0, worst_r = 0;
+  ik::IkSolutionSet all;
+  KDL::JntArray q(6), q_out(6);
+  for (int s = 0; s < n; ++s) {
+    for (unsigned i = 0; i < 6; ++i) q(i) = std::uniform_real_distribution<double>(lo[i], hi[i])(rng);
+    const KDL::Frame target = forward(q.data.data());
+    const int code = solver.CartToJntAll(target, all, &q);
+    ASSERT_GE(code, 0) << "sample " << s;
+    bool found = false;
+    for (const ik::IkSolution& sol : all.solutions) {
+      if (!sol.valid) continue;
+      const KDL::Frame f = forward(sol.q.data());
+      worst_p = std::max(worst_p, test::translationError(f, target));
+      worst_r = std::max(worst_r, test::rotationError(f, target));
+      bool same = true;
+      for (unsigned i = 0; i < 6; ++i) same = same && angleDiff(sol.q[i], q(i)) < 1e-7;
+      found = found || same;
+    }
+    // Off the singular set, the generating configuration is one of the branches.
+    const bool near_singular =
+        std::abs(std::sin(q(4))) < 1e-3 || all.solutions[0].singular || all.solutions[4].singular;
+    if (!near_singular) {
+      ++regular;
+      ASSERT_TRUE(found) << "sample " << s;
+      // And CartToJnt seeded with it gives it back.
+      ASSERT_GE(solver.CartToJnt(q, target, q_out), 0);
+      for (unsigned i = 0; i < 6; ++i) ASSERT_NEAR(q_out(i), q(i), 1e-7) << "sample " << s << " joint " << i;
+    }
+  }
+  EXPECT_LT(worst_p, 1e-10);
+  EXPECT_LT(worst_r, 1e-10);
+  EXPECT_GT(regular, n * 9 / 10);
+}
+
 class OpwModels : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OpwModels, ParametersAreMeasuredOnTheChain) {
@@ -74,42 +123,9 @@ TEST_P(OpwModels, RandomRoundTripsAreExact) {
   SCOPED_TRACE(test::seedTrace());
   const Arm arm(GetParam());
   ChainIkSolverPos_OPW solver = arm.solver();
-  std::mt19937_64 rng(test::testSeed() + 3);
-  const int n = test::testSamples(100000);
-  int regular = 0;
-  double worst_p = 0, worst_r = 0;
-  ik::IkSolutionSet all;
-  KDL::JntArray q(6), q_out(6);
-  for (int s = 0; s < n; ++s) {
-    for (unsigned i = 0; i < 6; ++i)
-      q(i) = std::uniform_real_distribution<double>(arm.kc.joints[i].limits.lower, arm.kc.joints[i].limits.upper)(rng);
-    const KDL::Frame target = arm.fk(q);
-    const int code = solver.CartToJntAll(target, all, &q);
-    ASSERT_GE(code, 0) << "sample " << s;
-    bool found = false;
-    for (const ik::IkSolution& sol : all.solutions) {
-      if (!sol.valid) continue;
-      const KDL::Frame f = arm.fk(sol.q.data());
-      worst_p = std::max(worst_p, test::translationError(f, target));
-      worst_r = std::max(worst_r, test::rotationError(f, target));
-      bool same = true;
-      for (unsigned i = 0; i < 6; ++i) same = same && angleDiff(sol.q[i], q(i)) < 1e-7;
-      found = found || same;
-    }
-    // Off the singular set, the generating configuration is one of the branches.
-    const bool near_singular =
-        std::abs(std::sin(q(4))) < 1e-3 || all.solutions[0].singular || all.solutions[4].singular;
-    if (!near_singular) {
-      ++regular;
-      ASSERT_TRUE(found) << "sample " << s;
-      // And CartToJnt seeded with it gives it back.
-      ASSERT_GE(solver.CartToJnt(q, target, q_out), 0);
-      for (unsigned i = 0; i < 6; ++i) ASSERT_NEAR(q_out(i), q(i), 1e-7) << "sample " << s << " joint " << i;
-    }
-  }
-  EXPECT_LT(worst_p, 1e-10);
-  EXPECT_LT(worst_r, 1e-10);
-  EXPECT_GT(regular, n * 9 / 10);
+  double lo[6], hi[6];
+  for (unsigned i = 0; i < 6; ++i) lo[i] = arm.kc.joints[i].limits.lower, hi[i] = arm.kc.joints[i].limits.upper;
+  expectExactRoundTrips(arm.kc.chain, solver, lo, hi, test::testSeed() + 3, test::testSamples(100000));
 }
 
 TEST_P(OpwModels, StatusAndTurnAtHome) {
@@ -473,41 +489,8 @@ TEST_P(OpwSynthetic, RandomRoundTripsAreExact) {
   EXPECT_NEAR(e.model.len3, std::hypot(a.g.c3, a.g.a2), 1e-12);
   EXPECT_FALSE(e.model.base_is_identity);
   ChainIkSolverPos_OPW solver(chain);
-  KDL::ChainFkSolverPos_recursive fk(chain);
-  std::mt19937_64 rng(test::testSeed() + 11);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  const int n = test::testSamples(20000);
-  int regular = 0;
-  double worst = 0;
-  ik::IkSolutionSet all;
-  KDL::JntArray q(6), q_out(6);
-  for (int s = 0; s < n; ++s) {
-    for (unsigned i = 0; i < 6; ++i) q(i) = angle(rng);
-    KDL::Frame target;
-    fk.JntToCart(q, target);
-    ASSERT_GE(solver.CartToJntAll(target, all, &q), 0) << "sample " << s;
-    bool found = false;
-    for (const ik::IkSolution& sol : all.solutions) {
-      if (!sol.valid) continue;
-      KDL::JntArray qs(6);
-      for (unsigned i = 0; i < 6; ++i) qs(i) = sol.q[i];
-      KDL::Frame f;
-      fk.JntToCart(qs, f);
-      worst = std::max({worst, test::translationError(f, target), test::rotationError(f, target)});
-      bool same = true;
-      for (unsigned i = 0; i < 6; ++i) same = same && angleDiff(sol.q[i], q(i)) < 1e-7;
-      found = found || same;
-    }
-    unsigned singular = 0;
-    for (const ik::IkSolution& sol : all.solutions) singular |= sol.singular;
-    if (singular || std::abs(std::sin(q(4))) < 1e-3) continue;
-    ++regular;
-    ASSERT_TRUE(found) << "sample " << s;
-    ASSERT_GE(solver.CartToJnt(q, target, q_out), 0);
-    for (unsigned i = 0; i < 6; ++i) ASSERT_LT(angleDiff(q_out(i), q(i)), 1e-7) << "sample " << s << " joint " << i;
-  }
-  EXPECT_LT(worst, 1e-10);
-  EXPECT_GT(regular, n * 9 / 10);
+  const double lo[6] = {-M_PI, -M_PI, -M_PI, -M_PI, -M_PI, -M_PI}, hi[6] = {M_PI, M_PI, M_PI, M_PI, M_PI, M_PI};
+  expectExactRoundTrips(chain, solver, lo, hi, test::testSeed() + 11, test::testSamples(20000));
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -527,13 +510,7 @@ KDL::Frame targetWithWristCentre(const ik::OpwModel& m, const Eigen::Vector3d& w
   Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
   f.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   f.translation() = w + m.g.c4 * f.linear().col(0);
-  const Eigen::Isometry3d tip = m.base * f * m.tool;
-  KDL::Frame target;
-  for (int i = 0; i < 3; ++i) {
-    target.p(i) = tip.translation()(i);
-    for (int k = 0; k < 3; ++k) target.M(i, k) = tip.linear()(i, k);
-  }
-  return target;
+  return test::toKdl(m.base * f * m.tool);
 }
 
 // A forearm one ulp longer than the upper arm, folded onto the A2 axis with the wrist centre 1e-158 m

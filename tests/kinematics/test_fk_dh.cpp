@@ -29,15 +29,6 @@ std::vector<kinematics::DhRow> dhTable(double c4) {
   return rows;
 }
 
-KDL::Frame toKdl(const Eigen::Isometry3d& t) {
-  KDL::Frame f;
-  for (int i = 0; i < 3; ++i) {
-    f.p(i) = t.translation()(i);
-    for (int k = 0; k < 3; ++k) f.M(i, k) = t.linear()(i, k);
-  }
-  return f;
-}
-
 struct Case {
   std::string model;
   double c4;
@@ -68,7 +59,7 @@ TEST_P(DhVsKdl, FlangePoseAgreesOnRandomConfigurations) {
     }
     KDL::Frame f;
     ASSERT_GE(fk.JntToCart(q, f), 0);
-    const KDL::Frame g = toKdl(kinematics::dhForward(dh.data(), qv, 6, Eigen::Isometry3d::Identity(), tool));
+    const KDL::Frame g = test::toKdl(kinematics::dhForward(dh.data(), qv, 6, Eigen::Isometry3d::Identity(), tool));
     worst_p = std::max(worst_p, test::translationError(f, g));
     worst_r = std::max(worst_r, test::rotationError(f, g));
   }

@@ -3,6 +3,7 @@
 
 #include <kuka_kdl/kinematics/norm.hpp>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -74,6 +75,16 @@ inline std::map<std::string, std::vector<double>> readKeyedNumbers(const std::st
     d[row[0]] = v;
   }
   return d;
+}
+
+/// An Eigen isometry (the kernels' frames) as a KDL frame.
+inline KDL::Frame toKdl(const Eigen::Isometry3d& t) {
+  KDL::Frame f;
+  for (int i = 0; i < 3; ++i) {
+    f.p(i) = t.translation()(i);
+    for (int k = 0; k < 3; ++k) f.M(i, k) = t.linear()(i, k);
+  }
+  return f;
 }
 
 /// Translation distance (m) and rotation angle (rad) between two frames.
