@@ -41,6 +41,9 @@ find_package(tinyxml2 REQUIRED)              # libtinyxml2-dev (private: well-fo
 
 # ---------------------------------------------------------------- library
 add_library(kuka_kdl
+  src/core/format.cpp
+  src/core/read_file.cpp
+  src/core/result.cpp
   src/model/robot_model.cpp
   src/model/urdf_to_kdl.cpp
   src/model/inertia.cpp

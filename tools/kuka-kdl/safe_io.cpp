@@ -26,19 +26,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string kindOf(mode_t mode) {
-  if (S_ISREG(mode)) return "";
-  if (S_ISDIR(mode)) return "is a directory";
-  if (S_ISCHR(mode) || S_ISBLK(mode)) return "is a device";
-  if (S_ISFIFO(mode)) return "is a FIFO (named pipe)";
-  if (S_ISSOCK(mode)) return "is a socket";
-  return "is not a regular file";
-}
-
-std::string sizeText(std::size_t bytes) {
-  return std::to_string(bytes / kMiB) + " MiB";
-}
-
 std::string errnoText(int e) {
   return std::strerror(e);
 }
@@ -77,57 +64,10 @@ constexpr const char* kStagingTag = ".kuka-kdl-tmp.";
 
 }  // namespace
 
-std::string nonRegularReason(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) return "";
-  return kindOf(st.st_mode);
-}
-
 std::string readInput(const std::string& path, std::size_t cap, const std::string& what) {
-  const bool is_stdin = path == "-";
-  const std::string name = what + " '" + path + "'" + (is_stdin ? " (stdin)" : "");
-  int fd = 0;
-  if (!is_stdin) {
-    // O_NONBLOCK: opening a FIFO never waits for a writer (it is refused below).
-    fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-    if (fd < 0) {
-      const int e = errno;
-      throw UsageError(name + ": " +
-                       (e == ENOENT ? std::string("no such file") : "cannot open (" + errnoText(e) + ")"));
-    }
-  }
-  struct Closer {
-    int fd;
-    bool own;
-    ~Closer() {
-      if (own) ::close(fd);
-    }
-  } closer{fd, !is_stdin};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) throw UsageError(name + ": cannot read (" + errnoText(errno) + ")");
-  const std::string kind = kindOf(st.st_mode);
-  if (S_ISDIR(st.st_mode) || (!is_stdin && !kind.empty()))
-    throw UsageError(name + ": " + kind + "; give a regular file (or '-' for stdin)");
-  if (!is_stdin) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-  const std::string too_large = name + ": larger than " + sizeText(cap) + ", the cap on this input";
-  if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > cap) throw UsageError(too_large);
   std::string data;
-  char buf[1 << 16];
-  while (true) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n == 0) break;
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      if (errno == EAGAIN) {  // a non-blocking stdin: wait for data
-        pollfd p{fd, POLLIN, 0};
-        ::poll(&p, 1, -1);
-        continue;
-      }
-      throw UsageError(name + ": read error (" + errnoText(errno) + ")");
-    }
-    if (data.size() + static_cast<std::size_t>(n) > cap) throw UsageError(too_large);
-    data.append(buf, static_cast<std::size_t>(n));
-  }
+  const core::Result r = core::readFile(path, data, cap, what);
+  if (!r) throw UsageError(r.message);
   return data;
 }
 
@@ -186,7 +126,7 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   }
   struct stat st {};
   const bool existed = ::stat(target.c_str(), &st) == 0;
-  if (existed && !S_ISREG(st.st_mode)) throw UsageError(path + ": " + kindOf(st.st_mode) + ", not replaced");
+  if (existed && !S_ISREG(st.st_mode)) throw UsageError(path + ": " + core::nonRegularReason(target) + ", not replaced");
   std::string tmp = dirOf(target) + "/." + nameOf(target).substr(0, 180) + ".tmp.XXXXXX";
   const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
   if (fd < 0) throw UsageError(path + ": cannot write (" + errnoText(errno) + ")");

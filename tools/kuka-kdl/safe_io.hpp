@@ -3,6 +3,8 @@
 // subprocess with a time bound, and messages made safe to print.
 #pragma once
 
+#include <kuka_kdl/core/read_file.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
@@ -12,19 +14,16 @@
 
 namespace kuka_kdl::cli {
 
-/// Input size caps (bytes), README "The command line".
-constexpr std::size_t kMiB = 1024 * 1024;
-constexpr std::size_t kUrdfCap = 256 * kMiB;   ///< a URDF (MODEL, URDF)
-constexpr std::size_t kProgramCap = 8 * kMiB;  ///< a weld PROGRAM (the paper's is 7 KB)
-constexpr std::size_t kSolidsCap = 64 * kMiB;  ///< a solid model (--solids)
+/// Input size caps (bytes): the library's (core/read_file.hpp), README "The command line".
+using core::kMiB;
+using core::kProgramCap;
+using core::kSolidsCap;
+using core::kUrdfCap;
 
-/// "is a directory", "is a device", "is a FIFO (named pipe)", "is a socket" for a file that exists and
-/// is not a regular file; empty for a regular file or a path that does not exist.
-std::string nonRegularReason(const std::string& path);
+using core::nonRegularReason;
 
-/// Reads the whole of \p path ("-" is stdin, which may be a pipe, a terminal or a device) but at most
-/// \p cap bytes. Anything else than a regular file is refused (a FIFO is never opened for blocking).
-/// \p what names the argument ("MODEL", "PROGRAM", "--solids"). \throws UsageError naming it and the file.
+/// core::readFile for the CLI: \p what names the argument ("MODEL", "PROGRAM", "--solids").
+/// \throws UsageError with core::readFile's message.
 std::string readInput(const std::string& path, std::size_t cap, const std::string& what);
 
 /// The one JSON writer: indented by 2, invalid UTF-8 replaced by U+FFFD (never throws on bytes), "\n" ended.
