@@ -52,6 +52,7 @@ add_library(kuka_kdl
   src/mass/urdf_links.cpp
   src/kinematics/dh.cpp
   src/dynamics/lagrange_euler.cpp
+  src/dynamics/payload.cpp
   src/dynamics/trajectory_study.cpp
   src/conventions/kuka_pose.cpp
   src/ik/opw_model.cpp
