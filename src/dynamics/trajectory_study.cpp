@@ -1,7 +1,7 @@
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/dynamics/trajectory_study.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
-#include <kuka_kdl/kinematics/norm.hpp>
+#include <kuka_kdl/core/norm.hpp>
 
 #include <Eigen/Dense>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -51,14 +51,14 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
     return r;
   }
   const KDL::Vector path = o.to - o.from;
-  const double length = norm(path);
+  const double length = core::norm(path);
   if (!(length > 0) || !(o.speed > 0) || !(o.dt > 0) || !std::isfinite(length) || !std::isfinite(o.speed) ||
       !std::isfinite(o.dt)) {
     r.message = "the path needs distinct finite end points, a finite speed > 0 and a finite dt > 0";
     return r;
   }
   if (!(o.payload >= 0) || !std::isfinite(o.payload) || !std::isfinite(o.gain) || !std::isfinite(o.initial_error) ||
-      !std::isfinite(norm(o.payload_cog))) {
+      !std::isfinite(core::norm(o.payload_cog))) {
     r.message = "the payload needs a finite mass >= 0 and a finite centre of mass, the gain and initial error finite";
     return r;
   }
@@ -154,7 +154,7 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
   for (StudySample& s : r.samples) {
     KDL::Frame x;
     fk.JntToCart(q, x);
-    s.control_error = norm(s.desired.p - x.p);
+    s.control_error = core::norm(s.desired.p - x.p);
     const KDL::Twist e = KDL::diff(x, s.desired);
     Eigen::Matrix<double, 6, 1> u = twist;
     for (int i = 0; i < 6; ++i) u(i) += o.gain * e(i);

@@ -1,6 +1,6 @@
 #include "urdf_to_kdl.hpp"
 
-#include <kuka_kdl/kinematics/norm.hpp>
+#include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/model/inertia.hpp>
 
 #include <cmath>
@@ -68,7 +68,7 @@ JointInfo toJointInfo(const urdf::Joint& joint, const std::string& source) {
   if (info.movable()) {
     if (!finite(info.axis))
       throw ModelError(ModelError::Code::invalid_value, source, element + " <axis>", "value is not finite");
-    if (norm(info.axis) < 1e-12)
+    if (core::norm(info.axis) < 1e-12)
       throw ModelError(ModelError::Code::invalid_value, source, element + " <axis>",
                        "axis has zero length (KDL would divide by zero)");
   }

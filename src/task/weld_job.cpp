@@ -1,7 +1,7 @@
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/conventions/status_turn.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
-#include <kuka_kdl/kinematics/norm.hpp>
+#include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 
 #include "text.hpp"
@@ -266,7 +266,7 @@ WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, cons
       else
         qb = cell.home;
       fk.JntToCart(qb, fb);
-      seg.length_m = norm(fb.p - fa.p);
+      seg.length_m = core::norm(fb.p - fa.p);
       seg.rotation_rad = rotationAngle(fa.M, fb.M);
       std::vector<double> dq(6);
       for (unsigned i = 0; i < 6; ++i) dq[i] = std::abs(qb(i) - qa(i)) < kNoMotion ? 0.0 : qb(i) - qa(i);
@@ -299,7 +299,7 @@ WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, cons
       // step; IK at every sample in the job's configuration; slowed down until every axis is within its
       // speed and acceleration.
       fb = point->target;
-      seg.length_m = norm(fb.p - fa.p);
+      seg.length_m = core::norm(fb.p - fa.p);
       seg.rotation_rad = rotationAngle(fa.M, fb.M);
       if (seg.length_m < kNoMotion) seg.length_m = 0;  // the same point again (up to FK rounding)
       if (seg.rotation_rad < kNoMotion) seg.rotation_rad = 0;
@@ -308,14 +308,14 @@ WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, cons
       if (seg.rotation_rad > 0) {
         const KDL::Rotation rel = fa.M.Inverse() * fb.M;
         axis = KDL::Vector(rel(2, 1) - rel(1, 2), rel(0, 2) - rel(2, 0), rel(1, 0) - rel(0, 1));
-        if (norm(axis) < 1e-9) {  // 180°: rel = 2·a·aᵀ − I, so a is the largest column of (rel + I)/2
+        if (core::norm(axis) < 1e-9) {  // 180°: rel = 2·a·aᵀ − I, so a is the largest column of (rel + I)/2
           int c = 0;
           for (int i = 1; i < 3; ++i)
             if (rel(i, i) > rel(c, c)) c = i;
           axis = KDL::Vector(rel(0, c), rel(1, c), rel(2, c));
           axis(c) += 1;
         }
-        axis = axis / norm(axis);  // not KDL's Normalize(): (1, 0, 0) below 1e-6
+        axis = axis / core::norm(axis);  // not KDL's Normalize(): (1, 0, 0) below 1e-6
       }
       std::vector<double> limits_v, limits_a;
       if (seg.length_m > 0)
@@ -404,7 +404,7 @@ WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, cons
       point->singular = chosen->singular;
       KDL::Frame f;
       fk.JntToCart(qb, f);
-      point->fk_error_m = norm(f.p - point->target.p);
+      point->fk_error_m = core::norm(f.p - point->target.p);
       point->fk_error_rad = rotationAngle(f.M, point->target.M);
       point->limit_margin_deg = robot.limitMarginDeg(qb);
     }
@@ -440,7 +440,7 @@ WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, cons
                          m.g.a1 * std::sin(th1) + m.g.b * std::cos(th1), m.g.c1);
     r.min_abs_a5_deg = std::min(r.min_abs_a5_deg, std::abs(q(4)) / kDeg);
     r.min_wrist_axis_distance = std::min(r.min_wrist_axis_distance, std::hypot(wc.x(), wc.y()));
-    r.max_reach_ratio = std::max(r.max_reach_ratio, norm(wc - a2) / (m.g.c2 + m.len3));
+    r.max_reach_ratio = std::max(r.max_reach_ratio, core::norm(wc - a2) / (m.g.c2 + m.len3));
   };
   r.min_limit_margin_deg = INFINITY;
   r.min_abs_a5_deg = INFINITY;

@@ -6,7 +6,7 @@
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
-#include <kuka_kdl/kinematics/norm.hpp>
+#include <kuka_kdl/core/norm.hpp>
 
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
@@ -121,7 +121,7 @@ double wrappedDistance(const std::array<double, 6>& a, const KDL::JntArray& q) {
 }
 
 double poseError(const KDL::Frame& a, const KDL::Frame& b) {
-  return std::max(norm(a.p - b.p), norm(a.M.UnitX() - b.M.UnitX()) + norm(a.M.UnitY() - b.M.UnitY()));
+  return std::max(core::norm(a.p - b.p), core::norm(a.M.UnitX() - b.M.UnitX()) + core::norm(a.M.UnitY() - b.M.UnitY()));
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Checks on the loaded model: the chain, the joint limits, the inertias.
 #include "checks.hpp"
 
-#include <kuka_kdl/kinematics/norm.hpp>
+#include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/model/inertia.hpp>
 
 #include <algorithm>
@@ -106,7 +106,7 @@ bool insideShape(const CollisionShape& s, const KDL::Vector& p_link) {
       return std::hypot(p.x(), p.y()) <= s.radius + m && std::abs(p.z()) <= s.length / 2 + m;
     }
     case CollisionShape::Kind::sphere:
-      return norm(p) <= s.radius * 1.2 + 1e-3;
+      return core::norm(p) <= s.radius * 1.2 + 1e-3;
     case CollisionShape::Kind::mesh:
       break;
   }

@@ -8,7 +8,7 @@
 //
 //   build/tests/bench_ik [--benchmark_filter=...] [--model=kr16ks|kr6]
 #include <kuka_kdl/ik/factory.hpp>
-#include <kuka_kdl/kinematics/norm.hpp>
+#include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <benchmark/benchmark.h>
@@ -134,7 +134,7 @@ double g_last_error = 0;  // position error (m) of the last reaches() call
 bool reaches(const KDL::Chain& chain, const KDL::JntArray& q, const KDL::Frame& target) {
   KDL::Frame f;
   KDL::ChainFkSolverPos_recursive(chain).JntToCart(q, f);
-  g_last_error = norm(f.p - target.p);
+  g_last_error = core::norm(f.p - target.p);
   const KDL::Rotation d = f.M.Inverse() * target.M;
   const double s =
       0.5 * std::sqrt(std::pow(d(2, 1) - d(1, 2), 2) + std::pow(d(0, 2) - d(2, 0), 2) + std::pow(d(1, 0) - d(0, 1), 2));

@@ -1,7 +1,7 @@
 // Shared helpers of the test suite: seeded randomness, data-file reading, pose comparison.
 #pragma once
 
-#include <kuka_kdl/kinematics/norm.hpp>
+#include <kuka_kdl/core/norm.hpp>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -89,7 +89,7 @@ inline KDL::Frame toKdl(const Eigen::Isometry3d& t) {
 
 /// Translation distance (m) and rotation angle (rad) between two frames.
 inline double translationError(const KDL::Frame& a, const KDL::Frame& b) {
-  return norm(a.p - b.p);
+  return core::norm(a.p - b.p);
 }
 /// The angle of a.M⁻¹·b.M as atan2(sin, cos), exact down to 1e-16 rad. (KDL's GetRotAngle returns 0
 /// below about 1e-6 rad, which would hide the errors these tests bound.)

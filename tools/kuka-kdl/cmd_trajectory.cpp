@@ -4,7 +4,7 @@
 #include "commands.hpp"
 
 #include <kuka_kdl/dynamics/trajectory_study.hpp>
-#include <kuka_kdl/kinematics/norm.hpp>
+#include <kuka_kdl/core/norm.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -62,7 +62,7 @@ int runTrajectory(const TrajectoryArgs& a) {
   // The default folder's name comes from the URDF: only safe characters of it reach the path.
   const std::string dir = a.out.empty() ? "trajectory_" + safeFileName(loaded.model->name()) : a.out;
   OutputDir out(dir, a.out.empty() ? "output folder" : "--out", isTrajectoryOutput);
-  std::cerr << "kuka-kdl trajectory: " << fixed(std::ceil(norm(o.to - o.from) / o.speed / o.dt) + 1, 0)
+  std::cerr << "kuka-kdl trajectory: " << fixed(std::ceil(core::norm(o.to - o.from) / o.speed / o.dt) + 1, 0)
             << " samples...\n";
   const dynamics::StudyResult r = dynamics::runTrajectoryStudy(loaded.chain, o);
   if (!r.ok) {
