@@ -1,0 +1,232 @@
+#!/usr/bin/env python3
+"""The architecture rules of docs/architecture.md, checked on the source tree.
+
+  1. dependencies: a file of area A (include/kuka_kdl/A/, src/A/) includes only headers of A and of the
+     areas A may use; the command-line tool (tools/kuka-kdl/) only public headers;
+  2. private headers: a header under src/A/ is included only from src/A/ (and from tests);
+  3. namespaces: a public header of area A declares its names in kuka_kdl::A; a block of plain
+     `namespace kuka_kdl {` may hold nothing but using-declarations (the documented top-level names);
+  4. function length: no function body in src/ or tools/kuka-kdl/ longer than MAX_BODY_LINES lines.
+
+Usage: check_architecture.py [SOURCE_DIR] | --self-test. Prints one line per violation; exit 0 if none, 1 otherwise.
+"""
+import pathlib
+import re
+import sys
+
+MAX_BODY_LINES = 80
+
+# area -> the areas it may include (besides itself). Keep in step with docs/architecture.md.
+ALLOWED = {
+    "core": set(),
+    "model": {"core"},
+    "kinematics": {"core"},
+    "conventions": {"core"},
+    "mass": {"core", "model"},
+    "ik": {"core", "model", "kinematics", "conventions"},
+    "dynamics": {"core", "model", "kinematics"},
+    "task": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics"},
+    "validation": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics"},
+}
+
+INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
+
+
+def strip_comments_and_strings(text):
+    """The text with comments, string and character literals blanked (newlines kept)."""
+    out, i, n = [], 0, len(text)
+    while i < n:
+        c = text[i]
+        if text.startswith("//", i):
+            j = text.find("\n", i)
+            j = n if j < 0 else j
+            i = j
+        elif text.startswith("/*", i):
+            j = text.find("*/", i + 2)
+            j = n if j < 0 else j + 2
+            out.append("\n" * text.count("\n", i, j))
+            i = j
+        elif c == 'R' and text.startswith('R"', i) and (i == 0 or not (text[i - 1].isalnum() or text[i - 1] == '_')):
+            m = re.match(r'R"([^(\s]*)\(', text[i:])
+            if not m:
+                out.append(c)
+                i += 1
+                continue
+            end = ")" + m.group(1) + '"'
+            j = text.find(end, i + m.end())
+            j = n if j < 0 else j + len(end)
+            out.append('""' + "\n" * text.count("\n", i, j))
+            i = j
+        elif c in "\"'":
+            if c == "'" and i > 0 and text[i - 1].isalnum():  # a digit separator: 1'000
+                out.append(" ")
+                i += 1
+                continue
+            j = i + 1
+            while j < n and text[j] != c:
+                j += 2 if text[j] == "\\" else 1
+            out.append(c + c)
+            i = j + 1
+        else:
+            out.append(c)
+            i += 1
+    return "".join(out)
+
+
+def area_of(rel):
+    parts = rel.parts
+    if len(parts) >= 3 and parts[0] == "include" and parts[1] == "kuka_kdl":
+        return parts[2]
+    if len(parts) >= 2 and parts[0] == "src":
+        return parts[1]
+    return None
+
+
+def check_includes(root, rel, text, problems):
+    area = area_of(rel)
+    in_tool = rel.parts[0] == "tools"
+    for kind, target in INCLUDE.findall(text):
+        if kind == "<" and target.startswith("kuka_kdl/"):
+            dep = target.split("/")[1]
+            if area is not None and dep != area and dep not in ALLOWED.get(area, set()):
+                problems.append(f"{rel}: includes <{target}>: area '{area}' may not depend on '{dep}'")
+        elif kind == '"':
+            resolved = (root / rel.parent / target).resolve()
+            try:
+                resolved_rel = resolved.relative_to(root)
+            except ValueError:
+                continue
+            if resolved_rel.parts and resolved_rel.parts[0] == "src":
+                if in_tool:
+                    problems.append(f"{rel}: includes the private header {resolved_rel}")
+                elif area_of(resolved_rel) != area:
+                    problems.append(f"{rel}: includes {resolved_rel}, private to src/{area_of(resolved_rel)}")
+
+
+def blocks(code, opener):
+    """(start, end) spans of the bodies of blocks whose head matches opener, e.g. 'namespace kuka_kdl {'."""
+    spans = []
+    for m in re.finditer(opener, code):
+        depth, j = 1, m.end()
+        while j < len(code) and depth:
+            depth += {"{": 1, "}": -1}.get(code[j], 0)
+            j += 1
+        spans.append((m.end(), j - 1))
+    return spans
+
+
+def check_namespaces(rel, code, problems):
+    area = rel.parts[2]
+    if not re.search(r"\bnamespace\s+kuka_kdl::" + area + r"\b", code):
+        problems.append(f"{rel}: declares nothing in namespace kuka_kdl::{area}")
+    for start, end in blocks(code, r"\bnamespace\s+kuka_kdl\s*\{"):
+        body = code[start:end]
+        for statement in (s.strip() for s in body.split(";")):
+            if statement and not statement.startswith("using "):
+                first = " ".join(statement.split())[:70]
+                problems.append(f"{rel}: top-level namespace kuka_kdl holds more than using-declarations: '{first}'")
+                break
+
+
+def function_spans(code):
+    """(head, first line, body lines) of every function body at namespace or class scope."""
+    found = []
+    scopes = []  # per open brace: 'ns', 'class', 'fn', 'other'
+    head_start = 0
+    line = 1
+    fn_open_line = None
+    for i, c in enumerate(code):
+        if c == "\n":
+            line += 1
+        elif c in ";":
+            if not scopes or scopes[-1] in ("ns", "class"):
+                head_start = i + 1
+        elif c == "{":
+            if scopes and scopes[-1] not in ("ns", "class"):
+                scopes.append("other")
+                continue
+            head = " ".join(code[head_start:i].split())
+            if re.match(r"^(.*\s)?(namespace|extern\s+\"\")\b", head) or head.startswith("namespace"):
+                kind = "ns"
+            elif re.search(r"\b(class|struct|union|enum)\b", head) and "(" not in head.split(":")[0]:
+                kind = "class"
+            elif "(" in head and not head.endswith("=") and not head.startswith(("#",)):
+                kind = "fn"
+            else:
+                kind = "other"
+            scopes.append(kind)
+            if kind == "fn":
+                fn_open_line = (line, head)
+            head_start = i + 1
+        elif c == "}":
+            kind = scopes.pop() if scopes else "ns"
+            if kind == "fn" and fn_open_line:
+                first, head = fn_open_line
+                found.append((head, first, line - first - 1))
+                fn_open_line = None
+            if not scopes or scopes[-1] in ("ns", "class"):
+                head_start = i + 1
+    return found
+
+
+def check_lengths(rel, code, problems):
+    for head, first, body in function_spans(code):
+        if body > MAX_BODY_LINES:
+            name = re.sub(r"\s*\(.*", "", head).split(" ")[-1]
+            problems.append(f"{rel}:{first}: function {name} has {body} lines (at most {MAX_BODY_LINES})")
+
+
+def self_test():
+    """The checks catch what they are for (so that a passing run means something)."""
+    long_fn = "namespace kuka_kdl::model {\nint f(int a) {\n" + "  a += 1;\n" * (MAX_BODY_LINES + 1) + "  return a;\n}\n}\n"
+    short_fn = "namespace kuka_kdl::model {\nint f(int a) {\n" + "  a += 1;\n" * (MAX_BODY_LINES - 2) + "  return a;\n}\n}\n"
+    lambda_fn = "void g() {\n  auto h = [](int x) {\n    return x;\n  };\n  if (h(1)) {\n  }\n}\n"
+    cases = []
+    p = []
+    check_lengths(pathlib.Path("src/model/x.cpp"), strip_comments_and_strings(long_fn), p)
+    cases.append(("a long function is found", len(p) == 1 and f"{MAX_BODY_LINES + 2} lines" in p[0]))
+    p = []
+    check_lengths(pathlib.Path("src/model/x.cpp"), strip_comments_and_strings(short_fn), p)
+    cases.append(("a function of the limit passes", not p))
+    spans = function_spans(strip_comments_and_strings(lambda_fn))
+    cases.append(("lambdas and blocks belong to their function", [(s[0], s[2]) for s in spans] == [("void g()", 5)]))
+    p = []
+    check_namespaces(pathlib.Path("include/kuka_kdl/model/x.hpp"),
+                     strip_comments_and_strings("namespace kuka_kdl {\nclass RobotModel {};\n}\n"), p)
+    cases.append(("a class in the top-level namespace is found", len(p) == 2))
+    p = []
+    check_namespaces(pathlib.Path("include/kuka_kdl/model/x.hpp"), strip_comments_and_strings(
+        "namespace kuka_kdl::model {\nclass RobotModel {};\n}\nnamespace kuka_kdl {\nusing model::RobotModel;\n}\n"), p)
+    cases.append(("using-declarations at top level pass", not p))
+    code = strip_comments_and_strings('int f() { // {\n  const char* s = "}{";\n  return 1;\n}\n')
+    cases.append(("braces in comments and strings are not counted", [s[2] for s in function_spans(code)] == [2]))
+    for name, ok in cases:
+        print(("ok     " if ok else "FAILED ") + name)
+    return 0 if all(ok for _, ok in cases) else 1
+
+
+def main():
+    if sys.argv[1:] == ["--self-test"]:
+        return self_test()
+    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[2]).resolve()
+    problems = []
+    files = sorted(
+        p for d in ("include", "src", "tools/kuka-kdl") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp")
+    )
+    for path in files:
+        rel = path.relative_to(root)
+        text = path.read_text(encoding="utf-8")
+        code = strip_comments_and_strings(text)
+        check_includes(root, rel, text, problems)
+        if rel.parts[0] == "include":
+            check_namespaces(rel, code, problems)
+        else:
+            check_lengths(rel, code, problems)
+    for p in problems:
+        print(p)
+    print(f"check_architecture: {len(files)} files, {len(problems)} violation(s)")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
