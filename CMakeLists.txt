@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(kuka_kdl VERSION 0.2.0 LANGUAGES CXX
+project(kuka_kdl VERSION 0.3.0 LANGUAGES CXX
         DESCRIPTION "KUKA KR 16 KS and KR 6 models, analytic kinematics and dynamics on orocos KDL")
 
 set(CMAKE_CXX_STANDARD 17)
@@ -146,6 +146,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfig.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl)
 install(DIRECTORY urdf programs DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
+# The documentation the installed headers cite (docs/kuka_data.md, docs/architecture.md, ...).
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 install(PROGRAMS tools/scripts/plot_trajectory.py tools/scripts/plot_weld.py
   tools/scripts/plot_common.py DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/scripts)
 

@@ -58,6 +58,13 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME third_party.corpus_up_to_date  # the committed files are exactly what the script writes
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/write_third_party_corpus.py --check)
 
+# The architecture rules of docs/architecture.md (area dependencies, private headers, namespaces,
+# function length), and the checker's own self-test.
+add_test(NAME architecture.rules
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture.checker_self_test
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py --self-test)
+
 # Packaging: install into a scratch prefix, then configure and build a consumer against it.
 add_test(NAME packaging.consumer
   COMMAND ${CMAKE_COMMAND}
