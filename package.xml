@@ -2,11 +2,13 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>kuka_kdl</name>
-  <version>0.2.0</version>
+  <version>0.3.0</version>
   <description>
-    URDF models of the KUKA KR 16 KS and KR 6 arms with CAD-derived inertias, a urdfdom to KDL loader
-    identical to kdl_parser, KUKA conventions (XYZABC), and the kuka-kdl command-line tool
-    (forward kinematics, URDF validation, inertia generation). No ROS dependency.
+    The KUKA KR 16 KS and KR 6 for orocos KDL: URDF models with solid-model inertias, a urdfdom to KDL
+    loader that builds what kdl_parser builds, closed-form inverse kinematics as KDL::ChainIkSolverPos
+    solvers (OPW and the source papers' methods, with KUKA Status and Turn), Lagrange-Euler dynamics
+    cross-checked against KDL's RNE, a URDF validator, and the welding paper's program solved, timed and
+    exported as KRL, with the kuka-kdl command-line tool. No ROS dependency.
   </description>
   <maintainer email="kuka_kdl@example.org">kuka_kdl developers</maintainer>
   <license>BSD-3-Clause</license>

@@ -1,4 +1,4 @@
-// The README's loadValidated snippet, compiled and run; the README must show it verbatim.
+// The loadValidated snippet of docs/validator.md, compiled and run; docs/validator.md must show it verbatim.
 #include <kuka_kdl/validation/validate.hpp>
 
 #include "read_file.hpp"
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-// README begin
+// docs/validator.md begin
 #include <cstdio>
 
 // Loads the arm only if its model has no error and no warning; prints every finding.
@@ -22,7 +22,7 @@ bool loadArm(const std::string& path, kuka_kdl::KinematicChain& arm) {
   arm = v.model->chain("base_link", "tool0");
   return true;
 }
-// README end
+// docs/validator.md end
 
 namespace {
 
@@ -34,13 +34,13 @@ TEST(ReadmeSnippet, RefusesABadModelAndLoadsAGoodOne) {
   EXPECT_EQ(arm.dof(), 6u);
 }
 
-TEST(ReadmeSnippet, TheReadmeShowsItVerbatim) {
+TEST(ReadmeSnippet, TheValidatorPageShowsItVerbatim) {
   const std::string self = kuka_kdl::test::readFile(__FILE__);
-  const std::string begin = "// README begin\n", end = "// README end";
+  const std::string begin = "// docs/validator.md begin\n", end = "// docs/validator.md end";
   const std::size_t a = self.find(begin) + begin.size();
   const std::string snippet = self.substr(a, self.find(end, a) - a);
-  EXPECT_NE(kuka_kdl::test::readFile(KUKA_KDL_SOURCE_DIR "/README.md").find(snippet), std::string::npos)
-      << "README.md must show, verbatim:\n"
+  EXPECT_NE(kuka_kdl::test::readFile(KUKA_KDL_SOURCE_DIR "/docs/validator.md").find(snippet), std::string::npos)
+      << "docs/validator.md must show, verbatim:\n"
       << snippet;
 }
 
