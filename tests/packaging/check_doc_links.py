@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Check every relative link and anchor in README.md and docs/*.md (GitHub heading slugs)."""
+"""Checks that every relative link and anchor in README.md and docs/*.md resolves (anchors as GitHub
+makes them from headings). Usage: python3 tests/packaging/check_doc_links.py [REPO_ROOT]; exit 1 on a
+broken link."""
 import os, re, sys, glob
-root = sys.argv[1] if len(sys.argv) > 1 else '.'
+root = sys.argv[1] if len(sys.argv) > 1 else os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
 def slugs(path):
     out, seen, fence = set(), {}, False
     for line in open(path, encoding='utf-8'):
@@ -35,7 +37,7 @@ for f in files:
                     print(f'{f}:{no}: anchor on a non-markdown file {target}'); bad += 1
                 elif anchor not in slugs(dest):
                     print(f'{f}:{no}: missing anchor {target}'); bad += 1
-        for word in ('../shared', 'notes/', 'issue13'):
+        for word in ('../shared/', '/work/'):  # files users never get
             if word in line: print(f'{f}:{no}: refers to {word}'); bad += 1
 print(f'{len(files)} files, {bad} problems')
 sys.exit(1 if bad else 0)
