@@ -62,6 +62,8 @@ add_test(NAME third_party.corpus_up_to_date  # the committed files are exactly w
 # function length), and the checker's own self-test.
 add_test(NAME architecture.rules
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.links  # every relative link and anchor of README.md and docs/*.md resolves
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_doc_links.py ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture.checker_self_test
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py --self-test)
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Checks that every relative link and anchor in README.md and docs/*.md resolves (anchors as GitHub
-makes them from headings). Usage: python3 tests/packaging/check_doc_links.py [REPO_ROOT]; exit 1 on a
+makes them from headings). Usage: python3 tools/scripts/check_doc_links.py [REPO_ROOT]; exit 1 on a
 broken link."""
 import os, re, sys, glob
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
