@@ -46,6 +46,9 @@ add_library(kuka_kdl
   src/core/result.cpp
   src/model/robot_model.cpp
   src/model/urdf_to_kdl.cpp
+  src/model/urdf_structure.cpp
+  src/model/urdf_parse.cpp
+  src/model/parse_count.cpp
   src/model/inertia.cpp
   src/mass/solids.cpp
   src/mass/solid_model.cpp

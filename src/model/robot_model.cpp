@@ -1,81 +1,22 @@
-#include <kuka_kdl/model/inertia.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
-#include "urdf_to_kdl.hpp"
-
-#include <console_bridge/console.h>
-#include <tinyxml2.h>
-#include <urdf_parser/urdf_parser.h>
+#include <kuka_kdl/core/read_file.hpp>
+#include <kuka_kdl/model/urdf_parse.hpp>
 
 #include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <map>
-#include <mutex>
-#include <sstream>
 
-namespace kuka_kdl {
+namespace kuka_kdl::model {
 
 namespace {
 
-std::string compose(const std::string& source, const std::string& element, const std::string& detail) {
-  std::string s = source;
-  if (!element.empty()) s += ": " + element;
-  return s + ": " + detail;
-}
-
-/// Collects what urdfdom logs through console_bridge while it parses, instead of letting it print.
-class CapturingHandler : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
-  }
-  std::vector<std::string> messages;
-};
-
-bool finiteInertial(const InertialInfo& i) {
-  for (double v : {i.mass, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz, i.origin.p.x(), i.origin.p.y(), i.origin.p.z()})
-    if (!std::isfinite(v)) return false;
-  return true;
+std::string whereOf(const std::string& source, const std::string& element) {
+  return element.empty() ? source : source + ": " + element;
 }
 
 }  // namespace
 
-namespace detail {
-
-urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml, std::vector<std::string>& messages) {
-  // urdfdom reports through a process-wide console_bridge handler; serialise our parses so that the
-  // messages of one parse are not mixed with another's.
-  static std::mutex parse_mutex;
-  std::lock_guard<std::mutex> lock(parse_mutex);
-  CapturingHandler handler;
-  console_bridge::useOutputHandler(&handler);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {  // urdfdom throws ParseError from a few helpers
-    handler.messages.push_back(e.what());
-    model.reset();
-  }
-  console_bridge::restorePreviousOutputHandler();
-  messages = std::move(handler.messages);
-  if (!model) return model;
-  // Each link owns its children, so freeing a deep chain would recurse once per link and overflow the
-  // stack: break the parent -> child ownership first, then the link map frees the links one by one.
-  urdf::ModelInterface* raw = model.get();
-  return urdf::ModelInterfaceSharedPtr(raw, [owner = std::move(model)](urdf::ModelInterface* m) mutable {
-    for (auto& entry : m->links_) {
-      entry.second->child_links.clear();
-      entry.second->child_joints.clear();
-    }
-    owner.reset();
-  });
-}
-
-}  // namespace detail
-
 ModelError::ModelError(Code code, std::string source, std::string element, std::string detail)
-    : std::runtime_error(compose(source, element, detail)),
+    : core::InputError(whereOf(source, element) + ": " + detail, whereOf(source, element)),
       code_(code),
       source_(std::move(source)),
       element_(std::move(element)),
@@ -115,163 +56,25 @@ const char* toString(JointType type) noexcept {
   return "unknown";
 }
 
-/// Builds a RobotModel; kept out of the header so that the header needs no urdfdom type.
-class RobotModelBuilder {
- public:
-  static RobotModel build(const std::string& xml, const std::string& source) {
-    checkWellFormed(xml, source);
-    std::vector<std::string> messages;
-    const urdf::ModelInterfaceSharedPtr urdf_model = detail::parseUrdf(xml, messages);
-    if (!urdf_model || !urdf_model->getRoot()) {
-      std::string detail = "urdfdom rejected the model";
-      if (!messages.empty()) {
-        detail += ": ";
-        for (std::size_t i = 0; i < messages.size(); ++i) detail += (i ? "; " : "") + messages[i];
-      }
-      throw ModelError(ModelError::Code::urdf, source, "robot", detail);
-    }
-
-    RobotModel m;
-    m.name_ = urdf_model->getName();
-    m.source_ = source;
-    m.root_link_ = urdf_model->getRoot()->name;
-    m.tree_ = KDL::Tree(m.root_link_);
-    // Mirror kdl_parser::treeFromUrdfModel: the root link's inertia cannot be held by KDL.
-    const urdf::Link& root = *urdf_model->getRoot();
-    LinkInfo root_info = linkInfo(root, source);
-    if (root.inertial)
-      m.warnings_.push_back("link '" + root.name +
-                            "': the root link has an <inertial>, which KDL ignores (add a massless root "
-                            "link above it if the mass matters)");
-    m.links_.push_back(std::move(root_info));
-    addSubtrees(root, source, m);
-    return m;
-  }
-
- private:
-  static void checkWellFormed(const std::string& xml, const std::string& source) {
-    tinyxml2::XMLDocument doc;
-    if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
-      std::ostringstream s;
-      s << "not well-formed XML at line " << doc.ErrorLineNum() << ": " << doc.ErrorStr();
-      throw ModelError(ModelError::Code::xml, source, "", s.str());
-    }
-    const tinyxml2::XMLElement* robot = doc.RootElement();
-    if (!robot || std::string(robot->Name()) != "robot")
-      throw ModelError(ModelError::Code::xml, source, "", "the document element is not <robot>");
-    checkParents(*robot, source);
-  }
-
-  // urdfdom links a child to every joint that names it and frees its links through shared pointers, so
-  // a link with two parents or a cycle of joints makes its tree leak when it then rejects the model:
-  // refuse those before urdfdom sees them.
-  static void checkParents(const tinyxml2::XMLElement& robot, const std::string& source) {
-    std::map<std::string, std::string> parent_of;  // child link -> parent link
-    for (const tinyxml2::XMLElement* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-      const tinyxml2::XMLElement* p = j->FirstChildElement("parent");
-      const tinyxml2::XMLElement* c = j->FirstChildElement("child");
-      const char* parent = p ? p->Attribute("link") : nullptr;
-      const char* child = c ? c->Attribute("link") : nullptr;
-      if (!parent || !child) continue;  // urdfdom names these
-      if (!parent_of.emplace(child, parent).second)
-        throw ModelError(ModelError::Code::urdf, source, "link '" + std::string(child) + "'",
-                         "is the child of more than one joint");
-    }
-    // Depth of each link below its root (0 for a root), found walking up; -1 marks the current walk.
-    std::map<std::string, long> depth;
-    for (const auto& entry : parent_of) {
-      std::vector<std::string> walk;
-      std::string link = entry.first;
-      long base = 0;
-      while (true) {
-        const auto known = depth.find(link);
-        if (known != depth.end()) {
-          if (known->second < 0)
-            throw ModelError(ModelError::Code::urdf, source, "link '" + link + "'", "is on a cycle of joints");
-          base = known->second;
-          break;
-        }
-        depth[link] = -1;
-        walk.push_back(link);
-        const auto up = parent_of.find(link);
-        if (up == parent_of.end()) {  // a root
-          depth[link] = 0;
-          walk.pop_back();
-          break;
-        }
-        link = up->second;
-      }
-      for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
-        depth[*it] = ++base;
-        if (static_cast<std::size_t>(base) > RobotModel::kMaxTreeDepth) throw tooDeep(*it, source);
-      }
-    }
-  }
-
-  static ModelError tooDeep(const std::string& link, const std::string& source) {
-    return ModelError(ModelError::Code::invalid_value, source, "link '" + link + "'",
-                      "the tree is more than " + std::to_string(RobotModel::kMaxTreeDepth) +
-                          " links deep (kuka_kdl refuses deeper trees: KDL copies a tree recursively)");
-  }
-
-  static LinkInfo linkInfo(const urdf::Link& link, const std::string& source) {
-    LinkInfo info;
-    info.name = link.name;
-    if (link.parent_joint) info.parent_joint = link.parent_joint->name;
-    if (link.inertial) {
-      info.inertial = detail::toInertialInfo(*link.inertial);
-      if (!finiteInertial(*info.inertial))
-        throw ModelError(ModelError::Code::invalid_value, source, "link '" + link.name + "' <inertial>",
-                         "value is not finite");
-    }
-    info.collisions = detail::toCollisionShapes(link);
-    return info;
-  }
-
-  // Same walk as kdl_parser's addChildrenToTree (depth first, children in urdfdom's order), without
-  // recursion; a tree deeper than kMaxTreeDepth is refused, since KDL::Tree copies itself recursively.
-  static void addSubtrees(const urdf::Link& root, const std::string& source, RobotModel& m) {
-    std::vector<std::pair<const urdf::Link*, std::size_t>> stack;  // link, its depth
-    const auto push_children = [&stack](const urdf::Link& link, std::size_t depth) {
-      for (auto it = link.child_links.rbegin(); it != link.child_links.rend(); ++it)
-        stack.emplace_back(it->get(), depth + 1);
-    };
-    push_children(root, 0);
-    while (!stack.empty()) {
-      const auto [link, depth] = stack.back();
-      stack.pop_back();
-      if (depth > RobotModel::kMaxTreeDepth) throw tooDeep(link->name, source);
-      addLink(*link, source, m);
-      push_children(*link, depth);
-    }
-  }
-
-  static void addLink(const urdf::Link& link, const std::string& source, RobotModel& m) {
-    const urdf::Joint& joint = *link.parent_joint;
-    JointInfo joint_info = detail::toJointInfo(joint, source);
-    LinkInfo link_info = linkInfo(link, source);
-    const KDL::RigidBodyInertia inertia =
-        link_info.inertial ? toRigidBodyInertia(*link_info.inertial) : KDL::RigidBodyInertia::Zero();
-    const KDL::Segment segment(link.name, detail::toKdlJoint(joint_info), joint_info.origin, inertia);
-    if (!m.tree_.addSegment(segment, joint.parent_link_name))
-      throw ModelError(ModelError::Code::urdf, source, "link '" + link.name + "'",
-                       "cannot be added to the KDL tree (duplicate name?)");
-    m.joints_.push_back(std::move(joint_info));
-    m.links_.push_back(std::move(link_info));
-  }
-};
-
 RobotModel RobotModel::fromString(const std::string& urdf_xml, const std::string& source) {
-  return RobotModelBuilder::build(urdf_xml, source);
+  ParsedUrdf parsed = parseUrdf(urdf_xml, source);
+  if (parsed.error) throw std::move(*parsed.error);
+  return std::move(*parsed.model);
 }
 
 RobotModel RobotModel::fromFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(ModelError::Code::io, path, "", "cannot open the file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw ModelError(ModelError::Code::io, path, "", "read error");
-  return RobotModelBuilder::build(buffer.str(), path);
+  return fromString(readUrdfFile(path), path);
+}
+
+std::string readUrdfFile(const std::string& path) {
+  const std::string what = "URDF file";
+  std::string xml;
+  const core::Result read = core::readFile(path, xml, core::kUrdfCap, what);
+  if (read) return xml;
+  // The message names the file ("URDF file 'x.urdf': no such file"); the error names it as its source.
+  const std::string prefix = what + " '" + path + "'" + (path == "-" ? " (stdin)" : "") + ": ";
+  const bool prefixed = read.message.compare(0, prefix.size(), prefix) == 0;
+  throw ModelError(ModelError::Code::io, path, "", prefixed ? read.message.substr(prefix.size()) : read.message);
 }
 
 const LinkInfo* RobotModel::findLink(const std::string& name) const noexcept {
@@ -367,4 +170,4 @@ std::vector<std::string> KinematicChain::jointNames() const {
   return names;
 }
 
-}  // namespace kuka_kdl
+}  // namespace kuka_kdl::model

@@ -5,7 +5,9 @@
 
 #include <cmath>
 
-namespace kuka_kdl::detail {
+namespace kuka_kdl::model {
+
+namespace detail {
 
 namespace {
 
@@ -149,4 +151,98 @@ KDL::Joint toKdlJoint(const JointInfo& info) {
   return KDL::Joint(info.name, KDL::Joint::None);
 }
 
-}  // namespace kuka_kdl::detail
+}  // namespace detail
+
+namespace {
+
+bool finiteInertial(const InertialInfo& i) {
+  for (double v : {i.mass, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz, i.origin.p.x(), i.origin.p.y(), i.origin.p.z()})
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+ModelError tooDeep(const std::string& link, const std::string& source) {
+  return ModelError(ModelError::Code::invalid_value, source, "link '" + link + "'",
+                    "the tree is more than " + std::to_string(RobotModel::kMaxTreeDepth) +
+                        " links deep (kuka_kdl refuses deeper trees: KDL copies a tree recursively)");
+}
+
+}  // namespace
+
+/// Builds a RobotModel from urdfdom's model (a friend of RobotModel; kept out of the public header so
+/// that it needs no urdfdom type). The structure checks ran before urdfdom was asked
+/// (model/urdf_parse.hpp); what is left to refuse here is what the conversion to KDL cannot hold.
+class RobotModelBuilder {
+ public:
+  static RobotModel build(const urdf::ModelInterface& urdf_model, const std::string& source) {
+    RobotModel m;
+    m.name_ = urdf_model.getName();
+    m.source_ = source;
+    m.root_link_ = urdf_model.getRoot()->name;
+    m.tree_ = KDL::Tree(m.root_link_);
+    // Mirror kdl_parser::treeFromUrdfModel: the root link's inertia cannot be held by KDL.
+    const urdf::Link& root = *urdf_model.getRoot();
+    LinkInfo root_info = linkInfo(root, source);
+    if (root.inertial)
+      m.warnings_.push_back("link '" + root.name +
+                            "': the root link has an <inertial>, which KDL ignores (add a massless root "
+                            "link above it if the mass matters)");
+    m.links_.push_back(std::move(root_info));
+    addSubtrees(root, source, m);
+    return m;
+  }
+
+ private:
+  static LinkInfo linkInfo(const urdf::Link& link, const std::string& source) {
+    LinkInfo info;
+    info.name = link.name;
+    if (link.parent_joint) info.parent_joint = link.parent_joint->name;
+    if (link.inertial) {
+      info.inertial = detail::toInertialInfo(*link.inertial);
+      if (!finiteInertial(*info.inertial))
+        throw ModelError(ModelError::Code::invalid_value, source, "link '" + link.name + "' <inertial>",
+                         "value is not finite");
+    }
+    info.collisions = detail::toCollisionShapes(link);
+    return info;
+  }
+
+  // Same walk as kdl_parser's addChildrenToTree (depth first, children in urdfdom's order), without
+  // recursion. The structure checks refused deeper trees already; the guard stays, since KDL::Tree
+  // copies itself recursively.
+  static void addSubtrees(const urdf::Link& root, const std::string& source, RobotModel& m) {
+    std::vector<std::pair<const urdf::Link*, std::size_t>> stack;  // link, its depth
+    const auto push_children = [&stack](const urdf::Link& link, std::size_t depth) {
+      for (auto it = link.child_links.rbegin(); it != link.child_links.rend(); ++it)
+        stack.emplace_back(it->get(), depth + 1);
+    };
+    push_children(root, 0);
+    while (!stack.empty()) {
+      const auto [link, depth] = stack.back();
+      stack.pop_back();
+      if (depth > RobotModel::kMaxTreeDepth) throw tooDeep(link->name, source);
+      addLink(*link, source, m);
+      push_children(*link, depth);
+    }
+  }
+
+  static void addLink(const urdf::Link& link, const std::string& source, RobotModel& m) {
+    const urdf::Joint& joint = *link.parent_joint;
+    JointInfo joint_info = detail::toJointInfo(joint, source);
+    LinkInfo link_info = linkInfo(link, source);
+    const KDL::RigidBodyInertia inertia =
+        link_info.inertial ? toRigidBodyInertia(*link_info.inertial) : KDL::RigidBodyInertia::Zero();
+    const KDL::Segment segment(link.name, detail::toKdlJoint(joint_info), joint_info.origin, inertia);
+    if (!m.tree_.addSegment(segment, joint.parent_link_name))
+      throw ModelError(ModelError::Code::urdf, source, "link '" + link.name + "'",
+                       "cannot be added to the KDL tree (duplicate name?)");
+    m.joints_.push_back(std::move(joint_info));
+    m.links_.push_back(std::move(link_info));
+  }
+};
+
+RobotModel detail::buildRobotModel(const urdf::ModelInterface& urdf, const std::string& source) {
+  return RobotModelBuilder::build(urdf, source);
+}
+
+}  // namespace kuka_kdl::model

@@ -6,6 +6,8 @@
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/core/norm.hpp>
 
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -30,12 +32,12 @@ constexpr unsigned kMaxDynamicsDof = 24;     // longer chains skip the RNE vs La
 // Uniform random joint states inside the URDF limits (joints without limits: ±π, or ±1 m).
 class Sampler {
  public:
-  Sampler(const KinematicChain& kc, std::uint64_t seed) : rng_(seed) {
-    for (const JointInfo& j : kc.joints) {
-      const bool prismatic = j.type == JointType::prismatic;
-      const double span = prismatic ? 1.0 : M_PI;
-      const double cap = prismatic ? 100.0 : 4 * M_PI;  // absurd limits (1e300) would overflow the span
-      const JointLimits& l = j.limits;
+  Sampler(const model::KinematicChain& kc, std::uint64_t seed) : rng_(seed) {
+    for (const model::JointInfo& j : kc.joints) {
+      const bool prismatic = j.type == model::JointType::prismatic;
+      const double span = prismatic ? 1.0 : core::kPi;
+      const double cap = prismatic ? 100.0 : 4 * core::kPi;  // absurd limits (1e300) would overflow the span
+      const model::JointLimits& l = j.limits;
       const bool limited =
           l.has_position_limits && std::isfinite(l.lower) && std::isfinite(l.upper) && l.lower < l.upper;
       double lo = limited ? std::max(l.lower, -cap) : -span, hi = limited ? std::min(l.upper, cap) : span;
@@ -66,7 +68,7 @@ class Sampler {
 
 std::string qText(const KDL::JntArray& q) {
   std::string s;
-  for (unsigned i = 0; i < q.rows(); ++i) s += (i ? ", " : "") + fmt(q(i));
+  for (unsigned i = 0; i < q.rows(); ++i) s += (i ? ", " : "") + core::general(q(i));
   return "q = (" + s + ")";
 }
 
@@ -106,7 +108,7 @@ UPose jointPose(const urdf::Joint& j, double q) {
 std::vector<const urdf::Joint*> pathFromRoot(const urdf::ModelInterface& urdf, const std::string& link) {
   std::vector<const urdf::Joint*> path;
   urdf::LinkConstSharedPtr l = urdf.getLink(link);
-  for (std::size_t guard = 0; l && l->parent_joint && guard <= RobotModel::kMaxTreeDepth; ++guard) {
+  for (std::size_t guard = 0; l && l->parent_joint && guard <= model::RobotModel::kMaxTreeDepth; ++guard) {
     path.push_back(l->parent_joint.get());
     l = urdf.getLink(l->parent_joint->parent_link_name);
   }
@@ -116,7 +118,7 @@ std::vector<const urdf::Joint*> pathFromRoot(const urdf::ModelInterface& urdf, c
 
 double wrappedDistance(const std::array<double, 6>& a, const KDL::JntArray& q) {
   double d = 0;
-  for (unsigned i = 0; i < 6; ++i) d = std::max(d, std::abs(std::remainder(a[i] - q(i), 2 * M_PI)));
+  for (unsigned i = 0; i < 6; ++i) d = std::max(d, std::abs(std::remainder(a[i] - q(i), core::kTwoPi)));
   return d;
 }
 
@@ -126,7 +128,7 @@ double poseError(const KDL::Frame& a, const KDL::Frame& b) {
 
 }  // namespace
 
-void checkFidelity(const urdf::ModelInterface& urdf, const KinematicChain& kc, const Options& options, Report& report) {
+void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain& kc, const Options& options, Report& report) {
   const auto base_path = pathFromRoot(urdf, kc.base), tip_path = pathFromRoot(urdf, kc.tip);
   std::unordered_map<std::string, unsigned> index;  // chain joint name -> q index
   for (unsigned i = 0; i < kc.joints.size(); ++i) index.emplace(kc.joints[i].name, i);
@@ -172,7 +174,7 @@ void checkFidelity(const urdf::ModelInterface& urdf, const KinematicChain& kc, c
   report.metrics["fidelity.fk_max_position_error"] = max_p;
   report.metrics["fidelity.fk_max_rotation_error"] = max_r;
   const std::string figures =
-      std::to_string(n) + " random configurations: largest difference " + fmt(max_p) + " m, " + fmt(max_r) + " rad";
+      std::to_string(n) + " random configurations: largest difference " + core::general(max_p) + " m, " + core::general(max_r) + " rad";
   if (max_p <= kFkTolerance && max_r <= kFkTolerance)
     report.add("fidelity.fk", "", "KDL chain FK equals the URDF's pose composition on " + figures);
   else
@@ -181,7 +183,7 @@ void checkFidelity(const urdf::ModelInterface& urdf, const KinematicChain& kc, c
         "KDL chain FK differs from the URDF's pose composition on " + figures + " (worst at " + qText(worst) + ")");
 }
 
-void checkAnalyticIk(const KinematicChain& kc, const Options& options, Report& report) {
+void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Report& report) {
   const ik::OpwExtraction ex = ik::extractOpwModel(kc.chain);
   if (!ex.ok) {
     report.add("ik.not_opw", "",
@@ -200,13 +202,13 @@ void checkAnalyticIk(const KinematicChain& kc, const Options& options, Report& r
   report.metrics["ik.fk_residual"] = ex.fk_residual;
   std::string signs, offsets;
   for (int i = 0; i < 6; ++i) {
-    signs += (i ? " " : "") + fmt(ex.model.sign[static_cast<std::size_t>(i)]);
-    offsets += (i ? " " : "") + fmt(ex.model.offset[static_cast<std::size_t>(i)]);
+    signs += (i ? " " : "") + core::general(ex.model.sign[static_cast<std::size_t>(i)]);
+    offsets += (i ? " " : "") + core::general(ex.model.offset[static_cast<std::size_t>(i)]);
   }
   report.add("ik.opw", "",
-             "OPW-class: a1 " + fmt(g.a1) + ", a2 " + fmt(g.a2) + ", b " + fmt(g.b) + ", c1 " + fmt(g.c1) + ", c2 " +
-                 fmt(g.c2) + ", c3 " + fmt(g.c3) + ", c4 " + fmt(g.c4) + " m; signs " + signs + "; offsets " + offsets +
-                 " rad; FK residual of the analytic model " + fmt(ex.fk_residual));
+             "OPW-class: a1 " + core::general(g.a1) + ", a2 " + core::general(g.a2) + ", b " + core::general(g.b) + ", c1 " + core::general(g.c1) + ", c2 " +
+                 core::general(g.c2) + ", c3 " + core::general(g.c3) + ", c4 " + core::general(g.c4) + " m; signs " + signs + "; offsets " + offsets +
+                 " rad; FK residual of the analytic model " + core::general(ex.fk_residual));
   if (options.states <= 0) return;
 
   ChainIkSolverPos_OPW solver(kc.chain, kc.lowerLimits(), kc.upperLimits());
@@ -240,14 +242,14 @@ void checkAnalyticIk(const KinematicChain& kc, const Options& options, Report& r
   report.metrics["ik.round_trip_max_residual"] = residual;
   const std::string summary = std::to_string(n) + " round trips (random q in limits -> FK -> all IK branches): ";
   if (missed == 0 && residual <= kFkTolerance)
-    report.add("ik.round_trip", "", summary + "the generating q found every time, largest residual " + fmt(residual));
+    report.add("ik.round_trip", "", summary + "the generating q found every time, largest residual " + core::general(residual));
   else
     report.add("ik.round_trip_failed", "",
                summary + std::to_string(missed) + " did not find the generating q" +
-                   (missed ? " (first: " + first_miss + ")" : std::string()) + ", largest residual " + fmt(residual));
+                   (missed ? " (first: " + first_miss + ")" : std::string()) + ", largest residual " + core::general(residual));
 }
 
-void checkDynamics(const KinematicChain& kc, const Options& options, Report& report) {
+void checkDynamics(const model::KinematicChain& kc, const Options& options, Report& report) {
   if (options.states <= 0) return;
   if (kc.dof() > kMaxDynamicsDof) {  // the trace model's h_ikm is O(n⁴) per state
     report.add("structure.checks_skipped", "",
@@ -255,7 +257,7 @@ void checkDynamics(const KinematicChain& kc, const Options& options, Report& rep
                    std::to_string(kMaxDynamicsDof) + " (the Lagrange-Euler model is O(n^4) per state)");
     return;
   }
-  const KDL::Vector gravity(0, 0, -9.81);
+  const KDL::Vector gravity = core::uprightGravity();
   const dynamics::LagrangeEuler le(kc.chain, gravity);
   KDL::ChainIdSolver_RNE rne(kc.chain, gravity);
   const unsigned n = kc.dof();
@@ -290,7 +292,7 @@ void checkDynamics(const KinematicChain& kc, const Options& options, Report& rep
   const std::string summary = std::to_string(options.states) +
                               " random states (q in limits, |qd| within the velocity limits): largest relative "
                               "difference of the joint torques " +
-                              fmt(worst);
+                              core::general(worst);
   if (worst <= kDynamicsTolerance)
     report.add("dynamics.rne_vs_lagrange", "", "KDL RNE vs Lagrange-Euler on " + summary);
   else

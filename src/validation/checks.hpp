@@ -2,6 +2,7 @@
 #pragma once
 
 #include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/model/urdf_parse.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 
 #include <urdf_model/model.h>
@@ -13,40 +14,41 @@
 
 namespace kuka_kdl::validation::detail {
 
-std::string fmt(double v);  ///< %.6g
 std::string linkElement(const std::string& name);
 std::string jointElement(const std::string& name);
 
-// ---- xml_checks.cpp: on the text, before urdfdom sees it (tinyxml2) ----
-/// Where each link and joint is defined (first definition), for the findings' line numbers.
-struct XmlIndex {
-  bool well_formed = false;  ///< tinyxml2 parsed it and the document element is <robot>
-  std::map<std::string, int> links, joints;
-};
-/// load.xml (with the line), xml.encoding, xml.non_finite, xml.comment_double_hyphen and the
-/// structure checks urdfdom would only report as one sentence (duplicates, missing links, roots, cycles).
-XmlIndex checkXml(const std::string& xml, Report& report);
+// ---- xml_checks.cpp: on the text and on the model's one structure pass (model/urdf_parse.hpp) ----
+/// xml.encoding (the first byte that is not UTF-8, with its line) and xml.comment_double_hyphen.
+void checkText(const std::string& xml, Report& report);
+/// xml.non_finite for each numeric attribute that is NaN or Inf, as the structure pass visits them
+/// (\p report must outlive the visitor's use).
+model::AttributeVisitor nonFiniteScanner(Report& report);
+/// The finding code of a structure problem ("structure.cycle", ...), or nullptr for too_deep (the
+/// loader's refusal, load.invalid_value, reports it).
+const char* findingCode(model::StructureProblem::Kind kind) noexcept;
+/// load.xml when the text is not well formed (with the line), else a finding for each structure problem.
+void reportStructure(const model::UrdfStructure& structure, Report& report);
 /// The offset of the first byte that is not part of a well-formed UTF-8 sequence, or npos.
 std::size_t firstInvalidUtf8(const std::string& s);
 /// The line of the link or joint that \p element ("joint 'a3' <axis>") names, or 0.
-int lineOf(const XmlIndex& index, const std::string& element);
+int lineOf(const model::UrdfStructure& structure, const std::string& element);
 
 // ---- model_checks.cpp: on the loaded model ----
-void checkLimits(const RobotModel& model, Report& report);
+void checkLimits(const model::RobotModel& model, Report& report);
 /// xml.encoding for each robot, link and joint name that is not UTF-8, with the bad bytes as \xHH.
-void checkNames(const RobotModel& model, Report& report);
-void checkInertias(const RobotModel& model, Report& report);
+void checkNames(const model::RobotModel& model, Report& report);
+void checkInertias(const model::RobotModel& model, Report& report);
 /// No link below the root has a mass: a kinematics-only model (dynamics checks are skipped).
-bool kinematicsOnly(const RobotModel& model);
+bool kinematicsOnly(const model::RobotModel& model);
 /// structure.chain or the reason there is none; the chain if it exists.
-std::optional<KinematicChain> checkChain(const RobotModel& model, const Options& options, Report& report);
+std::optional<model::KinematicChain> checkChain(const model::RobotModel& model, const Options& options, Report& report);
 
 // ---- chain_checks.cpp: sampled comparisons of independent computations on the chain ----
 /// KDL's chain FK against urdfdom's own pose algebra (urdf::Rotation quaternion products).
-void checkFidelity(const urdf::ModelInterface& urdf, const KinematicChain& kc, const Options& options, Report& report);
+void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain& kc, const Options& options, Report& report);
 /// OPW class and parameters (ik::extractOpwModel), and FK -> all-solutions IK round trips.
-void checkAnalyticIk(const KinematicChain& kc, const Options& options, Report& report);
+void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Report& report);
 /// KDL's recursive Newton-Euler against the Lagrange-Euler trace model.
-void checkDynamics(const KinematicChain& kc, const Options& options, Report& report);
+void checkDynamics(const model::KinematicChain& kc, const Options& options, Report& report);
 
 }  // namespace kuka_kdl::validation::detail

@@ -1,6 +1,7 @@
 // Checks on the loaded model: the chain, the joint limits, the inertias.
 #include "checks.hpp"
 
+#include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/model/inertia.hpp>
 
@@ -11,11 +12,6 @@
 
 namespace kuka_kdl::validation::detail {
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v == 0 ? 0.0 : v);  // no "-0"
-  return buf;
-}
 std::string linkElement(const std::string& name) {
   return "link '" + name + "'";
 }
@@ -23,9 +19,9 @@ std::string jointElement(const std::string& name) {
   return "joint '" + name + "'";
 }
 
-std::optional<KinematicChain> checkChain(const RobotModel& model, const Options& options, Report& report) {
+std::optional<model::KinematicChain> checkChain(const model::RobotModel& model, const Options& options, Report& report) {
   if (!options.chain_checks) return std::nullopt;
-  const RobotModel::ChainEnds ends = model.defaultChainEnds(options.base, options.tip);
+  const model::RobotModel::ChainEnds ends = model.defaultChainEnds(options.base, options.tip);
   if (ends.tip.empty() && !ends.candidates.empty()) {
     std::string list;
     for (const std::string& c : ends.candidates) list += (list.empty() ? "'" : ", '") + c + "'";
@@ -35,19 +31,19 @@ std::optional<KinematicChain> checkChain(const RobotModel& model, const Options&
     return std::nullopt;
   }
   try {
-    KinematicChain kc = model.chain(ends.base, ends.tip);
+    model::KinematicChain kc = model.chain(ends.base, ends.tip);
     report.add("structure.chain", "",
                "chain '" + ends.base + "' -> '" + ends.tip + "': " + std::to_string(kc.dof()) + " joints, " +
                    std::to_string(kc.chain.getNrOfSegments()) + " segments");
     return kc;
-  } catch (const ModelError& e) {
-    report.add(e.code() == ModelError::Code::no_such_link ? "structure.no_such_link" : "structure.no_chain",
+  } catch (const model::ModelError& e) {
+    report.add(e.code() == model::ModelError::Code::no_such_link ? "structure.no_such_link" : "structure.no_chain",
                e.element(), e.detail());
   }
   return std::nullopt;
 }
 
-void checkNames(const RobotModel& model, Report& report) {
+void checkNames(const model::RobotModel& model, Report& report) {
   const auto escaped = [](const std::string& name) {  // printable: every byte outside ASCII as \xHH
     std::string out;
     for (const char c : name) {
@@ -68,14 +64,14 @@ void checkNames(const RobotModel& model, Report& report) {
                  std::string("the ") + kind + " name is not UTF-8 (JSON, ROS tools and most viewers need UTF-8)");
   };
   check("robot", model.name());
-  for (const LinkInfo& l : model.links()) check("link", l.name);
-  for (const JointInfo& j : model.joints()) check("joint", j.name);
+  for (const model::LinkInfo& l : model.links()) check("link", l.name);
+  for (const model::JointInfo& j : model.joints()) check("joint", j.name);
 }
 
-void checkLimits(const RobotModel& model, Report& report) {
-  for (const JointInfo& j : model.joints()) {
+void checkLimits(const model::RobotModel& model, Report& report) {
+  for (const model::JointInfo& j : model.joints()) {
     if (!j.movable()) continue;
-    const JointLimits& l = j.limits;
+    const model::JointLimits& l = j.limits;
     const std::string el = jointElement(j.name);
     if (!l.has_limit_element) {
       report.add("limits.none", el,
@@ -83,9 +79,9 @@ void checkLimits(const RobotModel& model, Report& report) {
       continue;
     }
     if (l.has_position_limits && !(l.lower < l.upper))
-      report.add("limits.order", el, "lower limit " + fmt(l.lower) + " is not below upper limit " + fmt(l.upper));
-    if (!(l.velocity > 0)) report.add("limits.velocity", el, "velocity limit " + fmt(l.velocity) + " is not positive");
-    if (l.effort < 0) report.add("limits.effort", el, "effort limit " + fmt(l.effort) + " is negative");
+      report.add("limits.order", el, "lower limit " + core::general(l.lower) + " is not below upper limit " + core::general(l.upper));
+    if (!(l.velocity > 0)) report.add("limits.velocity", el, "velocity limit " + core::general(l.velocity) + " is not positive");
+    if (l.effort < 0) report.add("limits.effort", el, "effort limit " + core::general(l.effort) + " is negative");
   }
 }
 
@@ -93,40 +89,40 @@ namespace {
 
 // Whether point p (link frame) is inside the primitive, grown by a margin of 10 % of its size plus
 // 1 mm: "plausibly inside", since collision shapes are coarse hulls.
-bool insideShape(const CollisionShape& s, const KDL::Vector& p_link) {
+bool insideShape(const model::CollisionShape& s, const KDL::Vector& p_link) {
   const KDL::Vector p = s.origin.Inverse() * p_link;
   switch (s.kind) {
-    case CollisionShape::Kind::box: {
+    case model::CollisionShape::Kind::box: {
       const double m = 0.1 * std::max({s.size.x(), s.size.y(), s.size.z()}) + 1e-3;
       return std::abs(p.x()) <= s.size.x() / 2 + m && std::abs(p.y()) <= s.size.y() / 2 + m &&
              std::abs(p.z()) <= s.size.z() / 2 + m;
     }
-    case CollisionShape::Kind::cylinder: {
+    case model::CollisionShape::Kind::cylinder: {
       const double m = 0.1 * std::max(2 * s.radius, s.length) + 1e-3;
       return std::hypot(p.x(), p.y()) <= s.radius + m && std::abs(p.z()) <= s.length / 2 + m;
     }
-    case CollisionShape::Kind::sphere:
+    case model::CollisionShape::Kind::sphere:
       return core::norm(p) <= s.radius * 1.2 + 1e-3;
-    case CollisionShape::Kind::mesh:
+    case model::CollisionShape::Kind::mesh:
       break;
   }
   return false;
 }
 
-void checkCentreOfMass(const LinkInfo& link, const std::string& el, Report& report) {
+void checkCentreOfMass(const model::LinkInfo& link, const std::string& el, Report& report) {
   if (link.collisions.empty()) return;
   const KDL::Vector com = link.inertial->origin.p;
   bool mesh = false;
-  for (const CollisionShape& s : link.collisions) {
-    if (s.kind == CollisionShape::Kind::mesh) {
+  for (const model::CollisionShape& s : link.collisions) {
+    if (s.kind == model::CollisionShape::Kind::mesh) {
       mesh = true;
       continue;
     }
     if (insideShape(s, com)) return;
   }
-  const std::string where = "(" + fmt(com.x()) + ", " + fmt(com.y()) + ", " + fmt(com.z()) + ") m";
+  const std::string where = "(" + core::general(com.x()) + ", " + core::general(com.y()) + ", " + core::general(com.z()) + ") m";
   const bool primitives = std::any_of(link.collisions.begin(), link.collisions.end(),
-                                      [](const CollisionShape& s) { return s.kind != CollisionShape::Kind::mesh; });
+                                      [](const model::CollisionShape& s) { return s.kind != model::CollisionShape::Kind::mesh; });
   if (mesh)
     report.add(
         "inertia.com_mesh_skipped", el,
@@ -140,36 +136,36 @@ void checkCentreOfMass(const LinkInfo& link, const std::string& el, Report& repo
 
 }  // namespace
 
-bool kinematicsOnly(const RobotModel& model) {
+bool kinematicsOnly(const model::RobotModel& model) {
   // Only links that a joint moves count: a massive fixed base under a world link (the usual Gazebo
   // layout) leaves the dynamics of a massless arm as undefined as before. An <inertial> with mass 0
   // but a tensor is inertial data (and the massless_moving_link error then names the link).
-  std::unordered_map<std::string, const JointInfo*> parent_joint;
-  for (const JointInfo& j : model.joints()) parent_joint.emplace(j.child_link, &j);
+  std::unordered_map<std::string, const model::JointInfo*> parent_joint;
+  for (const model::JointInfo& j : model.joints()) parent_joint.emplace(j.child_link, &j);
   std::unordered_map<std::string, bool> moved;  // links in tree order: parents first
-  for (const LinkInfo& link : model.links()) {
+  for (const model::LinkInfo& link : model.links()) {
     const auto pj = parent_joint.find(link.name);
     const bool m = pj != parent_joint.end() && (pj->second->movable() || moved[pj->second->parent_link]);
     moved[link.name] = m;
     if (!m || !link.inertial) continue;
-    const InertialInfo& in = *link.inertial;
+    const model::InertialInfo& in = *link.inertial;
     if (in.mass != 0 || in.ixx != 0 || in.ixy != 0 || in.ixz != 0 || in.iyy != 0 || in.iyz != 0 || in.izz != 0)
       return false;
   }
   return true;
 }
 
-void checkInertias(const RobotModel& model, Report& report) {
-  std::unordered_map<std::string, const JointInfo*> joints;  // the model's own lookup is linear
-  for (const JointInfo& j : model.joints()) joints.emplace(j.name, &j);
+void checkInertias(const model::RobotModel& model, Report& report) {
+  std::unordered_map<std::string, const model::JointInfo*> joints;  // the model's own lookup is linear
+  for (const model::JointInfo& j : model.joints()) joints.emplace(j.name, &j);
   const bool kinematics_only = kinematicsOnly(model);
   bool any_moving = false;
-  for (const JointInfo& j : model.joints()) any_moving |= j.movable();
+  for (const model::JointInfo& j : model.joints()) any_moving |= j.movable();
   if (kinematics_only && any_moving)
     report.add("inertia.kinematics_only", "",
                "no link that a joint moves has inertial data (mass or inertia): a kinematics-only model; the "
                "dynamics checks were skipped (KDL's dynamic solvers would see massless links)");
-  for (const LinkInfo& link : model.links()) {
+  for (const model::LinkInfo& link : model.links()) {
     const std::string el = linkElement(link.name);
     if (link.name == model.rootLink()) {
       if (link.inertial)
@@ -179,7 +175,7 @@ void checkInertias(const RobotModel& model, Report& report) {
       continue;
     }
     const auto pj = joints.find(link.parent_joint);
-    const JointInfo* parent = pj == joints.end() ? nullptr : pj->second;
+    const model::JointInfo* parent = pj == joints.end() ? nullptr : pj->second;
     const bool moving = parent && parent->movable();
     const auto seg = model.tree().getSegment(link.name);
     const bool leaf = seg != model.tree().getSegments().end() && GetTreeElementChildren(seg->second).empty();
@@ -191,14 +187,14 @@ void checkInertias(const RobotModel& model, Report& report) {
         report.add("inertia.massless_leaf", el, "massless frame (no <inertial>)");
       continue;
     }
-    const InertialInfo& in = *link.inertial;
+    const model::InertialInfo& in = *link.inertial;
     if (in.mass < 0) {
-      report.add("inertia.mass_negative", el, "mass " + fmt(in.mass) + " kg is negative");
+      report.add("inertia.mass_negative", el, "mass " + core::general(in.mass) + " kg is negative");
       continue;
     }
-    const InertiaCheck c = checkInertia(in);
+    const auto c = checkInertia(in);  // (found by ADL: model/inertia.hpp)
     const Eigen::Vector3d& p = c.principal_moments;
-    const std::string moments = "principal moments " + fmt(p(0)) + ", " + fmt(p(1)) + ", " + fmt(p(2)) + " kg·m²";
+    const std::string moments = "principal moments " + core::general(p(0)) + ", " + core::general(p(1)) + ", " + core::general(p(2)) + " kg·m²";
     if (!c.positive_definite)
       report.add("inertia.not_positive_definite", el,
                  "inertia tensor is not symmetric positive definite (" + moments + ")");
@@ -207,7 +203,7 @@ void checkInertias(const RobotModel& model, Report& report) {
                  "principal moments violate the triangle inequality I1 + I2 >= I3 (" + moments + ")");
     if (!c.pseudo_inertia_pd)
       report.add("inertia.pseudo_inertia", el,
-                 "4x4 pseudo-inertia is not positive definite (smallest eigenvalue " + fmt(c.min_pseudo_eigenvalue) +
+                 "4x4 pseudo-inertia is not positive definite (smallest eigenvalue " + core::general(c.min_pseudo_eigenvalue) +
                      "): no rigid body has these parameters");
     checkCentreOfMass(link, el, report);
   }

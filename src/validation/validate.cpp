@@ -1,22 +1,22 @@
-// The validator's entry points: read, check the text, load, check the model and its chain, and give
-// every finding the line of the element it names.
+// The validator's entry points: read, check the text, parse it once (model/urdf_parse.hpp: the structure
+// pass, urdfdom, the model), check the model and its chain, and give every finding the line of the
+// element it names.
 #include <kuka_kdl/validation/validate.hpp>
 
-#include "../model/urdf_to_kdl.hpp"
-#include "checks.hpp"
+#include <kuka_kdl/model/urdf_parse.hpp>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "checks.hpp"
 
 namespace kuka_kdl::validation {
 
 namespace {
 
-void checkLoaded(const RobotModel& model, const std::string* xml, const Options& options, Report& report) {
+/// \p urdf: urdfdom's model of the same text, for the fidelity check (null: no text, no fidelity check).
+void checkLoaded(const model::RobotModel& model, const urdf::ModelInterface* urdf, const Options& options,
+                 Report& report) {
   report.robot_name = model.name();
   detail::checkNames(model, report);
-  const std::optional<KinematicChain> kc = detail::checkChain(model, options, report);
+  const std::optional<model::KinematicChain> kc = detail::checkChain(model, options, report);
   detail::checkLimits(model, report);
   detail::checkInertias(model, report);
   if (!kc) return;
@@ -24,18 +24,14 @@ void checkLoaded(const RobotModel& model, const std::string* xml, const Options&
     report.add("structure.checks_skipped", "", "the chain has no movable joint: no fidelity, IK or dynamics checks");
     return;
   }
-  if (xml && options.states > 0) {
-    std::vector<std::string> messages;
-    if (const urdf::ModelInterfaceSharedPtr urdf = kuka_kdl::detail::parseUrdf(*xml, messages))
-      detail::checkFidelity(*urdf, *kc, options, report);
-  }
+  if (urdf && options.states > 0) detail::checkFidelity(*urdf, *kc, options, report);
   detail::checkAnalyticIk(*kc, options, report);
   if (!detail::kinematicsOnly(model)) detail::checkDynamics(*kc, options, report);
 }
 
 }  // namespace
 
-void checkModel(const RobotModel& model, const Options& options, Report& report) {
+void checkModel(const model::RobotModel& model, const Options& options, Report& report) {
   checkLoaded(model, nullptr, options, report);
 }
 
@@ -43,18 +39,19 @@ ValidatedModel loadValidatedString(const std::string& urdf_xml, const std::strin
   ValidatedModel out;
   Report& report = out.report;
   report.source = source;
-  const detail::XmlIndex index = detail::checkXml(urdf_xml, report);
-  if (index.well_formed) {
-    try {
-      out.model.emplace(RobotModel::fromString(urdf_xml, source));
-      report.loaded = true;
-    } catch (const ModelError& e) {
-      report.add(std::string("load.") + toString(e.code()), e.element(), e.detail());
-    }
+  detail::checkText(urdf_xml, report);
+  model::ParsedUrdf parsed = model::parseUrdf(urdf_xml, source, detail::nonFiniteScanner(report));
+  detail::reportStructure(parsed.structure, report);
+  // Not well formed: load.xml said so already. Otherwise the reason the loader refuses the model.
+  if (parsed.error && parsed.structure.well_formed)
+    report.add(std::string("load.") + toString(parsed.error->code()), parsed.error->element(), parsed.error->detail());
+  if (parsed.model) {
+    out.model = std::move(parsed.model);
+    report.loaded = true;
+    checkLoaded(*out.model, parsed.urdf.get(), options, report);
   }
-  if (out.model) checkLoaded(*out.model, &urdf_xml, options, report);
   for (Finding& f : report.findings)
-    if (f.line == 0) f.line = detail::lineOf(index, f.element);
+    if (f.line == 0) f.line = detail::lineOf(parsed.structure, f.element);
   return out;
 }
 
@@ -63,19 +60,17 @@ Report validateString(const std::string& urdf_xml, const std::string& source, co
 }
 
 ValidatedModel loadValidated(const std::string& path, const Options& options) {
-  std::error_code ec;
-  const bool directory = std::filesystem::is_directory(path, ec);
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream buffer;
-  if (in && !directory) buffer << in.rdbuf();
-  if (!in || in.bad() || directory) {
+  std::string xml;
+  try {
+    xml = model::readUrdfFile(path);
+  } catch (const model::ModelError& e) {  // Code::io
     ValidatedModel out;
     out.report.source = path;
     out.report.io_error = true;
-    out.report.add("load.io", "", "cannot open the file for reading");
+    out.report.add("load.io", "", e.detail());
     return out;
   }
-  return loadValidatedString(buffer.str(), path, options);
+  return loadValidatedString(xml, path, options);
 }
 
 Report validateFile(const std::string& path, const Options& options) {

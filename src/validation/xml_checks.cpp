@@ -1,16 +1,14 @@
-// Checks on the URDF text itself, with tinyxml2: what urdfdom reports as one sentence or not at all,
+// Checks on the URDF text itself: its bytes (encoding, comments), its attributes as the model's one
+// structure pass walks them (non-finite numbers), and the findings of that pass's structure problems,
 // named by element and line.
 #include "checks.hpp"
-
-#include <tinyxml2.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <set>
-#include <vector>
 
 namespace kuka_kdl::validation::detail {
 
@@ -61,112 +59,6 @@ std::string nonFiniteToken(const char* value) {
   return "";
 }
 
-// NaN or Inf (or an overflowing literal such as 1e999) in any numeric attribute, with the link or joint
-// it belongs to. Element depth is bounded by tinyxml2 (500), so the recursion is too.
-void scanNonFinite(const tinyxml2::XMLElement& e, const std::string& owner, Report& report) {
-  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
-    if (textAttribute(a->Name())) continue;
-    const std::string token = nonFiniteToken(a->Value());
-    if (!token.empty())
-      report.add("xml.non_finite", owner.empty() ? "<" + std::string(e.Name()) + ">" : owner,
-                 "<" + std::string(e.Name()) + " " + a->Name() + "=\"" + a->Value() + "\">: '" + token +
-                     "' is not a finite number",
-                 e.GetLineNum());
-  }
-  for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
-    scanNonFinite(*c, owner, report);
-}
-
-struct JointXml {
-  std::string name, parent, child;
-  int line = 0;
-};
-
-void checkStructure(const tinyxml2::XMLElement& robot, XmlIndex& index, Report& report) {
-  std::vector<std::pair<std::string, int>> links;  // definition order
-  std::vector<JointXml> joints;
-  for (const tinyxml2::XMLElement* e = robot.FirstChildElement(); e; e = e->NextSiblingElement()) {
-    const bool is_link = std::strcmp(e->Name(), "link") == 0, is_joint = std::strcmp(e->Name(), "joint") == 0;
-    if (!is_link && !is_joint) continue;
-    const char* name = e->Attribute("name");
-    if (!name) continue;  // urdfdom names this one (load.urdf)
-    auto& lines = is_link ? index.links : index.joints;
-    const std::string element = is_link ? linkElement(name) : jointElement(name);
-    if (!lines.emplace(name, e->GetLineNum()).second) {
-      report.add("structure.duplicate_name", element,
-                 std::string("defined twice (first at line ") + std::to_string(lines[name]) + ")", e->GetLineNum());
-      continue;
-    }
-    if (is_link) {
-      links.emplace_back(name, e->GetLineNum());
-      continue;
-    }
-    JointXml j{name, "", "", e->GetLineNum()};
-    const tinyxml2::XMLElement* p = e->FirstChildElement("parent");
-    const tinyxml2::XMLElement* c = e->FirstChildElement("child");
-    if (p && p->Attribute("link")) j.parent = p->Attribute("link");
-    if (c && c->Attribute("link")) j.child = c->Attribute("link");
-    joints.push_back(j);
-  }
-
-  std::map<std::string, std::string> parent_of;  // child link -> parent link
-  std::map<std::string, std::vector<std::string>> children;
-  for (const JointXml& j : joints) {
-    bool ok = true;
-    for (const auto& [role, link] :
-         {std::pair<const char*, const std::string&>{"parent", j.parent}, {"child", j.child}})
-      if (link.empty()) {
-        report.add("structure.missing_link", jointElement(j.name), std::string("has no <") + role + " link=\"...\">");
-        ok = false;
-      } else if (!index.links.count(link)) {
-        report.add("structure.missing_link", jointElement(j.name),
-                   std::string(role) + " link '" + link + "' is not defined");
-        ok = false;
-      }
-    if (!ok) continue;
-    if (parent_of.count(j.child)) {
-      report.add("structure.multiple_parents", linkElement(j.child),
-                 "is the child of joint '" + j.name + "' and of another joint (a link has one parent)", j.line);
-      continue;
-    }
-    parent_of[j.child] = j.parent;
-    children[j.parent].push_back(j.child);
-  }
-  if (links.empty()) return;  // urdfdom says "no links"
-
-  // Roots, and the size of each root's tree: the largest is the robot, the others are the culprits.
-  std::vector<std::pair<std::string, std::size_t>> roots;
-  std::set<std::string> reached;
-  for (const auto& [name, line] : links) {
-    (void)line;
-    if (parent_of.count(name)) continue;
-    std::size_t size = 0;
-    std::vector<std::string> stack{name};
-    while (!stack.empty()) {
-      const std::string l = stack.back();
-      stack.pop_back();
-      if (!reached.insert(l).second) continue;
-      ++size;
-      for (const auto& c : children[l]) stack.push_back(c);
-    }
-    roots.emplace_back(name, size);
-  }
-  if (roots.size() > 1) {
-    const auto main =
-        std::max_element(roots.begin(), roots.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    for (const auto& r : roots)
-      if (&r != &*main)
-        report.add("structure.multiple_roots", linkElement(r.first),
-                   "has no parent joint: a second root beside '" + main->first + "' (" + std::to_string(r.second) +
-                       " link(s) not connected to it)");
-  }
-  for (const auto& [name, line] : links)
-    if (!reached.count(name)) {
-      report.add("structure.cycle", linkElement(name), "is on a cycle of joints: no root leads to it", line);
-      break;
-    }
-}
-
 }  // namespace
 
 std::size_t firstInvalidUtf8(const std::string& s) {
@@ -205,8 +97,7 @@ std::size_t firstInvalidUtf8(const std::string& s) {
   return std::string::npos;
 }
 
-XmlIndex checkXml(const std::string& xml, Report& report) {
-  XmlIndex index;
+void checkText(const std::string& xml, Report& report) {
   const std::size_t bad = firstInvalidUtf8(xml);
   if (bad != std::string::npos) {
     const int line = lineAt(xml, bad);
@@ -218,31 +109,53 @@ XmlIndex checkXml(const std::string& xml, Report& report) {
                line);
   }
   checkComments(xml, report);
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
-    report.add("load.xml", "",
-               "not well-formed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr(),
-               doc.ErrorLineNum());
-    return index;
-  }
-  const tinyxml2::XMLElement* robot = doc.RootElement();
-  if (!robot || std::strcmp(robot->Name(), "robot") != 0) {
-    report.add("load.xml", "", "the document element is not <robot>", robot ? robot->GetLineNum() : 0);
-    return index;
-  }
-  index.well_formed = true;
-  for (const tinyxml2::XMLElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
-    const char* name = e->Attribute("name");
-    const bool named = name && (std::strcmp(e->Name(), "link") == 0 || std::strcmp(e->Name(), "joint") == 0);
-    scanNonFinite(*e, named ? (e->Name()[0] == 'l' ? linkElement(name) : jointElement(name)) : "", report);
-  }
-  checkStructure(*robot, index, report);
-  return index;
 }
 
-int lineOf(const XmlIndex& index, const std::string& element) {
+// NaN or Inf (or an overflowing literal such as 1e999) in any numeric attribute, with the link or joint
+// it belongs to.
+model::AttributeVisitor nonFiniteScanner(Report& report) {
+  return [&report](const model::XmlAttribute& a) {
+    if (textAttribute(a.name)) return;
+    const std::string token = nonFiniteToken(a.value);
+    if (token.empty()) return;
+    const std::string tag = "<" + std::string(a.element);
+    report.add("xml.non_finite", a.owner.empty() ? tag + ">" : a.owner,
+               tag + " " + a.name + "=\"" + a.value + "\">: '" + token + "' is not a finite number", a.line);
+  };
+}
+
+const char* findingCode(model::StructureProblem::Kind kind) noexcept {
+  using Kind = model::StructureProblem::Kind;
+  switch (kind) {
+    case Kind::duplicate_name:
+      return "structure.duplicate_name";
+    case Kind::missing_link:
+      return "structure.missing_link";
+    case Kind::multiple_parents:
+      return "structure.multiple_parents";
+    case Kind::multiple_roots:
+      return "structure.multiple_roots";
+    case Kind::cycle:
+      return "structure.cycle";
+    case Kind::too_deep:
+      break;  // the loader refuses the model for it: its load.invalid_value finding says so
+  }
+  return nullptr;
+}
+
+void reportStructure(const model::UrdfStructure& structure, Report& report) {
+  if (!structure.well_formed) {
+    report.add("load.xml", "", structure.xml_error, structure.xml_error_line);
+    return;
+  }
+  for (const model::StructureProblem& p : structure.problems)
+    if (const char* code = findingCode(p.kind)) report.add(code, p.element, p.message, p.line);
+}
+
+int lineOf(const model::UrdfStructure& structure, const std::string& element) {
   for (const auto& [prefix, lines] :
-       {std::pair<const char*, const std::map<std::string, int>&>{"link '", index.links}, {"joint '", index.joints}}) {
+       {std::pair<const char*, const std::map<std::string, int>&>{"link '", structure.link_lines},
+        {"joint '", structure.joint_lines}}) {
     const std::size_t n = std::strlen(prefix);
     if (element.compare(0, n, prefix) != 0) continue;
     std::size_t end = element.find("' <", n);

@@ -3,20 +3,22 @@
 // N dynamics states), for N = 0 (no sampled checks), 1,000 and the default 10,000.
 //
 //   build/tests/bench_validate            (Release build; see README "Benchmarks")
+#include <kuka_kdl/core/read_file.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <iterator>
 #include <string>
 
 namespace {
 
 void validate(benchmark::State& st, const std::string& model) {
   const std::string path = std::string(KUKA_KDL_URDF_DIR) + "/" + model + ".urdf";
-  std::ifstream in(path, std::ios::binary);  // as the CLI does: read, then validate the text
-  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string xml;  // as the CLI does: read, then validate the text
+  if (!kuka_kdl::core::readFile(path, xml, kuka_kdl::core::kUrdfCap, "URDF file")) {
+    st.SkipWithError("cannot read the shipped model");
+    return;
+  }
   kuka_kdl::validation::Options options;
   options.states = static_cast<int>(st.range(0));
   for (auto _ : st) {

@@ -1,6 +1,10 @@
-// The loader: both shipped models, joint data beside the chain, typed errors, no printing.
+// The loader: both shipped models, joint data beside the chain, typed errors, no printing; the one
+// structure checker (model/urdf_parse.hpp) and the one parse with each parser.
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/model/urdf_parse.hpp>
 
+#include "src/model/parse_count.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -8,15 +12,22 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <random>
+#include <regex>
+#include <tuple>
+#include <type_traits>
 
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kDeg;
 
 // A small valid model whose pieces the error tests replace one at a time.
 std::string miniUrdf(const std::string& joint_type = "revolute", const std::string& axis = "0 0 1",
@@ -267,6 +278,173 @@ TEST(Loader, NeverPrints) {
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(out, "");
   EXPECT_EQ(err, "");
+}
+
+// The names live in kuka_kdl::model (with the top-level aliases), and ModelError is a core::InputError.
+TEST(Loader, NamesLiveInModelAndModelErrorIsAnInputError) {
+  static_assert(std::is_same_v<RobotModel, model::RobotModel>);
+  static_assert(std::is_same_v<KinematicChain, model::KinematicChain>);
+  static_assert(std::is_base_of_v<core::InputError, model::ModelError>);
+  try {
+    model::RobotModel::fromString(miniUrdf("revolute", "0 0 0"), "test.urdf");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "test.urdf: joint 'j1' <axis>: axis has zero length (KDL would divide by zero)");
+    EXPECT_EQ(e.where(), "test.urdf: joint 'j1' <axis>");
+  }
+  try {
+    model::RobotModel::fromString("<robot", "t.urdf");
+    FAIL();
+  } catch (const model::ModelError& e) {
+    EXPECT_EQ(e.where(), "t.urdf");
+    EXPECT_EQ(e.element(), "");
+  }
+}
+
+// fromFile reads with core::readFile: a FIFO or a directory is an io error at once, never a hang.
+TEST(Loader, FifoAndDirectoryAreIoErrorsWithoutBlocking) {
+  const std::string fifo =
+      (std::filesystem::temp_directory_path() / ("kuka_kdl_loader_fifo_" + std::to_string(::getpid()))).string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto start = std::chrono::steady_clock::now();
+  for (const std::string& path : {fifo, std::string("/")}) {
+    try {
+      RobotModel::fromFile(path);
+      ADD_FAILURE() << path;
+    } catch (const ModelError& e) {
+      EXPECT_EQ(e.code(), ModelError::Code::io);
+      EXPECT_EQ(e.source(), path);
+      EXPECT_NE(e.detail().find(path == fifo ? "is a FIFO" : "is a directory"), std::string::npos) << e.detail();
+      EXPECT_EQ(e.detail().find("URDF file"), std::string::npos) << e.detail();  // the source names the file
+    }
+  }
+  ::unlink(fifo.c_str());
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_THROW(model::readUrdfFile("/nonexistent/robot.urdf"), ModelError);
+}
+
+// One load: one XML parse (the structure pass) and one urdfdom parse; a structure the loader refuses
+// is refused before urdfdom is asked.
+TEST(Loader, OneLoadParsesOnceWithEachParser) {
+  const model::detail::ParseCount before = model::detail::parseCount();
+  (void)RobotModel::fromString(miniUrdf());
+  const model::detail::ParseCount after = model::detail::parseCount();
+  EXPECT_EQ(after.xml - before.xml, 1);
+  EXPECT_EQ(after.urdfdom - before.urdfdom, 1);
+  std::string cycle = miniUrdf();
+  cycle.insert(cycle.find("</robot>"), R"(<joint name="back" type="fixed"><parent link="tip"/><child link="base_link"/></joint>)");
+  EXPECT_EQ(loadError(cycle), ModelError::Code::urdf);
+  EXPECT_EQ(model::detail::parseCount().xml - after.xml, 1);
+  EXPECT_EQ(model::detail::parseCount().urdfdom - after.urdfdom, 0);
+}
+
+std::string links(std::initializer_list<const char*> names) {
+  std::string s;
+  for (const char* n : names) s += std::string("<link name=\"") + n + "\"/>\n";
+  return s;
+}
+std::string joint(const std::string& name, const std::string& parent, const std::string& child) {
+  return "<joint name=\"" + name + "\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/></joint>\n";
+}
+
+// Every problem, in the documented order, with its element, sentence and line.
+TEST(Structure, EveryProblemWithItsElementAndLine) {
+  const std::string xml = "<robot name=\"s\">\n" + links({"a", "b", "c", "a", "stray", "r1", "r2"}) +
+                          joint("j1", "a", "b") + joint("j2", "a", "ghost") + joint("j3", "c", "b") +
+                          joint("j1", "b", "c") + joint("j4", "b", "c") + joint("j5", "r1", "r2") +
+                          joint("j6", "r2", "r1") + "</robot>\n";
+  const model::UrdfStructure s = model::checkStructure(xml);
+  ASSERT_TRUE(s.well_formed);
+  EXPECT_EQ(s.link_lines.at("a"), 2);
+  EXPECT_EQ(s.joint_lines.at("j3"), 11);
+  using Kind = model::StructureProblem::Kind;
+  const std::vector<std::tuple<Kind, std::string, std::string, int>> expected = {
+      {Kind::duplicate_name, "link 'a'", "defined twice (first at line 2)", 5},
+      {Kind::duplicate_name, "joint 'j1'", "defined twice (first at line 9)", 12},
+      {Kind::missing_link, "joint 'j2'", "child link 'ghost' is not defined", 0},
+      {Kind::multiple_parents, "link 'b'", "is the child of joint 'j3' and of another joint (a link has one parent)", 11},
+      {Kind::multiple_roots, "link 'stray'", "has no parent joint: a second root beside 'a' (1 link(s) not connected to it)",
+       0},
+      {Kind::cycle, "link 'r1'", "is on a cycle of joints: no root leads to it", 7},
+  };
+  ASSERT_EQ(s.problems.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(s.problems[i].kind, std::get<0>(expected[i]));
+    EXPECT_EQ(s.problems[i].element, std::get<1>(expected[i]));
+    EXPECT_EQ(s.problems[i].message, std::get<2>(expected[i]));
+    EXPECT_EQ(s.problems[i].line, std::get<3>(expected[i]));
+  }
+  // The loader refuses the first problem it refuses (two parents), before urdfdom: with its sentence.
+  try {
+    RobotModel::fromString(xml, "s.urdf");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.code(), ModelError::Code::urdf);
+    EXPECT_EQ(std::string(e.what()), "s.urdf: link 'b': is the child of more than one joint");
+  }
+}
+
+// A link below a cycle is not on it: the cycle is named by a link on it.
+TEST(Structure, ACycleIsNamedByALinkOnIt) {
+  const std::string xml = "<robot name=\"s\">\n" + links({"base", "below", "r1", "r2"}) + joint("jb", "r1", "below") +
+                          joint("ra", "r1", "r2") + joint("rb", "r2", "r1") + "</robot>\n";
+  const model::ParsedUrdf p = model::parseUrdf(xml, "s.urdf");
+  ASSERT_FALSE(p.structure.problems.empty());
+  EXPECT_EQ(p.structure.problems.back().kind, model::StructureProblem::Kind::cycle);
+  EXPECT_EQ(p.structure.problems.back().element, "link 'r1'");
+  ASSERT_TRUE(p.error);
+  EXPECT_EQ(std::string(p.error->what()), "s.urdf: link 'r1': is on a cycle of joints");
+  EXPECT_FALSE(p.urdf);  // urdfdom was not asked
+  EXPECT_FALSE(p.model);
+}
+
+TEST(Structure, TooDeepNamesTheFirstLinkBeyondTheLimit) {
+  std::string xml = "<robot name=\"deep\">\n<link name=\"l0\"/>\n";
+  for (std::size_t i = 1; i <= RobotModel::kMaxTreeDepth + 5; ++i)
+    xml += "<link name=\"l" + std::to_string(i) + "\"/>" + joint("j" + std::to_string(i), "l" + std::to_string(i - 1),
+                                                                 "l" + std::to_string(i));
+  xml += "</robot>\n";
+  const model::ParsedUrdf p = model::parseUrdf(xml, "deep.urdf");
+  ASSERT_EQ(p.structure.problems.size(), 1u);
+  EXPECT_EQ(p.structure.problems[0].kind, model::StructureProblem::Kind::too_deep);
+  const std::string link = "l" + std::to_string(RobotModel::kMaxTreeDepth + 1);
+  EXPECT_EQ(p.structure.problems[0].element, "link '" + link + "'");
+  EXPECT_EQ(p.structure.problems[0].line, 2 + static_cast<int>(RobotModel::kMaxTreeDepth) + 1);
+  ASSERT_TRUE(p.error);
+  EXPECT_EQ(p.error->code(), ModelError::Code::invalid_value);
+  EXPECT_EQ(p.error->detail(), p.structure.problems[0].message);
+  EXPECT_NE(p.error->detail().find("1000 links deep"), std::string::npos);
+}
+
+// parseUrdf gives what fromString throws or returns, and hands each attribute to a visitor.
+TEST(Structure, ParseGivesTheLoadersResultAndVisitsAttributes) {
+  std::vector<std::string> seen;
+  const model::ParsedUrdf good = model::parseUrdf(miniUrdf(), "m.urdf", [&seen](const model::XmlAttribute& a) {
+    seen.push_back(a.owner + " <" + a.element + " " + a.name + "=" + a.value + "> " + std::to_string(a.line));
+  });
+  ASSERT_TRUE(good.model);
+  EXPECT_FALSE(good.error);
+  EXPECT_TRUE(good.urdf);
+  EXPECT_EQ(good.model->tree().getNrOfSegments(), RobotModel::fromString(miniUrdf()).tree().getNrOfSegments());
+  EXPECT_NE(std::find(seen.begin(), seen.end(), "joint 'j1' <axis xyz=0 0 1> 8"), seen.end());
+  EXPECT_NE(std::find(seen.begin(), seen.end(), "link 'arm' <mass value=1> 4"), seen.end());
+  for (const std::string& xml : {std::string("<robot"), std::string("<notarobot/>"), miniUrdf("floating", "0 0 1", ""),
+                                 miniUrdf("revolute", "0 0 1", "")}) {
+    const model::ParsedUrdf p = model::parseUrdf(xml, "t.urdf");
+    std::string message;
+    const ModelError::Code code = loadError(xml, &message);
+    ASSERT_TRUE(p.error) << xml;
+    EXPECT_EQ(p.error->code(), code);
+    EXPECT_EQ(std::string(p.error->what()), std::regex_replace(message, std::regex("^test\\.urdf"), "t.urdf"));
+    EXPECT_FALSE(p.model);
+  }
+  const model::UrdfStructure bad = model::checkStructure("<robot name=\"x\">\n<link name=\"a\">\n</robot>");
+  EXPECT_FALSE(bad.well_formed);
+  EXPECT_EQ(bad.xml_error_line, 2);  // tinyxml2: the unclosed element
+  EXPECT_EQ(bad.xml_error.rfind("not well-formed XML at line 2: ", 0), 0u) << bad.xml_error;
+  EXPECT_EQ(model::checkStructure("<a/>").xml_error, "the document element is not <robot>");
 }
 
 }  // namespace

@@ -151,6 +151,20 @@ TEST_P(Corpus, CliExitsAndNamesTheCulprit) {
   EXPECT_EQ(j["valid"], f.exit_code == 0);
 }
 
+// The loader and the validator share one structure checker and one parse (model/urdf_parse.hpp): the
+// loader refuses exactly the fixtures the validator cannot load, with the code of its load.* finding.
+TEST_P(Corpus, LoaderRefusesExactlyWhatTheValidatorCannotLoad) {
+  const Fixture& f = GetParam();
+  const Report r = validateFile(fixturePath(f.file), quick());
+  try {
+    (void)model::RobotModel::fromFile(fixturePath(f.file));
+    EXPECT_TRUE(r.loaded) << f.file;
+  } catch (const model::ModelError& e) {
+    EXPECT_FALSE(r.loaded) << f.file;
+    EXPECT_TRUE(r.has(std::string("load.") + toString(e.code()))) << f.file << ": " << e.what();
+  }
+}
+
 // The CLI's own contract beyond the corpus: text format with lines, stdin, --strict, --states, I/O.
 struct CliRun {
   int code;

@@ -1,8 +1,10 @@
 // The validator: the shipped models are valid and their sampled checks agree to rounding; each defect
-// is found, named and located; every code is in the code table and the README.
+// is found, named and located; every code is in the code table and in docs/validator.md; one validation
+// parses the text once with each parser.
 #include <kuka_kdl/validation/codes.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 
+#include "src/model/parse_count.hpp"
 #include "src/validation/checks.hpp"
 
 #include "read_file.hpp"
@@ -13,6 +15,9 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -152,13 +157,53 @@ TEST(Validate, LoadValidatedGivesTheModelAndTheReport) {
   EXPECT_TRUE(loadValidated("/").report.io_error);
 }
 
+// One validation parses the text once with each parser: the structure pass (tinyxml2) and urdfdom,
+// whose model the fidelity check uses; a structure the loader refuses never reaches urdfdom.
+TEST(Validate, OneValidationParsesOnceWithEachParser) {
+  const std::string xml = test::readFile(test::urdfPath("kr6.urdf"));
+  for (int states : {0, 5}) {
+    const model::detail::ParseCount before = model::detail::parseCount();
+    const Report r = validateString(xml, "kr6", sampled(states));
+    const model::detail::ParseCount after = model::detail::parseCount();
+    EXPECT_TRUE(r.valid(true)) << r.toJson();
+    EXPECT_EQ(r.has("fidelity.fk"), states > 0);
+    EXPECT_EQ(after.xml - before.xml, 1) << states;
+    EXPECT_EQ(after.urdfdom - before.urdfdom, 1) << states;
+  }
+  const model::detail::ParseCount before = model::detail::parseCount();
+  EXPECT_TRUE(loadValidated(test::urdfPath("kr6.urdf"), sampled(5)).usable(true));
+  const model::detail::ParseCount after = model::detail::parseCount();
+  EXPECT_EQ(after.xml - before.xml, 1);
+  EXPECT_EQ(after.urdfdom - before.urdfdom, 1);
+  const Report cycle = validateFile(test::dataPath("urdf_broken/cycle.urdf"), sampled(5));
+  EXPECT_TRUE(has(cycle, "structure.cycle", "link 'ring_a'"));
+  EXPECT_TRUE(has(cycle, "load.urdf", "link 'ring_a'"));
+  EXPECT_EQ(model::detail::parseCount().xml - after.xml, 1);
+  EXPECT_EQ(model::detail::parseCount().urdfdom - after.urdfdom, 0);
+}
+
+// The file is read with core::readFile: a FIFO is an I/O error at once (never a hang), with the reason.
+TEST(Validate, AFifoIsAnIoErrorWithoutBlocking) {
+  const std::string fifo =
+      (std::filesystem::temp_directory_path() / ("kuka_kdl_validate_fifo_" + std::to_string(::getpid()))).string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Report r = validateFile(fifo);
+  ::unlink(fifo.c_str());
+  EXPECT_TRUE(r.io_error);
+  EXPECT_FALSE(r.loaded);
+  ASSERT_EQ(r.findings.size(), 1u);
+  EXPECT_EQ(r.findings[0].code, "load.io");
+  EXPECT_EQ(r.findings[0].message, "is a FIFO (named pipe); give a regular file (or '-' for stdin)");
+  EXPECT_EQ(validateFile("/nonexistent.urdf").findings.at(0).message, "no such file");
+}
+
 TEST(Validate, TheReportIsDeterministic) {
   const Report a = validateFile(test::urdfPath("kr16ks.urdf"), sampled(100));
   const Report b = validateFile(test::urdfPath("kr16ks.urdf"), sampled(100));
   EXPECT_EQ(a.toJson(), b.toJson());
 }
 
-// Every code the validator emits is in the table, and the README documents exactly the table.
+// Every code the validator emits is in the table, and docs/validator.md documents exactly the table.
 TEST(Codes, EveryEmittedCodeIsInTheTableAndTheReadme) {
   std::set<std::string> table;
   for (const CodeInfo& c : codeTable()) EXPECT_TRUE(table.insert(c.code).second) << "duplicate " << c.code;
@@ -180,17 +225,22 @@ TEST(Codes, EveryEmittedCodeIsInTheTableAndTheReadme) {
   for (auto c : {ModelError::Code::io, ModelError::Code::xml, ModelError::Code::urdf,
                  ModelError::Code::unsupported_joint, ModelError::Code::invalid_value})
     EXPECT_TRUE(table.count(std::string("load.") + toString(c))) << toString(c);
-  // The README's validate table: `code` | severity | meaning rows.
-  const std::string readme = test::readFile(KUKA_KDL_SOURCE_DIR "/README.md");
+  // Codes given to the model's structure problems (model/urdf_parse.hpp).
+  using Kind = model::StructureProblem::Kind;
+  for (Kind k : {Kind::duplicate_name, Kind::missing_link, Kind::multiple_parents, Kind::multiple_roots, Kind::cycle})
+    EXPECT_TRUE(detail::findingCode(k) && table.count(detail::findingCode(k))) << model::toString(k);
+  EXPECT_EQ(detail::findingCode(Kind::too_deep), nullptr);  // reported as the loader's load.invalid_value
+  // The validator page's table (docs/validator.md): `code` | severity | meaning rows.
+  const std::string readme = test::readFile(KUKA_KDL_SOURCE_DIR "/docs/validator.md");
   const std::regex row("\n\\| `([a-z]+\\.[a-z_]+)` \\| (error|warning|info) \\|");
   std::set<std::string> documented;
   for (auto it = std::sregex_iterator(readme.begin(), readme.end(), row); it != std::sregex_iterator(); ++it) {
     documented.insert((*it)[1]);
     const CodeInfo* c = findCode((*it)[1]);
-    ASSERT_NE(c, nullptr) << "README documents " << (*it)[1] << ", which the validator does not have";
+    ASSERT_NE(c, nullptr) << "docs/validator.md documents " << (*it)[1] << ", which the validator does not have";
     EXPECT_EQ(toString(c->severity), (*it)[2].str()) << (*it)[1];
   }
-  for (const auto& c : table) EXPECT_TRUE(documented.count(c)) << c << " is not in the README's table";
+  for (const auto& c : table) EXPECT_TRUE(documented.count(c)) << c << " is not in docs/validator.md's table";
 }
 
 TEST(Validate, GoodMiniModel) {

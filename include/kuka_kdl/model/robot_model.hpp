@@ -2,9 +2,12 @@
 /// \brief A URDF robot model loaded into a KDL::Tree, with what KDL does not keep (joint limits,
 ///        link inertials as written, warnings) beside it.
 ///
-/// Only this module and the validation module touch urdfdom, and only in src/: no urdfdom type
-/// appears in a public header.
+/// Namespace kuka_kdl::model. Only this module and the validation module touch urdfdom, and only in
+/// src/: no urdfdom type appears in a public header (model/urdf_parse.hpp hands urdfdom's model on as
+/// an opaque pointer to a forward-declared type).
 #pragma once
+
+#include <kuka_kdl/core/error.hpp>
 
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
@@ -13,15 +16,17 @@
 
 #include <limits>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace kuka_kdl {
+namespace kuka_kdl::model {
 
 /// \brief Error thrown by the model loader. Names the source (file or "<string>"), the URDF element
 ///        at fault ("joint 'a3'", "link 'link_2'", "robot") and what is wrong.
-class ModelError : public std::runtime_error {
+///
+/// what() is "SOURCE: ELEMENT: DETAIL" (without ": ELEMENT" when there is no element); where() (from
+/// core::InputError) is "SOURCE: ELEMENT" (or "SOURCE").
+class ModelError : public core::InputError {
  public:
   enum class Code {
     io,                 ///< the file cannot be read
@@ -142,9 +147,11 @@ class RobotModel {
   /// very deep tree would overflow the stack; real robots are a few dozen links deep).
   static constexpr std::size_t kMaxTreeDepth = 1000;
 
-  /// \brief Load a URDF file. \throws ModelError (io, xml, urdf, unsupported_joint, invalid_value).
+  /// \brief Load a URDF file (read by readUrdfFile). \throws ModelError (io, xml, urdf,
+  ///        unsupported_joint, invalid_value).
   static RobotModel fromFile(const std::string& path);
-  /// \brief Load URDF text; \p source names it in messages. \throws ModelError.
+  /// \brief Load URDF text; \p source names it in messages. \throws ModelError: the first problem
+  ///        found (model::parseUrdf, model/urdf_parse.hpp, gives all of them without throwing).
   static RobotModel fromString(const std::string& urdf_xml, const std::string& source = "<string>");
 
   const std::string& name() const noexcept { return name_; }      ///< <robot name>
@@ -188,4 +195,25 @@ class RobotModel {
   std::vector<std::string> warnings_;
 };
 
+/// \brief The whole of the URDF file \p path (core::readFile, capped at core::kUrdfCap; "-" is standard
+///        input; a directory, FIFO, device or socket is refused without blocking).
+/// \throws ModelError with Code::io, source \p path and the reason as detail ("no such file", "is a
+///         FIFO (named pipe); give a regular file (or '-' for stdin)", "larger than 256 MiB, the cap on
+///         this input", "cannot open (Permission denied)", "read error (...)").
+std::string readUrdfFile(const std::string& path);
+
+}  // namespace kuka_kdl::model
+
+// Top-level names (README "Namespaces")
+namespace kuka_kdl {
+using model::CollisionShape;
+using model::InertialInfo;
+using model::JointInfo;
+using model::JointLimits;
+using model::JointType;
+using model::KinematicChain;
+using model::LinkInfo;
+using model::ModelError;
+using model::RobotModel;
+using model::toString;
 }  // namespace kuka_kdl

@@ -15,7 +15,7 @@ namespace kuka_kdl::validation {
 
 struct Options {
   /// The chain to check starts here; empty: "base_link" if the model has it, else the root link
-  /// (RobotModel::defaultChainEnds).
+  /// (model::RobotModel::defaultChainEnds).
   std::string base;
   /// ... and ends here; empty: "tool0" if the model has it, else the leaf that ends the serial chain
   /// below the base; where the tree branches there, an info finding names the candidate tips and
@@ -39,11 +39,11 @@ Report validateFile(const std::string& path, const Options& options = {});
 Report validateString(const std::string& urdf_xml, const std::string& source, const Options& options = {});
 /// \brief Checks an already loaded model (structure, limits, inertias, and the chain checks that need
 ///        no URDF text: analytic IK and dynamics) and appends to \p report.
-void checkModel(const RobotModel& model, const Options& options, Report& report);
+void checkModel(const model::RobotModel& model, const Options& options, Report& report);
 
 /// \brief A model together with the findings about it.
 struct ValidatedModel {
-  std::optional<RobotModel> model;  ///< empty if the model could not be loaded at all
+  std::optional<model::RobotModel> model;  ///< empty if the model could not be loaded at all
   Report report;
 
   /// The model loaded and has no errors (with \p strict: no warnings either): safe to use.
