@@ -148,7 +148,7 @@ void checkCyclesAndDepth(const Definitions& d, const Tree& t, UrdfStructure& s) 
   };
   std::map<std::string, long> depth;  // -1: on the current walk
   for (const auto& link : d.links) {
-    std::vector<std::string> walk;  // the links above `link` whose depth is not known yet, upwards
+    std::vector<std::string> walk;  // `link` and the links above it whose depth is not known yet, upwards
     std::string l = link.first;
     long base = 0;  // the depth of the link where the walk ends
     while (true) {

@@ -204,7 +204,7 @@ TEST(Validate, TheReportIsDeterministic) {
 }
 
 // Every code the validator emits is in the table, and docs/validator.md documents exactly the table.
-TEST(Codes, EveryEmittedCodeIsInTheTableAndTheReadme) {
+TEST(Codes, EveryEmittedCodeIsInTheTableAndTheValidatorPage) {
   std::set<std::string> table;
   for (const CodeInfo& c : codeTable()) EXPECT_TRUE(table.insert(c.code).second) << "duplicate " << c.code;
   // Codes written as literals in src/validation/*.cpp.
