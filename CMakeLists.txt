@@ -53,7 +53,6 @@ add_library(kuka_kdl
   src/kinematics/dh.cpp
   src/dynamics/lagrange_euler.cpp
   src/dynamics/payload.cpp
-  src/dynamics/trajectory_study.cpp
   src/conventions/kuka_pose.cpp
   src/ik/opw_model.cpp
   src/ik/opw_kernel.cpp
@@ -70,8 +69,13 @@ add_library(kuka_kdl
   src/task/weld_program.cpp
   src/task/motion_profile.cpp
   src/task/weld_job.cpp
+  src/task/weld_path.cpp
+  src/task/weld_evaluate.cpp
+  src/task/weld_report.cpp
   src/task/krl.cpp
   src/task/placement_search.cpp
+  src/task/trajectory_study.cpp
+  src/task/trajectory_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_program.cpp
 )
 add_library(kuka_kdl::kuka_kdl ALIAS kuka_kdl)

@@ -1,6 +1,7 @@
 #include <kuka_kdl/task/krl.hpp>
 
-#include "text.hpp"
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/format.hpp>
 
 #include <cctype>
 #include <algorithm>
@@ -12,14 +13,10 @@ namespace kuka_kdl::task {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+using core::kDeg;
 
-// As fixedText, with -0 written as 0 (KRL files read by people).
-std::string num(double v, int decimals) {
-  std::string s = detail::fixedText(v, decimals);
-  if (s.find_first_not_of("-0.") == std::string::npos) s = decimals > 0 ? "0." + std::string(decimals, '0') : "0";
-  return s;
-}
+// -0 written as 0 (KRL files read by people).
+std::string num(double v, int decimals) { return core::fixedNoNegativeZero(v, decimals); }
 
 std::string frameAggregate(const KukaXyzAbc& p) {
   return "{X " + num(p.x, 4) + ",Y " + num(p.y, 4) + ",Z " + num(p.z, 4) + ",A " + num(p.a, 5) + ",B " + num(p.b, 5) +
@@ -55,7 +52,7 @@ KrlModule writeKrl(const std::string& name, const WeldProgram& program, const We
   if (!isValidKrlName(name))
     throw std::invalid_argument("KRL module name '" + name +
                                 "': use letters, digits and '_', start with a letter, at most 24 characters");
-  bool solved = result.status >= 0 && result.message.empty() && result.points.size() == program.points.size();
+  bool solved = result.solved() && result.points.size() == program.points.size();
   for (const WeldPoint& p : result.points) solved = solved && p.q.rows() == 6;
   if (!solved) throw std::invalid_argument("the weld job is not solved: nothing to export");
   KrlModule m;
@@ -123,7 +120,9 @@ std::map<std::string, KrlDeclaration> parseKrlDat(const std::string& text, const
   std::istringstream in(text);
   std::string raw;
   int line = 0;
-  const auto fail = [&](const std::string& what) { throw KrlError(source + ":" + std::to_string(line) + ": " + what); };
+  const auto fail = [&](const std::string& what) { 
+    throw KrlError(source + ":" + std::to_string(line) + ": " + what, source + ":" + std::to_string(line));
+  };
   while (std::getline(in, raw)) {
     ++line;
     std::string s = raw.substr(0, raw.find(';'));

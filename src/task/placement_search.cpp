@@ -26,7 +26,7 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
               {g.x_min + ix * g.step, g.y_min + iy * g.step, g.z_min + iz * g.step, g.a_min + ia * g.a_step, 0, 0});
           WeldResult r = runWeldJob(kc, program, c);
           ++best.evaluated;
-          if (!r.ok || r.max_reach_ratio > g.max_reach_ratio || r.min_wrist_axis_distance < g.min_wrist_axis_distance)
+          if (!r.result.ok() || r.max_reach_ratio > g.max_reach_ratio || r.min_wrist_axis_distance < g.min_wrist_axis_distance)
             continue;
           ++best.accepted;
           const double score = std::min(r.min_limit_margin_deg, r.min_abs_a5_deg);

@@ -1,18 +1,20 @@
 #include <kuka_kdl/task/weld_program.hpp>
 
-#include "text.hpp"
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/format.hpp>
+#include <kuka_kdl/core/read_file.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 namespace kuka_kdl::task {
 
 ProgramError::ProgramError(std::string source, int line, const std::string& detail)
-    : std::runtime_error(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + detail),
+    : core::InputError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + detail,
+                       source + (line > 0 ? ":" + std::to_string(line) : std::string())),
       source_(std::move(source)),
       line_(line) {}
 
@@ -30,7 +32,7 @@ const char* toString(Motion motion) noexcept { return motion == Motion::ptp ? "p
 
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+using core::kDeg;
 
 Eigen::Matrix4d trans(double x, double y, double z) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
@@ -49,7 +51,7 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
-std::string fmt(double v) { return detail::fixedText(v, 4); }
+std::string fmt(double v) { return core::fixed(v, 4); }
 
 // Parses one program; every error names the line.
 class Parser {
@@ -273,12 +275,15 @@ Eigen::Matrix4d moveMatrix(const Move& m) {
 WeldProgram parseProgram(const std::string& text, const std::string& source) { return Parser(text, source).run(); }
 
 WeldProgram loadProgram(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ProgramError(path, 0, "cannot open the program file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw ProgramError(path, 0, "cannot read the program file");
-  return parseProgram(s.str(), path);
+  // The reason without core::readFile's "the program file 'PATH': " (ProgramError names the path).
+  const std::string what = "the program file";
+  std::string text;
+  if (const core::Result r = core::readFile(path, text, core::kProgramCap, what); !r) {
+    const std::string prefix = what + " '" + path + "': ";
+    throw ProgramError(path, 0,
+                       "cannot open the program file: " + (r.message.rfind(prefix, 0) == 0 ? r.message.substr(prefix.size()) : r.message));
+  }
+  return parseProgram(text, path);
 }
 
 WeldProgram paperProgram() { return parseProgram(paperProgramText(), "programs/kr16ks_welding_paper.weld"); }

@@ -5,6 +5,7 @@
 ///        so that an export can be checked against the job it came from.
 #pragma once
 
+#include <kuka_kdl/core/error.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 
@@ -45,9 +46,10 @@ struct KrlDeclaration {
 };
 
 /// \brief A .dat file that cannot be read; the message names the source and the line.
-class KrlError : public std::runtime_error {
+class KrlError : public core::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  /// \p where: "SOURCE:LINE" of the declaration (may be empty).
+  explicit KrlError(const std::string& what, std::string where = "") : core::InputError(what, std::move(where)) {}
 };
 
 /// \brief The aggregate declarations of a .dat file (DEFDAT ... ENDDAT), by upper-case name.

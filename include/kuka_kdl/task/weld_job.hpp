@@ -10,6 +10,7 @@
 /// flange → TCP (\c tool, KUKA TOOL).
 #pragma once
 
+#include <kuka_kdl/core/result.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/task/motion_profile.hpp>
 #include <kuka_kdl/task/weld_program.hpp>
@@ -85,9 +86,22 @@ struct JointUsage {
   double effort_limit = 0, max_abs_tau = 0;           ///< N·m
 };
 
+/// \brief The job's outcome and everything it computed. \c result.outcome is
+///   - ok: solved, and no limit violated along the path;
+///   - limits_exceeded: solved (every point reached, the whole path sampled, torques computed), but
+///     \c violations lists limits exceeded along it; \c result.message says how many, \c where is empty;
+///   - no_solution: well-formed, but a point is out of reach, no single Status reaches every point in the
+///     limits, or a LIN move leaves the configuration or passes a singularity (\c where names the point
+///     or the move); the fields after the failing stage are incomplete;
+///   - invalid_input: the chain (not 6 axes, not OPW-class, a joint without a speed limit), the program
+///     (no points) or a cell field (validateWeldCell(), \c where = "cell.<field>"), or a path of too many
+///     samples (\c where = "cell.dt").
 struct WeldResult {
-  bool ok = false;           ///< solved, and no limit violated along the path
-  std::string message;       ///< why the job could not be solved (then points may be incomplete)
+  core::Result result;  ///< outcome, message (empty when ok) and where (weld_stages.hpp)
+  /// Every point solved and the whole path sampled: ok or limits_exceeded (the CLI writes the files).
+  bool solved() const noexcept {
+    return result.outcome == core::Outcome::ok || result.outcome == core::Outcome::limits_exceeded;
+  }
   std::vector<std::string> violations;  ///< limits exceeded along the path (the job still ran)
                                         ///< (a LIN move that cannot be slowed enough is one)
   std::vector<std::string> notes;       ///< e.g. LIN moves slowed to respect the axis limits
@@ -105,7 +119,9 @@ struct WeldResult {
 };
 
 /// \brief Runs \p program on \p flange_chain (base_link → flange, OPW-class, with the URDF limits).
-///        Never throws for a bad program or cell: ok = false and message or violations say why.
+///        Never throws for a bad program or cell: \c result says why (see WeldResult). The composition
+///        of the stages of weld_stages.hpp: validateWeldJob, solveWeldPoints, chooseConfiguration,
+///        planWeldPath (planPtpMove, planLinMove), evaluateWeldPath.
 WeldResult runWeldJob(const KinematicChain& flange_chain, const WeldProgram& program, const WeldCell& cell);
 
 }  // namespace kuka_kdl::task

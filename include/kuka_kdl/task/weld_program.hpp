@@ -5,6 +5,8 @@
 ///        the printed ones (errata). Pure Eigen: no robot, no KDL.
 #pragma once
 
+#include <kuka_kdl/core/error.hpp>
+
 #include <Eigen/Geometry>
 
 #include <optional>
@@ -15,7 +17,7 @@
 namespace kuka_kdl::task {
 
 /// \brief A program that cannot be read: names the source and the line ("file:12: ...").
-class ProgramError : public std::runtime_error {
+class ProgramError : public core::InputError {
  public:
   ProgramError(std::string source, int line, const std::string& detail);
   const std::string& source() const noexcept { return source_; }

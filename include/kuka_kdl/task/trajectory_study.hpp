@@ -4,9 +4,11 @@
 ///        orientation; joint positions by closed-form IK (one branch, seeded by the previous sample),
 ///        velocities by the Jacobian inverse, accelerations by central differences, torques by KDL's
 ///        RNE with a payload, checked against the Lagrange–Euler model; and a simulated resolved-rate
-///        tracking u = ẋ_d + K·(x_d − x) along the same path.
+///        tracking u = ẋ_d + K·(x_d − x) along the same path. An application of the IK solver and the
+///        dynamics, hence in task/ (it was dynamics/trajectory_study.hpp before 0.3).
 #pragma once
 
+#include <kuka_kdl/core/result.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <kdl/frames.hpp>
@@ -15,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace kuka_kdl::dynamics {
+namespace kuka_kdl::task {
 
 struct StudyOptions {
   /// Path start and end, tip position in the base frame (m). The default oblique line takes the tip 0.17 m
@@ -40,9 +42,12 @@ struct StudySample {
   double control_error = 0;   ///< position error of the simulated closed loop (m)
 };
 
+/// \brief The study's outcome and samples. \c result.outcome: ok; invalid_input (the chain: not 6 joints or
+///        not OPW-class, where "chain"; an option, where "options.<field>"); no_solution (a sample out of
+///        reach, the branch lost, or a torque that is not finite; where "sample <k>"). Joints over their
+///        speed limit do not fail the study (see max_abs_qd, velocity_limit).
 struct StudyResult {
-  bool ok = false;
-  std::string message;  ///< why not, when !ok
+  core::Result result;  ///< outcome, message (empty when ok) and where
   std::vector<StudySample> samples;
   std::vector<std::string> joint_names;
   std::vector<double> max_abs_tau;     ///< per joint (N·m)
@@ -53,9 +58,14 @@ struct StudyResult {
   double final_control_error = 0;
 };
 
-/// \brief Runs the study on \p chain (6 joints, OPW-class). Never throws for a bad path: ok = false
-///        and message say why (unreachable sample, branch lost, not OPW-class, a non-finite option or
-///        a torque that is not finite, with the joint named).
+/// \brief The options alone: distinct finite end points, finite speed > 0 and dt > 0 (where
+///        "options.path"), a finite payload mass >= 0 and centre of mass, a finite gain and initial error
+///        (where "options.payload"), and 3 to 10,000,000 samples (where "options.dt"). ok or invalid_input.
+core::Result validateStudyOptions(const StudyOptions& options);
+
+/// \brief Runs the study on \p chain (6 joints, OPW-class). Never throws for a bad path: \c result says
+///        why (unreachable sample, branch lost, not OPW-class, a non-finite option or a torque that is
+///        not finite, with the joint named).
 StudyResult runTrajectoryStudy(const KinematicChain& chain, const StudyOptions& options = {});
 
-}  // namespace kuka_kdl::dynamics
+}  // namespace kuka_kdl::task

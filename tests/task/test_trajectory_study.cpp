@@ -1,7 +1,7 @@
 // The trajectory study: the path is followed exactly, velocities by J⁻¹ agree with differentiated IK
 // positions, RNE and Lagrange–Euler agree along it, the default path respects the speed limits, and
 // the resolved-rate control converges.
-#include <kuka_kdl/dynamics/trajectory_study.hpp>
+#include <kuka_kdl/task/trajectory_study.hpp>
 
 #include "support/test_support.hpp"
 
@@ -17,9 +17,9 @@ class Study : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Study, DefaultObliquePath) {
   const KinematicChain kc = RobotModel::fromFile(test::urdfPath(GetParam() + ".urdf")).chain("base_link", "flange");
-  const dynamics::StudyOptions o;
-  const dynamics::StudyResult r = dynamics::runTrajectoryStudy(kc, o);
-  ASSERT_TRUE(r.ok) << r.message;
+  const task::StudyOptions o;
+  const task::StudyResult r = task::runTrajectoryStudy(kc, o);
+  ASSERT_TRUE(r.result.ok()) << r.result.message;
   ASSERT_GT(r.samples.size(), 2000u);
   KDL::ChainFkSolverPos_recursive fk(kc.chain);
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
@@ -49,16 +49,28 @@ INSTANTIATE_TEST_SUITE_P(Models, Study, ::testing::Values("kr16ks", "kr6"));
 
 TEST(StudyErrors, UnreachablePathAndBadOptions) {
   const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "flange");
-  dynamics::StudyOptions o;
+  task::StudyOptions o;
   o.to = KDL::Vector(3, 0, 1);
-  const dynamics::StudyResult r = dynamics::runTrajectoryStudy(kc, o);
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
-  o = dynamics::StudyOptions();
+  const task::StudyResult r = task::runTrajectoryStudy(kc, o);
+  EXPECT_FALSE(r.result.ok());
+  EXPECT_EQ(r.result.outcome, core::Outcome::no_solution);
+  EXPECT_EQ(r.result.where.rfind("sample ", 0), 0u) << r.result.where;
+  EXPECT_NE(r.result.message.find("out of reach"), std::string::npos) << r.result.message;
+  o = task::StudyOptions();
   o.speed = 0;
-  EXPECT_FALSE(dynamics::runTrajectoryStudy(kc, o).ok);
+  EXPECT_FALSE(task::runTrajectoryStudy(kc, o).result.ok());
+  EXPECT_EQ(task::runTrajectoryStudy(kc, o).result.where, "options.path");
+  EXPECT_EQ(task::validateStudyOptions(o).outcome, core::Outcome::invalid_input);
+  EXPECT_TRUE(task::validateStudyOptions(task::StudyOptions()).ok());
+  o = task::StudyOptions();
+  o.dt = 1e-12;  // 10^12 samples
+  EXPECT_EQ(task::validateStudyOptions(o).where, "options.dt");
+  o = task::StudyOptions();
+  o.payload = -1;
+  EXPECT_EQ(task::validateStudyOptions(o).where, "options.payload");
   const KinematicChain short_chain = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "link_3");
-  EXPECT_FALSE(dynamics::runTrajectoryStudy(short_chain).ok);
+  EXPECT_FALSE(task::runTrajectoryStudy(short_chain).result.ok());
+  EXPECT_EQ(task::runTrajectoryStudy(short_chain).result.where, "chain");
 }
 
 }  // namespace

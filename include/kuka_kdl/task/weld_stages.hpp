@@ -1,0 +1,160 @@
+/// \file
+/// \brief The weld job's stages (kuka_kdl::task), each a function with its own inputs and outputs, so
+///        that each can be run and tested alone. runWeldJob() is their composition:
+///
+///   validateWeldJob (validateWeldCell)   the chain, the program and every cell field; where names the bad one
+///   WeldRobot                            the TCP chain, the loaded chain, the axis limits, IK and FK, built once
+///   solveWeldPoints                      targets of every point, all IK branches; the points out of reach named
+///   chooseConfiguration                  one KUKA Status for all points (the largest margins, or the asked one)
+///   planWeldPath                         HOME -> points -> HOME: planPtpMove, planLinMove (slow-down loop)
+///   evaluateWeldPath                     RNE torques with the payload, joint usage, violations, margins
+///
+/// Outcomes (core::Result): invalid_input for a bad chain, program or cell; no_solution when well-formed
+/// but not solvable; the path stages return ok even when a limit is exceeded (the violations are listed,
+/// and runWeldJob then gives limits_exceeded).
+#pragma once
+
+#include <kuka_kdl/core/result.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+#include <kuka_kdl/task/weld_job.hpp>
+
+#include <kdl/chainfksolverpos_recursive.hpp>
+
+#include <string>
+#include <vector>
+
+namespace kuka_kdl::task {
+
+/// \brief Stage 1a: every field of \p cell. ok, or invalid_input with where = "cell.<field>" (payload,
+///        payload_cog, dt, ptp_override, ramp_time, lin_acceleration, ori_speed, ori_acceleration, home,
+///        status; checked in this order, the first bad one reported) and the message
+///        "invalid cell: <field> <requirement>", e.g. "invalid cell: dt must be in (0, 1] s".
+///        Requirements: payload finite >= 0 (kg), payload_cog finite, dt in (0, 1] s, ptp_override in
+///        [0.01, 1] (KUKA $VEL_AXIS 1 to 100 %), ramp_time, lin_acceleration, ori_speed and ori_acceleration
+///        finite > 0, home 6 finite axis values, status -1 (automatic) or 0..7.
+core::Result validateWeldCell(const WeldCell& cell);
+
+/// \brief Stage 1: the chain (6 joints, each with a finite positive speed limit; where = "chain" or
+///        "joint '<name>'"), the program (at least one point; where = "program") and the cell
+///        (validateWeldCell). ok or invalid_input. Whether the chain is OPW-class is WeldRobot's check.
+core::Result validateWeldJob(const KinematicChain& flange_chain, const WeldProgram& program, const WeldCell& cell);
+
+/// \brief The axis limits the stages check: per axis, position range (±inf when unlimited), speed,
+///        acceleration (speed / cell.ramp_time) and effort.
+struct WeldAxes {
+  std::vector<std::string> names;
+  std::vector<double> lower, upper, v_max, a_max, effort;
+  /// The smallest distance of any axis of \p q to its position limits (deg).
+  double limitMarginDeg(const KDL::JntArray& q) const;
+};
+
+/// \brief The axis limits of \p flange_chain (6 joints) with the acceleration limits of \p cell.
+WeldAxes weldAxes(const KinematicChain& flange_chain, const WeldCell& cell);
+
+/// \brief The robot as the stages use it, built once from a validated chain and cell. Not copyable (the
+///        solvers refer to its chains). \c check() is invalid_input (where "chain") when the chain is
+///        not OPW-class.
+struct WeldRobot {
+  WeldRobot(const KinematicChain& flange_chain, const WeldCell& cell);
+  WeldRobot(const WeldRobot&) = delete;
+  WeldRobot& operator=(const WeldRobot&) = delete;
+
+  core::Result check() const;
+
+  KDL::Chain tcp_chain;     ///< base_link -> flange -> TCP (cell.tool)
+  KDL::Chain loaded_chain;  ///< base_link -> flange plus the payload (dynamics::withPayload), for RNE
+  WeldAxes axes;
+  ChainIkSolverPos_OPW ik;  ///< on tcp_chain, with the URDF limits
+  KDL::ChainFkSolverPos_recursive fk;  ///< on tcp_chain
+};
+
+/// \brief Stage 2's output: the points with their targets and paper checks, and every IK branch of each.
+struct SolvedPoints {
+  core::Result result;  ///< no_solution (where = the first point out of reach) naming every point out of reach
+  std::vector<WeldPoint> points;            ///< index, motion, task frame, paper check, target (always set)
+  std::vector<ik::IkSolutionSet> branches;  ///< per point (CartToJntAll)
+};
+
+/// \brief Stage 2: composes the frames of \p program, checks them against the paper, places them
+///        (cell.placement · frame · cell.alignment) and solves every branch of every point.
+SolvedPoints solveWeldPoints(WeldRobot& robot, const WeldProgram& program, const WeldCell& cell);
+
+/// \brief The branch of \p set with \p status (valid, in limits), each joint the 2π variant inside its
+///        limits nearest \p prev; false when \p set has none. \p chosen (may be null) gets that branch.
+bool pickConfiguration(const ik::IkSolutionSet& set, int status, const WeldAxes& axes, const KDL::JntArray& prev,
+                       KDL::JntArray& q, const ik::IkSolution** chosen = nullptr);
+
+/// \brief Stage 3's output.
+struct ConfigurationChoice {
+  core::Result result;  ///< no_solution: no Status reaches every point (where "program"), or the asked one does not (where "cell.status")
+  int status = -1;               ///< the Status used for every point
+  std::vector<int> feasible;     ///< every Status that reaches all points inside the limits
+};
+
+/// \brief Stage 3: one configuration (KUKA Status) for all points. \p requested_status < 0: the feasible
+///        one whose worst point (walked from \p home, each point nearest the previous) is farthest from
+///        the joint limits and the wrist singularity (min of limit margin and |A5|, deg; ties: the lower
+///        Status); otherwise \p requested_status if feasible.
+ConfigurationChoice chooseConfiguration(const std::vector<ik::IkSolutionSet>& branches, const WeldAxes& axes,
+                                        const KDL::JntArray& home, int requested_status);
+
+/// \brief The path as the motion stages build it: the moves, the samples (the first is HOME at rest; each
+///        move starts at the last sample), notes (LIN moves slowed down) and violations (a LIN that cannot
+///        be slowed enough).
+struct WeldPath {
+  std::vector<WeldSegment> segments;
+  std::vector<WeldSample> samples;
+  std::vector<std::string> notes, violations;
+  double duration = 0;  ///< s, the end of the last move
+};
+
+/// \brief A path with one sample, at rest at \p home.
+WeldPath startWeldPath(const KDL::JntArray& home);
+
+/// \brief The limits on a path: at most this many samples in all.
+constexpr double kMaxWeldSamples = 2e6;
+
+/// \brief Stage 4a: a PTP move from the last sample of \p path (joint values \p qa) to \p qb, every axis
+///        synchronised (trapezoids at cell.ptp_override of the speed limits), sampled every cell.dt or
+///        less. \p move gives from, to and motion; its profile, start time, length and rotation are set
+///        here, and it is appended with its samples. invalid_input (where "cell.dt") when the path would
+///        exceed kMaxWeldSamples.
+core::Result planPtpMove(WeldPath& path, WeldSegment move, const KDL::JntArray& qa, const KDL::JntArray& qb,
+                         WeldRobot& robot, const WeldCell& cell);
+
+/// \brief Stage 4b: a LIN move from the last sample of \p path (joint values \p qa) to the TCP frame \p target:
+///        a straight TCP line and a rotation about one axis on one path parameter, IK at every sample
+///        (at most 1 mm and 1° apart) in configuration \p status; at \p speed (m/s) and the cell's LIN
+///        accelerations, then slowed down (at most 6 rounds, at most 100x) until every axis is within its
+///        speed and acceleration limits. A move slowed adds a note; one that cannot be slowed enough a
+///        violation (the move is kept). no_solution (where = the move, "LIN point 3 -> point 4") when the
+///        line leaves the configuration or an axis jumps (a singularity); invalid_input (where "cell.dt")
+///        for too many samples. The last sample is at \p target; the caller picks the arrival branch.
+core::Result planLinMove(WeldPath& path, WeldSegment move, const KDL::JntArray& qa, const KDL::Frame& target,
+                         double speed, int status, WeldRobot& robot, const WeldCell& cell);
+
+/// \brief Stage 4: the moves HOME -> 1 -> ... -> N -> HOME (planPtpMove, planLinMove) in configuration
+///        \p status; fills each point's q, status, turn, singularity bits, FK errors and limit margin. Each
+///        point's joint values are the branch of \p status whose 2π variant of every axis continues the
+///        motion arriving there: nearest the previous point after a PTP, nearest the last sample of a LIN.
+core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
+                          const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell);
+
+/// \brief Stage 5's output.
+struct PathEvaluation {
+  std::vector<JointUsage> joints;
+  std::vector<std::string> violations;  ///< axis ranges, speeds, accelerations, torques, non-finite values
+  double min_limit_margin_deg = 0;
+  double min_abs_a5_deg = 0;
+  double min_wrist_axis_distance = 0;
+  double max_reach_ratio = 0;
+};
+
+/// \brief Stage 5: torques of every sample by KDL's RNE on robot.loaded_chain with core::uprightGravity()
+///        (sets each sample's tau and tcp), the use of every axis against its limits, and the margins:
+///        axis limits along the whole path; |A5|, wrist centre to the A1 axis and reach at the points and
+///        along LIN moves.
+PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& samples,
+                                const std::vector<WeldSegment>& segments, const std::vector<WeldPoint>& points);
+
+}  // namespace kuka_kdl::task

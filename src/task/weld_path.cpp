@@ -1,0 +1,300 @@
+// The weld job's path stages: PTP and LIN moves sampled (the LIN slow-down loop), and the whole path
+// HOME -> points -> HOME with each point's arrival (weld_stages.hpp).
+#include <kuka_kdl/conventions/status_turn.hpp>
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/format.hpp>
+#include <kuka_kdl/core/norm.hpp>
+#include <kuka_kdl/task/weld_stages.hpp>
+
+#include "weld_detail.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kuka_kdl::task {
+
+namespace {
+
+using core::kDeg;
+using detail::kNoMotion;
+using detail::stopName;
+
+constexpr int kMaxSlowdownRounds = 6;
+constexpr double kMaxSlowdown = 100;         // beyond this a LIN move is treated as passing a singularity
+constexpr double kLinStep = 0.001;           // LIN: at most 1 mm ...
+constexpr double kLinAngleStep = kDeg;       // ... and 1° of TCP motion between two IK samples
+constexpr double kMaxStepJump = core::kHalfPi;  // an axis moving more between two LIN samples: a singularity
+
+std::string fmt(double v, int decimals) { return core::fixed(v, decimals); }
+
+// "LIN point 3 -> point 4" (messages, notes and where of LIN moves).
+std::string linName(const WeldSegment& seg) { return "LIN " + stopName(seg.from) + " -> " + stopName(seg.to); }
+
+double sampleCount(double duration, double dt, double extra) {
+  return std::max({1.0, std::ceil(duration / dt - 1e-9), extra});
+}
+
+core::Result tooManySamples(const WeldSegment& seg, double n) {
+  return core::Result::failure(core::Outcome::invalid_input,
+                               std::string(toString(seg.motion)) + " " + stopName(seg.from) + " -> " +
+                                   stopName(seg.to) + " would take " + fmt(seg.profile.duration, 1) + " s in " + fmt(n, 0) +
+                                   " samples (at most " + fmt(kMaxWeldSamples, 0) + " in all): raise dt or the speed",
+                               "cell.dt");
+}
+
+// Differentiates the q of samples [first, first + n] (uniform step h, at rest at both ends).
+void differentiate(std::vector<WeldSample>& samples, std::size_t first, std::size_t n, double h) {
+  for (std::size_t j = 0; j <= n; ++j) {
+    WeldSample& s = samples[first + j];
+    s.qd.resize(6);
+    s.qdd.resize(6);
+    for (unsigned i = 0; i < 6; ++i) {
+      const double q = s.q(i);
+      if (j == 0) {
+        s.qd(i) = 0;
+        s.qdd(i) = n > 0 ? 2 * (samples[first + 1].q(i) - q) / (h * h) : 0;
+      } else if (j == n) {
+        s.qd(i) = 0;
+        s.qdd(i) = 2 * (samples[first + n - 1].q(i) - q) / (h * h);
+      } else {
+        const double qm = samples[first + j - 1].q(i), qp = samples[first + j + 1].q(i);
+        s.qd(i) = (qp - qm) / (2 * h);
+        s.qdd(i) = (qp - 2 * q + qm) / (h * h);
+      }
+    }
+  }
+}
+
+// The unit axis of the rotation from a to b (rotation > 0).
+KDL::Vector rotationAxis(const KDL::Rotation& a, const KDL::Rotation& b) {
+  const KDL::Rotation rel = a.Inverse() * b;
+  KDL::Vector axis(rel(2, 1) - rel(1, 2), rel(0, 2) - rel(2, 0), rel(1, 0) - rel(0, 1));
+  if (core::norm(axis) < 1e-9) {  // 180°: rel = 2·a·aᵀ − I, so a is the largest column of (rel + I)/2
+    int c = 0;
+    for (int i = 1; i < 3; ++i)
+      if (rel(i, i) > rel(c, c)) c = i;
+    axis = KDL::Vector(rel(0, c), rel(1, c), rel(2, c));
+    axis(c) += 1;
+  }
+  return axis / core::norm(axis);  // not KDL's Normalize(): (1, 0, 0) below 1e-6
+}
+
+// The LIN move's path-parameter profile at the programmed speed and the cell's LIN accelerations.
+TrapezoidProfile linProfile(const WeldSegment& seg, double speed, const WeldCell& cell) {
+  std::vector<double> limits_v, limits_a;
+  if (seg.length_m > 0)
+    limits_v.push_back(speed / seg.length_m), limits_a.push_back(cell.lin_acceleration / seg.length_m);
+  if (seg.rotation_rad > 0)
+    limits_v.push_back(cell.ori_speed / seg.rotation_rad), limits_a.push_back(cell.ori_acceleration / seg.rotation_rad);
+  if (limits_v.empty()) return TrapezoidProfile();
+  const double vs = *std::min_element(limits_v.begin(), limits_v.end());
+  const double as = *std::min_element(limits_a.begin(), limits_a.end());
+  return synchronizedProfile({1.0}, {vs}, {as});
+}
+
+// One LIN line as the stage samples it.
+struct Line {
+  KDL::Frame fa, fb;
+  KDL::Vector axis{0, 0, 1};
+  KDL::JntArray qa;
+  int status = 0, segment = 0;
+  double t0 = 0;
+};
+
+// Samples the line in n steps of h by IK (appended to samples); no_solution when it leaves the configuration
+// or an axis jumps.
+core::Result sampleLine(const Line& line, const WeldSegment& seg, double n, double h, WeldRobot& robot,
+                        std::vector<WeldSample>& samples) {
+  ik::IkSolutionSet set;
+  KDL::JntArray seed = line.qa;
+  for (int j = 1; j <= static_cast<int>(n); ++j) {
+    const double t = j * h;
+    const double u = j == static_cast<int>(n) ? 1.0 : seg.profile.position(t);
+    WeldSample s;
+    s.segment = line.segment;
+    s.t = line.t0 + t;
+    const KDL::Frame f = j == static_cast<int>(n) ? line.fb
+                             : KDL::Frame(line.fa.M * KDL::Rotation::Rot2(line.axis, u * seg.rotation_rad),
+                                          line.fa.p + (line.fb.p - line.fa.p) * u);
+    robot.ik.CartToJntAll(f, set, &seed);
+    if (!pickConfiguration(set, line.status, robot.axes, seed, s.q))
+      return core::Result::failure(core::Outcome::no_solution,
+                                   linName(seg) + " leaves configuration Status " + std::to_string(line.status) +
+                                       " at " + fmt(100 * u, 1) +
+                                       " % of the way (out of reach, a joint limit or a singularity)",
+                                   linName(seg));
+    for (unsigned i = 0; i < 6; ++i)
+      if (std::abs(s.q(i) - seed(i)) > kMaxStepJump)
+        return core::Result::failure(core::Outcome::no_solution,
+                                     linName(seg) + ": axis " + robot.axes.names[i] + " jumps " +
+                                         fmt((s.q(i) - seed(i)) / kDeg, 1) + " deg between two samples at " +
+                                         fmt(100 * u, 1) + " % of the way (A5 = " + fmt(s.q(4) / kDeg, 2) +
+                                         " deg): the line passes through a singularity",
+                                     linName(seg));
+    seed = s.q;
+    samples.push_back(s);
+  }
+  return core::Result::success();
+}
+
+// The largest ratio of any axis' speed to its limit and √(acceleration / its limit) over samples [first, end).
+double limitRatio(const std::vector<WeldSample>& samples, std::size_t first, const WeldAxes& axes) {
+  double ratio = 0;
+  for (std::size_t j = first; j < samples.size(); ++j)
+    for (unsigned i = 0; i < 6; ++i) {
+      const WeldSample& s = samples[j];
+      ratio = std::max({ratio, std::abs(s.qd(i)) / axes.v_max[i], std::sqrt(std::abs(s.qdd(i)) / axes.a_max[i])});
+    }
+  return ratio;
+}
+
+}  // namespace
+
+WeldPath startWeldPath(const KDL::JntArray& home) {
+  WeldPath p;
+  WeldSample s0;
+  s0.q = home;
+  s0.qd = KDL::JntArray(6);
+  s0.qdd = KDL::JntArray(6);
+  p.samples.push_back(s0);
+  return p;
+}
+
+core::Result planPtpMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& qa, const KDL::JntArray& qb,
+                         WeldRobot& robot, const WeldCell& cell) {
+  const std::size_t first = path.samples.size() - 1;  // the move starts at the last sample
+  const int segment_index = static_cast<int>(path.segments.size());
+  seg.start_time = path.duration;
+  KDL::Frame fa, fb;
+  robot.fk.JntToCart(qa, fa);
+  robot.fk.JntToCart(qb, fb);
+  seg.length_m = core::norm(fb.p - fa.p);
+  seg.rotation_rad = detail::rotationAngle(fa.M, fb.M);
+  std::vector<double> dq(6), v_ptp(6);
+  for (unsigned i = 0; i < 6; ++i) {
+    dq[i] = std::abs(qb(i) - qa(i)) < kNoMotion ? 0.0 : qb(i) - qa(i);
+    v_ptp[i] = robot.axes.v_max[i] * cell.ptp_override;
+  }
+  seg.profile = synchronizedProfile(dq, v_ptp, robot.axes.a_max);
+  const double n = seg.profile.duration > 0 ? sampleCount(seg.profile.duration, cell.dt, 0) : 0;  // none if no motion
+  if (path.samples.size() + n > kMaxWeldSamples) return tooManySamples(seg, n);
+  const double h = n > 0 ? seg.profile.duration / n : 0;
+  for (int j = 1; j <= static_cast<int>(n); ++j) {
+    const double t = j * h;
+    WeldSample s;
+    s.segment = segment_index;
+    s.t = path.duration + t;
+    s.q.resize(6);
+    s.qd.resize(6);
+    s.qdd.resize(6);
+    for (unsigned i = 0; i < 6; ++i) {
+      s.q(i) = j == static_cast<int>(n) ? qb(i) : qa(i) + seg.profile.position(t) * dq[i];
+      s.qd(i) = seg.profile.velocity(t) * dq[i];
+      s.qdd(i) = seg.profile.acceleration(t) * dq[i];
+    }
+    path.samples.push_back(s);
+  }
+  if (first == 0 && n > 0)  // the very first sample: at rest, accelerating
+    for (unsigned i = 0; i < 6; ++i) path.samples[0].qdd(i) = seg.profile.acceleration(0) * dq[i];
+  path.duration += seg.profile.duration;
+  path.segments.push_back(seg);
+  return core::Result::success();
+}
+
+core::Result planLinMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& qa, const KDL::Frame& target,
+                         double speed, int status, WeldRobot& robot, const WeldCell& cell) {
+  const std::size_t first = path.samples.size() - 1;  // the move starts at the last sample
+  Line line;
+  line.qa = qa;
+  line.fb = target;
+  line.status = status;
+  line.segment = static_cast<int>(path.segments.size());
+  line.t0 = seg.start_time = path.duration;
+  robot.fk.JntToCart(qa, line.fa);
+  seg.length_m = core::norm(line.fb.p - line.fa.p);
+  seg.rotation_rad = detail::rotationAngle(line.fa.M, line.fb.M);
+  if (seg.length_m < kNoMotion) seg.length_m = 0;  // the same point again (up to FK rounding)
+  if (seg.rotation_rad < kNoMotion) seg.rotation_rad = 0;
+  if (seg.rotation_rad > 0) line.axis = rotationAxis(line.fa.M, line.fb.M);
+  seg.profile = linProfile(seg, speed, cell);
+  const double geometric_steps = std::ceil(std::max(seg.length_m / kLinStep, seg.rotation_rad / kLinAngleStep));
+  // Slowed down until every axis is within its speed and acceleration limits.
+  bool capped = false;
+  for (int round = 0;; ++round) {
+    path.samples.resize(first + 1);
+    const double n = seg.profile.duration > 0 ? sampleCount(seg.profile.duration, cell.dt, geometric_steps) : 0;
+    if (first + n > kMaxWeldSamples) return tooManySamples(seg, n);
+    const double h = n > 0 ? seg.profile.duration / n : 0;
+    if (core::Result r = sampleLine(line, seg, n, h, robot, path.samples); !r) return r;
+    if (n > 0) differentiate(path.samples, first, static_cast<std::size_t>(n), h);
+    const double ratio = limitRatio(path.samples, first, robot.axes);
+    if (ratio <= 1) break;
+    if (round == kMaxSlowdownRounds || seg.slowdown * ratio > kMaxSlowdown) {
+      path.violations.push_back(linName(seg) + " would have to be slowed down " + fmt(seg.slowdown * ratio, 1) +
+                                "x to respect the axis limits (at most " + fmt(kMaxSlowdown, 0) +
+                                "x): it passes too close to a singularity");
+      capped = true;
+      break;
+    }
+    const double factor = ratio * 1.001;
+    seg.slowdown *= factor;
+    seg.profile = seg.profile.stretched(factor);
+  }
+  if (!capped && seg.slowdown > 1)
+    path.notes.push_back(linName(seg) + " slowed down " + fmt(seg.slowdown, 2) + "x (TCP " +
+                         fmt(speed / seg.slowdown * 1000, 1) +
+                         " mm/s) to keep every axis within its speed and acceleration limits");
+  path.duration += seg.profile.duration;
+  path.segments.push_back(seg);
+  return core::Result::success();
+}
+
+namespace {
+
+// A point reached at qb from the branch \p chosen: its configuration, Turn, singularity bits and errors.
+void arrive(WeldPoint& point, const KDL::JntArray& qb, const ik::IkSolution& chosen, WeldRobot& robot) {
+  point.q = qb;
+  point.status = chosen.status;
+  point.turn = kukaTurn(qb.data.data());
+  point.singular = chosen.singular;
+  KDL::Frame f;
+  robot.fk.JntToCart(qb, f);
+  point.fk_error_m = core::norm(f.p - point.target.p);
+  point.fk_error_rad = detail::rotationAngle(f.M, point.target.M);
+  point.limit_margin_deg = robot.axes.limitMarginDeg(qb);
+}
+
+}  // namespace
+
+core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
+                          const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell) {
+  const int stops = static_cast<int>(points.size()) + 2;  // HOME, the points, HOME
+  KDL::JntArray qa = cell.home;
+  for (int k = 0; k + 1 < stops; ++k) {
+    WeldSegment seg;
+    seg.from = k == 0 ? 0 : points[k - 1].index;
+    seg.to = k + 1 < stops - 1 ? points[k].index : 0;
+    WeldPoint* point = seg.to > 0 ? &points[k] : nullptr;
+    seg.motion = point ? point->motion : Motion::ptp;  // HOME moves are PTP
+    KDL::JntArray qb = cell.home;
+    const ik::IkSolution* chosen = nullptr;
+    core::Result r;
+    if (seg.motion == Motion::ptp) {
+      if (point) pickConfiguration(branches[k], status, robot.axes, qa, qb, &chosen);
+      r = planPtpMove(path, seg, qa, qb, robot, cell);
+    } else {
+      const double speed = program.points[k].speed.value_or(program.lin_speed);
+      r = planLinMove(path, seg, qa, point->target, speed, status, robot, cell);
+      if (!r) return r;
+      // The arrival: the branch nearest the last sample (the same values, chosen from the point's own set).
+      pickConfiguration(branches[k], status, robot.axes, path.samples.back().q, qb, &chosen);
+      if (path.segments.back().profile.duration > 0) path.samples.back().q = qb;
+    }
+    if (!r) return r;
+    if (point) arrive(*point, qb, *chosen, robot);
+    qa = qb;
+  }
+  return core::Result::success();
+}
+
+}  // namespace kuka_kdl::task

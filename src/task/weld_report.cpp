@@ -1,0 +1,235 @@
+// The weld job's result as text, JSON and CSV (weld_report.hpp). nlohmann-json is private to the library.
+#include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/format.hpp>
+#include <kuka_kdl/task/weld_report.hpp>
+
+#include "json_text.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace kuka_kdl::task {
+
+namespace {
+
+using core::kDeg;
+using Json = nlohmann::ordered_json;
+
+// Text people read: -0 written as 0.
+std::string num(double v, int decimals) { return core::fixedNoNegativeZero(v, decimals); }
+
+std::string kukaText(const KDL::Frame& f) {
+  const KukaXyzAbc p = toKukaXyzAbc(f);
+  return "X " + num(p.x, 1) + ", Y " + num(p.y, 1) + ", Z " + num(p.z, 1) + " mm, A " + num(p.a, 2) + ", B " +
+         num(p.b, 2) + ", C " + num(p.c, 2) + " deg";
+}
+
+std::string matrixRow(const Eigen::Matrix4d& m, int i) {
+  std::string s = "[";
+  for (int j = 0; j < 4; ++j) {
+    std::string v = num(m(i, j), 4);
+    s += std::string(8 - std::min<std::size_t>(8, v.size()), ' ') + v;
+  }
+  return s + " ]";
+}
+
+// The program, the robot, the cell, every frame beside the paper's, and the errata.
+void framesText(std::ostream& o, const WeldReportInputs& in, const WeldProgram& program, const WeldCell& cell,
+                const WeldResult& r) {
+  o << "weld program: " << (program.name.empty() ? program.source : program.name) << "\n  (" << in.program_label
+    << ", " << program.points.size() << " points)\n";
+  o << "robot: " << in.header.model << " (" << in.header.robot << "), " << in.header.base << " -> " << in.header.tip
+    << " + torch TCP\n";
+  o << "workpiece BASE: " << kukaText(cell.placement) << "\n";
+  o << "torch TOOL:     " << kukaText(cell.tool) << ", payload " << num(cell.payload, 1) << " kg\n\n";
+  o << "Frames: composed (left) and as printed in the paper (right); tolerance " << num(kPaperTolerance, 5) << "\n";
+  int wrong = 0, printed = 0;
+  for (const WeldPoint& p : r.points) {
+    const ProgramPoint& pp = program.points[p.index - 1];
+    o << "point " << p.index << " (" << toString(pp.motion) << ", " << toString(pp.move.kind)
+      << "): " << pp.description.substr(0, pp.description.find('.')) << "\n";
+    for (int i = 0; i < 4; ++i) {
+      o << "  " << matrixRow(p.task_frame, i);
+      if (pp.paper_frame) o << "   " << matrixRow(pp.paper_frame->m, i);
+      o << "\n";
+    }
+    if (p.paper.has_paper_frame) {
+      ++printed;
+      o << "  max |diff| " << num(p.paper.max_abs_diff, 4) << " vs " << pp.paper_frame->reference
+        << (p.paper.agrees ? "  (agrees)" : "  ERRATUM") << "\n";
+      if (!p.paper.agrees) ++wrong;
+    }
+  }
+  o << "\nErrata: " << wrong << " of " << printed << " printed frames are wrong\n";
+  for (const WeldPoint& p : r.points)
+    if (!p.paper.errata.empty()) o << "  point " << p.index << ": " << p.paper.errata << "\n";
+}
+
+// The configuration and the joint values of every point.
+void pointsText(std::ostream& o, const WeldResult& r) {
+  o << "\nConfiguration: Status " << r.status << " at every point (feasible:";
+  for (int s : r.feasible_statuses) o << " " << s;
+  o << ")\n  point  motion   A1      A2      A3      A4      A5      A6   (deg)   S  T   FK error (m, rad)\n";
+  for (const WeldPoint& p : r.points) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %5d  %-4s ", p.index, toString(p.motion));
+    o << line;
+    if (p.q.rows() != 6) {
+      o << "  not reached (the job stopped before this point)\n";
+      continue;
+    }
+    for (unsigned i = 0; i < 6; ++i) {
+      std::snprintf(line, sizeof line, " %7.2f", p.q(i) / kDeg);
+      o << line;
+    }
+    std::snprintf(line, sizeof line, "        %d %2d   %.1e, %.1e\n", p.status, p.turn, p.fk_error_m, p.fk_error_rad);
+    o << line;
+  }
+}
+
+// The path: the use of every axis, the margins, notes and violations.
+void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
+  o << "\nPath: HOME -> points -> HOME, " << r.segments.size() << " moves, " << num(r.duration, 2) << " s, "
+    << r.samples.size() << " samples (dt " << num(cell.dt, 3) << " s)\n";
+  o << "  axis   used range (deg)      limits        max speed / limit (deg/s)   max acc / limit (deg/s^2)   max "
+       "torque / effort (N·m)\n";
+  for (const JointUsage& u : r.joints) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "  %-4s %8.1f .. %6.1f   [%6.1f, %5.1f]   %6.1f / %5.1f (%3.0f %%)     %7.1f / %6.1f (%3.0f %%)     "
+                  "%6.1f / %6.1f (%3.0f %%)\n",
+                  u.name.c_str(), u.min_q / kDeg, u.max_q / kDeg, u.lower / kDeg, u.upper / kDeg, u.max_abs_qd / kDeg,
+                  u.velocity_limit / kDeg, 100 * u.max_abs_qd / u.velocity_limit, u.max_abs_qdd / kDeg,
+                  u.acceleration_limit / kDeg, 100 * u.max_abs_qdd / u.acceleration_limit, u.max_abs_tau,
+                  u.effort_limit, u.effort_limit > 0 ? 100 * u.max_abs_tau / u.effort_limit : 0.0);
+    o << line;
+  }
+  o << "Margins: axis limits >= " << num(r.min_limit_margin_deg, 1) << " deg; |A5| >= " << num(r.min_abs_a5_deg, 1)
+    << " deg (wrist); wrist centre >= " << num(r.min_wrist_axis_distance, 3)
+    << " m from the A1 axis (shoulder); reach <= " << num(100 * r.max_reach_ratio, 1) << " % (elbow)\n";
+  for (const std::string& n : r.notes) o << "note: " << n << "\n";
+  if (r.violations.empty()) o << "Limits: all respected along the path\n";
+  for (const std::string& v : r.violations) o << "VIOLATION: " << v << "\n";
+}
+
+Json pose(const KDL::Frame& f) {
+  const KukaXyzAbc p = toKukaXyzAbc(f);
+  return Json{{"x", p.x}, {"y", p.y}, {"z", p.z}, {"a", p.a}, {"b", p.b}, {"c", p.c}};
+}
+
+std::vector<double> rows(const Eigen::Matrix4d& m) {
+  std::vector<double> v;
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k) v.push_back(m(i, k));
+  return v;
+}
+
+Json pointJson(const WeldPoint& p, const ProgramPoint& pp) {
+  Json o;
+  o["index"] = p.index;
+  o["motion"] = toString(p.motion);
+  o["move"] = toString(pp.move.kind);
+  o["description"] = pp.description;
+  o["frame"] = rows(p.task_frame);
+  o["paper_frame"] = pp.paper_frame ? Json(rows(pp.paper_frame->m)) : Json();
+  o["paper_reference"] = pp.paper_frame ? Json(pp.paper_frame->reference) : Json();
+  o["max_abs_diff"] = pp.paper_frame ? Json(p.paper.max_abs_diff) : Json();
+  o["errata"] = p.paper.errata.empty() ? Json() : Json(p.paper.errata);
+  o["target"] = detail::frameJson(p.target);
+  if (p.q.rows() == 6) {
+    o["q"] = std::vector<double>(p.q.data.data(), p.q.data.data() + 6);
+    o["status"] = p.status;
+    o["turn"] = p.turn;
+    o["fk_error_m"] = p.fk_error_m;
+    o["fk_error_rad"] = p.fk_error_rad;
+  } else {
+    o["q"] = nullptr;
+  }
+  return o;
+}
+
+Json jointsJson(const std::vector<JointUsage>& joints) {
+  Json a = Json::array();
+  for (const JointUsage& u : joints)
+    a.push_back({{"name", u.name},
+                 {"min_q", u.min_q},
+                 {"max_q", u.max_q},
+                 {"lower", u.lower},
+                 {"upper", u.upper},
+                 {"max_abs_qd", u.max_abs_qd},
+                 {"velocity_limit", u.velocity_limit},
+                 {"max_abs_qdd", u.max_abs_qdd},
+                 {"acceleration_limit", u.acceleration_limit},
+                 {"max_abs_tau", u.max_abs_tau},
+                 {"effort_limit", u.effort_limit}});
+  return a;
+}
+
+}  // namespace
+
+std::string weldSummaryText(const WeldReportInputs& inputs, const WeldProgram& program, const WeldCell& cell,
+                            const WeldResult& r) {
+  std::ostringstream o;
+  framesText(o, inputs, program, cell, r);
+  if (!r.solved() && r.status < 0) {
+    o << "\nNOT SOLVED: " << r.result.message << "\n";
+    return o.str();
+  }
+  pointsText(o, r);
+  if (!r.solved()) {
+    o << "\nNOT SOLVED: " << r.result.message << "\n";
+    return o.str();
+  }
+  pathText(o, cell, r);
+  return o.str();
+}
+
+std::string weldJson(const WeldReportInputs& inputs, const WeldProgram& program, const WeldCell& cell,
+                     const WeldResult& r) {
+  Json j = detail::headerJson(inputs.header);
+  j["program"] = inputs.program_label;
+  j["program_name"] = program.name;
+  j["ok"] = r.result.ok();
+  j["outcome"] = core::toString(r.result.outcome);
+  j["message"] = r.solved() ? Json() : Json(r.result.message);
+  j["placement"] = pose(cell.placement);
+  j["tool"] = pose(cell.tool);
+  j["payload_kg"] = cell.payload;
+  j["status"] = r.status;
+  j["feasible_statuses"] = r.feasible_statuses;
+  Json points = Json::array();
+  for (const WeldPoint& p : r.points) points.push_back(pointJson(p, program.points[p.index - 1]));
+  j["points"] = points;
+  j["joints"] = jointsJson(r.joints);
+  j["duration_s"] = r.duration;
+  j["samples"] = r.samples.size();
+  j["margins"] = {{"min_limit_margin_deg", r.min_limit_margin_deg},
+                  {"min_abs_a5_deg", r.min_abs_a5_deg},
+                  {"min_wrist_axis_distance_m", r.min_wrist_axis_distance},
+                  {"max_reach_ratio", r.max_reach_ratio}};
+  j["violations"] = r.violations;
+  j["notes"] = r.notes;
+  return detail::jsonText(j);
+}
+
+std::string weldSamplesCsv(const WeldResult& r, const std::vector<std::string>& names) {
+  std::ostringstream csv;
+  csv << "t,segment,from,to,motion,x,y,z";
+  for (const char* p : {"q_", "qd_", "qdd_", "tau_"})
+    for (const auto& n : names) csv << "," << p << n;
+  csv << "\n";
+  const auto g = [](double v) { return detail::csvNumber(v, 9); };
+  for (const WeldSample& s : r.samples) {
+    const WeldSegment& seg = r.segments[s.segment];
+    csv << g(s.t) << "," << s.segment << "," << seg.from << "," << seg.to << "," << toString(seg.motion) << ","
+        << g(s.tcp.p.x()) << "," << g(s.tcp.p.y()) << "," << g(s.tcp.p.z());
+    for (const KDL::JntArray* v : {&s.q, &s.qd, &s.qdd, &s.tau})
+      for (unsigned i = 0; i < 6; ++i) csv << "," << g((*v)(i));
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+}  // namespace kuka_kdl::task
