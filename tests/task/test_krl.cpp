@@ -5,6 +5,7 @@
 
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/task/krl.hpp>
 
 #include <gtest/gtest.h>
@@ -16,7 +17,7 @@
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = core::kDeg;
 
 TEST(Krl, ExportParsesBackToTheSameJointValuesAndPoses) {
   const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
@@ -24,7 +25,7 @@ TEST(Krl, ExportParsesBackToTheSameJointValuesAndPoses) {
   const task::WeldProgram program = task::paperProgram();
   const task::WeldCell cell = task::defaultWeldCell();
   const task::WeldResult r = task::runWeldJob(kc, program, cell);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.result.ok()) << r.result.message;
   const task::KrlModule krl = task::writeKrl("weld_paper", program, cell, r);
   const auto decl = task::parseKrlDat(krl.dat, "weld_paper.dat");
 

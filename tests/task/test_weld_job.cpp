@@ -3,6 +3,8 @@
 // the default placement's margins, and clear failures for a cell that cannot work.
 #include "support/test_support.hpp"
 
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
@@ -15,7 +17,7 @@
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+using core::kDeg;
 
 class WeldJob : public ::testing::Test {
  protected:
@@ -41,7 +43,7 @@ int statusOf(const KDL::Chain& to_wrist, const KDL::JntArray& q) { return test::
 
 TEST_F(WeldJob, EveryPointIsReachedInOneConfiguration) {
   const task::WeldResult& r = *result_;
-  ASSERT_TRUE(r.ok) << r.message << (r.violations.empty() ? "" : r.violations[0]);
+  ASSERT_TRUE(r.result.ok()) << r.result.message << (r.violations.empty() ? "" : r.violations[0]);
   ASSERT_EQ(r.points.size(), 11u);
   const task::WeldCell cell = task::defaultWeldCell();
   KDL::Chain tcp = chain_->chain;
@@ -63,7 +65,7 @@ TEST_F(WeldJob, EveryPointIsReachedInOneConfiguration) {
     EXPECT_LT(test::translationError(f, target), 1e-10);
     EXPECT_LT(test::rotationError(f, target), 1e-10);
     // The torch points into the work: TCP x = −z of the task frame.
-    EXPECT_LT((f.M.UnitX() + cell.placement.M * task_frame.M.UnitZ()).Norm(), 1e-10);
+    EXPECT_LT(core::norm(f.M.UnitX() + cell.placement.M * task_frame.M.UnitZ()), 1e-10);
     EXPECT_EQ(p.status, r.status);
     EXPECT_EQ(statusOf(wrist, p.q), r.status);
     for (unsigned i = 0; i < 6; ++i) {
@@ -75,7 +77,7 @@ TEST_F(WeldJob, EveryPointIsReachedInOneConfiguration) {
 
 TEST_F(WeldJob, PathStaysInsideTheAxisLimitsWithoutBranchFlips) {
   const task::WeldResult& r = *result_;
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.result.ok());
   const task::WeldCell cell = task::defaultWeldCell();
   const KDL::Chain wrist = model_->chain("base_link", "link_5").chain;
   ASSERT_EQ(r.segments.size(), 12u);  // HOME → 1, 1 → 2, ..., 10 → 11, 11 → HOME
@@ -111,7 +113,7 @@ TEST_F(WeldJob, PathStaysInsideTheAxisLimitsWithoutBranchFlips) {
 
 TEST_F(WeldJob, LinMovesAreStraightWithConstantOrientation) {
   const task::WeldResult& r = *result_;
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.result.ok());
   int lin_samples = 0;
   for (const task::WeldSample& s : r.samples) {
     const task::WeldSegment& g = r.segments[s.segment];
@@ -122,7 +124,7 @@ TEST_F(WeldJob, LinMovesAreStraightWithConstantOrientation) {
     const double u = KDL::dot(as, ab) / KDL::dot(ab, ab);
     EXPECT_GE(u, -1e-9);
     EXPECT_LE(u, 1 + 1e-9);
-    EXPECT_LT((as - ab * u).Norm(), 1e-9);
+    EXPECT_LT(core::norm(as - ab * u), 1e-9);
     EXPECT_LT(test::rotationError(s.tcp, a), 1e-9);  // the paper's Cartesian moves keep the orientation
     ++lin_samples;
   }
@@ -131,9 +133,9 @@ TEST_F(WeldJob, LinMovesAreStraightWithConstantOrientation) {
 
 TEST_F(WeldJob, TorquesByRneAgreeWithLagrangeEulerWithTheTorch) {
   const task::WeldResult& r = *result_;
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.result.ok());
   const task::WeldCell cell = task::defaultWeldCell();
-  dynamics::LagrangeEuler le(chain_->chain, KDL::Vector(0, 0, -9.81));
+  dynamics::LagrangeEuler le(chain_->chain, core::uprightGravity());
   le.setPayload(KDL::RigidBodyInertia(cell.payload, cell.payload_cog));
   double worst = 0;
   for (std::size_t k = 0; k < r.samples.size(); k += 37) {
@@ -161,23 +163,30 @@ TEST_F(WeldJob, ACellThatCannotWorkSaysWhy) {
   task::WeldCell far = task::defaultWeldCell();
   far.placement.p = KDL::Vector(3, 0, 0);
   task::WeldResult r = task::runWeldJob(*chain_, task::paperProgram(), far);
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("point 1 (line "), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.result.ok());
+  EXPECT_NE(r.result.message.find("point 1 (line "), std::string::npos) << r.result.message;
+  EXPECT_NE(r.result.message.find("out of reach"), std::string::npos) << r.result.message;
+  EXPECT_EQ(r.result.outcome, core::Outcome::no_solution);
+  EXPECT_EQ(r.result.where, "point 1");
 
   task::WeldCell forced = task::defaultWeldCell();
   forced.status = 0;  // A5 > 0, elbow down ...: not feasible for this placement
   ASSERT_EQ(std::count(result_->feasible_statuses.begin(), result_->feasible_statuses.end(), 0), 0);
   r = task::runWeldJob(*chain_, task::paperProgram(), forced);
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("Status 0"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.result.ok());
+  EXPECT_NE(r.result.message.find("Status 0"), std::string::npos) << r.result.message;
+  EXPECT_EQ(r.result.outcome, core::Outcome::no_solution);
+  EXPECT_EQ(r.result.where, "cell.status");
 
   task::WeldCell bad = task::defaultWeldCell();
   bad.dt = 0;
-  EXPECT_NE(task::runWeldJob(*chain_, task::paperProgram(), bad).message.find("invalid cell"), std::string::npos);
+  EXPECT_NE(task::runWeldJob(*chain_, task::paperProgram(), bad).result.message.find("invalid cell"), std::string::npos);
+  EXPECT_EQ(task::runWeldJob(*chain_, task::paperProgram(), bad).result.outcome, core::Outcome::invalid_input);
+  EXPECT_EQ(task::runWeldJob(*chain_, task::paperProgram(), bad).result.where, "cell.dt");
   const KinematicChain short_chain = model_->chain("base_link", "link_3");
-  EXPECT_NE(task::runWeldJob(short_chain, task::paperProgram(), task::defaultWeldCell()).message.find("not 6"),
+  EXPECT_NE(task::runWeldJob(short_chain, task::paperProgram(), task::defaultWeldCell()).result.message.find("not 6"),
             std::string::npos);
+  EXPECT_EQ(task::runWeldJob(short_chain, task::paperProgram(), task::defaultWeldCell()).result.where, "chain");
 }
 
 TEST_F(WeldJob, ChoosingAnotherFeasibleStatusKeepsItEverywhere) {
@@ -186,7 +195,7 @@ TEST_F(WeldJob, ChoosingAnotherFeasibleStatusKeepsItEverywhere) {
     cell.status = s;
     cell.dt = 0.05;
     const task::WeldResult r = task::runWeldJob(*chain_, task::paperProgram(), cell);
-    ASSERT_EQ(r.status, s) << r.message;
+    ASSERT_EQ(r.status, s) << r.result.message;
     for (const task::WeldPoint& p : r.points) EXPECT_EQ(p.status, s);
   }
 }
@@ -211,7 +220,7 @@ TEST_F(WeldJob, LinMovesThatTurnTheTorchStayContinuousAndArriveWhereTheLinEnds) 
         std::string("point 1 ptp start x=0 y=1 z=1.3\npoint 2 lin spherical gamma=") + gamma + "\n", "turn");
     task::WeldCell cell = task::defaultWeldCell();
     const task::WeldResult r = task::runWeldJob(*chain_, p, cell);
-    ASSERT_TRUE(r.ok) << r.message << (r.violations.empty() ? "" : r.violations[0]);
+    ASSERT_TRUE(r.result.ok()) << r.result.message << (r.violations.empty() ? "" : r.violations[0]);
     expectContinuous(r, *chain_);
     const task::WeldSegment& lin = r.segments[1];
     ASSERT_EQ(lin.motion, task::Motion::lin);
@@ -222,15 +231,15 @@ TEST_F(WeldJob, LinMovesThatTurnTheTorchStayContinuousAndArriveWhereTheLinEnds) 
     KDL::Vector axis;
     for (const task::WeldSample& s : r.samples) {
       if (s.segment != 1) continue;
-      EXPECT_LT((s.tcp.p - start.p).Norm(), 1e-9);
+      EXPECT_LT(core::norm(s.tcp.p - start.p), 1e-9);
       const double angle = test::rotationError(start, s.tcp);
       EXPECT_GE(angle, last - 1e-9);
       last = angle;
-      if (angle > 0.1 && angle < M_PI - 0.1) {
+      if (angle > 0.1 && angle < core::kPi - 0.1) {
         const KDL::Vector a = (start.M.Inverse() * s.tcp.M).GetRot();
-        const KDL::Vector unit = a / a.Norm();
-        if (axis.Norm() == 0) axis = unit;
-        EXPECT_LT((unit - axis).Norm(), 1e-6);
+        const KDL::Vector unit = a / core::norm(a);
+        if (core::norm(axis) == 0) axis = unit;
+        EXPECT_LT(core::norm(unit - axis), 1e-6);
       }
     }
     EXPECT_NEAR(last, lin.rotation_rad, 1e-9);
@@ -249,7 +258,7 @@ TEST_F(WeldJob, ZeroLengthMovesAddNoSamplesAndNoNaN) {
       "point 1 ptp start x=0 y=1 z=1.3\npoint 2 lin cartesian\npoint 3 ptp spherical\npoint 4 lin cartesian x=0.01\n",
       "zero");
   const task::WeldResult r = task::runWeldJob(*chain_, p, task::defaultWeldCell());
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.result.ok()) << r.result.message;
   EXPECT_EQ(r.segments[1].profile.duration, 0);
   EXPECT_EQ(r.segments[2].profile.duration, 0);
   for (std::size_t k = 1; k < r.samples.size(); ++k) {
@@ -262,13 +271,15 @@ TEST_F(WeldJob, ZeroLengthMovesAddNoSamplesAndNoNaN) {
 TEST_F(WeldJob, AbsurdSpeedsOrStepsAreRefusedNotRun) {
   task::WeldProgram p = task::parseProgram("lin_speed: 1e-9\npoint 1 ptp start x=0 y=1 z=1.3\npoint 2 lin cartesian x=0.1\n", "slow");
   task::WeldResult r = task::runWeldJob(*chain_, p, task::defaultWeldCell());
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("samples (at most"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.result.ok());
+  EXPECT_NE(r.result.message.find("samples (at most"), std::string::npos) << r.result.message;
+  EXPECT_EQ(r.result.where, "cell.dt");
+  EXPECT_FALSE(r.solved());
   task::WeldCell coarse = task::defaultWeldCell();
   coarse.dt = 1;  // LIN steps are still at most 1 mm and 1°
   p.lin_speed = 0.02;
   r = task::runWeldJob(*chain_, p, coarse);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.result.ok()) << r.result.message;
   int lin_samples = 0;
   for (const task::WeldSample& s : r.samples) lin_samples += s.segment == 1;
   EXPECT_GE(lin_samples, 100);
@@ -278,13 +289,13 @@ TEST_F(WeldJob, AnUnreachablePointStillReportsEveryFrameAndErratum) {
   task::WeldCell far = task::defaultWeldCell();
   far.placement.p = KDL::Vector(3, 0, 0);
   const task::WeldResult r = task::runWeldJob(*chain_, task::paperProgram(), far);
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.result.ok());
   ASSERT_EQ(r.points.size(), 11u);
   for (const task::WeldPoint& p : r.points) {
     EXPECT_EQ(p.paper.errata.empty(), p.index <= 5) << "point " << p.index;
     EXPECT_EQ(p.q.rows(), 0u);
   }
-  EXPECT_NE(r.message.find("point 11 (line "), std::string::npos) << r.message;
+  EXPECT_NE(r.result.message.find("point 11 (line "), std::string::npos) << r.result.message;
 }
 
 TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
@@ -309,7 +320,7 @@ TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
 TEST(WeldJobKr6, TheSameProgramRunsOnTheKr6) {
   const RobotModel m = RobotModel::fromFile(test::urdfPath("kr6.urdf"));
   const task::WeldResult r = task::runWeldJob(m.chain("base_link", "flange"), task::paperProgram(), task::defaultWeldCell());
-  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_TRUE(r.result.ok()) << r.result.message;
   EXPECT_EQ(r.points.size(), 11u);
 }
 
