@@ -3,13 +3,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace kuka_kdl::task {
 
 PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell,
                                       const PlacementGrid& g) {
   PlacementSearchResult best;
-  if (!(g.step > 0) || !(g.a_step > 0) || !std::isfinite(g.step) || !std::isfinite(g.a_step)) return best;
+  for (const auto& [step, name] : {std::pair{g.step, "step"}, std::pair{g.a_step, "a_step"}})
+    if (!(step > 0) || !std::isfinite(step)) {
+      best.result = core::Result::failure(core::Outcome::invalid_input,
+                                          std::string("the grid's ") + name + " must be finite and > 0",
+                                          std::string("grid.") + name);
+      return best;
+    }
   // Counts instead of accumulated floating-point steps, so that the end points are on the grid.
   const auto count = [](double lo, double hi, double step) {
     return hi < lo ? 0L : static_cast<long>(std::floor((hi - lo) / step + 1e-9)) + 1;
@@ -30,8 +38,8 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
             continue;
           ++best.accepted;
           const double score = std::min(r.min_limit_margin_deg, r.min_abs_a5_deg);
-          if (best.found && !(score > best.score)) continue;
-          best.found = true;
+          if (best.found() && !(score > best.score)) continue;
+          best.result = core::Result::success();
           best.score = score;
           best.placement = c.placement;
           best.job = std::move(r);

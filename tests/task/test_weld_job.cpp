@@ -305,7 +305,8 @@ TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
   g.x_min = 700, g.x_max = 800, g.y_min = -1800, g.y_max = -1700, g.z_min = -900, g.z_max = -800;
   g.a_min = 30, g.a_max = 60;
   const task::PlacementSearchResult s = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
-  ASSERT_TRUE(s.found);
+  ASSERT_TRUE(s.found());
+  EXPECT_TRUE(s.result.ok());
   EXPECT_EQ(s.evaluated, 81);
   const KDL::Frame expected = task::defaultWeldCell().placement;
   EXPECT_LT(test::translationError(s.placement, expected), 1e-9);
@@ -314,7 +315,11 @@ TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
   EXPECT_LE(s.job.max_reach_ratio, g.max_reach_ratio);
   // An impossible acceptance limit finds nothing.
   g.max_reach_ratio = 0.1;
-  EXPECT_FALSE(task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g).found);
+  const task::PlacementSearchResult none = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  EXPECT_FALSE(none.found());
+  EXPECT_EQ(none.result.outcome, core::Outcome::no_solution);
+  g.step = 0;
+  EXPECT_EQ(task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g).result.where, "grid.step");
 }
 
 TEST(WeldJobKr6, TheSameProgramRunsOnTheKr6) {

@@ -103,7 +103,7 @@ int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program,
             << grid.step << ", A " << grid.a_min << ".." << grid.a_max << " deg step " << grid.a_step
             << "); this takes a few minutes...\n";
   const task::PlacementSearchResult s = task::searchPlacement(loaded.chain, program, cell, grid);
-  if (!s.found) {
+  if (!s.found()) {
     std::cout << "no placement of the grid solves the job within the limits and the margins (" << s.evaluated
               << " evaluated)\n";
     return kFindings;

@@ -18,7 +18,10 @@ struct PlacementGrid {
 };
 
 struct PlacementSearchResult {
-  bool found = false;
+  /// ok: a placement was accepted (placement, score, job); no_solution: none of the grid's (where
+  /// "grid"); invalid_input: a step that is not finite and > 0 (where "grid.step" or "grid.a_step").
+  core::Result result = core::Result::failure(core::Outcome::no_solution, "no placement of the grid is accepted", "grid");
+  bool found() const noexcept { return result.ok(); }
   KDL::Frame placement;
   double score = 0;  ///< min(limit margin along the path, |A5| at the points and LIN moves), deg
   WeldResult job;    ///< the job at the best placement (with the grid's dt)
