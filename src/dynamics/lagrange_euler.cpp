@@ -1,5 +1,7 @@
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 
+#include <kuka_kdl/core/conversions.hpp>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -7,15 +9,6 @@
 namespace kuka_kdl::dynamics {
 
 namespace {
-
-Eigen::Matrix4d toMatrix(const KDL::Frame& f) {
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    m(i, 3) = f.p(i);
-    for (int k = 0; k < 3; ++k) m(i, k) = f.M(i, k);
-  }
-  return m;
-}
 
 Eigen::Matrix3d hat(const Eigen::Vector3d& w) {
   Eigen::Matrix3d m;
@@ -29,32 +22,6 @@ double traceAJBt(const Eigen::Matrix4d& a, const Eigen::Matrix4d& j, const Eigen
 }
 
 }  // namespace
-
-Eigen::Matrix4d pseudoInertia(const KDL::RigidBodyInertia& body) {
-  const KDL::RotationalInertia ri = body.getRotationalInertia();  // about the frame origin
-  Eigen::Matrix3d io;
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) io(i, k) = ri.data[3 * i + k];
-  const double m = body.getMass();
-  const Eigen::Vector3d c(body.getCOG().x(), body.getCOG().y(), body.getCOG().z());
-  Eigen::Matrix4d j = Eigen::Matrix4d::Zero();
-  j.topLeftCorner<3, 3>() = 0.5 * io.trace() * Eigen::Matrix3d::Identity() - io;
-  j.topRightCorner<3, 1>() = m * c;
-  j.bottomLeftCorner<1, 3>() = m * c.transpose();
-  j(3, 3) = m;
-  return j;
-}
-
-KDL::RigidBodyInertia fromPseudoInertia(const Eigen::Matrix4d& j) {
-  const double m = j(3, 3);
-  const Eigen::Matrix3d sigma = j.topLeftCorner<3, 3>();
-  const Eigen::Matrix3d io = sigma.trace() * Eigen::Matrix3d::Identity() - sigma;  // about the origin
-  const Eigen::Vector3d c = j.topRightCorner<3, 1>() / m;
-  // KDL's constructor takes the rotational inertia about the centre of mass.
-  const Eigen::Matrix3d ic = io - m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-  return KDL::RigidBodyInertia(m, KDL::Vector(c.x(), c.y(), c.z()),
-                               KDL::RotationalInertia(ic(0, 0), ic(1, 1), ic(2, 2), ic(0, 1), ic(0, 2), ic(1, 2)));
-}
 
 LagrangeEuler::LagrangeEuler(const KDL::Chain& chain, const KDL::Vector& gravity) : chain_(chain) {
   g_ << gravity.x(), gravity.y(), gravity.z(), 0;
@@ -78,11 +45,11 @@ void LagrangeEuler::rebuildPseudoInertias() {
     Eigen::Matrix4d t = Eigen::Matrix4d::Identity();  // link frame -> current segment's frame
     for (std::size_t k = 0; k < l.segments.size(); ++k) {
       const KDL::Segment& seg = chain_.getSegment(l.segments[k]);
-      if (k > 0) t = t * toMatrix(seg.pose(0.0));  // fixed segment: its pose does not depend on q
-      l.pseudo += t * dynamics::pseudoInertia(seg.getInertia()) * t.transpose();
+      if (k > 0) t = t * core::toMatrix4(seg.pose(0.0));  // fixed segment: its pose does not depend on q
+      l.pseudo += t * model::pseudoInertia(seg.getInertia()) * t.transpose();
     }
     if (&l == &links_.back() && payload_.getMass() != 0)
-      l.pseudo += t * dynamics::pseudoInertia(payload_) * t.transpose();
+      l.pseudo += t * model::pseudoInertia(payload_) * t.transpose();
   }
 }
 
@@ -99,8 +66,8 @@ void LagrangeEuler::kinematics(const KDL::JntArray& q, State& st) const {
       const Eigen::Matrix3d r = t.topLeftCorner<3, 3>();
       const Eigen::Vector3d p = t.topRightCorner<3, 1>();
       const KDL::Vector ax = joint.JointAxis(), org = joint.JointOrigin();
-      const Eigen::Vector3d axis = r * Eigen::Vector3d(ax.x(), ax.y(), ax.z());
-      const Eigen::Vector3d origin = p + r * Eigen::Vector3d(org.x(), org.y(), org.z());
+      const Eigen::Vector3d axis = r * core::toEigen(ax);
+      const Eigen::Vector3d origin = p + r * core::toEigen(org);
       Eigen::Matrix4d& sk = st.s[j];
       const bool rotational = joint.getType() == KDL::Joint::RotAxis || joint.getType() == KDL::Joint::RotX ||
                               joint.getType() == KDL::Joint::RotY || joint.getType() == KDL::Joint::RotZ;
@@ -110,11 +77,11 @@ void LagrangeEuler::kinematics(const KDL::JntArray& q, State& st) const {
       } else {  // S = [[0, v], [0, 0]]
         sk.topRightCorner<3, 1>() = axis;
       }
-      t = t * toMatrix(seg.pose(q(j)));
+      t = t * core::toMatrix4(seg.pose(q(j)));
       st.a[j] = t;
       ++j;
     } else {
-      t = t * toMatrix(seg.pose(0.0));
+      t = t * core::toMatrix4(seg.pose(0.0));
     }
   }
   st.tip = t;
@@ -244,8 +211,7 @@ int LagrangeEuler::inverseDynamics(const KDL::JntArray& q, const KDL::JntArray& 
   tipJacobian(st, jac);
   const Eigen::Matrix3d r = st.tip.topLeftCorner<3, 3>();
   Eigen::Matrix<double, 6, 1> f;
-  f << r * Eigen::Vector3d(tip_wrench.force.x(), tip_wrench.force.y(), tip_wrench.force.z()),
-      r * Eigen::Vector3d(tip_wrench.torque.x(), tip_wrench.torque.y(), tip_wrench.torque.z());
+  f << r * core::toEigen(tip_wrench.force), r * core::toEigen(tip_wrench.torque);
   tau -= jac.transpose() * f;
   return 0;
 }

@@ -1,19 +1,17 @@
 #include <kuka_kdl/mass/solids.hpp>
 
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/model/inertia.hpp>
+
 #include <cmath>
 
 namespace kuka_kdl::mass {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-Eigen::Matrix3d parallelAxis(double mass, const Eigen::Vector3d& d) {
-  return mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-}
-}  // namespace
+using core::kPi;
+using model::parallelAxis;
 
 Eigen::Matrix3d inertiaAboutOrigin(const MassProperties& mp) {
-  return mp.inertia + parallelAxis(mp.mass, mp.com);
+  return model::inertiaAboutOrigin(mp.mass, mp.com, mp.inertia);
 }
 
 MassProperties operator+(const MassProperties& a, const MassProperties& b) {
@@ -29,7 +27,7 @@ MassProperties transformed(const MassProperties& mp, const Eigen::Matrix3d& r, c
   MassProperties out;
   out.mass = mp.mass;
   out.com = r * mp.com + t;
-  out.inertia = r * mp.inertia * r.transpose();
+  out.inertia = model::rotateTensor(r, mp.inertia);
   return out;
 }
 
@@ -133,12 +131,12 @@ MassProperties compose(const std::vector<Solid>& solids, double link_mass) {
     const double m = k * s.volume();
     mass += m;
     first += m * s.xyz;
-    about_origin += k * (r * s.unitInertia() * r.transpose()) + parallelAxis(m, s.xyz);
+    about_origin += model::rotateTensor(r, s.unitInertia(), k) + parallelAxis(m, s.xyz);
   }
   MassProperties mp;
   mp.mass = mass;
   mp.com = first / mass;
-  mp.inertia = about_origin - parallelAxis(mass, mp.com);
+  mp.inertia = model::inertiaAboutCom(mass, mp.com, about_origin);
   return mp;
 }
 
@@ -155,7 +153,7 @@ MassProperties CadMassReport::centroidalInCad() const {
   MassProperties mp;
   mp.mass = mass;
   mp.com = centroid;
-  mp.inertia = tensorAboutCadOrigin() - parallelAxis(mass, centroid);
+  mp.inertia = model::inertiaAboutCom(mass, centroid, tensorAboutCadOrigin());
   return mp;
 }
 

@@ -1,19 +1,15 @@
 #include <kuka_kdl/model/inertia.hpp>
 
+#include <kuka_kdl/core/conversions.hpp>
+
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
-namespace kuka_kdl {
+namespace kuka_kdl::model {
 
 namespace {
-
-Eigen::Matrix3d toEigen(const KDL::Rotation& r) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = r(i, j);
-  return m;
-}
 
 Eigen::Matrix3d tensorAsWritten(const InertialInfo& in) {
   Eigen::Matrix3d t;
@@ -25,9 +21,67 @@ Eigen::Matrix3d tensorAsWritten(const InertialInfo& in) {
 
 }  // namespace
 
+// ---- the algebra ------------------------------------------------------------------------------------
+
+Eigen::Matrix3d parallelAxis(double mass, const Eigen::Vector3d& d) {
+  return mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+}
+
+Eigen::Matrix3d inertiaAboutOrigin(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia_com) {
+  return inertia_com + parallelAxis(mass, com);
+}
+
+Eigen::Matrix3d inertiaAboutCom(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia_origin) {
+  return inertia_origin - parallelAxis(mass, com);
+}
+
+Eigen::Matrix3d rotateTensor(const Eigen::Matrix3d& r, const Eigen::Matrix3d& inertia, double scale) {
+  // One expression, so that Eigen evaluates it as (s·(R·I))·Rᵀ whatever s is: with s = 1 exactly R·I·Rᵀ,
+  // and with a density the rounding the shipped URDFs were generated with.
+  return scale * (r * inertia * r.transpose());
+}
+
+Eigen::Matrix3d toMatrix(const KDL::RotationalInertia& inertia) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) m(i, k) = inertia.data[3 * i + k];
+  return m;
+}
+
+Eigen::Matrix4d pseudoInertiaFromOrigin(double mass, const Eigen::Vector3d& com,
+                                        const Eigen::Matrix3d& inertia_origin) {
+  Eigen::Matrix4d j = Eigen::Matrix4d::Zero();
+  j.topLeftCorner<3, 3>() = 0.5 * inertia_origin.trace() * Eigen::Matrix3d::Identity() - inertia_origin;
+  j.topRightCorner<3, 1>() = mass * com;
+  j.bottomLeftCorner<1, 3>() = mass * com.transpose();
+  j(3, 3) = mass;
+  return j;
+}
+
+Eigen::Matrix4d pseudoInertia(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia_com) {
+  return pseudoInertiaFromOrigin(mass, com, inertiaAboutOrigin(mass, com, inertia_com));
+}
+
+Eigen::Matrix4d pseudoInertia(const KDL::RigidBodyInertia& body) {
+  // KDL's RigidBodyInertia keeps the rotational inertia about the frame origin.
+  return pseudoInertiaFromOrigin(body.getMass(), core::toEigen(body.getCOG()), toMatrix(body.getRotationalInertia()));
+}
+
+KDL::RigidBodyInertia fromPseudoInertia(const Eigen::Matrix4d& j) {
+  const double m = j(3, 3);
+  const Eigen::Matrix3d sigma = j.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d io = sigma.trace() * Eigen::Matrix3d::Identity() - sigma;  // about the origin
+  const Eigen::Vector3d c = j.topRightCorner<3, 1>() / m;
+  // KDL's constructor takes the rotational inertia about the centre of mass.
+  const Eigen::Matrix3d ic = inertiaAboutCom(m, c, io);
+  return KDL::RigidBodyInertia(m, core::toKdl(c),
+                               KDL::RotationalInertia(ic(0, 0), ic(1, 1), ic(2, 2), ic(0, 1), ic(0, 2), ic(1, 2)));
+}
+
+// ---- URDF <inertial> ----------------------------------------------------------------------------------
+
 Eigen::Matrix3d inertiaInLinkAxes(const InertialInfo& inertial) {
-  const Eigen::Matrix3d r = toEigen(inertial.origin.M);
-  return r * tensorAsWritten(inertial) * r.transpose();
+  return rotateTensor(core::toEigen(inertial.origin.M), tensorAsWritten(inertial));
 }
 
 KDL::RigidBodyInertia toRigidBodyInertia(const InertialInfo& inertial) {
@@ -39,17 +93,7 @@ KDL::RigidBodyInertia toRigidBodyInertia(const InertialInfo& inertial) {
   return KDL::RigidBodyInertia(inertial.mass, inertial.origin.p, rotated.getRotationalInertia());
 }
 
-Eigen::Matrix4d pseudoInertia(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia_com) {
-  // Inertia about the frame origin (parallel axis), then Σ = ½·tr(I)·1 − I.
-  const Eigen::Matrix3d i_origin =
-      inertia_com + mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
-  Eigen::Matrix4d j = Eigen::Matrix4d::Zero();
-  j.topLeftCorner<3, 3>() = 0.5 * i_origin.trace() * Eigen::Matrix3d::Identity() - i_origin;
-  j.topRightCorner<3, 1>() = mass * com;
-  j.bottomLeftCorner<1, 3>() = mass * com.transpose();
-  j(3, 3) = mass;
-  return j;
-}
+// ---- physical consistency -----------------------------------------------------------------------------
 
 InertiaCheck checkInertia(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia_com,
                           double rel_tol) noexcept {
@@ -76,9 +120,7 @@ InertiaCheck checkInertia(double mass, const Eigen::Vector3d& com, const Eigen::
 }
 
 InertiaCheck checkInertia(const InertialInfo& inertial, double rel_tol) noexcept {
-  return checkInertia(inertial.mass,
-                      Eigen::Vector3d(inertial.origin.p.x(), inertial.origin.p.y(), inertial.origin.p.z()),
-                      inertiaInLinkAxes(inertial), rel_tol);
+  return checkInertia(inertial.mass, core::toEigen(inertial.origin.p), inertiaInLinkAxes(inertial), rel_tol);
 }
 
-}  // namespace kuka_kdl
+}  // namespace kuka_kdl::model

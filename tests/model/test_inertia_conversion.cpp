@@ -2,9 +2,10 @@
 #include <kuka_kdl/model/inertia.hpp>
 
 #include <gtest/gtest.h>
+#include <kdl/rigidbodyinertia.hpp>
 #include <Eigen/Eigenvalues>
 
-namespace kuka_kdl {
+namespace kuka_kdl::model {
 namespace {
 
 TEST(InertiaCheck, SolidBoxIsPhysical) {
@@ -82,5 +83,43 @@ TEST(InertiaConversion, UrdfInertialToKdlRotatesTheTensor) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(rb.getRotationalInertia().data[3 * i + k], about_origin(i, k), 1e-15);
 }
 
+TEST(InertiaAlgebra, ParallelAxisRoundTripsAndMatchesKdl) {
+  const double m = 2.5;
+  const Eigen::Vector3d c(0.3, -0.1, 0.2);
+  Eigen::Matrix3d ic;
+  ic << 0.4, 0.01, -0.02, 0.01, 0.3, 0.03, -0.02, 0.03, 0.2;
+  // Steiner term: m·(|c|²·1 − c·cᵀ), written out.
+  Eigen::Matrix3d steiner;
+  steiner << m * (c.y() * c.y() + c.z() * c.z()), -m * c.x() * c.y(), -m * c.x() * c.z(),  //
+      -m * c.x() * c.y(), m * (c.x() * c.x() + c.z() * c.z()), -m * c.y() * c.z(),        //
+      -m * c.x() * c.z(), -m * c.y() * c.z(), m * (c.x() * c.x() + c.y() * c.y());
+  EXPECT_LT((parallelAxis(m, c) - steiner).cwiseAbs().maxCoeff(), 1e-15);
+  const Eigen::Matrix3d io = inertiaAboutOrigin(m, c, ic);
+  EXPECT_LT((inertiaAboutCom(m, c, io) - ic).cwiseAbs().maxCoeff(), 1e-15);
+  // KDL keeps the rotational inertia about the frame origin: the same step.
+  const KDL::RigidBodyInertia body(m, KDL::Vector(c.x(), c.y(), c.z()),
+                                   KDL::RotationalInertia(ic(0, 0), ic(1, 1), ic(2, 2), ic(0, 1), ic(0, 2), ic(1, 2)));
+  EXPECT_LT((toMatrix(body.getRotationalInertia()) - io).cwiseAbs().maxCoeff(), 1e-15);
+  // Both pseudo-inertias agree, and fromPseudoInertia inverts them.
+  EXPECT_LT((pseudoInertia(body) - pseudoInertia(m, c, ic)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((pseudoInertia(fromPseudoInertia(pseudoInertia(body))) - pseudoInertia(body)).cwiseAbs().maxCoeff(),
+            1e-14);
+}
+
+TEST(InertiaAlgebra, RotateTensorKeepsInvariantsAndMatchesKdl) {
+  const KDL::Rotation r = KDL::Rotation::RPY(0.3, -0.7, 1.2);
+  Eigen::Matrix3d rm;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) rm(i, k) = r(i, k);
+  Eigen::Matrix3d i3;
+  i3 << 0.4, 0.01, -0.02, 0.01, 0.3, 0.03, -0.02, 0.03, 0.2;
+  const Eigen::Matrix3d rotated = rotateTensor(rm, i3);
+  EXPECT_NEAR(rotated.trace(), i3.trace(), 1e-15);
+  const KDL::RigidBodyInertia kdl =
+      r * KDL::RigidBodyInertia(0, KDL::Vector::Zero(),
+                                KDL::RotationalInertia(i3(0, 0), i3(1, 1), i3(2, 2), i3(0, 1), i3(0, 2), i3(1, 2)));
+  EXPECT_LT((toMatrix(kdl.getRotationalInertia()) - rotated).cwiseAbs().maxCoeff(), 1e-15);
+}
+
 }  // namespace
-}  // namespace kuka_kdl
+}  // namespace kuka_kdl::model

@@ -14,6 +14,8 @@
 ///   τ      = D(q)·q̈ + h(q, q̇) + c(q)                  (Eq. 14)
 #pragma once
 
+#include <kuka_kdl/model/inertia.hpp>
+
 #include <Eigen/Core>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
@@ -84,13 +86,9 @@ class LagrangeEuler {
   KDL::RigidBodyInertia payload_ = KDL::RigidBodyInertia::Zero();
 };
 
-/// \brief The 4×4 pseudo-inertia of a KDL rigid body in its own frame: [[Σ, m·c], [m·cᵀ, m]],
-///        Σ = ½·tr(I_o)·1 − I_o with I_o the rotational inertia about the frame origin.
-Eigen::Matrix4d pseudoInertia(const KDL::RigidBodyInertia& body);
-
-/// \brief The rigid-body parameters (m, c, I about the origin) of a 4×4 pseudo-inertia: m = J₄₄,
-///        c = J₁:₃,₄/m, I_o = tr(Σ)·1 − Σ. Defined for any symmetric J with J₄₄ ≠ 0, physical or not
-///        (so that a printed, impossible J can still be put into a chain and its dynamics evaluated).
-KDL::RigidBodyInertia fromPseudoInertia(const Eigen::Matrix4d& j);
+/// \brief The pseudo-inertia of a KDL rigid body and its inverse: the inertia algebra's
+///        (model/inertia.hpp), named here too because the trace model is written in them.
+using model::fromPseudoInertia;
+using model::pseudoInertia;
 
 }  // namespace kuka_kdl::dynamics
