@@ -1,10 +1,9 @@
 #include <kuka_kdl/mass/solid_model.hpp>
 
+#include <kuka_kdl/core/read_file.hpp>
+
 #include <Eigen/LU>
 #include <nlohmann/json.hpp>
-
-#include <fstream>
-#include <sstream>
 
 namespace kuka_kdl::mass {
 
@@ -17,7 +16,7 @@ class Reader {
   explicit Reader(std::string source) : source_(std::move(source)) {}
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw SolidModelError(source_ + ": " + where + ": " + what);
+    throw SolidModelError(source_ + ": " + where + ": " + what, source_ + ": " + where);
   }
 
   const json& member(const json& obj, const char* key, const std::string& where) const {
@@ -143,7 +142,7 @@ SolidModel SolidModel::fromString(const std::string& text, const std::string& so
   try {
     root = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw SolidModelError(source + ": not valid JSON: " + e.what());
+    throw SolidModelError(source + ": not valid JSON: " + e.what(), source);
   }
   SolidModel m;
   m.source = source;
@@ -184,11 +183,10 @@ SolidModel SolidModel::fromString(const std::string& text, const std::string& so
 }
 
 SolidModel SolidModel::fromFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SolidModelError(path + ": cannot open the file for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return fromString(buf.str(), path);
+  std::string text;
+  const core::Result read = core::readFile(path, text, core::kSolidsCap, "solid model");
+  if (!read) throw SolidModelError(read.message, path);
+  return fromString(text, path);
 }
 
 double SolidModel::sumOfLinkMasses() const {

@@ -1,22 +1,21 @@
 #include <kuka_kdl/mass/urdf_links.hpp>
 
+#include <kuka_kdl/core/format.hpp>
+
 #include <Eigen/Geometry>
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 namespace kuka_kdl::mass {
 
 namespace {
 
-// Fixed, locale-independent number format: 9 significant digits, "-0" written as "0".
+// The URDF's number text: core::general with 9 significant digits, and a value below 1e-15 in magnitude
+// (round-off of a zero) written as "0".
 std::string num(double v) {
-  if (v == 0 || std::abs(v) < 1e-15) return "0";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  return std::abs(v) < 1e-15 ? "0" : core::general(v, 9);
 }
 
 std::string triple(const Eigen::Vector3d& v) {
@@ -86,17 +85,20 @@ LinkRegeneration regenerateLinks(const std::string& urdf_text, const SolidModel&
   for (const LinkSolids& link : model.links) {
     const std::size_t start = findLinkStart(out.text, link.name);
     if (start == std::string::npos)
-      throw SolidModelError(model.source + ": link '" + link.name + "' has no <link> element in the URDF");
+      throw SolidModelError(model.source + ": link '" + link.name + "' has no <link> element in the URDF",
+                            model.source + ": link '" + link.name + "'");
     const std::size_t open_end = out.text.find('>', start);
     if (open_end == std::string::npos)
-      throw SolidModelError(model.source + ": link '" + link.name + "': unterminated <link> tag in the URDF");
+      throw SolidModelError(model.source + ": link '" + link.name + "': unterminated <link> tag in the URDF",
+                            model.source + ": link '" + link.name + "'");
     std::size_t end;
     if (out.text[open_end - 1] == '/') {
       end = open_end + 1;  // <link name="x"/>
     } else {
       const std::size_t close = out.text.find("</link>", open_end);
       if (close == std::string::npos)
-        throw SolidModelError(model.source + ": link '" + link.name + "': no </link> in the URDF");
+        throw SolidModelError(model.source + ": link '" + link.name + "': no </link> in the URDF",
+                              model.source + ": link '" + link.name + "'");
       end = close + 7;
     }
     const std::size_t line_start = out.text.rfind('\n', start);

@@ -1,6 +1,7 @@
 // KR 6 link 2 from the chapter's Solid Edge data (Table 1, Table 2): the product-of-inertia sign
 // convention, the parallel-axis transfer, the rotation into the URDF link frame, and why the
 // chapter's Table 3 cannot be the pseudo-inertia of any real body.
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/mass/solid_model.hpp>
 #include <kuka_kdl/model/inertia.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
@@ -42,10 +43,10 @@ TEST(Kr6Link2, SolidEdgePrintsProductsAsPositiveIntegrals) {
   EXPECT_NEAR(integral.inertia(0, 1), -0.00293766, 1e-7);
   EXPECT_NEAR(integral.inertia(0, 2), 0.716572, 1e-6);
   EXPECT_NEAR(integral.inertia(1, 2), 0.146231, 1e-6);
-  EXPECT_TRUE(checkInertia(integral.mass, integral.com, integral.inertia).physical());
+  EXPECT_TRUE(model::checkInertia(integral.mass, integral.com, integral.inertia).physical());
   // ...read as tensor entries, the centroidal tensor is indefinite: no body has it.
   const MassProperties tensor = table1(CadMassReport::ProductConvention::tensor).centroidalInCad();
-  const InertiaCheck bad = checkInertia(tensor.mass, tensor.com, tensor.inertia);
+  const model::InertiaCheck bad = model::checkInertia(tensor.mass, tensor.com, tensor.inertia);
   EXPECT_FALSE(bad.positive_definite);
   EXPECT_NEAR(bad.principal_moments(0), -64.6272, 1e-3);
 }
@@ -72,7 +73,7 @@ TEST(Kr6Link2, SteinerTransferElementByElement) {
   EXPECT_NEAR(eig.eigenvalues()(0), 0.851779, 1e-6);
   EXPECT_NEAR(eig.eigenvalues()(1), 8.95518, 1e-5);
   EXPECT_NEAR(eig.eigenvalues()(2), 9.05248, 1e-5);
-  EXPECT_GT(std::abs(eig.eigenvectors()(2, 0)), std::cos(6 * M_PI / 180));  // long axis within 6 deg of CAD z
+  EXPECT_GT(std::abs(eig.eigenvectors()(2, 0)), std::cos(6 * core::kPi / 180));  // long axis within 6 deg of CAD z
 }
 
 TEST(Kr6Link2, InTheUrdfLinkFrame) {
@@ -130,7 +131,7 @@ TEST(Kr6Link2, TheRightPseudoInertiaInTheChaptersFrame) {
   CadMassReport c = table1(CadMassReport::ProductConvention::integral);
   c.link_from_cad = ch_from_cad;
   const MassProperties ch = c.inLinkFrame();
-  const Eigen::Matrix4d j = kuka_kdl::pseudoInertia(ch.mass, ch.com, ch.inertia);
+  const Eigen::Matrix4d j = model::pseudoInertia(ch.mass, ch.com, ch.inertia);
   Eigen::Matrix4d expected;
   expected << 0.476146, 0.146231, 0.00293766, 0,  //
       0.146231, 10.0629, 3.55509, 7.7534,         //
@@ -149,7 +150,7 @@ TEST(Kr6Link2, TheRoundedIzzKeepsTheBodyPhysical) {
     CadMassReport c = table1(CadMassReport::ProductConvention::integral);
     c.moments.z() = izz;
     const MassProperties mp = c.inLinkFrame();
-    EXPECT_TRUE(checkInertia(mp.mass, mp.com, mp.inertia).physical()) << izz;
+    EXPECT_TRUE(model::checkInertia(mp.mass, mp.com, mp.inertia).physical()) << izz;
   }
 }
 

@@ -1,5 +1,7 @@
 // The shipped URDFs and their solid models do not drift apart; the models are physical and add up
 // to the published arm masses.
+#include <kuka_kdl/core/error.hpp>
+#include <kuka_kdl/core/read_file.hpp>
 #include <kuka_kdl/mass/urdf_links.hpp>
 #include <kuka_kdl/model/inertia.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
@@ -8,15 +10,15 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
 
 namespace kuka_kdl::mass {
 namespace {
 
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  std::string text;
+  const core::Result read = core::readFile(path, text, core::kUrdfCap, "test file");
+  EXPECT_TRUE(read.ok()) << read.message;
+  return text;
 }
 
 class ShippedSolids : public ::testing::TestWithParam<std::string> {
@@ -43,7 +45,7 @@ TEST_P(ShippedSolids, LoadedInertialsEqualTheSolidModel) {
     const MassProperties mp = l.massProperties();
     EXPECT_NEAR(link->inertial->mass, mp.mass, 1e-8 * mp.mass);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(link->inertial->origin.p(i), mp.com(i), 1e-9);
-    EXPECT_LT((inertiaInLinkAxes(*link->inertial) - mp.inertia).cwiseAbs().maxCoeff(),
+    EXPECT_LT((model::inertiaInLinkAxes(*link->inertial) - mp.inertia).cwiseAbs().maxCoeff(),
               1e-8 * mp.inertia.cwiseAbs().maxCoeff());
   }
 }
@@ -68,7 +70,7 @@ TEST_P(ShippedSolids, EveryInertiaIsPhysical) {
   const RobotModel model = RobotModel::fromFile(urdf());
   for (const LinkInfo& l : model.links()) {
     if (!l.inertial) continue;
-    const InertiaCheck c = checkInertia(*l.inertial);
+    const model::InertiaCheck c = model::checkInertia(*l.inertial);
     EXPECT_TRUE(c.physical()) << l.name << ": principal moments " << c.principal_moments.transpose();
     EXPECT_GT(c.principal_moments.minCoeff(), 0) << l.name;
     EXPECT_GT(c.min_pseudo_eigenvalue, 0) << l.name;
@@ -109,6 +111,33 @@ TEST(SolidModelFile, ErrorsNameTheFileAndTheEntry) {
   const std::string hollow =
       message(head + R"({"name": "l", "mass": 1, "solids": [{"shape": "sphere", "radius": 1, "sign": -1}]}]})");
   EXPECT_NE(hollow.find("net (signed) volume"), std::string::npos) << hollow;
+}
+
+TEST(SolidModelFile, ErrorsAreInputErrorsWithWhere) {
+  const std::string head = R"({"model": "m", "urdf": "m.urdf", "total_mass": {"value": 1}, "links": [)";
+  try {
+    SolidModel::fromString(head + R"({"name": "l", "mass": "x", "solids": []}]})", "bad.json");
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.json: links[0] 'l'.mass: expected a number");
+    EXPECT_EQ(e.where(), "bad.json: links[0] 'l'.mass");
+  }
+  try {
+    SolidModel::fromString("{", "bad.json");
+    ADD_FAILURE() << "no error";
+  } catch (const SolidModelError& e) {
+    EXPECT_EQ(e.where(), "bad.json");
+  }
+  // fromFile reads through core::readFile: its message, where = the path; a directory is refused.
+  const std::string missing = test::dataPath("no_such_solids.json");
+  try {
+    SolidModel::fromFile(missing);
+    ADD_FAILURE() << "no error";
+  } catch (const SolidModelError& e) {
+    EXPECT_EQ(std::string(e.what()), "solid model '" + missing + "': no such file");
+    EXPECT_EQ(e.where(), missing);
+  }
+  EXPECT_THROW(SolidModel::fromFile(test::dataPath("")), SolidModelError);
 }
 
 TEST(SolidModelFile, RegenerationRefusesAUrdfWithoutTheLink) {

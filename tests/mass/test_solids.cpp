@@ -1,5 +1,6 @@
 // Mass properties of primitives and compositions, against closed forms and against a point
 // quadrature that shares no code with the library's inertia formulas.
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/mass/solid_model.hpp>
 #include <kuka_kdl/model/inertia.hpp>
 
@@ -64,7 +65,7 @@ TEST(Solids, ParallelAxisAndRotation) {
   const MassProperties one = compose({box({0.2, 0.2, 0.3})}, 2);
   EXPECT_LT((two.inertia - one.inertia).cwiseAbs().maxCoeff(), 1e-15);
   // A box rotated 90 deg about z swaps its x and y moments.
-  const MassProperties rot = compose({box({0.1, 0.2, 0.3}, {0, 0, 0}, {0, 0, M_PI / 2})}, 1);
+  const MassProperties rot = compose({box({0.1, 0.2, 0.3}, {0, 0, 0}, {0, 0, core::kPi / 2})}, 1);
   const MassProperties ref = compose({box({0.2, 0.1, 0.3})}, 1);
   EXPECT_LT((rot.inertia - ref.inertia).cwiseAbs().maxCoeff(), 1e-15);
 }
@@ -82,7 +83,7 @@ TEST(Solids, DefectsAreRefused) {
 // moments summed. No closed-form inertia formula is used.
 
 Eigen::Vector3d samplePoint(const Solid& s, double u1, double u2, double u3) {
-  constexpr double kTwoPi = 2 * M_PI;
+  using core::kTwoPi;
   switch (s.shape) {
     case Solid::Shape::box:
       return Eigen::Vector3d(u1 - 0.5, u2 - 0.5, u3 - 0.5).cwiseProduct(s.size);

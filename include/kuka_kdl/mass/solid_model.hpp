@@ -3,19 +3,22 @@
 ///        mass and primitives, or a CAD mass-property report. Source of every <inertial> in urdf/.
 #pragma once
 
+#include <kuka_kdl/core/error.hpp>
 #include <kuka_kdl/mass/solids.hpp>
 
 #include <optional>
-#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kuka_kdl::mass {
 
-/// \brief A solid-model file that cannot be used; the message names the file and the JSON path.
-class SolidModelError : public std::runtime_error {
+/// \brief A solid-model file that cannot be used; the message names the file and the JSON path
+///        ("kr6.json: links[2] 'link_2'.mass: expected a number"), where() the file and the entry
+///        ("kr6.json: links[2] 'link_2'.mass", or just the file when the whole file is unusable).
+class SolidModelError : public core::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  SolidModelError(const std::string& what, std::string where) : core::InputError(what, std::move(where)) {}
 };
 
 /// \brief One link of a solid model.
@@ -41,7 +44,10 @@ struct SolidModel {
   std::string total_mass_source;
   std::vector<LinkSolids> links;
 
-  /// \throws SolidModelError naming the file and the offending entry.
+  /// \brief Reads \p path (core::readFile, at most core::kSolidsCap; a FIFO, a directory or a device is
+  ///        refused) and parses it.
+  /// \throws SolidModelError naming the file and the offending entry; when the file cannot be read, with
+  ///         core::readFile's message ("solid model 'x.json': no such file") and where() = \p path.
   static SolidModel fromFile(const std::string& path);
   static SolidModel fromString(const std::string& json, const std::string& source = "<string>");
 
