@@ -1,11 +1,15 @@
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 
+#include <kuka_kdl/core/constants.hpp>
+
 #include <cmath>
 
-namespace kuka_kdl {
+namespace kuka_kdl::conventions {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+// Degrees per radian, and its inverse below: the arithmetic the KRL and CLI outputs were pinned with
+// (a·(180/π) and a·(1/(180/π)), not a/kDeg).
+constexpr double kRadToDeg = 180.0 / core::kPi;
 
 // Maps atan2's [−180, 180] onto (−180, 180].
 double halfOpen(double deg) {
@@ -27,7 +31,7 @@ KukaXyzAbc toKukaXyzAbc(const KDL::Frame& f) noexcept {
     c = std::atan2(r(2, 1), r(2, 2));
   } else {  // B = ±90: only A − C (B = 90) or A + C (B = −90) is defined; take A = 0
     a = 0;
-    b = r(2, 0) < 0 ? 0.5 * M_PI : -0.5 * M_PI;
+    b = r(2, 0) < 0 ? core::kHalfPi : -core::kHalfPi;
     c = r(2, 0) < 0 ? std::atan2(r(0, 1), r(1, 1)) : std::atan2(-r(0, 1), r(1, 1));
   }
   p.a = halfOpen(a * kRadToDeg);
@@ -43,4 +47,4 @@ KDL::Frame fromKukaXyzAbc(const KukaXyzAbc& p) noexcept {
                     KDL::Vector(p.x / 1000.0, p.y / 1000.0, p.z / 1000.0));
 }
 
-}  // namespace kuka_kdl
+}  // namespace kuka_kdl::conventions

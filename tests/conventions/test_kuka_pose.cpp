@@ -1,4 +1,5 @@
 // KUKA X, Y, Z, A, B, C: R = Rz(A)·Ry(B)·Rx(C), ranges, gimbal lock, round trips.
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
@@ -9,10 +10,10 @@
 
 #include <random>
 
-namespace kuka_kdl {
+namespace kuka_kdl::conventions {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kDeg;
 
 TEST(KukaPose, DefinitionRzRyRx) {
   const KukaXyzAbc p{100, -200, 300, 30, -20, 10};
@@ -31,7 +32,7 @@ TEST(KukaPose, DefinitionRzRyRx) {
 TEST(KukaPose, RandomRoundTripsStayInRange) {
   SCOPED_TRACE(test::seedTrace());
   std::mt19937_64 rng(test::testSeed());
-  std::uniform_real_distribution<double> ang(-M_PI, M_PI), pos(-2, 2);
+  std::uniform_real_distribution<double> ang(-core::kPi, core::kPi), pos(-2, 2);
   for (int i = 0; i < test::testSamples(10000); ++i) {
     const KDL::Frame f(KDL::Rotation::RPY(ang(rng), ang(rng) / 2, ang(rng)), KDL::Vector(pos(rng), pos(rng), pos(rng)));
     const KukaXyzAbc k = toKukaXyzAbc(f);
@@ -84,4 +85,4 @@ TEST(KukaPose, HomeAndWristDownOnTheFlange) {
 }
 
 }  // namespace
-}  // namespace kuka_kdl
+}  // namespace kuka_kdl::conventions

@@ -4,7 +4,7 @@
 
 #include <kdl/frames.hpp>
 
-namespace kuka_kdl {
+namespace kuka_kdl::conventions {
 
 /// \brief A KRL FRAME/POS: X, Y, Z in mm; A, B, C in degrees with R = Rz(A)·Ry(B)·Rx(C).
 /// \note A and C in (−180, 180], B in [−90, 90]. At B = ±90 (gimbal lock) A is set to 0 and C
@@ -20,4 +20,11 @@ KukaXyzAbc toKukaXyzAbc(const KDL::Frame& frame) noexcept;
 /// \brief The frame of a KUKA X, Y, Z, A, B, C.
 KDL::Frame fromKukaXyzAbc(const KukaXyzAbc& pose) noexcept;
 
+}  // namespace kuka_kdl::conventions
+
+namespace kuka_kdl {
+// Top-level names (README "Namespaces")
+using conventions::fromKukaXyzAbc;
+using conventions::KukaXyzAbc;
+using conventions::toKukaXyzAbc;
 }  // namespace kuka_kdl

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-namespace kuka_kdl {
+namespace kuka_kdl::conventions {
 
 /// \brief Turn T: bit i is set when axis A(i+1) is negative (q[i] < 0), for 6 axes.
 inline std::uint8_t kukaTurn(const double* q) noexcept {
@@ -21,4 +21,10 @@ inline std::uint8_t kukaStatus(bool overhead, bool a3_at_or_above_stretched, boo
                                    static_cast<unsigned>(a5_negative) << 2);
 }
 
+}  // namespace kuka_kdl::conventions
+
+namespace kuka_kdl {
+// Top-level names (README "Namespaces")
+using conventions::kukaStatus;
+using conventions::kukaTurn;
 }  // namespace kuka_kdl
