@@ -3,6 +3,7 @@
 // chains of n = 3…12 revolute joints, in the same run.
 //
 //   build/tests/bench_dynamics
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
@@ -17,7 +18,7 @@
 namespace {
 
 using namespace kuka_kdl;
-const KDL::Vector kGravity(0, 0, -9.81);
+const KDL::Vector kGravity = core::uprightGravity();
 std::map<std::string, std::map<std::string, double>> g_ns;  // chain -> solver -> ns per call
 
 KDL::Chain randomChain(unsigned n) {

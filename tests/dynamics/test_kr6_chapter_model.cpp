@@ -1,6 +1,7 @@
 // The KR 6 chapter's own 3-DOF model (Eq. 2 kinematics, link 2 from Tables 1–3, centroids r1…r3) as a
 // KDL chain: its kinematics against kuka_kdl's KR 6, and its dynamics with the printed Table 3 and with
 // the corrected pseudo-inertia.
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
@@ -17,7 +18,8 @@
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kDeg;
+using core::kPi;
 
 std::map<std::string, std::vector<double>> data() {
   return test::readKeyedNumbers(test::dataPath("kr6_chapter_link2.txt"));
@@ -62,7 +64,7 @@ KDL::Chain chapterChain(const Eigen::Matrix4d& j2_at_a2, double l4) {
   const Eigen::Vector3d r1(d.at("r1")[0], d.at("r1")[1], d.at("r1")[2]);  // z-up frame on A1 at the floor
   const Eigen::Vector3d r3(d.at("r3")[0], d.at("r3")[1], d.at("r3")[2]);  // at A3, y along the forearm
   const KDL::Frame f1 = KDL::Frame(KDL::Vector(0, 0, l1)) * KDL::Frame(KDL::Vector(l2, 0, 0)) *
-                        KDL::Frame(KDL::Rotation::RotX(M_PI / 2)) * KDL::Frame(KDL::Rotation::RotZ(M_PI / 2));
+                        KDL::Frame(KDL::Rotation::RotX(kPi / 2)) * KDL::Frame(KDL::Rotation::RotZ(kPi / 2));
   // Link 1 in its tip frame (at A2): r1 moved from the floor frame.
   const KDL::Vector r1_tip = f1.Inverse() * KDL::Vector(r1.x(), r1.y(), r1.z());
   // Link 2: J2 is given in the link-2 axes at A2; the segment's tip frame is L3 further along its y.
@@ -75,7 +77,7 @@ KDL::Chain chapterChain(const Eigen::Matrix4d& j2_at_a2, double l4) {
       KDL::Segment("link1", KDL::Joint("theta0", KDL::Joint::RotZ), f1,
                    dynamics::fromPseudoInertia(pointMass(m1, Eigen::Vector3d(r1_tip.x(), r1_tip.y(), r1_tip.z())))));
   c.addSegment(KDL::Segment("link2", KDL::Joint("theta1", KDL::Joint::RotZ),
-                            KDL::Frame(KDL::Vector(l3, 0, 0)) * KDL::Frame(KDL::Rotation::RotZ(-M_PI / 2)),
+                            KDL::Frame(KDL::Vector(l3, 0, 0)) * KDL::Frame(KDL::Rotation::RotZ(-kPi / 2)),
                             dynamics::fromPseudoInertia(j2_tip)));
   c.addSegment(KDL::Segment("link3", KDL::Joint("theta2", KDL::Joint::RotZ), KDL::Frame(KDL::Vector(l4, 0, 0)),
                             dynamics::fromPseudoInertia(j3_tip)));
@@ -95,26 +97,26 @@ TEST(Kr6ChapterModel, Eq2IsTheArmWithA2NeglectedAndItsAnglesMap) {
     KDL::JntArray a(4), t(3), te(3);
     for (unsigned i = 0; i < 3; ++i) a(i) = d(rng);
     t(0) = -a(0);
-    t(1) = -(a(1) + M_PI / 2);
-    t(2) = M_PI / 2 - a(2);
+    t(1) = -(a(1) + kPi / 2);
+    t(2) = kPi / 2 - a(2);
     te = t;
     te(2) -= delta;
     KDL::Frame fu, f1, f2;
     urdf_fk.JntToCart(a, fu);
     fa.JntToCart(t, f1);
     fe.JntToCart(te, f2);
-    EXPECT_LT((f2.p - fu.p).Norm(), 1e-12);
-    EXPECT_LT((f1.p - fu.p).Norm(), 0.0351);  // the neglected offset
+    EXPECT_LT(core::norm(f2.p - fu.p), 1e-12);
+    EXPECT_LT(core::norm(f1.p - fu.p), 0.0351);  // the neglected offset
   }
 }
 
 TEST(Kr6ChapterModel, PrintedTable3MakesTheMassMatrixIndefinite) {
   // With the printed J2 the model's kinetic energy ½·q̇ᵀ·D·q̇ is negative for some motions: D has a
   // negative eigenvalue at some configurations. With the corrected J2, D is positive definite everywhere.
-  const dynamics::LagrangeEuler printed(chapterChain(table3(), 0.670), KDL::Vector(0, 0, -9.81));
-  const dynamics::LagrangeEuler corrected(chapterChain(correctedJ2(), 0.670), KDL::Vector(0, 0, -9.81));
+  const dynamics::LagrangeEuler printed(chapterChain(table3(), 0.670), core::uprightGravity());
+  const dynamics::LagrangeEuler corrected(chapterChain(correctedJ2(), 0.670), core::uprightGravity());
   std::mt19937_64 rng(19);
-  std::uniform_real_distribution<double> d(-M_PI, M_PI);
+  std::uniform_real_distribution<double> d(-kPi, kPi);
   double min_printed = 1e300, min_corrected = 1e300;
   for (int s = 0; s < 2000; ++s) {
     KDL::JntArray q(3);
@@ -137,8 +139,8 @@ TEST(Kr6ChapterModel, LagrangeEulerAndRneAgreeOnTheChaptersChain) {
   // the data, not the formulation.
   for (const Eigen::Matrix4d& j2 : {table3(), correctedJ2()}) {
     const KDL::Chain c = chapterChain(j2, 0.670);
-    const dynamics::LagrangeEuler le(c, KDL::Vector(0, 0, -9.81));
-    KDL::ChainIdSolver_RNE rne(c, KDL::Vector(0, 0, -9.81));
+    const dynamics::LagrangeEuler le(c, core::uprightGravity());
+    KDL::ChainIdSolver_RNE rne(c, core::uprightGravity());
     KDL::JntArray q(3), qd(3), qdd(3), tau(3);
     q(1) = 0.4;
     q(2) = -0.7;

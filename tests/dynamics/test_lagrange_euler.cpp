@@ -1,6 +1,8 @@
 // The Lagrange–Euler trace model against KDL's recursive Newton–Euler (τ) and ChainDynParam (D), and
 // identities that need neither: D symmetric positive definite, c = ∂P/∂q, q̇ᵀ·Ḋ·q̇ = 2·q̇ᵀ·h.
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
+#include <kuka_kdl/dynamics/payload.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include "support/test_support.hpp"
@@ -16,7 +18,7 @@
 namespace kuka_kdl {
 namespace {
 
-const KDL::Vector kGravity(0, 0, -9.81);
+const KDL::Vector kGravity = core::uprightGravity();
 
 struct Case {
   std::string model;
@@ -34,10 +36,7 @@ class LeVsRne : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
     kc_ = RobotModel::fromFile(test::urdfPath(GetParam().model + ".urdf")).chain("base_link", "flange");
-    with_payload_ = kc_.chain;
-    if (GetParam().payload > 0)
-      with_payload_.addSegment(KDL::Segment("payload", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(),
-                                            payloadBody(GetParam().payload)));
+    with_payload_ = dynamics::withPayload(kc_.chain, payloadBody(GetParam().payload));
   }
   void randomState(std::mt19937_64& rng, KDL::JntArray& q, KDL::JntArray& qd, KDL::JntArray& qdd) const {
     for (unsigned i = 0; i < 6; ++i) {

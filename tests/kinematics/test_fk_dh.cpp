@@ -1,5 +1,7 @@
 // KDL forward kinematics of the URDF chains against a standard Denavit-Hartenberg product (the
 // welding paper's Eq. 1) with a correctly derived D-H table: no code shared with KDL or the loader.
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/conversions.hpp>
 #include <kuka_kdl/kinematics/dh.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
@@ -13,7 +15,7 @@
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kDeg;
 
 std::vector<kinematics::DhRow> dhTable(double c4) {
   std::vector<kinematics::DhRow> rows;
@@ -46,7 +48,7 @@ TEST_P(DhVsKdl, FlangePoseAgreesOnRandomConfigurations) {
   KDL::ChainFkSolverPos_recursive fk(kc.chain);
   const std::vector<kinematics::DhRow> dh = dhTable(GetParam().c4);
   ASSERT_EQ(dh.size(), 6u);
-  const Eigen::Isometry3d tool(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()));
+  const Eigen::Isometry3d tool(Eigen::AngleAxisd(-core::kPi / 2, Eigen::Vector3d::UnitY()));
   std::mt19937_64 rng(test::testSeed());
   const int n = test::testSamples(10000);
   double worst_p = 0, worst_r = 0;
@@ -59,7 +61,7 @@ TEST_P(DhVsKdl, FlangePoseAgreesOnRandomConfigurations) {
     }
     KDL::Frame f;
     ASSERT_GE(fk.JntToCart(q, f), 0);
-    const KDL::Frame g = test::toKdl(kinematics::dhForward(dh.data(), qv, 6, Eigen::Isometry3d::Identity(), tool));
+    const KDL::Frame g = core::toKdl(kinematics::dhForward(dh.data(), qv, 6, Eigen::Isometry3d::Identity(), tool));
     worst_p = std::max(worst_p, test::translationError(f, g));
     worst_r = std::max(worst_r, test::rotationError(f, g));
   }

@@ -1,4 +1,5 @@
 // Forward kinematics of the shipped models against the published sanity values.
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include "support/test_support.hpp"
@@ -12,7 +13,7 @@
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kDeg;
 
 KDL::Frame fk(const RobotModel& m, const std::string& tip, const std::vector<double>& deg) {
   const KinematicChain kc = m.chain("base_link", tip);
@@ -49,17 +50,17 @@ TEST(FkReference, Kr16SanityValues) {
   ASSERT_EQ(rows.size(), 6u);
   for (const Row& r : rows) {
     const KDL::Frame f = fk(m, r.point == "wrist" ? "link_4" : "flange", r.q);
-    EXPECT_LT((f.p - r.p).Norm(), 0.5e-3) << r.name << " " << r.point << ": " << f.p;
+    EXPECT_LT(core::norm(f.p - r.p), 0.5e-3) << r.name << " " << r.point << ": " << f.p;
   }
 }
 
 TEST(FkReference, Kr6SharesTheArmAndHasItsOwnFlange) {
   const RobotModel m = RobotModel::fromFile(test::urdfPath("kr6.urdf"));
   for (const Row& r : sanityRows())
-    if (r.point == "wrist") EXPECT_LT((fk(m, "link_4", r.q).p - r.p).Norm(), 0.5e-3) << r.name;
+    if (r.point == "wrist") EXPECT_LT(core::norm(fk(m, "link_4", r.q).p - r.p), 0.5e-3) << r.name;
   // c4 = 0.115 (docs/kuka_data.md §1, inferred): flange 0.115 m beyond the wrist centre along the forearm.
-  EXPECT_LT((fk(m, "flange", {0, 0, 0, 0, 0, 0}).p - KDL::Vector(1.725, 0, 0.640)).Norm(), 1e-12);
-  EXPECT_LT((fk(m, "flange", {0, -90, 90, 0, 0, 0}).p - KDL::Vector(1.045, 0, 1.320)).Norm(), 1e-12);
+  EXPECT_LT(core::norm(fk(m, "flange", {0, 0, 0, 0, 0, 0}).p - KDL::Vector(1.725, 0, 0.640)), 1e-12);
+  EXPECT_LT(core::norm(fk(m, "flange", {0, -90, 90, 0, 0, 0}).p - KDL::Vector(1.045, 0, 1.320)), 1e-12);
 }
 
 TEST(FkReference, OrientationAtHome) {
@@ -69,9 +70,9 @@ TEST(FkReference, OrientationAtHome) {
   EXPECT_LT(test::rotationError(flange, KDL::Frame(flange.p)), 1e-12);
   // tool0 (REP-199): z out of the flange.
   const KDL::Frame tool0 = fk(m, "tool0", {0, -90, 90, 0, 0, 0});
-  EXPECT_LT((tool0.M.UnitZ() - KDL::Vector(1, 0, 0)).Norm(), 1e-12);
+  EXPECT_LT(core::norm(tool0.M.UnitZ() - KDL::Vector(1, 0, 0)), 1e-12);
   // A5 = +90 points the tool down.
-  EXPECT_LT((fk(m, "tool0", {0, -90, 90, 0, 90, 0}).M.UnitZ() - KDL::Vector(0, 0, -1)).Norm(), 1e-12);
+  EXPECT_LT(core::norm(fk(m, "tool0", {0, -90, 90, 0, 90, 0}).M.UnitZ() - KDL::Vector(0, 0, -1)), 1e-12);
 }
 
 TEST(FkReference, AxisSignsFollowKuka) {

@@ -1,6 +1,7 @@
 // The welding paper's Table I (Dahari & Tan, KR-16KS) is not the D-H table of the KR 16 arm: its
 // closed-form position (Eq. 6) does not depend on θ3 and has no forearm length, so it cannot reach
 // the arm's published poses. kuka_kdl's own table (tests/data/dh_kr16_arm.csv) replaces it.
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/kinematics/dh.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
@@ -12,7 +13,7 @@
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kDeg;
 
 // Table I: θ, d, a, α = (θ1, 0, a1, 90), (θ2, 0, a2, 0), (θ3, d3, 0, 90), (θ4, 0, 0, −90),
 // (θ5, 0, 0, 90), (θ6, 0, 0, 0); the lengths are free parameters the paper never gives.
@@ -46,7 +47,7 @@ TEST(PaperTableI, CannotReachThePublishedHomeAndZeroPoses) {
   KDL::Frame fa, fb;
   ASSERT_GE(fk.JntToCart(a, fa), 0);
   ASSERT_GE(fk.JntToCart(b, fb), 0);
-  EXPECT_GT((fa.p - fb.p).Norm(), 0.9);
+  EXPECT_GT(core::norm(fa.p - fb.p), 0.9);
   const double qa[6] = {0, 0, 0, 0, 0, 0}, qb[6] = {0, 0, 90 * kDeg, 0, 0, 0};
   EXPECT_LT((tableIPosition(qa, 0.26, 0.68, 0.67) - tableIPosition(qb, 0.26, 0.68, 0.67)).norm(), 1e-12);
 }

@@ -1,6 +1,7 @@
 // Shared helpers of the test suite: seeded randomness, data-file reading, pose comparison.
 #pragma once
 
+#include <kuka_kdl/core/conversions.hpp>
 #include <kuka_kdl/core/norm.hpp>
 
 #include <Eigen/Geometry>
@@ -77,15 +78,8 @@ inline std::map<std::string, std::vector<double>> readKeyedNumbers(const std::st
   return d;
 }
 
-/// An Eigen isometry (the kernels' frames) as a KDL frame.
-inline KDL::Frame toKdl(const Eigen::Isometry3d& t) {
-  KDL::Frame f;
-  for (int i = 0; i < 3; ++i) {
-    f.p(i) = t.translation()(i);
-    for (int k = 0; k < 3; ++k) f.M(i, k) = t.linear()(i, k);
-  }
-  return f;
-}
+/// An Eigen isometry (the kernels' frames) as a KDL frame: core::toKdl, the one home of the conversions.
+using core::toKdl;
 
 /// Translation distance (m) and rotation angle (rad) between two frames.
 inline double translationError(const KDL::Frame& a, const KDL::Frame& b) {
