@@ -1,9 +1,10 @@
 #include "cli_common.hpp"
 
+#include <kuka_kdl/core/constants.hpp>
+
 #include <sys/stat.h>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 namespace kuka_kdl::cli {
@@ -88,6 +89,16 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   return out;
 }
 
+KDL::JntArray parseJointValues(const std::string& text, const std::string& what, unsigned n, bool degrees) {
+  KDL::JntArray a(n);
+  if (text.empty()) return a;
+  const auto v = parseNumberList(text, what);
+  if (v.size() != n)
+    throw UsageError(what + ": " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
+  for (unsigned i = 0; i < n; ++i) a(i) = degrees ? v[i] * core::kPi / 180 : v[i];
+  return a;
+}
+
 CLI::Validator finiteNumber() {
   return CLI::Validator(
       [](std::string& text) {
@@ -106,17 +117,6 @@ nlohmann::ordered_json frameToJson(const KDL::Frame& f) {
   for (int i = 0; i < 3; ++i) rows.push_back({f.M(i, 0), f.M(i, 1), f.M(i, 2), f.p(i)});
   rows.push_back({0.0, 0.0, 0.0, 1.0});
   return rows;
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  if (!(std::abs(v) < 1e15))
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-  else
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
-  if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
-  return s;
 }
 
 }  // namespace kuka_kdl::cli

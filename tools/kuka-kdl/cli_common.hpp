@@ -3,10 +3,12 @@
 
 #include "safe_io.hpp"
 
+#include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <CLI/CLI.hpp>
 #include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
 #include <nlohmann/json.hpp>
 
 #include <memory>
@@ -57,8 +59,14 @@ CLI::Validator finiteNumber();
 
 nlohmann::ordered_json frameToJson(const KDL::Frame& f);  ///< row-major nested 4x4
 
+/// \p n joint values from "q1,...,qn" (each by parseNumber), in rad, or in degrees converted to rad
+/// (v·π/180) when \p degrees; "" is n zeros. \throws UsageError "<what>: K values for n joints".
+KDL::JntArray parseJointValues(const std::string& text, const std::string& what, unsigned n, bool degrees);
+
 /// Formats with a fixed precision, printing -0 as 0; beyond 1e15 in magnitude (and for NaN, Inf) with
-/// 6 significant digits ("1e+300"), never a 300-digit number.
-std::string fixed(double v, int decimals);
+/// 6 significant digits ("1e+300"), never a 300-digit number: core::fixedNoNegativeZero, the one home.
+inline std::string fixed(double v, int decimals) {
+  return core::fixedNoNegativeZero(v, decimals);
+}
 
 }  // namespace kuka_kdl::cli

@@ -3,7 +3,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
+#include <kuka_kdl/dynamics/payload.hpp>
 
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
@@ -28,94 +30,116 @@ struct DynamicsArgs {
   bool json = false;
 };
 
-KDL::JntArray parseJoints(const std::string& text, const std::string& what, unsigned n, bool degrees) {
-  KDL::JntArray a(n);
-  if (text.empty()) return a;
-  const auto v = parseNumberList(text, what);
-  if (v.size() != n)
-    throw UsageError(what + ": " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
-  for (unsigned i = 0; i < n; ++i) a(i) = degrees ? v[i] * M_PI / 180 : v[i];
-  return a;
-}
-
 std::vector<double> toVector(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-int runDynamics(const DynamicsArgs& a) {
-  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
-  const KinematicChain& kc = loaded.chain;
-  const unsigned n = kc.dof();
+// The state and the payload of the arguments.
+struct DynamicsInput {
+  KDL::JntArray q, qd, qdd;
+  KDL::RigidBodyInertia payload = KDL::RigidBodyInertia::Zero();
+};
+
+DynamicsInput parseInput(const DynamicsArgs& a, unsigned n) {
   if (a.q.empty()) throw UsageError("--q is required");
-  const KDL::JntArray q = parseJoints(a.q, "--q", n, a.degrees);
-  const KDL::JntArray qd = parseJoints(a.qd, "--qd", n, a.degrees);
-  const KDL::JntArray qdd = parseJoints(a.qdd, "--qdd", n, a.degrees);
+  DynamicsInput in;
+  in.q = parseJointValues(a.q, "--q", n, a.degrees);
+  in.qd = parseJointValues(a.qd, "--qd", n, a.degrees);
+  in.qdd = parseJointValues(a.qdd, "--qdd", n, a.degrees);
   if (!(a.payload >= 0) || !std::isfinite(a.payload)) throw UsageError("--payload: must be a mass >= 0 (kg)");
   const auto cog = parseNumberList(a.payload_cog, "--payload-cog");
   if (cog.size() != 3) throw UsageError("--payload-cog: expected x,y,z (m, in the tip frame)");
+  in.payload = KDL::RigidBodyInertia(a.payload, KDL::Vector(cog[0], cog[1], cog[2]));
+  return in;
+}
 
-  const KDL::Vector gravity(0, 0, -9.81);
-  const KDL::RigidBodyInertia payload(a.payload, KDL::Vector(cog[0], cog[1], cog[2]));
-  KDL::Chain chain = kc.chain;  // RNE and ChainDynParam see the payload as one more fixed segment
-  if (a.payload > 0)
-    chain.addSegment(KDL::Segment("payload", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(), payload));
+// KDL's RNE and ChainDynParam (the payload as one more fixed segment) beside the Lagrange-Euler model.
+struct Torques {
+  KDL::JntArray tau_rne, coriolis, grav;  // KDL
+  Eigen::VectorXd tau_le, h, c;           // Lagrange-Euler
+  Eigen::MatrixXd d;
+};
+
+Torques computeTorques(const KDL::Chain& arm, const DynamicsInput& in) {
+  const unsigned n = arm.getNrOfJoints();
+  const KDL::Vector gravity = core::uprightGravity();
+  const KDL::Chain chain = dynamics::withPayload(arm, in.payload);
   KDL::ChainIdSolver_RNE rne(chain, gravity);
   KDL::ChainDynParam dyn(chain, gravity);
-  dynamics::LagrangeEuler le(kc.chain, gravity);
-  if (a.payload > 0) le.setPayload(payload);
+  dynamics::LagrangeEuler le(arm, gravity);
+  if (in.payload.getMass() > 0) le.setPayload(in.payload);
 
-  KDL::JntArray tau_rne(n), coriolis(n), grav(n);
+  Torques t{KDL::JntArray(n), KDL::JntArray(n), KDL::JntArray(n), {}, {}, {}, {}};
   KDL::Wrenches none(chain.getNrOfSegments(), KDL::Wrench::Zero());
   KDL::JntSpaceInertiaMatrix mass(n);
-  if (rne.CartToJnt(q, qd, qdd, none, tau_rne) < 0 || dyn.JntToMass(q, mass) < 0 ||
-      dyn.JntToCoriolis(q, qd, coriolis) < 0 || dyn.JntToGravity(q, grav) < 0)
+  if (rne.CartToJnt(in.q, in.qd, in.qdd, none, t.tau_rne) < 0 || dyn.JntToMass(in.q, mass) < 0 ||
+      dyn.JntToCoriolis(in.q, in.qd, t.coriolis) < 0 || dyn.JntToGravity(in.q, t.grav) < 0)
     throw UsageError("KDL's dynamics solvers failed on this chain");
-  Eigen::VectorXd tau_le, h, c;
-  Eigen::MatrixXd d;
-  le.inverseDynamics(q, qd, qdd, tau_le);
-  le.massMatrix(q, d);
-  le.coriolisCentrifugal(q, qd, h);
-  le.gravity(q, c);
-  // Huge finite inputs can overflow: a result that is not finite is an error naming the joint.
-  for (unsigned i = 0; i < n; ++i) {
+  le.inverseDynamics(in.q, in.qd, in.qdd, t.tau_le);
+  le.massMatrix(in.q, t.d);
+  le.coriolisCentrifugal(in.q, in.qd, t.h);
+  le.gravity(in.q, t.c);
+  return t;
+}
+
+// Huge finite inputs can overflow: a result that is not finite is an error naming the joint (printed
+// here); false then.
+bool allFinite(const KinematicChain& kc, const Torques& t) {
+  for (unsigned i = 0; i < kc.dof(); ++i) {
     const std::pair<const char*, double> terms[] = {
-        {"tau RNE", tau_rne(i)}, {"tau Lagrange-Euler", tau_le(i)}, {"coriolis", h(i)},
-        {"gravity", c(i)},       {"KDL coriolis", coriolis(i)},     {"KDL gravity", grav(i)}};
+        {"tau RNE", t.tau_rne(i)}, {"tau Lagrange-Euler", t.tau_le(i)}, {"coriolis", t.h(i)},
+        {"gravity", t.c(i)},       {"KDL coriolis", t.coriolis(i)},     {"KDL gravity", t.grav(i)}};
     for (const auto& [what, v] : terms)
       if (!std::isfinite(v)) {
         std::cerr << "kuka-kdl dynamics: joint '" << printable(kc.joints[i].name) << "': " << what << " is "
                   << fixed(v, 0) << ", not a finite torque (the inputs are too large)\n";
-        return kFindings;
+        return false;
       }
-    if (!d.row(i).allFinite()) {
+    if (!t.d.row(i).allFinite()) {
       std::cerr << "kuka-kdl dynamics: joint '" << printable(kc.joints[i].name)
                 << "': the mass matrix row is not finite (the inputs are too large)\n";
-      return kFindings;
+      return false;
     }
   }
-  const double scale = std::max(1e-12, tau_rne.data.cwiseAbs().maxCoeff());
-  const double max_rel = (tau_le - tau_rne.data).cwiseAbs().maxCoeff() / scale;
+  return true;
+}
 
-  if (a.json) {
-    nlohmann::ordered_json j = jsonHeader(loaded);
-    j["joint_names"] = kc.jointNames();
-    j["payload_kg"] = a.payload;
-    j["tau_rne"] = toVector(tau_rne.data);
-    j["tau_lagrange"] = toVector(tau_le);
-    j["max_rel_diff"] = max_rel;
-    nlohmann::ordered_json m = nlohmann::ordered_json::array();
-    for (unsigned r = 0; r < n; ++r) m.push_back(toVector(d.row(r).transpose()));
-    j["mass_matrix"] = m;
-    j["coriolis"] = toVector(h);
-    j["gravity"] = toVector(c);
-    j["kdl"] = {{"coriolis", toVector(coriolis.data)}, {"gravity", toVector(grav.data)}};
-    std::cout << jsonText(j);
-  } else {
-    std::printf("%-6s %14s %14s %14s %14s\n", "joint", "tau RNE [Nm]", "tau L-E [Nm]", "coriolis", "gravity");
-    for (unsigned i = 0; i < n; ++i)
-      std::printf("%-6s %14.6f %14.6f %14.6f %14.6f\n", kc.joints[i].name.c_str(), tau_rne(i), tau_le(i), h(i), c(i));
-    std::printf("max relative difference RNE vs Lagrange-Euler: %.3g\n", max_rel);
-  }
+void printJson(const LoadedChain& loaded, double payload_kg, const Torques& t, double max_rel) {
+  const KinematicChain& kc = loaded.chain;
+  nlohmann::ordered_json j = jsonHeader(loaded);
+  j["joint_names"] = kc.jointNames();
+  j["payload_kg"] = payload_kg;
+  j["tau_rne"] = toVector(t.tau_rne.data);
+  j["tau_lagrange"] = toVector(t.tau_le);
+  j["max_rel_diff"] = max_rel;
+  nlohmann::ordered_json m = nlohmann::ordered_json::array();
+  for (unsigned r = 0; r < kc.dof(); ++r) m.push_back(toVector(t.d.row(r).transpose()));
+  j["mass_matrix"] = m;
+  j["coriolis"] = toVector(t.h);
+  j["gravity"] = toVector(t.c);
+  j["kdl"] = {{"coriolis", toVector(t.coriolis.data)}, {"gravity", toVector(t.grav.data)}};
+  std::cout << jsonText(j);
+}
+
+void printText(const KinematicChain& kc, const Torques& t, double max_rel) {
+  std::printf("%-6s %14s %14s %14s %14s\n", "joint", "tau RNE [Nm]", "tau L-E [Nm]", "coriolis", "gravity");
+  for (unsigned i = 0; i < kc.dof(); ++i)
+    std::printf("%-6s %14.6f %14.6f %14.6f %14.6f\n", kc.joints[i].name.c_str(), t.tau_rne(i), t.tau_le(i), t.h(i),
+                t.c(i));
+  std::printf("max relative difference RNE vs Lagrange-Euler: %.3g\n", max_rel);
+}
+
+int runDynamics(const DynamicsArgs& a) {
+  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
+  const DynamicsInput in = parseInput(a, loaded.chain.dof());
+  const Torques t = computeTorques(loaded.chain.chain, in);
+  if (!allFinite(loaded.chain, t)) return kFindings;
+  const double scale = std::max(1e-12, t.tau_rne.data.cwiseAbs().maxCoeff());
+  const double max_rel = (t.tau_le - t.tau_rne.data).cwiseAbs().maxCoeff() / scale;
+  if (a.json)
+    printJson(loaded, a.payload, t, max_rel);
+  else
+    printText(loaded.chain, t, max_rel);
   return kOk;
 }
 

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 
 #include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -35,7 +36,7 @@ int runFk(const FkArgs& a) {
     throw UsageError("--joints: " + std::to_string(values.size()) + " values given, the chain '" + kc.base + "' -> '" +
                      kc.tip + "' has " + std::to_string(kc.dof()) + " joints");
   KDL::JntArray q(kc.dof());
-  for (unsigned int i = 0; i < kc.dof(); ++i) q(i) = a.degrees ? values[i] * M_PI / 180.0 : values[i];
+  for (unsigned int i = 0; i < kc.dof(); ++i) q(i) = a.degrees ? values[i] * core::kPi / 180.0 : values[i];
 
   KDL::ChainFkSolverPos_recursive fk(kc.chain);
   KDL::Frame f;
@@ -49,7 +50,7 @@ int runFk(const FkArgs& a) {
   double qx, qy, qz, qw, roll, pitch, yaw;
   f.M.GetQuaternion(qx, qy, qz, qw);
   f.M.GetRPY(roll, pitch, yaw);
-  const KukaXyzAbc k = toKukaXyzAbc(f);
+  const conventions::KukaXyzAbc k = conventions::toKukaXyzAbc(f);
 
   if (a.json) {
     nlohmann::ordered_json j = jsonHeader(loaded);
@@ -68,7 +69,7 @@ int runFk(const FkArgs& a) {
     std::cout << "chain      " << kc.base << " -> " << kc.tip << ", " << kc.dof() << " joints\n";
     std::cout << "q [deg]   ";
     for (unsigned int i = 0; i < kc.dof(); ++i)
-      std::cout << " " << kc.joints[i].name << "=" << fixed(q(i) * 180 / M_PI, 4);
+      std::cout << " " << kc.joints[i].name << "=" << fixed(q(i) * 180 / core::kPi, 4);
     std::cout << "\nframe (" << kc.tip << " in " << kc.base << ")\n";
     for (int r = 0; r < 4; ++r) {
       std::cout << "  ";

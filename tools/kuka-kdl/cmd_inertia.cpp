@@ -51,7 +51,7 @@ int runInertia(const InertiaArgs& a) {
   nlohmann::ordered_json links = nlohmann::ordered_json::array();
   for (const auto& l : model.links) {
     const mass::MassProperties mp = l.massProperties();
-    const InertiaCheck c = checkInertia(mp.mass, mp.com, mp.inertia);
+    const model::InertiaCheck c = model::checkInertia(mp.mass, mp.com, mp.inertia);
     links.push_back({{"name", l.name},
                      {"mass", mp.mass},
                      {"com", {mp.com.x(), mp.com.y(), mp.com.z()}},

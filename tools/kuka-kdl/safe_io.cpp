@@ -267,17 +267,20 @@ std::string OutputDir::keptMessage() const {
          (existed_ ? "the previous run's files" : "not created") + "); nothing of this run was written";
 }
 
-void runPlotScript(const std::string& script, const std::string& dir) {
-  std::string path;
+namespace {
+
+// The plot script: installed, else in the source tree. \throws UsageError when neither exists.
+std::string findPlotScript(const std::string& script) {
   for (const char* d : {KUKA_KDL_INSTALL_SCRIPT_DIR, KUKA_KDL_SOURCE_SCRIPT_DIR}) {
     const std::string candidate = std::string(d) + "/" + script;
     struct stat st {};
-    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode)) {
-      path = candidate;
-      break;
-    }
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return candidate;
   }
-  if (path.empty()) throw UsageError("plots: " + script + " not found (in " KUKA_KDL_INSTALL_SCRIPT_DIR ")");
+  throw UsageError("plots: " + script + " not found (in " KUKA_KDL_INSTALL_SCRIPT_DIR ")");
+}
+
+// $KUKA_KDL_PLOT_TIMEOUT (seconds) or 120.
+double plotTimeout() {
   double timeout = 120;
   if (const char* env = std::getenv("KUKA_KDL_PLOT_TIMEOUT")) {
     char* end = nullptr;
@@ -286,9 +289,12 @@ void runPlotScript(const std::string& script, const std::string& dir) {
       throw UsageError("KUKA_KDL_PLOT_TIMEOUT '" + printable(env) + "': not a number of seconds > 0");
     timeout = v;
   }
-  // Debian's interpreter before whatever python3 is first on PATH (pyenv's has no matplotlib).
-  struct stat st {};
-  const std::string python = ::stat("/usr/bin/python3", &st) == 0 ? "/usr/bin/python3" : "python3";
+  return timeout;
+}
+
+// Starts `python path dir` with stdout and stderr into a pipe; returns its pid, \p read_end the pipe.
+pid_t startPlot(const std::string& python, const std::string& path, const std::string& dir, const std::string& script,
+                int& read_end) {
   int pipefd[2];
   if (::pipe2(pipefd, O_CLOEXEC) != 0)
     throw UsageError("plots: cannot start " + script + " (" + errnoText(errno) + ")");
@@ -313,32 +319,41 @@ void runPlotScript(const std::string& script, const std::string& dir) {
     ::_exit(127);
   }
   ::close(pipefd[1]);
-  std::string output;  // the script's messages, its last 64 KiB
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
-  bool reading = true, timed_out = false;
-  while (reading) {
+  read_end = pipefd[0];
+  return pid;
+}
+
+// The plot's deadline: now + a timeout in (fractional) seconds.
+using Deadline = decltype(std::chrono::steady_clock::now() + std::chrono::duration<double>(1));
+
+// Reads the script's messages (their last 64 KiB) until the pipe closes or the deadline passes (then
+// true: timed out). Closes \p fd.
+bool readPlotOutput(int fd, Deadline deadline, std::string& output) {
+  bool timed_out = false;
+  while (true) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       timed_out = true;
       break;
     }
-    pollfd p{pipefd[0], POLLIN, 0};
+    pollfd p{fd, POLLIN, 0};
     const int r = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, 1000)));
     if (r < 0 && errno != EINTR) break;
     if (r <= 0) continue;
     char buf[4096];
-    const ssize_t n = ::read(pipefd[0], buf, sizeof buf);
+    const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      reading = false;
-      break;
-    }
+    if (n <= 0) break;
     output.append(buf, static_cast<std::size_t>(n));
     if (output.size() > 65536) output.erase(0, output.size() - 65536);
   }
-  ::close(pipefd[0]);
-  int status = 0;
+  ::close(fd);
+  return timed_out;
+}
+
+// Waits for \p pid until the deadline (then true: timed out); \p status its wait status.
+bool waitPlot(pid_t pid, Deadline deadline, bool timed_out, int& status) {
   // The pipe closed: the script is done, or about to be (it may still be running: the same deadline).
   while (!timed_out) {
     const pid_t w = ::waitpid(pid, &status, WNOHANG);
@@ -348,6 +363,23 @@ void runPlotScript(const std::string& script, const std::string& dir) {
     else
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  return timed_out;
+}
+
+}  // namespace
+
+void runPlotScript(const std::string& script, const std::string& dir) {
+  const std::string path = findPlotScript(script);
+  const double timeout = plotTimeout();
+  // Debian's interpreter before whatever python3 is first on PATH (pyenv's has no matplotlib).
+  struct stat st {};
+  const std::string python = ::stat("/usr/bin/python3", &st) == 0 ? "/usr/bin/python3" : "python3";
+  int read_end = -1;
+  const pid_t pid = startPlot(python, path, dir, script, read_end);
+  std::string output;  // the script's messages, its last 64 KiB
+  const Deadline deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  int status = 0;
+  const bool timed_out = waitPlot(pid, deadline, readPlotOutput(read_end, deadline, output), status);
   if (timed_out) {
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &status, 0);
