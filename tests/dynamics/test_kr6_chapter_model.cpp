@@ -2,6 +2,7 @@
 // KDL chain: its kinematics against kuka_kdl's KR 6, and its dynamics with the printed Table 3 and with
 // the corrected pseudo-inertia.
 #include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/conversions.hpp>
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
@@ -66,7 +67,7 @@ KDL::Chain chapterChain(const Eigen::Matrix4d& j2_at_a2, double l4) {
   const KDL::Frame f1 = KDL::Frame(KDL::Vector(0, 0, l1)) * KDL::Frame(KDL::Vector(l2, 0, 0)) *
                         KDL::Frame(KDL::Rotation::RotX(kPi / 2)) * KDL::Frame(KDL::Rotation::RotZ(kPi / 2));
   // Link 1 in its tip frame (at A2): r1 moved from the floor frame.
-  const KDL::Vector r1_tip = f1.Inverse() * KDL::Vector(r1.x(), r1.y(), r1.z());
+  const KDL::Vector r1_tip = f1.Inverse() * core::toKdl(r1);
   // Link 2: J2 is given in the link-2 axes at A2; the segment's tip frame is L3 further along its y.
   const Eigen::Matrix4d j2_tip = shifted(j2_at_a2, Eigen::Vector3d(0, l3, 0));
   // Link 3: r3 has y along the forearm; Eq. 2's frame after R(Z2,θ2) has x along it; the tip is L4 further.
@@ -75,7 +76,7 @@ KDL::Chain chapterChain(const Eigen::Matrix4d& j2_at_a2, double l4) {
   KDL::Chain c;
   c.addSegment(
       KDL::Segment("link1", KDL::Joint("theta0", KDL::Joint::RotZ), f1,
-                   dynamics::fromPseudoInertia(pointMass(m1, Eigen::Vector3d(r1_tip.x(), r1_tip.y(), r1_tip.z())))));
+                   dynamics::fromPseudoInertia(pointMass(m1, core::toEigen(r1_tip)))));
   c.addSegment(KDL::Segment("link2", KDL::Joint("theta1", KDL::Joint::RotZ),
                             KDL::Frame(KDL::Vector(l3, 0, 0)) * KDL::Frame(KDL::Rotation::RotZ(-kPi / 2)),
                             dynamics::fromPseudoInertia(j2_tip)));

@@ -1,4 +1,5 @@
 // Physical-consistency tests of rigid-body inertias and the pseudo-inertia.
+#include <kuka_kdl/core/conversions.hpp>
 #include <kuka_kdl/model/inertia.hpp>
 
 #include <gtest/gtest.h>
@@ -97,7 +98,7 @@ TEST(InertiaAlgebra, ParallelAxisRoundTripsAndMatchesKdl) {
   const Eigen::Matrix3d io = inertiaAboutOrigin(m, c, ic);
   EXPECT_LT((inertiaAboutCom(m, c, io) - ic).cwiseAbs().maxCoeff(), 1e-15);
   // KDL keeps the rotational inertia about the frame origin: the same step.
-  const KDL::RigidBodyInertia body(m, KDL::Vector(c.x(), c.y(), c.z()),
+  const KDL::RigidBodyInertia body(m, core::toKdl(c),
                                    KDL::RotationalInertia(ic(0, 0), ic(1, 1), ic(2, 2), ic(0, 1), ic(0, 2), ic(1, 2)));
   EXPECT_LT((toMatrix(body.getRotationalInertia()) - io).cwiseAbs().maxCoeff(), 1e-15);
   // Both pseudo-inertias agree, and fromPseudoInertia inverts them.
@@ -108,9 +109,7 @@ TEST(InertiaAlgebra, ParallelAxisRoundTripsAndMatchesKdl) {
 
 TEST(InertiaAlgebra, RotateTensorKeepsInvariantsAndMatchesKdl) {
   const KDL::Rotation r = KDL::Rotation::RPY(0.3, -0.7, 1.2);
-  Eigen::Matrix3d rm;
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) rm(i, k) = r(i, k);
+  const Eigen::Matrix3d rm = core::toEigen(r);
   Eigen::Matrix3d i3;
   i3 << 0.4, 0.01, -0.02, 0.01, 0.3, 0.03, -0.02, 0.03, 0.2;
   const Eigen::Matrix3d rotated = rotateTensor(rm, i3);
