@@ -30,7 +30,7 @@ namespace kuka_kdl::dynamics {
 /// \brief Lagrange–Euler dynamics of a KDL chain. Not real-time: O(n⁴) for h, allocates per call.
 class LagrangeEuler {
  public:
-  /// \param gravity in the chain's base frame (m/s²), e.g. (0, 0, −9.81).
+  /// \param gravity in the chain's base frame (m/s²), e.g. core::uprightGravity() = (0, 0, −9.81).
   LagrangeEuler(const KDL::Chain& chain, const KDL::Vector& gravity);
 
   /// \brief A rigid body fixed to the tip frame (e.g. a payload), merged into the last link.
