@@ -77,7 +77,7 @@ add_test(NAME packaging.consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
 set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)
 
-# Benchmarks (Google Benchmark): run by hand, see README "Benchmarks"; CTest only checks that they run.
+# Benchmarks (Google Benchmark): run by hand, see docs/benchmarks.md; CTest only checks that they run.
 find_package(benchmark REQUIRED)
 add_executable(bench_ik bench/bench_ik.cpp)
 target_link_libraries(bench_ik PRIVATE kuka_kdl benchmark::benchmark)

@@ -33,7 +33,7 @@ KDL::Chain withTool(const KDL::Chain& chain, const KDL::Frame& tool) {
 
 WeldCell defaultWeldCell() {
   WeldCell c;
-  // Workpiece: chosen for reach with margin (README "Welding task": the search and its criterion).
+  // Workpiece: chosen for reach with margin (docs/welding.md: the search and its criterion).
   c.placement = fromKukaXyzAbc({750, -1750, -850, 45, 0, 0});
   // A 22° bent-neck MIG torch (ASSUMED, typical of KR 16 welding cells): TCP 470 mm out of the flange
   // and 110 mm off its axis, wire direction (TCP x) tilted 22° from the flange axis.

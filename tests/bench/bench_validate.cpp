@@ -2,7 +2,7 @@
 // structure, limits, inertias, N FK fidelity configurations, OPW extraction, 10·N IK round trips,
 // N dynamics states), for N = 0 (no sampled checks), 1,000 and the default 10,000.
 //
-//   build/tests/bench_validate            (Release build; see README "Benchmarks")
+//   build/tests/bench_validate            (Release build; see docs/benchmarks.md)
 #include <kuka_kdl/core/read_file.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 

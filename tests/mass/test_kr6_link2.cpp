@@ -166,7 +166,7 @@ TEST(Kr6Link2, TheChaptersOtherCentroidsAgainstTheSolidModel) {
   EXPECT_LT(std::hypot(l1.origin.p.x() - r1.x(), l1.origin.p.y() - r1.y()), 0.05);
   // 3r3: links 3..6 lumped, 0.454 m from A3 along the forearm. Our links 3..6 carry the A4..A6 motors
   // behind A3 as a counterweight, so their lumped centroid is much nearer A3: the chapter's CAD left
-  // the motors out (README errata). Pinned so that a change of the solid model shows up here.
+  // the motors out (docs/errata.md). Pinned so that a change of the solid model shows up here.
   double m = 0;
   KDL::Vector first = KDL::Vector::Zero();
   KDL::Frame t = KDL::Frame::Identity();  // link_3 frame, all joints at zero

@@ -149,7 +149,7 @@ TEST_F(WeldJob, TorquesByRneAgreeWithLagrangeEulerWithTheTorch) {
 }
 
 TEST_F(WeldJob, DefaultPlacementReachesEveryPointWithMargin) {
-  // The README's claim for the default cell (found by a grid search maximising the smaller of the
+  // docs/welding.md's claim for the default cell (found by a grid search maximising the smaller of the
   // two first margins).
   const task::WeldResult& r = *result_;
   EXPECT_GE(r.min_limit_margin_deg, 30);
@@ -299,7 +299,7 @@ TEST_F(WeldJob, AnUnreachablePointStillReportsEveryFrameAndErratum) {
 }
 
 TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
-  // The README's full grid (kuka-kdl weld --search-placement, about 2 min) picks the default; here
+  // docs/welding.md's full grid (kuka-kdl weld --search-placement, about 2 min) picks the default; here
   // the grid around it, one step each way in X, Y, Z and A, must pick it too, with the same margins.
   task::PlacementGrid g;
   g.x_min = 700, g.x_max = 800, g.y_min = -1800, g.y_max = -1700, g.z_min = -900, g.z_max = -800;

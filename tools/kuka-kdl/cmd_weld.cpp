@@ -186,7 +186,7 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_option("PROGRAM", args->program, "weld program file ('-' for stdin); default: the built-in paper program");
   sub->add_option("--robot", args->robot, "URDF file or built-in model (kr16ks, kr6)")->capture_default_str();
   sub->add_option("--placement", args->placement,
-                  "workpiece (task) frame in base_link as KUKA BASE X,Y,Z,A,B,C (mm, deg); default: README");
+                  "workpiece (task) frame in base_link as KUKA BASE X,Y,Z,A,B,C (mm, deg); default: docs/welding.md");
   sub->add_option("--tool", args->tool, "torch TCP in the flange frame as KUKA TOOL X,Y,Z,A,B,C (mm, deg)");
   sub->add_option("--payload", args->payload, "torch mass at the flange (kg); default 4")->check(finiteNumber());
   sub->add_option("--status", args->status, "KUKA Status for every point (0..7); default: the one with most margin")
@@ -200,7 +200,7 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_flag("--no-plot", args->no_plot, "with --out: skip the PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the result as JSON");
   sub->add_flag("--search-placement", args->search_placement,
-                "search the README's grid of workpiece placements for the largest margins (a few minutes)");
+                "search the grid (docs/welding.md) of workpiece placements for the largest margins (a few minutes)");
   return [args] { return runWeld(*args); };
 }
 

@@ -14,7 +14,7 @@
 
 namespace kuka_kdl::cli {
 
-/// Input size caps (bytes): the library's (core/read_file.hpp), README "The command line".
+/// Input size caps (bytes): the library's (core/read_file.hpp), docs/cli.md.
 using core::kMiB;
 using core::kProgramCap;
 using core::kSolidsCap;

@@ -23,7 +23,7 @@ KDL::Frame fromKukaXyzAbc(const KukaXyzAbc& pose) noexcept;
 }  // namespace kuka_kdl::conventions
 
 namespace kuka_kdl {
-// Top-level names (README "Namespaces")
+// Top-level names (docs/architecture.md "Namespaces")
 using conventions::fromKukaXyzAbc;
 using conventions::KukaXyzAbc;
 using conventions::toKukaXyzAbc;

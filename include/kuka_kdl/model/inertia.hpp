@@ -96,7 +96,7 @@ InertiaCheck checkInertia(const InertialInfo& inertial, double rel_tol = 1e-12) 
 }  // namespace kuka_kdl::model
 
 namespace kuka_kdl {
-// Top-level names (README "Namespaces")
+// Top-level names (docs/architecture.md "Namespaces")
 using model::checkInertia;
 using model::InertiaCheck;
 using model::inertiaInLinkAxes;

@@ -204,7 +204,7 @@ std::string readUrdfFile(const std::string& path);
 
 }  // namespace kuka_kdl::model
 
-// Top-level names (README "Namespaces")
+// Top-level names (docs/architecture.md "Namespaces")
 namespace kuka_kdl {
 using model::CollisionShape;
 using model::InertialInfo;

@@ -8,7 +8,7 @@
 
 namespace kuka_kdl::task {
 
-/// \brief The grid (mm, deg, inclusive) and the acceptance limits. Defaults: the README's search.
+/// \brief The grid (mm, deg, inclusive) and the acceptance limits. Defaults: the search of docs/welding.md.
 struct PlacementGrid {
   double x_min = 700, x_max = 1700, y_min = -2100, y_max = -900, z_min = -1300, z_max = -500, step = 50;
   double a_min = 0, a_max = 120, a_step = 15;

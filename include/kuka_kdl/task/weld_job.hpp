@@ -41,7 +41,7 @@ struct WeldCell {
   int status = -1;                ///< KUKA Status for every point; −1: the one with the largest margins
 };
 
-/// \brief The documented default cell (README "Welding task"): the placement chosen for reach with
+/// \brief The documented default cell (docs/welding.md): the placement chosen for reach with
 ///        margin, a 22° bent MIG torch, HOME = {0, −90, 90, 0, 0, 0}°.
 WeldCell defaultWeldCell();
 

@@ -1,6 +1,6 @@
 /// \file
 /// \brief The one table of the validator's finding codes: it gives each code its severity, and the
-///        README's table and the tests follow it.
+///        table in docs/validator.md and the tests follow it.
 #pragma once
 
 #include <kuka_kdl/validation/report.hpp>
@@ -15,7 +15,7 @@ struct CodeInfo {
   const char* meaning;
 };
 
-/// \brief Every code the validator can emit, in the README's order.
+/// \brief Every code the validator can emit, in the order of docs/validator.md's table.
 const std::vector<CodeInfo>& codeTable();
 /// \brief The entry of \p code, or nullptr.
 const CodeInfo* findCode(const std::string& code) noexcept;

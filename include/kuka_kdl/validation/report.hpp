@@ -13,7 +13,7 @@ enum class Severity { info, warning, error };
 
 const char* toString(Severity s) noexcept;
 
-/// \brief One finding. \c code is stable (the table in codes.hpp, documented in the README);
+/// \brief One finding. \c code is stable (the table in codes.hpp, documented in docs/validator.md);
 ///        \c element names the link or joint ("joint 'a3'"), or is empty for the whole model.
 struct Finding {
   Severity severity = Severity::error;
@@ -30,7 +30,7 @@ struct Report {
   bool loaded = false;     ///< the model was parsed and converted to a KDL tree
   bool io_error = false;   ///< the source could not be read at all (the CLI exits 2)
   std::vector<Finding> findings;
-  /// Measured figures (names and units in the README, e.g. "fidelity.fk_max_position_error" in m).
+  /// Measured figures (names and units in docs/validator.md, e.g. "fidelity.fk_max_position_error" in m).
   std::map<std::string, double> metrics;
 
   /// Adds a finding with an explicit severity.
@@ -41,7 +41,7 @@ struct Report {
   bool has(const std::string& code) const noexcept;
   /// No errors, and with \p strict no warnings either.
   bool valid(bool strict = false) const noexcept;
-  /// The report as JSON text (fields in the README: source, robot, loaded, valid, strict, counts,
+  /// The report as JSON text (fields in docs/validator.md: source, robot, loaded, valid, strict, counts,
   /// findings[] with severity, code, element, message, line; metrics).
   std::string toJson(bool strict = false, int indent = 2) const;
 };
