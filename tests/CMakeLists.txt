@@ -28,8 +28,10 @@ kuka_kdl_test(test_kinematics
   kinematics/test_paper_dh_table.cpp)
 kuka_kdl_test(test_conventions conventions/test_kuka_pose.cpp)
 kuka_kdl_test(test_ik ik/test_opw.cpp ik/test_ik_edges.cpp ik/test_factory.cpp ik/test_paper_methods.cpp
-  ik/test_fast_math.cpp)
-target_include_directories(test_ik PRIVATE ${PROJECT_SOURCE_DIR})  # the private src/ik/fast_math.hpp
+  ik/test_fast_math.cpp ik/test_ik_api.cpp)
+# The kernels' own tests include the private src/ik/*.hpp (opw_kernel, quadratic_kernel, fast_math): the
+# source root is an include path for test_ik only, never for the library's users or the CLI.
+target_include_directories(test_ik PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(test_ik PRIVATE Threads::Threads)
 # Separate solver instances on separate threads; `bash tools/dev.sh tsan` runs the tests labelled "threads"

@@ -1,23 +1,51 @@
-#include <kuka_kdl/conventions/status_turn.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
+
+#include <kuka_kdl/conventions/status_turn.hpp>
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/conversions.hpp>
 #include "fast_math.hpp"
+#include "kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 
-namespace kuka_kdl {
+namespace kuka_kdl::ik {
+
+using core::kPi;
+using core::kTwoPi;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kLimitTol = 1e-12;  // a value this far outside a limit is on it (rounding)
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(const KDL::Chain& chain, const KDL::JntArray& q_min,
-                                                     const KDL::JntArray& q_max, const KDL::JntArray& v_max,
-                                                     const Options& options)
+/// The best choice found so far by nearest(); cost is +infinity until one is found.
+struct ChainIkSolverPos_Analytic::Nearest {
+  double cost;
+  double q[6];
+  double a1;  // the value passed to the kernel for A1 (matters where A1 is free)
+  unsigned singular;
+};
+
+namespace {
+detail::Kernel* constructKernel(detail::Method method, void* storage) {
+  switch (method) {
+    case detail::Method::paul:
+      return detail::constructPaulKernel(storage);
+    case detail::Method::quadratic:
+      return detail::constructQuadraticKernel(storage);
+    case detail::Method::opw:
+      break;
+  }
+  return detail::constructOpwKernel(storage);
+}
+}  // namespace
+
+ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(detail::Method method, const KDL::Chain& chain,
+                                                     const KDL::JntArray& q_min, const KDL::JntArray& q_max,
+                                                     const KDL::JntArray& v_max, const Options& options)
     : chain_(chain), options_(options) {
   for (unsigned i = 0; i < 6; ++i) {
     q_min_[i] = i < q_min.rows() ? q_min(i) : -kInf;
@@ -28,20 +56,66 @@ ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(const KDL::Chain& chain, co
     const double lo = q_min_[i] - kLimitTol, hi = q_max_[i] + kLimitTol;
     wraps_[i] = !(lo <= -kPi && hi >= kPi) && !(lo > -kPi && hi <= kPi);
   }
+  constructKernel(method, kernel_);
+  rebuild();  // complete: no second step
+}
+
+ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(const ChainIkSolverPos_Analytic& other)
+    : KDL::ChainIkSolverPos(other),
+      chain_(other.chain_),
+      nj_(other.nj_),
+      ns_(other.ns_),
+      wrist_sigma_(other.wrist_sigma_),
+      q3_stretched_(other.q3_stretched_),
+      options_(other.options_),
+      extraction_(other.extraction_),
+      rebuild_error_(other.rebuild_error_) {
+  std::copy(other.q_min_, other.q_min_ + 6, q_min_);
+  std::copy(other.q_max_, other.q_max_ + 6, q_max_);
+  std::copy(other.v_max_, other.v_max_ + 6, v_max_);
+  std::copy(other.wraps_, other.wraps_ + 6, wraps_);
+  other.kernel().copyInto(kernel_);
+}
+
+ChainIkSolverPos_Analytic::~ChainIkSolverPos_Analytic() {
+  kernel().~Kernel();
+}
+
+const detail::Kernel& ChainIkSolverPos_Analytic::kernel() const noexcept {
+  return *std::launder(reinterpret_cast<const detail::Kernel*>(kernel_));
+}
+
+const char* ChainIkSolverPos_Analytic::name() const noexcept {
+  return kernel().name();
 }
 
 void ChainIkSolverPos_Analytic::updateInternalDataStructures() {
+  rebuild();
+}
+
+void ChainIkSolverPos_Analytic::rebuild() {
   nj_ = chain_.getNrOfJoints();
   ns_ = chain_.getNrOfSegments();
-  extraction_ = ik::extractOpwModel(chain_);
+  extraction_ = extractOpwModel(chain_);
   wrist_sigma_ = -extraction_.model.sign[3] * extraction_.model.sign[5];
+  q3_stretched_ = extraction_.model.q3Stretched();
   rebuild_error_.clear();
-  if (extraction_.ok && !rebuild(&rebuild_error_)) {
-    extraction_.ok = false;
-    extraction_.property = "solver";
-    extraction_.message = rebuild_error_;
+  if (extraction_.ok) {
+    auto& k = *std::launder(reinterpret_cast<detail::Kernel*>(kernel_));
+    rebuild_error_ = k.rebuild(extraction_.model);
+    if (!rebuild_error_.empty()) {
+      extraction_.ok = false;
+      extraction_.property = "solver";
+      extraction_.message = rebuild_error_;
+    }
   }
   error = extraction_.ok ? E_NOERROR : E_NOT_OPW_CHAIN;
+}
+
+// The one virtual call of the hot path: the kernel lives inside this object (no pointer to follow).
+inline int ChainIkSolverPos_Analytic::solveBranches(const Eigen::Isometry3d& tip, const double* seed,
+                                                    Branches& out) const noexcept {
+  return kernel().solve(tip, seed, out, options_.tolerances);
 }
 
 const char* ChainIkSolverPos_Analytic::strError(const int code) const {
@@ -55,7 +129,7 @@ const char* ChainIkSolverPos_Analytic::strError(const int code) const {
 int ChainIkSolverPos_Analytic::checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept {
   // One test on the common path: NaN or Inf in R makes the rotation check fail (NaN or Inf), and in
   // p or the seed makes the sum of x − x (0 for every finite x) NaN. Only a failure is classified.
-  const ik::RotationCheck c = ik::checkRotation(p_in.M);
+  const RotationCheck c = checkRotation(p_in.M);
   double zero = (p_in.p(0) - p_in.p(0)) + (p_in.p(1) - p_in.p(1)) + (p_in.p(2) - p_in.p(2));
   if (seed)
     for (int i = 0; i < 6; ++i) zero += seed[i] - seed[i];
@@ -86,7 +160,7 @@ inline double ceilFast(double x) noexcept {
 }
 }  // namespace
 
-bool ik::nearestVariant(double value, double reference, double lo, double hi, double* out) noexcept {
+bool nearestVariant(double value, double reference, double lo, double hi, double* out) noexcept {
   // |value + 2πk − reference| is convex in k: the rounded k, moved into the limits' range of k.
   if (value >= lo && value <= hi && std::abs(value - reference) <= 0.5 * kTwoPi) {  // k = 0, the common case
     *out = value;
@@ -102,11 +176,11 @@ bool ik::nearestVariant(double value, double reference, double lo, double hi, do
   return true;
 }
 
-void ChainIkSolverPos_Analytic::describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept {
+void ChainIkSolverPos_Analytic::describe(const Branch& b, int index, IkSolution& s) const noexcept {
   // Writes every field of \p s. Branch-free except for the variant search of a joint whose range
   // reaches beyond ±π on one side only: which branches are in limits is data, not control flow.
   if (!b.valid) {
-    s = ik::IkSolution{};
+    s = IkSolution{};
     s.branch = static_cast<std::uint8_t>(index);
     return;
   }
@@ -120,7 +194,7 @@ void ChainIkSolverPos_Analytic::describe(const ik::OpwBranch& b, int index, ik::
     const bool in = (v >= q_min_[i] - kLimitTol) & (v <= q_max_[i] + kLimitTol);
     double c = in ? std::min(q_max_[i], std::max(q_min_[i], v)) : v;
     bool ok = in;
-    if (!in & wraps_[i]) ok = ik::nearestVariant(v, v, q_min_[i], q_max_[i], &c);
+    if (!in & wraps_[i]) ok = nearestVariant(v, v, q_min_[i], q_max_[i], &c);
     c = std::abs(c) < 1e-12 ? 0.0 : c;  // a rounding residue must not set a Turn bit
     s.q[i] = c;
     outside |= static_cast<unsigned>(!ok) << i;
@@ -128,27 +202,27 @@ void ChainIkSolverPos_Analytic::describe(const ik::OpwBranch& b, int index, ik::
   }
   s.in_limits = outside == 0;
   s.turn = static_cast<std::uint8_t>(turn);
-  s.status = kukaStatus(b.overhead, s.q[2] >= extraction_.model.q3_stretched, s.q[4] < 0);
+  s.status = kukaStatus(b.overhead, s.q[2] >= q3_stretched_, s.q[4] < 0);
 }
 
 namespace {
 // One joint's distance added to a metric's running cost: every metric only grows joint by joint.
-inline double addDistance(ik::DistanceMetric metric, double cost, double d, double v) noexcept {
+inline double addDistance(DistanceMetric metric, double cost, double d, double v) noexcept {
   switch (metric) {
-    case ik::DistanceMetric::l2:
+    case DistanceMetric::l2:
       return cost + d * d;
-    case ik::DistanceMetric::max_abs:
+    case DistanceMetric::max_abs:
       return std::max(cost, d);
-    case ik::DistanceMetric::time:
+    case DistanceMetric::time:
       return std::max(cost, d / v);
   }
   return cost;
 }
 }  // namespace
 
-double ChainIkSolverPos_Analytic::wristSigma(const ik::OpwBranch& b) const noexcept {
+double ChainIkSolverPos_Analytic::wristSigma(const Branch& b) const noexcept {
   // At θ5 = 0 the wrist is Rx(θ4 + θ6), at θ5 = π it is Rx(θ4 − θ6)·Ry(π): the line turns with cos θ5.
-  const ik::OpwModel& m = extraction_.model;
+  const OpwModel& m = extraction_.model;
   return std::cos(m.sign[4] * b.q[4] + m.offset[4]) >= 0 ? wrist_sigma_ : -wrist_sigma_;
 }
 
@@ -174,7 +248,7 @@ bool ChainIkSolverPos_Analytic::splitWrist(double q4, double q6, double sg, doub
     x_hi = std::min(x_hi, hi4);
     if (!(x_lo <= x_hi)) return kInf;
     const double p = sg * (s6 - a);  // the A4 value at which A6 equals the seed's
-    double x = options_.metric == ik::DistanceMetric::time ? (s4 * v6 + p * v4) / (v4 + v6) : 0.5 * (s4 + p);
+    double x = options_.metric == DistanceMetric::time ? (s4 * v6 + p * v4) / (v4 + v6) : 0.5 * (s4 + p);
     x = std::min(x_hi, std::max(x_lo, x));
     *x_out = x;
     const double d4 = std::abs(x - s4), d6 = std::abs(a + sg * x - s6);
@@ -200,14 +274,14 @@ bool ChainIkSolverPos_Analytic::splitWrist(double q4, double q6, double sg, doub
   return true;
 }
 
-bool ChainIkSolverPos_Analytic::nearestSplit(const ik::OpwBranch& br, const double* seed, double* q,
+bool ChainIkSolverPos_Analytic::nearestSplit(const Branch& br, const double* seed, double* q,
                                              double* cost) const noexcept {
   // The aligned wrist: A4 and A6 chosen together, the other joints as usual.
   if (!splitWrist(br.q[3], br.q[5], wristSigma(br), seed[3], seed[5], &q[3], &q[5])) return false;
   double c = 0;
   for (int i = 0; i < 6; ++i) {
     if (i != 3 && i != 5 &&
-        !ik::nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]))
+        !nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]))
       return false;
     c = addDistance(options_.metric, c, std::abs(q[i] - seed[i]), v_max_[i]);
   }
@@ -216,19 +290,19 @@ bool ChainIkSolverPos_Analytic::nearestSplit(const ik::OpwBranch& br, const doub
 }
 
 // Inlined into CartToJnt, its hot caller (the rare aligned wrist is a call to nearestSplit).
-inline void ChainIkSolverPos_Analytic::nearest(const ik::OpwBranches& branches, const double* seed, double a1,
+inline void ChainIkSolverPos_Analytic::nearest(const Branches& branches, const double* seed, double a1,
                                                Nearest& best) const noexcept {
   for (int b = 0; b < 8; ++b) {
-    const ik::OpwBranch& br = branches[static_cast<std::size_t>(b)];
+    const Branch& br = branches[static_cast<std::size_t>(b)];
     if (!br.valid) continue;
     double q[6];
     double cost = 0;
     bool ok = true;
-    if (br.free & ik::kWristSingular) {
+    if (br.free & kWristSingular) {
       ok = nearestSplit(br, seed, q, &cost) && cost < best.cost;
     } else {
       for (int i = 0; i < 6 && ok; ++i) {
-        ok = ik::nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]);
+        ok = nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]);
         if (!ok) break;
         cost = addDistance(options_.metric, cost, std::abs(q[i] - seed[i]), v_max_[i]);
         ok = cost < best.cost;  // every metric only grows joint by joint: this branch can no longer win
@@ -243,12 +317,13 @@ inline void ChainIkSolverPos_Analytic::nearest(const ik::OpwBranches& branches, 
   }
 }
 
-void ChainIkSolverPos_Analytic::searchFreeA1(const Eigen::Isometry3d& tip, const double* seed, Nearest& best) noexcept {
+void ChainIkSolverPos_Analytic::searchFreeA1(const Eigen::Isometry3d& tip, const double* seed,
+                                             Nearest& best) const noexcept {
   // \p best already holds the seed's own A1. Every candidate is solved exactly by the kernel (which
   // takes the free A1 from the seed it is given); the cost is measured from the real seed.
   double s[6];
   for (int i = 0; i < 6; ++i) s[i] = seed[i];
-  ik::OpwBranches branches;
+  Branches branches;
   const auto cost = [&](double x) {
     Nearest local{kInf, {0, 0, 0, 0, 0, 0}, x, 0};
     s[0] = x;
@@ -296,9 +371,34 @@ void ChainIkSolverPos_Analytic::searchFreeA1(const Eigen::Isometry3d& tip, const
   }
 }
 
-int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet& out, const KDL::JntArray* seed) {
+void ChainIkSolverPos_Analytic::chooseFreeJoints(const Eigen::Isometry3d& tip, const double* seed_data, unsigned free,
+                                                 Branches& branches, int& valid_count) const noexcept {
+  static constexpr double kZero[6] = {0, 0, 0, 0, 0, 0};
+  const double* ref = seed_data ? seed_data : kZero;
+  if (free & kShoulderSingular) {
+    Nearest best{kInf, {0, 0, 0, 0, 0, 0}, ref[0], 0};
+    nearest(branches, ref, ref[0], best);
+    searchFreeA1(tip, ref, best);
+    double s[6];
+    for (int i = 0; i < 6; ++i) s[i] = ref[i];
+    s[0] = best.a1;
+    valid_count = solveBranches(tip, s, branches);
+  }
+  for (Branch& b : branches) {
+    if (!b.valid || !(b.free & kWristSingular)) continue;
+    double q4, q6;
+    if (splitWrist(b.q[3], b.q[5], wristSigma(b), ref[3], ref[5], &q4, &q6)) {
+      b.q[3] = wrapAngle(q4);
+      b.q[5] = wrapAngle(q6);
+    } else {
+      b.free &= ~static_cast<unsigned>(kWristSingular);  // not chosen: no split is inside the limits
+    }
+  }
+}
+
+int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, IkSolutionSet& out, const KDL::JntArray* seed) {
   const auto fail = [&](int code) {
-    out = ik::IkSolutionSet{};
+    out = IkSolutionSet{};
     return (error = code);
   };
   if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return fail(E_NOT_UP_TO_DATE);
@@ -309,34 +409,12 @@ int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, ik::IkSoluti
   // On the stack, beside the kernel's scratch. As a member it sat at a random 4 KiB offset from the
   // stack (ASLR), and in about a third of the processes its loads aliased the kernel's stores (4K
   // aliasing): all solutions took 410 ns instead of 340 ns.
-  ik::OpwBranches branches;
-  const Eigen::Isometry3d tip = ik::toIsometry(p_in);
+  Branches branches;
+  const Eigen::Isometry3d tip = core::toEigen(p_in);
   out.valid_count = solveBranches(tip, seed_data, branches);
   unsigned free = 0;
-  for (const ik::OpwBranch& b : branches) free |= b.free;  // invalid branches have none
-  if (free) {  // the free joints, nearest to the seed (or zero) as CartToJnt chooses them
-    static constexpr double kZero[6] = {0, 0, 0, 0, 0, 0};
-    const double* ref = seed_data ? seed_data : kZero;
-    if (free & ik::kShoulderSingular) {
-      Nearest best{kInf, {0, 0, 0, 0, 0, 0}, ref[0], 0};
-      nearest(branches, ref, ref[0], best);
-      searchFreeA1(tip, ref, best);
-      double s[6];
-      for (int i = 0; i < 6; ++i) s[i] = ref[i];
-      s[0] = best.a1;
-      out.valid_count = solveBranches(tip, s, branches);
-    }
-    for (ik::OpwBranch& b : branches) {
-      if (!b.valid || !(b.free & ik::kWristSingular)) continue;
-      double q4, q6;
-      if (splitWrist(b.q[3], b.q[5], wristSigma(b), ref[3], ref[5], &q4, &q6)) {
-        b.q[3] = ik::wrapAngle(q4);
-        b.q[5] = ik::wrapAngle(q6);
-      } else {
-        b.free &= ~static_cast<unsigned>(ik::kWristSingular);  // not chosen: no split is inside the limits
-      }
-    }
-  }
+  for (const Branch& b : branches) free |= b.free;  // invalid branches have none
+  if (free) chooseFreeJoints(tip, seed_data, free, branches, out.valid_count);
   out.in_limits_count = 0;
   unsigned singular = 0;
   for (int i = 0; i < 8; ++i) {
@@ -354,10 +432,10 @@ int ChainIkSolverPos_Analytic::CartToJntStatusTurn(const KDL::Frame& p_in, std::
   if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
   if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
   if (q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
-  ik::IkSolutionSet all;
+  IkSolutionSet all;
   const int code = CartToJntAll(p_in, all);
   if (code < 0 && code != E_NO_SOLUTION_IN_LIMITS) return code;
-  for (const ik::IkSolution& s : all.solutions) {
+  for (const IkSolution& s : all.solutions) {
     if (!s.valid || s.status != status) continue;
     double q[6];
     bool ok = true;
@@ -386,17 +464,17 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
   if (q_init.rows() != 6 || q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
   const double* seed = q_init.data.data();
   if (const int e = checkInputs(p_in, seed)) return (error = e);
-  ik::OpwBranches branches;
-  const Eigen::Isometry3d tip = ik::toIsometry(p_in);
+  Branches branches;
+  const Eigen::Isometry3d tip = core::toEigen(p_in);
   if (solveBranches(tip, seed, branches) == 0) return (error = E_OUT_OF_REACH);
   Nearest best{kInf, {0, 0, 0, 0, 0, 0}, seed[0], 0};
   nearest(branches, seed, seed[0], best);
   // A1 is free for all branches or none (the wrist centre on the A1 axis); invalid branches have no bits.
-  if ((branches[0].free | branches[2].free | branches[4].free | branches[6].free) & ik::kShoulderSingular)
+  if ((branches[0].free | branches[2].free | branches[4].free | branches[6].free) & kShoulderSingular)
     searchFreeA1(tip, seed, best);
   if (!std::isfinite(best.cost)) return (error = E_NO_SOLUTION_IN_LIMITS);
   for (unsigned i = 0; i < 6; ++i) q_out(i) = best.q[i];
   return (error = best.singular ? W_SINGULAR + static_cast<int>(best.singular) : E_NOERROR);
 }
 
-}  // namespace kuka_kdl
+}  // namespace kuka_kdl::ik

@@ -1,6 +1,8 @@
+#include <kuka_kdl/ik/factory.hpp>
+
+#include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_paul.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
-#include <kuka_kdl/ik/factory.hpp>
 
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
@@ -10,7 +12,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace kuka_kdl {
+namespace kuka_kdl::ik {
 
 namespace {
 
@@ -32,14 +34,14 @@ struct ChainHolder {
 template <class Solver>
 class OwningAnalytic : private ChainHolder, public Solver {
  public:
-  OwningAnalytic(const KDL::Chain& c, const IkLimits& l, const ik::OpwSolverOptions& o)
+  OwningAnalytic(const KDL::Chain& c, const IkLimits& l, const SolverOptions& o)
       : ChainHolder(c),
         Solver(chain, filled(l.lower, 6, -kInf), filled(l.upper, 6, kInf), filled(l.velocity, 6, 1.0), o) {}
 };
 
 template <class Solver>
 IkSolverHandle makeAnalytic(IkSolverHandle h, const KDL::Chain& chain, const IkLimits& limits,
-                            const ik::OpwSolverOptions& options) {
+                            const SolverOptions& options) {
   auto s = std::make_unique<OwningAnalytic<Solver>>(chain, limits, options);
   if (!s->extraction().ok) {
     h.code = ChainIkSolverPos_Analytic::E_NOT_OPW_CHAIN;
@@ -99,7 +101,7 @@ const std::vector<std::string>& ikSolverNames() {
 }
 
 IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, const IkLimits& limits,
-                            const ik::OpwSolverOptions& options) {
+                            const SolverOptions& options) {
   IkSolverHandle h;
   h.name = name;
   const unsigned n = chain.getNrOfJoints();
@@ -138,9 +140,9 @@ IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, co
   return h;
 }
 
-IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain, const ik::OpwSolverOptions& options) {
+IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain, const SolverOptions& options) {
   return makeIkSolver(name, chain.chain, IkLimits{chain.lowerLimits(), chain.upperLimits(), chain.velocityLimits()},
                       options);
 }
 
-}  // namespace kuka_kdl
+}  // namespace kuka_kdl::ik

@@ -4,6 +4,8 @@
 ///        an angle wrap. No libm call, no state, noexcept. Tested in tests/ik/test_fast_math.cpp.
 #pragma once
 
+#include <kuka_kdl/core/constants.hpp>
+
 #include <cstdint>
 
 namespace kuka_kdl::ik {
@@ -35,7 +37,8 @@ inline void fastAtan2x2(const double* y, const double* x, double* out) noexcept 
   using detail::select;
   using detail::V2d;
   using detail::V2m;
-  constexpr double kPi = 3.14159265358979323846, kHalfPi = 1.57079632679489661923;
+  using core::kHalfPi;
+  using core::kPi;
   constexpr double kRound = 6755399441055744.0;  // 1.5·2⁵²: (v + kRound) − kRound rounds v to an integer
   const V2m sign = {INT64_MIN, INT64_MIN};
   const V2d vy = {y[0], y[1]}, vx = {x[0], x[1]};
@@ -63,7 +66,8 @@ inline void fastAtan2x2(const double* y, const double* x, double* out) noexcept 
 /// \brief An angle in (−π, π] without data-dependent branches: a − 2π·round(a/2π), rounding by the
 ///        1.5·2⁵² trick (exact for |a| < 2⁵³ rad in the default rounding mode), the rare −π moved to π.
 inline double wrapAngle(double a) noexcept {
-  constexpr double kTwoPi = 6.28318530717958647692, kPi = 3.14159265358979323846;
+  using core::kPi;
+  using core::kTwoPi;
   constexpr double kRound = 6755399441055744.0;  // 1.5·2⁵²
   const double k = (a * (1.0 / kTwoPi) + kRound) - kRound;
   const double r = a - kTwoPi * k;

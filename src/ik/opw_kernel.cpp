@@ -1,14 +1,17 @@
-#include <kuka_kdl/ik/opw_kernel.hpp>
+#include "opw_kernel.hpp"
+
+#include <kuka_kdl/core/constants.hpp>
 #include "fast_math.hpp"
+#include "kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace kuka_kdl::ik {
 
-namespace {
+using core::kPi;
 
-constexpr double kPi = 3.14159265358979323846;
+namespace {
 
 // A complex number x + iy; for a unit one, (cos θ, sin θ): products add angles without trigonometry.
 struct Cplx {
@@ -63,7 +66,18 @@ inline unsigned wristArgs(const ShoulderRows& n, Cplx u23, double seed4, double 
 
 }  // namespace
 
-bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed,
+KernelModel::KernelModel(const OpwModel& m)
+    : g(m.g),
+      sign(m.sign),
+      offset(m.offset),
+      base_inv(m.baseInverse()),
+      tool_inv(m.toolInverse()),
+      base_is_identity(m.base.isApprox(Eigen::Isometry3d::Identity(), 0.0)),
+      psi(m.forearmAngle()),
+      len3(m.forearmLength()),
+      q3_stretched(m.q3Stretched()) {}
+
+bool canonicalTarget(const KernelModel& m, const Eigen::Isometry3d& tip, const double* seed,
                      CanonicalTarget& out) noexcept {
   out.seed1 = seed ? m.sign[0] * seed[0] + m.offset[0] : m.offset[0];
   out.seed4 = seed ? m.sign[3] * seed[3] + m.offset[3] : m.offset[3];
@@ -87,11 +101,11 @@ unsigned opwWrist(const Eigen::Matrix3d& fr, double c1, double s1, double c23, d
   return flag;
 }
 
-int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
-             const OpwTolerances& tol) noexcept {
+int opwSolve(const KernelModel& m, const Eigen::Isometry3d& tip, const double* seed, Branches& out,
+             const Tolerances& tol) noexcept {
   // Every element of \p out is written exactly once (no blanket zero-fill: this is the hot path).
   const auto none = [&out] {
-    for (auto& b : out) b = OpwBranch{};
+    for (auto& b : out) b = Branch{};
     return 0;
   };
   // The model's scalars as locals, read before the first store: a load from the solver (on the heap)
@@ -183,15 +197,15 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
   int count = 0;
   for (int k = 0; k < 4; ++k) {
     if (!pos_ok[k]) {
-      out[static_cast<std::size_t>(2 * k)] = out[static_cast<std::size_t>(2 * k + 1)] = OpwBranch{};
+      out[static_cast<std::size_t>(2 * k)] = out[static_cast<std::size_t>(2 * k + 1)] = Branch{};
       continue;
     }
     const int sh = k / 2;
     const double* t456 = angle + 8 + 3 * k;
     const double th[6] = {angle[sh], angle[3 + k + sh], (positive[k] ? angle[2 + 3 * sh] : -angle[2 + 3 * sh]) - psi,
                           t456[0],   t456[1],           t456[2]};
-    OpwBranch& b = out[static_cast<std::size_t>(2 * k)];
-    OpwBranch& f = out[static_cast<std::size_t>(2 * k + 1)];  // the other wrist: θ4 + π, −θ5, θ6 + π
+    Branch& b = out[static_cast<std::size_t>(2 * k)];
+    Branch& f = out[static_cast<std::size_t>(2 * k + 1)];  // the other wrist: θ4 + π, −θ5, θ6 + π
     for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(sign[i] * (th[i] - offset[i]));
     f.q = b.q;
     f.q[3] = wrapAngle(b.q[3] + kPi);  // ±π is the same turn whatever the joint's sign and offset
@@ -204,6 +218,29 @@ int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed
     count += 2;
   }
   return count;
+}
+
+namespace {
+class OpwKernel final : public detail::Kernel {
+ public:
+  const char* name() const noexcept override { return "opw"; }
+  std::string rebuild(const OpwModel& m) override {
+    model_ = KernelModel(m);
+    return {};
+  }
+  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out, const Tolerances& tol) const
+      noexcept override {
+    return opwSolve(model_, tip, seed, out, tol);
+  }
+  detail::Kernel* copyInto(void* storage) const override { return detail::emplace<OpwKernel>(storage, *this); }
+
+ private:
+  KernelModel model_;
+};
+}  // namespace
+
+detail::Kernel* detail::constructOpwKernel(void* storage) {
+  return detail::emplace<OpwKernel>(storage);
 }
 
 }  // namespace kuka_kdl::ik

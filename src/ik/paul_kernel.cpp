@@ -1,19 +1,24 @@
+#include "paul_kernel.hpp"
+
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_paul.hpp>
 #include "fast_math.hpp"
+#include "kernel.hpp"
 
 #include <cmath>
 #include <random>
 
 namespace kuka_kdl::ik {
 
-namespace {
+using core::kHalfPi;
+using core::kPi;
 
-constexpr double kPi = 3.14159265358979323846;
+namespace {
 
 // The tool rotation between D-H frame 6 (z along A6) and the canonical flange (x along A6).
 Eigen::Isometry3d frame6ToFlange() {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  t.linear() = Eigen::AngleAxisd(-kHalfPi, Eigen::Vector3d::UnitY()).toRotationMatrix();
   return t;
 }
 
@@ -27,17 +32,17 @@ bool dhArmFromOpw(const OpwModel& m, DhArm& out, std::string* why) {
   }
   const double d[6] = {g.c1, 0, 0, g.c3, 0, g.c4};
   const double a[6] = {g.a1, g.c2, g.a2, 0, 0, 0};
-  const double alpha[6] = {-kPi / 2, 0, kPi / 2, -kPi / 2, kPi / 2, 0};
+  const double alpha[6] = {-kHalfPi, 0, kHalfPi, -kHalfPi, kHalfPi, 0};
   for (int i = 0; i < 6; ++i) {
     out.rows[i].d = d[i];
     out.rows[i].a = a[i];
     out.rows[i].alpha = alpha[i];
     out.rows[i].sign = m.sign[static_cast<std::size_t>(i)];
-    out.rows[i].offset = m.offset[static_cast<std::size_t>(i)] + (i == 2 ? kPi / 2 : 0.0);
+    out.rows[i].offset = m.offset[static_cast<std::size_t>(i)] + (i == 2 ? kHalfPi : 0.0);
   }
   out.base = m.base;
   out.tool = frame6ToFlange() * m.tool;
-  out.q3_stretched = m.q3_stretched;
+  out.q3_stretched = m.q3Stretched();
   // Check against the OPW model (itself checked against the chain) on seeded random configurations.
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> dist(-kPi, kPi);
@@ -53,9 +58,9 @@ bool dhArmFromOpw(const OpwModel& m, DhArm& out, std::string* why) {
   return true;
 }
 
-int paulSolve(const DhArm& arm, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
-              const OpwTolerances& tol) noexcept {
-  for (auto& b : out) b = OpwBranch{};
+int paulSolve(const DhArm& arm, const Eigen::Isometry3d& tip, const double* seed, Branches& out,
+              const Tolerances& tol) noexcept {
+  for (auto& b : out) b = Branch{};
   const kinematics::DhRow* r = arm.rows;
   const double d1 = r[0].d, a1 = r[0].a, a2 = r[1].a, a3 = r[2].a, d4 = r[3].d, d6 = r[5].d;
   const auto theta = [&](int i, double q) { return r[i].sign * q + r[i].offset; };
@@ -115,7 +120,7 @@ int paulSolve(const DhArm& arm, const Eigen::Isometry3d& tip, const double* seed
       const int elbow = first_elbow < 0 ? (q3 >= arm.q3_stretched ? 1 : 0) : 1 - first_elbow;
       if (first_elbow < 0) first_elbow = elbow;
       for (int wr = 0; wr < 2; ++wr) {
-        OpwBranch& b = out[static_cast<std::size_t>(4 * sh + 2 * elbow + wr)];
+        Branch& b = out[static_cast<std::size_t>(4 * sh + 2 * elbow + wr)];
         const double th[6] = {t1, t2, t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};
         for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = joint(i, th[i]);
         b.valid = true;
@@ -127,6 +132,34 @@ int paulSolve(const DhArm& arm, const Eigen::Isometry3d& tip, const double* seed
     }
   }
   return count;
+}
+
+namespace {
+class PaulKernel final : public detail::Kernel {
+ public:
+  const char* name() const noexcept override { return "paul"; }
+  std::string rebuild(const OpwModel& m) override {
+    std::string why;
+    return dhArmFromOpw(m, arm_, &why) ? std::string() : why;
+  }
+  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out, const Tolerances& tol) const
+      noexcept override {
+    return paulSolve(arm_, tip, seed, out, tol);
+  }
+  detail::Kernel* copyInto(void* storage) const override { return detail::emplace<PaulKernel>(storage, *this); }
+  const DhArm& arm() const noexcept { return arm_; }
+
+ private:
+  DhArm arm_;
+};
+}  // namespace
+
+detail::Kernel* detail::constructPaulKernel(void* storage) {
+  return detail::emplace<PaulKernel>(storage);
+}
+
+const DhArm& ChainIkSolverPos_Paul::dhArm() const noexcept {
+  return static_cast<const PaulKernel&>(kernel()).arm();
 }
 
 }  // namespace kuka_kdl::ik

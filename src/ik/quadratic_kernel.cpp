@@ -1,14 +1,17 @@
-#include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
+#include "quadratic_kernel.hpp"
+
+#include <kuka_kdl/core/constants.hpp>
 #include "fast_math.hpp"
+#include "kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace kuka_kdl::ik {
 
-namespace {
+using core::kPi;
 
-constexpr double kPi = 3.14159265358979323846;
+namespace {
 
 // The angles θ with x·cos θ + z·sin θ = k from the chapter's quadratic in sin θ (Eq. 3, 5):
 // a·s² + b·s + c = 0. The cosine comes from the linear relation the quadratic was squared from, not
@@ -75,9 +78,9 @@ int quadraticArm(double x, double z, double l3, double l4, std::array<std::array
   return 2;
 }
 
-int quadraticSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
-                   const OpwTolerances& tol) noexcept {
-  for (auto& b : out) b = OpwBranch{};
+int quadraticSolve(const KernelModel& m, const Eigen::Isometry3d& tip, const double* seed, Branches& out,
+                   const Tolerances& tol) noexcept {
+  for (auto& b : out) b = Branch{};
   const OpwGeometry& g = m.g;
   CanonicalTarget ct;
   if (!canonicalTarget(m, tip, seed, ct)) return 0;
@@ -117,7 +120,7 @@ int quadraticSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double
       const int elbow = first_elbow < 0 ? (q3 >= m.q3_stretched ? 1 : 0) : 1 - first_elbow;
       if (first_elbow < 0) first_elbow = elbow;
       for (int wr = 0; wr < 2; ++wr) {
-        OpwBranch& b = out[static_cast<std::size_t>(4 * sh + 2 * elbow + wr)];
+        Branch& b = out[static_cast<std::size_t>(4 * sh + 2 * elbow + wr)];
         const double th[6] = {t1, t2, t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};
         for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(m.sign[i] * (th[i] - m.offset[i]));
         b.valid = true;
@@ -129,6 +132,30 @@ int quadraticSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double
     }
   }
   return count;
+}
+
+namespace {
+class QuadraticKernel final : public detail::Kernel {
+ public:
+  const char* name() const noexcept override { return "quadratic"; }
+  std::string rebuild(const OpwModel& m) override {
+    model_ = KernelModel(m);
+    if (m.g.b == 0) return {};
+    return "the chapter's planar method needs an arm without lateral offset (b = 0)";
+  }
+  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out, const Tolerances& tol) const
+      noexcept override {
+    return quadraticSolve(model_, tip, seed, out, tol);
+  }
+  detail::Kernel* copyInto(void* storage) const override { return detail::emplace<QuadraticKernel>(storage, *this); }
+
+ private:
+  KernelModel model_;
+};
+}  // namespace
+
+detail::Kernel* detail::constructQuadraticKernel(void* storage) {
+  return detail::emplace<QuadraticKernel>(storage);
 }
 
 }  // namespace kuka_kdl::ik

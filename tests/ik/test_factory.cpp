@@ -86,8 +86,8 @@ TEST_P(AllSolvers, AgreeWithTheClosedFormFromNearbySeeds) {
     // the wrist centre 0.15 m from the A1 axis.
     const ik::OpwModel& m = opw.analytic()->model();
     const double t2 = m.sign[1] * q(1) + m.offset[1], t23 = t2 + m.sign[2] * q(2) + m.offset[2];
-    const double radius = m.g.a1 + m.g.c2 * std::cos(t2) + m.len3 * std::cos(t23 + m.psi);
-    if (std::abs(std::sin(q(4))) < 0.2 || std::abs(q(2) - m.q3_stretched) < 0.3 || std::abs(radius) < 0.15) continue;
+    const double radius = m.g.a1 + m.g.c2 * std::cos(t2) + m.forearmLength() * std::cos(t23 + m.forearmAngle());
+    if (std::abs(std::sin(q(4))) < 0.2 || std::abs(q(2) - m.q3Stretched()) < 0.3 || std::abs(radius) < 0.15) continue;
     const KDL::Frame target = fk(kc.chain, q);
     ASSERT_GE(opw.solver->CartToJnt(seed, target, a), 0);
     const int rn = nr.solver->CartToJnt(seed, target, b);

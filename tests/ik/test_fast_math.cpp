@@ -13,7 +13,7 @@
 namespace kuka_kdl::ik {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 // atan2(y, x) in both lanes of fastAtan2x2, lane 0 returned.
 double fastAtan2(double y, double x) {

@@ -5,6 +5,10 @@
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+// The private kernel (src/ik/opw_kernel.hpp): tests/CMakeLists.txt gives the IK tests the source
+// root as an include path, for the kernels' own tests only.
+#include "src/ik/opw_kernel.hpp"
+#include <kuka_kdl/core/conversions.hpp>
 
 #include "support/test_support.hpp"
 
@@ -53,7 +57,7 @@ struct Arm {
   }
   KDL::Frame fk(const KDL::JntArray& q) const { return fk(q.data.data()); }
   IkSolverHandle make(const std::string& name, ik::DistanceMetric metric = ik::DistanceMetric::l2) const {
-    ik::OpwSolverOptions o;
+    ik::SolverOptions o;
     o.metric = metric;
     return makeIkSolver(name, chain, IkLimits{lo, hi, v}, o);
   }
@@ -100,7 +104,7 @@ double lineDirection(const Arm& arm, const double* q) {
 // The brute-force evaluator: the best cost over the branches \p br (each joint its 2π variant in
 // limits nearest the seed; where the wrist is exactly aligned, every A4 on a grid, A6 following along
 // the aligned-wrist line, then refined). The line's direction dA6/dA4 is measured on the FK of the branch.
-double bruteCost(const Arm& arm, const ik::OpwBranches& br, const double* seed, ik::DistanceMetric m,
+double bruteCost(const Arm& arm, const ik::Branches& br, const double* seed, ik::DistanceMetric m,
                  bool* wrist_free = nullptr) {
   double best = kInf;
   const auto variant = [&](unsigned i, double value, double* out) {
@@ -112,7 +116,7 @@ double bruteCost(const Arm& arm, const ik::OpwBranches& br, const double* seed, 
     }
     return std::isfinite(bd);
   };
-  for (const ik::OpwBranch& b : br) {
+  for (const ik::Branch& b : br) {
     if (!b.valid) continue;
     double q[6];
     bool ok = true;
@@ -290,8 +294,8 @@ TEST(IkFreeJoints, TheAlignedWristSplitIsTheNearestInsideTheLimits) {
             KDL::JntArray js(6), out(6);
             for (unsigned i = 0; i < 6; ++i) js(i) = seed[i];
             const int code = h.solver->CartToJnt(js, target, out);
-            ik::OpwBranches br;
-            ik::opwSolve(model, ik::toIsometry(target), seed, br);
+            ik::Branches br;
+            ik::opwSolve(ik::KernelModel(model), core::toEigen(target), seed, br);
             bool free = false;
             const double brute = bruteCost(arm, br, seed, metric, &free);
             ASSERT_TRUE(free);
@@ -324,8 +328,8 @@ double bruteOverA1(const Arm& arm, const ik::OpwModel& model, const KDL::Frame& 
     double sd[6];
     for (int i = 0; i < 6; ++i) sd[i] = seed[i];
     sd[0] = a1;
-    ik::OpwBranches b;
-    ik::opwSolve(model, ik::toIsometry(target), sd, b);
+    ik::Branches b;
+    ik::opwSolve(ik::KernelModel(model), core::toEigen(target), sd, b);
     return bruteCost(arm, b, seed, ik::DistanceMetric::l2);
   };
   double best = kInf, best_x = 0;
@@ -367,8 +371,8 @@ void checkFreeShoulder(const Arm& arm, const std::string& what, const std::strin
     double seed[6] = {0, 0, 0, 0, 0, 0};
     if (s % 2)
       for (unsigned i = 0; i < 6; ++i) seed[i] = std::uniform_real_distribution<double>(arm.lo(i), arm.hi(i))(rng);
-    ik::OpwBranches br;
-    ik::opwSolve(model, ik::toIsometry(target), seed, br);
+    ik::Branches br;
+    ik::opwSolve(ik::KernelModel(model), core::toEigen(target), seed, br);
     if (!br[0].valid && !br[2].valid && !br[4].valid && !br[6].valid) continue;  // out of reach at this z
     ++reachable;
     ASSERT_TRUE(br[0].free & ik::kShoulderSingular);

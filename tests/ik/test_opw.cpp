@@ -2,6 +2,11 @@
 // singularities, limits and 2π variants, metrics, and KDL's error-code contract.
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+// The private kernel's model (src/ik/opw_kernel.hpp: what a solver derives from the public OpwModel):
+// tests/CMakeLists.txt gives the IK tests the source root as an include path for the kernels' tests.
+#include "src/ik/opw_kernel.hpp"
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/conversions.hpp>
 
 #include "support/test_support.hpp"
 
@@ -16,7 +21,7 @@
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kDeg;
 
 struct Arm {
   KinematicChain kc;
@@ -108,7 +113,7 @@ TEST_P(OpwModels, ParametersAreMeasuredOnTheChain) {
   for (double o : e.model.offset) EXPECT_NEAR(o, 0.0, 1e-12);
   EXPECT_LT(e.fk_residual, 1e-13);
   // KUKA Status bit 1 flips at φ = atan2(−a2, c3) ≈ −2.99° (docs/kuka_data.md §3).
-  EXPECT_NEAR(e.model.q3_stretched, std::atan2(-0.035, 0.670), 1e-12);
+  EXPECT_NEAR(e.model.q3Stretched(), std::atan2(-0.035, 0.670), 1e-12);
   // To tool0 the same arm, and the REP-199 rotation becomes the tool transform.
   const ik::OpwExtraction t = ik::extractOpwModel(Arm(GetParam(), "tool0").kc.chain);
   ASSERT_TRUE(t.ok);
@@ -500,8 +505,8 @@ TEST_P(OpwSynthetic, RandomRoundTripsAreExact) {
   ASSERT_TRUE(e.ok) << e.property << ": " << e.message;
   EXPECT_NEAR(std::abs(e.model.g.b), std::abs(a.g.b), 1e-12);
   EXPECT_NEAR(std::abs(e.model.g.a1), std::abs(a.g.a1), 1e-12);
-  EXPECT_NEAR(e.model.len3, std::hypot(a.g.c3, a.g.a2), 1e-12);
-  EXPECT_FALSE(e.model.base_is_identity);
+  EXPECT_NEAR(e.model.forearmLength(), std::hypot(a.g.c3, a.g.a2), 1e-12);
+  EXPECT_FALSE(ik::KernelModel(e.model).base_is_identity);
   ChainIkSolverPos_OPW solver(chain);
   const double lo[6] = {-M_PI, -M_PI, -M_PI, -M_PI, -M_PI, -M_PI}, hi[6] = {M_PI, M_PI, M_PI, M_PI, M_PI, M_PI};
   expectExactRoundTrips(chain, solver, lo, hi, test::testSeed() + 11, test::testSamples(20000));
@@ -521,7 +526,7 @@ KDL::Frame targetWithWristCentre(const ik::OpwModel& m, const Eigen::Vector3d& w
   Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
   f.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   f.translation() = w + m.g.c4 * f.linear().col(0);
-  return test::toKdl(m.base * f * m.tool);
+  return core::toKdl(Eigen::Isometry3d(m.base * f * m.tool));
 }
 
 // A forearm one ulp longer than the upper arm, folded onto the A2 axis with the wrist centre 1e-158 m
@@ -532,7 +537,7 @@ TEST(OpwSingularities, FoldedArmWithTheWristCentreOnTheA2Axis) {
       {"folded", {0.0, 0.0, 0.0, 0.45, 0.6, std::nextafter(0.6, 1.0), 0.0}, {1, 1, 1, 1, 1, 1}, 0.0}, false);
   const ik::OpwExtraction e = ik::extractOpwModel(chain);
   ASSERT_TRUE(e.ok) << e.message;
-  ASSERT_TRUE(e.model.base_is_identity);
+  ASSERT_TRUE(ik::KernelModel(e.model).base_is_identity);
   ChainIkSolverPos_OPW solver(chain);
   ik::IkSolutionSet all;
   solver.CartToJntAll(targetWithWristCentre(e.model, Eigen::Vector3d(1e-158, 0, e.model.g.c1)), all);

@@ -6,6 +6,10 @@
 #include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
 #include <kuka_kdl/kinematics/dh.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+// quadraticArm is the private kernel's (src/ik/quadratic_kernel.hpp): tests/CMakeLists.txt gives the IK
+// tests the source root as an include path, for the kernels' own tests only.
+#include "src/ik/quadratic_kernel.hpp"
+#include <kuka_kdl/core/constants.hpp>
 
 #include "support/test_support.hpp"
 
@@ -19,7 +23,7 @@
 namespace kuka_kdl {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using core::kDeg;
 
 KinematicChain chainOf(const std::string& model) {
   return RobotModel::fromFile(test::urdfPath(model + ".urdf")).chain("base_link", "tool0");

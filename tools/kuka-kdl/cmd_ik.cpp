@@ -4,11 +4,12 @@
 
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/conventions/status_turn.hpp>
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -53,11 +54,9 @@ KDL::Frame parseTarget(const IkArgs& a) {
   // The solvers' own rule (ik::checkRotation: orthonormal within 1e-6, det +1), said here with the
   // argument's name.
   const ik::RotationCheck check = ik::checkRotation(r);
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", check.orthonormality_error);
-  if (!(check.orthonormality_error <= ik::OpwTolerances().target))
-    throw UsageError("--frame: the rotation part is not orthonormal (largest error of RᵀR − I is " + std::string(text) +
-                     ", tolerance 1e-6)");
+  if (!(check.orthonormality_error <= ik::Tolerances().target))
+    throw UsageError("--frame: the rotation part is not orthonormal (largest error of RᵀR − I is " +
+                     core::general(check.orthonormality_error, 3) + ", tolerance 1e-6)");
   if (!(check.det > 0))
     throw UsageError("--frame: the rotation part has determinant " + fixed(check.det, 3) +
                      ": a mirror frame, not a proper rotation (no arm reaches it)");
@@ -90,35 +89,43 @@ int refused(const IkArgs& a, const LoadedChain& loaded, const KDL::Frame& target
   return kFindings;
 }
 
-int runIk(const IkArgs& a) {
-  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
-  const KinematicChain& kc = loaded.chain;
-  const KDL::Frame target = parseTarget(a);
-  ik::OpwSolverOptions options;
+// The solver asked for, and the closed form that gives Status and Turn (the solver itself when it is
+// analytic, else an "opw" classifier); checks the options that need one.
+struct IkSolvers {
+  IkSolverHandle handle, classifier;
+  ChainIkSolverPos_Analytic* opw = nullptr;
+};
+
+void makeSolvers(const IkArgs& a, const KinematicChain& kc, IkSolvers& s) {
+  ik::SolverOptions options;
   options.metric = parseMetric(a.metric);
-  IkSolverHandle handle = makeIkSolver(a.solver, kc, options);
-  if (!handle && handle.code == 0) throw UsageError("--solver " + a.solver + ": " + handle.error);
-  if (!handle) return refused(a, loaded, target, handle);  // a chain the solver cannot serve: a finding
+  s.handle = makeIkSolver(a.solver, kc, options);
+  if (!s.handle && s.handle.code == 0) throw UsageError("--solver " + a.solver + ": " + s.handle.error);
+  if (!s.handle) return;  // a chain the solver cannot serve: the caller reports it as a finding
   // Status and Turn need the closed form; for numeric solvers it classifies their result.
-  IkSolverHandle classifier = handle.analytic() ? IkSolverHandle{} : makeIkSolver("opw", kc);
-  ChainIkSolverPos_Analytic* opw = handle.analytic() ? handle.analytic() : classifier.analytic();
-  if ((a.all || a.status >= 0 || a.turn >= 0) && !handle.analytic())
+  if (!s.handle.analytic()) s.classifier = makeIkSolver("opw", kc);
+  s.opw = s.handle.analytic() ? s.handle.analytic() : s.classifier.analytic();
+  if ((a.all || a.status >= 0 || a.turn >= 0) && !s.handle.analytic())
     throw UsageError("--all, --status and --turn need an analytic solver (opw, paul, quadratic)");
   if ((a.status >= 0) != (a.turn >= 0)) throw UsageError("--status and --turn go together");
   if (a.status > 7 || a.turn > 63) throw UsageError("--status takes 0..7 and --turn 0..63 (KUKA S and T bits)");
+}
 
-  const unsigned n = kc.dof();
+KDL::JntArray parseSeed(const IkArgs& a, unsigned n) {
   KDL::JntArray seed(n);
-  if (!a.seed.empty()) {
-    const auto v = parseNumberList(a.seed, "--seed");
-    if (v.size() != n)
-      throw UsageError("--seed: " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
-    for (unsigned i = 0; i < n; ++i) seed(i) = a.degrees ? v[i] * M_PI / 180 : v[i];
-  }
+  if (a.seed.empty()) return seed;
+  const auto v = parseNumberList(a.seed, "--seed");
+  if (v.size() != n)
+    throw UsageError("--seed: " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
+  for (unsigned i = 0; i < n; ++i) seed(i) = a.degrees ? v[i] * core::kPi / 180 : v[i];
+  return seed;
+}
 
+// The solutions found, as JSON objects (q, status, turn, in_limits, branch with --all), and the code.
+struct IkOutcome {
   nlohmann::ordered_json solutions = nlohmann::ordered_json::array();
-  int code;
-  const auto add = [&](const double* q, bool in_limits, int status, int turn, int branch) {
+  int code = 0;
+  void add(const double* q, unsigned n, bool in_limits, int status, int turn, int branch) {
     nlohmann::ordered_json s;
     s["q"] = std::vector<double>(q, q + n);
     s["status"] = status;
@@ -126,59 +133,82 @@ int runIk(const IkArgs& a) {
     s["in_limits"] = in_limits;
     if (branch >= 0) s["branch"] = branch;
     solutions.push_back(s);
-  };
-  const KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
-  const auto inLimits = [&](const double* q) {
-    for (unsigned i = 0; i < n; ++i)
-      if (q[i] < lo(i) || q[i] > hi(i)) return false;
-    return true;
-  };
+  }
+};
+
+// The KUKA Status of \p q: the branch of the closed form that this q is (mod 2π); -1 without one.
+int classify(ChainIkSolverPos_Analytic* opw, const KDL::Frame& target, const KDL::JntArray& q) {
+  int status = -1;
+  if (!opw) return status;
+  ik::IkSolutionSet set;
+  opw->CartToJntAll(target, set, &q);
+  for (const auto& s : set.solutions) {
+    bool same = s.valid;
+    for (unsigned i = 0; i < q.rows() && same; ++i)
+      same = std::abs(std::remainder(s.q[i] - q(i), core::kTwoPi)) < 1e-6;
+    if (same) status = s.status;
+  }
+  return status;
+}
+
+IkOutcome solve(const IkArgs& a, const KinematicChain& kc, const IkSolvers& s, const KDL::Frame& target,
+                const KDL::JntArray& seed) {
+  const unsigned n = kc.dof();
+  IkOutcome out;
   if (a.all) {
     ik::IkSolutionSet set;
-    code = opw->CartToJntAll(target, set, a.seed.empty() ? nullptr : &seed);
-    for (const auto& s : set.solutions)
-      if (s.valid) add(s.q.data(), s.in_limits, s.status, s.turn, s.branch);
-  } else {
-    KDL::JntArray q(n);
-    code = a.status >= 0 ? opw->CartToJntStatusTurn(target, static_cast<std::uint8_t>(a.status),
-                                                    static_cast<std::uint8_t>(a.turn), q)
-                         : handle.solver->CartToJnt(seed, target, q);
-    if (code >= 0) {
-      int status = -1;
-      if (opw) {  // classify: the branch of the closed form that this q is (mod 2π)
-        ik::IkSolutionSet set;
-        opw->CartToJntAll(target, set, &q);
-        for (const auto& s : set.solutions) {
-          bool same = s.valid;
-          for (unsigned i = 0; i < n && same; ++i) same = std::abs(std::remainder(s.q[i] - q(i), 2 * M_PI)) < 1e-6;
-          if (same) status = s.status;
-        }
-      }
-      add(q.data.data(), inLimits(q.data.data()), status, n == 6 ? kukaTurn(q.data.data()) : -1, -1);
-    }
+    out.code = s.opw->CartToJntAll(target, set, a.seed.empty() ? nullptr : &seed);
+    for (const auto& sol : set.solutions)
+      if (sol.valid) out.add(sol.q.data(), n, sol.in_limits, sol.status, sol.turn, sol.branch);
+    return out;
   }
-  const bool solved = code >= 0 && !solutions.empty();
-  const std::string message = handle.solver->strError(code);
+  KDL::JntArray q(n);
+  out.code = a.status >= 0 ? s.opw->CartToJntStatusTurn(target, static_cast<std::uint8_t>(a.status),
+                                                        static_cast<std::uint8_t>(a.turn), q)
+                           : s.handle.solver->CartToJnt(seed, target, q);
+  if (out.code < 0) return out;
+  const KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
+  bool in_limits = true;
+  for (unsigned i = 0; i < n && in_limits; ++i) in_limits = !(q(i) < lo(i) || q(i) > hi(i));
+  out.add(q.data.data(), n, in_limits, classify(s.opw, target, q), n == 6 ? kukaTurn(q.data.data()) : -1, -1);
+  return out;
+}
+
+void printOutcome(const IkArgs& a, const LoadedChain& loaded, const KDL::Frame& target, const IkOutcome& out,
+                  bool solved, const std::string& message) {
+  const KinematicChain& kc = loaded.chain;
   if (a.json) {
     nlohmann::ordered_json j = jsonHeader(loaded);
     j["solver"] = a.solver;
     j["joint_names"] = kc.jointNames();
     j["target"] = frameToJson(target);
-    j["error_code"] = code;
+    j["error_code"] = out.code;
     j["message"] = message;
-    j["solutions"] = solved ? solutions : nlohmann::ordered_json::array();
+    j["solutions"] = solved ? out.solutions : nlohmann::ordered_json::array();
     std::cout << jsonText(j);
-  } else {
-    std::cout << "solver " << a.solver << ": " << message << " (code " << code << ")\n";
-    if (solved)
-      for (const auto& s : solutions) {
-        std::cout << (s.contains("branch") ? "branch " + std::to_string(s["branch"].get<int>()) + "  " : std::string());
-        for (unsigned i = 0; i < n; ++i)
-          std::cout << kc.joints[i].name << "=" << fixed(s["q"][i].get<double>() * 180 / M_PI, 4) << " ";
-        std::cout << "deg  S=" << s["status"].get<int>() << " T=" << s["turn"].get<int>()
-                  << (s["in_limits"].get<bool>() ? "" : "  OUTSIDE LIMITS") << "\n";
-      }
+    return;
   }
+  std::cout << "solver " << a.solver << ": " << message << " (code " << out.code << ")\n";
+  if (!solved) return;
+  for (const auto& s : out.solutions) {
+    std::cout << (s.contains("branch") ? "branch " + std::to_string(s["branch"].get<int>()) + "  " : std::string());
+    for (unsigned i = 0; i < kc.dof(); ++i)
+      std::cout << kc.joints[i].name << "=" << fixed(s["q"][i].get<double>() * 180 / core::kPi, 4) << " ";
+    std::cout << "deg  S=" << s["status"].get<int>() << " T=" << s["turn"].get<int>()
+              << (s["in_limits"].get<bool>() ? "" : "  OUTSIDE LIMITS") << "\n";
+  }
+}
+
+int runIk(const IkArgs& a) {
+  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
+  const KDL::Frame target = parseTarget(a);
+  IkSolvers solvers;
+  makeSolvers(a, loaded.chain, solvers);
+  if (!solvers.handle) return refused(a, loaded, target, solvers.handle);
+  const KDL::JntArray seed = parseSeed(a, loaded.chain.dof());
+  const IkOutcome out = solve(a, loaded.chain, solvers, target, seed);
+  const bool solved = out.code >= 0 && !out.solutions.empty();
+  printOutcome(a, loaded, target, out, solved, solvers.handle.solver->strError(out.code));
   return solved ? kOk : kFindings;
 }
 

@@ -7,22 +7,27 @@
 #pragma once
 
 #include <kuka_kdl/ik/ik_solution.hpp>
-#include <kuka_kdl/ik/opw_kernel.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
+#include <kuka_kdl/ik/options.hpp>
 
 #include <kdl/chainiksolver.hpp>
 
+#include <array>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
-namespace kuka_kdl {
+namespace kuka_kdl::ik {
 
-namespace ik {
-/// \brief Options of the analytic solvers (ChainIkSolverPos_Analytic and its subclasses).
-struct OpwSolverOptions {
-  DistanceMetric metric = DistanceMetric::l2;  ///< how CartToJnt picks the solution nearest the seed
-  OpwTolerances tolerances;
-};
-}  // namespace ik
+struct Branch;  // one branch of a kernel (private: src/ik/opw_kernel.hpp)
+
+namespace detail {
+class Kernel;  // the private interface of a method's kernel (src/ik/kernel.hpp)
+enum class Method { opw, paul, quadratic };
+/// Bytes the solver reserves for its kernel, inside the solver object: the kernel's virtual call on the
+/// hot path then needs no pointer to another allocation (each kernel static_asserts that it fits).
+inline constexpr std::size_t kKernelBytes = 640;
+}  // namespace detail
 
 /// \brief Closed-form IK of an OPW-class chain, with its parameters measured on the KDL chain itself
 ///        (opw_model.hpp). Subclasses provide the branches (solveBranches); everything else is here.
@@ -30,9 +35,9 @@ struct OpwSolverOptions {
 /// CartToJnt returns the solution nearest to the seed, among all eight branches and all their 2π
 /// variants inside the joint limits (A4 and A6 of the KUKA arms have ±350°), by the chosen metric;
 /// ties go to the lower branch index, so the result is deterministic. CartToJntAll returns every
-/// branch in the fixed order of opw_kernel.hpp with its KUKA Status and Turn.
+/// branch in the fixed order of IkSolutionSet with its KUKA Status and Turn.
 ///
-/// Free joints. Where the closed form leaves a joint undetermined (ik::OpwBranch::free), the solver
+/// Free joints. Where the closed form leaves a joint undetermined (a free joint), the solver
 /// chooses it inside the limits, nearest to the seed by the metric:
 ///   - wrist (|sin A5| < 1e-12: only A4 + A6 (A5 at 0) or A4 − A6 (A5 at π) is defined): the split of
 ///     A4 and A6 is the exact minimiser of the metric on that line inside both joints' limits, over all
@@ -58,8 +63,9 @@ struct OpwSolverOptions {
 /// non-orthonormal one gives E_INVALID_TARGET, NaN or Inf E_NON_FINITE_INPUT.
 ///
 /// \note KDL conventions: like KDL's solvers it keeps a reference to \p chain, which must outlive the
-///       solver; after changing the chain call updateInternalDataStructures(), until then CartToJnt
-///       returns E_NOT_UP_TO_DATE. CartToJnt allocates nothing and touches no shared state: separate
+///       solver. The constructor measures the chain: a solver is ready as soon as it is built. After
+///       changing the chain call updateInternalDataStructures(); until then CartToJnt returns
+///       E_NOT_UP_TO_DATE. CartToJnt allocates nothing and touches no shared state: separate
 ///       instances may run on separate threads, also on the same chain, and may be constructed in
 ///       parallel (construction only reads the chain; it evaluates a private copy, since
 ///       KDL::Joint::pose() writes a cache inside the joint). One instance is NOT shareable between
@@ -93,16 +99,19 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
       {E_NON_FINITE_INPUT, "E_NON_FINITE_INPUT", "Target frame or seed contains NaN or Inf"},
       {E_INVALID_TARGET, "E_INVALID_TARGET",
        "Target rotation is not a proper rotation (not orthonormal, or a mirror with determinant -1)"},
-      {W_SINGULAR + ik::kWristSingular, "W_WRIST_SINGULAR",
+      {W_SINGULAR + kWristSingular, "W_WRIST_SINGULAR",
        "Solved at or near a wrist singularity (A5 near 0: A4 and A6 nearly aligned)"},
-      {W_SINGULAR + ik::kShoulderSingular, "W_SHOULDER_SINGULAR",
+      {W_SINGULAR + kShoulderSingular, "W_SHOULDER_SINGULAR",
        "Solved at or near a shoulder singularity (wrist centre near the A1 axis)"},
-      {W_SINGULAR + ik::kElbowSingular, "W_ELBOW_SINGULAR", "Solved at an elbow singularity (arm stretched or folded)"},
+      {W_SINGULAR + kElbowSingular, "W_ELBOW_SINGULAR", "Solved at an elbow singularity (arm stretched or folded)"},
   };
 
-  using Options = ik::OpwSolverOptions;
+  using Options = SolverOptions;
 
-  ~ChainIkSolverPos_Analytic() override = default;
+  /// A copy refers to the same chain (as KDL's solvers do).
+  ChainIkSolverPos_Analytic(const ChainIkSolverPos_Analytic& other);
+  ChainIkSolverPos_Analytic& operator=(const ChainIkSolverPos_Analytic&) = delete;
+  ~ChainIkSolverPos_Analytic() override;
 
   /// \return E_NOERROR, W_SINGULAR + bits (success), E_NOT_UP_TO_DATE, E_NOT_OPW_CHAIN (checked before
   ///         the sizes: a 7-joint chain is not OPW-class), E_SIZE_MISMATCH, E_NON_FINITE_INPUT,
@@ -115,7 +124,7 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
   ///        is inside that joint's limits when the wrapped value is not.
   /// \return as CartToJnt; E_NO_SOLUTION_IN_LIMITS when branches are valid but none is in limits
   ///         (\p out still holds them).
-  int CartToJntAll(const KDL::Frame& p_in, ik::IkSolutionSet& out, const KDL::JntArray* seed = nullptr);
+  int CartToJntAll(const KDL::Frame& p_in, IkSolutionSet& out, const KDL::JntArray* seed = nullptr);
 
   /// \brief The configuration a KUKA controller would take for an E6POS with Status \p status and
   ///        Turn \p turn: the branch with that Status, each joint the 2π variant inside its limits
@@ -123,67 +132,85 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
   /// \return as CartToJnt; E_NO_SOLUTION_IN_LIMITS when no branch has that Status and Turn in limits.
   int CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8_t status, std::uint8_t turn, KDL::JntArray& q_out);
 
-  /// Re-measures the chain (and lets the subclass rebuild what it derives from the model).
+  /// Re-measures the chain and rebuilds what the method derives from the model.
   void updateInternalDataStructures() override;
   const char* strError(const int error) const override;
 
-  void setMetric(ik::DistanceMetric metric) noexcept { options_.metric = metric; }
-  const ik::OpwExtraction& extraction() const noexcept { return extraction_; }
-  /// Empty, or why the subclass refused the measured chain (then CartToJnt returns E_NOT_OPW_CHAIN).
+  void setMetric(DistanceMetric metric) noexcept { options_.metric = metric; }
+  const OpwExtraction& extraction() const noexcept { return extraction_; }
+  /// Empty, or why the method refused the measured chain (then CartToJnt returns E_NOT_OPW_CHAIN).
   const std::string& rebuildError() const noexcept { return rebuild_error_; }
-  const ik::OpwModel& model() const noexcept { return extraction_.model; }
+  const OpwModel& model() const noexcept { return extraction_.model; }
   /// Short name, as makeIkSolver knows it ("opw", "paul", "quadratic").
-  virtual const char* name() const noexcept = 0;
+  const char* name() const noexcept;
 
  protected:
+  /// The one constructor of every method (detail::AnalyticSolver forwards to it): builds the kernel of
+  /// \p method and measures the chain, so the solver is complete when it returns.
   /// \param q_min, q_max joint limits (rad, 6 values; ±infinity for none).
   /// \param v_max axis speed limits (rad/s), used by DistanceMetric::time; empty: all 1.
-  /// Subclass constructors must call updateInternalDataStructures().
-  ChainIkSolverPos_Analytic(const KDL::Chain& chain, const KDL::JntArray& q_min, const KDL::JntArray& q_max,
-                            const KDL::JntArray& v_max, const Options& options);
-  /// The eight branches for the chain tip frame \p tip, in the fixed order of opw_kernel.hpp; \p seed
-  /// (6 values or nullptr) picks the free joints at singularities. Returns the number of valid branches.
-  virtual int solveBranches(const Eigen::Isometry3d& tip, const double* seed, ik::OpwBranches& out) noexcept = 0;
-  /// Called by updateInternalDataStructures() after a successful measurement; returns false (and
-  /// sets \p why) if the subclass cannot serve this chain.
-  virtual bool rebuild(std::string* why) {
-    (void)why;
-    return true;
-  }
+  ChainIkSolverPos_Analytic(detail::Method method, const KDL::Chain& chain, const KDL::JntArray& q_min,
+                            const KDL::JntArray& q_max, const KDL::JntArray& v_max, const Options& options);
 
   const Options& options() const noexcept { return options_; }
+  const detail::Kernel& kernel() const noexcept;
 
  private:
-  /// The best choice found so far by nearest(); cost is +infinity until one is found.
-  struct Nearest {
-    double cost;
-    double q[6];
-    double a1;  // the value passed to the kernel for A1 (matters where A1 is free)
-    unsigned singular;
-  };
+  struct Nearest;
+  using Branches = std::array<Branch, 8>;
+  void rebuild();
+  int solveBranches(const Eigen::Isometry3d& tip, const double* seed, Branches& out) const noexcept;
   int checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept;
-  void describe(const ik::OpwBranch& b, int index, ik::IkSolution& s) const noexcept;
+  void describe(const Branch& b, int index, IkSolution& s) const noexcept;
   /// Updates \p best with the branch of \p branches nearest to \p seed (2π variants and the wrist
   /// split inside the limits); \p a1 is recorded with it.
-  void nearest(const ik::OpwBranches& branches, const double* seed, double a1, Nearest& best) const noexcept;
+  void nearest(const Branches& branches, const double* seed, double a1, Nearest& best) const noexcept;
   /// nearest() for a branch with an aligned wrist: \p q and \p cost of its best choice; false if none.
-  bool nearestSplit(const ik::OpwBranch& br, const double* seed, double* q, double* cost) const noexcept;
+  bool nearestSplit(const Branch& br, const double* seed, double* q, double* cost) const noexcept;
   /// The split of an aligned wrist (A4 = \p q4, A6 = \p q6 solve it; A6 moves by \p sigma per unit of
   /// A4 along the solutions) nearest to (\p s4, \p s6) inside the limits. \return false if none is inside.
   bool splitWrist(double q4, double q6, double sigma, double s4, double s6, double* o4, double* o6) const noexcept;
   /// dA6/dA4 along the aligned wrist of branch \p b (its sign depends on whether A5 is at 0 or π).
-  double wristSigma(const ik::OpwBranch& b) const noexcept;
+  double wristSigma(const Branch& b) const noexcept;
   /// Where A1 is free: searches it over a full turn around \p seed[0] and updates \p best.
-  void searchFreeA1(const Eigen::Isometry3d& tip, const double* seed, Nearest& best) noexcept;
+  void searchFreeA1(const Eigen::Isometry3d& tip, const double* seed, Nearest& best) const noexcept;
+  /// CartToJntAll's free joints (Singularity bits \p free) of \p branches, chosen nearest to \p seed (or
+  /// zero) as CartToJnt chooses them; \p valid_count is updated when A1 is re-solved.
+  void chooseFreeJoints(const Eigen::Isometry3d& tip, const double* seed, unsigned free, Branches& branches,
+                        int& valid_count) const noexcept;
 
   const KDL::Chain& chain_;
   unsigned int nj_ = 0, ns_ = 0;
   double q_min_[6], q_max_[6], v_max_[6];
   bool wraps_[6];  // the joint's range reaches beyond ±π on one side only (describe() searches 2π variants)
   double wrist_sigma_ = -1;  // dA6/dA4 along the aligned wrist (−sign4·sign6 of the model)
+  double q3_stretched_ = 0;  // OpwModel::q3Stretched() of the measured model (KUKA Status bit 1)
   Options options_;
-  ik::OpwExtraction extraction_;
+  OpwExtraction extraction_;
   std::string rebuild_error_;
+  alignas(16) unsigned char kernel_[detail::kKernelBytes];  // the method's detail::Kernel
 };
 
+namespace detail {
+/// \brief The public constructors of a method, written once: ChainIkSolverPos_OPW, _Paul and _Quadratic
+///        inherit them.
+template <Method M>
+class AnalyticSolver : public ChainIkSolverPos_Analytic {
+ public:
+  /// \param q_min, q_max joint limits (rad, 6 values; ±infinity for none).
+  /// \param v_max axis speed limits (rad/s), used by DistanceMetric::time; empty: all 1.
+  AnalyticSolver(const KDL::Chain& chain, const KDL::JntArray& q_min, const KDL::JntArray& q_max,
+                 const KDL::JntArray& v_max = KDL::JntArray(), const Options& options = Options())
+      : ChainIkSolverPos_Analytic(M, chain, q_min, q_max, v_max, options) {}
+  /// Without joint limits.
+  explicit AnalyticSolver(const KDL::Chain& chain, const Options& options = Options())
+      : ChainIkSolverPos_Analytic(M, chain, KDL::JntArray(), KDL::JntArray(), KDL::JntArray(), options) {}
+};
+}  // namespace detail
+
+}  // namespace kuka_kdl::ik
+
+// Top-level names (README "Namespaces")
+namespace kuka_kdl {
+using ik::ChainIkSolverPos_Analytic;
 }  // namespace kuka_kdl

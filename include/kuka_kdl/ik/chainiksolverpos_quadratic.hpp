@@ -1,7 +1,7 @@
 /// \file
-/// \brief The KR 6 chapter's inverse kinematics (Archila Díaz, Dutra & Pinto, §2.2, Eq. 3–6): the
-///        positioning joints from two quadratic equations in sin θ, done right, completed with the
-///        spherical wrist for a full 6-DOF solution.
+/// \brief The KR 6 chapter's inverse kinematics (Archila Díaz, Dutra & Pinto,
+///        §2.2, Eq. 3–6): the positioning joints from two quadratic equations in sin θ, done right,
+///        completed with the spherical wrist for a full 6-DOF solution.
 ///
 /// With X, Z the wrist centre relative to A2 in the arm plane, L3 = c2 (upper arm) and L4 the forearm
 /// from A3 to the wrist centre (√(c3² + a2²): the chapter neglects the offset a2):
@@ -16,46 +16,19 @@
 
 #include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
 
-#include <array>
-
-namespace kuka_kdl {
-
-namespace ik {
-
-/// \brief The chapter's planar positioning by quadratics: up to two (θ1, θ1 + θ2) pairs for the wrist
-///        centre at (X, Z) from A2, angles measured from the arm's x towards +Z.
-/// \return the number of solutions (0: out of reach); solutions[i] = {θ1, θ1 + θ2}.
-int quadraticArm(double x, double z, double l3, double l4, std::array<std::array<double, 2>, 2>& solutions,
-                 double reach_tol = 1e-10) noexcept;
-
-/// \brief Eq. 3–6 for the positioning joints plus the spherical wrist; fixed branch order.
-int quadraticSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
-                   const OpwTolerances& tol = {}) noexcept;
-
-}  // namespace ik
+namespace kuka_kdl::ik {
 
 /// \brief The chapter's quadratic-equation method (done right) behind the common analytic interface.
-class ChainIkSolverPos_Quadratic : public ChainIkSolverPos_Analytic {
+///        Constructors: (chain, q_min, q_max, v_max = {}, options = {}) and (chain, options = {}).
+///        A chain with a lateral offset (b ≠ 0) is refused (rebuildError(), E_NOT_OPW_CHAIN).
+class ChainIkSolverPos_Quadratic : public detail::AnalyticSolver<detail::Method::quadratic> {
  public:
-  ChainIkSolverPos_Quadratic(const KDL::Chain& chain, const KDL::JntArray& q_min, const KDL::JntArray& q_max,
-                             const KDL::JntArray& v_max = KDL::JntArray(), const Options& options = Options())
-      : ChainIkSolverPos_Analytic(chain, q_min, q_max, v_max, options) {
-    updateInternalDataStructures();
-  }
-  explicit ChainIkSolverPos_Quadratic(const KDL::Chain& chain, const Options& options = Options())
-      : ChainIkSolverPos_Quadratic(chain, KDL::JntArray(), KDL::JntArray(), KDL::JntArray(), options) {}
-
-  const char* name() const noexcept override { return "quadratic"; }
-
- protected:
-  int solveBranches(const Eigen::Isometry3d& tip, const double* seed, ik::OpwBranches& out) noexcept override {
-    return ik::quadraticSolve(model(), tip, seed, out, options().tolerances);
-  }
-  bool rebuild(std::string* why) override {
-    if (model().g.b == 0) return true;
-    if (why) *why = "the chapter's planar method needs an arm without lateral offset (b = 0)";
-    return false;
-  }
+  using AnalyticSolver::AnalyticSolver;
 };
 
+}  // namespace kuka_kdl::ik
+
+// Top-level names (README "Namespaces")
+namespace kuka_kdl {
+using ik::ChainIkSolverPos_Quadratic;
 }  // namespace kuka_kdl

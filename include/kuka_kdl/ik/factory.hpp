@@ -2,7 +2,11 @@
 /// \brief Position IK solvers by name, each a KDL::ChainIkSolverPos that owns a copy of its chain.
 #pragma once
 
+#include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_paul.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
+#include <kuka_kdl/ik/options.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <kdl/chainiksolver.hpp>
@@ -11,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace kuka_kdl {
+namespace kuka_kdl::ik {
 
 /// \brief Joint limits for a solver (rad, rad/s); empty arrays mean none.
 struct IkLimits {
@@ -27,7 +31,7 @@ struct IkSolverHandle {
   /// for a chain the method cannot serve (\c property names why), KDL::SolverI::E_SIZE_MISMATCH for a
   /// chain without joints or limits of the wrong size, 0 for an unknown name (a usage error).
   int code = 0;
-  std::string property;  ///< with E_NOT_OPW_CHAIN: the failed property (ik::OpwExtraction::property)
+  std::string property;  ///< with E_NOT_OPW_CHAIN: the failed property (OpwExtraction::property)
   explicit operator bool() const noexcept { return solver != nullptr; }
   /// The analytic solver behind \c solver, for all-branch queries; null for numeric solvers.
   ChainIkSolverPos_Analytic* analytic() const noexcept {
@@ -48,9 +52,17 @@ const std::vector<std::string>& ikSolverNames();
 /// A chain without joints gets no solver (KDL's numeric solvers assert on it). Never throws for a bad
 /// chain or name: the handle says why.
 IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, const IkLimits& limits = {},
-                            const ik::OpwSolverOptions& options = {});
+                            const SolverOptions& options = {});
 /// \brief The same with the chain's own URDF limits.
 IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain,
-                            const ik::OpwSolverOptions& options = {});
+                            const SolverOptions& options = {});
 
+}  // namespace kuka_kdl::ik
+
+// Top-level names (README "Namespaces")
+namespace kuka_kdl {
+using ik::IkLimits;
+using ik::ikSolverNames;
+using ik::IkSolverHandle;
+using ik::makeIkSolver;
 }  // namespace kuka_kdl

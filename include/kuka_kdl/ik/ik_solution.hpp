@@ -11,6 +11,14 @@
 
 namespace kuka_kdl::ik {
 
+/// \brief Singularity bits of a solution (IkSolution::singular, ::free; also the low bits of the solvers'
+///        warning codes W_SINGULAR + bits).
+enum Singularity : unsigned {
+  kWristSingular = 1,     ///< |sin θ5| below the tolerance: A4 and A6 are aligned
+  kShoulderSingular = 2,  ///< the wrist centre is on the A1 axis (b = 0): A1 is free
+  kElbowSingular = 4,     ///< the arm is fully stretched or folded: the two elbow branches meet
+};
+
 /// \brief How CartToJnt measures the distance from the seed.
 enum class DistanceMetric {
   l2,       ///< Σ (q_i − seed_i)²
@@ -23,7 +31,7 @@ struct IkSolution {
   std::array<double, 6> q{};  ///< rad, chain joint order; all zero when !valid
   bool valid = false;         ///< the branch reaches the target
   bool in_limits = false;     ///< q (or the 2π variant stored in q) is inside every joint limit
-  std::uint8_t branch = 0;    ///< 4·shoulder + 2·elbow + wrist (fixed order, see opw_kernel.hpp)
+  std::uint8_t branch = 0;    ///< 4·shoulder + 2·elbow + wrist (fixed order, see IkSolutionSet)
   std::uint8_t status = 0;    ///< KUKA Status S (docs/kuka_data.md §3)
   std::uint8_t turn = 0;      ///< KUKA Turn T: bit i set when axis i+1 is negative
   unsigned singular = 0;      ///< Singularity bits of this branch
@@ -37,7 +45,7 @@ struct IkSolution {
 bool nearestVariant(double value, double reference, double lower, double upper, double* out) noexcept;
 
 /// \brief How far a rotation is from a proper one: the largest element of |RᵀR − I| and det R. The
-///        analytic solvers accept a target when the error is within OpwTolerances::target (1e-6) and
+///        analytic solvers accept a target when the error is within Tolerances::target (1e-6) and
 ///        det > 0 (a mirror has det −1); a non-finite R fails that test (error Inf or det NaN).
 struct RotationCheck {
   double orthonormality_error = 0;
@@ -55,7 +63,12 @@ inline RotationCheck checkRotation(const KDL::Rotation& r) noexcept {
   return c;
 }
 
-/// \brief All eight branches of an analytic solver, in their fixed order.
+/// \brief All eight branches of an analytic solver, in their fixed order: index = 4·shoulder + 2·elbow +
+///        wrist, with shoulder 0 = wrist centre in front of A1 (KUKA Status bit 0 clear), elbow 0 = A3
+///        below its stretched value (Status bit 1 clear), wrist 0 = canonical θ5 ≥ 0. Status bit 1 is
+///        KUKA's comparison of the A3 value with the stretched angle; it equals the elbow index while
+///        |A3 − stretched| < π, which the A3 range of the KUKA arms guarantees (near the fully folded
+///        arm, outside it, the two may differ).
 struct IkSolutionSet {
   std::array<IkSolution, 8> solutions{};
   int valid_count = 0;      ///< branches that reach the target

@@ -14,6 +14,8 @@
 /// measured on the chain, never typed in: see extractOpwModel().
 #pragma once
 
+#include <kuka_kdl/core/conversions.hpp>
+
 #include <Eigen/Geometry>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
@@ -31,29 +33,35 @@ struct OpwGeometry {
   double a1 = 0, a2 = 0, b = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;
 };
 
-/// \brief A complete OPW description of a KDL chain.
+/// \brief A complete OPW description of a KDL chain: only the parameters, nothing derived from them
+///        (the solvers derive what they need when they are built), so every value set here is consistent.
 struct OpwModel {
   OpwGeometry g;
-  std::array<double, 6> sign{1, 1, 1, 1, 1, 1};                ///< θ_i = sign_i·q_i + offset_i
-  std::array<double, 6> offset{0, 0, 0, 0, 0, 0};              ///< rad
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();      ///< chain base frame -> canonical base B
-  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();      ///< canonical flange F -> chain tip
-  Eigen::Isometry3d base_inv = Eigen::Isometry3d::Identity();  ///< base⁻¹ (kept for speed)
-  Eigen::Isometry3d tool_inv = Eigen::Isometry3d::Identity();  ///< tool⁻¹
-  bool base_is_identity = true;  ///< skip the product (the common case: base_link is the A1 base)
-  double psi = 0;                ///< atan2(a2, c3): the forearm's offset angle
-  double len3 = 0;               ///< √(c3² + a2²): A3 to the wrist centre
-  double q3_stretched = 0;       ///< the chain's A3 value with the wrist centre on the A2-A3 line (KUKA Status bit 1)
+  std::array<double, 6> sign{1, 1, 1, 1, 1, 1};            ///< θ_i = sign_i·q_i + offset_i
+  std::array<double, 6> offset{0, 0, 0, 0, 0, 0};          ///< rad
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< chain base frame -> canonical base B
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  ///< canonical flange F -> chain tip
+
+  /// √(c3² + a2²): A3 to the wrist centre.
+  double forearmLength() const noexcept;
+  /// ψ = atan2(a2, c3): the forearm's offset angle.
+  double forearmAngle() const noexcept;
+  /// The chain's A3 value with the wrist centre on the A2-A3 line (KUKA Status bit 1 compares A3 with it).
+  double q3Stretched() const noexcept;
+  Eigen::Isometry3d baseInverse() const noexcept { return base.inverse(); }
+  Eigen::Isometry3d toolInverse() const noexcept { return tool.inverse(); }
+
+  /// \deprecated Transitional copies of 0.2's caches, for 0.3 only: filled by extractOpwModel and read
+  /// by nothing in kuka_kdl (changing them changes no result). Use baseInverse(), toolInverse() and
+  /// forearmLength(). (Not marked [[deprecated]]: the implicit copy of every OpwModel would warn.)
+  Eigen::Isometry3d base_inv = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d tool_inv = Eigen::Isometry3d::Identity();  ///< \deprecated use toolInverse()
+  double len3 = 0;                                             ///< \deprecated use forearmLength()
 };
 
-/// \brief A KDL frame as an Eigen isometry (the kernels work in Eigen).
-inline Eigen::Isometry3d toIsometry(const KDL::Frame& f) noexcept {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    t.translation()(i) = f.p(i);
-    for (int k = 0; k < 3; ++k) t.linear()(i, k) = f.M(i, k);
-  }
-  return t;
+/// \brief A KDL frame as an Eigen isometry.
+[[deprecated("use kuka_kdl::core::toEigen")]] inline Eigen::Isometry3d toIsometry(const KDL::Frame& f) {
+  return core::toEigen(f);
 }
 
 /// \brief Canonical forward kinematics: the chain's tip frame for chain joint values \p q (6 values).

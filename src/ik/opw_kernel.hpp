@@ -1,24 +1,20 @@
 /// \file
-/// \brief Closed-form inverse kinematics of the OPW model: all eight branches, noexcept, no
-///        allocation, no NaN. Derived for kuka_kdl from the canonical model of opw_model.hpp.
+/// \brief Private (src/ik only): closed-form inverse kinematics of the OPW model: all eight branches,
+///        noexcept, no allocation, no NaN. Derived for kuka_kdl from the canonical model of
+///        kuka_kdl/ik/opw_model.hpp. Also the branch type and the model form all three kernels share.
 #pragma once
 
+#include <kuka_kdl/ik/ik_solution.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
+#include <kuka_kdl/ik/options.hpp>
 
 #include <array>
 #include <cstdint>
 
 namespace kuka_kdl::ik {
 
-/// \brief Singularity bits reported by the kernel (also the low bits of the solver's warning codes).
-enum Singularity : unsigned {
-  kWristSingular = 1,     ///< |sin θ5| below the tolerance: A4 and A6 are aligned
-  kShoulderSingular = 2,  ///< the wrist centre is on the A1 axis (b = 0): A1 is free
-  kElbowSingular = 4,     ///< the arm is fully stretched or folded: the two elbow branches meet
-};
-
-/// \brief One branch of the closed form.
-struct OpwBranch {
+/// \brief One branch of a closed form.
+struct Branch {
   std::array<double, 6> q{};  ///< chain joint values, each in (−π, π]; all zero if !valid
   bool valid = false;         ///< this branch reaches the target
   bool overhead = false;      ///< wrist centre at negative x in the A1 frame (KUKA Status bit 0)
@@ -30,18 +26,24 @@ struct OpwBranch {
   unsigned free = 0;
 };
 
-/// \brief Fixed branch order: index = 4·shoulder + 2·elbow + wrist, with shoulder 0 = wrist centre in
-///        front of A1 (KUKA Status bit 0 clear), elbow 0 = A3 below its stretched value (Status bit 1
-///        clear), wrist 0 = canonical θ5 ≥ 0. Status bit 1 is KUKA's comparison of the A3 value with the
-///        stretched angle; it equals the elbow index while |A3 − stretched| < π, which the A3 range of
-///        the KUKA arms guarantees (near the fully folded arm, outside it, the two may differ).
-using OpwBranches = std::array<OpwBranch, 8>;
+/// \brief The eight branches in the fixed order of IkSolutionSet (index = 4·shoulder + 2·elbow + wrist).
+using Branches = std::array<Branch, 8>;
 
-struct OpwTolerances {
-  double singular = 1e-6;  ///< warn when |sin θ5|, the wrist centre's distance to A1 (relative to
-                           ///< the arm length) or the elbow's |sin| is below this
-  double reach = 1e-10;    ///< relative overshoot of the elbow cosine still clamped to ±1
-  double target = 1e-6;    ///< a target rotation R is proper when max |RᵀR − I| <= this and det R > 0
+/// \brief An OpwModel with what the kernels derive from it, computed once when a solver is built (the
+///        public OpwModel holds only parameters, so a user cannot make these inconsistent).
+struct KernelModel {
+  OpwGeometry g;
+  std::array<double, 6> sign{1, 1, 1, 1, 1, 1};
+  std::array<double, 6> offset{0, 0, 0, 0, 0, 0};
+  Eigen::Isometry3d base_inv = Eigen::Isometry3d::Identity();  ///< base⁻¹
+  Eigen::Isometry3d tool_inv = Eigen::Isometry3d::Identity();  ///< tool⁻¹
+  bool base_is_identity = true;  ///< skip the product (the common case: base_link is the A1 base)
+  double psi = 0;                ///< atan2(a2, c3): the forearm's offset angle
+  double len3 = 0;               ///< √(c3² + a2²): A3 to the wrist centre
+  double q3_stretched = 0;       ///< OpwModel::q3Stretched()
+
+  KernelModel() = default;
+  explicit KernelModel(const OpwModel& m);
 };
 
 /// \brief A target in the canonical frame of \p m: the flange rotation, the wrist centre, and the seed's
@@ -52,7 +54,7 @@ struct CanonicalTarget {
   double seed1 = 0, seed4 = 0;
 };
 /// \return false for non-finite input.
-bool canonicalTarget(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed,
+bool canonicalTarget(const KernelModel& m, const Eigen::Isometry3d& tip, const double* seed,
                      CanonicalTarget& out) noexcept;
 
 /// \brief The spherical wrist of the canonical model: given the canonical flange rotation \p fr and
@@ -67,7 +69,7 @@ unsigned opwWrist(const Eigen::Matrix3d& fr, double c1, double s1, double c23, d
 ///        values, may be nullptr for zeros) picks A1 at a shoulder singularity and A4 at a wrist
 ///        singularity, where the closed form leaves them free.
 /// \return number of valid branches (0: out of reach). Never produces NaN for finite input.
-int opwSolve(const OpwModel& m, const Eigen::Isometry3d& tip, const double* seed, OpwBranches& out,
-             const OpwTolerances& tol = {}) noexcept;
+int opwSolve(const KernelModel& m, const Eigen::Isometry3d& tip, const double* seed, Branches& out,
+             const Tolerances& tol = {}) noexcept;
 
 }  // namespace kuka_kdl::ik
