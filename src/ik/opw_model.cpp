@@ -7,6 +7,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -31,13 +32,21 @@ std::string fmt(double v) {
   return core::general(v, 3);
 }
 
-// Exactly the identity (−0 counts as 0): the product with it can be skipped.
+// Exactly the identity (−0 counts as 0): the product with it can be skipped. All 16 elements, in pairs
+// (a bottom row that is not 0, 0, 0, 1 only costs the product).
 bool isIdentity(const Eigen::Isometry3d& t) noexcept {
-  const Eigen::Matrix4d& a = t.matrix();
-  bool same = true;
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 3; ++i) same &= a(i, j) == (i == j ? 1.0 : 0.0);
-  return same;
+  using V2d = double __attribute__((vector_size(16)));
+  using V2m = long long __attribute__((vector_size(16)));
+  const double* a = t.matrix().data();  // column-major: the diagonal is a[0], a[5], a[10], a[15]
+  const auto pair = [a](int k) {
+    V2d v;
+    std::memcpy(&v, a + k, sizeof v);
+    return v;
+  };
+  const V2d one_zero = {1.0, 0.0}, zero = {0.0, 0.0}, zero_one = {0.0, 1.0};
+  const V2m same = ((pair(0) == one_zero) & (pair(2) == zero)) & ((pair(4) == zero_one) & (pair(6) == zero)) &
+                   ((pair(8) == zero) & (pair(10) == one_zero)) & ((pair(12) == zero) & (pair(14) == zero_one));
+  return (same[0] & same[1]) != 0;
 }
 
 // Distance between two lines and the midpoint of their closest points.
@@ -94,12 +103,14 @@ Eigen::Isometry3d opwForward(const OpwModel& m, const double* q) noexcept {
   wrist << c[4], s[4] * s[5], s[4] * c[5],                                               //
       s[3] * s[4], c[3] * c[5] - s[3] * c[4] * s[5], -c[3] * s[5] - s[3] * c[4] * c[5],  //
       -c[3] * s[4], s[3] * c[5] + c[3] * c[4] * s[5], -s[3] * s[5] + c[3] * c[4] * c[5];
-  Eigen::Matrix3d r03;
-  r03 << c[0] * c23, -s[0], c[0] * s23,  //
-      s[0] * c23, c[0], s[0] * s23,      //
-      -s23, 0, c23;
+  // R = Rz(θ1)·(Ry(θ23)·wrist), row by row (Rz and Ry each mix two rows).
   Eigen::Isometry3d f;
-  f.linear() = r03 * wrist;
+  for (int j = 0; j < 3; ++j) {
+    const double m0 = c23 * wrist(0, j) + s23 * wrist(2, j), m1 = wrist(1, j);
+    f.linear()(0, j) = c[0] * m0 - s[0] * m1;
+    f.linear()(1, j) = s[0] * m0 + c[0] * m1;
+    f.linear()(2, j) = c23 * wrist(2, j) - s23 * wrist(0, j);
+  }
   f.translation() = Eigen::Vector3d(c[0] * rx - s[0] * g.b, s[0] * rx + c[0] * g.b, rz) + g.c4 * f.linear().col(0);
   f.makeAffine();
   return isIdentity(m.base) ? f * m.tool : m.base * f * m.tool;
