@@ -30,7 +30,8 @@ inline constexpr std::size_t kKernelBytes = 640;
 }  // namespace detail
 
 /// \brief Closed-form IK of an OPW-class chain, with its parameters measured on the KDL chain itself
-///        (opw_model.hpp). Subclasses provide the branches (solveBranches); everything else is here.
+///        (opw_model.hpp). The three methods (ChainIkSolverPos_OPW, _Paul, _Quadratic) differ only in
+///        their private kernel, which computes the eight branches; everything else is here.
 ///
 /// CartToJnt returns the solution nearest to the seed, among all eight branches and all their 2π
 /// variants inside the joint limits (A4 and A6 of the KUKA arms have ±350°), by the chosen metric;
