@@ -280,8 +280,7 @@ bool ChainIkSolverPos_Analytic::nearestSplit(const Branch& br, const double* see
   if (!splitWrist(br.q[3], br.q[5], wristSigma(br), seed[3], seed[5], &q[3], &q[5])) return false;
   double c = 0;
   for (int i = 0; i < 6; ++i) {
-    if (i != 3 && i != 5 &&
-        !nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]))
+    if (i != 3 && i != 5 && !nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]))
       return false;
     c = addDistance(options_.metric, c, std::abs(q[i] - seed[i]), v_max_[i]);
   }

@@ -22,8 +22,8 @@ class Kernel {
   virtual std::string rebuild(const OpwModel& m) = 0;
   /// The eight branches for the chain tip frame \p tip, in the fixed order of IkSolutionSet; \p seed
   /// (6 values or nullptr) picks the free joints at singularities. \return the number of valid branches.
-  virtual int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out, const Tolerances& tol) const
-      noexcept = 0;
+  virtual int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out,
+                    const Tolerances& tol) const noexcept = 0;
   /// Copy-constructs this kernel into \p storage (detail::kKernelBytes, aligned as the solver's).
   virtual Kernel* copyInto(void* storage) const = 0;
 };

@@ -111,11 +111,11 @@ struct Target {
   double len3, psi;
   std::array<double, 6> sign, offset;
   CanonicalTarget ct;
-  double r;              // the wrist centre's distance from A1 in the arm plane
-  bool on_axis;          // A1 is free
+  double r;      // the wrist centre's distance from A1 in the arm plane
+  bool on_axis;  // A1 is free
   unsigned shoulder_flag;
-  double inv1;           // 1 / |e^{iθ1}| of the unnormalised direction
-  Cplx u_psi;            // e^{iψ}
+  double inv1;  // 1 / |e^{iθ1}| of the unnormalised direction
+  Cplx u_psi;   // e^{iψ}
   double inv_2c2l3;
 };
 
@@ -224,12 +224,9 @@ struct Atan2Batch {
     }
     const int sh = k / 2;
     const double* t456 = angle + 8 + 3 * k;
-    const double th[6] = {angle[sh],
-                          angle[3 + k + sh],
-                          (b.positive[k] ? angle[2 + 3 * sh] : -angle[2 + 3 * sh]) - t.psi,
-                          t456[0],
-                          t456[1],
-                          t456[2]};
+    const double th[6] = {
+        angle[sh], angle[3 + k + sh], (b.positive[k] ? angle[2 + 3 * sh] : -angle[2 + 3 * sh]) - t.psi,
+        t456[0],   t456[1],           t456[2]};
     Branch& br = out[static_cast<std::size_t>(2 * k)];
     Branch& f = out[static_cast<std::size_t>(2 * k + 1)];  // the other wrist: θ4 + π, −θ5, θ6 + π
     for (int i = 0; i < 6; ++i) br.q[static_cast<std::size_t>(i)] = wrapAngle(t.sign[i] * (th[i] - t.offset[i]));
@@ -270,8 +267,8 @@ class OpwKernel final : public detail::Kernel {
     model_ = KernelModel(m);
     return {};
   }
-  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out, const Tolerances& tol) const
-      noexcept override {
+  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out,
+            const Tolerances& tol) const noexcept override {
     return opwSolve(model_, tip, seed, out, tol);
   }
   detail::Kernel* copyInto(void* storage) const override { return detail::emplace<OpwKernel>(storage, *this); }

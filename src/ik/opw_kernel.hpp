@@ -5,8 +5,8 @@
 #pragma once
 
 #include <kuka_kdl/ik/ik_solution.hpp>
-#include <kuka_kdl/ik/opw_model.hpp>
 #include <kuka_kdl/ik/options.hpp>
+#include <kuka_kdl/ik/opw_model.hpp>
 
 #include <array>
 #include <cstdint>

@@ -120,9 +120,9 @@ namespace {
 
 // The joints at q = 0, in the chain's base frame: axes, points, and the frames they measure.
 struct JointsAtZero {
-  std::vector<Eigen::Vector3d> p, d;     // a point on each joint axis, its direction
-  std::vector<unsigned> joint_segment;   // the segment of each joint
-  Eigen::Isometry3d tip0;                // the chain's tip frame
+  std::vector<Eigen::Vector3d> p, d;            // a point on each joint axis, its direction
+  std::vector<unsigned> joint_segment;          // the segment of each joint
+  Eigen::Isometry3d tip0;                       // the chain's tip frame
   Eigen::Vector3d w = Eigen::Vector3d::Zero();  // the wrist centre (checkClass)
 };
 
@@ -195,8 +195,7 @@ CanonicalBase canonicalBase(const JointsAtZero& j0, double tol) {
 
 // Stage 4: the arm (A1 to the wrist centre): a1, b, c1, c2, c3, a2 and the joints 1–4's signs, the
 // offsets of joints 1–3. \return θ2 + θ3 at q = 0 (the forearm's direction).
-double deriveArm(const JointsAtZero& j0, const CanonicalBase& cb, double tol, OpwModel& m,
-                 Eigen::Vector3d& x_fore) {
+double deriveArm(const JointsAtZero& j0, const CanonicalBase& cb, double tol, OpwModel& m, Eigen::Vector3d& x_fore) {
   const std::vector<Eigen::Vector3d>&p = j0.p, &d = j0.d;
   OpwGeometry& g = m.g;
   const Eigen::Vector2d a2pt = cb.inPlane(p[1]), a3pt = cb.inPlane(p[2]), wpt = cb.inPlane(j0.w);
@@ -317,8 +316,7 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
   e.model = m;
   if (!(e.fk_residual <= std::max(1e-9, 10 * tol))) {
     e.property = "fk_residual";
-    e.message =
-        "the OPW model does not reproduce the chain's forward kinematics (residual " + fmt(e.fk_residual) + ")";
+    e.message = "the OPW model does not reproduce the chain's forward kinematics (residual " + fmt(e.fk_residual) + ")";
     return e;
   }
   e.ok = true;

@@ -142,8 +142,8 @@ class PaulKernel final : public detail::Kernel {
     std::string why;
     return dhArmFromOpw(m, arm_, &why) ? std::string() : why;
   }
-  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out, const Tolerances& tol) const
-      noexcept override {
+  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out,
+            const Tolerances& tol) const noexcept override {
     return paulSolve(arm_, tip, seed, out, tol);
   }
   detail::Kernel* copyInto(void* storage) const override { return detail::emplace<PaulKernel>(storage, *this); }

@@ -143,8 +143,8 @@ class QuadraticKernel final : public detail::Kernel {
     if (m.g.b == 0) return {};
     return "the chapter's planar method needs an arm without lateral offset (b = 0)";
   }
-  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out, const Tolerances& tol) const
-      noexcept override {
+  int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out,
+            const Tolerances& tol) const noexcept override {
     return quadraticSolve(model_, tip, seed, out, tol);
   }
   detail::Kernel* copyInto(void* storage) const override { return detail::emplace<QuadraticKernel>(storage, *this); }

@@ -42,7 +42,8 @@ template <class S>
 constexpr bool hasTheConstructors() {
   using J = const KDL::JntArray&;
   using O = const ik::SolverOptions&;
-  return std::is_constructible_v<S, const KDL::Chain&, J, J> && std::is_constructible_v<S, const KDL::Chain&, J, J, J> &&
+  return std::is_constructible_v<S, const KDL::Chain&, J, J> &&
+         std::is_constructible_v<S, const KDL::Chain&, J, J, J> &&
          std::is_constructible_v<S, const KDL::Chain&, J, J, J, O> && std::is_constructible_v<S, const KDL::Chain&> &&
          std::is_constructible_v<S, const KDL::Chain&, O> && !std::is_convertible_v<const KDL::Chain&, S> &&
          !std::is_default_constructible_v<S> && std::is_copy_constructible_v<S>;

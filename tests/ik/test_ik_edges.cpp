@@ -7,8 +7,8 @@
 #include <kuka_kdl/model/robot_model.hpp>
 // The private kernel (src/ik/opw_kernel.hpp): tests/CMakeLists.txt gives the IK tests the source
 // root as an include path, for the kernels' own tests only.
-#include "src/ik/opw_kernel.hpp"
 #include <kuka_kdl/core/conversions.hpp>
+#include "src/ik/opw_kernel.hpp"
 
 #include "support/test_support.hpp"
 

@@ -4,9 +4,9 @@
 #include <kuka_kdl/model/robot_model.hpp>
 // The private kernel's model (src/ik/opw_kernel.hpp: what a solver derives from the public OpwModel):
 // tests/CMakeLists.txt gives the IK tests the source root as an include path for the kernels' tests.
-#include "src/ik/opw_kernel.hpp"
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
+#include "src/ik/opw_kernel.hpp"
 
 #include "support/test_support.hpp"
 

@@ -8,8 +8,8 @@
 #include <kuka_kdl/model/robot_model.hpp>
 // quadraticArm is the private kernel's (src/ik/quadratic_kernel.hpp): tests/CMakeLists.txt gives the IK
 // tests the source root as an include path, for the kernels' own tests only.
-#include "src/ik/quadratic_kernel.hpp"
 #include <kuka_kdl/core/constants.hpp>
+#include "src/ik/quadratic_kernel.hpp"
 
 #include "support/test_support.hpp"
 

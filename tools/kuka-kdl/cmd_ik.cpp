@@ -144,8 +144,7 @@ int classify(ChainIkSolverPos_Analytic* opw, const KDL::Frame& target, const KDL
   opw->CartToJntAll(target, set, &q);
   for (const auto& s : set.solutions) {
     bool same = s.valid;
-    for (unsigned i = 0; i < q.rows() && same; ++i)
-      same = std::abs(std::remainder(s.q[i] - q(i), core::kTwoPi)) < 1e-6;
+    for (unsigned i = 0; i < q.rows() && same; ++i) same = std::abs(std::remainder(s.q[i] - q(i), core::kTwoPi)) < 1e-6;
     if (same) status = s.status;
   }
   return status;

@@ -54,15 +54,14 @@ const std::vector<std::string>& ikSolverNames();
 IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, const IkLimits& limits = {},
                             const SolverOptions& options = {});
 /// \brief The same with the chain's own URDF limits.
-IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain,
-                            const SolverOptions& options = {});
+IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain, const SolverOptions& options = {});
 
 }  // namespace kuka_kdl::ik
 
 // Top-level names (README "Namespaces")
 namespace kuka_kdl {
 using ik::IkLimits;
-using ik::ikSolverNames;
 using ik::IkSolverHandle;
+using ik::ikSolverNames;
 using ik::makeIkSolver;
 }  // namespace kuka_kdl
