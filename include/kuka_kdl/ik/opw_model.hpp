@@ -52,7 +52,7 @@ struct OpwModel {
   Eigen::Isometry3d toolInverse() const noexcept { return tool.inverse(); }
 
   /// \deprecated Transitional copies of 0.2's caches, for 0.3 only: filled by extractOpwModel and read
-  /// by nothing in kuka_kdl (changing them changes no result). Use baseInverse(), toolInverse() and
+  /// by no solver (changing them changes no IK result). Use baseInverse(), toolInverse() and
   /// forearmLength(). (Not marked [[deprecated]]: the implicit copy of every OpwModel would warn.)
   Eigen::Isometry3d base_inv = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d tool_inv = Eigen::Isometry3d::Identity();  ///< \deprecated use toolInverse()
