@@ -272,9 +272,6 @@ void snapAndFrame(const JointsAtZero& j0, const CanonicalBase& cb, double tol, O
   m.tool = Eigen::Isometry3d::Identity();
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   m.tool = opwForward(m, zero).inverse() * j0.tip0;
-  m.base_inv = m.baseInverse();  // the transitional 0.2 fields (opw_model.hpp)
-  m.tool_inv = m.toolInverse();
-  m.len3 = m.forearmLength();
 }
 
 // Stage 7, the last word: max |canonical FK − KDL FK| over seeded random configurations.

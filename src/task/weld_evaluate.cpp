@@ -48,8 +48,8 @@ void use(JointUsage& u, const WeldSample& s, unsigned i) {
 class CartesianMargins {
  public:
   explicit CartesianMargins(const ik::OpwModel& m)
-      : m_(m), base_inv_(core::toKdl(m.base.inverse())), tool_inv_(core::toKdl(m.tool.inverse())),
-        len3_(std::hypot(m.g.c3, m.g.a2)) {}
+      : m_(m), base_inv_(core::toKdl(m.baseInverse())), tool_inv_(core::toKdl(m.toolInverse())),
+        len3_(m.forearmLength()) {}
 
   void add(const KDL::JntArray& q, const KDL::Frame& tcp, PathEvaluation& e) const {
     const KDL::Frame flange = base_inv_ * tcp * tool_inv_;  // canonical flange

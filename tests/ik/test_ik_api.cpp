@@ -95,10 +95,6 @@ TEST(IkApi, TheModelHoldsOnlyParametersAndDerivesTheRest) {
   EXPECT_DOUBLE_EQ(m.forearmAngle(), std::atan2(m.g.a2, m.g.c3));
   EXPECT_TRUE((m.baseInverse() * m.base).isApprox(Eigen::Isometry3d::Identity(), 1e-15));
   EXPECT_TRUE((m.tool * m.toolInverse()).isApprox(Eigen::Isometry3d::Identity(), 1e-15));
-  // The transitional 0.2 fields are still filled (src/task reads them until it moves to the accessors).
-  EXPECT_TRUE(m.base_inv.isApprox(m.baseInverse(), 0.0));
-  EXPECT_TRUE(m.tool_inv.isApprox(m.toolInverse(), 0.0));
-  EXPECT_EQ(m.len3, m.forearmLength());
 }
 
 }  // namespace

@@ -50,13 +50,6 @@ struct OpwModel {
   double q3Stretched() const noexcept;
   Eigen::Isometry3d baseInverse() const noexcept { return base.inverse(); }
   Eigen::Isometry3d toolInverse() const noexcept { return tool.inverse(); }
-
-  /// \deprecated Transitional copies of 0.2's caches, for 0.3 only: filled by extractOpwModel and read
-  /// by no solver (changing them changes no IK result). Use baseInverse(), toolInverse() and
-  /// forearmLength(). (Not marked [[deprecated]]: the implicit copy of every OpwModel would warn.)
-  Eigen::Isometry3d base_inv = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d tool_inv = Eigen::Isometry3d::Identity();  ///< \deprecated use toolInverse()
-  double len3 = 0;                                             ///< \deprecated use forearmLength()
 };
 
 /// \brief A KDL frame as an Eigen isometry.
