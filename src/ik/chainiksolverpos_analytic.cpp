@@ -202,7 +202,7 @@ void ChainIkSolverPos_Analytic::describe(const Branch& b, int index, IkSolution&
   }
   s.in_limits = outside == 0;
   s.turn = static_cast<std::uint8_t>(turn);
-  s.status = kukaStatus(b.overhead, s.q[2] >= q3_stretched_, s.q[4] < 0);
+  s.status = conventions::kukaStatus(b.overhead, s.q[2] >= q3_stretched_, s.q[4] < 0);
 }
 
 namespace {

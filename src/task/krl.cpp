@@ -18,7 +18,7 @@ using core::kDeg;
 // -0 written as 0 (KRL files read by people).
 std::string num(double v, int decimals) { return core::fixedNoNegativeZero(v, decimals); }
 
-std::string frameAggregate(const KukaXyzAbc& p) {
+std::string frameAggregate(const conventions::KukaXyzAbc& p) {
   return "{X " + num(p.x, 4) + ",Y " + num(p.y, 4) + ",Z " + num(p.z, 4) + ",A " + num(p.a, 5) + ",B " + num(p.b, 5) +
          ",C " + num(p.c, 5) + "}";
 }
@@ -64,12 +64,12 @@ KrlModule writeKrl(const std::string& name, const WeldProgram& program, const We
       << "; E6POS XPn: TCP of TOOL_TORCH in BASE_WORKPIECE (mm, deg; A, B, C = Rz, Ry, Rx), Status S, Turn T.\n"
       << "; E6AXIS XAn: the same point as axis angles (deg), the solution the E6POS selects.\n"
       << ";ENDFOLD\n"
-      << "DECL FRAME BASE_WORKPIECE=" << frameAggregate(toKukaXyzAbc(cell.placement)) << "\n"
-      << "DECL FRAME TOOL_TORCH=" << frameAggregate(toKukaXyzAbc(cell.tool)) << "\n"
+      << "DECL FRAME BASE_WORKPIECE=" << frameAggregate(conventions::toKukaXyzAbc(cell.placement)) << "\n"
+      << "DECL FRAME TOOL_TORCH=" << frameAggregate(conventions::toKukaXyzAbc(cell.tool)) << "\n"
       << "DECL E6AXIS XWELD_HOME=" << axisAggregate(cell.home) << "\n";
   const KDL::Frame base_inv = cell.placement.Inverse();
   for (const WeldPoint& p : result.points) {
-    const KukaXyzAbc pose = toKukaXyzAbc(base_inv * p.target);
+    const conventions::KukaXyzAbc pose = conventions::toKukaXyzAbc(base_inv * p.target);
     const std::string pos = frameAggregate(pose);
     dat << "DECL E6POS XP" << p.index << "=" << pos.substr(0, pos.size() - 1) << ",S " << int(p.status) << ",T "
         << int(p.turn) << ",E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}\n";
@@ -113,7 +113,7 @@ double KrlDeclaration::at(const std::string& key) const {
   return it->second;
 }
 
-KukaXyzAbc KrlDeclaration::pose() const { return {at("X"), at("Y"), at("Z"), at("A"), at("B"), at("C")}; }
+conventions::KukaXyzAbc KrlDeclaration::pose() const { return {at("X"), at("Y"), at("Z"), at("A"), at("B"), at("C")}; }
 
 std::map<std::string, KrlDeclaration> parseKrlDat(const std::string& text, const std::string& source) {
   std::map<std::string, KrlDeclaration> out;

@@ -30,7 +30,7 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
     for (long ix = 0; ix < nx; ++ix)
       for (long iy = 0; iy < ny; ++iy)
         for (long iz = 0; iz < nz; ++iz) {
-          c.placement = fromKukaXyzAbc(
+          c.placement = conventions::fromKukaXyzAbc(
               {g.x_min + ix * g.step, g.y_min + iy * g.step, g.z_min + iz * g.step, g.a_min + ia * g.a_step, 0, 0});
           WeldResult r = runWeldJob(kc, program, c);
           ++best.evaluated;

@@ -34,10 +34,10 @@ KDL::Chain withTool(const KDL::Chain& chain, const KDL::Frame& tool) {
 WeldCell defaultWeldCell() {
   WeldCell c;
   // Workpiece: chosen for reach with margin (docs/welding.md: the search and its criterion).
-  c.placement = fromKukaXyzAbc({750, -1750, -850, 45, 0, 0});
+  c.placement = conventions::fromKukaXyzAbc({750, -1750, -850, 45, 0, 0});
   // A 22° bent-neck MIG torch (ASSUMED, typical of KR 16 welding cells): TCP 470 mm out of the flange
   // and 110 mm off its axis, wire direction (TCP x) tilted 22° from the flange axis.
-  c.tool = fromKukaXyzAbc({470, 0, -110, 0, 22, 0});
+  c.tool = conventions::fromKukaXyzAbc({470, 0, -110, 0, 22, 0});
   c.alignment = KDL::Frame(KDL::Rotation::RotY(core::kHalfPi));
   c.payload = 4.0;  // torch, neck, collision sensor and cable share (ASSUMED)
   c.payload_cog = KDL::Vector(0.15, 0, -0.03);
@@ -72,7 +72,7 @@ core::Result validateWeldJob(const KinematicChain& kc, const WeldProgram& progra
   if (program.points.empty())
     return core::Result::failure(Outcome::invalid_input, program.source + ": the program has no points", "program");
   if (core::Result r = validateWeldCell(cell); !r) return r;
-  for (const JointInfo& j : kc.joints)
+  for (const model::JointInfo& j : kc.joints)
     if (!positiveFinite(j.limits.velocity))
       return core::Result::failure(Outcome::invalid_input, "joint '" + j.name + "' has no finite positive velocity limit",
                                    "joint '" + j.name + "'");
@@ -87,7 +87,7 @@ double WeldAxes::limitMarginDeg(const KDL::JntArray& q) const {
 
 WeldAxes weldAxes(const KinematicChain& kc, const WeldCell& cell) {
   WeldAxes a;
-  for (const JointInfo& j : kc.joints) {
+  for (const model::JointInfo& j : kc.joints) {
     const bool limited = j.limits.has_position_limits;
     a.names.push_back(j.name);
     a.lower.push_back(limited ? j.limits.lower : -INFINITY);

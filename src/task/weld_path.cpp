@@ -255,7 +255,7 @@ namespace {
 void arrive(WeldPoint& point, const KDL::JntArray& qb, const ik::IkSolution& chosen, WeldRobot& robot) {
   point.q = qb;
   point.status = chosen.status;
-  point.turn = kukaTurn(qb.data.data());
+  point.turn = conventions::kukaTurn(qb.data.data());
   point.singular = chosen.singular;
   KDL::Frame f;
   robot.fk.JntToCart(qb, f);

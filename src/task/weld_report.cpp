@@ -21,7 +21,7 @@ using Json = nlohmann::ordered_json;
 std::string num(double v, int decimals) { return core::fixedNoNegativeZero(v, decimals); }
 
 std::string kukaText(const KDL::Frame& f) {
-  const KukaXyzAbc p = toKukaXyzAbc(f);
+  const conventions::KukaXyzAbc p = conventions::toKukaXyzAbc(f);
   return "X " + num(p.x, 1) + ", Y " + num(p.y, 1) + ", Z " + num(p.z, 1) + " mm, A " + num(p.a, 2) + ", B " +
          num(p.b, 2) + ", C " + num(p.c, 2) + " deg";
 }
@@ -115,7 +115,7 @@ void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
 }
 
 Json pose(const KDL::Frame& f) {
-  const KukaXyzAbc p = toKukaXyzAbc(f);
+  const conventions::KukaXyzAbc p = conventions::toKukaXyzAbc(f);
   return Json{{"x", p.x}, {"y", p.y}, {"z", p.z}, {"a", p.a}, {"b", p.b}, {"c", p.c}};
 }
 

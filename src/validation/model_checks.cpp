@@ -192,7 +192,7 @@ void checkInertias(const model::RobotModel& model, Report& report) {
       report.add("inertia.mass_negative", el, "mass " + core::general(in.mass) + " kg is negative");
       continue;
     }
-    const auto c = checkInertia(in);  // (found by ADL: model/inertia.hpp)
+    const auto c = model::checkInertia(in);  // (found by ADL: model/inertia.hpp)
     const Eigen::Vector3d& p = c.principal_moments;
     const std::string moments = "principal moments " + core::general(p(0)) + ", " + core::general(p(1)) + ", " + core::general(p(2)) + " kg·m²";
     if (!c.positive_definite)

@@ -16,13 +16,13 @@ namespace {
 using core::kDeg;
 
 TEST(KukaPose, DefinitionRzRyRx) {
-  const KukaXyzAbc p{100, -200, 300, 30, -20, 10};
-  const KDL::Frame f = fromKukaXyzAbc(p);
+  const conventions::KukaXyzAbc p{100, -200, 300, 30, -20, 10};
+  const KDL::Frame f = conventions::fromKukaXyzAbc(p);
   const KDL::Rotation expected =
       KDL::Rotation::RotZ(30 * kDeg) * KDL::Rotation::RotY(-20 * kDeg) * KDL::Rotation::RotX(10 * kDeg);
   EXPECT_LT(test::rotationError(f, KDL::Frame(expected)), 1e-15);
   EXPECT_NEAR(f.p.x(), 0.1, 1e-15);
-  const KukaXyzAbc back = toKukaXyzAbc(f);
+  const conventions::KukaXyzAbc back = conventions::toKukaXyzAbc(f);
   EXPECT_NEAR(back.a, 30, 1e-12);
   EXPECT_NEAR(back.b, -20, 1e-12);
   EXPECT_NEAR(back.c, 10, 1e-12);
@@ -35,14 +35,14 @@ TEST(KukaPose, RandomRoundTripsStayInRange) {
   std::uniform_real_distribution<double> ang(-core::kPi, core::kPi), pos(-2, 2);
   for (int i = 0; i < test::testSamples(10000); ++i) {
     const KDL::Frame f(KDL::Rotation::RPY(ang(rng), ang(rng) / 2, ang(rng)), KDL::Vector(pos(rng), pos(rng), pos(rng)));
-    const KukaXyzAbc k = toKukaXyzAbc(f);
+    const conventions::KukaXyzAbc k = conventions::toKukaXyzAbc(f);
     EXPECT_GT(k.a, -180);
     EXPECT_LE(k.a, 180);
     EXPECT_GE(k.b, -90);
     EXPECT_LE(k.b, 90);
     EXPECT_GT(k.c, -180);
     EXPECT_LE(k.c, 180);
-    const KDL::Frame g = fromKukaXyzAbc(k);
+    const KDL::Frame g = conventions::fromKukaXyzAbc(k);
     ASSERT_LT(test::rotationError(f, g), 1e-12);
     ASSERT_LT(test::translationError(f, g), 1e-12);
   }
@@ -51,11 +51,11 @@ TEST(KukaPose, RandomRoundTripsStayInRange) {
 TEST(KukaPose, GimbalLockKeepsTheRotation) {
   for (const double b : {90.0, -90.0})
     for (const double a : {-170.0, -40.0, 0.0, 65.0, 180.0}) {
-      const KDL::Frame f = fromKukaXyzAbc({0, 0, 0, a, b, 25});
-      const KukaXyzAbc k = toKukaXyzAbc(f);
+      const KDL::Frame f = conventions::fromKukaXyzAbc({0, 0, 0, a, b, 25});
+      const conventions::KukaXyzAbc k = conventions::toKukaXyzAbc(f);
       EXPECT_EQ(k.a, 0);
       EXPECT_NEAR(k.b, b, 1e-6);
-      EXPECT_LT(test::rotationError(f, fromKukaXyzAbc(k)), 1e-7) << a << " " << b;
+      EXPECT_LT(test::rotationError(f, conventions::fromKukaXyzAbc(k)), 1e-7) << a << " " << b;
     }
 }
 
@@ -70,7 +70,7 @@ TEST(KukaPose, HomeAndWristDownOnTheFlange) {
   q(2) = 90 * kDeg;
   KDL::Frame f;
   fk.JntToCart(q, f);
-  KukaXyzAbc k = toKukaXyzAbc(f);
+  conventions::KukaXyzAbc k = conventions::toKukaXyzAbc(f);
   EXPECT_NEAR(k.x, 1088, 1e-9);
   EXPECT_NEAR(k.z, 1320, 1e-9);
   EXPECT_NEAR(k.a, 0, 1e-9);
@@ -78,7 +78,7 @@ TEST(KukaPose, HomeAndWristDownOnTheFlange) {
   EXPECT_NEAR(k.c, 0, 1e-9);
   q(4) = 90 * kDeg;
   fk.JntToCart(q, f);
-  k = toKukaXyzAbc(f);
+  k = conventions::toKukaXyzAbc(f);
   EXPECT_NEAR(k.b, 90, 1e-6);
   EXPECT_NEAR(k.x, 930, 1e-9);
   EXPECT_NEAR(k.z, 1162, 1e-9);

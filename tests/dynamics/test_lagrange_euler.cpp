@@ -40,7 +40,7 @@ class LeVsRne : public ::testing::TestWithParam<Case> {
   }
   void randomState(std::mt19937_64& rng, KDL::JntArray& q, KDL::JntArray& qd, KDL::JntArray& qdd) const {
     for (unsigned i = 0; i < 6; ++i) {
-      const JointLimits& l = kc_.joints[i].limits;
+      const model::JointLimits& l = kc_.joints[i].limits;
       q(i) = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
       qd(i) = std::uniform_real_distribution<double>(-l.velocity, l.velocity)(rng);
       qdd(i) = std::uniform_real_distribution<double>(-10, 10)(rng);

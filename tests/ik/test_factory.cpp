@@ -26,7 +26,7 @@ KDL::Frame fk(const KDL::Chain& c, const KDL::JntArray& q) {
 
 TEST(IkFactory, NamesAndErrors) {
   const KinematicChain kc = chainOf("kr16ks");
-  for (const auto& name : ikSolverNames()) {
+  for (const auto& name : ik::ikSolverNames()) {
     const IkSolverHandle h = makeIkSolver(name, kc);
     EXPECT_TRUE(h) << name << ": " << h.error;
   }
@@ -160,7 +160,7 @@ TEST_P(AllSolvers, StatusAndTurnGiveBackTheConfiguration) {
       if (same) status = sol.status;
     }
     ASSERT_GE(status, 0);
-    ASSERT_GE(opw.CartToJntStatusTurn(target, static_cast<std::uint8_t>(status), kukaTurn(q.data.data()), out), 0);
+    ASSERT_GE(opw.CartToJntStatusTurn(target, static_cast<std::uint8_t>(status), conventions::kukaTurn(q.data.data()), out), 0);
     for (unsigned i = 0; i < 6; ++i) ASSERT_NEAR(out(i), q(i), 1e-8) << "sample " << s << " joint " << i;
   }
 }

@@ -222,7 +222,7 @@ TEST(IkFactory, AChainWithoutJointsGetsNoSolverFromAnyMethod) {
   const Arm arm("kr16ks");
   const KinematicChain fixed = RobotModel::fromFile(test::urdfPath("kr16ks.urdf")).chain("base_link", "base_link");
   ASSERT_EQ(fixed.dof(), 0u);
-  for (const std::string& name : ikSolverNames()) {
+  for (const std::string& name : ik::ikSolverNames()) {
     const IkSolverHandle h = makeIkSolver(name, fixed);
     EXPECT_FALSE(h) << name;
     EXPECT_EQ(h.code, KDL::SolverI::E_SIZE_MISMATCH) << name;

@@ -160,7 +160,7 @@ TEST(Kr6Link2, TheChaptersOtherCentroidsAgainstTheSolidModel) {
   const auto d = chapterData();
   const RobotModel model = RobotModel::fromFile(test::urdfPath("kr6.urdf"));
   // 1r1: the column's centroid, 0.369 m above the floor on the A1 axis. link_1's frame is at c1 = 0.675.
-  const InertialInfo& l1 = *model.findLink("link_1")->inertial;
+  const model::InertialInfo& l1 = *model.findLink("link_1")->inertial;
   const Eigen::Vector3d r1 = v3(d.at("r1"));
   EXPECT_LT(std::abs(l1.origin.p.z() + 0.675 - r1.z()), 0.05);  // within 5 cm: the model keeps its drives low
   EXPECT_LT(std::hypot(l1.origin.p.x() - r1.x(), l1.origin.p.y() - r1.y()), 0.05);
@@ -171,7 +171,7 @@ TEST(Kr6Link2, TheChaptersOtherCentroidsAgainstTheSolidModel) {
   KDL::Vector first = KDL::Vector::Zero();
   KDL::Frame t = KDL::Frame::Identity();  // link_3 frame, all joints at zero
   for (const char* name : {"link_3", "link_4", "link_5", "link_6"}) {
-    const LinkInfo* link = model.findLink(name);
+    const model::LinkInfo* link = model.findLink(name);
     if (std::string(name) != "link_3") t = t * model.findJoint(link->parent_joint)->origin;
     m += link->inertial->mass;
     first = first + link->inertial->mass * (t * link->inertial->origin.p);

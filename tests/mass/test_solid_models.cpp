@@ -39,7 +39,7 @@ TEST_P(ShippedSolids, LoadedInertialsEqualTheSolidModel) {
   const RobotModel model = RobotModel::fromFile(urdf());
   for (const LinkSolids& l : solids().links) {
     SCOPED_TRACE(l.name);
-    const LinkInfo* link = model.findLink(l.name);
+    const model::LinkInfo* link = model.findLink(l.name);
     ASSERT_NE(link, nullptr);
     ASSERT_TRUE(link->inertial.has_value());
     const MassProperties mp = l.massProperties();
@@ -61,14 +61,14 @@ TEST_P(ShippedSolids, MassesAddUpToThePublishedArmMass) {
   // And the URDF holds all of it.
   double urdf_mass = 0;
   const RobotModel model = RobotModel::fromFile(urdf());
-  for (const LinkInfo& l : model.links())
+  for (const model::LinkInfo& l : model.links())
     if (l.inertial) urdf_mass += l.inertial->mass;
   EXPECT_NEAR(urdf_mass, published, 1e-6);
 }
 
 TEST_P(ShippedSolids, EveryInertiaIsPhysical) {
   const RobotModel model = RobotModel::fromFile(urdf());
-  for (const LinkInfo& l : model.links()) {
+  for (const model::LinkInfo& l : model.links()) {
     if (!l.inertial) continue;
     const model::InertiaCheck c = model::checkInertia(*l.inertial);
     EXPECT_TRUE(c.physical()) << l.name << ": principal moments " << c.principal_moments.transpose();
@@ -79,9 +79,9 @@ TEST_P(ShippedSolids, EveryInertiaIsPhysical) {
 
 TEST_P(ShippedSolids, EveryMovingLinkHasMass) {
   const RobotModel model = RobotModel::fromFile(urdf());
-  for (const JointInfo& j : model.joints())
+  for (const model::JointInfo& j : model.joints())
     if (j.movable()) {
-      const LinkInfo* child = model.findLink(j.child_link);
+      const model::LinkInfo* child = model.findLink(j.child_link);
       ASSERT_TRUE(child->inertial) << j.child_link;
       EXPECT_GT(child->inertial->mass, 0) << j.child_link;
     }

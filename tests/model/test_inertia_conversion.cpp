@@ -13,7 +13,7 @@ TEST(InertiaCheck, SolidBoxIsPhysical) {
   // Box 0.2 x 0.4 x 0.6 m, 12 kg: I = m/12 (b² + c²), ...
   const double m = 12;
   const Eigen::Matrix3d i = Eigen::Vector3d(0.16 + 0.36, 0.04 + 0.36, 0.04 + 0.16).asDiagonal();
-  const InertiaCheck c = checkInertia(m, Eigen::Vector3d(0.1, 0.2, 0.3), i);
+  const model::InertiaCheck c = model::checkInertia(m, Eigen::Vector3d(0.1, 0.2, 0.3), i);
   EXPECT_TRUE(c.physical());
   EXPECT_NEAR(c.principal_moments(0), 0.2, 1e-15);
   EXPECT_GT(c.min_pseudo_eigenvalue, 0);
@@ -21,20 +21,20 @@ TEST(InertiaCheck, SolidBoxIsPhysical) {
 
 TEST(InertiaCheck, NegativeMassAndTriangleViolationsAreFound) {
   const Eigen::Matrix3d ok = Eigen::Vector3d(1, 1, 1).asDiagonal();
-  EXPECT_FALSE(checkInertia(-1, Eigen::Vector3d::Zero(), ok).mass_positive);
-  EXPECT_FALSE(checkInertia(-1, Eigen::Vector3d::Zero(), ok).pseudo_inertia_pd);
+  EXPECT_FALSE(model::checkInertia(-1, Eigen::Vector3d::Zero(), ok).mass_positive);
+  EXPECT_FALSE(model::checkInertia(-1, Eigen::Vector3d::Zero(), ok).pseudo_inertia_pd);
   // 1 + 1 < 3: positive definite, but no mass distribution has it.
-  const InertiaCheck t = checkInertia(1, Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 1, 3).asDiagonal());
+  const model::InertiaCheck t = model::checkInertia(1, Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 1, 3).asDiagonal());
   EXPECT_TRUE(t.positive_definite);
   EXPECT_FALSE(t.triangle);
   EXPECT_FALSE(t.pseudo_inertia_pd);
   EXPECT_FALSE(t.physical());
   Eigen::Matrix3d indefinite = ok;
   indefinite(0, 1) = indefinite(1, 0) = 2;
-  EXPECT_FALSE(checkInertia(1, Eigen::Vector3d::Zero(), indefinite).positive_definite);
+  EXPECT_FALSE(model::checkInertia(1, Eigen::Vector3d::Zero(), indefinite).positive_definite);
   Eigen::Matrix3d nan = ok;
   nan(2, 2) = std::nan("");
-  EXPECT_FALSE(checkInertia(1, Eigen::Vector3d::Zero(), nan).finite);
+  EXPECT_FALSE(model::checkInertia(1, Eigen::Vector3d::Zero(), nan).finite);
 }
 
 TEST(PseudoInertia, EqualsSecondMomentsOfPointMasses) {
@@ -61,7 +61,7 @@ TEST(PseudoInertia, EqualsSecondMomentsOfPointMasses) {
 }
 
 TEST(InertiaConversion, UrdfInertialToKdlRotatesTheTensor) {
-  InertialInfo in;
+  model::InertialInfo in;
   in.mass = 3;
   in.origin = KDL::Frame(KDL::Rotation::RPY(0.2, -0.5, 1.0), KDL::Vector(0.1, -0.2, 0.3));
   in.ixx = 0.3;
@@ -70,13 +70,13 @@ TEST(InertiaConversion, UrdfInertialToKdlRotatesTheTensor) {
   in.ixy = 0.01;
   in.ixz = -0.02;
   in.iyz = 0.015;
-  const Eigen::Matrix3d link_axes = inertiaInLinkAxes(in);
+  const Eigen::Matrix3d link_axes = model::inertiaInLinkAxes(in);
   // The tensor's invariants survive the rotation.
   Eigen::Matrix3d written;
   written << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   EXPECT_NEAR(link_axes.trace(), written.trace(), 1e-15);
   EXPECT_NEAR(link_axes.determinant(), written.determinant(), 1e-15);
-  const KDL::RigidBodyInertia rb = toRigidBodyInertia(in);
+  const KDL::RigidBodyInertia rb = model::toRigidBodyInertia(in);
   const Eigen::Vector3d c(0.1, -0.2, 0.3);
   const Eigen::Matrix3d about_origin =
       link_axes + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());

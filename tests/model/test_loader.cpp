@@ -82,7 +82,7 @@ TEST_P(ShippedModel, LoadsWithNamedJointsAndPublishedLimits) {
     if (r[0] != GetParam()) continue;
     ++rows;
     const int i = std::stoi(r[1].substr(1)) - 1;
-    const JointLimits& l = kc.joints[static_cast<std::size_t>(i)].limits;
+    const model::JointLimits& l = kc.joints[static_cast<std::size_t>(i)].limits;
     EXPECT_TRUE(l.has_position_limits);
     EXPECT_NEAR(l.lower, std::stod(r[2]) * kDeg, 1e-9) << r[1];
     EXPECT_NEAR(l.upper, std::stod(r[3]) * kDeg, 1e-9) << r[1];
@@ -238,11 +238,11 @@ TEST(Loader, RevoluteWithoutLimitIsRejectedByUrdfdom) {
 
 TEST(Loader, ContinuousJointHasNoPositionLimits) {
   const RobotModel m = RobotModel::fromString(miniUrdf("continuous", "0 0 1", ""));
-  const JointLimits& l = m.findJoint("j1")->limits;
+  const model::JointLimits& l = m.findJoint("j1")->limits;
   EXPECT_FALSE(l.has_position_limits);
-  EXPECT_EQ(l.lower, -JointLimits::inf);
-  EXPECT_EQ(l.upper, JointLimits::inf);
-  EXPECT_EQ(m.chain("base_link", "tip").lowerLimits()(0), -JointLimits::inf);
+  EXPECT_EQ(l.lower, -model::JointLimits::inf);
+  EXPECT_EQ(l.upper, model::JointLimits::inf);
+  EXPECT_EQ(m.chain("base_link", "tip").lowerLimits()(0), -model::JointLimits::inf);
 }
 
 TEST(Loader, RootInertiaIsIgnoredWithAWarning) {

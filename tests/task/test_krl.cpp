@@ -30,8 +30,8 @@ TEST(Krl, ExportParsesBackToTheSameJointValuesAndPoses) {
   const auto decl = task::parseKrlDat(krl.dat, "weld_paper.dat");
 
   // BASE and TOOL as declared, read back.
-  const KDL::Frame base = fromKukaXyzAbc(decl.at("BASE_WORKPIECE").pose());
-  const KDL::Frame tool = fromKukaXyzAbc(decl.at("TOOL_TORCH").pose());
+  const KDL::Frame base = conventions::fromKukaXyzAbc(decl.at("BASE_WORKPIECE").pose());
+  const KDL::Frame tool = conventions::fromKukaXyzAbc(decl.at("TOOL_TORCH").pose());
   EXPECT_LT(test::translationError(base, cell.placement), 1e-7);
   EXPECT_LT(test::rotationError(base, cell.placement), 1e-7);
   EXPECT_LT(test::translationError(tool, cell.tool), 1e-7);

@@ -86,7 +86,7 @@ TEST_F(WeldJob, PathStaysInsideTheAxisLimitsWithoutBranchFlips) {
     const task::WeldSample& b = r.samples[k];
     ASSERT_GT(b.t, a.t);
     for (unsigned i = 0; i < 6; ++i) {
-      const JointLimits& l = chain_->joints[i].limits;
+      const model::JointLimits& l = chain_->joints[i].limits;
       const double amax = l.velocity / cell.ramp_time;
       ASSERT_GE(b.q(i), l.lower) << "sample " << k;
       ASSERT_LE(b.q(i), l.upper) << "sample " << k;

@@ -37,7 +37,7 @@ KDL::Frame parseTarget(const IkArgs& a) {
     const auto v = parseNumberList(a.pose, "--pose");
     if (v.size() != 6)
       throw UsageError("--pose: expected X,Y,Z,A,B,C (mm, deg), got " + std::to_string(v.size()) + " values");
-    return fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
+    return conventions::fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
   }
   if (!a.xyz_rpy.empty()) {
     const auto v = parseNumberList(a.xyz_rpy, "--xyz-rpy");
@@ -169,7 +169,7 @@ IkOutcome solve(const IkArgs& a, const KinematicChain& kc, const IkSolvers& s, c
   const KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
   bool in_limits = true;
   for (unsigned i = 0; i < n && in_limits; ++i) in_limits = !(q(i) < lo(i) || q(i) > hi(i));
-  out.add(q.data.data(), n, in_limits, classify(s.opw, target, q), n == 6 ? kukaTurn(q.data.data()) : -1, -1);
+  out.add(q.data.data(), n, in_limits, classify(s.opw, target, q), n == 6 ? conventions::kukaTurn(q.data.data()) : -1, -1);
   return out;
 }
 

@@ -38,7 +38,7 @@ KDL::Frame kukaFrame(const std::string& text, const std::string& what) {
   const auto v = parseNumberList(text, what);
   if (v.size() != 6)
     throw UsageError(what + ": expected X,Y,Z,A,B,C (mm, deg), found " + std::to_string(v.size()) + " numbers");
-  return fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
+  return conventions::fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
 }
 
 // The same fields as cli::jsonHeader (to move into cli_common beside it).
@@ -108,7 +108,7 @@ int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program,
               << " evaluated)\n";
     return kFindings;
   }
-  const KukaXyzAbc p = toKukaXyzAbc(s.placement);
+  const conventions::KukaXyzAbc p = conventions::toKukaXyzAbc(s.placement);
   std::cout << "best placement: --placement " << fixed(p.x, 0) << "," << fixed(p.y, 0) << "," << fixed(p.z, 0) << ","
             << fixed(p.a, 0) << "," << fixed(p.b, 0) << "," << fixed(p.c, 0) << "\n"
             << "  score " << fixed(s.score, 1) << " deg = min(axis-limit margin "

@@ -21,10 +21,3 @@ KukaXyzAbc toKukaXyzAbc(const KDL::Frame& frame) noexcept;
 KDL::Frame fromKukaXyzAbc(const KukaXyzAbc& pose) noexcept;
 
 }  // namespace kuka_kdl::conventions
-
-namespace kuka_kdl {
-// Top-level names (docs/architecture.md "Namespaces")
-using conventions::fromKukaXyzAbc;
-using conventions::KukaXyzAbc;
-using conventions::toKukaXyzAbc;
-}  // namespace kuka_kdl

@@ -22,9 +22,3 @@ inline std::uint8_t kukaStatus(bool overhead, bool a3_at_or_above_stretched, boo
 }
 
 }  // namespace kuka_kdl::conventions
-
-namespace kuka_kdl {
-// Top-level names (docs/architecture.md "Namespaces")
-using conventions::kukaStatus;
-using conventions::kukaTurn;
-}  // namespace kuka_kdl

@@ -211,7 +211,7 @@ class AnalyticSolver : public ChainIkSolverPos_Analytic {
 
 }  // namespace kuka_kdl::ik
 
-// Top-level names (README "Namespaces")
+// Top-level names (docs/architecture.md "Namespaces")
 namespace kuka_kdl {
 using ik::ChainIkSolverPos_Analytic;
 }  // namespace kuka_kdl

@@ -17,7 +17,7 @@ class ChainIkSolverPos_OPW : public detail::AnalyticSolver<detail::Method::opw> 
 
 }  // namespace kuka_kdl::ik
 
-// Top-level names (README "Namespaces")
+// Top-level names (docs/architecture.md "Namespaces")
 namespace kuka_kdl {
 using ik::ChainIkSolverPos_OPW;
 }  // namespace kuka_kdl

@@ -31,7 +31,7 @@ class ChainIkSolverPos_Paul : public detail::AnalyticSolver<detail::Method::paul
 
 }  // namespace kuka_kdl::ik
 
-// Top-level names (README "Namespaces")
+// Top-level names (docs/architecture.md "Namespaces")
 namespace kuka_kdl {
 using ik::ChainIkSolverPos_Paul;
 }  // namespace kuka_kdl

@@ -28,7 +28,7 @@ class ChainIkSolverPos_Quadratic : public detail::AnalyticSolver<detail::Method:
 
 }  // namespace kuka_kdl::ik
 
-// Top-level names (README "Namespaces")
+// Top-level names (docs/architecture.md "Namespaces")
 namespace kuka_kdl {
 using ik::ChainIkSolverPos_Quadratic;
 }  // namespace kuka_kdl

@@ -58,10 +58,9 @@ IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain
 
 }  // namespace kuka_kdl::ik
 
-// Top-level names (README "Namespaces")
+// Top-level names (docs/architecture.md "Namespaces")
 namespace kuka_kdl {
 using ik::IkLimits;
 using ik::IkSolverHandle;
-using ik::ikSolverNames;
 using ik::makeIkSolver;
 }  // namespace kuka_kdl

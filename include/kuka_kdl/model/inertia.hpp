@@ -94,12 +94,3 @@ InertiaCheck checkInertia(double mass, const Eigen::Vector3d& com, const Eigen::
 InertiaCheck checkInertia(const InertialInfo& inertial, double rel_tol = 1e-12) noexcept;
 
 }  // namespace kuka_kdl::model
-
-namespace kuka_kdl {
-// Top-level names (docs/architecture.md "Namespaces")
-using model::checkInertia;
-using model::InertiaCheck;
-using model::inertiaInLinkAxes;
-using model::pseudoInertia;
-using model::toRigidBodyInertia;
-}  // namespace kuka_kdl

@@ -206,14 +206,7 @@ std::string readUrdfFile(const std::string& path);
 
 // Top-level names (docs/architecture.md "Namespaces")
 namespace kuka_kdl {
-using model::CollisionShape;
-using model::InertialInfo;
-using model::JointInfo;
-using model::JointLimits;
-using model::JointType;
 using model::KinematicChain;
-using model::LinkInfo;
 using model::ModelError;
 using model::RobotModel;
-using model::toString;
 }  // namespace kuka_kdl

@@ -42,7 +42,7 @@ struct KrlDeclaration {
 
   /// The component \p key, \throws std::out_of_range naming the declaration if it is missing.
   double at(const std::string& key) const;
-  KukaXyzAbc pose() const;  ///< X, Y, Z, A, B, C
+  conventions::KukaXyzAbc pose() const;  ///< X, Y, Z, A, B, C
 };
 
 /// \brief A .dat file that cannot be read; the message names the source and the line.
