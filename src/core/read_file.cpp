@@ -33,13 +33,14 @@ std::string nonRegularReason(const std::string& path) {
   return kindOf(st.st_mode);
 }
 
-Result readFile(const std::string& path, std::string& contents, std::size_t max_bytes, const std::string& what) {
+Result readFile(const std::string& path, std::string& contents, std::size_t max_bytes, const std::string& what,
+                bool dash_is_stdin) {
   contents.clear();
-  const bool is_stdin = path == "-";
-  const std::string name = what + " '" + path + "'" + (is_stdin ? " (stdin)" : "");
+  const bool is_stdin = dash_is_stdin && path == "-";
+  const std::string name = what.empty() ? "" : what + " '" + path + "'" + (is_stdin ? " (stdin)" : "") + ": ";
   const auto fail = [&](const std::string& why) {
     contents.clear();
-    return Result::failure(Outcome::io_error, name + ": " + why, path);
+    return Result::failure(Outcome::io_error, name + why, path);
   };
   int fd = 0;
   if (!is_stdin) {
@@ -61,7 +62,7 @@ Result readFile(const std::string& path, std::string& contents, std::size_t max_
   if (::fstat(fd, &st) != 0) return fail("cannot read (" + std::string(std::strerror(errno)) + ")");
   const std::string kind = kindOf(st.st_mode);
   if (S_ISDIR(st.st_mode) || (!is_stdin && !kind.empty()))
-    return fail(kind + "; give a regular file (or '-' for stdin)");
+    return fail(kind + (dash_is_stdin ? "; give a regular file (or '-' for stdin)" : "; give a regular file"));
   if (!is_stdin) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   const std::string too_large = "larger than " + sizeText(max_bytes) + ", the cap on this input";
   if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > max_bytes) return fail(too_large);

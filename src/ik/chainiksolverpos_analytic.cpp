@@ -57,7 +57,12 @@ ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(detail::Method method, cons
     wraps_[i] = !(lo <= -kPi && hi >= kPi) && !(lo > -kPi && hi <= kPi);
   }
   constructKernel(method, kernel_);
-  rebuild();  // complete: no second step
+  try {
+    rebuild();  // complete: no second step
+  } catch (...) {  // the destructor does not run for a constructor that throws: end the kernel here
+    kernel().~Kernel();
+    throw;
+  }
 }
 
 ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(const ChainIkSolverPos_Analytic& other)

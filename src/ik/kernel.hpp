@@ -4,6 +4,8 @@
 ///        calls solve() once per target (the one virtual call of the hot path).
 #pragma once
 
+#include <stdexcept>
+
 #include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
 #include "opw_kernel.hpp"
 
@@ -33,7 +35,14 @@ template <class K, class... Args>
 Kernel* emplace(void* storage, Args&&... args) {
   static_assert(sizeof(K) <= kKernelBytes, "the kernel does not fit the solver's storage: raise kKernelBytes");
   static_assert(alignof(K) <= 16, "the kernel needs more alignment than the solver's storage");
-  return ::new (storage) K(static_cast<Args&&>(args)...);
+  Kernel* k = ::new (storage) K(static_cast<Args&&>(args)...);
+  // The solver finds its kernel at the start of the storage (std::launder in kernel()): a Kernel base at
+  // another offset would be a layout no ABI in use here has, refused rather than read wrongly.
+  if (static_cast<void*>(k) != storage) {
+    k->~Kernel();
+    throw std::logic_error("kuka_kdl: IK kernel base not at offset 0 of its storage");
+  }
+  return k;
 }
 
 /// Constructs the kernel of each method in \p storage (defined beside the kernel).

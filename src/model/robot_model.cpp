@@ -67,14 +67,10 @@ RobotModel RobotModel::fromFile(const std::string& path) {
 }
 
 std::string readUrdfFile(const std::string& path) {
-  const std::string what = "URDF file";
   std::string xml;
-  const core::Result read = core::readFile(path, xml, core::kUrdfCap, what);
+  const core::Result read = core::readFile(path, xml, core::kUrdfCap, "");  // the bare reason: the error names the file
   if (read) return xml;
-  // The message names the file ("URDF file 'x.urdf': no such file"); the error names it as its source.
-  const std::string prefix = what + " '" + path + "'" + (path == "-" ? " (stdin)" : "") + ": ";
-  const bool prefixed = read.message.compare(0, prefix.size(), prefix) == 0;
-  throw ModelError(ModelError::Code::io, path, "", prefixed ? read.message.substr(prefix.size()) : read.message);
+  throw ModelError(ModelError::Code::io, path, "", read.message);
 }
 
 const LinkInfo* RobotModel::findLink(const std::string& name) const noexcept {

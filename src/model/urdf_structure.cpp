@@ -140,13 +140,15 @@ void checkRoots(const Definitions& d, const Tree& t, UrdfStructure& s) {
 
 // Walks up from each link (document order) to a root, giving each link its depth below it (0 for a
 // root): a walk that comes back to a link of its own is a cycle; a link deeper than kMaxTreeDepth is
-// refused (KDL::Tree copies itself recursively). Stops at the first of either.
+// refused (KDL::Tree copies itself recursively), once. Stops at the first cycle, so that a tree too deep
+// early in the document does not hide a cycle later (the validator reports both).
 void checkCyclesAndDepth(const Definitions& d, const Tree& t, UrdfStructure& s) {
   const auto problem = [&s](Kind kind, const std::string& link, const std::string& message) {
     const auto line = s.link_lines.find(link);
     s.problems.push_back({kind, linkElement(link), message, line == s.link_lines.end() ? 0 : line->second});
   };
   std::map<std::string, long> depth;  // -1: on the current walk
+  bool too_deep = false;
   for (const auto& link : d.links) {
     std::vector<std::string> walk;  // `link` and the links above it whose depth is not known yet, upwards
     std::string l = link.first;
@@ -169,10 +171,12 @@ void checkCyclesAndDepth(const Definitions& d, const Tree& t, UrdfStructure& s) 
     }
     for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
       depth[*it] = ++base;
-      if (static_cast<std::size_t>(base) > RobotModel::kMaxTreeDepth)
-        return problem(Kind::too_deep, *it,
-                       "the tree is more than " + std::to_string(RobotModel::kMaxTreeDepth) +
-                           " links deep (kuka_kdl refuses deeper trees: KDL copies a tree recursively)");
+      if (static_cast<std::size_t>(base) > RobotModel::kMaxTreeDepth && !too_deep) {
+        too_deep = true;
+        problem(Kind::too_deep, *it,
+                "the tree is more than " + std::to_string(RobotModel::kMaxTreeDepth) +
+                    " links deep (kuka_kdl refuses deeper trees: KDL copies a tree recursively)");
+      }
     }
   }
 }

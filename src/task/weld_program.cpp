@@ -275,14 +275,9 @@ Eigen::Matrix4d moveMatrix(const Move& m) {
 WeldProgram parseProgram(const std::string& text, const std::string& source) { return Parser(text, source).run(); }
 
 WeldProgram loadProgram(const std::string& path) {
-  // The reason without core::readFile's "the program file 'PATH': " (ProgramError names the path).
-  const std::string what = "the program file";
-  std::string text;
-  if (const core::Result r = core::readFile(path, text, core::kProgramCap, what); !r) {
-    const std::string prefix = what + " '" + path + "': ";
-    throw ProgramError(path, 0,
-                       "cannot open the program file: " + (r.message.rfind(prefix, 0) == 0 ? r.message.substr(prefix.size()) : r.message));
-  }
+  std::string text;  // the bare reason from core::readFile: ProgramError names the path
+  if (const core::Result r = core::readFile(path, text, core::kProgramCap, ""); !r)
+    throw ProgramError(path, 0, "cannot open the program file: " + r.message);
   return parseProgram(text, path);
 }
 

@@ -129,7 +129,7 @@ TEST_P(AllSolvers, AgreeWithTheClosedFormFromNearbySeeds) {
   EXPECT_GT(same_lma, agreed * 95 / 100);
   // What KDL's numeric solvers achieve even with eps = 1e-12: positions to 1e-12 m, orientations only
   // to ~1e-6 rad, because KDL::diff() takes its rotation error from Rotation::GetRot(), which returns
-  // zero below KDL::epsilon (1e-6 rad). The closed form has no such floor (README, IK section).
+  // zero below KDL::epsilon (1e-6 rad). The closed form has no such floor (docs/ik.md).
   EXPECT_LT(worst_nr, 1e-10);
   EXPECT_LT(worst_lma, 1e-10);
   EXPECT_LT(worst_nr_rot, 2e-6);

@@ -99,3 +99,8 @@ TEST(IkApi, TheModelHoldsOnlyParametersAndDerivesTheRest) {
 
 }  // namespace
 }  // namespace kuka_kdl
+
+// The base class is not copyable by users (a sliced copy could outlive a makeIkSolver handle's chain);
+// the solver classes are.
+static_assert(!std::is_copy_constructible_v<kuka_kdl::ik::ChainIkSolverPos_Analytic>);
+static_assert(std::is_copy_constructible_v<kuka_kdl::ik::ChainIkSolverPos_OPW>);

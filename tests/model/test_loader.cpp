@@ -418,6 +418,22 @@ TEST(Structure, TooDeepNamesTheFirstLinkBeyondTheLimit) {
   EXPECT_NE(p.error->detail().find("1000 links deep"), std::string::npos);
 }
 
+// A tree too deep early in the document does not hide a cycle after it: the validator gets both (the
+// loader still refuses the model for the first).
+TEST(Structure, TooDeepDoesNotHideALaterCycle) {
+  std::string xml = "<robot name=\"deep\">\n<link name=\"l0\"/>\n";
+  for (std::size_t i = 1; i <= RobotModel::kMaxTreeDepth + 5; ++i)
+    xml += "<link name=\"l" + std::to_string(i) + "\"/>" + joint("j" + std::to_string(i), "l" + std::to_string(i - 1),
+                                                                 "l" + std::to_string(i));
+  xml += "<link name=\"ca\"/><link name=\"cb\"/>" + joint("ja", "ca", "cb") + joint("jb", "cb", "ca") + "</robot>\n";
+  const model::ParsedUrdf p = model::parseUrdf(xml, "deep_and_cycle.urdf");
+  ASSERT_EQ(p.structure.problems.size(), 2u);
+  EXPECT_EQ(p.structure.problems[0].kind, model::StructureProblem::Kind::too_deep);
+  EXPECT_EQ(p.structure.problems[1].kind, model::StructureProblem::Kind::cycle);
+  ASSERT_TRUE(p.error);
+  EXPECT_EQ(p.error->code(), ModelError::Code::invalid_value);
+}
+
 // parseUrdf gives what fromString throws or returns, and hands each attribute to a visitor.
 TEST(Structure, ParseGivesTheLoadersResultAndVisitsAttributes) {
   std::vector<std::string> seen;

@@ -193,7 +193,7 @@ TEST(Validate, AFifoIsAnIoErrorWithoutBlocking) {
   EXPECT_FALSE(r.loaded);
   ASSERT_EQ(r.findings.size(), 1u);
   EXPECT_EQ(r.findings[0].code, "load.io");
-  EXPECT_EQ(r.findings[0].message, "is a FIFO (named pipe); give a regular file (or '-' for stdin)");
+  EXPECT_EQ(r.findings[0].message, "is a FIFO (named pipe); give a regular file");
   EXPECT_EQ(validateFile("/nonexistent.urdf").findings.at(0).message, "no such file");
 }
 

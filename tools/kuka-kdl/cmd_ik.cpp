@@ -112,13 +112,7 @@ void makeSolvers(const IkArgs& a, const KinematicChain& kc, IkSolvers& s) {
 }
 
 KDL::JntArray parseSeed(const IkArgs& a, unsigned n) {
-  KDL::JntArray seed(n);
-  if (a.seed.empty()) return seed;
-  const auto v = parseNumberList(a.seed, "--seed");
-  if (v.size() != n)
-    throw UsageError("--seed: " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
-  for (unsigned i = 0; i < n; ++i) seed(i) = a.degrees ? v[i] * core::kPi / 180 : v[i];
-  return seed;
+  return parseJointValues(a.seed, "--seed", n, a.degrees);
 }
 
 // The solutions found, as JSON objects (q, status, turn, in_limits, branch with --all), and the code.

@@ -66,7 +66,7 @@ constexpr const char* kStagingTag = ".kuka-kdl-tmp.";
 
 std::string readInput(const std::string& path, std::size_t cap, const std::string& what) {
   std::string data;
-  const core::Result r = core::readFile(path, data, cap, what);
+  const core::Result r = core::readFile(path, data, cap, what, /*dash_is_stdin=*/true);
   if (!r) throw UsageError(r.message);
   return data;
 }

@@ -130,6 +130,7 @@ def check_namespaces(rel, code, problems):
 
 def function_spans(code):
     """(head, first line, body lines) of every function body at namespace or class scope."""
+    code = re.sub(r"^[ \t]*#[^\n]*", "", code, flags=re.M)  # preprocessor lines are no part of a head
     found = []
     scopes = []  # per open brace: 'ns', 'class', 'fn', 'other'
     head_start = 0
@@ -148,7 +149,7 @@ def function_spans(code):
             head = " ".join(code[head_start:i].split())
             if re.match(r"^(.*\s)?(namespace|extern\s+\"\")\b", head) or head.startswith("namespace"):
                 kind = "ns"
-            elif re.search(r"\b(class|struct|union|enum)\b", head) and "(" not in head.split(":")[0]:
+            elif re.match(r"^(template\s*<.*>\s*)?(class|struct|union|enum)\b", head):
                 kind = "class"
             elif "(" in head and not head.endswith("=") and not head.startswith(("#",)):
                 kind = "fn"
@@ -200,6 +201,13 @@ def self_test():
     cases.append(("using-declarations at top level pass", not p))
     code = strip_comments_and_strings('int f() { // {\n  const char* s = "}{";\n  return 1;\n}\n')
     cases.append(("braces in comments and strings are not counted", [s[2] for s in function_spans(code)] == [2]))
+    after_include = "#include <a.hpp>\n#include <b.hpp>\nint main() {\n  return 0;\n}\n"
+    cases.append(("a function right after #include lines is measured",
+                  [(s[0], s[2]) for s in function_spans(strip_comments_and_strings(after_include))] == [("int main()", 1)]))
+    struct_param = "void Foo::f(const struct stat& s) {\n  g(s);\n}\nstruct Bar {\n  int h() {\n    return 1;\n  }\n};\n"
+    cases.append(("a parameter of type struct X does not make a class; a class's member functions are measured",
+                  [(s[0], s[2]) for s in function_spans(strip_comments_and_strings(struct_param))] ==
+                  [("void Foo::f(const struct stat& s)", 1), ("int h()", 1)]))
     for name, ok in cases:
         print(("ok     " if ok else "FAILED ") + name)
     return 0 if all(ok for _, ok in cases) else 1

@@ -1,8 +1,8 @@
 /// \file
 /// \brief The project's one exception family for bad input files (kuka_kdl::core). Only the loaders of
-///        input files throw it (model::RobotModel::fromFile/fromString, task::parseWeldProgram,
-///        task::parseKrl, mass::loadSolidModel), with the first problem found and where it is; everything
-///        else reports through codes, a Result or a validation::Report (core/result.hpp).
+///        input files throw it (model::RobotModel::fromFile/fromString, task::parseProgram/loadProgram,
+///        task::parseKrlDat, mass::SolidModel::fromFile/fromString), with the first problem found and where
+///        it is; everything else reports through codes, a Result or a validation::Report (core/result.hpp).
 #pragma once
 
 #include <stdexcept>

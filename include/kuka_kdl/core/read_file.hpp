@@ -16,15 +16,17 @@ constexpr std::size_t kUrdfCap = 256 * kMiB;   ///< a URDF
 constexpr std::size_t kProgramCap = 8 * kMiB;  ///< a weld program (the paper's is 7 KB)
 constexpr std::size_t kSolidsCap = 64 * kMiB;  ///< a solid model
 
-/// \brief Reads the whole of \p path into \p contents, at most \p max_bytes. \p path "-" is standard
-///        input (a pipe, a terminal or a device; read until its end). Anything else that is not a
-///        regular file (a directory, a device, a FIFO, a socket) is refused.
-/// \param what names the input in the message ("MODEL", "PROGRAM", "URDF file").
+/// \brief Reads the whole of \p path into \p contents, at most \p max_bytes. Anything that is not a regular
+///        file (a directory, a device, a FIFO, a socket) is refused without blocking.
+/// \param what names the input in the message ("MODEL", "PROGRAM"); empty: the message is the bare reason.
+/// \param dash_is_stdin when true, \p path "-" is standard input (a pipe, a terminal or a device; read
+///        until its end), the command line's convention; otherwise "-" is a file of that name.
 /// \return ok, or Outcome::io_error with a message that names \p what and \p path ("MODEL 'x.urdf': no
 ///         such file", "...: is a FIFO (named pipe); give a regular file (or '-' for stdin)", "...: larger
-///         than 256 MiB, the cap on this input", "...: read error (...)"); where = \p path. On error
-///         \p contents is empty.
-Result readFile(const std::string& path, std::string& contents, std::size_t max_bytes, const std::string& what);
+///         than 256 MiB, the cap on this input", "...: read error (...)"), or without \p what just the reason
+///         ("no such file"); where = \p path. On error \p contents is empty.
+Result readFile(const std::string& path, std::string& contents, std::size_t max_bytes, const std::string& what,
+                bool dash_is_stdin = false);
 
 /// "is a directory", "is a device", "is a FIFO (named pipe)", "is a socket" for a path that exists and is
 /// not a regular file; empty for a regular file or a path that does not exist.

@@ -109,8 +109,6 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
 
   using Options = SolverOptions;
 
-  /// A copy refers to the same chain (as KDL's solvers do).
-  ChainIkSolverPos_Analytic(const ChainIkSolverPos_Analytic& other);
   ChainIkSolverPos_Analytic& operator=(const ChainIkSolverPos_Analytic&) = delete;
   ~ChainIkSolverPos_Analytic() override;
 
@@ -152,6 +150,10 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
   /// \param v_max axis speed limits (rad/s), used by DistanceMetric::time; empty: all 1.
   ChainIkSolverPos_Analytic(detail::Method method, const KDL::Chain& chain, const KDL::JntArray& q_min,
                             const KDL::JntArray& q_max, const KDL::JntArray& v_max, const Options& options);
+  /// A copy refers to the same chain (as KDL's solvers do). Protected: copy a solver as its own class
+  /// (ChainIkSolverPos_OPW, ...), never as this base, which would slice it and could outlive the chain
+  /// of a makeIkSolver handle.
+  ChainIkSolverPos_Analytic(const ChainIkSolverPos_Analytic& other);
 
   const Options& options() const noexcept { return options_; }
   const detail::Kernel& kernel() const noexcept;

@@ -4,7 +4,7 @@
 ///        correct D-H model of the arm (kuka_kdl/ik/dh_arm.hpp).
 ///
 /// The paper's Table I is not the KR 16 arm and its Eq. 28–58 do not invert its own model (see the
-/// README errata). Here the D-H table is derived from the OPW parameters measured on the KDL chain and
+/// docs/errata.md). Here the D-H table is derived from the OPW parameters measured on the KDL chain and
 /// checked against the chain's forward kinematics; the method is the paper's:
 ///   - A₁⁻¹·⁰T₆ element (3,4) (wrist centre): −s1·px + c1·py = 0 → θ1 = atan2(py, px) or + π;
 ///   - elements (1,4), (2,4): κ = c1·px + s1·py − a1 = d4·s23 + a3·c23 + a2·c2 and
