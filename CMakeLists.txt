@@ -63,6 +63,9 @@ add_library(kuka_kdl
   src/ik/paul_kernel.cpp
   src/ik/quadratic_kernel.cpp
   src/ik/factory.cpp
+  src/ik/batch.cpp
+  src/ik/opw_batch_dispatch.cpp
+  src/ik/opw_batch_sse2.cpp
   src/validation/codes.cpp
   src/validation/report.cpp
   src/validation/validate.cpp
@@ -79,6 +82,7 @@ add_library(kuka_kdl
   src/task/placement_search.cpp
   src/task/trajectory_study.cpp
   src/task/trajectory_report.cpp
+  src/task/reach_map.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_program.cpp
 )
 add_library(kuka_kdl::kuka_kdl ALIAS kuka_kdl)
@@ -99,6 +103,15 @@ target_compile_options(kuka_kdl PRIVATE -Wall -Wextra -Wpedantic
   -fno-semantic-interposition -fno-math-errno)
 target_compile_definitions(kuka_kdl PRIVATE
   KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}")
+# The 4-lane batch IK kernel: the one file built for AVX2 (without FMA, so that it rounds as the scalar
+# kernel does), run only on CPUs that have it (src/ik/opw_batch.hpp); the rest stays x86-64 baseline.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(kuka_kdl PRIVATE src/ik/opw_batch_avx2.cpp)
+  set_source_files_properties(src/ik/opw_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  target_compile_definitions(kuka_kdl PRIVATE KUKA_KDL_HAVE_AVX2_KERNEL=1)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(kuka_kdl PRIVATE Threads::Threads)
 set_target_properties(kuka_kdl PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   EXPORT_NAME kuka_kdl)
@@ -115,6 +128,7 @@ add_executable(kuka-kdl
   tools/kuka-kdl/cmd_validate.cpp
   tools/kuka-kdl/cmd_inertia.cpp
   tools/kuka-kdl/cmd_weld.cpp
+  tools/kuka-kdl/cmd_reach.cpp
 )
 target_link_libraries(kuka-kdl PRIVATE kuka_kdl CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(kuka-kdl PRIVATE -Wall -Wextra -Wpedantic)
@@ -156,7 +170,7 @@ install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
 # The documentation the installed headers cite (docs/kuka_data.md, docs/architecture.md, ...).
 install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
-install(PROGRAMS tools/scripts/plot_trajectory.py tools/scripts/plot_weld.py
+install(PROGRAMS tools/scripts/plot_trajectory.py tools/scripts/plot_weld.py tools/scripts/plot_reach.py
   tools/scripts/plot_common.py DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/scripts)
 
 # ---------------------------------------------------------------- tests

@@ -400,13 +400,17 @@ void ChainIkSolverPos_Analytic::chooseFreeJoints(const Eigen::Isometry3d& tip, c
   }
 }
 
+int ChainIkSolverPos_Analytic::readiness() const noexcept {
+  if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return E_NOT_UP_TO_DATE;
+  return extraction_.ok ? E_NOERROR : E_NOT_OPW_CHAIN;
+}
+
 int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, IkSolutionSet& out, const KDL::JntArray* seed) {
   const auto fail = [&](int code) {
     out = IkSolutionSet{};
     return (error = code);
   };
-  if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return fail(E_NOT_UP_TO_DATE);
-  if (!extraction_.ok) return fail(E_NOT_OPW_CHAIN);
+  if (const int e = readiness()) return fail(e);
   if (seed && seed->rows() != 6) return fail(E_SIZE_MISMATCH);
   const double* seed_data = seed ? seed->data.data() : nullptr;
   if (const int e = checkInputs(p_in, seed_data)) return fail(e);
@@ -414,11 +418,16 @@ int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, IkSolutionSe
   // stack (ASLR), and in about a third of the processes its loads aliased the kernel's stores (4K
   // aliasing): all solutions took 410 ns instead of 340 ns.
   Branches branches;
-  const Eigen::Isometry3d tip = core::toEigen(p_in);
-  out.valid_count = solveBranches(tip, seed_data, branches);
+  const int valid_count = solveBranches(core::toEigen(p_in), seed_data, branches);
+  return (error = allFromBranches(p_in, seed_data, branches, valid_count, out));
+}
+
+int ChainIkSolverPos_Analytic::allFromBranches(const KDL::Frame& p_in, const double* seed_data, Branches& branches,
+                                               int valid_count, IkSolutionSet& out) const noexcept {
+  out.valid_count = valid_count;
   unsigned free = 0;
   for (const Branch& b : branches) free |= b.free;  // invalid branches have none
-  if (free) chooseFreeJoints(tip, seed_data, free, branches, out.valid_count);
+  if (free) chooseFreeJoints(core::toEigen(p_in), seed_data, free, branches, out.valid_count);
   out.in_limits_count = 0;
   unsigned singular = 0;
   for (int i = 0; i < 8; ++i) {
@@ -426,15 +435,14 @@ int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, IkSolutionSe
     if (out.solutions[static_cast<std::size_t>(i)].in_limits) ++out.in_limits_count;
     singular |= out.solutions[static_cast<std::size_t>(i)].singular;
   }
-  if (out.valid_count == 0) return (error = E_OUT_OF_REACH);
-  if (out.in_limits_count == 0) return (error = E_NO_SOLUTION_IN_LIMITS);
-  return (error = singular ? W_SINGULAR + static_cast<int>(singular) : E_NOERROR);
+  if (out.valid_count == 0) return E_OUT_OF_REACH;
+  if (out.in_limits_count == 0) return E_NO_SOLUTION_IN_LIMITS;
+  return singular ? W_SINGULAR + static_cast<int>(singular) : E_NOERROR;
 }
 
 int ChainIkSolverPos_Analytic::CartToJntStatusTurn(const KDL::Frame& p_in, std::uint8_t status, std::uint8_t turn,
                                                    KDL::JntArray& q_out) {
-  if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
-  if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
+  if (const int e = readiness()) return (error = e);
   if (q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
   IkSolutionSet all;
   const int code = CartToJntAll(p_in, all);
@@ -463,22 +471,27 @@ int ChainIkSolverPos_Analytic::CartToJntStatusTurn(const KDL::Frame& p_in, std::
 }
 
 int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) {
-  if (nj_ != chain_.getNrOfJoints() || ns_ != chain_.getNrOfSegments()) return (error = E_NOT_UP_TO_DATE);
-  if (!extraction_.ok) return (error = E_NOT_OPW_CHAIN);
+  if (const int e = readiness()) return (error = e);
   if (q_init.rows() != 6 || q_out.rows() != 6) return (error = E_SIZE_MISMATCH);
   const double* seed = q_init.data.data();
   if (const int e = checkInputs(p_in, seed)) return (error = e);
   Branches branches;
-  const Eigen::Isometry3d tip = core::toEigen(p_in);
-  if (solveBranches(tip, seed, branches) == 0) return (error = E_OUT_OF_REACH);
+  const int valid_count = solveBranches(core::toEigen(p_in), seed, branches);
+  return (error = nearestFromBranches(p_in, seed, branches, valid_count, q_out.data.data()));
+}
+
+int ChainIkSolverPos_Analytic::nearestFromBranches(const KDL::Frame& p_in, const double* seed,
+                                                   const Branches& branches, int valid_count,
+                                                   double* q) const noexcept {
+  if (valid_count == 0) return E_OUT_OF_REACH;
   Nearest best{kInf, {0, 0, 0, 0, 0, 0}, seed[0], 0};
   nearest(branches, seed, seed[0], best);
   // A1 is free for all branches or none (the wrist centre on the A1 axis); invalid branches have no bits.
   if ((branches[0].free | branches[2].free | branches[4].free | branches[6].free) & kShoulderSingular)
-    searchFreeA1(tip, seed, best);
-  if (!std::isfinite(best.cost)) return (error = E_NO_SOLUTION_IN_LIMITS);
-  for (unsigned i = 0; i < 6; ++i) q_out(i) = best.q[i];
-  return (error = best.singular ? W_SINGULAR + static_cast<int>(best.singular) : E_NOERROR);
+    searchFreeA1(core::toEigen(p_in), seed, best);
+  if (!std::isfinite(best.cost)) return E_NO_SOLUTION_IN_LIMITS;
+  for (unsigned i = 0; i < 6; ++i) q[i] = best.q[i];
+  return best.singular ? W_SINGULAR + static_cast<int>(best.singular) : E_NOERROR;
 }
 
 }  // namespace kuka_kdl::ik

@@ -6,8 +6,12 @@
 
 #include <stdexcept>
 
+#include <kuka_kdl/core/conversions.hpp>
+#include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
 #include "opw_kernel.hpp"
+
+#include <cstddef>
 
 #include <new>
 #include <string>
@@ -26,6 +30,14 @@ class Kernel {
   /// (6 values or nullptr) picks the free joints at singularities. \return the number of valid branches.
   virtual int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out,
                     const Tolerances& tol) const noexcept = 0;
+  /// solve() for \p n targets (seed i at \p seeds + i·\p seed_stride, or none): out[i], counts[i]. The OPW
+  /// kernel runs them on SIMD lanes at \p level (supported by this CPU); the others pose by pose.
+  virtual void solveBatch(SimdLevel level, const KDL::Frame* tips, std::size_t n, const double* seeds,
+                          std::size_t seed_stride, Branches* out, int* counts, const Tolerances& tol) const noexcept {
+    (void)level;
+    for (std::size_t i = 0; i < n; ++i)
+      counts[i] = solve(core::toEigen(tips[i]), seeds ? seeds + i * seed_stride : nullptr, out[i], tol);
+  }
   /// Copy-constructs this kernel into \p storage (detail::kKernelBytes, aligned as the solver's).
   virtual Kernel* copyInto(void* storage) const = 0;
 };

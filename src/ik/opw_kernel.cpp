@@ -3,6 +3,7 @@
 #include <kuka_kdl/core/constants.hpp>
 #include "fast_math.hpp"
 #include "kernel.hpp"
+#include "opw_batch.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -270,6 +271,10 @@ class OpwKernel final : public detail::Kernel {
   int solve(const Eigen::Isometry3d& tip, const double* seed, Branches& out,
             const Tolerances& tol) const noexcept override {
     return opwSolve(model_, tip, seed, out, tol);
+  }
+  void solveBatch(SimdLevel level, const KDL::Frame* tips, std::size_t n, const double* seeds, std::size_t seed_stride,
+                  Branches* out, int* counts, const Tolerances& tol) const noexcept override {
+    detail::opwSolveBatch(level, model_, tips, n, seeds, seed_stride, out, counts, tol);
   }
   detail::Kernel* copyInto(void* storage) const override { return detail::emplace<OpwKernel>(storage, *this); }
 

@@ -1,0 +1,74 @@
+/// \file
+/// \brief Inverse kinematics in bulk: many targets through one analytic solver, on SIMD lanes (several
+///        poses per register) and on all cores. The results are those of the solver's own CartToJntAll
+///        and CartToJnt for each target (the same branches, codes, Status and Turn; joint values within
+///        1e-12 rad); only the speed differs. docs/ik.md "Batch IK" has the design and the figures.
+#pragma once
+
+#include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
+#include <kuka_kdl/ik/ik_solution.hpp>
+
+#include <kdl/frames.hpp>
+
+#include <cstddef>
+#include <functional>
+
+namespace kuka_kdl::ik {
+
+/// \brief The instruction set of the batch kernel. The OPW method has a SIMD kernel; the Paul and
+///        quadratic methods solve each pose with their one-pose kernel at every level.
+enum class SimdLevel {
+  automatic,  ///< the best this CPU supports (chosen at run time: the package needs no AVX2)
+  scalar,     ///< the one-pose kernel, pose by pose
+  sse2,       ///< 2 poses per register (x86-64 baseline; NEON on arm64)
+  avx2,       ///< 4 poses per register (x86-64 CPUs with AVX2)
+};
+/// The level SimdLevel::automatic resolves to on this CPU.
+SimdLevel detectedSimdLevel() noexcept;
+/// \p level lowered to what this CPU and build support (automatic → detectedSimdLevel()).
+SimdLevel effectiveSimdLevel(SimdLevel level) noexcept;
+/// "scalar", "sse2", "avx2" ("automatic" for automatic).
+const char* simdLevelName(SimdLevel level) noexcept;
+
+/// \brief How a batch runs.
+struct BatchOptions {
+  unsigned threads = 1;                    ///< worker threads; 0 = all cores (std::thread::hardware_concurrency)
+  SimdLevel simd = SimdLevel::automatic;   ///< a level above the CPU's is lowered to it
+  /// Called on the calling thread now and then (about every 1 % of the targets, and once at the end)
+  /// with the number of targets done; may be empty. It must not call back into the batch.
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
+/// \brief Seeds of a batch: 6 joint values per seed, contiguous (seed i at q + 6·i).
+struct BatchSeeds {
+  const double* q = nullptr;  ///< nullptr: no seed
+  std::size_t count = 0;      ///< 0 (no seed), 1 (one seed for every target), or the number of targets
+};
+
+/// \brief What a batch did.
+struct BatchSummary {
+  std::size_t solved = 0;  ///< targets whose code is >= 0 (E_NOERROR or a W_SINGULAR warning)
+  std::size_t failed = 0;  ///< targets whose code is < 0
+  SimdLevel simd = SimdLevel::scalar;  ///< the level that ran
+  unsigned threads = 1;                ///< the threads that ran
+};
+
+/// \brief All branches of \p n targets: out[i] and codes[i] are what solver.CartToJntAll(targets[i],
+///        out[i], seed) returns, with seed i of \p seeds (the reference for the free joints; none: zero).
+/// \param out, codes caller-provided, n elements each; nothing is allocated per target.
+/// \throws std::invalid_argument for a null array with n > 0 or a seed count other than 0, 1 or n
+///         (broken preconditions; bad targets only get their code).
+/// \note The solver is only read: several batches may run on one solver at once. Its member \c error
+///       is not changed.
+BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
+                           IkSolutionSet* out, int* codes, const BatchSeeds& seeds = {},
+                           const BatchOptions& options = {});
+
+/// \brief The solution nearest to the seed for \p n targets: q_out[6i … 6i+5] and codes[i] are what
+///        solver.CartToJnt(seed, targets[i], q) gives; on an error code the six values are left unchanged.
+/// \param seeds count 1 (one seed for all) or n.
+/// \throws std::invalid_argument as solveAllBatch, and for a seed count of 0.
+BatchSummary solveNearestBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
+                               const BatchSeeds& seeds, double* q_out, int* codes, const BatchOptions& options = {});
+
+}  // namespace kuka_kdl::ik

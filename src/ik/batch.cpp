@@ -1,0 +1,181 @@
+// Batch IK (kuka_kdl/ik/batch.hpp): targets in chunks through the method's batch kernel, then the
+// solver's own post-kernel steps (free joints, limits, Status and Turn, the nearest branch) per target,
+// on worker threads that take chunks from a shared counter.
+#include <kuka_kdl/ik/batch.hpp>
+
+#include "kernel.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+namespace kuka_kdl::ik {
+
+struct detail::BatchAccess {
+  using Solver = ChainIkSolverPos_Analytic;
+  static int readiness(const Solver& s) noexcept { return s.readiness(); }
+  static int checkInputs(const Solver& s, const KDL::Frame& f, const double* seed) noexcept {
+    return s.checkInputs(f, seed);
+  }
+  static const Kernel& kernel(const Solver& s) noexcept { return s.kernel(); }
+  static const Tolerances& tolerances(const Solver& s) noexcept { return s.options_.tolerances; }
+  static int all(const Solver& s, const KDL::Frame& f, const double* seed, Branches& b, int count,
+                 IkSolutionSet& out) noexcept {
+    return s.allFromBranches(f, seed, b, count, out);
+  }
+  static int nearest(const Solver& s, const KDL::Frame& f, const double* seed, const Branches& b, int count,
+                     double* q) noexcept {
+    return s.nearestFromBranches(f, seed, b, count, q);
+  }
+};
+
+namespace {
+
+using Access = detail::BatchAccess;
+
+constexpr std::size_t kChunk = 32;         // targets per kernel call: their branches stay in L1 (16 KiB)
+constexpr std::size_t kTask = 8 * kChunk;  // targets a worker takes at a time
+
+// One batch's inputs and outputs; a worker solves [begin, end) of it.
+struct Job {
+  const ChainIkSolverPos_Analytic* solver;
+  const KDL::Frame* targets;
+  std::size_t n;
+  BatchSeeds seeds;
+  IkSolutionSet* all_out;  // solveAllBatch
+  double* q_out;           // solveNearestBatch
+  int* codes;
+  SimdLevel level;
+  const double* seed(std::size_t i) const noexcept {
+    return seeds.count == 0 ? nullptr : seeds.q + (seeds.count == 1 ? 0 : 6 * i);
+  }
+};
+
+// Solves targets [begin, end) (at most kChunk): the inputs checked, the good ones through the kernel together.
+void solveChunk(const Job& job, std::size_t begin, std::size_t end) noexcept {
+  const ChainIkSolverPos_Analytic& s = *job.solver;
+  std::size_t index[kChunk];
+  KDL::Frame tips[kChunk];
+  double seeds[6 * kChunk];
+  Branches branches[kChunk];
+  int counts[kChunk];
+  std::size_t m = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double* seed = job.seed(i);
+    if (const int e = Access::checkInputs(s, job.targets[i], seed)) {
+      job.codes[i] = e;
+      if (job.all_out) job.all_out[i] = IkSolutionSet{};
+      continue;
+    }
+    index[m] = i;
+    tips[m] = job.targets[i];
+    if (seed) std::copy(seed, seed + 6, seeds + 6 * m);
+    ++m;
+  }
+  const bool seeded = job.seeds.count != 0;
+  Access::kernel(s).solveBatch(job.level, tips, m, seeded ? seeds : nullptr, 6, branches, counts,
+                               Access::tolerances(s));
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t i = index[k];
+    const double* seed = seeded ? seeds + 6 * k : nullptr;
+    job.codes[i] = job.all_out ? Access::all(s, tips[k], seed, branches[k], counts[k], job.all_out[i])
+                               : Access::nearest(s, tips[k], seed, branches[k], counts[k], job.q_out + 6 * i);
+  }
+}
+
+void solveRange(const Job& job, std::size_t begin, std::size_t end) noexcept {
+  for (std::size_t c = begin; c < end; c += kChunk) solveChunk(job, c, std::min(end, c + kChunk));
+}
+
+unsigned workerCount(unsigned requested, std::size_t n) {
+  unsigned w = requested == 0 ? std::max(1u, std::thread::hardware_concurrency()) : requested;
+  const std::size_t tasks = (n + kTask - 1) / kTask;  // no more workers than tasks
+  return static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(w, tasks)));
+}
+
+// Runs \p job on the workers: each takes the next kTask targets until none is left; the calling thread
+// is one of them and reports progress between its tasks.
+unsigned runJob(const Job& job, const BatchOptions& options) {
+  std::atomic<std::size_t> next{0}, done{0};
+  const auto work = [&job, &next, &done](const std::function<void()>& between) {
+    for (;;) {
+      const std::size_t b = next.fetch_add(kTask, std::memory_order_relaxed);
+      if (b >= job.n) return;
+      const std::size_t e = std::min(job.n, b + kTask);
+      solveRange(job, b, e);
+      done.fetch_add(e - b, std::memory_order_relaxed);
+      if (between) between();
+    }
+  };
+  std::vector<std::thread> workers;
+  const unsigned wanted = workerCount(options.threads, job.n);
+  for (unsigned t = 1; t < wanted; ++t) {
+    try {
+      workers.emplace_back(work, std::function<void()>());
+    } catch (const std::system_error&) {  // no more threads to be had: the ones running share the work
+      break;
+    }
+  }
+  std::size_t reported = 0;
+  const std::size_t step = std::max<std::size_t>(1, job.n / 100);
+  const std::function<void()> report = [&] {
+    const std::size_t d = done.load(std::memory_order_relaxed);
+    if (d >= reported + step && d < job.n) options.progress(reported = d, job.n);
+  };
+  work(options.progress ? report : std::function<void()>());
+  for (std::thread& t : workers) t.join();
+  if (options.progress) options.progress(job.n, job.n);
+  return static_cast<unsigned>(workers.size() + 1);
+}
+
+void checkArrays(const KDL::Frame* targets, std::size_t n, const BatchSeeds& seeds, const void* out,
+                 const int* codes, const char* what) {
+  if (n == 0) return;
+  if (!targets || !out || !codes)
+    throw std::invalid_argument(std::string("kuka_kdl::ik::") + what + ": null targets, output or codes array");
+  if (seeds.count != 0 && seeds.count != 1 && seeds.count != n)
+    throw std::invalid_argument(std::string("kuka_kdl::ik::") + what + ": " + std::to_string(seeds.count) +
+                                " seeds for " + std::to_string(n) + " targets (0, 1 or one per target)");
+  if (seeds.count != 0 && !seeds.q) throw std::invalid_argument(std::string("kuka_kdl::ik::") + what + ": null seeds");
+}
+
+BatchSummary run(Job& job, const BatchOptions& options) {
+  BatchSummary summary;
+  summary.simd = job.level = effectiveSimdLevel(options.simd);
+  summary.threads = 0;
+  if (const int e = Access::readiness(*job.solver)) {
+    for (std::size_t i = 0; i < job.n; ++i) {
+      job.codes[i] = e;
+      if (job.all_out) job.all_out[i] = IkSolutionSet{};
+    }
+    if (options.progress) options.progress(job.n, job.n);
+  } else {
+    summary.threads = runJob(job, options);
+  }
+  for (std::size_t i = 0; i < job.n; ++i) ++(job.codes[i] >= 0 ? summary.solved : summary.failed);
+  return summary;
+}
+
+}  // namespace
+
+BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
+                           IkSolutionSet* out, int* codes, const BatchSeeds& seeds, const BatchOptions& options) {
+  checkArrays(targets, n, seeds, out, codes, "solveAllBatch");
+  Job job{&solver, targets, n, seeds, out, nullptr, codes, SimdLevel::scalar};
+  return run(job, options);
+}
+
+BatchSummary solveNearestBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
+                               const BatchSeeds& seeds, double* q_out, int* codes, const BatchOptions& options) {
+  checkArrays(targets, n, seeds, q_out, codes, "solveNearestBatch");
+  if (n > 0 && seeds.count == 0)
+    throw std::invalid_argument("kuka_kdl::ik::solveNearestBatch: a seed is needed (one, or one per target)");
+  Job job{&solver, targets, n, seeds, nullptr, q_out, codes, SimdLevel::scalar};
+  return run(job, options);
+}
+
+}  // namespace kuka_kdl::ik

@@ -1,0 +1,1 @@
+// The 4-lane batch kernel (being written: issue 14).

@@ -1,0 +1,1 @@
+// The 2-lane batch kernel (being written: issue 14).

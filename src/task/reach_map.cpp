@@ -1,0 +1,1 @@
+// The reachability map (being written: issue 14).

@@ -1,0 +1,1 @@
+// kuka-kdl reach (being written: issue 14).
