@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -55,40 +57,52 @@ struct Job {
   }
 };
 
-// Solves targets [begin, end) (at most kChunk): the inputs checked, the good ones through the kernel together.
-void solveChunk(const Job& job, std::size_t begin, std::size_t end) noexcept {
-  const ChainIkSolverPos_Analytic& s = *job.solver;
+// A worker's scratch, made once per worker (not per target).
+struct Workspace {
   std::size_t index[kChunk];
   KDL::Frame tips[kChunk];
   double seeds[6 * kChunk];
   Branches branches[kChunk];
   int counts[kChunk];
+};
+
+// Solves targets [begin, end) (at most kChunk): the inputs checked, the good ones through the kernel
+// together (in place when all are good, the common case; else gathered into \p w).
+void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w) noexcept {
+  const ChainIkSolverPos_Analytic& s = *job.solver;
   std::size_t m = 0;
   for (std::size_t i = begin; i < end; ++i) {
-    const double* seed = job.seed(i);
-    if (const int e = Access::checkInputs(s, job.targets[i], seed)) {
+    if (const int e = Access::checkInputs(s, job.targets[i], job.seed(i))) {
       job.codes[i] = e;
       if (job.all_out) job.all_out[i] = IkSolutionSet{};
       continue;
     }
-    index[m] = i;
-    tips[m] = job.targets[i];
-    if (seed) std::copy(seed, seed + 6, seeds + 6 * m);
-    ++m;
+    w.index[m++] = i;
   }
   const bool seeded = job.seeds.count != 0;
-  Access::kernel(s).solveBatch(job.level, tips, m, seeded ? seeds : nullptr, 6, branches, counts,
-                               Access::tolerances(s));
+  const KDL::Frame* tips = job.targets + begin;
+  const double* seeds = seeded ? job.seed(begin) : nullptr;
+  std::size_t stride = job.seeds.count == 1 ? 0 : 6;
+  if (m < end - begin) {  // some failed their check: gather the others
+    for (std::size_t k = 0; k < m; ++k) {
+      w.tips[k] = job.targets[w.index[k]];
+      if (seeded) std::copy(job.seed(w.index[k]), job.seed(w.index[k]) + 6, w.seeds + 6 * k);
+    }
+    tips = w.tips;
+    seeds = seeded ? w.seeds : nullptr;
+    stride = 6;
+  }
+  Access::kernel(s).solveBatch(job.level, tips, m, seeds, stride, w.branches, w.counts, Access::tolerances(s));
   for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t i = index[k];
-    const double* seed = seeded ? seeds + 6 * k : nullptr;
-    job.codes[i] = job.all_out ? Access::all(s, tips[k], seed, branches[k], counts[k], job.all_out[i])
-                               : Access::nearest(s, tips[k], seed, branches[k], counts[k], job.q_out + 6 * i);
+    const std::size_t i = w.index[k];
+    const double* seed = job.seed(i);
+    job.codes[i] = job.all_out ? Access::all(s, tips[k], seed, w.branches[k], w.counts[k], job.all_out[i])
+                               : Access::nearest(s, tips[k], seed, w.branches[k], w.counts[k], job.q_out + 6 * i);
   }
 }
 
-void solveRange(const Job& job, std::size_t begin, std::size_t end) noexcept {
-  for (std::size_t c = begin; c < end; c += kChunk) solveChunk(job, c, std::min(end, c + kChunk));
+void solveRange(const Job& job, std::size_t begin, std::size_t end, Workspace& w) noexcept {
+  for (std::size_t c = begin; c < end; c += kChunk) solveChunk(job, c, std::min(end, c + kChunk), w);
 }
 
 unsigned workerCount(unsigned requested, std::size_t n) {
@@ -101,21 +115,24 @@ unsigned workerCount(unsigned requested, std::size_t n) {
 // is one of them and reports progress between its tasks.
 unsigned runJob(const Job& job, const BatchOptions& options) {
   std::atomic<std::size_t> next{0}, done{0};
-  const auto work = [&job, &next, &done](const std::function<void()>& between) {
+  const unsigned wanted = workerCount(options.threads, job.n);
+  // Every worker's scratch made here, so that a failed allocation is the caller's exception.
+  const std::unique_ptr<Workspace[]> space(new Workspace[wanted]);
+  const auto work = [&job, &next, &done](Workspace* w, const std::function<void()>& between) {
     for (;;) {
       const std::size_t b = next.fetch_add(kTask, std::memory_order_relaxed);
       if (b >= job.n) return;
       const std::size_t e = std::min(job.n, b + kTask);
-      solveRange(job, b, e);
+      solveRange(job, b, e, *w);
       done.fetch_add(e - b, std::memory_order_relaxed);
       if (between) between();
     }
   };
   std::vector<std::thread> workers;
-  const unsigned wanted = workerCount(options.threads, job.n);
+  workers.reserve(wanted);
   for (unsigned t = 1; t < wanted; ++t) {
     try {
-      workers.emplace_back(work, std::function<void()>());
+      workers.emplace_back(work, &space[t], std::function<void()>());
     } catch (const std::system_error&) {  // no more threads to be had: the ones running share the work
       break;
     }
@@ -126,8 +143,15 @@ unsigned runJob(const Job& job, const BatchOptions& options) {
     const std::size_t d = done.load(std::memory_order_relaxed);
     if (d >= reported + step && d < job.n) options.progress(reported = d, job.n);
   };
-  work(options.progress ? report : std::function<void()>());
+  std::exception_ptr failure;  // from the progress callback: the workers stop after their task, then it is rethrown
+  try {
+    work(&space[0], options.progress ? report : std::function<void()>());
+  } catch (...) {
+    failure = std::current_exception();
+    next.store(job.n);
+  }
   for (std::thread& t : workers) t.join();
+  if (failure) std::rethrow_exception(failure);
   if (options.progress) options.progress(job.n, job.n);
   return static_cast<unsigned>(workers.size() + 1);
 }

@@ -1,1 +1,320 @@
-// (being written: issue 14)
+// The public batch API (kuka_kdl/ik/batch.hpp) against the solver's own one-target calls: for every
+// target of a mixed, seeded set (in-limit poses, exact and near wrist and shoulder singularities, poses
+// out of reach or outside the limits, non-finite and improper frames) solveAllBatch equals CartToJntAll
+// and solveNearestBatch equals CartToJnt, at every SIMD level and thread count, with no seed, one seed
+// and a seed per target. The SIMD kernel itself is tested against opwSolve in test_batch_kernel.cpp.
+#include <kuka_kdl/ik/batch.hpp>
+#include <kuka_kdl/ik/factory.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
+
+#include "src/ik/opw_kernel.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace kuka_kdl {
+namespace {
+
+using ik::BatchOptions;
+using ik::BatchSeeds;
+using ik::IkSolutionSet;
+using ik::SimdLevel;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Targets {
+  std::vector<KDL::Frame> frames;
+  std::vector<double> seeds;  // 6 per target
+};
+
+KDL::JntArray randomInLimits(const KinematicChain& kc, std::mt19937_64& rng) {
+  KDL::JntArray q(6);
+  for (unsigned j = 0; j < 6; ++j) {
+    std::uniform_real_distribution<double> d(kc.joints[j].limits.lower, kc.joints[j].limits.upper);
+    q(j) = d(rng);
+  }
+  return q;
+}
+
+// A configuration whose wrist centre is on the A1 axis (the KUKA arms have b = 0): A2 found by bisection
+// on the canonical wrist centre's x at A1 = 0, for the given A3.
+KDL::JntArray onA1Axis(const ChainIkSolverPos_Analytic& solver, KDL::ChainFkSolverPos_recursive& fk, double q3) {
+  const ik::KernelModel km(solver.model());
+  KDL::JntArray q(6);
+  q(2) = q3;
+  q(4) = 0.7;
+  const auto wx = [&](double q2) {
+    q(1) = q2;
+    KDL::Frame f;
+    fk.JntToCart(q, f);
+    ik::CanonicalTarget ct;
+    ik::canonicalTarget(km, core::toEigen(f), nullptr, ct);
+    return ct.w.x();
+  };
+  double lo = -2.5, hi = 0.5;  // A2 from far back to forward: the wrist centre crosses the axis
+  const double f_lo = wx(lo);
+  for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    ((wx(mid) > 0) == (f_lo > 0) ? lo : hi) = mid;
+  }
+  q(1) = 0.5 * (lo + hi);
+  return q;
+}
+
+// The mixed target set: mostly in-limit poses, with every kind of edge at scattered positions.
+Targets mixedTargets(const KinematicChain& kc, const ChainIkSolverPos_Analytic& solver, int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  KDL::ChainFkSolverPos_recursive fk(kc.chain);
+  Targets t;
+  for (int k = 0; k < n; ++k) {
+    KDL::JntArray q = randomInLimits(kc, rng);
+    const KDL::JntArray s = randomInLimits(kc, rng);
+    KDL::Frame f;
+    const int kind = static_cast<int>(rng() % 40);
+    if (kind == 0) q(4) = 0;                                        // exact wrist singularity
+    if (kind == 1) q(4) = std::ldexp(1.0, -static_cast<int>(rng() % 40));  // near it
+    if (kind == 2) q(2) = solver.model().q3Stretched();             // elbow stretched
+    if (kind == 3 && k % 7 == 0) q = onA1Axis(solver, fk, q(2));   // shoulder (slow: A1 searched)
+    fk.JntToCart(q, f);
+    if (kind == 4) f.p = f.p * 3.0;                                 // out of reach
+    if (kind == 5) f.p.x(kNaN);                                     // non-finite
+    if (kind == 6) f.M = KDL::Rotation(1, 0, 0, 0, 1, 0, 0, 0, -1);  // a mirror
+    if (kind == 7) f.M = KDL::Rotation::RPY(0.1, 0.2, 0.3) * f.M;  // often outside the limits
+    t.frames.push_back(f);
+    for (unsigned j = 0; j < 6; ++j) t.seeds.push_back(s(j));
+  }
+  return t;
+}
+
+void expectSameSet(const IkSolutionSet& a, const IkSolutionSet& b, const std::string& where) {
+  ASSERT_EQ(a.valid_count, b.valid_count) << where;
+  ASSERT_EQ(a.in_limits_count, b.in_limits_count) << where;
+  for (std::size_t k = 0; k < 8; ++k) {
+    const ik::IkSolution &x = a.solutions[k], &y = b.solutions[k];
+    ASSERT_EQ(x.valid, y.valid) << where << " branch " << k;
+    ASSERT_EQ(x.in_limits, y.in_limits) << where << " branch " << k;
+    ASSERT_EQ(x.branch, y.branch) << where << " branch " << k;
+    ASSERT_EQ(x.status, y.status) << where << " branch " << k;
+    ASSERT_EQ(x.turn, y.turn) << where << " branch " << k;
+    ASSERT_EQ(x.singular, y.singular) << where << " branch " << k;
+    ASSERT_EQ(x.free, y.free) << where << " branch " << k;
+    for (std::size_t i = 0; i < 6; ++i) ASSERT_NEAR(x.q[i], y.q[i], 1e-12) << where << " branch " << k << " joint " << i;
+  }
+}
+
+struct Fixture {
+  RobotModel model;
+  KinematicChain kc;
+  ChainIkSolverPos_OPW solver;
+  explicit Fixture(const std::string& urdf)
+      : model(RobotModel::fromFile(test::urdfPath(urdf))),
+        kc(model.chain("base_link", "tool0")),
+        solver(kc.chain, kc.lowerLimits(), kc.upperLimits()) {}
+};
+
+class BatchApi : public ::testing::TestWithParam<const char*> {};
+
+// Every level the CPU has, every thread count, every seed layout: CartToJntAll's answer, target by target.
+TEST_P(BatchApi, AllSolutionsEqualCartToJntAll) {
+  SCOPED_TRACE(test::seedTrace());
+  Fixture fx(GetParam());
+  const int n = test::testSamples(3000);
+  const Targets t = mixedTargets(fx.kc, fx.solver, n, test::testSeed());
+  for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}, static_cast<std::size_t>(n)}) {
+    std::vector<IkSolutionSet> expected(static_cast<std::size_t>(n));
+    std::vector<int> expected_codes(static_cast<std::size_t>(n));
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      KDL::JntArray s(6);
+      const std::size_t at = seed_count == 1 ? 0 : k;
+      for (unsigned j = 0; j < 6; ++j) s(j) = t.seeds[6 * at + j];
+      expected_codes[k] = fx.solver.CartToJntAll(t.frames[k], expected[k], seed_count ? &s : nullptr);
+    }
+    // The mix reaches every kind of answer (else the comparison below would not cover it).
+    unsigned free_bits = 0;
+    std::set<int> kinds;
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      kinds.insert(expected_codes[k] > 100 ? 100 + (expected_codes[k] & 3) : expected_codes[k]);
+      for (const auto& sol : expected[k].solutions) free_bits |= sol.free;
+    }
+    for (const int code : {0, 101, 102, ChainIkSolverPos_Analytic::E_OUT_OF_REACH,
+                           ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT, ChainIkSolverPos_Analytic::E_INVALID_TARGET})
+      EXPECT_EQ(kinds.count(code), 1u) << "no target with code " << code;
+    EXPECT_EQ(free_bits, unsigned{ik::kWristSingular | ik::kShoulderSingular});
+    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::automatic})
+      for (const unsigned threads : {1u, 2u, 0u}) {
+        const std::string where = std::string(ik::simdLevelName(level)) + ", " + std::to_string(threads) +
+                                  " threads, " + std::to_string(seed_count) + " seeds";
+        std::vector<IkSolutionSet> out(expected.size());
+        std::vector<int> codes(expected.size(), 12345);
+        BatchOptions o;
+        o.threads = threads;
+        o.simd = level;
+        KDL::Frame nan_frame;
+        nan_frame.p.x(kNaN);
+        IkSolutionSet scratch;
+        fx.solver.CartToJntAll(nan_frame, scratch);  // the solver's last error is now E_NON_FINITE_INPUT
+        const ik::BatchSummary sum = ik::solveAllBatch(fx.solver, t.frames.data(), out.size(), out.data(),
+                                                       codes.data(), {t.seeds.data(), seed_count}, o);
+        EXPECT_EQ(fx.solver.getError(), ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT) << "the batch only reads the solver";
+        EXPECT_EQ(sum.simd, ik::effectiveSimdLevel(level));
+        EXPECT_GE(sum.threads, 1u);
+        std::size_t failed = 0;
+        for (std::size_t k = 0; k < out.size(); ++k) {
+          ASSERT_EQ(codes[k], expected_codes[k]) << where << ", target " << k;
+          expectSameSet(out[k], expected[k], where + ", target " + std::to_string(k));
+          failed += codes[k] < 0;
+        }
+        EXPECT_EQ(sum.failed, failed);
+        EXPECT_EQ(sum.solved + sum.failed, out.size());
+      }
+  }
+}
+
+TEST_P(BatchApi, NearestEqualsCartToJnt) {
+  SCOPED_TRACE(test::seedTrace());
+  Fixture fx(GetParam());
+  const int n = test::testSamples(3000);
+  const Targets t = mixedTargets(fx.kc, fx.solver, n, test::testSeed() + 1);
+  for (const std::size_t seed_count : {std::size_t{1}, static_cast<std::size_t>(n)}) {
+    std::vector<double> expected(6 * static_cast<std::size_t>(n), -99.0);
+    std::vector<int> expected_codes(static_cast<std::size_t>(n));
+    for (std::size_t k = 0; k < expected_codes.size(); ++k) {
+      KDL::JntArray s(6), q(6);
+      const std::size_t at = seed_count == 1 ? 0 : k;
+      for (unsigned j = 0; j < 6; ++j) s(j) = t.seeds[6 * at + j], q(j) = -99.0;
+      expected_codes[k] = fx.solver.CartToJnt(s, t.frames[k], q);
+      for (unsigned j = 0; j < 6; ++j) expected[6 * k + j] = q(j);  // -99 where CartToJnt left q unchanged
+    }
+    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2})
+      for (const unsigned threads : {1u, 2u}) {
+        std::vector<double> q(expected.size(), -99.0);
+        std::vector<int> codes(expected_codes.size());
+        BatchOptions o;
+        o.threads = threads;
+        o.simd = level;
+        ik::solveNearestBatch(fx.solver, t.frames.data(), codes.size(), {t.seeds.data(), seed_count}, q.data(),
+                              codes.data(), o);
+        for (std::size_t k = 0; k < codes.size(); ++k) {
+          ASSERT_EQ(codes[k], expected_codes[k]) << ik::simdLevelName(level) << ", target " << k;
+          for (std::size_t j = 0; j < 6; ++j) ASSERT_NEAR(q[6 * k + j], expected[6 * k + j], 1e-12) << "target " << k;
+        }
+      }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Arms, BatchApi, ::testing::Values("kr16ks.urdf", "kr6.urdf"));
+
+// The two papers' methods have no SIMD kernel: their batch runs their one-pose kernel, with the same answers.
+TEST(BatchApiMethods, PaulAndQuadraticEqualTheirOwnCalls) {
+  Fixture fx("kr16ks.urdf");
+  const Targets t = mixedTargets(fx.kc, fx.solver, 400, test::testSeed() + 2);
+  for (const char* name : {"paul", "quadratic"}) {
+    IkSolverHandle h = makeIkSolver(name, fx.kc);
+    ASSERT_TRUE(h) << name;
+    ChainIkSolverPos_Analytic& s = *h.analytic();
+    std::vector<IkSolutionSet> out(t.frames.size());
+    std::vector<int> codes(t.frames.size());
+    BatchOptions o;
+    o.threads = 2;
+    ik::solveAllBatch(s, t.frames.data(), out.size(), out.data(), codes.data(), {}, o);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      IkSolutionSet e;
+      ASSERT_EQ(codes[k], s.CartToJntAll(t.frames[k], e)) << name << " target " << k;
+      expectSameSet(out[k], e, std::string(name) + " target " + std::to_string(k));
+    }
+  }
+}
+
+TEST(BatchApiErrors, ASolverThatCannotSolveGivesItsCodeForEveryTarget) {
+  Fixture fx("kr16ks.urdf");
+  KDL::Chain chain = fx.kc.chain;
+  ChainIkSolverPos_OPW solver(chain, fx.kc.lowerLimits(), fx.kc.upperLimits());
+  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ)));  // changed after construction
+  std::vector<KDL::Frame> targets(300);
+  std::vector<IkSolutionSet> out(targets.size());
+  std::vector<int> codes(targets.size());
+  const ik::BatchSummary sum = ik::solveAllBatch(solver, targets.data(), targets.size(), out.data(), codes.data());
+  EXPECT_EQ(sum.failed, targets.size());
+  for (int c : codes) ASSERT_EQ(c, KDL::SolverI::E_NOT_UP_TO_DATE);
+  solver.updateInternalDataStructures();  // now 7 joints: not OPW-class
+  std::vector<double> q(6 * targets.size());
+  const double seed[6] = {0, 0, 0, 0, 0, 0};
+  ik::solveNearestBatch(solver, targets.data(), targets.size(), {seed, 1}, q.data(), codes.data());
+  for (int c : codes) ASSERT_EQ(c, ChainIkSolverPos_Analytic::E_NOT_OPW_CHAIN);
+}
+
+TEST(BatchApiErrors, BrokenPreconditionsThrowAndNothingIsWritten) {
+  Fixture fx("kr6.urdf");
+  std::vector<KDL::Frame> targets(5);
+  std::vector<IkSolutionSet> out(5);
+  std::vector<int> codes(5, 42);
+  std::vector<double> seeds(6 * 5, 0.0), q(6 * 5);
+  EXPECT_THROW(ik::solveAllBatch(fx.solver, targets.data(), 5, out.data(), codes.data(), {seeds.data(), 2}),
+               std::invalid_argument);
+  EXPECT_THROW(ik::solveAllBatch(fx.solver, nullptr, 5, out.data(), codes.data()), std::invalid_argument);
+  EXPECT_THROW(ik::solveAllBatch(fx.solver, targets.data(), 5, out.data(), codes.data(), {nullptr, 1}),
+               std::invalid_argument);
+  EXPECT_THROW(ik::solveNearestBatch(fx.solver, targets.data(), 5, {}, q.data(), codes.data()), std::invalid_argument);
+  for (int c : codes) EXPECT_EQ(c, 42);
+  // No targets: nothing to check, nothing written, and the progress callback told the end.
+  std::size_t calls = 0;
+  BatchOptions o;
+  o.progress = [&](std::size_t done, std::size_t total) { calls += done == 0 && total == 0; };
+  const ik::BatchSummary sum = ik::solveAllBatch(fx.solver, nullptr, 0, nullptr, nullptr, {}, o);
+  EXPECT_EQ(sum.solved + sum.failed, 0u);
+  EXPECT_EQ(calls, 1u);
+}
+
+TEST(BatchApiProgress, ReportsOnTheCallingThreadInOrderAndAnExceptionCancels) {
+  Fixture fx("kr16ks.urdf");
+  const Targets t = mixedTargets(fx.kc, fx.solver, 20000, test::testSeed() + 3);
+  std::vector<IkSolutionSet> out(t.frames.size());
+  std::vector<int> codes(t.frames.size());
+  std::vector<std::size_t> seen;
+  const std::thread::id caller = std::this_thread::get_id();
+  bool other_thread = false;
+  BatchOptions o;
+  o.threads = 2;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    EXPECT_EQ(total, t.frames.size());
+    other_thread = other_thread || std::this_thread::get_id() != caller;
+    seen.push_back(done);
+  };
+  ik::solveAllBatch(fx.solver, t.frames.data(), out.size(), out.data(), codes.data(), {}, o);
+  EXPECT_FALSE(other_thread);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back(), t.frames.size());
+  for (std::size_t k = 1; k < seen.size(); ++k) EXPECT_LT(seen[k - 1], seen[k]);
+  EXPECT_GE(seen.size(), 2u);  // at least one report before the end for 20,000 targets
+  // A callback that throws stops the batch; the exception reaches the caller.
+  o.progress = [](std::size_t done, std::size_t) {
+    if (done > 0) throw std::runtime_error("cancelled");
+  };
+  EXPECT_THROW(ik::solveAllBatch(fx.solver, t.frames.data(), out.size(), out.data(), codes.data(), {}, o),
+               std::runtime_error);
+}
+
+TEST(BatchApiLevels, NamesAndLowering) {
+  EXPECT_STREQ(ik::simdLevelName(SimdLevel::scalar), "scalar");
+  EXPECT_STREQ(ik::simdLevelName(SimdLevel::sse2), "sse2");
+  EXPECT_STREQ(ik::simdLevelName(SimdLevel::avx2), "avx2");
+  EXPECT_STREQ(ik::simdLevelName(SimdLevel::automatic), "automatic");
+  EXPECT_EQ(ik::effectiveSimdLevel(SimdLevel::automatic), ik::detectedSimdLevel());
+  EXPECT_EQ(ik::effectiveSimdLevel(SimdLevel::scalar), SimdLevel::scalar);
+  EXPECT_NE(ik::detectedSimdLevel(), SimdLevel::automatic);
+  // Never above what the CPU runs: asking for AVX2 gives at most the detected level's lanes.
+  EXPECT_LE(static_cast<int>(ik::effectiveSimdLevel(SimdLevel::avx2)), static_cast<int>(SimdLevel::avx2));
+}
+
+}  // namespace
+}  // namespace kuka_kdl

@@ -1,6 +1,7 @@
 // Threads: separate solver instances on separate threads, built from one shared chain, must not race
 // (run under ThreadSanitizer by `bash tools/dev.sh tsan`, label "threads") and must give exactly the
 // results of one thread. One instance is not shareable between threads (see chainiksolverpos_analytic.hpp).
+#include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
@@ -102,6 +103,57 @@ INSTANTIATE_TEST_SUITE_P(Ik, SolverThreads,
                              if (ch == '-') ch = '_';
                            return n;
                          });
+
+// The batch API on worker threads, and two batches at once on ONE solver (the batch only reads it):
+// the same answers as one thread, and no race for ThreadSanitizer to find.
+TEST(BatchThreads, WorkersAndConcurrentBatchesOnOneSolverAgreeWithOneThread) {
+  SCOPED_TRACE(test::seedTrace());
+  const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
+  const KinematicChain kc = model.chain("base_link", "tool0");
+  ChainIkSolverPos_OPW solver(kc.chain, kc.lowerLimits(), kc.upperLimits());
+  std::mt19937_64 rng(test::testSeed());
+  std::vector<KDL::Frame> targets;
+  std::vector<double> seeds;
+  {
+    KDL::Chain copy = kc.chain;
+    KDL::ChainFkSolverPos_recursive fk(copy);
+    for (int k = 0; k < 3000; ++k) {
+      KDL::JntArray q(6);
+      for (unsigned i = 0; i < 6; ++i) {
+        q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower, kc.joints[i].limits.upper)(rng);
+        seeds.push_back(q(i) + 0.05);
+      }
+      KDL::Frame f;
+      ASSERT_GE(fk.JntToCart(q, f), 0);
+      targets.push_back(f);
+    }
+  }
+  const auto run = [&](unsigned threads, std::vector<double>& q, std::vector<int>& codes) {
+    q.assign(6 * targets.size(), 0.0);
+    codes.assign(targets.size(), 0);
+    ik::BatchOptions o;
+    o.threads = threads;
+    std::vector<ik::IkSolutionSet> all(targets.size());
+    std::vector<int> all_codes(targets.size());
+    ik::solveAllBatch(solver, targets.data(), targets.size(), all.data(), all_codes.data(), {}, o);
+    ik::solveNearestBatch(solver, targets.data(), targets.size(), {seeds.data(), targets.size()}, q.data(),
+                          codes.data(), o);
+    for (std::size_t k = 0; k < all.size(); ++k) {  // fold the all-solutions answer into the compared values
+      codes[k] += 1000 * all_codes[k];
+      for (const auto& s : all[k].solutions) q.push_back(s.q[0] + s.q[5] + s.status + s.in_limits);
+    }
+  };
+  std::vector<double> q1, qa, qb;
+  std::vector<int> c1, ca, cb;
+  run(1, q1, c1);
+  std::thread other([&] { run(2, qa, ca); });
+  run(2, qb, cb);
+  other.join();
+  EXPECT_EQ(qa, q1);
+  EXPECT_EQ(qb, q1);
+  EXPECT_EQ(ca, c1);
+  EXPECT_EQ(cb, c1);
+}
 
 }  // namespace
 }  // namespace kuka_kdl

@@ -35,7 +35,9 @@ struct BatchOptions {
   unsigned threads = 1;                    ///< worker threads; 0 = all cores (std::thread::hardware_concurrency)
   SimdLevel simd = SimdLevel::automatic;   ///< a level above the CPU's is lowered to it
   /// Called on the calling thread now and then (about every 1 % of the targets, and once at the end)
-  /// with the number of targets done; may be empty. It must not call back into the batch.
+  /// with the number of targets done; may be empty. An exception from it cancels the batch: the workers
+  /// stop after their current 256 targets and the batch rethrows it (the outputs of the targets not yet
+  /// solved are then unspecified).
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
