@@ -1,17 +1,140 @@
-// The batch kernel's run-time choice of instruction set (the SIMD levels are being written: issue 14;
-// until then every level runs the one-pose kernel).
+// The batch kernel's run-time choice of instruction set, and the rare poses it leaves to opwSolve.
+//
+// The level: the best this CPU runs (AVX2 if this build has the 4-lane file and the CPU and OS support it,
+// else SSE2 = the 2-lane kernel), lowered by the environment variable KUKA_KDL_SIMD=scalar|sse2|avx2 (read
+// once), so that a CPU without AVX2 can be simulated for a whole test suite.
 #include "opw_batch.hpp"
+#include "opw_batch_lanes.hpp"
 
 #include <kuka_kdl/core/conversions.hpp>
 
+#include <cstdlib>
+#include <cstring>
+#include <type_traits>
+
 namespace kuka_kdl::ik {
 
+namespace detail {
+namespace {
+
+// The layouts opw_batch_lanes.hpp writes and reads without including their headers.
+static_assert(sizeof(Branch) == kLaneBranchBytes && std::is_standard_layout_v<Branch>, "Branch layout");
+static_assert(offsetof(Branch, q) == kLaneQ && offsetof(Branch, valid) == kLaneValid &&
+                  offsetof(Branch, overhead) == kLaneOverhead && offsetof(Branch, singular) == kLaneSingular &&
+                  offsetof(Branch, free) == kLaneFree,
+              "Branch layout");
+static_assert(sizeof(Branches) == 8 * sizeof(Branch), "Branches layout");
+static_assert(sizeof(bool) == 1 && sizeof(unsigned) == 4, "Branch field sizes");
+static_assert(sizeof(KDL::Frame) == kLaneFrameDoubles * sizeof(double) && std::is_standard_layout_v<KDL::Frame>,
+              "KDL::Frame layout");
+static_assert(offsetof(KDL::Frame, p) == kLaneFrameP * sizeof(double) &&
+                  offsetof(KDL::Frame, M) == kLaneFrameM * sizeof(double),
+              "KDL::Frame layout");
+static_assert(kLaneWrist == kWristSingular && kLaneShoulder == kShoulderSingular && kLaneElbow == kElbowSingular,
+              "singularity bits");
+
+// What this build and CPU run, ignoring the environment.
+SimdLevel hardwareLevel() noexcept {
+  return cpuHasAvx2() ? SimdLevel::avx2 : SimdLevel::sse2;
+}
+
+int rank(SimdLevel l) noexcept {
+  return l == SimdLevel::avx2 ? 3 : l == SimdLevel::sse2 ? 2 : 1;
+}
+
+// The cap: the hardware's level, lowered by KUKA_KDL_SIMD (an unknown value is ignored).
+SimdLevel capLevel() noexcept {
+  static const SimdLevel cap = [] {
+    const SimdLevel hw = hardwareLevel();
+    const char* env = std::getenv("KUKA_KDL_SIMD");
+    if (!env) return hw;
+    SimdLevel want = hw;
+    if (std::strcmp(env, "scalar") == 0) want = SimdLevel::scalar;
+    if (std::strcmp(env, "sse2") == 0) want = SimdLevel::sse2;
+    if (std::strcmp(env, "avx2") == 0) want = SimdLevel::avx2;
+    return rank(want) < rank(hw) ? want : hw;
+  }();
+  return cap;
+}
+
+LaneModel laneModel(const KernelModel& m, const Tolerances& tol) noexcept {
+  LaneModel l{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      l.tool_r[3 * i + j] = m.tool_inv.linear()(i, j);
+      l.base_r[3 * i + j] = m.base_inv.linear()(i, j);
+    }
+    l.tool_t[i] = m.tool_inv.translation()(i);
+    l.base_t[i] = m.base_inv.translation()(i);
+  }
+  l.base_is_identity = m.base_is_identity;
+  l.a1 = m.g.a1, l.a2 = m.g.a2, l.b = m.g.b, l.c1 = m.g.c1, l.c2 = m.g.c2, l.c3 = m.g.c3, l.c4 = m.g.c4;
+  l.len3 = m.len3, l.psi = m.psi;
+  for (int i = 0; i < 6; ++i) l.sign[i] = m.sign[static_cast<std::size_t>(i)], l.offset[i] = m.offset[static_cast<std::size_t>(i)];
+  l.tol_singular = tol.singular, l.tol_reach = tol.reach;
+  return l;
+}
+
+void solveOne(const KernelModel& m, const KDL::Frame& tip, const double* seed, Branches& out, int& count,
+              const Tolerances& tol) noexcept {
+  count = opwSolve(m, core::toEigen(tip), seed, out, tol);
+}
+
+}  // namespace
+
+int simdLanes(SimdLevel level) noexcept {
+  return level == SimdLevel::avx2 ? 4 : level == SimdLevel::sse2 ? 2 : 1;
+}
+
+bool cpuHasAvx2() noexcept {
+#if defined(KUKA_KDL_HAVE_AVX2_KERNEL) && (defined(__GNUC__) || defined(__clang__))
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;  // (libgcc also checks that the OS saves the YMM state)
+  }();
+  return has;
+#else
+  return false;
+#endif
+}
+
+void opwSolveBatch(SimdLevel level, const KernelModel& m, const KDL::Frame* tips, std::size_t n, const double* seeds,
+                   std::size_t seed_stride, Branches* out, int* counts, const Tolerances& tol) noexcept {
+  level = effectiveSimdLevel(level);
+  const auto seed = [&](std::size_t i) { return seeds ? seeds + i * seed_stride : nullptr; };
+  if (level == SimdLevel::scalar) {
+    for (std::size_t i = 0; i < n; ++i) solveOne(m, tips[i], seed(i), out[i], counts[i], tol);
+    return;
+  }
+  const LaneModel lanes = laneModel(m, tol);
+  std::uint32_t rare[kLaneBlock];
+  for (std::size_t b = 0; b < n; b += kLaneBlock) {
+    const std::size_t k = n - b < kLaneBlock ? n - b : kLaneBlock;
+    const double* frames = reinterpret_cast<const double*>(tips + b);
+    unsigned char* o = reinterpret_cast<unsigned char*>(out + b);
+#if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
+    const std::size_t n_rare = level == SimdLevel::avx2 ? opwLanes4(lanes, frames, k, o, counts + b, rare)
+                                                        : opwLanes2(lanes, frames, k, o, counts + b, rare);
+#else
+    const std::size_t n_rare = opwLanes2(lanes, frames, k, o, counts + b, rare);
+#endif
+    for (std::size_t r = 0; r < n_rare; ++r) {
+      const std::size_t i = b + rare[r];
+      solveOne(m, tips[i], seed(i), out[i], counts[i], tol);
+    }
+  }
+}
+
+}  // namespace detail
+
 SimdLevel detectedSimdLevel() noexcept {
-  return SimdLevel::scalar;
+  return detail::capLevel();
 }
 
 SimdLevel effectiveSimdLevel(SimdLevel level) noexcept {
-  return level == SimdLevel::automatic ? detectedSimdLevel() : SimdLevel::scalar;
+  const SimdLevel cap = detail::capLevel();
+  if (level == SimdLevel::automatic) return cap;
+  return detail::rank(level) < detail::rank(cap) ? level : cap;
 }
 
 const char* simdLevelName(SimdLevel level) noexcept {
@@ -28,21 +151,4 @@ const char* simdLevelName(SimdLevel level) noexcept {
   return "scalar";
 }
 
-namespace detail {
-
-int simdLanes(SimdLevel level) noexcept {
-  return level == SimdLevel::avx2 ? 4 : level == SimdLevel::sse2 ? 2 : 1;
-}
-
-bool cpuHasAvx2() noexcept {
-  return false;
-}
-
-void opwSolveBatch(SimdLevel, const KernelModel& m, const KDL::Frame* tips, std::size_t n, const double* seeds,
-                   std::size_t seed_stride, Branches* out, int* counts, const Tolerances& tol) noexcept {
-  for (std::size_t i = 0; i < n; ++i)
-    counts[i] = opwSolve(m, core::toEigen(tips[i]), seeds ? seeds + i * seed_stride : nullptr, out[i], tol);
-}
-
-}  // namespace detail
 }  // namespace kuka_kdl::ik
