@@ -155,6 +155,7 @@ struct Block {
   M reject;        // no branch (the cylinder test): count 0
   M rare;          // solved by opwSolve
   M pos_ok[2];     // shoulder sh reaches
+  bool active[2];  // some lane that is solved here needs shoulder sh (else its work is skipped)
   M sing[4];       // singular bits of arm position k, as all-ones lanes per bit in an integer vector
   M shoulder_flag;
 };
@@ -254,6 +255,8 @@ inline void shoulderLanes(const LaneModel& m, int sh, Block<V>& b) noexcept {
   const V dd = (x * x + y * y - m.c2 * m.c2 - m.len3 * m.len3) * (1.0 / (2 * m.c2 * m.len3));
   const M ok = L::abs(dd) <= 1 + m.tol_reach;
   b.pos_ok[sh] = ok;
+  b.active[sh] = L::any(ok & ~b.reject & ~b.rare);
+  if (!b.active[sh]) return;  // (as opwSolve skips an unreachable shoulder)
   const V cphi = L::minOf(1.0, L::maxOf(-1.0, dd));
   const V sphi_abs = L::sqrt(L::maxOf(0.0, 1 - cphi * cphi));
   b.ys[2 + 3 * sh] = sphi_abs, b.xs[2 + 3 * sh] = cphi;
@@ -286,7 +289,7 @@ inline int storeLane(const LaneModel& m, const Block<V>& b, const V q[4][12], in
   int count = 0;
   const bool reject = b.reject[l] != 0;
   for (int k = 0; k < 4; ++k) {
-    const bool ok = !reject && b.pos_ok[k / 2][l] != 0;
+    const bool ok = !reject && b.active[k / 2] && b.pos_ok[k / 2][l] != 0;
     for (int w = 0; w < 2; ++w) {
       unsigned char* br = out + static_cast<std::size_t>(2 * k + w) * kLaneBranchBytes;
       double* qd = reinterpret_cast<double*>(br + kLaneQ);
@@ -308,6 +311,7 @@ inline void jointLanes(const LaneModel& m, const Block<V>& b, V q[4][12]) noexce
   using L = Lanes<V>;
   for (int k = 0; k < 4; ++k) {
     const int sh = k / 2;
+    if (!b.active[sh]) continue;
     const bool positive = ((k % 2) == 1) == (m.sign[2] > 0);
     const V* t456 = b.angle + 8 + 3 * k;
     const V th[6] = {b.angle[sh], b.angle[3 + k + sh],
@@ -332,7 +336,8 @@ std::size_t solveLanes(const LaneModel& m, const double* frames, std::size_t n, 
     loadTarget(m, frames, i, n, b);
     prepareLanes(m, b);
     for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b);
-    for (int s = 0; s < 20; ++s) b.angle[s] = L::atan2(b.ys[s], b.xs[s]);
+    for (int s = 0; s < 20; ++s)  // slots of shoulder 0: 0, 2–4, 8–13; of shoulder 1: 1, 5–7, 14–19
+      if (b.active[s < 2 ? s : s < 8 ? (s - 2) / 3 : (s - 8) / 6]) b.angle[s] = L::atan2(b.ys[s], b.xs[s]);
     V q[4][12];
     jointLanes(m, b, q);
     for (int l = 0; l < L::n && i + static_cast<std::size_t>(l) < n; ++l) {
