@@ -117,7 +117,7 @@ struct Lanes {
     const V poly = u * (one + u2 * (-1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9)))));
     const M k = asM(shifted) & 31;
     V table = one;
-    for (int i = 0; i < n; ++i) table[i] = kLAtan[k[i]];
+    for (int i = 0; i < n; ++i) table[i] = kLAtan[k[i]];  // (an AVX2 gather measured no faster)
     V a = table + poly;
     a = sel(swap, kLHalfPi - a, a);
     a = sel(asM(x) < 0, kLPi - a, a);  // x negative (also −0)
@@ -336,8 +336,13 @@ std::size_t solveLanes(const LaneModel& m, const double* frames, std::size_t n, 
     loadTarget(m, frames, i, n, b);
     prepareLanes(m, b);
     for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b);
-    for (int s = 0; s < 20; ++s)  // slots of shoulder 0: 0, 2–4, 8–13; of shoulder 1: 1, 5–7, 14–19
-      if (b.active[s < 2 ? s : s < 8 ? (s - 2) / 3 : (s - 8) / 6]) b.angle[s] = L::atan2(b.ys[s], b.xs[s]);
+    // The atan2 of each shoulder's slots (0, 2–4, 8–13; 1, 5–7, 14–19), unrolled: their chains overlap.
+    static constexpr int kSlots[2][10] = {{0, 2, 3, 4, 8, 9, 10, 11, 12, 13}, {1, 5, 6, 7, 14, 15, 16, 17, 18, 19}};
+    for (int sh = 0; sh < 2; ++sh) {
+      if (!b.active[sh]) continue;
+#pragma GCC unroll 10
+      for (int j = 0; j < 10; ++j) b.angle[kSlots[sh][j]] = L::atan2(b.ys[kSlots[sh][j]], b.xs[kSlots[sh][j]]);
+    }
     V q[4][12];
     jointLanes(m, b, q);
     for (int l = 0; l < L::n && i + static_cast<std::size_t>(l) < n; ++l) {
