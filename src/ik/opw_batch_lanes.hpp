@@ -174,15 +174,26 @@ inline V dot3l(int row, double a0, double a1, double a2, V b0, V b1, V b2) noexc
 template <class V>
 inline void loadTarget(const LaneModel& m, const double* frames, std::size_t i, std::size_t count, Block<V>& b) noexcept {
   using L = Lanes<V>;
-  double t[kLaneFrameDoubles][L::n];  // transposed: field-major
+  const double* f[L::n];  // the frames of the lanes
   for (int l = 0; l < L::n; ++l) {
     const std::size_t j = i + static_cast<std::size_t>(l) < count ? i + static_cast<std::size_t>(l) : count - 1;
-    const double* f = frames + j * kLaneFrameDoubles;
-    for (std::size_t k = 0; k < kLaneFrameDoubles; ++k) t[k][l] = f[k];
+    f[l] = frames + j * kLaneFrameDoubles;
+  }
+  V v[kLaneFrameDoubles];  // field k of every lane (built in registers: no store-to-load forwarding stall)
+  for (std::size_t k = 0; k < kLaneFrameDoubles; ++k) {
+    if constexpr (L::n == 4) {
+      v[k] = V{f[0][k], f[1][k], f[2][k], f[3][k]};
+    } else if constexpr (L::n == 2) {
+      v[k] = V{f[0][k], f[1][k]};
+    } else {
+      double t[L::n];
+      for (int l = 0; l < L::n; ++l) t[l] = f[l][k];
+      __builtin_memcpy(&v[k], t, sizeof(V));
+    }
   }
   V p[3], R[9];
-  for (int k = 0; k < 3; ++k) __builtin_memcpy(&p[k], t[kLaneFrameP + k], sizeof(V));
-  for (int k = 0; k < 9; ++k) __builtin_memcpy(&R[k], t[kLaneFrameM + k], sizeof(V));
+  for (int k = 0; k < 3; ++k) p[k] = v[kLaneFrameP + k];
+  for (int k = 0; k < 9; ++k) R[k] = v[kLaneFrameM + k];
   if (!m.base_is_identity) {  // base⁻¹·tip first
     V R2[9], p2[3];
     for (int r = 0; r < 3; ++r) {
