@@ -3,12 +3,18 @@
 # define no global or weak symbol except its entry point opwLanes4, so that the linker can never pick an
 # AVX2 copy of a shared inline function (Eigen, KDL, std, fast_math.hpp) for the baseline code (SIGILL on a
 # CPU without AVX2), and it must have no static initializer (code that runs at load time on every CPU).
-# Usage: check_avx2_object.sh OBJECT...   (the objects of the library; the AVX2 one is picked by name)
+# Usage: check_avx2_object.sh OBJECT...   (the objects of the library, also as one ;-list; the AVX2 one is
+#        picked by its name)
 # Exit 0 ok, 1 a finding, 2 usage (no AVX2 object given, or nm/readelf missing).
 set -u
 obj=""
-for f in "$@"; do
-  case "$f" in *opw_batch_avx2*) obj="$f" ;; esac
+for arg in "$@"; do  # (an argument may be a CMake list: $<TARGET_OBJECTS:kuka_kdl> in add_test)
+  old_ifs=$IFS
+  IFS=';'
+  for f in $arg; do
+    case "$f" in *opw_batch_avx2*) obj="$f" ;; esac
+  done
+  IFS=$old_ifs
 done
 if [ -z "$obj" ] || [ ! -f "$obj" ]; then
   echo "check_avx2_object: no opw_batch_avx2 object among the arguments" >&2
