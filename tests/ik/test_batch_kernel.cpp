@@ -104,7 +104,7 @@ KDL::Frame fromCanonical(const ik::OpwModel& m, const Eigen::Matrix3d& r, const 
   return toFrame(m.base * f * m.tool);
 }
 
-// The targets of one arm: category c = index mod 16 (see the cases).
+// The targets of one arm: category c = index mod 16 (see the cases; 11 and 13–15 are regular).
 class Targets {
  public:
   Targets(const ik::OpwModel& m, std::uint64_t seed) : m_(m), rng_(seed) {}
@@ -145,6 +145,12 @@ class Targets {
       case 10:  // several at once: aligned wrist and stretched elbow
         th[4] = 0, th[2] = -psi;
         break;
+      case 12: {  // not a rotation (the kernel takes any matrix: the solver checks targets before)
+        KDL::Frame f;
+        for (double& x : f.M.data) x = 2 * u(rng_) - 1;
+        for (double& x : f.p.data) x = (2 * u(rng_) - 1) * reach;
+        return f;
+      }
       default:
         break;  // regular
     }
@@ -272,7 +278,7 @@ TEST(BatchKernel, RarePosesAtEveryLanePosition) {
         std::vector<KDL::Frame> tips(n);
         std::vector<double> seeds(6 * n);
         for (std::size_t i = 0; i < n; ++i) {
-          tips[i] = gen.next(11);
+          tips[i] = gen.next(11);  // regular
           gen.seed(&seeds[6 * i]);
         }
         switch (kind) {
