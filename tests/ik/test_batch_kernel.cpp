@@ -210,14 +210,22 @@ TEST(BatchKernel, LevelsAndLanes) {
   EXPECT_NE(d, SimdLevel::automatic);
   EXPECT_EQ(ik::effectiveSimdLevel(SimdLevel::automatic), d);
   EXPECT_EQ(ik::effectiveSimdLevel(SimdLevel::scalar), SimdLevel::scalar);
-  if (!ik::detail::cpuHasAvx2()) EXPECT_NE(ik::effectiveSimdLevel(SimdLevel::avx2), SimdLevel::avx2);
+  if (!ik::detail::cpuHasAvx2()) {
+    EXPECT_NE(ik::effectiveSimdLevel(SimdLevel::avx2), SimdLevel::avx2);
+  }
   // Every level is lowered to the detected one at most, and the detected one runs.
   for (SimdLevel s : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2})
     EXPECT_LE(ik::detail::simdLanes(ik::effectiveSimdLevel(s)), ik::detail::simdLanes(d));
   const char* env = std::getenv("KUKA_KDL_SIMD");
-  if (env && std::string(env) == "scalar") EXPECT_EQ(d, SimdLevel::scalar);
-  if (env && std::string(env) == "sse2") EXPECT_EQ(d, SimdLevel::sse2);
-  if (!env && ik::detail::cpuHasAvx2()) EXPECT_EQ(d, SimdLevel::avx2);
+  if (env && std::string(env) == "scalar") {
+    EXPECT_EQ(d, SimdLevel::scalar);
+  }
+  if (env && std::string(env) == "sse2") {
+    EXPECT_EQ(d, SimdLevel::sse2);
+  }
+  if (!env && ik::detail::cpuHasAvx2()) {
+    EXPECT_EQ(d, SimdLevel::avx2);
+  }
   EXPECT_STREQ(ik::simdLevelName(SimdLevel::avx2), "avx2");
 }
 
@@ -258,9 +266,13 @@ TEST(BatchKernel, MillionTargetsEqualTheScalarKernel) {
       total += static_cast<long>(n);
     }
   }
-  if (!kSanitized && test::testSamples(-1) < 0) EXPECT_GE(total, 1000000);
+  if (!kSanitized && test::testSamples(-1) < 0) {
+    EXPECT_GE(total, 1000000);
+  }
   EXPECT_GT(rare, total / 20);  // the free-joint cases are well represented
-  if (bitIdenticalExpected()) EXPECT_EQ(differ, 0);
+  if (bitIdenticalExpected()) {
+    EXPECT_EQ(differ, 0);
+  }
   std::printf("[          ] %ld targets x %zu levels, %ld with a free joint, %ld values not bit-identical\n", total,
               lv.size(), rare, differ);
 }
