@@ -19,7 +19,8 @@ namespace kuka_kdl::ik::detail {
 ///        same operations run). Seed i is \p seeds + i·\p seed_stride (stride 0: one seed for all; \p seeds
 ///        nullptr: none). A pose the vector path does not treat (free joints taken from the seed, the
 ///        wrist centre at the A2 axis, any lane with non-finite values) is solved by opwSolve itself.
-/// \param level scalar (opwSolve pose by pose), sse2 or avx2; must be supported (effectiveSimdLevel).
+/// \param level scalar (opwSolve pose by pose), sse2 or avx2; lowered to what runs here (effectiveSimdLevel,
+///        which also honours KUKA_KDL_SIMD).
 void opwSolveBatch(SimdLevel level, const KernelModel& m, const KDL::Frame* tips, std::size_t n,
                    const double* seeds, std::size_t seed_stride, Branches* out, int* counts,
                    const Tolerances& tol) noexcept;
@@ -27,7 +28,7 @@ void opwSolveBatch(SimdLevel level, const KernelModel& m, const KDL::Frame* tips
 /// The lane count of \p level (1, 2 or 4).
 int simdLanes(SimdLevel level) noexcept;
 
-/// Whether this build has the AVX2 kernel and this CPU runs it.
+/// Whether this build has the AVX2 kernel and this CPU (and OS) runs it; KUKA_KDL_SIMD does not change it.
 bool cpuHasAvx2() noexcept;
 
 }  // namespace kuka_kdl::ik::detail
