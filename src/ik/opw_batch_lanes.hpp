@@ -156,11 +156,12 @@ struct Block {
   M rare;          // solved by opwSolve
   M pos_ok[2];     // shoulder sh reaches
   bool active[2];  // some lane that is solved here needs shoulder sh (else its work is skipped)
-  M sing[4];       // singular bits of arm position k, as all-ones lanes per bit in an integer vector
-  M shoulder_flag;
+  M sing[4];       // the singularity bits (kLane*) of arm position k, per lane
+  M shoulder_flag; // kLaneShoulder or 0, per lane
 };
 
-// Eigen's 3×3 products here (SSE2 Eigen 3.4): rows 0 and 1 sum left to right, row 2 as x0 + (x1 + x2).
+// Eigen's 3×3 products as opw_kernel.cpp's canonicalTarget gets them (Eigen 3.4, SSE2: rows 0 and 1 are
+// summed left to right by packets, row 2 as x0 + (x1 + x2)); test_batch_kernel.cpp checks the bits.
 template <class V>
 inline V dot3(int row, V a0, V a1, V a2, double b0, double b1, double b2) noexcept {
   return row < 2 ? (a0 * b0 + a1 * b1) + a2 * b2 : a0 * b0 + (a1 * b1 + a2 * b2);
