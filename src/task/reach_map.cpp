@@ -1,1 +1,458 @@
-// The reachability map (being written: issue 14).
+// The reachability map (task/reach_map.hpp): the envelope facts of the OPW geometry, the orientation
+// sampling, the voxel grid, the batch solve in chunks of voxels, the statistics, and the writers.
+#include <kuka_kdl/task/reach_map.hpp>
+
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/core/conversions.hpp>
+#include <kuka_kdl/core/format.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+
+#include "json_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace kuka_kdl::task {
+
+namespace {
+
+using core::Outcome;
+using core::Result;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kChunkTargets = 32768;  // targets per batch call: ~20 MB of solution sets
+
+// c2·L3·|sin γ|·(|a1| + |upper arm + forearm|): the largest |det J| with the angle γ = θ3 + ψ between
+// upper arm and forearm, θ2 turned so that the wrist centre is farthest along the arm from A1, A5 at 90°.
+double bestForAngle(const ik::OpwGeometry& g, double l3, double gamma) {
+  const double reach = std::sqrt(std::max(0.0, g.c2 * g.c2 + l3 * l3 + 2 * g.c2 * l3 * std::cos(gamma)));
+  return g.c2 * l3 * std::abs(std::sin(gamma)) * (std::abs(g.a1) + reach);
+}
+
+double maxManipulability(const ik::OpwGeometry& g, double l3) {
+  constexpr int kSteps = 4096;
+  int best = 0;
+  double best_w = -1;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double w = bestForAngle(g, l3, core::kPi * k / kSteps);
+    if (w > best_w) best_w = w, best = k;
+  }
+  double lo = core::kPi * std::max(0, best - 1) / kSteps, hi = core::kPi * std::min(kSteps, best + 1) / kSteps;
+  for (int it = 0; it < 80; ++it) {  // golden section inside the bracket of the best sample
+    const double m1 = lo + 0.381966011250105 * (hi - lo), m2 = hi - 0.381966011250105 * (hi - lo);
+    if (bestForAngle(g, l3, m1) < bestForAngle(g, l3, m2))
+      lo = m1;
+    else
+      hi = m2;
+  }
+  return std::max(best_w, bestForAngle(g, l3, 0.5 * (lo + hi)));
+}
+
+// The smallest distance from the A2 axis to the wrist centre, |c2·x̂ + L3·Ry(θ3 + ψ)·x̂|, over A3 in
+// [lower, upper]: on a fine grid of the range plus the exact fold (θ3 + ψ = π + 2πk) where it is inside.
+double innerRadiusWithLimits(const ik::OpwModel& m, double lower, double upper) {
+  const double l3 = m.forearmLength(), psi = m.forearmAngle(), c2 = m.g.c2;
+  const auto at = [&](double q3) {
+    const double gamma = m.sign[2] * q3 + m.offset[2] + psi;
+    return std::sqrt(std::max(0.0, c2 * c2 + l3 * l3 + 2 * c2 * l3 * std::cos(gamma)));
+  };
+  if (!(upper - lower < core::kTwoPi)) return std::abs(c2 - l3);
+  double best = std::min(at(lower), at(upper));
+  constexpr int kSteps = 20000;
+  for (int k = 1; k < kSteps; ++k) best = std::min(best, at(lower + (upper - lower) * k / kSteps));
+  for (int k = -2; k <= 2; ++k) {  // the folds: sign·q3 + offset + ψ = π + 2πk
+    const double q3 = m.sign[2] * (core::kPi + core::kTwoPi * k - psi - m.offset[2]);
+    if (q3 >= lower && q3 <= upper) best = std::min(best, at(q3));
+  }
+  return best;
+}
+
+// A rotation whose z axis is the unit vector d (x from a fixed helper axis, so the result is deterministic).
+KDL::Rotation frameWithZ(const KDL::Vector& d) {
+  const KDL::Vector helper = std::abs(d.z()) < 0.9 ? KDL::Vector(0, 0, 1) : KDL::Vector(1, 0, 0);
+  KDL::Vector x = helper * d;  // KDL: * of two vectors is the cross product
+  x.Normalize();
+  return KDL::Rotation(x, d * x, d);
+}
+
+Result checkOptions(const ReachOptions& o) {
+  const auto bad = [](const char* where, const std::string& what) {
+    return Result::failure(Outcome::invalid_input, what, where);
+  };
+  if (!(o.resolution > 0) || !std::isfinite(o.resolution))
+    return bad("resolution", "the resolution must be finite and > 0 m");
+  if (o.orientation) {
+    const ik::RotationCheck c = ik::checkRotation(*o.orientation);
+    if (!(c.orthonormality_error <= 1e-6) || !(c.det > 0))
+      return bad("orientation", "the orientation is not a proper rotation");
+  } else {
+    if (o.directions < 1 || o.directions > 100000) return bad("directions", "directions must be in 1..100000");
+    if (o.turns < 1 || o.turns > 3600) return bad("turns", "turns must be in 1..3600");
+  }
+  if (o.region) {
+    const ReachBox& b = *o.region;
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(b.min(i)) || !std::isfinite(b.max(i)) || !(b.min(i) <= b.max(i)))
+        return bad("region", "the region must be finite with min <= max on every axis");
+  }
+  return Result::success();
+}
+
+// Everything the solve of one target needs, fixed for a map.
+struct Setup {
+  ik::OpwModel model;
+  ReachGeometry geometry;
+  Eigen::Isometry3d base_inverse;
+  std::vector<KDL::Rotation> orientations;
+  std::vector<KDL::Vector> offsets;  // per orientation: tip position − wrist centre (chain base frame)
+  double bound = 0;                  // largest distance of a reachable point from the A2 circle
+  ReachPoint point = ReachPoint::tip;
+  // A wrist centre on the A1 axis leaves A1 free, and the solver then searches it (~1 ms a target):
+  // such targets are moved kAxisNudge off the axis, inside the solver's warning band (unique, exact).
+  KDL::Vector nudge;
+};
+constexpr double kAxisNudge = 1e-9;  // m
+
+Setup makeSetup(const ik::OpwModel& m, const ReachOptions& o, double q3_lower, double q3_upper) {
+  Setup s;
+  s.model = m;
+  s.geometry = reachGeometry(m, q3_lower, q3_upper);
+  s.base_inverse = m.baseInverse();
+  s.orientations = reachOrientations(o);
+  s.point = o.point;
+  const Eigen::Vector3d lever = m.g.c4 * Eigen::Vector3d::UnitX() + m.tool.translation();
+  for (const KDL::Rotation& r : s.orientations) {  // T = base·F·tool: R_F = base_Rᵀ·R_T·tool_Rᵀ
+    const Eigen::Matrix3d rf = m.base.linear().transpose() * core::toEigen(r) * m.tool.linear().transpose();
+    s.offsets.push_back(core::toKdl(Eigen::Vector3d(m.base.linear() * rf * lever)));
+  }
+  s.nudge = core::toKdl(Eigen::Vector3d(m.base.linear() * Eigen::Vector3d(2 * kAxisNudge, 0, 0)));
+  s.bound = s.geometry.envelope_radius + (o.point == ReachPoint::tip ? s.geometry.tip_offset : 0.0) + 1e-9;
+  return s;
+}
+
+Eigen::Vector3d canonical(const Setup& s, const KDL::Vector& p) {
+  return s.base_inverse * core::toEigen(p);
+}
+
+double distanceFromShoulderCircle(const Setup& s, const Eigen::Vector3d& pb) {
+  return std::hypot(std::hypot(pb.x(), pb.y()) - s.geometry.shoulder_radius, pb.z() - s.geometry.shoulder_height);
+}
+
+// The grid: voxel centres at integer multiples of the resolution inside the envelope's bounding box
+// (the canonical cylinder around A1, in the chain base frame) and the region.
+Result makeGrid(const Setup& s, const ReachOptions& o, ReachMap& map) {
+  const ReachGeometry& g = s.geometry;
+  const double rho = g.shoulder_radius + s.bound, z0 = g.shoulder_height - s.bound, z1 = g.shoulder_height + s.bound;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf), hi = -lo;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d corner(k & 1 ? rho : -rho, k & 2 ? rho : -rho, k & 4 ? z1 : z0);
+    const Eigen::Vector3d c = s.model.base * corner;
+    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  }
+  if (o.region)
+    for (int i = 0; i < 3; ++i) lo(i) = std::max(lo(i), o.region->min(i)), hi(i) = std::min(hi(i), o.region->max(i));
+  const double res = o.resolution;
+  long first[3], count[3];
+  double total = 1;
+  for (int i = 0; i < 3; ++i) {
+    first[i] = static_cast<long>(std::ceil(lo(i) / res - 1e-9));
+    count[i] = std::max(0L, static_cast<long>(std::floor(hi(i) / res + 1e-9)) - first[i] + 1);
+    total *= static_cast<double>(count[i]);
+  }
+  if (total > static_cast<double>(kMaxReachVoxels))
+    return Result::failure(Outcome::invalid_input,
+                           "the grid would have " + core::general(total, 3) + " voxels (at most " +
+                               std::to_string(kMaxReachVoxels) + "): use a coarser resolution or a region",
+                           "grid");
+  if (total == 0) return Result::failure(Outcome::invalid_input, "no voxel centre inside the region", "region");
+  map.nx = static_cast<int>(count[0]), map.ny = static_cast<int>(count[1]), map.nz = static_cast<int>(count[2]);
+  map.voxels.reserve(static_cast<std::size_t>(total));
+  for (long k = 0; k < count[2]; ++k)
+    for (long j = 0; j < count[1]; ++j)
+      for (long i = 0; i < count[0]; ++i)
+        map.voxels.push_back({KDL::Vector((first[0] + i) * res, (first[1] + j) * res, (first[2] + k) * res), 0, 0});
+  return Result::success();
+}
+
+struct Stats {
+  std::size_t reached_targets = 0;
+  double max_wrist_radius = 0, min_wrist_radius = kInf, max_a2 = 0, min_a2 = kInf;
+};
+
+// One target's solutions inside the limits: the best manipulability (−1 if none) and the wrist statistics.
+double evaluateTarget(const Setup& s, const ik::IkSolutionSet& set, const KDL::Vector& wrist, Stats& st) {
+  if (set.in_limits_count == 0) return -1;
+  const Eigen::Vector3d wb = canonical(s, wrist);
+  const double rho = std::hypot(wb.x(), wb.y());
+  ++st.reached_targets;
+  st.max_wrist_radius = std::max(st.max_wrist_radius, rho);
+  st.min_wrist_radius = std::min(st.min_wrist_radius, rho);
+  const ik::OpwGeometry& g = s.model.g;
+  double best = -1;
+  for (const ik::IkSolution& sol : set.solutions) {
+    if (!sol.valid || !sol.in_limits) continue;
+    best = std::max(best, opwManipulability(s.model, sol.q.data()));
+    const double t1 = s.model.sign[0] * sol.q[0] + s.model.offset[0];
+    const Eigen::Vector3d a2(std::cos(t1) * g.a1 - std::sin(t1) * g.b, std::sin(t1) * g.a1 + std::cos(t1) * g.b, g.c1);
+    const double d = (wb - a2).norm();
+    st.max_a2 = std::max(st.max_a2, d);
+    st.min_a2 = std::min(st.min_a2, d);
+  }
+  return best;
+}
+
+// Solves the voxels \p ids (all orientations each) in one batch and records them in \p map.
+struct Batch {
+  std::vector<KDL::Frame> targets;
+  std::vector<ik::IkSolutionSet> sets;
+  std::vector<int> codes;
+  ik::BatchSummary summary;
+};
+
+void solveChunk(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const std::vector<std::size_t>& ids,
+                ReachMap& map, const ik::BatchOptions& bo, Batch& b, Stats& st) {
+  const std::size_t k = s.orientations.size();
+  b.targets.clear();
+  for (std::size_t id : ids)
+    for (std::size_t r = 0; r < k; ++r) {
+      const KDL::Vector& p = map.voxels[id].centre;
+      const bool tip = s.point == ReachPoint::tip;
+      const Eigen::Vector3d wb = canonical(s, tip ? p - s.offsets[r] : p);
+      const KDL::Vector nudge = std::hypot(wb.x(), wb.y()) < kAxisNudge ? s.nudge : KDL::Vector::Zero();
+      b.targets.emplace_back(s.orientations[r], (tip ? p : p + s.offsets[r]) + nudge);
+    }
+  b.sets.resize(b.targets.size());
+  b.codes.resize(b.targets.size());
+  b.summary = ik::solveAllBatch(solver, b.targets.data(), b.targets.size(), b.sets.data(), b.codes.data(), {}, bo);
+  for (std::size_t v = 0; v < ids.size(); ++v) {
+    ReachVoxel& voxel = map.voxels[ids[v]];
+    for (std::size_t r = 0; r < k; ++r) {
+      const std::size_t i = v * k + r;
+      const KDL::Vector wrist = s.point == ReachPoint::tip ? voxel.centre - s.offsets[r] : voxel.centre;
+      const double w = evaluateTarget(s, b.sets[i], wrist, st);
+      if (w < 0) continue;
+      ++voxel.reached;
+      voxel.manipulability = std::max(voxel.manipulability, w);
+    }
+  }
+}
+
+void summarise(const Setup& s, const Stats& st, std::size_t candidates, ReachMap& map) {
+  ReachSummary& sum = map.summary;
+  sum.voxels = map.voxels.size();
+  sum.candidates = candidates;
+  sum.targets = candidates * s.orientations.size();
+  sum.reached_targets = st.reached_targets;
+  sum.max_wrist_radius = st.max_wrist_radius;
+  sum.min_wrist_radius = st.reached_targets ? st.min_wrist_radius : 0;
+  sum.max_wrist_from_a2 = st.max_a2;
+  sum.min_wrist_from_a2 = st.reached_targets ? st.min_a2 : 0;
+  double min_radius = kInf;
+  for (const ReachVoxel& v : map.voxels) {
+    if (v.reached == 0) continue;
+    ++sum.reachable;
+    if (v.reached == s.orientations.size()) ++sum.dexterous;
+    const Eigen::Vector3d pb = canonical(s, v.centre);
+    const double rho = std::hypot(pb.x(), pb.y());
+    sum.max_point_radius = std::max(sum.max_point_radius, rho);
+    min_radius = std::min(min_radius, rho);
+    if (v.manipulability > sum.max_manipulability) sum.max_manipulability = v.manipulability, sum.best_voxel = v.centre;
+  }
+  sum.min_point_radius = sum.reachable ? min_radius : 0;
+  sum.voxel_volume = map.resolution * map.resolution * map.resolution;
+  sum.reachable_volume = static_cast<double>(sum.reachable) * sum.voxel_volume;
+  sum.dexterous_volume = static_cast<double>(sum.dexterous) * sum.voxel_volume;
+}
+
+// The candidate voxels (inside the geometric bound), in grid order.
+std::vector<std::size_t> candidateVoxels(const Setup& s, const ReachMap& map) {
+  std::vector<std::size_t> ids;
+  for (std::size_t i = 0; i < map.voxels.size(); ++i)
+    if (distanceFromShoulderCircle(s, canonical(s, map.voxels[i].centre)) <= s.bound) ids.push_back(i);
+  return ids;
+}
+
+void solveAll(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const ReachOptions& o, ReachMap& map) {
+  const std::vector<std::size_t> ids = candidateVoxels(s, map);
+  const std::size_t k = s.orientations.size(), per_chunk = std::max<std::size_t>(1, kChunkTargets / k);
+  const std::size_t total = ids.size() * k;
+  Batch b;
+  Stats st;
+  std::size_t done = 0;
+  ik::BatchOptions bo;
+  bo.threads = o.threads;
+  if (o.progress) bo.progress = [&](std::size_t d, std::size_t) { o.progress(done + d, total); };
+  std::vector<std::size_t> chunk;
+  for (std::size_t first = 0; first < ids.size(); first += per_chunk) {
+    chunk.assign(ids.begin() + static_cast<std::ptrdiff_t>(first),
+                 ids.begin() + static_cast<std::ptrdiff_t>(std::min(ids.size(), first + per_chunk)));
+    solveChunk(s, solver, chunk, map, bo, b, st);
+    done += chunk.size() * k;
+    map.summary.simd = b.summary.simd;
+    map.summary.threads = b.summary.threads;
+  }
+  if (o.progress && total == 0) o.progress(0, 0);
+  summarise(s, st, ids.size(), map);
+}
+
+}  // namespace
+
+ReachGeometry reachGeometry(const ik::OpwModel& m, double q3_lower, double q3_upper) {
+  const ik::OpwGeometry& g = m.g;
+  const double l3 = m.forearmLength();
+  ReachGeometry r;
+  r.envelope_radius = g.c2 + l3;
+  r.inner_radius = std::abs(g.c2 - l3);
+  r.inner_radius_limits = innerRadiusWithLimits(m, q3_lower, q3_upper);
+  r.wrist_reach = std::hypot(std::abs(g.a1) + r.envelope_radius, g.b);
+  r.hole_radius = std::abs(g.b);
+  r.shoulder_radius = std::hypot(g.a1, g.b);
+  r.shoulder_height = g.c1;
+  r.tip_offset = (g.c4 * Eigen::Vector3d::UnitX() + m.tool.translation()).norm();
+  r.max_manipulability = maxManipulability(g, l3);
+  r.a1_point = core::toKdl(Eigen::Vector3d(m.base.translation()));
+  r.a1_direction = core::toKdl(Eigen::Vector3d(m.base.linear().col(2)));
+  const double zero[6] = {0, 0, 0, 0, 0, 0};
+  const Eigen::Isometry3d f = m.baseInverse() * ik::opwForward(m, zero) * m.toolInverse();  // canonical flange
+  r.wrist_at_zero = core::toKdl(Eigen::Vector3d(m.base * (f.translation() - g.c4 * f.linear().col(0))));
+  return r;
+}
+
+std::vector<KDL::Rotation> reachOrientations(const ReachOptions& o) {
+  if (o.orientation) return {*o.orientation};
+  std::vector<KDL::Rotation> out;
+  const double golden = core::kPi * (3 - std::sqrt(5.0));
+  const unsigned n = o.directions;
+  out.reserve(static_cast<std::size_t>(n) * o.turns);
+  for (unsigned i = 0; i < n; ++i) {
+    const double z = 1 - (2.0 * i + 1) / n, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = golden * i;
+    const KDL::Rotation base = frameWithZ(KDL::Vector(r * std::cos(phi), r * std::sin(phi), z));
+    for (unsigned t = 0; t < o.turns; ++t) out.push_back(base * KDL::Rotation::RotZ(core::kTwoPi * t / o.turns));
+  }
+  return out;
+}
+
+double opwManipulability(const ik::OpwModel& m, const double* q) noexcept {
+  double t[6];
+  for (int i = 0; i < 6; ++i) t[i] = m.sign[i] * q[i] + m.offset[i];
+  const ik::OpwGeometry& g = m.g;
+  const double l3 = m.forearmLength(), psi = m.forearmAngle();
+  const double r = g.a1 + g.c2 * std::cos(t[1]) + l3 * std::cos(t[1] + t[2] + psi);
+  return g.c2 * l3 * std::abs(std::sin(t[2] + psi)) * std::abs(r) * std::abs(std::sin(t[4]));
+}
+
+ReachMap computeReachMap(const KinematicChain& chain, const ReachOptions& o) {
+  ReachMap map;
+  map.resolution = o.resolution;
+  map.point = o.point;
+  map.result = checkOptions(o);
+  if (!map.result) return map;
+  const ik::ChainIkSolverPos_OPW solver(chain.chain, chain.lowerLimits(), chain.upperLimits(), chain.velocityLimits());
+  if (!solver.extraction().ok || !solver.rebuildError().empty()) {
+    map.result = Result::failure(Outcome::invalid_input, "the chain is not OPW-class: " + solver.extraction().message,
+                                 "chain");
+    return map;
+  }
+  const Setup s = makeSetup(solver.model(), o, chain.lowerLimits()(2), chain.upperLimits()(2));
+  map.geometry = s.geometry;
+  map.orientations = s.orientations;
+  map.result = makeGrid(s, o, map);
+  if (!map.result) return map;
+  solveAll(s, solver, o, map);
+  return map;
+}
+
+std::string reachCsv(const ReachMap& map) {
+  std::string out = "x,y,z,reached,fraction,manipulability\n";
+  out.reserve(out.size() + 48 * map.voxels.size());
+  for (const ReachVoxel& v : map.voxels) {
+    out += detail::csvNumber(v.centre.x() + 0.0, 10) + ',' + detail::csvNumber(v.centre.y() + 0.0, 10) + ',' +
+           detail::csvNumber(v.centre.z() + 0.0, 10) + ',' + std::to_string(v.reached) + ',' +
+           detail::csvNumber(map.fraction(v), 6) + ',' + detail::csvNumber(v.manipulability, 6) + '\n';
+  }
+  return out;
+}
+
+namespace {
+
+std::string pointName(ReachPoint p) {
+  return p == ReachPoint::tip ? "tip" : "wrist_centre";
+}
+
+std::string metres(double v) {
+  return core::fixedNoNegativeZero(v, 3) + " m";
+}
+
+std::string percent(double part, double whole) {
+  return core::fixedNoNegativeZero(whole > 0 ? 100 * part / whole : 0, 1) + " %";
+}
+
+}  // namespace
+
+std::string reachSummaryText(const ReportHeader& header, const ReachMap& map) {
+  const ReachSummary& s = map.summary;
+  const ReachGeometry& g = map.geometry;
+  std::ostringstream t;
+  t << "Reachability map of " << header.robot << " (" << header.model << "), chain " << header.base << " -> "
+    << header.tip << "\n"
+    << "  grid: " << map.nx << " x " << map.ny << " x " << map.nz << " voxels of " << metres(map.resolution) << " ("
+    << s.voxels << ", " << s.candidates << " inside the geometric bound); voxel centre = "
+    << (map.point == ReachPoint::tip ? "tip frame origin" : "wrist centre") << "\n"
+    << "  orientations per voxel: " << map.orientations.size() << "; targets solved: " << s.targets << ", "
+    << s.reached_targets << " reached inside the joint limits (batch " << ik::simdLevelName(s.simd) << ", "
+    << s.threads << " threads)\n"
+    << "  reachable: " << s.reachable << " voxels = " << core::fixedNoNegativeZero(s.reachable_volume, 3)
+    << " m^3; every orientation: " << s.dexterous << " voxels = " << core::fixedNoNegativeZero(s.dexterous_volume, 3)
+    << " m^3\n"
+    << "  wrist centre from the A1 axis: " << metres(s.min_wrist_radius) << " .. " << metres(s.max_wrist_radius)
+    << " (geometry: >= " << metres(g.hole_radius) << " = |b|, <= " << metres(g.wrist_reach) << ")\n"
+    << "  wrist centre from the A2 axis: " << metres(s.min_wrist_from_a2) << " .. " << metres(s.max_wrist_from_a2)
+    << " (geometry: >= " << metres(g.inner_radius) << ", with the A3 limits >= " << metres(g.inner_radius_limits)
+    << ", <= " << metres(g.envelope_radius) << ")\n"
+    << "  reachable voxel centres from the A1 axis: " << metres(s.min_point_radius) << " .. "
+    << metres(s.max_point_radius) << "\n"
+    << "  best manipulability |det J|: " << core::fixedNoNegativeZero(s.max_manipulability, 4) << " m^3 ("
+    << percent(s.max_manipulability, g.max_manipulability) << " of the geometry's "
+    << core::fixedNoNegativeZero(g.max_manipulability, 4) << " m^3) at (" << core::fixedNoNegativeZero(s.best_voxel.x(), 3)
+    << ", " << core::fixedNoNegativeZero(s.best_voxel.y(), 3) << ", " << core::fixedNoNegativeZero(s.best_voxel.z(), 3)
+    << ") m\n";
+  return t.str();
+}
+
+std::string reachJson(const ReportHeader& header, const ReachMap& map, double xy_slice_z) {
+  const ReachSummary& s = map.summary;
+  const ReachGeometry& g = map.geometry;
+  nlohmann::ordered_json j = detail::headerJson(header);
+  j["point"] = pointName(map.point);
+  j["resolution_m"] = map.resolution;
+  j["grid"] = {{"nx", map.nx}, {"ny", map.ny}, {"nz", map.nz}};
+  j["orientations"] = map.orientations.size();
+  j["xy_slice_z_m"] = xy_slice_z;
+  j["geometry"] = {{"envelope_radius_m", g.envelope_radius}, {"inner_radius_m", g.inner_radius},
+                   {"inner_radius_limits_m", g.inner_radius_limits},
+                   {"wrist_reach_m", g.wrist_reach},         {"hole_radius_m", g.hole_radius},
+                   {"shoulder_radius_m", g.shoulder_radius}, {"shoulder_height_m", g.shoulder_height},
+                   {"tip_offset_m", g.tip_offset},           {"max_manipulability_m3", g.max_manipulability},
+                   {"a1_point", {g.a1_point.x(), g.a1_point.y(), g.a1_point.z()}},
+                   {"a1_direction", {g.a1_direction.x(), g.a1_direction.y(), g.a1_direction.z()}},
+                   {"wrist_at_zero", {g.wrist_at_zero.x(), g.wrist_at_zero.y(), g.wrist_at_zero.z()}}};
+  j["voxels"] = s.voxels;
+  j["candidates"] = s.candidates;
+  j["reachable"] = s.reachable;
+  j["dexterous"] = s.dexterous;
+  j["targets"] = s.targets;
+  j["reached_targets"] = s.reached_targets;
+  j["reachable_volume_m3"] = s.reachable_volume;
+  j["dexterous_volume_m3"] = s.dexterous_volume;
+  j["wrist_radius_m"] = {s.min_wrist_radius, s.max_wrist_radius};
+  j["wrist_from_a2_m"] = {s.min_wrist_from_a2, s.max_wrist_from_a2};
+  j["point_radius_m"] = {s.min_point_radius, s.max_point_radius};
+  j["max_manipulability_m3"] = s.max_manipulability;
+  j["best_voxel"] = {s.best_voxel.x(), s.best_voxel.y(), s.best_voxel.z()};
+  j["simd"] = ik::simdLevelName(s.simd);
+  j["threads"] = s.threads;
+  return detail::jsonText(j);
+}
+
+}  // namespace kuka_kdl::task

@@ -1,1 +1,144 @@
-// (being written: issue 14)
+// kuka-kdl reach: the files of --out (CSV, summary text and JSON, PNG slices), the summary against the
+// geometry, threads, the progress bar, and the exit codes (0 done, 1 nothing reachable, 2 usage or I/O,
+// with nothing written). Coarse grids keep every run well under a second of solving.
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace kuka_kdl {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReachRun {
+  int code;
+  std::string out, err;
+};
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+class CliReach : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("kuka_kdl_cli_reach_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  ReachRun run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = std::string(KUKA_KDL_CLI) + " reach " + args + " </dev/null >" + out.string() + " 2>" +
+                            err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
+  }
+
+  fs::path dir_;
+};
+
+const std::string kCoarse = " --resolution 0.25 --orientations 6 --turns 1";
+
+std::size_t lines(const std::string& text) {
+  std::size_t n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+TEST_F(CliReach, WritesCsvSummaryAndSlices) {
+  const fs::path out = dir_ / "map";
+  const ReachRun r = run(test::urdfPath("kr16ks.urdf") + kCoarse + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"reach.csv", "summary.txt", "summary.json", "reach_xz.png", "reach_xy.png"}) {
+    ASSERT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_GT(fs::file_size(out / f), 0u) << f;
+  }
+  EXPECT_EQ(readAll(out / "reach_xz.png").substr(1, 3), "PNG");
+  EXPECT_EQ(readAll(out / "summary.txt") + "  written to " + out.string() + "/\n", r.out);
+  const std::string csv = readAll(out / "reach.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "x,y,z,reached,fraction,manipulability");
+  const auto j = nlohmann::json::parse(readAll(out / "summary.json"));
+  EXPECT_EQ(lines(csv), j["voxels"].get<std::size_t>() + 1);
+  EXPECT_EQ(j["orientations"].get<int>(), 6);
+  EXPECT_EQ(j["targets"].get<std::size_t>(), 6 * j["candidates"].get<std::size_t>());
+  EXPECT_GT(j["reachable"].get<std::size_t>(), 0u);
+  EXPECT_NEAR(j["geometry"]["wrist_reach_m"].get<double>(), 1.611, 0.0005);  // KUKA's data sheet, KR 16
+  EXPECT_LE(j["wrist_radius_m"][1].get<double>(), j["geometry"]["wrist_reach_m"].get<double>() + 1e-9);
+  EXPECT_NEAR(j["xy_slice_z_m"].get<double>(), 0.640, 1e-9);  // the wrist centre at all axes 0
+  EXPECT_EQ(j["tip"], "tool0");
+  EXPECT_NE(r.err.find("targets solved in"), std::string::npos) << r.err;
+}
+
+TEST_F(CliReach, JsonThreadsAndNoPlot) {
+  const std::string model = test::urdfPath("kr16ks.urdf");
+  const fs::path a = dir_ / "a", b = dir_ / "b";
+  const ReachRun one = run(model + kCoarse + " --threads 1 --no-plot --json --out " + a.string());
+  ASSERT_EQ(one.code, 0) << one.err;
+  const auto j = nlohmann::json::parse(one.out);
+  EXPECT_EQ(j["threads"].get<int>(), 1);
+  EXPECT_FALSE(fs::exists(a / "reach_xz.png"));
+  const ReachRun two = run(model + kCoarse + " --threads 2 --no-plot --out " + b.string());
+  ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_EQ(readAll(a / "reach.csv"), readAll(b / "reach.csv"));
+}
+
+TEST_F(CliReach, WristCentreFixedOrientationAndProgress) {
+  const fs::path out = dir_ / "w";
+  const ReachRun r = run("kr16ks --resolution 0.2 --wrist-centre --orientation 0,90,0 --tip flange --progress "
+                         "--no-plot --json --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["point"], "wrist_centre");
+  EXPECT_EQ(j["orientations"].get<int>(), 1);
+  EXPECT_EQ(j["reachable"], j["dexterous"]);  // one orientation: reached or not
+  EXPECT_LE(j["point_radius_m"][1].get<double>(), j["geometry"]["wrist_reach_m"].get<double>() + 1e-9);
+  EXPECT_NE(r.err.find("] 100 % ("), std::string::npos) << r.err;
+}
+
+TEST_F(CliReach, NothingReachableIsExitOne) {
+  const fs::path out = dir_ / "far";
+  const ReachRun r = run("kr16ks --resolution 0.05 --region 1.7,1.7,2.0,1.8,1.8,2.1 --no-plot --out " + out.string());
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("no voxel is reachable"), std::string::npos) << r.err;
+}
+
+TEST_F(CliReach, UsageErrorsAreExitTwoAndWriteNothing) {
+  const fs::path out = dir_ / "none";
+  const std::string o = " --no-plot --out " + out.string();
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"kr16ks --resolution 0" + o, "--resolution"},
+      {"kr16ks --resolution -1" + o, "--resolution"},
+      {"kr16ks --resolution 0.001" + o, "--resolution: the grid would have"},
+      {"kr16ks --orientations 0" + o, "--orientations"},
+      {"kr16ks --orientation 1,2" + o, "--orientation: expected A,B,C"},
+      {"kr16ks --orientation 0,0,0 --orientations 4" + o, "excludes"},
+      {"kr16ks --region 1,2,3" + o, "--region: expected"},
+      {"kr16ks --region 1,0,0,0,1,1" + o, "--region"},
+      {"kr16ks --tip link_4" + o, "not OPW-class"},
+      {"/nonexistent.urdf" + o, "nonexistent"},
+      {"kr16ks --threads -1" + o, "--threads"},
+  };
+  for (const auto& c : cases) {
+    const ReachRun r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace kuka_kdl

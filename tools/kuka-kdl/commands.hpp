@@ -17,5 +17,6 @@ Action addTrajectoryCommand(CLI::App& app);
 Action addValidateCommand(CLI::App& app);
 Action addInertiaCommand(CLI::App& app);
 Action addWeldCommand(CLI::App& app);
+Action addReachCommand(CLI::App& app);
 
 }  // namespace kuka_kdl::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add(addValidateCommand);
   add(addInertiaCommand);
   add(addWeldCommand);
+  add(addReachCommand);
   const auto known = [&](const std::string& name) {
     for (CLI::App* sub : app.get_subcommands({}))
       if (sub->check_name(name)) return true;
