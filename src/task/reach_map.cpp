@@ -13,6 +13,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <system_error>
+#include <thread>
 
 namespace kuka_kdl::task {
 
@@ -210,6 +212,53 @@ struct Batch {
   ik::BatchSummary summary;
 };
 
+// Records the chunk's voxels [first, last) from the batch's solution sets.
+void recordVoxels(const Setup& s, const std::vector<std::size_t>& ids, std::size_t first, std::size_t last,
+                  const Batch& b, ReachMap& map, Stats& st) {
+  const std::size_t k = s.orientations.size();
+  for (std::size_t v = first; v < last; ++v) {
+    ReachVoxel& voxel = map.voxels[ids[v]];
+    for (std::size_t r = 0; r < k; ++r) {
+      const KDL::Vector wrist = s.point == ReachPoint::tip ? voxel.centre - s.offsets[r] : voxel.centre;
+      const double w = evaluateTarget(s, b.sets[v * k + r], wrist, st);
+      if (w < 0) continue;
+      ++voxel.reached;
+      voxel.manipulability = std::max(voxel.manipulability, w);
+    }
+  }
+}
+
+void merge(Stats& into, const Stats& from) {
+  into.reached_targets += from.reached_targets;
+  into.max_wrist_radius = std::max(into.max_wrist_radius, from.max_wrist_radius);
+  into.min_wrist_radius = std::min(into.min_wrist_radius, from.min_wrist_radius);
+  into.max_a2 = std::max(into.max_a2, from.max_a2);
+  into.min_a2 = std::min(into.min_a2, from.min_a2);
+}
+
+// recordVoxels on as many threads as the batch ran (the voxels are split into contiguous parts; the
+// statistics are maxima, minima and counts, so the result does not depend on the split). A thread that
+// cannot be started leaves its part to the calling thread.
+void recordInParallel(const Setup& s, const std::vector<std::size_t>& ids, const Batch& b, ReachMap& map, Stats& st) {
+  const std::size_t n = ids.size();
+  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(b.summary.threads, n / 8));
+  const std::size_t per = (n + workers - 1) / workers;
+  std::vector<Stats> part(workers);
+  std::vector<std::thread> pool;
+  std::vector<std::size_t> left;  // parts no thread took
+  for (std::size_t t = 1; t < workers; ++t) {
+    try {
+      pool.emplace_back([&, t] { recordVoxels(s, ids, std::min(n, t * per), std::min(n, (t + 1) * per), b, map, part[t]); });
+    } catch (const std::system_error&) {
+      left.push_back(t);
+    }
+  }
+  recordVoxels(s, ids, 0, std::min(n, per), b, map, part[0]);
+  for (std::size_t t : left) recordVoxels(s, ids, std::min(n, t * per), std::min(n, (t + 1) * per), b, map, part[t]);
+  for (std::thread& th : pool) th.join();
+  for (const Stats& p : part) merge(st, p);
+}
+
 void solveChunk(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const std::vector<std::size_t>& ids,
                 ReachMap& map, const ik::BatchOptions& bo, Batch& b, Stats& st) {
   const std::size_t k = s.orientations.size();
@@ -225,17 +274,7 @@ void solveChunk(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, con
   b.sets.resize(b.targets.size());
   b.codes.resize(b.targets.size());
   b.summary = ik::solveAllBatch(solver, b.targets.data(), b.targets.size(), b.sets.data(), b.codes.data(), {}, bo);
-  for (std::size_t v = 0; v < ids.size(); ++v) {
-    ReachVoxel& voxel = map.voxels[ids[v]];
-    for (std::size_t r = 0; r < k; ++r) {
-      const std::size_t i = v * k + r;
-      const KDL::Vector wrist = s.point == ReachPoint::tip ? voxel.centre - s.offsets[r] : voxel.centre;
-      const double w = evaluateTarget(s, b.sets[i], wrist, st);
-      if (w < 0) continue;
-      ++voxel.reached;
-      voxel.manipulability = std::max(voxel.manipulability, w);
-    }
-  }
+  recordInParallel(s, ids, b, map, st);
 }
 
 void summarise(const Setup& s, const Stats& st, std::size_t candidates, ReachMap& map) {
