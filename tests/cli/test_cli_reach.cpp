@@ -140,5 +140,43 @@ TEST_F(CliReach, UsageErrorsAreExitTwoAndWriteNothing) {
   }
 }
 
+TEST_F(CliReach, AFailedRunLeavesTheEarlierSetAndARerunReplacesIt) {
+  const fs::path out = dir_ / "set";
+  ASSERT_EQ(run("kr16ks" + kCoarse + " --out " + out.string()).code, 0);
+  ASSERT_TRUE(fs::exists(out / "reach_xz.png"));
+  const std::string csv = readAll(out / "reach.csv"), json = readAll(out / "summary.json");
+  const ReachRun bad = run("kr16ks --resolution 0.001 --out " + out.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(readAll(out / "reach.csv"), csv);
+  EXPECT_EQ(readAll(out / "summary.json"), json);
+  ASSERT_EQ(run("kr16ks --resolution 0.3 --orientations 4 --turns 1 --no-plot --out " + out.string()).code, 0);
+  EXPECT_FALSE(fs::exists(out / "reach_xz.png"));  // the whole set replaced: no plot of the earlier run
+  EXPECT_NE(readAll(out / "reach.csv"), csv);
+  for (const auto& e : fs::directory_iterator(dir_))  // no temporary folder left beside it
+    EXPECT_EQ(e.path().filename().string().find(".kuka-kdl-tmp"), std::string::npos) << e.path();
+}
+
+TEST_F(CliReach, HostileFoldersAndArguments) {
+  const fs::path foreign = dir_ / "foreign";
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "mine";
+  ReachRun r = run("kr16ks" + kCoarse + " --no-plot --out " + foreign.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(readAll(foreign / "notes.txt"), "mine");
+  std::ofstream(dir_ / "afile") << "x";
+  r = run("kr16ks" + kCoarse + " --no-plot --out " + (dir_ / "afile").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(readAll(dir_ / "afile"), "x");
+  fs::create_directories(dir_ / "adir");
+  r = run((dir_ / "adir").string() + " --no-plot --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  r = run("kr16ks --region \"$(printf '1,2,3,4,5,\\377\\033')\" --no-plot --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << "raw control byte on stderr";
+  EXPECT_NE(r.err.find("\\xFF"), std::string::npos) << r.err;  // the culprit, escaped
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
 }  // namespace
 }  // namespace kuka_kdl
