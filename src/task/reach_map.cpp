@@ -101,6 +101,13 @@ Result checkOptions(const ReachOptions& o) {
   return Result::success();
 }
 
+// c2·L3·|sin(θ3 + ψ)|·|r|: |det J| without its wrist factor |sin θ5| (opwManipulability).
+double armFactor(const ik::OpwModel& m, double l3, double psi, const double* q) noexcept {
+  const double t2 = m.sign[1] * q[1] + m.offset[1], t3 = m.sign[2] * q[2] + m.offset[2];
+  const double r = m.g.a1 + m.g.c2 * std::cos(t2) + l3 * std::cos(t2 + t3 + psi);
+  return m.g.c2 * l3 * std::abs(std::sin(t3 + psi)) * std::abs(r);
+}
+
 // Everything the solve of one target needs, fixed for a map.
 struct Setup {
   ik::OpwModel model;
@@ -110,6 +117,7 @@ struct Setup {
   std::vector<KDL::Vector> offsets;  // per orientation: tip position − wrist centre (chain base frame)
   double bound = 0;                  // largest distance of a reachable point from the A2 circle
   ReachPoint point = ReachPoint::tip;
+  double forearm = 0, forearm_angle = 0;  // L3, ψ
   // A wrist centre on the A1 axis leaves A1 free, and the solver then searches it (~1 ms a target):
   // such targets are moved kAxisNudge off the axis, inside the solver's warning band (unique, exact).
   KDL::Vector nudge;
@@ -123,6 +131,8 @@ Setup makeSetup(const ik::OpwModel& m, const ReachOptions& o, double q3_lower, d
   s.base_inverse = m.baseInverse();
   s.orientations = reachOrientations(o);
   s.point = o.point;
+  s.forearm = m.forearmLength();
+  s.forearm_angle = m.forearmAngle();
   const Eigen::Vector3d lever = m.g.c4 * Eigen::Vector3d::UnitX() + m.tool.translation();
   for (const KDL::Rotation& r : s.orientations) {  // T = base·F·tool: R_F = base_Rᵀ·R_T·tool_Rᵀ
     const Eigen::Matrix3d rf = m.base.linear().transpose() * core::toEigen(r) * m.tool.linear().transpose();
@@ -190,14 +200,19 @@ double evaluateTarget(const Setup& s, const ik::IkSolutionSet& set, const KDL::V
   ++st.reached_targets;
   st.max_wrist_radius = std::max(st.max_wrist_radius, rho);
   st.min_wrist_radius = std::min(st.min_wrist_radius, rho);
-  const ik::OpwGeometry& g = s.model.g;
-  double best = -1;
+  const ik::OpwModel& m = s.model;
+  double best = -1, arm = 0, q1 = kInf, q2 = kInf, q0 = kInf;
   for (const ik::IkSolution& sol : set.solutions) {
     if (!sol.valid || !sol.in_limits) continue;
-    best = std::max(best, opwManipulability(s.model, sol.q.data()));
-    const double t1 = s.model.sign[0] * sol.q[0] + s.model.offset[0];
-    const Eigen::Vector3d a2(std::cos(t1) * g.a1 - std::sin(t1) * g.b, std::sin(t1) * g.a1 + std::cos(t1) * g.b, g.c1);
-    const double d = (wb - a2).norm();
+    if (sol.q[1] != q1 || sol.q[2] != q2) {  // the two wrist branches share the arm (and |sin θ5|)
+      q1 = sol.q[1], q2 = sol.q[2];
+      arm = armFactor(m, s.forearm, s.forearm_angle, sol.q.data());
+    }
+    best = std::max(best, arm * std::abs(std::sin(m.sign[4] * sol.q[4] + m.offset[4])));
+    if (sol.q[0] == q0) continue;  // the same shoulder: the same A2 axis
+    q0 = sol.q[0];
+    const double t1 = m.sign[0] * sol.q[0] + m.offset[0], c = std::cos(t1), sn = std::sin(t1);
+    const double d = (wb - Eigen::Vector3d(c * m.g.a1 - sn * m.g.b, sn * m.g.a1 + c * m.g.b, m.g.c1)).norm();
     st.max_a2 = std::max(st.max_a2, d);
     st.min_a2 = std::min(st.min_a2, d);
   }
@@ -373,12 +388,7 @@ std::vector<KDL::Rotation> reachOrientations(const ReachOptions& o) {
 }
 
 double opwManipulability(const ik::OpwModel& m, const double* q) noexcept {
-  double t[6];
-  for (int i = 0; i < 6; ++i) t[i] = m.sign[i] * q[i] + m.offset[i];
-  const ik::OpwGeometry& g = m.g;
-  const double l3 = m.forearmLength(), psi = m.forearmAngle();
-  const double r = g.a1 + g.c2 * std::cos(t[1]) + l3 * std::cos(t[1] + t[2] + psi);
-  return g.c2 * l3 * std::abs(std::sin(t[2] + psi)) * std::abs(r) * std::abs(std::sin(t[4]));
+  return armFactor(m, m.forearmLength(), m.forearmAngle(), q) * std::abs(std::sin(m.sign[4] * q[4] + m.offset[4]));
 }
 
 ReachMap computeReachMap(const KinematicChain& chain, const ReachOptions& o) {
