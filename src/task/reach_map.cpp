@@ -219,7 +219,7 @@ double evaluateTarget(const Setup& s, const ik::IkSolutionSet& set, const KDL::V
   return best;
 }
 
-// Solves the voxels \p ids (all orientations each) in one batch and records them in \p map.
+// The buffers of one batch call, reused from chunk to chunk.
 struct Batch {
   std::vector<KDL::Frame> targets;
   std::vector<ik::IkSolutionSet> sets;
@@ -274,6 +274,7 @@ void recordInParallel(const Setup& s, const std::vector<std::size_t>& ids, const
   for (const Stats& p : part) merge(st, p);
 }
 
+// Solves the voxels ids (all orientations each) in one batch and records them in map.
 void solveChunk(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const std::vector<std::size_t>& ids,
                 ReachMap& map, const ik::BatchOptions& bo, Batch& b, Stats& st) {
   const std::size_t k = s.orientations.size();
