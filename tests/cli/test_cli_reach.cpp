@@ -107,6 +107,22 @@ TEST_F(CliReach, WristCentreFixedOrientationAndProgress) {
   EXPECT_NE(r.err.find("] 100 % ("), std::string::npos) << r.err;
 }
 
+TEST_F(CliReach, SliceHeightAndThePlotScriptsOwnErrors) {
+  const fs::path out = dir_ / "z";
+  const ReachRun r = run("kr16ks" + kCoarse + " --slice-z 1.25 --json --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["xy_slice_z_m"].get<double>(), 1.25);
+  EXPECT_TRUE(fs::exists(out / "reach_xy.png"));
+  // The script alone: a folder without the map is exit 2 with a message naming the file.
+  fs::create_directories(dir_ / "empty");
+  const std::string script = std::string(KUKA_KDL_SOURCE_DIR) + "/tools/scripts/plot_reach.py";
+  const std::string cmd = "/usr/bin/python3 " + script + " " + (dir_ / "empty").string() + " 2>" +
+                          (dir_ / "script_err").string();
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);
+  EXPECT_NE(readAll(dir_ / "script_err").find("reach.csv"), std::string::npos) << readAll(dir_ / "script_err");
+}
+
 TEST_F(CliReach, NothingReachableIsExitOne) {
   const fs::path out = dir_ / "far";
   const ReachRun r = run("kr16ks --resolution 0.05 --region 1.7,1.7,2.0,1.8,1.8,2.1 --no-plot --out " + out.string());
