@@ -451,7 +451,7 @@ std::string reachSummaryText(const ReportHeader& header, const ReachMap& map) {
     << (map.point == ReachPoint::tip ? "tip frame origin" : "wrist centre") << "\n"
     << "  orientations per voxel: " << map.orientations.size() << "; targets solved: " << s.targets << ", "
     << s.reached_targets << " reached inside the joint limits (batch " << ik::simdLevelName(s.simd) << ", "
-    << s.threads << " threads)\n"
+    << s.threads << (s.threads == 1 ? " thread)\n" : " threads)\n")
     << "  reachable: " << s.reachable << " voxels = " << core::fixedNoNegativeZero(s.reachable_volume, 3)
     << " m^3; every orientation: " << s.dexterous << " voxels = " << core::fixedNoNegativeZero(s.dexterous_volume, 3)
     << " m^3\n"

@@ -124,7 +124,8 @@ int runReach(const ReachArgs& a) {
     throwOptionError(map.result);
   }
   std::cerr << "kuka-kdl reach: " << map.summary.targets << " targets solved in " << fixed(seconds, 1) << " s ("
-            << map.summary.threads << " threads, " << ik::simdLevelName(map.summary.simd) << ")\n";
+            << map.summary.threads << (map.summary.threads == 1 ? " thread, " : " threads, ")
+            << ik::simdLevelName(map.summary.simd) << ")\n";
   const task::ReportHeader header{loaded.path, loaded.model->name(), loaded.chain.base, loaded.chain.tip};
   const double slice_z = a.slice_z ? *a.slice_z : map.geometry.wrist_at_zero.z();
   const std::string text = task::reachSummaryText(header, map);
