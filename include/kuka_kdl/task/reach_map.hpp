@@ -44,7 +44,8 @@ struct ReachOptions {
   ReachPoint point = ReachPoint::tip;
   std::optional<ReachBox> region;  ///< only this box (clipped to the envelope); default: the whole envelope
   unsigned threads = 0;            ///< ik::BatchOptions::threads (0 = all cores)
-  /// Called on the calling thread with the targets done and the total; may be empty.
+  /// Called on the calling thread with the targets done and the total; may be empty. An exception from
+  /// it cancels the map: computeReachMap rethrows it (ik::BatchOptions::progress).
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
@@ -127,7 +128,7 @@ std::vector<KDL::Rotation> reachOrientations(const ReachOptions& o);
 double opwManipulability(const ik::OpwModel& m, const double* q) noexcept;
 
 /// \brief Computes the map of \p chain (its URDF limits) as \p o says. Never throws for bad options:
-///        the result says what is wrong. \throws std::bad_alloc only.
+///        the result says what is wrong. \throws std::bad_alloc, and what \c o.progress throws.
 ReachMap computeReachMap(const KinematicChain& chain, const ReachOptions& o = {});
 
 /// \brief CSV: x,y,z,reached,fraction,manipulability (one row per voxel, all voxels, header first).
