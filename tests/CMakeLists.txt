@@ -35,6 +35,15 @@ kuka_kdl_test(test_ik ik/test_opw.cpp ik/test_ik_edges.cpp ik/test_factory.cpp i
 target_include_directories(test_ik PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(test_ik PRIVATE Threads::Threads)
+# A CPU without AVX2, simulated: the batch kernel's and the batch API's tests with the level lowered to SSE2.
+add_test(NAME ik.batch_without_avx2 COMMAND test_ik --gtest_filter=BatchKernel.*:*BatchApi*)
+set_tests_properties(ik.batch_without_avx2 PROPERTIES ENVIRONMENT KUKA_KDL_SIMD=sse2)
+# The files built with -mavx2 define nothing the baseline code could bind to (tools/scripts/check_avx2_object.sh).
+# Not with sanitizers or the fuzzer: their instrumentation adds a module constructor to every object.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT KUKA_KDL_SANITIZE AND NOT KUKA_KDL_FUZZ)
+  add_test(NAME ik.avx2_object_symbols
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tools/scripts/check_avx2_object.sh $<TARGET_OBJECTS:kuka_kdl>)
+endif()
 # Separate solver instances on separate threads; `bash tools/dev.sh tsan` runs the tests labelled "threads"
 # under ThreadSanitizer.
 add_executable(test_solver_threads ik/test_solver_threads.cpp)

@@ -26,8 +26,8 @@ struct detail::BatchAccess {
   static const Kernel& kernel(const Solver& s) noexcept { return s.kernel(); }
   static const Tolerances& tolerances(const Solver& s) noexcept { return s.options_.tolerances; }
   static int all(const Solver& s, const KDL::Frame& f, const double* seed, Branches& b, int count,
-                 IkSolutionSet& out) noexcept {
-    return s.allFromBranches(f, seed, b, count, out);
+                 IkSolutionSet& out, SimdLevel level) noexcept {
+    return s.allFromBranches(f, seed, b, count, out, level);
   }
   static int nearest(const Solver& s, const KDL::Frame& f, const double* seed, const Branches& b, int count,
                      double* q) noexcept {
@@ -96,7 +96,7 @@ void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t i = w.index[k];
     const double* seed = job.seed(i);
-    job.codes[i] = job.all_out ? Access::all(s, tips[k], seed, w.branches[k], w.counts[k], job.all_out[i])
+    job.codes[i] = job.all_out ? Access::all(s, tips[k], seed, w.branches[k], w.counts[k], job.all_out[i], job.level)
                                : Access::nearest(s, tips[k], seed, w.branches[k], w.counts[k], job.q_out + 6 * i);
   }
 }

@@ -3,11 +3,13 @@
 #include <kuka_kdl/conventions/status_turn.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
+#include "describe.hpp"
 #include "fast_math.hpp"
 #include "kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <new>
 
@@ -17,7 +19,21 @@ using core::kPi;
 using core::kTwoPi;
 
 namespace {
-constexpr double kLimitTol = 1e-12;  // a value this far outside a limit is on it (rounding)
+constexpr double kLimitTol = 1e-12;
+// The layouts src/ik/describe_avx2.cpp reads and writes as bytes.
+namespace layout = detail::layout;
+static_assert(sizeof(Branch) == layout::kBranchSize && offsetof(Branch, q) == layout::kBranchQ &&
+              offsetof(Branch, valid) == layout::kBranchValid && offsetof(Branch, overhead) == layout::kBranchOverhead &&
+              offsetof(Branch, singular) == layout::kBranchSingular && offsetof(Branch, free) == layout::kBranchFree);
+static_assert(sizeof(IkSolution) == layout::kSolutionSize && offsetof(IkSolution, q) == layout::kSolutionQ &&
+              offsetof(IkSolution, valid) == layout::kSolutionValid &&
+              offsetof(IkSolution, in_limits) == layout::kSolutionInLimits &&
+              offsetof(IkSolution, branch) == layout::kSolutionBranch &&
+              offsetof(IkSolution, status) == layout::kSolutionStatus &&
+              offsetof(IkSolution, turn) == layout::kSolutionTurn &&
+              offsetof(IkSolution, singular) == layout::kSolutionSingular &&
+              offsetof(IkSolution, free) == layout::kSolutionFree);
+static_assert(sizeof(bool) == 1 && sizeof(unsigned) == 4 && sizeof(std::array<double, 6>) == 48);  // a value this far outside a limit is on it (rounding)
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -419,21 +435,32 @@ int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, IkSolutionSe
   // aliasing): all solutions took 410 ns instead of 340 ns.
   Branches branches;
   const int valid_count = solveBranches(core::toEigen(p_in), seed_data, branches);
-  return (error = allFromBranches(p_in, seed_data, branches, valid_count, out));
+  return (error = allFromBranches(p_in, seed_data, branches, valid_count, out, SimdLevel::scalar));
 }
 
 int ChainIkSolverPos_Analytic::allFromBranches(const KDL::Frame& p_in, const double* seed_data, Branches& branches,
-                                               int valid_count, IkSolutionSet& out) const noexcept {
+                                               int valid_count, IkSolutionSet& out, SimdLevel level) const noexcept {
   out.valid_count = valid_count;
   unsigned free = 0;
   for (const Branch& b : branches) free |= b.free;  // invalid branches have none
   if (free) chooseFreeJoints(core::toEigen(p_in), seed_data, free, branches, out.valid_count);
+#if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
+  if (level == SimdLevel::avx2) {  // granted only on CPUs with AVX2 (effectiveSimdLevel)
+    detail::describeBranchesAvx2({q_min_, q_max_, wraps_, q3_stretched_},
+                                 reinterpret_cast<const unsigned char*>(branches.data()),
+                                 reinterpret_cast<unsigned char*>(out.solutions.data()));
+  } else
+#endif
+  {
+    (void)level;
+    for (int i = 0; i < 8; ++i)
+      describe(branches[static_cast<std::size_t>(i)], i, out.solutions[static_cast<std::size_t>(i)]);
+  }
   out.in_limits_count = 0;
   unsigned singular = 0;
-  for (int i = 0; i < 8; ++i) {
-    describe(branches[static_cast<std::size_t>(i)], i, out.solutions[static_cast<std::size_t>(i)]);
-    if (out.solutions[static_cast<std::size_t>(i)].in_limits) ++out.in_limits_count;
-    singular |= out.solutions[static_cast<std::size_t>(i)].singular;
+  for (const IkSolution& s : out.solutions) {
+    out.in_limits_count += s.in_limits;
+    singular |= s.singular;
   }
   if (out.valid_count == 0) return E_OUT_OF_REACH;
   if (out.in_limits_count == 0) return E_NO_SOLUTION_IN_LIMITS;

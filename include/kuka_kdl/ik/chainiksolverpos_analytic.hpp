@@ -24,6 +24,9 @@ struct Branch;  // one branch of a kernel (private: src/ik/opw_kernel.hpp)
 namespace detail {
 class Kernel;  // the private interface of a method's kernel (src/ik/kernel.hpp)
 struct BatchAccess;  // the batch functions' door to the solver (src/ik/batch.cpp, batch.hpp)
+}  // namespace detail
+enum class SimdLevel;  // kuka_kdl/ik/batch.hpp
+namespace detail {
 enum class Method { opw, paul, quadratic };
 /// Bytes the solver reserves for its kernel, inside the solver object: the kernel's virtual call on the
 /// hot path then needs no pointer to another allocation (each kernel static_asserts that it fits).
@@ -167,9 +170,10 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
   /// E_NOT_UP_TO_DATE, E_NOT_OPW_CHAIN or E_NOERROR: whether the solver can solve at all.
   int readiness() const noexcept;
   /// CartToJntAll after the kernel: \p branches (\p valid_count valid) for \p p_in and \p seed
-  /// (nullptr: zero) → \p out and the code. Reads only this solver (the batch runs it on many threads).
+  /// (nullptr: zero) → \p out and the code, the branches described at \p level (the same result at every
+  /// level). Reads only this solver (the batch runs it on many threads).
   int allFromBranches(const KDL::Frame& p_in, const double* seed, Branches& branches, int valid_count,
-                      IkSolutionSet& out) const noexcept;
+                      IkSolutionSet& out, SimdLevel level) const noexcept;
   /// CartToJnt after the kernel: the solution nearest to \p seed into \p q (unchanged on error) and the code.
   int nearestFromBranches(const KDL::Frame& p_in, const double* seed, const Branches& branches, int valid_count,
                           double* q) const noexcept;
