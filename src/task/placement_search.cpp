@@ -1,12 +1,187 @@
+// The placement search (placement_search.hpp): the grid's placements shared among worker threads, each
+// evaluated by the weld job's stages (runWeldJob's composition, weld_job.cpp) on the worker's own robot,
+// with early rejection where a stage already proves the placement rejected; then the verdicts reduced
+// in grid order exactly as one loop over runWeldJob would.
 #include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/core/conversions.hpp>
+#include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
+#include <kuka_kdl/task/weld_stages.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <utility>
+#include <vector>
 
 namespace kuka_kdl::task {
+
+namespace {
+
+// Early rejection drops a placement only when a margin is exceeded by more than this (m, or the reach
+// ratio): everything nearer the limits is decided by the stages' own numbers.
+constexpr double kRejectSlack = 1e-9;
+constexpr long kTask = 4;  // placements a worker takes at a time
+constexpr std::size_t kMaxReserve = 1 << 17;  // samples reserved for a path at most (a worker's memory)
+
+// What the search keeps of one placement.
+struct Verdict {
+  bool accepted = false;
+  double score = 0;
+};
+
+// The grid's placements in the order of the sequential loop: A, X, Y, Z (Z fastest).
+struct GridIndex {
+  long na = 0, nx = 0, ny = 0, nz = 0;
+  long total() const { return na * nx * ny * nz; }
+  KDL::Frame placement(const PlacementGrid& g, long i) const {
+    const long iz = i % nz, iy = i / nz % ny, ix = i / (nz * ny) % nx, ia = i / (nz * ny * nx);
+    return conventions::fromKukaXyzAbc(
+        {g.x_min + ix * g.step, g.y_min + iy * g.step, g.z_min + iz * g.step, g.a_min + ia * g.a_step, 0, 0});
+  }
+};
+
+// The wrist-centre margins of evaluateWeldPath (weld_evaluate.cpp: the wrist centre of the canonical
+// flange; its distance to the A1 axis, and to the A2 axis at θ1 over the arm's length), as tests that
+// say "certainly beyond the acceptance limit".
+class MarginCheck {
+ public:
+  MarginCheck(const ik::OpwModel& m, const PlacementGrid& g)
+      : m_(m), base_inv_(core::toKdl(m.baseInverse())), tool_inv_(core::toKdl(m.toolInverse())),
+        length_(m.g.c2 + m.forearmLength()), max_ratio_(g.max_reach_ratio), min_distance_(g.min_wrist_axis_distance) {}
+
+  bool tooNearAxis(const KDL::Frame& tcp) const {
+    const KDL::Vector wc = wrist(tcp);
+    return std::hypot(wc.x(), wc.y()) < min_distance_ - kRejectSlack;
+  }
+  bool tooFar(double q1, const KDL::Frame& tcp) const {
+    const double th1 = m_.sign[0] * q1 + m_.offset[0];
+    const KDL::Vector a2(m_.g.a1 * std::cos(th1) - m_.g.b * std::sin(th1),
+                         m_.g.a1 * std::sin(th1) + m_.g.b * std::cos(th1), m_.g.c1);
+    return core::norm(wrist(tcp) - a2) / length_ > max_ratio_ + kRejectSlack;
+  }
+
+ private:
+  KDL::Vector wrist(const KDL::Frame& tcp) const {
+    const KDL::Frame flange = base_inv_ * tcp * tool_inv_;
+    return flange.p - flange.M.UnitX() * m_.g.c4;
+  }
+  const ik::OpwModel& m_;
+  KDL::Frame base_inv_, tool_inv_;
+  double length_, max_ratio_, min_distance_;
+};
+
+// The axis checks of evaluateWeldPath that need no torques (weld_evaluate.cpp limitViolations: the same
+// comparisons on the same values): true when one of them certainly fails.
+bool axisViolation(const std::vector<WeldSample>& samples, const WeldAxes& a) {
+  for (const WeldSample& s : samples)
+    for (unsigned i = 0; i < 6; ++i) {
+      if (s.q(i) < a.lower[i] - 1e-9 || s.q(i) > a.upper[i] + 1e-9) return true;
+      if (s.qd.rows() == 6 && std::abs(s.qd(i)) > a.v_max[i] * (1 + 1e-6)) return true;
+      if (s.qdd.rows() == 6 && std::abs(s.qdd(i)) > a.a_max[i] * (1 + 1e-3)) return true;
+    }
+  return false;
+}
+
+// What one search shares among its workers.
+struct SearchContext {
+  const KinematicChain& kc;
+  const WeldProgram& program;
+  const PlacementGrid& g;
+  WeldCell cell;  // with the grid's dt
+  GridIndex grid;
+  std::vector<KDL::Frame> frames;  // the program's task frames
+};
+
+// One worker's robot and cell, built once.
+struct Worker {
+  explicit Worker(const SearchContext& ctx) : robot(ctx.kc, ctx.cell), margins(robot.ik.model(), ctx.g), c(ctx.cell) {}
+  WeldRobot robot;
+  MarginCheck margins;
+  WeldCell c;
+  std::size_t samples = 0;  // the longest path so far: room reserved for the next one
+};
+
+// runWeldJob's stages at placement i, stopped at the first that proves the placement rejected.
+Verdict evaluatePlacement(const SearchContext& ctx, Worker& w, long i) {
+  WeldRobot& robot = w.robot;
+  const MarginCheck& margins = w.margins;
+  WeldCell& c = w.c;
+  c.placement = ctx.grid.placement(ctx.g, i);
+  for (const KDL::Frame& f : ctx.frames)
+    if (margins.tooNearAxis(c.placement * f * c.alignment)) return {};
+  SolvedPoints solved = solveWeldPoints(robot, ctx.program, c);
+  if (!solved.result) return {};
+  const ConfigurationChoice choice = chooseConfiguration(solved.branches, robot.axes, c.home, c.status);
+  if (!choice.result) return {};
+  KDL::JntArray q;
+  for (std::size_t k = 0; k < solved.points.size(); ++k)
+    if (pickConfiguration(solved.branches[k], choice.status, robot.axes, c.home, q) &&
+        margins.tooFar(q(0), solved.points[k].target))
+      return {};
+  WeldPath path = startWeldPath(c.home);
+  path.samples.reserve(w.samples);
+  const core::Result planned = planWeldPath(path, solved.points, solved.branches, ctx.program, choice.status, robot, c);
+  w.samples = std::min(kMaxReserve, std::max(w.samples, path.samples.size()));
+  if (!planned) return {};
+  // (The wrist margins along the LIN moves need the FK of every sample: evaluateWeldPath computes them.)
+  if (!path.violations.empty() || axisViolation(path.samples, robot.axes)) return {};
+  const PathEvaluation e = evaluateWeldPath(robot, path.samples, path.segments, solved.points);
+  if (!e.violations.empty() || e.max_reach_ratio > ctx.g.max_reach_ratio ||
+      e.min_wrist_axis_distance < ctx.g.min_wrist_axis_distance)
+    return {};
+  return {true, std::min(e.min_limit_margin_deg, e.min_abs_a5_deg)};
+}
+
+unsigned workerCount(unsigned requested, long total) {
+  const unsigned w = requested == 0 ? std::max(1u, std::thread::hardware_concurrency()) : requested;
+  return static_cast<unsigned>(std::max(1L, std::min<long>(w, (total + kTask - 1) / kTask)));
+}
+
+// Every placement's verdict (grid order) on the workers; each takes kTask placements at a time. The calling
+// thread is one of them and reports progress; the first exception of any worker is rethrown here.
+void evaluateAll(const SearchContext& ctx, std::vector<Verdict>& verdicts) {
+  const long total = ctx.grid.total();
+  std::atomic<long> next{0}, done{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  long reported = 0;
+  const long step = std::max(1L, total / 100);
+  const auto work = [&](bool report) {
+    try {
+      Worker w(ctx);
+      for (long b; (b = next.fetch_add(kTask)) < total;) {
+        const long e = std::min(total, b + kTask);
+        for (long i = b; i < e; ++i) verdicts[static_cast<std::size_t>(i)] = evaluatePlacement(ctx, w, i);
+        const long d = done.fetch_add(e - b) + (e - b);
+        if (report && ctx.g.progress && d >= reported + step && d < total) ctx.g.progress(reported = d, total);
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next.store(total);  // the other workers stop at their next task
+    }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < workerCount(ctx.g.threads, total); ++t) {
+    try {
+      workers.emplace_back(work, false);
+    } catch (const std::system_error&) {  // no more threads to be had: the ones running share the work
+      break;
+    }
+  }
+  work(true);
+  for (std::thread& t : workers) t.join();
+  if (error) std::rethrow_exception(error);
+  if (ctx.g.progress) ctx.g.progress(total, total);
+}
+
+}  // namespace
 
 PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell,
                                       const PlacementGrid& g) {
@@ -22,28 +197,31 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
   const auto count = [](double lo, double hi, double step) {
     return hi < lo ? 0L : static_cast<long>(std::floor((hi - lo) / step + 1e-9)) + 1;
   };
-  const long na = count(g.a_min, g.a_max, g.a_step), nx = count(g.x_min, g.x_max, g.step),
-             ny = count(g.y_min, g.y_max, g.step), nz = count(g.z_min, g.z_max, g.step);
-  WeldCell c = cell;
-  c.dt = g.dt;
-  for (long ia = 0; ia < na; ++ia)
-    for (long ix = 0; ix < nx; ++ix)
-      for (long iy = 0; iy < ny; ++iy)
-        for (long iz = 0; iz < nz; ++iz) {
-          c.placement = conventions::fromKukaXyzAbc(
-              {g.x_min + ix * g.step, g.y_min + iy * g.step, g.z_min + iz * g.step, g.a_min + ia * g.a_step, 0, 0});
-          WeldResult r = runWeldJob(kc, program, c);
-          ++best.evaluated;
-          if (!r.result.ok() || r.max_reach_ratio > g.max_reach_ratio || r.min_wrist_axis_distance < g.min_wrist_axis_distance)
-            continue;
-          ++best.accepted;
-          const double score = std::min(r.min_limit_margin_deg, r.min_abs_a5_deg);
-          if (best.found() && !(score > best.score)) continue;
-          best.result = core::Result::success();
-          best.score = score;
-          best.placement = c.placement;
-          best.job = std::move(r);
-        }
+  SearchContext ctx{kc, program, g, cell, {}, {}};
+  ctx.cell.dt = g.dt;
+  ctx.grid = {count(g.a_min, g.a_max, g.a_step), count(g.x_min, g.x_max, g.step), count(g.y_min, g.y_max, g.step),
+              count(g.z_min, g.z_max, g.step)};
+  best.evaluated = ctx.grid.total();
+  // A chain, program or cell that fails runWeldJob's first checks fails it at every placement.
+  if (!validateWeldJob(kc, program, ctx.cell) || !WeldRobot(kc, ctx.cell).check()) return best;
+  for (const Eigen::Matrix4d& f : composeFrames(program)) ctx.frames.push_back(core::toKdl(f));
+  std::vector<Verdict> verdicts(static_cast<std::size_t>(best.evaluated));
+  evaluateAll(ctx, verdicts);
+  // The sequential loop's choice: the first accepted, then only a strictly larger score.
+  long chosen = -1;
+  for (long i = 0; i < best.evaluated; ++i) {
+    const Verdict& v = verdicts[static_cast<std::size_t>(i)];
+    if (!v.accepted) continue;
+    ++best.accepted;
+    if (chosen >= 0 && !(v.score > best.score)) continue;
+    chosen = i;
+    best.score = v.score;
+  }
+  if (chosen < 0) return best;
+  WeldCell c = ctx.cell;
+  c.placement = best.placement = ctx.grid.placement(g, chosen);
+  best.job = runWeldJob(kc, program, c);
+  best.result = core::Result::success();
   return best;
 }
 

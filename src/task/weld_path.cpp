@@ -4,6 +4,7 @@
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/core/norm.hpp>
+#include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
 
 #include "weld_detail.hpp"
@@ -101,38 +102,82 @@ struct Line {
   double t0 = 0;
 };
 
+// Room for \p extra more samples, growing geometrically (a reserve of the exact size at every move would
+// copy the whole path each time).
+void reserveFor(std::vector<WeldSample>& samples, std::size_t extra) {
+  const std::size_t need = samples.size() + extra;
+  if (need > samples.capacity()) samples.reserve(std::max(need, 2 * samples.capacity()));
+}
+
+// The TCP frame of the line at sample j of n (parameter u of the profile).
+KDL::Frame lineFrame(const Line& line, const WeldSegment& seg, int j, int n, double u) {
+  return j == n ? line.fb
+                : KDL::Frame(line.fa.M * KDL::Rotation::Rot2(line.axis, u * seg.rotation_rad),
+                             line.fa.p + (line.fb.p - line.fa.p) * u);
+}
+
+// Every branch of the frames of samples [first, first + count) of a line, as CartToJntAll seeded with the
+// previous sample gives them: all through ik::solveAllBatch without a seed (the seed only matters for
+// the joints a singularity frees), then the ones with a singular or free branch again with their seed.
+// The solver's singularity tolerance (default 1e-6) is above the kernel's 1e-12 for a free A4, so a
+// branch whose A4 came from the seed is always marked singular.
+struct LineBlock {
+  static constexpr int kSize = 64;
+  KDL::Frame frames[kSize];
+  ik::IkSolutionSet sets[kSize];
+  int codes[kSize];
+  double u[kSize];
+};
+
+bool needsSeed(const ik::IkSolutionSet& set) {
+  for (const ik::IkSolution& s : set.solutions)
+    if (s.valid && (s.singular != 0 || s.free != 0)) return true;
+  return false;
+}
+
 // Samples the line in n steps of h by IK (appended to samples); no_solution when it leaves the configuration
-// or an axis jumps.
+// or an axis jumps (the samples before that one kept).
 core::Result sampleLine(const Line& line, const WeldSegment& seg, double n, double h, WeldRobot& robot,
                         std::vector<WeldSample>& samples) {
-  ik::IkSolutionSet set;
+  const int last = static_cast<int>(n);
   KDL::JntArray seed = line.qa;
-  for (int j = 1; j <= static_cast<int>(n); ++j) {
-    const double t = j * h;
-    const double u = j == static_cast<int>(n) ? 1.0 : seg.profile.position(t);
-    WeldSample s;
+  reserveFor(samples, static_cast<std::size_t>(last));  // no reallocation in the loop: `s` below stays valid
+  LineBlock block;
+  for (int j = 1, b = 1; j <= last; ++j) {
+    const int k = (j - 1) % LineBlock::kSize;
+    if (k == 0) {  // the next block's frames, solved together
+      b = std::min(LineBlock::kSize, last - j + 1);
+      for (int m = 0; m < b; ++m) {
+        block.u[m] = j + m == last ? 1.0 : seg.profile.position((j + m) * h);
+        block.frames[m] = lineFrame(line, seg, j + m, last, block.u[m]);
+      }
+      ik::solveAllBatch(robot.ik, block.frames, static_cast<std::size_t>(b), block.sets, block.codes);
+    }
+    const double u = block.u[k];
+    if (needsSeed(block.sets[k])) robot.ik.CartToJntAll(block.frames[k], block.sets[k], &seed);
+    WeldSample& s = samples.emplace_back();  // filled in place; removed again if the line fails here
     s.segment = line.segment;
-    s.t = line.t0 + t;
-    const KDL::Frame f = j == static_cast<int>(n) ? line.fb
-                             : KDL::Frame(line.fa.M * KDL::Rotation::Rot2(line.axis, u * seg.rotation_rad),
-                                          line.fa.p + (line.fb.p - line.fa.p) * u);
-    robot.ik.CartToJntAll(f, set, &seed);
-    if (!pickConfiguration(set, line.status, robot.axes, seed, s.q))
+    s.t = line.t0 + j * h;
+    if (!pickConfiguration(block.sets[k], line.status, robot.axes, seed, s.q)) {
+      samples.pop_back();
       return core::Result::failure(core::Outcome::no_solution,
                                    linName(seg) + " leaves configuration Status " + std::to_string(line.status) +
                                        " at " + fmt(100 * u, 1) +
                                        " % of the way (out of reach, a joint limit or a singularity)",
                                    linName(seg));
+    }
     for (unsigned i = 0; i < 6; ++i)
-      if (std::abs(s.q(i) - seed(i)) > kMaxStepJump)
+      if (std::abs(s.q(i) - seed(i)) > kMaxStepJump) {
+        const KDL::JntArray q = s.q;
+        samples.pop_back();
         return core::Result::failure(core::Outcome::no_solution,
                                      linName(seg) + ": axis " + robot.axes.names[i] + " jumps " +
-                                         fmt((s.q(i) - seed(i)) / kDeg, 1) + " deg between two samples at " +
-                                         fmt(100 * u, 1) + " % of the way (A5 = " + fmt(s.q(4) / kDeg, 2) +
+                                         fmt((q(i) - seed(i)) / kDeg, 1) + " deg between two samples at " +
+                                         fmt(100 * u, 1) + " % of the way (A5 = " + fmt(q(4) / kDeg, 2) +
                                          " deg): the line passes through a singularity",
                                      linName(seg));
+      }
     seed = s.q;
-    samples.push_back(s);
   }
   return core::Result::success();
 }
@@ -179,6 +224,7 @@ core::Result planPtpMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& q
   const double n = seg.profile.duration > 0 ? sampleCount(seg.profile.duration, cell.dt, 0) : 0;  // none if no motion
   if (path.samples.size() + n > kMaxWeldSamples) return tooManySamples(seg, n);
   const double h = n > 0 ? seg.profile.duration / n : 0;
+  reserveFor(path.samples, static_cast<std::size_t>(n));
   for (int j = 1; j <= static_cast<int>(n); ++j) {
     const double t = j * h;
     WeldSample s;

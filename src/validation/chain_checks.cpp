@@ -4,6 +4,7 @@
 #include "checks.hpp"
 
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
+#include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
 #include <kuka_kdl/core/constants.hpp>
@@ -126,6 +127,55 @@ double poseError(const KDL::Frame& a, const KDL::Frame& b) {
   return std::max(core::norm(a.p - b.p), core::norm(a.M.UnitX() - b.M.UnitX()) + core::norm(a.M.UnitY() - b.M.UnitY()));
 }
 
+// The round trips' findings.
+struct RoundTrips {
+  long missed = 0;
+  double residual = 0;
+  std::string first_miss;
+};
+
+// \p n round trips: random q in limits -> FK -> every IK branch (seeded with q), in blocks through
+// ik::solveAllBatch on all cores; each trip then checked in the order drawn (the same findings as one
+// CartToJntAll per trip).
+RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long n) {
+  constexpr long kBlock = 8192;
+  ChainIkSolverPos_OPW solver(kc.chain, kc.lowerLimits(), kc.upperLimits());
+  KDL::ChainFkSolverPos_recursive fk(kc.chain);
+  Sampler sampler(kc, seed);
+  std::vector<KDL::Frame> targets(static_cast<std::size_t>(std::min(n, kBlock)));
+  std::vector<double> seeds(6 * targets.size());
+  std::vector<ik::IkSolutionSet> sets(targets.size());
+  std::vector<int> codes(targets.size());
+  ik::BatchOptions options;
+  options.threads = 0;
+  KDL::JntArray q(6), qs(6);
+  RoundTrips r;
+  for (long b = 0; b < n; b += kBlock) {
+    const std::size_t m = static_cast<std::size_t>(std::min(kBlock, n - b));
+    for (std::size_t k = 0; k < m; ++k) {
+      sampler.position(q);
+      std::copy(q.data.data(), q.data.data() + 6, seeds.data() + 6 * k);
+      fk.JntToCart(q, targets[k]);
+    }
+    ik::solveAllBatch(solver, targets.data(), m, sets.data(), codes.data(), {seeds.data(), m}, options);
+    for (std::size_t k = 0; k < m; ++k) {
+      for (unsigned i = 0; i < 6; ++i) q(i) = seeds[6 * k + i];
+      bool found = false;
+      for (const ik::IkSolution& s : sets[k].solutions) {
+        if (!s.valid) continue;
+        for (unsigned i = 0; i < 6; ++i) qs(i) = s.q[i];
+        KDL::Frame f;
+        fk.JntToCart(qs, f);
+        const double e = poseError(f, targets[k]);
+        r.residual = std::isnan(e) ? e : std::max(r.residual, e);
+        found = found || (s.in_limits && wrappedDistance(s.q, q) < kRoundTripJointTol);
+      }
+      if (!found && r.missed++ == 0) r.first_miss = qText(q);
+    }
+  }
+  return r;
+}
+
 }  // namespace
 
 void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain& kc, const Options& options, Report& report) {
@@ -211,32 +261,11 @@ void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Re
                  " rad; FK residual of the analytic model " + core::general(ex.fk_residual));
   if (options.states <= 0) return;
 
-  ChainIkSolverPos_OPW solver(kc.chain, kc.lowerLimits(), kc.upperLimits());
-  KDL::ChainFkSolverPos_recursive fk(kc.chain);
-  Sampler sampler(kc, options.seed + 1);
-  KDL::JntArray q(6), qs(6);
-  ik::IkSolutionSet set;
   const long n = 10L * options.states;
-  long missed = 0;
-  double residual = 0;
-  std::string first_miss;
-  for (long t = 0; t < n; ++t) {
-    sampler.position(q);
-    KDL::Frame target;
-    fk.JntToCart(q, target);
-    solver.CartToJntAll(target, set, &q);
-    bool found = false;
-    for (const ik::IkSolution& s : set.solutions) {
-      if (!s.valid) continue;
-      for (unsigned i = 0; i < 6; ++i) qs(i) = s.q[i];
-      KDL::Frame f;
-      fk.JntToCart(qs, f);
-      const double e = poseError(f, target);
-      residual = std::isnan(e) ? e : std::max(residual, e);
-      found = found || (s.in_limits && wrappedDistance(s.q, q) < kRoundTripJointTol);
-    }
-    if (!found && missed++ == 0) first_miss = qText(q);
-  }
+  const RoundTrips trips = roundTrips(kc, options.seed + 1, n);
+  const long missed = trips.missed;
+  const double residual = trips.residual;
+  const std::string& first_miss = trips.first_miss;
   report.metrics["ik.round_trips"] = static_cast<double>(n);
   report.metrics["ik.round_trip_misses"] = static_cast<double>(missed);
   report.metrics["ik.round_trip_max_residual"] = residual;

@@ -299,7 +299,7 @@ TEST_F(WeldJob, AnUnreachablePointStillReportsEveryFrameAndErratum) {
 }
 
 TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
-  // docs/welding.md's full grid (kuka-kdl weld --search-placement, about 2 min) picks the default; here
+  // docs/welding.md's full grid (kuka-kdl weld --search-placement) picks the default; here
   // the grid around it, one step each way in X, Y, Z and A, must pick it too, with the same margins.
   task::PlacementGrid g;
   g.x_min = 700, g.x_max = 800, g.y_min = -1800, g.y_max = -1700, g.z_min = -900, g.z_max = -800;

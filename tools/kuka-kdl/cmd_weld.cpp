@@ -10,6 +10,9 @@
 #include <kuka_kdl/task/weld_report.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -32,6 +35,7 @@ struct WeldArgs {
   bool json = false;
   bool no_plot = false;
   bool search_placement = false;
+  unsigned threads = 0;  // --search-placement: 0 = all cores
 };
 
 KDL::Frame kukaFrame(const std::string& text, const std::string& what) {
@@ -96,12 +100,21 @@ task::WeldCell weldCell(const WeldArgs& a) {
   return cell;
 }
 
-int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program, const task::WeldCell& cell) {
-  const task::PlacementGrid grid;
+// "placements 40 % (32130 of 80325)" on one stderr line, rewritten in place (only when stderr is a terminal).
+void showProgress(long done, long total) {
+  std::cerr << "\rkuka-kdl weld: placements " << 100 * done / std::max(1L, total) << " % (" << done << " of " << total
+            << ")" << (done == total ? "\n" : "") << std::flush;
+}
+
+int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program, const task::WeldCell& cell,
+                    unsigned threads) {
+  task::PlacementGrid grid;
+  grid.threads = threads;
+  if (isatty(STDERR_FILENO)) grid.progress = showProgress;
   std::cerr << "kuka-kdl weld: searching the placement grid (X " << grid.x_min << ".." << grid.x_max << ", Y "
             << grid.y_min << ".." << grid.y_max << ", Z " << grid.z_min << ".." << grid.z_max << " mm step "
             << grid.step << ", A " << grid.a_min << ".." << grid.a_max << " deg step " << grid.a_step
-            << "); this takes a few minutes...\n";
+            << ") on " << (threads == 0 ? "all cores" : std::to_string(threads) + " threads") << "...\n";
   const task::PlacementSearchResult s = task::searchPlacement(loaded.chain, program, cell, grid);
   if (!s.found()) {
     std::cout << "no placement of the grid solves the job within the limits and the margins (" << s.evaluated
@@ -151,7 +164,7 @@ int runWeld(const WeldArgs& a) {
                      "': use letters, digits and '_', start with a letter, at most 24 characters");
   const LoadedChain loaded = loadChain(a.robot, "base_link", "flange");
   const task::WeldCell cell = weldCell(a);
-  if (a.search_placement) return searchPlacement(loaded, program, cell);
+  if (a.search_placement) return searchPlacement(loaded, program, cell, a.threads);
   // The folder is checked (and a fresh one made beside it) before the job runs; it replaces DIR only
   // when every file of this run is written.
   std::unique_ptr<OutputDir> out;
@@ -200,7 +213,9 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_flag("--no-plot", args->no_plot, "with --out: skip the PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the result as JSON");
   sub->add_flag("--search-placement", args->search_placement,
-                "search the grid (docs/welding.md) of workpiece placements for the largest margins (a few minutes)");
+                "search the grid (docs/welding.md) of workpiece placements for the largest margins");
+  sub->add_option("--threads", args->threads, "with --search-placement: worker threads (0 = all cores)")
+      ->capture_default_str();
   return [args] { return runWeld(*args); };
 }
 

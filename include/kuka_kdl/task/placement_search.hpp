@@ -6,6 +6,8 @@
 
 #include <kuka_kdl/task/weld_job.hpp>
 
+#include <functional>
+
 namespace kuka_kdl::task {
 
 /// \brief The grid (mm, deg, inclusive) and the acceptance limits. Defaults: the search of docs/welding.md.
@@ -15,6 +17,10 @@ struct PlacementGrid {
   double max_reach_ratio = 0.85;        ///< reject placements that stretch the arm further
   double min_wrist_axis_distance = 0.3; ///< m; reject placements nearer the shoulder singularity
   double dt = 0.05;                     ///< sample period of the evaluated jobs (s)
+  unsigned threads = 0;                 ///< worker threads; 0 = all cores (the result does not depend on it)
+  /// Called on the calling thread now and then (about every 1 % of the placements, and once at the end)
+  /// with the number of placements done; may be empty.
+  std::function<void(long done, long total)> progress;
 };
 
 struct PlacementSearchResult {
@@ -30,6 +36,11 @@ struct PlacementSearchResult {
 
 /// \brief Evaluates runWeldJob at every grid placement (B = C = 0) with \p cell otherwise, and returns
 ///        the accepted one with the largest score; ties keep the first in the order A, X, Y, Z.
+/// \note The placements are shared among grid.threads workers, each with its own robot; a placement that
+///       is certainly rejected is dropped at the first stage that proves it (a point nearer the A1 axis
+///       than the limit, a reach ratio beyond it, an axis range, speed or acceleration exceeded before
+///       the torques are computed). The result (placement, score, job, counts) is that of runWeldJob at
+///       every placement in grid order, whatever the number of threads.
 PlacementSearchResult searchPlacement(const KinematicChain& flange_chain, const WeldProgram& program,
                                       const WeldCell& cell, const PlacementGrid& grid = {});
 
