@@ -18,6 +18,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <system_error>
+#include <thread>
 #include <unordered_map>
 
 namespace kuka_kdl::validation::detail {
@@ -127,51 +129,86 @@ double poseError(const KDL::Frame& a, const KDL::Frame& b) {
   return std::max(core::norm(a.p - b.p), core::norm(a.M.UnitX() - b.M.UnitX()) + core::norm(a.M.UnitY() - b.M.UnitY()));
 }
 
-// The round trips' findings.
+// The round trips' findings over a range of trips.
 struct RoundTrips {
   long missed = 0;
-  double residual = 0;
-  std::string first_miss;
+  double residual = 0;        // NaN once any residual is NaN (in any order: NaN sticks)
+  long first_miss = -1;       // the index of the first trip that did not find its q
+  std::string first_miss_q;   // and its q
 };
 
-// \p n round trips: random q in limits -> FK -> every IK branch (seeded with q), in blocks through
-// ik::solveAllBatch on all cores; each trip then checked in the order drawn (the same findings as one
-// CartToJntAll per trip).
+// One block of drawn trips (q as seeds, FK targets, every IK branch).
+struct TripBlock {
+  std::vector<double> q;
+  std::vector<KDL::Frame> targets;
+  std::vector<ik::IkSolutionSet> sets;
+};
+
+// Checks trips [begin, end) of \p block (trip index offset + k): the generating q among the in-limit
+// branches, and KDL's FK of every branch at the target.
+void checkTrips(const KDL::Chain& chain, const TripBlock& block, std::size_t begin, std::size_t end, long offset,
+                RoundTrips& r) {
+  const KDL::Chain own = chain;  // KDL's Joint::pose caches its last value: no chain shared between threads
+  KDL::ChainFkSolverPos_recursive fk(own);
+  KDL::JntArray q(6), qs(6);
+  for (std::size_t k = begin; k < end; ++k) {
+    for (unsigned i = 0; i < 6; ++i) q(i) = block.q[6 * k + i];
+    bool found = false;
+    for (const ik::IkSolution& s : block.sets[k].solutions) {
+      if (!s.valid) continue;
+      for (unsigned i = 0; i < 6; ++i) qs(i) = s.q[i];
+      KDL::Frame f;
+      fk.JntToCart(qs, f);
+      const double e = poseError(f, block.targets[k]);
+      r.residual = std::isnan(e) ? e : std::max(r.residual, e);
+      found = found || (s.in_limits && wrappedDistance(s.q, q) < kRoundTripJointTol);
+    }
+    if (!found && r.missed++ == 0) r.first_miss = offset + static_cast<long>(k), r.first_miss_q = qText(q);
+  }
+}
+
+// \p later's findings after \p r's (later trips).
+void merge(RoundTrips& r, const RoundTrips& later) {
+  if (r.missed == 0 && later.missed > 0) r.first_miss = later.first_miss, r.first_miss_q = later.first_miss_q;
+  r.missed += later.missed;
+  r.residual = std::isnan(r.residual) || std::isnan(later.residual) ? std::numeric_limits<double>::quiet_NaN()
+                                                                     : std::max(r.residual, later.residual);
+}
+
+// \p n round trips: random q in limits -> FK -> every IK branch (seeded with q), in blocks: the IK through
+// ik::solveAllBatch on all cores, the checks split among the cores; the findings are those of one loop.
 RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long n) {
   constexpr long kBlock = 8192;
-  ChainIkSolverPos_OPW solver(kc.chain, kc.lowerLimits(), kc.upperLimits());
+  const ChainIkSolverPos_OPW solver(kc.chain, kc.lowerLimits(), kc.upperLimits());
   KDL::ChainFkSolverPos_recursive fk(kc.chain);
   Sampler sampler(kc, seed);
-  std::vector<KDL::Frame> targets(static_cast<std::size_t>(std::min(n, kBlock)));
-  std::vector<double> seeds(6 * targets.size());
-  std::vector<ik::IkSolutionSet> sets(targets.size());
-  std::vector<int> codes(targets.size());
+  const std::size_t size = static_cast<std::size_t>(std::min(n, kBlock));
+  TripBlock block{std::vector<double>(6 * size), std::vector<KDL::Frame>(size), std::vector<ik::IkSolutionSet>(size)};
+  std::vector<int> codes(size);
   ik::BatchOptions options;
   options.threads = 0;
-  KDL::JntArray q(6), qs(6);
+  const unsigned parts = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  KDL::JntArray q(6);
   RoundTrips r;
   for (long b = 0; b < n; b += kBlock) {
     const std::size_t m = static_cast<std::size_t>(std::min(kBlock, n - b));
     for (std::size_t k = 0; k < m; ++k) {
       sampler.position(q);
-      std::copy(q.data.data(), q.data.data() + 6, seeds.data() + 6 * k);
-      fk.JntToCart(q, targets[k]);
+      std::copy(q.data.data(), q.data.data() + 6, block.q.data() + 6 * k);
+      fk.JntToCart(q, block.targets[k]);
     }
-    ik::solveAllBatch(solver, targets.data(), m, sets.data(), codes.data(), {seeds.data(), m}, options);
-    for (std::size_t k = 0; k < m; ++k) {
-      for (unsigned i = 0; i < 6; ++i) q(i) = seeds[6 * k + i];
-      bool found = false;
-      for (const ik::IkSolution& s : sets[k].solutions) {
-        if (!s.valid) continue;
-        for (unsigned i = 0; i < 6; ++i) qs(i) = s.q[i];
-        KDL::Frame f;
-        fk.JntToCart(qs, f);
-        const double e = poseError(f, targets[k]);
-        r.residual = std::isnan(e) ? e : std::max(r.residual, e);
-        found = found || (s.in_limits && wrappedDistance(s.q, q) < kRoundTripJointTol);
-      }
-      if (!found && r.missed++ == 0) r.first_miss = qText(q);
+    ik::solveAllBatch(solver, block.targets.data(), m, block.sets.data(), codes.data(), {block.q.data(), m}, options);
+    std::vector<RoundTrips> found(parts);
+    std::vector<std::thread> workers;
+    const auto part = [&](unsigned p) { checkTrips(kc.chain, block, m * p / parts, m * (p + 1) / parts, b, found[p]); };
+    try {
+      for (unsigned p = 1; p < parts; ++p) workers.emplace_back(part, p);
+    } catch (const std::system_error&) {  // no thread to be had: the rest of the parts here
     }
+    part(0);
+    for (unsigned p = static_cast<unsigned>(workers.size()) + 1; p < parts; ++p) part(p);
+    for (std::thread& t : workers) t.join();
+    for (const RoundTrips& f : found) merge(r, f);
   }
   return r;
 }
@@ -265,7 +302,7 @@ void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Re
   const RoundTrips trips = roundTrips(kc, options.seed + 1, n);
   const long missed = trips.missed;
   const double residual = trips.residual;
-  const std::string& first_miss = trips.first_miss;
+  const std::string& first_miss = trips.first_miss_q;
   report.metrics["ik.round_trips"] = static_cast<double>(n);
   report.metrics["ik.round_trip_misses"] = static_cast<double>(missed);
   report.metrics["ik.round_trip_max_residual"] = residual;
