@@ -139,7 +139,9 @@ Verdict evaluatePlacement(const SearchContext& ctx, Worker& w, long i) {
 }
 
 unsigned workerCount(unsigned requested, long total) {
-  const unsigned w = requested == 0 ? std::max(1u, std::thread::hardware_concurrency()) : requested;
+  constexpr unsigned kMaxWorkers = 256;  // each has its own robot and path
+  const unsigned all = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned w = std::min(kMaxWorkers, requested == 0 ? all : requested);
   return static_cast<unsigned>(std::max(1L, std::min<long>(w, (total + kTask - 1) / kTask)));
 }
 

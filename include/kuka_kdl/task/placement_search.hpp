@@ -17,7 +17,7 @@ struct PlacementGrid {
   double max_reach_ratio = 0.85;        ///< reject placements that stretch the arm further
   double min_wrist_axis_distance = 0.3; ///< m; reject placements nearer the shoulder singularity
   double dt = 0.05;                     ///< sample period of the evaluated jobs (s)
-  unsigned threads = 0;                 ///< worker threads; 0 = all cores (the result does not depend on it)
+  unsigned threads = 0;                 ///< worker threads (at most 256); 0 = all cores; the result does not depend on it
   /// Called on the calling thread now and then (about every 1 % of the placements, and once at the end)
   /// with the number of placements done; may be empty.
   std::function<void(long done, long total)> progress;
