@@ -214,6 +214,40 @@ TEST_P(BatchApi, NearestEqualsCartToJnt) {
 
 INSTANTIATE_TEST_SUITE_P(Arms, BatchApi, ::testing::Values("kr16ks.urdf", "kr6.urdf"));
 
+// Ranges that reach beyond ±π on one side only (the 2π-variant search of the describe step, also with an
+// infinite side): the batch's describe at every level equals CartToJntAll's.
+TEST(BatchApiLimits, OneSidedWideRangesGiveTheSameVariants) {
+  SCOPED_TRACE(test::seedTrace());
+  const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
+  const KinematicChain kc = model.chain("base_link", "tool0");
+  KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
+  lo(0) = -2.5, hi(0) = 4.5;                                      // A1 beyond +π
+  lo(3) = -1.0, hi(3) = 6.0;                                      // A4 beyond +π
+  lo(5) = -std::numeric_limits<double>::infinity(), hi(5) = 1.0;  // A6 down to −∞
+  ChainIkSolverPos_OPW solver(kc.chain, lo, hi);
+  const Targets t = mixedTargets(kc, solver, 4000, test::testSeed() + 4);
+  std::vector<IkSolutionSet> expected(t.frames.size());
+  std::vector<int> expected_codes(t.frames.size());
+  int variants = 0;  // solutions whose stored value is a 2π variant (outside (−π, π])
+  for (std::size_t k = 0; k < t.frames.size(); ++k) {
+    expected_codes[k] = solver.CartToJntAll(t.frames[k], expected[k]);
+    for (const auto& sol : expected[k].solutions)
+      for (double v : sol.q) variants += sol.valid && std::abs(v) > 3.1416;
+  }
+  EXPECT_GT(variants, 1000);
+  for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2}) {
+    std::vector<IkSolutionSet> out(t.frames.size());
+    std::vector<int> codes(t.frames.size());
+    BatchOptions o;
+    o.simd = level;
+    ik::solveAllBatch(solver, t.frames.data(), out.size(), out.data(), codes.data(), {}, o);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      ASSERT_EQ(codes[k], expected_codes[k]) << ik::simdLevelName(level) << ", target " << k;
+      expectSameSet(out[k], expected[k], std::string(ik::simdLevelName(level)) + ", target " + std::to_string(k));
+    }
+  }
+}
+
 // The two papers' methods have no SIMD kernel: their batch runs their one-pose kernel, with the same answers.
 TEST(BatchApiMethods, PaulAndQuadraticEqualTheirOwnCalls) {
   Fixture fx("kr16ks.urdf");
