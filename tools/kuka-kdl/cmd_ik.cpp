@@ -1,4 +1,5 @@
-// kuka-kdl ik: inverse kinematics by any of the library's solvers; exit 0 solved, 1 no solution.
+// kuka-kdl ik: inverse kinematics by any of the library's solvers; exit 0 solved, 1 no solution. With
+// --batch, many targets streamed through the batch API (exit 1 if any has no solution).
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -9,13 +10,32 @@
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
+#include <kuka_kdl/ik/batch.hpp>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <string_view>
+#include <vector>
 
 namespace kuka_kdl::cli {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 struct IkArgs {
   std::string model;
@@ -28,7 +48,29 @@ struct IkArgs {
   bool all = false;
   bool degrees = false;
   bool json = false;
+  std::string batch;        // --batch FILE|-
+  std::string pose_format;  // --batch lines: "" or "frame" (16 numbers), "kuka" (X,Y,Z,A,B,C)
+  int threads = -1;         // -1: not given (all cores)
+  std::string out;          // --batch results into this file instead of stdout
+  bool progress = false;
 };
+
+// The frame of 16 row-major numbers \p v; \p what names the argument or line in the messages.
+KDL::Frame checkedFrame(const double* v, const std::string& what) {
+  if (std::abs(v[12]) + std::abs(v[13]) + std::abs(v[14]) + std::abs(v[15] - 1) > 1e-9)
+    throw UsageError(what + ": the last row must be 0,0,0,1");
+  KDL::Rotation r(v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10]);
+  // The solvers' own rule (ik::checkRotation: orthonormal within 1e-6, det +1), said here with the
+  // argument's name.
+  const ik::RotationCheck check = ik::checkRotation(r);
+  if (!(check.orthonormality_error <= ik::Tolerances().target))
+    throw UsageError(what + ": the rotation part is not orthonormal (largest error of RᵀR − I is " +
+                     core::general(check.orthonormality_error, 3) + ", tolerance 1e-6)");
+  if (!(check.det > 0))
+    throw UsageError(what + ": the rotation part has determinant " + fixed(check.det, 3) +
+                     ": a mirror frame, not a proper rotation (no arm reaches it)");
+  return KDL::Frame(r, KDL::Vector(v[3], v[7], v[11]));
+}
 
 KDL::Frame parseTarget(const IkArgs& a) {
   const int given = !a.pose.empty() + !a.frame.empty() + !a.xyz_rpy.empty();
@@ -48,19 +90,7 @@ KDL::Frame parseTarget(const IkArgs& a) {
   }
   const auto v = parseNumberList(a.frame, "--frame");
   if (v.size() != 16) throw UsageError("--frame: expected 16 row-major numbers, got " + std::to_string(v.size()));
-  if (std::abs(v[12]) + std::abs(v[13]) + std::abs(v[14]) + std::abs(v[15] - 1) > 1e-9)
-    throw UsageError("--frame: the last row must be 0,0,0,1");
-  KDL::Rotation r(v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10]);
-  // The solvers' own rule (ik::checkRotation: orthonormal within 1e-6, det +1), said here with the
-  // argument's name.
-  const ik::RotationCheck check = ik::checkRotation(r);
-  if (!(check.orthonormality_error <= ik::Tolerances().target))
-    throw UsageError("--frame: the rotation part is not orthonormal (largest error of RᵀR − I is " +
-                     core::general(check.orthonormality_error, 3) + ", tolerance 1e-6)");
-  if (!(check.det > 0))
-    throw UsageError("--frame: the rotation part has determinant " + fixed(check.det, 3) +
-                     ": a mirror frame, not a proper rotation (no arm reaches it)");
-  return KDL::Frame(r, KDL::Vector(v[3], v[7], v[11]));
+  return checkedFrame(v.data(), "--frame");
 }
 
 ik::DistanceMetric parseMetric(const std::string& m) {
@@ -192,7 +222,458 @@ void printOutcome(const IkArgs& a, const LoadedChain& loaded, const KDL::Frame& 
   }
 }
 
+// ---------------------------------------------------------------------------------------------------
+// ik --batch: targets streamed from a file or stdin in blocks, each block solved by the batch API
+// (ik::solveAllBatch / solveNearestBatch on all cores), written as CSV or JSON Lines, then the next.
+
+constexpr std::size_t kBlockTargets = 65536;     // targets solved together (about 34 MB of branch sets)
+constexpr std::size_t kReadBuffer = 1 << 20;     // bytes read at a time
+constexpr std::size_t kMaxLineBytes = 1 << 16;   // a longer line is refused: no line of numbers is that long
+
+std::string grouped(std::uint64_t v) {  // 1234567 -> "1,234,567"
+  std::string s = std::to_string(v);
+  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
+  return s;
+}
+
+// The lines of a --batch input, read kReadBuffer bytes at a time from a file or stdin: bounded memory
+// whatever the size of the input.
+class LineReader {
+ public:
+  explicit LineReader(const std::string& path) : label_(path == "-" ? "stdin" : printable(path, 200)) {
+    if (path != "-") {
+      if (const std::string why = nonRegularReason(path); !why.empty())
+        throw UsageError("--batch " + label_ + ": " + why + "; give a regular file (or '-' for stdin)");
+      fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+      if (fd_ < 0)
+        throw UsageError("--batch " + label_ + ": " + (errno == ENOENT ? "no such file" : std::strerror(errno)));
+      own_ = true;
+    }
+    struct stat st {};
+    if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode)) size_ = static_cast<std::uint64_t>(st.st_size);
+    buf_.resize(kReadBuffer);
+  }
+  ~LineReader() {
+    if (own_) ::close(fd_);
+  }
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+
+  /// The next line without its end ("\n" or "\r\n"); false at the end. \p line lives until the next call.
+  bool next(std::string_view& line) {
+    for (;;) {
+      const char* b = buf_.data() + begin_;
+      if (const void* nl = std::memchr(b, '\n', end_ - begin_)) {
+        return take(line, static_cast<std::size_t>(static_cast<const char*>(nl) - b), 1);
+      }
+      if (eof_) return begin_ < end_ && take(line, end_ - begin_, 0);
+      if (end_ - begin_ >= kMaxLineBytes)
+        throw UsageError(where(line_ + 1) + ": longer than " + grouped(kMaxLineBytes) + " bytes (not a target line)");
+      fill();
+    }
+  }
+  std::string where(std::size_t line) const { return label_ + ":" + std::to_string(line); }
+  std::size_t lineNumber() const { return line_; }
+  std::uint64_t bytesRead() const { return bytes_; }
+  std::uint64_t size() const { return size_; }  ///< a regular file's size, else 0
+
+ private:
+  bool take(std::string_view& line, std::size_t len, std::size_t skip) {
+    if (len > kMaxLineBytes)
+      throw UsageError(where(line_ + 1) + ": longer than " + grouped(kMaxLineBytes) + " bytes (not a target line)");
+    line = std::string_view(buf_.data() + begin_, len);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    begin_ += len + skip;
+    ++line_;
+    return true;
+  }
+  void fill() {
+    if (begin_ > 0) {
+      std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+      end_ -= begin_;
+      begin_ = 0;
+    }
+    for (;;) {
+      const ssize_t n = ::read(fd_, buf_.data() + end_, buf_.size() - end_);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw UsageError("--batch " + label_ + ": read error (" + std::strerror(errno) + ")");
+      eof_ = n == 0;
+      end_ += static_cast<std::size_t>(n);
+      bytes_ += static_cast<std::uint64_t>(n);
+      return;
+    }
+  }
+  std::string label_;
+  int fd_ = 0;  // stdin unless a file was opened
+  bool own_ = false;
+  std::vector<char> buf_;
+  std::size_t begin_ = 0, end_ = 0, line_ = 0;
+  bool eof_ = false;
+  std::uint64_t bytes_ = 0, size_ = 0;
+};
+
+// One number of a target line: std::from_chars for speed, parseNumber's rules and messages otherwise.
+double fieldNumber(std::string_view f, const LineReader& in, int field) {
+  double v = 0;
+  const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+  if (r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(v)) return v;
+  return parseNumber(std::string(f), in.where(in.lineNumber()) + ": field " + std::to_string(field));
+}
+
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; }
+
+// The numbers of \p line (separated by a comma, blanks, or both) into v[0 .. max): their count (the
+// ones beyond max are only counted), or -1 for a blank line or a comment ('#' to the end of the line).
+int splitNumbers(std::string_view line, const LineReader& in, double* v, int max) {
+  if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+  std::size_t i = 0;
+  const std::size_t n = line.size();
+  const auto skip = [&] { while (i < n && isBlank(line[i])) ++i; };
+  skip();
+  if (i == n) return -1;
+  int count = 0;
+  for (;;) {
+    const std::size_t b = i;
+    while (i < n && !isBlank(line[i]) && line[i] != ',') ++i;
+    if (b == i) throw UsageError(in.where(in.lineNumber()) + ": field " + std::to_string(count + 1) + " is empty");
+    if (count < max) v[count] = fieldNumber(line.substr(b, i - b), in, count + 1);
+    ++count;
+    skip();
+    if (i == n) return count;
+    if (line[i] == ',') {
+      ++i;
+      skip();
+      if (i == n) throw UsageError(in.where(in.lineNumber()) + ": field " + std::to_string(count + 1) + " is empty");
+    }
+  }
+}
+
+// The target of one line: 16 row-major numbers (m), or KUKA X,Y,Z,A,B,C (mm, deg) when \p kuka.
+bool parseTargetLine(std::string_view line, const LineReader& in, bool kuka, KDL::Frame& f) {
+  double v[16];
+  const int want = kuka ? 6 : 16;
+  const int got = splitNumbers(line, in, v, want);
+  if (got < 0) return false;
+  if (got != want)
+    throw UsageError(in.where(in.lineNumber()) + ": expected " +
+                     (kuka ? "6 numbers X,Y,Z,A,B,C (mm, deg)" : "16 numbers (the 4x4 frame row-major, m)") +
+                     ", got " + std::to_string(got));
+  f = kuka ? conventions::fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]})
+           : checkedFrame(v, in.where(in.lineNumber()));
+  return true;
+}
+
+// Where the results go: stdout, or --out FILE through a temporary file beside it that replaces FILE only
+// when every block is written (the rules of safe_io's writeFileAtomically, streamed: bounded memory).
+class BatchOutput {
+ public:
+  explicit BatchOutput(const std::string& path) : path_(path) {
+    if (path.empty()) return;
+    target_ = path;
+    struct stat lst {};
+    if (::lstat(path.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) {  // write through the link
+      char* real = ::realpath(path.c_str(), nullptr);
+      if (!real) throw UsageError("--out " + printable(path) + ": cannot follow the symbolic link");
+      target_ = real;
+      std::free(real);
+    }
+    existed_ = ::stat(target_.c_str(), &st_) == 0;
+    if (existed_ && !S_ISREG(st_.st_mode))
+      throw UsageError("--out " + printable(path) + ": " + nonRegularReason(target_) + ", not replaced");
+    const fs::path t(target_);
+    const std::string dir = t.has_parent_path() ? t.parent_path().string() : std::string(".");
+    tmp_ = dir + "/." + t.filename().string().substr(0, 180) + ".tmp.XXXXXX";
+    fd_ = ::mkostemp(tmp_.data(), O_CLOEXEC);
+    if (fd_ < 0) throw UsageError("--out " + printable(path) + ": cannot write (" + std::strerror(errno) + ")");
+  }
+  ~BatchOutput() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!tmp_.empty() && !committed_) ::unlink(tmp_.c_str());
+  }
+  BatchOutput(const BatchOutput&) = delete;
+  BatchOutput& operator=(const BatchOutput&) = delete;
+
+  void write(const std::string& text) {
+    const int fd = path_.empty() ? 1 : fd_;
+    for (std::size_t done = 0; done < text.size();) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw UsageError((path_.empty() ? "stdout" : "--out " + printable(path_)) + ": write failed (" +
+                                   std::strerror(errno) + ")");
+      done += static_cast<std::size_t>(n);
+    }
+  }
+  void commit() {
+    if (path_.empty()) return;
+    const std::string label = "--out " + printable(path_);
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    const mode_t mode = existed_ ? (st_.st_mode & 07777) : (0666 & ~mask);
+    if (existed_ && (st_.st_uid != ::geteuid() || st_.st_gid != ::getegid())) {
+      [[maybe_unused]] const int ignored = ::fchown(fd_, st_.st_uid, st_.st_gid);  // only root or a member may
+    }
+    if (::fchmod(fd_, mode) != 0) throw UsageError(label + ": cannot set the mode (" + std::strerror(errno) + ")");
+    const int closed = ::close(fd_);
+    fd_ = -1;
+    if (closed != 0) throw UsageError(label + ": write failed (" + std::strerror(errno) + ")");
+    if (::rename(tmp_.c_str(), target_.c_str()) != 0)
+      throw UsageError(label + ": cannot replace the file (" + std::strerror(errno) + ")");
+    committed_ = true;
+  }
+
+ private:
+  std::string path_, target_, tmp_;
+  struct stat st_ {};
+  bool existed_ = false, committed_ = false;
+  int fd_ = -1;
+};
+
+// Progress on stderr: a line rewritten in place on a terminal, at most twice a second, and the final count.
+class BatchProgress {
+ public:
+  explicit BatchProgress(bool forced) : tty_(::isatty(2) == 1), on_(forced || tty_), forced_(forced) {}
+  void update(std::uint64_t done, std::uint64_t failed, const LineReader& in, bool final) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!final && now - last_ < std::chrono::milliseconds(500)) return;
+    if (final && !forced_ && !shown_) return;  // a short run on a terminal: nothing to see
+    last_ = now;
+    std::string text = "ik --batch: " + grouped(done) + " targets, " + grouped(failed) + " without a solution";
+    if (in.size() > 0)
+      text += ", " + std::to_string(100 * std::min(in.bytesRead(), in.size()) / in.size()) + " % of the input";
+    std::cerr << (tty_ ? "\r" + text + "   " : text + "\n") << (final && tty_ ? "\n" : "") << std::flush;
+    shown_ = true;
+  }
+
+ private:
+  bool tty_, on_, forced_, shown_ = false;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// Appends \p v as the shortest text that reads back to it, as the JSON writer prints a double ("1.0").
+void appendNumber(std::string& s, double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const std::string_view t(buf, static_cast<std::size_t>(r.ptr - buf));
+  s += t;
+  if (t.find_first_of(".eEn") == std::string_view::npos) s += ".0";
+}
+
+// One block: the targets with their line numbers, and what the batch gave for them.
+struct Block {
+  std::vector<KDL::Frame> targets;
+  std::vector<std::size_t> lines;
+  std::vector<ik::IkSolutionSet> sets;  // --all: the branches; else CartToJntAll seeded with q (Status)
+  std::vector<double> q;                // the nearest solution, 6 per target (not --all)
+  std::vector<int> codes, set_codes;
+};
+
+bool readBlock(LineReader& in, bool kuka, Block& block) {
+  block.targets.clear();
+  block.lines.clear();
+  std::string_view line;
+  KDL::Frame f;
+  while (block.targets.size() < kBlockTargets && in.next(line)) {
+    if (!parseTargetLine(line, in, kuka, f)) continue;
+    block.targets.push_back(f);
+    block.lines.push_back(in.lineNumber());
+  }
+  return !block.targets.empty();
+}
+
+// Solves a block as `ik` solves one target: --all by CartToJntAll (seeded with --seed if given), else
+// CartToJnt from --seed and the Status by CartToJntAll seeded with the solution (classify()).
+void solveBlock(const IkArgs& a, ChainIkSolverPos_Analytic& opw, const KDL::JntArray& seed,
+                const ik::BatchOptions& options, Block& b) {
+  const std::size_t n = b.targets.size();
+  b.sets.resize(n);
+  b.codes.resize(n);
+  if (a.all) {
+    const ik::BatchSeeds seeds{seed.data.data(), a.seed.empty() ? 0u : 1u};
+    ik::solveAllBatch(opw, b.targets.data(), n, b.sets.data(), b.codes.data(), seeds, options);
+    return;
+  }
+  b.q.assign(6 * n, 0.0);
+  b.set_codes.resize(n);
+  ik::solveNearestBatch(opw, b.targets.data(), n, {seed.data.data(), 1}, b.q.data(), b.codes.data(), options);
+  ik::solveAllBatch(opw, b.targets.data(), n, b.sets.data(), b.set_codes.data(), {b.q.data(), n}, options);
+}
+
+// classify() of one target from its CartToJntAll set: the Status of the branch that q is (mod 2π), or -1.
+int statusOf(const ik::IkSolutionSet& set, const double* q) {
+  int status = -1;
+  for (const auto& s : set.solutions) {
+    bool same = s.valid;
+    for (unsigned i = 0; i < 6 && same; ++i) same = std::abs(std::remainder(s.q[i] - q[i], core::kTwoPi)) < 1e-6;
+    if (same) status = s.status;
+  }
+  return status;
+}
+
+// What is written for one solution: q, Status, Turn, in limits, the branch (-1: none, not --all).
+struct BatchSolution {
+  const double* q;
+  int status, turn;
+  bool in_limits;
+  int branch;
+};
+
+// The solutions of target \p i of a block into \p out (none when it has no solution); true if solved.
+bool blockSolutions(const IkArgs& a, const Block& b, std::size_t i, const double* lo, const double* hi,
+                    std::vector<BatchSolution>& out) {
+  out.clear();
+  if (b.codes[i] < 0) return false;
+  if (a.all) {
+    for (const auto& s : b.sets[i].solutions)
+      if (s.valid) out.push_back({s.q.data(), s.status, s.turn, s.in_limits, s.branch});
+    return !out.empty();
+  }
+  const double* q = b.q.data() + 6 * i;
+  bool in_limits = true;
+  for (unsigned j = 0; j < 6 && in_limits; ++j) in_limits = !(q[j] < lo[j] || q[j] > hi[j]);
+  out.push_back({q, statusOf(b.sets[i], q), conventions::kukaTurn(q), in_limits, -1});
+  return true;
+}
+
+std::string csvHeader(const IkArgs& a, const KinematicChain& kc) {
+  std::string h = a.all ? "line,error_code,branch" : "line,error_code";
+  for (const auto& j : kc.joints) h += ",q_" + safeFileName(j.name);
+  return h + ",status,turn,in_limits\n";
+}
+
+// CSV: one row per solution (with --all one per branch that reaches the target), one row with the code
+// and empty fields for a target without a solution. q in rad.
+void appendCsv(const IkArgs& a, std::size_t line, int code, const std::vector<BatchSolution>& sols,
+               std::string& s) {
+  if (sols.empty()) {
+    s += std::to_string(line) + "," + std::to_string(code) + std::string(a.all ? 10 : 9, ',') + "\n";
+    return;
+  }
+  for (const BatchSolution& x : sols) {
+    s += std::to_string(line) + "," + std::to_string(code);
+    if (a.all) s += "," + std::to_string(x.branch);
+    for (unsigned j = 0; j < 6; ++j) {
+      s += ',';
+      appendNumber(s, x.q[j]);
+    }
+    s += "," + std::to_string(x.status) + "," + std::to_string(x.turn) + (x.in_limits ? ",1\n" : ",0\n");
+  }
+}
+
+// JSON Lines: the fields of `ik --json` (in its order) after "line"; \p fixed_fields are the ones every
+// target shares (model ... joint_names), \p message the JSON string of the code's message.
+void appendJson(const std::string& fixed_fields, std::size_t line, const KDL::Frame& f, int code,
+                const std::string& message, const std::vector<BatchSolution>& sols, std::string& s) {
+  s += "{\"line\":" + std::to_string(line) + "," + fixed_fields + "\"target\":[";
+  for (int r = 0; r < 3; ++r) {
+    s += '[';
+    for (int c = 0; c < 3; ++c) {
+      appendNumber(s, f.M(r, c));
+      s += ',';
+    }
+    appendNumber(s, f.p(r));
+    s += "],";
+  }
+  s += "[0.0,0.0,0.0,1.0]],\"error_code\":" + std::to_string(code) + ",\"message\":" + message + ",\"solutions\":[";
+  for (std::size_t k = 0; k < sols.size(); ++k) {
+    s += k ? ",{\"q\":[" : "{\"q\":[";
+    for (unsigned j = 0; j < 6; ++j) {
+      if (j) s += ',';
+      appendNumber(s, sols[k].q[j]);
+    }
+    s += "],\"status\":" + std::to_string(sols[k].status) + ",\"turn\":" + std::to_string(sols[k].turn) +
+         ",\"in_limits\":" + (sols[k].in_limits ? "true" : "false");
+    if (sols[k].branch >= 0) s += ",\"branch\":" + std::to_string(sols[k].branch);
+    s += '}';
+  }
+  s += "]}\n";
+}
+
+// How a batch run writes its targets: the shared JSON fields, the limits, the messages of the codes.
+struct BatchWriter {
+  const IkArgs& a;
+  ChainIkSolverPos_Analytic& opw;
+  std::string fixed_fields;
+  std::vector<double> lo, hi;
+  std::map<int, std::string> messages;  // code -> its message as a JSON string
+  std::vector<BatchSolution> sols;
+
+  BatchWriter(const IkArgs& args, const LoadedChain& loaded, ChainIkSolverPos_Analytic& solver)
+      : a(args), opw(solver) {
+    nlohmann::ordered_json j = jsonHeader(loaded);
+    j["solver"] = a.solver;
+    j["joint_names"] = loaded.chain.jointNames();
+    const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    fixed_fields = text.substr(1, text.size() - 2) + ",";
+    const KDL::JntArray l = loaded.chain.lowerLimits(), h = loaded.chain.upperLimits();
+    lo.assign(l.data.data(), l.data.data() + 6);
+    hi.assign(h.data.data(), h.data.data() + 6);
+  }
+  // The block's text; adds its targets without a solution to \p failed.
+  std::string format(const Block& b, std::uint64_t& failed) {
+    std::string s;
+    s.reserve(b.targets.size() * (a.json ? 700 : 160));
+    for (std::size_t i = 0; i < b.targets.size(); ++i) {
+      const bool solved = blockSolutions(a, b, i, lo.data(), hi.data(), sols);
+      failed += !solved;
+      if (!solved) sols.clear();
+      if (!a.json) {
+        appendCsv(a, b.lines[i], b.codes[i], sols, s);
+        continue;
+      }
+      auto m = messages.find(b.codes[i]);
+      if (m == messages.end())
+        m = messages.emplace(b.codes[i], nlohmann::json(opw.strError(b.codes[i]))
+                                             .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+                .first;
+      appendJson(fixed_fields, b.lines[i], b.targets[i], b.codes[i], m->second, sols, s);
+    }
+    return s;
+  }
+};
+
+int runBatch(const IkArgs& a) {
+  if (!a.pose.empty() || !a.frame.empty() || !a.xyz_rpy.empty())
+    throw UsageError("--batch takes its targets from the file: no --pose, --frame or --xyz-rpy with it");
+  if (a.status >= 0 || a.turn >= 0) throw UsageError("--status and --turn do not go with --batch");
+  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
+  IkSolvers solvers;
+  makeSolvers(a, loaded.chain, solvers);
+  if (!solvers.handle) {
+    std::cerr << "ik --batch: solver " << a.solver << ": " << solvers.handle.error << " (code " << solvers.handle.code
+              << ")\n";
+    return kFindings;
+  }
+  if (!solvers.handle.analytic() || loaded.chain.dof() != 6)
+    throw UsageError("--batch needs an analytic solver (opw, paul, quadratic) on a 6-joint chain");
+  ChainIkSolverPos_Analytic& opw = *solvers.handle.analytic();
+  const KDL::JntArray seed = parseSeed(a, 6);
+  LineReader in(a.batch);
+  BatchOutput out(a.out);
+  BatchWriter writer(a, loaded, opw);
+  BatchProgress progress(a.progress);
+  ik::BatchOptions options;
+  options.threads = a.threads < 0 ? 0u : static_cast<unsigned>(a.threads);
+  if (!a.json) out.write(csvHeader(a, loaded.chain));
+  Block block;
+  std::uint64_t done = 0, failed = 0;
+  while (readBlock(in, a.pose_format == "kuka", block)) {
+    solveBlock(a, opw, seed, options, block);
+    out.write(writer.format(block, failed));
+    done += block.targets.size();
+    progress.update(done, failed, in, false);
+  }
+  out.commit();
+  progress.update(done, failed, in, true);
+  if (failed == 0) return kOk;
+  std::cerr << "ik --batch: " << grouped(failed) << " of " << grouped(done) << " targets have no solution\n";
+  return kFindings;
+}
+
 int runIk(const IkArgs& a) {
+  if (a.batch.empty() && (!a.pose_format.empty() || a.threads >= 0 || !a.out.empty() || a.progress))
+    throw UsageError("--pose-format, --threads, --out and --progress go with --batch");
+  if (!a.batch.empty()) return runBatch(a);
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
   const KDL::Frame target = parseTarget(a);
   IkSolvers solvers;
@@ -224,7 +705,16 @@ Action addIkCommand(CLI::App& app) {
   sub->add_option("--turn", args->turn, "KUKA Turn T (with --status)")->check(CLI::Range(0, 63));
   sub->add_flag("--all", args->all, "every branch of the closed form");
   sub->add_flag("--deg", args->degrees, "--seed is in degrees");
-  sub->add_flag("--json", args->json, "print JSON");
+  sub->add_flag("--json", args->json, "print JSON (with --batch: JSON Lines, one object per target)");
+  sub->add_option("--batch", args->batch,
+                  "targets from FILE ('-': stdin), one per line: 16 row-major numbers of the 4x4 frame (m), or "
+                  "X,Y,Z,A,B,C with --pose-format kuka; output CSV (or JSON Lines with --json)");
+  sub->add_option("--pose-format", args->pose_format, "--batch lines: frame (16 numbers, default) or kuka")
+      ->check(CLI::IsMember({"frame", "kuka"}));
+  sub->add_option("--threads", args->threads, "--batch worker threads; 0 = all cores (default)")
+      ->check(CLI::Range(0, 1024));
+  sub->add_option("--out", args->out, "--batch results into FILE (replaced when complete) instead of stdout");
+  sub->add_flag("--progress", args->progress, "--batch progress on stderr even when it is not a terminal");
   return [args] { return runIk(*args); };
 }
 
