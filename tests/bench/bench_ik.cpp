@@ -1,18 +1,33 @@
-// IK and FK benchmarks: kuka_kdl's closed form against KDL's own numeric solvers, on the same 10,000
-// seeded random targets, from random seeds and from seeds 0.1 rad away. Two measures per case:
-//   - mean: Google Benchmark's time for the whole batch of 10,000 calls (back-to-back, throughput);
+// IK and FK benchmarks: kuka_kdl's closed form against KDL's own numeric solvers, and the batch API
+// (ik/batch.hpp) against the scalar loops it replaces.
+//
+// One-call cases (CartToJnt/*, AllSolutions/opw, Fk/*): the same 10,000 seeded random targets inside the
+// joint limits, from random seeds and from seeds 0.1 rad away (KDL's solvers: the first 1,000 of them,
+// with the project's settings and with KDL's defaults). Two measures per case:
+//   - mean: Google Benchmark's time for the whole batch of calls (back-to-back, throughput);
 //   - median and p99 latency: a second pass timing each call on its own (steady_clock, its overhead
 //     subtracted); the timer calls stop the CPU from overlapping consecutive calls, so these are
 //     higher than the mean for sub-microsecond calls.
-// A summary with the ratios to the closed form is printed after Google Benchmark's table.
+// Throughput cases (names starting scalar/, batch/, threads/): all solutions and nearest-to-seed for a
+// target set, as a loop of CartToJntAll / CartToJnt (scalar), through ik::solveAllBatch /
+// solveNearestBatch on one thread at each SIMD level (batch), and on two threads (threads); wall-clock
+// time, items_per_second = poses per second, time_per_pose. Target sets: "uniform" (the 10,000 above),
+// "mix" (10,000: 80 % inside the limits, 8 % out of reach, 6 % at or near the wrist singularity, 6 % at or
+// near the stretched elbow) and "large_1M" (1,000,000 of the same mix: 96 MB of frames, beyond L2).
+// Summaries with the ratios are printed after Google Benchmark's table (medians over the repetitions).
 //
 //   build/tests/bench_ik [--benchmark_filter=...] [--model=kr16ks|kr6]
+//   build/tests/bench_ik --benchmark_repetitions=5 --benchmark_report_aggregates_only=true   (docs/benchmarks.md)
+#include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <benchmark/benchmark.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +36,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -32,6 +48,7 @@ using Clock = std::chrono::steady_clock;
 
 std::string g_model = "kr16ks";
 constexpr int kTargets = 10000;
+constexpr int kKdlTargets = 1000;  // KDL's numeric solvers: the first 1,000 targets (they take ms each)
 
 struct Workload {
   KinematicChain kc;
@@ -89,9 +106,9 @@ std::map<std::string, Result> g_results;
 
 // Per-call latency of \p call(i) for every target.
 template <class F>
-std::vector<double> latencies(F&& call) {
-  std::vector<double> ns(kTargets);
-  for (int i = 0; i < kTargets; ++i) {
+std::vector<double> latencies(F&& call, int n = kTargets) {
+  std::vector<double> ns(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
     const auto a = Clock::now();
     call(i);
     const auto b = Clock::now();
@@ -102,15 +119,15 @@ std::vector<double> latencies(F&& call) {
 
 // Google Benchmark's loop over batches of all targets; returns the mean ns per call.
 template <class F>
-double batchMean(benchmark::State& state, F&& call) {
+double batchMean(benchmark::State& state, F&& call, int n = kTargets) {
   const auto t0 = Clock::now();
   std::int64_t batches = 0;
   for (auto _ : state) {
-    for (int i = 0; i < kTargets; ++i) call(i);
+    for (int i = 0; i < n; ++i) call(i);
     ++batches;
   }
-  state.SetItemsProcessed(batches * kTargets);
-  return std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / static_cast<double>(batches * kTargets);
+  state.SetItemsProcessed(batches * n);
+  return std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / static_cast<double>(batches * n);
 }
 
 void record(benchmark::State& state, const std::string& key, std::vector<double>& ns, int ok, double mean_ns) {
@@ -141,10 +158,35 @@ bool reaches(const KDL::Chain& chain, const KDL::JntArray& q, const KDL::Frame& 
   return g_last_error < 1e-6 && std::atan2(s, 0.5 * (d(0, 0) + d(1, 1) + d(2, 2) - 1)) < 1e-5;
 }
 
-// CartToJnt of a named solver over all targets, one seed set.
-void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near) {
+// KDL's numeric solvers as KDL constructs them by default: NR-JL with maxiter 100, eps 1e-6 (and the
+// velocity solver's defaults: pinv eps 1e-5, 150 iterations), LMA with eps 1e-5, maxiter 500, eps_joints
+// 1e-15. The project's factory (makeIkSolver) uses eps 1e-12 and 500 iterations for both.
+struct KdlDefaultSolver {
+  explicit KdlDefaultSolver(const KinematicChain& kc, bool lma_solver)
+      : chain(kc.chain), fk(chain), vel(chain), lo(kc.lowerLimits()), hi(kc.upperLimits()) {
+    if (lma_solver)
+      lma = std::make_unique<KDL::ChainIkSolverPos_LMA>(chain);
+    else
+      nr = std::make_unique<KDL::ChainIkSolverPos_NR_JL>(chain, lo, hi, fk, vel);
+  }
+  KDL::ChainIkSolverPos& solver() { return nr ? static_cast<KDL::ChainIkSolverPos&>(*nr) : *lma; }
+  KDL::Chain chain;
+  KDL::ChainFkSolverPos_recursive fk;
+  KDL::ChainIkSolverVel_pinv vel;
+  KDL::JntArray lo, hi;
+  std::unique_ptr<KDL::ChainIkSolverPos_NR_JL> nr;
+  std::unique_ptr<KDL::ChainIkSolverPos_LMA> lma;
+};
+
+// CartToJnt of a named solver over all targets (KDL's: the first kKdlTargets), one seed set;
+// \p kdl_defaults: KDL's solver built with KDL's default settings instead of the factory's.
+void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near, bool kdl_defaults) {
   const Workload& w = workload();
   IkSolverHandle h = makeIkSolver(solver, w.kc);
+  std::unique_ptr<KdlDefaultSolver> defaults;
+  if (kdl_defaults) defaults = std::make_unique<KdlDefaultSolver>(w.kc, solver == "kdl-lma");
+  KDL::ChainIkSolverPos& ik = defaults ? defaults->solver() : *h.solver;
+  const int n = solver.rfind("kdl", 0) == 0 ? kKdlTargets : kTargets;
   const auto& seeds = near ? w.seed_near : w.seed_random;
   // Seeds and results in flat arrays, one KDL::JntArray each for the call (as a controller holds its
   // last solution): the harness should not measure 20,000 scattered heap blocks.
@@ -157,23 +199,24 @@ void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near)
   const auto call = [&](int i) {
     const auto k = static_cast<std::size_t>(i);
     for (unsigned j = 0; j < 6; ++j) seed(j) = seed_flat[6 * k + j];
-    codes[k] = h.solver->CartToJnt(seed, w.targets[k], result);
+    codes[k] = ik.CartToJnt(seed, w.targets[k], result);
     for (unsigned j = 0; j < 6; ++j) out_flat[6 * k + j] = result(j);
     benchmark::DoNotOptimize(out_flat.data());
   };
-  const double mean = batchMean(state, call);
-  std::vector<double> ns = latencies(call);
+  const double mean = batchMean(state, call, n);
+  std::vector<double> ns = latencies(call, n);
   int ok = 0;
   double max_err = 0;
   KDL::JntArray q(6);
-  for (int i = 0; i < kTargets; ++i) {
+  for (int i = 0; i < n; ++i) {
     for (unsigned j = 0; j < 6; ++j) q(j) = out_flat[static_cast<std::size_t>(6 * i + j)];
     const bool good =
         codes[static_cast<std::size_t>(i)] >= 0 && reaches(w.kc.chain, q, w.targets[static_cast<std::size_t>(i)]);
     ok += good;
     if (good) max_err = std::max(max_err, g_last_error);
   }
-  const std::string key = solver + (near ? " CartToJnt, seed 0.1 rad away" : " CartToJnt, random seed");
+  const std::string key = solver + (kdl_defaults ? " (KDL defaults)" : "") +
+                          (near ? " CartToJnt, seed 0.1 rad away" : " CartToJnt, random seed");
   record(state, key, ns, ok, mean);
   g_results[key].max_error_mm = 1000 * max_err;
   state.counters["max_error_mm"] = 1000 * max_err;
@@ -218,6 +261,210 @@ void BM_Fk(benchmark::State& state, bool closed_form) {
   record(state, closed_form ? "opw closed-form FK" : "KDL ChainFkSolverPos_recursive FK", ns, kTargets, mean);
 }
 
+// ---------------------------------------------------------------------------------------------------
+// Throughput: scalar loops, the batch API at each SIMD level, and threads, on target sets with hard poses.
+
+constexpr std::size_t kLarge = 1000000;
+constexpr std::size_t kSlice = 65536;  // solveAllBatch on the large set: output reused per slice (34 MB)
+
+struct TargetSet {
+  std::vector<KDL::Frame> targets;
+  std::vector<double> seeds;  // 6 per target: the generating q ± 0.1 rad; random in the limits when out of reach
+};
+
+// \p n targets of the mix, by i % 100: 0-79 joint values uniform in the limits; 80-87 out of reach (2.5 to
+// 4 m from the base, random orientation); 88-93 A5 exactly 0 (88) or ±10^-u, u uniform in [5, 13]
+// (the wrist singularity); 94-99 the same for A3 about its stretched value (the elbow singularity).
+TargetSet makeMix(std::size_t n) {
+  const Workload& w = workload();
+  IkSolverHandle h = makeIkSolver("opw", w.kc);
+  const double stretched = h.analytic()->model().q3Stretched();
+  KDL::ChainFkSolverPos_recursive fk(w.kc.chain);
+  std::mt19937_64 rng(20261215 + n);
+  std::uniform_real_distribution<double> u01(0, 1);
+  TargetSet set;
+  set.targets.resize(n);
+  set.seeds.resize(6 * n);
+  KDL::JntArray q(6);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (unsigned j = 0; j < 6; ++j) {
+      const auto& l = w.kc.joints[j].limits;
+      q(j) = l.lower + (l.upper - l.lower) * u01(rng);
+      set.seeds[6 * i + j] = q(j) + (rng() & 1 ? 0.1 : -0.1);
+    }
+    const std::size_t k = i % 100;
+    const double tiny = (k == 88 || k == 94) ? 0.0 : (rng() & 1 ? 1 : -1) * std::pow(10.0, -5 - 8 * u01(rng));
+    if (k >= 88 && k < 94) q(4) = tiny;
+    if (k >= 94) q(2) = stretched + tiny;
+    if (k < 80 || k >= 88) {
+      fk.JntToCart(q, set.targets[i]);
+      continue;
+    }
+    const double r = 2.5 + 1.5 * u01(rng), az = 2 * M_PI * u01(rng), el = M_PI * (u01(rng) - 0.5);
+    set.targets[i] = KDL::Frame(KDL::Rotation::RPY(2 * M_PI * u01(rng), M_PI * (u01(rng) - 0.5), 2 * M_PI * u01(rng)),
+                                KDL::Vector(r * std::cos(el) * std::cos(az), r * std::cos(el) * std::sin(az),
+                                            r * std::sin(el)));
+    for (unsigned j = 0; j < 6; ++j) set.seeds[6 * i + j] = q(j);
+  }
+  return set;
+}
+
+const TargetSet& targetSet(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<TargetSet>> sets;
+  auto& s = sets[name];
+  if (!s) {
+    s = std::make_unique<TargetSet>();
+    if (name == "uniform") {
+      const Workload& w = workload();
+      s->targets = w.targets;
+      for (const KDL::JntArray& q : w.seed_near) s->seeds.insert(s->seeds.end(), q.data.data(), q.data.data() + 6);
+    } else {
+      *s = makeMix(name == "large_1M" ? kLarge : static_cast<std::size_t>(kTargets));
+    }
+  }
+  return *s;
+}
+
+// The throughput counters of a case that solved \p n poses per iteration; \p solved of them in the last.
+void throughput(benchmark::State& state, std::size_t n, std::size_t solved) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(n) * static_cast<std::int64_t>(state.iterations()));
+  state.counters["time_per_pose"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["solved_%"] = 100.0 * static_cast<double>(solved) / static_cast<double>(n);
+}
+
+// Google Benchmark's console output, and the ns per pose of every throughput run for the summary: each
+// repetition's, or the median aggregate when only aggregates are reported.
+class ThroughputReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      const std::string name = r.run_name.function_name;
+      const auto ips = r.counters.find("items_per_second");
+      if (ips == r.counters.end() || ips->second.value <= 0 || name.find('/') == std::string::npos) continue;
+      if (name.rfind("scalar/", 0) != 0 && name.rfind("batch/", 0) != 0 && name.rfind("threads/", 0) != 0) continue;
+      const double ns = 1e9 / ips->second.value;
+      if (r.run_type == Run::RT_Iteration) per_pose[name].push_back(ns);
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") median_of[name] = ns;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, std::vector<double>> per_pose;  // case -> ns per pose of each repetition
+  std::map<std::string, double> median_of;              // case -> the median aggregate
+};
+
+// The scalar path: CartToJntAll (into one reused set) or CartToJnt (seed i) per target, in a loop.
+void BM_Scalar(benchmark::State& state, const std::string& set_name, bool all) {
+  const TargetSet& set = targetSet(set_name);
+  IkSolverHandle h = makeIkSolver("opw", workload().kc);
+  ChainIkSolverPos_Analytic& opw = *h.analytic();
+  const std::size_t n = set.targets.size();
+  ik::IkSolutionSet out;
+  KDL::JntArray seed(6), q(6);
+  std::size_t solved = 0;
+  for (auto _ : state) {
+    solved = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      int code;
+      if (all) {
+        code = opw.CartToJntAll(set.targets[i], out);
+        benchmark::DoNotOptimize(out);
+      } else {
+        for (unsigned j = 0; j < 6; ++j) seed(j) = set.seeds[6 * i + j];
+        code = opw.CartToJnt(seed, set.targets[i], q);
+        benchmark::DoNotOptimize(q.data.data());
+      }
+      solved += code >= 0;
+    }
+  }
+  throughput(state, n, solved);
+}
+
+// The batch API: solveAllBatch (no seed; the large set in slices of kSlice into one reused output) or
+// solveNearestBatch (seed i), at SIMD level \p level on \p threads threads.
+void BM_Batch(benchmark::State& state, const std::string& set_name, bool all, ik::SimdLevel level,
+              unsigned threads) {
+  const TargetSet& set = targetSet(set_name);
+  IkSolverHandle h = makeIkSolver("opw", workload().kc);
+  const ChainIkSolverPos_Analytic& opw = *h.analytic();
+  const std::size_t n = set.targets.size();
+  std::vector<ik::IkSolutionSet> out(all ? std::min(n, kSlice) : 0);
+  std::vector<double> q(all ? 0 : 6 * n);
+  std::vector<int> codes(n);
+  ik::BatchOptions options;
+  options.threads = threads;
+  options.simd = level;
+  ik::BatchSummary summary;
+  for (auto _ : state) {
+    if (!all) {
+      summary = ik::solveNearestBatch(opw, set.targets.data(), n, {set.seeds.data(), n}, q.data(), codes.data(),
+                                      options);
+      benchmark::DoNotOptimize(q.data());
+      continue;
+    }
+    std::size_t solved = 0;
+    for (std::size_t b = 0; b < n; b += kSlice) {
+      const std::size_t m = std::min(kSlice, n - b);
+      solved += ik::solveAllBatch(opw, set.targets.data() + b, m, out.data(), codes.data() + b, {}, options).solved;
+      benchmark::DoNotOptimize(out.data());
+    }
+    summary.solved = solved;
+    summary.simd = ik::effectiveSimdLevel(level);
+  }
+  throughput(state, n, summary.solved);
+  state.SetLabel(std::string(ik::simdLevelName(summary.simd)) + ", " + std::to_string(threads) + " thread(s)");
+}
+
+// The throughput cases; the SIMD levels this CPU lacks are left out (their names would lie).
+void registerThroughputCases() {
+  const auto reg = [](const std::string& name, auto&& f) {
+    benchmark::RegisterBenchmark(name.c_str(), f)->UseRealTime()->Unit(benchmark::kMicrosecond);
+  };
+  for (const char* set : {"uniform", "mix", "large_1M"})
+    for (const bool all : {true, false}) {
+      const std::string kind = all ? "all_solutions" : "nearest";
+      const std::string s = set;
+      const std::string scalar = "scalar/" + kind + "/" + s;
+      reg(scalar, [=](benchmark::State& st) { BM_Scalar(st, s, all); });
+      std::vector<ik::SimdLevel> levels{ik::SimdLevel::automatic};
+      if (s != "large_1M")
+        for (const ik::SimdLevel l : {ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2})
+          if (ik::effectiveSimdLevel(l) == l) levels.push_back(l);
+      for (const ik::SimdLevel l : levels) {
+        const std::string name = "batch/" + kind + "/" + s + "/" + ik::simdLevelName(l) + "/threads:1";
+        reg(name, [=](benchmark::State& st) { BM_Batch(st, s, all, l, 1); });
+      }
+      if (s == "uniform") continue;
+      const std::string two = "threads/" + kind + "/" + s + "/automatic/threads:2";
+      reg(two, [=](benchmark::State& st) { BM_Batch(st, s, all, ik::SimdLevel::automatic, 2); });
+    }
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Per throughput case: the median ns per pose over the repetitions, and the ratio of the scalar loop's
+// time to it (the speed-up; 1 thread: the batch kernel; 2 threads: the batch and the second core).
+void printThroughputSummary(const ThroughputReporter& rep) {
+  std::map<std::string, double> ns;
+  for (const auto& [name, v] : rep.per_pose) ns[name] = median(v);
+  for (const auto& [name, m] : rep.median_of) ns[name] = m;
+  if (ns.empty()) return;
+  std::printf("\nthroughput, model %s; medians over the repetitions; speed-up = scalar loop time / case time\n",
+              g_model.c_str());
+  std::printf("%-52s %12s %14s %10s\n", "case", "ns/pose", "Mposes/s", "speed-up");
+  for (const auto& [name, t] : ns) {
+    const std::size_t a = name.find('/'), b = name.find('/', name.find('/', a + 1) + 1);
+    const std::string ref = "scalar" + name.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    const auto r = ns.find(ref);
+    char ratio[32] = "";
+    if (r != ns.end() && t > 0) std::snprintf(ratio, sizeof ratio, "%.2fx", r->second / t);
+    std::printf("%-52s %12.1f %14.2f %10s\n", name.c_str(), t, 1e3 / t, ratio);
+  }
+}
+
 void printSummary() {
   std::printf("\nmodel %s, %d targets (seed 20261212); latency: per call, clock overhead %.0f ns subtracted\n",
               g_model.c_str(), kTargets, clockOverheadNs());
@@ -255,11 +502,17 @@ int main(int argc, char** argv) {
   }
   int n = static_cast<int>(args.size());
   for (const char* s : {"opw", "paul", "quadratic", "kdl-nr-jl", "kdl-lma"})
-    for (const bool near : {true, false})
-      benchmark::RegisterBenchmark((std::string("CartToJnt/") + s + (near ? "/near_seed" : "/random_seed")).c_str(),
-                                   [s, near](benchmark::State& st) { BM_CartToJnt(st, s, near); })
-          ->Iterations(std::string(s).rfind("kdl", 0) == 0 ? 1 : 20)
-          ->Unit(benchmark::kMillisecond);
+    for (const bool defaults : {false, true}) {
+      const bool kdl = std::string(s).rfind("kdl", 0) == 0;
+      if (defaults && !kdl) continue;
+      for (const bool near : {true, false})
+        benchmark::RegisterBenchmark(
+            (std::string("CartToJnt/") + s + (defaults ? "-kdl-defaults" : "") + (near ? "/near_seed" : "/random_seed"))
+                .c_str(),
+            [s, near, defaults](benchmark::State& st) { BM_CartToJnt(st, s, near, defaults); })
+            ->Iterations(kdl ? 1 : 20)
+            ->Unit(benchmark::kMillisecond);
+    }
   benchmark::RegisterBenchmark("AllSolutions/opw", BM_OpwAllSolutions)->Iterations(20)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Fk/opw_closed_form", [](benchmark::State& st) { BM_Fk(st, true); })
       ->Iterations(20)
@@ -267,9 +520,12 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("Fk/kdl_recursive", [](benchmark::State& st) { BM_Fk(st, false); })
       ->Iterations(20)
       ->Unit(benchmark::kMillisecond);
+  registerThroughputCases();
   benchmark::Initialize(&n, args.data());
-  benchmark::RunSpecifiedBenchmarks();
+  ThroughputReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   printSummary();
+  printThroughputSummary(reporter);
   return 0;
 }
