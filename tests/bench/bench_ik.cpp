@@ -14,6 +14,7 @@
 // time, items_per_second = poses per second, time_per_pose. Target sets: "uniform" (the 10,000 above),
 // "mix" (10,000: 80 % inside the limits, 8 % out of reach, 6 % at or near the wrist singularity, 6 % at or
 // near the stretched elbow) and "large_1M" (1,000,000 of the same mix: 96 MB of frames, beyond L2).
+// KDL cases count "reported" (code >= 0) apart from "success" (the solution reaches the target to 1e-6 m).
 // Summaries with the ratios are printed after Google Benchmark's table (medians over the repetitions).
 //
 //   build/tests/bench_ik [--benchmark_filter=...] [--model=kr16ks|kr6]
@@ -100,7 +101,8 @@ double clockOverheadNs() {
 
 struct Result {
   double mean_ns = 0, median_ns = 0, p99_ns = 0, success = 0;
-  double max_error_mm = -1;  // largest position error of a successful solution
+  double max_error_mm = -1;  // largest position error of a solution the solver reports (code >= 0)
+  double reported = -1;      // % of the calls whose code is >= 0 (-1: not counted)
 };
 std::map<std::string, Result> g_results;
 
@@ -205,21 +207,23 @@ void BM_CartToJnt(benchmark::State& state, const std::string& solver, bool near,
   };
   const double mean = batchMean(state, call, n);
   std::vector<double> ns = latencies(call, n);
-  int ok = 0;
+  int ok = 0, reported = 0;
   double max_err = 0;
   KDL::JntArray q(6);
   for (int i = 0; i < n; ++i) {
+    if (codes[static_cast<std::size_t>(i)] < 0) continue;
     for (unsigned j = 0; j < 6; ++j) q(j) = out_flat[static_cast<std::size_t>(6 * i + j)];
-    const bool good =
-        codes[static_cast<std::size_t>(i)] >= 0 && reaches(w.kc.chain, q, w.targets[static_cast<std::size_t>(i)]);
-    ok += good;
-    if (good) max_err = std::max(max_err, g_last_error);
+    ok += reaches(w.kc.chain, q, w.targets[static_cast<std::size_t>(i)]);
+    ++reported;
+    max_err = std::max(max_err, g_last_error);
   }
   const std::string key = solver + (kdl_defaults ? " (KDL defaults)" : "") +
                           (near ? " CartToJnt, seed 0.1 rad away" : " CartToJnt, random seed");
   record(state, key, ns, ok, mean);
   g_results[key].max_error_mm = 1000 * max_err;
+  g_results[key].reported = 100.0 * reported / n;
   state.counters["max_error_mm"] = 1000 * max_err;
+  state.counters["reported_%"] = 100.0 * reported / n;
 }
 
 void BM_OpwAllSolutions(benchmark::State& state) {
@@ -445,8 +449,8 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-// Per throughput case: the median ns per pose over the repetitions, and the ratio of the scalar loop's
-// time to it (the speed-up; 1 thread: the batch kernel; 2 threads: the batch and the second core).
+// Per throughput case: the median ns per pose over the repetitions, the ratio of the scalar loop's time
+// to it (the speed-up), and for the two-thread cases the ratio of the one-thread batch's time to it.
 void printThroughputSummary(const ThroughputReporter& rep) {
   std::map<std::string, double> ns;
   for (const auto& [name, v] : rep.per_pose) ns[name] = median(v);
@@ -454,22 +458,27 @@ void printThroughputSummary(const ThroughputReporter& rep) {
   if (ns.empty()) return;
   std::printf("\nthroughput, model %s; medians over the repetitions; speed-up = scalar loop time / case time\n",
               g_model.c_str());
-  std::printf("%-52s %12s %14s %10s\n", "case", "ns/pose", "Mposes/s", "speed-up");
+  std::printf("%-52s %12s %14s %10s %12s\n", "case", "ns/pose", "Mposes/s", "speed-up", "vs 1 thread");
+  const auto ratio = [&ns](const std::string& ref, double t) {
+    const auto r = ns.find(ref);
+    char text[32] = "";
+    if (r != ns.end() && t > 0) std::snprintf(text, sizeof text, "%.2fx", r->second / t);
+    return std::string(text);
+  };
   for (const auto& [name, t] : ns) {
     const std::size_t a = name.find('/'), b = name.find('/', name.find('/', a + 1) + 1);
-    const std::string ref = "scalar" + name.substr(a, b == std::string::npos ? std::string::npos : b - a);
-    const auto r = ns.find(ref);
-    char ratio[32] = "";
-    if (r != ns.end() && t > 0) std::snprintf(ratio, sizeof ratio, "%.2fx", r->second / t);
-    std::printf("%-52s %12.1f %14.2f %10s\n", name.c_str(), t, 1e3 / t, ratio);
+    const std::string kind_set = name.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    const std::string one = name.rfind("threads/", 0) == 0 ? ratio("batch" + kind_set + "/automatic/threads:1", t) : "";
+    std::printf("%-52s %12.1f %14.2f %10s %12s\n", name.c_str(), t, 1e3 / t, ratio("scalar" + kind_set, t).c_str(),
+                one.c_str());
   }
 }
 
 void printSummary() {
   std::printf("\nmodel %s, %d targets (seed 20261212); latency: per call, clock overhead %.0f ns subtracted\n",
               g_model.c_str(), kTargets, clockOverheadNs());
-  std::printf("%-44s %9s %9s %11s %11s %12s %12s\n", "case", "success%", "mean ns", "median ns", "p99 ns",
-              "mean vs opw", "max err mm");
+  std::printf("%-56s %9s %9s %11s %11s %11s %12s %12s\n", "case", "reported%", "success%", "mean ns", "median ns",
+              "p99 ns", "mean vs opw", "max err mm");
   const auto opw_near = g_results.find("opw CartToJnt, seed 0.1 rad away");
   const auto opw_rand = g_results.find("opw CartToJnt, random seed");
   const auto opw_fk = g_results.find("opw closed-form FK");
@@ -483,10 +492,11 @@ void printSummary() {
       std::snprintf(buf, sizeof buf, "%.1fx", r.mean_ns / ref->second.mean_ns);
       ratio = buf;
     }
-    char err[32] = "";
+    char err[32] = "", rep[32] = "";
     if (r.max_error_mm >= 0) std::snprintf(err, sizeof err, "%.1e", r.max_error_mm);
-    std::printf("%-44s %9.2f %9.0f %11.0f %11.0f %12s %12s\n", k.c_str(), r.success, r.mean_ns, r.median_ns, r.p99_ns,
-                ratio.c_str(), err);
+    if (r.reported >= 0) std::snprintf(rep, sizeof rep, "%.2f", r.reported);
+    std::printf("%-56s %9s %9.2f %9.0f %11.0f %11.0f %12s %12s\n", k.c_str(), rep, r.success, r.mean_ns, r.median_ns,
+                r.p99_ns, ratio.c_str(), err);
   }
 }
 
