@@ -274,7 +274,7 @@ class LineReader {
   }
   std::string where(std::size_t line) const { return label_ + ":" + std::to_string(line); }
   std::size_t lineNumber() const { return line_; }
-  std::uint64_t bytesRead() const { return bytes_; }
+  std::uint64_t bytesRead() const { return bytes_ - (end_ - begin_); }  ///< up to the end of the last line taken
   std::uint64_t size() const { return size_; }  ///< a regular file's size, else 0
 
  private:
@@ -609,10 +609,12 @@ struct BatchWriter {
     lo.assign(l.data.data(), l.data.data() + 6);
     hi.assign(h.data.data(), h.data.data() + 6);
   }
-  // The block's text; adds its targets without a solution to \p failed.
-  std::string format(const Block& b, std::uint64_t& failed) {
-    std::string s;
-    s.reserve(b.targets.size() * (a.json ? 700 : 160));
+  std::string text;  // one block's output, its memory kept from block to block (no page faults per block)
+
+  // The block's text (in \c text); adds its targets without a solution to \p failed.
+  const std::string& format(const Block& b, std::uint64_t& failed) {
+    std::string& s = text;
+    s.clear();
     for (std::size_t i = 0; i < b.targets.size(); ++i) {
       const bool solved = blockSolutions(a, b, i, lo.data(), hi.data(), sols);
       failed += !solved;
@@ -628,7 +630,7 @@ struct BatchWriter {
                 .first;
       appendJson(fixed_fields, b.lines[i], b.targets[i], b.codes[i], m->second, sols, s);
     }
-    return s;
+    return text;
   }
 };
 
