@@ -19,9 +19,9 @@
 //
 //   build/tests/bench_ik [--benchmark_filter=...] [--model=kr16ks|kr6]
 //   build/tests/bench_ik --benchmark_repetitions=5 --benchmark_report_aggregates_only=true   (docs/benchmarks.md)
+#include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/factory.hpp>
-#include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <benchmark/benchmark.h>
@@ -305,9 +305,9 @@ TargetSet makeMix(std::size_t n) {
       continue;
     }
     const double r = 2.5 + 1.5 * u01(rng), az = 2 * M_PI * u01(rng), el = M_PI * (u01(rng) - 0.5);
-    set.targets[i] = KDL::Frame(KDL::Rotation::RPY(2 * M_PI * u01(rng), M_PI * (u01(rng) - 0.5), 2 * M_PI * u01(rng)),
-                                KDL::Vector(r * std::cos(el) * std::cos(az), r * std::cos(el) * std::sin(az),
-                                            r * std::sin(el)));
+    set.targets[i] =
+        KDL::Frame(KDL::Rotation::RPY(2 * M_PI * u01(rng), M_PI * (u01(rng) - 0.5), 2 * M_PI * u01(rng)),
+                   KDL::Vector(r * std::cos(el) * std::cos(az), r * std::cos(el) * std::sin(az), r * std::sin(el)));
     for (unsigned j = 0; j < 6; ++j) set.seeds[6 * i + j] = q(j);
   }
   return set;
@@ -332,8 +332,8 @@ const TargetSet& targetSet(const std::string& name) {
 // The throughput counters of a case that solved \p n poses per iteration; \p solved of them in the last.
 void throughput(benchmark::State& state, std::size_t n, std::size_t solved) {
   state.SetItemsProcessed(static_cast<std::int64_t>(n) * static_cast<std::int64_t>(state.iterations()));
-  state.counters["time_per_pose"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["time_per_pose"] = benchmark::Counter(
+      static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["solved_%"] = 100.0 * static_cast<double>(solved) / static_cast<double>(n);
 }
 
@@ -386,8 +386,7 @@ void BM_Scalar(benchmark::State& state, const std::string& set_name, bool all) {
 
 // The batch API: solveAllBatch (no seed; the large set in slices of kSlice into one reused output) or
 // solveNearestBatch (seed i), at SIMD level \p level on \p threads threads.
-void BM_Batch(benchmark::State& state, const std::string& set_name, bool all, ik::SimdLevel level,
-              unsigned threads) {
+void BM_Batch(benchmark::State& state, const std::string& set_name, bool all, ik::SimdLevel level, unsigned threads) {
   const TargetSet& set = targetSet(set_name);
   IkSolverHandle h = makeIkSolver("opw", workload().kc);
   const ChainIkSolverPos_Analytic& opw = *h.analytic();
@@ -401,8 +400,8 @@ void BM_Batch(benchmark::State& state, const std::string& set_name, bool all, ik
   ik::BatchSummary summary;
   for (auto _ : state) {
     if (!all) {
-      summary = ik::solveNearestBatch(opw, set.targets.data(), n, {set.seeds.data(), n}, q.data(), codes.data(),
-                                      options);
+      summary =
+          ik::solveNearestBatch(opw, set.targets.data(), n, {set.seeds.data(), n}, q.data(), codes.data(), options);
       benchmark::DoNotOptimize(q.data());
       continue;
     }

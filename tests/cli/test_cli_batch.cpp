@@ -100,7 +100,8 @@ std::vector<KDL::Frame> targets(int n) {
       q(j) = std::uniform_real_distribution<double>(kc.joints[j].limits.lower, kc.joints[j].limits.upper)(rng);
     add(q);
   }
-  for (double x : {3.0, -4.0, 10.0}) out.push_back(KDL::Frame(KDL::Rotation::RPY(0.1, 0.2, 0.3), KDL::Vector(x, 0.5, 1)));
+  for (double x : {3.0, -4.0, 10.0})
+    out.push_back(KDL::Frame(KDL::Rotation::RPY(0.1, 0.2, 0.3), KDL::Vector(x, 0.5, 1)));
   KDL::JntArray s(6);
   s(1) = -1.2, s(2) = 1.1, s(3) = 0.4, s(5) = -0.3;
   add(s);
@@ -148,30 +149,37 @@ TEST_F(CliBatch, FramesGiveWhatIkGivesPerTargetAsJsonLines) {
   std::string input = "# KR 16 KS flange frames\n";
   for (std::size_t i = 0; i < t.size(); ++i) input += frameLine(t[i], i % 2 ? ", " : " ") + "\n";
   const fs::path file = write("frames.txt", input);
-  const std::string common = "ik kr16ks --tip flange --json --seed 0.2,-1.4,1.3,0.1,0.5,-0.1";
-  const CliRun r = run(common + " --batch " + file.string());
-  ASSERT_EQ(r.code, 1) << r.err;  // three targets out of reach
-  EXPECT_NE(r.err.find("3 of " + std::to_string(t.size()) + " targets have no solution"), std::string::npos) << r.err;
-  const std::vector<std::string> lines = splitLines(r.out);
-  ASSERT_EQ(lines.size(), t.size());
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    SCOPED_TRACE("target " + std::to_string(i));
-    const auto b = nlohmann::ordered_json::parse(lines[i]);
-    EXPECT_EQ(b["line"], i + 2);  // after the comment line
-    const CliRun single = run(common + " --frame " + frameLine(t[i], ","));
-    const bool unreachable = i >= t.size() - 5 && i < t.size() - 2;
-    ASSERT_EQ(single.code, unreachable ? 1 : 0) << single.err;
-    const auto s = nlohmann::ordered_json::parse(single.out);
-    // The same fields in the same order, "line" first.
-    std::vector<std::string> keys_b, keys_s{"line"};
-    for (const auto& [k, v] : b.items()) keys_b.push_back(k);
-    for (const auto& [k, v] : s.items()) keys_s.push_back(k);
-    EXPECT_EQ(keys_b, keys_s);
-    for (const char* k : {"model", "robot", "base", "tip", "solver", "joint_names"}) EXPECT_EQ(b[k], s[k]) << k;
-    for (int row = 0; row < 4; ++row)
-      for (int c = 0; c < 4; ++c) EXPECT_EQ(b["target"][row][c].get<double>(), s["target"][row][c].get<double>());
-    expectSameResult(b, s);
-    EXPECT_EQ(s["solutions"].size(), s["error_code"].get<int>() >= 0 ? 1u : 0u);
+  for (const char* all : {"", " --all"}) {
+    SCOPED_TRACE(all);
+    // The seed matters at the singular targets (the free joints) and for the nearest solution.
+    const std::string common = std::string("ik kr16ks --tip flange --json --seed 0.2,-1.4,1.3,0.1,0.5,-0.1") + all;
+    const CliRun r = run(common + " --batch " + file.string());
+    ASSERT_EQ(r.code, 1) << r.err;  // three targets out of reach
+    EXPECT_NE(r.err.find("3 of " + std::to_string(t.size()) + " targets have no solution"), std::string::npos) << r.err;
+    const std::vector<std::string> lines = splitLines(r.out);
+    ASSERT_EQ(lines.size(), t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      SCOPED_TRACE("target " + std::to_string(i));
+      const auto b = nlohmann::ordered_json::parse(lines[i]);
+      EXPECT_EQ(b["line"], i + 2);  // after the comment line
+      const CliRun single = run(common + " --frame " + frameLine(t[i], ","));
+      const bool unreachable = i >= t.size() - 5 && i < t.size() - 2;
+      ASSERT_EQ(single.code, unreachable ? 1 : 0) << single.err;
+      const auto s = nlohmann::ordered_json::parse(single.out);
+      // The same fields in the same order, "line" first.
+      std::vector<std::string> keys_b, keys_s{"line"};
+      for (const auto& [k, v] : b.items()) keys_b.push_back(k);
+      for (const auto& [k, v] : s.items()) keys_s.push_back(k);
+      EXPECT_EQ(keys_b, keys_s);
+      for (const char* k : {"model", "robot", "base", "tip", "solver", "joint_names"}) EXPECT_EQ(b[k], s[k]) << k;
+      for (int row = 0; row < 4; ++row)
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(b["target"][row][c].get<double>(), s["target"][row][c].get<double>());
+      expectSameResult(b, s);
+      if (*all)
+        EXPECT_EQ(s["solutions"].empty(), s["error_code"].get<int>() < 0);
+      else
+        EXPECT_EQ(s["solutions"].size(), s["error_code"].get<int>() >= 0 ? 1u : 0u);
+    }
   }
 }
 
@@ -180,7 +188,7 @@ TEST_F(CliBatch, KukaPosesWithAllAsCsv) {
   std::string input;
   std::vector<std::size_t> line_of;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (i == 2) input += "\n   \n";       // blank lines
+    if (i == 2) input += "\n   \n";     // blank lines
     if (i == 4) input += "  # note\n";  // a comment
     input += kukaLine(t[i], i % 2 ? "\t" : ",") + (i == 1 ? "  # a trailing comment\r\n" : "\n");
     line_of.push_back(static_cast<std::size_t>(std::count(input.begin(), input.end(), '\n')));
@@ -198,8 +206,8 @@ TEST_F(CliBatch, KukaPosesWithAllAsCsv) {
     const std::size_t n = s["solutions"].size();
     if (n == 0) {  // one row: the code, then empty fields
       ASSERT_LT(row, rows.size());
-      EXPECT_EQ(rows[row++], std::to_string(line_of[i]) + "," + std::to_string(s["error_code"].get<int>()) +
-                                 std::string(10, ','));
+      EXPECT_EQ(rows[row++],
+                std::to_string(line_of[i]) + "," + std::to_string(s["error_code"].get<int>()) + std::string(10, ','));
       continue;
     }
     for (std::size_t k = 0; k < n; ++k, ++row) {

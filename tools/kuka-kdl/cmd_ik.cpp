@@ -193,7 +193,8 @@ IkOutcome solve(const IkArgs& a, const KinematicChain& kc, const IkSolvers& s, c
   const KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
   bool in_limits = true;
   for (unsigned i = 0; i < n && in_limits; ++i) in_limits = !(q(i) < lo(i) || q(i) > hi(i));
-  out.add(q.data.data(), n, in_limits, classify(s.opw, target, q), n == 6 ? conventions::kukaTurn(q.data.data()) : -1, -1);
+  out.add(q.data.data(), n, in_limits, classify(s.opw, target, q), n == 6 ? conventions::kukaTurn(q.data.data()) : -1,
+          -1);
   return out;
 }
 
@@ -226,9 +227,9 @@ void printOutcome(const IkArgs& a, const LoadedChain& loaded, const KDL::Frame& 
 // ik --batch: targets streamed from a file or stdin in blocks, each block solved by the batch API
 // (ik::solveAllBatch / solveNearestBatch on all cores), written as CSV or JSON Lines, then the next.
 
-constexpr std::size_t kBlockTargets = 65536;     // targets solved together (about 34 MB of branch sets)
-constexpr std::size_t kReadBuffer = 1 << 20;     // bytes read at a time
-constexpr std::size_t kMaxLineBytes = 1 << 16;   // a longer line is refused: no line of numbers is that long
+constexpr std::size_t kBlockTargets = 65536;    // targets solved together (about 34 MB of branch sets)
+constexpr std::size_t kReadBuffer = 1 << 20;    // bytes read at a time
+constexpr std::size_t kMaxLineBytes = 1 << 16;  // a longer line is refused: no line of numbers is that long
 
 std::string grouped(std::uint64_t v) {  // 1234567 -> "1,234,567"
   std::string s = std::to_string(v);
@@ -275,7 +276,7 @@ class LineReader {
   std::string where(std::size_t line) const { return label_ + ":" + std::to_string(line); }
   std::size_t lineNumber() const { return line_; }
   std::uint64_t bytesRead() const { return bytes_ - (end_ - begin_); }  ///< up to the end of the last line taken
-  std::uint64_t size() const { return size_; }  ///< a regular file's size, else 0
+  std::uint64_t size() const { return size_; }                          ///< a regular file's size, else 0
 
  private:
   bool take(std::string_view& line, std::size_t len, std::size_t skip) {
@@ -320,7 +321,9 @@ double fieldNumber(std::string_view f, const LineReader& in, int field) {
   return parseNumber(std::string(f), in.where(in.lineNumber()) + ": field " + std::to_string(field));
 }
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; }
+bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r';
+}
 
 // The numbers of \p line (separated by a comma, blanks, or both) into v[0 .. max): their count (the
 // ones beyond max are only counted), or -1 for a blank line or a comment ('#' to the end of the line).
@@ -328,7 +331,9 @@ int splitNumbers(std::string_view line, const LineReader& in, double* v, int max
   if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
   std::size_t i = 0;
   const std::size_t n = line.size();
-  const auto skip = [&] { while (i < n && isBlank(line[i])) ++i; };
+  const auto skip = [&] {
+    while (i < n && isBlank(line[i])) ++i;
+  };
   skip();
   if (i == n) return -1;
   int count = 0;
@@ -356,8 +361,8 @@ bool parseTargetLine(std::string_view line, const LineReader& in, bool kuka, KDL
   if (got < 0) return false;
   if (got != want)
     throw UsageError(in.where(in.lineNumber()) + ": expected " +
-                     (kuka ? "6 numbers X,Y,Z,A,B,C (mm, deg)" : "16 numbers (the 4x4 frame row-major, m)") +
-                     ", got " + std::to_string(got));
+                     (kuka ? "6 numbers X,Y,Z,A,B,C (mm, deg)" : "16 numbers (the 4x4 frame row-major, m)") + ", got " +
+                     std::to_string(got));
   f = kuka ? conventions::fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]})
            : checkedFrame(v, in.where(in.lineNumber()));
   return true;
@@ -398,8 +403,9 @@ class BatchOutput {
     for (std::size_t done = 0; done < text.size();) {
       const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw UsageError((path_.empty() ? "stdout" : "--out " + printable(path_)) + ": write failed (" +
-                                   std::strerror(errno) + ")");
+      if (n <= 0)
+        throw UsageError((path_.empty() ? "stdout" : "--out " + printable(path_)) + ": write failed (" +
+                         std::strerror(errno) + ")");
       done += static_cast<std::size_t>(n);
     }
   }
@@ -543,8 +549,7 @@ std::string csvHeader(const IkArgs& a, const KinematicChain& kc) {
 
 // CSV: one row per solution (with --all one per branch that reaches the target), one row with the code
 // and empty fields for a target without a solution. q in rad.
-void appendCsv(const IkArgs& a, std::size_t line, int code, const std::vector<BatchSolution>& sols,
-               std::string& s) {
+void appendCsv(const IkArgs& a, std::size_t line, int code, const std::vector<BatchSolution>& sols, std::string& s) {
   if (sols.empty()) {
     s += std::to_string(line) + "," + std::to_string(code) + std::string(a.all ? 10 : 9, ',') + "\n";
     return;
@@ -598,8 +603,7 @@ struct BatchWriter {
   std::map<int, std::string> messages;  // code -> its message as a JSON string
   std::vector<BatchSolution> sols;
 
-  BatchWriter(const IkArgs& args, const LoadedChain& loaded, ChainIkSolverPos_Analytic& solver)
-      : a(args), opw(solver) {
+  BatchWriter(const IkArgs& args, const LoadedChain& loaded, ChainIkSolverPos_Analytic& solver) : a(args), opw(solver) {
     nlohmann::ordered_json j = jsonHeader(loaded);
     j["solver"] = a.solver;
     j["joint_names"] = loaded.chain.jointNames();
@@ -625,8 +629,9 @@ struct BatchWriter {
       }
       auto m = messages.find(b.codes[i]);
       if (m == messages.end())
-        m = messages.emplace(b.codes[i], nlohmann::json(opw.strError(b.codes[i]))
-                                             .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+        m = messages
+                .emplace(b.codes[i], nlohmann::json(opw.strError(b.codes[i]))
+                                         .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
                 .first;
       appendJson(fixed_fields, b.lines[i], b.targets[i], b.codes[i], m->second, sols, s);
     }
