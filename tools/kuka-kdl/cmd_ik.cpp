@@ -245,13 +245,18 @@ class LineReader {
     if (path != "-") {
       if (const std::string why = nonRegularReason(path); !why.empty())
         throw UsageError("--batch " + label_ + ": " + why + "; give a regular file (or '-' for stdin)");
-      fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+      // O_NONBLOCK: a FIFO put there after the check does not block the open; refused just below.
+      fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
       if (fd_ < 0)
         throw UsageError("--batch " + label_ + ": " + (errno == ENOENT ? "no such file" : std::strerror(errno)));
       own_ = true;
     }
     struct stat st {};
     if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode)) size_ = static_cast<std::uint64_t>(st.st_size);
+    if (own_ && !S_ISREG(st.st_mode)) {
+      ::close(fd_);
+      throw UsageError("--batch " + label_ + ": not a regular file; give a regular file (or '-' for stdin)");
+    }
     buf_.resize(kReadBuffer);
   }
   ~LineReader() {
