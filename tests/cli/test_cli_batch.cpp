@@ -333,5 +333,23 @@ TEST_F(CliBatch, EmptyInputProgressAndUsageErrors) {
   EXPECT_EQ(r.code, 2);
 }
 
+TEST_F(CliBatch, OutWritesThroughALinkAndKeepsTheMode) {
+  const std::string input = "1000,0,1000,0,90,0\n";
+  const fs::path real = write("real.csv", "old"), link = dir_ / "link.csv";
+  fs::permissions(real, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  fs::create_symlink(real, link);
+  const CliRun r = run("ik kr6 --pose-format kuka --batch - --out " + link.string(), input);
+  ASSERT_LE(r.code, 1) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(readAll(real), run("ik kr6 --pose-format kuka --batch -", input).out);
+  EXPECT_EQ(fs::status(real).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  // A folder is not replaced.
+  fs::create_directories(dir_ / "folder");
+  EXPECT_EQ(run("ik kr6 --pose-format kuka --batch - --out " + (dir_ / "folder").string(), input).code, 2);
+  EXPECT_TRUE(fs::is_directory(dir_ / "folder"));
+}
+
 }  // namespace
 }  // namespace kuka_kdl
