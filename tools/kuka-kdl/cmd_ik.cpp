@@ -24,11 +24,14 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string_view>
+#include <system_error>
+#include <thread>
 #include <vector>
 
 namespace kuka_kdl::cli {
@@ -599,16 +602,24 @@ void appendJson(const std::string& fixed_fields, std::size_t line, const KDL::Fr
   s += "]}\n";
 }
 
-// How a batch run writes its targets: the shared JSON fields, the limits, the messages of the codes.
+// How a batch run writes its targets: the shared JSON fields and the limits; a block's text is made in
+// parts (one per thread, consecutive ranges of targets) and written part after part, in input order.
 struct BatchWriter {
+  // One thread's share: its text, its scratch and its cache of the codes' messages (as JSON strings).
+  struct Part {
+    std::string text;  // its memory kept from block to block (no page faults per block)
+    std::vector<BatchSolution> sols;
+    std::map<int, std::string> messages;
+    std::uint64_t failed = 0;
+  };
   const IkArgs& a;
-  ChainIkSolverPos_Analytic& opw;
+  const ChainIkSolverPos_Analytic& opw;
   std::string fixed_fields;
   std::vector<double> lo, hi;
-  std::map<int, std::string> messages;  // code -> its message as a JSON string
-  std::vector<BatchSolution> sols;
+  std::vector<Part> parts;
 
-  BatchWriter(const IkArgs& args, const LoadedChain& loaded, ChainIkSolverPos_Analytic& solver) : a(args), opw(solver) {
+  BatchWriter(const IkArgs& args, const LoadedChain& loaded, const ChainIkSolverPos_Analytic& solver, unsigned threads)
+      : a(args), opw(solver), parts(std::max(1u, threads)) {
     nlohmann::ordered_json j = jsonHeader(loaded);
     j["solver"] = a.solver;
     j["joint_names"] = loaded.chain.jointNames();
@@ -618,29 +629,58 @@ struct BatchWriter {
     lo.assign(l.data.data(), l.data.data() + 6);
     hi.assign(h.data.data(), h.data.data() + 6);
   }
-  std::string text;  // one block's output, its memory kept from block to block (no page faults per block)
 
-  // The block's text (in \c text); adds its targets without a solution to \p failed.
-  const std::string& format(const Block& b, std::uint64_t& failed) {
-    std::string& s = text;
-    s.clear();
-    for (std::size_t i = 0; i < b.targets.size(); ++i) {
-      const bool solved = blockSolutions(a, b, i, lo.data(), hi.data(), sols);
-      failed += !solved;
-      if (!solved) sols.clear();
+  // Targets [begin, end) of the block into part \p p.
+  void formatRange(const Block& b, std::size_t begin, std::size_t end, Part& p) const {
+    p.text.clear();
+    p.failed = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const bool solved = blockSolutions(a, b, i, lo.data(), hi.data(), p.sols);
+      p.failed += !solved;
+      if (!solved) p.sols.clear();
       if (!a.json) {
-        appendCsv(a, b.lines[i], b.codes[i], sols, s);
+        appendCsv(a, b.lines[i], b.codes[i], p.sols, p.text);
         continue;
       }
-      auto m = messages.find(b.codes[i]);
-      if (m == messages.end())
-        m = messages
+      auto m = p.messages.find(b.codes[i]);
+      if (m == p.messages.end())
+        m = p.messages
                 .emplace(b.codes[i], nlohmann::json(opw.strError(b.codes[i]))
                                          .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
                 .first;
-      appendJson(fixed_fields, b.lines[i], b.targets[i], b.codes[i], m->second, sols, s);
+      appendJson(fixed_fields, b.lines[i], b.targets[i], b.codes[i], m->second, p.sols, p.text);
     }
-    return text;
+  }
+
+  // Formats the block on the parts' threads (one range each; the calling thread takes the first), writes
+  // the parts in order to \p out and adds the block's targets without a solution to \p failed.
+  void write(const Block& b, BatchOutput& out, std::uint64_t& failed) {
+    const std::size_t n = b.targets.size();
+    const std::size_t used = std::min(parts.size(), n / 1024 + 1);  // a small block: one part
+    std::vector<std::thread> workers;
+    std::vector<std::exception_ptr> errors(used);  // a worker's exception (bad_alloc), rethrown here
+    const auto range = [this, &b, &errors, n, used](std::size_t k) {
+      try {
+        formatRange(b, k * n / used, (k + 1) * n / used, parts[k]);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    };
+    for (std::size_t k = 1; k < used; ++k) {
+      try {
+        workers.emplace_back(range, k);
+      } catch (const std::system_error&) {  // no thread to be had: this one formats that range too
+        range(k);
+      }
+    }
+    range(0);
+    for (std::thread& t : workers) t.join();
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+    for (std::size_t k = 0; k < used; ++k) {
+      out.write(parts[k].text);
+      failed += parts[k].failed;
+    }
   }
 };
 
@@ -662,7 +702,8 @@ int runBatch(const IkArgs& a) {
   const KDL::JntArray seed = parseSeed(a, 6);
   LineReader in(a.batch);
   BatchOutput out(a.out);
-  BatchWriter writer(a, loaded, opw);
+  const unsigned threads = a.threads > 0 ? static_cast<unsigned>(a.threads) : std::thread::hardware_concurrency();
+  BatchWriter writer(a, loaded, opw, threads);
   BatchProgress progress(a.progress);
   ik::BatchOptions options;
   options.threads = a.threads < 0 ? 0u : static_cast<unsigned>(a.threads);
@@ -671,7 +712,7 @@ int runBatch(const IkArgs& a) {
   std::uint64_t done = 0, failed = 0;
   while (readBlock(in, a.pose_format == "kuka", block)) {
     solveBlock(a, opw, seed, options, block);
-    out.write(writer.format(block, failed));
+    writer.write(block, out, failed);
     done += block.targets.size();
     progress.update(done, failed, in, false);
   }
