@@ -3,6 +3,7 @@
 ///        matrix row-major in \c data; these copy element by element, so there is no layout to get wrong.
 #pragma once
 
+#include <kuka_kdl/core/eigen_abi.hpp>
 #include <Eigen/Geometry>
 #include <kdl/frames.hpp>
 

@@ -16,6 +16,7 @@
 
 #include <kuka_kdl/model/inertia.hpp>
 
+#include <kuka_kdl/core/eigen_abi.hpp>
 #include <Eigen/Core>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>

@@ -6,6 +6,7 @@
 
 #include <kuka_kdl/kinematics/dh.hpp>
 
+#include <kuka_kdl/core/eigen_abi.hpp>
 #include <Eigen/Geometry>
 
 namespace kuka_kdl::ik {

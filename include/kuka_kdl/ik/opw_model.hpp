@@ -16,6 +16,7 @@
 
 #include <kuka_kdl/core/conversions.hpp>
 
+#include <kuka_kdl/core/eigen_abi.hpp>
 #include <Eigen/Geometry>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>

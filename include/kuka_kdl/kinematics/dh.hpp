@@ -3,6 +3,7 @@
 ///        with KDL. Used as an independent oracle for the URDF/KDL models.
 #pragma once
 
+#include <kuka_kdl/core/eigen_abi.hpp>
 #include <Eigen/Geometry>
 
 #include <cstddef>

@@ -3,6 +3,7 @@
 ///        for removed material) and of CAD mass-property reports. Eigen only; no I/O.
 #pragma once
 
+#include <kuka_kdl/core/eigen_abi.hpp>
 #include <Eigen/Core>
 
 #include <stdexcept>

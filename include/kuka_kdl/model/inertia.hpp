@@ -9,6 +9,7 @@
 
 #include <kuka_kdl/model/robot_model.hpp>
 
+#include <kuka_kdl/core/eigen_abi.hpp>
 #include <Eigen/Core>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>

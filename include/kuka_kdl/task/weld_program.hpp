@@ -7,6 +7,7 @@
 
 #include <kuka_kdl/core/error.hpp>
 
+#include <kuka_kdl/core/eigen_abi.hpp>
 #include <Eigen/Geometry>
 
 #include <optional>
