@@ -80,6 +80,20 @@ add_test(NAME docs.links  # every relative link and anchor of README.md and docs
 add_test(NAME architecture.checker_self_test
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py --self-test)
 
+# A consumer compiled with AVX (Eigen's fixed-size types aligned to 32) is refused at compile time, and
+# accepted with the library's alignment (core/eigen_abi.hpp; docs/ik.md "Building with AVX").
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(_abi_flags -std=c++17 -fsyntax-only -mavx2 -I${PROJECT_SOURCE_DIR}/include -I${EIGEN3_INCLUDE_DIR})
+  add_test(NAME packaging.eigen_abi_refused
+    COMMAND ${CMAKE_CXX_COMPILER} ${_abi_flags} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/eigen_abi_avx.cpp)
+  # (passes on the guard's own message, not on any compile failure)
+  set_tests_properties(packaging.eigen_abi_refused PROPERTIES
+    PASS_REGULAR_EXPRESSION "kuka_kdl is built for the x86-64 baseline")
+  add_test(NAME packaging.eigen_abi_accepted
+    COMMAND ${CMAKE_CXX_COMPILER} ${_abi_flags} -DEIGEN_MAX_STATIC_ALIGN_BYTES=16
+            ${CMAKE_CURRENT_SOURCE_DIR}/packaging/eigen_abi_avx.cpp)
+endif()
+
 # Packaging: install into a scratch prefix, then configure and build a consumer against it.
 add_test(NAME packaging.consumer
   COMMAND ${CMAKE_COMMAND}

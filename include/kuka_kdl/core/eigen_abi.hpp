@@ -9,9 +9,16 @@
 
 #include <Eigen/Core>
 
+namespace kuka_kdl::core {
+
+/// The alignment (bytes) of Eigen's fixed-size types in the library's own build on x86-64.
+inline constexpr int kLibraryEigenAlignment = 16;
+
 #if defined(__x86_64__) || defined(_M_X64)
-static_assert(EIGEN_MAX_STATIC_ALIGN_BYTES == 16,
+static_assert(EIGEN_MAX_STATIC_ALIGN_BYTES == kLibraryEigenAlignment,
               "kuka_kdl is built for the x86-64 baseline (Eigen's fixed-size types aligned to 16 bytes); this "
               "translation unit aligns them differently (AVX?): define EIGEN_MAX_STATIC_ALIGN_BYTES=16 "
               "(docs/ik.md \"Building with AVX\")");
 #endif
+
+}  // namespace kuka_kdl::core
