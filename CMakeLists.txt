@@ -106,8 +106,8 @@ target_compile_definitions(kuka_kdl PRIVATE
 # The 4-lane batch IK kernel and the batch's describe step: the two files built for AVX2 (without FMA, so that they round as the scalar
 # kernel does), run only on CPUs that have it (src/ik/opw_batch.hpp); the rest stays x86-64 baseline.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(kuka_kdl PRIVATE src/ik/opw_batch_avx2.cpp src/ik/describe_avx2.cpp)
-  set_source_files_properties(src/ik/opw_batch_avx2.cpp src/ik/describe_avx2.cpp PROPERTIES
+  target_sources(kuka_kdl PRIVATE src/ik/opw_batch_avx2.cpp src/ik/branches_avx2.cpp)
+  set_source_files_properties(src/ik/opw_batch_avx2.cpp src/ik/branches_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(kuka_kdl PRIVATE KUKA_KDL_HAVE_AVX2_KERNEL=1)
 endif()

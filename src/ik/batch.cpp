@@ -30,8 +30,8 @@ struct detail::BatchAccess {
     return s.allFromBranches(f, seed, b, count, out, level);
   }
   static int nearest(const Solver& s, const KDL::Frame& f, const double* seed, const Branches& b, int count,
-                     double* q) noexcept {
-    return s.nearestFromBranches(f, seed, b, count, q);
+                     double* q, SimdLevel level) noexcept {
+    return s.nearestFromBranches(f, seed, b, count, q, level);
   }
 };
 
@@ -97,7 +97,8 @@ void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w
     const std::size_t i = w.index[k];
     const double* seed = job.seed(i);
     job.codes[i] = job.all_out ? Access::all(s, tips[k], seed, w.branches[k], w.counts[k], job.all_out[i], job.level)
-                               : Access::nearest(s, tips[k], seed, w.branches[k], w.counts[k], job.q_out + 6 * i);
+                               : Access::nearest(s, tips[k], seed, w.branches[k], w.counts[k], job.q_out + 6 * i,
+                                                 job.level);
   }
 }
 

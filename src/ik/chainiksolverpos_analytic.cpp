@@ -3,7 +3,7 @@
 #include <kuka_kdl/conventions/status_turn.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
-#include "describe.hpp"
+#include "branches_avx2.hpp"
 #include "fast_math.hpp"
 #include "kernel.hpp"
 
@@ -20,7 +20,7 @@ using core::kTwoPi;
 
 namespace {
 constexpr double kLimitTol = 1e-12;
-// The layouts src/ik/describe_avx2.cpp reads and writes as bytes.
+// The layouts src/ik/branches_avx2.cpp reads and writes as bytes, and the metric's numbers there.
 namespace layout = detail::layout;
 static_assert(sizeof(Branch) == layout::kBranchSize && offsetof(Branch, q) == layout::kBranchQ &&
               offsetof(Branch, valid) == layout::kBranchValid && offsetof(Branch, overhead) == layout::kBranchOverhead &&
@@ -33,7 +33,9 @@ static_assert(sizeof(IkSolution) == layout::kSolutionSize && offsetof(IkSolution
               offsetof(IkSolution, turn) == layout::kSolutionTurn &&
               offsetof(IkSolution, singular) == layout::kSolutionSingular &&
               offsetof(IkSolution, free) == layout::kSolutionFree);
-static_assert(sizeof(bool) == 1 && sizeof(unsigned) == 4 && sizeof(std::array<double, 6>) == 48);  // a value this far outside a limit is on it (rounding)
+static_assert(sizeof(bool) == 1 && sizeof(unsigned) == 4 && sizeof(std::array<double, 6>) == 48);
+static_assert(static_cast<int>(DistanceMetric::l2) == 0 && static_cast<int>(DistanceMetric::max_abs) == 1 &&
+              static_cast<int>(DistanceMetric::time) == 2);  // a value this far outside a limit is on it (rounding)
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -421,6 +423,10 @@ int ChainIkSolverPos_Analytic::readiness() const noexcept {
   return extraction_.ok ? E_NOERROR : E_NOT_OPW_CHAIN;
 }
 
+detail::BranchLimits ChainIkSolverPos_Analytic::branchLimits() const noexcept {
+  return {q_min_, q_max_, wraps_, q3_stretched_, v_max_, static_cast<int>(options_.metric)};
+}
+
 int ChainIkSolverPos_Analytic::CartToJntAll(const KDL::Frame& p_in, IkSolutionSet& out, const KDL::JntArray* seed) {
   const auto fail = [&](int code) {
     out = IkSolutionSet{};
@@ -446,8 +452,7 @@ int ChainIkSolverPos_Analytic::allFromBranches(const KDL::Frame& p_in, const dou
   if (free) chooseFreeJoints(core::toEigen(p_in), seed_data, free, branches, out.valid_count);
 #if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
   if (level == SimdLevel::avx2) {  // granted only on CPUs with AVX2 (effectiveSimdLevel)
-    detail::describeBranchesAvx2({q_min_, q_max_, wraps_, q3_stretched_},
-                                 reinterpret_cast<const unsigned char*>(branches.data()),
+    detail::describeBranchesAvx2(branchLimits(), reinterpret_cast<const unsigned char*>(branches.data()),
                                  reinterpret_cast<unsigned char*>(out.solutions.data()));
   } else
 #endif
@@ -504,18 +509,29 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
   if (const int e = checkInputs(p_in, seed)) return (error = e);
   Branches branches;
   const int valid_count = solveBranches(core::toEigen(p_in), seed, branches);
-  return (error = nearestFromBranches(p_in, seed, branches, valid_count, q_out.data.data()));
+  return (error = nearestFromBranches(p_in, seed, branches, valid_count, q_out.data.data(), SimdLevel::scalar));
 }
 
 int ChainIkSolverPos_Analytic::nearestFromBranches(const KDL::Frame& p_in, const double* seed,
-                                                   const Branches& branches, int valid_count,
-                                                   double* q) const noexcept {
+                                                   const Branches& branches, int valid_count, double* q,
+                                                   SimdLevel level) const noexcept {
   if (valid_count == 0) return E_OUT_OF_REACH;
   Nearest best{kInf, {0, 0, 0, 0, 0, 0}, seed[0], 0};
-  nearest(branches, seed, seed[0], best);
+  unsigned free = 0;
+  for (const Branch& b : branches) free |= b.free;
+#if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
+  if (level == SimdLevel::avx2 && !(free & kWristSingular)) {  // an aligned wrist's split stays scalar
+    const int k = detail::nearestBranchAvx2(branchLimits(), reinterpret_cast<const unsigned char*>(branches.data()),
+                                            seed, best.q, &best.cost);
+    if (k >= 0) best.singular = branches[static_cast<std::size_t>(k)].singular;
+  } else
+#endif
+  {
+    (void)level;
+    nearest(branches, seed, seed[0], best);
+  }
   // A1 is free for all branches or none (the wrist centre on the A1 axis); invalid branches have no bits.
-  if ((branches[0].free | branches[2].free | branches[4].free | branches[6].free) & kShoulderSingular)
-    searchFreeA1(core::toEigen(p_in), seed, best);
+  if (free & kShoulderSingular) searchFreeA1(core::toEigen(p_in), seed, best);
   if (!std::isfinite(best.cost)) return E_NO_SOLUTION_IN_LIMITS;
   for (unsigned i = 0; i < 6; ++i) q[i] = best.q[i];
   return best.singular ? W_SINGULAR + static_cast<int>(best.singular) : E_NOERROR;

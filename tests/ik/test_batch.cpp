@@ -248,6 +248,47 @@ TEST(BatchApiLimits, OneSidedWideRangesGiveTheSameVariants) {
   }
 }
 
+// Every metric (with the arm's axis speeds for the time metric), on plain and on one-sided wide ranges:
+// the batch's nearest step at every level equals CartToJnt's choice.
+TEST(BatchApiMetrics, NearestEqualsCartToJntForEveryMetric) {
+  SCOPED_TRACE(test::seedTrace());
+  const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
+  const KinematicChain kc = model.chain("base_link", "tool0");
+  KDL::JntArray wide_lo = kc.lowerLimits(), wide_hi = kc.upperLimits();
+  wide_lo(3) = -1.0, wide_hi(3) = 6.0;
+  wide_lo(5) = -std::numeric_limits<double>::infinity(), wide_hi(5) = 1.0;
+  for (const bool wide : {false, true})
+    for (const ik::DistanceMetric metric :
+         {ik::DistanceMetric::l2, ik::DistanceMetric::max_abs, ik::DistanceMetric::time}) {
+      ik::SolverOptions options;
+      options.metric = metric;
+      ChainIkSolverPos_OPW solver(kc.chain, wide ? wide_lo : kc.lowerLimits(), wide ? wide_hi : kc.upperLimits(),
+                                  kc.velocityLimits(), options);
+      const Targets t = mixedTargets(kc, solver, 2000, test::testSeed() + 5);
+      std::vector<double> expected(6 * t.frames.size(), -99.0);
+      std::vector<int> expected_codes(t.frames.size());
+      for (std::size_t k = 0; k < t.frames.size(); ++k) {
+        KDL::JntArray s(6), q(6);
+        for (unsigned j = 0; j < 6; ++j) s(j) = t.seeds[6 * k + j], q(j) = -99.0;
+        expected_codes[k] = solver.CartToJnt(s, t.frames[k], q);
+        for (unsigned j = 0; j < 6; ++j) expected[6 * k + j] = q(j);
+      }
+      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2}) {
+        std::vector<double> q(expected.size(), -99.0);
+        std::vector<int> codes(t.frames.size());
+        BatchOptions o;
+        o.simd = level;
+        ik::solveNearestBatch(solver, t.frames.data(), codes.size(), {t.seeds.data(), codes.size()}, q.data(),
+                              codes.data(), o);
+        for (std::size_t k = 0; k < codes.size(); ++k) {
+          ASSERT_EQ(codes[k], expected_codes[k]) << "metric " << static_cast<int>(metric) << ", target " << k;
+          for (std::size_t j = 0; j < 6; ++j)
+            ASSERT_EQ(q[6 * k + j], expected[6 * k + j]) << "metric " << static_cast<int>(metric) << ", target " << k;
+        }
+      }
+    }
+}
+
 // The two papers' methods have no SIMD kernel: their batch runs their one-pose kernel, with the same answers.
 TEST(BatchApiMethods, PaulAndQuadraticEqualTheirOwnCalls) {
   Fixture fx("kr16ks.urdf");

@@ -1,6 +1,6 @@
 #!/bin/sh
-# The ODR check of the files built with -mavx2 (src/ik/opw_batch_avx2.cpp, src/ik/describe_avx2.cpp): each
-# object must define no global or weak symbol except its entry point, so that the linker can never pick an
+# The ODR check of the files built with -mavx2 (src/ik/opw_batch_avx2.cpp, src/ik/branches_avx2.cpp): each
+# object must define no global or weak symbol except its entry points, so that the linker can never pick an
 # AVX2 copy of a shared inline function (Eigen, KDL, std, fast_math.hpp) for the baseline code (SIGILL on a
 # CPU without AVX2), and it must have no static initializer (code that runs at load time on every CPU).
 # Usage: check_avx2_object.sh OBJECT...   (the objects of the library, also as one ;-list; the AVX2 ones
@@ -10,8 +10,9 @@ set -u
 command -v nm >/dev/null 2>&1 || { echo "check_avx2_object: nm not found" >&2; exit 2; }
 command -v readelf >/dev/null 2>&1 || { echo "check_avx2_object: readelf not found" >&2; exit 2; }
 
-# The AVX2 objects and the mangled prefix of each one's entry point.
-pairs="opw_batch_avx2:_ZN8kuka_kdl2ik6detail9opwLanes4E describe_avx2:_ZN8kuka_kdl2ik6detail20describeBranchesAvx2E"
+# The AVX2 objects and the mangled prefixes of their entry points (comma-separated).
+pairs="opw_batch_avx2:_ZN8kuka_kdl2ik6detail9opwLanes4E
+branches_avx2:_ZN8kuka_kdl2ik6detail20describeBranchesAvx2E,_ZN8kuka_kdl2ik6detail17nearestBranchAvx2E"
 
 find_object() {  # find_object NAME ARGS...: the argument (or ;-list element) whose path contains NAME
   name=$1
@@ -29,7 +30,8 @@ find_object() {  # find_object NAME ARGS...: the argument (or ;-list element) wh
 status=0
 for pair in $pairs; do
   name=${pair%%:*}
-  entry=${pair#*:}
+  entries=${pair#*:}
+  alternatives=$(echo "$entries" | tr ',' '|')
   obj=$(find_object "$name" "$@" | head -n 1)
   if [ -z "$obj" ] || [ ! -f "$obj" ]; then
     echo "check_avx2_object: no $name object among the arguments" >&2
@@ -39,20 +41,22 @@ for pair in $pairs; do
   # Allowed: the entry point, and DW.ref.__gxx_personality_v0 (a data word: the address of the C++
   # personality routine, the same in every object; no code).
   bad=$(nm -P --defined-only "$obj" | awk '$2 ~ /^[A-Zuvw]$/ { print $1 " " $2 }' |
-        grep -v "^$entry" | grep -v '^DW\.ref\.__gxx_personality_v0 ')
+        grep -E -v "^($alternatives)" | grep -v '^DW\.ref\.__gxx_personality_v0 ')
   if [ -n "$bad" ]; then
     echo "check_avx2_object: $obj defines symbols other than its entry point:" >&2
     echo "$bad" >&2
     status=1
   fi
-  if ! nm -P --defined-only "$obj" | grep -q "^$entry.* T "; then
-    echo "check_avx2_object: $obj does not define its entry point ($entry...)" >&2
-    status=1
-  fi
+  for entry in $(echo "$entries" | tr ',' ' '); do
+    if ! nm -P --defined-only "$obj" | grep -q "^$entry.* T "; then
+      echo "check_avx2_object: $obj does not define its entry point ($entry...)" >&2
+      status=1
+    fi
+  done
   if readelf -S -W "$obj" | grep -E -q '\.(init_array|ctors|preinit_array)'; then
     echo "check_avx2_object: $obj has a static initializer section" >&2
     status=1
   fi
-  [ "$status" -eq 0 ] && echo "check_avx2_object: $obj defines only its entry point; no static initializer"
+  [ "$status" -eq 0 ] && echo "check_avx2_object: $obj defines only its entry points; no static initializer"
 done
 exit "$status"

@@ -23,7 +23,8 @@ struct Branch;  // one branch of a kernel (private: src/ik/opw_kernel.hpp)
 
 namespace detail {
 class Kernel;  // the private interface of a method's kernel (src/ik/kernel.hpp)
-struct BatchAccess;  // the batch functions' door to the solver (src/ik/batch.cpp, batch.hpp)
+struct BatchAccess;   // the batch functions' door to the solver (src/ik/batch.cpp, batch.hpp)
+struct BranchLimits;  // the solver's limits for the AVX2 steps after the kernel (src/ik/branches_avx2.hpp)
 }  // namespace detail
 enum class SimdLevel;  // kuka_kdl/ik/batch.hpp
 namespace detail {
@@ -174,9 +175,12 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
   /// level). Reads only this solver (the batch runs it on many threads).
   int allFromBranches(const KDL::Frame& p_in, const double* seed, Branches& branches, int valid_count,
                       IkSolutionSet& out, SimdLevel level) const noexcept;
-  /// CartToJnt after the kernel: the solution nearest to \p seed into \p q (unchanged on error) and the code.
+  /// CartToJnt after the kernel: the solution nearest to \p seed into \p q (unchanged on error) and the code,
+  /// chosen at \p level (the same result at every level).
   int nearestFromBranches(const KDL::Frame& p_in, const double* seed, const Branches& branches, int valid_count,
-                          double* q) const noexcept;
+                          double* q, SimdLevel level) const noexcept;
+  /// What src/ik/branches_avx2.cpp needs of this solver.
+  detail::BranchLimits branchLimits() const noexcept;
   int solveBranches(const Eigen::Isometry3d& tip, const double* seed, Branches& out) const noexcept;
   int checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept;
   void describe(const Branch& b, int index, IkSolution& s) const noexcept;
