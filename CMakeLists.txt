@@ -56,6 +56,7 @@ add_library(kuka_kdl
   src/kinematics/dh.cpp
   src/dynamics/lagrange_euler.cpp
   src/dynamics/payload.cpp
+  src/dynamics/revolute_rne.cpp
   src/conventions/kuka_pose.cpp
   src/ik/opw_model.cpp
   src/ik/opw_kernel.cpp

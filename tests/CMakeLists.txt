@@ -58,7 +58,8 @@ target_include_directories(test_validation PRIVATE ${PROJECT_SOURCE_DIR})  # the
 target_compile_definitions(test_validation PRIVATE
   KUKA_KDL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KUKA_KDL_TEST_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_validation kuka-kdl)
-kuka_kdl_test(test_dynamics dynamics/test_lagrange_euler.cpp dynamics/test_kr6_chapter_model.cpp)
+kuka_kdl_test(test_dynamics dynamics/test_lagrange_euler.cpp dynamics/test_kr6_chapter_model.cpp
+  dynamics/test_revolute_rne.cpp)
 kuka_kdl_test(test_task task/test_weld_program.cpp task/test_motion_profile.cpp task/test_weld_job.cpp
   task/test_krl.cpp task/test_trajectory_study.cpp task/test_weld_stages.cpp task/test_weld_report.cpp
   task/test_reach_map.cpp task/test_placement_search.cpp)

@@ -3,8 +3,10 @@
 // with early rejection where a stage already proves the placement rejected; then the verdicts reduced
 // in grid order exactly as one loop over runWeldJob would.
 #include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
 #include <kuka_kdl/core/norm.hpp>
+#include <kuka_kdl/dynamics/revolute_rne.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
 
@@ -100,9 +102,12 @@ struct SearchContext {
 
 // One worker's robot and cell, built once.
 struct Worker {
-  explicit Worker(const SearchContext& ctx) : robot(ctx.kc, ctx.cell), margins(robot.ik.model(), ctx.g), c(ctx.cell) {}
+  explicit Worker(const SearchContext& ctx)
+      : robot(ctx.kc, ctx.cell), margins(robot.ik.model(), ctx.g), rne(robot.loaded_chain, core::uprightGravity()),
+        c(ctx.cell) {}
   WeldRobot robot;
   MarginCheck margins;
+  dynamics::RevoluteRne rne;  // the screen's torques (screenWeldPath)
   WeldCell c;
   std::size_t samples = 0;  // the longest path so far: room reserved for the next one
 };
@@ -128,9 +133,15 @@ Verdict evaluatePlacement(const SearchContext& ctx, Worker& w, long i) {
   path.samples.reserve(w.samples);
   const core::Result planned = planWeldPath(path, solved.points, solved.branches, ctx.program, choice.status, robot, c);
   w.samples = std::min(kMaxReserve, std::max(w.samples, path.samples.size()));
-  if (!planned) return {};
-  // (The wrist margins along the LIN moves need the FK of every sample: evaluateWeldPath computes them.)
-  if (!path.violations.empty() || axisViolation(path.samples, robot.axes)) return {};
+  if (!planned || !path.violations.empty()) return {};
+  // Stage 5 without KDL where the verdict is clear (the score then bit for bit evaluateWeldPath's); only a
+  // path with a number within the screen's slack of a limit is evaluated in full.
+  const ScreenedPath screened = screenWeldPath(robot, w.rne, path.samples, path.segments, solved.points,
+                                               {ctx.g.max_reach_ratio, ctx.g.min_wrist_axis_distance});
+  if (screened.verdict == PathScreen::rejected) return {};
+  if (screened.verdict == PathScreen::accepted)
+    return {true, std::min(screened.min_limit_margin_deg, screened.min_abs_a5_deg)};
+  if (axisViolation(path.samples, robot.axes)) return {};
   const PathEvaluation e = evaluateWeldPath(robot, path.samples, path.segments, solved.points);
   if (!e.violations.empty() || e.max_reach_ratio > ctx.g.max_reach_ratio ||
       e.min_wrist_axis_distance < ctx.g.min_wrist_axis_distance)

@@ -53,16 +53,35 @@ class CartesianMargins {
 
   void add(const KDL::JntArray& q, const KDL::Frame& tcp, PathEvaluation& e) const {
     const KDL::Frame flange = base_inv_ * tcp * tool_inv_;  // canonical flange
-    const KDL::Vector wc = flange.p - flange.M.UnitX() * m_.g.c4;
-    const double th1 = m_.sign[0] * q(0) + m_.offset[0];
-    const KDL::Vector a2(m_.g.a1 * std::cos(th1) - m_.g.b * std::sin(th1),
-                         m_.g.a1 * std::sin(th1) + m_.g.b * std::cos(th1), m_.g.c1);
+    add(q, flange.p - flange.M.UnitX() * m_.g.c4, e);
+  }
+  // The same with the wrist centre \p wc of the canonical flange given.
+  void add(const KDL::JntArray& q, const KDL::Vector& wc, PathEvaluation& e) const {
     e.min_abs_a5_deg = std::min(e.min_abs_a5_deg, std::abs(q(4)) / kDeg);
     e.min_wrist_axis_distance = std::min(e.min_wrist_axis_distance, std::hypot(wc.x(), wc.y()));
-    e.max_reach_ratio = std::max(e.max_reach_ratio, core::norm(wc - a2) / (m_.g.c2 + len3_));
+    e.max_reach_ratio = std::max(e.max_reach_ratio, core::norm(wc - a2(q)) / (m_.g.c2 + len3_));
+  }
+  // The wrist centre of the canonical flange by the closed form (opw_model.hpp), without the TCP frame:
+  // equal to the one from KDL's FK to rounding (and the model's measurement).
+  KDL::Vector wristCentre(const KDL::JntArray& q) const {
+    double c[3], s[3];
+    for (unsigned i = 0; i < 3; ++i) {
+      const double t = m_.sign[i] * q(i) + m_.offset[i];
+      c[i] = std::cos(t);
+      s[i] = std::sin(t);
+    }
+    const ik::OpwGeometry& g = m_.g;
+    const double c23 = c[1] * c[2] - s[1] * s[2], s23 = s[1] * c[2] + c[1] * s[2];
+    const double rx = g.a1 + g.c2 * c[1] + (g.c3 * c23 - g.a2 * s23);
+    const double rz = g.c1 - g.c2 * s[1] - (g.c3 * s23 + g.a2 * c23);
+    return {c[0] * rx - s[0] * g.b, s[0] * rx + c[0] * g.b, rz};
   }
 
  private:
+  KDL::Vector a2(const KDL::JntArray& q) const {  // the A2 axis' point at θ1
+    const double th1 = m_.sign[0] * q(0) + m_.offset[0];
+    return {m_.g.a1 * std::cos(th1) - m_.g.b * std::sin(th1), m_.g.a1 * std::sin(th1) + m_.g.b * std::cos(th1), m_.g.c1};
+  }
   const ik::OpwModel& m_;
   KDL::Frame base_inv_, tool_inv_;
   double len3_;
@@ -83,6 +102,57 @@ void limitViolations(const std::vector<JointUsage>& joints, std::vector<std::str
       out.push_back("axis " + u.name + " torque " + fmt(u.max_abs_tau, 1) + " N·m exceeds its effort limit " +
                     fmt(u.effort_limit, 1));
   }
+}
+
+// screenWeldPath's slacks: a torque nearer its effort limit than this fraction of it, or a wrist margin
+// nearer its limit than this (m, or of the reach ratio), is left to evaluateWeldPath. Far above the
+// differences of the fast numbers from KDL's (1e-12 relative for the torques, tests/dynamics; 1e-15 m for
+// the wrist centre) and of the OPW model from the chain (measured to 1e-9 m or better, ik/opw_model.hpp).
+constexpr double kTorqueSlack = 1e-6;
+constexpr double kMarginSlack = 1e-6;
+
+// What the screen finds about one number or sample: clear of every limit, within a slack of one (left to
+// the exact stage), or certainly beyond one.
+enum class Finding { clear, near, beyond };
+
+Finding worse(Finding a, Finding b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
+
+// limitViolations' range, speed and acceleration tests on one sample (the same comparisons), and its
+// finiteness: beyond when one fails (evaluateWeldPath reports it).
+Finding axisFinding(const WeldSample& s, const WeldAxes& a) {
+  if (!s.q.data.allFinite() || !s.qd.data.allFinite() || !s.qdd.data.allFinite()) return Finding::beyond;
+  for (unsigned i = 0; i < 6; ++i)
+    if (s.q(i) < a.lower[i] - 1e-9 || s.q(i) > a.upper[i] + 1e-9 || std::abs(s.qd(i)) > a.v_max[i] * (1 + 1e-6) ||
+        std::abs(s.qdd(i)) > a.a_max[i] * (1 + 1e-3))
+      return Finding::beyond;
+  return Finding::clear;
+}
+
+// The fast torques of one sample against the effort limits (limitViolations: a limit > 0 is exceeded by
+// a larger |τ|).
+Finding torqueFinding(const dynamics::RevoluteRne& rne, const WeldSample& s, const WeldAxes& a) {
+  double tau[6];
+  rne.torques(s.q.data.data(), s.qd.data.data(), s.qdd.data.data(), tau);
+  Finding f = Finding::clear;
+  for (unsigned i = 0; i < 6; ++i) {
+    if (!(a.effort[i] > 0)) continue;
+    const double t = std::abs(tau[i]);
+    if (!std::isfinite(t)) return Finding::near;
+    if (t > a.effort[i] * (1 + kTorqueSlack)) return Finding::beyond;
+    if (t >= a.effort[i] * (1 - kTorqueSlack)) f = Finding::near;
+  }
+  return f;
+}
+
+// The wrist margins of \p e against the acceptance limits, each number within \p slack of its limit near.
+Finding marginFinding(const PathEvaluation& e, const PathLimits& limits, double slack) {
+  if (e.max_reach_ratio > limits.max_reach_ratio + slack ||
+      e.min_wrist_axis_distance < limits.min_wrist_axis_distance - slack)
+    return Finding::beyond;
+  if (e.max_reach_ratio > limits.max_reach_ratio - slack ||
+      e.min_wrist_axis_distance < limits.min_wrist_axis_distance + slack)
+    return Finding::near;
+  return Finding::clear;
 }
 
 }  // namespace
@@ -115,6 +185,38 @@ PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& sampl
       break;
     }
   return e;
+}
+
+ScreenedPath screenWeldPath(const WeldRobot& robot, const dynamics::RevoluteRne& rne,
+                            const std::vector<WeldSample>& samples, const std::vector<WeldSegment>& segments,
+                            const std::vector<WeldPoint>& points, const PathLimits& limits) {
+  ScreenedPath out;
+  if (!rne.ok() || rne.joints() != 6) return out;
+  const CartesianMargins margins(robot.ik.model());
+  PathEvaluation lin, at_points;  // the margins along LIN moves (closed-form wrist centres) and at the points
+  lin.min_abs_a5_deg = at_points.min_abs_a5_deg = INFINITY;
+  lin.min_wrist_axis_distance = at_points.min_wrist_axis_distance = INFINITY;
+  double limit_margin = INFINITY;
+  for (const WeldSample& s : samples) {
+    if (s.qd.rows() != 6 || s.qdd.rows() != 6 || s.q.rows() != 6) return out;
+    if (axisFinding(s, robot.axes) == Finding::beyond) return {PathScreen::rejected};
+    limit_margin = std::min(limit_margin, robot.axes.limitMarginDeg(s.q));
+    if (segments[s.segment].motion == Motion::lin) margins.add(s.q, margins.wristCentre(s.q), lin);
+  }
+  for (const WeldPoint& p : points) {
+    if (!p.q.data.allFinite()) return out;
+    margins.add(p.q, p.target, at_points);
+  }
+  Finding f = worse(marginFinding(at_points, limits, 0), marginFinding(lin, limits, kMarginSlack));
+  if (f == Finding::beyond) return {PathScreen::rejected};
+  // The torques last: the most work, and a path already rejected needs none.
+  for (const WeldSample& s : samples) {
+    f = worse(f, torqueFinding(rne, s, robot.axes));
+    if (f == Finding::beyond) return {PathScreen::rejected};
+  }
+  if (f == Finding::near) return out;
+  // evaluateWeldPath's running minima over the same values: the same numbers.
+  return {PathScreen::accepted, limit_margin, std::min(lin.min_abs_a5_deg, at_points.min_abs_a5_deg)};
 }
 
 }  // namespace kuka_kdl::task

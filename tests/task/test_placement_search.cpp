@@ -1,12 +1,15 @@
 // The placement search on worker threads with early rejection: the same result as one loop over
 // runWeldJob in grid order (placement, score, counts, job), on grids where every kind of rejection
-// happens and on one where many different placements tie; any thread count gives the same result.
+// happens and on one where many different placements tie; any thread count gives the same result. And
+// the search's screen (task::screenWeldPath) against stage 5 itself, with effort limits lowered so that
+// placements are rejected on torques, one of them exactly at its limit.
 #include "support/test_support.hpp"
 
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
+#include <kuka_kdl/task/weld_stages.hpp>
 
 #include <gtest/gtest.h>
 
@@ -172,6 +175,104 @@ TEST_F(PlacementSearch, ABadCellRejectsEveryPlacementAsRunWeldJobDoes) {
   EXPECT_EQ(s.result.outcome, core::Outcome::no_solution);
   EXPECT_EQ(s.evaluated, 27);
   EXPECT_EQ(s.accepted, 0);
+}
+
+// One placement through the stages: the screen's verdict and evaluateWeldPath's (the acceptance of the
+// search) on the same path, and the exact largest |τ| of every axis.
+struct StagesAt {
+  bool planned = false;
+  task::ScreenedPath screen;
+  bool accepted = false;
+  double score = 0;
+  double max_tau[6] = {};
+};
+
+StagesAt stagesAt(const KinematicChain& kc, const task::WeldCell& c, const task::PlacementGrid& g) {
+  StagesAt out;
+  task::WeldRobot robot(kc, c);
+  const task::WeldProgram program = task::paperProgram();
+  task::SolvedPoints solved = task::solveWeldPoints(robot, program, c);
+  if (!solved.result) return out;
+  const task::ConfigurationChoice choice = task::chooseConfiguration(solved.branches, robot.axes, c.home, c.status);
+  if (!choice.result) return out;
+  task::WeldPath path = task::startWeldPath(c.home);
+  if (!task::planWeldPath(path, solved.points, solved.branches, program, choice.status, robot, c) ||
+      !path.violations.empty())
+    return out;
+  out.planned = true;
+  const dynamics::RevoluteRne rne(robot.loaded_chain, core::uprightGravity());
+  out.screen = task::screenWeldPath(robot, rne, path.samples, path.segments, solved.points,
+                                    {g.max_reach_ratio, g.min_wrist_axis_distance});
+  const task::PathEvaluation e = task::evaluateWeldPath(robot, path.samples, path.segments, solved.points);
+  out.accepted = e.violations.empty() && e.max_reach_ratio <= g.max_reach_ratio &&
+                 e.min_wrist_axis_distance >= g.min_wrist_axis_distance;
+  out.score = std::min(e.min_limit_margin_deg, e.min_abs_a5_deg);
+  for (unsigned i = 0; i < 6; ++i) out.max_tau[i] = e.joints[i].max_abs_tau;
+  return out;
+}
+
+std::vector<StagesAt> stagesOnGrid(const KinematicChain& kc, const task::WeldCell& cell, const task::PlacementGrid& g) {
+  std::vector<StagesAt> out;
+  task::WeldCell c = cell;
+  c.dt = g.dt;
+  const auto n = [](double lo, double hi, double step) { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; };
+  for (int ia = 0; ia < n(g.a_min, g.a_max, g.a_step); ++ia)
+    for (int ix = 0; ix < n(g.x_min, g.x_max, g.step); ++ix)
+      for (int iy = 0; iy < n(g.y_min, g.y_max, g.step); ++iy)
+        for (int iz = 0; iz < n(g.z_min, g.z_max, g.step); ++iz) {
+          c.placement = conventions::fromKukaXyzAbc(
+              {g.x_min + ix * g.step, g.y_min + iy * g.step, g.z_min + iz * g.step, g.a_min + ia * g.a_step, 0, 0});
+          out.push_back(stagesAt(kc, c, g));
+        }
+  return out;
+}
+
+// Every decided verdict is stage 5's, with its score bit for bit; returns how many were left undecided.
+long expectScreenAgrees(const std::vector<StagesAt>& all) {
+  long undecided = 0;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    SCOPED_TRACE("placement " + std::to_string(k));
+    const StagesAt& s = all[k];
+    if (!s.planned) continue;
+    if (s.screen.verdict == task::PathScreen::undecided) {
+      ++undecided;
+      continue;
+    }
+    EXPECT_EQ(s.screen.verdict == task::PathScreen::accepted, s.accepted);
+    if (s.screen.verdict == task::PathScreen::accepted)
+      EXPECT_EQ(std::min(s.screen.min_limit_margin_deg, s.screen.min_abs_a5_deg), s.score);
+  }
+  return undecided;
+}
+
+TEST_F(PlacementSearch, TheScreenNeverChangesAVerdictNearTheEffortLimits) {
+  task::WeldCell cell = task::defaultWeldCell();
+  cell.payload = 15;
+  task::PlacementGrid g;
+  g.x_min = 700, g.x_max = 1500, g.y_min = -2100, g.y_max = -900, g.z_min = -1300, g.z_max = -500, g.step = 200;
+  g.a_min = 0, g.a_max = 90, g.a_step = 45;
+  g.dt = 0.1;
+  // With the URDF's limits: the screen decides as stage 5, and leaves nothing undecided.
+  const std::vector<StagesAt> plain = stagesOnGrid(*chain_, cell, g);
+  EXPECT_EQ(expectScreenAgrees(plain), 0);
+  // A2's effort limit lowered to the median of the accepted placements' largest A2 torque: about half
+  // of them are rejected on torques.
+  std::vector<double> a2;
+  for (const StagesAt& s : plain)
+    if (s.planned && s.accepted) a2.push_back(s.max_tau[1]);
+  ASSERT_GE(a2.size(), 10u);
+  std::sort(a2.begin(), a2.end());
+  KinematicChain lowered = *chain_;
+  lowered.joints[1].limits.effort = a2[a2.size() / 2];
+  const std::vector<StagesAt> median = stagesOnGrid(lowered, cell, g);
+  long accepted = 0, rejected = 0;
+  for (const StagesAt& s : median) (s.accepted ? accepted : rejected) += s.planned ? 1 : 0;
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(rejected, 0);
+  // The median placement itself is exactly at the limit (|τ| == limit: not exceeded): left undecided.
+  EXPECT_GE(expectScreenAgrees(median), 1);
+  // And the search with the screen gives the sequential loop's result on that chain.
+  expectSequentialResult(lowered, cell, g, sequentialSearch(lowered, cell, g));
 }
 
 }  // namespace

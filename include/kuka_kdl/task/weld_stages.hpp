@@ -8,6 +8,7 @@
 ///   chooseConfiguration                  one KUKA Status for all points (the largest margins, or the asked one)
 ///   planWeldPath                         HOME -> points -> HOME: planPtpMove, planLinMove (slow-down loop)
 ///   evaluateWeldPath                     RNE torques with the payload, joint usage, violations, margins
+///   (screenWeldPath                      stage 5's verdict for the placement search, where it is clear)
 ///
 /// Outcomes (core::Result): invalid_input for a bad chain, program or cell; no_solution when well-formed
 /// but not solvable; the path stages return ok even when a limit is exceeded (the violations are listed,
@@ -15,6 +16,7 @@
 #pragma once
 
 #include <kuka_kdl/core/result.hpp>
+#include <kuka_kdl/dynamics/revolute_rne.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 
@@ -156,5 +158,34 @@ struct PathEvaluation {
 ///        along LIN moves.
 PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& samples,
                                 const std::vector<WeldSegment>& segments, const std::vector<WeldPoint>& points);
+
+/// \brief The acceptance limits of a path's wrist margins (PlacementGrid's).
+struct PathLimits {
+  double max_reach_ratio = 0.85;
+  double min_wrist_axis_distance = 0.3;  ///< m
+};
+
+/// \brief screenWeldPath's verdict.
+enum class PathScreen { undecided, accepted, rejected };
+
+struct ScreenedPath {
+  PathScreen verdict = PathScreen::undecided;
+  double min_limit_margin_deg = 0;  ///< when accepted: evaluateWeldPath's, bit for bit
+  double min_abs_a5_deg = 0;        ///< when accepted: evaluateWeldPath's, bit for bit
+};
+
+/// \brief Stage 5 as the placement search asks it, without KDL where the answer is clear: whether
+///        evaluateWeldPath would find no violation and margins within \p limits (max_reach_ratio <= the
+///        limit, min_wrist_axis_distance >= the limit). The torques come from \p rne (on robot.loaded_chain
+///        with core::uprightGravity()) and the wrist centres along LIN moves from the OPW closed form,
+///        not from KDL's RNE and FK; so accepted and rejected are given only when every fast number is
+///        farther from its limit than a slack (1e-6 of an effort limit; 1e-6 m or of the reach ratio),
+///        and undecided otherwise (also for samples without speeds, or an \p rne that is not ok()): the
+///        caller then runs evaluateWeldPath. The axis ranges, speeds, accelerations, the margins at the
+///        points and the score (min_limit_margin_deg, min_abs_a5_deg) are evaluateWeldPath's own
+///        comparisons on the same numbers. Leaves the samples as they are (no tau, no tcp).
+ScreenedPath screenWeldPath(const WeldRobot& robot, const dynamics::RevoluteRne& rne,
+                            const std::vector<WeldSample>& samples, const std::vector<WeldSegment>& segments,
+                            const std::vector<WeldPoint>& points, const PathLimits& limits);
 
 }  // namespace kuka_kdl::task
