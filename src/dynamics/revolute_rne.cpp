@@ -82,7 +82,7 @@ RevoluteRne::RevoluteRne(const KDL::Chain& chain, const KDL::Vector& gravity) {
     for (int i = 0; i < 6; ++i) b.inertia[i] = in[i];
   };
   for (unsigned s = 0; s < chain.getNrOfSegments(); ++s) {
-    const KDL::Segment& seg = chain.getSegment(s);
+    const KDL::Segment seg = chain.getSegment(s);  // a copy: KDL's Joint::pose caches in the joint
     const KDL::Joint& joint = seg.getJoint();
     if (joint.getType() == KDL::Joint::None) {
       to_here = to_here * seg.getFrameToTip();

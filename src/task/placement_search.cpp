@@ -1,7 +1,8 @@
 // The placement search (placement_search.hpp): the grid's placements shared among worker threads, each
 // evaluated by the weld job's stages (runWeldJob's composition, weld_job.cpp) on the worker's own robot,
-// with early rejection where a stage already proves the placement rejected; then the verdicts reduced
-// in grid order exactly as one loop over runWeldJob would.
+// with early rejection where a stage already proves the placement rejected and stage 5 screened without
+// KDL (screenWeldPath, evaluateWeldPath only where the screen is undecided); then the verdicts reduced in
+// grid order exactly as one loop over runWeldJob would.
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>

@@ -66,7 +66,7 @@ class CartesianMargins {
   KDL::Vector wristCentre(const KDL::JntArray& q) const {
     double c[3], s[3];
     for (unsigned i = 0; i < 3; ++i) {
-      const double t = m_.sign[i] * q(i) + m_.offset[i];
+      const double t = m_.sign[i] * q.data[i] + m_.offset[i];
       c[i] = std::cos(t);
       s[i] = std::sin(t);
     }
@@ -121,9 +121,10 @@ Finding worse(Finding a, Finding b) { return static_cast<int>(a) > static_cast<i
 // finiteness: beyond when one fails (evaluateWeldPath reports it).
 Finding axisFinding(const WeldSample& s, const WeldAxes& a) {
   if (!s.q.data.allFinite() || !s.qd.data.allFinite() || !s.qdd.data.allFinite()) return Finding::beyond;
+  const double *q = s.q.data.data(), *qd = s.qd.data.data(), *qdd = s.qdd.data.data();
   for (unsigned i = 0; i < 6; ++i)
-    if (s.q(i) < a.lower[i] - 1e-9 || s.q(i) > a.upper[i] + 1e-9 || std::abs(s.qd(i)) > a.v_max[i] * (1 + 1e-6) ||
-        std::abs(s.qdd(i)) > a.a_max[i] * (1 + 1e-3))
+    if (q[i] < a.lower[i] - 1e-9 || q[i] > a.upper[i] + 1e-9 || std::abs(qd[i]) > a.v_max[i] * (1 + 1e-6) ||
+        std::abs(qdd[i]) > a.a_max[i] * (1 + 1e-3))
       return Finding::beyond;
   return Finding::clear;
 }

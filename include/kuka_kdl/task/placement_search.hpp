@@ -39,8 +39,10 @@ struct PlacementSearchResult {
 /// \note The placements are shared among grid.threads workers, each with its own robot; a placement that
 ///       is certainly rejected is dropped at the first stage that proves it (a point nearer the A1 axis
 ///       than the limit, a reach ratio beyond it, an axis range, speed or acceleration exceeded before
-///       the torques are computed). The result (placement, score, job, counts) is that of runWeldJob at
-///       every placement in grid order, whatever the number of threads.
+///       the torques are computed); a planned path is judged by screenWeldPath (torques and wrist centres
+///       without KDL, clear verdicts only) and by evaluateWeldPath where the screen leaves it undecided.
+///       The result (placement, score, job, counts) is that of runWeldJob at every placement in grid
+///       order, whatever the number of threads.
 PlacementSearchResult searchPlacement(const KinematicChain& flange_chain, const WeldProgram& program,
                                       const WeldCell& cell, const PlacementGrid& grid = {});
 
