@@ -76,7 +76,8 @@ RevoluteRne::RevoluteRne(const KDL::Chain& chain, const KDL::Vector& gravity) {
     Body& b = bodies_.back();
     b.mass = inertia.getMass();
     const KDL::Vector h = inertia.getCOG() * inertia.getMass();
-    const double* d = inertia.getRotationalInertia().data;
+    const KDL::RotationalInertia rotational = inertia.getRotationalInertia();  // by value: keep it alive
+    const double* d = rotational.data;
     for (int i = 0; i < 3; ++i) b.h[i] = h(i);
     const double in[6] = {d[0], d[4], d[8], d[1], d[2], d[5]};
     for (int i = 0; i < 6; ++i) b.inertia[i] = in[i];
