@@ -98,7 +98,31 @@ target_include_directories(kuka_kdl PUBLIC
 target_link_libraries(kuka_kdl
   PUBLIC ${orocos_kdl_LIBRARIES} Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+# The alignment Eigen gives its fixed-size types in this build (16 on the x86-64 baseline, 32 with AVX):
+# a program must compile with the same to read the public structs that hold them; core/eigen_abi.hpp
+# checks it against KUKA_KDL_EIGEN_ALIGN, which every consumer of the target receives.
+include(CheckCXXSourceCompiles)
+get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(CMAKE_REQUIRED_INCLUDES ${_eigen_includes})
+set(KUKA_KDL_EIGEN_ALIGN "")
+foreach(_align 16 32 64 0)
+  check_cxx_source_compiles("#include <Eigen/Core>
+static_assert(EIGEN_MAX_STATIC_ALIGN_BYTES == ${_align}, \"\");
+int main() { return 0; }" KUKA_KDL_EIGEN_ALIGN_IS_${_align})
+  if(KUKA_KDL_EIGEN_ALIGN_IS_${_align})
+    set(KUKA_KDL_EIGEN_ALIGN ${_align})
+    break()
+  endif()
+endforeach()
+unset(CMAKE_REQUIRED_INCLUDES)
+if(KUKA_KDL_EIGEN_ALIGN STREQUAL "")
+  message(FATAL_ERROR "could not determine EIGEN_MAX_STATIC_ALIGN_BYTES of this build")
+endif()
+target_compile_definitions(kuka_kdl PUBLIC KUKA_KDL_EIGEN_ALIGN=${KUKA_KDL_EIGEN_ALIGN})
 target_compile_options(kuka_kdl PRIVATE -Wall -Wextra -Wpedantic
+  # No contraction into FMA even where the flags allow it: the scalar and the AVX2 batch code (built
+  # with -mno-fma) must round alike.
+  -ffp-contract=off
   # Calls inside the library need not go through the PLT (nothing interposes our symbols), and no
   # code reads errno after a math call (lets sqrt stay one instruction).
   -fno-semantic-interposition -fno-math-errno)

@@ -89,7 +89,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
     COMMAND ${CMAKE_CXX_COMPILER} ${_abi_flags} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/eigen_abi_avx.cpp)
   # (passes on the guard's own message, not on any compile failure)
   set_tests_properties(packaging.eigen_abi_refused PROPERTIES
-    PASS_REGULAR_EXPRESSION "kuka_kdl is built for the x86-64 baseline")
+    PASS_REGULAR_EXPRESSION "kuka_kdl's Eigen alignment differs")
   add_test(NAME packaging.eigen_abi_accepted
     COMMAND ${CMAKE_CXX_COMPILER} ${_abi_flags} -DEIGEN_MAX_STATIC_ALIGN_BYTES=16
             ${CMAKE_CURRENT_SOURCE_DIR}/packaging/eigen_abi_avx.cpp)

@@ -52,8 +52,9 @@ struct Job {
   double* q_out;           // solveNearestBatch
   int* codes;
   SimdLevel level;
+  double one_seed[6];  // the single seed, copied: q_out may be the caller's seed array (solved in place)
   const double* seed(std::size_t i) const noexcept {
-    return seeds.count == 0 ? nullptr : seeds.q + (seeds.count == 1 ? 0 : 6 * i);
+    return seeds.count == 0 ? nullptr : seeds.count == 1 ? one_seed : seeds.q + 6 * i;
   }
 };
 
@@ -129,24 +130,25 @@ unsigned runJob(const Job& job, const BatchOptions& options) {
       if (between) between();
     }
   };
-  std::vector<std::thread> workers;
-  workers.reserve(wanted);
-  for (unsigned t = 1; t < wanted; ++t) {
-    try {
-      workers.emplace_back(work, &space[t], std::function<void()>());
-    } catch (const std::system_error&) {  // no more threads to be had: the ones running share the work
-      break;
-    }
-  }
   std::size_t reported = 0;
   const std::size_t step = std::max<std::size_t>(1, job.n / 100);
   const std::function<void()> report = [&] {
     const std::size_t d = done.load(std::memory_order_relaxed);
     if (d >= reported + step && d < job.n) options.progress(reported = d, job.n);
   };
+  const std::function<void()> mine = options.progress ? report : std::function<void()>();
+  std::vector<std::thread> workers;
+  workers.reserve(wanted);
+  for (unsigned t = 1; t < wanted; ++t) {
+    try {
+      workers.emplace_back(work, &space[t], std::function<void()>());
+    } catch (...) {  // no more threads to be had: the ones running share the work
+      break;
+    }
+  }
   std::exception_ptr failure;  // from the progress callback: the workers stop after their task, then it is rethrown
   try {
-    work(&space[0], options.progress ? report : std::function<void()>());
+    work(&space[0], mine);
   } catch (...) {
     failure = std::current_exception();
     next.store(job.n);
@@ -169,6 +171,7 @@ void checkArrays(const KDL::Frame* targets, std::size_t n, const BatchSeeds& see
 }
 
 BatchSummary run(Job& job, const BatchOptions& options) {
+  if (job.seeds.count == 1) std::copy(job.seeds.q, job.seeds.q + 6, job.one_seed);
   BatchSummary summary;
   summary.simd = job.level = effectiveSimdLevel(options.simd);
   summary.threads = 0;
@@ -190,7 +193,7 @@ BatchSummary run(Job& job, const BatchOptions& options) {
 BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
                            IkSolutionSet* out, int* codes, const BatchSeeds& seeds, const BatchOptions& options) {
   checkArrays(targets, n, seeds, out, codes, "solveAllBatch");
-  Job job{&solver, targets, n, seeds, out, nullptr, codes, SimdLevel::scalar};
+  Job job{&solver, targets, n, seeds, out, nullptr, codes, SimdLevel::scalar, {}};
   return run(job, options);
 }
 
@@ -199,7 +202,7 @@ BatchSummary solveNearestBatch(const ChainIkSolverPos_Analytic& solver, const KD
   checkArrays(targets, n, seeds, q_out, codes, "solveNearestBatch");
   if (n > 0 && seeds.count == 0)
     throw std::invalid_argument("kuka_kdl::ik::solveNearestBatch: a seed is needed (one, or one per target)");
-  Job job{&solver, targets, n, seeds, nullptr, q_out, codes, SimdLevel::scalar};
+  Job job{&solver, targets, n, seeds, nullptr, q_out, codes, SimdLevel::scalar, {}};
   return run(job, options);
 }
 

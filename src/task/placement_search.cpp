@@ -185,7 +185,7 @@ void evaluateAll(const SearchContext& ctx, std::vector<Verdict>& verdicts) {
   for (unsigned t = 1; t < workerCount(ctx.g.threads, total); ++t) {
     try {
       workers.emplace_back(work, false);
-    } catch (const std::system_error&) {  // no more threads to be had: the ones running share the work
+    } catch (...) {  // no more threads to be had: the ones running share the work
       break;
     }
   }
@@ -207,14 +207,24 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
                                           std::string("grid.") + name);
       return best;
     }
-  // Counts instead of accumulated floating-point steps, so that the end points are on the grid.
+  // Counts instead of accumulated floating-point steps, so that the end points are on the grid; in double
+  // first, so that a grid too fine meets the cap instead of overflowing.
   const auto count = [](double lo, double hi, double step) {
-    return hi < lo ? 0L : static_cast<long>(std::floor((hi - lo) / step + 1e-9)) + 1;
+    return hi < lo ? 0.0 : std::floor((hi - lo) / step + 1e-9) + 1;
   };
+  const double counts[4] = {count(g.a_min, g.a_max, g.a_step), count(g.x_min, g.x_max, g.step),
+                            count(g.y_min, g.y_max, g.step), count(g.z_min, g.z_max, g.step)};
+  if (!(counts[0] * counts[1] * counts[2] * counts[3] <= static_cast<double>(kMaxPlacements))) {
+    best.result = core::Result::failure(core::Outcome::invalid_input,
+                                        "the grid would have more than " + std::to_string(kMaxPlacements) +
+                                            " placements (or its bounds are not finite)",
+                                        "grid");
+    return best;
+  }
   SearchContext ctx{kc, program, g, cell, {}, {}};
   ctx.cell.dt = g.dt;
-  ctx.grid = {count(g.a_min, g.a_max, g.a_step), count(g.x_min, g.x_max, g.step), count(g.y_min, g.y_max, g.step),
-              count(g.z_min, g.z_max, g.step)};
+  ctx.grid = {static_cast<long>(counts[0]), static_cast<long>(counts[1]), static_cast<long>(counts[2]),
+              static_cast<long>(counts[3])};
   best.evaluated = ctx.grid.total();
   // A chain, program or cell that fails runWeldJob's first checks fails it at every placement.
   if (!validateWeldJob(kc, program, ctx.cell) || !WeldRobot(kc, ctx.cell).check()) return best;

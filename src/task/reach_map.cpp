@@ -14,6 +14,7 @@
 #include <limits>
 #include <sstream>
 #include <system_error>
+#include <exception>
 #include <thread>
 
 namespace kuka_kdl::task {
@@ -91,6 +92,9 @@ Result checkOptions(const ReachOptions& o) {
   } else {
     if (o.directions < 1 || o.directions > 100000) return bad("directions", "directions must be in 1..100000");
     if (o.turns < 1 || o.turns > 3600) return bad("turns", "turns must be in 1..3600");
+    if (static_cast<std::size_t>(o.directions) * o.turns > kMaxReachOrientations)
+      return bad("directions", "directions x turns must be at most " + std::to_string(kMaxReachOrientations) +
+                                   " orientations per voxel");
   }
   if (o.region) {
     const ReachBox& b = *o.region;
@@ -165,19 +169,25 @@ Result makeGrid(const Setup& s, const ReachOptions& o, ReachMap& map) {
   if (o.region)
     for (int i = 0; i < 3; ++i) lo(i) = std::max(lo(i), o.region->min(i)), hi(i) = std::min(hi(i), o.region->max(i));
   const double res = o.resolution;
-  long first[3], count[3];
-  double total = 1;
+  // The counts in double first: a tiny resolution must meet the cap, not overflow a long.
+  double first_d[3], count_d[3], total = 1;
   for (int i = 0; i < 3; ++i) {
-    first[i] = static_cast<long>(std::ceil(lo(i) / res - 1e-9));
-    count[i] = std::max(0L, static_cast<long>(std::floor(hi(i) / res + 1e-9)) - first[i] + 1);
-    total *= static_cast<double>(count[i]);
+    first_d[i] = std::ceil(lo(i) / res - 1e-9);
+    count_d[i] = std::max(0.0, std::floor(hi(i) / res + 1e-9) - first_d[i] + 1);
+    total *= count_d[i];
   }
-  if (total > static_cast<double>(kMaxReachVoxels))
+  if (!(total <= static_cast<double>(kMaxReachVoxels)))
     return Result::failure(Outcome::invalid_input,
                            "the grid would have " + core::general(total, 3) + " voxels (at most " +
                                std::to_string(kMaxReachVoxels) + "): use a coarser resolution or a region",
                            "grid");
   if (total == 0) return Result::failure(Outcome::invalid_input, "no voxel centre inside the region", "region");
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(first_d[i]) < 1e15))  // a resolution far below the region's coordinates
+      return Result::failure(Outcome::invalid_input, "the resolution is too fine for the grid's coordinates",
+                             "resolution");
+  long first[3], count[3];  // each count <= kMaxReachVoxels, each first within the envelope box / res
+  for (int i = 0; i < 3; ++i) first[i] = static_cast<long>(first_d[i]), count[i] = static_cast<long>(count_d[i]);
   map.nx = static_cast<int>(count[0]), map.ny = static_cast<int>(count[1]), map.nz = static_cast<int>(count[2]);
   map.voxels.reserve(static_cast<std::size_t>(total));
   for (long k = 0; k < count[2]; ++k)
@@ -259,18 +269,30 @@ void recordInParallel(const Setup& s, const std::vector<std::size_t>& ids, const
   const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(b.summary.threads, n / 8));
   const std::size_t per = (n + workers - 1) / workers;
   std::vector<Stats> part(workers);
+  std::vector<std::exception_ptr> errors(workers);  // a part's exception, rethrown after the join
+  const auto record = [&](std::size_t t) {
+    try {
+      recordVoxels(s, ids, std::min(n, t * per), std::min(n, (t + 1) * per), b, map, part[t]);
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
   std::vector<std::thread> pool;
   std::vector<std::size_t> left;  // parts no thread took
+  left.reserve(workers);
+  pool.reserve(workers);
   for (std::size_t t = 1; t < workers; ++t) {
     try {
-      pool.emplace_back([&, t] { recordVoxels(s, ids, std::min(n, t * per), std::min(n, (t + 1) * per), b, map, part[t]); });
-    } catch (const std::system_error&) {
+      pool.emplace_back(record, t);
+    } catch (...) {
       left.push_back(t);
     }
   }
-  recordVoxels(s, ids, 0, std::min(n, per), b, map, part[0]);
-  for (std::size_t t : left) recordVoxels(s, ids, std::min(n, t * per), std::min(n, (t + 1) * per), b, map, part[t]);
+  record(0);
+  for (std::size_t t : left) record(t);
   for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   for (const Stats& p : part) merge(st, p);
 }
 

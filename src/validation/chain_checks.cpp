@@ -19,6 +19,7 @@
 #include <limits>
 #include <random>
 #include <system_error>
+#include <exception>
 #include <thread>
 #include <unordered_map>
 
@@ -199,15 +200,24 @@ RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long 
     }
     ik::solveAllBatch(solver, block.targets.data(), m, block.sets.data(), codes.data(), {block.q.data(), m}, options);
     std::vector<RoundTrips> found(parts);
+    std::vector<std::exception_ptr> errors(parts);  // a part's exception (bad_alloc), rethrown after the join
     std::vector<std::thread> workers;
-    const auto part = [&](unsigned p) { checkTrips(kc.chain, block, m * p / parts, m * (p + 1) / parts, b, found[p]); };
+    const auto part = [&](unsigned p) {
+      try {
+        checkTrips(kc.chain, block, m * p / parts, m * (p + 1) / parts, b, found[p]);
+      } catch (...) {
+        errors[p] = std::current_exception();
+      }
+    };
     try {
       for (unsigned p = 1; p < parts; ++p) workers.emplace_back(part, p);
-    } catch (const std::system_error&) {  // no thread to be had: the rest of the parts here
+    } catch (...) {  // no thread to be had: the rest of the parts here
     }
     part(0);
     for (unsigned p = static_cast<unsigned>(workers.size()) + 1; p < parts; ++p) part(p);
     for (std::thread& t : workers) t.join();
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
     for (const RoundTrips& f : found) merge(r, f);
   }
   return r;

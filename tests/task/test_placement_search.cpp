@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace kuka_kdl {
@@ -145,6 +146,18 @@ TEST_F(PlacementSearch, TiesKeepTheFirstPlacementInGridOrderWhateverTheThreads) 
   ASSERT_TRUE(ref.found);
   ASSERT_GE(ref.ties, 2);  // the first of them must win
   expectSequentialResult(*chain_, cell, g, ref);
+}
+
+TEST_F(PlacementSearch, AGridTooFineIsRefusedNotOverflowed) {
+  task::PlacementGrid g;
+  g.step = 1e-300;  // the counts would overflow a long
+  const task::PlacementSearchResult r = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  EXPECT_EQ(r.result.outcome, core::Outcome::invalid_input);
+  EXPECT_EQ(r.result.where, "grid");
+  EXPECT_EQ(r.evaluated, 0);
+  g.step = 50;
+  g.x_max = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g).result.where, "grid");
 }
 
 TEST_F(PlacementSearch, ProgressIsReportedUpToTheTotal) {

@@ -305,6 +305,14 @@ TEST(ReachMap, BadOptionsSayWhich) {
   EXPECT_EQ(where(o), "resolution");
   o.resolution = 0.001;
   EXPECT_EQ(where(o), "grid");
+  o.resolution = 1e-300;  // the voxel counts would overflow a long: refused on the cap, not wrapped round
+  EXPECT_EQ(where(o), "grid");
+  o.resolution = 1e-300;
+  o.region = task::ReachBox{{1, 0, 0.5}, {1, 0, 0.5}};  // one voxel, at a coordinate of 1e300 steps
+  EXPECT_EQ(where(o), "resolution");
+  o = coarse();
+  o.directions = 100000, o.turns = 4;  // 400,000 orientations per voxel
+  EXPECT_EQ(where(o), "directions");
   o = coarse();
   o.directions = 0;
   EXPECT_EQ(where(o), "directions");

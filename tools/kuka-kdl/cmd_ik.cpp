@@ -669,7 +669,7 @@ struct BatchWriter {
     for (std::size_t k = 1; k < used; ++k) {
       try {
         workers.emplace_back(range, k);
-      } catch (const std::system_error&) {  // no thread to be had: this one formats that range too
+      } catch (...) {  // no thread to be had: this one formats that range too
         range(k);
       }
     }

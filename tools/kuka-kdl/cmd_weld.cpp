@@ -214,8 +214,11 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_flag("--json", args->json, "print the result as JSON");
   sub->add_flag("--search-placement", args->search_placement,
                 "search the grid (docs/welding.md) of workpiece placements for the largest margins");
-  sub->add_option("--threads", args->threads, "with --search-placement: worker threads (0 = all cores)")
-      ->capture_default_str();
+  CLI::Option* threads =
+      sub->add_option("--threads", args->threads, "with --search-placement: worker threads (0 = all cores)")
+          ->capture_default_str()
+          ->check(CLI::Range(0u, 256u));
+  threads->needs(sub->get_option("--search-placement"));
   return [args] { return runWeld(*args); };
 }
 

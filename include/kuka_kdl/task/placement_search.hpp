@@ -23,6 +23,9 @@ struct PlacementGrid {
   std::function<void(long done, long total)> progress;
 };
 
+/// Most placements a grid may have (a verdict of 16 bytes each is kept): a finer grid is invalid_input.
+inline constexpr long kMaxPlacements = 100'000'000;
+
 struct PlacementSearchResult {
   /// ok: a placement was accepted (placement, score, job); no_solution: none of the grid's (where
   /// "grid"); invalid_input: a step that is not finite and > 0 (where "grid.step" or "grid.a_step").

@@ -110,6 +110,8 @@ struct ReachMap {
 
 /// Most voxels a map may have (memory: about 40 bytes each).
 inline constexpr std::size_t kMaxReachVoxels = 5'000'000;
+/// Most orientations per voxel (directions × turns): one voxel's solutions stay within a batch chunk.
+inline constexpr std::size_t kMaxReachOrientations = 32'768;
 
 /// \brief The envelope facts of \p m (see ReachGeometry), with A3 (chain value, rad) in [\p q3_lower,
 ///        \p q3_upper] for inner_radius_limits (±infinity: no limit).
