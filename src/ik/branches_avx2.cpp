@@ -40,6 +40,26 @@ inline void transpose4(__m256d& a, __m256d& b, __m256d& c, __m256d& d) noexcept 
   d = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
+// nearestVariant's search from the turn counts \p k (per lane): k moved into the limits' range of turns
+// (ceilFast, floorFast), the variant v + 2πk clamped onto the limits; \p w_ok = it is inside (up to kLimitTol).
+inline __m256d variantInLimits(__m256d v, __m256d k, double q_min, double q_max, __m256d& w_ok) noexcept {
+  const __m256d lo = _mm256_set1_pd(q_min), hi = _mm256_set1_pd(q_max);
+  const __m256d lo_t = _mm256_set1_pd(q_min - kLimitTol), hi_t = _mm256_set1_pd(q_max + kLimitTol);
+  const __m256d inv = _mm256_set1_pd(1.0 / kTwoPi), one = _mm256_set1_pd(1.0);
+  if (q_min - q_min == 0) {  // finite
+    const __m256d x = _mm256_mul_pd(_mm256_sub_pd(lo_t, v), inv), r = roundNearest(x);  // ceilFast
+    k = maxStd(k, _mm256_blendv_pd(r, _mm256_add_pd(r, one), _mm256_cmp_pd(r, x, _CMP_LT_OQ)));
+  }
+  if (q_max - q_max == 0) {
+    const __m256d x = _mm256_mul_pd(_mm256_sub_pd(hi_t, v), inv), r = roundNearest(x);  // floorFast
+    k = minStd(k, _mm256_blendv_pd(r, _mm256_sub_pd(r, one), _mm256_cmp_pd(r, x, _CMP_GT_OQ)));
+  }
+  const __m256d w = _mm256_add_pd(v, _mm256_mul_pd(_mm256_set1_pd(kTwoPi), k));
+  const __m256d w_out = _mm256_or_pd(_mm256_cmp_pd(w, lo_t, _CMP_LT_OQ), _mm256_cmp_pd(w, hi_t, _CMP_GT_OQ));
+  w_ok = _mm256_andnot_pd(w_out, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)));
+  return minStd(hi, maxStd(lo, w));
+}
+
 // describe()'s rule for one joint of four branches \p v: the value stored (clamped inside the limits up to
 // kLimitTol, or nearestVariant(v, v, lo, hi) where the joint wraps), \p ok = inside.
 inline __m256d describeJoint(__m256d v, double q_min, double q_max, bool wraps, __m256d& ok) noexcept {
@@ -48,21 +68,10 @@ inline __m256d describeJoint(__m256d v, double q_min, double q_max, bool wraps, 
   const __m256d in = _mm256_and_pd(_mm256_cmp_pd(v, lo_t, _CMP_GE_OQ), _mm256_cmp_pd(v, hi_t, _CMP_LE_OQ));
   __m256d c = _mm256_blendv_pd(v, minStd(hi, maxStd(lo, v)), in);
   ok = in;
-  if (wraps) {  // nearestVariant(v, v, lo, hi) for the lanes outside: k = 0 moved into the limits' range of k
-    const __m256d inv = _mm256_set1_pd(1.0 / kTwoPi), one = _mm256_set1_pd(1.0);
-    __m256d k = _mm256_setzero_pd();
-    if (q_min - q_min == 0) {  // finite
-      const __m256d x = _mm256_mul_pd(_mm256_sub_pd(lo_t, v), inv), r = roundNearest(x);  // ceilFast
-      k = maxStd(k, _mm256_blendv_pd(r, _mm256_add_pd(r, one), _mm256_cmp_pd(r, x, _CMP_LT_OQ)));
-    }
-    if (q_max - q_max == 0) {
-      const __m256d x = _mm256_mul_pd(_mm256_sub_pd(hi_t, v), inv), r = roundNearest(x);  // floorFast
-      k = minStd(k, _mm256_blendv_pd(r, _mm256_sub_pd(r, one), _mm256_cmp_pd(r, x, _CMP_GT_OQ)));
-    }
-    const __m256d w = _mm256_add_pd(v, _mm256_mul_pd(_mm256_set1_pd(kTwoPi), k));
-    const __m256d w_out = _mm256_or_pd(_mm256_cmp_pd(w, lo_t, _CMP_LT_OQ), _mm256_cmp_pd(w, hi_t, _CMP_GT_OQ));
-    const __m256d w_ok = _mm256_andnot_pd(w_out, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)));
-    c = _mm256_blendv_pd(_mm256_blendv_pd(c, minStd(hi, maxStd(lo, w)), w_ok), c, in);
+  if (wraps) {  // nearestVariant(v, v, lo, hi) for the lanes outside: k = round(0) = 0
+    __m256d w_ok;
+    const __m256d w = variantInLimits(v, _mm256_setzero_pd(), q_min, q_max, w_ok);
+    c = _mm256_blendv_pd(_mm256_blendv_pd(c, w, w_ok), c, in);
     ok = _mm256_or_pd(in, w_ok);
   }
   const __m256d mag = _mm256_andnot_pd(_mm256_set1_pd(-0.0), c);
@@ -124,24 +133,14 @@ inline void describeFour(const BranchLimits& lim, const unsigned char* b, unsign
 // ik::nearestVariant(v, reference, q_min, q_max) lane by lane: the value stored, \p ok = a variant is inside.
 inline __m256d nearestJoint(__m256d v, double reference, double q_min, double q_max, __m256d& ok) noexcept {
   const __m256d lo = _mm256_set1_pd(q_min), hi = _mm256_set1_pd(q_max), ref = _mm256_set1_pd(reference);
-  const __m256d lo_t = _mm256_set1_pd(q_min - kLimitTol), hi_t = _mm256_set1_pd(q_max + kLimitTol);
-  const __m256d inv = _mm256_set1_pd(1.0 / kTwoPi), one = _mm256_set1_pd(1.0);
   const __m256d dist = _mm256_andnot_pd(_mm256_set1_pd(-0.0), _mm256_sub_pd(v, ref));
   const __m256d as_is = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(v, lo, _CMP_GE_OQ), _mm256_cmp_pd(v, hi, _CMP_LE_OQ)),
                                       _mm256_cmp_pd(dist, _mm256_set1_pd(0.5 * kTwoPi), _CMP_LE_OQ));
-  __m256d k = roundNearest(_mm256_mul_pd(_mm256_sub_pd(ref, v), inv));
-  if (q_min - q_min == 0) {  // finite
-    const __m256d x = _mm256_mul_pd(_mm256_sub_pd(lo_t, v), inv), r = roundNearest(x);  // ceilFast
-    k = maxStd(k, _mm256_blendv_pd(r, _mm256_add_pd(r, one), _mm256_cmp_pd(r, x, _CMP_LT_OQ)));
-  }
-  if (q_max - q_max == 0) {
-    const __m256d x = _mm256_mul_pd(_mm256_sub_pd(hi_t, v), inv), r = roundNearest(x);  // floorFast
-    k = minStd(k, _mm256_blendv_pd(r, _mm256_sub_pd(r, one), _mm256_cmp_pd(r, x, _CMP_GT_OQ)));
-  }
-  const __m256d w = _mm256_add_pd(v, _mm256_mul_pd(_mm256_set1_pd(kTwoPi), k));
-  const __m256d w_out = _mm256_or_pd(_mm256_cmp_pd(w, lo_t, _CMP_LT_OQ), _mm256_cmp_pd(w, hi_t, _CMP_GT_OQ));
-  ok = _mm256_or_pd(as_is, _mm256_andnot_pd(w_out, _mm256_castsi256_pd(_mm256_set1_epi64x(-1))));
-  return _mm256_blendv_pd(minStd(hi, maxStd(lo, w)), v, as_is);
+  const __m256d k = roundNearest(_mm256_mul_pd(_mm256_sub_pd(ref, v), _mm256_set1_pd(1.0 / kTwoPi)));
+  __m256d w_ok;
+  const __m256d w = variantInLimits(v, k, q_min, q_max, w_ok);
+  ok = _mm256_or_pd(as_is, w_ok);
+  return _mm256_blendv_pd(w, v, as_is);
 }
 
 // nearest()'s values and costs of branches \p b … b+3: q[i] (joint i, lane = branch), cost, ok.
