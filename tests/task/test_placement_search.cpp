@@ -33,31 +33,40 @@ struct Sequential {
   KDL::Frame placement;
 };
 
+// The grid's placements in the order of the sequential loop (A, X, Y, Z; Z fastest), written here
+// independently of placement_search.cpp.
+std::vector<KDL::Frame> gridPlacements(const task::PlacementGrid& g) {
+  const auto n = [](double lo, double hi, double step) { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; };
+  std::vector<KDL::Frame> out;
+  for (int ia = 0; ia < n(g.a_min, g.a_max, g.a_step); ++ia)
+    for (int ix = 0; ix < n(g.x_min, g.x_max, g.step); ++ix)
+      for (int iy = 0; iy < n(g.y_min, g.y_max, g.step); ++iy)
+        for (int iz = 0; iz < n(g.z_min, g.z_max, g.step); ++iz)
+          out.push_back(conventions::fromKukaXyzAbc(
+              {g.x_min + ix * g.step, g.y_min + iy * g.step, g.z_min + iz * g.step, g.a_min + ia * g.a_step, 0, 0}));
+  return out;
+}
+
 Sequential sequentialSearch(const KinematicChain& kc, const task::WeldCell& cell, const task::PlacementGrid& g) {
   Sequential s;
   task::WeldCell c = cell;
   c.dt = g.dt;
-  const auto n = [](double lo, double hi, double step) { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; };
-  for (int ia = 0; ia < n(g.a_min, g.a_max, g.a_step); ++ia)
-    for (int ix = 0; ix < n(g.x_min, g.x_max, g.step); ++ix)
-      for (int iy = 0; iy < n(g.y_min, g.y_max, g.step); ++iy)
-        for (int iz = 0; iz < n(g.z_min, g.z_max, g.step); ++iz) {
-          c.placement = conventions::fromKukaXyzAbc(
-              {g.x_min + ix * g.step, g.y_min + iy * g.step, g.z_min + iz * g.step, g.a_min + ia * g.a_step, 0, 0});
-          const task::WeldResult r = task::runWeldJob(kc, task::paperProgram(), c);
-          ++s.evaluated;
-          if (!r.result.ok()) { ++s.failed; continue; }
-          if (r.max_reach_ratio > g.max_reach_ratio) { ++s.reach; continue; }
-          if (r.min_wrist_axis_distance < g.min_wrist_axis_distance) { ++s.wrist; continue; }
-          ++s.accepted;
-          const double score = std::min(r.min_limit_margin_deg, r.min_abs_a5_deg);
-          if (s.found && score == s.score) ++s.ties;
-          if (s.found && score <= s.score) continue;
-          s.found = true;
-          s.score = score;
-          s.placement = c.placement;
-          s.ties = 1;
-        }
+  for (const KDL::Frame& placement : gridPlacements(g)) {
+    c.placement = placement;
+    const task::WeldResult r = task::runWeldJob(kc, task::paperProgram(), c);
+    ++s.evaluated;
+    if (!r.result.ok()) { ++s.failed; continue; }
+    if (r.max_reach_ratio > g.max_reach_ratio) { ++s.reach; continue; }
+    if (r.min_wrist_axis_distance < g.min_wrist_axis_distance) { ++s.wrist; continue; }
+    ++s.accepted;
+    const double score = std::min(r.min_limit_margin_deg, r.min_abs_a5_deg);
+    if (s.found && score == s.score) ++s.ties;
+    if (s.found && score <= s.score) continue;
+    s.found = true;
+    s.score = score;
+    s.placement = c.placement;
+    s.ties = 1;
+  }
   return s;
 }
 
@@ -228,15 +237,10 @@ std::vector<StagesAt> stagesOnGrid(const KinematicChain& kc, const task::WeldCel
   std::vector<StagesAt> out;
   task::WeldCell c = cell;
   c.dt = g.dt;
-  const auto n = [](double lo, double hi, double step) { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; };
-  for (int ia = 0; ia < n(g.a_min, g.a_max, g.a_step); ++ia)
-    for (int ix = 0; ix < n(g.x_min, g.x_max, g.step); ++ix)
-      for (int iy = 0; iy < n(g.y_min, g.y_max, g.step); ++iy)
-        for (int iz = 0; iz < n(g.z_min, g.z_max, g.step); ++iz) {
-          c.placement = conventions::fromKukaXyzAbc(
-              {g.x_min + ix * g.step, g.y_min + iy * g.step, g.z_min + iz * g.step, g.a_min + ia * g.a_step, 0, 0});
-          out.push_back(stagesAt(kc, c, g));
-        }
+  for (const KDL::Frame& placement : gridPlacements(g)) {
+    c.placement = placement;
+    out.push_back(stagesAt(kc, c, g));
+  }
   return out;
 }
 
