@@ -10,6 +10,7 @@
 #include <kuka_kdl/dynamics/revolute_rne.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
+#include "wrist_geometry.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -55,28 +56,18 @@ struct GridIndex {
 class MarginCheck {
  public:
   MarginCheck(const ik::OpwModel& m, const PlacementGrid& g)
-      : m_(m), base_inv_(core::toKdl(m.baseInverse())), tool_inv_(core::toKdl(m.toolInverse())),
-        length_(m.g.c2 + m.forearmLength()), max_ratio_(g.max_reach_ratio), min_distance_(g.min_wrist_axis_distance) {}
+      : geometry_(m), max_ratio_(g.max_reach_ratio), min_distance_(g.min_wrist_axis_distance) {}
 
   bool tooNearAxis(const KDL::Frame& tcp) const {
-    const KDL::Vector wc = wrist(tcp);
-    return std::hypot(wc.x(), wc.y()) < min_distance_ - kRejectSlack;
+    return detail::WristGeometry::axisDistance(geometry_.wristCentre(tcp)) < min_distance_ - kRejectSlack;
   }
   bool tooFar(double q1, const KDL::Frame& tcp) const {
-    const double th1 = m_.sign[0] * q1 + m_.offset[0];
-    const KDL::Vector a2(m_.g.a1 * std::cos(th1) - m_.g.b * std::sin(th1),
-                         m_.g.a1 * std::sin(th1) + m_.g.b * std::cos(th1), m_.g.c1);
-    return core::norm(wrist(tcp) - a2) / length_ > max_ratio_ + kRejectSlack;
+    return geometry_.reachRatio(geometry_.wristCentre(tcp), q1) > max_ratio_ + kRejectSlack;
   }
 
  private:
-  KDL::Vector wrist(const KDL::Frame& tcp) const {
-    const KDL::Frame flange = base_inv_ * tcp * tool_inv_;
-    return flange.p - flange.M.UnitX() * m_.g.c4;
-  }
-  const ik::OpwModel& m_;
-  KDL::Frame base_inv_, tool_inv_;
-  double length_, max_ratio_, min_distance_;
+  detail::WristGeometry geometry_;
+  double max_ratio_, min_distance_;
 };
 
 // The axis checks of evaluateWeldPath that need no torques (weld_evaluate.cpp limitViolations: the same

@@ -6,6 +6,8 @@
 #include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
 
+#include "wrist_geometry.hpp"
+
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
 #include <algorithm>
@@ -47,19 +49,16 @@ void use(JointUsage& u, const WeldSample& s, unsigned i) {
 // solver's OPW model: the wrist centre of the canonical flange, and the A2 axis at θ1.
 class CartesianMargins {
  public:
-  explicit CartesianMargins(const ik::OpwModel& m)
-      : m_(m), base_inv_(core::toKdl(m.baseInverse())), tool_inv_(core::toKdl(m.toolInverse())),
-        len3_(m.forearmLength()) {}
+  explicit CartesianMargins(const ik::OpwModel& m) : m_(m), geometry_(m) {}
 
   void add(const KDL::JntArray& q, const KDL::Frame& tcp, PathEvaluation& e) const {
-    const KDL::Frame flange = base_inv_ * tcp * tool_inv_;  // canonical flange
-    add(q, flange.p - flange.M.UnitX() * m_.g.c4, e);
+    add(q, geometry_.wristCentre(tcp), e);
   }
   // The same with the wrist centre \p wc of the canonical flange given.
   void add(const KDL::JntArray& q, const KDL::Vector& wc, PathEvaluation& e) const {
     e.min_abs_a5_deg = std::min(e.min_abs_a5_deg, std::abs(q(4)) / kDeg);
-    e.min_wrist_axis_distance = std::min(e.min_wrist_axis_distance, std::hypot(wc.x(), wc.y()));
-    e.max_reach_ratio = std::max(e.max_reach_ratio, core::norm(wc - a2(q)) / (m_.g.c2 + len3_));
+    e.min_wrist_axis_distance = std::min(e.min_wrist_axis_distance, detail::WristGeometry::axisDistance(wc));
+    e.max_reach_ratio = std::max(e.max_reach_ratio, geometry_.reachRatio(wc, q(0)));
   }
   // The wrist centre of the canonical flange by the closed form (opw_model.hpp), without the TCP frame:
   // equal to the one from KDL's FK to rounding (and the model's measurement).
@@ -78,13 +77,8 @@ class CartesianMargins {
   }
 
  private:
-  KDL::Vector a2(const KDL::JntArray& q) const {  // the A2 axis' point at θ1
-    const double th1 = m_.sign[0] * q(0) + m_.offset[0];
-    return {m_.g.a1 * std::cos(th1) - m_.g.b * std::sin(th1), m_.g.a1 * std::sin(th1) + m_.g.b * std::cos(th1), m_.g.c1};
-  }
   const ik::OpwModel& m_;
-  KDL::Frame base_inv_, tool_inv_;
-  double len3_;
+  detail::WristGeometry geometry_;
 };
 
 void limitViolations(const std::vector<JointUsage>& joints, std::vector<std::string>& out) {
