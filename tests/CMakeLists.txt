@@ -105,6 +105,9 @@ add_test(NAME packaging.consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
 set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)
 
+# ---------------------------------------------------------------- the Python package (python/, pytest)
+# (filled in by issue 15)
+
 # Benchmarks (Google Benchmark): run by hand, see docs/benchmarks.md; CTest only checks that they run.
 find_package(benchmark REQUIRED)
 add_executable(bench_ik bench/bench_ik.cpp)
@@ -119,3 +122,6 @@ add_executable(bench_validate bench/bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE kuka_kdl benchmark::benchmark)
 target_compile_definitions(bench_validate PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
 add_test(NAME bench_validate.smoke COMMAND bench_validate --benchmark_filter=kr6/1000 --benchmark_min_time=0.01)
+
+# ---------------------------------------------------------------- kuka-kdl view (headless Chromium)
+# (filled in by issue 16)

@@ -17,6 +17,8 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev
   googletest libgtest-dev libbenchmark-dev
   python3 python3-matplotlib
+  python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest  # the Python package (python/)
+  chromium chromium-driver libjs-three  # kuka-kdl view: three.js, and the pages' tests in headless Chromium
 )
 JOBS=2  # the reference machine has 2 cores
 

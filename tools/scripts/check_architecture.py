@@ -2,11 +2,12 @@
 """The architecture rules of docs/architecture.md, checked on the source tree.
 
   1. dependencies: a file of area A (include/kuka_kdl/A/, src/A/) includes only headers of A and of the
-     areas A may use; the command-line tool (tools/kuka-kdl/) only public headers;
+     areas A may use; the command-line tool (tools/kuka-kdl/) and the Python bindings (python/src/) only
+     public headers;
   2. private headers: a header under src/A/ is included only from src/A/ (and from tests);
   3. namespaces: a public header of area A declares its names in kuka_kdl::A; a block of plain
      `namespace kuka_kdl {` may hold nothing but using-declarations (the documented top-level names);
-  4. function length: no function body in src/ or tools/kuka-kdl/ longer than MAX_BODY_LINES lines.
+  4. function length: no function body in src/, tools/kuka-kdl/ or python/src/ longer than MAX_BODY_LINES lines.
 
 Usage: check_architecture.py [SOURCE_DIR] | --self-test. Prints one line per violation; exit 0 if none, 1 otherwise.
 """
@@ -27,6 +28,7 @@ ALLOWED = {
     "dynamics": {"core", "model", "kinematics"},
     "task": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics"},
     "validation": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics"},
+    "view": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "task", "validation"},
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
@@ -84,7 +86,7 @@ def area_of(rel):
 
 def check_includes(root, rel, text, problems):
     area = area_of(rel)
-    in_tool = rel.parts[0] == "tools"
+    in_tool = rel.parts[0] in ("tools", "python")
     for kind, target in INCLUDE.findall(text):
         if kind == "<" and target.startswith("kuka_kdl/"):
             dep = target.split("/")[1]
@@ -219,7 +221,7 @@ def main():
     root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[2]).resolve()
     problems = []
     files = sorted(
-        p for d in ("include", "src", "tools/kuka-kdl") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp")
+        p for d in ("include", "src", "tools/kuka-kdl", "python/src") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp")
     )
     for path in files:
         rel = path.relative_to(root)
