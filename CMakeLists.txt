@@ -165,6 +165,24 @@ target_compile_definitions(kuka-kdl PRIVATE
   KUKA_KDL_SOURCE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools/scripts"
   KUKA_KDL_INSTALL_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kuka_kdl/scripts")
 
+# ---------------------------------------------------------------- Python package (python/, issue 15)
+# Debian's interpreter, which has numpy and pybind11, before whatever python3 is first on PATH (a pyenv
+# one may have neither); -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+# (Python3 first, so that pybind11 uses CMake's FindPython3 and not its own older search.)
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy QUIET)  # python3-dev, python3-numpy
+find_package(pybind11 2.6 CONFIG QUIET)  # pybind11-dev
+set(_python_default OFF)
+if(Python3_FOUND AND pybind11_FOUND AND BUILD_SHARED_LIBS AND NOT KUKA_KDL_FUZZ)
+  set(_python_default ON)
+endif()
+option(KUKA_KDL_PYTHON "Build the Python package kuka_kdl (pybind11; ON when pybind11 is found)" ${_python_default})
+if(KUKA_KDL_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # ---------------------------------------------------------------- fuzzing (bash tools/dev.sh fuzz)
 if(KUKA_KDL_FUZZ)
   add_executable(fuzz_validate tests/fuzz/fuzz_validate.cpp)

@@ -1,0 +1,98 @@
+#include "arrays.hpp"
+
+#include <sstream>
+
+namespace kuka_kdl::python {
+
+DoubleArray toDoubleArray(py::handle obj, const std::string& what) {
+  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
+    throw py::type_error(what + ": expected an array of numbers, got " + std::string(py::str(obj.get_type().attr("__name__"))));
+  DoubleArray a = DoubleArray::ensure(obj);
+  if (!a) {
+    PyErr_Clear();
+    throw py::type_error(what + ": expected an array of numbers, got " +
+                         std::string(py::str(obj.get_type().attr("__name__"))));
+  }
+  return a;
+}
+
+std::string shapeText(const py::array& a) {
+  std::ostringstream s;
+  s << "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s << (i ? ", " : "") << a.shape(i);
+  s << (a.ndim() == 1 ? ",)" : ")");
+  return s.str();
+}
+
+namespace {
+
+KDL::Frame frameAt(const double* m) {
+  return KDL::Frame(KDL::Rotation(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]),
+                    KDL::Vector(m[3], m[7], m[11]));
+}
+
+}  // namespace
+
+std::vector<KDL::Frame> toFrames(py::handle obj, const std::string& what, bool* batch) {
+  const DoubleArray a = toDoubleArray(obj, what);
+  const bool one = a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4;
+  const bool many = a.ndim() == 3 && a.shape(1) == 4 && a.shape(2) == 4;
+  if (!one && !many)
+    throw py::value_error(what + ": expected a 4x4 homogeneous matrix (4, 4) or a stack of them (N, 4, 4), got shape " +
+                          shapeText(a));
+  *batch = many;
+  const std::size_t n = one ? 1 : static_cast<std::size_t>(a.shape(0));
+  std::vector<KDL::Frame> frames(n);
+  const double* d = a.data();
+  for (std::size_t i = 0; i < n; ++i) frames[i] = frameAt(d + 16 * i);
+  return frames;
+}
+
+KDL::Frame toFrame(py::handle obj, const std::string& what) {
+  bool batch = false;
+  std::vector<KDL::Frame> f = toFrames(obj, what, &batch);
+  if (batch) throw py::value_error(what + ": expected one 4x4 matrix, got a stack of " + std::to_string(f.size()));
+  return f[0];
+}
+
+py::array_t<double> newDoubles(const std::vector<py::ssize_t>& shape) {
+  return py::array_t<double>(shape);
+}
+
+py::array_t<double> matrixArray(const KDL::Frame& f) {
+  py::array_t<double> m({4, 4});
+  writeMatrix(f, m.mutable_data());
+  return m;
+}
+
+KDL::JntArray toJoints(py::handle obj, unsigned dof, const std::string& what) {
+  const DoubleArray a = toDoubleArray(obj, what);
+  if (a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(dof))
+    throw py::value_error(what + ": expected " + std::to_string(dof) + " joint values, shape (" + std::to_string(dof) +
+                          ",), got shape " + shapeText(a));
+  KDL::JntArray q(dof);
+  for (unsigned i = 0; i < dof; ++i) q(i) = a.data()[i];
+  return q;
+}
+
+py::array_t<double> jointsArray(const KDL::JntArray& q) {
+  py::array_t<double> a(static_cast<py::ssize_t>(q.rows()));
+  for (unsigned i = 0; i < q.rows(); ++i) a.mutable_data()[i] = q(i);
+  return a;
+}
+
+DoubleArray toJointRows(py::handle obj, unsigned dof, const std::string& what, bool* batch) {
+  DoubleArray a = toDoubleArray(obj, what);
+  const auto n = static_cast<py::ssize_t>(dof);
+  if (a.ndim() == 1 && a.shape(0) == n) {
+    *batch = false;
+  } else if (a.ndim() == 2 && a.shape(1) == n) {
+    *batch = true;
+  } else {
+    throw py::value_error(what + ": expected " + std::to_string(dof) + " joint values (" + std::to_string(dof) +
+                          ",) or rows of them (N, " + std::to_string(dof) + "), got shape " + shapeText(a));
+  }
+  return a;
+}
+
+}  // namespace kuka_kdl::python

@@ -1,0 +1,44 @@
+// The pieces of the extension module _kuka_kdl: one bind function per area of the library, and the
+// Python-side objects that several of them share (a model, a chain).
+#pragma once
+
+#include "arrays.hpp"
+
+#include <kuka_kdl/model/robot_model.hpp>
+
+#include <memory>
+
+namespace kuka_kdl::python {
+
+/// A loaded model (immutable, shared by the chains taken from it and by Python references).
+struct PyModel {
+  std::shared_ptr<const model::RobotModel> model;
+};
+
+/// A chain of a model: the KinematicChain (immutable once made; solvers and dynamics copy what they keep).
+struct PyChain {
+  std::shared_ptr<const model::KinematicChain> chain;
+  std::shared_ptr<const model::RobotModel> model;  ///< the model it came from (may be null)
+};
+
+/// The exception classes of the module (set by bindErrors, used by every area).
+struct Exceptions {
+  static PyObject* input_error;    ///< kuka_kdl.InputError (base of the file loaders' errors)
+  static PyObject* model_error;    ///< kuka_kdl.ModelError (code, source, element, detail)
+  static PyObject* program_error;  ///< kuka_kdl.ProgramError (a weld program that does not parse)
+};
+
+/// Raises kuka_kdl.ModelError for \p e (message what(), attributes code, source, element, detail, where).
+[[noreturn]] void raiseModelError(const model::ModelError& e);
+
+void bindErrors(py::module_& m);
+void bindModel(py::module_& m);
+void bindConventions(py::module_& m);
+void bindIk(py::module_& m);
+class PyIkSolver;
+void bindIkBatch(py::class_<PyIkSolver>& solver);
+void bindDynamics(py::module_& m);
+void bindValidation(py::module_& m);
+void bindTask(py::module_& m);
+
+}  // namespace kuka_kdl::python

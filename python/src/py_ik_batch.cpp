@@ -1,0 +1,3 @@
+#include "bindings.hpp"
+namespace kuka_kdl::python {
+}  // namespace kuka_kdl::python
