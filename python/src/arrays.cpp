@@ -33,18 +33,26 @@ KDL::Frame frameAt(const double* m) {
 
 }  // namespace
 
-std::vector<KDL::Frame> toFrames(py::handle obj, const std::string& what, bool* batch) {
-  const DoubleArray a = toDoubleArray(obj, what);
+DoubleArray toMatrixArray(py::handle obj, const std::string& what, bool* batch) {
+  DoubleArray a = toDoubleArray(obj, what);
   const bool one = a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4;
   const bool many = a.ndim() == 3 && a.shape(1) == 4 && a.shape(2) == 4;
   if (!one && !many)
     throw py::value_error(what + ": expected a 4x4 homogeneous matrix (4, 4) or a stack of them (N, 4, 4), got shape " +
                           shapeText(a));
   *batch = many;
-  const std::size_t n = one ? 1 : static_cast<std::size_t>(a.shape(0));
-  std::vector<KDL::Frame> frames(n);
-  const double* d = a.data();
-  for (std::size_t i = 0; i < n; ++i) frames[i] = frameAt(d + 16 * i);
+  return a;
+}
+
+void framesOf(const DoubleArray& a, std::size_t offset, std::size_t n, KDL::Frame* out) noexcept {
+  const double* d = a.data() + 16 * offset;
+  for (std::size_t i = 0; i < n; ++i) out[i] = frameAt(d + 16 * i);
+}
+
+std::vector<KDL::Frame> toFrames(py::handle obj, const std::string& what, bool* batch) {
+  const DoubleArray a = toMatrixArray(obj, what, batch);
+  std::vector<KDL::Frame> frames(*batch ? static_cast<std::size_t>(a.shape(0)) : 1);
+  framesOf(a, 0, frames.size(), frames.data());
   return frames;
 }
 

@@ -30,6 +30,10 @@ std::string shapeText(const py::array& a);
 /// is not read). \p batch is set to whether a stack was given.
 /// \throws py::value_error naming \p what for any other shape.
 std::vector<KDL::Frame> toFrames(py::handle obj, const std::string& what, bool* batch);
+/// \p obj checked to be (4, 4) or (N, 4, 4), as an array (for stacks converted chunk by chunk).
+DoubleArray toMatrixArray(py::handle obj, const std::string& what, bool* batch);
+/// Matrices \p offset ... \p offset + \p n - 1 of \p a (from toMatrixArray) as frames into \p out; no Python call.
+void framesOf(const DoubleArray& a, std::size_t offset, std::size_t n, KDL::Frame* out) noexcept;
 /// One (4, 4) matrix.
 KDL::Frame toFrame(py::handle obj, const std::string& what);
 

@@ -35,8 +35,6 @@ void bindErrors(py::module_& m);
 void bindModel(py::module_& m);
 void bindConventions(py::module_& m);
 void bindIk(py::module_& m);
-class PyIkSolver;
-void bindIkBatch(py::class_<PyIkSolver>& solver);
 void bindDynamics(py::module_& m);
 void bindValidation(py::module_& m);
 void bindTask(py::module_& m);

@@ -1,4 +1,360 @@
-#include "bindings.hpp"
+// kuka_kdl.IkSolver: the library's position IK solvers by name (ik::makeIkSolver), one target at a time;
+// the stacks of targets are in py_ik_batch.cpp.
+#include "ik_solver.hpp"
+
+#include <kuka_kdl/conventions/status_turn.hpp>
+
+#include <kdl/solveri.hpp>
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
 namespace kuka_kdl::python {
-void bindIk(py::module_&) {}
+
+namespace {
+
+using namespace pybind11::literals;
+using Analytic = ik::ChainIkSolverPos_Analytic;
+
+PyObject* g_solver_error = nullptr;  // kuka_kdl.IkSolverError
+
+ik::DistanceMetric metricFromName(const std::string& name) {
+  if (name == "l2") return ik::DistanceMetric::l2;
+  if (name == "max_abs") return ik::DistanceMetric::max_abs;
+  if (name == "time") return ik::DistanceMetric::time;
+  throw py::value_error("IkSolver: metric '" + name + "': expected 'l2', 'max_abs' or 'time'");
+}
+
+[[noreturn]] void raiseSolverError(const ik::IkSolverHandle& h) {
+  py::object exc = py::reinterpret_borrow<py::object>(g_solver_error)(h.error);
+  exc.attr("code") = h.code;
+  exc.attr("property") = h.property;
+  PyErr_SetObject(g_solver_error, exc.ptr());
+  throw py::error_already_set();
+}
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+PyIkSolver::PyIkSolver(const PyChain& chain, const std::string& method, const std::string& metric) : chain_(chain) {
+  const auto& names = ik::ikSolverNames();
+  if (std::find(names.begin(), names.end(), method) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
+    throw py::value_error("IkSolver: unknown method '" + method + "'; expected one of " + list);
+  }
+  ik::SolverOptions options;
+  options.metric = metricFromName(metric);
+  handle_ = ik::makeIkSolver(method, *chain.chain, options);
+  if (!handle_) raiseSolverError(handle_);
+  analytic_ = handle_.analytic();
+  dof_ = chain.chain->dof();
+}
+
+Analytic& PyIkSolver::requireAnalytic(const char* call) const {
+  if (!analytic_)
+    throw py::type_error(std::string(call) + ": '" + method() +
+                         "' is one of KDL's numeric solvers; only the analytic ones (opw, paul, quadratic) give "
+                         "every branch, Status and Turn");
+  return *analytic_;
+}
+
+ik::SimdLevel simdFromName(const std::string& name) {
+  for (ik::SimdLevel l : {ik::SimdLevel::automatic, ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2})
+    if (name == ik::simdLevelName(l)) return l;
+  throw py::value_error("simd '" + name + "': expected 'automatic', 'scalar', 'sse2' or 'avx2'");
+}
+
+PyIkSolutions newSolutions(std::size_t n, bool batch) {
+  PyIkSolutions s;
+  s.batch = batch;
+  const auto rows = static_cast<py::ssize_t>(n);
+  auto shape = [&](std::initializer_list<py::ssize_t> tail) {
+    std::vector<py::ssize_t> v;
+    if (batch) v.push_back(rows);
+    v.insert(v.end(), tail);
+    return v;
+  };
+  s.q = py::array_t<double>(shape({8, 6}));
+  s.valid = py::array_t<bool>(shape({8}));
+  s.in_limits = py::array_t<bool>(shape({8}));
+  s.status = py::array_t<std::uint8_t>(shape({8}));
+  s.turn = py::array_t<std::uint8_t>(shape({8}));
+  s.singular = py::array_t<std::uint8_t>(shape({8}));
+  if (batch) s.code = py::array_t<int>(rows);
+  return s;
+}
+
+SolutionBuffers buffersOf(PyIkSolutions& s) {
+  auto data = [](const py::object& a) { return py::reinterpret_borrow<py::array>(a).mutable_data(); };
+  return {static_cast<double*>(data(s.q)),          static_cast<bool*>(data(s.valid)),
+          static_cast<bool*>(data(s.in_limits)),    static_cast<std::uint8_t*>(data(s.status)),
+          static_cast<std::uint8_t*>(data(s.turn)), static_cast<std::uint8_t*>(data(s.singular)),
+          s.batch ? static_cast<int*>(data(s.code)) : nullptr};
+}
+
+namespace {
+
+template <typename T, typename Get>
+py::object eightOf(const ik::IkSolutionSet& set, Get get) {
+  py::array_t<T> a(8);
+  T* d = a.mutable_data();
+  for (int b = 0; b < 8; ++b) d[b] = static_cast<T>(get(set.solutions[b]));
+  return std::move(a);
+}
+
+}  // namespace
+
+py::object solutionsField(PyIkSolutions& r, py::object PyIkSolutions::*field) {
+  py::object& f = r.*field;
+  if (f || !r.set) return f;
+  const ik::IkSolutionSet& set = *r.set;
+  if (field == &PyIkSolutions::q) {
+    py::array_t<double> q({8, 6});
+    double* d = q.mutable_data();
+    for (int b = 0; b < 8; ++b)
+      for (int j = 0; j < 6; ++j) d[6 * b + j] = set.solutions[b].valid ? set.solutions[b].q[j] : kNan;
+    f = std::move(q);
+  } else if (field == &PyIkSolutions::valid) {
+    f = eightOf<bool>(set, [](const ik::IkSolution& s) { return s.valid; });
+  } else if (field == &PyIkSolutions::in_limits) {
+    f = eightOf<bool>(set, [](const ik::IkSolution& s) { return s.in_limits; });
+  } else if (field == &PyIkSolutions::status) {
+    f = eightOf<std::uint8_t>(set, [](const ik::IkSolution& s) { return s.status; });
+  } else if (field == &PyIkSolutions::turn) {
+    f = eightOf<std::uint8_t>(set, [](const ik::IkSolution& s) { return s.turn; });
+  } else if (field == &PyIkSolutions::singular) {
+    f = eightOf<std::uint8_t>(set, [](const ik::IkSolution& s) { return s.singular; });
+  }
+  return f;
+}
+
+void writeSolutions(const ik::IkSolutionSet* sets, const int* codes, std::size_t n, std::size_t offset,
+                    const SolutionBuffers& out) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t b = 0; b < 8; ++b) {
+      const ik::IkSolution& s = sets[i].solutions[b];
+      const std::size_t k = 8 * (offset + i) + b;
+      for (std::size_t j = 0; j < 6; ++j) out.q[6 * k + j] = s.valid ? s.q[j] : kNan;
+      out.valid[k] = s.valid;
+      out.in_limits[k] = s.in_limits;
+      out.status[k] = s.status;
+      out.turn[k] = s.turn;
+      out.singular[k] = static_cast<std::uint8_t>(s.singular);
+    }
+    if (out.code) out.code[offset + i] = codes[i];
+  }
+}
+
+namespace {
+
+// solve() of one target: KDL's CartToJnt from the seed (NaN joint values on an error code).
+py::tuple solveOne(PyIkSolver& s, const KDL::Frame& target, py::handle seed) {
+  KDL::JntArray q0 = seed.is_none() ? KDL::JntArray(s.dof()) : toJoints(seed, s.dof(), "solve: seed");
+  KDL::JntArray q(s.dof());
+  int code = 0;
+  if (s.analytic()) {
+    code = s.analytic()->CartToJnt(q0, target, q);
+  } else {
+    std::lock_guard<std::mutex> lock(s.numericMutex());
+    code = s.solver().CartToJnt(q0, target, q);
+  }
+  py::array_t<double> out = jointsArray(q);
+  if (code < 0)
+    for (unsigned i = 0; i < s.dof(); ++i) out.mutable_data()[i] = kNan;
+  return py::make_tuple(std::move(out), code);
+}
+
+PyIkSolutions solveAllOne(PyIkSolver& s, const KDL::Frame& target, py::handle seed) {
+  Analytic& a = s.requireAnalytic("solve_all");
+  auto set = std::make_shared<ik::IkSolutionSet>();
+  int code = 0;
+  if (seed.is_none()) {
+    code = a.CartToJntAll(target, *set);
+  } else {
+    const KDL::JntArray q0 = toJoints(seed, s.dof(), "solve_all: seed");
+    code = a.CartToJntAll(target, *set, &q0);
+  }
+  PyIkSolutions out;
+  out.code = py::int_(code);
+  out.set = std::move(set);
+  return out;
+}
+
+// Status and Turn of joint values q on this arm (the OPW model measured on the chain).
+py::tuple statusTurn(const PyIkSolver& s, py::handle q_obj) {
+  const Analytic& a = s.requireAnalytic("status_turn");
+  const KDL::JntArray q = toJoints(q_obj, s.dof(), "status_turn: q");
+  const ik::OpwModel& m = a.model();
+  double t[6];
+  for (int i = 0; i < 6; ++i) t[i] = m.sign[i] * q(i) + m.offset[i];
+  // The wrist centre's x in the A1 frame: (a1, b, c1) + Ry(t2)·(c2, 0, 0) + Ry(t2 + t3)·(c3, 0, −a2).
+  const double x = m.g.a1 + m.g.c2 * std::cos(t[1]) + m.g.c3 * std::cos(t[1] + t[2]) - m.g.a2 * std::sin(t[1] + t[2]);
+  const std::uint8_t status = conventions::kukaStatus(x < 0, q(2) >= m.q3Stretched(), q(4) < 0);
+  return py::make_tuple(static_cast<int>(status), static_cast<int>(conventions::kukaTurn(q.data.data())));
+}
+
+std::string solverRepr(const PyIkSolver& s) {
+  return "IkSolver('" + s.method() + "', chain '" + s.chain().chain->base + "' -> '" + s.chain().chain->tip + "')";
+}
+
+std::string solutionsRepr(PyIkSolutions& r) {
+  std::ostringstream o;
+  if (r.batch) {
+    o << "IkSolutions(" << py::len(r.code) << " targets, codes=" << std::string(py::repr(r.code)) << ")";
+    return o.str();
+  }
+  o << "IkSolutions(code=" << std::string(py::str(r.code)) << ",\n";
+  auto text = [&](py::object PyIkSolutions::*f) { return std::string(py::repr(solutionsField(r, f))); };
+  o << "  q=" << text(&PyIkSolutions::q) << ",\n  valid=" << text(&PyIkSolutions::valid)
+    << ",\n  in_limits=" << text(&PyIkSolutions::in_limits) << ",\n  status=" << text(&PyIkSolutions::status)
+    << ", turn=" << text(&PyIkSolutions::turn) << ")";
+  return o.str();
+}
+
+template <py::object PyIkSolutions::*F>
+auto field() {
+  return [](PyIkSolutions& r) { return solutionsField(r, F); };
+}
+
+void bindSolutions(py::module_& m) {
+  py::class_<PyIkSolutions>(m, "IkSolutions",
+                            "Every branch of an analytic IK solution in the fixed order 4*shoulder + 2*elbow + wrist "
+                            "(docs/ik.md). Unpacks as (q, valid, status, turn, in_limits, code).")
+      .def_property_readonly("q", field<&PyIkSolutions::q>(), "(8, 6) or (N, 8, 6) joint values (rad); NaN where not valid")
+      .def_property_readonly("valid", field<&PyIkSolutions::valid>(), "(8,) or (N, 8) bool: the branch reaches the target")
+      .def_property_readonly("in_limits", field<&PyIkSolutions::in_limits>(), "... and is inside every joint limit")
+      .def_property_readonly("status", field<&PyIkSolutions::status>(), "KUKA Status of each branch (uint8)")
+      .def_property_readonly("turn", field<&PyIkSolutions::turn>(), "KUKA Turn of each branch (uint8)")
+      .def_property_readonly("singular", field<&PyIkSolutions::singular>(),
+                             "singularity bits (uint8: 1 wrist, 2 shoulder, 4 elbow)")
+      .def_readonly("code", &PyIkSolutions::code, "the solver's code: int, or (N,) int32 for a stack")
+      .def_readonly("simd", &PyIkSolutions::simd, "stacks: the SIMD level that ran")
+      .def_readonly("threads", &PyIkSolutions::threads, "stacks: the threads that ran")
+      .def("__iter__",
+           [](PyIkSolutions& r) {
+             return py::iter(py::make_tuple(solutionsField(r, &PyIkSolutions::q),
+                                            solutionsField(r, &PyIkSolutions::valid),
+                                            solutionsField(r, &PyIkSolutions::status),
+                                            solutionsField(r, &PyIkSolutions::turn),
+                                            solutionsField(r, &PyIkSolutions::in_limits), r.code));
+           })
+      .def("__repr__", &solutionsRepr);
+}
+
+PyBatchOptions batchOptions(unsigned threads, const std::string& simd, py::object progress, py::object out = py::none()) {
+  if (threads > 256) throw py::value_error("threads " + std::to_string(threads) + ": expected 0 (all cores) .. 256");
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
+    throw py::type_error("progress: expected None or a callable(done, total)");
+  return PyBatchOptions{threads, simdFromName(simd), std::move(progress), std::move(out)};
+}
+
+py::object solve(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads, const std::string& simd,
+                 py::object progress) {
+  bool batch = false;
+  const DoubleArray targets = toMatrixArray(t, "solve: T", &batch);
+  if (!batch) {
+    KDL::Frame f;
+    framesOf(targets, 0, 1, &f);
+    return solveOne(s, f, seed);
+  }
+  return solveStack(s, targets, seed, batchOptions(threads, simd, std::move(progress)));
+}
+
+PyIkSolutions solveAll(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads, const std::string& simd,
+                       py::object progress, py::object out) {
+  s.requireAnalytic("solve_all");
+  bool batch = false;
+  const DoubleArray targets = toMatrixArray(t, "solve_all: T", &batch);
+  if (!batch) {
+    KDL::Frame f;
+    framesOf(targets, 0, 1, &f);
+    return solveAllOne(s, f, seed);
+  }
+  return solveAllStack(s, targets, seed, batchOptions(threads, simd, std::move(progress), std::move(out)));
+}
+
+void bindSolve(py::class_<PyIkSolver>& c) {
+  c.def("solve", &solve, "T"_a, "seed"_a = py::none(), py::kw_only(), "threads"_a = 1, "simd"_a = "automatic",
+        "progress"_a = py::none(),
+        "The solution nearest to the seed (KDL's CartToJnt): T (4, 4) -> (q (dof,), code); T (N, 4, 4) -> "
+        "(q (N, dof), codes (N,)), seed (dof,) or (N, dof) (None: zeros). q is NaN where code < 0. Stacks run "
+        "without the GIL on `threads` threads (0: all cores; analytic solvers; KDL's numeric ones run on one).");
+  c.def("solve_all", &solveAll, "T"_a, "seed"_a = py::none(), py::kw_only(), "threads"_a = 1,
+        "simd"_a = "automatic", "progress"_a = py::none(), "out"_a = py::none(),
+        "Every branch (analytic solvers): T (4, 4) -> IkSolutions with q (8, 6), valid, status, turn, in_limits "
+        "(8,) and code; T (N, 4, 4) -> (N, 8, 6), (N, 8) ... and codes (N,), on the C++ batch path without the GIL. "
+        "seed: the reference for free joints at singularities. out: the IkSolutions of an earlier stack of the "
+        "same size, whose arrays are overwritten and returned (no new memory: a fresh 1e6-target result is "
+        "~0.4 GB that the OS must map on first touch).");
+  c.def(
+      "solve_status_turn",
+      [](PyIkSolver& s, py::handle t, int status, int turn) {
+        Analytic& a = s.requireAnalytic("solve_status_turn");
+        if (status < 0 || status > 7 || turn < 0 || turn > 63)
+          throw py::value_error("solve_status_turn: Status is 0..7 and Turn 0..63");
+        KDL::JntArray q(s.dof());
+        const int code = a.CartToJntStatusTurn(toFrame(t, "solve_status_turn: T"), static_cast<std::uint8_t>(status),
+                                               static_cast<std::uint8_t>(turn), q);
+        py::array_t<double> out = jointsArray(q);
+        if (code < 0)
+          for (unsigned i = 0; i < s.dof(); ++i) out.mutable_data()[i] = kNan;
+        return py::make_tuple(std::move(out), code);
+      },
+      "T"_a, "status"_a, "turn"_a,
+      "The configuration a KUKA controller takes for an E6POS with this Status and Turn: (q, code).");
+}
+
+void bindCodes(py::class_<PyIkSolver>& c) {
+  c.attr("E_NOERROR") = static_cast<int>(KDL::SolverI::E_NOERROR);
+  c.attr("E_SIZE_MISMATCH") = static_cast<int>(KDL::SolverI::E_SIZE_MISMATCH);
+  c.attr("E_NOT_UP_TO_DATE") = static_cast<int>(KDL::SolverI::E_NOT_UP_TO_DATE);
+  c.attr("E_MAX_ITERATIONS_EXCEEDED") = static_cast<int>(KDL::SolverI::E_MAX_ITERATIONS_EXCEEDED);
+  c.attr("W_SINGULAR") = Analytic::W_SINGULAR;
+  for (const auto& info : Analytic::kCodes) c.attr(info.name) = info.code;
+}
+
+}  // namespace
+
+void bindIk(py::module_& m) {
+  g_solver_error = PyErr_NewExceptionWithDoc(
+      "kuka_kdl.IkSolverError",
+      "No solver of that method for this chain. Attributes: code (E_NOT_OPW_CHAIN, E_SIZE_MISMATCH), property "
+      "(with E_NOT_OPW_CHAIN: the failed property, e.g. 'axes_2_3_parallel'); str() is the library's message.",
+      PyExc_ValueError, nullptr);
+  m.add_object("IkSolverError", py::handle(g_solver_error));
+  m.def("ik_solver_names", &ik::ikSolverNames, "The methods IkSolver accepts, in a fixed order.");
+  m.def("detected_simd_level", [] { return std::string(ik::simdLevelName(ik::detectedSimdLevel())); },
+        "The SIMD level the batch IK uses on this CPU ('avx2', 'sse2' or 'scalar'; env KUKA_KDL_SIMD lowers it).");
+  bindSolutions(m);
+  py::class_<PyIkSolver> c(m, "IkSolver",
+                           "A position IK solver for a chain: 'opw', 'paul', 'quadratic' (closed forms: every branch, "
+                           "Status and Turn) or KDL's 'kdl-nr-jl', 'kdl-lma'. metric: how solve() picks the solution "
+                           "nearest to the seed ('l2', 'max_abs', 'time').");
+  c.def(py::init<const PyChain&, const std::string&, const std::string&>(), "chain"_a, "method"_a = "opw",
+        "metric"_a = "l2")
+      .def_property_readonly("method", &PyIkSolver::method)
+      .def_property_readonly("dof", &PyIkSolver::dof)
+      .def_property_readonly("chain", &PyIkSolver::chain)
+      .def_property_readonly("analytic", [](const PyIkSolver& s) { return s.analytic() != nullptr; })
+      .def("str_error", &PyIkSolver::codeText, "code"_a, "The solver's text for a code (KDL's strError).")
+      .def("status_turn", &statusTurn, "q"_a, "(Status, Turn) of 6 joint values on this arm (analytic solvers).")
+      .def_property_readonly(
+          "opw_parameters",
+          [](const PyIkSolver& s) {
+            const ik::OpwModel& m = s.requireAnalytic("opw_parameters").model();
+            return py::dict("a1"_a = m.g.a1, "a2"_a = m.g.a2, "b"_a = m.g.b, "c1"_a = m.g.c1, "c2"_a = m.g.c2,
+                            "c3"_a = m.g.c3, "c4"_a = m.g.c4, "sign"_a = m.sign, "offset"_a = m.offset);
+          },
+          "The OPW parameters measured on the chain (m, rad; Brandstoetter et al. 2014's names and signs).")
+      .def("__repr__", &solverRepr);
+  bindCodes(c);
+  bindSolve(c);
+  bindIkBenchmarks(m);
+}
+
 }  // namespace kuka_kdl::python

@@ -1,0 +1,94 @@
+// kuka_kdl.IkSolver's C++ side, shared by py_ik.cpp (one target) and py_ik_batch.cpp (stacks of targets).
+#pragma once
+
+#include "bindings.hpp"
+
+#include <kuka_kdl/ik/batch.hpp>
+#include <kuka_kdl/ik/factory.hpp>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace kuka_kdl::python {
+
+/// A solver made by ik::makeIkSolver for a chain (it owns its copy of the chain).
+class PyIkSolver {
+ public:
+  PyIkSolver(const PyChain& chain, const std::string& method, const std::string& metric);
+
+  const std::string& method() const noexcept { return handle_.name; }
+  unsigned dof() const noexcept { return dof_; }
+  const PyChain& chain() const noexcept { return chain_; }
+  /// The analytic solver, or null for KDL's numeric ones.
+  ik::ChainIkSolverPos_Analytic* analytic() const noexcept { return analytic_; }
+  /// The analytic solver; raises TypeError naming \p call for a numeric one.
+  ik::ChainIkSolverPos_Analytic& requireAnalytic(const char* call) const;
+  KDL::ChainIkSolverPos& solver() const noexcept { return *handle_.solver; }
+  /// Held around every call of a numeric solver (they keep state between calls; a batch runs without the GIL).
+  std::mutex& numericMutex() const noexcept { return numeric_mutex_; }
+  std::string codeText(int code) const { return handle_.solver->strError(code); }
+  /// The solution sets a stack is solved into before its numpy arrays are written, kept between calls (a
+  /// fresh one costs a page fault per 4 KiB every call); guarded by scratchMutex().
+  std::vector<ik::IkSolutionSet>& scratch() const noexcept { return scratch_; }
+  std::mutex& scratchMutex() const noexcept { return scratch_mutex_; }
+
+ private:
+  PyChain chain_;
+  ik::IkSolverHandle handle_;
+  ik::ChainIkSolverPos_Analytic* analytic_ = nullptr;
+  unsigned dof_ = 0;
+  mutable std::mutex numeric_mutex_;
+  mutable std::vector<ik::IkSolutionSet> scratch_;
+  mutable std::mutex scratch_mutex_;
+};
+
+/// The result of solve_all. A stack's arrays ((N, 8, 6), (N, 8) ...) are filled by the batch; one target's
+/// ((8, 6), (8,) ...) are made from \c set when first read (a call that reads one of them pays for one).
+struct PyIkSolutions {
+  py::object q, valid, in_limits, status, turn, singular, code;
+  py::object simd = py::none(), threads = py::none();  ///< batch only: what ran
+  bool batch = false;
+  std::shared_ptr<const ik::IkSolutionSet> set;  ///< one target: the solver's result
+};
+
+/// The array \p field ("q", "valid", ...) of \p r, made from r.set on first use.
+py::object solutionsField(PyIkSolutions& r, py::object PyIkSolutions::*field);
+
+/// The arrays of \p n solution sets (one target when \p batch is false).
+PyIkSolutions newSolutions(std::size_t n, bool batch);
+/// The data of the arrays of \p s (taken with the GIL; written without it).
+struct SolutionBuffers {
+  double* q;
+  bool *valid, *in_limits;
+  std::uint8_t *status, *turn, *singular;
+  int* code;  ///< null for one target
+};
+SolutionBuffers buffersOf(PyIkSolutions& s);
+/// Sets \p sets written into rows \p offset ... of \p out; touches no Python object (runs without the GIL).
+void writeSolutions(const ik::IkSolutionSet* sets, const int* codes, std::size_t n, std::size_t offset,
+                    const SolutionBuffers& out) noexcept;
+
+/// "automatic", "scalar", "sse2", "avx2" -> the level; ValueError otherwise.
+ik::SimdLevel simdFromName(const std::string& name);
+
+/// How a stack of targets runs (IkSolver.solve / solve_all with T of shape (N, 4, 4)).
+struct PyBatchOptions {
+  unsigned threads = 1;  ///< 0: all cores
+  ik::SimdLevel simd = ik::SimdLevel::automatic;
+  py::object progress;   ///< None or a callable(done, total), called between chunks with the GIL
+  py::object out;        ///< None, or the IkSolutions of an earlier stack of the same size, overwritten
+};
+
+/// solve() of a stack: (q (N, dof), codes (N,)), NaN rows where the code is an error; the GIL released
+/// while the solver runs, Ctrl-C (and an exception from progress) stopping it between chunks.
+/// \p targets: an (N, 4, 4) array (toMatrixArray), converted to frames chunk by chunk.
+py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o);
+/// solve_all() of a stack (analytic solvers).
+PyIkSolutions solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o);
+
+/// The private _bench_* functions of tests/bench/bench_python.py.
+void bindIkBenchmarks(py::module_& m);
+
+}  // namespace kuka_kdl::python
