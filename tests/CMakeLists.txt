@@ -106,7 +106,23 @@ add_test(NAME packaging.consumer
 set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)
 
 # ---------------------------------------------------------------- the Python package (python/, pytest)
-# (filled in by issue 15)
+# One CTest per test file of tests/python (pytest from Debian's python3-pytest), on the package in
+# build/python, compared with the CLI of this build. Under ASan (KUKA_KDL_SANITIZE) the interpreter, which
+# is not instrumented, gets the sanitizer runtime preloaded; leaks of the interpreter itself are not ours.
+if(KUKA_KDL_PYTHON)
+  set(_py_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>"
+      "KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "KUKA_KDL_BUILD_DIR=${PROJECT_BINARY_DIR}" "MPLBACKEND=Agg")
+  if(KUKA_KDL_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _libasan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _py_env "LD_PRELOAD=${_libasan}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  foreach(_t model conventions ik dynamics validation weld examples package)
+    add_test(NAME python.${_t}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_t}.py)
+    set_tests_properties(python.${_t} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 900)
+  endforeach()
+endif()
 
 # Benchmarks (Google Benchmark): run by hand, see docs/benchmarks.md; CTest only checks that they run.
 find_package(benchmark REQUIRED)

@@ -337,10 +337,10 @@ void bindIk(py::module_& m) {
                            "nearest to the seed ('l2', 'max_abs', 'time').");
   c.def(py::init<const PyChain&, const std::string&, const std::string&>(), "chain"_a, "method"_a = "opw",
         "metric"_a = "l2")
-      .def_property_readonly("method", &PyIkSolver::method)
-      .def_property_readonly("dof", &PyIkSolver::dof)
-      .def_property_readonly("chain", &PyIkSolver::chain)
-      .def_property_readonly("analytic", [](const PyIkSolver& s) { return s.analytic() != nullptr; })
+      .def_property_readonly("method", &PyIkSolver::method, "The method's name ('opw', ...).")
+      .def_property_readonly("dof", &PyIkSolver::dof, "The chain's number of joints.")
+      .def_property_readonly("chain", &PyIkSolver::chain, "The chain the solver was made for.")
+      .def_property_readonly("analytic", [](const PyIkSolver& s) { return s.analytic() != nullptr; }, "True for the closed forms (opw, paul, quadratic).")
       .def("str_error", &PyIkSolver::codeText, "code"_a, "The solver's text for a code (KDL's strError).")
       .def("status_turn", &statusTurn, "q"_a, "(Status, Turn) of 6 joint values on this arm (analytic solvers).")
       .def_property_readonly(

@@ -103,16 +103,17 @@ void bindChain(py::module_& m) {
   py::class_<PyChain>(m, "Chain",
                       "A KDL chain between two links of a model, with the URDF limits of its joints (chain order). "
                       "Units: m, rad.")
-      .def_property_readonly("base", [](const PyChain& c) { return c.chain->base; })
-      .def_property_readonly("tip", [](const PyChain& c) { return c.chain->tip; })
-      .def_property_readonly("dof", [](const PyChain& c) { return c.chain->dof(); })
-      .def_property_readonly("joint_names", [](const PyChain& c) { return c.chain->jointNames(); })
+      .def_property_readonly("base", [](const PyChain& c) { return c.chain->base; }, "The link the chain starts at (its frame is the base frame of fk).")
+      .def_property_readonly("tip", [](const PyChain& c) { return c.chain->tip; }, "The link the chain ends at (fk gives its frame).")
+      .def_property_readonly("dof", [](const PyChain& c) { return c.chain->dof(); }, "The number of movable joints.")
+      .def_property_readonly("joint_names", [](const PyChain& c) { return c.chain->jointNames(); }, "The movable joints, in chain order (the order of q).")
       .def_property_readonly("segment_names",
                              [](const PyChain& c) {
                                std::vector<std::string> names;
                                for (const auto& s : c.chain->chain.segments) names.push_back(s.getName());
                                return names;
-                             })
+                             },
+                             "The KDL segments (fixed ones too), named after their child links.")
       .def_property_readonly("lower", [](const PyChain& c) { return limitsArray(c.chain->lowerLimits()); },
                              "Lower position limits (rad or m); -inf where a joint has none.")
       .def_property_readonly("upper", [](const PyChain& c) { return limitsArray(c.chain->upperLimits()); },
@@ -168,22 +169,24 @@ void bindModel(py::module_& m) {
             return PyModel{std::make_shared<const model::RobotModel>(model::RobotModel::fromString(text, source))};
           },
           "text"_a, "source"_a = "<string>", "Loads URDF text; source names it in messages. Raises kuka_kdl.ModelError.")
-      .def_property_readonly("name", [](const PyModel& p) { return p.model->name(); })
-      .def_property_readonly("source", [](const PyModel& p) { return p.model->source(); })
-      .def_property_readonly("root_link", [](const PyModel& p) { return p.model->rootLink(); })
-      .def_property_readonly("warnings", [](const PyModel& p) { return p.model->warnings(); })
+      .def_property_readonly("name", [](const PyModel& p) { return p.model->name(); }, "The <robot name>.")
+      .def_property_readonly("source", [](const PyModel& p) { return p.model->source(); }, "The file it was loaded from, or the source given to from_string.")
+      .def_property_readonly("root_link", [](const PyModel& p) { return p.model->rootLink(); }, "The root link of the tree.")
+      .def_property_readonly("warnings", [](const PyModel& p) { return p.model->warnings(); }, "Non-fatal remarks of the loader (e.g. the root link's inertia, which KDL ignores).")
       .def_property_readonly("link_names",
                              [](const PyModel& p) {
                                std::vector<std::string> n;
                                for (const auto& l : p.model->links()) n.push_back(l.name);
                                return n;
-                             })
+                             },
+                             "Every link's name, in tree order.")
       .def_property_readonly("joint_names",
                              [](const PyModel& p) {
                                std::vector<std::string> n;
                                for (const auto& j : p.model->joints()) n.push_back(j.name);
                                return n;
-                             })
+                             },
+                             "Every joint's name (fixed ones too), in tree order.")
       .def_property_readonly("links",
                              [](const PyModel& p) {
                                py::list l;

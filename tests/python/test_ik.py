@@ -1,0 +1,224 @@
+"""kuka_kdl.IkSolver against the CLI (kuka-kdl ik --all --json), FK round trips, and the batch path."""
+import gc
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import kuka_kdl
+from conftest import random_q, rss_bytes
+
+ANALYTIC = ("opw", "paul", "quadratic")
+
+
+def frame_text(t):
+    return ",".join(repr(float(v)) for v in t.reshape(-1))
+
+
+def test_solver_names_and_codes():
+    assert kuka_kdl.ik_solver_names() == ["opw", "paul", "quadratic", "kdl-nr-jl", "kdl-lma"]
+    S = kuka_kdl.IkSolver
+    assert (S.E_NOERROR, S.E_OUT_OF_REACH, S.E_NO_SOLUTION_IN_LIMITS, S.E_NON_FINITE_INPUT) == (0, -101, -102, -104)
+    assert S.W_WRIST_SINGULAR == 101 and S.E_INVALID_TARGET == -105
+
+
+@pytest.mark.parametrize("method", ANALYTIC)
+def test_solve_all_equals_cli(robot, cli, rng, method):
+    name, path, chain = robot
+    solver = kuka_kdl.IkSolver(chain, method)
+    for q in random_q(chain, rng, 3):
+        t = chain.fk(q)
+        r = solver.solve_all(t)
+        out = cli("ik", path, "--solver", method, "--frame", frame_text(t), "--all", "--json")
+        assert r.code == out["error_code"] and solver.str_error(r.code) == out["message"]
+        listed = {s["branch"]: s for s in out["solutions"]}
+        assert set(listed) == set(np.flatnonzero(r.valid))
+        for b, s in listed.items():
+            np.testing.assert_allclose(r.q[b], s["q"], rtol=0, atol=1e-12)
+            assert (r.status[b], r.turn[b], bool(r.in_limits[b])) == (s["status"], s["turn"], s["in_limits"])
+
+
+@pytest.mark.parametrize("method", ANALYTIC + ("kdl-nr-jl",))
+def test_solve_round_trip(robot, rng, method):
+    _, _, chain = robot
+    solver = kuka_kdl.IkSolver(chain, method)
+    for q in random_q(chain, rng, 20):
+        t = chain.fk(q)
+        seed = q + 0.02 if method.startswith("kdl") else q
+        qs, code = solver.solve(t, seed)
+        assert code >= 0, solver.str_error(code)
+        # (KDL's NR_JL stops at its own convergence test, within ~1e-6 of the target)
+        np.testing.assert_allclose(chain.fk(qs), t, atol=1e-6 if method.startswith("kdl") else 1e-9)
+        if not method.startswith("kdl"):
+            np.testing.assert_allclose(qs, q, atol=1e-9)  # the seed's own branch
+
+
+def test_unpacking_status_turn_and_the_controller_pick(kr16ks, rng):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    for q in random_q(kr16ks, rng, 20):
+        qq, valid, status, turn, in_limits, code = solver.solve_all(kr16ks.fk(q))
+        assert qq.shape == (8, 6) and valid.dtype == np.bool_ and status.dtype == np.uint8
+        assert np.isnan(qq[~valid]).all()
+        for b in np.flatnonzero(valid):
+            assert solver.status_turn(qq[b]) == (status[b], turn[b])
+            assert kuka_kdl.kuka_turn(qq[b]) == turn[b]
+        s, t = solver.status_turn(q)
+        qp, c = solver.solve_status_turn(kr16ks.fk(q), s, t)
+        assert c >= 0 and solver.status_turn(qp) == (s, t)
+        np.testing.assert_allclose(kr16ks.fk(qp), kr16ks.fk(q), atol=1e-9)
+
+
+def test_errors_and_bad_input(kr16ks):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    far = np.eye(4)
+    far[0, 3] = 10.0
+    q, code = solver.solve(far)
+    assert code == kuka_kdl.IkSolver.E_OUT_OF_REACH and np.isnan(q).all()
+    assert solver.solve(np.full((4, 4), np.nan))[1] == kuka_kdl.IkSolver.E_NON_FINITE_INPUT
+    assert solver.solve_all(np.full((4, 4), np.nan)).code == kuka_kdl.IkSolver.E_NON_FINITE_INPUT
+    mirror = np.diag([1.0, 1.0, -1.0, 1.0])
+    assert solver.solve(mirror)[1] == kuka_kdl.IkSolver.E_INVALID_TARGET
+    with pytest.raises(ValueError, match=r"expected a 4x4 homogeneous matrix .* got shape \(3, 3\)"):
+        solver.solve(np.eye(3))
+    with pytest.raises(ValueError, match=r"solve: seed: expected 6 joint values"):
+        solver.solve(np.eye(4), np.zeros(7))
+    with pytest.raises(TypeError, match="expected an array of numbers"):
+        solver.solve_all("target")
+    with pytest.raises(ValueError, match="unknown method 'ikfast'"):
+        kuka_kdl.IkSolver(kr16ks, "ikfast")
+    with pytest.raises(ValueError, match="metric 'l1'"):
+        kuka_kdl.IkSolver(kr16ks, "opw", metric="l1")
+    with pytest.raises(TypeError, match="numeric solvers"):
+        kuka_kdl.IkSolver(kr16ks, "kdl-lma").solve_all(np.eye(4))
+    with pytest.raises(ValueError, match="Status is 0..7"):
+        solver.solve_status_turn(np.eye(4), 9, 0)
+    with pytest.raises(kuka_kdl.IkSolverError) as e:
+        kuka_kdl.IkSolver(kuka_kdl.load_model("kr16ks").chain("base_link", "link_3"))
+    assert e.value.code == kuka_kdl.IkSolver.E_NOT_OPW_CHAIN and e.value.property == "six_revolute_joints"
+
+
+@pytest.mark.parametrize("method", ANALYTIC)
+def test_stacks_equal_one_target_calls(kr16ks, rng, method):
+    solver = kuka_kdl.IkSolver(kr16ks, method)
+    q = random_q(kr16ks, rng, 300, shrink=1.05)  # some outside the limits
+    t = kr16ks.fk(q)
+    t[::37, 0, 3] += 5.0  # some out of reach
+    r = solver.solve_all(t, threads=2)
+    assert r.q.shape == (300, 8, 6) and r.code.shape == (300,) and r.valid.shape == (300, 8)
+    qn, codes = solver.solve(t, q, threads=2)
+    for i in range(300):
+        one = solver.solve_all(t[i])
+        assert one.code == r.code[i]
+        np.testing.assert_array_equal(one.valid, r.valid[i])
+        np.testing.assert_array_equal(one.status, r.status[i])
+        np.testing.assert_allclose(one.q, r.q[i], atol=1e-12, equal_nan=True)
+        q1, c1 = solver.solve(t[i], q[i])
+        assert c1 == codes[i]
+        np.testing.assert_allclose(q1, qn[i], atol=1e-12, equal_nan=True)
+    assert (r.code == kuka_kdl.IkSolver.E_OUT_OF_REACH).sum() >= 8
+
+
+def test_stack_options_simd_threads_seeds_out(kr16ks, rng):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    q = random_q(kr16ks, rng, 1000)
+    t = kr16ks.fk(q)
+    ref = solver.solve_all(t, simd="scalar")
+    assert ref.simd == "scalar" and ref.threads == 1
+    for simd in ("sse2", "avx2", "automatic"):
+        r = solver.solve_all(t, simd=simd, threads=0)
+        np.testing.assert_allclose(r.q, ref.q, atol=1e-12, equal_nan=True)
+        np.testing.assert_array_equal(r.code, ref.code)
+    one_seed, _ = solver.solve(t, q[0])
+    per_target, _ = solver.solve(t, q)
+    np.testing.assert_allclose(per_target, q, atol=1e-9)
+    assert not np.allclose(one_seed, q)
+    with pytest.raises(ValueError, match="3 seeds for 1000 targets"):
+        solver.solve(t, q[:3])
+    with pytest.raises(ValueError, match="simd 'avx512'"):
+        solver.solve_all(t, simd="avx512")
+    reused = solver.solve_all(t, out=ref)
+    assert reused.q is ref.q
+    with pytest.raises(ValueError, match="stack of 10 targets"):
+        solver.solve_all(t[:10], out=ref)
+    # non-contiguous stacks are converted
+    wide = np.zeros((1000, 4, 8))
+    wide[:, :, ::2] = t
+    np.testing.assert_allclose(solver.solve_all(wide[:, :, ::2]).q, ref.q, atol=0, equal_nan=True)
+
+
+def test_progress_and_cancel(kr16ks, rng):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    t = kr16ks.fk(random_q(kr16ks, rng, 140_000))
+    seen = []
+    solver.solve_all(t, progress=lambda done, total: seen.append((done, total)))
+    assert seen == [(65536, 140000), (131072, 140000), (140000, 140000)]
+
+    def stop(done, total):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        solver.solve(t, progress=stop)
+    with pytest.raises(TypeError, match="progress"):
+        solver.solve(t, progress=5)
+
+
+@pytest.mark.parametrize("call", ["solve", "solve_all"])
+def test_batch_releases_the_gil(kr16ks, rng, call):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    t = kr16ks.fk(random_q(kr16ks, rng, 400_000))
+    ticks = []
+    running = threading.Event()
+
+    def counter():
+        running.set()
+        while len(ticks) < 100_000 and not done.is_set():
+            ticks.append(time.perf_counter())
+
+    done = threading.Event()
+    th = threading.Thread(target=counter)
+    th.start()
+    running.wait()
+    start = time.perf_counter()
+    getattr(solver, call)(t, threads=1)
+    end = time.perf_counter()
+    done.set()
+    th.join()
+    during = [x for x in ticks if start < x < end]
+    # With the GIL held for the whole call the other thread could only run at the chunk boundaries.
+    assert len(during) > 1000, f"{len(during)} ticks of the other thread during {end - start:.3f} s"
+
+
+def test_numeric_solver_stack_and_threads(kr16ks, rng):
+    solver = kuka_kdl.IkSolver(kr16ks, "kdl-nr-jl")
+    q = random_q(kr16ks, rng, 40)
+    qs, codes = solver.solve(kr16ks.fk(q), q + 0.01)
+    assert (codes >= 0).all()
+    np.testing.assert_allclose(kr16ks.fk(qs), kr16ks.fk(q), atol=1e-6)
+    results = [None] * 4  # one solver from several Python threads: serialised, never racing
+
+    def work(k):
+        results[k] = solver.solve(kr16ks.fk(q), q + 0.01)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(4)]
+    [th.start() for th in threads]
+    [th.join() for th in threads]
+    for qk, ck in results:
+        np.testing.assert_array_equal(ck, codes)
+        np.testing.assert_allclose(qk, qs, atol=1e-12)
+
+
+def test_no_leak_over_many_calls(kr16ks):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    t = kr16ks.fk(np.array([0.1, -1.2, 1.3, 0.2, 0.4, 0.5]))
+    for _ in range(1000):
+        tuple(solver.solve_all(t))
+    gc.collect()
+    refs, rss = sys.getrefcount(t), rss_bytes()
+    for _ in range(100_000):
+        tuple(solver.solve_all(t))
+        solver.solve(t)
+    gc.collect()
+    assert sys.getrefcount(t) == refs
+    assert rss_bytes() - rss < 8 << 20, "resident memory grew by more than 8 MiB over 1e5 calls"
