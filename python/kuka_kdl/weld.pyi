@@ -1,1 +1,77 @@
-# stubs: filled in later
+import os
+from typing import Any, Dict, List, Literal, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from . import RobotModel
+
+_F64 = npt.NDArray[np.float64]
+
+PAPER_PROGRAM_LABEL: str
+
+def paper_program_text() -> str: ...
+
+class _Samples:
+    t: _F64
+    segment: npt.NDArray[np.int32]
+    q: _F64
+    qd: _F64
+    qdd: _F64
+    tau: _F64
+    tcp: _F64
+    def __len__(self) -> int: ...
+
+class WeldJob:
+    outcome: Literal["ok", "invalid_input", "no_solution", "limits_exceeded"]
+    solved: bool
+    where: str
+    status: int
+    frames: _F64
+    task_frames: _F64
+    q: _F64
+    samples: _Samples
+    @property
+    def ok(self) -> bool: ...
+    @property
+    def message(self) -> Optional[str]: ...
+    @property
+    def program(self) -> str: ...
+    @property
+    def program_name(self) -> str: ...
+    @property
+    def model(self) -> str: ...
+    @property
+    def feasible_statuses(self) -> List[int]: ...
+    @property
+    def points(self) -> List[Dict[str, Any]]: ...
+    @property
+    def joints(self) -> List[Dict[str, Any]]: ...
+    @property
+    def margins(self) -> Dict[str, Any]: ...
+    @property
+    def violations(self) -> List[str]: ...
+    @property
+    def notes(self) -> List[str]: ...
+    @property
+    def duration(self) -> float: ...
+    @property
+    def payload(self) -> float: ...
+    def to_json(self) -> str: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def __bool__(self) -> bool: ...
+
+_Frame = Union[Sequence[float], npt.ArrayLike]
+
+def run(
+    program: Union[None, str, "os.PathLike[str]"] = ...,
+    robot: Union[str, "os.PathLike[str]", RobotModel] = ...,
+    *,
+    placement: Optional[_Frame] = ...,
+    tool: Optional[_Frame] = ...,
+    payload: Optional[float] = ...,
+    status: int = ...,
+    dt: float = ...,
+    ptp_override: float = ...,
+    source: str = ...,
+) -> WeldJob: ...

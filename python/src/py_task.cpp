@@ -1,8 +1,148 @@
-// (placeholder: filled in by the task bindings)
+// kuka_kdl._kuka_kdl._weld: the welding job (task::runWeldJob) on a model's base_link -> flange chain,
+// with the cell built as `kuka-kdl weld` builds it (tools/kuka-kdl/cmd_weld.cpp), run with the GIL
+// released; the result as the CLI's JSON text (task::weldJson) and its arrays as numpy. The Pythonic
+// layer (the program rule, the WeldJob object) is python/kuka_kdl/weld.py.
 #include "bindings.hpp"
+
+#include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/task/weld_job.hpp>
+#include <kuka_kdl/task/weld_program.hpp>
+#include <kuka_kdl/task/weld_report.hpp>
+#include <kuka_kdl/task/weld_stages.hpp>
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
 
 namespace kuka_kdl::python {
 
-void bindTask(py::module_&) {}
+namespace {
+
+using namespace pybind11::literals;
+
+// A KUKA X, Y, Z, A, B, C (mm, deg) 6-sequence or a 4x4 homogeneous matrix (m).
+KDL::Frame toCellFrame(py::handle obj, const std::string& what) {
+  const DoubleArray a = toDoubleArray(obj, what);
+  if (a.ndim() == 1 && a.shape(0) == 6) {
+    const double* v = a.data();
+    for (int i = 0; i < 6; ++i)
+      if (!std::isfinite(v[i])) throw py::value_error(what + ": X, Y, Z, A, B, C must be finite");
+    return conventions::fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
+  }
+  if (a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4) {
+    const KDL::Frame f = toFrame(obj, what);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (!std::isfinite(f.M(i, j)) || !std::isfinite(f.p(i))) throw py::value_error(what + ": must be finite");
+    return f;
+  }
+  throw py::value_error(what + ": expected KUKA X, Y, Z, A, B, C (mm, deg), shape (6,), or a 4x4 matrix, got shape " +
+                        shapeText(a));
+}
+
+// The cell of the options, checked by task::validateWeldCell (its message as the ValueError).
+task::WeldCell weldCell(py::handle placement, py::handle tool, py::handle payload, int status, double dt,
+                        double ptp_override) {
+  task::WeldCell cell = task::defaultWeldCell();
+  if (!placement.is_none()) cell.placement = toCellFrame(placement, "weld.run: placement");
+  if (!tool.is_none()) cell.tool = toCellFrame(tool, "weld.run: tool");
+  if (!payload.is_none()) cell.payload = payload.cast<double>();
+  cell.dt = dt;
+  cell.ptp_override = ptp_override;
+  cell.status = status;
+  const core::Result r = task::validateWeldCell(cell);
+  if (!r) throw py::value_error(r.message);
+  cell.ptp_override = std::round(ptp_override * 100) / 100;  // whole percent, as the CLI ($VEL_AXIS)
+  return cell;
+}
+
+py::array_t<double> framesArray(const std::vector<KDL::Frame>& frames) {
+  py::array_t<double> a = newDoubles({static_cast<py::ssize_t>(frames.size()), 4, 4});
+  for (std::size_t i = 0; i < frames.size(); ++i) writeMatrix(frames[i], a.mutable_data() + 16 * i);
+  return a;
+}
+
+// Rows of joint arrays (NaN where a row was not computed: a point the job did not solve).
+template <class T, class Get>
+py::array_t<double> jointRows(const std::vector<T>& items, unsigned dof, Get get) {
+  py::array_t<double> a = newDoubles({static_cast<py::ssize_t>(items.size()), static_cast<py::ssize_t>(dof)});
+  double* d = a.mutable_data();
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const KDL::JntArray& q = get(items[i]);
+    for (unsigned k = 0; k < dof; ++k)
+      d[i * dof + k] = k < q.rows() ? q(k) : std::numeric_limits<double>::quiet_NaN();
+  }
+  return a;
+}
+
+py::dict pointArrays(const task::WeldResult& r, unsigned dof) {
+  std::vector<KDL::Frame> targets;
+  py::array_t<double> task_frames = newDoubles({static_cast<py::ssize_t>(r.points.size()), 4, 4});
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    targets.push_back(r.points[i].target);
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) task_frames.mutable_data()[16 * i + 4 * a + b] = r.points[i].task_frame(a, b);
+  }
+  return py::dict("frames"_a = framesArray(targets), "task_frames"_a = task_frames,
+                  "q"_a = jointRows(r.points, dof, [](const task::WeldPoint& p) -> const KDL::JntArray& { return p.q; }));
+}
+
+py::dict sampleArrays(const task::WeldResult& r, unsigned dof) {
+  const auto m = static_cast<py::ssize_t>(r.samples.size());
+  py::array_t<double> t = newDoubles({m});
+  py::array_t<int> segment({m});
+  std::vector<KDL::Frame> tcp;
+  for (py::ssize_t i = 0; i < m; ++i) {
+    t.mutable_data()[i] = r.samples[i].t;
+    segment.mutable_data()[i] = r.samples[i].segment;
+    tcp.push_back(r.samples[i].tcp);
+  }
+  using S = task::WeldSample;
+  return py::dict("t"_a = t, "segment"_a = segment,
+                  "q"_a = jointRows(r.samples, dof, [](const S& s) -> const KDL::JntArray& { return s.q; }),
+                  "qd"_a = jointRows(r.samples, dof, [](const S& s) -> const KDL::JntArray& { return s.qd; }),
+                  "qdd"_a = jointRows(r.samples, dof, [](const S& s) -> const KDL::JntArray& { return s.qdd; }),
+                  "tau"_a = jointRows(r.samples, dof, [](const S& s) -> const KDL::JntArray& { return s.tau; }),
+                  "tcp"_a = framesArray(tcp));
+}
+
+// program: None (the built-in paper program), or a path (is_text false) or program text named source.
+std::pair<task::WeldProgram, std::string> weldProgram(py::handle program, bool is_text, const std::string& source) {
+  if (program.is_none()) return {task::paperProgram(), "built-in: programs/kr16ks_welding_paper.weld"};
+  const std::string value = program.cast<std::string>();
+  if (is_text) return {task::parseProgram(value, source), source};
+  return {task::loadProgram(value), value};
+}
+
+py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::string& source, py::handle placement,
+             py::handle tool, py::handle payload, int status, double dt, double ptp_override) {
+  const auto [prog, label] = weldProgram(program, is_text, source);
+  const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
+  const task::WeldCell cell = weldCell(placement, tool, payload, status, dt, ptp_override);
+  const task::WeldReportInputs inputs{{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
+  task::WeldResult r;
+  std::string json;
+  {
+    py::gil_scoped_release release;
+    r = task::runWeldJob(chain, prog, cell);
+    json = task::weldJson(inputs, prog, cell, r);
+  }
+  py::dict out("json"_a = py::bytes(json), "outcome"_a = core::toString(r.result.outcome), "solved"_a = r.solved(),
+               "where"_a = r.result.where, "status"_a = r.status, "samples"_a = sampleArrays(r, chain.dof()));
+  out["points"] = pointArrays(r, chain.dof());
+  return out;
+}
+
+}  // namespace
+
+void bindTask(py::module_& m) {
+  py::module_ w = m.def_submodule("_weld", "The C++ side of kuka_kdl.weld (use that module).");
+  w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a,
+        "status"_a, "dt"_a, "ptp_override"_a,
+        "task::runWeldJob on robot's base_link -> flange chain: a dict of json (bytes: task::weldJson), outcome, "
+        "solved, where, status, samples and points arrays.");
+  w.def("paper_program_text", [] { return task::paperProgramText(); }, "The built-in paper program's text.");
+}
 
 }  // namespace kuka_kdl::python
