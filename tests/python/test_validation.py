@@ -193,3 +193,30 @@ def test_package_level_validate_if_exported():
     if not hasattr(kuka_kdl, "validate"):
         pytest.skip("kuka_kdl.validate is not re-exported by __init__.py yet")
     assert kuka_kdl.validate is validation.validate
+
+
+def test_example_validate_directory(tmp_path):
+    import subprocess
+    import sys
+    from helpers_rest import EXAMPLES_DIR
+    script = os.path.join(EXAMPLES_DIR, "validate_directory.py")
+    env = dict(os.environ, KUKA_KDL_EXAMPLE_OUT=str(tmp_path))
+    p = subprocess.run([sys.executable, script, BROKEN_DIR, "--states", "0"], capture_output=True, text=True,
+                       env=env, timeout=300)
+    assert p.returncode == 1, p.stderr  # the corpus has invalid models
+    written = json.loads((tmp_path / "validation.json").read_text(encoding="utf-8"))
+    assert sorted(written) == [os.path.basename(b) for b in BROKEN]
+    lines = p.stdout.splitlines()
+    for name in written:
+        r = validation.validate(os.path.join(BROKEN_DIR, name), states=0)
+        assert written[name] == r.to_dict()
+        line = next(l for l in lines if l.startswith(name + " "))
+        assert ("INVALID" in line) == (not r.valid)
+    bad = sum(not validation.validate(b, states=0).valid for b in BROKEN)
+    assert lines[-1].startswith(f"{len(BROKEN)} models, {len(BROKEN) - bad} valid, {bad} invalid")
+    # the shipped models are all valid: exit 0, here with --out
+    out = tmp_path / "urdf"
+    p = subprocess.run([sys.executable, script, os.path.dirname(source_model("kr6")), "--states", "20", "--out",
+                        str(out)], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert set(json.loads((out / "validation.json").read_text())) >= {"kr16ks.urdf", "kr6.urdf"}

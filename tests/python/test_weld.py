@@ -220,3 +220,25 @@ def test_run_releases_the_gil():
     if seconds < 0.1:
         pytest.skip(f"too fast to tell ({seconds:.3f} s)")
     assert inside >= 3
+
+
+def test_example_weld_joint_plot(tmp_path, default_job):
+    import subprocess
+    import sys
+    from helpers_rest import EXAMPLES_DIR
+    script = os.path.join(EXAMPLES_DIR, "weld_joint_plot.py")
+    env = dict(os.environ, KUKA_KDL_EXAMPLE_OUT=str(tmp_path), MPLBACKEND="Agg")
+    env.pop("DISPLAY", None)
+    p = subprocess.run([sys.executable, script], capture_output=True, text=True, env=env, timeout=300)
+    assert p.returncode == 0, p.stderr
+    png = tmp_path / "weld_joints_python.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10000
+    assert f"ok, Status {default_job.status}, {len(default_job.frames)} points, {len(default_job.samples)} samples" \
+        in p.stdout
+    # an unsolvable job: exit 1, no plot
+    bad = tmp_path / "far.weld"
+    bad.write_text("program: far\npoint 1 ptp start x=0 y=9 z=9\n", encoding="utf-8")
+    p = subprocess.run([sys.executable, script, "--program", str(bad), "--out", str(tmp_path / "far")],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert p.returncode == 1 and "not solved" in p.stderr
+    assert not (tmp_path / "far" / "weld_joints_python.png").exists()
