@@ -150,6 +150,26 @@ def test_payload_inertia_matters_only_in_motion(kr16):
                           dynamics.rne(kr16, q, qd, qdd, payload=dynamics.Payload(3.0)))
 
 
+def test_payload_inertia_is_about_its_com(chain):
+    """Only A6 accelerating, no gravity, at rest: the payload adds (a^T (R I R^T + m [|r|^2 E - r r^T]) a) qdd6 to
+    A6's torque (a: A6's axis, r = R com: the com's offset from the flange origin, which is on that axis)."""
+    q, _, _ = random_states(chain, 4, 13)
+    p = TORCH
+    zero = np.zeros(chain.dof)
+    qdd = np.zeros(chain.dof)
+    qdd[-1] = 2.5
+    for qk in q:
+        j = chain.jacobian(qk)
+        assert np.allclose(j[:3, -1], 0, atol=1e-12)  # the flange origin is on A6's axis
+        a = j[3:, -1]
+        rot = chain.fk(qk)[:3, :3]
+        r = rot @ p.com
+        inertia = rot @ p.inertia @ rot.T + p.mass * (r @ r * np.eye(3) - np.outer(r, r))
+        extra = (dynamics.rne(chain, qk, zero, qdd, payload=p, gravity=(0, 0, 0))
+                 - dynamics.rne(chain, qk, zero, qdd, gravity=(0, 0, 0)))
+        assert extra[-1] == pytest.approx(a @ inertia @ a * qdd[-1], rel=1e-9)
+
+
 def test_wrench_is_minus_jacobian_transpose(chain):
     """Without gravity and motion, a wrench F on the tip (tip coordinates, KDL's f_ext) costs -J^T F."""
     q, qd, qdd = random_states(chain, 5, 6)
