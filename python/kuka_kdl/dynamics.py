@@ -135,7 +135,7 @@ class LagrangeEuler:
 
     def __repr__(self):
         def a(x):
-            return _np.array2string(x, precision=6, separator=", ", prefix="  ")
+            return _np.array2string(x, precision=6, separator=", ", prefix="  ", max_line_width=120)
         s = (f"LagrangeEuler(\n  mass_matrix={a(self.mass_matrix)},\n  coriolis={a(self.coriolis)},\n"
              f"  gravity={a(self.gravity)},\n  tau={a(self.tau)},\n  potential_energy={self.potential_energy!r}")
         if self.coriolis_tensor is not None:

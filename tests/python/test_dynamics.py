@@ -331,3 +331,33 @@ def test_no_leak_over_many_calls(kr16):
     tracemalloc.stop()
     assert after - before < 100_000, f"{after - before} bytes more after 1e5 calls"
     assert [sys.getrefcount(x) for x in (kr16, q, qd, qdd)] == counts
+
+
+def test_threads_share_a_chain(kr16):
+    """Batches on one chain from several threads at once give the sequential results (each call computes on
+    its own copy of the KDL chain)."""
+    import threading
+    states = [random_states(kr16, 20000, 100 + k) for k in range(4)]
+    expected = [dynamics.rne(kr16, *s, payload=TORCH) for s in states]
+    expected_le = dynamics.lagrange_euler(kr16, *random_states(kr16, 300, 99)).tau
+    got = [None] * 4
+    got_le = [None] * 2
+
+    def work(k):
+        got[k] = dynamics.rne(kr16, *states[k], payload=TORCH)
+
+    def work_le(k):
+        got_le[k] = dynamics.lagrange_euler(kr16, *random_states(kr16, 300, 99)).tau
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(4)]
+    threads += [threading.Thread(target=work_le, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for k in range(3):  # the main thread uses the chain meanwhile (FK with the GIL)
+        kr16.fk(states[0][0][:100])
+    for t in threads:
+        t.join()
+    for k in range(4):
+        assert np.array_equal(got[k], expected[k])
+    for k in range(2):
+        assert np.array_equal(got_le[k], expected_le)

@@ -86,7 +86,7 @@ def test_broken_manifest_codes_found():
         assert r.valid == (exit_code == "0"), name
 
 
-THIRD_PARTY = sorted(glob.glob(os.path.join(THIRD_PARTY_DIR, "*.urdf")))[:6]
+THIRD_PARTY = sorted(glob.glob(os.path.join(THIRD_PARTY_DIR, "*.urdf")))
 
 
 @pytest.mark.parametrize("path", THIRD_PARTY, ids=os.path.basename)

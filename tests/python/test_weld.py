@@ -74,7 +74,7 @@ def test_samples_equal_the_cli_csv(default_job, tmp_path):
     header, rows = read_csv(out / "weld_path.csv")
     s = default_job.samples
     m = len(rows)
-    assert len(s) == m and s.t.shape == (m,) and s.segment.shape == (m,)
+    assert len(s) == m and s.t.shape == (m,) and s.segment.shape == (m,) and s.segment.dtype == np.int32
     for name in ("q", "qd", "qdd", "tau"):
         assert getattr(s, name).shape == (m, 6) and getattr(s, name).dtype == np.float64
     assert s.tcp.shape == (m, 4, 4)
