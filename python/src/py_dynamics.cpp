@@ -188,7 +188,7 @@ py::dict lagrangeEuler(const PyChain& c, py::handle q, py::handle qd, py::handle
                "gravity"_a = newDoubles(rowShape(s, {n})), "tau"_a = newDoubles(rowShape(s, {n})),
                "potential_energy"_a = newDoubles(rowShape(s, {})));
   auto buffer = [&out](const char* key) { return out[key].cast<py::array_t<double>>().mutable_data(); };
-  LeOut o{buffer("mass_matrix"), buffer("coriolis"), buffer("gravity"), buffer("tau"), nullptr,
+  LeOut o{buffer("mass_matrix"),     buffer("coriolis"), buffer("gravity"), buffer("tau"), nullptr,
           buffer("potential_energy")};
   if (with_tensor) {
     out["coriolis_tensor"] = newDoubles(rowShape(s, {n, n, n}));
@@ -203,8 +203,7 @@ py::dict lagrangeEuler(const PyChain& c, py::handle q, py::handle qd, py::handle
 }
 
 // KDL::ChainDynParam (mass matrix, Coriolis/centrifugal and gravity torques) on every row.
-int dynParamRows(const KDL::Chain& chain, const KDL::Vector& gravity, const Rows& r, double* m, double* h,
-                 double* c) {
+int dynParamRows(const KDL::Chain& chain, const KDL::Vector& gravity, const Rows& r, double* m, double* h, double* c) {
   KDL::ChainDynParam dyn(chain, gravity);
   const unsigned n = r.dof;
   KDL::JntArray q(n), qd(n), hc(n), gc(n);
@@ -255,9 +254,8 @@ void bindDynamics(py::module_& m) {
         "payload_inertia"_a, "gravity"_a, "wrench"_a, "coriolis_tensor"_a,
         "dynamics::LagrangeEuler: a dict of mass_matrix, coriolis, gravity, tau, potential_energy "
         "(and coriolis_tensor); rows without the GIL.");
-  d.def("kdl_dynparam", &kdlDynParam, "chain"_a, "q"_a, "qd"_a, "payload_mass"_a, "payload_com"_a,
-        "payload_inertia"_a, "gravity"_a,
-        "KDL::ChainDynParam: a dict of mass_matrix, coriolis, gravity; rows without the GIL.");
+  d.def("kdl_dynparam", &kdlDynParam, "chain"_a, "q"_a, "qd"_a, "payload_mass"_a, "payload_com"_a, "payload_inertia"_a,
+        "gravity"_a, "KDL::ChainDynParam: a dict of mass_matrix, coriolis, gravity; rows without the GIL.");
 }
 
 }  // namespace kuka_kdl::python

@@ -12,6 +12,7 @@
 
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,9 +33,17 @@ KDL::Frame toCellFrame(py::handle obj, const std::string& what) {
   }
   if (a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4) {
     const KDL::Frame f = toFrame(obj, what);
+    double off = 0;  // max |R^T R - I|
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
+      for (int j = 0; j < 3; ++j) {
         if (!std::isfinite(f.M(i, j)) || !std::isfinite(f.p(i))) throw py::value_error(what + ": must be finite");
+        double dot = 0;
+        for (int k = 0; k < 3; ++k) dot += f.M(k, i) * f.M(k, j);
+        off = std::max(off, std::abs(dot - (i == j ? 1.0 : 0.0)));
+      }
+    if (off > 1e-6 || KDL::dot(f.M.UnitX() * f.M.UnitY(), f.M.UnitZ()) < 0)
+      throw py::value_error(what +
+                            ": the rotation part of the 4x4 matrix is not a rotation (orthonormal to 1e-6, det +1)");
     return f;
   }
   throw py::value_error(what + ": expected KUKA X, Y, Z, A, B, C (mm, deg), shape (6,), or a 4x4 matrix, got shape " +
@@ -70,8 +79,7 @@ py::array_t<double> jointRows(const std::vector<T>& items, unsigned dof, Get get
   double* d = a.mutable_data();
   for (std::size_t i = 0; i < items.size(); ++i) {
     const KDL::JntArray& q = get(items[i]);
-    for (unsigned k = 0; k < dof; ++k)
-      d[i * dof + k] = k < q.rows() ? q(k) : std::numeric_limits<double>::quiet_NaN();
+    for (unsigned k = 0; k < dof; ++k) d[i * dof + k] = k < q.rows() ? q(k) : std::numeric_limits<double>::quiet_NaN();
   }
   return a;
 }
@@ -84,8 +92,9 @@ py::dict pointArrays(const task::WeldResult& r, unsigned dof) {
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b < 4; ++b) task_frames.mutable_data()[16 * i + 4 * a + b] = r.points[i].task_frame(a, b);
   }
-  return py::dict("frames"_a = framesArray(targets), "task_frames"_a = task_frames,
-                  "q"_a = jointRows(r.points, dof, [](const task::WeldPoint& p) -> const KDL::JntArray& { return p.q; }));
+  return py::dict(
+      "frames"_a = framesArray(targets), "task_frames"_a = task_frames,
+      "q"_a = jointRows(r.points, dof, [](const task::WeldPoint& p) -> const KDL::JntArray& { return p.q; }));
 }
 
 py::dict sampleArrays(const task::WeldResult& r, unsigned dof) {
@@ -138,11 +147,12 @@ py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::
 
 void bindTask(py::module_& m) {
   py::module_ w = m.def_submodule("_weld", "The C++ side of kuka_kdl.weld (use that module).");
-  w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a,
-        "status"_a, "dt"_a, "ptp_override"_a,
+  w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a, "status"_a,
+        "dt"_a, "ptp_override"_a,
         "task::runWeldJob on robot's base_link -> flange chain: a dict of json (bytes: task::weldJson), outcome, "
         "solved, where, status, samples and points arrays.");
-  w.def("paper_program_text", [] { return task::paperProgramText(); }, "The built-in paper program's text.");
+  w.def(
+      "paper_program_text", [] { return task::paperProgramText(); }, "The built-in paper program's text.");
 }
 
 }  // namespace kuka_kdl::python

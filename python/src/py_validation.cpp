@@ -78,11 +78,14 @@ void bindValidation(py::module_& m) {
       .def_property_readonly("findings", &findings)
       .def_property_readonly("metrics", [](const validation::Report& r) { return r.metrics; })
       .def_property_readonly("counts", &counts)
-      .def("valid", [](const validation::Report& r, bool strict) { return r.valid(strict); }, "strict"_a = false)
-      .def("to_json", [](const validation::Report& r, bool strict, int indent) { return r.toJson(strict, indent); },
-           "strict"_a = false, "indent"_a = 2);
+      .def(
+          "valid", [](const validation::Report& r, bool strict) { return r.valid(strict); }, "strict"_a = false)
+      .def(
+          "to_json", [](const validation::Report& r, bool strict, int indent) { return r.toJson(strict, indent); },
+          "strict"_a = false, "indent"_a = 2);
   v.def("validate_file", &validateFile, "path"_a, "base"_a, "tip"_a, "chain_checks"_a, "states"_a, "seed"_a);
-  v.def("validate_string", &validateString, "text"_a, "source"_a, "base"_a, "tip"_a, "chain_checks"_a, "states"_a, "seed"_a);
+  v.def("validate_string", &validateString, "text"_a, "source"_a, "base"_a, "tip"_a, "chain_checks"_a, "states"_a,
+        "seed"_a);
   v.def("codes", &codeTable, "(code, severity, meaning) of every code the validator emits, in the table's order.");
 }
 

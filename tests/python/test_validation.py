@@ -220,3 +220,25 @@ def test_example_validate_directory(tmp_path):
                         str(out)], capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stdout + p.stderr
     assert set(json.loads((out / "validation.json").read_text())) >= {"kr16ks.urdf", "kr6.urdf"}
+
+
+def test_no_leak_over_many_calls():
+    import gc
+    import sys
+    import tracemalloc
+    text = pathlib.Path(BROKEN_DIR, "lower_above_upper.urdf").read_text(encoding="utf-8")
+    refs = sys.getrefcount(text)
+    for _ in range(200):
+        validation.validate(text, states=0).to_dict()
+    gc.collect()
+    tracemalloc.start()
+    before = tracemalloc.get_traced_memory()[0]
+    for _ in range(2000):
+        r = validation.validate(text, states=0)
+        r.to_dict(), r.findings, r.metrics
+    del r
+    gc.collect()
+    after = tracemalloc.get_traced_memory()[0]
+    tracemalloc.stop()
+    assert after - before < 100_000, f"{after - before} bytes more after 2000 validations"
+    assert sys.getrefcount(text) == refs

@@ -168,21 +168,21 @@ def test_bad_programs_raise_program_error(tmp_path):
     assert e3.value.source == str(tmp_path / "missing.weld")
 
 
-@pytest.mark.parametrize("kw,option", [(dict(dt=5.0), "--dt=5"), (dict(dt=float("nan")), "--dt=nan"),
-                                       (dict(ptp_override=0.0), "--ptp-override=0"),
-                                       (dict(payload=-1.0), "--payload=-1"), (dict(status=9), None)])
-def test_invalid_cell_is_a_value_error_with_the_library_message(kw, option):
+@pytest.mark.parametrize("kw,field,option", [
+    (dict(dt=5.0), "dt", "--dt=5"), (dict(ptp_override=0.0), "ptp_override", "--ptp-override=0"),
+    (dict(payload=-1.0), "payload", "--payload=-1"),
+    # the CLI's parser refuses these before the library sees them
+    (dict(dt=float("nan")), "dt", None), (dict(status=9), "status", None)])
+def test_invalid_cell_is_a_value_error_with_the_library_message(kw, field, option):
     with pytest.raises(ValueError) as e:
         weld.run(**kw)
     msg = str(e.value)
-    assert msg.startswith("invalid cell: ")
+    prefix = f"invalid cell: {field} "
+    assert msg.startswith(prefix)
     if option:
-        field = option.split("=")[0].lstrip("-").replace("-", "_")
         code, _, err = cli("weld", option)
-        assert code == 2
-        # the CLI names the option where the library names the field
-        if "must" in err:
-            assert msg.split(field, 1)[1].strip() in err
+        # the CLI's message is the library's with the option named instead of the field
+        assert code == 2 and err.strip() == "kuka-kdl weld: " + option.split("=")[0] + " " + msg[len(prefix):]
 
 
 def test_bad_arguments():
@@ -194,6 +194,13 @@ def test_bad_arguments():
         weld.run(placement=(0, 0, float("nan"), 0, 0, 0))
     with pytest.raises(TypeError, match="placement"):
         weld.run(placement="0,0,0,0,0,0")
+    skewed = np.eye(4)
+    skewed[0, 1] = 0.1
+    with pytest.raises(ValueError, match="not a rotation"):
+        weld.run(placement=skewed)
+    mirrored = np.diag([1.0, 1.0, -1.0, 1.0])
+    with pytest.raises(ValueError, match="not a rotation"):
+        weld.run(tool=mirrored)
     with pytest.raises(TypeError, match="payload"):
         weld.run(payload="4")
     with pytest.raises(TypeError, match="status"):
