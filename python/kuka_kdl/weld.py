@@ -145,8 +145,8 @@ def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None
     text of a program (a str with a newline; ``source`` names it in messages and in the result).
     robot: 'kr16ks' or 'kr6' (the package's models), a URDF path, or a RobotModel; the job runs on its
     base_link -> flange chain. placement: the workpiece (task) frame in base_link, tool: the TCP in the
-    flange frame, each as KUKA X, Y, Z, A, B, C (mm, deg) or a 4x4 matrix (m); None: the documented
-    defaults (docs/welding.md). payload: torch mass at the flange (kg; None: the default 4). status: the
+    flange frame, each as KUKA X, Y, Z, A, B, C (mm, deg) or a 4x4 matrix (m; its rotation orthonormal to
+    1e-6 with determinant +1); None: the documented defaults (docs/welding.md). payload: torch mass at the flange (kg; None: the default 4). status: the
     KUKA Status of every point (0..7; -1: the one with the largest margins). dt: sample period (s).
     ptp_override: PTP speed as a fraction of the axis limits (0.01..1, rounded to whole percent).
 

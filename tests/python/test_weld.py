@@ -2,7 +2,6 @@
 numpy arrays against the JSON and the CSV the CLI writes, programs as paths and as text, bad input as
 ProgramError / ValueError / TypeError, the GIL released."""
 import csv
-import io
 import json
 import os
 
@@ -249,3 +248,17 @@ def test_example_weld_joint_plot(tmp_path, default_job):
                        capture_output=True, text=True, env=env, timeout=300)
     assert p.returncode == 1 and "not solved" in p.stderr
     assert not (tmp_path / "far" / "weld_joints_python.png").exists()
+
+
+def test_limits_exceeded_equals_cli():
+    """A heavy torch: solved, but torques beyond the effort limits along the path."""
+    job = weld.run(payload=50.0)
+    code, out, _ = cli_weld("--payload=50")
+    assert job.to_json() == out and code == 1
+    assert job.outcome == "limits_exceeded" and job.solved and not job.ok
+    assert job.violations == json.loads(out)["violations"] and len(job.violations) > 0
+    names = [j["name"] for j in job.joints]
+    effort = np.array([j["effort_limit"] for j in job.joints])
+    over = np.max(np.abs(job.samples.tau), axis=0) > effort
+    for k in np.flatnonzero(over):
+        assert any(v.startswith(f"axis {names[k]} torque") for v in job.violations)
