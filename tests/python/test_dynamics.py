@@ -361,3 +361,19 @@ def test_threads_share_a_chain(kr16):
         assert np.array_equal(got[k], expected[k])
     for k in range(2):
         assert np.array_equal(got_le[k], expected_le)
+
+
+@pytest.mark.parametrize("fn", ["rne", "lagrange_euler", "kdl_dynparam"])
+def test_odd_inputs_raise_cleanly(kr16, fn):
+    """Any shape or type of q: a result, a TypeError or a ValueError; never a crash."""
+    f = getattr(dynamics, fn)
+    odd = [np.zeros(()), np.zeros(0), np.zeros((6, 1)), np.zeros((1, 6, 1)), np.zeros((2, 7)), np.zeros((0, 5)),
+           np.array(["a"] * 6), np.array([None] * 6), np.ones(6, dtype=bool), [[0] * 6, [0] * 5], {"q": 1}, 3.0,
+           b"\x00" * 48, np.zeros(12)[::2], np.zeros((6, 6)).T[0], np.full(6, np.inf)]
+    for q in odd:
+        try:
+            out = f(kr16, q)
+        except (TypeError, ValueError):
+            continue
+        tau = out if isinstance(out, np.ndarray) else (out.tau if hasattr(out, "tau") else out["gravity"])
+        assert tau.shape[-1] == 6
