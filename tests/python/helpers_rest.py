@@ -63,3 +63,28 @@ def runs_without_gil(call, min_seconds=0.15):
     lo, hi = t0 + 0.25 * (t1 - t0), t0 + 0.75 * (t1 - t0)
     inside = sum(1 for s in stamps if lo < s < hi)
     return inside, t1 - t0, result
+
+
+def stub_mismatches(module):
+    """Where the module's .pyi (next to it in the package) and the module disagree: the public functions
+    and classes the stub declares that are missing, and the functions whose parameter names and kinds
+    differ."""
+    import ast
+    import inspect
+    stub = os.path.splitext(module.__file__)[0] + ".pyi"
+    tree = ast.parse(open(stub, encoding="utf-8").read())
+    problems = []
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and not node.name.startswith("_"):
+            if not hasattr(module, node.name):
+                problems.append(f"{node.name}: in the stub, not in the module")
+                continue
+        if isinstance(node, ast.FunctionDef) and not node.name.startswith("_"):
+            a = node.args
+            stub_params = [(p.arg, "positional") for p in a.posonlyargs + a.args] + \
+                [(p.arg, "keyword") for p in a.kwonlyargs]
+            sig = inspect.signature(getattr(module, node.name))
+            real = [(n, "keyword" if p.kind == p.KEYWORD_ONLY else "positional") for n, p in sig.parameters.items()]
+            if stub_params != real:
+                problems.append(f"{node.name}: stub {stub_params} != module {real}")
+    return problems

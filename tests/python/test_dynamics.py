@@ -377,3 +377,8 @@ def test_odd_inputs_raise_cleanly(kr16, fn):
             continue
         tau = out if isinstance(out, np.ndarray) else (out.tau if hasattr(out, "tau") else out["gravity"])
         assert tau.shape[-1] == 6
+
+
+def test_stub_matches_the_module():
+    from helpers_rest import stub_mismatches
+    assert stub_mismatches(kuka_kdl.dynamics) == []

@@ -242,3 +242,8 @@ def test_no_leak_over_many_calls():
     tracemalloc.stop()
     assert after - before < 100_000, f"{after - before} bytes more after 2000 validations"
     assert sys.getrefcount(text) == refs
+
+
+def test_stub_matches_the_module():
+    from helpers_rest import stub_mismatches
+    assert stub_mismatches(kuka_kdl.validation) == []

@@ -262,3 +262,8 @@ def test_limits_exceeded_equals_cli():
     over = np.max(np.abs(job.samples.tau), axis=0) > effort
     for k in np.flatnonzero(over):
         assert any(v.startswith(f"axis {names[k]} torque") for v in job.violations)
+
+
+def test_stub_matches_the_module():
+    from helpers_rest import stub_mismatches
+    assert stub_mismatches(kuka_kdl.weld) == []
