@@ -24,10 +24,12 @@ def source_model(name):
 
 
 def cli(*args, stdin=None, check=None):
-    """Runs kuka-kdl with args: (returncode, stdout, stderr) as text. check: the exit code required."""
+    """Runs kuka-kdl with args: (returncode, stdout, stderr) as text. check: the exit code required. The
+    built-in model names resolve to the source tree's urdf/ (KUKA_KDL_URDF_DIR), not an installed copy."""
     if not os.access(CLI, os.X_OK):
         pytest.fail(f"the CLI {CLI} is not built (set KUKA_KDL_CLI)")
-    p = subprocess.run([CLI, *map(str, args)], input=stdin, capture_output=True, text=True, timeout=300)
+    env = dict(os.environ, KUKA_KDL_URDF_DIR=URDF_DIR)
+    p = subprocess.run([CLI, *map(str, args)], input=stdin, capture_output=True, text=True, timeout=300, env=env)
     if check is not None:
         assert p.returncode == check, (args, p.returncode, p.stderr)
     return p.returncode, p.stdout, p.stderr

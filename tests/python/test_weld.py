@@ -35,7 +35,7 @@ def test_default_job_is_byte_identical_to_cli(default_job):
     code, out2, _ = cli("weld", "--json")
     d2 = json.loads(out2)
     d = default_job.to_dict()
-    assert d2.pop("model").endswith("kr16ks.urdf") and d.pop("model").endswith("kr16ks.urdf")
+    assert d2.pop("model") == source_model("kr16ks") and d.pop("model") == kuka_kdl.model_path("kr16ks")
     assert d == d2
 
 
