@@ -306,15 +306,20 @@ def test_rne_releases_the_gil(kr16):
 
 
 def test_lagrange_euler_releases_the_gil(kr16):
-    q, qd, qdd = random_states(kr16, 3000, 11)
-    inside, seconds, _ = runs_without_gil(lambda: dynamics.lagrange_euler(kr16, q, qd, qdd))
-    if seconds < 0.1:
-        pytest.skip(f"too fast to tell ({seconds:.3f} s)")
-    assert inside >= 3
+    n = 3000
+    while True:
+        q, qd, qdd = random_states(kr16, n, 11)
+        inside, seconds, _ = runs_without_gil(lambda: dynamics.lagrange_euler(kr16, q, qd, qdd))
+        if seconds >= 0.2 or n >= 100_000:
+            break
+        n *= 2
+    assert seconds >= 0.2, "the batch was too fast to tell"
+    assert inside >= 5, f"the other thread did not run during the {seconds:.2f} s call"
 
 
 def test_no_leak_over_many_calls(kr16):
     q, qd, qdd = (np.ascontiguousarray(a[0]) for a in random_states(kr16, 1, 12))
+    gc.collect()  # the garbage of earlier tests may hold the chain
     counts = [sys.getrefcount(x) for x in (kr16, q, qd, qdd)]
 
     def calls(k):

@@ -182,11 +182,14 @@ def test_findings_and_codes():
 
 def test_validation_releases_the_gil():
     path = source_model("kr16ks")
-    inside, seconds, r = runs_without_gil(lambda: validation.validate(path, states=3000))
-    assert r.valid
-    if seconds < 0.1:
-        pytest.skip(f"too fast to tell ({seconds:.3f} s)")
-    assert inside >= 3, f"no other thread ran during {seconds:.2f} s"
+    states = 3000
+    while True:
+        inside, seconds, r = runs_without_gil(lambda: validation.validate(path, states=states))
+        if seconds >= 0.2 or states >= 100_000:
+            break
+        states *= 2
+    assert r.valid and seconds >= 0.2
+    assert inside >= 5, f"no other thread ran during {seconds:.2f} s"
 
 
 def test_package_level_validate_if_exported():

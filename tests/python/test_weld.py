@@ -221,11 +221,14 @@ def test_repr_and_reuse(default_job):
 
 
 def test_run_releases_the_gil():
-    inside, seconds, job = runs_without_gil(lambda: weld.run(dt=0.002))
-    assert job.ok
-    if seconds < 0.1:
-        pytest.skip(f"too fast to tell ({seconds:.3f} s)")
-    assert inside >= 3
+    dt = 0.002
+    while True:
+        inside, seconds, job = runs_without_gil(lambda: weld.run(dt=dt))
+        if seconds >= 0.2 or dt <= 0.00025:
+            break
+        dt /= 2
+    assert job.ok and seconds >= 0.2, (job, seconds)
+    assert inside >= 5, f"no other thread ran during {seconds:.2f} s"
 
 
 def test_example_weld_joint_plot(tmp_path, default_job):
