@@ -6,6 +6,7 @@ from typing import Union
 from . import dynamics as dynamics
 from . import validation as validation
 from . import weld as weld
+from .validation import Finding as Finding, Report as Report, validate as validate
 from ._kuka_kdl import (
     Chain as Chain,
     IkSolutions as IkSolutions,

@@ -27,8 +27,11 @@ def png_ok(path):
 
 
 def test_every_example_is_tested():
-    tested = {"fk_ik_round_trip.py", "reach_slice.py"} | set(EXTRA)
+    # validate_directory.py and weld_joint_plot.py are run and checked by test_validation.py and test_weld.py
+    tested = {"fk_ik_round_trip.py", "reach_slice.py", "validate_directory.py", "weld_joint_plot.py"}
     assert {p.name for p in EXAMPLES.glob("*.py")} == tested
+    for name in tested - {"fk_ik_round_trip.py", "reach_slice.py"}:
+        assert any(name in p.read_text() for p in (SOURCE_DIR / "tests" / "python").glob("test_*.py")), name
 
 
 def test_fk_ik_round_trip():
@@ -50,12 +53,3 @@ def test_reach_slice(tmp_path):
     assert abs(len(reachable) / len(rows) * 100 - share) < 0.11
     # nothing beyond the arm's reach: a2-to-wrist stretched plus the shoulder offset
     assert max(float(r["x_m"]) ** 2 + (float(r["z_m"]) - 0.675) ** 2 for r in reachable) < (0.26 + 0.68 + 0.671 + 0.16) ** 2
-
-
-# The examples of the dynamics, validation and weld bindings, and their checks (filled in with them).
-EXTRA = {}
-
-
-@pytest.mark.parametrize("name", sorted(EXTRA))
-def test_extra_examples(name, tmp_path):
-    EXTRA[name](run, tmp_path)
