@@ -16,6 +16,8 @@ pybind11_add_module(_kuka_kdl MODULE
   src/py_dynamics.cpp
   src/py_validation.cpp
   src/py_task.cpp
+  src/py_reach.cpp
+  src/py_trajectory.cpp
 )
 target_link_libraries(_kuka_kdl PRIVATE kuka_kdl)
 target_compile_options(_kuka_kdl PRIVATE -Wall -Wextra)
@@ -27,7 +29,8 @@ set_target_properties(_kuka_kdl PROPERTIES
 
 # The pure-Python files and the two models, copied into the package folder at build time.
 set(_py_sources __init__.py __init__.pyi _kuka_kdl.pyi py.typed
-  dynamics.py dynamics.pyi validation.py validation.pyi weld.py weld.pyi)
+  dynamics.py dynamics.pyi validation.py validation.pyi weld.py weld.pyi
+  reach.py reach.pyi trajectory.py trajectory.pyi)
 set(_py_outputs "")
 foreach(_f ${_py_sources})
   add_custom_command(OUTPUT ${KUKA_KDL_PYTHON_PACKAGE_DIR}/${_f}

@@ -4,6 +4,8 @@ from os import PathLike
 from typing import Union
 
 from . import dynamics as dynamics
+from . import reach as reach
+from . import trajectory as trajectory
 from . import validation as validation
 from . import weld as weld
 from .validation import Finding as Finding, Report as Report, validate as validate

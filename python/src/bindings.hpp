@@ -38,5 +38,7 @@ void bindIk(py::module_& m);
 void bindDynamics(py::module_& m);
 void bindValidation(py::module_& m);
 void bindTask(py::module_& m);
+void bindReach(py::module_& m);
+void bindTrajectory(py::module_& m);
 
 }  // namespace kuka_kdl::python

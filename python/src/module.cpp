@@ -92,4 +92,6 @@ PYBIND11_MODULE(_kuka_kdl, m) {
   kp::bindDynamics(m);
   kp::bindValidation(m);
   kp::bindTask(m);
+  kp::bindReach(m);
+  kp::bindTrajectory(m);
 }

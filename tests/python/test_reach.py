@@ -1,0 +1,5 @@
+"""(placeholder: the reach bindings' tests)"""
+
+
+def test_placeholder():
+    pass

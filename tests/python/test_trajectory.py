@@ -1,0 +1,5 @@
+"""(placeholder: the trajectory bindings' tests)"""
+
+
+def test_placeholder():
+    pass
