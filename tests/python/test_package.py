@@ -81,3 +81,14 @@ def test_install_lands_where_debians_python_finds_it(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=clean)
     assert out.returncode == 0, out.stderr
     assert out.stdout.startswith(str(tmp_path))
+
+
+def test_the_readme_example_runs_as_printed():
+    readme = (SOURCE_DIR / "README.md").read_text()
+    start = readme.index("## From Python")
+    block = readme[readme.index("```python\n", start) + len("```python\n"):]
+    block = block[:block.index("```")]
+    scope = {}
+    exec(compile(block, "README.md (From Python)", "exec"), scope)
+    assert scope["code"] == 0 and scope["batch"].q.shape == (1_000_000, 8, 6)
+    assert scope["report"].valid and scope["job"].ok and scope["tau"].shape == (10, 6)
