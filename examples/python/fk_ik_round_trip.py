@@ -27,22 +27,25 @@ def main():
     print(f"{args.samples} targets: {int((result.code >= 0).sum())} solved, "
           f"{result.valid.sum(axis=1).mean():.2f} valid branches per target on average (simd {result.simd})")
 
-    # The branch with the original configuration's Status and Turn is the original joint values.
-    worst = 0.0
+    # The branch with the original configuration's Status is the original joint values up to 2π on A4 and
+    # A6 (Turn picks that variant; solve_status_turn below does what a controller does with both).
+    worst, matched = 0.0, 0
     for i in range(args.samples):
         status, turn = solver.status_turn(q[i])
         match = np.flatnonzero(result.valid[i] & (result.status[i] == status))
-        if len(match) == 0:  # (only at a singularity, where the Status bit is ambiguous)
+        if len(match) != 1:  # (two only at a singularity, where the branches meet)
             continue
-        qi = result.q[i, match[0]]
-        # Turn picks the 2π variant of A4 and A6: bring the branch to the original's sign pattern.
-        qi = np.where((qi < 0) != (q[i] < 0), qi - np.sign(qi) * 2 * np.pi, qi)
-        worst = max(worst, float(np.abs(qi - q[i]).max()))
-    print(f"largest |q_ik - q| over the branches of the original Status and Turn: {worst:.3g} rad")
+        d = result.q[i, match[0]] - q[i]
+        worst = max(worst, float(np.abs(np.remainder(d + np.pi, 2 * np.pi) - np.pi).max()))
+        matched += 1
+    print(f"{matched} of {args.samples} targets have one branch of the original Status; "
+          f"largest |q_ik - q| (mod 2π) over them: {worst:.3g} rad")
+    q_st, code = solver.solve_status_turn(frames[0], *solver.status_turn(q[0]))
+    print(f"Status/Turn pick of the first target: code {code}, max |q - q_ik| = {np.abs(q_st - q[0]).max():.3g} rad")
 
     nearest, codes = solver.solve(frames, seed=q)  # the solution nearest to the seed: the original itself
-    print(f"nearest-to-seed round trip: max |q - q_ik| = {np.nanmax(np.abs(nearest - q)):.3g} rad, "
-          f"FK error {np.abs(chain.fk(nearest) - frames).max():.3g}")
+    print(f"nearest-to-seed round trip: {int((codes >= 0).sum())} solved, max |q - q_ik| = "
+          f"{np.abs(nearest - q).max():.3g} rad, FK error {np.abs(chain.fk(nearest) - frames).max():.3g}")
     x = kuka_kdl.to_kuka_xyzabc(frames[0])
     print("first target as KUKA X, Y, Z, A, B, C:", np.array2string(x, precision=3),
           kuka_kdl.status_turn_text(*solver.status_turn(q[0])))

@@ -1,17 +1,45 @@
 #include "arrays.hpp"
 
+#include <cstring>
 #include <sstream>
 
 namespace kuka_kdl::python {
 
+namespace {
+
+[[noreturn]] void notNumbers(py::handle obj, const std::string& what, const std::string& found) {
+  throw py::type_error(what + ": expected an array of numbers, got " +
+                       (found.empty() ? std::string(py::str(obj.get_type().attr("__name__"))) : found));
+}
+
+// The dtype kinds that are not real numbers: text, bytes, complex, objects, records, dates.
+bool realKind(char kind) {
+  return kind == 'f' || kind == 'i' || kind == 'u' || kind == 'b';
+}
+
+}  // namespace
+
 DoubleArray toDoubleArray(py::handle obj, const std::string& what) {
-  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
-    throw py::type_error(what + ": expected an array of numbers, got " + std::string(py::str(obj.get_type().attr("__name__"))));
-  DoubleArray a = DoubleArray::ensure(obj);
+  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj)) notNumbers(obj, what, "");
+  // numpy's cast would parse strings and drop imaginary parts: look at what numpy makes of the input first.
+  const py::array given =
+      py::isinstance<py::array>(obj) ? py::reinterpret_borrow<py::array>(obj) : py::array::ensure(obj);
+  if (!given) {  // (ensure gives a null handle, with the error cleared, for what numpy cannot convert)
+    PyErr_Clear();
+    notNumbers(obj, what, "");
+  }
+  const char kind = given.dtype().kind();
+  if (!realKind(kind)) notNumbers(obj, what, "an array of dtype " + std::string(py::str(given.dtype())));
+  DoubleArray a = DoubleArray::ensure(given);
   if (!a) {
     PyErr_Clear();
-    throw py::type_error(what + ": expected an array of numbers, got " +
-                         std::string(py::str(obj.get_type().attr("__name__"))));
+    notNumbers(obj, what, "");
+  }
+  // A C-contiguous float64 view at an odd address is read in place by ensure(): copy it to aligned memory.
+  if (!(a.flags() & py::detail::npy_api::NPY_ARRAY_ALIGNED_)) {
+    DoubleArray aligned(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
+    std::memcpy(aligned.mutable_data(), static_cast<const void*>(a.data()), static_cast<std::size_t>(a.nbytes()));
+    return aligned;
   }
   return a;
 }

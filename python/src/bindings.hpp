@@ -10,6 +10,17 @@
 
 namespace kuka_kdl::python {
 
+/// \p s as a Python str for messages: invalid UTF-8 (a file name in another encoding) shown as U+FFFD.
+inline py::str messageText(const std::string& s) {
+  PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace");
+  if (!o) throw py::error_already_set();
+  return py::reinterpret_steal<py::str>(o);
+}
+/// A file path the library returns, as Python gives it back (os.fsdecode: the bytes kept as surrogates).
+inline py::object pathObject(const std::string& s) {
+  return py::module_::import("os").attr("fsdecode")(py::bytes(s));
+}
+
 /// A loaded model (immutable, shared by the chains taken from it and by Python references).
 struct PyModel {
   std::shared_ptr<const model::RobotModel> model;

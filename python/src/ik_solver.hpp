@@ -6,6 +6,7 @@
 #include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -30,9 +31,10 @@ class PyIkSolver {
   std::mutex& numericMutex() const noexcept { return numeric_mutex_; }
   std::string codeText(int code) const { return handle_.solver->strError(code); }
   /// The solution sets a stack is solved into before its numpy arrays are written, kept between calls (a
-  /// fresh one costs a page fault per 4 KiB every call); guarded by scratchMutex().
+  /// fresh one costs a page fault per 4 KiB every call). Taken by one call at a time (scratchBusy(): an
+  /// exchange(true) that finds false owns it); another, or a re-entrant one, uses its own.
   std::vector<ik::IkSolutionSet>& scratch() const noexcept { return scratch_; }
-  std::mutex& scratchMutex() const noexcept { return scratch_mutex_; }
+  std::atomic<bool>& scratchBusy() const noexcept { return scratch_busy_; }
 
  private:
   PyChain chain_;
@@ -41,7 +43,7 @@ class PyIkSolver {
   unsigned dof_ = 0;
   mutable std::mutex numeric_mutex_;
   mutable std::vector<ik::IkSolutionSet> scratch_;
-  mutable std::mutex scratch_mutex_;
+  mutable std::atomic<bool> scratch_busy_{false};
 };
 
 /// The result of solve_all. A stack's arrays ((N, 8, 6), (N, 8) ...) are filled by the batch; one target's
@@ -86,7 +88,8 @@ struct PyBatchOptions {
 /// \p targets: an (N, 4, 4) array (toMatrixArray), converted to frames chunk by chunk.
 py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o);
 /// solve_all() of a stack (analytic solvers).
-PyIkSolutions solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o);
+/// solve_all() of a stack (analytic solvers): a new IkSolutions, or \p o.out overwritten and returned.
+py::object solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o);
 
 /// The private _bench_* functions of tests/bench/bench_python.py.
 void bindIkBenchmarks(py::module_& m);

@@ -21,7 +21,7 @@ PyObject* newException(py::module_& m, const char* name, PyObject* base, const c
 }
 
 [[noreturn]] void raiseWith(PyObject* cls, const std::string& message, const py::dict& attributes) {
-  py::object exc = py::reinterpret_borrow<py::object>(cls)(message);
+  py::object exc = py::reinterpret_borrow<py::object>(cls)(messageText(message));
   for (const auto& [key, value] : attributes) exc.attr(key) = value;
   PyErr_SetObject(cls, exc.ptr());
   throw py::error_already_set();
@@ -32,10 +32,10 @@ PyObject* newException(py::module_& m, const char* name, PyObject* base, const c
 void raiseModelError(const model::ModelError& e) {
   py::dict a;
   a["code"] = model::toString(e.code());
-  a["source"] = e.source();
-  a["element"] = e.element();
-  a["detail"] = e.detail();
-  a["where"] = e.where();
+  a["source"] = pathObject(e.source());
+  a["element"] = messageText(e.element());
+  a["detail"] = messageText(e.detail());
+  a["where"] = messageText(e.where());
   raiseWith(Exceptions::model_error, e.what(), a);
 }
 
@@ -59,9 +59,9 @@ void bindErrors(py::module_& m) {
       }
     } catch (const task::ProgramError& e) {
       py::dict a;
-      a["source"] = e.source();
+      a["source"] = pathObject(e.source());
       a["line"] = e.line();
-      a["where"] = e.where();
+      a["where"] = messageText(e.where());
       try {
         raiseWith(Exceptions::program_error, e.what(), a);
       } catch (py::error_already_set& set) {
@@ -69,7 +69,7 @@ void bindErrors(py::module_& m) {
       }
     } catch (const core::InputError& e) {
       py::dict a;
-      a["where"] = e.where();
+      a["where"] = messageText(e.where());
       try {
         raiseWith(Exceptions::input_error, e.what(), a);
       } catch (py::error_already_set& set) {

@@ -160,7 +160,8 @@ py::tuple solveOne(PyIkSolver& s, const KDL::Frame& target, py::handle seed) {
   int code = 0;
   if (s.analytic()) {
     code = s.analytic()->CartToJnt(q0, target, q);
-  } else {
+  } else {  // (waiting for another thread's stack on this solver must not hold the GIL)
+    py::gil_scoped_release nogil;
     std::lock_guard<std::mutex> lock(s.numericMutex());
     code = s.solver().CartToJnt(q0, target, q);
   }
@@ -256,6 +257,7 @@ PyBatchOptions batchOptions(unsigned threads, const std::string& simd, py::objec
 
 py::object solve(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads, const std::string& simd,
                  py::object progress) {
+  PyBatchOptions o = batchOptions(threads, simd, std::move(progress));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve: T", &batch);
   if (!batch) {
@@ -263,20 +265,22 @@ py::object solve(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads,
     framesOf(targets, 0, 1, &f);
     return solveOne(s, f, seed);
   }
-  return solveStack(s, targets, seed, batchOptions(threads, simd, std::move(progress)));
+  return solveStack(s, targets, seed, o);
 }
 
-PyIkSolutions solveAll(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads, const std::string& simd,
-                       py::object progress, py::object out) {
+py::object solveAll(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads, const std::string& simd,
+                    py::object progress, py::object out) {
   s.requireAnalytic("solve_all");
+  PyBatchOptions o = batchOptions(threads, simd, std::move(progress), std::move(out));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve_all: T", &batch);
   if (!batch) {
+    if (!o.out.is_none()) throw py::value_error("solve_all: out: only for a stack of targets (N, 4, 4)");
     KDL::Frame f;
     framesOf(targets, 0, 1, &f);
-    return solveAllOne(s, f, seed);
+    return py::cast(solveAllOne(s, f, seed));
   }
-  return solveAllStack(s, targets, seed, batchOptions(threads, simd, std::move(progress), std::move(out)));
+  return solveAllStack(s, targets, seed, o);
 }
 
 void bindSolve(py::class_<PyIkSolver>& c) {
@@ -290,8 +294,8 @@ void bindSolve(py::class_<PyIkSolver>& c) {
         "Every branch (analytic solvers): T (4, 4) -> IkSolutions with q (8, 6), valid, status, turn, in_limits "
         "(8,) and code; T (N, 4, 4) -> (N, 8, 6), (N, 8) ... and codes (N,), on the C++ batch path without the GIL. "
         "seed: the reference for free joints at singularities. out: the IkSolutions of an earlier stack of the "
-        "same size, whose arrays are overwritten and returned (no new memory: a fresh 1e6-target result is "
-        "~0.4 GB that the OS must map on first touch).");
+        "same size, overwritten and returned (no new memory: a fresh 1e6-target result is ~0.4 GB that the OS "
+        "must map on first touch); a cancelled call leaves it partly overwritten.");
   c.def(
       "solve_status_turn",
       [](PyIkSolver& s, py::handle t, int status, int turn) {

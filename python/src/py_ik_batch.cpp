@@ -10,7 +10,14 @@ namespace kuka_kdl::python {
 
 namespace {
 
-constexpr std::size_t kChunk = 1 << 16;  // targets per release of the GIL (~30 ms on one core)
+// Targets per release of the GIL, between which Ctrl-C and progress are handled: ~15 ms of an analytic
+// solver on one core; KDL's numeric solvers take ~1 ms per target, so theirs is far smaller.
+constexpr std::size_t kChunk = 1 << 16;
+constexpr std::size_t kNumericChunk = 256;
+// Targets converted and solved at a time inside a chunk: their frames and solution sets (~20 MB) stay in
+// memory already mapped (the sets are the solver's, kept between calls; a fresh ~20 MB costs a page fault per
+// 4 KiB on every call).
+constexpr std::size_t kBlock = 1 << 15;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // Seeds of a stack: none, one (dof,) for every target, or one row per target (N, dof).
@@ -45,15 +52,13 @@ void betweenChunks(const PyBatchOptions& o, std::size_t done, std::size_t total)
   if (!o.progress.is_none()) o.progress(done, total);
 }
 
-// The arrays of solve_all(out=...): an earlier stack's IkSolutions of the same size, or new ones.
-PyIkSolutions reusableOutput(const py::object& given, std::size_t n) {
-  if (given.is_none()) return newSolutions(n, true);
+// solve_all(out=...): an earlier stack's IkSolutions of the same size (checked), to be overwritten.
+py::object checkedOutput(const py::object& given, std::size_t n) {
   if (!py::isinstance<PyIkSolutions>(given)) throw py::type_error("solve_all: out: expected an IkSolutions or None");
   const PyIkSolutions& r = given.cast<const PyIkSolutions&>();
   if (!r.batch || static_cast<std::size_t>(py::len(r.code)) != n)
     throw py::value_error("solve_all: out: the result of a stack of " + std::to_string(n) + " targets is needed");
-  PyIkSolutions reused = r;  // the same arrays (shared references)
-  return reused;
+  return given;
 }
 
 ik::BatchOptions cppOptions(const PyBatchOptions& o) {
@@ -81,7 +86,8 @@ void numericChunk(PyIkSolver& s, const KDL::Frame* targets, std::size_t n, const
 
 py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o) {
   const auto n = static_cast<std::size_t>(targets.shape(0));
-  std::vector<KDL::Frame> frames(std::min(kChunk, n));
+  const std::size_t chunk = s.analytic() ? kChunk : kNumericChunk;
+  std::vector<KDL::Frame> frames(std::min(kBlock, n));
   const unsigned dof = s.dof();
   Seeds seeds = seedsOf(seed, n, dof, "solve: seed");
   if (seeds.count == 0) {  // the batch needs a seed: zeros
@@ -91,58 +97,87 @@ py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed,
   }
   py::array_t<double> q({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(dof)});
   py::array_t<int> codes(static_cast<py::ssize_t>(n));
+  double* const q_data = q.mutable_data();
+  int* const code_data = codes.mutable_data();
   const ik::BatchOptions b = cppOptions(o);
   for (std::size_t done = 0; done < n;) {
-    const std::size_t m = std::min(kChunk, n - done);
-    const ik::BatchSeeds sd = seeds.chunk(done, m);
-    double* qo = q.mutable_data() + dof * done;
-    int* co = codes.mutable_data() + done;
+    const std::size_t end = std::min(done + chunk, n);
     {
       py::gil_scoped_release nogil;
-      framesOf(targets, done, m, frames.data());
-      if (s.analytic()) {
-        std::fill_n(qo, dof * m, kNan);  // left unchanged on an error code
-        ik::solveNearestBatch(*s.analytic(), frames.data(), m, sd, qo, co, b);
-      } else {
-        numericChunk(s, frames.data(), m, sd, qo, co);
+      for (std::size_t i = done; i < end; i += kBlock) {
+        const std::size_t m = std::min(kBlock, end - i);
+        const ik::BatchSeeds sd = seeds.chunk(i, m);
+        framesOf(targets, i, m, frames.data());
+        if (s.analytic()) {
+          std::fill_n(q_data + dof * i, dof * m, kNan);  // left unchanged on an error code
+          ik::solveNearestBatch(*s.analytic(), frames.data(), m, sd, q_data + dof * i, code_data + i, b);
+        } else {
+          numericChunk(s, frames.data(), m, sd, q_data + dof * i, code_data + i);
+        }
       }
     }
-    done += m;
+    done = end;
     betweenChunks(o, done, n);
   }
   return py::make_tuple(std::move(q), std::move(codes));
 }
 
-PyIkSolutions solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o) {
+namespace {
+
+// The solver's scratch sets for one call (released at its end), or, when another call has them, a private set.
+class Scratch {
+ public:
+  Scratch(const PyIkSolver& s, std::size_t size) {
+    if (!s.scratchBusy().exchange(true)) {
+      busy_ = &s.scratchBusy();
+      sets_ = &s.scratch();
+    }
+    if (sets_->size() < size) sets_->resize(size);
+  }
+  ~Scratch() {
+    if (busy_) busy_->store(false);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  ik::IkSolutionSet* data() noexcept { return sets_->data(); }
+
+ private:
+  std::atomic<bool>* busy_ = nullptr;
+  std::vector<ik::IkSolutionSet> own_;
+  std::vector<ik::IkSolutionSet>* sets_ = &own_;
+};
+
+}  // namespace
+
+py::object solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o) {
   const ik::ChainIkSolverPos_Analytic& a = s.requireAnalytic("solve_all");
   const auto n = static_cast<std::size_t>(targets.shape(0));
-  std::vector<KDL::Frame> frames(std::min(kChunk, n));
   const Seeds seeds = seedsOf(seed, n, s.dof(), "solve_all: seed");
-  PyIkSolutions out = reusableOutput(o.out, n);
-  // The solver's own scratch sets; another thread's batch on this solver has them: then a private one.
-  std::unique_lock<std::mutex> lock(s.scratchMutex(), std::try_to_lock);
-  std::vector<ik::IkSolutionSet> own;
-  std::vector<ik::IkSolutionSet>& sets = lock.owns_lock() ? s.scratch() : own;
-  if (sets.size() < std::min(kChunk, n)) sets.resize(std::min(kChunk, n));
-  std::vector<int> codes(sets.size());
+  py::object result = o.out.is_none() ? py::cast(newSolutions(n, true)) : checkedOutput(o.out, n);
+  PyIkSolutions& out = result.cast<PyIkSolutions&>();
+  std::vector<KDL::Frame> frames(std::min(kBlock, n));
+  Scratch sets(s, std::min(kBlock, n));
+  std::vector<int> codes(std::min(kBlock, n));
   const ik::BatchOptions b = cppOptions(o);
   const SolutionBuffers buffers = buffersOf(out);
   ik::BatchSummary summary;
   for (std::size_t done = 0; done < n;) {
-    const std::size_t m = std::min(kChunk, n - done);
-    const ik::BatchSeeds sd = seeds.chunk(done, m);
+    const std::size_t end = std::min(done + kChunk, n);
     {
       py::gil_scoped_release nogil;
-      framesOf(targets, done, m, frames.data());
-      summary = ik::solveAllBatch(a, frames.data(), m, sets.data(), codes.data(), sd, b);
-      writeSolutions(sets.data(), codes.data(), m, done, buffers);
+      for (std::size_t i = done; i < end; i += kBlock) {
+        const std::size_t m = std::min(kBlock, end - i);
+        framesOf(targets, i, m, frames.data());
+        summary = ik::solveAllBatch(a, frames.data(), m, sets.data(), codes.data(), seeds.chunk(i, m), b);
+        writeSolutions(sets.data(), codes.data(), m, i, buffers);
+      }
     }
-    done += m;
+    done = end;
     betweenChunks(o, done, n);
   }
   out.simd = py::str(ik::simdLevelName(n ? summary.simd : ik::effectiveSimdLevel(o.simd)));
   out.threads = py::int_(n ? summary.threads : 1U);
-  return out;
+  return result;
 }
 
 namespace {
@@ -162,7 +197,7 @@ void bindIkBenchmarks(py::module_& m) {
         const KDL::Frame target = toFrame(t, "T");
         ik::ChainIkSolverPos_Analytic& a = s.requireAnalytic("_bench_cpp_solve_all");
         ik::IkSolutionSet set;
-        py::gil_scoped_release nogil;
+        // (with the GIL: CartToJntAll writes the solver's error member, which no other call may share)
         const auto start = std::chrono::steady_clock::now();
         for (std::size_t i = 0; i < repeats; ++i) a.CartToJntAll(target, set);
         return seconds(start) / static_cast<double>(repeats);

@@ -14,9 +14,12 @@ namespace {
 
 using namespace pybind11::literals;
 
-// os.PathLike or str -> the path text.
+// str, bytes or os.PathLike -> the path's bytes (os.fsencode: non-UTF-8 names survive).
 std::string pathText(py::handle path) {
-  return py::str(py::module_::import("os").attr("fspath")(path));
+  if (!py::isinstance<py::str>(path) && !py::isinstance<py::bytes>(path) && !py::hasattr(path, "__fspath__"))
+    throw py::type_error("from_file: path: expected str, bytes or os.PathLike, got " +
+                         std::string(py::str(path.get_type().attr("__name__"))));
+  return py::module_::import("os").attr("fsencode")(path).cast<std::string>();
 }
 
 py::array_t<double> limitsArray(const KDL::JntArray& v) {
@@ -144,9 +147,10 @@ void bindChain(py::module_& m) {
       .def("__repr__", &chainRepr);
 }
 
-std::string modelRepr(const PyModel& p) {
-  return "RobotModel('" + p.model->name() + "', source='" + p.model->source() + "', " +
-         std::to_string(p.model->links().size()) + " links, " + std::to_string(p.model->joints().size()) + " joints)";
+py::str modelRepr(const PyModel& p) {
+  return messageText("RobotModel('" + p.model->name() + "', source='" + p.model->source() + "', " +
+                     std::to_string(p.model->links().size()) + " links, " + std::to_string(p.model->joints().size()) +
+                     " joints)");
 }
 
 }  // namespace
@@ -170,7 +174,7 @@ void bindModel(py::module_& m) {
           },
           "text"_a, "source"_a = "<string>", "Loads URDF text; source names it in messages. Raises kuka_kdl.ModelError.")
       .def_property_readonly("name", [](const PyModel& p) { return p.model->name(); }, "The <robot name>.")
-      .def_property_readonly("source", [](const PyModel& p) { return p.model->source(); }, "The file it was loaded from, or the source given to from_string.")
+      .def_property_readonly("source", [](const PyModel& p) { return pathObject(p.model->source()); }, "The file it was loaded from, or the source given to from_string.")
       .def_property_readonly("root_link", [](const PyModel& p) { return p.model->rootLink(); }, "The root link of the tree.")
       .def_property_readonly("warnings", [](const PyModel& p) { return p.model->warnings(); }, "Non-fatal remarks of the loader (e.g. the root link's inertia, which KDL ignores).")
       .def_property_readonly("link_names",

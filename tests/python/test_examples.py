@@ -37,9 +37,13 @@ def test_every_example_is_tested():
 def test_fk_ik_round_trip():
     out = run("fk_ik_round_trip.py", "--samples", "2000")
     assert "2000 targets: 2000 solved" in out
-    worst = float(re.search(r"Status and Turn: ([0-9.e+-]+) rad", out).group(1))
-    nearest = float(re.search(r"round trip: max \|q - q_ik\| = ([0-9.e+-]+) rad", out).group(1))
-    assert worst < 1e-9 and nearest < 1e-9
+    matched = int(re.search(r"(\d+) of 2000 targets have one branch", out).group(1))
+    worst = float(re.search(r"over them: ([0-9.e+-]+) rad", out).group(1))
+    pick = re.search(r"Status/Turn pick of the first target: code (-?\d+), max \|q - q_ik\| = ([0-9.e+-]+) rad", out)
+    nearest = re.search(r"round trip: (\d+) solved, max \|q - q_ik\| = ([0-9.e+-]+) rad", out)
+    assert matched > 1900 and worst < 1e-9
+    assert int(pick.group(1)) >= 0 and float(pick.group(2)) < 1e-9
+    assert int(nearest.group(1)) == 2000 and float(nearest.group(2)) < 1e-9
 
 
 def test_reach_slice(tmp_path):

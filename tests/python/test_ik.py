@@ -222,3 +222,83 @@ def test_no_leak_over_many_calls(kr16ks):
     gc.collect()
     assert sys.getrefcount(t) == refs
     assert rss_bytes() - rss < 8 << 20, "resident memory grew by more than 8 MiB over 1e5 calls"
+
+
+def test_options_are_checked_for_one_target_too(kr16ks):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    with pytest.raises(ValueError, match="threads 1000"):
+        solver.solve(np.eye(4), threads=1000)
+    with pytest.raises(TypeError, match="progress"):
+        solver.solve_all(np.eye(4), progress=5)
+    with pytest.raises(ValueError, match="only for a stack"):
+        solver.solve_all(np.eye(4), out=solver.solve_all(np.tile(np.eye(4), (2, 1, 1))))
+
+
+def test_out_is_the_same_object_updated(kr16ks, rng):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    t = kr16ks.fk(random_q(kr16ks, rng, 100))
+    ref = solver.solve_all(t, simd="scalar")
+    assert ref.simd == "scalar"
+    again = solver.solve_all(t, simd="sse2", out=ref)
+    assert again is ref and ref.simd == "sse2"
+    with pytest.raises(TypeError, match="out"):
+        solver.solve_all(t, out=5)
+
+
+def test_misaligned_and_odd_dtypes(kr16ks, rng):
+    solver = kuka_kdl.IkSolver(kr16ks)
+    t = kr16ks.fk(random_q(kr16ks, rng, 50))
+    raw = bytearray(t.nbytes + 1)
+    odd = np.frombuffer(raw, dtype=np.float64, count=t.size, offset=1).reshape(t.shape)
+    odd[...] = t
+    assert not odd.flags.aligned and odd.flags.c_contiguous
+    np.testing.assert_array_equal(solver.solve_all(odd).q, solver.solve_all(t).q)
+    np.testing.assert_array_equal(kr16ks.fk(np.frombuffer(bytearray(49), np.float64, 6, 1)), kr16ks.fk(np.zeros(6)))
+    for bad in (np.array(["0"] * 6), np.zeros(6, dtype=complex), np.array([object()] * 6)):
+        with pytest.raises(TypeError, match="expected an array of numbers"):
+            kr16ks.fk(bad)
+    with pytest.raises(TypeError, match="expected an array of numbers"):
+        kr16ks.fk(["0", "0", "0", "0", "0", "0"])
+    np.testing.assert_array_equal(kr16ks.fk(np.zeros(6, dtype=np.float32)), kr16ks.fk(np.zeros(6)))
+
+
+def test_ctrl_c_stops_a_stack_soon(kr16ks, rng):
+    import _thread
+
+    for method, n in (("opw", 3_000_000), ("kdl-nr-jl", 20_000)):
+        solver = kuka_kdl.IkSolver(kr16ks, method)
+        t = np.tile(kr16ks.fk(random_q(kr16ks, rng)), (n, 1, 1))
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        start = time.perf_counter()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            solver.solve(t)
+        elapsed = time.perf_counter() - start
+        timer.join()
+        assert elapsed < 5, f"{method}: Ctrl-C took {elapsed:.1f} s to stop the stack"
+
+
+def test_one_target_waiting_for_a_numeric_stack_does_not_hold_the_gil(kr16ks, rng):
+    solver = kuka_kdl.IkSolver(kr16ks, "kdl-nr-jl")
+    q = random_q(kr16ks, rng, 2000)
+    t = kr16ks.fk(q)
+    worker = threading.Thread(target=solver.solve, args=(t, q + 0.01))
+    worker.start()
+    time.sleep(0.05)
+    ticks, stop = [], threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    start = time.perf_counter()
+    solver.solve(t[0], q[0])  # waits for the stack's lock
+    waited = time.perf_counter() - start
+    stop.set()
+    ticker.join()
+    worker.join()
+    gaps = np.diff([start] + [x for x in ticks if x >= start])
+    assert waited < 0.05 or gaps.max() < max(0.5, waited / 3), f"waited {waited:.2f} s, longest gap {gaps.max():.2f} s"

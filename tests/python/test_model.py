@@ -1,5 +1,6 @@
 """kuka_kdl.RobotModel and Chain against the C++ CLI (kuka-kdl fk) and KDL's conventions."""
 import gc
+import os
 import pathlib
 import sys
 import tracemalloc
@@ -124,3 +125,18 @@ def test_no_leak_over_many_calls(kr16ks):
     assert sys.getrefcount(q) == refs
     assert grown < 64 * 1024, f"{grown} bytes kept after 1e5 calls"
     assert rss_bytes() - rss < 8 << 20, "resident memory grew by more than 8 MiB over 1e5 calls"
+
+
+def test_paths_bytes_and_undecodable_names(tmp_path):
+    src = pathlib.Path(kuka_kdl.model_path("kr6")).read_bytes()
+    odd = pathlib.Path(os.fsdecode(bytes(tmp_path) + b"/caf\xe9"))
+    odd.mkdir()
+    (odd / "r.urdf").write_bytes(src)
+    for path in (odd / "r.urdf", str(odd / "r.urdf"), os.fsencode(odd / "r.urdf")):
+        m = kuka_kdl.RobotModel.from_file(path)
+        assert m.name == "kr6" and m.source == str(odd / "r.urdf")
+    with pytest.raises(kuka_kdl.ModelError) as e:
+        kuka_kdl.RobotModel.from_file(odd / "missing.urdf")
+    assert e.value.source == str(odd / "missing.urdf") and "\ufffd" in str(e.value)
+    with pytest.raises(TypeError, match="path"):
+        kuka_kdl.RobotModel.from_file(3)

@@ -76,7 +76,8 @@ def test_install_lands_where_debians_python_finds_it(tmp_path):
     # the installed package imports from there alone (the library found through the module's RUNPATH)
     code = ("import kuka_kdl, numpy; m = kuka_kdl.load_model('kr6'); print(kuka_kdl.__file__); "
             "print(m.chain().fk(numpy.zeros(6))[0, 3])")
-    clean = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "LD_LIBRARY_PATH", "LD_PRELOAD")}
+    # (LD_PRELOAD stays: under ASan it brings the sanitizer's runtime, which the module needs)
+    clean = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "LD_LIBRARY_PATH")}
     clean["PYTHONPATH"] = str(tmp_path / site.lstrip("/"))
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=clean)
     assert out.returncode == 0, out.stderr
