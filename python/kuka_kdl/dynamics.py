@@ -10,7 +10,7 @@ rejected: they propagate (NaN torques), as in numpy.
 """
 import math as _math
 
-import numbers as _numbers
+import numbers as _numbers_abc
 
 import numpy as _np
 
@@ -89,7 +89,7 @@ def _payload_args(payload):
     if payload is None:
         return 0.0, _np.zeros(3), _np.zeros((3, 3))
     if not isinstance(payload, Payload):
-        if isinstance(payload, _numbers.Real) and not isinstance(payload, (bool, _np.bool_)):
+        if isinstance(payload, _numbers_abc.Real) and not isinstance(payload, (bool, _np.bool_)):
             payload = Payload(payload)
         else:
             raise TypeError(f"payload: expected a kuka_kdl.dynamics.Payload, a mass (kg) or None, "
