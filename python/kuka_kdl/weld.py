@@ -15,10 +15,13 @@ from . import _kuka_kdl
 
 _c = _kuka_kdl._weld
 
-__all__ = ["WeldJob", "run", "paper_program_text", "PAPER_PROGRAM_LABEL"]
+__all__ = ["WeldJob", "run", "paper_program_text", "PAPER_PROGRAM_LABEL", "DEFAULT_KRL_NAME", "PlacementSearch",
+           "search_placement", "DEFAULT_GRID", "MAX_PLACEMENTS"]
 
 #: The "program" field of a run of the built-in program.
 PAPER_PROGRAM_LABEL = "built-in: programs/kr16ks_welding_paper.weld"
+#: The KRL module name of WeldJob.krl() by default (the CLI's --krl-name default).
+DEFAULT_KRL_NAME = "weld_paper"
 
 
 def paper_program_text():
@@ -54,14 +57,16 @@ class WeldJob:
     Turn, q in degrees, ...), joints (per-axis usage dicts), margins, violations, notes, duration (s).
     Arrays (float64): frames (P, 4, 4) the TCP targets in base_link; task_frames (P, 4, 4) the composed
     program frames; q (P, 6) the joint solutions (rad; NaN rows for points not solved); samples (see
-    _Samples). to_dict(): the parsed JSON; to_json(): the JSON text (indent 2, final newline).
+    _Samples). to_dict(): the parsed JSON; to_json(): the JSON text (indent 2, final newline). krl(name):
+    the KRL module (src, dat text) of a solved job; write_krl(directory, name) writes its two files.
     """
 
-    __slots__ = ("_json", "_dict", "outcome", "solved", "where", "status", "frames", "task_frames", "q", "samples")
+    __slots__ = ("_json", "_dict", "_run", "outcome", "solved", "where", "status", "frames", "task_frames", "q", "samples")
 
     def __init__(self, native):
         self._json = native["json"].decode("utf-8")
         self._dict = _json.loads(self._json)
+        self._run = native["native"]
         self.outcome = native["outcome"]
         self.solved = bool(native["solved"])
         self.where = native["where"]
@@ -91,6 +96,29 @@ class WeldJob:
     def to_dict(self):
         """json.loads(self.to_json()) (a fresh copy)."""
         return _json.loads(self._json)
+
+    def krl(self, name=DEFAULT_KRL_NAME):
+        """The KRL module of a solved job (task::writeKrl): (src, dat), the text of NAME.src and NAME.dat byte
+        for byte as ``kuka-kdl weld --out DIR --krl-name NAME`` writes them. $BASE and $TOOL from the cell,
+        PTP HOME, every point as an E6POS (in BASE with TOOL, with Status and Turn) and an E6AXIS, PTP HOME.
+
+        name: letters, digits and '_', starting with a letter, at most 24 characters (else ValueError).
+        Raises ValueError for a job that is not solved (outcome no_solution or invalid_input).
+        """
+        if not isinstance(name, str):
+            raise TypeError(f"WeldJob.krl: name: expected a str, got {type(name).__name__}")
+        return tuple(self._run.krl(name))
+
+    def write_krl(self, directory, name=DEFAULT_KRL_NAME):
+        """Writes NAME.src and NAME.dat (see krl()) into directory (which must exist); returns their paths."""
+        src, dat = self.krl(name)
+        paths = []
+        for ext, text in ((".src", src), (".dat", dat)):
+            path = _os.path.join(_os.fspath(directory), name + ext)
+            with open(path, "w", encoding="utf-8", newline="") as f:
+                f.write(text)
+            paths.append(path)
+        return tuple(paths)
 
     def __bool__(self):
         return self.ok
@@ -164,3 +192,95 @@ def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None
     native = _c.run(model, value, is_text, source, placement, tool, payload, _number(status, "status", int),
                     _number(dt, "dt"), _number(ptp_override, "ptp_override"))
     return WeldJob(native)
+
+
+#: The default placement grid (task::PlacementGrid, docs/welding.md): X, Y, Z (mm) ranges and step, A (deg)
+#: range and step, the acceptance limits (reach ratio, wrist centre's distance from A1 in m) and the sample
+#: period of the evaluated jobs (s). 80,325 placements.
+DEFAULT_GRID = dict(x=(700.0, 1700.0), y=(-2100.0, -900.0), z=(-1300.0, -500.0), step=50.0, a=(0.0, 120.0),
+                    a_step=15.0, max_reach_ratio=0.85, min_wrist_axis_distance=0.3, dt=0.05)
+#: Most placements a grid may have (task::kMaxPlacements).
+MAX_PLACEMENTS = int(_c.MAX_PLACEMENTS)
+
+
+class PlacementSearch:
+    """The result of a placement search (task::PlacementSearchResult).
+
+    found: a placement was accepted; outcome: 'ok' or 'no_solution' (message: why). placement: KUKA X, Y, Z,
+    A, B, C (mm, deg) of the best workpiece BASE (B = C = 0), placement_frame its 4x4 matrix (m); score: the
+    smaller of the axis-limit margin along the path and |A5| (deg); evaluated, accepted: placements counted;
+    job: the WeldJob at the best placement (with the grid's dt), None when none is found.
+    """
+
+    __slots__ = ("found", "outcome", "message", "placement", "placement_frame", "score", "evaluated", "accepted",
+                 "job")
+
+    def __init__(self, native):
+        self.found = bool(native["found"])
+        self.outcome = native["outcome"]
+        self.message = native["message"] or None
+        self.score = native["score"] if self.found else None
+        self.evaluated, self.accepted = native["evaluated"], native["accepted"]
+        self.job = WeldJob(native["job"]) if self.found else None
+        self.placement_frame = native["placement"] if self.found else None
+        self.placement = tuple(_kuka_kdl.to_kuka_xyzabc(self.placement_frame).tolist()) if self.found else None
+
+    def __bool__(self):
+        return self.found
+
+    def __repr__(self):
+        if not self.found:
+            return f"PlacementSearch(found=False, evaluated={self.evaluated}, message={self.message!r})"
+        p = ", ".join(f"{v:.0f}" for v in self.placement)
+        return (f"PlacementSearch(placement=({p}), score={self.score:.1f}, accepted={self.accepted}, "
+                f"evaluated={self.evaluated})")
+
+
+def _range(value, what):
+    try:
+        lo, hi = value
+    except (TypeError, ValueError):
+        raise TypeError(f"weld.search_placement: {what}: expected (min, max), got {value!r}") from None
+    return _number(lo, what), _number(hi, what)
+
+
+def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEFAULT_GRID["y"],
+                     z=DEFAULT_GRID["z"], step=DEFAULT_GRID["step"], a=DEFAULT_GRID["a"],
+                     a_step=DEFAULT_GRID["a_step"], max_reach_ratio=DEFAULT_GRID["max_reach_ratio"],
+                     min_wrist_axis_distance=DEFAULT_GRID["min_wrist_axis_distance"], dt=DEFAULT_GRID["dt"],
+                     tool=None, payload=None, status=-1, ptp_override=1.0, threads=0, progress=None,
+                     source="<string>"):
+    """Searches the grid of workpiece placements for the one that gives the job the largest margins, as
+    ``kuka-kdl weld --search-placement`` (task::searchPlacement; docs/welding.md).
+
+    program, robot, tool, payload, status, ptp_override, source: as run(). The grid (inclusive): x, y, z
+    (min, max) in mm with step, a (min, max) in deg with a_step (B = C = 0); a placement is accepted when the
+    job is solved within every limit, the reach ratio is at most max_reach_ratio and the wrist centre at least
+    min_wrist_axis_distance (m) from A1; dt: the evaluated jobs' sample period (s). threads: workers (0 = all
+    cores, at most 256); the result does not depend on it. progress: callable(done, total) called with the
+    GIL now and then; an exception from it, and Ctrl-C, stop the search and propagate.
+
+    Raises ValueError for a bad grid (a step not finite and > 0, more than MAX_PLACEMENTS placements) or cell,
+    TypeError for arguments of the wrong type, as run(). No accepted placement is not an exception:
+    PlacementSearch.found is False. Runs with the GIL released.
+    """
+    value, is_text = _program(program, source)
+    if not isinstance(source, str):
+        raise TypeError(f"weld.search_placement: source: expected str, got {type(source).__name__}")
+    model = _robot(robot)
+    if payload is not None:
+        payload = _number(payload, "payload")
+    if progress is not None and not callable(progress):
+        raise TypeError("weld.search_placement: progress: expected a callable(done, total) or None")
+    grid = {}
+    for name, r in (("x", x), ("y", y), ("z", z), ("a", a)):
+        grid[name + "_min"], grid[name + "_max"] = _range(r, name)
+    for name, v in (("step", step), ("a_step", a_step), ("max_reach_ratio", max_reach_ratio),
+                    ("min_wrist_axis_distance", min_wrist_axis_distance), ("dt", dt)):
+        grid[name] = _number(v, name)
+    threads = _number(threads, "threads", int)
+    if threads < 0:
+        raise ValueError("weld.search_placement: threads: must be in 0..256")
+    native = _c.search_placement(model, value, is_text, source, tool, payload, _number(status, "status", int),
+                                 _number(ptp_override, "ptp_override"), grid, threads, progress)
+    return PlacementSearch(native)

@@ -1,5 +1,5 @@
 import os
-from typing import Any, Dict, List, Literal, Optional, Sequence, Union
+from typing import Any, Callable, Dict, List, Literal, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -9,6 +9,7 @@ from . import RobotModel
 _F64 = npt.NDArray[np.float64]
 
 PAPER_PROGRAM_LABEL: str
+DEFAULT_KRL_NAME: str
 
 def paper_program_text() -> str: ...
 
@@ -59,6 +60,8 @@ class WeldJob:
     def payload(self) -> float: ...
     def to_json(self) -> str: ...
     def to_dict(self) -> Dict[str, Any]: ...
+    def krl(self, name: str = ...) -> Tuple[str, str]: ...
+    def write_krl(self, directory: Union[str, "os.PathLike[str]"], name: str = ...) -> Tuple[str, str]: ...
     def __bool__(self) -> bool: ...
 
 _Frame = Union[Sequence[float], npt.ArrayLike]
@@ -75,3 +78,40 @@ def run(
     ptp_override: float = ...,
     source: str = ...,
 ) -> WeldJob: ...
+
+DEFAULT_GRID: Dict[str, Any]
+MAX_PLACEMENTS: int
+
+class PlacementSearch:
+    found: bool
+    outcome: Literal["ok", "no_solution"]
+    message: Optional[str]
+    placement: Optional[Tuple[float, float, float, float, float, float]]
+    placement_frame: Optional[_F64]
+    score: Optional[float]
+    evaluated: int
+    accepted: int
+    job: Optional[WeldJob]
+    def __bool__(self) -> bool: ...
+
+def search_placement(
+    program: Union[None, str, "os.PathLike[str]"] = ...,
+    robot: Union[str, "os.PathLike[str]", RobotModel] = ...,
+    *,
+    x: Tuple[float, float] = ...,
+    y: Tuple[float, float] = ...,
+    z: Tuple[float, float] = ...,
+    step: float = ...,
+    a: Tuple[float, float] = ...,
+    a_step: float = ...,
+    max_reach_ratio: float = ...,
+    min_wrist_axis_distance: float = ...,
+    dt: float = ...,
+    tool: Optional[_Frame] = ...,
+    payload: Optional[float] = ...,
+    status: int = ...,
+    ptp_override: float = ...,
+    threads: int = ...,
+    progress: Optional[Callable[[int, int], Any]] = ...,
+    source: str = ...,
+) -> PlacementSearch: ...

@@ -1,10 +1,13 @@
 // kuka_kdl._kuka_kdl._weld: the welding job (task::runWeldJob) on a model's base_link -> flange chain,
 // with the cell built as `kuka-kdl weld` builds it (tools/kuka-kdl/cmd_weld.cpp), run with the GIL
-// released; the result as the CLI's JSON text (task::weldJson) and its arrays as numpy. The Pythonic
+// released; the result as the CLI's JSON text (task::weldJson) and its arrays as numpy, and the job kept
+// for its KRL export (task::writeKrl, the NAME.src / NAME.dat of `kuka-kdl weld --out`). The Pythonic
 // layer (the program rule, the WeldJob object) is python/kuka_kdl/weld.py.
 #include "bindings.hpp"
 
 #include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/task/krl.hpp>
+#include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 #include <kuka_kdl/task/weld_program.hpp>
 #include <kuka_kdl/task/weld_report.hpp>
@@ -14,7 +17,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <limits>
+#include <memory>
 
 namespace kuka_kdl::python {
 
@@ -124,22 +129,101 @@ std::pair<task::WeldProgram, std::string> weldProgram(py::handle program, bool i
   return {task::loadProgram(value), value};
 }
 
+// A job's program, cell and result, kept for its KRL export (task::writeKrl).
+struct PyWeldRun {
+  task::WeldProgram program;
+  task::WeldCell cell;
+  task::WeldResult result;
+};
+
+py::tuple krl(const PyWeldRun& w, const std::string& name) {
+  if (!task::isValidKrlName(name))
+    throw py::value_error("WeldJob.krl: name: '" + name +
+                          "': use letters, digits and '_', start with a letter, at most 24 characters");
+  if (!w.result.solved())
+    throw py::value_error("WeldJob.krl: the job is not solved (" + w.result.result.message + "): nothing to export");
+  const task::KrlModule k = task::writeKrl(name, w.program, w.cell, w.result);
+  return py::make_tuple(k.src, k.dat);
+}
+
+// The dict of a job for weld.WeldJob: its JSON, outcome, arrays and the kept run (for its KRL export).
+py::dict jobDict(std::unique_ptr<PyWeldRun> w, const std::string& json, unsigned dof) {
+  const task::WeldResult& r = w->result;
+  py::dict out("json"_a = py::bytes(json), "outcome"_a = core::toString(r.result.outcome), "solved"_a = r.solved(),
+               "where"_a = r.result.where, "status"_a = r.status, "samples"_a = sampleArrays(r, dof));
+  out["points"] = pointArrays(r, dof);
+  out["native"] = py::cast(std::move(w));
+  return out;
+}
+
 py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::string& source, py::handle placement,
              py::handle tool, py::handle payload, int status, double dt, double ptp_override) {
-  const auto [prog, label] = weldProgram(program, is_text, source);
+  auto [prog, label] = weldProgram(program, is_text, source);
   const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
-  const task::WeldCell cell = weldCell(placement, tool, payload, status, dt, ptp_override);
+  auto w = std::make_unique<PyWeldRun>();
+  w->program = std::move(prog);
+  w->cell = weldCell(placement, tool, payload, status, dt, ptp_override);
   const task::WeldReportInputs inputs{{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
-  task::WeldResult r;
+  const task::WeldResult& r = w->result;
   std::string json;
   {
     py::gil_scoped_release release;
-    r = task::runWeldJob(chain, prog, cell);
-    json = task::weldJson(inputs, prog, cell, r);
+    w->result = task::runWeldJob(chain, w->program, w->cell);
+    json = task::weldJson(inputs, w->program, w->cell, r);
   }
-  py::dict out("json"_a = py::bytes(json), "outcome"_a = core::toString(r.result.outcome), "solved"_a = r.solved(),
-               "where"_a = r.result.where, "status"_a = r.status, "samples"_a = sampleArrays(r, chain.dof()));
-  out["points"] = pointArrays(r, chain.dof());
+  return jobDict(std::move(w), json, chain.dof());
+}
+
+double gridValue(const py::dict& grid, const char* key, double value) {
+  return grid.contains(key) ? grid[key].cast<double>() : value;
+}
+
+// The grid of the dict (keys as the PlacementGrid fields; the others keep their defaults).
+task::PlacementGrid placementGrid(const py::dict& g, unsigned threads) {
+  task::PlacementGrid grid;
+  const std::pair<const char*, double*> fields[] = {
+      {"x_min", &grid.x_min}, {"x_max", &grid.x_max}, {"y_min", &grid.y_min}, {"y_max", &grid.y_max},
+      {"z_min", &grid.z_min}, {"z_max", &grid.z_max}, {"step", &grid.step}, {"a_min", &grid.a_min},
+      {"a_max", &grid.a_max}, {"a_step", &grid.a_step}, {"max_reach_ratio", &grid.max_reach_ratio},
+      {"min_wrist_axis_distance", &grid.min_wrist_axis_distance}, {"dt", &grid.dt}};
+  for (const auto& [name, field] : fields) *field = gridValue(g, name, *field);
+  if (threads > 256) throw py::value_error("weld.search_placement: threads: must be in 0..256");
+  grid.threads = threads;
+  return grid;
+}
+
+py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text, const std::string& source,
+                         py::handle tool, py::handle payload, int status, double ptp_override, const py::dict& g,
+                         unsigned threads, py::handle progress) {
+  auto [prog, label] = weldProgram(program, is_text, source);
+  const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
+  task::PlacementGrid grid = placementGrid(g, threads);
+  auto w = std::make_unique<PyWeldRun>();
+  w->program = std::move(prog);
+  w->cell = weldCell(py::none(), tool, payload, status, grid.dt, ptp_override);
+  grid.progress = [progress](long done, long total) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (!progress.is_none()) progress(done, total);
+  };
+  const task::WeldReportInputs inputs{{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
+  task::PlacementSearchResult s;
+  std::string json;
+  {
+    py::gil_scoped_release release;
+    s = task::searchPlacement(chain, w->program, w->cell, grid);
+    if (s.found()) {
+      w->cell.placement = s.placement;
+      w->result = std::move(s.job);
+      json = task::weldJson(inputs, w->program, w->cell, w->result);
+    }
+  }
+  if (s.result.outcome == core::Outcome::invalid_input)
+    throw py::value_error("weld.search_placement: " + s.result.where + ": " + s.result.message);
+  py::dict out("found"_a = s.found(), "outcome"_a = core::toString(s.result.outcome), "message"_a = s.result.message,
+               "score"_a = s.score, "evaluated"_a = s.evaluated, "accepted"_a = s.accepted,
+               "placement"_a = matrixArray(s.placement));
+  out["job"] = s.found() ? py::object(jobDict(std::move(w), json, chain.dof())) : py::object(py::none());
   return out;
 }
 
@@ -147,10 +231,17 @@ py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::
 
 void bindTask(py::module_& m) {
   py::module_ w = m.def_submodule("_weld", "The C++ side of kuka_kdl.weld (use that module).");
+  py::class_<PyWeldRun>(w, "Run", "A weld job's program, cell and result (for its KRL export).")
+      .def("krl", &krl, "name"_a, "task::writeKrl: (src, dat) text of the KRL module name (NAME.src, NAME.dat).");
   w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a, "status"_a,
         "dt"_a, "ptp_override"_a,
         "task::runWeldJob on robot's base_link -> flange chain: a dict of json (bytes: task::weldJson), outcome, "
         "solved, where, status, samples and points arrays.");
+  w.def("search_placement", &searchPlacement, "robot"_a, "program"_a, "is_text"_a, "source"_a, "tool"_a, "payload"_a,
+        "status"_a, "ptp_override"_a, "grid"_a, "threads"_a, "progress"_a,
+        "task::searchPlacement on robot's base_link -> flange chain with the GIL released: a dict of found, outcome, "
+        "message, score, evaluated, accepted, placement (4x4) and job (run's dict, or None).");
+  w.attr("MAX_PLACEMENTS") = task::kMaxPlacements;
   w.def(
       "paper_program_text", [] { return task::paperProgramText(); }, "The built-in paper program's text.");
 }

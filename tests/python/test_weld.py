@@ -270,3 +270,206 @@ def test_limits_exceeded_equals_cli():
 def test_stub_matches_the_module():
     from helpers_rest import stub_mismatches
     assert stub_mismatches(kuka_kdl.weld) == []
+
+
+# ------------------------------------------------------------------ the KRL export (WeldJob.krl, write_krl)
+
+def cli_krl(tmp_path, *args, name=None, robot=None):
+    """The NAME.src and NAME.dat that `kuka-kdl weld --out DIR` writes, as text (None if not written)."""
+    out = tmp_path / "krl"
+    extra = [f"--krl-name={name}"] if name else []
+    code, _, err = cli("weld", "--robot", robot or kuka_kdl.model_path("kr16ks"), "--out", out, "--no-plot",
+                       *extra, *args)
+    stem = name or weld.DEFAULT_KRL_NAME
+    files = [out / (stem + ext) for ext in (".src", ".dat")]
+    if not all(f.exists() for f in files):
+        return code, None
+    return code, tuple(f.read_bytes().decode("utf-8") for f in files)
+
+
+def test_krl_is_byte_identical_to_the_cli_files(tmp_path, default_job):
+    code, files = cli_krl(tmp_path)
+    assert code == 0 and files is not None
+    assert default_job.krl() == files
+    assert default_job.krl(weld.DEFAULT_KRL_NAME) == files and weld.DEFAULT_KRL_NAME == "weld_paper"
+    code, named = cli_krl(tmp_path, name="Cell_7")
+    assert default_job.krl("Cell_7") == named and named != files
+    assert "DEF CELL_7()" in named[0] and "DEFDAT CELL_7" in named[1]
+
+
+def test_krl_points_are_the_jobs(default_job):
+    src, dat = default_job.krl()
+    decl = {}
+    for line in dat.splitlines():
+        if line.startswith("DECL E6"):
+            name, body = line.split(" ", 2)[2].split("=", 1)
+            decl[name] = {k: float(v) for k, v in (kv.split(" ") for kv in body.strip("{}").split(","))}
+    for k, p in enumerate(default_job.points, start=1):
+        axis = decl[f"XA{k}"]
+        assert np.allclose([axis[f"A{i}"] for i in range(1, 7)], np.degrees(default_job.q[k - 1]), atol=1e-5)
+        pos = decl[f"XP{k}"]
+        assert int(pos["S"]) == p["status"] == default_job.status and int(pos["T"]) == p["turn"]
+        assert f"XP{k}" in src
+
+
+def test_krl_of_other_jobs_equals_cli(tmp_path):
+    opts = ("--placement=800,-1700,-800,40,0,0", "--tool=460,0,-100,0,20,0", "--status=2", "--dt=0.02")
+    job = weld.run(placement=(800, -1700, -800, 40, 0, 0), tool=(460, 0, -100, 0, 20, 0), status=2, dt=0.02)
+    code, files = cli_krl(tmp_path, *opts, name="other")
+    if job.solved:
+        assert job.krl("other") == files
+    else:
+        assert files is None
+    # solved with limits exceeded: the CLI writes the module too
+    heavy = weld.run(payload=50.0)
+    code, files = cli_krl(tmp_path, "--payload=50", name="heavy")
+    assert heavy.outcome == "limits_exceeded" and code == 1 and heavy.krl("heavy") == files
+    kr6 = weld.run(robot=source_model("kr6"))
+    code, files = cli_krl(tmp_path, name="kr6_job", robot=source_model("kr6"))
+    assert (kr6.krl("kr6_job") == files) if kr6.solved else files is None
+
+
+def test_write_krl(tmp_path, default_job):
+    paths = default_job.write_krl(tmp_path, "w1")
+    assert paths == (str(tmp_path / "w1.src"), str(tmp_path / "w1.dat"))
+    assert tuple(open(p, "rb").read().decode("utf-8") for p in paths) == default_job.krl("w1")
+
+
+def test_krl_of_an_unsolved_job_and_bad_names(tmp_path, default_job):
+    job = weld.run(status=0)
+    with pytest.raises(ValueError, match="not solved"):
+        job.krl()
+    code, files = cli_krl(tmp_path, "--status=0")
+    assert code == 1 and files is None
+    for bad in ("1abc", "a-b", "x" * 25, "", "weld paper"):
+        with pytest.raises(ValueError, match="name"):
+            default_job.krl(bad)
+        code, _, err = cli("weld", f"--krl-name={bad}")
+        assert code == 2 and "--krl-name" in err
+    assert default_job.krl("x" * 24)
+    with pytest.raises(TypeError, match="name"):
+        default_job.krl(3)
+
+
+# ------------------------------------------------------------------ the placement search
+
+# A part of the default grid around its best placement: the search's choice there is the full grid's.
+SMALL = dict(x=(700, 800), y=(-1800, -1700), z=(-900, -800), a=(30, 60))
+
+
+def _loop_search(**grid):
+    """The sequential definition: weld.run at every placement of the grid in the order A, X, Y, Z (B = C = 0),
+    accepted when ok within the reach and wrist limits; the first of the largest min(limit margin, |A5|)."""
+    g = dict(weld.DEFAULT_GRID, **grid)
+    best, accepted, evaluated = None, 0, 0
+    for a in np.arange(g["a"][0], g["a"][1] + 1e-9, g["a_step"]):
+        for x in np.arange(g["x"][0], g["x"][1] + 1e-9, g["step"]):
+            for y in np.arange(g["y"][0], g["y"][1] + 1e-9, g["step"]):
+                for z in np.arange(g["z"][0], g["z"][1] + 1e-9, g["step"]):
+                    evaluated += 1
+                    job = weld.run(placement=(x, y, z, a, 0, 0), dt=g["dt"])
+                    m = job.margins
+                    if not (job.ok and m["max_reach_ratio"] <= g["max_reach_ratio"]
+                            and m["min_wrist_axis_distance_m"] >= g["min_wrist_axis_distance"]):
+                        continue
+                    accepted += 1
+                    score = min(m["min_limit_margin_deg"], m["min_abs_a5_deg"])
+                    if best is None or score > best[0]:
+                        best = (score, (x, y, z, a), job)
+    return best, accepted, evaluated
+
+
+@pytest.fixture(scope="module")
+def small_search():
+    return weld.search_placement(**SMALL)
+
+
+def test_search_equals_the_sequential_loop(small_search):
+    s = small_search
+    (score, xyza, job), accepted, evaluated = _loop_search(**SMALL)
+    assert s.found and bool(s) and s.outcome == "ok" and s.message is None
+    assert (s.evaluated, s.accepted) == (evaluated, accepted) == (81, accepted)
+    assert np.allclose(s.placement, (*xyza, 0, 0), atol=1e-9)
+    assert s.score == score
+    assert s.job.to_json() == job.to_json()
+    assert s.placement_frame.shape == (4, 4)
+    assert np.allclose(s.placement_frame, kuka_kdl.from_kuka_xyzabc(s.placement), atol=1e-12)
+    assert "PlacementSearch(placement=(" in repr(s)
+
+
+def test_search_job_equals_cli_at_the_placement(tmp_path, small_search):
+    s = small_search
+    p = ",".join(f"{v:.12g}" for v in s.placement)
+    code, out, _ = cli_weld(f"--placement={p}", "--dt=0.05")
+    assert code == 0 and s.job.to_json() == out
+    code, files = cli_krl(tmp_path, f"--placement={p}", "--dt=0.05")
+    assert s.job.krl() == files
+    # the score is the CLI's margins
+    m = s.job.margins
+    assert s.score == min(m["min_limit_margin_deg"], m["min_abs_a5_deg"])
+
+
+def test_search_does_not_depend_on_threads(small_search):
+    one = weld.search_placement(threads=1, **SMALL)
+    two = weld.search_placement(threads=2, **SMALL)
+    for r in (one, two):
+        assert (r.placement, r.score, r.evaluated, r.accepted) == \
+            (small_search.placement, small_search.score, small_search.evaluated, small_search.accepted)
+        assert r.job.to_json() == small_search.job.to_json()
+
+
+def test_search_without_an_accepted_placement():
+    s = weld.search_placement(x=(4000, 4000), y=(4000, 4100), z=(0, 0), a=(0, 0))
+    assert not s.found and not bool(s) and s.outcome == "no_solution" and s.message
+    assert s.job is None and s.placement is None and s.score is None
+    assert s.evaluated == 3 and s.accepted == 0 and "found=False" in repr(s)
+    # the acceptance limits count: none accepted with a reach ratio of 10 %
+    assert not weld.search_placement(max_reach_ratio=0.1, **SMALL).found
+
+
+@pytest.mark.parametrize("kw,exc,word", [
+    (dict(step=0.0), ValueError, "grid.step"),
+    (dict(a_step=float("nan")), ValueError, "grid.a_step"),
+    (dict(step=0.001), ValueError, str(weld.MAX_PLACEMENTS)),
+    (dict(x=(0, float("inf"))), ValueError, "grid"),
+    (dict(x=(700,)), TypeError, "x"),
+    (dict(x="700,800"), TypeError, "x"),
+    (dict(step="50"), TypeError, "step"),
+    (dict(dt=5.0), ValueError, "dt"),
+    (dict(threads=-1), ValueError, "threads"),
+    (dict(threads=1000), ValueError, "threads"),
+    (dict(threads=1.0), TypeError, "threads"),
+    (dict(progress=5), TypeError, "progress"),
+    (dict(status=9), ValueError, "status"),
+    (dict(program=42), TypeError, "program"),
+    (dict(robot=3), TypeError, "robot"),
+])
+def test_search_bad_arguments(kw, exc, word):
+    with pytest.raises(exc, match=word):
+        weld.search_placement(**dict(SMALL, **kw))
+
+
+def test_search_progress_and_cancel():
+    seen = []
+    s = weld.search_placement(progress=lambda d, t: seen.append((d, t)), **SMALL)
+    assert seen and seen[-1] == (s.evaluated, s.evaluated)
+    assert [d for d, _ in seen] == sorted(d for d, _ in seen)
+
+    def stop(done, total):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        weld.search_placement(progress=stop, **SMALL)
+
+
+def test_search_releases_the_gil():
+    grid = dict(SMALL)
+    span = 100
+    while True:
+        inside, seconds, s = runs_without_gil(lambda: weld.search_placement(threads=1, **grid))
+        if seconds >= 0.2 or span >= 800:
+            break
+        span *= 2
+        grid.update(x=(700, 700 + span), y=(-1750 - span, -1750))
+    assert s.found and seconds >= 0.2, (s, seconds)
+    assert inside >= 5, f"no other thread ran during {seconds:.2f} s"
