@@ -9,8 +9,10 @@
 
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 namespace kuka_kdl::python {
 
@@ -31,18 +33,39 @@ KDL::Vector toVector(py::handle obj, const std::string& what) {
   return KDL::Vector(a.data()[0], a.data()[1], a.data()[2]);
 }
 
-// rpy (3,) roll, pitch, yaw (rad) as KDL::Rotation::RPY (the CLI's --rpy), or a 3x3 / 4x4 matrix.
+// The matrix of a 3x3 rotation or a 4x4 frame (its rotation part), else nullopt.
+std::optional<KDL::Rotation> matrixRotation(const DoubleArray& a) {
+  const bool m3 = a.ndim() == 2 && a.shape(0) == 3 && a.shape(1) == 3;
+  const bool m4 = a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4;
+  if (!m3 && !m4) return std::nullopt;
+  const double* d = a.data();
+  const int s = m3 ? 3 : 4;
+  return KDL::Rotation(d[0], d[1], d[2], d[s], d[s + 1], d[s + 2], d[2 * s], d[2 * s + 1], d[2 * s + 2]);
+}
+
+// rpy (3,) roll, pitch, yaw (rad) as KDL::Rotation::RPY (the CLI's --rpy), or a 3x3 / 4x4 matrix; checked
+// to be a rotation (finite, orthonormal to 1e-6, det +1).
 KDL::Rotation toOrientation(py::handle obj) {
   const DoubleArray a = toDoubleArray(obj, "trajectory.run: orientation");
   const double* d = a.data();
-  if (a.ndim() == 1 && a.shape(0) == 3) return KDL::Rotation::RPY(d[0], d[1], d[2]);
-  const bool m3 = a.ndim() == 2 && a.shape(0) == 3 && a.shape(1) == 3;
-  const bool m4 = a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4;
-  if (!m3 && !m4)
+  std::optional<KDL::Rotation> m = matrixRotation(a);
+  if (a.ndim() == 1 && a.shape(0) == 3) m = KDL::Rotation::RPY(d[0], d[1], d[2]);
+  if (!m)
     throw py::value_error("trajectory.run: orientation: expected roll, pitch, yaw (3,), a 3x3 rotation or a 4x4 frame, "
                           "got shape " + shapeText(a));
-  const int s = m3 ? 3 : 4;
-  return KDL::Rotation(d[0], d[1], d[2], d[s], d[s + 1], d[s + 2], d[2 * s], d[2 * s + 1], d[2 * s + 2]);
+  const KDL::Rotation& r = *m;
+  bool finite = true;
+  double off = 0;  // max |R^T R - I|
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      finite = finite && std::isfinite(r(i, j));
+      double dot = 0;
+      for (int k = 0; k < 3; ++k) dot += r(k, i) * r(k, j);
+      off = std::max(off, std::abs(dot - (i == j ? 1.0 : 0.0)));
+    }
+  if (!finite || !(off <= 1e-6) || !(KDL::dot(r.UnitX() * r.UnitY(), r.UnitZ()) > 0))
+    throw py::value_error("trajectory.run: orientation: not a rotation (finite, orthonormal to 1e-6, det +1)");
+  return r;
 }
 
 std::unique_ptr<PyStudy> run(const PyChain& c, py::handle start, py::handle end, py::handle orientation, double speed,
