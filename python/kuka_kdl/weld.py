@@ -61,7 +61,8 @@ class WeldJob:
     the KRL module (src, dat text) of a solved job; write_krl(directory, name) writes its two files.
     """
 
-    __slots__ = ("_json", "_dict", "_run", "outcome", "solved", "where", "status", "frames", "task_frames", "q", "samples")
+    __slots__ = ("_json", "_dict", "_run", "outcome", "solved", "where", "status", "frames", "task_frames", "q",
+                 "samples")
 
     def __init__(self, native):
         self._json = native["json"].decode("utf-8")
@@ -155,12 +156,12 @@ def _program(program, source):
     raise TypeError(f"weld.run: program: expected None, a path or program text, got {type(program).__name__}")
 
 
-def _number(value, what, kind=float):
+def _number(value, what, kind=float, fn="weld.run"):
     if isinstance(value, bool) or not isinstance(value, (int, float, _np.integer, _np.floating)):
-        raise TypeError(f"weld.run: {what}: expected a number, got {type(value).__name__}")
+        raise TypeError(f"{fn}: {what}: expected a number, got {type(value).__name__}")
     if kind is int:
         if isinstance(value, (float, _np.floating)):
-            raise TypeError(f"weld.run: {what}: expected an int, got {type(value).__name__}")
+            raise TypeError(f"{fn}: {what}: expected an int, got {type(value).__name__}")
         return int(value)
     return float(value)
 
@@ -236,12 +237,15 @@ class PlacementSearch:
                 f"evaluated={self.evaluated})")
 
 
+_SEARCH = "weld.search_placement"
+
+
 def _range(value, what):
     try:
         lo, hi = value
     except (TypeError, ValueError):
         raise TypeError(f"weld.search_placement: {what}: expected (min, max), got {value!r}") from None
-    return _number(lo, what), _number(hi, what)
+    return _number(lo, what, fn=_SEARCH), _number(hi, what, fn=_SEARCH)
 
 
 def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEFAULT_GRID["y"],
@@ -269,7 +273,7 @@ def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEF
         raise TypeError(f"weld.search_placement: source: expected str, got {type(source).__name__}")
     model = _robot(robot)
     if payload is not None:
-        payload = _number(payload, "payload")
+        payload = _number(payload, "payload", fn=_SEARCH)
     if progress is not None and not callable(progress):
         raise TypeError("weld.search_placement: progress: expected a callable(done, total) or None")
     grid = {}
@@ -277,10 +281,12 @@ def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEF
         grid[name + "_min"], grid[name + "_max"] = _range(r, name)
     for name, v in (("step", step), ("a_step", a_step), ("max_reach_ratio", max_reach_ratio),
                     ("min_wrist_axis_distance", min_wrist_axis_distance), ("dt", dt)):
-        grid[name] = _number(v, name)
-    threads = _number(threads, "threads", int)
+        grid[name] = _number(v, name, fn=_SEARCH)
+    threads = _number(threads, "threads", int, _SEARCH)
     if threads < 0:
         raise ValueError("weld.search_placement: threads: must be in 0..256")
-    native = _c.search_placement(model, value, is_text, source, tool, payload, _number(status, "status", int),
-                                 _number(ptp_override, "ptp_override"), grid, threads, progress)
+    status = _number(status, "status", int, _SEARCH)
+    ptp_override = _number(ptp_override, "ptp_override", fn=_SEARCH)
+    native = _c.search_placement(model, value, is_text, source, tool, payload, status, ptp_override, grid, threads,
+                                 progress)
     return PlacementSearch(native)

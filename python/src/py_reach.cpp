@@ -56,8 +56,10 @@ KDL::Rotation toRotation(py::handle obj, const std::string& what) {
 task::ReachBox toBox(py::handle obj) {
   const DoubleArray a = toDoubleArray(obj, "reach.compute: region");
   if (!(a.ndim() == 1 && a.shape(0) == 6) && !(a.ndim() == 2 && a.shape(0) == 2 && a.shape(1) == 3))
-    throw py::value_error("reach.compute: region: expected (xmin, ymin, zmin, xmax, ymax, zmax), shape (6,) or (2, 3), "
-                          "got shape " + shapeText(a));
+    throw py::value_error(
+        "reach.compute: region: expected (xmin, ymin, zmin, xmax, ymax, zmax), shape (6,) or (2, 3), "
+        "got shape " +
+        shapeText(a));
   const double* v = a.data();
   return {KDL::Vector(v[0], v[1], v[2]), KDL::Vector(v[3], v[4], v[5])};
 }
@@ -122,7 +124,9 @@ py::dict voxelArrays(const PyReachMap& m) {
                   "orientations"_a = rot);
 }
 
-py::tuple vec(const KDL::Vector& v) { return py::make_tuple(v.x(), v.y(), v.z()); }
+py::tuple vec(const KDL::Vector& v) {
+  return py::make_tuple(v.x(), v.y(), v.z());
+}
 
 py::dict geometryDict(const task::ReachGeometry& g) {
   return py::dict("envelope_radius"_a = g.envelope_radius, "inner_radius"_a = g.inner_radius,
@@ -164,18 +168,22 @@ py::object manipulability(const PyChain& c, py::handle q) {
 void bindReach(py::module_& m) {
   py::module_ r = m.def_submodule("_reach", "The C++ side of kuka_kdl.reach (use that module).");
   py::class_<PyReachMap>(r, "Map", "A computed task::ReachMap with its report header.")
-      .def_property_readonly("resolution", [](const PyReachMap& p) { return p.map.resolution; }, "voxel edge (m)")
+      .def_property_readonly(
+          "resolution", [](const PyReachMap& p) { return p.map.resolution; }, "voxel edge (m)")
       .def_property_readonly(
           "point", [](const PyReachMap& p) { return p.map.point == task::ReachPoint::tip ? "tip" : "wrist_centre"; },
           "what a voxel centre stands for")
       .def_property_readonly(
           "shape", [](const PyReachMap& p) { return py::make_tuple(p.map.nx, p.map.ny, p.map.nz); }, "(nx, ny, nz)")
       .def("arrays", &voxelArrays, "centres, reached, fraction, manipulability, orientations (new numpy arrays)")
-      .def("geometry", [](const PyReachMap& p) { return geometryDict(p.map.geometry); }, "task::ReachGeometry")
-      .def("summary", [](const PyReachMap& p) { return summaryDict(p.map.summary); }, "task::ReachSummary")
-      .def("csv", [](const PyReachMap& p) { return task::reachCsv(p.map); }, "task::reachCsv")
-      .def("text", [](const PyReachMap& p) { return task::reachSummaryText(p.header, p.map); },
-           "task::reachSummaryText")
+      .def(
+          "geometry", [](const PyReachMap& p) { return geometryDict(p.map.geometry); }, "task::ReachGeometry")
+      .def(
+          "summary", [](const PyReachMap& p) { return summaryDict(p.map.summary); }, "task::ReachSummary")
+      .def(
+          "csv", [](const PyReachMap& p) { return task::reachCsv(p.map); }, "task::reachCsv")
+      .def(
+          "text", [](const PyReachMap& p) { return task::reachSummaryText(p.header, p.map); }, "task::reachSummaryText")
       .def(
           "json",
           [](const PyReachMap& p, std::optional<double> slice_z) {
@@ -183,7 +191,8 @@ void bindReach(py::module_& m) {
           },
           "slice_z"_a = py::none(), "task::reachJson (slice_z None: the wrist centre's height at all axes 0)");
   r.def("compute", &compute, "chain"_a, "resolution"_a, "directions"_a, "turns"_a, "orientation"_a, "point"_a,
-        "region"_a, "threads"_a, "progress"_a, "task::computeReachMap with the GIL released; ValueError for bad options.");
+        "region"_a, "threads"_a, "progress"_a,
+        "task::computeReachMap with the GIL released; ValueError for bad options.");
   r.def("manipulability", &manipulability, "chain"_a, "q"_a, "task::opwManipulability of (6,) or (N, 6) joint values.");
   r.attr("MAX_VOXELS") = task::kMaxReachVoxels;
   r.attr("MAX_ORIENTATIONS") = task::kMaxReachOrientations;

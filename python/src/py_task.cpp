@@ -17,9 +17,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <limits>
 #include <memory>
+#include <utility>
 
 namespace kuka_kdl::python {
 
@@ -181,11 +181,19 @@ double gridValue(const py::dict& grid, const char* key, double value) {
 // The grid of the dict (keys as the PlacementGrid fields; the others keep their defaults).
 task::PlacementGrid placementGrid(const py::dict& g, unsigned threads) {
   task::PlacementGrid grid;
-  const std::pair<const char*, double*> fields[] = {
-      {"x_min", &grid.x_min}, {"x_max", &grid.x_max}, {"y_min", &grid.y_min}, {"y_max", &grid.y_max},
-      {"z_min", &grid.z_min}, {"z_max", &grid.z_max}, {"step", &grid.step}, {"a_min", &grid.a_min},
-      {"a_max", &grid.a_max}, {"a_step", &grid.a_step}, {"max_reach_ratio", &grid.max_reach_ratio},
-      {"min_wrist_axis_distance", &grid.min_wrist_axis_distance}, {"dt", &grid.dt}};
+  const std::pair<const char*, double*> fields[] = {{"x_min", &grid.x_min},
+                                                    {"x_max", &grid.x_max},
+                                                    {"y_min", &grid.y_min},
+                                                    {"y_max", &grid.y_max},
+                                                    {"z_min", &grid.z_min},
+                                                    {"z_max", &grid.z_max},
+                                                    {"step", &grid.step},
+                                                    {"a_min", &grid.a_min},
+                                                    {"a_max", &grid.a_max},
+                                                    {"a_step", &grid.a_step},
+                                                    {"max_reach_ratio", &grid.max_reach_ratio},
+                                                    {"min_wrist_axis_distance", &grid.min_wrist_axis_distance},
+                                                    {"dt", &grid.dt}};
   for (const auto& [name, field] : fields) *field = gridValue(g, name, *field);
   if (threads > 256) throw py::value_error("weld.search_placement: threads: must be in 0..256");
   grid.threads = threads;

@@ -51,8 +51,10 @@ KDL::Rotation toOrientation(py::handle obj) {
   std::optional<KDL::Rotation> m = matrixRotation(a);
   if (a.ndim() == 1 && a.shape(0) == 3) m = KDL::Rotation::RPY(d[0], d[1], d[2]);
   if (!m)
-    throw py::value_error("trajectory.run: orientation: expected roll, pitch, yaw (3,), a 3x3 rotation or a 4x4 frame, "
-                          "got shape " + shapeText(a));
+    throw py::value_error(
+        "trajectory.run: orientation: expected roll, pitch, yaw (3,), a 3x3 rotation or a 4x4 frame, "
+        "got shape " +
+        shapeText(a));
   const KDL::Rotation& r = *m;
   bool finite = true;
   double off = 0;  // max |R^T R - I|
@@ -83,8 +85,8 @@ std::unique_ptr<PyStudy> run(const PyChain& c, py::handle start, py::handle end,
   o.initial_error = initial_error;
   const core::Result check = task::validateStudyOptions(o);
   if (!check) throw py::value_error("trajectory.run: " + check.where + ": " + check.message);
-  out->header = {c.model ? c.model->source() : std::string(), c.model ? c.model->name() : std::string(),
-                 c.chain->base, c.chain->tip};
+  out->header = {c.model ? c.model->source() : std::string(), c.model ? c.model->name() : std::string(), c.chain->base,
+                 c.chain->tip};
   const model::KinematicChain chain = *c.chain;  // this call's own copy (KDL's joints cache their pose)
   {
     py::gil_scoped_release release;
@@ -108,7 +110,8 @@ py::array_t<double> rows(const std::vector<task::StudySample>& s, Get get) {
 py::dict sampleArrays(const PyStudy& p) {
   const auto& s = p.result.samples;
   const auto m = static_cast<py::ssize_t>(s.size());
-  py::array_t<double> t = newDoubles({m}), manip = newDoubles({m}), err = newDoubles({m}), desired = newDoubles({m, 4, 4});
+  py::array_t<double> t = newDoubles({m}), manip = newDoubles({m}), err = newDoubles({m});
+  py::array_t<double> desired = newDoubles({m, 4, 4});
   for (py::ssize_t i = 0; i < m; ++i) {
     t.mutable_data()[i] = s[i].t;
     manip.mutable_data()[i] = s[i].manipulability;
@@ -127,8 +130,7 @@ py::dict sampleArrays(const PyStudy& p) {
 
 void requireOk(const PyStudy& p) {
   if (!p.result.result.ok())
-    throw py::value_error("trajectory: the study did not succeed (" + p.result.result.message +
-                          "): it has no report");
+    throw py::value_error("trajectory: the study did not succeed (" + p.result.result.message + "): it has no report");
 }
 
 py::dict summaryDict(const PyStudy& p) {
@@ -143,10 +145,12 @@ py::dict summaryDict(const PyStudy& p) {
 void bindTrajectory(py::module_& m) {
   py::module_ t = m.def_submodule("_trajectory", "The C++ side of kuka_kdl.trajectory (use that module).");
   py::class_<PyStudy>(t, "Study", "A task::StudyResult with its options and report header.")
-      .def_property_readonly("outcome", [](const PyStudy& p) { return core::toString(p.result.result.outcome); },
-                             "'ok' or 'no_solution'")
-      .def_property_readonly("message", [](const PyStudy& p) { return p.result.result.message; }, "why not ok")
-      .def_property_readonly("where", [](const PyStudy& p) { return p.result.result.where; }, "the sample concerned")
+      .def_property_readonly(
+          "outcome", [](const PyStudy& p) { return core::toString(p.result.result.outcome); }, "'ok' or 'no_solution'")
+      .def_property_readonly(
+          "message", [](const PyStudy& p) { return p.result.result.message; }, "why not ok")
+      .def_property_readonly(
+          "where", [](const PyStudy& p) { return p.result.result.where; }, "the sample concerned")
       .def("arrays", &sampleArrays, "the samples as new numpy arrays")
       .def("summary", &summaryDict, "the per-joint extremes and the checks")
       .def(

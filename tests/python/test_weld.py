@@ -434,7 +434,7 @@ def test_search_without_an_accepted_placement():
     (dict(x=(0, float("inf"))), ValueError, "grid"),
     (dict(x=(700,)), TypeError, "x"),
     (dict(x="700,800"), TypeError, "x"),
-    (dict(step="50"), TypeError, "step"),
+    (dict(step="50"), TypeError, "search_placement: step"),
     (dict(dt=5.0), ValueError, "dt"),
     (dict(threads=-1), ValueError, "threads"),
     (dict(threads=1000), ValueError, "threads"),
