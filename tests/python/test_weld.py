@@ -467,7 +467,7 @@ def test_search_releases_the_gil():
     span = 100
     while True:
         inside, seconds, s = runs_without_gil(lambda: weld.search_placement(threads=1, **grid))
-        if seconds >= 0.2 or span >= 800:
+        if seconds >= 0.2 or span >= 6400:
             break
         span *= 2
         grid.update(x=(700, 700 + span), y=(-1750 - span, -1750))
