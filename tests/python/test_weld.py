@@ -473,3 +473,23 @@ def test_search_releases_the_gil():
         grid.update(x=(700, 700 + span), y=(-1750 - span, -1750))
     assert s.found and seconds >= 0.2, (s, seconds)
     assert inside >= 5, f"no other thread ran during {seconds:.2f} s"
+
+
+def test_krl_and_search_keep_no_memory(default_job):
+    import gc
+    import tracemalloc
+
+    def calls(k):
+        for _ in range(k):
+            default_job.krl("leak_check")
+            weld.search_placement(x=(750, 750), y=(-1750, -1750), z=(-850, -850), a=(45, 45), threads=1)
+
+    calls(5)
+    gc.collect()
+    tracemalloc.start()
+    before = tracemalloc.get_traced_memory()[0]
+    calls(100)
+    gc.collect()
+    after = tracemalloc.get_traced_memory()[0]
+    tracemalloc.stop()
+    assert after - before < 100_000, f"{after - before} bytes more after 100 calls"
