@@ -149,10 +149,10 @@ def _program(program, source):
     newline)."""
     if program is None:
         return None, False
-    if isinstance(program, _os.PathLike):
-        return _os.fspath(program), False
+    if isinstance(program, (_os.PathLike, bytes)):
+        return _os.fsencode(program), False  # (bytes: a file name in any encoding survives)
     if isinstance(program, str):
-        return program, "\n" in program
+        return (program, True) if "\n" in program else (_os.fsencode(program), False)
     raise TypeError(f"weld.run: program: expected None, a path or program text, got {type(program).__name__}")
 
 
