@@ -104,38 +104,63 @@ InertialInfo toInertialInfo(const urdf::Inertial& in) {
   return info;
 }
 
+CollisionShape toShape(const urdf::Geometry& g, const urdf::Pose& origin) {
+  CollisionShape s;
+  s.origin = toKdl(origin);
+  switch (g.type) {
+    case urdf::Geometry::BOX:
+      s.kind = CollisionShape::Kind::box;
+      s.size = toKdl(static_cast<const urdf::Box&>(g).dim);
+      break;
+    case urdf::Geometry::CYLINDER: {
+      const auto& cy = static_cast<const urdf::Cylinder&>(g);
+      s.kind = CollisionShape::Kind::cylinder;
+      s.radius = cy.radius;
+      s.length = cy.length;
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      s.kind = CollisionShape::Kind::sphere;
+      s.radius = static_cast<const urdf::Sphere&>(g).radius;
+      break;
+    default: {
+      s.kind = CollisionShape::Kind::mesh;
+      if (g.type == urdf::Geometry::MESH) {
+        const auto& m = static_cast<const urdf::Mesh&>(g);
+        s.mesh_filename = m.filename;
+        s.mesh_scale = toKdl(m.scale);
+      }
+      break;
+    }
+  }
+  return s;
+}
+
 std::vector<CollisionShape> toCollisionShapes(const urdf::Link& link) {
   std::vector<CollisionShape> shapes;
-  for (const auto& c : link.collision_array) {
-    if (!c || !c->geometry) continue;
-    CollisionShape s;
-    s.origin = toKdl(c->origin);
-    switch (c->geometry->type) {
-      case urdf::Geometry::BOX: {
-        const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-        s.kind = CollisionShape::Kind::box;
-        s.size = toKdl(b.dim);
-        break;
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
-        s.kind = CollisionShape::Kind::cylinder;
-        s.radius = cy.radius;
-        s.length = cy.length;
-        break;
-      }
-      case urdf::Geometry::SPHERE: {
-        s.kind = CollisionShape::Kind::sphere;
-        s.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
-        break;
-      }
-      default:
-        s.kind = CollisionShape::Kind::mesh;
-        break;
-    }
-    shapes.push_back(s);
-  }
+  for (const auto& c : link.collision_array)
+    if (c && c->geometry) shapes.push_back(toShape(*c->geometry, c->origin));
   return shapes;
+}
+
+std::vector<VisualShape> toVisualShapes(const urdf::Link& link) {
+  std::vector<VisualShape> visuals;
+  for (const auto& v : link.visual_array) {
+    if (!v || !v->geometry) continue;
+    VisualShape s;
+    s.geometry = toShape(*v->geometry, v->origin);
+    s.material = v->material_name;
+    if (v->material) {
+      const urdf::Color& c = v->material->color;
+      s.has_color = true;
+      s.rgba[0] = c.r;
+      s.rgba[1] = c.g;
+      s.rgba[2] = c.b;
+      s.rgba[3] = c.a;
+    }
+    visuals.push_back(std::move(s));
+  }
+  return visuals;
 }
 
 KDL::Joint toKdlJoint(const JointInfo& info) {
@@ -204,6 +229,7 @@ class RobotModelBuilder {
                          "value is not finite");
     }
     info.collisions = detail::toCollisionShapes(link);
+    info.visuals = detail::toVisualShapes(link);
     return info;
   }
 

@@ -26,6 +26,7 @@ KDL::Frame toKdl(const urdf::Pose& p);
 JointInfo toJointInfo(const urdf::Joint& joint, const std::string& source);
 InertialInfo toInertialInfo(const urdf::Inertial& inertial);
 std::vector<CollisionShape> toCollisionShapes(const urdf::Link& link);
+std::vector<VisualShape> toVisualShapes(const urdf::Link& link);
 
 /// The KDL joint kdl_parser builds for \p info (origin and axis in the parent link frame).
 KDL::Joint toKdlJoint(const JointInfo& info);

@@ -101,6 +101,16 @@ struct CollisionShape {
   KDL::Vector size;   ///< box edge lengths
   double radius = 0;  ///< cylinder, sphere
   double length = 0;  ///< cylinder (along the shape's z)
+  std::string mesh_filename;                       ///< mesh: the filename attribute as written
+  KDL::Vector mesh_scale = KDL::Vector(1, 1, 1);  ///< mesh: the scale attribute
+};
+
+/// \brief A <visual> of a link: its geometry (as a CollisionShape) and its material's colour.
+struct VisualShape {
+  CollisionShape geometry;
+  std::string material;  ///< the material name, empty if none
+  bool has_color = false;
+  double rgba[4] = {0.7, 0.7, 0.7, 1.0};  ///< the material's colour when \c has_color
 };
 
 /// \brief One URDF link.
@@ -109,6 +119,7 @@ struct LinkInfo {
   std::string parent_joint;  ///< empty for the root link
   std::optional<InertialInfo> inertial;
   std::vector<CollisionShape> collisions;
+  std::vector<VisualShape> visuals;  ///< the <visual> elements, in order (for viewers)
 };
 
 /// \brief A KDL chain between two links, with the URDF data of its movable joints in chain order.
