@@ -84,7 +84,11 @@ add_library(kuka_kdl
   src/task/trajectory_study.cpp
   src/task/trajectory_report.cpp
   src/task/reach_map.cpp
+  src/view/scene_json.cpp
+  src/view/path_files.cpp
+  src/view/page.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_program.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_assets.cpp
 )
 add_library(kuka_kdl::kuka_kdl ALIAS kuka_kdl)
 # The welding paper's program is built into the library (task::paperProgramText()); CMake
@@ -92,6 +96,11 @@ add_library(kuka_kdl::kuka_kdl ALIAS kuka_kdl)
 file(READ programs/kr16ks_welding_paper.weld KUKA_KDL_PAPER_PROGRAM)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS programs/kr16ks_welding_paper.weld)
 configure_file(src/task/paper_program.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_program.cpp @ONLY)
+# The page template and viewer script of kuka-kdl view (view::buildPage), built in the same way.
+file(READ src/view/viewer.html KUKA_KDL_VIEWER_HTML)
+file(READ src/view/viewer.js KUKA_KDL_VIEWER_JS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/view/viewer.html src/view/viewer.js)
+configure_file(src/view/viewer_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_assets.cpp @ONLY)
 target_include_directories(kuka_kdl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -155,6 +164,7 @@ add_executable(kuka-kdl
   tools/kuka-kdl/cmd_inertia.cpp
   tools/kuka-kdl/cmd_weld.cpp
   tools/kuka-kdl/cmd_reach.cpp
+  tools/kuka-kdl/cmd_view.cpp
 )
 target_link_libraries(kuka-kdl PRIVATE kuka_kdl CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(kuka-kdl PRIVATE -Wall -Wextra -Wpedantic)

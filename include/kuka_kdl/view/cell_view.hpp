@@ -1,0 +1,109 @@
+/// \file
+/// \brief The interactive 3-D view of a cell as one self-contained HTML page (kuka_kdl::view): the arm
+///        in its URDF geometry, its frames and joint axes, joint sliders with the page's own forward
+///        kinematics (the KDL chain's segment data, composed as KDL::ChainFkSolverPos_recursive does),
+///        KUKA X, Y, Z, A, B, C and Status/Turn, and optionally a weld job's or trajectory study's path
+///        and the validator's findings. docs/view.md describes the page and its test interface
+///        (window.kukaView).
+///
+/// The library builds the page as text; the caller reads the files (three.js, meshes, the job's output)
+/// and writes the page. Nothing here prints.
+#pragma once
+
+#include <kuka_kdl/core/error.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/validation/report.hpp>
+
+#include <kdl/frames.hpp>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kuka_kdl::view {
+
+/// \brief An output file of `kuka-kdl weld --out` or `kuka-kdl trajectory` that cannot be read as such:
+///        where() names the file and the line or field ("weld_path.csv: line 12").
+class ViewInputError : public core::InputError {
+ public:
+  using core::InputError::InputError;
+};
+
+/// \brief One programmed point of a weld job.
+struct PathPoint {
+  int index = 0;
+  std::string motion;       ///< "PTP", "LIN"
+  std::string description;  ///< as in the program
+  std::string errata;       ///< the paper's errata flag of this point, empty if none
+  KDL::Frame target;        ///< the TCP in the chain's base
+  std::vector<double> q;    ///< the solved joint values (empty if the point was not solved)
+  int status = -1, turn = -1;
+};
+
+/// \brief One sample of a path: the time, the TCP and the joint values.
+struct PathSample {
+  double t = 0;
+  std::string motion;  ///< "PTP", "LIN"; empty for a trajectory study
+  int segment = 0;
+  KDL::Vector tcp;      ///< in the chain's base (m)
+  std::vector<double> q;
+};
+
+/// \brief A path to show: a weld job (kind "weld") or a trajectory study (kind "trajectory").
+struct PathView {
+  std::string kind = "weld";
+  std::string label;  ///< the program or the study, for the page's panel
+  std::vector<PathSample> samples;
+  std::vector<PathPoint> points;
+  std::optional<KDL::Frame> workpiece;  ///< the workpiece (task) frame in the base, if known
+  std::optional<KDL::Frame> tool;       ///< the flange -> TCP frame (the torch), if known
+};
+
+/// \brief The weld job of `kuka-kdl weld --out DIR` from its summary.json and weld_path.csv texts.
+/// \p source names the folder in messages. \throws ViewInputError (not JSON, a field missing or of the
+///        wrong type, a CSV row with the wrong number of fields or a non-number, no samples).
+PathView weldPathFromFiles(const std::string& summary_json, const std::string& weld_path_csv,
+                           const std::string& source);
+
+/// \brief The study of `kuka-kdl trajectory --out DIR` from its summary.json and trajectory.csv texts.
+/// \throws ViewInputError as weldPathFromFiles.
+PathView trajectoryPathFromFiles(const std::string& summary_json, const std::string& trajectory_csv,
+                                 const std::string& source);
+
+/// \brief A mesh file a visual refers to, as the caller found it.
+struct MeshFile {
+  std::string format;  ///< "stl" (embedded and drawn); anything else is drawn as a placeholder box
+  std::string bytes;   ///< the file's content (empty: not found)
+  std::string note;    ///< why it is not drawn as itself ("not found: ...", "DAE not supported"), or empty
+};
+
+/// \brief What the page shows.
+struct PageInputs {
+  const model::RobotModel* model = nullptr;     ///< required
+  const model::KinematicChain* chain = nullptr;  ///< required: the chain of the sliders and of fk(q)
+  std::vector<double> joints;                    ///< initial joint values (rad); empty: zeros
+  std::optional<PathView> path;
+  const validation::Report* report = nullptr;  ///< the validator's findings, if any
+  std::map<std::string, MeshFile> meshes;      ///< by the filename as written in the URDF
+  std::string three_js;                        ///< three.min.js (Debian libjs-three), required
+  std::string orbit_controls_js;               ///< examples/js/controls/OrbitControls.js, required
+  std::string title;                           ///< the page's title; empty: "kuka-kdl view: <robot>"
+};
+
+/// \brief The mesh filenames the model's visuals refer to, each once, in order of appearance.
+std::vector<std::string> meshFilenames(const model::RobotModel& model);
+
+/// \brief The scene data the page embeds, as JSON text: robot, base, tip, tree (every segment of the
+///        KDL tree with its parent, joint and f_tip), chain (the chain's segments as KDL stores them:
+///        joint type, origin, axis, scale, offset, f_tip), joints (names, limits), links (visuals,
+///        collisions, centre of mass), opw (the constants of Status, or null), path, findings.
+/// \throws std::invalid_argument for a missing model or chain, or a wrong number of initial joints.
+std::string sceneJson(const PageInputs& inputs);
+
+/// \brief The whole page: HTML with three.js, OrbitControls, the scene data and the viewer inlined (no
+///        network access, no server).
+/// \throws std::invalid_argument as sceneJson, and for an empty three.js or OrbitControls text.
+std::string buildPage(const PageInputs& inputs);
+
+}  // namespace kuka_kdl::view

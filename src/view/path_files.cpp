@@ -1,0 +1,191 @@
+// The output files of `kuka-kdl weld --out` and `kuka-kdl trajectory` read back into a PathView.
+#include <kuka_kdl/view/cell_view.hpp>
+
+#include <kuka_kdl/conventions/kuka_pose.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace kuka_kdl::view {
+
+namespace {
+
+using Json = nlohmann::json;
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw ViewInputError(where + ": " + what, where);
+}
+
+Json parseJson(const std::string& text, const std::string& where) {
+  Json j = Json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) fail(where, "not a JSON object");
+  return j;
+}
+
+const Json& field(const Json& j, const char* name, const std::string& where) {
+  const auto it = j.find(name);
+  if (it == j.end()) fail(where, std::string("no field '") + name + "'");
+  return *it;
+}
+
+double numberField(const Json& j, const char* name, const std::string& where) {
+  const Json& v = field(j, name, where);
+  if (!v.is_number()) fail(where, std::string("field '") + name + "' is not a number");
+  return v.get<double>();
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+double csvNumber(const std::string& text, const std::string& where) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
+    fail(where, "'" + text.substr(0, 40) + "' is not a finite number");
+  return v;
+}
+
+// The columns a path needs: t, x, y, z, every q_<joint>, and motion, segment when there.
+struct Columns {
+  int t = -1, x = -1, y = -1, z = -1, motion = -1, segment = -1;
+  std::vector<int> q;
+};
+
+Columns columns(const std::vector<std::string>& header, const std::string& where) {
+  Columns c;
+  for (int i = 0; i < static_cast<int>(header.size()); ++i) {
+    const std::string& h = header[static_cast<std::size_t>(i)];
+    if (h == "t") c.t = i;
+    if (h == "x") c.x = i;
+    if (h == "y") c.y = i;
+    if (h == "z") c.z = i;
+    if (h == "motion") c.motion = i;
+    if (h == "segment") c.segment = i;
+    if (h.rfind("q_", 0) == 0) c.q.push_back(i);
+  }
+  if (c.t < 0 || c.x < 0 || c.y < 0 || c.z < 0 || c.q.empty()) fail(where, "header lacks t, x, y, z or q_ columns");
+  return c;
+}
+
+std::vector<PathSample> readSamples(const std::string& csv, const std::string& where) {
+  std::istringstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) fail(where, "empty file");
+  const std::vector<std::string> header = splitCsv(line);
+  const Columns c = columns(header, where + ": line 1");
+  std::vector<PathSample> samples;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const std::string at = where + ": line " + std::to_string(n);
+    const std::vector<std::string> cells = splitCsv(line);
+    if (cells.size() != header.size())
+      fail(at, std::to_string(cells.size()) + " fields, the header has " + std::to_string(header.size()));
+    const auto num = [&](int i) { return csvNumber(cells[static_cast<std::size_t>(i)], at); };
+    PathSample s;
+    s.t = num(c.t);
+    s.tcp = KDL::Vector(num(c.x), num(c.y), num(c.z));
+    for (int i : c.q) s.q.push_back(num(i));
+    if (c.motion >= 0) s.motion = cells[static_cast<std::size_t>(c.motion)];
+    if (c.segment >= 0) s.segment = static_cast<int>(num(c.segment));
+    samples.push_back(std::move(s));
+  }
+  if (samples.empty()) fail(where, "no samples");
+  return samples;
+}
+
+KDL::Frame kukaPose(const Json& j, const std::string& where) {
+  if (!j.is_object()) fail(where, "not an X, Y, Z, A, B, C object");
+  return conventions::fromKukaXyzAbc({numberField(j, "x", where), numberField(j, "y", where),
+                                      numberField(j, "z", where), numberField(j, "a", where),
+                                      numberField(j, "b", where), numberField(j, "c", where)});
+}
+
+KDL::Frame rowsFrame(const Json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 4) fail(where, "not a 4x4 matrix");
+  KDL::Frame f;
+  for (int r = 0; r < 3; ++r) {
+    const Json& row = j[static_cast<std::size_t>(r)];
+    if (!row.is_array() || row.size() != 4) fail(where, "not a 4x4 matrix");
+    for (int c = 0; c < 4; ++c) {
+      const Json& v = row[static_cast<std::size_t>(c)];
+      if (!v.is_number()) fail(where, "not a 4x4 matrix of numbers");
+      if (c < 3)
+        f.M(r, c) = v.get<double>();
+      else
+        f.p(r) = v.get<double>();
+    }
+  }
+  return f;
+}
+
+PathPoint weldPoint(const Json& p, const std::string& where) {
+  if (!p.is_object()) fail(where, "not an object");
+  PathPoint pt;
+  pt.index = static_cast<int>(numberField(p, "index", where));
+  const Json& motion = field(p, "motion", where);
+  if (motion.is_string()) pt.motion = motion.get<std::string>();
+  const auto d = p.find("description");
+  if (d != p.end() && d->is_string()) pt.description = d->get<std::string>();
+  const auto e = p.find("errata");
+  if (e != p.end() && e->is_string()) pt.errata = e->get<std::string>();
+  pt.target = rowsFrame(field(p, "target", where), where + ".target");
+  const auto q = p.find("q");
+  if (q != p.end() && q->is_array())
+    for (const Json& v : *q) {
+      if (!v.is_number()) fail(where + ".q", "not a number");
+      pt.q.push_back(v.get<double>());
+    }
+  const auto st = p.find("status");
+  if (st != p.end() && st->is_number()) pt.status = st->get<int>();
+  const auto tu = p.find("turn");
+  if (tu != p.end() && tu->is_number()) pt.turn = tu->get<int>();
+  return pt;
+}
+
+}  // namespace
+
+PathView weldPathFromFiles(const std::string& summary_json, const std::string& weld_path_csv,
+                           const std::string& source) {
+  const std::string js = source + "/summary.json";
+  const Json j = parseJson(summary_json, js);
+  PathView v;
+  v.kind = "weld";
+  const auto program = j.find("program");
+  v.label = program != j.end() && program->is_string() ? program->get<std::string>() : "weld job";
+  v.workpiece = kukaPose(field(j, "placement", js), js + ": placement");
+  v.tool = kukaPose(field(j, "tool", js), js + ": tool");
+  const Json& points = field(j, "points", js);
+  if (!points.is_array()) fail(js, "field 'points' is not an array");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    v.points.push_back(weldPoint(points[i], js + ": points[" + std::to_string(i) + "]"));
+  v.samples = readSamples(weld_path_csv, source + "/weld_path.csv");
+  return v;
+}
+
+PathView trajectoryPathFromFiles(const std::string& summary_json, const std::string& trajectory_csv,
+                                 const std::string& source) {
+  const std::string js = source + "/summary.json";
+  const Json j = parseJson(summary_json, js);
+  PathView v;
+  v.kind = "trajectory";
+  std::ostringstream label;
+  label << "trajectory study";
+  const auto from = j.find("from"), to = j.find("to");
+  if (from != j.end() && to != j.end()) label << " " << from->dump() << " -> " << to->dump();
+  v.label = label.str();
+  v.samples = readSamples(trajectory_csv, source + "/trajectory.csv");
+  return v;
+}
+
+}  // namespace kuka_kdl::view
