@@ -2,6 +2,7 @@
 // against the paper, placed in the cell, solved, timed, written as CSV, plots, summary and KRL.
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "view_page.hpp"
 
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/task/krl.hpp>
@@ -54,7 +55,7 @@ task::ReportHeader reportHeader(const LoadedChain& loaded) {
 bool isWeldOutput(const std::string& name) {
   static const char* const fixed_names[] = {"weld_path.csv",     "summary.txt",     "summary.json",
                                             "weld_joints.png",   "weld_speeds.png", "weld_torques.png",
-                                            "weld_tool_path.png"};
+                                            "weld_tool_path.png", "weld_cell.html"};
   for (const char* n : fixed_names)
     if (name == n) return true;
   const std::size_t dot = name.rfind('.');
@@ -134,17 +135,37 @@ int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program,
   return kOk;
 }
 
+// weld_cell.html (kuka-kdl view of the job just written, read back from its summary.json and
+// weld_path.csv); skipped with a note on stderr when three.js (libjs-three) is not installed.
+void writeCellPage(OutputDir& out, const LoadedChain& loaded, const std::string& dir, const std::string& json,
+                   const std::string& csv) {
+  std::optional<ThreeJs> three;
+  try {
+    three = readThreeJs();
+  } catch (const UsageError& e) {
+    std::cerr << "kuka-kdl weld: weld_cell.html not written: " << printable(e.what()) << "\n";
+    return;
+  }
+  try {
+    out.write("weld_cell.html", viewPage(loaded, {}, view::weldPathFromFiles(json, csv, dir), nullptr, *three));
+  } catch (const view::ViewInputError& e) {
+    throw UsageError(std::string("weld_cell.html: ") + e.what());
+  }
+}
+
 // Every file of a solved job into the staging folder, then swapped in for DIR; the names written.
 std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const LoadedChain& loaded,
                                         const task::WeldProgram& program, const task::WeldCell& cell,
                                         const task::WeldResult& r, const std::string& text, const std::string& json) {
   try {
     const task::KrlModule krl = task::writeKrl(a.krl_name, program, cell, r);
-    out.write("weld_path.csv", task::weldSamplesCsv(r, loaded.chain.jointNames()));
+    const std::string csv = task::weldSamplesCsv(r, loaded.chain.jointNames());
+    out.write("weld_path.csv", csv);
     out.write(krl.name + ".src", krl.src);
     out.write(krl.name + ".dat", krl.dat);
     out.write("summary.txt", text);
     out.write("summary.json", json);
+    writeCellPage(out, loaded, a.out, json, csv);
     if (!a.no_plot) {
       runPlotScript("plot_weld.py", out.staging());
       for (const char* png : {"weld_joints.png", "weld_speeds.png", "weld_torques.png", "weld_tool_path.png"})
@@ -208,7 +229,7 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_option("--ptp-override", args->ptp_override, "PTP speed as a fraction of the axis limits (whole percent)")
       ->capture_default_str()
       ->check(finiteNumber());
-  sub->add_option("--out", args->out, "write weld_path.csv, summary.txt/.json, plots and the KRL module here");
+  sub->add_option("--out", args->out, "write weld_path.csv, summary.txt/.json, plots, weld_cell.html and the KRL module here");
   sub->add_option("--krl-name", args->krl_name, "KRL module name (NAME.src, NAME.dat)")->capture_default_str();
   sub->add_flag("--no-plot", args->no_plot, "with --out: skip the PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the result as JSON");

@@ -18,5 +18,6 @@ Action addValidateCommand(CLI::App& app);
 Action addInertiaCommand(CLI::App& app);
 Action addWeldCommand(CLI::App& app);
 Action addReachCommand(CLI::App& app);
+Action addViewCommand(CLI::App& app);
 
 }  // namespace kuka_kdl::cli

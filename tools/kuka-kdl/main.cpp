@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add(addInertiaCommand);
   add(addWeldCommand);
   add(addReachCommand);
+  add(addViewCommand);
   const auto known = [&](const std::string& name) {
     for (CLI::App* sub : app.get_subcommands({}))
       if (sub->check_name(name)) return true;

@@ -1,0 +1,30 @@
+// The page of kuka-kdl view, shared with kuka-kdl weld --out (weld_cell.html).
+#pragma once
+
+#include "cli_common.hpp"
+
+#include <kuka_kdl/validation/report.hpp>
+#include <kuka_kdl/view/cell_view.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kuka_kdl::cli {
+
+/// three.min.js and OrbitControls.js of Debian's libjs-three: in $KUKA_KDL_THREE_DIR if set, else
+/// /usr/share/javascript/three (three.min.js, examples/js/controls/OrbitControls.js).
+struct ThreeJs {
+  std::string three, orbit_controls;
+};
+
+/// \throws UsageError naming the missing file and the package (libjs-three).
+ThreeJs readThreeJs();
+
+/// The page of \p loaded's chain with the optional path and findings; meshes read from beside the URDF
+/// (relative, file:// and package:// names; STL only).
+std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
+                     const std::optional<view::PathView>& path, const validation::Report* report,
+                     const ThreeJs& three);
+
+}  // namespace kuka_kdl::cli
