@@ -124,4 +124,19 @@ target_compile_definitions(bench_validate PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_S
 add_test(NAME bench_validate.smoke COMMAND bench_validate --benchmark_filter=kr6/1000 --benchmark_min_time=0.01)
 
 # ---------------------------------------------------------------- kuka-kdl view (headless Chromium)
-# (filled in by issue 16)
+# The library's part (the scene data, the page, the path files) as GoogleTests; the pages themselves in
+# headless Chromium through chromedriver (pytest, Debian's python3: label `browser`; SKIP, exit 77,
+# when Chromium cannot run). docs/view.md.
+kuka_kdl_test(test_view view/test_cell_view.cpp)
+find_program(KUKA_KDL_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT KUKA_KDL_DEBIAN_PYTHON3)
+  find_program(KUKA_KDL_DEBIAN_PYTHON3 python3)
+endif()
+add_test(NAME view.browser
+  COMMAND ${KUKA_KDL_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view/run_browser_tests.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_browser.py)
+set_tests_properties(view.browser PROPERTIES
+  LABELS browser
+  SKIP_RETURN_CODE 77
+  TIMEOUT 300
+  ENVIRONMENT "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>;KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")

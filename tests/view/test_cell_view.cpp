@@ -1,0 +1,259 @@
+// kuka_kdl::view: the scene data equals the KDL chain and tree, the page holds what it is given, the
+// weld job's and trajectory study's files read back, bad inputs give clear errors.
+#include <kuka_kdl/ik/opw_model.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/task/weld_job.hpp>
+#include <kuka_kdl/task/weld_report.hpp>
+#include <kuka_kdl/view/cell_view.hpp>
+
+#include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <nlohmann/json.hpp>
+
+#include <random>
+#include <stdexcept>
+
+namespace {
+
+using kuka_kdl::RobotModel;
+using nlohmann::json;
+namespace view = kuka_kdl::view;
+
+const RobotModel& kr16ks() {
+  static const RobotModel m = RobotModel::fromFile(KUKA_KDL_URDF_DIR "/kr16ks.urdf");
+  return m;
+}
+
+KDL::Frame frame(const json& a) {
+  KDL::Frame f;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) f.M(r, c) = a[static_cast<std::size_t>(4 * r + c)].get<double>();
+    f.p(r) = a[static_cast<std::size_t>(4 * r + 3)].get<double>();
+  }
+  return f;
+}
+
+KDL::Vector vec(const json& a) {
+  return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+}
+
+// What the page does with a segment of the scene: Frame(Rot2(axis, scale·q + offset), origin) · f_tip.
+KDL::Frame segmentPose(const json& s, double q) {
+  const json& j = s["joint"];
+  const double a = j["scale"].get<double>() * q + j["offset"].get<double>();
+  KDL::Frame jp;
+  if (j["type"] == "rot") jp = KDL::Frame(KDL::Rotation::Rot2(vec(j["axis"]), a), vec(j["origin"]));
+  if (j["type"] == "trans") jp = KDL::Frame(vec(j["origin"]) + vec(j["axis"]) * a);
+  return jp * frame(s["f_tip"]);
+}
+
+view::PageInputs inputs(const RobotModel& m, const kuka_kdl::KinematicChain& kc) {
+  view::PageInputs in;
+  in.model = &m;
+  in.chain = &kc;
+  in.three_js = "var THREE_TEXT = '</script>';";
+  in.orbit_controls_js = "var ORBIT_TEXT = 1;";
+  return in;
+}
+
+TEST(ViewScene, ChainDataComposesToKdlFk) {
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  const json s = json::parse(view::sceneJson(inputs(kr16ks(), kc)));
+  ASSERT_EQ(s["chain"].size(), kc.chain.getNrOfSegments());
+  KDL::ChainFkSolverPos_recursive fk(kc.chain);
+  std::mt19937_64 rng(16);
+  const KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
+  for (int n = 0; n < 200; ++n) {
+    KDL::JntArray q(6);
+    for (unsigned i = 0; i < 6; ++i) q(i) = std::uniform_real_distribution<double>(lo(i), hi(i))(rng);
+    KDL::Frame kdl, page = KDL::Frame::Identity();
+    ASSERT_GE(fk.JntToCart(q, kdl), 0);
+    unsigned j = 0;
+    for (const json& seg : s["chain"]) page = page * segmentPose(seg, seg["joint"]["type"] == "none" ? 0.0 : q(j++));
+    EXPECT_TRUE(KDL::Equal(page, kdl, 1e-12)) << n;
+  }
+}
+
+TEST(ViewScene, JointsLimitsAndOpwConstants) {
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  view::PageInputs in = inputs(kr16ks(), kc);
+  in.joints = {0.1, -1.2, 1.3, 0, 0.5, 0};
+  const json s = json::parse(view::sceneJson(in));
+  ASSERT_EQ(s["joints"].size(), 6u);
+  for (unsigned i = 0; i < 6; ++i) {
+    EXPECT_EQ(s["joints"][i]["name"], kc.joints[i].name);
+    EXPECT_EQ(s["joints"][i]["lower"].get<double>(), kc.joints[i].limits.lower);
+    EXPECT_EQ(s["joints"][i]["upper"].get<double>(), kc.joints[i].limits.upper);
+    EXPECT_EQ(s["joints"][i]["q0"].get<double>(), in.joints[i]);
+  }
+  for (const json& seg : s["chain"]) {
+    EXPECT_NEAR(seg["joint"]["scale"].get<double>(), 1.0, 1e-15);
+    EXPECT_NEAR(seg["joint"]["offset"].get<double>(), 0.0, 1e-15);
+  }
+  const auto x = kuka_kdl::ik::extractOpwModel(kc.chain);
+  ASSERT_TRUE(x.ok);
+  ASSERT_TRUE(s["opw"].is_object());
+  EXPECT_EQ(s["opw"]["q3_stretched"].get<double>(), x.model.q3Stretched());
+  EXPECT_EQ(s["opw"]["a2"].get<double>(), x.model.g.a2);
+  EXPECT_TRUE(s["path"].is_null());
+  EXPECT_TRUE(s["findings"].is_null());
+}
+
+TEST(ViewScene, TreeAndLinksAreTheWholeModel) {
+  const auto kc = kr16ks().chain("base_link", "flange");
+  const json s = json::parse(view::sceneJson(inputs(kr16ks(), kc)));
+  EXPECT_EQ(s["tree"].size(), kr16ks().links().size() - 1);
+  EXPECT_EQ(s["links"].size(), kr16ks().links().size());
+  std::size_t visuals = 0;
+  bool coloured = false;
+  for (const json& l : s["links"]) {
+    visuals += l["visuals"].size();
+    for (const json& v : l["visuals"]) coloured = coloured || v["rgba"].is_array();
+  }
+  EXPECT_EQ(visuals, 31u);  // the <visual> elements of urdf/kr16ks.urdf
+  EXPECT_TRUE(coloured);
+  // Every tree segment's parent is a link, and composing the tree reaches the chain's tip where KDL does.
+  KDL::Frame base, tip;
+  std::map<std::string, KDL::Frame> world{{s["root"].get<std::string>(), KDL::Frame::Identity()}};
+  for (const json& seg : s["tree"]) {
+    ASSERT_TRUE(world.count(seg["parent"].get<std::string>())) << seg["name"];
+    world[seg["name"].get<std::string>()] = world[seg["parent"].get<std::string>()] * segmentPose(seg, 0.0);
+  }
+  KDL::ChainFkSolverPos_recursive fk(kc.chain);
+  KDL::Frame f;
+  fk.JntToCart(KDL::JntArray(6), f);
+  EXPECT_TRUE(KDL::Equal(world["base_link"].Inverse() * world["flange"], f, 1e-12));
+}
+
+TEST(ViewScene, NonOpwChainHasNoStatus) {
+  const auto kc = kr16ks().chain("base_link", "link_3");
+  const json s = json::parse(view::sceneJson(inputs(kr16ks(), kc)));
+  EXPECT_TRUE(s["opw"].is_null());
+  EXPECT_EQ(s["joints"].size(), 3u);
+}
+
+TEST(ViewPage, HoldsThreeTheSceneAndTheViewer) {
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  const std::string page = view::buildPage(inputs(kr16ks(), kc));
+  EXPECT_NE(page.find("var THREE_TEXT = '<\\/script>';"), std::string::npos);  // cannot close the element
+  EXPECT_NE(page.find("var ORBIT_TEXT = 1;"), std::string::npos);
+  EXPECT_NE(page.find("window.KUKA_SCENE = {"), std::string::npos);
+  EXPECT_NE(page.find("window.kukaView"), std::string::npos);
+  EXPECT_NE(page.find("<title>kuka-kdl view: " + kr16ks().name() + "</title>"), std::string::npos);
+  EXPECT_EQ(page.find("KUKA_KDL:"), std::string::npos);  // every slot filled
+  EXPECT_EQ(page.find("http://"), std::string::npos);   // nothing fetched at view time
+  EXPECT_EQ(page.find("https://"), std::string::npos);
+}
+
+TEST(ViewPage, BadInputsAreRefused) {
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  view::PageInputs in = inputs(kr16ks(), kc);
+  in.three_js.clear();
+  EXPECT_THROW(view::buildPage(in), std::invalid_argument);
+  in = inputs(kr16ks(), kc);
+  in.joints = {1, 2};
+  try {
+    view::buildPage(in);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "view: 2 initial joint values for a chain of 6 joints");
+  }
+  in = inputs(kr16ks(), kc);
+  in.model = nullptr;
+  EXPECT_THROW(view::sceneJson(in), std::invalid_argument);
+}
+
+TEST(ViewPage, MeshesAreEmbeddedOrNoted) {
+  const std::string urdf = R"(<robot name="m"><link name="base_link"><visual><geometry>
+    <mesh filename="package://p/meshes/a.stl" scale="2 2 2"/></geometry></visual><visual><geometry>
+    <mesh filename="b.dae"/></geometry></visual></link><joint name="j" type="revolute"><parent link="base_link"/>
+    <child link="tool0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    <link name="tool0"><visual><geometry><mesh filename="package://p/meshes/a.stl"/></geometry></visual></link></robot>)";
+  const RobotModel m = RobotModel::fromString(urdf);
+  EXPECT_EQ(view::meshFilenames(m), (std::vector<std::string>{"package://p/meshes/a.stl", "b.dae"}));
+  EXPECT_EQ(m.links()[0].visuals[0].geometry.mesh_scale, KDL::Vector(2, 2, 2));
+  const auto kc = m.chain("base_link", "tool0");
+  view::PageInputs in = inputs(m, kc);
+  in.meshes["package://p/meshes/a.stl"] = {"stl", std::string("abc"), ""};
+  in.meshes["b.dae"] = {"dae", "", ".dae meshes are not drawn (only STL)"};
+  const std::string page = view::buildPage(in);
+  EXPECT_NE(page.find("\"package://p/meshes/a.stl\":\"YWJj\""), std::string::npos);  // base64 of "abc"
+  EXPECT_NE(page.find(".dae meshes are not drawn (only STL)"), std::string::npos);
+}
+
+class ViewWeldFiles : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const auto kc = kr16ks().chain("base_link", "flange");
+    const auto program = kuka_kdl::task::paperProgram();
+    const auto cell = kuka_kdl::task::defaultWeldCell();
+    result_ = new kuka_kdl::task::WeldResult(kuka_kdl::task::runWeldJob(kc, program, cell));
+    json_ = kuka_kdl::task::weldJson({{"kr16ks", kr16ks().name(), "base_link", "flange"}, "built-in"}, program, cell,
+                                     *result_);
+    csv_ = kuka_kdl::task::weldSamplesCsv(*result_, kc.jointNames());
+  }
+  static void TearDownTestSuite() { delete result_; }
+  static kuka_kdl::task::WeldResult* result_;
+  static std::string json_, csv_;
+};
+kuka_kdl::task::WeldResult* ViewWeldFiles::result_ = nullptr;
+std::string ViewWeldFiles::json_, ViewWeldFiles::csv_;
+
+TEST_F(ViewWeldFiles, ReadBackAsWritten) {
+  ASSERT_TRUE(result_->solved());
+  const view::PathView p = view::weldPathFromFiles(json_, csv_, "out");
+  EXPECT_EQ(p.kind, "weld");
+  ASSERT_EQ(p.samples.size(), result_->samples.size());
+  ASSERT_EQ(p.points.size(), 11u);
+  for (std::size_t i = 0; i < p.samples.size(); i += 97) {
+    EXPECT_NEAR(p.samples[i].t, result_->samples[i].t, 1e-8);
+    for (unsigned k = 0; k < 6; ++k) EXPECT_NEAR(p.samples[i].q[k], result_->samples[i].q(k), 1e-8);
+    EXPECT_TRUE(p.samples[i].motion == "PTP" || p.samples[i].motion == "LIN");
+  }
+  for (std::size_t i = 0; i < 11; ++i)
+    EXPECT_TRUE(KDL::Equal(p.points[i].target, result_->points[i].target, 1e-12)) << i;
+  EXPECT_TRUE(KDL::Equal(*p.workpiece, kuka_kdl::task::defaultWeldCell().placement, 1e-9));
+  EXPECT_TRUE(p.tool.has_value());
+  const json s = json::parse(view::sceneJson([&] {
+    static const auto kc = kr16ks().chain("base_link", "flange");
+    view::PageInputs in = inputs(kr16ks(), kc);
+    in.path = p;
+    return in;
+  }()));
+  EXPECT_EQ(s["path"]["t"].size(), result_->samples.size());
+  EXPECT_EQ(s["path"]["points"].size(), 11u);
+}
+
+TEST_F(ViewWeldFiles, BadFilesSayWhereAndWhat) {
+  const auto message = [](const std::string& j, const std::string& c) {
+    try {
+      view::weldPathFromFiles(j, c, "out");
+    } catch (const view::ViewInputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("[1]", csv_), "out/summary.json: not a JSON object");
+  EXPECT_EQ(message("{\"placement\": {}}", csv_), "out/summary.json: placement: no field 'x'");
+  std::string bad = csv_;
+  bad.insert(bad.find('\n', bad.find('\n') + 1) + 1, "1,2,3\n");
+  EXPECT_NE(message(json_, bad).find("out/weld_path.csv: line 3: 3 fields, the header has"), std::string::npos);
+  std::string nan = csv_;
+  nan.replace(nan.find('\n') + 1, 1, "x");
+  EXPECT_NE(message(json_, nan).find("out/weld_path.csv: line 2: '"), std::string::npos);
+  EXPECT_EQ(message(json_, csv_.substr(0, csv_.find('\n') + 1)), "out/weld_path.csv: no samples");
+  EXPECT_EQ(message(json_, "a,b\n1,2\n"), "out/weld_path.csv: line 1: header lacks t, x, y, z or q_ columns");
+}
+
+TEST(ViewTrajectoryFiles, ReadBack) {
+  const std::string csv = "t,x,y,z,q_a1,q_a2,manipulability\n0,1,2,3,0.1,0.2,0.5\n0.01,1,2,3.1,0.1,0.25,0.5\n";
+  const view::PathView p = view::trajectoryPathFromFiles(R"({"from": [1, 2, 3], "to": [1, 2, 3.1]})", csv, "t");
+  EXPECT_EQ(p.kind, "trajectory");
+  ASSERT_EQ(p.samples.size(), 2u);
+  EXPECT_EQ(p.samples[1].q, (std::vector<double>{0.1, 0.25}));
+  EXPECT_EQ(p.samples[1].tcp, KDL::Vector(1, 2, 3.1));
+  EXPECT_EQ(p.label, "trajectory study [1,2,3] -> [1,2,3.1]");
+  EXPECT_THROW(view::trajectoryPathFromFiles("{", csv, "t"), view::ViewInputError);
+}
+
+}  // namespace

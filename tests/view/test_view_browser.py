@@ -1,0 +1,320 @@
+"""kuka-kdl view in a real browser: every generated page loaded by headless Chromium (chromedriver,
+W3C WebDriver), its state read from window.kukaView and compared with the C++ side (kuka-kdl fk, ik,
+validate, the weld job's files). docs/view.md describes the interface.
+
+Environment: KUKA_KDL_CLI (the kuka-kdl binary), KUKA_KDL_SOURCE_DIR (the source tree); optional
+KUKA_KDL_SCREENSHOT_DIR (the screenshots are also written there, for docs/images). Skips (never
+fails) only when Chromium or chromedriver cannot start."""
+
+import csv
+import json
+import math
+import os
+import random
+import re
+import struct
+import subprocess
+import xml.etree.ElementTree as ET
+
+import pytest
+
+import webdriver
+
+CLI = os.environ.get("KUKA_KDL_CLI", "build/kuka-kdl")
+SRC = os.environ.get("KUKA_KDL_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+SHOTS = os.environ.get("KUKA_KDL_SCREENSHOT_DIR")
+DEFECTS = os.path.join(SRC, "tests", "data", "kr16ks_view_defects.urdf")
+
+
+def run(*args, ok=(0,)):
+    p = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=120)
+    assert p.returncode in ok, "%s -> %d\n%s%s" % (" ".join(args), p.returncode, p.stdout, p.stderr)
+    return p
+
+
+@pytest.fixture(scope="module")
+def browser():
+    try:
+        b = webdriver.Browser(1200, 760)
+    except webdriver.DriverUnavailable as e:
+        pytest.skip("headless Chromium cannot run here: %s" % e)
+    yield b
+    b.close()
+
+
+@pytest.fixture(scope="module")
+def pages(tmp_path_factory):
+    d = tmp_path_factory.mktemp("view")
+    p = {}
+    p["kr16ks"] = str(d / "kr16ks.html")
+    run("view", "kr16ks", "--out", p["kr16ks"])
+    p["kr6"] = str(d / "kr6.html")
+    run("view", "kr6", "--out", p["kr6"])
+    weld = d / "weld"
+    run("weld", "--out", str(weld), "--no-plot")
+    p["weld_dir"] = str(weld)
+    p["weld"] = str(weld / "weld_cell.html")
+    p["defects"] = str(d / "defects.html")
+    run("view", DEFECTS, "--validate", "--states", "200", "--out", p["defects"], ok=(1,))
+    traj = d / "traj"
+    run("trajectory", "kr6", "--out", str(traj))
+    p["traj_dir"] = str(traj)
+    p["traj"] = str(d / "traj.html")
+    run("view", "kr6", "--trajectory", str(traj), "--out", p["traj"])
+    p["mesh"] = mesh_model(d)
+    return p
+
+
+def mesh_model(d):
+    """The KR 6 with link_1's visuals replaced by a binary STL box (package://) and a missing DAE."""
+    pkg = d / "pkg"
+    (pkg / "urdf").mkdir(parents=True)
+    (pkg / "meshes").mkdir()
+    tris = []
+    for axis in range(3):
+        for s in (-0.1, 0.1):
+            c = [[0, 0], [1, 0], [1, 1], [0, 1]]
+            quad = []
+            for u, v in c:
+                p = [0.0, 0.0, 0.0]
+                p[axis] = s
+                p[(axis + 1) % 3] = -0.1 + 0.2 * u
+                p[(axis + 2) % 3] = -0.1 + 0.2 * v
+                quad.append(p)
+            tris += [(quad[0], quad[1], quad[2]), (quad[0], quad[2], quad[3])]
+    data = b"kuka-kdl test box".ljust(80, b" ") + struct.pack("<I", len(tris))
+    for t in tris:
+        data += struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v) for v in t) + b"\0\0"
+    (pkg / "meshes" / "box.stl").write_bytes(data)
+    text = open(os.path.join(SRC, "urdf", "kr6.urdf")).read()
+    root = ET.fromstring(text)
+    link = next(l for l in root.iter("link") if l.get("name") == "link_1")
+    visuals = link.findall("visual")
+    for i, v in enumerate(visuals[:2]):
+        g = v.find("geometry")
+        for child in list(g):
+            g.remove(child)
+        ET.SubElement(g, "mesh", filename="package://kr6_test/meshes/box.stl" if i == 0 else "meshes/missing.dae")
+    path = pkg / "urdf" / "kr6_mesh.urdf"
+    path.write_text(ET.tostring(root, encoding="unicode"))
+    out = str(d / "mesh.html")
+    run("view", str(path), "--out", out)
+    return out
+
+
+def visual_count(urdf):
+    return sum(len(l.findall("visual")) for l in ET.parse(urdf).getroot().iter("link"))
+
+
+def load(browser, path):
+    browser.open(path)
+    assert browser.wait_for("window.kukaView && (window.kukaView.ready || window.kukaView.errors.length)", 30), \
+        "the page never became ready"
+    state = browser.js("var k = window.kukaView; return {ready: k.ready, errors: k.errors, links: k.links, "
+                       "linkMeshes: k.linkMeshes, frames: k.frames, jointAxes: k.jointAxes, pathPoints: k.pathPoints, "
+                       "points: k.points, findings: k.findings, findingLinks: k.findingLinks, comSpheres: k.comSpheres, "
+                       "nearLimitSamples: k.nearLimitSamples, nearLimitMarkers: k.nearLimitMarkers, notes: k.notes};")
+    severe = [e for e in browser.logs() if e.get("level") == "SEVERE"]
+    assert state["errors"] == [] and severe == [], (state["errors"], severe)
+    assert state["ready"]
+    return state
+
+
+def not_blank(browser, name):
+    png = browser.screenshot()
+    if SHOTS:
+        os.makedirs(SHOTS, exist_ok=True)
+        with open(os.path.join(SHOTS, name), "wb") as f:
+            f.write(png)
+    w, h, rows, bpp = webdriver.decode_png(png)
+    colours, differing = set(), 0
+    background = rows[5][(w // 2) * bpp:(w // 2) * bpp + 3]  # the canvas, top middle
+    for y in range(0, h, 4):
+        row = rows[y]
+        for x in range(0, w - 340, 4):  # the 3-D view, left of the panel
+            px = row[x * bpp:x * bpp + 3]
+            colours.add(px)
+            differing += px != background
+    samples = ((h + 3) // 4) * ((w - 340 + 3) // 4)
+    assert len(colours) > 50, "%d distinct colours: a blank view" % len(colours)
+    assert differing > 0.03 * samples, "only %d of %d pixels differ from the background" % (differing, samples)
+
+
+def random_q(joints, rng):
+    return [rng.uniform(j["lower"], j["upper"]) for j in joints]
+
+
+def page_joints(browser):
+    return browser.js("return window.KUKA_SCENE.joints;")
+
+
+def cli_fk(model, q, base=None, tip=None):
+    args = ["fk", model, "--joints", ",".join(repr(v) for v in q), "--json"]
+    if base:
+        args += ["--base", base, "--tip", tip]
+    return json.loads(run(*args, ok=(0,)).stdout)
+
+
+def compare_fk(browser, model, n, seed):
+    rng = random.Random(seed)
+    scene = browser.js("var S = window.KUKA_SCENE; return {base: S.base, tip: S.tip, joints: S.joints};")
+    worst = 0.0
+    for _ in range(n):
+        q = random_q(scene["joints"], rng)
+        # Through the sliders, as a user moves them.
+        browser.js("var q = arguments[0]; document.querySelectorAll('#joints input').forEach(function (s, i) {"
+                   " s.value = q[i]; s.dispatchEvent(new Event('input')); });", q)
+        got = browser.js("var k = window.kukaView; return {q: k.q, fk: k.fk(k.q), tip: document.getElementById('tip').textContent};")
+        q_page = got["q"]
+        assert max(abs(a - b) for a, b in zip(q_page, q)) < 1e-12
+        ref = cli_fk(model, q_page, scene["base"], scene["tip"])
+        f = got["fk"]["frame"]
+        for r in range(3):
+            for c in range(4):
+                d = abs(f[4 * r + c] - ref["frame"][r][c])
+                worst = max(worst, d)
+                assert d < 1e-9, (q_page, r, c, f[4 * r + c], ref["frame"][r][c])
+        k, kr = got["fk"]["xyzabc"], ref["kuka_xyzabc"]
+        for key in "xyz":
+            assert abs(k[key] - kr[key]) < 1e-6
+        for key in "abc":
+            d = abs(k[key] - kr[key])
+            assert min(d, 360 - d) < 1e-7, (key, k[key], kr[key])
+        shown = float(re.search(r"X (-?[0-9.]+)", got["tip"]).group(1))
+        assert abs(shown - kr["x"]) <= 0.051, (got["tip"], kr["x"])
+    return worst
+
+
+def cli_status(model, q):
+    """Status and Turn of q from kuka-kdl ik --all on fk(q): the branch that is q."""
+    f = cli_fk(model, q)["frame"]
+    target = ",".join(repr(v) for row in f for v in row)
+    out = json.loads(run("ik", model, "--frame", target, "--all", "--json", ok=(0, 1)).stdout)
+    for s in out.get("solutions", []):
+        if all(abs(math.remainder(a - b, 2 * math.pi)) < 1e-6 for a, b in zip(s["q"], q)):
+            return s["status"], s["turn"]
+    return None
+
+
+def test_kr16ks_page(browser, pages):
+    s = load(browser, pages["kr16ks"])
+    urdf = os.path.join(SRC, "urdf", "kr16ks.urdf")
+    links = len(ET.parse(urdf).getroot().findall("link"))
+    assert s["links"] == links and s["frames"] == links
+    assert s["linkMeshes"] == visual_count(urdf)
+    assert s["jointAxes"] == 6
+    not_blank(browser, "view_kr16ks.png")
+
+
+def test_fk_equals_kdl_kr16ks(browser, pages):
+    load(browser, pages["kr16ks"])
+    assert compare_fk(browser, "kr16ks", 15, 16) < 1e-9
+
+
+def test_fk_equals_kdl_kr6(browser, pages):
+    load(browser, pages["kr6"])
+    assert compare_fk(browser, "kr6", 15, 6) < 1e-9
+
+
+def test_status_turn_equal_ik(browser, pages):
+    load(browser, pages["kr16ks"])
+    rng = random.Random(1616)
+    joints = page_joints(browser)
+    checked = 0
+    for _ in range(12):
+        q = random_q(joints, rng)
+        ref = cli_status("kr16ks", q)
+        if ref is None:
+            continue
+        got = browser.js("return window.kukaView.fk(arguments[0]);", q)
+        assert (got["status"], got["turn"]) == ref, (q, got, ref)
+        checked += 1
+    assert checked >= 8
+
+
+def test_slider_turns_amber_near_a_limit(browser, pages):
+    load(browser, pages["kr16ks"])
+    joints = page_joints(browser)
+    q = [0.0] * 6
+    q[1] = joints[1]["lower"] + 0.02 * (joints[1]["upper"] - joints[1]["lower"])
+    browser.js("window.kukaView.setJoints(arguments[0]);", q)
+    rows = browser.js("return Array.from(document.querySelectorAll('#joints .joint')).map(function (r) {"
+                      " return [r.classList.contains('near'), getComputedStyle(r).backgroundColor]; });")
+    assert [r[0] for r in rows] == [False, True, False, False, False, False]
+    assert rows[1][1] == "rgb(255, 191, 0)"
+
+
+def test_weld_cell(browser, pages):
+    s = load(browser, pages["weld"])
+    with open(os.path.join(pages["weld_dir"], "weld_path.csv")) as f:
+        samples = list(csv.DictReader(f))
+    summary = json.load(open(os.path.join(pages["weld_dir"], "summary.json")))
+    assert s["pathPoints"] == len(samples) == summary["samples"]
+    assert s["points"] == len(summary["points"]) == 11
+    flagged = browser.js("return window.KUKA_SCENE.path.points.filter(function (p) { return p.errata !== ''; }).length;")
+    assert flagged == sum(1 for p in summary["points"] if p["errata"])
+    # The markers: samples with an axis within 10 % of its range from a limit, counted here from the CSV.
+    lim = [(j["lower"], j["upper"]) for j in summary["joints"]]
+    names = [k for k in samples[0] if k.startswith("q_")]
+    near = sum(1 for row in samples if any(
+        float(row[n]) - lo < 0.1 * (hi - lo) or hi - float(row[n]) < 0.1 * (hi - lo) for n, (lo, hi) in zip(names, lim)))
+    assert s["nearLimitSamples"] == near
+    assert (s["nearLimitMarkers"] > 0) == (near > 0)
+    # Scrubbing puts the arm at the sample's joint values; the page's FK there is the sample's TCP path
+    # point's flange (the torch is beyond it), so compare q.
+    last = len(samples) - 1
+    q = browser.js("return window.kukaView.showSample(arguments[0]);", last)
+    assert max(abs(a - float(samples[last][n])) for a, n in zip(q, names)) < 1e-8
+    assert "t = %.2f s" % float(samples[last]["t"]) in browser.js("return document.getElementById('time').textContent;")
+    browser.js("window.kukaView.showSample(0);")
+    browser.click("#play")
+    assert browser.wait_for("window.kukaView.sample > 5", 10), "the animation does not advance"
+    browser.click("#play")
+    browser.js("window.kukaView.showSample(%d); window.kukaView.resetView();" % (len(samples) // 3))
+    not_blank(browser, "view_weld_cell.png")
+
+
+def test_view_of_weld_dir_equals_weld_cell(browser, pages, tmp_path):
+    out = str(tmp_path / "w.html")
+    run("view", "kr16ks", "--weld", pages["weld_dir"], "--out", out)
+    a, b = open(out).read(), open(pages["weld"]).read()
+    assert a == b
+
+
+def test_validator_findings(browser, pages):
+    s = load(browser, pages["defects"])
+    report = json.loads(run("validate", DEFECTS, "--states", "200", "--json", ok=(1,)).stdout)
+    assert s["findings"] == len(report["findings"]) > 0
+    codes = {f["code"] for f in report["findings"]}
+    assert {"inertia.com_outside_collision", "inertia.triangle"} <= codes
+    assert "link_3" in s["findingLinks"] and "link_5" in s["findingLinks"]
+    items = browser.js("return document.querySelectorAll('#findings li').length;")
+    assert items == len(report["findings"])
+    massive = [l for l in ET.parse(DEFECTS).getroot().iter("link")
+               if l.find("inertial") is not None and float(l.find("inertial/mass").get("value")) > 0]
+    assert s["comSpheres"] == len(massive)
+    index = next(i for i, f in enumerate(report["findings"]) if f["code"] == "inertia.com_outside_collision")
+    browser.js("document.querySelectorAll('#findings li')[arguments[0]].click();", index)
+    assert browser.js("return document.getElementById('selected').textContent;") == "selected: link_3"
+    assert browser.js("return document.querySelectorAll('#findings li.sel').length;") >= 1
+    not_blank(browser, "view_validator.png")
+
+
+def test_trajectory_study(browser, pages):
+    s = load(browser, pages["traj"])
+    with open(os.path.join(pages["traj_dir"], "trajectory.csv")) as f:
+        rows = sum(1 for _ in f) - 1
+    assert s["pathPoints"] == rows > 10
+    assert s["points"] == 0
+    not_blank(browser, "view_trajectory.png")
+
+
+def test_meshes(browser, pages):
+    s = load(browser, pages["mesh"])
+    assert s["linkMeshes"] == visual_count(os.path.join(SRC, "urdf", "kr6.urdf"))
+    assert len(s["notes"]) == 1 and "missing.dae" in s["notes"][0]
+    triangles = browser.js("var n = 0; window.kukaView.scene.traverse(function (o) {"
+                           " if (o.isMesh && o.geometry.attributes && o.geometry.attributes.position &&"
+                           " o.userData.link === 'link_1' && !o.geometry.index) n = Math.max(n, o.geometry.attributes.position.count); });"
+                           " return n;")
+    assert triangles == 36  # the STL's 12 triangles, 3 vertices each
