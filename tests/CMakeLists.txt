@@ -127,7 +127,7 @@ add_test(NAME bench_validate.smoke COMMAND bench_validate --benchmark_filter=kr6
 # The library's part (the scene data, the page, the path files) as GoogleTests; the pages themselves in
 # headless Chromium through chromedriver (pytest, Debian's python3: label `browser`; SKIP, exit 77,
 # when Chromium cannot run). docs/view.md.
-kuka_kdl_test(test_view view/test_cell_view.cpp)
+kuka_kdl_test(test_view view/test_cell_view.cpp view/test_cli_view.cpp)
 find_program(KUKA_KDL_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT KUKA_KDL_DEBIAN_PYTHON3)
   find_program(KUKA_KDL_DEBIAN_PYTHON3 python3)

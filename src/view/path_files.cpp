@@ -16,6 +16,13 @@ namespace {
 
 using Json = nlohmann::json;
 
+// "ptp" -> "PTP": motion types as KRL writes them.
+std::string upper(std::string s) {
+  for (char& c : s)
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  return s;
+}
+
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
   throw ViewInputError(where + ": " + what, where);
 }
@@ -96,7 +103,7 @@ std::vector<PathSample> readSamples(const std::string& csv, const std::string& w
     s.t = num(c.t);
     s.tcp = KDL::Vector(num(c.x), num(c.y), num(c.z));
     for (int i : c.q) s.q.push_back(num(i));
-    if (c.motion >= 0) s.motion = cells[static_cast<std::size_t>(c.motion)];
+    if (c.motion >= 0) s.motion = upper(cells[static_cast<std::size_t>(c.motion)]);
     if (c.segment >= 0) s.segment = static_cast<int>(num(c.segment));
     samples.push_back(std::move(s));
   }
@@ -134,7 +141,7 @@ PathPoint weldPoint(const Json& p, const std::string& where) {
   PathPoint pt;
   pt.index = static_cast<int>(numberField(p, "index", where));
   const Json& motion = field(p, "motion", where);
-  if (motion.is_string()) pt.motion = motion.get<std::string>();
+  if (motion.is_string()) pt.motion = upper(motion.get<std::string>());
   const auto d = p.find("description");
   if (d != p.end() && d->is_string()) pt.description = d->get<std::string>();
   const auto e = p.find("errata");

@@ -268,8 +268,10 @@ TEST_F(Cli, WeldOutWritesPathSummaryPlotsAndKrl) {
   const RunResult r = run("weld --dt 0.05 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"weld_path.csv", "summary.txt", "summary.json", "weld_paper.src", "weld_paper.dat",
-                        "weld_joints.png", "weld_speeds.png", "weld_torques.png", "weld_tool_path.png"})
+                        "weld_joints.png", "weld_speeds.png", "weld_torques.png", "weld_tool_path.png",
+                        "weld_cell.html"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_EQ(slurp(out / "weld_cell.html").substr(0, 15), "<!DOCTYPE html>");  // kuka-kdl view's page, tests/view
   const std::string csv = slurp(out / "weld_path.csv");
   EXPECT_EQ(csv.substr(0, 40), "t,segment,from,to,motion,x,y,z,q_a1,q_a2");
   EXPECT_NE(slurp(out / "weld_paper.dat").find("DECL E6POS XP11={"), std::string::npos);

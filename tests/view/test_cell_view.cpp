@@ -10,6 +10,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <random>
 #include <stdexcept>
 
@@ -206,7 +207,8 @@ TEST_F(ViewWeldFiles, ReadBackAsWritten) {
   ASSERT_EQ(p.samples.size(), result_->samples.size());
   ASSERT_EQ(p.points.size(), 11u);
   for (std::size_t i = 0; i < p.samples.size(); i += 97) {
-    EXPECT_NEAR(p.samples[i].t, result_->samples[i].t, 1e-8);
+    // weld_path.csv has 9 significant digits.
+    EXPECT_NEAR(p.samples[i].t, result_->samples[i].t, 1e-8 * std::max(1.0, result_->samples[i].t));
     for (unsigned k = 0; k < 6; ++k) EXPECT_NEAR(p.samples[i].q[k], result_->samples[i].q(k), 1e-8);
     EXPECT_TRUE(p.samples[i].motion == "PTP" || p.samples[i].motion == "LIN");
   }

@@ -186,13 +186,15 @@ def compare_fk(browser, model, n, seed):
 
 
 def cli_status(model, q):
-    """Status and Turn of q from kuka-kdl ik --all on fk(q): the branch that is q."""
+    """Status and Turn of q from kuka-kdl ik --all on fk(q): the branch that is q (mod 2π), its Turn only
+    when that branch's q is q itself (ik gives one 2π variant of an axis whose range is wider than 2π)."""
     f = cli_fk(model, q)["frame"]
     target = ",".join(repr(v) for row in f for v in row)
     out = json.loads(run("ik", model, "--frame", target, "--all", "--json", ok=(0, 1)).stdout)
     for s in out.get("solutions", []):
         if all(abs(math.remainder(a - b, 2 * math.pi)) < 1e-6 for a, b in zip(s["q"], q)):
-            return s["status"], s["turn"]
+            same = all(abs(a - b) < 1e-6 for a, b in zip(s["q"], q))
+            return s["status"], s["turn"] if same else None
     return None
 
 
@@ -220,16 +222,19 @@ def test_status_turn_equal_ik(browser, pages):
     load(browser, pages["kr16ks"])
     rng = random.Random(1616)
     joints = page_joints(browser)
-    checked = 0
-    for _ in range(12):
+    checked = turns = 0
+    for _ in range(30):
         q = random_q(joints, rng)
         ref = cli_status("kr16ks", q)
         if ref is None:
             continue
         got = browser.js("return window.kukaView.fk(arguments[0]);", q)
-        assert (got["status"], got["turn"]) == ref, (q, got, ref)
+        assert got["status"] == ref[0], (q, got, ref)
+        if ref[1] is not None:
+            assert got["turn"] == ref[1], (q, got, ref)
+            turns += 1
         checked += 1
-    assert checked >= 8
+    assert checked >= 25 and turns >= 6, (checked, turns)
 
 
 def test_slider_turns_amber_near_a_limit(browser, pages):
