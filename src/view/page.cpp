@@ -25,11 +25,20 @@ std::string htmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -74,7 +83,7 @@ std::string meshesScript(const PageInputs& in) {
   std::string s = "window.KUKA_MESHES = {";
   bool first = true;
   for (const auto& [name, file] : in.meshes) {
-    if (file.bytes.empty() || file.format != "stl") continue;
+    if (file.bytes.empty() || (file.format != "stl" && file.format != "dae")) continue;
     s += (first ? "" : ",") + jsonString(name) + ":\"" + base64(file.bytes) + "\"";
     first = false;
   }
@@ -98,6 +107,7 @@ std::string buildPage(const PageInputs& in) {
   fill(page, "/*KUKA_KDL:VIEWER*/", scriptSafe(detail::viewerJs()));
   fill(page, "/*KUKA_KDL:MESHES*/", scriptSafe(meshesScript(in)));
   fill(page, "/*KUKA_KDL:SCENE*/", "window.KUKA_SCENE = " + scriptSafe(scene) + ";");
+  fill(page, "/*KUKA_KDL:COLLADA*/", scriptSafe(in.collada_loader_js));
   fill(page, "/*KUKA_KDL:ORBIT*/", scriptSafe(in.orbit_controls_js));
   fill(page, "/*KUKA_KDL:THREE*/", scriptSafe(in.three_js));
   fill(page, "{{KUKA_KDL:TITLE}}", htmlEscape(in.title.empty() ? "kuka-kdl view: " + in.model->name() : in.title));

@@ -165,8 +165,8 @@ Json opwJson(const model::KinematicChain& kc) {
   const ik::OpwExtraction x = ik::extractOpwModel(kc.chain);
   if (!x.ok) return nullptr;
   const ik::OpwModel& m = x.model;
-  return {{"a1", m.g.a1}, {"a2", m.g.a2}, {"b", m.g.b}, {"c1", m.g.c1}, {"c2", m.g.c2}, {"c3", m.g.c3},
-          {"c4", m.g.c4}, {"sign", m.sign}, {"offset", m.offset}, {"q3_stretched", m.q3Stretched()}};
+  return {{"a1", m.g.a1}, {"a2", m.g.a2}, {"b", m.g.b},     {"c1", m.g.c1},       {"c2", m.g.c2},
+          {"c3", m.g.c3}, {"c4", m.g.c4}, {"sign", m.sign}, {"offset", m.offset}, {"q3_stretched", m.q3Stretched()}};
 }
 
 Json pathJson(const PathView& p) {
@@ -188,8 +188,13 @@ Json pathJson(const PathView& p) {
   o["segment"] = std::move(seg);
   Json points = Json::array();
   for (const PathPoint& pt : p.points)
-    points.push_back({{"index", pt.index}, {"motion", pt.motion}, {"description", pt.description},
-                      {"errata", pt.errata}, {"target", frame(pt.target)}, {"q", pt.q}, {"status", pt.status},
+    points.push_back({{"index", pt.index},
+                      {"motion", pt.motion},
+                      {"description", pt.description},
+                      {"errata", pt.errata},
+                      {"target", frame(pt.target)},
+                      {"q", pt.q},
+                      {"status", pt.status},
                       {"turn", pt.turn}});
   o["points"] = std::move(points);
   o["workpiece"] = p.workpiece ? frame(*p.workpiece) : Json();
@@ -200,8 +205,11 @@ Json pathJson(const PathView& p) {
 Json findingsJson(const validation::Report& r) {
   Json a = Json::array();
   for (const validation::Finding& f : r.findings)
-    a.push_back({{"severity", validation::toString(f.severity)}, {"code", f.code}, {"element", f.element},
-                 {"message", f.message}, {"line", f.line}});
+    a.push_back({{"severity", validation::toString(f.severity)},
+                 {"code", f.code},
+                 {"element", f.element},
+                 {"message", f.message},
+                 {"line", f.line}});
   return a;
 }
 
@@ -228,7 +236,8 @@ std::vector<std::string> meshFilenames(const model::RobotModel& model) {
 }
 
 std::string sceneJson(const PageInputs& in) {
-  if (in.model == nullptr || in.chain == nullptr) throw std::invalid_argument("view: the page needs a model and a chain");
+  if (in.model == nullptr || in.chain == nullptr)
+    throw std::invalid_argument("view: the page needs a model and a chain");
   const model::KinematicChain& kc = *in.chain;
   if (!in.joints.empty() && in.joints.size() != kc.dof())
     throw std::invalid_argument("view: " + std::to_string(in.joints.size()) + " initial joint values for a chain of " +

@@ -185,13 +185,25 @@
     return g;
   }
 
+  // A DAE file through three.js' ColladaLoader (Debian's, inlined when the model has DAE meshes), its
+  // unit kept and its up-axis turn undone: a URDF mesh is in its link's coordinates, z up.
+  function daeObject(file) {
+    if (!THREE.ColladaLoader) return null;
+    var dae = new THREE.ColladaLoader().parse(new TextDecoder().decode(decodeBase64(file)), '');
+    if (!dae || !dae.scene) return null;
+    dae.scene.quaternion.set(0, 0, 0, 1);
+    return dae.scene;
+  }
+
   var notes = [];
   function meshGeometry(shape) {
     var file = (window.KUKA_MESHES || {})[shape.mesh];
     var info = S.meshes[shape.mesh] || {};
     var g = file && info.format === 'stl' ? stlGeometry(decodeBase64(file)) : null;
     if (g) return { geometry: g, scale: shape.scale };
-    notes.push('mesh ' + shape.mesh + ': ' + (info.note || 'not embedded') + ' (drawn as a 0.1 m box)');
+    var o = file && info.format === 'dae' ? daeObject(file) : null;
+    if (o) return { object: o, scale: shape.scale };
+    notes.push('mesh ' + shape.mesh + ': ' + (info.note || 'not drawn') + ' (drawn as a 0.1 m box)');
     return { geometry: new Box(0.1, 0.1, 0.1), scale: [1, 1, 1], placeholder: true };
   }
 
@@ -206,12 +218,19 @@
     return meshGeometry(shape);
   }
 
+  // The drawn object of a shape (a mesh, or a DAE's group with the given material on every mesh of it)
+  // in a holder at the shape's origin.
   function shapeObject(shape, material) {
-    var made = shapeGeometry(shape);
-    var mesh = new THREE.Mesh(made.geometry, made.placeholder ? new THREE.MeshBasicMaterial({ color: 0xaa00aa, wireframe: true }) : material);
+    var made = shapeGeometry(shape), mesh;
+    if (made.object) {
+      mesh = made.object;
+      mesh.traverse(function (o) { if (o.isMesh) o.material = material; });
+    } else {
+      mesh = new THREE.Mesh(made.geometry, made.placeholder ? new THREE.MeshBasicMaterial({ color: 0xaa00aa, wireframe: true }) : material);
+    }
     var holder = new THREE.Group();
     setMatrix(holder, shape.origin);
-    if (made.scale) mesh.scale.set(made.scale[0], made.scale[1], made.scale[2]);
+    if (made.scale) mesh.scale.multiply(new THREE.Vector3(made.scale[0], made.scale[1], made.scale[2]));
     holder.add(mesh);
     return { holder: holder, mesh: mesh };
   }
@@ -301,11 +320,15 @@
       s.row.classList.toggle('near', nearLimit(i, q[i]));
       if (+s.input.value !== q[i]) s.input.value = q[i];
     });
-    var r = kv.fk(q), p = r.xyzabc;
-    document.getElementById('tip').textContent =
-        'X ' + fmt(p.x, 1) + '  Y ' + fmt(p.y, 1) + '  Z ' + fmt(p.z, 1) + ' mm\nA ' + fmt(p.a, 2) + '  B ' + fmt(p.b, 2) +
-        '  C ' + fmt(p.c, 2) + ' °\nS ' + (r.status === null ? 'n/a' : '\'B' + ('00' + r.status.toString(2)).slice(-3) + '\'') +
-        '  T ' + (r.turn === null ? 'n/a' : '\'B' + ('00000' + r.turn.toString(2)).slice(-6) + '\'');
+    var r = kv.fk(q);
+    var pose = function (p) {
+      return 'X ' + fmt(p.x, 1) + '  Y ' + fmt(p.y, 1) + '  Z ' + fmt(p.z, 1) + ' mm\nA ' + fmt(p.a, 2) + '  B ' +
+             fmt(p.b, 2) + '  C ' + fmt(p.c, 2) + ' °';
+    };
+    document.getElementById('tip').textContent = pose(r.xyzabc) +
+        '\nS ' + (r.status === null ? 'n/a' : '\'B' + ('00' + r.status.toString(2)).slice(-3) + '\'') +
+        '  T ' + (r.turn === null ? 'n/a' : '\'B' + ('00000' + r.turn.toString(2)).slice(-6) + '\'') +
+        (S.path && S.path.tool ? '\nTCP (torch) in ' + S.base + ':\n' + pose(xyzabc(mul(r.frame, S.path.tool))) : '');
     kv.q = q.slice();
     kv.nearLimitSliders = sliders.filter(function (s) { return s.row.classList.contains('near'); }).length;
     if (torch && F[S.tip]) setMatrix(torch, F[S.tip]);
@@ -466,8 +489,8 @@
     return s ? s.name : null;
   }
   function tint(name, colour) {
-    (linkMeshes[name] || []).forEach(function (mesh) {
-      if (mesh.material.emissive) mesh.material.emissive.setHex(colour);
+    (linkMeshes[name] || []).forEach(function (object) {
+      object.traverse(function (o) { if (o.isMesh && o.material.emissive) o.material.emissive.setHex(colour); });
     });
   }
   kv.select = function (element) {

@@ -142,7 +142,7 @@ TEST(ViewPage, HoldsThreeTheSceneAndTheViewer) {
   EXPECT_NE(page.find("window.kukaView"), std::string::npos);
   EXPECT_NE(page.find("<title>kuka-kdl view: " + kr16ks().name() + "</title>"), std::string::npos);
   EXPECT_EQ(page.find("KUKA_KDL:"), std::string::npos);  // every slot filled
-  EXPECT_EQ(page.find("http://"), std::string::npos);   // nothing fetched at view time
+  EXPECT_EQ(page.find("http://"), std::string::npos);    // nothing fetched at view time
   EXPECT_EQ(page.find("https://"), std::string::npos);
 }
 
@@ -167,19 +167,24 @@ TEST(ViewPage, BadInputsAreRefused) {
 TEST(ViewPage, MeshesAreEmbeddedOrNoted) {
   const std::string urdf = R"(<robot name="m"><link name="base_link"><visual><geometry>
     <mesh filename="package://p/meshes/a.stl" scale="2 2 2"/></geometry></visual><visual><geometry>
-    <mesh filename="b.dae"/></geometry></visual></link><joint name="j" type="revolute"><parent link="base_link"/>
+    <mesh filename="b.dae"/></geometry></visual><visual><geometry><mesh filename="c.obj"/></geometry></visual></link><joint name="j" type="revolute"><parent link="base_link"/>
     <child link="tool0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
     <link name="tool0"><visual><geometry><mesh filename="package://p/meshes/a.stl"/></geometry></visual></link></robot>)";
   const RobotModel m = RobotModel::fromString(urdf);
-  EXPECT_EQ(view::meshFilenames(m), (std::vector<std::string>{"package://p/meshes/a.stl", "b.dae"}));
+  EXPECT_EQ(view::meshFilenames(m), (std::vector<std::string>{"package://p/meshes/a.stl", "b.dae", "c.obj"}));
   EXPECT_EQ(m.links()[0].visuals[0].geometry.mesh_scale, KDL::Vector(2, 2, 2));
   const auto kc = m.chain("base_link", "tool0");
   view::PageInputs in = inputs(m, kc);
   in.meshes["package://p/meshes/a.stl"] = {"stl", std::string("abc"), ""};
-  in.meshes["b.dae"] = {"dae", "", ".dae meshes are not drawn (only STL)"};
+  in.meshes["b.dae"] = {"dae", std::string("abcd"), ""};
+  in.meshes["c.obj"] = {"obj", "", ".obj meshes are not drawn (only STL and DAE)"};
+  in.collada_loader_js = "var COLLADA_TEXT = 1;";
   const std::string page = view::buildPage(in);
   EXPECT_NE(page.find("\"package://p/meshes/a.stl\":\"YWJj\""), std::string::npos);  // base64 of "abc"
-  EXPECT_NE(page.find(".dae meshes are not drawn (only STL)"), std::string::npos);
+  EXPECT_NE(page.find("\"b.dae\":\"YWJjZA==\""), std::string::npos);
+  EXPECT_EQ(page.find("\"c.obj\":\""), std::string::npos);  // not embedded, only noted
+  EXPECT_NE(page.find(".obj meshes are not drawn (only STL and DAE)"), std::string::npos);
+  EXPECT_NE(page.find("var COLLADA_TEXT = 1;"), std::string::npos);
 }
 
 class ViewWeldFiles : public ::testing::Test {

@@ -77,8 +77,8 @@ TEST_F(CliView, UsageAndInputErrorsExit2AndWriteNothing) {
 
 TEST_F(CliView, ValidatorErrorsExit1WithThePageWritten) {
   const std::string out = (dir_ / "v.html").string();
-  CliResult r = run({"view", KUKA_KDL_TEST_DATA_DIR "/kr16ks_view_defects.urdf", "--validate", "--states", "100",
-                     "--out", out});
+  CliResult r =
+      run({"view", KUKA_KDL_TEST_DATA_DIR "/kr16ks_view_defects.urdf", "--validate", "--states", "100", "--out", out});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.out.find("validator: INVALID"), std::string::npos) << r.out;
   EXPECT_NE(slurp(out).find("inertia.triangle"), std::string::npos);

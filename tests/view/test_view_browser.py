@@ -55,7 +55,8 @@ def pages(tmp_path_factory):
     p["weld_dir"] = str(weld)
     p["weld"] = str(weld / "weld_cell.html")
     p["defects"] = str(d / "defects.html")
-    run("view", DEFECTS, "--validate", "--states", "200", "--out", p["defects"], ok=(1,))
+    run("view", DEFECTS, "--validate", "--states", "200", "--joints", "20,-70,100,0,40,0", "--deg",
+        "--out", p["defects"], ok=(1,))
     traj = d / "traj"
     run("trajectory", "kr6", "--out", str(traj))
     p["traj_dir"] = str(traj)
@@ -65,8 +66,27 @@ def pages(tmp_path_factory):
     return p
 
 
+DAE = """<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="centimetre" meter="0.01"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries><geometry id="g"><mesh>
+    <source id="p"><float_array id="pa" count="12">0 0 0 10 0 0 0 10 0 0 0 10</float_array>
+      <technique_common><accessor source="#pa" count="4" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="4"><input semantic="VERTEX" source="#v" offset="0"/><p>0 2 1 0 1 3 0 3 2 1 2 3</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+"""
+
+
 def mesh_model(d):
-    """The KR 6 with link_1's visuals replaced by a binary STL box (package://) and a missing DAE."""
+    """The KR 6 with three of link_1's visuals replaced by a binary STL box (package://), a DAE
+    tetrahedron (10 cm edges in centimetres) and a missing OBJ."""
     pkg = d / "pkg"
     (pkg / "urdf").mkdir(parents=True)
     (pkg / "meshes").mkdir()
@@ -86,15 +106,17 @@ def mesh_model(d):
     for t in tris:
         data += struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v) for v in t) + b"\0\0"
     (pkg / "meshes" / "box.stl").write_bytes(data)
+    (pkg / "urdf" / "tetra.dae").write_text(DAE)
     text = open(os.path.join(SRC, "urdf", "kr6.urdf")).read()
     root = ET.fromstring(text)
     link = next(l for l in root.iter("link") if l.get("name") == "link_1")
     visuals = link.findall("visual")
-    for i, v in enumerate(visuals[:2]):
+    names = ["package://kr6_test/meshes/box.stl", "tetra.dae", "meshes/missing.obj"]
+    for name, v in zip(names, visuals):
         g = v.find("geometry")
         for child in list(g):
             g.remove(child)
-        ET.SubElement(g, "mesh", filename="package://kr6_test/meshes/box.stl" if i == 0 else "meshes/missing.dae")
+        ET.SubElement(g, "mesh", filename=name)
     path = pkg / "urdf" / "kr6_mesh.urdf"
     path.write_text(ET.tostring(root, encoding="unicode"))
     out = str(d / "mesh.html")
@@ -270,6 +292,15 @@ def test_weld_cell(browser, pages):
     last = len(samples) - 1
     q = browser.js("return window.kukaView.showSample(arguments[0]);", last)
     assert max(abs(a - float(samples[last][n])) for a, n in zip(q, names)) < 1e-8
+    # ... and the torch's TCP there, fk(q)·tool, is the CSV's TCP (9 significant digits).
+    for i in (0, len(samples) // 2, last):
+        browser.js("window.kukaView.showSample(arguments[0]);", i)
+        tcp = browser.js("var k = window.kukaView, T = window.KUKA_SCENE.path.tool, f = k.fk(k.q).frame;"
+                         " return [0, 1, 2].map(function (r) {"
+                         " return f[4 * r] * T[3] + f[4 * r + 1] * T[7] + f[4 * r + 2] * T[11] + f[4 * r + 3]; });")
+        assert max(abs(a - float(samples[i][k])) for a, k in zip(tcp, "xyz")) < 1e-6, (i, tcp)
+    assert "TCP (torch) in base_link" in browser.js("return document.getElementById('tip').textContent;")
+    browser.js("window.kukaView.showSample(arguments[0]);", last)
     assert "t = %.2f s" % float(samples[last]["t"]) in browser.js("return document.getElementById('time').textContent;")
     browser.js("window.kukaView.showSample(0);")
     browser.click("#play")
@@ -317,9 +348,18 @@ def test_trajectory_study(browser, pages):
 def test_meshes(browser, pages):
     s = load(browser, pages["mesh"])
     assert s["linkMeshes"] == visual_count(os.path.join(SRC, "urdf", "kr6.urdf"))
-    assert len(s["notes"]) == 1 and "missing.dae" in s["notes"][0]
-    triangles = browser.js("var n = 0; window.kukaView.scene.traverse(function (o) {"
-                           " if (o.isMesh && o.geometry.attributes && o.geometry.attributes.position &&"
-                           " o.userData.link === 'link_1' && !o.geometry.index) n = Math.max(n, o.geometry.attributes.position.count); });"
-                           " return n;")
-    assert triangles == 36  # the STL's 12 triangles, 3 vertices each
+    assert len(s["notes"]) == 1 and "missing.obj" in s["notes"][0], s["notes"]
+    stl = browser.js("var n = 0; window.kukaView.scene.traverse(function (o) {"
+                     " if (o.isMesh && o.userData.link === 'link_1' && !o.geometry.index)"
+                     " n = Math.max(n, o.geometry.attributes.position.count); }); return n;")
+    assert stl == 36  # the STL's 12 triangles, 3 vertices each
+    # The DAE: its tetrahedron in metres (unit 0.01 applied), z up as written (no up-axis turn).
+    box = browser.js(
+        "var found = null; window.kukaView.scene.updateMatrixWorld(true);"
+        " window.kukaView.scene.traverse(function (o) {"
+        " if (!o.isMesh || o.geometry.attributes.position.count !== 12 || found) return;"
+        " var holder = o; while (holder.parent.name !== 'link_1') holder = holder.parent;"
+        " var m = new THREE.Matrix4().getInverse(holder.matrixWorld).multiply(o.matrixWorld);"
+        " var b = new THREE.Box3().setFromBufferAttribute(o.geometry.attributes.position).applyMatrix4(m);"
+        " found = [b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z]; }); return found;")
+    assert box is not None and all(abs(e - w) < 1e-6 for e, w in zip(box, [0, 0, 0, 0.1, 0.1, 0.1])), box

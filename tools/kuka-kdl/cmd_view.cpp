@@ -58,9 +58,9 @@ std::vector<std::string> meshCandidates(const std::string& name, const std::stri
 view::MeshFile readMesh(const std::string& name, const std::string& urdf_path) {
   view::MeshFile m;
   const std::string ext = lower(name.substr(std::min(name.size(), name.rfind('.') + 1)));
-  m.format = ext == "stl" ? "stl" : ext;
-  if (m.format != "stl") {
-    m.note = "." + ext + " meshes are not drawn (only STL)";
+  m.format = ext;
+  if (m.format != "stl" && m.format != "dae") {
+    m.note = "." + ext + " meshes are not drawn (only STL and DAE)";
     return m;
   }
   for (const std::string& path : meshCandidates(name, urdf_path)) {
@@ -74,6 +74,11 @@ view::MeshFile readMesh(const std::string& name, const std::string& urdf_path) {
   }
   m.note = "not found beside the URDF";
   return m;
+}
+
+std::string threeDir() {
+  const char* env = std::getenv("KUKA_KDL_THREE_DIR");
+  return env != nullptr && *env != '\0' ? env : "/usr/share/javascript/three";
 }
 
 std::string readThreeFile(const std::string& path) {
@@ -146,9 +151,25 @@ int runView(ViewArgs a) {
 }  // namespace
 
 ThreeJs readThreeJs() {
-  const char* env = std::getenv("KUKA_KDL_THREE_DIR");
-  const std::string dir = env != nullptr && *env != '\0' ? env : "/usr/share/javascript/three";
+  const std::string dir = threeDir();
   return {readThreeFile(dir + "/three.min.js"), readThreeFile(dir + "/examples/js/controls/OrbitControls.js")};
+}
+
+// three.js' ColladaLoader when the page has a DAE mesh to draw; without it those meshes are noted.
+void addColladaLoader(view::PageInputs& in) {
+  bool dae = false;
+  for (const auto& [name, file] : in.meshes) dae = dae || (file.format == "dae" && !file.bytes.empty());
+  if (!dae) return;
+  const std::string path = threeDir() + "/examples/js/loaders/ColladaLoader.js";
+  try {
+    in.collada_loader_js = readInput(path, 64 * kMiB, "three.js");
+  } catch (const UsageError&) {
+    for (auto& [name, file] : in.meshes)
+      if (file.format == "dae") {
+        file.bytes.clear();
+        file.note = "not drawn: " + path + " (libjs-three) not found";
+      }
+  }
 }
 
 std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
@@ -161,6 +182,7 @@ std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joint
   in.path = path;
   in.report = report;
   for (const std::string& name : view::meshFilenames(*loaded.model)) in.meshes[name] = readMesh(name, loaded.path);
+  addColladaLoader(in);
   in.three_js = three.three;
   in.orbit_controls_js = three.orbit_controls;
   return view::buildPage(in);

@@ -229,7 +229,8 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_option("--ptp-override", args->ptp_override, "PTP speed as a fraction of the axis limits (whole percent)")
       ->capture_default_str()
       ->check(finiteNumber());
-  sub->add_option("--out", args->out, "write weld_path.csv, summary.txt/.json, plots, weld_cell.html and the KRL module here");
+  sub->add_option("--out", args->out,
+                  "write weld_path.csv, summary.txt/.json, plots, weld_cell.html and the KRL module here");
   sub->add_option("--krl-name", args->krl_name, "KRL module name (NAME.src, NAME.dat)")->capture_default_str();
   sub->add_flag("--no-plot", args->no_plot, "with --out: skip the PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the result as JSON");

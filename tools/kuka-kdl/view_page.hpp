@@ -22,9 +22,8 @@ struct ThreeJs {
 ThreeJs readThreeJs();
 
 /// The page of \p loaded's chain with the optional path and findings; meshes read from beside the URDF
-/// (relative, file:// and package:// names; STL only).
+/// (relative, file:// and package:// names; STL, and DAE with three.js' ColladaLoader.js).
 std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
-                     const std::optional<view::PathView>& path, const validation::Report* report,
-                     const ThreeJs& three);
+                     const std::optional<view::PathView>& path, const validation::Report* report, const ThreeJs& three);
 
 }  // namespace kuka_kdl::cli

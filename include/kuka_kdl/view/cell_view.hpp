@@ -46,7 +46,7 @@ struct PathSample {
   double t = 0;
   std::string motion;  ///< "PTP", "LIN"; empty for a trajectory study
   int segment = 0;
-  KDL::Vector tcp;      ///< in the chain's base (m)
+  KDL::Vector tcp;  ///< in the chain's base (m)
   std::vector<double> q;
 };
 
@@ -73,14 +73,14 @@ PathView trajectoryPathFromFiles(const std::string& summary_json, const std::str
 
 /// \brief A mesh file a visual refers to, as the caller found it.
 struct MeshFile {
-  std::string format;  ///< "stl" (embedded and drawn); anything else is drawn as a placeholder box
+  std::string format;  ///< "stl" or "dae" (embedded and drawn); anything else is drawn as a placeholder box
   std::string bytes;   ///< the file's content (empty: not found)
-  std::string note;    ///< why it is not drawn as itself ("not found: ...", "DAE not supported"), or empty
+  std::string note;    ///< why it is not drawn as itself ("not found beside the URDF", ...), or empty
 };
 
 /// \brief What the page shows.
 struct PageInputs {
-  const model::RobotModel* model = nullptr;     ///< required
+  const model::RobotModel* model = nullptr;      ///< required
   const model::KinematicChain* chain = nullptr;  ///< required: the chain of the sliders and of fk(q)
   std::vector<double> joints;                    ///< initial joint values (rad); empty: zeros
   std::optional<PathView> path;
@@ -88,6 +88,7 @@ struct PageInputs {
   std::map<std::string, MeshFile> meshes;      ///< by the filename as written in the URDF
   std::string three_js;                        ///< three.min.js (Debian libjs-three), required
   std::string orbit_controls_js;               ///< examples/js/controls/OrbitControls.js, required
+  std::string collada_loader_js;               ///< examples/js/loaders/ColladaLoader.js: only to draw DAE meshes
   std::string title;                           ///< the page's title; empty: "kuka-kdl view: <robot>"
 };
 
