@@ -133,6 +133,14 @@
   camera.up.set(0, 0, 1);
   var controls = new THREE.OrbitControls(camera, renderer.domElement);
   var HOME = { eye: new THREE.Vector3(2.6, -2.4, 1.9), target: new THREE.Vector3(0.5, 0, 0.6) };
+  // With a weld job: the home view looks at the middle between the arm and the programmed points.
+  if (S.path && S.path.points.length) {
+    var c = new THREE.Vector3();
+    S.path.points.forEach(function (p) { c.add(new THREE.Vector3(p.target[3], p.target[7], p.target[11])); });
+    c.multiplyScalar(1 / S.path.points.length);
+    HOME.target.copy(c).add(new THREE.Vector3(0, 0, 0.6)).multiplyScalar(0.5);
+    HOME.eye.copy(HOME.target).add(new THREE.Vector3(2.1, -2.4, 1.6));
+  }
   function resetView() {
     camera.position.copy(HOME.eye);
     controls.target.copy(HOME.target);

@@ -64,6 +64,9 @@ TEST_F(CliView, UsageAndInputErrorsExit2AndWriteNothing) {
   EXPECT_EQ(r.code, 2);
   r = run({"view", "nosuchrobot", "--out", out});
   EXPECT_EQ(r.code, 2);
+  r = run({"view", "-", "--validate", "--out", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not '-'"), std::string::npos) << r.err;
   // A weld folder with a broken CSV: the file and line named.
   fs::create_directories(dir_ / "w");
   std::ofstream(dir_ / "w" / "summary.json") << R"({"placement": {"x": 0, "y": 0, "z": 0, "a": 0, "b": 0, "c": 0},

@@ -123,6 +123,8 @@ std::optional<view::PathView> readPath(ViewArgs& a) {
 int runView(ViewArgs a) {
   if (!endsWith(lower(a.out), ".html") && !endsWith(lower(a.out), ".htm"))
     throw UsageError("--out '" + a.out + "': give a file name ending in .html");
+  if (a.validate && a.model == "-")
+    throw UsageError("--validate reads the model twice: give MODEL as a file, not '-'");
   const ThreeJs three = readThreeJs();  // before any work: a missing libjs-three is said first
   const std::optional<view::PathView> path = readPath(a);
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
