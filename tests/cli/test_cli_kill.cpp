@@ -64,7 +64,7 @@ TEST(WeldKill, RandomKillsLeaveTheOldOrTheNewCompleteSet) {
     const test::CliResult r = test::runCli(runTo(v, d / ("ref" + std::to_string(v))));
     ASSERT_EQ(r.code, 0) << r.err;
     ref.push_back(test::snapshot(d / ("ref" + std::to_string(v))));
-    ASSERT_EQ(ref.back().size(), 9u) << describe(ref.back());
+    ASSERT_EQ(ref.back().size(), 10u) << describe(ref.back());  // with weld_cell.html (kuka-kdl view)
     seconds.push_back(r.seconds);
   }
   ASSERT_FALSE(sameSet(ref[0], ref[1]));
