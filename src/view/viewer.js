@@ -411,6 +411,9 @@
       var dot = new THREE.Mesh(new Sph(0.012, 12, 8), new THREE.MeshBasicMaterial({ color: flag ? 0xcc0000 : 0x222222 }));
       dot.position.set(t[3], t[7], t[11]);
       scene.add(dot);
+      var frame = new THREE.AxesHelper(0.06);  // the point's TCP frame as programmed
+      setMatrix(frame, t);
+      scene.add(frame);
       var l = label('P' + p.index + (flag ? ' errata' : ''), flag ? '#c00' : '#222');
       l.position.set(t[3], t[7], t[11] + 0.05);
       scene.add(l);
