@@ -30,12 +30,16 @@ class Browser:
     def __init__(self, width=1280, height=800):
         driver = os.environ.get("KUKA_KDL_CHROMEDRIVER") or shutil.which("chromedriver")
         chrome = os.environ.get("KUKA_KDL_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
-        if not driver or not chrome:
+        if not driver or not chrome or not all(os.access(p, os.X_OK) for p in (driver, chrome)):
             raise DriverUnavailable("chromium or chromedriver not found (Debian: chromium chromium-driver)")
         self.port = _free_port()
         self.profile = tempfile.mkdtemp(prefix="kuka-kdl-chromium-")
-        self.proc = subprocess.Popen([driver, "--port=%d" % self.port], stdout=subprocess.DEVNULL,
-                                     stderr=subprocess.DEVNULL)
+        try:
+            self.proc = subprocess.Popen([driver, "--port=%d" % self.port], stdout=subprocess.DEVNULL,
+                                         stderr=subprocess.DEVNULL)
+        except OSError as e:
+            shutil.rmtree(self.profile, ignore_errors=True)
+            raise DriverUnavailable("chromedriver does not start: %s" % e)
         self.base = "http://127.0.0.1:%d" % self.port
         self.session = None
         try:
