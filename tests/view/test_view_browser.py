@@ -342,6 +342,18 @@ def test_trajectory_study(browser, pages):
         rows = sum(1 for _ in f) - 1
     assert s["pathPoints"] == rows > 10
     assert s["points"] == 0
+    # The markers near the limits, recounted from the CSV and the URDF's limits (the KR 6 study has some).
+    with open(os.path.join(pages["traj_dir"], "trajectory.csv")) as f:
+        samples = list(csv.DictReader(f))
+    limits = {j.get("name"): (float(j.find("limit").get("lower")), float(j.find("limit").get("upper")))
+              for j in ET.parse(os.path.join(SRC, "urdf", "kr6.urdf")).getroot().iter("joint")
+              if j.get("type") == "revolute"}
+    near = sum(1 for row in samples if any(
+        float(row[k]) - limits[k[2:]][0] < 0.1 * (limits[k[2:]][1] - limits[k[2:]][0]) or
+        limits[k[2:]][1] - float(row[k]) < 0.1 * (limits[k[2:]][1] - limits[k[2:]][0])
+        for k in row if k.startswith("q_")))
+    assert s["nearLimitSamples"] == near > 0
+    assert s["nearLimitMarkers"] > 0
     not_blank(browser, "view_trajectory.png")
 
 
