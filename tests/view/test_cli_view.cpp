@@ -107,4 +107,14 @@ TEST_F(CliView, WeldWritesTheCellPageOrSaysWhyNot) {
   EXPECT_TRUE(fs::exists(dir_ / "w2" / "weld_path.csv"));
 }
 
+TEST_F(CliView, TrajectoryWritesItsPageAsViewDoes) {
+  CliResult r = run({"trajectory", "kr6", "--speed", "1", "--dt", "0.01", "--out", (dir_ / "t").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string page = slurp(dir_ / "t" / "trajectory.html");
+  EXPECT_NE(page.find("\"kind\":\"trajectory\""), std::string::npos);
+  r = run({"view", "kr6", "--trajectory", (dir_ / "t").string(), "--out", (dir_ / "v.html").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir_ / "v.html"), page);
+}
+
 }  // namespace

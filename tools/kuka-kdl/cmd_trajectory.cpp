@@ -2,6 +2,7 @@
 // CSV and a summary, with plots through tools/scripts/plot_trajectory.py (python3-matplotlib).
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "view_page.hpp"
 
 #include <kuka_kdl/task/trajectory_report.hpp>
 #include <kuka_kdl/task/trajectory_study.hpp>
@@ -39,7 +40,7 @@ KDL::Vector vec3(const std::string& text, const std::string& what) {
 
 bool isTrajectoryOutput(const std::string& name) {
   for (const char* n : {"trajectory.csv", "summary.txt", "summary.json", "q.png", "qd.png", "qdd.png", "tau.png",
-                        "path_and_control.png"})
+                        "path_and_control.png", "trajectory.html"})
     if (name == n) return true;
   return false;
 }
@@ -82,9 +83,13 @@ int runTrajectory(const TrajectoryArgs& a) {
   const std::string json = task::trajectoryJson(header, o, r, dir + "/trajectory.csv");
   const std::string text = task::trajectorySummaryText(header, o, r);
   try {  // every file into the temporary folder, then swapped in for DIR
-    out.write("trajectory.csv", task::trajectoryCsv(r));
+    const std::string csv = task::trajectoryCsv(r);
+    out.write("trajectory.csv", csv);
     out.write("summary.json", json);
     out.write("summary.txt", text);
+    // kuka-kdl view of the study just written (docs/view.md).
+    writePathPage(out, "trajectory.html", "kuka-kdl trajectory", loaded,
+                  [&] { return view::trajectoryPathFromFiles(json, csv, dir); });
     if (a.plot) {
       runPlotScript("plot_trajectory.py", out.staging());
       for (const char* png : {"q.png", "qd.png", "qdd.png", "tau.png", "path_and_control.png"}) out.add(png);

@@ -123,8 +123,7 @@ std::optional<view::PathView> readPath(ViewArgs& a) {
 int runView(ViewArgs a) {
   if (!endsWith(lower(a.out), ".html") && !endsWith(lower(a.out), ".htm"))
     throw UsageError("--out '" + a.out + "': give a file name ending in .html");
-  if (a.validate && a.model == "-")
-    throw UsageError("--validate reads the model twice: give MODEL as a file, not '-'");
+  if (a.validate && a.model == "-") throw UsageError("--validate reads the model twice: give MODEL as a file, not '-'");
   const ThreeJs three = readThreeJs();  // before any work: a missing libjs-three is said first
   const std::optional<view::PathView> path = readPath(a);
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
@@ -188,6 +187,22 @@ std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joint
   in.three_js = three.three;
   in.orbit_controls_js = three.orbit_controls;
   return view::buildPage(in);
+}
+
+void writePathPage(OutputDir& out, const std::string& file, const std::string& who, const LoadedChain& loaded,
+                   const std::function<view::PathView()>& path) {
+  std::optional<ThreeJs> three;
+  try {
+    three = readThreeJs();
+  } catch (const UsageError& e) {
+    std::cerr << who << ": " << file << " not written: " << printable(e.what()) << "\n";
+    return;
+  }
+  try {
+    out.write(file, viewPage(loaded, {}, path(), nullptr, *three));
+  } catch (const view::ViewInputError& e) {
+    throw UsageError(file + ": " + e.what());
+  }
 }
 
 Action addViewCommand(CLI::App& app) {

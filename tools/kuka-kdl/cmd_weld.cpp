@@ -135,24 +135,6 @@ int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program,
   return kOk;
 }
 
-// weld_cell.html (kuka-kdl view of the job just written, read back from its summary.json and
-// weld_path.csv); skipped with a note on stderr when three.js (libjs-three) is not installed.
-void writeCellPage(OutputDir& out, const LoadedChain& loaded, const std::string& dir, const std::string& json,
-                   const std::string& csv) {
-  std::optional<ThreeJs> three;
-  try {
-    three = readThreeJs();
-  } catch (const UsageError& e) {
-    std::cerr << "kuka-kdl weld: weld_cell.html not written: " << printable(e.what()) << "\n";
-    return;
-  }
-  try {
-    out.write("weld_cell.html", viewPage(loaded, {}, view::weldPathFromFiles(json, csv, dir), nullptr, *three));
-  } catch (const view::ViewInputError& e) {
-    throw UsageError(std::string("weld_cell.html: ") + e.what());
-  }
-}
-
 // Every file of a solved job into the staging folder, then swapped in for DIR; the names written.
 std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const LoadedChain& loaded,
                                         const task::WeldProgram& program, const task::WeldCell& cell,
@@ -165,7 +147,9 @@ std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const
     out.write(krl.name + ".dat", krl.dat);
     out.write("summary.txt", text);
     out.write("summary.json", json);
-    writeCellPage(out, loaded, a.out, json, csv);
+    // kuka-kdl view of the job just written (docs/view.md), read back from its summary.json and weld_path.csv.
+    writePathPage(out, "weld_cell.html", "kuka-kdl weld", loaded,
+                  [&] { return view::weldPathFromFiles(json, csv, a.out); });
     if (!a.no_plot) {
       runPlotScript("plot_weld.py", out.staging());
       for (const char* png : {"weld_joints.png", "weld_speeds.png", "weld_torques.png", "weld_tool_path.png"})

@@ -6,6 +6,7 @@
 #include <kuka_kdl/validation/report.hpp>
 #include <kuka_kdl/view/cell_view.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,5 +26,11 @@ ThreeJs readThreeJs();
 /// (relative, file:// and package:// names; STL, and DAE with three.js' ColladaLoader.js).
 std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
                      const std::optional<view::PathView>& path, const validation::Report* report, const ThreeJs& three);
+
+/// The page of a job's output (kuka-kdl weld's weld_cell.html, kuka-kdl trajectory's trajectory.html) as
+/// \p file into \p out, its path read back by \p path from the files just written; skipped with a note on
+/// stderr ("<who>: <file> not written: ...") when three.js is not installed. \throws UsageError.
+void writePathPage(OutputDir& out, const std::string& file, const std::string& who, const LoadedChain& loaded,
+                   const std::function<view::PathView()>& path);
 
 }  // namespace kuka_kdl::cli
