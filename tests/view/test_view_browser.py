@@ -162,6 +162,12 @@ def not_blank(browser, name):
     assert differing > 0.03 * samples, "only %d of %d pixels differ from the background" % (differing, samples)
 
 
+def near_limit_samples(rows, limits):
+    """The CSV rows where an axis (column -> (lower, upper)) is within 10 % of its range from a limit."""
+    return sum(1 for row in rows if any(
+        float(row[k]) - lo < 0.1 * (hi - lo) or hi - float(row[k]) < 0.1 * (hi - lo) for k, (lo, hi) in limits.items()))
+
+
 def random_q(joints, rng):
     return [rng.uniform(j["lower"], j["upper"]) for j in joints]
 
@@ -281,10 +287,8 @@ def test_weld_cell(browser, pages):
     flagged = browser.js("return window.KUKA_SCENE.path.points.filter(function (p) { return p.errata !== ''; }).length;")
     assert flagged == sum(1 for p in summary["points"] if p["errata"])
     # The markers: samples with an axis within 10 % of its range from a limit, counted here from the CSV.
-    lim = [(j["lower"], j["upper"]) for j in summary["joints"]]
     names = [k for k in samples[0] if k.startswith("q_")]
-    near = sum(1 for row in samples if any(
-        float(row[n]) - lo < 0.1 * (hi - lo) or hi - float(row[n]) < 0.1 * (hi - lo) for n, (lo, hi) in zip(names, lim)))
+    near = near_limit_samples(samples, {n: (j["lower"], j["upper"]) for n, j in zip(names, summary["joints"])})
     assert s["nearLimitSamples"] == near
     assert (s["nearLimitMarkers"] > 0) == (near > 0)
     # Scrubbing puts the arm at the sample's joint values; the page's FK there is the sample's TCP path
@@ -345,13 +349,10 @@ def test_trajectory_study(browser, pages):
     # The markers near the limits, recounted from the CSV and the URDF's limits (the KR 6 study has some).
     with open(os.path.join(pages["traj_dir"], "trajectory.csv")) as f:
         samples = list(csv.DictReader(f))
-    limits = {j.get("name"): (float(j.find("limit").get("lower")), float(j.find("limit").get("upper")))
+    limits = {"q_" + j.get("name"): (float(j.find("limit").get("lower")), float(j.find("limit").get("upper")))
               for j in ET.parse(os.path.join(SRC, "urdf", "kr6.urdf")).getroot().iter("joint")
               if j.get("type") == "revolute"}
-    near = sum(1 for row in samples if any(
-        float(row[k]) - limits[k[2:]][0] < 0.1 * (limits[k[2:]][1] - limits[k[2:]][0]) or
-        limits[k[2:]][1] - float(row[k]) < 0.1 * (limits[k[2:]][1] - limits[k[2:]][0])
-        for k in row if k.startswith("q_")))
+    near = near_limit_samples(samples, limits)
     assert s["nearLimitSamples"] == near > 0
     assert s["nearLimitMarkers"] > 0
     not_blank(browser, "view_trajectory.png")
