@@ -2,6 +2,7 @@
 // against the paper, placed in the cell, solved, timed, written as CSV, plots, summary and KRL.
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "view_page.hpp"
 
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/task/krl.hpp>
@@ -54,7 +55,7 @@ task::ReportHeader reportHeader(const LoadedChain& loaded) {
 bool isWeldOutput(const std::string& name) {
   static const char* const fixed_names[] = {"weld_path.csv",     "summary.txt",     "summary.json",
                                             "weld_joints.png",   "weld_speeds.png", "weld_torques.png",
-                                            "weld_tool_path.png"};
+                                            "weld_tool_path.png", "weld_cell.html"};
   for (const char* n : fixed_names)
     if (name == n) return true;
   const std::size_t dot = name.rfind('.');
@@ -140,11 +141,15 @@ std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const
                                         const task::WeldResult& r, const std::string& text, const std::string& json) {
   try {
     const task::KrlModule krl = task::writeKrl(a.krl_name, program, cell, r);
-    out.write("weld_path.csv", task::weldSamplesCsv(r, loaded.chain.jointNames()));
+    const std::string csv = task::weldSamplesCsv(r, loaded.chain.jointNames());
+    out.write("weld_path.csv", csv);
     out.write(krl.name + ".src", krl.src);
     out.write(krl.name + ".dat", krl.dat);
     out.write("summary.txt", text);
     out.write("summary.json", json);
+    // kuka-kdl view of the job just written (docs/view.md), read back from its summary.json and weld_path.csv.
+    writePathPage(out, "weld_cell.html", "kuka-kdl weld", loaded,
+                  [&] { return view::weldPathFromFiles(json, csv, a.out); });
     if (!a.no_plot) {
       runPlotScript("plot_weld.py", out.staging());
       for (const char* png : {"weld_joints.png", "weld_speeds.png", "weld_torques.png", "weld_tool_path.png"})
@@ -208,7 +213,8 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_option("--ptp-override", args->ptp_override, "PTP speed as a fraction of the axis limits (whole percent)")
       ->capture_default_str()
       ->check(finiteNumber());
-  sub->add_option("--out", args->out, "write weld_path.csv, summary.txt/.json, plots and the KRL module here");
+  sub->add_option("--out", args->out,
+                  "write weld_path.csv, summary.txt/.json, plots, weld_cell.html and the KRL module here");
   sub->add_option("--krl-name", args->krl_name, "KRL module name (NAME.src, NAME.dat)")->capture_default_str();
   sub->add_flag("--no-plot", args->no_plot, "with --out: skip the PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the result as JSON");
