@@ -108,14 +108,18 @@ set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)
 # ---------------------------------------------------------------- the Python package (python/, pytest)
 # One CTest per test file of tests/python (pytest from Debian's python3-pytest), on the package in
 # build/python, compared with the CLI of this build. Under ASan (KUKA_KDL_SANITIZE) the interpreter, which
-# is not instrumented, gets the sanitizer runtime preloaded; leaks of the interpreter itself are not ours.
+# is not instrumented, gets the sanitizer runtime preloaded, with libstdc++ (ASan's __cxa_throw
+# interceptor needs it loaded at start: the interpreter does not link it); leaks of the interpreter itself
+# are not ours.
 if(KUKA_KDL_PYTHON)
   set(_py_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>"
       "KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "KUKA_KDL_BUILD_DIR=${PROJECT_BINARY_DIR}" "MPLBACKEND=Agg")
   if(KUKA_KDL_SANITIZE)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _libasan
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND _py_env "LD_PRELOAD=${_libasan}" "ASAN_OPTIONS=detect_leaks=0")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE _libstdcxx
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _py_env "LD_PRELOAD=${_libasan}:${_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
   foreach(_t model conventions ik dynamics validation weld reach trajectory examples package)
     add_test(NAME python.${_t}

@@ -57,6 +57,16 @@ def random_q(chain, rng, n=None, shrink=0.95):
     return rng.uniform(mid - half, mid + half, size=size)
 
 
+# Under AddressSanitizer (its runtime preloaded: tools/dev.sh sanitize) freed memory stays in ASan's
+# quarantine, so resident memory grows without a leak; the tests' RSS bounds hold only without it.
+SANITIZED = "libasan" in os.environ.get("LD_PRELOAD", "")
+
+
+def rss_grew_less_than(since, limit):
+    """Resident memory grew by less than limit bytes since `since` (rss_bytes()); always true under ASan."""
+    return SANITIZED or rss_bytes() - since < limit
+
+
 def rss_bytes():
     """The process's resident memory now (Linux /proc/self/statm)."""
     with open("/proc/self/statm") as f:

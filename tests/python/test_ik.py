@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import kuka_kdl
-from conftest import random_q, rss_bytes
+from conftest import random_q, rss_bytes, rss_grew_less_than
 
 ANALYTIC = ("opw", "paul", "quadratic")
 
@@ -221,7 +221,7 @@ def test_no_leak_over_many_calls(kr16ks):
         solver.solve(t)
     gc.collect()
     assert sys.getrefcount(t) == refs
-    assert rss_bytes() - rss < 8 << 20, "resident memory grew by more than 8 MiB over 1e5 calls"
+    assert rss_grew_less_than(rss, 8 << 20), "resident memory grew by more than 8 MiB over 1e5 calls"
 
 
 def test_options_are_checked_for_one_target_too(kr16ks):

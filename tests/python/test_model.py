@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import kuka_kdl
-from conftest import SOURCE_DIR, random_q, rss_bytes
+from conftest import SOURCE_DIR, random_q, rss_bytes, rss_grew_less_than
 
 
 def test_shipped_models_are_the_repository_models():
@@ -124,7 +124,7 @@ def test_no_leak_over_many_calls(kr16ks):
     tracemalloc.stop()
     assert sys.getrefcount(q) == refs
     assert grown < 64 * 1024, f"{grown} bytes kept after 1e5 calls"
-    assert rss_bytes() - rss < 8 << 20, "resident memory grew by more than 8 MiB over 1e5 calls"
+    assert rss_grew_less_than(rss, 8 << 20), "resident memory grew by more than 8 MiB over 1e5 calls"
 
 
 def test_paths_bytes_and_undecodable_names(tmp_path):
