@@ -58,14 +58,14 @@ struct PyIkSolutions {
 /// The array \p field ("q", "valid", ...) of \p r, made from r.set on first use.
 py::object solutionsField(PyIkSolutions& r, py::object PyIkSolutions::*field);
 
-/// The arrays of \p n solution sets (one target when \p batch is false).
-PyIkSolutions newSolutions(std::size_t n, bool batch);
-/// The data of the arrays of \p s (taken with the GIL; written without it).
+/// The arrays of a stack of \p n solution sets ((n, 8, 6), (n, 8) ..., codes (n,)).
+PyIkSolutions newSolutions(std::size_t n);
+/// The data of the arrays of a stack's \p s (taken with the GIL; written without it).
 struct SolutionBuffers {
   double* q;
   bool *valid, *in_limits;
   std::uint8_t *status, *turn, *singular;
-  int* code;  ///< null for one target
+  int* code;
 };
 SolutionBuffers buffersOf(PyIkSolutions& s);
 /// Sets \p sets written into rows \p offset ... of \p out; touches no Python object (runs without the GIL).

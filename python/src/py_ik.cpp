@@ -70,23 +70,17 @@ ik::SimdLevel simdFromName(const std::string& name) {
   throw py::value_error("simd '" + name + "': expected 'automatic', 'scalar', 'sse2' or 'avx2'");
 }
 
-PyIkSolutions newSolutions(std::size_t n, bool batch) {
+PyIkSolutions newSolutions(std::size_t n) {
   PyIkSolutions s;
-  s.batch = batch;
+  s.batch = true;
   const auto rows = static_cast<py::ssize_t>(n);
-  auto shape = [&](std::initializer_list<py::ssize_t> tail) {
-    std::vector<py::ssize_t> v;
-    if (batch) v.push_back(rows);
-    v.insert(v.end(), tail);
-    return v;
-  };
-  s.q = py::array_t<double>(shape({8, 6}));
-  s.valid = py::array_t<bool>(shape({8}));
-  s.in_limits = py::array_t<bool>(shape({8}));
-  s.status = py::array_t<std::uint8_t>(shape({8}));
-  s.turn = py::array_t<std::uint8_t>(shape({8}));
-  s.singular = py::array_t<std::uint8_t>(shape({8}));
-  if (batch) s.code = py::array_t<int>(rows);
+  s.q = py::array_t<double>({rows, py::ssize_t{8}, py::ssize_t{6}});
+  s.valid = py::array_t<bool>({rows, py::ssize_t{8}});
+  s.in_limits = py::array_t<bool>({rows, py::ssize_t{8}});
+  s.status = py::array_t<std::uint8_t>({rows, py::ssize_t{8}});
+  s.turn = py::array_t<std::uint8_t>({rows, py::ssize_t{8}});
+  s.singular = py::array_t<std::uint8_t>({rows, py::ssize_t{8}});
+  s.code = py::array_t<int>(rows);
   return s;
 }
 
@@ -95,7 +89,7 @@ SolutionBuffers buffersOf(PyIkSolutions& s) {
   return {static_cast<double*>(data(s.q)),          static_cast<bool*>(data(s.valid)),
           static_cast<bool*>(data(s.in_limits)),    static_cast<std::uint8_t*>(data(s.status)),
           static_cast<std::uint8_t*>(data(s.turn)), static_cast<std::uint8_t*>(data(s.singular)),
-          s.batch ? static_cast<int*>(data(s.code)) : nullptr};
+          static_cast<int*>(data(s.code))};
 }
 
 namespace {
@@ -147,11 +141,18 @@ void writeSolutions(const ik::IkSolutionSet* sets, const int* codes, std::size_t
       out.turn[k] = s.turn;
       out.singular[k] = static_cast<std::uint8_t>(s.singular);
     }
-    if (out.code) out.code[offset + i] = codes[i];
+    out.code[offset + i] = codes[i];
   }
 }
 
 namespace {
+
+// The (q, code) a one-target call returns: q as an array, NaN where the code is an error.
+py::tuple jointsAndCode(const KDL::JntArray& q, int code) {
+  py::array_t<double> out = jointsArray(q);
+  if (code < 0) std::fill_n(out.mutable_data(), q.rows(), kNan);
+  return py::make_tuple(std::move(out), code);
+}
 
 // solve() of one target: KDL's CartToJnt from the seed (NaN joint values on an error code).
 py::tuple solveOne(PyIkSolver& s, const KDL::Frame& target, py::handle seed) {
@@ -165,10 +166,7 @@ py::tuple solveOne(PyIkSolver& s, const KDL::Frame& target, py::handle seed) {
     std::lock_guard<std::mutex> lock(s.numericMutex());
     code = s.solver().CartToJnt(q0, target, q);
   }
-  py::array_t<double> out = jointsArray(q);
-  if (code < 0)
-    for (unsigned i = 0; i < s.dof(); ++i) out.mutable_data()[i] = kNan;
-  return py::make_tuple(std::move(out), code);
+  return jointsAndCode(q, code);
 }
 
 PyIkSolutions solveAllOne(PyIkSolver& s, const KDL::Frame& target, py::handle seed) {
@@ -305,10 +303,7 @@ void bindSolve(py::class_<PyIkSolver>& c) {
         KDL::JntArray q(s.dof());
         const int code = a.CartToJntStatusTurn(toFrame(t, "solve_status_turn: T"), static_cast<std::uint8_t>(status),
                                                static_cast<std::uint8_t>(turn), q);
-        py::array_t<double> out = jointsArray(q);
-        if (code < 0)
-          for (unsigned i = 0; i < s.dof(); ++i) out.mutable_data()[i] = kNan;
-        return py::make_tuple(std::move(out), code);
+        return jointsAndCode(q, code);
       },
       "T"_a, "status"_a, "turn"_a,
       "The configuration a KUKA controller takes for an E6POS with this Status and Turn: (q, code).");

@@ -153,7 +153,7 @@ py::object solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle s
   const ik::ChainIkSolverPos_Analytic& a = s.requireAnalytic("solve_all");
   const auto n = static_cast<std::size_t>(targets.shape(0));
   const Seeds seeds = seedsOf(seed, n, s.dof(), "solve_all: seed");
-  py::object result = o.out.is_none() ? py::cast(newSolutions(n, true)) : checkedOutput(o.out, n);
+  py::object result = o.out.is_none() ? py::cast(newSolutions(n)) : checkedOutput(o.out, n);
   PyIkSolutions& out = result.cast<PyIkSolutions&>();
   std::vector<KDL::Frame> frames(std::min(kBlock, n));
   Scratch sets(s, std::min(kBlock, n));

@@ -22,10 +22,6 @@ std::string pathText(py::handle path) {
   return py::module_::import("os").attr("fsencode")(path).cast<std::string>();
 }
 
-py::array_t<double> limitsArray(const KDL::JntArray& v) {
-  return jointsArray(v);
-}
-
 py::dict jointDict(const model::JointInfo& j) {
   return py::dict("name"_a = j.name, "type"_a = model::toString(j.type), "parent"_a = j.parent_link,
                   "child"_a = j.child_link, "origin"_a = matrixArray(j.origin),
@@ -117,17 +113,17 @@ void bindChain(py::module_& m) {
                                return names;
                              },
                              "The KDL segments (fixed ones too), named after their child links.")
-      .def_property_readonly("lower", [](const PyChain& c) { return limitsArray(c.chain->lowerLimits()); },
+      .def_property_readonly("lower", [](const PyChain& c) { return jointsArray(c.chain->lowerLimits()); },
                              "Lower position limits (rad or m); -inf where a joint has none.")
-      .def_property_readonly("upper", [](const PyChain& c) { return limitsArray(c.chain->upperLimits()); },
+      .def_property_readonly("upper", [](const PyChain& c) { return jointsArray(c.chain->upperLimits()); },
                              "Upper position limits; +inf where a joint has none.")
-      .def_property_readonly("velocity", [](const PyChain& c) { return limitsArray(c.chain->velocityLimits()); },
+      .def_property_readonly("velocity", [](const PyChain& c) { return jointsArray(c.chain->velocityLimits()); },
                              "Speed limits (rad/s or m/s); +inf where none is given.")
       .def_property_readonly("effort",
                              [](const PyChain& c) {
                                KDL::JntArray e(c.chain->dof());
                                for (unsigned i = 0; i < e.rows(); ++i) e(i) = c.chain->joints[i].limits.effort;
-                               return limitsArray(e);
+                               return jointsArray(e);
                              },
                              "Effort limits (N m or N); +inf where none is given.")
       .def_property_readonly("joints",
