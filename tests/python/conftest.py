@@ -3,10 +3,12 @@
 CTest runs each file as `python3 -m pytest tests/python/<file>` with PYTHONPATH=build/python,
 KUKA_KDL_CLI (build/kuka-kdl) and KUKA_KDL_SOURCE_DIR set (tests/CMakeLists.txt).
 """
+import gc
 import json
 import os
 import pathlib
 import subprocess
+import tracemalloc
 
 import numpy as np
 import pytest
@@ -71,3 +73,16 @@ def rss_bytes():
     """The process's resident memory now (Linux /proc/self/statm)."""
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def traced_growth(calls, n):
+    """Bytes of Python-tracked memory (tracemalloc: objects and numpy buffers) still held after calls(n),
+    garbage collected before and after."""
+    gc.collect()
+    tracemalloc.start()
+    before = tracemalloc.get_traced_memory()[0]
+    calls(n)
+    gc.collect()
+    after = tracemalloc.get_traced_memory()[0]
+    tracemalloc.stop()
+    return after - before

@@ -3,7 +3,6 @@ share no code), both equal `kuka-kdl dynamics --json`, a payload and a wrench ch
 says, bad input is a clear TypeError/ValueError, NaN propagates, the GIL is released, nothing leaks."""
 import gc
 import sys
-import tracemalloc
 
 import numpy as np
 import pytest
@@ -11,6 +10,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import dynamics
 
+from conftest import traced_growth
 from helpers_rest import cli_json, runs_without_gil, source_model
 
 MODELS = ("kr16ks", "kr6")
@@ -327,14 +327,8 @@ def test_no_leak_over_many_calls(kr16):
             dynamics.rne(kr16, q, qd, qdd, payload=TORCH)
 
     calls(2000)
-    gc.collect()
-    tracemalloc.start()
-    before = tracemalloc.get_traced_memory()[0]
-    calls(100_000)
-    gc.collect()
-    after = tracemalloc.get_traced_memory()[0]
-    tracemalloc.stop()
-    assert after - before < 100_000, f"{after - before} bytes more after 1e5 calls"
+    grown = traced_growth(calls, 100_000)
+    assert grown < 100_000, f"{grown} bytes more after 1e5 calls"
     assert [sys.getrefcount(x) for x in (kr16, q, qd, qdd)] == counts
 
 

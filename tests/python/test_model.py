@@ -3,13 +3,12 @@ import gc
 import os
 import pathlib
 import sys
-import tracemalloc
 
 import numpy as np
 import pytest
 
 import kuka_kdl
-from conftest import SOURCE_DIR, random_q, rss_bytes, rss_grew_less_than
+from conftest import SOURCE_DIR, random_q, rss_bytes, rss_grew_less_than, traced_growth
 
 
 def test_shipped_models_are_the_repository_models():
@@ -113,15 +112,14 @@ def test_no_leak_over_many_calls(kr16ks):
     for _ in range(1000):
         kr16ks.fk(q)
     gc.collect()
-    refs = sys.getrefcount(q)
-    tracemalloc.start()
-    before, rss = tracemalloc.get_traced_memory()[0], rss_bytes()
-    for _ in range(100_000):
-        kr16ks.fk(q)
-        kr16ks.jacobian(q)
-    gc.collect()
-    grown = tracemalloc.get_traced_memory()[0] - before
-    tracemalloc.stop()
+    refs, rss = sys.getrefcount(q), rss_bytes()
+
+    def calls(k):
+        for _ in range(k):
+            kr16ks.fk(q)
+            kr16ks.jacobian(q)
+
+    grown = traced_growth(calls, 100_000)
     assert sys.getrefcount(q) == refs
     assert grown < 64 * 1024, f"{grown} bytes kept after 1e5 calls"
     assert rss_grew_less_than(rss, 8 << 20), "resident memory grew by more than 8 MiB over 1e5 calls"

@@ -3,9 +3,7 @@ options and robot file, the numpy arrays against the CSV and the summary, the ma
 |det J| of the chain's Jacobian, bad options as ValueError / TypeError naming the argument (the library's
 limits included), progress and cancel, the GIL released, no leak. Coarse grids keep it short."""
 import gc
-import os
 import sys
-import tracemalloc
 
 import numpy as np
 import pytest
@@ -13,7 +11,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import reach
 
-from conftest import random_q
+from conftest import random_q, traced_growth
 from helpers_rest import cli, runs_without_gil, stub_mismatches
 
 COARSE = dict(resolution=0.25, directions=8, turns=2)
@@ -267,13 +265,8 @@ def test_no_leak_over_many_calls():
     calls(20)
     gc.collect()
     count = sys.getrefcount(chain)
-    tracemalloc.start()
-    before = tracemalloc.get_traced_memory()[0]
-    calls(300)
-    gc.collect()
-    after = tracemalloc.get_traced_memory()[0]
-    tracemalloc.stop()
-    assert after - before < 100_000, f"{after - before} bytes more after 300 maps"
+    grown = traced_growth(calls, 300)
+    assert grown < 100_000, f"{grown} bytes more after 300 maps"
     assert sys.getrefcount(chain) == count
 
 

@@ -4,7 +4,6 @@ dynamics of the package, a path out of reach as an outcome (the CLI's message), 
 TypeError naming the argument, the GIL released, no leak."""
 import gc
 import sys
-import tracemalloc
 
 import numpy as np
 import pytest
@@ -12,6 +11,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import dynamics, trajectory
 
+from conftest import traced_growth
 from helpers_rest import cli, runs_without_gil, stub_mismatches
 
 FAST = dict(dt=0.01)
@@ -212,13 +212,8 @@ def test_no_leak_over_many_calls():
     calls(10)
     gc.collect()
     count = sys.getrefcount(chain)
-    tracemalloc.start()
-    before = tracemalloc.get_traced_memory()[0]
-    calls(200)
-    gc.collect()
-    after = tracemalloc.get_traced_memory()[0]
-    tracemalloc.stop()
-    assert after - before < 100_000, f"{after - before} bytes more after 200 studies"
+    grown = traced_growth(calls, 200)
+    assert grown < 100_000, f"{grown} bytes more after 200 studies"
     assert sys.getrefcount(chain) == count
 
 

@@ -11,6 +11,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import validation
 
+from conftest import traced_growth
 from helpers_rest import BROKEN_DIR, THIRD_PARTY_DIR, cli, runs_without_gil, source_model
 
 STATES = 100
@@ -226,24 +227,19 @@ def test_example_validate_directory(tmp_path):
 
 
 def test_no_leak_over_many_calls():
-    import gc
     import sys
-    import tracemalloc
     text = pathlib.Path(BROKEN_DIR, "lower_above_upper.urdf").read_text(encoding="utf-8")
     refs = sys.getrefcount(text)
     for _ in range(200):
         validation.validate(text, states=0).to_dict()
-    gc.collect()
-    tracemalloc.start()
-    before = tracemalloc.get_traced_memory()[0]
-    for _ in range(2000):
-        r = validation.validate(text, states=0)
-        r.to_dict(), r.findings, r.metrics
-    del r
-    gc.collect()
-    after = tracemalloc.get_traced_memory()[0]
-    tracemalloc.stop()
-    assert after - before < 100_000, f"{after - before} bytes more after 2000 validations"
+
+    def calls(k):
+        for _ in range(k):
+            r = validation.validate(text, states=0)
+            r.to_dict(), r.findings, r.metrics
+
+    grown = traced_growth(calls, 2000)
+    assert grown < 100_000, f"{grown} bytes more after 2000 validations"
     assert sys.getrefcount(text) == refs
 
 

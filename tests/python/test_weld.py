@@ -11,6 +11,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import weld
 
+from conftest import traced_growth
 from helpers_rest import SOURCE_DIR, cli, runs_without_gil, source_model
 
 PAPER = os.path.join(SOURCE_DIR, "programs", "kr16ks_welding_paper.weld")
@@ -476,20 +477,11 @@ def test_search_releases_the_gil():
 
 
 def test_krl_and_search_keep_no_memory(default_job):
-    import gc
-    import tracemalloc
-
     def calls(k):
         for _ in range(k):
             default_job.krl("leak_check")
             weld.search_placement(x=(750, 750), y=(-1750, -1750), z=(-850, -850), a=(45, 45), threads=1)
 
     calls(5)
-    gc.collect()
-    tracemalloc.start()
-    before = tracemalloc.get_traced_memory()[0]
-    calls(100)
-    gc.collect()
-    after = tracemalloc.get_traced_memory()[0]
-    tracemalloc.stop()
-    assert after - before < 100_000, f"{after - before} bytes more after 100 calls"
+    grown = traced_growth(calls, 100)
+    assert grown < 100_000, f"{grown} bytes more after 100 calls"
