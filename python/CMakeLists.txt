@@ -78,8 +78,9 @@ if(KUKA_KDL_PYTHON_WHEEL)
   set(_dest kuka_kdl)
   set_target_properties(_kuka_kdl PROPERTIES INSTALL_RPATH "$ORIGIN")
   # The library under its soname (one file, no symlinks: a wheel holds none).
-  install(CODE "file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/kuka_kdl\" TYPE SHARED_LIBRARY
-                     FILES \"$<TARGET_FILE:kuka_kdl>\" RENAME \"$<TARGET_SONAME_FILE_NAME:kuka_kdl>\")"
+  install(CODE "file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/kuka_kdl\" TYPE FILE
+                     FILES \"$<TARGET_FILE:kuka_kdl>\" RENAME \"$<TARGET_SONAME_FILE_NAME:kuka_kdl>\"
+                     PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)"
           COMPONENT python)
 elseif(IS_ABSOLUTE "${KUKA_KDL_PYTHON_INSTALL_DIR}")
   set(_dest ${KUKA_KDL_PYTHON_INSTALL_DIR}/kuka_kdl)
