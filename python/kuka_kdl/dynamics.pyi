@@ -1,4 +1,4 @@
-from typing import Dict, Optional, Sequence, Tuple, Union, overload
+from typing import Any, Dict, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -29,6 +29,7 @@ class Payload:
 _PayloadLike = Union[Payload, float, None]
 
 class LagrangeEuler:
+    def __init__(self, terms: Dict[str, Any]) -> None: ...  # (built by the package, not by callers)
     mass_matrix: _F64
     coriolis: _F64
     gravity: _F64

@@ -12,6 +12,7 @@ MAX_VOXELS: int
 MAX_ORIENTATIONS: int
 
 class ReachMap:
+    def __init__(self, native: Any) -> None: ...  # (built by the package, not by callers)
     resolution: float
     point: Literal["tip", "wrist_centre"]
     shape: Tuple[int, int, int]

@@ -12,6 +12,7 @@ DEFAULT_START: Tuple[float, float, float]
 DEFAULT_END: Tuple[float, float, float]
 
 class _Samples:
+    def __init__(self, d: Dict[str, Any]) -> None: ...
     t: _F64
     desired: _F64
     q: _F64
@@ -24,6 +25,7 @@ class _Samples:
     def __len__(self) -> int: ...
 
 class Study:
+    def __init__(self, native: Any) -> None: ...  # (built by the package, not by callers)
     outcome: Literal["ok", "no_solution"]
     message: Optional[str]
     where: str

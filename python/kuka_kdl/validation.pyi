@@ -1,14 +1,15 @@
 import os
 from typing import Any, Dict, List, Literal, Optional, Tuple, Union
 
-Severity = Literal["info", "warning", "error"]
+_Severity = Literal["info", "warning", "error"]
 
 DEFAULT_STATES: int
 DEFAULT_SEED: int
 
 class Finding:
+    __match_args__ = ("code", "severity", "element", "line", "message")  # (a dataclass)
     code: str
-    severity: Severity
+    severity: _Severity
     element: str
     line: int
     message: str
@@ -16,6 +17,7 @@ class Finding:
     def to_dict(self) -> Dict[str, Any]: ...
 
 class Report:
+    def __init__(self, native: Any, strict: bool = False) -> None: ...  # (built by the package, not by callers)
     strict: bool
     findings: List[Finding]
     metrics: Dict[str, float]
@@ -32,7 +34,7 @@ class Report:
     @property
     def counts(self) -> Dict[str, int]: ...
     def has(self, code: str) -> bool: ...
-    def by_severity(self, severity: Severity) -> List[Finding]: ...
+    def by_severity(self, severity: _Severity) -> List[Finding]: ...
     def to_json(self, indent: int = ...) -> str: ...
     def to_dict(self) -> Dict[str, Any]: ...
     def __bool__(self) -> bool: ...
@@ -72,4 +74,4 @@ def validate(
     strict: bool = ...,
     source: str = ...,
 ) -> Report: ...
-def codes() -> List[Tuple[str, Severity, str]]: ...
+def codes() -> List[Tuple[str, _Severity, str]]: ...

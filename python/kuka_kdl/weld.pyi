@@ -14,6 +14,7 @@ DEFAULT_KRL_NAME: str
 def paper_program_text() -> str: ...
 
 class _Samples:
+    def __init__(self, d: Dict[str, Any]) -> None: ...
     t: _F64
     segment: npt.NDArray[np.int32]
     q: _F64
@@ -24,6 +25,7 @@ class _Samples:
     def __len__(self) -> int: ...
 
 class WeldJob:
+    def __init__(self, native: Dict[str, Any]) -> None: ...  # (built by the package, not by callers)
     outcome: Literal["ok", "invalid_input", "no_solution", "limits_exceeded"]
     solved: bool
     where: str
@@ -83,6 +85,7 @@ DEFAULT_GRID: Dict[str, Any]
 MAX_PLACEMENTS: int
 
 class PlacementSearch:
+    def __init__(self, native: Dict[str, Any]) -> None: ...  # (built by the package, not by callers)
     found: bool
     outcome: Literal["ok", "no_solution"]
     message: Optional[str]
