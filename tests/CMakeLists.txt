@@ -126,6 +126,35 @@ if(KUKA_KDL_PYTHON)
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_t}.py)
     set_tests_properties(python.${_t} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 900)
   endforeach()
+  # The package as installed: `cmake --install` into a scratch prefix (site directory, dist-info, import
+  # from there, pip list/uninstall), and `pip install .` into a venv. Both install from this build tree
+  # (its install_manifest.txt), as does python.package: one at a time.
+  add_test(NAME python.install
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_install.py)
+  set_tests_properties(python.install PROPERTIES ENVIRONMENT "${_py_env}" LABELS "python;packaging" TIMEOUT 900
+    RESOURCE_LOCK kuka_kdl_install)
+  set_tests_properties(python.package PROPERTIES RESOURCE_LOCK kuka_kdl_install)
+  if(NOT KUKA_KDL_SANITIZE)
+    # A second build of the library and the module, without the sanitizers (pip builds what users get).
+    add_test(NAME python.pip_install
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pip_install.py)
+    set_tests_properties(python.pip_install PROPERTIES ENVIRONMENT "${_py_env}" LABELS "packaging;slow" TIMEOUT 3600)
+    # The stubs (python/kuka_kdl/*.pyi) against the module, by mypy's stubtest (Debian's python3-mypy);
+    # python/stubtest-allowlist.txt says what it may report and why. It writes .mypy_cache where it runs.
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import mypy.stubtest" RESULT_VARIABLE _no_stubtest
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(_no_stubtest EQUAL 0)
+      file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/stubtest)
+      add_test(NAME python.stubtest
+        COMMAND ${Python3_EXECUTABLE} -m mypy.stubtest kuka_kdl
+                --allowlist ${PROJECT_SOURCE_DIR}/python/stubtest-allowlist.txt
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/stubtest)
+      set_tests_properties(python.stubtest PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+        LABELS static TIMEOUT 600)
+    else()
+      message(STATUS "python.stubtest not registered: ${Python3_EXECUTABLE} has no mypy.stubtest (python3-mypy)")
+    endif()
+  endif()
 endif()
 
 # Benchmarks (Google Benchmark): run by hand, see docs/benchmarks.md; CTest only checks that they run.

@@ -18,6 +18,7 @@ PACKAGES=(
   googletest libgtest-dev libbenchmark-dev
   python3 python3-matplotlib
   python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest  # the Python package (python/)
+  python3-venv python3-pip python3-setuptools python3-wheel python3-mypy  # pip install . (offline), stubtest
   chromium chromium-driver libjs-three  # kuka-kdl view: three.js, and the pages' tests in headless Chromium
 )
 JOBS=2  # the reference machine has 2 cores
