@@ -15,6 +15,7 @@ import base64
 import hashlib
 import os
 import re
+import shutil
 import site
 import sys
 import sysconfig
@@ -88,11 +89,17 @@ def _record_line(root, rel):
 
 def write_dist_info(site, metadata_file, installer):
     """SITE/kuka_kdl-<version>.dist-info beside SITE/kuka_kdl, with a RECORD of every file of both
-    (byte-compiled caches aside: pip removes those of the .py files it removes). Prints the files written."""
+    (byte-compiled caches aside: pip removes those of the .py files it removes), in place of the
+    dist-info of an earlier install there. Prints the files written."""
     with open(metadata_file, encoding="utf-8") as f:
         metadata = f.read()
     version = re.search(r"^Version: (.*)$", metadata, re.MULTILINE).group(1)
     info = f"{PACKAGE}-{version}.dist-info"
+    # The metadata of an earlier install here (another version, pip's spelling kuka-kdl aside) describes
+    # files this install has replaced: it goes, so that importlib.metadata finds one version.
+    for old in os.listdir(site):
+        if re.fullmatch(rf"{PACKAGE}-[^-]+\.(dist|egg)-info", old) and old != info:
+            shutil.rmtree(os.path.join(site, old))
     os.makedirs(os.path.join(site, info), exist_ok=True)
     contents = {"METADATA": metadata, "INSTALLER": installer + "\n", "top_level.txt": PACKAGE + "\n"}
     for name, text in contents.items():

@@ -133,3 +133,13 @@ def test_pip_sees_it_and_uninstalls_every_file(prefix, tmp_path):
     run([py, "-m", "pip", "uninstall", "-y", "kuka_kdl"], cwd=tmp_path, env=clean_env())
     left = [p.name for p in site.iterdir() if p.name.lower().startswith("kuka_kdl")]
     assert left == []
+
+
+def test_an_install_replaces_the_metadata_of_an_earlier_one(tmp_path):
+    p = tmp_path / "prefix"
+    site = p / site_dir(p)
+    stale = site / "kuka_kdl-0.0.1.dist-info"
+    stale.mkdir(parents=True)
+    (stale / "METADATA").write_text("Metadata-Version: 2.1\nName: kuka_kdl\nVersion: 0.0.1\n")
+    run(["cmake", "--install", BUILD_DIR, "--prefix", p, "--component", "python"])
+    assert sorted(d.name for d in site.glob("kuka_kdl-*")) == [f"kuka_kdl-{CMAKE_VERSION}.dist-info"]
