@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(kuka_kdl VERSION 0.5.0 LANGUAGES CXX
+project(kuka_kdl VERSION 0.6.0 LANGUAGES CXX
         DESCRIPTION "KUKA KR 16 KS and KR 6 models, analytic kinematics and dynamics on orocos KDL")
 
 set(CMAKE_CXX_STANDARD 17)
@@ -155,6 +155,7 @@ set_target_properties(kuka_kdl PROPERTIES
 add_executable(kuka-kdl
   tools/kuka-kdl/main.cpp
   tools/kuka-kdl/cli_common.cpp
+  tools/kuka-kdl/data_dirs.cpp
   tools/kuka-kdl/safe_io.cpp
   tools/kuka-kdl/cmd_fk.cpp
   tools/kuka-kdl/cmd_ik.cpp
@@ -168,12 +169,38 @@ add_executable(kuka-kdl
 )
 target_link_libraries(kuka-kdl PRIVATE kuka_kdl CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(kuka-kdl PRIVATE -Wall -Wextra -Wpedantic)
+# The tool finds its data (models, plot scripts, a copy of three.js) relative to its own executable:
+# <bindir>/<KUKA_KDL_BIN_TO_DATA>/kuka_kdl when installed, <build>/share/kuka_kdl in the build tree
+# (tools/kuka-kdl/data_dirs.hpp). Only relative paths are compiled in, so the installed tree can move.
+file(RELATIVE_PATH KUKA_KDL_BIN_TO_DATA "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")
+file(RELATIVE_PATH _bin_to_lib "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
 target_compile_definitions(kuka-kdl PRIVATE
   KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}"
-  KUKA_KDL_SOURCE_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf"
-  KUKA_KDL_INSTALL_URDF_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kuka_kdl/urdf"
-  KUKA_KDL_SOURCE_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools/scripts"
-  KUKA_KDL_INSTALL_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kuka_kdl/scripts")
+  KUKA_KDL_BIN_TO_DATA="${KUKA_KDL_BIN_TO_DATA}")
+set_target_properties(kuka-kdl PROPERTIES INSTALL_RPATH "$ORIGIN/${_bin_to_lib}")
+
+# The build tree's copy of the tool's data, laid out as installed (share/kuka_kdl/urdf, scripts).
+set(KUKA_KDL_STAGED_DATA_DIR ${PROJECT_BINARY_DIR}/share/kuka_kdl)
+set(_plot_scripts plot_common.py plot_reach.py plot_trajectory.py plot_weld.py)
+set(_staged "")
+set(_staged_pairs "")
+foreach(_f urdf/kr16ks.urdf urdf/kr6.urdf urdf/solids/kr16ks.json urdf/solids/kr6.json)
+  list(APPEND _staged_pairs "${_f}|${_f}")
+endforeach()
+foreach(_f ${_plot_scripts})
+  list(APPEND _staged_pairs "tools/scripts/${_f}|scripts/${_f}")
+endforeach()
+foreach(_pair ${_staged_pairs})
+  string(REPLACE "|" ";" _pair "${_pair}")
+  list(GET _pair 0 _from)
+  list(GET _pair 1 _to)
+  add_custom_command(OUTPUT ${KUKA_KDL_STAGED_DATA_DIR}/${_to}
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/${_from} ${KUKA_KDL_STAGED_DATA_DIR}/${_to}
+    DEPENDS ${PROJECT_SOURCE_DIR}/${_from})
+  list(APPEND _staged ${KUKA_KDL_STAGED_DATA_DIR}/${_to})
+endforeach()
+add_custom_target(kuka_kdl_data ALL DEPENDS ${_staged})
+add_dependencies(kuka-kdl kuka_kdl_data)
 
 # ---------------------------------------------------------------- Python package (python/, issue 15)
 # Debian's interpreter, which has numpy and pybind11, before whatever python3 is first on PATH (a pyenv
@@ -190,7 +217,9 @@ if(Python3_FOUND AND pybind11_FOUND AND BUILD_SHARED_LIBS AND NOT KUKA_KDL_FUZZ)
 endif()
 option(KUKA_KDL_PYTHON "Build the Python package kuka_kdl (pybind11; ON when pybind11 is found)" ${_python_default})
 if(KUKA_KDL_PYTHON)
+  set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME python)  # every install rule of python/ (packaging.cmake)
   add_subdirectory(python)
+  unset(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME)
 endif()
 
 # ---------------------------------------------------------------- fuzzing (bash tools/dev.sh fuzz)
@@ -201,15 +230,20 @@ if(KUKA_KDL_FUZZ)
 endif()
 
 # ---------------------------------------------------------------- install and export
+# Components (one Debian package each, cmake/packaging.cmake): runtime (the shared library), development
+# (headers, CMake config), data (the models, the paper's program, the documentation), cli (kuka-kdl and
+# its plot scripts), python (python/CMakeLists.txt), three (a copy of
+# Debian's three.js for kuka-kdl view, so that an installed tree works where libjs-three is not; the .deb
+# depends on libjs-three instead). Every path is relative to the prefix: the tree can be moved.
 include(CMakePackageConfigHelpers)
-install(TARGETS kuka_kdl kuka-kdl EXPORT kuka_kdlTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+install(TARGETS kuka_kdl EXPORT kuka_kdlTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT development
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/kuka_kdl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS kuka-kdl EXPORT kuka_kdlTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
+install(DIRECTORY include/kuka_kdl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
 install(EXPORT kuka_kdlTargets NAMESPACE kuka_kdl::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl COMPONENT development)
 configure_package_config_file(cmake/kuka_kdlConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl
@@ -218,14 +252,35 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfigVersi
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/kuka_kdlConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl)
-install(DIRECTORY urdf programs DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
-install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl COMPONENT development)
+# The models serve the CLI and consumers alike (kuka_kdl_URDF_DIR).
+install(DIRECTORY urdf programs DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl COMPONENT data)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl COMPONENT data)
+install(PROGRAMS tools/scripts/plot_reach.py tools/scripts/plot_trajectory.py tools/scripts/plot_weld.py
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/scripts COMPONENT cli)
+install(FILES tools/scripts/plot_common.py DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/scripts COMPONENT cli)
 # The documentation the installed headers cite (docs/kuka_data.md, docs/architecture.md, ...).
-install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
-install(PROGRAMS tools/scripts/plot_trajectory.py tools/scripts/plot_weld.py tools/scripts/plot_reach.py
-  tools/scripts/plot_common.py DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/scripts)
+install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT data)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs COMPONENT data)
+
+# three.js for the installed tool: the files kuka-kdl view reads, copied from Debian's libjs-three when
+# it is installed on the build machine (KUKA_KDL_THREE_SOURCE_DIR), with its copyright file.
+set(KUKA_KDL_THREE_SOURCE_DIR /usr/share/javascript/three CACHE PATH
+  "three.js to copy into the installed tree (share/kuka_kdl/three); empty: none")
+if(KUKA_KDL_THREE_SOURCE_DIR AND EXISTS "${KUKA_KDL_THREE_SOURCE_DIR}/three.min.js")
+  install(FILES ${KUKA_KDL_THREE_SOURCE_DIR}/three.min.js
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/three COMPONENT three)
+  install(FILES ${KUKA_KDL_THREE_SOURCE_DIR}/examples/js/controls/OrbitControls.js
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/three/examples/js/controls COMPONENT three)
+  install(FILES ${KUKA_KDL_THREE_SOURCE_DIR}/examples/js/loaders/ColladaLoader.js
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/three/examples/js/loaders COMPONENT three)
+  if(EXISTS /usr/share/doc/libjs-three/copyright)
+    install(FILES /usr/share/doc/libjs-three/copyright
+      DESTINATION ${CMAKE_INSTALL_DATADIR}/kuka_kdl/three COMPONENT three)
+  endif()
+endif()
+
+include(cmake/packaging.cmake)
 
 # ---------------------------------------------------------------- tests
 if(KUKA_KDL_BUILD_TESTS)

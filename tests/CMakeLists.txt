@@ -80,6 +80,10 @@ add_test(NAME docs.links  # every relative link and anchor of README.md and docs
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_doc_links.py ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture.checker_self_test
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py --self-test)
+# Label `static`: checks of the files, not of a build; `tools/dev.sh sanitize` leaves them out (the
+# `test` step runs them once).
+set_tests_properties(third_party.corpus_up_to_date architecture.rules docs.links architecture.checker_self_test
+  PROPERTIES LABELS static)
 
 # A consumer compiled with AVX (Eigen's fixed-size types aligned to 32) is refused at compile time, and
 # accepted with the library's alignment (core/eigen_abi.hpp; docs/ik.md "Building with AVX").
@@ -93,6 +97,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
   add_test(NAME packaging.eigen_abi_accepted
     COMMAND ${CMAKE_CXX_COMPILER} ${_abi_flags} -DEIGEN_MAX_STATIC_ALIGN_BYTES=16
             ${CMAKE_CURRENT_SOURCE_DIR}/packaging/eigen_abi_avx.cpp)
+  set_tests_properties(packaging.eigen_abi_refused packaging.eigen_abi_accepted PROPERTIES LABELS static)
 endif()
 
 # Packaging: install into a scratch prefix, then configure and build a consumer against it.
@@ -104,6 +109,36 @@ add_test(NAME packaging.consumer
     -DSANITIZE=${KUKA_KDL_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
 set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)
+add_test(NAME packaging.versions
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_versions.cmake)
+set_tests_properties(packaging.versions PROPERTIES LABELS static)
+
+# The installed tree moved and run without the source and build trees (every subcommand, the consumer,
+# Python), and the Debian packages (cpack, lintian, extracted and run): tests/packaging/*.sh. Not under
+# the sanitizers (what they run is the same code the other tests run instrumented).
+if(NOT KUKA_KDL_SANITIZE)
+  set(_pysite "")
+  if(KUKA_KDL_PYTHON)
+    set(_pysite "${KUKA_KDL_PYTHON_INSTALL_DIR}")
+  endif()
+  set(_check_paths 1)
+  if(CMAKE_BUILD_TYPE MATCHES "Deb")  # Debug, RelWithDebInfo: debug sections name the sources
+    set(_check_paths 0)
+  endif()
+  add_test(NAME packaging.relocated
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/relocated_install.sh ${PROJECT_SOURCE_DIR}
+            ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer "${_pysite}" ${_check_paths})
+  set_tests_properties(packaging.relocated PROPERTIES TIMEOUT 900 LABELS "packaging;slow")
+  set(_with_python 0)
+  if(KUKA_KDL_PYTHON)
+    set(_with_python 1)
+  endif()
+  add_test(NAME packaging.deb
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_package.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer ${PROJECT_VERSION} ${_with_python})
+  set_tests_properties(packaging.deb PROPERTIES TIMEOUT 900 LABELS "packaging;slow")
+endif()
 
 # ---------------------------------------------------------------- the Python package (python/, pytest)
 # One CTest per test file of tests/python (pytest from Debian's python3-pytest), on the package in

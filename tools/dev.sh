@@ -3,7 +3,8 @@
 #
 #   bash tools/dev.sh main       install what the build needs, build, run the main job (the welding task)
 #   bash tools/dev.sh test       install, build, run the whole test suite (CTest)
-#   bash tools/dev.sh sanitize   the same suite built with AddressSanitizer + UBSan (build-asan/)
+#   bash tools/dev.sh sanitize   the same suite built with AddressSanitizer + UBSan (build-asan/), less the
+#                                static checks (label `static`) and the packaging tests
 #   bash tools/dev.sh tsan       the thread tests (CTest label "threads") built with ThreadSanitizer (build-tsan/)
 #   bash tools/dev.sh fuzz       libFuzzer on the validator for $KUKA_KDL_FUZZ_SECONDS (default 60) s (build-fuzz/)
 #
@@ -19,6 +20,8 @@ PACKAGES=(
   python3 python3-matplotlib
   python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest  # the Python package (python/)
   chromium chromium-driver libjs-three  # kuka-kdl view: three.js, and the pages' tests in headless Chromium
+  lintian file  # the Debian packages (cpack -G DEB: file for dpkg-shlibdeps; lintian checks them)
+  ccache  # every build below goes through it (one cache for the builds of one machine)
 )
 JOBS=2  # the reference machine has 2 cores
 
@@ -35,10 +38,13 @@ install_packages() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# ccache keys on paths relative to the clone, so that its clones and worktrees share hits.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+
 build() {  # build DIR TARGET [cmake options...]
   local dir="$1" target="$2"
   shift 2
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache "$@" >/dev/null
   cmake --build "$dir" -j "$JOBS" --target "$target"
 }
 
@@ -63,8 +69,9 @@ case "${1:-}" in
   sanitize)
     install_packages
     build build-asan all -DKUKA_KDL_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    # The static checks (label `static`: files, not the build) ran in `test` already.
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS" -LE static
     ;;
   tsan)
     # Only what the thread tests need is built. TSan cannot map its shadow memory with the kernel's

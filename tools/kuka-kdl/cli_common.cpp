@@ -1,5 +1,7 @@
 #include "cli_common.hpp"
 
+#include "data_dirs.hpp"
+
 #include <kuka_kdl/core/constants.hpp>
 
 #include <sys/stat.h>
@@ -21,12 +23,9 @@ std::string resolveModel(const std::string& arg) {
   const bool bare_name = arg.find('/') == std::string::npos;
   if (bare_name) {
     const std::string file = arg.size() > 5 && arg.compare(arg.size() - 5, 5, ".urdf") == 0 ? arg : arg + ".urdf";
-    std::vector<std::string> dirs;
-    if (const char* env = std::getenv("KUKA_KDL_URDF_DIR")) dirs.emplace_back(env);
-    dirs.emplace_back(KUKA_KDL_INSTALL_URDF_DIR);
-    dirs.emplace_back(KUKA_KDL_SOURCE_URDF_DIR);
-    for (const auto& d : dirs)
-      if (isFile(d + "/" + file)) return d + "/" + file;
+    if (const char* env = std::getenv("KUKA_KDL_URDF_DIR"); env != nullptr && *env != '\0')
+      if (isFile(std::string(env) + "/" + file)) return std::string(env) + "/" + file;
+    if (const std::optional<std::string> shipped = findDataFile("urdf/" + file)) return *shipped;
   }
   const std::string kind = nonRegularReason(arg);
   if (!kind.empty()) throw UsageError("MODEL '" + arg + "': " + kind + "; give a URDF file, '-' or kr16ks, kr6");

@@ -28,7 +28,7 @@ class UsageError : public std::runtime_error {
 };
 
 /// A MODEL argument: an existing file, "-" (stdin), or a built-in name ("kr16ks", "kr6") looked up
-/// in $KUKA_KDL_URDF_DIR, the installed share/kuka_kdl/urdf and the source tree's urdf/.
+/// in $KUKA_KDL_URDF_DIR, then in the urdf/ folder of the tool's data (data_dirs.hpp).
 /// \throws UsageError for no such file, and for a directory, device, FIFO or socket (each said).
 std::string resolveModel(const std::string& arg);
 

@@ -1,6 +1,7 @@
 // kuka-kdl view: one self-contained HTML page with the arm, its frames, joint sliders, and optionally
 // a weld job's or a trajectory study's path and the validator's findings (docs/view.md).
 #include "commands.hpp"
+#include "data_dirs.hpp"
 #include "view_page.hpp"
 
 #include <kuka_kdl/core/constants.hpp>
@@ -76,9 +77,13 @@ view::MeshFile readMesh(const std::string& name, const std::string& urdf_path) {
   return m;
 }
 
+// $KUKA_KDL_THREE_DIR, else the copy installed with the tool (three/ in its data), else Debian's libjs-three.
 std::string threeDir() {
   const char* env = std::getenv("KUKA_KDL_THREE_DIR");
-  return env != nullptr && *env != '\0' ? env : "/usr/share/javascript/three";
+  if (env != nullptr && *env != '\0') return env;
+  if (const std::optional<std::string> bundled = findDataFile("three/three.min.js"))
+    return bundled->substr(0, bundled->size() - std::string("/three.min.js").size());
+  return "/usr/share/javascript/three";
 }
 
 std::string readThreeFile(const std::string& path) {

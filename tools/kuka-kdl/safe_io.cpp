@@ -1,5 +1,7 @@
 #include "safe_io.hpp"
 
+#include "data_dirs.hpp"
+
 #include "cli_common.hpp"
 
 #include <fcntl.h>
@@ -269,14 +271,10 @@ std::string OutputDir::keptMessage() const {
 
 namespace {
 
-// The plot script: installed, else in the source tree. \throws UsageError when neither exists.
+// The plot script, in the scripts/ folder of the tool's data. \throws UsageError when it is not there.
 std::string findPlotScript(const std::string& script) {
-  for (const char* d : {KUKA_KDL_INSTALL_SCRIPT_DIR, KUKA_KDL_SOURCE_SCRIPT_DIR}) {
-    const std::string candidate = std::string(d) + "/" + script;
-    struct stat st {};
-    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return candidate;
-  }
-  throw UsageError("plots: " + script + " not found (in " KUKA_KDL_INSTALL_SCRIPT_DIR ")");
+  if (const std::optional<std::string> path = findDataFile("scripts/" + script)) return *path;
+  throw UsageError("plots: " + script + " not found (in the scripts/ folder of " + dataDirsText() + ")");
 }
 
 // $KUKA_KDL_PLOT_TIMEOUT (seconds) or 120.

@@ -13,8 +13,9 @@
 
 namespace kuka_kdl::cli {
 
-/// three.min.js and OrbitControls.js of Debian's libjs-three: in $KUKA_KDL_THREE_DIR if set, else
-/// /usr/share/javascript/three (three.min.js, examples/js/controls/OrbitControls.js).
+/// three.min.js and OrbitControls.js (examples/js/controls/OrbitControls.js) of Debian's libjs-three: in
+/// $KUKA_KDL_THREE_DIR if set, else the copy installed with the tool (share/kuka_kdl/three), else
+/// /usr/share/javascript/three.
 struct ThreeJs {
   std::string three, orbit_controls;
 };
