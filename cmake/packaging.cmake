@@ -16,6 +16,10 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "KUKA KR 16 KS and KR 6 kinematics and dyn
 set(CPACK_PACKAGE_HOMEPAGE_URL "https://www.orocos.org/kdl")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# Installed with DESTDIR: the install rules see the real prefix /usr (python/ asks the interpreter where
+# its packages go under it).
+set(CPACK_SET_DESTDIR ON)
+set(CPACK_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
