@@ -202,6 +202,21 @@ endforeach()
 add_custom_target(kuka_kdl_data ALL DEPENDS ${_staged})
 add_dependencies(kuka-kdl kuka_kdl_data)
 
+# The manual page kuka-kdl.1, from the built tool's --help texts (Debian's help2man).
+find_program(KUKA_KDL_HELP2MAN help2man)
+find_program(KUKA_KDL_GZIP gzip)
+if(KUKA_KDL_HELP2MAN AND KUKA_KDL_GZIP)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/man/kuka-kdl.1.gz
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/scripts/make_manpage.sh $<TARGET_FILE:kuka-kdl> ${PROJECT_BINARY_DIR}/man/kuka-kdl.1
+    COMMAND ${KUKA_KDL_GZIP} -9nf ${PROJECT_BINARY_DIR}/man/kuka-kdl.1
+    DEPENDS kuka-kdl ${PROJECT_SOURCE_DIR}/tools/scripts/make_manpage.sh
+    COMMENT "kuka-kdl.1 (help2man)")
+  add_custom_target(kuka_kdl_manpage ALL DEPENDS ${PROJECT_BINARY_DIR}/man/kuka-kdl.1.gz)
+  install(FILES ${PROJECT_BINARY_DIR}/man/kuka-kdl.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT cli)
+else()
+  message(STATUS "help2man or gzip not found: no manual page kuka-kdl.1 (Debian package help2man)")
+endif()
+
 # ---------------------------------------------------------------- Python package (python/, issue 15)
 # Debian's interpreter, which has numpy and pybind11, before whatever python3 is first on PATH (a pyenv
 # one may have neither); -DPython3_EXECUTABLE=... chooses another.

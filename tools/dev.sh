@@ -20,7 +20,7 @@ PACKAGES=(
   python3 python3-matplotlib
   python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest  # the Python package (python/)
   chromium chromium-driver libjs-three  # kuka-kdl view: three.js, and the pages' tests in headless Chromium
-  lintian file  # the Debian packages (cpack -G DEB: file for dpkg-shlibdeps; lintian checks them)
+  lintian file help2man  # the Debian packages (file for dpkg-shlibdeps, lintian checks them) and the man page
   ccache  # every build below goes through it (one cache for the builds of one machine)
 )
 JOBS=2  # the reference machine has 2 cores

@@ -23,6 +23,9 @@ prefix=$work/moved
 if [ "$check_paths" = 1 ]; then
   for p in "$src" "$build" "$work/first"; do
     hits=$(grep -rlF -- "$p" "$prefix" || true)
+    while IFS= read -r gz; do  # compressed files (the manual page) too
+      ! zcat "$gz" | grep -qF -- "$p" || hits="$hits $gz"
+    done < <(find "$prefix" -name '*.gz' -type f)
     [ -z "$hits" ] || fail "installed files name $p: $hits"
   done
 fi
