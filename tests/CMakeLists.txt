@@ -120,7 +120,16 @@ set_tests_properties(packaging.versions PROPERTIES LABELS static)
 if(NOT KUKA_KDL_SANITIZE)
   set(_pysite "")
   if(KUKA_KDL_PYTHON)
+    # The package's directory under the scratch prefix, relative to it. python/CMakeLists.txt chooses it
+    # when installing, for the prefix used then; for any prefix that is not one of the interpreter's own
+    # (a scratch one) it is the same, what a venv there would search: ask for one such prefix. (After an
+    # install, <prefix>/share/kuka_kdl/python-site-dir says the same.)
     set(_pysite "${KUKA_KDL_PYTHON_INSTALL_DIR}")
+    if(_pysite STREQUAL "")
+      execute_process(COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/install_helper.py site-dir
+                              ${CMAKE_CURRENT_BINARY_DIR}/packaging/scratch-prefix
+                      OUTPUT_VARIABLE _pysite OUTPUT_STRIP_TRAILING_WHITESPACE)
+    endif()
   endif()
   set(_check_paths 1)
   if(CMAKE_BUILD_TYPE MATCHES "Deb")  # Debug, RelWithDebInfo: debug sections name the sources
