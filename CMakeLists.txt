@@ -206,6 +206,7 @@ add_dependencies(kuka-kdl kuka_kdl_data)
 find_program(KUKA_KDL_HELP2MAN help2man)
 find_program(KUKA_KDL_GZIP gzip)
 if(KUKA_KDL_HELP2MAN AND KUKA_KDL_GZIP)
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/man)
   add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/man/kuka-kdl.1.gz
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/scripts/make_manpage.sh $<TARGET_FILE:kuka-kdl> ${PROJECT_BINARY_DIR}/man/kuka-kdl.1
     COMMAND ${KUKA_KDL_GZIP} -9nf ${PROJECT_BINARY_DIR}/man/kuka-kdl.1

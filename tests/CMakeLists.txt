@@ -118,18 +118,9 @@ set_tests_properties(packaging.versions PROPERTIES LABELS static)
 # Python), and the Debian packages (cpack, lintian, extracted and run): tests/packaging/*.sh. Not under
 # the sanitizers (what they run is the same code the other tests run instrumented).
 if(NOT KUKA_KDL_SANITIZE)
-  set(_pysite "")
+  set(_with_python 0)
   if(KUKA_KDL_PYTHON)
-    # The package's directory under the scratch prefix, relative to it. python/CMakeLists.txt chooses it
-    # when installing, for the prefix used then; for any prefix that is not one of the interpreter's own
-    # (a scratch one) it is the same, what a venv there would search: ask for one such prefix. (After an
-    # install, <prefix>/share/kuka_kdl/python-site-dir says the same.)
-    set(_pysite "${KUKA_KDL_PYTHON_INSTALL_DIR}")
-    if(_pysite STREQUAL "")
-      execute_process(COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/install_helper.py site-dir
-                              ${CMAKE_CURRENT_BINARY_DIR}/packaging/scratch-prefix
-                      OUTPUT_VARIABLE _pysite OUTPUT_STRIP_TRAILING_WHITESPACE)
-    endif()
+    set(_with_python 1)
   endif()
   set(_check_paths 1)
   if(CMAKE_BUILD_TYPE MATCHES "Deb")  # Debug, RelWithDebInfo: debug sections name the sources
@@ -137,12 +128,8 @@ if(NOT KUKA_KDL_SANITIZE)
   endif()
   add_test(NAME packaging.relocated
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/relocated_install.sh ${PROJECT_SOURCE_DIR}
-            ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer "${_pysite}" ${_check_paths})
+            ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer ${_with_python} ${_check_paths})
   set_tests_properties(packaging.relocated PROPERTIES TIMEOUT 900 LABELS "packaging;slow")
-  set(_with_python 0)
-  if(KUKA_KDL_PYTHON)
-    set(_with_python 1)
-  endif()
   add_test(NAME packaging.deb
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_package.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer ${PROJECT_VERSION} ${_with_python})

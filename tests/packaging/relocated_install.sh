@@ -5,12 +5,12 @@
 # tree, the build tree and Debian's libjs-three are also hidden behind empty folders (a private mount
 # namespace), so that any read of them fails: the copy must live on its own files.
 #
-#   relocated_install.sh SOURCE_DIR BUILD_DIR CONSUMER_DIR PYTHON_SITE_DIR(relative to the prefix, or "") CHECK_PATHS(0|1)
+#   relocated_install.sh SOURCE_DIR BUILD_DIR CONSUMER_DIR WITH_PYTHON(0|1) CHECK_PATHS(0|1)
 #
 # CHECK_PATHS=1 also greps every installed file for the source and build paths (builds without debug
 # information: debug sections name the sources by design).
 set -euo pipefail
-src=$(cd "$1" && pwd -P) build=$(cd "$2" && pwd -P) consumer=$3 pysite=$4 check_paths=$5
+src=$(cd "$1" && pwd -P) build=$(cd "$2" && pwd -P) consumer=$3 with_python=$4 check_paths=$5
 work=$(mktemp -d /tmp/kuka_kdl_relocated.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "relocated_install: $*" >&2; exit 1; }
@@ -19,6 +19,11 @@ cmake --install "$build" --prefix "$work/first" >/dev/null
 cp -a "$work/first" "$work/moved"
 rm -rf "$work/first"
 prefix=$work/moved
+pysite=""
+if [ "$with_python" = 1 ]; then  # where the install put the Python package (python/CMakeLists.txt)
+  pysite=$(cat "$prefix/share/kuka_kdl/python-site-dir") || fail "no share/kuka_kdl/python-site-dir"
+  [ -f "$prefix/$pysite/kuka_kdl/__init__.py" ] || fail "no Python package in $pysite"
+fi
 
 if [ "$check_paths" = 1 ]; then
   for p in "$src" "$build" "$work/first"; do
