@@ -50,6 +50,7 @@ add_library(kuka_kdl
   src/model/urdf_parse.cpp
   src/model/parse_count.cpp
   src/model/inertia.cpp
+  src/model/unit_check.cpp
   src/mass/solids.cpp
   src/mass/solid_model.cpp
   src/mass/urdf_links.cpp

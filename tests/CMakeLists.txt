@@ -17,7 +17,8 @@ endfunction()
 kuka_kdl_test(test_model
   model/test_loader.cpp
   model/test_kdl_parser_equivalence.cpp
-  model/test_inertia_conversion.cpp)
+  model/test_inertia_conversion.cpp
+  model/test_unit_check.cpp)
 target_include_directories(test_model PRIVATE ${PROJECT_SOURCE_DIR})  # the private src/model/parse_count.hpp
 kuka_kdl_test(test_mass
   mass/test_solids.cpp

@@ -143,6 +143,18 @@ RobotModel::ChainEnds RobotModel::defaultChainEnds(const std::string& base, cons
   return e;
 }
 
+KinematicChain RobotModel::defaultChain(const std::string& base, const std::string& tip) const {
+  const ChainEnds ends = defaultChainEnds(base, tip);
+  if (ends.tip.empty() && !ends.candidates.empty()) {
+    std::string list;
+    for (const std::string& c : ends.candidates) list += (list.empty() ? "" : ", ") + c;
+    throw ModelError(ModelError::Code::no_chain, source_, "link '" + ends.base + "'",
+                     "no 'tool0' and the tree branches below '" + ends.base + "': give the tip link (one of " + list +
+                         ")");
+  }
+  return chain(ends.base, ends.tip);
+}
+
 namespace {
 KDL::JntArray collect(const KinematicChain& kc, double (*get)(const JointLimits&)) {
   KDL::JntArray a(static_cast<unsigned int>(kc.joints.size()));

@@ -193,6 +193,13 @@ class RobotModel {
   ///        a link: chain() then reports it).
   ChainEnds defaultChainEnds(const std::string& base = "", const std::string& tip = "") const;
 
+  /// \brief The chain between the ends of defaultChainEnds(base, tip): what kuka-kdl and Python's
+  ///        RobotModel.chain() take when the user names no end (one function, one message).
+  /// \throws ModelError Code::no_chain, element the base link, when no tip is given, the model has no
+  ///         'tool0' and the tree branches below the base: "no 'tool0' and the tree branches below
+  ///         'l1': give the tip link (one of camera, l2)"; and chain()'s errors.
+  KinematicChain defaultChain(const std::string& base = "", const std::string& tip = "") const;
+
  private:
   RobotModel() = default;
   friend class RobotModelBuilder;
