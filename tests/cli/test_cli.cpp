@@ -189,7 +189,7 @@ TEST_F(Cli, IkNumericSolversAndFailures) {
 
 TEST_F(Cli, DynamicsJsonAgreesBetweenRneAndLagrangeEuler) {
   const RunResult r =
-      run("dynamics kr6 --q 0.1,-1.2,1.4,0.3,0.6,-0.2 --qd 0.5,-0.4,0.3,1,1,1 --qdd 1,2,3,4,5,6 --payload 6 --json");
+      run("dynamics kr6 --joints 0.1,-1.2,1.4,0.3,0.6,-0.2 --qd 0.5,-0.4,0.3,1,1,1 --qdd 1,2,3,4,5,6 --payload 6 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["tau_rne"].size(), 6u);
@@ -202,9 +202,9 @@ TEST_F(Cli, DynamicsJsonAgreesBetweenRneAndLagrangeEuler) {
     EXPECT_NEAR(j["coriolis"][i].get<double>(), j["kdl"]["coriolis"][i].get<double>(), 1e-9);
   }
   EXPECT_EQ(run("dynamics kr6").code, 2);
-  EXPECT_EQ(run("dynamics kr6 --q 1,2,3").code, 2);
-  EXPECT_EQ(run("dynamics kr6 --q 0,0,0,0,0,0 --payload -3").code, 2);
-  EXPECT_EQ(run("dynamics kr6 --q 0,0,0,0,0,0 --payload-cog 1,2").code, 2);
+  EXPECT_EQ(run("dynamics kr6 --joints 1,2,3").code, 2);
+  EXPECT_EQ(run("dynamics kr6 --joints 0,0,0,0,0,0 --payload -3").code, 2);
+  EXPECT_EQ(run("dynamics kr6 --joints 0,0,0,0,0,0 --payload-cog 1,2").code, 2);
 }
 
 TEST_F(Cli, TrajectoryWritesCsvSummaryAndPlots) {

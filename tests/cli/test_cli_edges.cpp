@@ -137,7 +137,7 @@ TEST_F(CliEdges, DefaultChainEndsWithoutTool0) {
   const std::string b = write("branching.urdf", branching);
   r = run("fk " + b + " -q 0,0");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("give --tip (one of camera, l2)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("give the tip link (one of camera, l2)"), std::string::npos) << r.err;
   r = run("validate " + b + " --states 20");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("structure.checks_skipped"), std::string::npos) << r.out;

@@ -92,7 +92,7 @@ def test_equals_cli(model):
     chain = kuka_kdl.load_model(model).chain("base_link", "flange")
     q, qd, qdd = random_states(chain, 3, 3)
     for k, payload in enumerate([None, dynamics.Payload(6.5, com=(0.01, 0.02, 0.15)), dynamics.Payload(0)]):
-        args = [source_model(model), "--json", "--q=" + ",".join(map(repr, q[k].tolist())),
+        args = [source_model(model), "--json", "--joints=" + ",".join(map(repr, q[k].tolist())),
                 "--qd=" + ",".join(map(repr, qd[k].tolist())), "--qdd=" + ",".join(map(repr, qdd[k].tolist()))]
         if payload is not None:
             args += [f"--payload={payload.mass!r}", "--payload-cog=" + ",".join(map(repr, payload.com.tolist()))]

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 
 namespace kuka_kdl::cli {
 
@@ -40,14 +41,7 @@ LoadedChain loadChain(const std::string& model_arg, const std::string& base, con
   const std::string text = readInput(l.path, kUrdfCap, "MODEL");
   try {
     l.model = std::make_unique<RobotModel>(RobotModel::fromString(text, l.path));
-    const RobotModel::ChainEnds ends = l.model->defaultChainEnds(base, tip);
-    if (ends.tip.empty() && !ends.candidates.empty()) {
-      std::string list;
-      for (const std::string& c : ends.candidates) list += (list.empty() ? "" : ", ") + c;
-      throw UsageError(l.path + ": no 'tool0' and the tree branches below '" + ends.base + "': give --tip (one of " +
-                       list + ")");
-    }
-    l.chain = l.model->chain(ends.base, ends.tip);
+    l.chain = l.model->defaultChain(base, tip);
   } catch (const ModelError& e) {
     throw UsageError(e.what());
   }
@@ -97,6 +91,50 @@ KDL::JntArray parseJointValues(const std::string& text, const std::string& what,
     throw UsageError(what + ": " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
   for (unsigned i = 0; i < n; ++i) a(i) = degrees ? v[i] * core::kPi / 180 : v[i];
   return a;
+}
+
+void warnJointUnits(const std::string& who, const std::string& what, const model::UnitCheck& check,
+                    const KDL::JntArray& q, bool degrees) {
+  if (q.rows() != check.dof() || check.jointsPlausible(q.data.data())) return;
+  for (const model::UnitHint& h : check.joints(q.data.data()))
+    std::cerr << who << ": warning: " << what << ": " << printable(h.message)
+              << (degrees ? " (they were read as degrees: --deg)" : " (--deg takes degrees)") << "\n";
+}
+
+void warnTargetUnits(const std::string& who, const std::string& what, const model::UnitCheck& check,
+                     const KDL::Frame& target) {
+  if (const auto h = check.target(target)) std::cerr << who << ": warning: " << what << ": " << h->message << "\n";
+}
+
+namespace {
+struct DeprecatedAlias {
+  CLI::App* sub;
+  CLI::Option* option;
+  CLI::Option* current;
+  std::string old_name, new_name;
+};
+std::vector<DeprecatedAlias>& deprecatedAliases() {
+  static std::vector<DeprecatedAlias> aliases;
+  return aliases;
+}
+}  // namespace
+
+void addDeprecatedAlias(CLI::App* sub, const std::string& old_name, CLI::Option* current, std::string& target) {
+  CLI::Option* old = sub->add_option(old_name, target, "deprecated: " + current->get_name())->group("");
+  deprecatedAliases().push_back({sub, old, current, old_name, current->get_name()});
+}
+
+bool printDeprecationNotes() {
+  for (const DeprecatedAlias& a : deprecatedAliases()) {
+    if (!a.sub->parsed() || a.option->count() == 0) continue;
+    const std::string who = "kuka-kdl " + a.sub->get_name() + ": ";
+    if (a.current->count() > 0) {
+      std::cerr << who << a.old_name << " is the deprecated spelling of " << a.new_name << ": give one of them\n";
+      return false;
+    }
+    std::cerr << who << "note: " << a.old_name << " is deprecated, use " << a.new_name << "\n";
+  }
+  return true;
 }
 
 CLI::Validator finiteNumber() {

@@ -5,6 +5,7 @@
 
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/model/unit_check.hpp>
 
 #include <CLI/CLI.hpp>
 #include <kdl/frames.hpp>
@@ -62,6 +63,24 @@ nlohmann::ordered_json frameToJson(const KDL::Frame& f);  ///< row-major nested 
 /// \p n joint values from "q1,...,qn" (each by parseNumber), in rad, or in degrees converted to rad
 /// (v·π/180) when \p degrees; "" is n zeros. \throws UsageError "<what>: K values for n joints".
 KDL::JntArray parseJointValues(const std::string& text, const std::string& what, unsigned n, bool degrees);
+
+/// The unit hints (model::UnitCheck) of joint values \p q given as \p what ("--joints", "--seed") on stderr,
+/// one line each: "<who>: warning: --joints: joint 'a2' = ... degrees given as radians? (--deg takes
+/// degrees)". \p degrees: the values were given with --deg. The exit code is not changed.
+void warnJointUnits(const std::string& who, const std::string& what, const model::UnitCheck& check,
+                    const KDL::JntArray& q, bool degrees);
+/// The unit hint of a target given as \p what ("--frame") on stderr, if it has one.
+void warnTargetUnits(const std::string& who, const std::string& what, const model::UnitCheck& check,
+                     const KDL::Frame& target);
+
+/// Registers \p old_name ("--q") as a deprecated spelling of \p current (an option of \p sub storing
+/// into \p target): accepted, hidden from --help, not together with \p current; when given,
+/// printDeprecationNotes says so on stderr.
+void addDeprecatedAlias(CLI::App* sub, const std::string& old_name, CLI::Option* current, std::string& target);
+/// One line on stderr for each deprecated spelling given ("kuka-kdl dynamics: note: --q is deprecated,
+/// use --joints"); called by main after parsing. False (the message printed: a usage error) when a
+/// deprecated spelling and its option were both given.
+bool printDeprecationNotes();
 
 /// Formats with a fixed precision, printing -0 as 0; beyond 1e15 in magnitude (and for NaN, Inf) with
 /// 6 significant digits ("1e+300"), never a 300-digit number: core::fixedNoNegativeZero, the one home.

@@ -21,7 +21,7 @@ namespace {
 
 struct DynamicsArgs {
   std::string model;
-  std::string q, qd, qdd;
+  std::string joints, qd, qdd;
   std::string base = "base_link";
   std::string tip = "flange";
   double payload = 0;
@@ -41,9 +41,9 @@ struct DynamicsInput {
 };
 
 DynamicsInput parseInput(const DynamicsArgs& a, unsigned n) {
-  if (a.q.empty()) throw UsageError("--q is required");
+  if (a.joints.empty()) throw UsageError("--joints is required");
   DynamicsInput in;
-  in.q = parseJointValues(a.q, "--q", n, a.degrees);
+  in.q = parseJointValues(a.joints, "--joints", n, a.degrees);
   in.qd = parseJointValues(a.qd, "--qd", n, a.degrees);
   in.qdd = parseJointValues(a.qdd, "--qdd", n, a.degrees);
   if (!(a.payload >= 0) || !std::isfinite(a.payload)) throw UsageError("--payload: must be a mass >= 0 (kg)");
@@ -132,6 +132,7 @@ void printText(const KinematicChain& kc, const Torques& t, double max_rel) {
 int runDynamics(const DynamicsArgs& a) {
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
   const DynamicsInput in = parseInput(a, loaded.chain.dof());
+  warnJointUnits("kuka-kdl dynamics", "--joints", model::UnitCheck(loaded.chain), in.q, a.degrees);
   const Torques t = computeTorques(loaded.chain.chain, in);
   if (!allFinite(loaded.chain, t)) return kFindings;
   const double scale = std::max(1e-12, t.tau_rne.data.cwiseAbs().maxCoeff());
@@ -149,7 +150,8 @@ Action addDynamicsCommand(CLI::App& app) {
   auto args = std::make_shared<DynamicsArgs>();
   CLI::App* sub = app.add_subcommand("dynamics", "Joint torques: KDL's RNE beside the Lagrange-Euler trace model");
   sub->add_option("MODEL", args->model, "URDF file, '-' for stdin, or a built-in model (kr16ks, kr6)")->required();
-  sub->add_option("--q", args->q, "joint positions (rad, or deg with --deg)");
+  CLI::Option* joints = sub->add_option("--joints,-q", args->joints, "joint positions q1,...,qn (rad, or deg with --deg)");
+  addDeprecatedAlias(sub, "--q", joints, args->joints);
   sub->add_option("--qd", args->qd, "joint velocities (rad/s, or deg/s); default 0");
   sub->add_option("--qdd", args->qdd, "joint accelerations (rad/s², or deg/s²); default 0");
   sub->add_option("--base", args->base, "base link of the chain")->capture_default_str();

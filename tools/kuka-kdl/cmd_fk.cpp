@@ -38,6 +38,7 @@ int runFk(const FkArgs& a) {
   KDL::JntArray q(kc.dof());
   for (unsigned int i = 0; i < kc.dof(); ++i) q(i) = a.degrees ? values[i] * core::kPi / 180.0 : values[i];
 
+  warnJointUnits("kuka-kdl fk", "--joints", model::UnitCheck(kc), q, a.degrees);
   KDL::ChainFkSolverPos_recursive fk(kc.chain);
   KDL::Frame f;
   if (fk.JntToCart(q, f) < 0) throw UsageError("forward kinematics failed");

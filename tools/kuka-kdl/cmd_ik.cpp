@@ -700,6 +700,8 @@ int runBatch(const IkArgs& a) {
     throw UsageError("--batch needs an analytic solver (opw, paul, quadratic) on a 6-joint chain");
   ChainIkSolverPos_Analytic& opw = *solvers.handle.analytic();
   const KDL::JntArray seed = parseSeed(a, 6);
+  const model::UnitCheck units(loaded.chain);
+  if (!a.seed.empty()) warnJointUnits("kuka-kdl ik", "--seed", units, seed, a.degrees);
   LineReader in(a.batch);
   BatchOutput out(a.out);
   const unsigned threads = a.threads > 0 ? static_cast<unsigned>(a.threads) : std::thread::hardware_concurrency();
@@ -709,8 +711,10 @@ int runBatch(const IkArgs& a) {
   options.threads = a.threads < 0 ? 0u : static_cast<unsigned>(a.threads);
   if (!a.json) out.write(csvHeader(a, loaded.chain));
   Block block;
-  std::uint64_t done = 0, failed = 0;
+  std::uint64_t done = 0, failed = 0, far = 0;  // far: targets (m) beyond twice the reach
   while (readBlock(in, a.pose_format == "kuka", block)) {
+    if (a.pose_format != "kuka")
+      for (const KDL::Frame& f : block.targets) far += !units.targetPlausible(f.p);
     solveBlock(a, opw, seed, options, block);
     writer.write(block, out, failed);
     done += block.targets.size();
@@ -718,6 +722,10 @@ int runBatch(const IkArgs& a) {
   }
   out.commit();
   progress.update(done, failed, in, true);
+  if (far > 0)
+    std::cerr << "kuka-kdl ik: warning: --batch: " << grouped(far) << " of " << grouped(done)
+              << " targets are farther from the base than twice the arm's reach (2 x " << core::general(units.reach(), 4)
+              << " m): millimetres given as metres?\n";
   if (failed == 0) return kOk;
   std::cerr << "ik --batch: " << grouped(failed) << " of " << grouped(done) << " targets have no solution\n";
   return kFindings;
@@ -733,6 +741,9 @@ int runIk(const IkArgs& a) {
   makeSolvers(a, loaded.chain, solvers);
   if (!solvers.handle) return refused(a, loaded, target, solvers.handle);
   const KDL::JntArray seed = parseSeed(a, loaded.chain.dof());
+  const model::UnitCheck units(loaded.chain);
+  if (a.pose.empty()) warnTargetUnits("kuka-kdl ik", a.frame.empty() ? "--xyz-rpy" : "--frame", units, target);
+  if (!a.seed.empty()) warnJointUnits("kuka-kdl ik", "--seed", units, seed, a.degrees);
   const IkOutcome out = solve(a, loaded.chain, solvers, target, seed);
   const bool solved = out.code >= 0 && !out.solutions.empty();
   printOutcome(a, loaded, target, out, solved, solvers.handle.solver->strError(out.code));

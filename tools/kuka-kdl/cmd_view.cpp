@@ -94,6 +94,7 @@ std::string readThreeFile(const std::string& path) {
 std::vector<double> initialJoints(const ViewArgs& a, const KinematicChain& kc) {
   if (a.joints.empty()) return {};
   const KDL::JntArray q = parseJointValues(a.joints, "--joints", kc.dof(), a.degrees);
+  warnJointUnits("kuka-kdl view", "--joints", model::UnitCheck(kc), q, a.degrees);
   return std::vector<double>(q.data.data(), q.data.data() + q.rows());
 }
 

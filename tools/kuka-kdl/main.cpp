@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     std::cerr << "kuka-kdl: " << printable(e.what()) << "\nRun with --help for more information.\n";
     return kUsage;
   }
+  if (!printDeprecationNotes()) return kUsage;
   for (auto& [sub, action] : actions) {
     if (!sub->parsed()) continue;
     const std::string who = "kuka-kdl " + sub->get_name() + ": ";
