@@ -18,6 +18,7 @@ from ._kuka_kdl import (
     ModelError as ModelError,
     ProgramError as ProgramError,
     RobotModel as RobotModel,
+    UnitWarning as UnitWarning,
     __version__ as __version__,
     detected_simd_level as detected_simd_level,
     from_kuka_xyzabc as from_kuka_xyzabc,

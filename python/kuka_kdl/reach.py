@@ -32,7 +32,7 @@ def _chain(chain_or_robot, base, tip, what):
         from . import load_model
         chain_or_robot = load_model(_os.fspath(chain_or_robot))
     if isinstance(chain_or_robot, _kuka_kdl.RobotModel):
-        return chain_or_robot.chain("base_link" if base is None else base, "tool0" if tip is None else tip)
+        return chain_or_robot.chain(base, tip)  # None: the CLI's defaults (RobotModel::defaultChain)
     raise TypeError(f"{what}: chain: expected a kuka_kdl.Chain, a RobotModel, 'kr16ks', 'kr6' or a URDF path, "
                     f"got {type(chain_or_robot).__name__}")
 

@@ -117,7 +117,7 @@ py::array_t<double> jointsArray(const KDL::JntArray& q) {
   return a;
 }
 
-DoubleArray toJointRows(py::handle obj, unsigned dof, const std::string& what, bool* batch) {
+DoubleArray toJointRows(py::handle obj, unsigned dof, const std::string& what, bool* batch, const std::string& values) {
   DoubleArray a = toDoubleArray(obj, what);
   const auto n = static_cast<py::ssize_t>(dof);
   if (a.ndim() == 1 && a.shape(0) == n) {
@@ -125,7 +125,7 @@ DoubleArray toJointRows(py::handle obj, unsigned dof, const std::string& what, b
   } else if (a.ndim() == 2 && a.shape(1) == n) {
     *batch = true;
   } else {
-    throw py::value_error(what + ": expected " + std::to_string(dof) + " joint values (" + std::to_string(dof) +
+    throw py::value_error(what + ": expected " + std::to_string(dof) + " " + values + " (" + std::to_string(dof) +
                           ",) or rows of them (N, " + std::to_string(dof) + "), got shape " + shapeText(a));
   }
   return a;

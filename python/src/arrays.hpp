@@ -59,7 +59,8 @@ KDL::JntArray toJoints(py::handle obj, unsigned dof, const std::string& what);
 py::array_t<double> jointsArray(const KDL::JntArray& q);
 
 /// Rows of \p dof joint values: (dof,) (one row, \p batch false) or (N, dof).
-/// \throws py::value_error naming \p what for another shape.
-DoubleArray toJointRows(py::handle obj, unsigned dof, const std::string& what, bool* batch);
+/// \throws py::value_error naming \p what and \p values (what a row holds) for another shape.
+DoubleArray toJointRows(py::handle obj, unsigned dof, const std::string& what, bool* batch,
+                        const std::string& values = "joint values");
 
 }  // namespace kuka_kdl::python

@@ -5,6 +5,7 @@
 #include "arrays.hpp"
 
 #include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/model/unit_check.hpp>
 
 #include <memory>
 
@@ -37,7 +38,16 @@ struct Exceptions {
   static PyObject* input_error;    ///< kuka_kdl.InputError (base of the file loaders' errors)
   static PyObject* model_error;    ///< kuka_kdl.ModelError (code, source, element, detail)
   static PyObject* program_error;  ///< kuka_kdl.ProgramError (a weld program that does not parse)
+  static PyObject* unit_warning;   ///< kuka_kdl.UnitWarning (a UserWarning: a likely unit mistake)
 };
+
+/// Warns with kuka_kdl.UnitWarning of the hints of model::UnitCheck for joint values \p q ((dof,) or
+/// (N, dof); another shape or type is left to the call's own checks): at most one warning per call, the
+/// first row's hints and how many rows have one, attributed to the first caller outside the package.
+/// \p what names the argument ("fk: q"). Raises (error_already_set) when warnings are errors.
+void warnJointUnits(const model::KinematicChain& chain, py::handle q, const std::string& what);
+/// The same for targets (m): \p frames (4, 4) or (N, 4, 4) from toMatrixArray.
+void warnTargetUnits(const model::KinematicChain& chain, const DoubleArray& frames, const std::string& what);
 
 /// Raises kuka_kdl.ModelError for \p e (message what(), attributes code, source, element, detail, where).
 [[noreturn]] void raiseModelError(const model::ModelError& e);

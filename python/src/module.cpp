@@ -4,11 +4,14 @@
 
 #include <kuka_kdl/task/weld_program.hpp>
 
+#include <algorithm>
+
 namespace kuka_kdl::python {
 
 PyObject* Exceptions::input_error = nullptr;
 PyObject* Exceptions::model_error = nullptr;
 PyObject* Exceptions::program_error = nullptr;
+PyObject* Exceptions::unit_warning = nullptr;
 
 namespace {
 
@@ -39,7 +42,81 @@ void raiseModelError(const model::ModelError& e) {
   raiseWith(Exceptions::model_error, e.what(), a);
 }
 
+namespace {
+
+// The stack level of warnings.warn that names the first frame outside the package's own Python files.
+int userStackLevel() {
+  static const std::string package = [] {
+    const std::string init = py::str(py::module_::import("kuka_kdl").attr("__file__"));
+    return init.substr(0, init.rfind('/') + 1);
+  }();
+  int level = 1;
+  py::object frame = py::module_::import("sys").attr("_getframe")(0);
+  while (!frame.is_none()) {
+    const std::string file = py::str(frame.attr("f_code").attr("co_filename"));
+    if (file.rfind(package, 0) != 0) break;
+    ++level;
+    frame = frame.attr("f_back");
+  }
+  return level;
+}
+
+void warnUnits(const std::string& text) {
+  if (PyErr_WarnEx(Exceptions::unit_warning, messageText(text).cast<std::string>().c_str(), userStackLevel()) < 0)
+    throw py::error_already_set();
+}
+
+std::string rowsNote(std::size_t first, std::size_t count, bool batch, const std::string& what) {
+  if (!batch) return "";
+  return " (" + what + " " + std::to_string(first) + " of the stack" +
+         (count > 1 ? "; " + std::to_string(count) + " " + what + "s have such values" : std::string()) + ")";
+}
+
+}  // namespace
+
+void warnJointUnits(const model::KinematicChain& chain, py::handle q, const std::string& what) {
+  const DoubleArray a = toDoubleArray(q, what);
+  const auto dof = static_cast<py::ssize_t>(chain.dof());
+  if (dof == 0 || !((a.ndim() == 1 && a.shape(0) == dof) || (a.ndim() == 2 && a.shape(1) == dof))) return;
+  const model::UnitCheck check(chain);
+  const std::size_t rows = a.ndim() == 1 ? 1 : static_cast<std::size_t>(a.shape(0));
+  std::size_t first = rows, count = 0;
+  for (std::size_t i = 0; i < rows; ++i)
+    if (!check.jointsPlausible(a.data() + i * static_cast<std::size_t>(dof))) {
+      first = std::min(first, i);
+      ++count;
+    }
+  if (count == 0) return;
+  std::string text;
+  for (const model::UnitHint& h : check.joints(a.data() + first * static_cast<std::size_t>(dof)))
+    text += (text.empty() ? "" : "; ") + h.message;
+  warnUnits(what + ": " + text + " (np.radians converts degrees)" + rowsNote(first, count, a.ndim() == 2, "row"));
+}
+
+void warnTargetUnits(const model::KinematicChain& chain, const DoubleArray& frames, const std::string& what) {
+  if (chain.dof() == 0) return;
+  const model::UnitCheck check(chain);
+  const std::size_t n = frames.ndim() == 3 ? static_cast<std::size_t>(frames.shape(0)) : 1;
+  std::size_t first = n, count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* m = frames.data() + 16 * i;
+    if (!check.targetPlausible(KDL::Vector(m[3], m[7], m[11]))) {
+      first = std::min(first, i);
+      ++count;
+    }
+  }
+  if (count == 0) return;
+  const double* m = frames.data() + 16 * first;
+  const auto hint = check.target(KDL::Frame(KDL::Vector(m[3], m[7], m[11])));
+  warnUnits(what + ": " + hint->message + rowsNote(first, count, frames.ndim() == 3, "target"));
+}
+
 void bindErrors(py::module_& m) {
+  Exceptions::unit_warning =
+      newException(m, "UnitWarning", PyExc_UserWarning,
+                   "A likely unit mistake (a UserWarning): joint values more than a turn outside the URDF limits "
+                   "(degrees given as radians?) or a target farther from the base than twice the arm's reach "
+                   "(millimetres given as metres?). Filter it with warnings.simplefilter('ignore', UnitWarning).");
   Exceptions::input_error = newException(m, "InputError", PyExc_ValueError,
                                          "A bad input file or text: the first problem found, with where it is (.where).");
   Exceptions::model_error = newException(

@@ -28,7 +28,7 @@ py::array_t<double> toXyzAbc(py::handle t) {
 
 py::array_t<double> fromXyzAbc(py::handle xyzabc) {
   bool batch = false;
-  const DoubleArray rows = toJointRows(xyzabc, 6, "from_kuka_xyzabc: xyzabc", &batch);
+  const DoubleArray rows = toJointRows(xyzabc, 6, "from_kuka_xyzabc: xyzabc", &batch, "numbers X, Y, Z, A, B, C");
   const py::ssize_t n = batch ? rows.shape(0) : 1;
   py::array_t<double> out = batch ? newDoubles({n, 4, 4}) : newDoubles({4, 4});
   for (py::ssize_t i = 0; i < n; ++i) {

@@ -24,9 +24,14 @@ PyObject* g_solver_error = nullptr;  // kuka_kdl.IkSolverError
 
 ik::DistanceMetric metricFromName(const std::string& name) {
   if (name == "l2") return ik::DistanceMetric::l2;
-  if (name == "max_abs") return ik::DistanceMetric::max_abs;
+  if (name == "max-abs") return ik::DistanceMetric::max_abs;
   if (name == "time") return ik::DistanceMetric::time;
-  throw py::value_error("IkSolver: metric '" + name + "': expected 'l2', 'max_abs' or 'time'");
+  if (name == "max_abs") {  // the spelling before 0.6: the CLI's --metric max-abs is the one name now
+    if (PyErr_WarnEx(PyExc_DeprecationWarning, "IkSolver: metric 'max_abs' is deprecated, use 'max-abs' (as the CLI's --metric)", 1) < 0)
+      throw py::error_already_set();
+    return ik::DistanceMetric::max_abs;
+  }
+  throw py::value_error("IkSolver: metric '" + name + "': expected 'l2', 'max-abs' or 'time'");
 }
 
 [[noreturn]] void raiseSolverError(const ik::IkSolverHandle& h) {
@@ -185,17 +190,59 @@ PyIkSolutions solveAllOne(PyIkSolver& s, const KDL::Frame& target, py::handle se
   return out;
 }
 
-// Status and Turn of joint values q on this arm (the OPW model measured on the chain).
-py::tuple statusTurn(const PyIkSolver& s, py::handle q_obj) {
-  const Analytic& a = s.requireAnalytic("status_turn");
-  const KDL::JntArray q = toJoints(q_obj, s.dof(), "status_turn: q");
+// Status and Turn of one row of 6 joint values on this arm (the OPW model measured on the chain).
+std::pair<std::uint8_t, std::uint8_t> statusTurnOf(const Analytic& a, const double* q) {
   const ik::OpwModel& m = a.model();
   double t[6];
-  for (int i = 0; i < 6; ++i) t[i] = m.sign[i] * q(i) + m.offset[i];
+  for (int i = 0; i < 6; ++i) t[i] = m.sign[i] * q[i] + m.offset[i];
   // The wrist centre's x in the A1 frame: (a1, b, c1) + Ry(t2)·(c2, 0, 0) + Ry(t2 + t3)·(c3, 0, −a2).
   const double x = m.g.a1 + m.g.c2 * std::cos(t[1]) + m.g.c3 * std::cos(t[1] + t[2]) - m.g.a2 * std::sin(t[1] + t[2]);
-  const std::uint8_t status = conventions::kukaStatus(x < 0, q(2) >= m.q3Stretched(), q(4) < 0);
-  return py::make_tuple(static_cast<int>(status), static_cast<int>(conventions::kukaTurn(q.data.data())));
+  return {conventions::kukaStatus(x < 0, q[2] >= m.q3Stretched(), q[4] < 0), conventions::kukaTurn(q)};
+}
+
+// (Status, Turn) of q (6,) as ints; of a stack (N, 6) as two (N,) uint8 arrays.
+py::tuple statusTurn(const PyIkSolver& s, py::handle q_obj) {
+  const Analytic& a = s.requireAnalytic("status_turn");
+  bool batch = false;
+  const DoubleArray rows = toJointRows(q_obj, s.dof(), "status_turn: q", &batch);
+  warnJointUnits(*s.chain().chain, rows, "status_turn: q");
+  if (!batch) {
+    const auto st = statusTurnOf(a, rows.data());
+    return py::make_tuple(static_cast<int>(st.first), static_cast<int>(st.second));
+  }
+  const py::ssize_t n = rows.shape(0);
+  py::array_t<std::uint8_t> status(n), turn(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const auto st = statusTurnOf(a, rows.data() + 6 * i);
+    status.mutable_data()[i] = st.first;
+    turn.mutable_data()[i] = st.second;
+  }
+  return py::make_tuple(std::move(status), std::move(turn));
+}
+
+// solve_status_turn: the configuration a KUKA controller takes for T with this Status and Turn; a stack
+// (N, 4, 4) gives (q (N, 6), codes (N,)).
+py::tuple solveStatusTurn(PyIkSolver& s, py::handle t, int status, int turn) {
+  Analytic& a = s.requireAnalytic("solve_status_turn");
+  if (status < 0 || status > 7 || turn < 0 || turn > 63)
+    throw py::value_error("solve_status_turn: Status is 0..7 and Turn 0..63");
+  bool batch = false;
+  const DoubleArray targets = toMatrixArray(t, "solve_status_turn: T", &batch);
+  warnTargetUnits(*s.chain().chain, targets, "solve_status_turn: T");
+  const std::size_t n = batch ? static_cast<std::size_t>(targets.shape(0)) : 1;
+  std::vector<KDL::Frame> frames(n);
+  framesOf(targets, 0, n, frames.data());
+  KDL::JntArray q(s.dof());
+  if (!batch) return jointsAndCode(q, a.CartToJntStatusTurn(frames[0], static_cast<std::uint8_t>(status),
+                                                            static_cast<std::uint8_t>(turn), q));
+  py::array_t<double> qs({static_cast<py::ssize_t>(n), py::ssize_t{6}});
+  py::array_t<int> codes(static_cast<py::ssize_t>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const int code = a.CartToJntStatusTurn(frames[i], static_cast<std::uint8_t>(status), static_cast<std::uint8_t>(turn), q);
+    for (unsigned j = 0; j < 6; ++j) qs.mutable_data()[6 * i + j] = code < 0 ? kNan : q(j);
+    codes.mutable_data()[i] = code;
+  }
+  return py::make_tuple(std::move(qs), std::move(codes));
 }
 
 std::string solverRepr(const PyIkSolver& s) {
@@ -258,6 +305,8 @@ py::object solve(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads,
   PyBatchOptions o = batchOptions(threads, simd, std::move(progress));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve: T", &batch);
+  warnTargetUnits(*s.chain().chain, targets, "solve: T");
+  if (!seed.is_none()) warnJointUnits(*s.chain().chain, seed, "solve: seed");
   if (!batch) {
     KDL::Frame f;
     framesOf(targets, 0, 1, &f);
@@ -272,6 +321,8 @@ py::object solveAll(PyIkSolver& s, py::handle t, py::handle seed, unsigned threa
   PyBatchOptions o = batchOptions(threads, simd, std::move(progress), std::move(out));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve_all: T", &batch);
+  warnTargetUnits(*s.chain().chain, targets, "solve_all: T");
+  if (!seed.is_none()) warnJointUnits(*s.chain().chain, seed, "solve_all: seed");
   if (!batch) {
     if (!o.out.is_none()) throw py::value_error("solve_all: out: only for a stack of targets (N, 4, 4)");
     KDL::Frame f;
@@ -294,19 +345,9 @@ void bindSolve(py::class_<PyIkSolver>& c) {
         "seed: the reference for free joints at singularities. out: the IkSolutions of an earlier stack of the "
         "same size, overwritten and returned (no new memory: a fresh 1e6-target result is ~0.4 GB that the OS "
         "must map on first touch); a cancelled call leaves it partly overwritten.");
-  c.def(
-      "solve_status_turn",
-      [](PyIkSolver& s, py::handle t, int status, int turn) {
-        Analytic& a = s.requireAnalytic("solve_status_turn");
-        if (status < 0 || status > 7 || turn < 0 || turn > 63)
-          throw py::value_error("solve_status_turn: Status is 0..7 and Turn 0..63");
-        KDL::JntArray q(s.dof());
-        const int code = a.CartToJntStatusTurn(toFrame(t, "solve_status_turn: T"), static_cast<std::uint8_t>(status),
-                                               static_cast<std::uint8_t>(turn), q);
-        return jointsAndCode(q, code);
-      },
-      "T"_a, "status"_a, "turn"_a,
-      "The configuration a KUKA controller takes for an E6POS with this Status and Turn: (q, code).");
+  c.def("solve_status_turn", &solveStatusTurn, "T"_a, "status"_a, "turn"_a,
+      "The configuration a KUKA controller takes for an E6POS with this Status and Turn: T (4, 4) -> (q, code); "
+        "T (N, 4, 4) -> (q (N, 6), codes (N,)), one Status and Turn for every target; q is NaN where code < 0.");
 }
 
 void bindCodes(py::class_<PyIkSolver>& c) {
@@ -342,7 +383,8 @@ void bindIk(py::module_& m) {
       .def_property_readonly("chain", &PyIkSolver::chain, "The chain the solver was made for.")
       .def_property_readonly("analytic", [](const PyIkSolver& s) { return s.analytic() != nullptr; }, "True for the closed forms (opw, paul, quadratic).")
       .def("str_error", &PyIkSolver::codeText, "code"_a, "The solver's text for a code (KDL's strError).")
-      .def("status_turn", &statusTurn, "q"_a, "(Status, Turn) of 6 joint values on this arm (analytic solvers).")
+      .def("status_turn", &statusTurn, "q"_a,
+           "(Status, Turn) of 6 joint values on this arm (analytic solvers); q (N, 6) -> two (N,) uint8 arrays.")
       .def_property_readonly(
           "opw_parameters",
           [](const PyIkSolver& s) {

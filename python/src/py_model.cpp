@@ -62,6 +62,7 @@ py::array_t<double> fk(const PyChain& c, py::handle q, int segment) {
                           "] (-1: the tip)");
   bool batch = false;
   const DoubleArray rows = toJointRows(q, c.chain->dof(), "fk: q", &batch);
+  warnJointUnits(*c.chain, rows, "fk: q");
   const py::ssize_t n = batch ? rows.shape(0) : 1;
   py::array_t<double> out = batch ? newDoubles({n, 4, 4}) : newDoubles({4, 4});
   for (py::ssize_t i = 0; i < n; ++i) fkRow(chain, rows.data() + i * c.chain->dof(), segment, out.mutable_data() + 16 * i);
@@ -73,6 +74,7 @@ py::array_t<double> jacobian(const PyChain& c, py::handle q) {
   const unsigned dof = c.chain->dof();
   bool batch = false;
   const DoubleArray rows = toJointRows(q, dof, "jacobian: q", &batch);
+  warnJointUnits(*c.chain, rows, "jacobian: q");
   const py::ssize_t n = batch ? rows.shape(0) : 1;
   py::array_t<double> out = batch ? newDoubles({n, 6, static_cast<py::ssize_t>(dof)})
                                   : newDoubles({6, static_cast<py::ssize_t>(dof)});
@@ -204,12 +206,16 @@ void bindModel(py::module_& m) {
                              "Every joint (dicts), in tree order.")
       .def(
           "chain",
-          [](const PyModel& p, const std::string& base, const std::string& tip) {
-            return PyChain{std::make_shared<const model::KinematicChain>(p.model->chain(base, tip)), p.model};
+          [](const PyModel& p, const std::optional<std::string>& base, const std::optional<std::string>& tip) {
+            return PyChain{std::make_shared<const model::KinematicChain>(
+                               p.model->defaultChain(base.value_or(""), tip.value_or(""))),
+                           p.model};
           },
-          "base"_a = "base_link", "tip"_a = "tool0",
-          "The KDL chain from base to tip (either may be above the other). Raises kuka_kdl.ModelError "
-          "(no_such_link, no_chain).")
+          "base"_a = py::none(), "tip"_a = py::none(),
+          "The KDL chain from base to tip (either may be above the other). An end left out (None or '') is the "
+          "CLI's default (RobotModel::defaultChain): base 'base_link', else the root link; tip 'tool0', else the "
+          "end of the serial chain below the base. Raises kuka_kdl.ModelError (no_such_link, no_chain; no_chain "
+          "also when the tree branches below the base and no tip is given: the message lists the candidates).")
       .def("__repr__", &modelRepr);
 }
 
