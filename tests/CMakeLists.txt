@@ -79,6 +79,11 @@ add_test(NAME architecture.rules
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.links  # every relative link and anchor of README.md and docs/*.md resolves
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_doc_links.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.cli_options  # the table "Every option" of docs/cli.md is what each subcommand's --help lists
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_cli_options.py $<TARGET_FILE:kuka-kdl>
+          ${PROJECT_SOURCE_DIR}/docs/cli.md)
+add_test(NAME docs.cli_options_self_test
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_cli_options.py --self-test)
 add_test(NAME architecture.checker_self_test
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py --self-test)
 

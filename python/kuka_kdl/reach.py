@@ -115,8 +115,8 @@ def compute(chain, *, base=None, tip=None, resolution=0.1, directions=32, turns=
             region=None, threads=0, progress=None):
     """The reachability map of a chain, as ``kuka-kdl reach --json``.
 
-    chain: a kuka_kdl.Chain, or a RobotModel, 'kr16ks', 'kr6' or a URDF path with base (default 'base_link')
-    and tip (default 'tool0'). resolution: the voxel edge (m). directions x turns: the sampled tip orientations
+    chain: a kuka_kdl.Chain, or a RobotModel, 'kr16ks', 'kr6' or a URDF path with base (default 'base_link',
+    else the root) and tip (default 'tool0', else the serial end: RobotModel.chain, the CLI's defaults). resolution: the voxel edge (m). directions x turns: the sampled tip orientations
     (Fibonacci sphere of the tip z axis, turns about it; the CLI's --orientations and --turns), or
     orientation: one fixed tip orientation, a 3x3 rotation or a 4x4 frame in the chain's base frame (KUKA's
     A, B, C: ``kuka_kdl.from_kuka_xyzabc([0, 0, 0, A, B, C])``). point: 'tip' or 'wrist_centre'. region: only
