@@ -201,6 +201,25 @@ TEST_F(CliUnits, IkBatchWarnsOncePerRunWithTheCount) {
   EXPECT_EQ(sd.err, "");
 }
 
+TEST_F(CliUnits, ViewWarnsOfJointValuesInDegreesWithoutDeg) {
+  if (!fs::exists("/usr/share/javascript/three/three.min.js") && !std::getenv("KUKA_KDL_THREE_DIR"))
+    GTEST_SKIP() << "libjs-three is not installed";
+  const std::string page = (dir_ / "arm.html").string();
+  const RunResult wrong = run("view kr16ks --joints 0,-90,90,0,30,0 --out " + page);
+  EXPECT_EQ(wrong.code, 0) << wrong.err;
+  EXPECT_TRUE(has(wrong.err, "kuka-kdl view: warning: --joints: joint 'a2' = -90 rad")) << wrong.err;
+  const std::string page_deg = (dir_ / "arm_deg.html").string();
+  const RunResult deg = run("view kr16ks --joints 0,-90,90,0,30,0 --deg --out " + page_deg);
+  EXPECT_EQ(deg.code, 0) << deg.err;
+  EXPECT_EQ(deg.err, "");
+  std::vector<double> rad;
+  for (const double d : {0.0, -90.0, 90.0, 0.0, 30.0, 0.0}) rad.push_back(d * kPi / 180);
+  const std::string page_rad = (dir_ / "arm_rad.html").string();
+  const RunResult r = run("view kr16ks --joints " + csv(rad) + " --out " + page_rad);
+  EXPECT_EQ(r.err, "");
+  EXPECT_TRUE(slurp(page_rad) == slurp(page_deg));  // the same joint values: the same page
+}
+
 TEST_F(CliUnits, TheWeldJobsPointsGiveNoWarning) {
   const RunResult w = run("weld --json --no-plot");
   ASSERT_EQ(w.code, 0) << w.err;

@@ -159,7 +159,7 @@ Action addDynamicsCommand(CLI::App& app) {
   sub->add_option("--payload", args->payload, "payload mass at the tip (kg)")->check(finiteNumber());
   sub->add_option("--payload-cog", args->payload_cog, "payload centre of mass in the tip frame (m)")
       ->capture_default_str();
-  sub->add_flag("--deg", args->degrees, "joint values in degrees");
+  sub->add_flag("--deg", args->degrees, "joint values (and their rates) are in degrees");
   sub->add_flag("--json", args->json, "print JSON");
   return [args] { return runDynamics(*args); };
 }
