@@ -31,6 +31,13 @@ struct PyModel {
 struct PyChain {
   std::shared_ptr<const model::KinematicChain> chain;
   std::shared_ptr<const model::RobotModel> model;  ///< the model it came from (may be null)
+  mutable std::shared_ptr<const model::UnitCheck> units = nullptr;  ///< made on first use (with the GIL)
+
+  /// The unit check of the chain (its limits and reach), measured once per PyChain.
+  const model::UnitCheck& unitCheck() const {
+    if (!units) units = std::make_shared<const model::UnitCheck>(*chain);
+    return *units;
+  }
 };
 
 /// The exception classes of the module (set by bindErrors, used by every area).
@@ -45,9 +52,9 @@ struct Exceptions {
 /// (N, dof); another shape or type is left to the call's own checks): at most one warning per call, the
 /// first row's hints and how many rows have one, attributed to the first caller outside the package.
 /// \p what names the argument ("fk: q"). Raises (error_already_set) when warnings are errors.
-void warnJointUnits(const model::KinematicChain& chain, py::handle q, const std::string& what);
+void warnJointUnits(const PyChain& chain, py::handle q, const std::string& what);
 /// The same for targets (m): \p frames (4, 4) or (N, 4, 4) from toMatrixArray.
-void warnTargetUnits(const model::KinematicChain& chain, const DoubleArray& frames, const std::string& what);
+void warnTargetUnits(const PyChain& chain, const DoubleArray& frames, const std::string& what);
 
 /// Raises kuka_kdl.ModelError for \p e (message what(), attributes code, source, element, detail, where).
 [[noreturn]] void raiseModelError(const model::ModelError& e);

@@ -74,11 +74,11 @@ std::string rowsNote(std::size_t first, std::size_t count, bool batch, const std
 
 }  // namespace
 
-void warnJointUnits(const model::KinematicChain& chain, py::handle q, const std::string& what) {
+void warnJointUnits(const PyChain& chain, py::handle q, const std::string& what) {
   const DoubleArray a = toDoubleArray(q, what);
-  const auto dof = static_cast<py::ssize_t>(chain.dof());
+  const auto dof = static_cast<py::ssize_t>(chain.chain->dof());
   if (dof == 0 || !((a.ndim() == 1 && a.shape(0) == dof) || (a.ndim() == 2 && a.shape(1) == dof))) return;
-  const model::UnitCheck check(chain);
+  const model::UnitCheck& check = chain.unitCheck();
   const std::size_t rows = a.ndim() == 1 ? 1 : static_cast<std::size_t>(a.shape(0));
   std::size_t first = rows, count = 0;
   for (std::size_t i = 0; i < rows; ++i)
@@ -93,9 +93,9 @@ void warnJointUnits(const model::KinematicChain& chain, py::handle q, const std:
   warnUnits(what + ": " + text + " (np.radians converts degrees)" + rowsNote(first, count, a.ndim() == 2, "row"));
 }
 
-void warnTargetUnits(const model::KinematicChain& chain, const DoubleArray& frames, const std::string& what) {
-  if (chain.dof() == 0) return;
-  const model::UnitCheck check(chain);
+void warnTargetUnits(const PyChain& chain, const DoubleArray& frames, const std::string& what) {
+  if (chain.chain->dof() == 0) return;
+  const model::UnitCheck& check = chain.unitCheck();
   const std::size_t n = frames.ndim() == 3 ? static_cast<std::size_t>(frames.shape(0)) : 1;
   std::size_t first = n, count = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -124,7 +124,7 @@ py::array_t<double> rne(const PyChain& c, py::handle q, py::handle qd, py::handl
                         py::handle inertia, py::handle gravity, py::handle wrench) {
   const unsigned dof = c.chain->dof();
   const States s = toStates(q, qd, qdd, wrench, dof, "rne");
-  warnJointUnits(*c.chain, s.q, "rne: q");
+  warnJointUnits(c, s.q, "rne: q");
   const KDL::Vector g = toVector3(gravity, "rne: gravity");
   const KDL::Chain chain = dynamics::withPayload(c.chain->chain, toPayload(mass, com, inertia, "rne"));
   py::array_t<double> out = newDoubles(rowShape(s, {static_cast<py::ssize_t>(dof)}));
@@ -181,7 +181,7 @@ py::dict lagrangeEuler(const PyChain& c, py::handle q, py::handle qd, py::handle
   const unsigned dof = c.chain->dof();
   const auto n = static_cast<py::ssize_t>(dof);
   const States s = toStates(q, qd, qdd, wrench, dof, "lagrange_euler");
-  warnJointUnits(*c.chain, s.q, "lagrange_euler: q");
+  warnJointUnits(c, s.q, "lagrange_euler: q");
   const KDL::Vector g = toVector3(gravity, "lagrange_euler: gravity");
   const KDL::RigidBodyInertia payload = toPayload(mass, com, inertia, "lagrange_euler");
   dynamics::LagrangeEuler le(c.chain->chain, g);  // its own copy of the chain
@@ -228,7 +228,7 @@ py::dict kdlDynParam(const PyChain& c, py::handle q, py::handle qd, double mass,
   const unsigned dof = c.chain->dof();
   const auto n = static_cast<py::ssize_t>(dof);
   const States s = toStates(q, qd, qd, py::none(), dof, "kdl_dynparam");
-  warnJointUnits(*c.chain, s.q, "kdl_dynparam: q");
+  warnJointUnits(c, s.q, "kdl_dynparam: q");
   const KDL::Vector g = toVector3(gravity, "kdl_dynparam: gravity");
   const KDL::Chain chain = dynamics::withPayload(c.chain->chain, toPayload(mass, com, inertia, "kdl_dynparam"));
   py::array_t<double> m = newDoubles(rowShape(s, {n, n})), h = newDoubles(rowShape(s, {n})),

@@ -205,7 +205,7 @@ py::tuple statusTurn(const PyIkSolver& s, py::handle q_obj) {
   const Analytic& a = s.requireAnalytic("status_turn");
   bool batch = false;
   const DoubleArray rows = toJointRows(q_obj, s.dof(), "status_turn: q", &batch);
-  warnJointUnits(*s.chain().chain, rows, "status_turn: q");
+  warnJointUnits(s.chain(), rows, "status_turn: q");
   if (!batch) {
     const auto st = statusTurnOf(a, rows.data());
     return py::make_tuple(static_cast<int>(st.first), static_cast<int>(st.second));
@@ -228,7 +228,7 @@ py::tuple solveStatusTurn(PyIkSolver& s, py::handle t, int status, int turn) {
     throw py::value_error("solve_status_turn: Status is 0..7 and Turn 0..63");
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve_status_turn: T", &batch);
-  warnTargetUnits(*s.chain().chain, targets, "solve_status_turn: T");
+  warnTargetUnits(s.chain(), targets, "solve_status_turn: T");
   const std::size_t n = batch ? static_cast<std::size_t>(targets.shape(0)) : 1;
   std::vector<KDL::Frame> frames(n);
   framesOf(targets, 0, n, frames.data());
@@ -305,8 +305,8 @@ py::object solve(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads,
   PyBatchOptions o = batchOptions(threads, simd, std::move(progress));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve: T", &batch);
-  warnTargetUnits(*s.chain().chain, targets, "solve: T");
-  if (!seed.is_none()) warnJointUnits(*s.chain().chain, seed, "solve: seed");
+  warnTargetUnits(s.chain(), targets, "solve: T");
+  if (!seed.is_none()) warnJointUnits(s.chain(), seed, "solve: seed");
   if (!batch) {
     KDL::Frame f;
     framesOf(targets, 0, 1, &f);
@@ -321,8 +321,8 @@ py::object solveAll(PyIkSolver& s, py::handle t, py::handle seed, unsigned threa
   PyBatchOptions o = batchOptions(threads, simd, std::move(progress), std::move(out));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve_all: T", &batch);
-  warnTargetUnits(*s.chain().chain, targets, "solve_all: T");
-  if (!seed.is_none()) warnJointUnits(*s.chain().chain, seed, "solve_all: seed");
+  warnTargetUnits(s.chain(), targets, "solve_all: T");
+  if (!seed.is_none()) warnJointUnits(s.chain(), seed, "solve_all: seed");
   if (!batch) {
     if (!o.out.is_none()) throw py::value_error("solve_all: out: only for a stack of targets (N, 4, 4)");
     KDL::Frame f;

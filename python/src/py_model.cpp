@@ -62,7 +62,7 @@ py::array_t<double> fk(const PyChain& c, py::handle q, int segment) {
                           "] (-1: the tip)");
   bool batch = false;
   const DoubleArray rows = toJointRows(q, c.chain->dof(), "fk: q", &batch);
-  warnJointUnits(*c.chain, rows, "fk: q");
+  warnJointUnits(c, rows, "fk: q");
   const py::ssize_t n = batch ? rows.shape(0) : 1;
   py::array_t<double> out = batch ? newDoubles({n, 4, 4}) : newDoubles({4, 4});
   for (py::ssize_t i = 0; i < n; ++i) fkRow(chain, rows.data() + i * c.chain->dof(), segment, out.mutable_data() + 16 * i);
@@ -74,7 +74,7 @@ py::array_t<double> jacobian(const PyChain& c, py::handle q) {
   const unsigned dof = c.chain->dof();
   bool batch = false;
   const DoubleArray rows = toJointRows(q, dof, "jacobian: q", &batch);
-  warnJointUnits(*c.chain, rows, "jacobian: q");
+  warnJointUnits(c, rows, "jacobian: q");
   const py::ssize_t n = batch ? rows.shape(0) : 1;
   py::array_t<double> out = batch ? newDoubles({n, 6, static_cast<py::ssize_t>(dof)})
                                   : newDoubles({6, static_cast<py::ssize_t>(dof)});
