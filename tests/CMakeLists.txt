@@ -17,7 +17,8 @@ endfunction()
 kuka_kdl_test(test_model
   model/test_loader.cpp
   model/test_kdl_parser_equivalence.cpp
-  model/test_inertia_conversion.cpp)
+  model/test_inertia_conversion.cpp
+  model/test_unit_check.cpp)
 target_include_directories(test_model PRIVATE ${PROJECT_SOURCE_DIR})  # the private src/model/parse_count.hpp
 kuka_kdl_test(test_mass
   mass/test_solids.cpp
@@ -64,7 +65,7 @@ kuka_kdl_test(test_task task/test_weld_program.cpp task/test_motion_profile.cpp 
   task/test_krl.cpp task/test_trajectory_study.cpp task/test_weld_stages.cpp task/test_weld_report.cpp
   task/test_reach_map.cpp task/test_placement_search.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp cli/test_cli_edges.cpp cli/test_cli_robust.cpp cli/test_cli_kill.cpp
-  cli/test_cli_batch.cpp cli/test_cli_reach.cpp)
+  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp)
 add_dependencies(test_cli kuka-kdl)
 # Published third-party arms (tests/data/third_party, written by tools/scripts/write_third_party_corpus.py).
 kuka_kdl_test(test_third_party third_party/test_third_party_arms.cpp)
@@ -78,6 +79,11 @@ add_test(NAME architecture.rules
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.links  # every relative link and anchor of README.md and docs/*.md resolves
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_doc_links.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.cli_options  # the table "Every option" of docs/cli.md is what each subcommand's --help lists
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_cli_options.py $<TARGET_FILE:kuka-kdl>
+          ${PROJECT_SOURCE_DIR}/docs/cli.md)
+add_test(NAME docs.cli_options_self_test
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_cli_options.py --self-test)
 add_test(NAME architecture.checker_self_test
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py --self-test)
 # Label `static`: checks of the files, not of a build; `tools/dev.sh sanitize` leaves them out (the
@@ -152,7 +158,7 @@ if(KUKA_KDL_PYTHON)
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND _py_env "LD_PRELOAD=${_libasan}:${_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  foreach(_t model conventions ik dynamics validation weld reach trajectory examples package)
+  foreach(_t model conventions ik dynamics validation weld reach trajectory examples package units)
     add_test(NAME python.${_t}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_t}.py)
     set_tests_properties(python.${_t} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 900)

@@ -32,7 +32,7 @@ def _chain(chain_or_robot, base, tip, what):
         from . import load_model
         chain_or_robot = load_model(_os.fspath(chain_or_robot))
     if isinstance(chain_or_robot, _kuka_kdl.RobotModel):
-        return chain_or_robot.chain("base_link" if base is None else base, "tool0" if tip is None else tip)
+        return chain_or_robot.chain(base, tip)  # None: the CLI's defaults (RobotModel::defaultChain)
     raise TypeError(f"{what}: chain: expected a kuka_kdl.Chain, a RobotModel, 'kr16ks', 'kr6' or a URDF path, "
                     f"got {type(chain_or_robot).__name__}")
 
@@ -115,8 +115,8 @@ def compute(chain, *, base=None, tip=None, resolution=0.1, directions=32, turns=
             region=None, threads=0, progress=None):
     """The reachability map of a chain, as ``kuka-kdl reach --json``.
 
-    chain: a kuka_kdl.Chain, or a RobotModel, 'kr16ks', 'kr6' or a URDF path with base (default 'base_link')
-    and tip (default 'tool0'). resolution: the voxel edge (m). directions x turns: the sampled tip orientations
+    chain: a kuka_kdl.Chain, or a RobotModel, 'kr16ks', 'kr6' or a URDF path with base (default 'base_link',
+    else the root) and tip (default 'tool0', else the serial end: RobotModel.chain, the CLI's defaults). resolution: the voxel edge (m). directions x turns: the sampled tip orientations
     (Fibonacci sphere of the tip z axis, turns about it; the CLI's --orientations and --turns), or
     orientation: one fixed tip orientation, a 3x3 rotation or a 4x4 frame in the chain's base frame (KUKA's
     A, B, C: ``kuka_kdl.from_kuka_xyzabc([0, 0, 0, A, B, C])``). point: 'tip' or 'wrist_centre'. region: only
