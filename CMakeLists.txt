@@ -44,6 +44,7 @@ add_library(kuka_kdl
   src/core/format.cpp
   src/core/read_file.cpp
   src/core/result.cpp
+  src/core/version.cpp
   src/model/robot_model.cpp
   src/model/urdf_to_kdl.cpp
   src/model/urdf_structure.cpp
@@ -64,6 +65,8 @@ add_library(kuka_kdl
   src/ik/paul_kernel.cpp
   src/ik/quadratic_kernel.cpp
   src/ik/factory.cpp
+  src/ik/solver_registry.cpp
+  src/ik/solver_plugin.cpp
   src/ik/batch.cpp
   src/ik/opw_batch_dispatch.cpp
   src/ik/opw_batch_sse2.cpp
@@ -146,7 +149,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_compile_definitions(kuka_kdl PRIVATE KUKA_KDL_HAVE_AVX2_KERNEL=1)
 endif()
 find_package(Threads REQUIRED)
-target_link_libraries(kuka_kdl PRIVATE Threads::Threads)
+target_link_libraries(kuka_kdl PRIVATE Threads::Threads ${CMAKE_DL_LIBS})  # dlopen: ik::loadSolverPlugin
 set_target_properties(kuka_kdl PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   EXPORT_NAME kuka_kdl)

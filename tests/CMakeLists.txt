@@ -52,6 +52,32 @@ target_include_directories(test_solver_threads PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(test_solver_threads PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf"
   KUKA_KDL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_solver_threads DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
+# Your own solver by name (ik/solver_registry.hpp, ik/solver_plugin.hpp): the registry, the plugin loader
+# and `kuka-kdl ik --plugin`, with the test plugins in tests/ik/plugin (MODULE libraries in
+# build/tests/plugins): lma_plugin.cpp is the example; the others are refused, each for one reason.
+set(KUKA_KDL_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+function(kuka_kdl_test_plugin name source)
+  add_library(${name} MODULE ${source})
+  target_link_libraries(${name} PRIVATE kuka_kdl)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KUKA_KDL_TEST_PLUGIN_DIR})
+endfunction()
+kuka_kdl_test_plugin(kuka_kdl_plugin_lma ik/plugin/lma_plugin.cpp KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}")
+math(EXPR _next_minor "${PROJECT_VERSION_MINOR} + 1")  # built against a version this library is not
+kuka_kdl_test_plugin(kuka_kdl_plugin_other_version ik/plugin/lma_plugin.cpp
+  KUKA_KDL_VERSION_STRING="${PROJECT_VERSION_MAJOR}.${_next_minor}.0")
+foreach(_kind duplicate builtin partial throws empty)
+  kuka_kdl_test_plugin(kuka_kdl_plugin_${_kind} ik/plugin/broken_plugin.cpp
+    KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}" KUKA_KDL_TEST_PLUGIN_${_kind})
+endforeach()
+kuka_kdl_test_plugin(kuka_kdl_plugin_no_entry ik/plugin/no_entry_point.cpp)
+set(KUKA_KDL_TEST_PLUGINS kuka_kdl_plugin_lma kuka_kdl_plugin_other_version kuka_kdl_plugin_duplicate
+  kuka_kdl_plugin_builtin kuka_kdl_plugin_partial kuka_kdl_plugin_throws kuka_kdl_plugin_empty kuka_kdl_plugin_no_entry)
+kuka_kdl_test(test_ik_plugins ik/test_solver_registry.cpp ik/test_solver_plugin.cpp)
+target_link_libraries(test_ik_plugins PRIVATE Threads::Threads)
+target_compile_definitions(test_ik_plugins PRIVATE KUKA_KDL_TEST_PLUGIN_DIR="${KUKA_KDL_TEST_PLUGIN_DIR}")
+add_dependencies(test_ik_plugins ${KUKA_KDL_TEST_PLUGINS})
+
 kuka_kdl_test(test_validation validation/test_validate.cpp validation/test_fixtures.cpp
   validation/test_readme_snippet.cpp)
 target_include_directories(test_validation PRIVATE ${PROJECT_SOURCE_DIR})  # the private checks.hpp

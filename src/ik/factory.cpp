@@ -1,5 +1,7 @@
 #include <kuka_kdl/ik/factory.hpp>
 
+#include "solver_registry_internal.hpp"
+
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_paul.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
@@ -10,7 +12,9 @@
 #include <kdl/chainiksolvervel_pinv.hpp>
 
 #include <algorithm>
+#include <exception>
 #include <limits>
+#include <memory>
 
 namespace kuka_kdl::ik {
 
@@ -95,49 +99,102 @@ class OwningLma : private ChainHolder, public KDL::ChainIkSolverPos {
 
 }  // namespace
 
-const std::vector<std::string>& ikSolverNames() {
+namespace detail {
+
+const std::vector<std::string>& builtinSolverNames() {
   static const std::vector<std::string> names{"opw", "paul", "quadratic", "kdl-nr-jl", "kdl-lma"};
   return names;
 }
 
-IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, const IkLimits& limits,
-                            const SolverOptions& options) {
-  IkSolverHandle h;
-  h.name = name;
+}  // namespace detail
+
+std::vector<std::string> ikSolverNames() {
+  std::vector<std::string> names = detail::builtinSolverNames();
+  for (std::string& n : registeredSolverNames()) names.push_back(std::move(n));
+  return names;
+}
+
+namespace {
+
+// Why the chain or the limits cannot be served by any method (the same check for the built-ins and the
+// registered solvers); false if they can.
+bool refuseChain(IkSolverHandle& h, const KDL::Chain& chain, const IkLimits& limits) {
   const unsigned n = chain.getNrOfJoints();
-  const bool known = std::find(ikSolverNames().begin(), ikSolverNames().end(), name) != ikSolverNames().end();
-  if (known && n == 0) {
+  if (n == 0) {
     h.code = KDL::SolverI::E_SIZE_MISMATCH;
     h.error = "the chain has no movable joint: there is nothing to solve for";
-    return h;
+    return true;
   }
   for (const KDL::JntArray* a : {&limits.lower, &limits.upper, &limits.velocity})
     if (a->rows() != 0 && a->rows() != n) {
       h.code = KDL::SolverI::E_SIZE_MISMATCH;
       h.error = "limits have " + std::to_string(a->rows()) + " values for a chain of " + std::to_string(n) + " joints";
-      return h;
+      return true;
     }
-  if (name == "opw") {
-    return makeAnalytic<ChainIkSolverPos_OPW>(std::move(h), chain, limits, options);
-  } else if (name == "paul") {
-    return makeAnalytic<ChainIkSolverPos_Paul>(std::move(h), chain, limits, options);
-  } else if (name == "quadratic") {
-    return makeAnalytic<ChainIkSolverPos_Quadratic>(std::move(h), chain, limits, options);
-  } else if (name == "kdl-nr-jl") {
+  return false;
+}
+
+IkSolverHandle makeBuiltin(IkSolverHandle h, const KDL::Chain& chain, const IkLimits& limits,
+                           const SolverOptions& options) {
+  const std::string& name = h.name;
+  if (name == "opw") return makeAnalytic<ChainIkSolverPos_OPW>(std::move(h), chain, limits, options);
+  if (name == "paul") return makeAnalytic<ChainIkSolverPos_Paul>(std::move(h), chain, limits, options);
+  if (name == "quadratic") return makeAnalytic<ChainIkSolverPos_Quadratic>(std::move(h), chain, limits, options);
+  if (name == "kdl-nr-jl") {
     h.solver = std::make_unique<OwningNrJl>(chain, limits);
-  } else if (name == "kdl-lma") {
-    if (n > 6) {
-      h.code = KDL::SolverI::E_SIZE_MISMATCH;
-      h.error = "KDL's LMA solver handles at most 6 joints";
-      return h;
-    }
-    h.solver = std::make_unique<OwningLma>(chain);
+  } else if (chain.getNrOfJoints() > 6) {  // kdl-lma
+    h.code = KDL::SolverI::E_SIZE_MISMATCH;
+    h.error = "KDL's LMA solver handles at most 6 joints";
   } else {
+    h.solver = std::make_unique<OwningLma>(chain);
+  }
+  return h;
+}
+
+// A registered solver's factory, called without the registry's lock; its handle made consistent (the name
+// makeIkSolver was given, no error with a solver, a code < 0 and a message without one).
+IkSolverHandle makeRegistered(const std::string& name, const SolverFactory& factory, const KDL::Chain& chain,
+                              const IkLimits& limits, const SolverOptions& options) {
+  IkSolverHandle h;
+  try {
+    h = factory(chain, limits, options);
+  } catch (const std::exception& e) {
+    h = IkSolverHandle{};
+    h.error = std::string("the factory of solver '") + name + "' threw: " + e.what();
+  } catch (...) {
+    h = IkSolverHandle{};
+    h.error = "the factory of solver '" + name + "' threw an exception that is not a std::exception";
+  }
+  h.name = name;
+  if (h.solver) {
+    h.error.clear();
+    h.code = 0;
+    h.property.clear();
+    return h;
+  }
+  if (h.code == 0) h.code = KDL::SolverI::E_UNDEFINED;
+  if (h.error.empty()) h.error = "the factory of solver '" + name + "' made no solver and did not say why";
+  return h;
+}
+
+}  // namespace
+
+IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, const IkLimits& limits,
+                            const SolverOptions& options) {
+  IkSolverHandle h;
+  h.name = name;
+  const auto& builtins = detail::builtinSolverNames();
+  const bool builtin = std::find(builtins.begin(), builtins.end(), name) != builtins.end();
+  const std::shared_ptr<const SolverFactory> factory = builtin ? nullptr : detail::findRegisteredSolver(name);
+  if (!builtin && !factory) {
     std::string known;
     for (const auto& k : ikSolverNames()) known += (known.empty() ? "" : ", ") + k;
     h.error = "unknown IK solver '" + name + "' (known: " + known + ")";
+    return h;
   }
-  return h;
+  if (refuseChain(h, chain, limits)) return h;
+  if (builtin) return makeBuiltin(std::move(h), chain, limits, options);
+  return makeRegistered(name, *factory, chain, limits, options);
 }
 
 IkSolverHandle makeIkSolver(const std::string& name, const KinematicChain& chain, const SolverOptions& options) {

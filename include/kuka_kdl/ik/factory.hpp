@@ -29,7 +29,8 @@ struct IkSolverHandle {
   std::string error;  ///< empty on success
   /// On failure, the KDL-style code a solver would return: ChainIkSolverPos_Analytic::E_NOT_OPW_CHAIN
   /// for a chain the method cannot serve (\c property names why), KDL::SolverI::E_SIZE_MISMATCH for a
-  /// chain without joints or limits of the wrong size, 0 for an unknown name (a usage error).
+  /// chain without joints or limits of the wrong size, 0 for an unknown name (a usage error); a registered
+  /// solver's factory gives its own code < 0 (KDL::SolverI::E_UNDEFINED when it threw or gave none).
   int code = 0;
   std::string property;  ///< with E_NOT_OPW_CHAIN: the failed property (OpwExtraction::property)
   explicit operator bool() const noexcept { return solver != nullptr; }
@@ -39,8 +40,10 @@ struct IkSolverHandle {
   }
 };
 
-/// \brief The names makeIkSolver accepts, in a fixed order.
-const std::vector<std::string>& ikSolverNames();
+/// \brief The names makeIkSolver accepts now: the five built-ins in a fixed order, then the names registered
+/// by ik::registerSolver or a plugin (ik/solver_registry.hpp), in the order of registration. (A copy: the
+/// registered names can change at any time, from any thread.)
+std::vector<std::string> ikSolverNames();
 
 /// \brief Makes a solver by name:
 ///   - "opw": ChainIkSolverPos_OPW (closed form, all branches, limits and 2π variants);
@@ -48,7 +51,8 @@ const std::vector<std::string>& ikSolverNames();
 ///   - "quadratic": ChainIkSolverPos_Quadratic (the KR 6 chapter's Eq. 3–6, repaired, plus the wrist);
 ///   - "kdl-nr-jl": KDL::ChainIkSolverPos_NR_JL with KDL::ChainIkSolverVel_pinv, 500 iterations,
 ///     eps 1e-12 (the chapter's Newton/gradient method, Eq. 7–10, as KDL implements it);
-///   - "kdl-lma": KDL::ChainIkSolverPos_LMA, 500 iterations, eps 1e-12 (no joint limits).
+///   - "kdl-lma": KDL::ChainIkSolverPos_LMA, 500 iterations, eps 1e-12 (no joint limits);
+///   - a name registered by ik::registerSolver or by a plugin (ik::loadSolverPlugin): its factory's solver.
 /// A chain without joints gets no solver (KDL's numeric solvers assert on it). Never throws for a bad
 /// chain or name: the handle says why.
 IkSolverHandle makeIkSolver(const std::string& name, const KDL::Chain& chain, const IkLimits& limits = {},
