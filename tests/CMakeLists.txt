@@ -73,10 +73,10 @@ endforeach()
 kuka_kdl_test_plugin(kuka_kdl_plugin_no_entry ik/plugin/no_entry_point.cpp)
 set(KUKA_KDL_TEST_PLUGINS kuka_kdl_plugin_lma kuka_kdl_plugin_other_version kuka_kdl_plugin_duplicate
   kuka_kdl_plugin_builtin kuka_kdl_plugin_partial kuka_kdl_plugin_throws kuka_kdl_plugin_empty kuka_kdl_plugin_no_entry)
-kuka_kdl_test(test_ik_plugins ik/test_solver_registry.cpp ik/test_solver_plugin.cpp)
+kuka_kdl_test(test_ik_plugins ik/test_solver_registry.cpp ik/test_solver_plugin.cpp cli/test_cli_plugin.cpp)
 target_link_libraries(test_ik_plugins PRIVATE Threads::Threads)
 target_compile_definitions(test_ik_plugins PRIVATE KUKA_KDL_TEST_PLUGIN_DIR="${KUKA_KDL_TEST_PLUGIN_DIR}")
-add_dependencies(test_ik_plugins ${KUKA_KDL_TEST_PLUGINS})
+add_dependencies(test_ik_plugins kuka-kdl ${KUKA_KDL_TEST_PLUGINS})
 
 kuka_kdl_test(test_validation validation/test_validate.cpp validation/test_fixtures.cpp
   validation/test_readme_snippet.cpp)

@@ -8,6 +8,7 @@
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/ik/factory.hpp>
+#include <kuka_kdl/ik/solver_registry.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
 #include <kuka_kdl/ik/batch.hpp>
@@ -45,6 +46,7 @@ struct IkArgs {
   std::string pose, frame, xyz_rpy;
   std::string base, tip;  // empty: the defaults of loadChain
   std::string solver = "opw";
+  std::vector<std::string> plugins;  // --plugin LIB.so, loaded before the solver is made
   std::string seed;
   std::string metric = "l2";
   int status = -1, turn = -1;
@@ -129,7 +131,22 @@ struct IkSolvers {
   ChainIkSolverPos_Analytic* opw = nullptr;
 };
 
+// Loads every --plugin (ik::loadSolverPlugin: loading one twice is harmless). \throws UsageError naming the file.
+void loadPlugins(const std::vector<std::string>& plugins) {
+  for (const std::string& p : plugins)
+    if (const ik::PluginLoad r = ik::loadSolverPlugin(p); !r) throw UsageError("--plugin: " + r.error);
+}
+
+// `--solver list`: the names --solver accepts with these --plugin libraries, one a line; exit 0.
+[[noreturn]] void listSolvers(const std::vector<std::string>& plugins) {
+  for (const std::string& p : plugins)  // parsing is not over: a CLI11 error, exit 2 with the message
+    if (const ik::PluginLoad r = ik::loadSolverPlugin(p); !r) throw CLI::ValidationError(r.error);
+  for (const std::string& name : ik::ikSolverNames()) std::cout << name << "\n";
+  throw CLI::Success();
+}
+
 void makeSolvers(const IkArgs& a, const KinematicChain& kc, IkSolvers& s) {
+  loadPlugins(a.plugins);
   ik::SolverOptions options;
   options.metric = parseMetric(a.metric);
   s.handle = makeIkSolver(a.solver, kc, options);
@@ -750,7 +767,15 @@ Action addIkCommand(CLI::App& app) {
   sub->add_option("--xyz-rpy", args->xyz_rpy, "target as x,y,z (m), roll,pitch,yaw (rad)");
   sub->add_option("--base", args->base, "base link of the chain (default: base_link, else the root link)");
   sub->add_option("--tip", args->tip, "tip link of the chain (default: tool0, else the end of the serial chain)");
-  sub->add_option("--solver", args->solver, "opw, paul, quadratic, kdl-nr-jl, kdl-lma")->capture_default_str();
+  CLI::Option* plugins = sub->add_option("--plugin", args->plugins,
+                                         "solver plugin LIB.so to load, repeatable: its solvers by name (docs/ik.md)")
+                             ->allow_extra_args(false);
+  sub->add_option("--solver", args->solver,
+                  "opw, paul, quadratic, kdl-nr-jl, kdl-lma, or a --plugin's name; 'list' prints them all")
+      ->capture_default_str()
+      ->each([plugins](const std::string& v) {
+        if (v == "list") listSolvers(plugins->count() ? plugins->as<std::vector<std::string>>() : IkArgs().plugins);
+      });
   sub->add_option("--seed", args->seed, "seed joint values (rad, or deg with --deg); default all 0");
   sub->add_option("--metric", args->metric, "nearest-to-seed metric of opw: l2, max-abs, time")->capture_default_str();
   sub->add_option("--status", args->status, "KUKA Status S: pick the branch as the controller does (with --turn)")
