@@ -13,6 +13,7 @@ pybind11_add_module(_kuka_kdl MODULE
   src/py_conventions.cpp
   src/py_ik.cpp
   src/py_ik_batch.cpp
+  src/py_ik_plugins.cpp
   src/py_dynamics.cpp
   src/py_validation.cpp
   src/py_task.cpp

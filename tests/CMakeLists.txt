@@ -54,7 +54,7 @@ target_compile_definitions(test_solver_threads PRIVATE KUKA_KDL_URDF_DIR="${PROJ
 gtest_discover_tests(test_solver_threads DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
 # Your own solver by name (ik/solver_registry.hpp, ik/solver_plugin.hpp): the registry, the plugin loader
 # and `kuka-kdl ik --plugin`, with the test plugins in tests/ik/plugin (MODULE libraries in
-# build/tests/plugins): lma_plugin.cpp is the example; the others are refused, each for one reason.
+# build/tests/plugins): lma_plugin.cpp is docs/ik.md's example; the others are refused, each for one reason.
 set(KUKA_KDL_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 function(kuka_kdl_test_plugin name source)
   add_library(${name} MODULE ${source})
@@ -139,7 +139,8 @@ set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)
 # are not ours.
 if(KUKA_KDL_PYTHON)
   set(_py_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>"
-      "KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "KUKA_KDL_BUILD_DIR=${PROJECT_BINARY_DIR}" "MPLBACKEND=Agg")
+      "KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "KUKA_KDL_BUILD_DIR=${PROJECT_BINARY_DIR}" "MPLBACKEND=Agg"
+      "KUKA_KDL_TEST_PLUGIN_DIR=${KUKA_KDL_TEST_PLUGIN_DIR}")
   if(KUKA_KDL_SANITIZE)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _libasan
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -147,7 +148,7 @@ if(KUKA_KDL_PYTHON)
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND _py_env "LD_PRELOAD=${_libasan}:${_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  foreach(_t model conventions ik dynamics validation weld reach trajectory examples package)
+  foreach(_t model conventions ik ik_plugins dynamics validation weld reach trajectory examples package)
     add_test(NAME python.${_t}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_t}.py)
     set_tests_properties(python.${_t} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 900)

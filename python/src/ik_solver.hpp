@@ -72,6 +72,9 @@ SolutionBuffers buffersOf(PyIkSolutions& s);
 void writeSolutions(const ik::IkSolutionSet* sets, const int* codes, std::size_t n, std::size_t offset,
                     const SolutionBuffers& out) noexcept;
 
+/// kuka_kdl.load_solver_plugin and kuka_kdl.SolverPluginError (py_ik_plugins.cpp); bindIk calls it.
+void bindIkPlugins(py::module_& m);
+
 /// "automatic", "scalar", "sse2", "avx2" -> the level; ValueError otherwise.
 ik::SimdLevel simdFromName(const std::string& name);
 

@@ -327,13 +327,14 @@ void bindIk(py::module_& m) {
       "(with E_NOT_OPW_CHAIN: the failed property, e.g. 'axes_2_3_parallel'); str() is the library's message.",
       PyExc_ValueError, nullptr);
   m.add_object("IkSolverError", py::handle(g_solver_error));
-  m.def("ik_solver_names", &ik::ikSolverNames, "The methods IkSolver accepts, in a fixed order.");
+  m.def("ik_solver_names", &ik::ikSolverNames,
+        "The methods IkSolver accepts: the five built-ins in a fixed order, then those of the loaded solver plugins.");
   m.def("detected_simd_level", [] { return std::string(ik::simdLevelName(ik::detectedSimdLevel())); },
         "The SIMD level the batch IK uses on this CPU ('avx2', 'sse2' or 'scalar'; env KUKA_KDL_SIMD lowers it).");
   bindSolutions(m);
   py::class_<PyIkSolver> c(m, "IkSolver",
                            "A position IK solver for a chain: 'opw', 'paul', 'quadratic' (closed forms: every branch, "
-                           "Status and Turn) or KDL's 'kdl-nr-jl', 'kdl-lma'. metric: how solve() picks the solution "
+                           "Status and Turn), KDL's 'kdl-nr-jl', 'kdl-lma', or a solver plugin's (load_solver_plugin). metric: how solve() picks the solution "
                            "nearest to the seed ('l2', 'max_abs', 'time').");
   c.def(py::init<const PyChain&, const std::string&, const std::string&>(), "chain"_a, "method"_a = "opw",
         "metric"_a = "l2")
@@ -355,6 +356,7 @@ void bindIk(py::module_& m) {
   bindCodes(c);
   bindSolve(c);
   bindIkBenchmarks(m);
+  bindIkPlugins(m);
 }
 
 }  // namespace kuka_kdl::python

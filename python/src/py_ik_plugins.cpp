@@ -1,0 +1,68 @@
+// kuka_kdl.load_solver_plugin: a solver plugin (ik::loadSolverPlugin), whose solvers IkSolver then makes by
+// name; kuka_kdl.SolverPluginError when the file cannot be loaded.
+#include "ik_solver.hpp"
+
+#include <kuka_kdl/ik/solver_registry.hpp>
+
+#include <pybind11/stl.h>
+
+namespace kuka_kdl::python {
+
+namespace {
+
+using namespace pybind11::literals;
+
+PyObject* g_plugin_error = nullptr;  // kuka_kdl.SolverPluginError
+
+const char* reasonName(ik::PluginFailure f) {
+  switch (f) {
+    case ik::PluginFailure::none: return "none";
+    case ik::PluginFailure::no_file: return "no_file";
+    case ik::PluginFailure::cannot_open: return "cannot_open";
+    case ik::PluginFailure::no_entry_point: return "no_entry_point";
+    case ik::PluginFailure::version_mismatch: return "version_mismatch";
+    case ik::PluginFailure::registration_refused: return "registration_refused";
+  }
+  return "unknown";
+}
+
+// str, bytes or os.PathLike -> the path's bytes (os.fsencode: a name that is not UTF-8 survives).
+std::string pluginPath(py::handle path) {
+  if (!py::isinstance<py::str>(path) && !py::isinstance<py::bytes>(path) && !py::hasattr(path, "__fspath__"))
+    throw py::type_error("load_solver_plugin: path: expected str, bytes or os.PathLike, got " +
+                         std::string(py::str(path.get_type().attr("__name__"))));
+  return py::module_::import("os").attr("fsencode")(path).cast<std::string>();
+}
+
+std::vector<std::string> loadPlugin(py::handle path) {
+  const std::string file = pluginPath(path);
+  ik::PluginLoad r;
+  {
+    py::gil_scoped_release released;  // dlopen and the plugin's constructors may take a while
+    r = ik::loadSolverPlugin(file);
+  }
+  if (r) return r.names;
+  py::object exc = py::reinterpret_borrow<py::object>(g_plugin_error)(messageText(r.error));
+  exc.attr("reason") = reasonName(r.failure);
+  exc.attr("path") = pathObject(file);
+  PyErr_SetObject(g_plugin_error, exc.ptr());
+  throw py::error_already_set();
+}
+
+}  // namespace
+
+void bindIkPlugins(py::module_& m) {
+  g_plugin_error = PyErr_NewExceptionWithDoc(
+      "kuka_kdl.SolverPluginError",
+      "A solver plugin that cannot be loaded. Attributes: reason ('no_file', 'cannot_open', 'no_entry_point', "
+      "'version_mismatch', 'registration_refused'), path; str() is the library's message, which names the file.",
+      PyExc_ValueError, nullptr);
+  if (!g_plugin_error) throw py::error_already_set();
+  m.add_object("SolverPluginError", py::handle(g_plugin_error));
+  m.def("load_solver_plugin", &loadPlugin, "path"_a,
+        "Loads a solver plugin (a shared library built with KUKA_KDL_SOLVER_PLUGIN, docs/ik.md) and returns the "
+        "solver names it registered; IkSolver(chain, name) then makes them. path: str, bytes or os.PathLike. "
+        "Loading a file again does nothing and returns the same names. Raises kuka_kdl.SolverPluginError.");
+}
+
+}  // namespace kuka_kdl::python
