@@ -78,6 +78,15 @@ target_link_libraries(test_ik_plugins PRIVATE Threads::Threads)
 target_compile_definitions(test_ik_plugins PRIVATE KUKA_KDL_TEST_PLUGIN_DIR="${KUKA_KDL_TEST_PLUGIN_DIR}")
 add_dependencies(test_ik_plugins kuka-kdl ${KUKA_KDL_TEST_PLUGINS})
 
+# docs/ik.md's plugin and CMake lines, built against an installed tree and run by the installed CLI.
+add_test(NAME ik.plugin_installed
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plugin_installed -DPLUGIN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/ik/plugin
+    -DSANITIZE=${KUKA_KDL_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/ik/plugin/run_installed_plugin.cmake)
+set_tests_properties(ik.plugin_installed PROPERTIES TIMEOUT 600)
+
 kuka_kdl_test(test_validation validation/test_validate.cpp validation/test_fixtures.cpp
   validation/test_readme_snippet.cpp)
 target_include_directories(test_validation PRIVATE ${PROJECT_SOURCE_DIR})  # the private checks.hpp

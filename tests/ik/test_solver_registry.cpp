@@ -9,9 +9,25 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <random>
 #include <stdexcept>
 #include <thread>
+
+// docs/ik.md "Your own solver", compiled and run (TheIkPageShowsTheSnippetVerbatim holds the two together).
+bool registerWrapped() {
+  // docs/ik.md begin
+const kuka_kdl::core::Result r = kuka_kdl::ik::registerSolver(
+    "nr-jl-wrapped", [](const KDL::Chain& chain, const kuka_kdl::IkLimits& limits,
+                        const kuka_kdl::ik::SolverOptions& options) {
+      return kuka_kdl::makeIkSolver("kdl-nr-jl", chain, limits, options);  // a factory may call the factory
+    });
+if (!r) std::fprintf(stderr, "%s\n", r.message.c_str());  // e.g. "solver name 'opw' is a built-in solver's: ..."
+  // docs/ik.md end
+  return r.ok();
+}
 
 namespace kuka_kdl {
 namespace {
@@ -280,6 +296,27 @@ TEST(SolverRegistry, IsThreadSafe) {
   EXPECT_EQ(failures.load(), 0);
   for (const std::string& n : ik::registeredSolverNames()) EXPECT_FALSE(contains(n, "registry-thread-")) << n;
   EXPECT_TRUE(listed("registry-stable"));
+}
+
+TEST(SolverRegistry, TheIkPagesSnippetRegistersOnceAndRefusesTheSecondTime) {
+  ASSERT_TRUE(registerWrapped());
+  EXPECT_TRUE(makeIkSolver("nr-jl-wrapped", chainOf("kr6")));
+  testing::internal::CaptureStderr();
+  EXPECT_FALSE(registerWrapped());
+  EXPECT_TRUE(contains(testing::internal::GetCapturedStderr(), "'nr-jl-wrapped' is already registered"));
+  EXPECT_TRUE(ik::unregisterSolver("nr-jl-wrapped"));
+}
+
+TEST(SolverRegistry, TheIkPageShowsTheSnippetVerbatim) {
+  std::ifstream self(__FILE__), page(KUKA_KDL_SOURCE_DIR "/docs/ik.md");
+  std::stringstream a, b;
+  a << self.rdbuf();
+  b << page.rdbuf();
+  const std::string text = a.str(), begin = "  // docs/ik.md begin\n", end = "  // docs/ik.md end";
+  const std::size_t from = text.find(begin) + begin.size();
+  const std::string snippet = text.substr(from, text.find(end, from) - from);
+  ASSERT_GT(snippet.size(), 100u);
+  EXPECT_TRUE(contains(b.str(), snippet)) << "docs/ik.md must show, verbatim:\n" << snippet;
 }
 
 }  // namespace
