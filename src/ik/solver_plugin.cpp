@@ -25,9 +25,10 @@ using VersionFunction = const char* (*)();
 using EntryFunction = int (*)(SolverRegistrar*);
 
 // The plugins loaded, by dlopen handle (one per file, whichever path named it), with the names each
-// registered; one load at a time, so that a plugin's entry point never runs twice at once.
+// registered; one load at a time, so that a plugin's entry point never runs twice at once (recursive: a
+// plugin's constructor or entry point may load another plugin).
 struct Loaded {
-  std::mutex mutex;
+  std::recursive_mutex mutex;
   std::map<void*, std::vector<std::string>> names;
 };
 
