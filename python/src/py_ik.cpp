@@ -334,8 +334,8 @@ void bindIk(py::module_& m) {
   bindSolutions(m);
   py::class_<PyIkSolver> c(m, "IkSolver",
                            "A position IK solver for a chain: 'opw', 'paul', 'quadratic' (closed forms: every branch, "
-                           "Status and Turn), KDL's 'kdl-nr-jl', 'kdl-lma', or a solver plugin's (load_solver_plugin). metric: how solve() picks the solution "
-                           "nearest to the seed ('l2', 'max_abs', 'time').");
+                           "Status and Turn), KDL's 'kdl-nr-jl', 'kdl-lma', or a solver plugin's (load_solver_plugin). "
+                           "metric: how solve() picks the solution nearest to the seed ('l2', 'max_abs', 'time').");
   c.def(py::init<const PyChain&, const std::string&, const std::string&>(), "chain"_a, "method"_a = "opw",
         "metric"_a = "l2")
       .def_property_readonly("method", &PyIkSolver::method, "The method's name ('opw', ...).")

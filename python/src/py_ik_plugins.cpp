@@ -16,12 +16,18 @@ PyObject* g_plugin_error = nullptr;  // kuka_kdl.SolverPluginError
 
 const char* reasonName(ik::PluginFailure f) {
   switch (f) {
-    case ik::PluginFailure::none: return "none";
-    case ik::PluginFailure::no_file: return "no_file";
-    case ik::PluginFailure::cannot_open: return "cannot_open";
-    case ik::PluginFailure::no_entry_point: return "no_entry_point";
-    case ik::PluginFailure::version_mismatch: return "version_mismatch";
-    case ik::PluginFailure::registration_refused: return "registration_refused";
+    case ik::PluginFailure::none:
+      return "none";
+    case ik::PluginFailure::no_file:
+      return "no_file";
+    case ik::PluginFailure::cannot_open:
+      return "cannot_open";
+    case ik::PluginFailure::no_entry_point:
+      return "no_entry_point";
+    case ik::PluginFailure::version_mismatch:
+      return "version_mismatch";
+    case ik::PluginFailure::registration_refused:
+      return "registration_refused";
   }
   return "unknown";
 }

@@ -112,10 +112,10 @@ PluginLoad registerFrom(PluginLoad r, void* handle) {
     return failed(std::move(r), PluginFailure::registration_refused, "its entry point threw");
   }
   if (rc != 0 || !registrar.failure().empty())
-    return failed(std::move(r), PluginFailure::registration_refused,
-                  "it could not register its solvers: " +
-                      (registrar.failure().empty() ? "its entry point returned " + std::to_string(rc)
-                                                   : registrar.failure()));
+    return failed(
+        std::move(r), PluginFailure::registration_refused,
+        "it could not register its solvers: " +
+            (registrar.failure().empty() ? "its entry point returned " + std::to_string(rc) : registrar.failure()));
   if (registrar.entries().empty())
     return failed(std::move(r), PluginFailure::registration_refused, "it registers no solver");
   const core::Result reg = detail::registerAll(registrar.entries(), "the plugin '" + r.path + "'", nullptr);

@@ -50,8 +50,7 @@ core::Result refused(const std::string& name, std::string why) {
 std::string solverNameProblem(const std::string& name) {
   if (name.empty()) return "a solver name must not be empty";
   const std::string quoted = "solver name '" + name + "'";
-  if (name.size() > kMaxNameLength)
-    return quoted + " is longer than " + std::to_string(kMaxNameLength) + " characters";
+  if (name.size() > kMaxNameLength) return quoted + " is longer than " + std::to_string(kMaxNameLength) + " characters";
   if (!(name[0] >= 'a' && name[0] <= 'z') || !std::all_of(name.begin(), name.end(), nameCharacter))
     return quoted + " is malformed: a lower-case letter first, then lower-case letters, digits, '-', '_' or '.'";
   const auto& builtins = detail::builtinSolverNames();

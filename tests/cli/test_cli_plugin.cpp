@@ -47,7 +47,8 @@ class CliPlugin : public ::testing::Test {
 
   CliRun run(const std::string& args) const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string(KUKA_KDL_CLI) + " " + args + " </dev/null >" + out.string() + " 2>" + err.string();
+    const std::string cmd =
+        std::string(KUKA_KDL_CLI) + " " + args + " </dev/null >" + out.string() + " 2>" + err.string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
@@ -73,7 +74,8 @@ TEST_F(CliPlugin, APluginSolverGivesWhatTheBuiltInLmaGivesFromTheSameSeed) {
     KDL::JntArray q(6);
     std::vector<double> seed(6);
     for (unsigned i = 0; i < 6; ++i) {
-      q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.2, kc.joints[i].limits.upper - 0.2)(rng);
+      q(i) =
+          std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.2, kc.joints[i].limits.upper - 0.2)(rng);
       seed[i] = q(i) + std::uniform_real_distribution<double>(-0.1, 0.1)(rng);
     }
     KDL::Frame target;
@@ -84,8 +86,8 @@ TEST_F(CliPlugin, APluginSolverGivesWhatTheBuiltInLmaGivesFromTheSameSeed) {
       frame[4 * r + 3] = target.p(r);
     }
     frame[15] = 1;
-    const std::string common = "ik " + test::urdfPath("kr16ks.urdf") + " --frame " + numbers(frame) + " --seed " +
-                               numbers(seed) + " --json";
+    const std::string common =
+        "ik " + test::urdfPath("kr16ks.urdf") + " --frame " + numbers(frame) + " --seed " + numbers(seed) + " --json";
     const CliRun mine = run(common + " --plugin " + plugin("lma") + " --solver plugin-lma");
     const CliRun builtin = run(common + " --solver kdl-lma");
     ASSERT_EQ(mine.code, 0) << mine.err;
@@ -123,7 +125,8 @@ TEST_F(CliPlugin, SolverListShowsTheBuiltInsThenThePluginsNames) {
 
 TEST_F(CliPlugin, ARepeatedPluginAndOneNotUsedAreHarmless) {
   const std::string model = test::urdfPath("kr6.urdf");
-  const CliRun r = run("ik " + model + " --pose 500,0,600,0,90,0 --plugin " + plugin("lma") + " --plugin " + plugin("lma"));
+  const CliRun r =
+      run("ik " + model + " --pose 500,0,600,0,90,0 --plugin " + plugin("lma") + " --plugin " + plugin("lma"));
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("solver opw"), std::string::npos) << r.out;
 }
@@ -133,7 +136,8 @@ TEST_F(CliPlugin, ABadPluginExitsTwoNamingTheFile) {
   const std::string missing = (dir_ / "missing.so").string();
   const std::pair<std::string, std::string> cases[] = {
       {" --plugin " + missing, "solver plugin '" + missing + "': no such file"},
-      {" --plugin " + test::urdfPath("kr6.urdf"), "solver plugin '" + test::urdfPath("kr6.urdf") + "': cannot be loaded"},
+      {" --plugin " + test::urdfPath("kr6.urdf"),
+       "solver plugin '" + test::urdfPath("kr6.urdf") + "': cannot be loaded"},
       {" --plugin " + plugin("no_entry"), "solver plugin '" + plugin("no_entry") + "': not a kuka_kdl solver plugin"},
       {" --plugin " + plugin("other_version"), "solver plugin '" + plugin("other_version") + "': it was built against"},
       {" --plugin " + plugin("lma") + " --plugin " + plugin("duplicate"),

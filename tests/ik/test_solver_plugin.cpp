@@ -8,12 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <thread>
-#include <unistd.h>
 
 namespace kuka_kdl {
 namespace {
@@ -66,7 +66,8 @@ TEST_P(SolverPlugin, ItsSolverRoundTripsAndEqualsTheBuiltInLma) {
   for (int s = 0; s < n; ++s) {
     KDL::JntArray q(6), seed(6), a(6), b(6);
     for (unsigned i = 0; i < 6; ++i) {
-      q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.2, kc.joints[i].limits.upper - 0.2)(rng);
+      q(i) =
+          std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.2, kc.joints[i].limits.upper - 0.2)(rng);
       seed(i) = q(i) + std::uniform_real_distribution<double>(-0.1, 0.1)(rng);
     }
     const KDL::Frame target = fk(kc.chain, q);
@@ -95,8 +96,9 @@ TEST(SolverPluginLoad, LoadingTheSameFileAgainIsHarmless) {
   fs::current_path(file.parent_path());
   const ik::PluginLoad relative = ik::loadSolverPlugin(file.filename().string());
   fs::current_path(cwd);
-  for (const ik::PluginLoad& again : {ik::loadSolverPlugin(file.parent_path().string() + "/./" + file.filename().string()),
-                                      relative, ik::loadSolverPlugin(link.string())}) {
+  for (const ik::PluginLoad& again :
+       {ik::loadSolverPlugin(file.parent_path().string() + "/./" + file.filename().string()), relative,
+        ik::loadSolverPlugin(link.string())}) {
     EXPECT_TRUE(again) << again.error;
     EXPECT_TRUE(again.already_loaded) << again.path;
     EXPECT_EQ(again.names, std::vector<std::string>({"plugin-lma"}));

@@ -11,20 +11,20 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 // docs/ik.md "Your own solver", compiled and run (TheIkPageShowsTheSnippetVerbatim holds the two together).
 bool registerWrapped() {
   // docs/ik.md begin
-const kuka_kdl::core::Result r = kuka_kdl::ik::registerSolver(
-    "nr-jl-wrapped", [](const KDL::Chain& chain, const kuka_kdl::IkLimits& limits,
-                        const kuka_kdl::ik::SolverOptions& options) {
-      return kuka_kdl::makeIkSolver("kdl-nr-jl", chain, limits, options);  // a factory may call the factory
-    });
-if (!r) std::fprintf(stderr, "%s\n", r.message.c_str());  // e.g. "solver name 'opw' is a built-in solver's: ..."
+  const kuka_kdl::core::Result r = kuka_kdl::ik::registerSolver(
+      "nr-jl-wrapped",
+      [](const KDL::Chain& chain, const kuka_kdl::IkLimits& limits, const kuka_kdl::ik::SolverOptions& options) {
+        return kuka_kdl::makeIkSolver("kdl-nr-jl", chain, limits, options);  // a factory may call the factory
+      });
+  if (!r) std::fprintf(stderr, "%s\n", r.message.c_str());  // e.g. "solver name 'opw' is a built-in solver's: ..."
   // docs/ik.md end
   return r.ok();
 }
@@ -76,7 +76,8 @@ TEST(SolverRegistry, ARegisteredSolverIsMadeByNameAndSolves) {
   for (int s = 0; s < 20; ++s) {
     KDL::JntArray q(6), seed(6), out(6);
     for (unsigned i = 0; i < 6; ++i) {
-      q(i) = std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.2, kc.joints[i].limits.upper - 0.2)(rng);
+      q(i) =
+          std::uniform_real_distribution<double>(kc.joints[i].limits.lower + 0.2, kc.joints[i].limits.upper - 0.2)(rng);
       seed(i) = q(i) + 0.05;
     }
     const KDL::Frame target = fk(kc.chain, q);
@@ -91,13 +92,13 @@ TEST(SolverRegistry, TheFactoryGetsTheChainTheLimitsAndTheOptions) {
   unsigned joints = 0;
   IkLimits seen;
   ik::SolverOptions seen_options;
-  const ik::ScopedSolverRegistration reg(
-      "registry-spy", [&](const KDL::Chain& c, const IkLimits& l, const ik::SolverOptions& o) {
-        joints = c.getNrOfJoints();
-        seen = l;
-        seen_options = o;
-        return makeIkSolver("kdl-nr-jl", c, l, o);
-      });
+  const ik::ScopedSolverRegistration reg("registry-spy",
+                                         [&](const KDL::Chain& c, const IkLimits& l, const ik::SolverOptions& o) {
+                                           joints = c.getNrOfJoints();
+                                           seen = l;
+                                           seen_options = o;
+                                           return makeIkSolver("kdl-nr-jl", c, l, o);
+                                         });
   ASSERT_TRUE(reg);
   ik::SolverOptions options;
   options.metric = ik::DistanceMetric::time;
@@ -118,14 +119,10 @@ TEST(SolverRegistry, TheFactoryGetsTheChainTheLimitsAndTheOptions) {
 
 TEST(SolverRegistry, BadAndTakenNamesAreRefusedWithTheReason) {
   const std::pair<std::string, std::string> bad[] = {
-      {"", "empty"},
-      {std::string(65, 'a'), "longer than 64"},
-      {"MyLma", "malformed"},
-      {"9lma", "malformed"},
-      {"-lma", "malformed"},
-      {"my lma", "malformed"},
-      {"my/lma", "malformed"},
-      {"list", "reserved"},
+      {"", "empty"},           {std::string(65, 'a'), "longer than 64"},
+      {"MyLma", "malformed"},  {"9lma", "malformed"},
+      {"-lma", "malformed"},   {"my lma", "malformed"},
+      {"my/lma", "malformed"}, {"list", "reserved"},
   };
   for (const auto& [name, why] : bad) {
     const core::Result r = ik::registerSolver(name, wrapping("kdl-lma"));
@@ -164,29 +161,29 @@ TEST(SolverRegistry, BadAndTakenNamesAreRefusedWithTheReason) {
 TEST(SolverRegistry, FactoriesReportAsTheHandleConventionSays) {
   const KinematicChain kc = chainOf("kr16ks");
   std::atomic<int> calls{0};
-  const ik::ScopedSolverRegistration refuses("registry-refuses", [&](const KDL::Chain&, const IkLimits&,
-                                                                     const ik::SolverOptions&) {
-    ++calls;
-    IkSolverHandle h;
-    h.name = "something else";
-    h.code = ik::ChainIkSolverPos_Analytic::E_NOT_OPW_CHAIN;
-    h.property = "spherical_wrist";
-    h.error = "not my kind of arm";
-    return h;
-  });
-  const ik::ScopedSolverRegistration throws("registry-throws", [](const KDL::Chain&, const IkLimits&,
-                                                                  const ik::SolverOptions&) -> IkSolverHandle {
-    throw std::runtime_error("out of licences");
-  });
-  const ik::ScopedSolverRegistration silent("registry-silent", [](const KDL::Chain&, const IkLimits&,
-                                                                  const ik::SolverOptions&) { return IkSolverHandle{}; });
-  const ik::ScopedSolverRegistration sloppy("registry-sloppy", [](const KDL::Chain& c, const IkLimits& l,
-                                                                  const ik::SolverOptions& o) {
-    IkSolverHandle h = makeIkSolver("kdl-lma", c, l, o);
-    h.error = "a stray message";
-    h.code = -1;
-    return h;
-  });
+  const ik::ScopedSolverRegistration refuses("registry-refuses",
+                                             [&](const KDL::Chain&, const IkLimits&, const ik::SolverOptions&) {
+                                               ++calls;
+                                               IkSolverHandle h;
+                                               h.name = "something else";
+                                               h.code = ik::ChainIkSolverPos_Analytic::E_NOT_OPW_CHAIN;
+                                               h.property = "spherical_wrist";
+                                               h.error = "not my kind of arm";
+                                               return h;
+                                             });
+  const ik::ScopedSolverRegistration throws(
+      "registry-throws", [](const KDL::Chain&, const IkLimits&, const ik::SolverOptions&) -> IkSolverHandle {
+        throw std::runtime_error("out of licences");
+      });
+  const ik::ScopedSolverRegistration silent(
+      "registry-silent", [](const KDL::Chain&, const IkLimits&, const ik::SolverOptions&) { return IkSolverHandle{}; });
+  const ik::ScopedSolverRegistration sloppy("registry-sloppy",
+                                            [](const KDL::Chain& c, const IkLimits& l, const ik::SolverOptions& o) {
+                                              IkSolverHandle h = makeIkSolver("kdl-lma", c, l, o);
+                                              h.error = "a stray message";
+                                              h.code = -1;
+                                              return h;
+                                            });
   ASSERT_TRUE(refuses && throws && silent && sloppy);
 
   const IkSolverHandle r = makeIkSolver("registry-refuses", kc);
@@ -314,7 +311,10 @@ TEST(SolverRegistry, TheIkPageShowsTheSnippetVerbatim) {
   b << page.rdbuf();
   const std::string text = a.str(), begin = "  // docs/ik.md begin\n", end = "  // docs/ik.md end";
   const std::size_t from = text.find(begin) + begin.size();
-  const std::string snippet = text.substr(from, text.find(end, from) - from);
+  std::string snippet;  // without the function body's indentation
+  std::istringstream lines(text.substr(from, text.find(end, from) - from));
+  for (std::string line; std::getline(lines, line);)
+    snippet += line.substr(std::min<std::size_t>(2, line.size())) + "\n";
   ASSERT_GT(snippet.size(), 100u);
   EXPECT_TRUE(contains(b.str(), snippet)) << "docs/ik.md must show, verbatim:\n" << snippet;
 }

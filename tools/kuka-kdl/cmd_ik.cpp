@@ -774,7 +774,8 @@ Action addIkCommand(CLI::App& app) {
                   "opw, paul, quadratic, kdl-nr-jl, kdl-lma, or a --plugin's name; 'list' prints them all")
       ->capture_default_str()
       ->each([plugins](const std::string& v) {
-        if (v == "list") listSolvers(plugins->count() ? plugins->as<std::vector<std::string>>() : IkArgs().plugins);
+        if (v == "list")
+          listSolvers(plugins->count() ? plugins->as<std::vector<std::string>>() : std::vector<std::string>{});
       });
   sub->add_option("--seed", args->seed, "seed joint values (rad, or deg with --deg); default all 0");
   sub->add_option("--metric", args->metric, "nearest-to-seed metric of opw: l2, max-abs, time")->capture_default_str();

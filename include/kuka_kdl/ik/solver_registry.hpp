@@ -34,8 +34,8 @@ namespace kuka_kdl::ik {
 /// IkSolverHandle::name itself. The solver must own what it refers to (the chain may be a temporary:
 /// copy it, as the built-in solvers do). A factory that throws gets a handle with the exception's message
 /// and KDL::SolverI::E_UNDEFINED; one that returns no solver and code 0 gets E_UNDEFINED too.
-using SolverFactory = std::function<IkSolverHandle(const KDL::Chain& chain, const IkLimits& limits,
-                                                   const SolverOptions& options)>;
+using SolverFactory =
+    std::function<IkSolverHandle(const KDL::Chain& chain, const IkLimits& limits, const SolverOptions& options)>;
 
 /// \brief Why a name cannot be registered (empty if it can): empty, too long, not of the allowed
 /// characters, or reserved (a built-in name, "list"). Does not look at what is registered now.

@@ -22,18 +22,20 @@ class OwningLma : public KDL::ChainIkSolverPos {
   KDL::ChainIkSolverPos_LMA lma_;
 };
 
+kuka_kdl::ik::IkSolverHandle makeLma(const KDL::Chain& chain, const kuka_kdl::ik::IkLimits&,
+                                     const kuka_kdl::ik::SolverOptions&) {
+  kuka_kdl::ik::IkSolverHandle h;
+  if (chain.getNrOfJoints() > 6) {
+    h.code = KDL::SolverI::E_SIZE_MISMATCH;
+    h.error = "KDL's LMA solver handles at most 6 joints";
+  } else {
+    h.solver = std::make_unique<OwningLma>(chain);
+  }
+  return h;
+}
+
 }  // namespace
 
 KUKA_KDL_SOLVER_PLUGIN(registrar) {
-  registrar.add("plugin-lma", [](const KDL::Chain& chain, const kuka_kdl::ik::IkLimits&,
-                                 const kuka_kdl::ik::SolverOptions&) {
-    kuka_kdl::ik::IkSolverHandle h;
-    if (chain.getNrOfJoints() > 6) {
-      h.code = KDL::SolverI::E_SIZE_MISMATCH;
-      h.error = "KDL's LMA solver handles at most 6 joints";
-    } else {
-      h.solver = std::make_unique<OwningLma>(chain);
-    }
-    return h;
-  });
+  registrar.add("plugin-lma", makeLma);
 }
