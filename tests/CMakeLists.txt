@@ -53,6 +53,41 @@ target_include_directories(test_solver_threads PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(test_solver_threads PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf"
   KUKA_KDL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_solver_threads DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
+# Your own solver by name (ik/solver_registry.hpp, ik/solver_plugin.hpp): the registry, the plugin loader
+# and `kuka-kdl ik --plugin`, with the test plugins in tests/ik/plugin (MODULE libraries in
+# build/tests/plugins): lma_plugin.cpp is docs/ik.md's example; the others are refused, each for one reason.
+set(KUKA_KDL_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+function(kuka_kdl_test_plugin name source)
+  add_library(${name} MODULE ${source})
+  target_link_libraries(${name} PRIVATE kuka_kdl)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KUKA_KDL_TEST_PLUGIN_DIR})
+endfunction()
+kuka_kdl_test_plugin(kuka_kdl_plugin_lma ik/plugin/lma_plugin.cpp KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}")
+math(EXPR _next_minor "${PROJECT_VERSION_MINOR} + 1")  # built against a version this library is not
+kuka_kdl_test_plugin(kuka_kdl_plugin_other_version ik/plugin/lma_plugin.cpp
+  KUKA_KDL_VERSION_STRING="${PROJECT_VERSION_MAJOR}.${_next_minor}.0")
+foreach(_kind duplicate builtin partial throws empty)
+  kuka_kdl_test_plugin(kuka_kdl_plugin_${_kind} ik/plugin/broken_plugin.cpp
+    KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}" KUKA_KDL_TEST_PLUGIN_${_kind})
+endforeach()
+kuka_kdl_test_plugin(kuka_kdl_plugin_no_entry ik/plugin/no_entry_point.cpp)
+set(KUKA_KDL_TEST_PLUGINS kuka_kdl_plugin_lma kuka_kdl_plugin_other_version kuka_kdl_plugin_duplicate
+  kuka_kdl_plugin_builtin kuka_kdl_plugin_partial kuka_kdl_plugin_throws kuka_kdl_plugin_empty kuka_kdl_plugin_no_entry)
+kuka_kdl_test(test_ik_plugins ik/test_solver_registry.cpp ik/test_solver_plugin.cpp cli/test_cli_plugin.cpp)
+target_link_libraries(test_ik_plugins PRIVATE Threads::Threads)
+target_compile_definitions(test_ik_plugins PRIVATE KUKA_KDL_TEST_PLUGIN_DIR="${KUKA_KDL_TEST_PLUGIN_DIR}")
+add_dependencies(test_ik_plugins kuka-kdl ${KUKA_KDL_TEST_PLUGINS})
+
+# docs/ik.md's plugin and CMake lines, built against an installed tree and run by the installed CLI.
+add_test(NAME ik.plugin_installed
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plugin_installed -DPLUGIN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/ik/plugin
+    -DSANITIZE=${KUKA_KDL_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/ik/plugin/run_installed_plugin.cmake)
+set_tests_properties(ik.plugin_installed PROPERTIES TIMEOUT 600)
+
 kuka_kdl_test(test_validation validation/test_validate.cpp validation/test_fixtures.cpp
   validation/test_readme_snippet.cpp)
 target_include_directories(test_validation PRIVATE ${PROJECT_SOURCE_DIR})  # the private checks.hpp
@@ -150,7 +185,8 @@ endif()
 # are not ours.
 if(KUKA_KDL_PYTHON)
   set(_py_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>"
-      "KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "KUKA_KDL_BUILD_DIR=${PROJECT_BINARY_DIR}" "MPLBACKEND=Agg")
+      "KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "KUKA_KDL_BUILD_DIR=${PROJECT_BINARY_DIR}" "MPLBACKEND=Agg"
+      "KUKA_KDL_TEST_PLUGIN_DIR=${KUKA_KDL_TEST_PLUGIN_DIR}")
   if(KUKA_KDL_SANITIZE)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _libasan
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -158,7 +194,7 @@ if(KUKA_KDL_PYTHON)
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND _py_env "LD_PRELOAD=${_libasan}:${_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  foreach(_t model conventions ik dynamics validation weld reach trajectory examples package units)
+  foreach(_t model conventions ik ik_plugins dynamics validation weld reach trajectory examples package units)
     add_test(NAME python.${_t}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_t}.py)
     set_tests_properties(python.${_t} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 900)
