@@ -139,8 +139,9 @@ target_compile_options(kuka_kdl PRIVATE -Wall -Wextra -Wpedantic
   # Calls inside the library need not go through the PLT (nothing interposes our symbols), and no
   # code reads errno after a math call (lets sqrt stay one instruction).
   -fno-semantic-interposition -fno-math-errno)
-target_compile_definitions(kuka_kdl PRIVATE
-  KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}")
+# The version, for the headers and every target (kuka_kdl/core/version_number.hpp), from project() above only.
+configure_file(cmake/version_number.hpp.in ${PROJECT_BINARY_DIR}/generated/include/kuka_kdl/core/version_number.hpp @ONLY)
+target_include_directories(kuka_kdl PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>)
 # The 4-lane batch IK kernel and the batch's describe step: the two files built for AVX2 (without FMA, so that they round as the scalar
 # kernel does), run only on CPUs that have it (src/ik/opw_batch.hpp); the rest stays x86-64 baseline.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
@@ -178,9 +179,7 @@ target_compile_options(kuka-kdl PRIVATE -Wall -Wextra -Wpedantic)
 # (tools/kuka-kdl/data_dirs.hpp). Only relative paths are compiled in, so the installed tree can move.
 file(RELATIVE_PATH KUKA_KDL_BIN_TO_DATA "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")
 file(RELATIVE_PATH _bin_to_lib "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
-target_compile_definitions(kuka-kdl PRIVATE
-  KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}"
-  KUKA_KDL_BIN_TO_DATA="${KUKA_KDL_BIN_TO_DATA}")
+target_compile_definitions(kuka-kdl PRIVATE KUKA_KDL_BIN_TO_DATA="${KUKA_KDL_BIN_TO_DATA}")
 set_target_properties(kuka-kdl PROPERTIES INSTALL_RPATH "$ORIGIN/${_bin_to_lib}")
 
 # The build tree's copy of the tool's data, laid out as installed (share/kuka_kdl/urdf, scripts).
@@ -262,6 +261,8 @@ install(TARGETS kuka_kdl EXPORT kuka_kdlTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS kuka-kdl EXPORT kuka_kdlTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
 install(DIRECTORY include/kuka_kdl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
+install(FILES ${PROJECT_BINARY_DIR}/generated/include/kuka_kdl/core/version_number.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kuka_kdl/core COMPONENT development)
 install(EXPORT kuka_kdlTargets NAMESPACE kuka_kdl::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kuka_kdl COMPONENT development)
 configure_package_config_file(cmake/kuka_kdlConfig.cmake.in

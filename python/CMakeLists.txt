@@ -22,7 +22,6 @@ pybind11_add_module(_kuka_kdl MODULE
 )
 target_link_libraries(_kuka_kdl PRIVATE kuka_kdl)
 target_compile_options(_kuka_kdl PRIVATE -Wall -Wextra)
-target_compile_definitions(_kuka_kdl PRIVATE KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(_kuka_kdl PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${KUKA_KDL_PYTHON_PACKAGE_DIR}
   # Build tree: the library next door; installed: the library directory, found relative to the package.

@@ -63,13 +63,13 @@ function(kuka_kdl_test_plugin name source)
   target_compile_definitions(${name} PRIVATE ${ARGN})
   set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KUKA_KDL_TEST_PLUGIN_DIR})
 endfunction()
-kuka_kdl_test_plugin(kuka_kdl_plugin_lma ik/plugin/lma_plugin.cpp KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}")
+kuka_kdl_test_plugin(kuka_kdl_plugin_lma ik/plugin/lma_plugin.cpp)
 math(EXPR _next_minor "${PROJECT_VERSION_MINOR} + 1")  # built against a version this library is not
 kuka_kdl_test_plugin(kuka_kdl_plugin_other_version ik/plugin/lma_plugin.cpp
-  KUKA_KDL_VERSION_STRING="${PROJECT_VERSION_MAJOR}.${_next_minor}.0")
+  KUKA_KDL_PLUGIN_VERSION="${PROJECT_VERSION_MAJOR}.${_next_minor}.0")
 foreach(_kind duplicate builtin partial throws empty)
   kuka_kdl_test_plugin(kuka_kdl_plugin_${_kind} ik/plugin/broken_plugin.cpp
-    KUKA_KDL_VERSION_STRING="${PROJECT_VERSION}" KUKA_KDL_TEST_PLUGIN_${_kind})
+    KUKA_KDL_TEST_PLUGIN_${_kind})
 endforeach()
 kuka_kdl_test_plugin(kuka_kdl_plugin_no_entry ik/plugin/no_entry_point.cpp)
 set(KUKA_KDL_TEST_PLUGINS kuka_kdl_plugin_lma kuka_kdl_plugin_other_version kuka_kdl_plugin_duplicate

@@ -2,6 +2,7 @@
 // package kuka_kdl (python/kuka_kdl/__init__.py) re-exports them with the models it ships.
 #include "bindings.hpp"
 
+#include <kuka_kdl/core/version.hpp>
 #include <kuka_kdl/task/weld_program.hpp>
 
 #include <algorithm>
@@ -161,7 +162,7 @@ void bindErrors(py::module_& m) {
 PYBIND11_MODULE(_kuka_kdl, m) {
   namespace kp = kuka_kdl::python;
   m.doc() = "kuka_kdl's C++ library (KUKA KR 16 KS and KR 6 on orocos KDL) bound for Python; import kuka_kdl.";
-  m.attr("__version__") = KUKA_KDL_VERSION_STRING;
+  m.attr("__version__") = KUKA_KDL_VERSION;
   kp::bindErrors(m);
   kp::bindModel(m);
   kp::bindConventions(m);

@@ -3,7 +3,7 @@
 namespace kuka_kdl::core {
 
 const char* version() noexcept {
-  return KUKA_KDL_VERSION_STRING;  // the project's version, defined by CMake for the library
+  return KUKA_KDL_VERSION;  // kuka_kdl/version.hpp, as this library was built
 }
 
 }  // namespace kuka_kdl::core

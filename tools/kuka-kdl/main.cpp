@@ -2,13 +2,15 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
+#include <kuka_kdl/core/version.hpp>
+
 #include <iostream>
 #include <map>
 
 int main(int argc, char** argv) {
   using namespace kuka_kdl::cli;
   CLI::App app{"kuka-kdl: KUKA KR 16 KS and KR 6 models on orocos KDL"};
-  app.set_version_flag("--version", std::string(KUKA_KDL_VERSION_STRING));
+  app.set_version_flag("--version", std::string(KUKA_KDL_VERSION));
   app.require_subcommand(1);
   std::map<CLI::App*, Action> actions;
   const auto add = [&](Action (*adder)(CLI::App&)) {

@@ -1,6 +1,9 @@
 /// \file
-/// \brief The version of the kuka_kdl library the program runs with (kuka_kdl::core).
+/// \brief The version of the kuka_kdl library the program runs with (kuka_kdl::core), and through
+///        kuka_kdl/core/version_number.hpp the one its headers are (KUKA_KDL_VERSION, _MAJOR, _MINOR, _PATCH).
 #pragma once
+
+#include <kuka_kdl/core/version_number.hpp>
 
 namespace kuka_kdl::core {
 

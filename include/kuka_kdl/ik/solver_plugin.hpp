@@ -22,18 +22,18 @@
 /// against the library, it knows which file each name came from, it reports a refused name as the load's
 /// error instead of an exception in a static constructor, and it registers all or none of a plugin's names.
 ///
-/// KUKA_KDL_VERSION_STRING must be the version of the kuka_kdl the plugin is built against: in CMake,
-/// `target_compile_definitions(my_plugin PRIVATE KUKA_KDL_VERSION_STRING="${kuka_kdl_VERSION}")` after
-/// `find_package(kuka_kdl)` (docs/ik.md "Your own solver").
+/// The version the plugin reports is that of the kuka_kdl headers it is compiled with (KUKA_KDL_VERSION,
+/// kuka_kdl/core/version_number.hpp); KUKA_KDL_PLUGIN_VERSION, defined before this header, replaces it
+/// (the tests build a plugin "of another version" so).
 #pragma once
 
+#include <kuka_kdl/core/version.hpp>
 #include <kuka_kdl/ik/solver_registry.hpp>
 
 #include <exception>
 
-#ifndef KUKA_KDL_VERSION_STRING
-#error "a kuka_kdl solver plugin needs KUKA_KDL_VERSION_STRING, the kuka_kdl version it is built against: \
-target_compile_definitions(<plugin> PRIVATE KUKA_KDL_VERSION_STRING=\"${kuka_kdl_VERSION}\") (docs/ik.md)"
+#ifndef KUKA_KDL_PLUGIN_VERSION
+#define KUKA_KDL_PLUGIN_VERSION KUKA_KDL_VERSION
 #endif
 
 namespace kuka_kdl::ik {
@@ -49,7 +49,7 @@ inline constexpr const char* kPluginEntrySymbol = "kuka_kdl_register_solvers";
 #define KUKA_KDL_SOLVER_PLUGIN(registrar)                                                                    \
   static void kuka_kdl_solver_plugin_body(::kuka_kdl::ik::SolverRegistrar& registrar);                      \
   extern "C" __attribute__((visibility("default"))) const char* kuka_kdl_solver_plugin_version() {          \
-    return KUKA_KDL_VERSION_STRING;                                                                          \
+    return KUKA_KDL_PLUGIN_VERSION;                                                                          \
   }                                                                                                          \
   extern "C" __attribute__((visibility("default"))) int kuka_kdl_register_solvers(                          \
       ::kuka_kdl::ik::SolverRegistrar* r) {                                                                  \

@@ -4,5 +4,3 @@ find_package(kuka_kdl REQUIRED)
 add_library(my_solvers MODULE lma_plugin.cpp)  # MODULE: a library to dlopen(), not to link
 target_compile_features(my_solvers PRIVATE cxx_std_17)
 target_link_libraries(my_solvers PRIVATE kuka_kdl::kuka_kdl)
-# The kuka_kdl version the plugin is built against, which the loader checks (solver_plugin.hpp).
-target_compile_definitions(my_solvers PRIVATE KUKA_KDL_VERSION_STRING="${kuka_kdl_VERSION}")
