@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -103,5 +104,37 @@ inline std::map<std::string, std::string> snapshot(const fs::path& dir) {
     files[fs::relative(e.path(), dir).string()] = e.is_regular_file() ? slurp(e.path()) : std::string("<not a file>");
   return files;
 }
+
+/// What `kuka-kdl ARGS` printed through the shell, and its exit code (-1: it did not exit normally).
+struct ShellRun {
+  int code;
+  std::string out, err;
+};
+
+#ifdef KUKA_KDL_CLI
+/// A test with a temporary folder of its own (removed after it) that runs `KUKA_KDL_CLI ARGS` through the
+/// shell, standard input from a string, standard output and error into that folder.
+class ShellCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("kuka_kdl_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_suite()->name() + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  ShellRun run(const std::string& args, const std::string& stdin_text = "") const {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr", in = dir_ / "stdin";
+    std::ofstream(in) << stdin_text;
+    const std::string cmd =
+        std::string(KUKA_KDL_CLI) + " " + args + " <" + in.string() + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  fs::path dir_;
+};
+#endif
 
 }  // namespace kuka_kdl::test

@@ -1,4 +1,5 @@
 // The kuka-kdl command line: output formats and exit codes (0 valid, 1 findings, 2 usage or I/O).
+#include "cli_runner.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -17,37 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int code;
-  std::string out;
-  std::string err;
-};
+using RunResult = test::ShellRun;
+using test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("kuka_kdl_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  RunResult run(const std::string& args, const std::string& stdin_text = "") const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr", in = dir_ / "stdin";
-    std::ofstream(in) << stdin_text;
-    const std::string cmd =
-        std::string(KUKA_KDL_CLI) + " " + args + " <" + in.string() + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-
-  fs::path dir_;
-};
+class Cli : public test::ShellCliTest {};
 
 TEST_F(Cli, FkJsonAtHome) {
   const RunResult r = run("fk " + test::urdfPath("kr16ks.urdf") + " --joints 0,-90,90,0,0,0 --deg --tip flange --json");

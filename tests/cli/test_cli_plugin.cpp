@@ -2,6 +2,7 @@
 // kdl-lma gives from the same seed; `--solver list`; a bad --plugin exits 2 naming the file.
 #include <kuka_kdl/model/robot_model.hpp>
 
+#include "cli_runner.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -26,35 +27,10 @@ std::string plugin(const std::string& name) {
   return std::string(KUKA_KDL_TEST_PLUGIN_DIR) + "/libkuka_kdl_plugin_" + name + ".so";
 }
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
+using CliRun = test::ShellRun;
+using test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-class CliPlugin : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("kuka_kdl_cli_plugin_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun run(const std::string& args) const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd =
-        std::string(KUKA_KDL_CLI) + " " + args + " </dev/null >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-
-  fs::path dir_;
-};
+class CliPlugin : public test::ShellCliTest {};
 
 std::string numbers(const std::vector<double>& v) {
   std::string s;

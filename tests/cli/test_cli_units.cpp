@@ -1,5 +1,6 @@
 // One vocabulary and unit mistakes caught (issue 22 items 4 and 5): --joints everywhere with the old
 // spellings as deprecated aliases, and the warnings of model::UnitCheck on stderr (exit codes unchanged).
+#include "cli_runner.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -20,16 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using RunResult = test::ShellRun;
+using test::slurp;
 
 bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -41,26 +34,7 @@ std::size_t countOf(const std::string& text, const std::string& part) {
   return n;
 }
 
-class CliUnits : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("kuka_kdl_cli_units_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  RunResult run(const std::string& args, const std::string& stdin_text = "") const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr", in = dir_ / "stdin";
-    std::ofstream(in) << stdin_text;
-    const std::string cmd =
-        std::string(KUKA_KDL_CLI) + " " + args + " <" + in.string() + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-
-  fs::path dir_;
-};
+class CliUnits : public test::ShellCliTest {};
 
 std::string csv(const std::vector<double>& v) {
   std::ostringstream s;

@@ -14,15 +14,8 @@
 namespace kuka_kdl {
 namespace {
 
-KinematicChain chainOf(const std::string& model) {
-  return RobotModel::fromFile(test::urdfPath(model + ".urdf")).chain("base_link", "tool0");
-}
-
-KDL::Frame fk(const KDL::Chain& c, const KDL::JntArray& q) {
-  KDL::Frame f;
-  KDL::ChainFkSolverPos_recursive(c).JntToCart(q, f);
-  return f;
-}
+using test::chainOf;
+using test::fk;
 
 TEST(IkFactory, NamesAndErrors) {
   const KinematicChain kc = chainOf("kr16ks");

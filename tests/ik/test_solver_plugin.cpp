@@ -24,15 +24,8 @@ std::string plugin(const std::string& name) {
   return std::string(KUKA_KDL_TEST_PLUGIN_DIR) + "/libkuka_kdl_plugin_" + name + ".so";
 }
 
-KinematicChain chainOf(const std::string& model) {
-  return RobotModel::fromFile(test::urdfPath(model + ".urdf")).chain("base_link", "tool0");
-}
-
-KDL::Frame fk(const KDL::Chain& c, const KDL::JntArray& q) {
-  KDL::Frame f;
-  KDL::ChainFkSolverPos_recursive(c).JntToCart(q, f);
-  return f;
-}
+using test::chainOf;
+using test::fk;
 
 bool listed(const std::string& name) {
   const auto names = ik::ikSolverNames();

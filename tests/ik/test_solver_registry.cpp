@@ -32,15 +32,8 @@ bool registerWrapped() {
 namespace kuka_kdl {
 namespace {
 
-KinematicChain chainOf(const std::string& model) {
-  return RobotModel::fromFile(test::urdfPath(model + ".urdf")).chain("base_link", "tool0");
-}
-
-KDL::Frame fk(const KDL::Chain& c, const KDL::JntArray& q) {
-  KDL::Frame f;
-  KDL::ChainFkSolverPos_recursive(c).JntToCart(q, f);
-  return f;
-}
+using test::chainOf;
+using test::fk;
 
 // A factory that wraps a built-in (calls makeIkSolver from inside a factory) and counts its calls.
 ik::SolverFactory wrapping(const std::string& builtin, std::atomic<int>* calls = nullptr) {

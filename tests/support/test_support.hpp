@@ -3,6 +3,7 @@
 
 #include <kuka_kdl/core/conversions.hpp>
 #include <kuka_kdl/core/norm.hpp>
+#include <kuka_kdl/model/robot_model.hpp>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -26,6 +27,18 @@ namespace kuka_kdl::test {
 inline std::string urdfPath(const std::string& name) {
   return std::string(KUKA_KDL_URDF_DIR) + "/" + name;
 }
+/// The base_link -> tool0 chain of a shipped model ("kr16ks", "kr6").
+inline KinematicChain chainOf(const std::string& model) {
+  return RobotModel::fromFile(urdfPath(model + ".urdf")).chain("base_link", "tool0");
+}
+
+/// The tip frame of \p c at \p q (KDL's recursive FK).
+inline KDL::Frame fk(const KDL::Chain& c, const KDL::JntArray& q) {
+  KDL::Frame f;
+  KDL::ChainFkSolverPos_recursive(c).JntToCart(q, f);
+  return f;
+}
+
 inline std::string dataPath(const std::string& name) {
   return std::string(KUKA_KDL_TEST_DATA_DIR) + "/" + name;
 }
