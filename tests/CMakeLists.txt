@@ -211,7 +211,10 @@ if(KUKA_KDL_PYTHON)
     # A second build of the library and the module, without the sanitizers (pip builds what users get).
     add_test(NAME python.pip_install
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pip_install.py)
-    set_tests_properties(python.pip_install PROPERTIES ENVIRONMENT "${_py_env}" LABELS "packaging;slow" TIMEOUT 3600)
+    # Its build compiles with 2 jobs: it takes both of CTest's slots (-j 2), so that the timing tests
+    # (Ctrl-C within a bound, the kill tests) never run beside it on an overloaded machine.
+    set_tests_properties(python.pip_install PROPERTIES ENVIRONMENT "${_py_env}" LABELS "packaging;slow" TIMEOUT 3600
+      PROCESSORS 2)
     # The stubs (python/kuka_kdl/*.pyi) against the module, by mypy's stubtest (Debian's python3-mypy);
     # python/stubtest-allowlist.txt says what it may report and why. It writes .mypy_cache where it runs.
     execute_process(COMMAND ${Python3_EXECUTABLE} -c "import mypy.stubtest" RESULT_VARIABLE _no_stubtest
