@@ -1,6 +1,7 @@
 // kuka_kdl.load_solver_plugin: a solver plugin (ik::loadSolverPlugin), whose solvers IkSolver then makes by
 // name; kuka_kdl.SolverPluginError when the file cannot be loaded.
 #include "ik_solver.hpp"
+#include "path_argument.hpp"
 
 #include <kuka_kdl/ik/solver_registry.hpp>
 
@@ -32,16 +33,8 @@ const char* reasonName(ik::PluginFailure f) {
   return "unknown";
 }
 
-// str, bytes or os.PathLike -> the path's bytes (os.fsencode: a name that is not UTF-8 survives).
-std::string pluginPath(py::handle path) {
-  if (!py::isinstance<py::str>(path) && !py::isinstance<py::bytes>(path) && !py::hasattr(path, "__fspath__"))
-    throw py::type_error("load_solver_plugin: path: expected str, bytes or os.PathLike, got " +
-                         std::string(py::str(path.get_type().attr("__name__"))));
-  return py::module_::import("os").attr("fsencode")(path).cast<std::string>();
-}
-
 std::vector<std::string> loadPlugin(py::handle path) {
-  const std::string file = pluginPath(path);
+  const std::string file = pathArgument(path, "load_solver_plugin");
   ik::PluginLoad r;
   {
     py::gil_scoped_release released;  // dlopen and the plugin's constructors may take a while

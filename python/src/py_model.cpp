@@ -1,5 +1,6 @@
 // kuka_kdl.RobotModel and kuka_kdl.Chain: a URDF loaded into a KDL tree, a chain of it, FK and the Jacobian.
 #include "bindings.hpp"
+#include "path_argument.hpp"
 
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
@@ -13,14 +14,6 @@ namespace kuka_kdl::python {
 namespace {
 
 using namespace pybind11::literals;
-
-// str, bytes or os.PathLike -> the path's bytes (os.fsencode: non-UTF-8 names survive).
-std::string pathText(py::handle path) {
-  if (!py::isinstance<py::str>(path) && !py::isinstance<py::bytes>(path) && !py::hasattr(path, "__fspath__"))
-    throw py::type_error("from_file: path: expected str, bytes or os.PathLike, got " +
-                         std::string(py::str(path.get_type().attr("__name__"))));
-  return py::module_::import("os").attr("fsencode")(path).cast<std::string>();
-}
 
 py::dict jointDict(const model::JointInfo& j) {
   return py::dict("name"_a = j.name, "type"_a = model::toString(j.type), "parent"_a = j.parent_link,
@@ -161,7 +154,7 @@ void bindModel(py::module_& m) {
       .def_static(
           "from_file",
           [](py::handle path) {
-            const std::string p = pathText(path);
+            const std::string p = pathArgument(path, "from_file");
             return PyModel{std::make_shared<const model::RobotModel>(model::RobotModel::fromFile(p))};
           },
           "path"_a, "Loads a URDF file (str or os.PathLike). Raises kuka_kdl.ModelError.")
