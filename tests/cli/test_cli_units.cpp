@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -118,6 +119,24 @@ TEST_F(CliUnits, DynamicsWarnsOfJointValuesAndDegGivesTheSameTorques) {
   const RunResult r = run("dynamics kr6 --joints " + csv(rad) + " --json");
   const auto jd = nlohmann::json::parse(deg.out), jr = nlohmann::json::parse(r.out);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(jd["tau_rne"][i].get<double>(), jr["tau_rne"][i].get<double>(), 1e-9);
+}
+
+TEST_F(CliUnits, TrajectoryDegTakesRpyInDegrees) {
+  const std::string common = "trajectory kr6 --dt 0.02 --json --out ";
+  const RunResult deg = run(common + (dir_ / "deg").string() + " --rpy 0,5,0 --deg");
+  const RunResult rad = run(common + (dir_ / "rad").string() + " --rpy 0," + csv({5 * kPi / 180}) + ",0");
+  const RunResult zero = run(common + (dir_ / "zero").string() + " --rpy 0,0,0");
+  ASSERT_EQ(deg.code, 0) << deg.err;
+  ASSERT_EQ(rad.code, 0) << rad.err;
+  ASSERT_EQ(zero.code, 0) << zero.err;
+  const auto jd = nlohmann::json::parse(deg.out), jr = nlohmann::json::parse(rad.out),
+             jz = nlohmann::json::parse(zero.out);
+  double moved = 0;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(jd["max_abs_tau"][i].get<double>(), jr["max_abs_tau"][i].get<double>(), 1e-6);
+    moved = std::max(moved, std::abs(jd["max_abs_tau"][i].get<double>() - jz["max_abs_tau"][i].get<double>()));
+  }
+  EXPECT_GT(moved, 1e-3);  // 5 degrees, not 5 rad nor nothing: the torques differ from the unrotated path
 }
 
 TEST_F(CliUnits, IkWarnsOfTargetsInMillimetresAndOfSeedsInDegrees) {

@@ -6,6 +6,7 @@
 
 #include <kuka_kdl/task/trajectory_report.hpp>
 #include <kuka_kdl/task/trajectory_study.hpp>
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/norm.hpp>
 
 #include <cmath>
@@ -30,6 +31,7 @@ struct TrajectoryArgs {
   std::string out;
   bool plot = false;
   bool json = false;
+  bool degrees = false;  ///< --rpy in degrees
 };
 
 KDL::Vector vec3(const std::string& text, const std::string& what) {
@@ -54,7 +56,7 @@ task::StudyOptions studyOptions(const TrajectoryArgs& a) {
   task::StudyOptions o;
   o.from = vec3(a.from, "--from");
   o.to = vec3(a.to, "--to");
-  const KDL::Vector rpy = vec3(a.rpy, "--rpy");
+  const KDL::Vector rpy = vec3(a.rpy, "--rpy") * (a.degrees ? core::kDeg : 1.0);
   o.orientation = KDL::Rotation::RPY(rpy.x(), rpy.y(), rpy.z());
   if (!(a.speed > 0) || !(a.dt > 0) || !(a.payload >= 0) || !(a.gain >= 0) || !std::isfinite(a.speed) ||
       !std::isfinite(a.dt) || !std::isfinite(a.payload) || !std::isfinite(a.gain))
@@ -115,7 +117,9 @@ Action addTrajectoryCommand(CLI::App& app) {
   sub->add_option("--tip", args->tip, "tip link (the payload is fixed to it)")->capture_default_str();
   sub->add_option("--from", args->from, "path start x,y,z (m)")->capture_default_str();
   sub->add_option("--to", args->to, "path end x,y,z (m)")->capture_default_str();
-  sub->add_option("--rpy", args->rpy, "fixed tip orientation roll,pitch,yaw (rad)")->capture_default_str();
+  sub->add_option("--rpy", args->rpy, "fixed tip orientation roll,pitch,yaw (rad, or deg with --deg)")
+      ->capture_default_str();
+  sub->add_flag("--deg", args->degrees, "--rpy is in degrees");
   sub->add_option("--speed", args->speed, "tool speed (m/s)")->capture_default_str()->check(finiteNumber());
   sub->add_option("--dt", args->dt, "sample period (s)")->capture_default_str()->check(finiteNumber());
   sub->add_option("--payload", args->payload, "payload at the tip (kg)")->capture_default_str()->check(finiteNumber());
