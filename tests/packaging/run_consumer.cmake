@@ -1,24 +1,12 @@
 # Packaging test: install kuka_kdl into a scratch prefix, then configure, build and run a tiny
 # consumer project against the installed tree only (find_package(kuka_kdl)).
 # The README shows the consumer's main.cpp verbatim: keep the two in step.
-file(READ "${SOURCE_DIR}/README.md" readme)
-file(READ "${CONSUMER_DIR}/main.cpp" snippet)
-string(FIND "${readme}" "${snippet}" at)
-if(at EQUAL -1)
-  message(FATAL_ERROR "README.md no longer shows tests/packaging/consumer/main.cpp verbatim")
-endif()
+include("${CMAKE_CURRENT_LIST_DIR}/script_steps.cmake")
+expect_shown_verbatim("${SOURCE_DIR}/README.md" "${CONSUMER_DIR}/main.cpp" "tests/packaging/consumer/main.cpp")
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
-
-function(run_step what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(step_output "${out}" PARENT_SCOPE)
-endfunction()
 
 run_step("install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 foreach(f lib/cmake/kuka_kdl/kuka_kdlConfig.cmake lib/cmake/kuka_kdl/kuka_kdlConfigVersion.cmake

@@ -2,25 +2,14 @@
 # shown there verbatim) built against kuka_kdl installed into a scratch prefix, with find_package(kuka_kdl)
 # only, then loaded by the installed kuka-kdl: `--solver list` names its solver and `ik --solver plugin-lma`
 # solves. Variables: SOURCE_DIR, BUILD_DIR, WORK_DIR, PLUGIN_DIR (tests/ik/plugin), SANITIZE.
-file(READ "${SOURCE_DIR}/docs/ik.md" doc)
+include("${SOURCE_DIR}/tests/packaging/script_steps.cmake")
 foreach(f lma_plugin.cpp consumer/CMakeLists.txt)
-  file(READ "${PLUGIN_DIR}/${f}" text)
-  string(FIND "${doc}" "${text}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "docs/ik.md no longer shows tests/ik/plugin/${f} verbatim")
-  endif()
+  expect_shown_verbatim("${SOURCE_DIR}/docs/ik.md" "${PLUGIN_DIR}/${f}" "tests/ik/plugin/${f}")
 endforeach()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}/src")
 set(prefix "${WORK_DIR}/prefix")
-function(run_step what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(step_output "${out}" PARENT_SCOPE)
-endfunction()
 
 run_step("install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 file(COPY "${PLUGIN_DIR}/lma_plugin.cpp" "${PLUGIN_DIR}/consumer/CMakeLists.txt" DESTINATION "${WORK_DIR}/src")
