@@ -1,6 +1,7 @@
 // The extension module kuka_kdl._kuka_kdl: the library's areas bound one file each (bindings.hpp); the
 // package kuka_kdl (python/kuka_kdl/__init__.py) re-exports them with the models it ships.
 #include "bindings.hpp"
+#include "exceptions.hpp"
 
 #include <kuka_kdl/core/version.hpp>
 #include <kuka_kdl/task/weld_program.hpp>
@@ -15,21 +16,6 @@ PyObject* Exceptions::program_error = nullptr;
 PyObject* Exceptions::unit_warning = nullptr;
 
 namespace {
-
-PyObject* newException(py::module_& m, const char* name, PyObject* base, const char* doc) {
-  const std::string qualified = std::string("kuka_kdl.") + name;
-  PyObject* cls = PyErr_NewExceptionWithDoc(qualified.c_str(), doc, base, nullptr);
-  if (!cls) throw py::error_already_set();
-  m.add_object(name, py::handle(cls));
-  return cls;
-}
-
-[[noreturn]] void raiseWith(PyObject* cls, const std::string& message, const py::dict& attributes) {
-  py::object exc = py::reinterpret_borrow<py::object>(cls)(messageText(message));
-  for (const auto& [key, value] : attributes) exc.attr(key) = value;
-  PyErr_SetObject(cls, exc.ptr());
-  throw py::error_already_set();
-}
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // kuka_kdl.load_solver_plugin: a solver plugin (ik::loadSolverPlugin), whose solvers IkSolver then makes by
 // name; kuka_kdl.SolverPluginError when the file cannot be loaded.
+#include "exceptions.hpp"
 #include "ik_solver.hpp"
 #include "path_argument.hpp"
 
@@ -41,23 +42,19 @@ std::vector<std::string> loadPlugin(py::handle path) {
     r = ik::loadSolverPlugin(file);
   }
   if (r) return r.names;
-  py::object exc = py::reinterpret_borrow<py::object>(g_plugin_error)(messageText(r.error));
-  exc.attr("reason") = reasonName(r.failure);
-  exc.attr("path") = pathObject(file);
-  PyErr_SetObject(g_plugin_error, exc.ptr());
-  throw py::error_already_set();
+  py::dict attributes;
+  attributes["reason"] = reasonName(r.failure);
+  attributes["path"] = pathObject(file);
+  raiseWith(g_plugin_error, r.error, attributes);
 }
 
 }  // namespace
 
 void bindIkPlugins(py::module_& m) {
-  g_plugin_error = PyErr_NewExceptionWithDoc(
-      "kuka_kdl.SolverPluginError",
+  g_plugin_error = newException(
+      m, "SolverPluginError", PyExc_ValueError,
       "A solver plugin that cannot be loaded. Attributes: reason ('no_file', 'cannot_open', 'no_entry_point', "
-      "'version_mismatch', 'registration_refused'), path; str() is the library's message, which names the file.",
-      PyExc_ValueError, nullptr);
-  if (!g_plugin_error) throw py::error_already_set();
-  m.add_object("SolverPluginError", py::handle(g_plugin_error));
+      "'version_mismatch', 'registration_refused'), path; str() is the library's message, which names the file.");
   m.def("load_solver_plugin", &loadPlugin, "path"_a,
         "Loads a solver plugin (a shared library built with KUKA_KDL_SOLVER_PLUGIN, docs/ik.md) and returns the "
         "solver names it registered; IkSolver(chain, name) then makes them. path: str, bytes or os.PathLike. "
