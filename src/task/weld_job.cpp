@@ -195,7 +195,8 @@ ConfigurationChoice chooseConfiguration(const std::vector<ik::IkSolutionSet>& br
   return c;
 }
 
-WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell) {
+WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell,
+                      const std::function<void(std::size_t, std::size_t)>& /*progress*/) {
   WeldResult r;
   if ((r.result = validateWeldJob(kc, program, cell)), !r.result) return r;
   WeldRobot robot(kc, cell);

@@ -44,6 +44,9 @@ struct ReachOptions {
   ReachPoint point = ReachPoint::tip;
   std::optional<ReachBox> region;  ///< only this box (clipped to the envelope); default: the whole envelope
   unsigned threads = 0;            ///< ik::BatchOptions::threads (0 = all cores)
+  /// The most IK targets (voxels × orientations) the map may solve, checked before any work: more is
+  /// refused with the estimate (targets, time, memory) and how to raise this cap.
+  std::size_t max_targets = 100000000;
   /// Called on the calling thread with the targets done and the total; may be empty. An exception from
   /// it cancels the map: computeReachMap rethrows it (ik::BatchOptions::progress).
   std::function<void(std::size_t done, std::size_t total)> progress;

@@ -14,6 +14,8 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,12 @@ struct StudyOptions {
   KDL::Vector payload_cog{0, 0, 0.1};                     ///< in the tip frame (m)
   double gain = 20;                                       ///< K of the resolved-rate control (1/s)
   double initial_error = 0.005;                           ///< the control run starts this far (m) off the path, along x
+  /// The most samples the study may take (its length / speed / dt, checked before any work): more is
+  /// refused with the estimate (samples, memory) and how to raise this cap.
+  std::size_t max_samples = 1000000;
+  /// Called on the calling thread with the samples done and their total, at least every ~50 ms of work;
+  /// may be empty. An exception from it stops the study: runTrajectoryStudy rethrows it.
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 struct StudySample {

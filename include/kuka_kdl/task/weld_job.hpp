@@ -18,7 +18,9 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,9 @@ struct WeldCell {
   double ori_acceleration = 2.0;  ///< LIN orientation acceleration (rad/s²)
   double dt = 0.01;               ///< sample period of the path (s)
   int status = -1;                ///< KUKA Status for every point; −1: the one with the largest margins
+  /// The most path samples the job may take (its duration / dt, checked before the path is sampled):
+  /// more is refused (WeldResult says why, with the estimate and how to raise this cap).
+  std::size_t max_samples = 1000000;
 };
 
 /// \brief The documented default cell (docs/welding.md): the placement chosen for reach with
@@ -122,6 +127,9 @@ struct WeldResult {
 ///        Never throws for a bad program or cell: \c result says why (see WeldResult). The composition
 ///        of the stages of weld_stages.hpp: validateWeldJob, solveWeldPoints, chooseConfiguration,
 ///        planWeldPath (planPtpMove, planLinMove), evaluateWeldPath.
-WeldResult runWeldJob(const KinematicChain& flange_chain, const WeldProgram& program, const WeldCell& cell);
+/// \p progress, if given, is called on the calling thread with the work done and its total at least every
+///        ~50 ms of work; an exception from it stops the job and is rethrown (Python's Ctrl-C).
+WeldResult runWeldJob(const KinematicChain& flange_chain, const WeldProgram& program, const WeldCell& cell,
+                      const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 }  // namespace kuka_kdl::task

@@ -8,6 +8,7 @@
 #include <kuka_kdl/validation/report.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -26,6 +27,10 @@ struct Options {
   /// trips are 10·states. 0 skips these sampled checks.
   int states = 10000;
   std::uint64_t seed = 20261212;  ///< of the random configurations (the report is deterministic)
+  /// Called on the calling thread with the sampled work done so far and its total (states and round
+  /// trips), between blocks of at most about 50 ms of work; may be empty. An exception from it stops the
+  /// validation: validateFile, validateString and checkModel rethrow it (Python's Ctrl-C).
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 /// A model without any inertial data (no moving link has a mass: most published kinematic models) is a
