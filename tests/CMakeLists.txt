@@ -14,6 +14,7 @@ function(kuka_kdl_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+kuka_kdl_test(test_core core/test_format.cpp)
 kuka_kdl_test(test_model
   model/test_loader.cpp
   model/test_kdl_parser_equivalence.cpp

@@ -34,11 +34,9 @@ std::string upper(std::string s) {
   return s;
 }
 
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
+// A comment's text: one line, no control character (a name could otherwise end the comment's line and
+// add KRL code, or retitle the terminal that shows the file).
+std::string oneLine(const std::string& s) { return core::printableText(s, core::Lines::escaped); }
 
 }  // namespace
 

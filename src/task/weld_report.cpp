@@ -38,10 +38,11 @@ std::string matrixRow(const Eigen::Matrix4d& m, int i) {
 // The program, the robot, the cell, every frame beside the paper's, and the errata.
 void framesText(std::ostream& o, const WeldReportInputs& in, const WeldProgram& program, const WeldCell& cell,
                 const WeldResult& r) {
-  o << "weld program: " << (program.name.empty() ? program.source : program.name) << "\n  (" << in.program_label
-    << ", " << program.points.size() << " points)\n";
-  o << "robot: " << in.header.model << " (" << in.header.robot << "), " << in.header.base << " -> " << in.header.tip
-    << " + torch TCP\n";
+  using core::printableText;  // names and paths from the user's files: one line each, no control characters
+  o << "weld program: " << printableText(program.name.empty() ? program.source : program.name) << "\n  ("
+    << printableText(in.program_label) << ", " << program.points.size() << " points)\n";
+  o << "robot: " << printableText(in.header.model) << " (" << printableText(in.header.robot) << "), "
+    << printableText(in.header.base) << " -> " << printableText(in.header.tip) << " + torch TCP\n";
   o << "workpiece BASE: " << kukaText(cell.placement) << "\n";
   o << "torch TOOL:     " << kukaText(cell.tool) << ", payload " << num(cell.payload, 1) << " kg\n\n";
   o << "Frames: composed (left) and as printed in the paper (right); tolerance " << num(kPaperTolerance, 5) << "\n";
@@ -49,7 +50,7 @@ void framesText(std::ostream& o, const WeldReportInputs& in, const WeldProgram& 
   for (const WeldPoint& p : r.points) {
     const ProgramPoint& pp = program.points[p.index - 1];
     o << "point " << p.index << " (" << toString(pp.motion) << ", " << toString(pp.move.kind)
-      << "): " << pp.description.substr(0, pp.description.find('.')) << "\n";
+      << "): " << printableText(pp.description.substr(0, pp.description.find('.'))) << "\n";
     for (int i = 0; i < 4; ++i) {
       o << "  " << matrixRow(p.task_frame, i);
       if (pp.paper_frame) o << "   " << matrixRow(pp.paper_frame->m, i);
@@ -100,7 +101,7 @@ void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
     std::snprintf(line, sizeof line,
                   "  %-4s %8.1f .. %6.1f   [%6.1f, %5.1f]   %6.1f / %5.1f (%3.0f %%)     %7.1f / %6.1f (%3.0f %%)     "
                   "%6.1f / %6.1f (%3.0f %%)\n",
-                  u.name.c_str(), u.min_q / kDeg, u.max_q / kDeg, u.lower / kDeg, u.upper / kDeg, u.max_abs_qd / kDeg,
+                  core::printableText(u.name).c_str(), u.min_q / kDeg, u.max_q / kDeg, u.lower / kDeg, u.upper / kDeg, u.max_abs_qd / kDeg,
                   u.velocity_limit / kDeg, 100 * u.max_abs_qd / u.velocity_limit, u.max_abs_qdd / kDeg,
                   u.acceleration_limit / kDeg, 100 * u.max_abs_qdd / u.acceleration_limit, u.max_abs_tau,
                   u.effort_limit, u.effort_limit > 0 ? 100 * u.max_abs_tau / u.effort_limit : 0.0);
@@ -109,9 +110,9 @@ void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
   o << "Margins: axis limits >= " << num(r.min_limit_margin_deg, 1) << " deg; |A5| >= " << num(r.min_abs_a5_deg, 1)
     << " deg (wrist); wrist centre >= " << num(r.min_wrist_axis_distance, 3)
     << " m from the A1 axis (shoulder); reach <= " << num(100 * r.max_reach_ratio, 1) << " % (elbow)\n";
-  for (const std::string& n : r.notes) o << "note: " << n << "\n";
+  for (const std::string& n : r.notes) o << "note: " << core::printableText(n, core::Lines::kept) << "\n";
   if (r.violations.empty()) o << "Limits: all respected along the path\n";
-  for (const std::string& v : r.violations) o << "VIOLATION: " << v << "\n";
+  for (const std::string& v : r.violations) o << "VIOLATION: " << core::printableText(v, core::Lines::kept) << "\n";
 }
 
 Json pose(const KDL::Frame& f) {

@@ -307,6 +307,30 @@ TEST_F(CliBatch, ThreadsOneAndTwoWriteTheSameAndOutFileEqualsStdout) {
   }
 }
 
+// The longest line taken (65,536 bytes before its end) is the same from a file and from a pipe, which
+// hands it over in pieces; one byte more is refused from both.
+TEST_F(CliBatch, LongestLineSameFromAFileAndAPipe) {
+  const std::string target = "1000,0,1000,0,90,0";
+  for (const std::size_t length : {std::size_t{65536}, std::size_t{65537}}) {
+    const std::string line = target + std::string(length - target.size(), ' ');
+    const fs::path file = dir_ / "long.txt";
+    std::ofstream(file, std::ios::binary) << line << "\n" << target << "\n";
+    const std::string args = " ik kr6 --pose-format kuka --batch ";
+    const CliRun from_file = run(args + file.string());
+    const fs::path out = dir_ / "pipe_out", err = dir_ / "pipe_err";
+    const std::string cmd = "cat " + file.string() + " | " + KUKA_KDL_CLI + args + "- >" + out.string() + " 2>" +
+                            err.string();
+    const int status = std::system(cmd.c_str());
+    const CliRun from_pipe{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
+    SCOPED_TRACE(std::to_string(length) + " bytes");
+    EXPECT_EQ(from_file.code, length == 65536 ? 0 : 2) << from_file.err;
+    EXPECT_EQ(from_pipe.code, from_file.code) << from_pipe.err;
+    EXPECT_EQ(from_pipe.out, from_file.out);
+    if (length == 65536) EXPECT_EQ(std::count(from_file.out.begin(), from_file.out.end(), '\n'), 3);
+    if (length > 65536) EXPECT_NE(from_pipe.err.find(":1: longer than 65,536 bytes"), std::string::npos) << from_pipe.err;
+  }
+}
+
 TEST_F(CliBatch, EmptyInputProgressAndUsageErrors) {
   CliRun r = run("ik kr6 --batch -", "");
   EXPECT_EQ(r.code, 0) << r.err;

@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
+#include <thread>
 
 namespace kuka_kdl {
 namespace {
@@ -98,6 +100,46 @@ TEST(WeldKill, RandomKillsLeaveTheOldOrTheNewCompleteSet) {
   EXPECT_TRUE(sameSet(test::snapshot(dir), ref[0])) << describe(test::snapshot(dir));
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().filename().string().find(".kuka-kdl-tmp."), std::string::npos) << e.path();
+  fs::remove_all(d);
+}
+
+// `ik --batch --out FILE` killed while it streams into its temporary beside FILE: the next run for FILE
+// removes that temporary (its process is gone) and leaves only FILE.
+TEST(IkBatchKill, TheNextRunRemovesTheKilledRunsTemporary) {
+  const fs::path d = fs::temp_directory_path() / ("kuka_kdl_kill_batch_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d / "io");
+  {
+    std::ofstream big(d / "big.txt");
+    for (int k = 0; k < 400000; ++k) big << 1000 + k % 200 << ",0," << 1000 + k % 300 << ",0,90,0\n";
+    std::ofstream(d / "one.txt") << "1000,0,1000,0,90,0\n";
+  }
+  const auto batch = [&](const char* input) {
+    CliRun r;
+    r.args = {"ik", "kr6", "--pose-format", "kuka", "--threads", "1", "--batch", (d / input).string(), "--out",
+              (d / "res.csv").string()};
+    r.out_dir = (d / "io").string();
+    return r;
+  };
+  const auto temporaries = [&] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(d)) n += e.path().filename().string().rfind(".res.csv.", 0) == 0;
+    return n;
+  };
+  const CliRun big = batch("big.txt");
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = test::startCli(big);
+  while (temporaries() == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(30))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(-pid, SIGKILL);
+  const test::CliResult killed = test::waitCli(pid, big, start);
+  ASSERT_EQ(killed.signal, SIGKILL) << "the run finished before it was killed: nothing to test";
+  ASSERT_EQ(temporaries(), 1) << "the killed run left no temporary";
+  EXPECT_FALSE(fs::exists(d / "res.csv")) << "a killed run must not leave FILE";
+  const test::CliResult next = test::runCli(batch("one.txt"));
+  ASSERT_EQ(next.code, 0) << next.err;
+  EXPECT_EQ(temporaries(), 0) << "the killed run's temporary is still there";
+  EXPECT_TRUE(fs::exists(d / "res.csv"));
   fs::remove_all(d);
 }
 

@@ -10,6 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 
 #include <functional>
 
@@ -60,6 +65,20 @@ void makeFixtures(const fs::path& d) {
   fs::create_directories(d / "foreign");
   write(d / "foreign" / "notes.txt", "mine\n");
   write(d / "afile", "a file\n");
+  // Terminal controls (ESC: retitle, clear; BEL; BS) in the program's name and a point's description.
+  std::string paper = test::slurp(fs::path(KUKA_KDL_SOURCE_DIR) / "programs" / "kr16ks_welding_paper.weld");
+  paper = replaced(paper, "program: KR-16KS", "program: \x1b]0;owned\x07\x1b[2J\x08\x08KR-16KS");
+  const std::size_t desc = paper.find("\n  description: ");
+  paper.insert(desc + 16, "\x1b[31m\x7f");
+  write(d / "controls.weld", paper);
+}
+
+// No raw control byte (but newline and tab) and no invalid UTF-8 byte in \p text.
+void expectPrintable(const std::string& text, const std::string& what) {
+  for (const unsigned char c : text) {
+    ASSERT_TRUE(c >= 0x20 || c == '\n' || c == '\t') << "raw control byte " << int(c) << " in " << what;
+    ASSERT_TRUE(c != 0x7f && c != 0xff && c != 0xfe) << "raw byte " << int(c) << " in " << what;
+  }
 }
 
 class Robust : public ::testing::TestWithParam<Hostile> {
@@ -116,10 +135,8 @@ TEST_P(Robust, ExitCodeCulpritNoAbortNoHangOutputIntact) {
   EXPECT_EQ(r.signal, 0) << "killed by a signal (an abort?)";
   EXPECT_EQ(r.code, h.code);
   for (const std::string& c : h.culprits) EXPECT_NE(r.err.find(c), std::string::npos) << "stderr does not name: " << c;
-  for (const unsigned char c : r.err) {
-    EXPECT_TRUE(c >= 0x20 || c == '\n' || c == '\t') << "raw control byte " << int(c) << " on stderr";
-    EXPECT_TRUE(c != 0xff && c != 0xfe) << "raw invalid UTF-8 on stderr";
-  }
+  expectPrintable(r.err, "stderr");
+  expectPrintable(r.out, "stdout");
   if (h.json) EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out.substr(0, 300);
   for (const auto& [folder, files] : before) EXPECT_EQ(test::snapshot(folder), files) << folder << " changed";
   for (const auto& e : fs::directory_iterator(d_))  // no temporary folder left beside the outputs
@@ -372,6 +389,26 @@ std::vector<Hostile> cases() {
        false,
        {},
        shortNumbers},
+      // terminal controls and invalid UTF-8 from the user's files: escaped in every text output
+      {"fk_non_utf8_names_text", {"fk", "@D/bad_name.urdf", "-q", "0,0,0,0,0,0", "--tip", "flange"}, 0, {}},
+      {"validate_non_utf8_names_text", {"validate", "@D/bad_name.urdf", "--states", "10"}, 1, {}},
+      {"weld_controls_text", {"weld", "@D/controls.weld", "--no-plot", "--dt", "0.05"}, 0, {}},
+      {"weld_controls_out",
+       {"weld", "@D/controls.weld", "--no-plot", "--dt", "0.05", "--krl-name", "ctrl", "--out", "@D/ctrl"},
+       0,
+       {},
+       "/dev/null",
+       false,
+       {},
+       [](const fs::path& d, const CliResult& r) {
+         for (const char* f : {"summary.txt", "ctrl.src", "ctrl.dat"}) expectPrintable(test::slurp(d / "ctrl" / f), f);
+         EXPECT_NE(test::slurp(d / "ctrl" / "summary.txt").find("\\x1B]0;owned\\x07"), std::string::npos);
+         EXPECT_NE(test::slurp(d / "ctrl" / "ctrl.src").find("; \\x1B[31m\\x7F"), std::string::npos);
+         EXPECT_NE(r.out.find("\\x1B[2J\\x08\\x08KR-16KS"), std::string::npos) << r.out.substr(0, 200);
+       }},
+      // --out - : a folder is not a stream
+      {"weld_out_dash", {"weld", "--no-plot", "--out", "-"}, 2, {"--out -", "not a stream"}},
+      {"reach_out_dash", {"reach", "kr6", "--resolution", "0.4", "--out", "-"}, 2, {"--out -", "not a stream"}},
       // the command line itself
       {"unknown_subcommand_binary",
        {"fr\xff\x1b"
@@ -412,6 +449,69 @@ TEST(InertiaWrite, ThroughASymlinkKeepingTheMode) {
   EXPECT_EQ(st.st_mode & 07777, 0640u);
   for (const auto& e : fs::directory_iterator(d / "real"))
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  fs::remove_all(d);
+}
+
+// A process id that no process has any more: a child that has exited and been reaped.
+pid_t goneProcessId() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+// The temporaries that killed runs left beside an output file (ik --batch --out FILE, view --out FILE:
+// one AtomicFile) are removed by the next run for that file: ours whose process is gone, and those of
+// versions before 0.7 (".NAME.tmp.XXXXXX") an hour old; a live run's, a fresh old one and another
+// file's are left alone.
+TEST(StaleTemporaries, RemovedByTheNextRunForTheSameFile) {
+  const fs::path d = fs::temp_directory_path() / ("kuka_kdl_stale_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  write(d / "targets.txt", "1000,0,1000,0,90,0\n");
+  const std::string gone = std::to_string(goneProcessId()), alive = std::to_string(::getpid());
+  for (const std::string out : {"res.csv", "v.html"}) {
+    const std::vector<std::string> stale = {"." + out + ".kuka-kdl-tmp." + gone + ".Ab12Cd", "." + out + ".tmp.Zz9Yy8"};
+    const std::vector<std::string> kept = {"." + out + ".kuka-kdl-tmp." + alive + ".Ab12Cd", "." + out + ".tmp.Qq7Ww6",
+                                           ".other" + out + ".kuka-kdl-tmp." + gone + ".Ab12Cd"};
+    for (const auto& n : stale) write(d / n, std::string(1000, 'x'));
+    for (const auto& n : kept) write(d / n, "y");
+    const auto two_hours_ago = fs::file_time_type::clock::now() - std::chrono::hours(2);
+    fs::last_write_time(d / stale[1], two_hours_ago);
+    CliRun r;
+    r.args = out == "res.csv" ? std::vector<std::string>{"ik", "kr6", "--pose-format", "kuka", "--batch",
+                                                         (d / "targets.txt").string(), "--out", (d / out).string()}
+                              : std::vector<std::string>{"view", "kr6", "--out", (d / out).string()};
+    r.out_dir = d.string();
+    const CliResult res = test::runCli(r);
+    ASSERT_EQ(res.code, 0) << res.err;
+    EXPECT_TRUE(fs::exists(d / out));
+    for (const auto& n : stale) EXPECT_FALSE(fs::exists(d / n)) << n << " (stale) was left";
+    for (const auto& n : kept) EXPECT_TRUE(fs::exists(d / n)) << n << " was removed";
+  }
+  fs::remove_all(d);
+}
+
+// `ik --batch --out -` writes to stdout (no file named '-'), as without --out.
+TEST(OutDash, IkBatchWritesToStdout) {
+  const fs::path d = fs::temp_directory_path() / ("kuka_kdl_out_dash_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d / "io");
+  write(d / "targets.txt", "1000,0,1000,0,90,0\n1200,0,900,0,90,0\n");
+  const auto batch = [&](std::vector<std::string> extra) {
+    CliRun r;
+    r.args = {"ik", "kr6", "--pose-format", "kuka", "--batch", (d / "targets.txt").string()};
+    r.args.insert(r.args.end(), extra.begin(), extra.end());
+    r.cwd = d.string();
+    r.out_dir = (d / "io").string();
+    return test::runCli(r);
+  };
+  const CliResult plain = batch({}), dash = batch({"--out", "-"});
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_EQ(dash.code, 0) << dash.err;
+  EXPECT_EQ(dash.out, plain.out);
+  EXPECT_EQ(std::count(plain.out.begin(), plain.out.end(), '\n'), 3);
+  EXPECT_FALSE(fs::exists(d / "-"));
   fs::remove_all(d);
 }
 

@@ -6,6 +6,8 @@
 
 #include <sys/stat.h>
 #include <cerrno>
+#include <cstdarg>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -154,6 +156,18 @@ nlohmann::ordered_json frameToJson(const KDL::Frame& f) {
   for (int i = 0; i < 3; ++i) rows.push_back({f.M(i, 0), f.M(i, 1), f.M(i, 2), f.p(i)});
   rows.push_back({0.0, 0.0, 0.0, 1.0});
   return rows;
+}
+
+std::string formatted(const char* format, ...) {
+  std::va_list args, again;
+  va_start(args, format);
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, format, args);
+  va_end(args);
+  std::string out(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+  if (n > 0) std::vsnprintf(out.data(), out.size() + 1, format, again);
+  va_end(again);
+  return out;
 }
 
 }  // namespace kuka_kdl::cli

@@ -82,6 +82,10 @@ void addDeprecatedAlias(CLI::App* sub, const std::string& old_name, CLI::Option*
 /// deprecated spelling and its option were both given.
 bool printDeprecationNotes();
 
+/// printf-style text for the CLI's tables, which go through std::cout like everything on stdout (a
+/// PrintableStdout escapes what they hold; printf would bypass it and reorder the output).
+std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
 /// Formats with a fixed precision, printing -0 as 0; beyond 1e15 in magnitude (and for NaN, Inf) with
 /// 6 significant digits ("1e+300"), never a 300-digit number: core::fixedNoNegativeZero, the one home.
 inline std::string fixed(double v, int decimals) {

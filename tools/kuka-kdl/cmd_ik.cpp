@@ -30,6 +30,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <system_error>
 #include <thread>
@@ -293,7 +294,7 @@ class LineReader {
         return take(line, static_cast<std::size_t>(static_cast<const char*>(nl) - b), 1);
       }
       if (eof_) return begin_ < end_ && take(line, end_ - begin_, 0);
-      if (end_ - begin_ >= kMaxLineBytes)
+      if (end_ - begin_ > kMaxLineBytes)  // kMaxLineBytes + 1 bytes and no line end: a longer line
         throw UsageError(where(line_ + 1) + ": longer than " + grouped(kMaxLineBytes) + " bytes (not a target line)");
       fill();
     }
@@ -393,70 +394,29 @@ bool parseTargetLine(std::string_view line, const LineReader& in, bool kuka, KDL
   return true;
 }
 
-// Where the results go: stdout, or --out FILE through a temporary file beside it that replaces FILE only
-// when every block is written (the rules of safe_io's writeFileAtomically, streamed: bounded memory).
+// Where the results go: stdout (no --out, or --out -), or --out FILE through an AtomicFile that replaces
+// FILE only when every block is written (streamed: bounded memory).
 class BatchOutput {
  public:
-  explicit BatchOutput(const std::string& path) : path_(path) {
-    if (path.empty()) return;
-    target_ = path;
-    struct stat lst {};
-    if (::lstat(path.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) {  // write through the link
-      char* real = ::realpath(path.c_str(), nullptr);
-      if (!real) throw UsageError("--out " + printable(path) + ": cannot follow the symbolic link");
-      target_ = real;
-      std::free(real);
-    }
-    existed_ = ::stat(target_.c_str(), &st_) == 0;
-    if (existed_ && !S_ISREG(st_.st_mode))
-      throw UsageError("--out " + printable(path) + ": " + nonRegularReason(target_) + ", not replaced");
-    const fs::path t(target_);
-    const std::string dir = t.has_parent_path() ? t.parent_path().string() : std::string(".");
-    tmp_ = dir + "/." + t.filename().string().substr(0, 180) + ".tmp.XXXXXX";
-    fd_ = ::mkostemp(tmp_.data(), O_CLOEXEC);
-    if (fd_ < 0) throw UsageError("--out " + printable(path) + ": cannot write (" + std::strerror(errno) + ")");
+  explicit BatchOutput(const std::string& path) {
+    if (!path.empty() && path != "-") file_.emplace(path, "--out " + printable(path));
   }
-  ~BatchOutput() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!tmp_.empty() && !committed_) ::unlink(tmp_.c_str());
-  }
-  BatchOutput(const BatchOutput&) = delete;
-  BatchOutput& operator=(const BatchOutput&) = delete;
-
   void write(const std::string& text) {
-    const int fd = path_.empty() ? 1 : fd_;
+    if (file_) return file_->write(text);
+    std::cout.flush();  // what went through std::cout first comes first
     for (std::size_t done = 0; done < text.size();) {
-      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      const ssize_t n = ::write(1, text.data() + done, text.size() - done);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0)
-        throw UsageError((path_.empty() ? "stdout" : "--out " + printable(path_)) + ": write failed (" +
-                         std::strerror(errno) + ")");
+      if (n <= 0) throw UsageError(std::string("stdout: write failed (") + std::strerror(errno) + ")");
       done += static_cast<std::size_t>(n);
     }
   }
   void commit() {
-    if (path_.empty()) return;
-    const std::string label = "--out " + printable(path_);
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    const mode_t mode = existed_ ? (st_.st_mode & 07777) : (0666 & ~mask);
-    if (existed_ && (st_.st_uid != ::geteuid() || st_.st_gid != ::getegid())) {
-      [[maybe_unused]] const int ignored = ::fchown(fd_, st_.st_uid, st_.st_gid);  // only root or a member may
-    }
-    if (::fchmod(fd_, mode) != 0) throw UsageError(label + ": cannot set the mode (" + std::strerror(errno) + ")");
-    const int closed = ::close(fd_);
-    fd_ = -1;
-    if (closed != 0) throw UsageError(label + ": write failed (" + std::strerror(errno) + ")");
-    if (::rename(tmp_.c_str(), target_.c_str()) != 0)
-      throw UsageError(label + ": cannot replace the file (" + std::strerror(errno) + ")");
-    committed_ = true;
+    if (file_) file_->commit();
   }
 
  private:
-  std::string path_, target_, tmp_;
-  struct stat st_ {};
-  bool existed_ = false, committed_ = false;
-  int fd_ = -1;
+  std::optional<AtomicFile> file_;
 };
 
 // Progress on stderr: a line rewritten in place on a terminal, at most twice a second, and the final count.
@@ -803,7 +763,7 @@ Action addIkCommand(CLI::App& app) {
       ->check(CLI::IsMember({"frame", "kuka"}));
   sub->add_option("--threads", args->threads, "--batch worker threads; 0 = all cores (default)")
       ->check(CLI::Range(0, 1024));
-  sub->add_option("--out", args->out, "--batch results into FILE (replaced when complete) instead of stdout");
+  sub->add_option("--out", args->out, "--batch results into FILE (replaced when complete); '-' or none: stdout");
   sub->add_flag("--progress", args->progress, "--batch progress on stderr even when it is not a terminal");
   return [args] { return runIk(*args); };
 }

@@ -72,15 +72,14 @@ int runInertia(const InertiaArgs& a) {
     std::cout << "solid model " << solids_path << " -> " << urdf_path << "\n";
     std::cout << "link          mass [kg]   com [m]                        principal moments [kg m^2]     from\n";
     for (const auto& l : links) {
-      std::printf("%-12s %9.3f   %8.4f %8.4f %8.4f   %9.5f %9.5f %9.5f   %s%s\n", l["name"].get<std::string>().c_str(),
+      std::cout << formatted("%-12s %9.3f   %8.4f %8.4f %8.4f   %9.5f %9.5f %9.5f   %s%s\n", l["name"].get<std::string>().c_str(),
                   l["mass"].get<double>(), l["com"][0].get<double>(), l["com"][1].get<double>(),
                   l["com"][2].get<double>(), l["principal_moments"][0].get<double>(),
                   l["principal_moments"][1].get<double>(), l["principal_moments"][2].get<double>(),
                   l["source"].get<std::string>().c_str(), l["physical"].get<bool>() ? "" : "  NOT PHYSICAL");
     }
-    std::printf("total        %9.3f   (published: %.3f, %s)\n", model.sumOfLinkMasses(), model.total_mass,
-                model.total_mass_source.c_str());
-    std::fflush(stdout);
+    std::cout << formatted("total        %9.3f   (published: %.3f, %s)\n", model.sumOfLinkMasses(),
+                           model.total_mass, model.total_mass_source.c_str());
   }
   if (a.write) {
     if (!regen.changed.empty()) writeFileAtomically(urdf_path, regen.text);

@@ -30,6 +30,7 @@ struct WeldArgs {
   std::optional<double> payload;  // none: the cell's default
   int status = -1;
   double dt = 0.01;
+  std::size_t max_samples = task::WeldCell{}.max_samples;  // the path's samples (duration / dt) at most
   double ptp_override = 1;
   std::string out;
   std::string krl_name = "weld_paper";
@@ -94,6 +95,7 @@ task::WeldCell weldCell(const WeldArgs& a) {
   if (!a.tool.empty()) cell.tool = kukaFrame(a.tool, "--tool");
   if (a.payload) cell.payload = *a.payload;
   cell.dt = a.dt;
+  cell.max_samples = a.max_samples;
   cell.ptp_override = a.ptp_override;
   cell.status = a.status;
   checkCell(cell);
@@ -210,6 +212,10 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_option("--status", args->status, "KUKA Status for every point (0..7); default: the one with most margin")
       ->check(CLI::Range(0, 7));
   sub->add_option("--dt", args->dt, "path sample period (s)")->capture_default_str()->check(finiteNumber());
+  sub->add_option("--max-samples", args->max_samples,
+                  "the most path samples (duration / dt) the job may take; more is refused with the estimate")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
   sub->add_option("--ptp-override", args->ptp_override, "PTP speed as a fraction of the axis limits (whole percent)")
       ->capture_default_str()
       ->check(finiteNumber());

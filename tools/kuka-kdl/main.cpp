@@ -9,6 +9,7 @@
 
 int main(int argc, char** argv) {
   using namespace kuka_kdl::cli;
+  const PrintableStdout printable_stdout;  // no raw control character of a name reaches the terminal
   CLI::App app{"kuka-kdl: KUKA KR 16 KS and KR 6 models on orocos KDL"};
   app.set_version_flag("--version", std::string(KUKA_KDL_VERSION));
   app.require_subcommand(1);

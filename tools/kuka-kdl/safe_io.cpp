@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <random>
 #include <thread>
 
@@ -79,92 +80,136 @@ std::string jsonText(const nlohmann::ordered_json& j) {
 
 std::string printable(const std::string& text, std::size_t max_bytes) {
   std::string out;
-  const auto hex = [&](unsigned char c) {
-    char b[8];
-    std::snprintf(b, sizeof b, "\\x%02X", c);
-    out += b;
-  };
-  const std::size_t n = std::min(text.size(), max_bytes);
-  for (std::size_t i = 0; i < n;) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c < 0x80) {
-      if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f)
-        hex(c);
-      else
-        out += static_cast<char>(c);
-      ++i;
-      continue;
-    }
-    // A UTF-8 sequence: lead byte, length, continuation bytes, no overlong form, no surrogate, <= U+10FFFF.
-    const std::size_t len = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
-    bool ok = len > 0 && i + len <= n;
-    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-    if (ok && len >= 3) {
-      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
-      ok = !(c == 0xE0 && c1 < 0xA0) && !(c == 0xED && c1 >= 0xA0) && !(c == 0xF0 && c1 < 0x90) &&
-           !(c == 0xF4 && c1 >= 0x90);
-    }
-    if (ok && len == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0) ok = false;  // C1 controls
-    if (!ok) {
-      hex(c);
-      ++i;
-      continue;
-    }
-    out.append(text, i, len);
-    i += len;
-  }
-  if (text.size() > n) out += "... (" + std::to_string(text.size() - n) + " more bytes)";
+  core::appendPrintable(out, std::string_view(text).substr(0, max_bytes), core::Lines::kept);
+  if (text.size() > max_bytes) out += "... (" + std::to_string(text.size() - max_bytes) + " more bytes)";
   return out;
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-  std::string target = path;
+class PrintableStdout::Filter : public std::streambuf {
+ public:
+  explicit Filter(std::streambuf* sink) : sink_(sink) { setp(buf_, buf_ + sizeof buf_); }
+  bool drain(bool complete) {  // what is buffered, escaped, to the sink; an incomplete UTF-8 tail kept
+    const std::string_view pending(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+    std::string out;
+    const std::size_t used = core::appendPrintable(out, pending, core::Lines::kept, complete);
+    const std::size_t rest = pending.size() - used;
+    std::memmove(buf_, pbase() + used, rest);
+    setp(buf_, buf_ + sizeof buf_);
+    pbump(static_cast<int>(rest));
+    return sink_->sputn(out.data(), static_cast<std::streamsize>(out.size())) == static_cast<std::streamsize>(out.size());
+  }
+
+ protected:
+  int_type overflow(int_type ch) override {
+    if (!drain(false)) return traits_type::eof();
+    if (traits_type::eq_int_type(ch, traits_type::eof())) return traits_type::not_eof(ch);
+    *pptr() = traits_type::to_char_type(ch);
+    pbump(1);
+    return ch;
+  }
+  int sync() override { return drain(false) && sink_->pubsync() == 0 ? 0 : -1; }
+
+ private:
+  std::streambuf* sink_;
+  char buf_[1 << 14];
+};
+
+PrintableStdout::PrintableStdout()
+    : filter_(std::make_unique<Filter>(std::cout.rdbuf())), previous_(std::cout.rdbuf(filter_.get())) {}
+
+PrintableStdout::~PrintableStdout() {
+  filter_->drain(true);
+  std::cout.rdbuf(previous_);
+  std::cout.flush();
+}
+
+namespace {
+
+// Temporaries of \p target beside it that no run is writing any more: ours (".NAME.kuka-kdl-tmp.PID.*")
+// whose process is gone, and those of versions before 0.7 (".NAME.tmp.XXXXXX") untouched for an hour.
+void removeStaleTemporaries(const std::string& target) {
+  const std::string name = "." + nameOf(target).substr(0, 180);
+  const std::string ours = name + kStagingTag, old = name + ".tmp.";
+  std::error_code ec;
+  const auto hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  for (fs::directory_iterator it(dirOf(target), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    std::error_code e;
+    bool stale = false;
+    if (n.compare(0, ours.size(), ours) == 0) {
+      const std::string rest = n.substr(ours.size());
+      stale = processGone(rest.substr(0, rest.find('.')));
+    } else if (n.size() == old.size() + 6 && n.compare(0, old.size(), old) == 0) {
+      stale = it->is_regular_file(e) && it->last_write_time(e) < hour_ago && !e;
+    }
+    if (stale && it->is_regular_file(e)) fs::remove(it->path(), e);
+  }
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(const std::string& path, std::string label) : label_(std::move(label)) {
+  if (path.empty()) throw UsageError(label_ + ": empty file name");
+  target_ = path;
   struct stat lst {};
   if (::lstat(path.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) {  // write through the link
     char* real = ::realpath(path.c_str(), nullptr);
-    if (!real) throw UsageError(path + ": cannot follow the symbolic link (" + errnoText(errno) + ")");
-    target = real;
+    if (!real) throw UsageError(label_ + ": cannot follow the symbolic link (" + errnoText(errno) + ")");
+    target_ = real;
     std::free(real);
   }
-  struct stat st {};
-  const bool existed = ::stat(target.c_str(), &st) == 0;
-  if (existed && !S_ISREG(st.st_mode)) throw UsageError(path + ": " + core::nonRegularReason(target) + ", not replaced");
-  std::string tmp = dirOf(target) + "/." + nameOf(target).substr(0, 180) + ".tmp.XXXXXX";
-  const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
-  if (fd < 0) throw UsageError(path + ": cannot write (" + errnoText(errno) + ")");
-  const auto fail = [&](const std::string& what, int e) {
-    ::unlink(tmp.c_str());
-    throw UsageError(path + ": " + what + " (" + errnoText(e) + ")");
-  };
-  for (std::size_t done = 0; done < content.size();) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+  existed_ = ::stat(target_.c_str(), &st_) == 0;
+  if (existed_ && !S_ISREG(st_.st_mode)) throw UsageError(label_ + ": " + core::nonRegularReason(target_) + ", not replaced");
+  removeStaleTemporaries(target_);
+  tmp_ = dirOf(target_) + "/." + nameOf(target_).substr(0, 180) + kStagingTag + std::to_string(::getpid()) + ".XXXXXX";
+  fd_ = ::mkostemp(tmp_.data(), O_CLOEXEC);
+  if (fd_ < 0) {
+    tmp_.clear();
+    throw UsageError(label_ + ": cannot write (" + errnoText(errno) + ")");
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!tmp_.empty() && !committed_) ::unlink(tmp_.c_str());
+}
+
+void AtomicFile::write(std::string_view text) {
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int e = errno;
-      ::close(fd);
-      fail("write failed", e);
-    }
+    if (n <= 0) throw UsageError(label_ + ": write failed (" + errnoText(n < 0 ? errno : ENOSPC) + ")");
     done += static_cast<std::size_t>(n);
   }
+}
+
+void AtomicFile::commit() {
   // mkostemp makes 0600: an existing file keeps its mode (and owner, where allowed); a new one gets
   // 0666 less the umask, as any other new file.
-  const mode_t mode = existed ? (st.st_mode & 07777) : (0666 & ~currentUmask());
-  if (existed && (st.st_uid != ::geteuid() || st.st_gid != ::getegid())) {
-    [[maybe_unused]] const int ignored = ::fchown(fd, st.st_uid, st.st_gid);  // only root or a member may
+  const mode_t mode = existed_ ? (st_.st_mode & 07777) : (0666 & ~currentUmask());
+  if (existed_ && (st_.st_uid != ::geteuid() || st_.st_gid != ::getegid())) {
+    [[maybe_unused]] const int ignored = ::fchown(fd_, st_.st_uid, st_.st_gid);  // only root or a member may
   }
-  if (::fchmod(fd, mode) != 0) {
-    const int e = errno;
-    ::close(fd);
-    fail("cannot set the mode", e);
-  }
-  if (::close(fd) != 0) fail("write failed", errno);
-  if (::rename(tmp.c_str(), target.c_str()) != 0) fail("cannot replace the file", errno);
+  if (::fchmod(fd_, mode) != 0) throw UsageError(label_ + ": cannot set the mode (" + errnoText(errno) + ")");
+  const int closed = ::close(fd_);
+  fd_ = -1;
+  if (closed != 0) throw UsageError(label_ + ": write failed (" + errnoText(errno) + ")");
+  if (::rename(tmp_.c_str(), target_.c_str()) != 0)
+    throw UsageError(label_ + ": cannot replace the file (" + errnoText(errno) + ")");
+  committed_ = true;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  AtomicFile file(path, path);
+  file.write(content);
+  file.commit();
 }
 
 OutputDir::OutputDir(const std::string& dir, std::string option, std::function<bool(const std::string&)> ours)
     : shown_(dir), option_(std::move(option)) {
   const std::string label = option_ + " " + printable(shown_);
   if (dir.empty()) throw UsageError(option_ + ": empty folder name");
+  if (dir == "-") throw UsageError(label + ": the output is a folder of files, not a stream: give a folder name");
   std::error_code ec;
   fs::path p = fs::absolute(fs::path(dir), ec).lexically_normal();
   if (ec) throw UsageError(label + ": " + ec.message());

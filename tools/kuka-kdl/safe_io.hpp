@@ -7,9 +7,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+
 #include <cstddef>
 #include <functional>
+#include <memory>
+#include <streambuf>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kuka_kdl::cli {
@@ -33,9 +38,48 @@ std::string jsonText(const nlohmann::ordered_json& j);
 /// invalid bytes written as \xHH, and at most \p max_bytes of it (then "... (N more bytes)").
 std::string printable(const std::string& text, std::size_t max_bytes = 4096);
 
-/// Writes \p content to \p path through a temporary file beside it and a rename, so that a failure or a
-/// kill never leaves a partial file. A symbolic link is written through (its target is replaced); an
-/// existing file keeps its mode (and owner where allowed). \throws UsageError naming the file.
+/// \brief Everything written to std::cout while it lives goes through core::appendPrintable (newline and
+///        tab kept): whatever a renderer forgets, no control character or invalid byte of a name reaches
+///        the user's terminal raw. JSON and CSV pass unchanged (they hold no such bytes). Made once, in
+///        main(); the CLI writes stdout through std::cout only (no printf).
+class PrintableStdout {
+ public:
+  PrintableStdout();
+  ~PrintableStdout();  ///< flushes, and gives std::cout its buffer back
+  PrintableStdout(const PrintableStdout&) = delete;
+  PrintableStdout& operator=(const PrintableStdout&) = delete;
+
+ private:
+  class Filter;
+  std::unique_ptr<Filter> filter_;
+  std::streambuf* previous_;
+};
+
+/// \brief A file that replaces \p path only when it is complete: written into a temporary file beside
+///        it (".NAME.kuka-kdl-tmp.PID.XXXXXX") that commit() renames over \p path, so that a failure or a
+///        kill never leaves a partial file. A symbolic link is written through (its target is replaced); an
+///        existing file keeps its mode (and owner where allowed). Without commit() the temporary is
+///        removed; the temporaries that killed runs left beside \p path (their process gone; those of
+///        versions before 0.7 after an hour untouched) are removed when the next one is opened.
+class AtomicFile {
+ public:
+  /// \p label names the file in messages ("--out res.csv"). \throws UsageError.
+  AtomicFile(const std::string& path, std::string label);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(std::string_view text);  ///< \throws UsageError (a full disk: the old file stays)
+  void commit();                      ///< \throws UsageError (then the old file stays)
+
+ private:
+  std::string label_, target_, tmp_;
+  struct stat st_ {};
+  bool existed_ = false, committed_ = false;
+  int fd_ = -1;
+};
+
+/// \p content into \p path through an AtomicFile. \throws UsageError naming the file.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
 /// \brief An output folder (--out DIR) written as a whole: files go into a fresh temporary folder beside

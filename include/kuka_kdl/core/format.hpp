@@ -3,7 +3,9 @@
 ///        Every message, report, CSV, JSON-adjacent text and file the library or the CLI writes uses these.
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace kuka_kdl::core {
 
@@ -18,5 +20,21 @@ std::string fixedNoNegativeZero(double v, int decimals);
 
 /// \p v with \p significant significant digits ("%.*g"); −0 written as "0".
 std::string general(double v, int significant = 6);
+
+/// How printableText() treats line breaks.
+enum class Lines {
+  kept,     ///< newline and tab kept (a report, a message of several lines)
+  escaped,  ///< newline and tab escaped too (a name, a title, a KRL comment: one line whatever it holds)
+};
+
+/// Appends \p text to \p out made safe for a terminal or a text file: valid UTF-8 kept; control
+/// characters (C0 except those \p lines keeps, DEL, C1) and bytes that are not UTF-8 written as \xHH, so
+/// that no name from a file can move the cursor, retitle or clear a terminal or forge a line. With
+/// \p complete false, an incomplete UTF-8 sequence at the very end is left unconsumed (a stream that
+/// continues). \returns the number of bytes of \p text consumed.
+std::size_t appendPrintable(std::string& out, std::string_view text, Lines lines, bool complete = true);
+
+/// appendPrintable() of the whole of \p text into a new string.
+std::string printableText(std::string_view text, Lines lines = Lines::escaped);
 
 }  // namespace kuka_kdl::core
