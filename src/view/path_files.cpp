@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -52,6 +53,17 @@ std::vector<std::string> splitCsv(const std::string& line) {
   while (std::getline(in, cell, ',')) cells.push_back(cell);
   if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
+}
+
+// A whole-number field (an index, a segment, Status, Turn) as int: a finite value within int's range (the
+// conversion of anything else is undefined), truncated toward zero as the files never hold fractions.
+int intValue(double v, const std::string& where, const std::string& name) {
+  if (!(v >= -2147483648.0 && v < 2147483648.0)) {
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%g", v);
+    fail(where, "field '" + name + "' is " + shown + ", not a number within +-2^31");
+  }
+  return static_cast<int>(v);
 }
 
 double csvNumber(const std::string& text, const std::string& where) {
@@ -104,7 +116,7 @@ std::vector<PathSample> readSamples(const std::string& csv, const std::string& w
     s.tcp = KDL::Vector(num(c.x), num(c.y), num(c.z));
     for (int i : c.q) s.q.push_back(num(i));
     if (c.motion >= 0) s.motion = upper(cells[static_cast<std::size_t>(c.motion)]);
-    if (c.segment >= 0) s.segment = static_cast<int>(num(c.segment));
+    if (c.segment >= 0) s.segment = intValue(num(c.segment), at, "segment");
     samples.push_back(std::move(s));
   }
   if (samples.empty()) fail(where, "no samples");
@@ -139,7 +151,7 @@ KDL::Frame rowsFrame(const Json& j, const std::string& where) {
 PathPoint weldPoint(const Json& p, const std::string& where) {
   if (!p.is_object()) fail(where, "not an object");
   PathPoint pt;
-  pt.index = static_cast<int>(numberField(p, "index", where));
+  pt.index = intValue(numberField(p, "index", where), where, "index");
   const Json& motion = field(p, "motion", where);
   if (motion.is_string()) pt.motion = upper(motion.get<std::string>());
   const auto d = p.find("description");
@@ -154,9 +166,9 @@ PathPoint weldPoint(const Json& p, const std::string& where) {
       pt.q.push_back(v.get<double>());
     }
   const auto st = p.find("status");
-  if (st != p.end() && st->is_number()) pt.status = st->get<int>();
+  if (st != p.end() && st->is_number()) pt.status = intValue(st->get<double>(), where, "status");
   const auto tu = p.find("turn");
-  if (tu != p.end() && tu->is_number()) pt.turn = tu->get<int>();
+  if (tu != p.end() && tu->is_number()) pt.turn = intValue(tu->get<double>(), where, "turn");
   return pt;
 }
 

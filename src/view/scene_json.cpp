@@ -2,6 +2,8 @@
 // inertials, the OPW constants of Status, the path and the findings (docs/view.md).
 #include <kuka_kdl/view/cell_view.hpp>
 
+#include "viewer_assets.hpp"
+
 #include <kuka_kdl/core/conversions.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
 
@@ -213,10 +215,21 @@ Json findingsJson(const validation::Report& r) {
   return a;
 }
 
+// Per mesh name: its format, the embedded file's size, why it is not drawn (the caller's note, else the
+// structural check's), and the real path of a file embedded from outside the model's folders.
 Json meshesJson(const PageInputs& in) {
   Json o = Json::object();
-  for (const auto& [name, file] : in.meshes)
-    o[name] = {{"format", file.format}, {"size", file.bytes.size()}, {"note", file.note}};
+  for (const auto& [name, file] : in.meshes) {
+    const MeshFile* embedded = detail::embeddedFile(in, name);
+    std::string note = file.note;
+    if (note.empty() && embedded == nullptr && !file.bytes.empty()) note = meshProblem(file.format, file.bytes);
+    if (note.empty() && embedded == nullptr && !file.same_as.empty() && in.meshes.count(file.same_as))
+      note = in.meshes.at(file.same_as).note;
+    o[name] = {{"format", file.format},
+               {"size", embedded ? embedded->bytes.size() : 0},
+               {"note", note},
+               {"outside", embedded ? embedded->outside : std::string()}};
+  }
   return o;
 }
 

@@ -1,5 +1,6 @@
 // kuka-kdl view: the page's viewer (docs/view.md). Reads window.KUKA_SCENE (written by
-// kuka_kdl::view::sceneJson) and window.KUKA_MESHES (base64 mesh files), draws the cell with three.js
+// kuka_kdl::view::sceneJson), window.KUKA_MESH_DATA (each mesh file once, base64) and window.KUKA_MESHES
+// (mesh name -> index in KUKA_MESH_DATA), draws the cell with three.js
 // and exposes its state as window.kukaView for tests.
 (function () {
   'use strict';
@@ -185,6 +186,8 @@
       var text = new TextDecoder().decode(bytes), re = /vertex\s+(\S+)\s+(\S+)\s+(\S+)/g, m;
       while ((m = re.exec(text)) !== null) pos.push(+m[1], +m[2], +m[3]);
     }
+    pos.length -= pos.length % 9;  // whole triangles only
+    for (var k = 0; k < pos.length; k++) if (!isFinite(pos[k])) return null;
     if (pos.length === 0) return null;
     var g = new THREE.BufferGeometry();
     g.setAttribute ? g.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3))
@@ -194,26 +197,52 @@
   }
 
   // A DAE file through three.js' ColladaLoader (Debian's, inlined when the model has DAE meshes), its
-  // unit kept and its up-axis turn undone: a URDF mesh is in its link's coordinates, z up.
-  function daeObject(file) {
-    if (!THREE.ColladaLoader) return null;
-    var dae = new THREE.ColladaLoader().parse(new TextDecoder().decode(decodeBase64(file)), '');
-    if (!dae || !dae.scene) return null;
+  // unit kept and its up-axis turn undone: a URDF mesh is in its link's coordinates, z up. A file the
+  // loader cannot read gives null and its reason (the loader's console.error or exception, caught here,
+  // so that it is noted in the panel rather than logged as a page error).
+  function daeObject(text) {
+    if (!THREE.ColladaLoader) return { reason: 'is not drawn: the page has no ColladaLoader' };
+    var said = [], original = console.error, dae = null;
+    console.error = function () { said.push(Array.prototype.slice.call(arguments).join(' ')); };
+    try {
+      dae = new THREE.ColladaLoader().parse(text, '');
+    } catch (e) {
+      said.push(String(e && e.message || e));
+    } finally {
+      console.error = original;
+    }
+    if (!dae || !dae.scene || said.length)
+      return { reason: 'is not a COLLADA file three.js can read (' + (said.join('; ').split('\n')[0] || 'no scene') + ')' };
     dae.scene.quaternion.set(0, 0, 0, 1);
-    return dae.scene;
+    return { object: dae.scene };
   }
 
-  var notes = [];
+  var notes = [], meshBytes = {};
+  function meshFile(name) {
+    var k = (window.KUKA_MESHES || {})[name];
+    if (typeof k !== 'number' || !window.KUKA_MESH_DATA || k >= window.KUKA_MESH_DATA.length) return null;
+    if (!meshBytes[k]) meshBytes[k] = decodeBase64(window.KUKA_MESH_DATA[k]);
+    return meshBytes[k];
+  }
   function meshGeometry(shape) {
-    var file = (window.KUKA_MESHES || {})[shape.mesh];
-    var info = S.meshes[shape.mesh] || {};
-    var g = file && info.format === 'stl' ? stlGeometry(decodeBase64(file)) : null;
-    if (g) return { geometry: g, scale: shape.scale };
-    var o = file && info.format === 'dae' ? daeObject(file) : null;
-    if (o) return { object: o, scale: shape.scale };
-    notes.push('mesh ' + shape.mesh + ': ' + (info.note || 'not drawn') + ' (drawn as a 0.1 m box)');
+    var bytes = meshFile(shape.mesh);
+    var info = S.meshes[shape.mesh] || {}, reason = info.note || 'is not drawn';
+    if (bytes && info.format === 'stl') {
+      var g = stlGeometry(bytes);
+      if (g) return { geometry: g, scale: shape.scale };
+      reason = 'is not an STL file the viewer can read (no whole, finite triangles)';
+    }
+    if (bytes && info.format === 'dae') {
+      var o = daeObject(new TextDecoder().decode(bytes));
+      if (o.object) return { object: o.object, scale: shape.scale };
+      reason = o.reason;
+    }
+    notes.push('mesh \'' + shape.mesh + '\' ' + reason + ' (drawn as a 0.1 m box)');
     return { geometry: new Box(0.1, 0.1, 0.1), scale: [1, 1, 1], placeholder: true };
   }
+  Object.keys(S.meshes).forEach(function (name) {
+    if (S.meshes[name].outside) notes.push('mesh \'' + name + '\' is outside the model\'s folder: ' + S.meshes[name].outside);
+  });
 
   function shapeGeometry(shape) {
     if (shape.kind === 'box') return { geometry: new Box(shape.size[0], shape.size[1], shape.size[2]) };
@@ -371,7 +400,10 @@
   }
   function drawPath() {
     var n = P.t.length, pos = new Float32Array(3 * n);
-    var v = speeds(), vmax = Math.max.apply(null, v.concat([1e-9]));
+    // A loop, not Math.max.apply or a spread: those pass every sample as an argument, which overflows the
+    // stack for long paths (~120k samples).
+    var v = speeds(), vmax = 1e-9;
+    for (var j = 0; j < v.length; j++) if (v[j] > vmax) vmax = v[j];
     var byMotion = new Float32Array(3 * n), bySpeed = new Float32Array(3 * n), near = [];
     for (var i = 0; i < n; i++) {
       pos.set(P.xyz[i], 3 * i);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <random>
 #include <stdexcept>
 
@@ -164,6 +165,10 @@ TEST(ViewPage, BadInputsAreRefused) {
   EXPECT_THROW(view::sceneJson(in), std::invalid_argument);
 }
 
+// The smallest meshes that pass view::meshProblem: a binary STL of no triangles, a COLLADA root.
+const std::string kEmptyStl = std::string(80, ' ') + std::string(4, '\0');
+const std::string kDae = "<?xml version=\"1.0\"?>\n<!-- x -->\n<COLLADA version=\"1.4.1\"></COLLADA>\n";
+
 TEST(ViewPage, MeshesAreEmbeddedOrNoted) {
   const std::string urdf = R"(<robot name="m"><link name="base_link"><visual><geometry>
     <mesh filename="package://p/meshes/a.stl" scale="2 2 2"/></geometry></visual><visual><geometry>
@@ -175,16 +180,141 @@ TEST(ViewPage, MeshesAreEmbeddedOrNoted) {
   EXPECT_EQ(m.links()[0].visuals[0].geometry.mesh_scale, KDL::Vector(2, 2, 2));
   const auto kc = m.chain("base_link", "tool0");
   view::PageInputs in = inputs(m, kc);
-  in.meshes["package://p/meshes/a.stl"] = {"stl", std::string("abc"), ""};
-  in.meshes["b.dae"] = {"dae", std::string("abcd"), ""};
-  in.meshes["c.obj"] = {"obj", "", ".obj meshes are not drawn (only STL and DAE)"};
+  in.meshes["package://p/meshes/a.stl"] = {"stl", kEmptyStl, "", "", ""};
+  in.meshes["b.dae"] = {"dae", kDae, "", "", ""};
+  in.meshes["c.obj"] = {"obj", "", view::meshProblem("obj", ""), "", ""};
   in.collada_loader_js = "var COLLADA_TEXT = 1;";
   const std::string page = view::buildPage(in);
-  EXPECT_NE(page.find("\"package://p/meshes/a.stl\":\"YWJj\""), std::string::npos);  // base64 of "abc"
-  EXPECT_NE(page.find("\"b.dae\":\"YWJjZA==\""), std::string::npos);
-  EXPECT_EQ(page.find("\"c.obj\":\""), std::string::npos);  // not embedded, only noted
-  EXPECT_NE(page.find(".obj meshes are not drawn (only STL and DAE)"), std::string::npos);
+  EXPECT_NE(page.find("window.KUKA_MESHES = {\"b.dae\":0,\"package://p/meshes/a.stl\":1};"), std::string::npos);
+  EXPECT_NE(page.find("\"PD94bWwg"), std::string::npos);  // base64 of "<?xml "
+  EXPECT_NE(page.find("\"ICAg"), std::string::npos);      // of the STL's blank header
+  EXPECT_NE(page.find("is a .obj file: only STL and DAE are drawn"), std::string::npos);
   EXPECT_NE(page.find("var COLLADA_TEXT = 1;"), std::string::npos);
+}
+
+TEST(ViewPage, OnlyWhatLooksLikeAMeshIsEmbedded) {
+  EXPECT_EQ(view::meshProblem("stl", kEmptyStl), "");
+  std::string one = std::string(80, 'h') + std::string("\x01\0\0\0", 4) + std::string(50, '\0');
+  EXPECT_EQ(view::meshProblem("stl", one), "");
+  EXPECT_NE(view::meshProblem("stl", one.substr(0, one.size() - 1)), "");  // truncated
+  EXPECT_EQ(view::meshProblem("stl", "  solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"), "");
+  EXPECT_NE(view::meshProblem("stl", "-----BEGIN OPENSSH PRIVATE KEY-----\nb3BlbnNzaC1rZXk\n"), "");
+  EXPECT_NE(view::meshProblem("stl", "solid but no facets"), "");
+  EXPECT_EQ(view::meshProblem("dae", kDae), "");
+  EXPECT_EQ(view::meshProblem("dae", "\xEF\xBB\xBF<COLLADA>\n<asset/></COLLADA>"), "");
+  EXPECT_NE(view::meshProblem("dae", "<html><COLLADA></COLLADA></html>"), "");
+  EXPECT_NE(view::meshProblem("dae", "<COLLADAX></COLLADAX>"), "");
+  EXPECT_NE(view::meshProblem("dae", "<COLLADA>"), "");  // no end
+  EXPECT_NE(view::meshProblem("dae", "root:x:0:0:root:/root:/bin/bash\n"), "");
+  // The page embeds neither a non-mesh nor anything of a name whose file is one.
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  view::PageInputs in = inputs(kr16ks(), kc);
+  in.meshes["key.stl"] = {"stl", "SECRET-KEY-BYTES", "", "", ""};
+  in.meshes["alias.stl"] = {"stl", "", "", "key.stl", ""};
+  const std::string page = view::buildPage(in);
+  EXPECT_NE(page.find("window.KUKA_MESH_DATA = [];\nwindow.KUKA_MESHES = {};"), std::string::npos);
+  EXPECT_EQ(page.find("SECRET"), std::string::npos);
+  EXPECT_EQ(page.find("U0VDUkVU"), std::string::npos);  // base64 of "SECRET"
+  const json s = json::parse(view::sceneJson(in));
+  EXPECT_EQ(s["meshes"]["key.stl"]["note"], view::meshProblem("stl", "SECRET-KEY-BYTES"));
+  EXPECT_EQ(s["meshes"]["alias.stl"]["size"], 0);
+}
+
+TEST(ViewPage, EachFileIsEmbeddedOnceForAllItsNames) {
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  view::PageInputs in = inputs(kr16ks(), kc);
+  const std::string big = std::string(80, 'B') + std::string("\x10\x27\0\0", 4) + std::string(50 * 10000, 'x');
+  ASSERT_EQ(view::meshProblem("stl", big), "");
+  in.meshes["m.stl"] = {"stl", big, "", "", "/elsewhere/m.stl"};
+  for (int i = 0; i < 9; ++i) in.meshes["alias" + std::to_string(i) + ".stl"] = {"stl", "", "", "m.stl", ""};
+  const std::string page = view::buildPage(in);
+  const std::string blob = "QkJC";  // base64 of "BBB": the header's start
+  EXPECT_EQ(page.find("\"" + blob), page.rfind("\"" + blob));
+  EXPECT_LT(page.size(), view::buildPage(inputs(kr16ks(), kc)).size() + big.size() * 4 / 3 + 4096);
+  const json s = json::parse(view::sceneJson(in));
+  EXPECT_EQ(s["meshes"]["alias3.stl"]["size"], big.size());
+  EXPECT_EQ(s["meshes"]["alias3.stl"]["outside"], "/elsewhere/m.stl");
+  EXPECT_NE(page.find("\"alias8.stl\":0"), std::string::npos);
+}
+
+void PathPointWithDescription(view::PathView& path, const std::string& description) {
+  view::PathPoint p;
+  p.description = description;
+  path.points.push_back(p);
+}
+
+// The page's text between "<marker>" and the end of its script element.
+std::string scriptText(const std::string& page, const std::string& marker) {
+  const std::size_t at = page.find(marker);
+  if (at == std::string::npos) return "";
+  const std::size_t end = page.find(";</script>", at);
+  return page.substr(at + marker.size(), end - at - marker.size());
+}
+
+std::size_t countNoCase(const std::string& text, std::string word) {
+  std::string low = text;
+  for (char& c : low) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::size_t n = 0;
+  for (std::size_t at = low.find(word); at != std::string::npos; at = low.find(word, at + 1)) ++n;
+  return n;
+}
+
+// A random name from the pieces that switch HTML's script states, line terminators, quotes,
+// backslashes and random bytes (invalid UTF-8 too).
+std::string hostileName(std::mt19937_64& rng) {
+  static const char* const pieces[] = {"<!--", "-->", "<script", "</script", "<SCRIPT ", "</", ">", "\xE2\x80\xA8",
+                                       "\xE2\x80\xA9", "\"", "'", "\\", "<ScRiPt>", "</SCRIPT>", "a", "\\u003c"};
+  std::string s;
+  const int n = std::uniform_int_distribution<int>(0, 12)(rng);
+  for (int i = 0; i < n; ++i) {
+    const int k = std::uniform_int_distribution<int>(0, 17)(rng);
+    if (k < 16)
+      s += pieces[k];
+    else
+      s += static_cast<char>(std::uniform_int_distribution<int>(0, 255)(rng));
+  }
+  return s;
+}
+
+TEST(ViewPage, NoNameCanEndOrCommentOutAScript) {
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  const std::string empty = view::buildPage(inputs(kr16ks(), kc));
+  const char* const words[] = {"<!--", "<script", "</script"};
+  std::mt19937_64 rng(2023);
+  for (int n = 0; n < 3000; ++n) {
+    const std::string name = hostileName(rng);
+    view::PageInputs in = inputs(kr16ks(), kc);
+    view::PathView path;
+    path.label = name;
+    path.samples.push_back({});
+    path.samples.back().q.assign(6, 0.0);
+    PathPointWithDescription(path, name);
+    in.path = path;
+    in.meshes[name + ".stl"] = {"stl", kEmptyStl, "", "", ""};
+    in.title = name;
+    const std::string page = view::buildPage(in);
+    for (const char* w : words) ASSERT_EQ(countNoCase(page, w), countNoCase(empty, w)) << n << " " << w << " " << name;
+    // What was written reads back: as given, or with invalid UTF-8 replaced as the scene's JSON does.
+    const std::string expected = json::parse(json(name).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
+    const json scene = json::parse(scriptText(page, "window.KUKA_SCENE = "), nullptr, false);
+    ASSERT_FALSE(scene.is_discarded()) << n;
+    EXPECT_EQ(scene["path"]["label"], expected) << n;
+    EXPECT_EQ(scene["path"]["points"][0]["description"], expected) << n;
+    EXPECT_TRUE(scene["meshes"].contains(expected + ".stl")) << n;
+    const json meshes = json::parse(scriptText(page, "window.KUKA_MESHES = "), nullptr, false);
+    EXPECT_EQ(meshes, json({{expected + ".stl", 0}})) << n;
+  }
+}
+
+TEST(ViewPage, ScriptCodeThatWouldOpenAnEscapedStateIsRefused) {
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  view::PageInputs in = inputs(kr16ks(), kc);
+  in.three_js = "var a = '<!--';";
+  EXPECT_THROW(view::buildPage(in), std::invalid_argument);
+  in.three_js = "var a = '<SCRIPT>';";
+  EXPECT_THROW(view::buildPage(in), std::invalid_argument);
+  in.three_js = "var a = /<\\/b>/;";
+  EXPECT_NO_THROW(view::buildPage(in));
 }
 
 class ViewWeldFiles : public ::testing::Test {
@@ -250,6 +380,47 @@ TEST_F(ViewWeldFiles, BadFilesSayWhereAndWhat) {
   EXPECT_NE(message(json_, nan).find("out/weld_path.csv: line 2: '"), std::string::npos);
   EXPECT_EQ(message(json_, csv_.substr(0, csv_.find('\n') + 1)), "out/weld_path.csv: no samples");
   EXPECT_EQ(message(json_, "a,b\n1,2\n"), "out/weld_path.csv: line 1: header lacks t, x, y, z or q_ columns");
+}
+
+// Whole-number fields out of int's range (or not finite) are refused with the file, line or point and
+// field named, never converted (a float -> int conversion out of range is undefined behaviour).
+TEST_F(ViewWeldFiles, WholeNumberFieldsOutOfRangeAreRefused) {
+  const auto message = [](const std::string& j, const std::string& c) {
+    try {
+      view::weldPathFromFiles(j, c, "out");
+    } catch (const view::ViewInputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const char* const values[] = {"1e300", "-1e300", "1e999", "-1e999", "2147483648", "-2147483649", "nan", "inf"};
+  for (const char* field : {"index", "status", "turn"})
+    for (const char* v : values) {
+      json j = json::parse(json_);
+      j["points"][2][field] = 0.125;  // a marker, replaced in the text
+      std::string text = j.dump();
+      text.replace(text.find("0.125"), 5, v);
+      const std::string m = message(text, csv_);
+      // JSON has no nan or inf, and nlohmann refuses 1e999: those never reach the conversion.
+      const bool json_number = std::string(v).find("e999") == std::string::npos && std::string(v) != "nan" &&
+                               std::string(v) != "inf";
+      EXPECT_NE(m.find(json_number ? std::string("out/summary.json: points[2]: field '") + field + "' is "
+                                   : std::string("out/summary.json: not a JSON object")),
+                std::string::npos)
+          << field << " " << v << ": " << m;
+    }
+  for (const char* v : values) {
+    std::string csv = csv_;
+    const std::size_t row = csv.find('\n') + 1, cell = csv.find(',', row) + 1;
+    csv.replace(cell, csv.find(',', cell) - cell, v);  // the first sample's segment
+    const std::string m = message(json_, csv);
+    EXPECT_NE(m.find("out/weld_path.csv: line 2: "), std::string::npos) << v << ": " << m;
+    EXPECT_TRUE(m.find("field 'segment' is ") != std::string::npos || m.find("is not a finite number") != std::string::npos)
+        << v << ": " << m;
+  }
+  json j = json::parse(json_);
+  j["points"][2]["turn"] = 2147483647.0;
+  EXPECT_EQ(view::weldPathFromFiles(j.dump(), csv_, "out").points[2].turn, 2147483647);
 }
 
 TEST(ViewTrajectoryFiles, ReadBack) {

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
+#include <fstream>
 
 namespace {
 
@@ -115,6 +118,183 @@ TEST_F(CliView, TrajectoryWritesItsPageAsViewDoes) {
   r = run({"view", "kr6", "--trajectory", (dir_ / "t").string(), "--out", (dir_ / "v.html").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(dir_ / "v.html"), page);
+}
+
+// ---------------------------------------------------------------- meshes: what may be embedded
+
+std::string binaryStl(const std::string& header, std::uint32_t triangles) {
+  std::string s = header.substr(0, 80);
+  s.resize(80, ' ');
+  for (int k = 0; k < 4; ++k) s += static_cast<char>(triangles >> (8 * k) & 0xFF);
+  for (std::uint32_t t = 0; t < triangles; ++t) {
+    std::string tri(50, '\0');
+    tri[12] = static_cast<char>(t & 0xFF);  // vertices differ: the content is not all zeros
+    s += tri;
+  }
+  return s;
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* const digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    for (int k = 18; k >= 0; k -= 6) out += digits[v >> k & 63];
+  }
+  return out;  // whole groups only: a prefix of the full encoding
+}
+
+// A one-joint robot whose base_link has a visual per mesh name.
+std::string meshUrdf(const std::vector<std::string>& names) {
+  std::string visuals;
+  for (const std::string& n : names) visuals += "<visual><geometry><mesh filename=\"" + n + "\"/></geometry></visual>";
+  return "<robot name=\"m\"><link name=\"base_link\">" + visuals +
+         "</link><joint name=\"j1\" type=\"revolute\"><parent link=\"base_link\"/><child link=\"tool0\"/>"
+         "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+         "<link name=\"tool0\"/></robot>";
+}
+
+// The page's scene data (window.KUKA_SCENE).
+nlohmann::json sceneOf(const std::string& page) {
+  const std::string marker = "window.KUKA_SCENE = ";
+  const std::size_t at = page.find(marker);
+  if (at == std::string::npos) return nullptr;
+  const std::size_t end = page.find(";</script>", at);
+  return nlohmann::json::parse(page.substr(at + marker.size(), end - at - marker.size()));
+}
+
+class CliViewMeshes : public CliView {
+ protected:
+  void SetUp() override {
+    CliView::SetUp();
+    fs::create_directories(dir_ / "robot" / "meshes");
+    fs::create_directories(dir_ / "private");
+    secret_ = binaryStl("SECRET-KEY-0123456789-do-not-share", 3);
+    std::ofstream(dir_ / "private" / "id.stl", std::ios::binary) << secret_;
+  }
+  void writeUrdf(const std::vector<std::string>& names, const std::string& file = "robot/m.urdf") {
+    std::ofstream(dir_ / file) << meshUrdf(names);
+  }
+  void expectNoSecret(const std::string& page) {
+    EXPECT_EQ(page.find("SECRET-KEY"), std::string::npos);
+    EXPECT_EQ(page.find(base64(secret_.substr(0, 60))), std::string::npos);
+  }
+  std::string secret_;
+};
+
+TEST_F(CliViewMeshes, NothingOutsideTheModelsFolderIsEmbeddedWithoutTheFlag) {
+  fs::create_symlink(dir_ / "private" / "id.stl", dir_ / "robot" / "meshes" / "x.stl");
+  const std::string abs = (dir_ / "private" / "id.stl").string();
+  const std::vector<std::string> names = {"meshes/x.stl", abs, "file://" + abs, "../private/id.stl",
+                                          "meshes/../../private/id.stl"};
+  writeUrdf(names);
+  const std::string out = (dir_ / "p.html").string();
+  CliResult r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string page = slurp(out);
+  expectNoSecret(page);
+  const nlohmann::json scene = sceneOf(page);
+  for (const std::string& n : names) {
+    EXPECT_NE(scene["meshes"][n]["note"].get<std::string>().find("is outside the model's folder"), std::string::npos) << n;
+    EXPECT_EQ(scene["meshes"][n]["size"], 0) << n;
+  }
+  // With --allow-outside-mesh: embedded, once, and named in the panel's data.
+  r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--allow-outside-mesh", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  page = slurp(out);
+  const std::string blob = base64(secret_.substr(0, 60));
+  ASSERT_NE(page.find(blob), std::string::npos);
+  EXPECT_EQ(page.find(blob), page.rfind(blob));
+  const std::string real = fs::canonical(abs).string();
+  for (const std::string& n : names) EXPECT_EQ(sceneOf(page)["meshes"][n]["outside"], real) << n;
+}
+
+TEST_F(CliViewMeshes, OnlyMeshesAreEmbeddedAndEachSaysWhyNot) {
+  std::ofstream(dir_ / "robot" / "meshes" / "text.stl") << "root:x:0:0:root:/root:/bin/bash\n";
+  std::ofstream(dir_ / "robot" / "meshes" / "page.dae") << "<html><body>not a mesh</body></html>\n";
+  std::ofstream(dir_ / "robot" / "meshes" / "cut.stl", std::ios::binary) << binaryStl("cut", 4).substr(0, 150);
+  std::ofstream(dir_ / "robot" / "meshes" / "huge.stl").close();
+  fs::resize_file(dir_ / "robot" / "meshes" / "huge.stl", 65 * 1024 * 1024);  // sparse: 65 MiB
+  const std::vector<std::string> names = {"meshes/text.stl", "meshes/page.dae", "meshes/cut.stl", "meshes/huge.stl",
+                                          "../etc/passwd", "meshes/none.stl", "meshes/m.obj"};
+  writeUrdf(names);
+  const std::string out = (dir_ / "p.html").string();
+  const CliResult r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json meshes = sceneOf(slurp(out))["meshes"];
+  const auto note = [&](const std::string& n) { return meshes[n]["note"].get<std::string>(); };
+  EXPECT_EQ(note("meshes/text.stl").rfind("is not an STL file", 0), 0u) << note("meshes/text.stl");
+  EXPECT_EQ(note("meshes/page.dae").rfind("is not a COLLADA file", 0), 0u) << note("meshes/page.dae");
+  EXPECT_EQ(note("meshes/cut.stl").rfind("is not an STL file", 0), 0u) << note("meshes/cut.stl");
+  EXPECT_EQ(note("meshes/huge.stl"), "is 65 MiB, over the 64 MiB mesh cap");
+  EXPECT_EQ(note("../etc/passwd"), "has no file extension: only STL and DAE are drawn");
+  EXPECT_EQ(note("meshes/none.stl"), "is not found beside the URDF");
+  EXPECT_EQ(note("meshes/m.obj"), "is a .obj file: only STL and DAE are drawn");
+  EXPECT_NE(slurp(out).find("window.KUKA_MESH_DATA = [];"), std::string::npos);
+}
+
+TEST_F(CliViewMeshes, OneFileUnderTenSpellingsIsEmbeddedOnce) {
+  fs::rename(dir_ / "robot", dir_ / "kr_pkg");
+  const fs::path meshes = dir_ / "kr_pkg" / "meshes";
+  const std::string mesh = binaryStl("one mesh", 20000);  // 1 MB
+  std::ofstream(meshes / "m.stl", std::ios::binary) << mesh;
+  fs::create_directories(meshes / "sub");
+  fs::create_symlink("m.stl", meshes / "link.stl");
+  const std::string abs = fs::canonical(meshes / "m.stl").string();
+  const std::vector<std::string> names = {"meshes/m.stl",       "./meshes/m.stl",       "meshes//m.stl",
+                                          "meshes/sub/../m.stl", "meshes/./m.stl",       "meshes/link.stl",
+                                          abs,                   "file://" + abs,        "package://kr_pkg/meshes/m.stl",
+                                          "./meshes/sub/../link.stl"};
+  writeUrdf(names, "kr_pkg/m.urdf");
+  const std::string out = (dir_ / "p.html").string();
+  CliResult r = run({"view", (dir_ / "kr_pkg" / "m.urdf").string(), "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string page = slurp(out);
+  const std::string blob = base64(mesh.substr(0, 60));
+  ASSERT_NE(page.find(blob), std::string::npos);
+  EXPECT_EQ(page.find(blob), page.rfind(blob));
+  writeUrdf({}, "kr_pkg/none.urdf");
+  r = run({"view", (dir_ / "kr_pkg" / "none.urdf").string(), "--out", (dir_ / "e.html").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_LT(page.size(), fs::file_size(dir_ / "e.html") + mesh.size() * 4 / 3 + 4096);  // one copy
+  for (const std::string& n : names) EXPECT_EQ(sceneOf(page)["meshes"][n]["size"], mesh.size()) << n;
+}
+
+TEST_F(CliViewMeshes, PackagePathsAreRoots) {
+  fs::create_directories(dir_ / "ws" / "other_pkg" / "meshes");
+  std::ofstream(dir_ / "ws" / "other_pkg" / "meshes" / "p.stl", std::ios::binary) << binaryStl("package mesh", 2);
+  writeUrdf({"package://other_pkg/meshes/p.stl"});
+  const std::string out = (dir_ / "p.html").string();
+  CliResult r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(sceneOf(slurp(out))["meshes"]["package://other_pkg/meshes/p.stl"]["note"].get<std::string>().find(
+                "no folder for package 'other_pkg'"),
+            std::string::npos);
+  for (const fs::path& root : {dir_ / "ws", dir_ / "ws" / "other_pkg"}) {
+    r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--package-path", root.string(), "--out", out});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json m = sceneOf(slurp(out))["meshes"]["package://other_pkg/meshes/p.stl"];
+    EXPECT_EQ(m["size"], 84 + 2 * 50) << root << m;
+    EXPECT_EQ(m["outside"], "") << root;
+  }
+  r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--package-path", (dir_ / "nowhere").string(), "--out", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--package-path"), std::string::npos) << r.err;
+}
+
+TEST_F(CliViewMeshes, ThePageSizeCapRefusesBeforeWriting) {
+  std::ofstream(dir_ / "robot" / "meshes" / "big.stl", std::ios::binary) << binaryStl("big", 30000);  // 1.5 MB
+  writeUrdf({"meshes/big.stl"});
+  const std::string out = (dir_ / "p.html").string();
+  CliResult r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--max-page-size", "1", "--out", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("over the 1 MiB cap on a page (--max-page-size MIB raises it)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find("p.html"), std::string::npos) << e.path();  // no temporary file
+  r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--max-page-size", "8", "--out", out});
+  EXPECT_EQ(r.code, 0) << r.err;
 }
 
 }  // namespace

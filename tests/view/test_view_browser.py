@@ -87,7 +87,7 @@ DAE = """<?xml version="1.0" encoding="utf-8"?>
 def mesh_model(d):
     """The KR 6 with three of link_1's visuals replaced by a binary STL box (package://), a DAE
     tetrahedron (10 cm edges in centimetres) and a missing OBJ."""
-    pkg = d / "pkg"
+    pkg = d / "kr6_test"  # the package folder: package://kr6_test/ resolves to it (docs/view.md)
     (pkg / "urdf").mkdir(parents=True)
     (pkg / "meshes").mkdir()
     tris = []
@@ -128,9 +128,9 @@ def visual_count(urdf):
     return sum(len(l.findall("visual")) for l in ET.parse(urdf).getroot().iter("link"))
 
 
-def load(browser, path):
+def load(browser, path, timeout=30):
     browser.open(path)
-    assert browser.wait_for("window.kukaView && (window.kukaView.ready || window.kukaView.errors.length)", 30), \
+    assert browser.wait_for("window.kukaView && (window.kukaView.ready || window.kukaView.errors.length)", timeout), \
         "the page never became ready"
     state = browser.js("var k = window.kukaView; return {ready: k.ready, errors: k.errors, links: k.links, "
                        "linkMeshes: k.linkMeshes, frames: k.frames, jointAxes: k.jointAxes, pathPoints: k.pathPoints, "
@@ -376,3 +376,100 @@ def test_meshes(browser, pages):
         " var b = new THREE.Box3().setFromBufferAttribute(o.geometry.attributes.position).applyMatrix4(m);"
         " found = [b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z]; }); return found;")
     assert box is not None and all(abs(e - w) < 1e-6 for e, w in zip(box, [0, 0, 0, 0.1, 0.1, 0.1])), box
+
+
+# ---------------------------------------------------------------- hostile input (issue 23)
+
+HOSTILE = {
+    "robot": "<!--<script>",
+    "link": "l</script><script>window.KUKA_PWNED = 1</script>",
+    "joint": "<!--<SCRIPT x>\u2028\u2029'\"\\",
+    "tip": "</ScRiPt --><!--<script>window.KUKA_PWNED = 2;//",
+}
+
+
+def hostile_model(d):
+    """The KR 6 with its robot, link_3, joint a2 and tool0 renamed to names that switch HTML's script
+    states (the escaped and double-escaped states), with line terminators, quotes and backslashes."""
+    root = ET.parse(os.path.join(SRC, "urdf", "kr6.urdf")).getroot()
+    root.set("name", HOSTILE["robot"])
+    rename = {"link_3": HOSTILE["link"], "a2": HOSTILE["joint"], "tool0": HOSTILE["tip"]}
+    for e in root.iter():
+        for key in ("name", "link"):
+            if e.tag in ("link", "joint", "parent", "child") and e.get(key) in rename:
+                e.set(key, rename[e.get(key)])
+    path = d / "hostile.urdf"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    return str(path)
+
+
+def test_hostile_names_round_trip_and_run_nothing(browser, tmp_path):
+    urdf = hostile_model(tmp_path)
+    out = str(tmp_path / "hostile.html")
+    run("view", urdf, "--tip", HOSTILE["tip"], "--out", out)
+    load(browser, out)
+    template = open(os.path.join(SRC, "src", "view", "viewer.html")).read().count("<script>")
+    got = browser.js("var S = window.KUKA_SCENE; return {scripts: document.scripts.length, robot: S.robot,"
+                     " links: S.links.map(function (l) { return l.name; }),"
+                     " joints: S.joints.map(function (j) { return j.name; }), tip: S.tip,"
+                     " pwned: typeof window.KUKA_PWNED, title: document.getElementById('title').textContent};")
+    assert got["scripts"] == template == 7
+    assert got["pwned"] == "undefined"
+    assert got["robot"] == HOSTILE["robot"] and got["tip"] == HOSTILE["tip"]
+    assert HOSTILE["link"] in got["links"] and HOSTILE["tip"] in got["links"]
+    assert HOSTILE["joint"] in got["joints"]
+    assert got["title"].startswith(HOSTILE["robot"] + ": ")
+
+
+def test_a_path_of_210k_samples_is_drawn(browser, tmp_path):
+    """Math.max.apply over the speeds overflowed the stack above ~120k samples: the page never became ready."""
+    small = tmp_path / "small"
+    run("trajectory", "kr6", "--out", str(small))
+    with open(small / "trajectory.csv") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    big = tmp_path / "big"
+    big.mkdir()
+    (big / "summary.json").write_text((small / "summary.json").read_text())
+    n = 210000
+    t = header.index("t")
+    with open(big / "trajectory.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for i in range(n):
+            row = list(body[i * len(body) // n])
+            row[t] = repr(i * 1e-5)
+            w.writerow(row)
+    out = str(tmp_path / "big.html")
+    run("view", "kr6", "--trajectory", str(big), "--out", out)
+    s = load(browser, out, timeout=120)
+    assert s["pathPoints"] == n
+
+
+def test_broken_meshes_are_noted_not_logged(browser, tmp_path):
+    """A truncated STL (refused by the structural check), an ASCII STL and a DAE that pass it but that the
+    viewer and ColladaLoader cannot read: each is noted in the panel; the console has no errors."""
+    pkg = tmp_path / "kr6_test"
+    (pkg / "meshes").mkdir(parents=True)
+    whole = b"broken".ljust(80, b" ") + struct.pack("<I", 2) + b"\0" * 100
+    (pkg / "meshes" / "cut.stl").write_bytes(whole[:-7])
+    (pkg / "meshes" / "nan.stl").write_text("solid x\nfacet normal 0 0 1\nouter loop\nvertex a b c\nendloop\nendfacet\nendsolid\n")
+    (pkg / "meshes" / "bad.dae").write_text('<?xml version="1.0"?>\n<COLLADA version="1.4.1"><library_geometries>'
+                                            '<geometry id="g"><mesh><source id="p"></mesh></COLLADA>\n')
+    root = ET.parse(os.path.join(SRC, "urdf", "kr6.urdf")).getroot()
+    link = next(l for l in root.iter("link") if l.get("name") == "link_1")
+    names = ["package://kr6_test/meshes/cut.stl", "meshes/nan.stl", "meshes/bad.dae"]
+    for name, v in zip(names, link.findall("visual")):
+        g = v.find("geometry")
+        for child in list(g):
+            g.remove(child)
+        ET.SubElement(g, "mesh", filename=name)
+    (pkg / "m.urdf").write_text(ET.tostring(root, encoding="unicode"))
+    out = str(tmp_path / "broken.html")
+    run("view", str(pkg / "m.urdf"), "--out", out)
+    s = load(browser, out)  # asserts no page errors and no SEVERE console entries
+    notes = "\n".join(s["notes"])
+    assert len(s["notes"]) == 3, s["notes"]
+    assert "mesh 'package://kr6_test/meshes/cut.stl' is not an STL file" in notes, notes
+    assert "mesh 'meshes/nan.stl' is not an STL file the viewer can read" in notes, notes
+    assert "mesh 'meshes/bad.dae' is not a COLLADA file three.js can read" in notes, notes

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <filesystem>
+#include <map>
 #include <iostream>
 #include <memory>
 
@@ -26,6 +28,8 @@ struct ViewArgs {
   bool validate = false;
   int states = 1000;
   std::string out;
+  PageOptions page;
+  std::size_t max_page_mib = PageOptions().max_page_bytes / kMiB;
 };
 
 std::string lower(std::string s) {
@@ -37,43 +41,169 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-std::string directoryOf(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMeshCap = 64 * kMiB;  // one mesh file
+
+std::string mib(std::uintmax_t bytes) {
+  return std::to_string((bytes + kMiB - 1) / kMiB) + " MiB";
 }
 
-// Where a URDF mesh name may be on disk: file:// as is, package://PKG/REST as REST beside the URDF or in
-// a parent folder (a ROS package's urdf/ folder next to its meshes/), a relative name beside the URDF.
-std::vector<std::string> meshCandidates(const std::string& name, const std::string& urdf_path) {
-  const std::string dir = urdf_path == "-" ? "." : directoryOf(urdf_path);
-  if (name.rfind("file://", 0) == 0) return {name.substr(7)};
+// The folders a mesh may be read from (canonical): the URDF's (the current folder for stdin), the
+// --package-path roots, and per package name the folders package://PKG/ resolves to.
+struct MeshRoots {
+  fs::path model_dir;
+  std::vector<fs::path> package_paths;
+};
+
+std::optional<fs::path> canonicalDirectory(const fs::path& p) {
+  std::error_code ec;
+  const fs::path c = fs::canonical(p, ec);
+  if (ec || !fs::is_directory(c, ec)) return std::nullopt;
+  return c;
+}
+
+MeshRoots meshRoots(const std::string& urdf_path, const std::vector<std::string>& package_paths) {
+  MeshRoots r;
+  const std::size_t slash = urdf_path.rfind('/');
+  const std::string dir = urdf_path == "-" || slash == std::string::npos ? "." : urdf_path.substr(0, slash + 1);
+  r.model_dir = canonicalDirectory(dir).value_or(fs::path(dir));
+  for (const std::string& p : package_paths) {
+    const std::optional<fs::path> c = canonicalDirectory(p);
+    if (!c) throw UsageError("--package-path '" + p + "': not a folder");
+    r.package_paths.push_back(*c);
+  }
+  return r;
+}
+
+// package://PKG/: the URDF's folder or one of the two above it when named PKG (a ROS package's urdf/ or
+// urdf/robots/ folder), and per --package-path ROOT, ROOT/PKG, or ROOT itself when named PKG.
+std::vector<fs::path> packageFolders(const std::string& pkg, const MeshRoots& r) {
+  std::vector<fs::path> out;
+  fs::path p = r.model_dir;
+  for (int up = 0; up < 3 && !pkg.empty(); ++up, p = p.parent_path()) {
+    if (p.filename() == pkg) {
+      out.push_back(p);
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
+  for (const fs::path& root : r.package_paths) {
+    if (const std::optional<fs::path> d = canonicalDirectory(root / pkg); d && !pkg.empty())
+      out.push_back(*d);
+    else if (root.filename() == pkg)
+      out.push_back(root);
+  }
+  return out;
+}
+
+bool inside(const fs::path& file, const fs::path& root) {
+  const std::string f = file.string(), d = root.string();
+  return f.size() > d.size() && f.compare(0, d.size(), d) == 0 && (d.back() == '/' || f[d.size()] == '/');
+}
+
+// A mesh name's candidate paths on disk and the roots it may be in.
+struct MeshPlace {
+  std::vector<fs::path> candidates, roots;
+  std::string not_found;  // the note when no candidate exists
+};
+
+MeshPlace meshPlace(const std::string& name, const MeshRoots& r) {
+  MeshPlace m;
+  m.roots = r.package_paths;
+  m.roots.push_back(r.model_dir);
   if (name.rfind("package://", 0) == 0) {
     const std::size_t slash = name.find('/', 10);
+    const std::string pkg = name.substr(10, slash == std::string::npos ? std::string::npos : slash - 10);
     const std::string rest = slash == std::string::npos ? "" : name.substr(slash + 1);
-    return {dir + "/" + rest, dir + "/../" + rest, dir + "/../../" + rest};
-  }
-  if (!name.empty() && name[0] == '/') return {name};
-  return {dir + "/" + name};
-}
-
-view::MeshFile readMesh(const std::string& name, const std::string& urdf_path) {
-  view::MeshFile m;
-  const std::string ext = lower(name.substr(std::min(name.size(), name.rfind('.') + 1)));
-  m.format = ext;
-  if (m.format != "stl" && m.format != "dae") {
-    m.note = "." + ext + " meshes are not drawn (only STL and DAE)";
+    for (const fs::path& folder : packageFolders(pkg, r)) {
+      m.candidates.push_back(folder / rest);
+      m.roots.push_back(folder);
+    }
+    m.not_found = m.candidates.empty() ? "is not drawn: no folder for package '" + pkg +
+                                             "' (the URDF's folder or one or two above it named so, or --package-path)"
+                                       : "is not found in package '" + pkg + "'";
     return m;
   }
-  for (const std::string& path : meshCandidates(name, urdf_path)) {
-    if (!core::nonRegularReason(path).empty()) continue;
-    try {
-      m.bytes = readInput(path, 64 * kMiB, "mesh");
-      return m;
-    } catch (const UsageError&) {
-      continue;  // not found there (or unreadable): the next candidate
-    }
+  m.candidates.push_back(name.rfind("file://", 0) == 0 ? fs::path(name.substr(7)) : r.model_dir / name);
+  m.not_found = "is not found beside the URDF";
+  return m;
+}
+
+// One mesh file read for the page, once per real path (later spellings refer to the first).
+struct MeshReader {
+  const MeshRoots& roots;
+  const PageOptions& options;
+  std::map<std::string, std::string> first_name;  // real path -> the first mesh name that read it
+  std::uintmax_t embedded = 0;                    // bytes embedded so far
+
+  view::MeshFile read(const std::string& name);
+  view::MeshFile readReal(const std::string& name, const fs::path& real, bool outside);
+};
+
+view::MeshFile MeshReader::read(const std::string& name) {
+  view::MeshFile m;
+  const std::string file = name.substr(name.rfind('/') == std::string::npos ? 0 : name.rfind('/') + 1);
+  const std::size_t dot = file.rfind('.');
+  m.format = dot == std::string::npos || dot == 0 ? "" : lower(file.substr(dot + 1));
+  if (m.format.empty()) {
+    m.note = "has no file extension: only STL and DAE are drawn";
+    return m;
   }
-  m.note = "not found beside the URDF";
+  if (m.format != "stl" && m.format != "dae") {
+    m.note = view::meshProblem(m.format, "");
+    return m;
+  }
+  const MeshPlace place = meshPlace(name, roots);
+  for (const fs::path& candidate : place.candidates) {
+    std::error_code ec;
+    const fs::path real = fs::canonical(candidate, ec);
+    if (ec) continue;
+    const bool out = std::none_of(place.roots.begin(), place.roots.end(), [&](const fs::path& root) { return inside(real, root); });
+    if (out && !options.allow_outside_mesh) {
+      m.note = "is outside the model's folder and the package folders: not embedded (--allow-outside-mesh embeds it)";
+      return m;
+    }
+    const auto seen = first_name.find(real.string());
+    if (seen != first_name.end()) {
+      m.same_as = seen->second;
+      return m;
+    }
+    first_name.emplace(real.string(), name);
+    return readReal(name, real, out);
+  }
+  m.note = place.not_found;
+  return m;
+}
+
+view::MeshFile MeshReader::readReal(const std::string& name, const fs::path& real, bool outside) {
+  view::MeshFile m;
+  m.format = lower(name.substr(name.rfind('.') + 1));
+  const std::string reason = nonRegularReason(real.string());
+  std::error_code ec;
+  const std::uintmax_t size = reason.empty() ? fs::file_size(real, ec) : 0;
+  if (!reason.empty() || ec) {
+    m.note = reason.empty() ? "cannot be read (" + ec.message() + ")" : reason;
+    return m;
+  }
+  if (size > kMeshCap) {
+    m.note = "is " + mib(size) + ", over the " + mib(kMeshCap) + " mesh cap";
+    return m;
+  }
+  try {
+    m.bytes = readInput(real.string(), kMeshCap, "mesh");
+  } catch (const UsageError& e) {
+    m.note = "cannot be read (" + std::string(e.what()) + ")";
+    return m;
+  }
+  m.note = view::meshProblem(m.format, m.bytes);
+  if (!m.note.empty()) {
+    m.bytes.clear();
+    return m;
+  }
+  embedded += size;
+  if ((embedded + 2) / 3 * 4 > options.max_page_bytes) throw PageTooLarge((embedded + 2) / 3 * 4, options);
+  if (outside) m.outside = real.string();
   return m;
 }
 
@@ -130,6 +260,7 @@ int runView(ViewArgs a) {
   if (!endsWith(lower(a.out), ".html") && !endsWith(lower(a.out), ".htm"))
     throw UsageError("--out '" + a.out + "': give a file name ending in .html");
   if (a.validate && a.model == "-") throw UsageError("--validate reads the model twice: give MODEL as a file, not '-'");
+  a.page.max_page_bytes = a.max_page_mib * kMiB;
   const ThreeJs three = readThreeJs();  // before any work: a missing libjs-three is said first
   const std::optional<view::PathView> path = readPath(a);
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
@@ -144,7 +275,8 @@ int runView(ViewArgs a) {
     options.states = a.states;
     report = validation::validateString(readInput(loaded.path, kUrdfCap, "MODEL"), loaded.path, options);
   }
-  const std::string page = viewPage(loaded, initialJoints(a, loaded.chain), path, report ? &*report : nullptr, three);
+  const std::string page =
+      viewPage(loaded, initialJoints(a, loaded.chain), path, report ? &*report : nullptr, three, a.page);
   writeFileAtomically(a.out, page);
   std::cout << "written: " << a.out << " (" << page.size() / 1024 << " KiB)";
   if (report)
@@ -179,20 +311,34 @@ void addColladaLoader(view::PageInputs& in) {
   }
 }
 
+PageTooLarge::PageTooLarge(std::uintmax_t bytes, const PageOptions& options)
+    : UsageError("the page would be " + mib(bytes) + ", over the " + mib(options.max_page_bytes) + " cap on a page" +
+                 (options.cap_option.empty() ? "" : " (" + options.cap_option + " MIB raises it)") +
+                 "; nothing written") {}
+
 std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
                      const std::optional<view::PathView>& path, const validation::Report* report,
-                     const ThreeJs& three) {
+                     const ThreeJs& three, const PageOptions& options) {
   view::PageInputs in;
   in.model = loaded.model.get();
   in.chain = &loaded.chain;
   in.joints = joints;
   in.path = path;
   in.report = report;
-  for (const std::string& name : view::meshFilenames(*loaded.model)) in.meshes[name] = readMesh(name, loaded.path);
+  const MeshRoots roots = meshRoots(loaded.path, options.package_paths);
+  MeshReader reader{roots, options, {}, 0};
+  for (const std::string& name : view::meshFilenames(*loaded.model)) in.meshes[name] = reader.read(name);
   addColladaLoader(in);
   in.three_js = three.three;
   in.orbit_controls_js = three.orbit_controls;
-  return view::buildPage(in);
+  std::string page;
+  try {
+    page = view::buildPage(in);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (page.size() > options.max_page_bytes) throw PageTooLarge(page.size(), options);
+  return page;
 }
 
 void writePathPage(OutputDir& out, const std::string& file, const std::string& who, const LoadedChain& loaded,
@@ -204,10 +350,14 @@ void writePathPage(OutputDir& out, const std::string& file, const std::string& w
     std::cerr << who << ": " << file << " not written: " << printable(e.what()) << "\n";
     return;
   }
+  PageOptions options;
+  options.cap_option.clear();  // weld and trajectory have no option for it: the page is left out
   try {
-    out.write(file, viewPage(loaded, {}, path(), nullptr, *three));
+    out.write(file, viewPage(loaded, {}, path(), nullptr, *three, options));
   } catch (const view::ViewInputError& e) {
     throw UsageError(file + ": " + e.what());
+  } catch (const PageTooLarge& e) {
+    std::cerr << who << ": " << file << " not written: " << printable(e.what()) << "\n";
   }
 }
 
@@ -228,6 +378,15 @@ Action addViewCommand(CLI::App& app) {
   sub->add_option("--states", args->states, "with --validate: the validator's random states")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000));
+  sub->add_option("--package-path", args->page.package_paths,
+                  "a folder meshes may be read from, and where package://PKG/ names are looked for (as DIR/PKG, "
+                  "or DIR itself when named PKG); repeatable")
+      ->allow_extra_args(false);
+  sub->add_flag("--allow-outside-mesh", args->page.allow_outside_mesh,
+                "embed mesh files outside the model's folder and the package folders too (each named in the page)");
+  sub->add_option("--max-page-size", args->max_page_mib, "the cap on the page's size (MiB)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65536));
   sub->add_option("--out", args->out, "the HTML file to write")->required();
   return [args] { return runView(*args); };
 }

@@ -6,6 +6,7 @@
 #include <kuka_kdl/validation/report.hpp>
 #include <kuka_kdl/view/cell_view.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -23,10 +24,28 @@ struct ThreeJs {
 /// \throws UsageError naming the missing file and the package (libjs-three).
 ThreeJs readThreeJs();
 
-/// The page of \p loaded's chain with the optional path and findings; meshes read from beside the URDF
-/// (relative, file:// and package:// names; STL, and DAE with three.js' ColladaLoader.js).
+/// Where the page's meshes may come from, and its size cap (docs/view.md, "Meshes").
+struct PageOptions {
+  std::vector<std::string> package_paths;  ///< --package-path: more allowed folders, and package roots
+  bool allow_outside_mesh = false;         ///< --allow-outside-mesh: embed (and name) files outside them too
+  std::size_t max_page_bytes = 256 * kMiB;  ///< --max-page-size
+  std::string cap_option = "--max-page-size";  ///< the option that raises the cap, for the message; empty: none
+};
+
+/// The page would exceed PageOptions::max_page_bytes: the message gives the size, the cap and the option.
+class PageTooLarge : public UsageError {
+ public:
+  PageTooLarge(std::uintmax_t bytes, const PageOptions& options);
+};
+
+/// The page of \p loaded's chain with the optional path and findings. Its meshes (STL, and DAE with
+/// three.js' ColladaLoader.js) are embedded only when they pass view::meshProblem and their real path
+/// (symbolic links resolved) is in the URDF's folder, a package folder or a --package-path root, unless
+/// \p options allows outside files; each file once; refused ones are noted in the page's panel.
+/// \throws UsageError (a bad --package-path), PageTooLarge, before anything is written.
 std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
-                     const std::optional<view::PathView>& path, const validation::Report* report, const ThreeJs& three);
+                     const std::optional<view::PathView>& path, const validation::Report* report, const ThreeJs& three,
+                     const PageOptions& options = PageOptions());
 
 /// The page of a job's output (kuka-kdl weld's weld_cell.html, kuka-kdl trajectory's trajectory.html) as
 /// \p file into \p out, its path read back by \p path from the files just written; skipped with a note on

@@ -71,12 +71,22 @@ PathView weldPathFromFiles(const std::string& summary_json, const std::string& w
 PathView trajectoryPathFromFiles(const std::string& summary_json, const std::string& trajectory_csv,
                                  const std::string& source);
 
-/// \brief A mesh file a visual refers to, as the caller found it.
+/// \brief A mesh file a visual refers to, as the caller found it. The page embeds \p bytes only when they
+///        pass meshProblem (a structural STL or COLLADA check), each file once.
 struct MeshFile {
-  std::string format;  ///< "stl" or "dae" (embedded and drawn); anything else is drawn as a placeholder box
-  std::string bytes;   ///< the file's content (empty: not found)
-  std::string note;    ///< why it is not drawn as itself ("not found beside the URDF", ...), or empty
+  std::string format;   ///< "stl" or "dae" (embedded and drawn); anything else is drawn as a placeholder box
+  std::string bytes;    ///< the file's content (empty: not found, or not to be embedded)
+  std::string note;     ///< why it is not drawn as itself ("not found beside the URDF", ...), or empty
+  std::string same_as;  ///< another name in PageInputs::meshes for the same file: drawn from that one's bytes
+  std::string outside;  ///< the file's real path when it lies outside the model's folders (allowed by the
+                        ///< caller; the panel names it), else empty
 };
+
+/// \brief Why \p bytes cannot be drawn as a mesh of \p format ("stl", "dae"; anything else is never drawn),
+///        as a phrase after the mesh's name ("is not an STL file (...)"), or empty when they look like one:
+///        a binary STL (80-byte header, a triangle count, 50 bytes a triangle, the size exact), an ASCII
+///        STL ("solid" first, with facet and vertex lines) or XML whose root element is COLLADA.
+std::string meshProblem(const std::string& format, const std::string& bytes);
 
 /// \brief What the page shows.
 struct PageInputs {
@@ -103,8 +113,11 @@ std::vector<std::string> meshFilenames(const model::RobotModel& model);
 std::string sceneJson(const PageInputs& inputs);
 
 /// \brief The whole page: HTML with three.js, OrbitControls, the scene data and the viewer inlined (no
-///        network access, no server).
-/// \throws std::invalid_argument as sceneJson, and for an empty three.js or OrbitControls text.
+///        network access, no server). The data (the scene, mesh names) is inlined as JSON with every '<'
+///        written \u003c and U+2028/U+2029 escaped, and the script code with "</" as "<\\/", so that no
+///        text given can end a script element early or open an HTML comment in it.
+/// \throws std::invalid_argument as sceneJson, for an empty three.js or OrbitControls text, and for script
+///         code holding "<!--" or "<script" (which could not be inlined safely).
 std::string buildPage(const PageInputs& inputs);
 
 }  // namespace kuka_kdl::view
