@@ -251,11 +251,14 @@ std::string scriptText(const std::string& page, const std::string& marker) {
   return page.substr(at + marker.size(), end - at - marker.size());
 }
 
-std::size_t countNoCase(const std::string& text, std::string word) {
-  std::string low = text;
-  for (char& c : low) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+std::string lowerCase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+std::size_t count(const std::string& text, const std::string& word) {
   std::size_t n = 0;
-  for (std::size_t at = low.find(word); at != std::string::npos; at = low.find(word, at + 1)) ++n;
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
   return n;
 }
 
@@ -278,7 +281,7 @@ std::string hostileName(std::mt19937_64& rng) {
 
 TEST(ViewPage, NoNameCanEndOrCommentOutAScript) {
   const auto kc = kr16ks().chain("base_link", "tool0");
-  const std::string empty = view::buildPage(inputs(kr16ks(), kc));
+  const std::string empty = lowerCase(view::buildPage(inputs(kr16ks(), kc)));
   const char* const words[] = {"<!--", "<script", "</script"};
   std::mt19937_64 rng(2023);
   for (int n = 0; n < 3000; ++n) {
@@ -292,8 +295,8 @@ TEST(ViewPage, NoNameCanEndOrCommentOutAScript) {
     in.path = path;
     in.meshes[name + ".stl"] = {"stl", kEmptyStl, "", "", ""};
     in.title = name;
-    const std::string page = view::buildPage(in);
-    for (const char* w : words) ASSERT_EQ(countNoCase(page, w), countNoCase(empty, w)) << n << " " << w << " " << name;
+    const std::string page = view::buildPage(in), low = lowerCase(page);
+    for (const char* w : words) ASSERT_EQ(count(low, w), count(empty, w)) << n << " " << w << " " << name;
     // What was written reads back: as given, or with invalid UTF-8 replaced as the scene's JSON does.
     const std::string expected = json::parse(json(name).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
     const json scene = json::parse(scriptText(page, "window.KUKA_SCENE = "), nullptr, false);

@@ -210,6 +210,22 @@ TEST_F(CliViewMeshes, NothingOutsideTheModelsFolderIsEmbeddedWithoutTheFlag) {
   for (const std::string& n : names) EXPECT_EQ(sceneOf(page)["meshes"][n]["outside"], real) << n;
 }
 
+TEST_F(CliViewMeshes, AUrdfFromStdinHasTheCurrentFolderAsItsRoot) {
+  std::ofstream(dir_ / "robot" / "meshes" / "ok.stl", std::ios::binary) << binaryStl("stdin mesh", 2);
+  writeUrdf({"meshes/ok.stl", "../private/id.stl"});
+  CliRun c;
+  c.args = {"view", "-", "--out", (dir_ / "p.html").string()};
+  c.stdin_path = (dir_ / "robot" / "m.urdf").string();
+  c.cwd = (dir_ / "robot").string();
+  c.out_dir = dir_.string();
+  const CliResult r = runCli(c);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string page = slurp(dir_ / "p.html");
+  expectNoSecret(page);
+  EXPECT_EQ(sceneOf(page)["meshes"]["meshes/ok.stl"]["size"], 84 + 2 * 50);
+  EXPECT_NE(sceneOf(page)["meshes"]["../private/id.stl"]["note"].get<std::string>().find("outside"), std::string::npos);
+}
+
 TEST_F(CliViewMeshes, OnlyMeshesAreEmbeddedAndEachSaysWhyNot) {
   std::ofstream(dir_ / "robot" / "meshes" / "text.stl") << "root:x:0:0:root:/root:/bin/bash\n";
   std::ofstream(dir_ / "robot" / "meshes" / "page.dae") << "<html><body>not a mesh</body></html>\n";
