@@ -26,7 +26,8 @@ std::string jsonScriptSafe(const std::string& json) {
     const char c = json[i];
     if (c == '<') {
       out += "\\u003c";
-    } else if (c == '\xE2' && i + 2 < json.size() && json[i + 1] == '\x80' && (json[i + 2] == '\xA8' || json[i + 2] == '\xA9')) {
+    } else if (c == '\xE2' && i + 2 < json.size() && json[i + 1] == '\x80' &&
+               (json[i + 2] == '\xA8' || json[i + 2] == '\xA9')) {
       out += json[i + 2] == '\xA8' ? "\\u2028" : "\\u2029";
       i += 2;
     } else {
@@ -50,7 +51,8 @@ std::string codeScriptSafe(const std::string& code, const char* what) {
   out.reserve(code.size());
   for (std::size_t i = 0; i < code.size(); ++i) {
     if (hasAt(code, i, "<!--") || hasAt(code, i, "<script"))
-      throw std::invalid_argument(std::string("view: ") + what + " holds '" + code.substr(i, code[i + 1] == '!' ? 4 : 7) +
+      throw std::invalid_argument(std::string("view: ") + what + " holds '" +
+                                  code.substr(i, code[i + 1] == '!' ? 4 : 7) +
                                   "', which cannot be inlined in the page");
     out += code[i];
     if (code[i] == '<' && i + 1 < code.size() && code[i + 1] == '/') out += '\\';
@@ -136,16 +138,20 @@ std::string meshProblem(const std::string& format, const std::string& bytes) {
       if (bytes.size() == 84 + 50 * static_cast<std::uint64_t>(n)) return "";
     }
     const std::size_t start = bytes.find_first_not_of(" \t\r\n");
-    if (start != std::string::npos && bytes.compare(start, 5, "solid") == 0 && bytes.find("facet") != std::string::npos &&
-        bytes.find("vertex") != std::string::npos)
+    if (start != std::string::npos && bytes.compare(start, 5, "solid") == 0 &&
+        bytes.find("facet") != std::string::npos && bytes.find("vertex") != std::string::npos)
       return "";
-    return "is not an STL file (neither a binary STL of the size its triangle count gives nor an ASCII STL with facets)";
+    return "is not an STL file (neither a binary STL of the size its triangle count gives nor an ASCII STL with "
+           "facets)";
   }
   if (format == "dae") {
     std::size_t i = bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
     for (;;) {  // the prolog: the XML declaration, processing instructions, comments, a doctype
       i = std::min(bytes.size(), bytes.find_first_not_of(" \t\r\n", i));
-      const char* close = hasAt(bytes, i, "<?") ? "?>" : hasAt(bytes, i, "<!--") ? "-->" : hasAt(bytes, i, "<!") ? ">" : nullptr;
+      const char* close = hasAt(bytes, i, "<?")     ? "?>"
+                          : hasAt(bytes, i, "<!--") ? "-->"
+                          : hasAt(bytes, i, "<!")   ? ">"
+                                                    : nullptr;
       if (close == nullptr) break;
       const std::size_t end = bytes.find(close, i + 2);
       i = end == std::string::npos ? bytes.size() : end + std::strlen(close);

@@ -298,7 +298,8 @@ TEST(ViewPage, NoNameCanEndOrCommentOutAScript) {
     const std::string page = view::buildPage(in), low = lowerCase(page);
     for (const char* w : words) ASSERT_EQ(count(low, w), count(empty, w)) << n << " " << w << " " << name;
     // What was written reads back: as given, or with invalid UTF-8 replaced as the scene's JSON does.
-    const std::string expected = json::parse(json(name).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
+    const std::string expected =
+        json::parse(json(name).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
     const json scene = json::parse(scriptText(page, "window.KUKA_SCENE = "), nullptr, false);
     ASSERT_FALSE(scene.is_discarded()) << n;
     EXPECT_EQ(scene["path"]["label"], expected) << n;
@@ -418,7 +419,8 @@ TEST_F(ViewWeldFiles, WholeNumberFieldsOutOfRangeAreRefused) {
     csv.replace(cell, csv.find(',', cell) - cell, v);  // the first sample's segment
     const std::string m = message(json_, csv);
     EXPECT_NE(m.find("out/weld_path.csv: line 2: "), std::string::npos) << v << ": " << m;
-    EXPECT_TRUE(m.find("field 'segment' is ") != std::string::npos || m.find("is not a finite number") != std::string::npos)
+    EXPECT_TRUE(m.find("field 'segment' is ") != std::string::npos ||
+                m.find("is not a finite number") != std::string::npos)
         << v << ": " << m;
   }
   json j = json::parse(json_);

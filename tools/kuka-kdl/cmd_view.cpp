@@ -159,7 +159,8 @@ view::MeshFile MeshReader::read(const std::string& name) {
     std::error_code ec;
     const fs::path real = fs::canonical(candidate, ec);
     if (ec) continue;
-    const bool out = std::none_of(place.roots.begin(), place.roots.end(), [&](const fs::path& root) { return inside(real, root); });
+    const bool out =
+        std::none_of(place.roots.begin(), place.roots.end(), [&](const fs::path& root) { return inside(real, root); });
     if (out && !options.allow_outside_mesh) {
       m.note = "is outside the model's folder and the package folders: not embedded (--allow-outside-mesh embeds it)";
       return m;
