@@ -12,7 +12,7 @@ endif()
 option(BUILD_SHARED_LIBS "Build kuka_kdl as a shared library" ON)
 option(KUKA_KDL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(KUKA_KDL_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
-option(KUKA_KDL_FUZZ "Build the libFuzzer target fuzz_validate (clang++), everything with ASan and UBSan" OFF)
+option(KUKA_KDL_FUZZ "Build the libFuzzer targets fuzz_validate and fuzz_view_path (clang++), everything with ASan and UBSan" OFF)
 
 if(KUKA_KDL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -243,9 +243,11 @@ endif()
 
 # ---------------------------------------------------------------- fuzzing (bash tools/dev.sh fuzz)
 if(KUKA_KDL_FUZZ)
-  add_executable(fuzz_validate tests/fuzz/fuzz_validate.cpp)
-  target_link_libraries(fuzz_validate PRIVATE kuka_kdl)
-  target_link_options(fuzz_validate PRIVATE -fsanitize=fuzzer)
+  foreach(_fuzz fuzz_validate fuzz_view_path)  # validation::validateString; view's path file readers
+    add_executable(${_fuzz} tests/fuzz/${_fuzz}.cpp)
+    target_link_libraries(${_fuzz} PRIVATE kuka_kdl)
+    target_link_options(${_fuzz} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 # ---------------------------------------------------------------- install and export

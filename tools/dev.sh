@@ -6,7 +6,8 @@
 #   bash tools/dev.sh sanitize   the same suite built with AddressSanitizer + UBSan (build-asan/), less the
 #                                static checks (label `static`) and the packaging tests
 #   bash tools/dev.sh tsan       the thread tests (CTest label "threads") built with ThreadSanitizer (build-tsan/)
-#   bash tools/dev.sh fuzz       libFuzzer on the validator for $KUKA_KDL_FUZZ_SECONDS (default 60) s (build-fuzz/)
+#   bash tools/dev.sh fuzz       libFuzzer on the validator and the view's path files, $KUKA_KDL_FUZZ_SECONDS
+#                                (default 60) s each (build-fuzz/)
 #
 # Packages come from Debian only; apt-get runs only when one is missing (as root, or through sudo).
 set -euo pipefail
@@ -89,12 +90,19 @@ case "${1:-}" in
     install_packages
     build build-fuzz fuzz_validate -DCMAKE_CXX_COMPILER=clang++ -DKUKA_KDL_FUZZ=ON -DKUKA_KDL_BUILD_TESTS=OFF \
       -DBUILD_SHARED_LIBS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
-    # build-fuzz/corpus collects the inputs the fuzzer finds; the fixtures and the shipped models seed it.
-    # A crash leaves its input in build-fuzz/ (crash-*) and fails the step.
-    mkdir -p build-fuzz/corpus
-    (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ./fuzz_validate -max_total_time="${KUKA_KDL_FUZZ_SECONDS:-60}" -max_len=65536 -timeout=20 -rss_limit_mb=2560 \
-      -print_final_stats=1 corpus ../tests/data/urdf_broken ../urdf)
+    cmake --build build-fuzz -j "$JOBS" --target fuzz_view_path
+    # Each target for $KUKA_KDL_FUZZ_SECONDS: build-fuzz/corpus-NAME collects the inputs it finds, seeded
+    # from the fixtures; a crash leaves its input in build-fuzz/ (crash-*) and fails the step.
+    fuzz_run() {  # fuzz_run TARGET SEED_DIR...
+      local target="$1"
+      shift
+      mkdir -p "build-fuzz/corpus-$target"
+      (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        "./$target" -max_total_time="${KUKA_KDL_FUZZ_SECONDS:-60}" -max_len=65536 -timeout=20 -rss_limit_mb=2560 \
+        -print_final_stats=1 "corpus-$target" "$@")
+    }
+    fuzz_run fuzz_validate ../tests/data/urdf_broken ../urdf  # the broken models and the shipped ones
+    fuzz_run fuzz_view_path ../tests/data/view/fuzz          # weld and trajectory folders' files
     ;;
   *)
     echo "usage: bash tools/dev.sh main|test|sanitize|tsan|fuzz" >&2
