@@ -3,6 +3,7 @@
 #include <kuka_kdl/core/constants.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace kuka_kdl::conventions {
 
@@ -23,6 +24,12 @@ KukaXyzAbc toKukaXyzAbc(const KDL::Frame& f) noexcept {
   p.y = f.p.y() * 1000.0;
   p.z = f.p.z() * 1000.0;
   const KDL::Rotation& r = f.M;
+  bool finite = true;
+  for (int i = 0; i < 9; ++i) finite = finite && std::isfinite(r.data[i]);
+  if (!finite) {  // no angles describe it (atan2 and hypot would still give finite ones)
+    p.a = p.b = p.c = std::numeric_limits<double>::quiet_NaN();
+    return p;
+  }
   const double cb = std::hypot(r(0, 0), r(1, 0));
   double a, b, c;
   if (cb > 1e-12) {

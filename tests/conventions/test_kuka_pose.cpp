@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 namespace kuka_kdl::conventions {
@@ -56,6 +58,23 @@ TEST(KukaPose, GimbalLockKeepsTheRotation) {
       EXPECT_EQ(k.a, 0);
       EXPECT_NEAR(k.b, b, 1e-6);
       EXPECT_LT(test::rotationError(f, conventions::fromKukaXyzAbc(k)), 1e-7) << a << " " << b;
+    }
+}
+
+// A NaN or infinite entry anywhere in the rotation has no A, B, C: all three NaN (hypot and atan2 alone
+// give finite angles for most such entries, e.g. A = B = 0 for an infinite r(0,0)); the position passes.
+TEST(KukaPose, NonFiniteRotationGivesNanAngles) {
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (const double v : bad)
+    for (int entry = 0; entry < 9; ++entry) {
+      KDL::Frame f(KDL::Rotation::RPY(0.1, 0.2, 0.3), KDL::Vector(0.5, -0.25, 1));
+      f.M.data[entry] = v;
+      const conventions::KukaXyzAbc k = conventions::toKukaXyzAbc(f);
+      EXPECT_TRUE(std::isnan(k.a) && std::isnan(k.b) && std::isnan(k.c)) << "entry " << entry << " = " << v;
+      EXPECT_EQ(k.x, 500);
+      EXPECT_EQ(k.y, -250);
+      EXPECT_EQ(k.z, 1000);
     }
 }
 

@@ -14,7 +14,9 @@ struct KukaXyzAbc {
   double a = 0, b = 0, c = 0;  ///< deg
 };
 
-/// \brief The KUKA representation of \p frame (metres -> millimetres).
+/// \brief The KUKA representation of \p frame (metres -> millimetres). A rotation with a NaN or infinite
+///        entry gives NaN A, B and C (as fromKukaXyzAbc gives a NaN frame for NaN angles); X, Y, Z are the
+///        position's, whatever it holds.
 KukaXyzAbc toKukaXyzAbc(const KDL::Frame& frame) noexcept;
 
 /// \brief The frame of a KUKA X, Y, Z, A, B, C.
