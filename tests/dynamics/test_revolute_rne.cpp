@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace kuka_kdl {
 namespace {
@@ -123,6 +125,39 @@ TEST(RevoluteRne, RefusesPrismaticJointsAndScaledJoints) {
   offset.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ, 1.0, 0.3), KDL::Frame(KDL::Vector(0, 0, 0.1))));
   EXPECT_FALSE(dynamics::RevoluteRne(offset, core::uprightGravity()).ok());
   EXPECT_TRUE(dynamics::RevoluteRne(KDL::Chain(), core::uprightGravity()).ok());  // nothing to move: no torques
+}
+
+// dynamics::checkPayload and withPayload: a physical payload (a point mass, a solid box, a thin rod at the
+// triangle's edge) is accepted anywhere on the tip; a negative-definite or indefinite inertia, one that
+// violates I1 + I2 >= I3, a negative or NaN mass is refused with a message, and withPayload throws for it.
+TEST(Payload, NonPhysicalInertiaIsRefused) {
+  const KDL::Vector cog(0.02, -0.05, 0.1);
+  const KDL::RigidBodyInertia physical[] = {
+      KDL::RigidBodyInertia(16, cog),
+      KDL::RigidBodyInertia(2, cog, KDL::RotationalInertia(0.01, 0.02, 0.025)),
+      KDL::RigidBodyInertia(1, cog, KDL::RotationalInertia(0.5, 0.5, 1.0)),  // a flat disc: I1 + I2 = I3
+      KDL::RigidBodyInertia(0, KDL::Vector::Zero()),
+  };
+  for (const auto& p : physical) {
+    EXPECT_TRUE(dynamics::checkPayload(p)) << dynamics::checkPayload(p).message;
+    EXPECT_NO_THROW(dynamics::withPayload(KDL::Chain(), p));
+  }
+  const double nan = std::nan("");
+  const std::pair<KDL::RigidBodyInertia, std::string> refused[] = {
+      {KDL::RigidBodyInertia(1, cog, KDL::RotationalInertia(-1, -1, -1)), "not symmetric positive semi-definite"},
+      {KDL::RigidBodyInertia(1, cog, KDL::RotationalInertia(0.1, 0.1, 0.1, 0.2, 0, 0)), "positive semi-definite"},
+      {KDL::RigidBodyInertia(1, cog, KDL::RotationalInertia(1, 1, 3)), "triangle inequality"},
+      {KDL::RigidBodyInertia(-1, cog), "mass must be >= 0"},
+      {KDL::RigidBodyInertia(nan, cog), "must be finite"},
+      {KDL::RigidBodyInertia(1, KDL::Vector(nan, 0, 0)), "must be finite"},
+  };
+  for (const auto& [p, message] : refused) {
+    const core::Result r = dynamics::checkPayload(p);
+    EXPECT_FALSE(r);
+    EXPECT_EQ(r.where, "payload");
+    EXPECT_NE(r.message.find(message), std::string::npos) << r.message;
+    EXPECT_THROW(dynamics::withPayload(KDL::Chain(), p), std::invalid_argument);
+  }
 }
 
 }  // namespace
