@@ -12,9 +12,24 @@
 
 namespace kuka_kdl::task {
 
+namespace {
+
+// \p text with each NUL byte written as \0: what() is a C string, and a raw NUL would end the message
+// there (leaving "" for a source that starts with one).
+std::string withoutNul(const std::string& text) {
+  std::string shown;
+  for (const char ch : text) shown += ch == '\0' ? std::string("\\0") : std::string(1, ch);
+  return shown;
+}
+
+std::string sourceLine(const std::string& source, int line) {
+  return source + (line > 0 ? ":" + std::to_string(line) : std::string());
+}
+
+}  // namespace
+
 ProgramError::ProgramError(std::string source, int line, const std::string& detail)
-    : core::InputError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + detail,
-                       source + (line > 0 ? ":" + std::to_string(line) : std::string())),
+    : core::InputError(withoutNul(sourceLine(source, line) + ": " + detail), withoutNul(sourceLine(source, line))),
       source_(std::move(source)),
       line_(line) {}
 
@@ -275,6 +290,9 @@ Eigen::Matrix4d moveMatrix(const Move& m) {
 WeldProgram parseProgram(const std::string& text, const std::string& source) { return Parser(text, source).run(); }
 
 WeldProgram loadProgram(const std::string& path) {
+  // The system would open the name up to its first NUL byte: another file, or none.
+  if (path.find('\0') != std::string::npos)
+    throw ProgramError(path, 0, "cannot open the program file: its name holds a NUL byte");
   std::string text;  // the bare reason from core::readFile: ProgramError names the path
   if (const core::Result r = core::readFile(path, text, core::kProgramCap, ""); !r)
     throw ProgramError(path, 0, "cannot open the program file: " + r.message);

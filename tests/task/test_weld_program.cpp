@@ -227,6 +227,34 @@ TEST(WeldProgram, ParseErrorsNameTheLine) {
   EXPECT_THROW(task::loadProgram("/nonexistent/x.weld"), task::ProgramError);
 }
 
+// A NUL byte in a name (possible from Python and the C++ API, never from argv): what() is a C string, so
+// the message shows it as \0 instead of ending at it; a path holding one is refused, not opened up to it.
+TEST(WeldProgram, NulBytesAreShownAndNulPathsRefused) {
+  const std::string nul(1, '\0');
+  try {
+    task::loadProgram(nul);
+    ADD_FAILURE() << "loaded";
+  } catch (const task::ProgramError& e) {
+    EXPECT_EQ(e.source(), nul);
+    EXPECT_EQ(std::string(e.what()), "\\0: cannot open the program file: its name holds a NUL byte");
+    EXPECT_EQ(e.where(), "\\0");
+  }
+  const std::string file = test::urdfPath("kr16ks.urdf");  // a file that exists (not a program)
+  try {
+    task::loadProgram(file + nul + "x");
+    ADD_FAILURE() << "loaded";
+  } catch (const task::ProgramError& e) {  // not the URDF's parse error
+    EXPECT_NE(std::string(e.what()).find("its name holds a NUL byte"), std::string::npos) << e.what();
+  }
+  try {
+    task::parseProgram("point 1 ptp start x=" + nul + "\n", "a" + nul + "b");
+    ADD_FAILURE() << "parsed";
+  } catch (const task::ProgramError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("a\\0b:1: ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).find(nul), std::string::npos);
+  }
+}
+
 TEST(WeldProgram, CommentsSpeedsAndThreeRowMatrices) {
   const task::WeldProgram p = task::parseProgram(
       "program: test   # title\nlin_speed: 0.05\npoint 1 ptp start x=0.5\n"

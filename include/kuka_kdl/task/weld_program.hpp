@@ -17,7 +17,8 @@
 
 namespace kuka_kdl::task {
 
-/// \brief A program that cannot be read: names the source and the line ("file:12: ...").
+/// \brief A program that cannot be read: names the source and the line ("file:12: ..."). what() and
+///        where() show a NUL byte as \0 (source() keeps the name as given).
 class ProgramError : public core::InputError {
  public:
   ProgramError(std::string source, int line, const std::string& detail);
@@ -82,7 +83,8 @@ struct WeldProgram {
 ///        1, 2, 3, ... and only point 1 may (and must) be a start move.
 /// \throws ProgramError naming \p source and the line.
 WeldProgram parseProgram(const std::string& text, const std::string& source);
-/// \brief Reads and parses a program file. \throws ProgramError (also when the file cannot be read).
+/// \brief Reads and parses a program file. \throws ProgramError (also when the file cannot be read, or
+///        when \p path holds a NUL byte: the system would open the name up to it).
 WeldProgram loadProgram(const std::string& path);
 /// \brief The text of programs/kr16ks_welding_paper.weld, built into the library.
 const std::string& paperProgramText();
