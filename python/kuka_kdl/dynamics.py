@@ -38,7 +38,8 @@ class Payload:
     mass: kg, finite and >= 0 (0: no payload). com: its centre of mass in the tip frame (m), 3 values.
     inertia: its rotational inertia about the centre of mass, in tip-frame axes (kg m^2): None (a point
     mass), a symmetric 3x3 matrix, or the 6 values (ixx, iyy, izz, ixy, ixz, iyz) of
-    KDL::RotationalInertia. The attributes are read-only numpy arrays (com (3,), inertia (3, 3)).
+    KDL::RotationalInertia, positive semi-definite with principal moments satisfying I1 + I2 >= I3 (a
+    physical body; else ValueError). The attributes are read-only numpy arrays (com (3,), inertia (3, 3)).
     """
 
     __slots__ = ("_mass", "_com", "_inertia")
@@ -64,6 +65,7 @@ class Payload:
                                  f"got shape {i.shape}")
             if not _np.all(_np.isfinite(i)) or not _np.allclose(i, i.T, rtol=0, atol=1e-12 * max(1, abs(i).max())):
                 raise ValueError("Payload: inertia: must be a finite symmetric matrix")
+            _c.check_payload(mass, c, i)  # a physical body (dynamics::checkPayload): ValueError otherwise
         c.flags.writeable = False
         i.flags.writeable = False
         self._mass, self._com, self._inertia = mass, c, i

@@ -14,12 +14,14 @@ from . import _kuka_kdl
 
 _c = _kuka_kdl._reach
 
-__all__ = ["ReachMap", "compute", "manipulability", "MAX_VOXELS", "MAX_ORIENTATIONS"]
+__all__ = ["ReachMap", "compute", "manipulability", "MAX_VOXELS", "MAX_ORIENTATIONS", "DEFAULT_MAX_TARGETS"]
 
 #: Most voxels a map may have (task::kMaxReachVoxels); a finer grid is a ValueError.
 MAX_VOXELS = int(_c.MAX_VOXELS)
 #: Most orientations per voxel, directions x turns (task::kMaxReachOrientations).
 MAX_ORIENTATIONS = int(_c.MAX_ORIENTATIONS)
+#: The most IK targets a map may solve by default (task::ReachOptions::max_targets).
+DEFAULT_MAX_TARGETS = int(_c.DEFAULT_MAX_TARGETS)
 
 
 def _chain(chain_or_robot, base, tip, what):
@@ -112,7 +114,7 @@ class ReachMap:
 
 
 def compute(chain, *, base=None, tip=None, resolution=0.1, directions=32, turns=4, orientation=None, point="tip",
-            region=None, threads=0, progress=None):
+            region=None, threads=0, progress=None, max_targets=DEFAULT_MAX_TARGETS):
     """The reachability map of a chain, as ``kuka-kdl reach --json``.
 
     chain: a kuka_kdl.Chain, or a RobotModel, 'kr16ks', 'kr6' or a URDF path with base (default 'base_link',
@@ -122,7 +124,8 @@ def compute(chain, *, base=None, tip=None, resolution=0.1, directions=32, turns=
     A, B, C: ``kuka_kdl.from_kuka_xyzabc([0, 0, 0, A, B, C])``). point: 'tip' or 'wrist_centre'. region: only
     the box (xmin, ymin, zmin, xmax, ymax, zmax) (m, base frame). threads: worker threads (0 = all cores).
     progress: callable(done, total) called with the GIL between chunks of targets; an exception from it, and
-    Ctrl-C, stop the map and propagate.
+    Ctrl-C, stop the map and propagate. max_targets: the most IK targets (voxels x orientations) the map may
+    solve (task::ReachOptions::max_targets): more is refused before any work (ValueError with the estimate).
 
     Raises ValueError with the library's message for bad options (too many voxels: more than MAX_VOXELS;
     more than MAX_ORIENTATIONS orientations; a chain that is not OPW-class), TypeError for arguments of the
@@ -132,7 +135,8 @@ def compute(chain, *, base=None, tip=None, resolution=0.1, directions=32, turns=
     if not isinstance(point, str):
         raise TypeError(f"reach.compute: point: expected 'tip' or 'wrist_centre', got {type(point).__name__}")
     native = _c.compute(c, _float(resolution, "resolution"), _int(directions, "directions"), _int(turns, "turns"),
-                        orientation, point, region, _int(threads, "threads"), progress)
+                        orientation, point, region, _int(threads, "threads"), progress,
+                        _int(max_targets, "max_targets"))
     return ReachMap(native)
 
 

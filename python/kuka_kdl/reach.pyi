@@ -10,6 +10,7 @@ _F64 = npt.NDArray[np.float64]
 
 MAX_VOXELS: int
 MAX_ORIENTATIONS: int
+DEFAULT_MAX_TARGETS: int
 
 class ReachMap:
     def __init__(self, native: Any) -> None: ...  # (built by the package, not by callers)
@@ -43,6 +44,7 @@ def compute(
     region: Optional[npt.ArrayLike] = ...,
     threads: int = ...,
     progress: Optional[Callable[[int, int], Any]] = ...,
+    max_targets: int = ...,
 ) -> ReachMap: ...
 
 def manipulability(chain: Chain, q: npt.ArrayLike) -> Union[float, _F64]: ...

@@ -16,11 +16,13 @@ from . import _kuka_kdl
 
 _c = _kuka_kdl._trajectory
 
-__all__ = ["Study", "run", "DEFAULT_START", "DEFAULT_END"]
+__all__ = ["Study", "run", "DEFAULT_START", "DEFAULT_END", "DEFAULT_MAX_SAMPLES"]
 
 #: The default path's ends (m): the oblique line of task::StudyOptions (the CLI's --from, --to).
 DEFAULT_START = (1.1, -0.4, 1.5)
 DEFAULT_END = (-0.2, 0.3, 1.7)
+#: The most samples a study may take by default (task::StudyOptions::max_samples).
+DEFAULT_MAX_SAMPLES = int(_c.DEFAULT_MAX_SAMPLES)
 
 
 def _number(value, what):
@@ -128,7 +130,8 @@ class Study:
 
 
 def run(robot="kr6", *, base=None, tip=None, start=DEFAULT_START, end=DEFAULT_END, orientation=(0.0, 0.0, 0.0),
-        speed=0.25, dt=0.002, payload=16.0, payload_cog=(0.0, 0.0, 0.1), gain=20.0, initial_error=0.005):
+        speed=0.25, dt=0.002, payload=16.0, payload_cog=(0.0, 0.0, 0.1), gain=20.0, initial_error=0.005,
+        max_samples=DEFAULT_MAX_SAMPLES):
     """Runs the trajectory study, as ``kuka-kdl trajectory --json``.
 
     robot: 'kr6', 'kr16ks', a URDF path or a RobotModel (its chain base -> tip, default base_link -> flange,
@@ -136,7 +139,9 @@ def run(robot="kr6", *, base=None, tip=None, start=DEFAULT_START, end=DEFAULT_EN
     base frame (m; the CLI's --from, --to). orientation: the fixed tip orientation, roll, pitch, yaw (rad;
     the CLI's --rpy, KDL::Rotation::RPY) or a 3x3 rotation / 4x4 frame. speed: tool speed (m/s). dt: sample
     period (s). payload: kg at the tip, payload_cog its centre of mass in the tip frame (m). gain: the
-    resolved-rate K (1/s); initial_error: the control run's start offset along x (m).
+    resolved-rate K (1/s); initial_error: the control run's start offset along x (m). max_samples: the most
+    samples the study may take (task::StudyOptions::max_samples): a longer path (length / speed / dt) is
+    refused before any work (ValueError with the estimate). Ctrl-C stops the study (KeyboardInterrupt).
 
     Raises ValueError with the library's message for invalid options (task::validateStudyOptions, naming the
     field) or a chain that is not 6-joint OPW-class, TypeError for arguments of the wrong type. A path the arm
@@ -145,5 +150,5 @@ def run(robot="kr6", *, base=None, tip=None, start=DEFAULT_START, end=DEFAULT_EN
     c = _chain(robot, base, tip)
     native = _c.run(c, start, end, orientation, _number(speed, "speed"), _number(dt, "dt"),
                     _number(payload, "payload"), payload_cog, _number(gain, "gain"),
-                    _number(initial_error, "initial_error"))
+                    _number(initial_error, "initial_error"), max_samples)
     return Study(native)

@@ -10,6 +10,7 @@ _F64 = npt.NDArray[np.float64]
 
 DEFAULT_START: Tuple[float, float, float]
 DEFAULT_END: Tuple[float, float, float]
+DEFAULT_MAX_SAMPLES: int
 
 class _Samples:
     def __init__(self, d: Dict[str, Any]) -> None: ...
@@ -61,4 +62,5 @@ def run(
     payload_cog: Sequence[float] = ...,
     gain: float = ...,
     initial_error: float = ...,
+    max_samples: int = ...,
 ) -> Study: ...

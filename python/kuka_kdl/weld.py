@@ -15,11 +15,14 @@ from . import _kuka_kdl
 
 _c = _kuka_kdl._weld
 
-__all__ = ["WeldJob", "run", "paper_program_text", "PAPER_PROGRAM_LABEL", "DEFAULT_KRL_NAME", "PlacementSearch",
+__all__ = ["WeldJob", "run", "paper_program_text", "PAPER_PROGRAM_LABEL", "DEFAULT_KRL_NAME", "DEFAULT_MAX_SAMPLES",
+           "PlacementSearch",
            "search_placement", "DEFAULT_GRID", "MAX_PLACEMENTS"]
 
 #: The "program" field of a run of the built-in program.
 PAPER_PROGRAM_LABEL = "built-in: programs/kr16ks_welding_paper.weld"
+#: The most path samples a job may take by default (task::WeldCell::max_samples).
+DEFAULT_MAX_SAMPLES = int(_c.DEFAULT_MAX_SAMPLES)
 #: The KRL module name of WeldJob.krl() by default (the CLI's --krl-name default).
 DEFAULT_KRL_NAME = "weld_paper"
 
@@ -65,7 +68,7 @@ class WeldJob:
                  "samples")
 
     def __init__(self, native):
-        self._json = native["json"].decode("utf-8")
+        self._json = native["json"]
         self._dict = _json.loads(self._json)
         self._run = native["native"]
         self.outcome = native["outcome"]
@@ -167,7 +170,7 @@ def _number(value, what, kind=float, fn="weld.run"):
 
 
 def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None, status=-1, dt=0.01,
-        ptp_override=1.0, source="<string>"):
+        ptp_override=1.0, source="<string>", max_samples=DEFAULT_MAX_SAMPLES):
     """Runs a welding job, as ``kuka-kdl weld --json``.
 
     program: None (the built-in paper program), a path (os.PathLike, or a str without a newline), or the
@@ -178,6 +181,9 @@ def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None
     1e-6 with determinant +1); None: the documented defaults (docs/welding.md). payload: torch mass at the flange (kg; None: the default 4). status: the
     KUKA Status of every point (0..7; -1: the one with the largest margins). dt: sample period (s).
     ptp_override: PTP speed as a fraction of the axis limits (0.01..1, rounded to whole percent).
+    max_samples: the most path samples the job may take (task::WeldCell::max_samples): a
+    longer path (duration / dt) is refused before it is sampled, the WeldJob's message
+    giving the estimate. Ctrl-C stops the job (KeyboardInterrupt) within a fraction of a second.
 
     Raises kuka_kdl.ProgramError (source, line) for a program that does not parse or cannot be read,
     kuka_kdl.ModelError for a robot that does not load, ValueError with the library's message for an
@@ -191,7 +197,7 @@ def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None
     if payload is not None:
         payload = _number(payload, "payload")
     native = _c.run(model, value, is_text, source, placement, tool, payload, _number(status, "status", int),
-                    _number(dt, "dt"), _number(ptp_override, "ptp_override"))
+                    _number(dt, "dt"), _number(ptp_override, "ptp_override"), max_samples)
     return WeldJob(native)
 
 
@@ -283,8 +289,6 @@ def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEF
                     ("min_wrist_axis_distance", min_wrist_axis_distance), ("dt", dt)):
         grid[name] = _number(v, name, fn=_SEARCH)
     threads = _number(threads, "threads", int, _SEARCH)
-    if threads < 0:
-        raise ValueError("weld.search_placement: threads: must be in 0..256")
     status = _number(status, "status", int, _SEARCH)
     ptp_override = _number(ptp_override, "ptp_override", fn=_SEARCH)
     native = _c.search_placement(model, value, is_text, source, tool, payload, status, ptp_override, grid, threads,

@@ -10,6 +10,7 @@ _F64 = npt.NDArray[np.float64]
 
 PAPER_PROGRAM_LABEL: str
 DEFAULT_KRL_NAME: str
+DEFAULT_MAX_SAMPLES: int
 
 def paper_program_text() -> str: ...
 
@@ -79,6 +80,7 @@ def run(
     dt: float = ...,
     ptp_override: float = ...,
     source: str = ...,
+    max_samples: int = ...,
 ) -> WeldJob: ...
 
 DEFAULT_GRID: Dict[str, Any]

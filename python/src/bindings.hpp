@@ -7,19 +7,72 @@
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/model/unit_check.hpp>
 
+#include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace kuka_kdl::python {
 
-/// \p s as a Python str for messages: invalid UTF-8 (a file name in another encoding) shown as U+FFFD.
+/// \p s as a Python str: the one conversion of every C++ string the bindings return or raise (names from
+/// user files, messages, reports, KRL): UTF-8 with invalid bytes shown as U+FFFD, as the CLI writes them
+/// (pybind11's own conversion raises UnicodeDecodeError on them).
 inline py::str messageText(const std::string& s) {
   PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace");
   if (!o) throw py::error_already_set();
   return py::reinterpret_steal<py::str>(o);
 }
+/// Each string of \p v through messageText, as a list.
+inline py::list messageTexts(const std::vector<std::string>& v) {
+  py::list l;
+  for (const std::string& s : v) l.append(messageText(s));
+  return l;
+}
+/// Raises \p cls (default ValueError) with \p message through messageText (py::value_error would turn a
+/// message holding invalid UTF-8 into a UnicodeDecodeError).
+[[noreturn]] inline void raiseText(const std::string& message, PyObject* cls = PyExc_ValueError) {
+  PyErr_SetObject(cls, messageText(message).ptr());
+  throw py::error_already_set();
+}
+
+/// The one check of the integer arguments of the bindings: \p value a Python int (or an object with
+/// __index__, e.g. numpy.int64; not bool) in [\p lo, \p hi], as a T.
+/// \throws TypeError "<what>: expected an int, got <type>", ValueError "<what>: must be in lo..hi, got v".
+template <class T>
+T intArgument(py::handle value, const std::string& what, T lo, T hi) {
+  if (PyBool_Check(value.ptr()) || !PyIndex_Check(value.ptr()))
+    throw py::type_error(what + ": expected an int, got " + std::string(py::str(value.get_type().attr("__name__"))));
+  const auto v = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+  if (!v) throw py::error_already_set();
+  const py::int_ low(lo), high(hi);
+  const int below = PyObject_RichCompareBool(v.ptr(), low.ptr(), Py_LT);
+  const int above = PyObject_RichCompareBool(v.ptr(), high.ptr(), Py_GT);
+  if (below < 0 || above < 0) throw py::error_already_set();
+  if (below || above)
+    throw py::value_error(what + ": must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
+                          std::string(py::str(py::handle(v))));
+  return v.cast<T>();
+}
 /// A file path the library returns, as Python gives it back (os.fsdecode: the bytes kept as surrogates).
 inline py::object pathObject(const std::string& s) {
   return py::module_::import("os").attr("fsdecode")(py::bytes(s));
+}
+
+/// Raises the pending Python exception when a signal (Ctrl-C) is pending; call with the GIL.
+inline void checkSignals() {
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+/// The progress hook of a long library call that runs without the GIL (validation::Options::progress,
+/// task::StudyOptions::progress, runWeldJob's, ReachOptions::progress): takes the GIL, raises on a pending
+/// signal (Ctrl-C: the call stops and the KeyboardInterrupt propagates), then calls \p progress(done, total)
+/// unless it is None. \p progress is borrowed: the caller keeps it alive for the call (a handle, so that
+/// copying or destroying the hook without the GIL touches no reference count).
+inline std::function<void(std::size_t, std::size_t)> pythonProgress(py::handle progress = py::none()) {
+  return [progress](std::size_t done, std::size_t total) {
+    py::gil_scoped_acquire gil;
+    checkSignals();
+    if (!progress.is_none()) progress(done, total);
+  };
 }
 
 /// A loaded model (immutable, shared by the chains taken from it and by Python references).

@@ -60,15 +60,21 @@ py::object solutionsField(PyIkSolutions& r, py::object PyIkSolutions::*field);
 
 /// The arrays of a stack of \p n solution sets ((n, 8, 6), (n, 8) ..., codes (n,)).
 PyIkSolutions newSolutions(std::size_t n);
-/// The data of the arrays of a stack's \p s (taken with the GIL; written without it).
+/// The data of the arrays of a stack's solutions, valid only while the GIL is held: another thread, or a
+/// progress callback, may resize or replace an array's memory whenever the GIL is released.
 struct SolutionBuffers {
   double* q;
   bool *valid, *in_limits;
   std::uint8_t *status, *turn, *singular;
   int* code;
 };
-SolutionBuffers buffersOf(PyIkSolutions& s);
-/// Sets \p sets written into rows \p offset ... of \p out; touches no Python object (runs without the GIL).
+/// The arrays of \p s checked, as they are now, to be those of \p n targets (shapes (n, 8, 6), (n, 8) ...,
+/// (n,); dtypes float64, bool, uint8, int32; C-contiguous, aligned, writable, no two sharing memory): their
+/// data. Call it with the GIL before every write (an out= array may have changed since the last call).
+/// \throws TypeError (not an array, another dtype) or ValueError naming \p who and the field ("solve_all:
+/// out.q: expected shape (3, 8, 6) float64 C-contiguous writable, got (1, 8, 6) float64").
+SolutionBuffers checkedBuffers(const PyIkSolutions& s, std::size_t n, const std::string& who);
+/// Sets \p sets written into rows \p offset ... of \p out (from checkedBuffers, the GIL held since).
 void writeSolutions(const ik::IkSolutionSet* sets, const int* codes, std::size_t n, std::size_t offset,
                     const SolutionBuffers& out) noexcept;
 

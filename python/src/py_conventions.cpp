@@ -69,9 +69,9 @@ void bindConventions(py::module_& m) {
         "or above its stretched angle, bit 2 A5 negative). IkSolver.status_turn(q) computes them for a chain.");
   m.def(
       "status_turn_text",
-      [](unsigned status, unsigned turn) {
-        if (status > 7 || turn > 63) throw py::value_error("status_turn_text: Status is 0..7 and Turn 0..63");
-        return "S '" + bits(status, 3) + "' T '" + bits(turn, 6) + "'";
+      [](py::handle status, py::handle turn) {
+        return "S '" + bits(intArgument<unsigned>(status, "status_turn_text: status", 0, 7), 3) + "' T '" +
+               bits(intArgument<unsigned>(turn, "status_turn_text: turn", 0, 63), 6) + "'";
       },
       "status"_a, "turn"_a, "KRL's spelling of a Status and Turn, e.g. \"S 'B010' T 'B000010'\".");
 }

@@ -29,16 +29,19 @@ KDL::Vector toVector3(py::handle obj, const std::string& what) {
   return KDL::Vector(a.data()[0], a.data()[1], a.data()[2]);
 }
 
-// The payload: mass (kg), com (m) and the rotational inertia about the com (3x3, kg m²), in the tip frame.
-KDL::RigidBodyInertia toPayload(double mass, py::handle com, py::handle inertia, const std::string& fn) {
+// The payload: mass (kg), com (m) and the rotational inertia about the com (3x3, kg m²), in the tip frame,
+// checked to be physical (dynamics::checkPayload). \p what names it in messages ("rne: payload").
+KDL::RigidBodyInertia toPayload(double mass, py::handle com, py::handle inertia, const std::string& what) {
   if (!std::isfinite(mass) || mass < 0)
-    throw py::value_error(fn + ": payload mass must be finite and >= 0 (kg), got " + std::to_string(mass));
-  const KDL::Vector c = toVector3(com, fn + ": payload com");
-  const DoubleArray i = toDoubleArray(inertia, fn + ": payload inertia");
+    throw py::value_error(what + " mass must be finite and >= 0 (kg), got " + std::to_string(mass));
+  const KDL::Vector c = toVector3(com, what + " com");
+  const DoubleArray i = toDoubleArray(inertia, what + " inertia");
   if (i.ndim() != 2 || i.shape(0) != 3 || i.shape(1) != 3)
-    throw py::value_error(fn + ": payload inertia: expected a 3x3 matrix, got shape " + shapeText(i));
+    throw py::value_error(what + " inertia: expected a 3x3 matrix, got shape " + shapeText(i));
   const double* d = i.data();
-  return KDL::RigidBodyInertia(mass, c, KDL::RotationalInertia(d[0], d[4], d[8], d[1], d[2], d[5]));
+  const KDL::RigidBodyInertia body(mass, c, KDL::RotationalInertia(d[0], d[4], d[8], d[1], d[2], d[5]));
+  if (const core::Result r = dynamics::checkPayload(body); !r) raiseText(what + ": " + r.message);
+  return body;
 }
 
 // Joint states: q, qd, qdd of one shape, (dof,) or (N, dof); wrench none, (6,) or (N, 6).
@@ -126,7 +129,7 @@ py::array_t<double> rne(const PyChain& c, py::handle q, py::handle qd, py::handl
   const States s = toStates(q, qd, qdd, wrench, dof, "rne");
   warnJointUnits(c, s.q, "rne: q");
   const KDL::Vector g = toVector3(gravity, "rne: gravity");
-  const KDL::Chain chain = dynamics::withPayload(c.chain->chain, toPayload(mass, com, inertia, "rne"));
+  const KDL::Chain chain = dynamics::withPayload(c.chain->chain, toPayload(mass, com, inertia, "rne: payload"));
   py::array_t<double> out = newDoubles(rowShape(s, {static_cast<py::ssize_t>(dof)}));
   const Rows rows = rowsOf(s, dof);
   double* tau = out.mutable_data();
@@ -183,7 +186,7 @@ py::dict lagrangeEuler(const PyChain& c, py::handle q, py::handle qd, py::handle
   const States s = toStates(q, qd, qdd, wrench, dof, "lagrange_euler");
   warnJointUnits(c, s.q, "lagrange_euler: q");
   const KDL::Vector g = toVector3(gravity, "lagrange_euler: gravity");
-  const KDL::RigidBodyInertia payload = toPayload(mass, com, inertia, "lagrange_euler");
+  const KDL::RigidBodyInertia payload = toPayload(mass, com, inertia, "lagrange_euler: payload");
   dynamics::LagrangeEuler le(c.chain->chain, g);  // its own copy of the chain
   if (payload.getMass() > 0) le.setPayload(payload);
   py::dict out("mass_matrix"_a = newDoubles(rowShape(s, {n, n})), "coriolis"_a = newDoubles(rowShape(s, {n})),
@@ -230,7 +233,7 @@ py::dict kdlDynParam(const PyChain& c, py::handle q, py::handle qd, double mass,
   const States s = toStates(q, qd, qd, py::none(), dof, "kdl_dynparam");
   warnJointUnits(c, s.q, "kdl_dynparam: q");
   const KDL::Vector g = toVector3(gravity, "kdl_dynparam: gravity");
-  const KDL::Chain chain = dynamics::withPayload(c.chain->chain, toPayload(mass, com, inertia, "kdl_dynparam"));
+  const KDL::Chain chain = dynamics::withPayload(c.chain->chain, toPayload(mass, com, inertia, "kdl_dynparam: payload"));
   py::array_t<double> m = newDoubles(rowShape(s, {n, n})), h = newDoubles(rowShape(s, {n})),
                       gc = newDoubles(rowShape(s, {n}));
   const Rows rows = rowsOf(s, dof);
@@ -250,6 +253,12 @@ void bindDynamics(py::module_& m) {
   py::module_ d = m.def_submodule("_dynamics", "The C++ side of kuka_kdl.dynamics (use that module).");
   const KDL::Vector g = core::uprightGravity();
   d.attr("UPRIGHT_GRAVITY") = py::make_tuple(g.x(), g.y(), g.z());
+  d.def(
+      "check_payload",
+      [](double mass, py::handle com, py::handle inertia) { toPayload(mass, com, inertia, "Payload"); },
+      "payload_mass"_a, "payload_com"_a, "payload_inertia"_a,
+      "dynamics::checkPayload: ValueError unless the payload is a physical rigid body (mass >= 0, inertia about "
+      "the centre of mass positive semi-definite, principal moments satisfying I1 + I2 >= I3).");
   d.def("rne", &rne, "chain"_a, "q"_a, "qd"_a, "qdd"_a, "payload_mass"_a, "payload_com"_a, "payload_inertia"_a,
         "gravity"_a, "wrench"_a,
         "KDL::ChainIdSolver_RNE on the chain with the payload as one more fixed segment; rows without the GIL.");

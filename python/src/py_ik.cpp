@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -35,9 +36,9 @@ ik::DistanceMetric metricFromName(const std::string& name) {
 }
 
 [[noreturn]] void raiseSolverError(const ik::IkSolverHandle& h) {
-  py::object exc = py::reinterpret_borrow<py::object>(g_solver_error)(h.error);
+  py::object exc = py::reinterpret_borrow<py::object>(g_solver_error)(messageText(h.error));
   exc.attr("code") = h.code;
-  exc.attr("property") = h.property;
+  exc.attr("property") = messageText(h.property);
   PyErr_SetObject(g_solver_error, exc.ptr());
   throw py::error_already_set();
 }
@@ -51,7 +52,7 @@ PyIkSolver::PyIkSolver(const PyChain& chain, const std::string& method, const st
   if (std::find(names.begin(), names.end(), method) == names.end()) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
-    throw py::value_error("IkSolver: unknown method '" + method + "'; expected one of " + list);
+    raiseText("IkSolver: unknown method '" + method + "'; expected one of " + list);
   }
   ik::SolverOptions options;
   options.metric = metricFromName(metric);
@@ -89,12 +90,69 @@ PyIkSolutions newSolutions(std::size_t n) {
   return s;
 }
 
-SolutionBuffers buffersOf(PyIkSolutions& s) {
-  auto data = [](const py::object& a) { return py::reinterpret_borrow<py::array>(a).mutable_data(); };
-  return {static_cast<double*>(data(s.q)),          static_cast<bool*>(data(s.valid)),
-          static_cast<bool*>(data(s.in_limits)),    static_cast<std::uint8_t*>(data(s.status)),
-          static_cast<std::uint8_t*>(data(s.turn)), static_cast<std::uint8_t*>(data(s.singular)),
-          static_cast<int*>(data(s.code))};
+namespace {
+
+// One array of an out= IkSolutions: what it must be, and its memory once checked.
+struct OutField {
+  const char* name;
+  const py::object* array;
+  py::dtype dtype;
+  std::vector<py::ssize_t> shape;
+  void* data = nullptr;
+  std::size_t bytes = 0;
+};
+
+std::string shapeOf(const std::vector<py::ssize_t>& shape) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + (shape.size() == 1 ? ",)" : ")");
+}
+
+// The field's array checked as it is now (shape, dtype, C-contiguous, aligned, writable): its data pointer.
+void checkField(OutField& f, const std::string& who) {
+  const std::string expected = who + ": out." + f.name + ": expected shape " + shapeOf(f.shape) + " " +
+                               std::string(py::str(f.dtype)) + " C-contiguous writable, got ";
+  if (!py::isinstance<py::array>(*f.array))
+    throw py::type_error(expected + std::string(py::str(f.array->get_type().attr("__name__"))));
+  auto a = py::reinterpret_borrow<py::array>(*f.array);
+  const std::vector<py::ssize_t> shape(a.shape(), a.shape() + a.ndim());
+  const int flags = a.flags();
+  using api = py::detail::npy_api;
+  std::string problems;
+  if (!(flags & api::NPY_ARRAY_C_CONTIGUOUS_)) problems += " not C-contiguous";
+  if (!(flags & api::NPY_ARRAY_ALIGNED_)) problems += " not aligned";
+  if (!(flags & api::NPY_ARRAY_WRITEABLE_)) problems += " not writable";
+  const std::string got = shapeOf(shape) + " " + std::string(py::str(a.dtype())) + problems;
+  if (!api::get().PyArray_EquivTypes_(a.dtype().ptr(), f.dtype.ptr())) throw py::type_error(expected + got);
+  if (shape != f.shape || !problems.empty()) throw py::value_error(expected + got);
+  f.data = a.mutable_data();
+  f.bytes = static_cast<std::size_t>(a.nbytes());
+}
+
+}  // namespace
+
+SolutionBuffers checkedBuffers(const PyIkSolutions& s, std::size_t n, const std::string& who) {
+  const auto rows = static_cast<py::ssize_t>(n);
+  OutField f[] = {{"q", &s.q, py::dtype::of<double>(), {rows, 8, 6}},
+                  {"valid", &s.valid, py::dtype::of<bool>(), {rows, 8}},
+                  {"in_limits", &s.in_limits, py::dtype::of<bool>(), {rows, 8}},
+                  {"status", &s.status, py::dtype::of<std::uint8_t>(), {rows, 8}},
+                  {"turn", &s.turn, py::dtype::of<std::uint8_t>(), {rows, 8}},
+                  {"singular", &s.singular, py::dtype::of<std::uint8_t>(), {rows, 8}},
+                  {"code", &s.code, py::dtype::of<int>(), {rows}}};
+  for (OutField& field : f) checkField(field, who);
+  // No two arrays may share memory (one would overwrite the other's results).
+  for (const OutField& a : f)
+    for (const OutField& b : f) {
+      const auto* pa = static_cast<const char*>(a.data);
+      const auto* pb = static_cast<const char*>(b.data);
+      if (&a < &b && a.bytes && b.bytes && pa < pb + b.bytes && pb < pa + a.bytes)
+        throw py::value_error(who + ": out." + b.name + ": shares memory with out." + a.name);
+    }
+  return {static_cast<double*>(f[0].data),       static_cast<bool*>(f[1].data),
+          static_cast<bool*>(f[2].data),         static_cast<std::uint8_t*>(f[3].data),
+          static_cast<std::uint8_t*>(f[4].data), static_cast<std::uint8_t*>(f[5].data),
+          static_cast<int*>(f[6].data)};
 }
 
 namespace {
@@ -222,10 +280,10 @@ py::tuple statusTurn(const PyIkSolver& s, py::handle q_obj) {
 
 // solve_status_turn: the configuration a KUKA controller takes for T with this Status and Turn; a stack
 // (N, 4, 4) gives (q (N, 6), codes (N,)).
-py::tuple solveStatusTurn(PyIkSolver& s, py::handle t, int status, int turn) {
+py::tuple solveStatusTurn(PyIkSolver& s, py::handle t, py::handle status_arg, py::handle turn_arg) {
   Analytic& a = s.requireAnalytic("solve_status_turn");
-  if (status < 0 || status > 7 || turn < 0 || turn > 63)
-    throw py::value_error("solve_status_turn: Status is 0..7 and Turn 0..63");
+  const int status = intArgument<int>(status_arg, "solve_status_turn: status", 0, 7);
+  const int turn = intArgument<int>(turn_arg, "solve_status_turn: turn", 0, 63);
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve_status_turn: T", &batch);
   warnTargetUnits(s.chain(), targets, "solve_status_turn: T");
@@ -245,8 +303,9 @@ py::tuple solveStatusTurn(PyIkSolver& s, py::handle t, int status, int turn) {
   return py::make_tuple(std::move(qs), std::move(codes));
 }
 
-std::string solverRepr(const PyIkSolver& s) {
-  return "IkSolver('" + s.method() + "', chain '" + s.chain().chain->base + "' -> '" + s.chain().chain->tip + "')";
+py::str solverRepr(const PyIkSolver& s) {
+  return messageText("IkSolver('" + s.method() + "', chain '" + s.chain().chain->base + "' -> '" +
+                     s.chain().chain->tip + "')");
 }
 
 std::string solutionsRepr(PyIkSolutions& r) {
@@ -293,16 +352,17 @@ void bindSolutions(py::module_& m) {
       .def("__repr__", &solutionsRepr);
 }
 
-PyBatchOptions batchOptions(unsigned threads, const std::string& simd, py::object progress, py::object out = py::none()) {
-  if (threads > 256) throw py::value_error("threads " + std::to_string(threads) + ": expected 0 (all cores) .. 256");
+PyBatchOptions batchOptions(const std::string& who, py::handle threads, const std::string& simd, py::object progress,
+                            py::object out = py::none()) {
+  const auto n = intArgument<unsigned>(threads, who + ": threads", 0, 256);  // 0: all cores
   if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
-    throw py::type_error("progress: expected None or a callable(done, total)");
-  return PyBatchOptions{threads, simdFromName(simd), std::move(progress), std::move(out)};
+    throw py::type_error(who + ": progress: expected None or a callable(done, total)");
+  return PyBatchOptions{n, simdFromName(simd), std::move(progress), std::move(out)};
 }
 
-py::object solve(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads, const std::string& simd,
+py::object solve(PyIkSolver& s, py::handle t, py::handle seed, py::handle threads, const std::string& simd,
                  py::object progress) {
-  PyBatchOptions o = batchOptions(threads, simd, std::move(progress));
+  PyBatchOptions o = batchOptions("solve", threads, simd, std::move(progress));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve: T", &batch);
   warnTargetUnits(s.chain(), targets, "solve: T");
@@ -315,10 +375,10 @@ py::object solve(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads,
   return solveStack(s, targets, seed, o);
 }
 
-py::object solveAll(PyIkSolver& s, py::handle t, py::handle seed, unsigned threads, const std::string& simd,
+py::object solveAll(PyIkSolver& s, py::handle t, py::handle seed, py::handle threads, const std::string& simd,
                     py::object progress, py::object out) {
   s.requireAnalytic("solve_all");
-  PyBatchOptions o = batchOptions(threads, simd, std::move(progress), std::move(out));
+  PyBatchOptions o = batchOptions("solve_all", threads, simd, std::move(progress), std::move(out));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve_all: T", &batch);
   warnTargetUnits(s.chain(), targets, "solve_all: T");
@@ -368,7 +428,7 @@ void bindIk(py::module_& m) {
       "(with E_NOT_OPW_CHAIN: the failed property, e.g. 'axes_2_3_parallel'); str() is the library's message.",
       PyExc_ValueError, nullptr);
   m.add_object("IkSolverError", py::handle(g_solver_error));
-  m.def("ik_solver_names", &ik::ikSolverNames,
+  m.def("ik_solver_names", [] { return messageTexts(ik::ikSolverNames()); },
         "The methods IkSolver accepts: the five built-ins in a fixed order, then those of the loaded solver plugins.");
   m.def("detected_simd_level", [] { return std::string(ik::simdLevelName(ik::detectedSimdLevel())); },
         "The SIMD level the batch IK uses on this CPU ('avx2', 'sse2' or 'scalar'; env KUKA_KDL_SIMD lowers it).");
@@ -379,11 +439,14 @@ void bindIk(py::module_& m) {
                            "metric: how solve() picks the solution nearest to the seed ('l2', 'max_abs', 'time').");
   c.def(py::init<const PyChain&, const std::string&, const std::string&>(), "chain"_a, "method"_a = "opw",
         "metric"_a = "l2")
-      .def_property_readonly("method", &PyIkSolver::method, "The method's name ('opw', ...).")
+      .def_property_readonly("method", [](const PyIkSolver& s) { return messageText(s.method()); },
+                             "The method's name ('opw', ...).")
       .def_property_readonly("dof", &PyIkSolver::dof, "The chain's number of joints.")
       .def_property_readonly("chain", &PyIkSolver::chain, "The chain the solver was made for.")
       .def_property_readonly("analytic", [](const PyIkSolver& s) { return s.analytic() != nullptr; }, "True for the closed forms (opw, paul, quadratic).")
-      .def("str_error", &PyIkSolver::codeText, "code"_a, "The solver's text for a code (KDL's strError).")
+      .def("str_error", [](const PyIkSolver& s, py::handle code) {
+             return messageText(s.codeText(intArgument<int>(code, "str_error: code", INT_MIN, INT_MAX)));
+           }, "code"_a, "The solver's text for a code (KDL's strError).")
       .def("status_turn", &statusTurn, "q"_a,
            "(Status, Turn) of 6 joint values on this arm (analytic solvers); q (N, 6) -> two (N,) uint8 arrays.")
       .def_property_readonly(

@@ -38,7 +38,8 @@ Seeds seedsOf(py::handle seed, std::size_t n, unsigned dof, const char* what) {
   s.dof = dof;
   if (seed.is_none()) return s;
   bool batch = false;
-  s.rows = toJointRows(seed, dof, what, &batch);
+  // A copy: the seeds are read without the GIL, while another thread could resize the caller's array.
+  s.rows = DoubleArray(py::array(toJointRows(seed, dof, what, &batch)).attr("copy")());
   s.count = batch ? static_cast<std::size_t>(s.rows.shape(0)) : 1;
   if (batch && s.count != n)
     throw py::value_error(std::string(what) + ": " + std::to_string(s.count) + " seeds for " + std::to_string(n) +
@@ -48,16 +49,21 @@ Seeds seedsOf(py::handle seed, std::size_t n, unsigned dof, const char* what) {
 
 // Between chunks, with the GIL: Ctrl-C, then the caller's progress.
 void betweenChunks(const PyBatchOptions& o, std::size_t done, std::size_t total) {
-  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  checkSignals();
   if (!o.progress.is_none()) o.progress(done, total);
 }
 
-// solve_all(out=...): an earlier stack's IkSolutions of the same size (checked), to be overwritten.
+// solve_all(out=...): an earlier stack's IkSolutions, its arrays checked to fit n targets (checkedBuffers,
+// again before every write).
 py::object checkedOutput(const py::object& given, std::size_t n) {
-  if (!py::isinstance<PyIkSolutions>(given)) throw py::type_error("solve_all: out: expected an IkSolutions or None");
+  if (!py::isinstance<PyIkSolutions>(given))
+    throw py::type_error("solve_all: out: expected an IkSolutions or None, got " +
+                         std::string(py::str(given.get_type().attr("__name__"))));
   const PyIkSolutions& r = given.cast<const PyIkSolutions&>();
-  if (!r.batch || static_cast<std::size_t>(py::len(r.code)) != n)
-    throw py::value_error("solve_all: out: the result of a stack of " + std::to_string(n) + " targets is needed");
+  if (!r.batch)
+    throw py::value_error("solve_all: out: expected the IkSolutions of a stack of " + std::to_string(n) +
+                          " targets, got that of one target");
+  checkedBuffers(r, n, "solve_all");
   return given;
 }
 
@@ -102,18 +108,16 @@ py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed,
   const ik::BatchOptions b = cppOptions(o);
   for (std::size_t done = 0; done < n;) {
     const std::size_t end = std::min(done + chunk, n);
-    {
+    for (std::size_t i = done; i < end; i += kBlock) {
+      const std::size_t m = std::min(kBlock, end - i);
+      const ik::BatchSeeds sd = seeds.chunk(i, m);
+      framesOf(targets, i, m, frames.data());  // (the caller's array, read with the GIL)
       py::gil_scoped_release nogil;
-      for (std::size_t i = done; i < end; i += kBlock) {
-        const std::size_t m = std::min(kBlock, end - i);
-        const ik::BatchSeeds sd = seeds.chunk(i, m);
-        framesOf(targets, i, m, frames.data());
-        if (s.analytic()) {
-          std::fill_n(q_data + dof * i, dof * m, kNan);  // left unchanged on an error code
-          ik::solveNearestBatch(*s.analytic(), frames.data(), m, sd, q_data + dof * i, code_data + i, b);
-        } else {
-          numericChunk(s, frames.data(), m, sd, q_data + dof * i, code_data + i);
-        }
+      if (s.analytic()) {
+        std::fill_n(q_data + dof * i, dof * m, kNan);  // left unchanged on an error code
+        ik::solveNearestBatch(*s.analytic(), frames.data(), m, sd, q_data + dof * i, code_data + i, b);
+      } else {
+        numericChunk(s, frames.data(), m, sd, q_data + dof * i, code_data + i);
       }
     }
     done = end;
@@ -159,18 +163,18 @@ py::object solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle s
   Scratch sets(s, std::min(kBlock, n));
   std::vector<int> codes(std::min(kBlock, n));
   const ik::BatchOptions b = cppOptions(o);
-  const SolutionBuffers buffers = buffersOf(out);
   ik::BatchSummary summary;
   for (std::size_t done = 0; done < n;) {
     const std::size_t end = std::min(done + kChunk, n);
-    {
-      py::gil_scoped_release nogil;
-      for (std::size_t i = done; i < end; i += kBlock) {
-        const std::size_t m = std::min(kBlock, end - i);
-        framesOf(targets, i, m, frames.data());
+    for (std::size_t i = done; i < end; i += kBlock) {
+      const std::size_t m = std::min(kBlock, end - i);
+      framesOf(targets, i, m, frames.data());  // (the caller's array, read with the GIL)
+      {
+        py::gil_scoped_release nogil;
         summary = ik::solveAllBatch(a, frames.data(), m, sets.data(), codes.data(), seeds.chunk(i, m), b);
-        writeSolutions(sets.data(), codes.data(), m, i, buffers);
       }
+      // With the GIL, the arrays as they are now: without it, another thread could have resized one.
+      writeSolutions(sets.data(), codes.data(), m, i, checkedBuffers(out, n, "solve_all"));
     }
     done = end;
     betweenChunks(o, done, n);

@@ -7,6 +7,7 @@
 
 #include <pybind11/stl.h>
 
+#include <climits>
 #include <sstream>
 
 namespace kuka_kdl::python {
@@ -16,15 +17,15 @@ namespace {
 using namespace pybind11::literals;
 
 py::dict jointDict(const model::JointInfo& j) {
-  return py::dict("name"_a = j.name, "type"_a = model::toString(j.type), "parent"_a = j.parent_link,
-                  "child"_a = j.child_link, "origin"_a = matrixArray(j.origin),
+  return py::dict("name"_a = messageText(j.name), "type"_a = model::toString(j.type),
+                  "parent"_a = messageText(j.parent_link), "child"_a = messageText(j.child_link), "origin"_a = matrixArray(j.origin),
                   "axis"_a = std::vector<double>{j.axis.x(), j.axis.y(), j.axis.z()},
                   "lower"_a = j.limits.lower, "upper"_a = j.limits.upper, "velocity"_a = j.limits.velocity,
                   "effort"_a = j.limits.effort);
 }
 
 py::dict linkDict(const model::LinkInfo& l) {
-  py::dict d("name"_a = l.name, "parent_joint"_a = l.parent_joint);
+  py::dict d("name"_a = messageText(l.name), "parent_joint"_a = messageText(l.parent_joint));
   if (l.inertial) {
     const auto& in = *l.inertial;
     d["mass"] = in.mass;
@@ -47,7 +48,8 @@ void fkRow(const KDL::Chain& chain, const double* q, int segment, double* out) {
   writeMatrix(f, out);
 }
 
-py::array_t<double> fk(const PyChain& c, py::handle q, int segment) {
+py::array_t<double> fk(const PyChain& c, py::handle q, py::handle segment_arg) {
+  const int segment = intArgument<int>(segment_arg, "fk: segment", INT_MIN, INT_MAX);
   const KDL::Chain& chain = c.chain->chain;
   const int segments = static_cast<int>(chain.getNrOfSegments());
   if (segment < -1 || segment > segments)
@@ -84,28 +86,28 @@ py::array_t<double> jacobian(const PyChain& c, py::handle q) {
   return out;
 }
 
-std::string chainRepr(const PyChain& c) {
+py::str chainRepr(const PyChain& c) {
   std::ostringstream s;
   s << "Chain('" << c.chain->base << "' -> '" << c.chain->tip << "', " << c.chain->dof() << " joints [";
   const auto names = c.chain->jointNames();
   for (std::size_t i = 0; i < names.size(); ++i) s << (i ? ", " : "") << "'" << names[i] << "'";
   s << "])";
-  return s.str();
+  return messageText(s.str());
 }
 
 void bindChain(py::module_& m) {
   py::class_<PyChain>(m, "Chain",
                       "A KDL chain between two links of a model, with the URDF limits of its joints (chain order). "
                       "Units: m, rad.")
-      .def_property_readonly("base", [](const PyChain& c) { return c.chain->base; }, "The link the chain starts at (its frame is the base frame of fk).")
-      .def_property_readonly("tip", [](const PyChain& c) { return c.chain->tip; }, "The link the chain ends at (fk gives its frame).")
+      .def_property_readonly("base", [](const PyChain& c) { return messageText(c.chain->base); }, "The link the chain starts at (its frame is the base frame of fk).")
+      .def_property_readonly("tip", [](const PyChain& c) { return messageText(c.chain->tip); }, "The link the chain ends at (fk gives its frame).")
       .def_property_readonly("dof", [](const PyChain& c) { return c.chain->dof(); }, "The number of movable joints.")
-      .def_property_readonly("joint_names", [](const PyChain& c) { return c.chain->jointNames(); }, "The movable joints, in chain order (the order of q).")
+      .def_property_readonly("joint_names", [](const PyChain& c) { return messageTexts(c.chain->jointNames()); }, "The movable joints, in chain order (the order of q).")
       .def_property_readonly("segment_names",
                              [](const PyChain& c) {
                                std::vector<std::string> names;
                                for (const auto& s : c.chain->chain.segments) names.push_back(s.getName());
-                               return names;
+                               return messageTexts(names);
                              },
                              "The KDL segments (fixed ones too), named after their child links.")
       .def_property_readonly("lower", [](const PyChain& c) { return jointsArray(c.chain->lowerLimits()); },
@@ -164,22 +166,22 @@ void bindModel(py::module_& m) {
             return PyModel{std::make_shared<const model::RobotModel>(model::RobotModel::fromString(text, source))};
           },
           "text"_a, "source"_a = "<string>", "Loads URDF text; source names it in messages. Raises kuka_kdl.ModelError.")
-      .def_property_readonly("name", [](const PyModel& p) { return p.model->name(); }, "The <robot name>.")
+      .def_property_readonly("name", [](const PyModel& p) { return messageText(p.model->name()); }, "The <robot name>.")
       .def_property_readonly("source", [](const PyModel& p) { return pathObject(p.model->source()); }, "The file it was loaded from, or the source given to from_string.")
-      .def_property_readonly("root_link", [](const PyModel& p) { return p.model->rootLink(); }, "The root link of the tree.")
-      .def_property_readonly("warnings", [](const PyModel& p) { return p.model->warnings(); }, "Non-fatal remarks of the loader (e.g. the root link's inertia, which KDL ignores).")
+      .def_property_readonly("root_link", [](const PyModel& p) { return messageText(p.model->rootLink()); }, "The root link of the tree.")
+      .def_property_readonly("warnings", [](const PyModel& p) { return messageTexts(p.model->warnings()); }, "Non-fatal remarks of the loader (e.g. the root link's inertia, which KDL ignores).")
       .def_property_readonly("link_names",
                              [](const PyModel& p) {
                                std::vector<std::string> n;
                                for (const auto& l : p.model->links()) n.push_back(l.name);
-                               return n;
+                               return messageTexts(n);
                              },
                              "Every link's name, in tree order.")
       .def_property_readonly("joint_names",
                              [](const PyModel& p) {
                                std::vector<std::string> n;
                                for (const auto& j : p.model->joints()) n.push_back(j.name);
-                               return n;
+                               return messageTexts(n);
                              },
                              "Every joint's name (fixed ones too), in tree order.")
       .def_property_readonly("links",

@@ -11,6 +11,7 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -32,12 +33,6 @@ struct PyReachMap {
 task::ReportHeader headerOf(const PyChain& c) {
   return {c.model ? c.model->source() : std::string(), c.model ? c.model->name() : std::string(), c.chain->base,
           c.chain->tip};
-}
-
-unsigned count(long long value, const char* what) {
-  if (value < 0 || value > std::numeric_limits<unsigned>::max())
-    throw py::value_error(std::string("reach.compute: ") + what + ": must be >= 0, got " + std::to_string(value));
-  return static_cast<unsigned>(value);
 }
 
 // A 3x3 rotation matrix or a 4x4 homogeneous frame (its rotation part).
@@ -67,18 +62,18 @@ task::ReachBox toBox(py::handle obj) {
 // The library's option check as a ValueError naming the argument (the grid's size is the resolution's).
 [[noreturn]] void throwResult(const core::Result& r) {
   const std::string arg = r.where == "grid" ? "resolution" : r.where;
-  throw py::value_error("reach.compute: " + arg + ": " + r.message);
+  raiseText("reach.compute: " + arg + ": " + r.message);
 }
 
-std::unique_ptr<PyReachMap> compute(const PyChain& c, double resolution, long long directions, long long turns,
+std::unique_ptr<PyReachMap> compute(const PyChain& c, double resolution, py::handle directions, py::handle turns,
                                     py::handle orientation, const std::string& point, py::handle region,
-                                    long long threads, py::handle progress) {
+                                    py::handle threads, py::handle progress, py::handle max_targets) {
   task::ReachOptions o;
   o.resolution = resolution;
-  o.directions = count(directions, "directions");
-  o.turns = count(turns, "turns");
-  o.threads = count(threads, "threads");
-  if (o.threads > 1024) throw py::value_error("reach.compute: threads: must be in 0..1024");
+  o.directions = intArgument<unsigned>(directions, "reach.compute: directions", 0, UINT_MAX);
+  o.turns = intArgument<unsigned>(turns, "reach.compute: turns", 0, UINT_MAX);
+  o.threads = intArgument<unsigned>(threads, "reach.compute: threads", 0, 1024);
+  o.max_targets = intArgument<std::size_t>(max_targets, "reach.compute: max_targets", 1, SIZE_MAX);
   if (point == "wrist_centre")
     o.point = task::ReachPoint::wrist_centre;
   else if (point != "tip")
@@ -87,12 +82,7 @@ std::unique_ptr<PyReachMap> compute(const PyChain& c, double resolution, long lo
   if (!region.is_none()) o.region = toBox(region);
   if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
     throw py::type_error("reach.compute: progress: expected a callable(done, total) or None");
-  // Between batch chunks, on this thread: the GIL, Ctrl-C, then the caller's progress.
-  o.progress = [progress](std::size_t done, std::size_t total) {
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-    if (!progress.is_none()) progress(done, total);
-  };
+  o.progress = pythonProgress(progress);  // between batch chunks, on this thread
   auto out = std::make_unique<PyReachMap>();
   out->header = headerOf(c);
   const model::KinematicChain chain = *c.chain;  // this call's own copy (KDL's joints cache their pose)
@@ -150,7 +140,7 @@ py::dict summaryDict(const task::ReachSummary& s) {
 
 py::object manipulability(const PyChain& c, py::handle q) {
   const ik::OpwExtraction e = ik::extractOpwModel(c.chain->chain);
-  if (!e.ok) throw py::value_error("reach.manipulability: chain: the chain is not OPW-class: " + e.message);
+  if (!e.ok) raiseText("reach.manipulability: chain: the chain is not OPW-class: " + e.message);
   bool batch = false;
   const DoubleArray rows = toJointRows(q, 6, "reach.manipulability: q", &batch);
   const auto n = rows.ndim() == 1 ? py::ssize_t{1} : rows.shape(0);
@@ -181,21 +171,23 @@ void bindReach(py::module_& m) {
       .def(
           "summary", [](const PyReachMap& p) { return summaryDict(p.map.summary); }, "task::ReachSummary")
       .def(
-          "csv", [](const PyReachMap& p) { return task::reachCsv(p.map); }, "task::reachCsv")
+          "csv", [](const PyReachMap& p) { return messageText(task::reachCsv(p.map)); }, "task::reachCsv")
       .def(
-          "text", [](const PyReachMap& p) { return task::reachSummaryText(p.header, p.map); }, "task::reachSummaryText")
+          "text", [](const PyReachMap& p) { return messageText(task::reachSummaryText(p.header, p.map)); },
+          "task::reachSummaryText")
       .def(
           "json",
           [](const PyReachMap& p, std::optional<double> slice_z) {
-            return task::reachJson(p.header, p.map, slice_z ? *slice_z : p.map.geometry.wrist_at_zero.z());
+            return messageText(task::reachJson(p.header, p.map, slice_z ? *slice_z : p.map.geometry.wrist_at_zero.z()));
           },
           "slice_z"_a = py::none(), "task::reachJson (slice_z None: the wrist centre's height at all axes 0)");
   r.def("compute", &compute, "chain"_a, "resolution"_a, "directions"_a, "turns"_a, "orientation"_a, "point"_a,
-        "region"_a, "threads"_a, "progress"_a,
+        "region"_a, "threads"_a, "progress"_a, "max_targets"_a,
         "task::computeReachMap with the GIL released; ValueError for bad options.");
   r.def("manipulability", &manipulability, "chain"_a, "q"_a, "task::opwManipulability of (6,) or (N, 6) joint values.");
   r.attr("MAX_VOXELS") = task::kMaxReachVoxels;
   r.attr("MAX_ORIENTATIONS") = task::kMaxReachOrientations;
+  r.attr("DEFAULT_MAX_TARGETS") = task::ReachOptions{}.max_targets;
 }
 
 }  // namespace kuka_kdl::python

@@ -16,6 +16,8 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -56,17 +58,17 @@ KDL::Frame toCellFrame(py::handle obj, const std::string& what) {
 }
 
 // The cell of the options, checked by task::validateWeldCell (its message as the ValueError).
-task::WeldCell weldCell(py::handle placement, py::handle tool, py::handle payload, int status, double dt,
-                        double ptp_override) {
+task::WeldCell weldCell(const std::string& who, py::handle placement, py::handle tool, py::handle payload,
+                        py::handle status, double dt, double ptp_override) {
   task::WeldCell cell = task::defaultWeldCell();
   if (!placement.is_none()) cell.placement = toCellFrame(placement, "weld.run: placement");
   if (!tool.is_none()) cell.tool = toCellFrame(tool, "weld.run: tool");
   if (!payload.is_none()) cell.payload = payload.cast<double>();
   cell.dt = dt;
   cell.ptp_override = ptp_override;
-  cell.status = status;
+  cell.status = intArgument<int>(status, who + ": status", INT_MIN, INT_MAX);  // (its range: validateWeldCell)
   const core::Result r = task::validateWeldCell(cell);
-  if (!r) throw py::value_error(r.message);
+  if (!r) raiseText(r.message);
   cell.ptp_override = std::round(ptp_override * 100) / 100;  // whole percent, as the CLI ($VEL_AXIS)
   return cell;
 }
@@ -141,34 +143,37 @@ py::tuple krl(const PyWeldRun& w, const std::string& name) {
     throw py::value_error("WeldJob.krl: name: '" + name +
                           "': use letters, digits and '_', start with a letter, at most 24 characters");
   if (!w.result.solved())
-    throw py::value_error("WeldJob.krl: the job is not solved (" + w.result.result.message + "): nothing to export");
+    raiseText("WeldJob.krl: the job is not solved (" + w.result.result.message + "): nothing to export");
   const task::KrlModule k = task::writeKrl(name, w.program, w.cell, w.result);
-  return py::make_tuple(k.src, k.dat);
+  return py::make_tuple(messageText(k.src), messageText(k.dat));
 }
 
 // The dict of a job for weld.WeldJob: its JSON, outcome, arrays and the kept run (for its KRL export).
 py::dict jobDict(std::unique_ptr<PyWeldRun> w, const std::string& json, unsigned dof) {
   const task::WeldResult& r = w->result;
-  py::dict out("json"_a = py::bytes(json), "outcome"_a = core::toString(r.result.outcome), "solved"_a = r.solved(),
-               "where"_a = r.result.where, "status"_a = r.status, "samples"_a = sampleArrays(r, dof));
+  py::dict out("json"_a = messageText(json), "outcome"_a = core::toString(r.result.outcome), "solved"_a = r.solved(),
+               "where"_a = messageText(r.result.where), "status"_a = r.status, "samples"_a = sampleArrays(r, dof));
   out["points"] = pointArrays(r, dof);
   out["native"] = py::cast(std::move(w));
   return out;
 }
 
 py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::string& source, py::handle placement,
-             py::handle tool, py::handle payload, int status, double dt, double ptp_override) {
+             py::handle tool, py::handle payload, py::handle status, double dt, double ptp_override,
+             py::handle max_samples) {
   auto [prog, label] = weldProgram(program, is_text, source);
   const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
   auto w = std::make_unique<PyWeldRun>();
   w->program = std::move(prog);
-  w->cell = weldCell(placement, tool, payload, status, dt, ptp_override);
+  w->cell = weldCell("weld.run", placement, tool, payload, status, dt, ptp_override);
+  w->cell.max_samples = intArgument<std::size_t>(max_samples, "weld.run: max_samples", 1, SIZE_MAX);
+  const auto progress = pythonProgress();  // Ctrl-C stops the job (KeyboardInterrupt)
   const task::WeldReportInputs inputs{{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
   const task::WeldResult& r = w->result;
   std::string json;
   {
     py::gil_scoped_release release;
-    w->result = task::runWeldJob(chain, w->program, w->cell);
+    w->result = task::runWeldJob(chain, w->program, w->cell, progress);
     json = task::weldJson(inputs, w->program, w->cell, r);
   }
   return jobDict(std::move(w), json, chain.dof());
@@ -179,7 +184,7 @@ double gridValue(const py::dict& grid, const char* key, double value) {
 }
 
 // The grid of the dict (keys as the PlacementGrid fields; the others keep their defaults).
-task::PlacementGrid placementGrid(const py::dict& g, unsigned threads) {
+task::PlacementGrid placementGrid(const py::dict& g, py::handle threads) {
   task::PlacementGrid grid;
   const std::pair<const char*, double*> fields[] = {{"x_min", &grid.x_min},
                                                     {"x_max", &grid.x_max},
@@ -195,24 +200,22 @@ task::PlacementGrid placementGrid(const py::dict& g, unsigned threads) {
                                                     {"min_wrist_axis_distance", &grid.min_wrist_axis_distance},
                                                     {"dt", &grid.dt}};
   for (const auto& [name, field] : fields) *field = gridValue(g, name, *field);
-  if (threads > 256) throw py::value_error("weld.search_placement: threads: must be in 0..256");
-  grid.threads = threads;
+  grid.threads = intArgument<unsigned>(threads, "weld.search_placement: threads", 0, 256);
   return grid;
 }
 
 py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text, const std::string& source,
-                         py::handle tool, py::handle payload, int status, double ptp_override, const py::dict& g,
-                         unsigned threads, py::handle progress) {
+                         py::handle tool, py::handle payload, py::handle status, double ptp_override,
+                         const py::dict& g, py::handle threads, py::handle progress) {
   auto [prog, label] = weldProgram(program, is_text, source);
   const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
   task::PlacementGrid grid = placementGrid(g, threads);
   auto w = std::make_unique<PyWeldRun>();
   w->program = std::move(prog);
-  w->cell = weldCell(py::none(), tool, payload, status, grid.dt, ptp_override);
-  grid.progress = [progress](long done, long total) {
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-    if (!progress.is_none()) progress(done, total);
+  w->cell = weldCell("weld.search_placement", py::none(), tool, payload, status, grid.dt, ptp_override);
+  const auto hook = pythonProgress(progress);
+  grid.progress = [hook](long done, long total) {
+    hook(static_cast<std::size_t>(done), static_cast<std::size_t>(total));
   };
   const task::WeldReportInputs inputs{{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
   task::PlacementSearchResult s;
@@ -227,8 +230,9 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
     }
   }
   if (s.result.outcome == core::Outcome::invalid_input)
-    throw py::value_error("weld.search_placement: " + s.result.where + ": " + s.result.message);
-  py::dict out("found"_a = s.found(), "outcome"_a = core::toString(s.result.outcome), "message"_a = s.result.message,
+    raiseText("weld.search_placement: " + s.result.where + ": " + s.result.message);
+  py::dict out("found"_a = s.found(), "outcome"_a = core::toString(s.result.outcome),
+               "message"_a = messageText(s.result.message),
                "score"_a = s.score, "evaluated"_a = s.evaluated, "accepted"_a = s.accepted,
                "placement"_a = matrixArray(s.placement));
   out["job"] = s.found() ? py::object(jobDict(std::move(w), json, chain.dof())) : py::object(py::none());
@@ -243,13 +247,15 @@ void bindTask(py::module_& m) {
       .def("krl", &krl, "name"_a, "task::writeKrl: (src, dat) text of the KRL module name (NAME.src, NAME.dat).");
   w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a, "status"_a,
         "dt"_a, "ptp_override"_a,
-        "task::runWeldJob on robot's base_link -> flange chain: a dict of json (bytes: task::weldJson), outcome, "
-        "solved, where, status, samples and points arrays.");
+        "max_samples"_a,
+        "task::runWeldJob on robot's base_link -> flange chain (Ctrl-C stops it): a dict of json (str: "
+        "task::weldJson), outcome, solved, where, status, samples and points arrays.");
   w.def("search_placement", &searchPlacement, "robot"_a, "program"_a, "is_text"_a, "source"_a, "tool"_a, "payload"_a,
         "status"_a, "ptp_override"_a, "grid"_a, "threads"_a, "progress"_a,
         "task::searchPlacement on robot's base_link -> flange chain with the GIL released: a dict of found, outcome, "
         "message, score, evaluated, accepted, placement (4x4) and job (run's dict, or None).");
   w.attr("MAX_PLACEMENTS") = task::kMaxPlacements;
+  w.attr("DEFAULT_MAX_SAMPLES") = task::WeldCell{}.max_samples;
   w.def(
       "paper_program_text", [] { return task::paperProgramText(); }, "The built-in paper program's text.");
 }

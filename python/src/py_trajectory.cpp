@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -71,7 +72,8 @@ KDL::Rotation toOrientation(py::handle obj) {
 }
 
 std::unique_ptr<PyStudy> run(const PyChain& c, py::handle start, py::handle end, py::handle orientation, double speed,
-                             double dt, double payload, py::handle payload_cog, double gain, double initial_error) {
+                             double dt, double payload, py::handle payload_cog, double gain, double initial_error,
+                             py::handle max_samples) {
   auto out = std::make_unique<PyStudy>();
   task::StudyOptions& o = out->options;
   o.from = toVector(start, "start");
@@ -83,8 +85,10 @@ std::unique_ptr<PyStudy> run(const PyChain& c, py::handle start, py::handle end,
   o.payload_cog = toVector(payload_cog, "payload_cog");
   o.gain = gain;
   o.initial_error = initial_error;
+  o.max_samples = intArgument<std::size_t>(max_samples, "trajectory.run: max_samples", 1, SIZE_MAX);
   const core::Result check = task::validateStudyOptions(o);
-  if (!check) throw py::value_error("trajectory.run: " + check.where + ": " + check.message);
+  if (!check) raiseText("trajectory.run: " + check.where + ": " + check.message);
+  o.progress = pythonProgress();  // Ctrl-C stops the study (KeyboardInterrupt)
   out->header = {c.model ? c.model->source() : std::string(), c.model ? c.model->name() : std::string(), c.chain->base,
                  c.chain->tip};
   const model::KinematicChain chain = *c.chain;  // this call's own copy (KDL's joints cache their pose)
@@ -93,7 +97,7 @@ std::unique_ptr<PyStudy> run(const PyChain& c, py::handle start, py::handle end,
     out->result = task::runTrajectoryStudy(chain, o);
   }
   if (out->result.result.outcome == core::Outcome::invalid_input)
-    throw py::value_error("trajectory.run: " + out->result.result.where + ": " + out->result.result.message);
+    raiseText("trajectory.run: " + out->result.result.where + ": " + out->result.result.message);
   return out;
 }
 
@@ -130,12 +134,12 @@ py::dict sampleArrays(const PyStudy& p) {
 
 void requireOk(const PyStudy& p) {
   if (!p.result.result.ok())
-    throw py::value_error("trajectory: the study did not succeed (" + p.result.result.message + "): it has no report");
+    raiseText("trajectory: the study did not succeed (" + p.result.result.message + "): it has no report");
 }
 
 py::dict summaryDict(const PyStudy& p) {
   const task::StudyResult& r = p.result;
-  return py::dict("joint_names"_a = r.joint_names, "max_abs_tau"_a = r.max_abs_tau, "max_abs_qd"_a = r.max_abs_qd,
+  return py::dict("joint_names"_a = messageTexts(r.joint_names), "max_abs_tau"_a = r.max_abs_tau, "max_abs_qd"_a = r.max_abs_qd,
                   "velocity_limit"_a = r.velocity_limit, "max_rel_diff_le"_a = r.max_rel_diff_le,
                   "min_manipulability"_a = r.min_manipulability, "final_control_error"_a = r.final_control_error);
 }
@@ -148,34 +152,36 @@ void bindTrajectory(py::module_& m) {
       .def_property_readonly(
           "outcome", [](const PyStudy& p) { return core::toString(p.result.result.outcome); }, "'ok' or 'no_solution'")
       .def_property_readonly(
-          "message", [](const PyStudy& p) { return p.result.result.message; }, "why not ok")
+          "message", [](const PyStudy& p) { return messageText(p.result.result.message); }, "why not ok")
       .def_property_readonly(
-          "where", [](const PyStudy& p) { return p.result.result.where; }, "the sample concerned")
+          "where", [](const PyStudy& p) { return messageText(p.result.result.where); }, "the sample concerned")
       .def("arrays", &sampleArrays, "the samples as new numpy arrays")
       .def("summary", &summaryDict, "the per-joint extremes and the checks")
       .def(
           "json",
           [](const PyStudy& p, const std::string& csv) {
             requireOk(p);
-            return task::trajectoryJson(p.header, p.options, p.result, csv);
+            return messageText(task::trajectoryJson(p.header, p.options, p.result, csv));
           },
           "csv"_a, "task::trajectoryJson")
       .def(
           "text",
           [](const PyStudy& p) {
             requireOk(p);
-            return task::trajectorySummaryText(p.header, p.options, p.result);
+            return messageText(task::trajectorySummaryText(p.header, p.options, p.result));
           },
           "task::trajectorySummaryText")
       .def(
           "csv",
           [](const PyStudy& p) {
             requireOk(p);
-            return task::trajectoryCsv(p.result);
+            return messageText(task::trajectoryCsv(p.result));
           },
           "task::trajectoryCsv");
   t.def("run", &run, "chain"_a, "start"_a, "end"_a, "orientation"_a, "speed"_a, "dt"_a, "payload"_a, "payload_cog"_a,
-        "gain"_a, "initial_error"_a, "task::runTrajectoryStudy with the GIL released; ValueError for bad options.");
+        "gain"_a, "initial_error"_a, "max_samples"_a,
+        "task::runTrajectoryStudy with the GIL released (Ctrl-C stops it); ValueError for bad options.");
+  t.attr("DEFAULT_MAX_SAMPLES") = task::StudyOptions{}.max_samples;
 }
 
 }  // namespace kuka_kdl::python

@@ -86,3 +86,65 @@ def traced_growth(calls, n):
     after = tracemalloc.get_traced_memory()[0]
     tracemalloc.stop()
     return after - before
+
+
+def run_child(code, timeout=300, **kw):
+    """Runs Python code in a fresh interpreter (this one, the package on the same PYTHONPATH): a crash
+    (abort, segfault) there fails the test that asked instead of killing pytest. The CompletedProcess."""
+    import sys
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=timeout, **kw)
+
+
+def child_ok(proc):
+    """Asserts that run_child's process exited 0 (with its output in the message otherwise)."""
+    assert proc.returncode == 0, f"exit {proc.returncode}\nstdout:\n{proc.stdout}\nstderr:\n{proc.stderr}"
+    return proc.stdout
+
+
+def non_utf8_model(tmp_path):
+    """The KR 16 KS with invalid UTF-8 (Latin-1 bytes, a stray continuation byte) in its robot name, in the
+    link link_1 and in the joint a1: its path."""
+    text = (SOURCE_DIR / "urdf" / "kr16ks.urdf").read_bytes()
+    text = text.replace(b'<robot name="kr16ks">', b'<robot name="kr16ks-\xe9t\xe9">')
+    text = text.replace(b'"link_1"', b'"link_\x801"').replace(b'joint name="a1"', b'joint name="a\xff1"')
+    path = tmp_path / "latin1.urdf"
+    path.write_bytes(text)
+    return path
+
+
+INTERRUPT_CHILD = """
+import os, signal, threading, time
+import kuka_kdl
+from kuka_kdl import trajectory, weld
+{setup}
+sent = []
+handled = []
+
+def handler(signum, frame):
+    handled.append(time.monotonic())
+    raise KeyboardInterrupt
+
+def send():
+    sent.append(time.monotonic())
+    os.kill(os.getpid(), signal.SIGINT)
+
+signal.signal(signal.SIGINT, handler)
+threading.Timer({after}, send).start()
+start = time.monotonic()
+try:
+    {call}
+    print("finished", time.monotonic() - start)
+except KeyboardInterrupt:
+    caught = time.monotonic()
+    print("interrupted", caught - sent[0], caught - start)
+"""
+
+
+def interrupt_delay(call, setup="", after=1.0, timeout=300):
+    """Runs `call` (one Python statement) in a child that sends itself SIGINT `after` s into it: the
+    seconds from the signal to the KeyboardInterrupt reaching Python code, measured inside the child (a
+    timer thread notes the time it signals, the handler raises). Fails when the call finished first."""
+    proc = run_child(INTERRUPT_CHILD.format(setup=setup, after=after, call=call), timeout=timeout)
+    words = child_ok(proc).split()
+    assert words[0] == "interrupted", f"the call finished after {words[1]} s without being interrupted"
+    return float(words[1])

@@ -55,3 +55,28 @@ def test_turn_and_status_bits():
     assert kuka_kdl.status_turn_text(2, 35) == "S 'B010' T 'B100011'"
     with pytest.raises(ValueError):
         kuka_kdl.status_turn_text(8, 0)
+
+
+def test_non_finite_rotation_gives_nan_angles():
+    """A NaN or infinite rotation entry gave finite A, B, C (hypot/atan2 of inf, or the gimbal-lock branch
+    for NaN); now all three are NaN, the position kept (conventions::toKukaXyzAbc)."""
+    for bad in (np.nan, np.inf, -np.inf):
+        for i in range(3):
+            for j in range(3):
+                t = np.eye(4)
+                t[:3, 3] = (0.5, -0.25, 1.0)
+                t[i, j] = bad
+                p = kuka_kdl.to_kuka_xyzabc(t)
+                assert np.isnan(p[3:]).all(), (bad, i, j, p)
+                np.testing.assert_array_equal(p[:3], (500.0, -250.0, 1000.0))
+    stack = np.tile(np.eye(4), (3, 1, 1))
+    stack[1, 0, 0] = np.nan
+    p = kuka_kdl.to_kuka_xyzabc(stack)
+    assert np.isnan(p[1, 3:]).all() and np.isfinite(p[[0, 2]]).all()
+
+
+def test_int_arguments_name_their_range():
+    with pytest.raises(ValueError, match=r"status_turn_text: status: must be in 0\.\.7, got 8"):
+        kuka_kdl.status_turn_text(8, 0)
+    with pytest.raises(ValueError, match=r"status_turn_text: turn: must be in 0\.\.63, got " + str(2 ** 64)):
+        kuka_kdl.status_turn_text(0, 2 ** 64)

@@ -264,12 +264,31 @@ def test_payload_validation():
         dynamics.Payload(1, inertia=np.zeros((2, 2)))
     with pytest.raises(ValueError, match="symmetric"):
         dynamics.Payload(1, inertia=[[1, 2, 0], [0, 1, 0], [0, 0, 1]])
-    p = dynamics.Payload(2, com=[0, 0, 0.1], inertia=(1, 2, 3, 0.1, 0.2, 0.3))
-    assert p.inertia.tolist() == [[1, 0.1, 0.2], [0.1, 2, 0.3], [0.2, 0.3, 3]]
+    p = dynamics.Payload(2, com=[0, 0, 0.1], inertia=(2, 2, 3, 0.1, 0.2, 0.3))
+    assert p.inertia.tolist() == [[2, 0.1, 0.2], [0.1, 2, 0.3], [0.2, 0.3, 3]]
     assert p == dynamics.Payload(2.0, (0, 0, 0.1), p.inertia)
     assert "mass=2.0" in repr(p) and "0.1" in repr(p)
     with pytest.raises(ValueError):
         p.com[0] = 1  # read-only
+
+
+def test_payload_inertia_must_be_physical(kr16):
+    """A negative-definite or indefinite inertia, or principal moments that break I1 + I2 >= I3, is no rigid
+    body: Payload refuses it (dynamics::checkPayload), and so does every function given the arrays."""
+    z = np.zeros(6)
+    for inertia, message in ((-np.eye(3), "positive semi-definite"),
+                             ((0.1, 0.1, 0.1, 0.2, 0.0, 0.0), "positive semi-definite"),
+                             (np.diag([1.0, 1.0, 3.0]), "triangle inequality")):
+        with pytest.raises(ValueError, match="Payload: the .*" + message):
+            dynamics.Payload(1.0, inertia=inertia)
+    with pytest.raises(ValueError, match=r"rne: payload: the rotational inertia .* \(principal moments -1, -1, -1"):
+        dynamics._c.rne(kr16, z, z, z, 1.0, np.zeros(3), -np.eye(3), dynamics.GRAVITY, None)
+    with pytest.raises(ValueError, match="lagrange_euler: payload: the principal moments"):
+        dynamics._c.lagrange_euler(kr16, z, z, z, 1.0, np.zeros(3), np.diag([1.0, 1, 3]), dynamics.GRAVITY, None,
+                                   False)
+    # A point mass and a flat disc (I1 + I2 = I3) are physical.
+    assert dynamics.Payload(3.0, com=(0.1, 0.2, 0.3)).mass == 3.0
+    assert dynamics.rne(kr16, z, payload=dynamics.Payload(1.0, inertia=np.diag([0.5, 0.5, 1.0]))).shape == (6,)
 
 
 def test_nan_propagates(kr16):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import kuka_kdl
-from conftest import random_q, rss_bytes, rss_grew_less_than
+from conftest import child_ok, random_q, rss_bytes, rss_grew_less_than, run_child
 
 ANALYTIC = ("opw", "paul", "quadratic")
 
@@ -92,7 +92,7 @@ def test_errors_and_bad_input(kr16ks):
         kuka_kdl.IkSolver(kr16ks, "opw", metric="l1")
     with pytest.raises(TypeError, match="numeric solvers"):
         kuka_kdl.IkSolver(kr16ks, "kdl-lma").solve_all(np.eye(4))
-    with pytest.raises(ValueError, match="Status is 0..7"):
+    with pytest.raises(ValueError, match=r"solve_status_turn: status: must be in 0\.\.7, got 9"):
         solver.solve_status_turn(np.eye(4), 9, 0)
     with pytest.raises(kuka_kdl.IkSolverError) as e:
         kuka_kdl.IkSolver(kuka_kdl.load_model("kr16ks").chain("base_link", "link_3"))
@@ -140,7 +140,7 @@ def test_stack_options_simd_threads_seeds_out(kr16ks, rng):
         solver.solve_all(t, simd="avx512")
     reused = solver.solve_all(t, out=ref)
     assert reused.q is ref.q
-    with pytest.raises(ValueError, match="stack of 10 targets"):
+    with pytest.raises(ValueError, match=r"solve_all: out.q: expected shape \(10, 8, 6\) float64 C-contiguous"):
         solver.solve_all(t[:10], out=ref)
     # non-contiguous stacks are converted
     wide = np.zeros((1000, 4, 8))
@@ -226,12 +226,31 @@ def test_no_leak_over_many_calls(kr16ks):
 
 def test_options_are_checked_for_one_target_too(kr16ks):
     solver = kuka_kdl.IkSolver(kr16ks)
-    with pytest.raises(ValueError, match="threads 1000"):
+    with pytest.raises(ValueError, match=r"^solve: threads: must be in 0\.\.256, got 1000$"):
         solver.solve(np.eye(4), threads=1000)
     with pytest.raises(TypeError, match="progress"):
         solver.solve_all(np.eye(4), progress=5)
     with pytest.raises(ValueError, match="only for a stack"):
         solver.solve_all(np.eye(4), out=solver.solve_all(np.tile(np.eye(4), (2, 1, 1))))
+
+
+def test_int_arguments_name_themselves_and_their_range(kr16ks):
+    """Every int argument goes through one check: beyond the C++ type (2**40, 2**70) it says the argument and
+    its range instead of pybind11's "incompatible function arguments" or a wrong "must be >= 0"."""
+    solver = kuka_kdl.IkSolver(kr16ks)
+    t = np.tile(np.eye(4), (2, 1, 1))
+    for call, message in ((lambda: solver.solve(t, threads=2 ** 70), r"solve: threads: must be in 0\.\.256, got 2**70"),
+                          (lambda: solver.solve_all(t, threads=-1), r"solve_all: threads: must be in 0\.\.256, got -1"),
+                          (lambda: solver.solve_status_turn(t, 2, 2 ** 64), r"solve_status_turn: turn: must be in 0\.\.63"),
+                          (lambda: solver.str_error(2 ** 40), r"str_error: code: must be in -2147483648\.\.2147483647"),
+                          (lambda: kr16ks.fk(np.zeros(6), segment=2 ** 63), r"fk: segment: must be in")):
+        with pytest.raises(ValueError, match=message.replace("2**70", str(2 ** 70))):
+            call()
+    with pytest.raises(TypeError, match="solve: threads: expected an int, got float"):
+        solver.solve(t, threads=1.0)
+    with pytest.raises(TypeError, match="solve_status_turn: status: expected an int, got bool"):
+        solver.solve_status_turn(t, True, 0)
+    assert solver.solve(t, threads=np.int64(2))[1].tolist() == solver.solve(t)[1].tolist()
 
 
 def test_out_is_the_same_object_updated(kr16ks, rng):
@@ -302,3 +321,127 @@ def test_one_target_waiting_for_a_numeric_stack_does_not_hold_the_gil(kr16ks, rn
     worker.join()
     gaps = np.diff([start] + [x for x in ticks if x >= start])
     assert waited < 0.05 or gaps.max() < max(0.5, waited / 3), f"waited {waited:.2f} s, longest gap {gaps.max():.2f} s"
+
+
+# The issue's repro: an out= array whose buffer shrank after the result was made (resize without the
+# reference check), then overwritten by solve_all: the library wrote past it (glibc aborted). Each array is
+# checked at every call, and again before every block is written (a progress callback, or another thread,
+# may resize it in between). Run in a child: a crash fails this test instead of killing pytest.
+OUT_REPRO = """
+import numpy as np, kuka_kdl
+chain = kuka_kdl.load_model("kr16ks").chain()
+s = kuka_kdl.IkSolver(chain)
+T = chain.fk(np.random.default_rng(1).uniform(-1, 1, (3, 6)))
+o = s.solve_all(T)
+o.q.resize((1, 8, 6), refcheck=False)
+try:
+    s.solve_all(T, out=o)
+    raise SystemExit("no error")
+except ValueError as e:
+    print(e)
+# Resized by the progress callback between two chunks of a large stack: the next write refuses it.
+T = np.repeat(T, 70000, axis=0)[:140000]
+o = s.solve_all(T)
+def shrink(done, total):
+    o.status.resize((2, 8), refcheck=False)
+try:
+    s.solve_all(T, out=o, progress=shrink)
+    raise SystemExit("no error")
+except ValueError as e:
+    print(e)
+"""
+
+
+def test_out_resized_buffer_is_refused_not_overwritten():
+    lines = child_ok(run_child(OUT_REPRO)).splitlines()
+    assert lines == ["solve_all: out.q: expected shape (3, 8, 6) float64 C-contiguous writable, got (1, 8, 6) float64",
+                     "solve_all: out.status: expected shape (140000, 8) uint8 C-contiguous writable, got (2, 8) "
+                     "uint8"]
+
+
+# The fuzz step's Python half: seeded random out= objects (random shapes by resize, reshaped in place, other
+# dtypes, zero or negative strides, read-only flags, buffers replaced by another field's or a read-only
+# one's or an unaligned one, results of another size) given to solve_all. Each call must either succeed with
+# the results of a fresh call (then every array is as it must be) or raise TypeError / ValueError: never
+# crash. (numpy's own unsafe mutations, a.data = a.data or resizing an array another one points into, are
+# not made: they leave a dangling pointer inside numpy that no callee can see.)
+OUT_FUZZ = """
+import sys, warnings
+import numpy as np, kuka_kdl
+rng = np.random.default_rng(int(sys.argv[1]) if len(sys.argv) > 1 else 20261224)
+chain = kuka_kdl.load_model("kr16ks").chain()
+s = kuka_kdl.IkSolver(chain)
+FIELDS = ("q", "valid", "in_limits", "status", "turn", "singular", "code")
+DTYPES = (np.float64, np.float32, np.int32, np.int64, np.uint8, np.int8, np.bool_, np.float16)
+targets = {n: chain.fk(rng.uniform(-2, 2, (n, 6))) for n in range(1, 6)}
+ref = {n: s.solve_all(t) for n, t in targets.items()}
+
+def mutate(o):
+    a = getattr(o, FIELDS[rng.integers(len(FIELDS))])
+    k = rng.integers(8)
+    if k == 0:
+        a.resize(tuple(int(v) for v in rng.integers(0, 7, rng.integers(1, 4))), refcheck=False)
+    elif k == 1:
+        a.shape = (a.size,) if rng.integers(2) else a.shape[::-1]
+    elif k == 2:
+        a.dtype = DTYPES[rng.integers(len(DTYPES))]
+    elif k == 3:
+        a.strides = tuple(0 if rng.integers(2) else st for st in a.strides)
+    elif k == 4:
+        a.flags.writeable = False
+    elif k == 5:  # (the last mutation: resizing the other array later would leave this one dangling)
+        other = getattr(o, FIELDS[rng.integers(len(FIELDS))])
+        if other is not a and other.nbytes >= a.nbytes:  # (a.data = a.data would free a's own buffer)
+            a.data = other.data
+            return True
+    elif k == 6:
+        a.data = bytes(a.nbytes)  # a read-only buffer
+    else:
+        a.data = memoryview(bytearray(a.nbytes + 1))[1:]  # writable, at an odd address
+
+counts = {"ok": 0, "TypeError": 0, "ValueError": 0}
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+    for i in range(int(sys.argv[2]) if len(sys.argv) > 2 else 3000):
+        n = int(rng.integers(1, 6))
+        o = s.solve_all(targets[int(rng.integers(1, 6))] if rng.integers(4) == 0 else targets[n])
+        for _ in range(int(rng.integers(0, 3))):
+            try:
+                if mutate(o):
+                    break
+            except (ValueError, AttributeError, TypeError, BufferError):
+                pass  # numpy refused that mutation
+        try:
+            r = s.solve_all(targets[n], out=o)
+        except (TypeError, ValueError) as e:
+            counts[type(e).__name__] += 1
+            assert str(e).startswith("solve_all: out"), e
+            continue
+        assert r is o
+        want = ref[n]
+        for f in FIELDS:
+            np.testing.assert_array_equal(getattr(r, f), getattr(want, f))
+            assert getattr(r, f).dtype == getattr(want, f).dtype and getattr(r, f).shape == getattr(want, f).shape
+        counts["ok"] += 1
+print(counts["ok"], counts["TypeError"], counts["ValueError"])
+"""
+
+
+def test_out_fuzz_random_arrays_never_crash():
+    ok, type_errors, value_errors = map(int, child_ok(run_child(OUT_FUZZ, timeout=600)).split())
+    assert ok > 100 and type_errors > 50 and value_errors > 100, (ok, type_errors, value_errors)
+
+
+@pytest.mark.parametrize("method", ("kdl-nr-jl", "kdl-lma"))
+def test_numeric_solvers_give_the_non_finite_code_for_nan_targets(kr16ks, method):
+    """KDL's numeric solvers returned -5 (KDL's E_MAX_ITERATIONS_EXCEEDED) for a NaN target where the
+    analytic ones give the documented E_NON_FINITE_INPUT (-104); one target and a stack alike. (The fix is
+    in src/ik/factory.cpp, branch i23-numeric.)"""
+    solver = kuka_kdl.IkSolver(kr16ks, method)
+    bad = np.eye(4)
+    bad[0, 3] = np.nan
+    q, code = solver.solve(bad)
+    assert code == kuka_kdl.IkSolver.E_NON_FINITE_INPUT and np.isnan(q).all()
+    stack = np.stack([kr16ks.fk(np.full(6, 0.2)), bad, np.full((4, 4), np.inf)])
+    q, codes = solver.solve(stack, np.full(6, 0.2))
+    assert codes.tolist()[1:] == [kuka_kdl.IkSolver.E_NON_FINITE_INPUT] * 2 and codes[0] >= 0

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import kuka_kdl
-from conftest import SOURCE_DIR, random_q, rss_bytes, rss_grew_less_than, traced_growth
+from conftest import SOURCE_DIR, non_utf8_model, random_q, rss_bytes, rss_grew_less_than, traced_growth
 
 
 def test_shipped_models_are_the_repository_models():
@@ -138,3 +138,20 @@ def test_paths_bytes_and_undecodable_names(tmp_path):
     assert e.value.source == str(odd / "missing.urdf") and "\ufffd" in str(e.value)
     with pytest.raises(TypeError, match="path"):
         kuka_kdl.RobotModel.from_file(3)
+
+
+
+def test_non_utf8_names_are_replacement_characters(tmp_path):
+    """Names the library returns that are not UTF-8 come out with U+FFFD (as the CLI writes them), through
+    one conversion, instead of raising UnicodeDecodeError."""
+    m = kuka_kdl.RobotModel.from_file(non_utf8_model(tmp_path))
+    assert m.name == "kr16ks-\ufffdt\ufffd" and "kr16ks-\ufffdt\ufffd" in repr(m)
+    assert "link_\ufffd1" in m.link_names and "a\ufffd1" in m.joint_names
+    assert "link_\ufffd1" in [link["name"] for link in m.links]
+    assert "a\ufffd1" in [link["parent_joint"] for link in m.links]
+    joint = next(j for j in m.joints if j["name"] == "a\ufffd1")
+    assert joint["child"] == "link_\ufffd1"
+    c = m.chain()
+    assert "link_\ufffd1" in c.segment_names and c.joint_names[0] == "a\ufffd1" and c.joints[0]["name"] == "a\ufffd1"
+    assert "'a\ufffd1'" in repr(c)
+    assert "'base_link' -> 'tool0'" in repr(kuka_kdl.IkSolver(c))

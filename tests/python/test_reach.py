@@ -3,6 +3,7 @@ options and robot file, the numpy arrays against the CSV and the summary, the ma
 |det J| of the chain's Jacobian, bad options as ValueError / TypeError naming the argument (the library's
 limits included), progress and cancel, the GIL released, no leak. Coarse grids keep it short."""
 import gc
+import json
 import sys
 
 import numpy as np
@@ -11,7 +12,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import reach
 
-from conftest import random_q, traced_growth
+from conftest import non_utf8_model, random_q, traced_growth
 from helpers_rest import cli, runs_without_gil, stub_mismatches
 
 COARSE = dict(resolution=0.25, directions=8, turns=2)
@@ -273,3 +274,28 @@ def test_no_leak_over_many_calls():
 def test_stub_matches_the_module():
     assert stub_mismatches(kuka_kdl.reach) == []
     assert all(getattr(reach, n).__doc__ for n in ("compute", "manipulability", "ReachMap"))
+
+
+def test_int_arguments_beyond_their_type_name_the_range():
+    """directions=2**40 said "must be >= 0" (the value did not fit the C++ unsigned): each int argument says
+    its name and range."""
+    for kw, message in ((dict(directions=2 ** 40), r"directions: must be in 0\.\.4294967295, got 1099511627776"),
+                        (dict(turns=-1), r"turns: must be in 0\.\.4294967295, got -1"),
+                        (dict(threads=2 ** 70), r"threads: must be in 0\.\.1024, got " + str(2 ** 70)),
+                        (dict(max_targets=0), r"max_targets: must be in 1\.\.")):
+        with pytest.raises(ValueError, match="^reach.compute: " + message):
+            reach.compute("kr16ks", **dict(COARSE, **kw))
+
+
+def test_max_targets_caps_the_map():
+    assert reach.DEFAULT_MAX_TARGETS == 100_000_000
+    m = reach.compute("kr16ks", **COARSE)
+    targets = m.summary["targets"]
+    with pytest.raises(ValueError, match="max_targets"):
+        reach.compute("kr16ks", **COARSE, max_targets=targets // 2)
+    assert reach.compute("kr16ks", **COARSE, max_targets=targets).summary == m.summary
+
+
+def test_non_utf8_names_in_the_reports(tmp_path):
+    m = reach.compute(str(non_utf8_model(tmp_path)), **COARSE)
+    assert json.loads(m.to_json())["robot"] == "kr16ks-\ufffdt\ufffd" and "kr16ks-\ufffd" in m.summary_text()

@@ -11,7 +11,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import dynamics, trajectory
 
-from conftest import traced_growth
+from conftest import interrupt_delay, non_utf8_model, traced_growth
 from helpers_rest import cli, runs_without_gil, stub_mismatches
 
 FAST = dict(dt=0.01)
@@ -220,3 +220,25 @@ def test_no_leak_over_many_calls():
 def test_stub_matches_the_module():
     assert stub_mismatches(kuka_kdl.trajectory) == []
     assert all(getattr(trajectory, n).__doc__ for n in ("run", "Study"))
+
+
+def test_ctrl_c_stops_a_long_study():
+    """StudyOptions::progress bound: SIGINT 1 s into a study of ~2e5 samples (~20 s of work)
+    reaches Python as KeyboardInterrupt within 0.5 s."""
+    delay = interrupt_delay("trajectory.run(dt=0.00003)")
+    assert delay < 0.5, f"KeyboardInterrupt {delay:.2f} s after the signal"
+
+
+def test_max_samples_caps_the_study():
+    assert trajectory.DEFAULT_MAX_SAMPLES == 1000000
+    with pytest.raises(ValueError, match="max_samples"):
+        trajectory.run(dt=0.002, max_samples=100)  # ~3000 samples
+    assert len(trajectory.run(dt=0.02, max_samples=1000).samples) <= 1000
+    with pytest.raises(ValueError, match=r"trajectory.run: max_samples: must be in 1\.\."):
+        trajectory.run(max_samples=0)
+
+
+def test_non_utf8_names_in_the_reports(tmp_path):
+    s = trajectory.run(str(non_utf8_model(tmp_path)))
+    assert s.ok and s.joint_names[0] == "a\ufffd1"
+    assert "kr16ks-\ufffdt\ufffd" in s.to_json() and "kr16ks-\ufffdt\ufffd" in s.summary_text()

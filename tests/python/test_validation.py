@@ -11,7 +11,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import validation
 
-from conftest import traced_growth
+from conftest import interrupt_delay, non_utf8_model, traced_growth
 from helpers_rest import BROKEN_DIR, THIRD_PARTY_DIR, cli, runs_without_gil, source_model
 
 STATES = 100
@@ -246,3 +246,27 @@ def test_no_leak_over_many_calls():
 def test_stub_matches_the_module():
     from helpers_rest import stub_mismatches
     assert stub_mismatches(kuka_kdl.validation) == []
+
+
+def test_ctrl_c_stops_a_long_validation():
+    """validation::Options::progress bound: SIGINT 1 s into a validation of 10**6 states (~40 s of work)
+    reaches Python as KeyboardInterrupt within 0.5 s."""
+    delay = interrupt_delay("kuka_kdl.validate(kuka_kdl.model_path('kr16ks'), states=10 ** 6)")
+    assert delay < 0.5, f"KeyboardInterrupt {delay:.2f} s after the signal"
+
+
+def test_int_options_name_their_range():
+    path = kuka_kdl.model_path("kr16ks")
+    with pytest.raises(ValueError, match=r"validate: states: must be in 0\.\.2147483647, got 1099511627776"):
+        kuka_kdl.validate(path, states=2 ** 40)
+    with pytest.raises(ValueError, match=r"validate: seed: must be in 0\.\.18446744073709551615, got -1"):
+        kuka_kdl.validate(path, seed=-1)
+    with pytest.raises(ValueError, match=r"Report.to_json: indent: must be in -1\.\.64"):
+        kuka_kdl.validate(path, states=0).to_json(indent=2 ** 31)
+
+
+def test_non_utf8_names_in_the_report(tmp_path):
+    r = kuka_kdl.validate(non_utf8_model(tmp_path), states=10)
+    assert r.robot_name == "kr16ks-\ufffdt\ufffd"
+    assert json.loads(r.to_json())["robot"] == r.robot_name
+    assert all(isinstance(f.element, str) and isinstance(f.message, str) for f in r.findings)

@@ -11,7 +11,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import weld
 
-from conftest import traced_growth
+from conftest import interrupt_delay, non_utf8_model, traced_growth
 from helpers_rest import SOURCE_DIR, cli, runs_without_gil, source_model
 
 PAPER = os.path.join(SOURCE_DIR, "programs", "kr16ks_welding_paper.weld")
@@ -485,3 +485,38 @@ def test_krl_and_search_keep_no_memory(default_job):
     calls(5)
     grown = traced_growth(calls, 100)
     assert grown < 100_000, f"{grown} bytes more after 100 calls"
+
+
+def test_ctrl_c_stops_a_long_job():
+    """runWeldJob's progress bound: SIGINT 1 s into a job of ~6e5 samples (~15 s of work) reaches
+    Python as KeyboardInterrupt within 0.5 s."""
+    delay = interrupt_delay("weld.run(dt=0.0001)")
+    assert delay < 0.5, f"KeyboardInterrupt {delay:.2f} s after the signal"
+
+
+def test_max_samples_caps_the_job():
+    assert weld.DEFAULT_MAX_SAMPLES == 1000000
+    j = weld.run(dt=0.01, max_samples=50)
+    assert not j.ok and j.outcome == "invalid_input" and "max_samples" in j.message
+    assert weld.run(dt=0.01, max_samples=10 ** 7).ok
+    with pytest.raises(ValueError, match=r"weld.run: max_samples: must be in 1\.\."):
+        weld.run(max_samples=-1)
+
+
+def test_a_nul_byte_path_is_a_program_error_with_a_message():
+    """b'\\x00' (os.fsencode keeps it) was opened as "" and the message, which starts with the name, ended
+    at the NUL of what(): an empty ProgramError. The name is refused (the system would open it up to the
+    NUL) and shown as \\0."""
+    for program in (b"\x00", os.fsencode(PAPER) + b"\x00.txt"):
+        with pytest.raises(kuka_kdl.ProgramError, match="its name holds a NUL byte") as e:
+            weld.run(program)
+        assert str(e.value).startswith(os.fsdecode(program).replace("\x00", "\\0") + ": cannot open")
+        assert e.value.source == os.fsdecode(program) and e.value.line == 0
+
+
+def test_non_utf8_names_in_the_job_and_its_krl(tmp_path):
+    j = weld.run(robot=str(non_utf8_model(tmp_path)))
+    assert j.to_dict()["robot"] == "kr16ks-\ufffdt\ufffd"
+    if j.solved:
+        src, dat = j.krl()
+        assert isinstance(src, str) and isinstance(dat, str)
