@@ -223,9 +223,9 @@ def test_stub_matches_the_module():
 
 
 def test_ctrl_c_stops_a_long_study():
-    """StudyOptions::progress bound: SIGINT 1 s into a study of ~2e5 samples (~20 s of work)
+    """StudyOptions::progress bound: SIGINT 1 s into a study of ~6e5 samples (~20 s of work)
     reaches Python as KeyboardInterrupt within 0.5 s."""
-    delay = interrupt_delay("trajectory.run(dt=0.00003)")
+    delay = interrupt_delay("trajectory.run(dt=0.00001)")
     assert delay < 0.5, f"KeyboardInterrupt {delay:.2f} s after the signal"
 
 

@@ -488,9 +488,9 @@ def test_krl_and_search_keep_no_memory(default_job):
 
 
 def test_ctrl_c_stops_a_long_job():
-    """runWeldJob's progress bound: SIGINT 1 s into a job of ~6e5 samples (~15 s of work) reaches
+    """runWeldJob's progress bound: SIGINT 1 s into a job of ~1.6e6 samples (~10 s of work) reaches
     Python as KeyboardInterrupt within 0.5 s."""
-    delay = interrupt_delay("weld.run(dt=0.0001)")
+    delay = interrupt_delay("weld.run(dt=0.00004, max_samples=2 * 10 ** 6)")
     assert delay < 0.5, f"KeyboardInterrupt {delay:.2f} s after the signal"
 
 
