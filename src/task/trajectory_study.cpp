@@ -41,6 +41,25 @@ KDL::JntArray jointVelocity(const Eigen::Matrix<double, 6, 6>& j, const Twist6& 
   return qd;
 }
 
+// The study's progress (StudyOptions::progress): each sample counted once in each of the three stages
+// (IK along the path, torques, control); the callback told every kBlock of them and at the end.
+class StudyProgress {
+ public:
+  static constexpr std::size_t kBlock = 256;  // samples: a few ms of any stage
+  StudyProgress(const StudyOptions& o, std::size_t samples) : callback_(o.progress), total_(3 * samples) {}
+  /// Sample \p k of stage \p stage (0, 1, 2) is next.
+  void at(int stage, std::size_t k) const {
+    if (callback_ && k % kBlock == 0 && k > 0) callback_(stage * total_ / 3 + k, total_);
+  }
+  void finish() const {
+    if (callback_) callback_(total_, total_);
+  }
+
+ private:
+  const std::function<void(std::size_t, std::size_t)>& callback_;
+  std::size_t total_;
+};
+
 double sampleCount(const StudyOptions& o) { return std::ceil(core::norm(o.to - o.from) / o.speed / o.dt) + 1; }
 
 // The solvers of one study, built once.
@@ -68,12 +87,14 @@ struct StudySolvers {
 };
 
 // Positions by IK along the path, one branch: the seed is the previous sample; velocities by J⁻¹.
-core::Result samplePath(StudySolvers& s, const StudyOptions& o, const Twist6& twist, StudyResult& r) {
+core::Result samplePath(StudySolvers& s, const StudyOptions& o, const Twist6& twist, const StudyProgress& progress,
+                        StudyResult& r) {
   const double length = core::norm(o.to - o.from);
   const KDL::Vector dir = (o.to - o.from) / length;
   const int n = static_cast<int>(sampleCount(o));
   KDL::JntArray seed(6);
   for (int k = 0; k < n; ++k) {
+    progress.at(0, static_cast<std::size_t>(k));
     StudySample smp;
     smp.t = std::min(k * o.dt, length / o.speed);
     smp.desired = KDL::Frame(o.orientation, o.from + dir * (o.speed * smp.t));
@@ -99,7 +120,7 @@ core::Result samplePath(StudySolvers& s, const StudyOptions& o, const Twist6& tw
 }
 
 // Accelerations by central differences of the velocities; torques by RNE, checked by Lagrange–Euler.
-core::Result computeTorques(StudySolvers& s, const KinematicChain& kc, StudyResult& r) {
+core::Result computeTorques(StudySolvers& s, const KinematicChain& kc, const StudyProgress& progress, StudyResult& r) {
   const KDL::Wrenches none(s.loaded.getNrOfSegments(), KDL::Wrench::Zero());
   r.max_abs_tau.assign(6, 0);
   r.max_abs_qd.assign(6, 0);
@@ -107,6 +128,7 @@ core::Result computeTorques(StudySolvers& s, const KinematicChain& kc, StudyResu
   for (unsigned i = 0; i < 6; ++i) r.velocity_limit[i] = kc.joints[i].limits.velocity;
   r.min_manipulability = 1e300;
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    progress.at(1, k);
     StudySample& smp = r.samples[k];
     const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 == r.samples.size() ? k : k + 1;
     smp.qdd.resize(6);
@@ -140,7 +162,8 @@ core::Result computeTorques(StudySolvers& s, const KinematicChain& kc, StudyResu
 
 // Kinematic control (Eq. 21): q̇ = J⁻¹·(ẋ_d + K·(x_d − x)), integrated by Euler steps from a start
 // initial_error off the path; position and orientation errors both fed back.
-void simulateControl(StudySolvers& s, const StudyOptions& o, const Twist6& twist, StudyResult& r) {
+void simulateControl(StudySolvers& s, const StudyOptions& o, const Twist6& twist, const StudyProgress& progress,
+                     StudyResult& r) {
   KDL::JntArray q = r.samples.front().q;
   {
     KDL::Frame f;
@@ -149,7 +172,9 @@ void simulateControl(StudySolvers& s, const StudyOptions& o, const Twist6& twist
     KDL::JntArray qs(6);
     if (s.ik.CartToJnt(q, off, qs) >= 0) q = qs;
   }
-  for (StudySample& smp : r.samples) {
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    progress.at(2, k);
+    StudySample& smp = r.samples[k];
     KDL::Frame x;
     s.fk.JntToCart(q, x);
     smp.control_error = core::norm(smp.desired.p - x.p);
@@ -199,9 +224,10 @@ StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) 
   r.joint_names = kc.jointNames();
   const KDL::Vector dir = (o.to - o.from) / core::norm(o.to - o.from);
   const Twist6 twist = (Twist6() << dir.x() * o.speed, dir.y() * o.speed, dir.z() * o.speed, 0, 0, 0).finished();
-  if ((r.result = samplePath(s, o, twist, r)), !r.result) return r;
-  if ((r.result = computeTorques(s, kc, r)), !r.result) return r;
-  simulateControl(s, o, twist, r);
+  const StudyProgress progress(o, static_cast<std::size_t>(sampleCount(o)));
+  if ((r.result = samplePath(s, o, twist, progress, r)) && (r.result = computeTorques(s, kc, progress, r)))
+    simulateControl(s, o, twist, progress, r);
+  progress.finish();
   return r;
 }
 

@@ -153,7 +153,9 @@ Finding marginFinding(const PathEvaluation& e, const PathLimits& limits, double 
 }  // namespace
 
 PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& samples,
-                                const std::vector<WeldSegment>& segments, const std::vector<WeldPoint>& points) {
+                                const std::vector<WeldSegment>& segments, const std::vector<WeldPoint>& points,
+                                const std::function<void(std::size_t, std::size_t)>& progress) {
+  constexpr std::size_t kBlock = 256;  // samples between progress calls: about a millisecond
   KDL::ChainIdSolver_RNE rne(robot.loaded_chain, core::uprightGravity());
   const KDL::Wrenches none(robot.loaded_chain.getNrOfSegments(), KDL::Wrench::Zero());
   const CartesianMargins margins(robot.ik.model());
@@ -162,7 +164,9 @@ PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& sampl
   e.min_limit_margin_deg = INFINITY;
   e.min_abs_a5_deg = INFINITY;
   e.min_wrist_axis_distance = INFINITY;
-  for (WeldSample& s : samples) {
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (progress && k % kBlock == 0 && k > 0) progress(k, samples.size());
+    WeldSample& s = samples[k];
     if (s.qd.rows() != 6) s.qd = KDL::JntArray(6);
     if (s.qdd.rows() != 6) s.qdd = KDL::JntArray(6);
     s.tau.resize(6);

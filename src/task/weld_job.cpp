@@ -195,8 +195,12 @@ ConfigurationChoice chooseConfiguration(const std::vector<ik::IkSolutionSet>& br
   return c;
 }
 
-WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell,
-                      const std::function<void(std::size_t, std::size_t)>& /*progress*/) {
+namespace {
+
+// runWeldJob's stages; \p progress in moves (points + 1): each planned (the first half), then each move's
+// share of the samples evaluated.
+WeldResult runStages(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell,
+                     const std::function<void(std::size_t, std::size_t)>& progress) {
   WeldResult r;
   if ((r.result = validateWeldJob(kc, program, cell)), !r.result) return r;
   WeldRobot robot(kc, cell);
@@ -208,15 +212,21 @@ WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, cons
   r.status = choice.status;
   r.feasible_statuses = choice.feasible;
   if ((r.result = choice.result), !r.result) return r;
+  const std::size_t moves = r.points.size() + 1;
+  std::function<void(std::size_t, std::size_t)> planned, evaluated;
+  if (progress) {
+    planned = [&progress, moves](std::size_t done, std::size_t) { progress(done, 2 * moves); };
+    evaluated = [&progress, moves](std::size_t done, std::size_t n) { progress(moves + moves * done / n, 2 * moves); };
+  }
   WeldPath path = startWeldPath(cell.home);
-  r.result = planWeldPath(path, r.points, solved.branches, program, r.status, robot, cell);
+  r.result = planWeldPath(path, r.points, solved.branches, program, r.status, robot, cell, planned);
   r.segments = std::move(path.segments);
   r.samples = std::move(path.samples);
   r.notes = std::move(path.notes);
   r.violations = std::move(path.violations);
   if (!r.result) return r;
   r.duration = path.duration;
-  PathEvaluation e = evaluateWeldPath(robot, r.samples, r.segments, r.points);
+  PathEvaluation e = evaluateWeldPath(robot, r.samples, r.segments, r.points, evaluated);
   r.joints = std::move(e.joints);
   r.violations.insert(r.violations.end(), e.violations.begin(), e.violations.end());
   r.min_limit_margin_deg = e.min_limit_margin_deg;
@@ -228,6 +238,16 @@ WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, cons
                                      std::to_string(r.violations.size()) +
                                          (r.violations.size() == 1 ? " limit" : " limits") +
                                          " exceeded along the path (see violations)");
+  return r;
+}
+
+}  // namespace
+
+WeldResult runWeldJob(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell,
+                      const std::function<void(std::size_t, std::size_t)>& progress) {
+  WeldResult r = runStages(kc, program, cell, progress);
+  const std::size_t total = 2 * (program.points.size() + 1);
+  if (progress) progress(total, total);  // also when a stage failed: the job is over
   return r;
 }
 

@@ -138,7 +138,7 @@ bool needsSeed(const ik::IkSolutionSet& set) {
 // Samples the line in n steps of h by IK (appended to samples); no_solution when it leaves the configuration
 // or an axis jumps (the samples before that one kept).
 core::Result sampleLine(const Line& line, const WeldSegment& seg, double n, double h, WeldRobot& robot,
-                        std::vector<WeldSample>& samples) {
+                        std::vector<WeldSample>& samples, const std::function<void()>& tick) {
   const int last = static_cast<int>(n);
   KDL::JntArray seed = line.qa;
   reserveFor(samples, static_cast<std::size_t>(last));  // no reallocation in the loop: `s` below stays valid
@@ -146,6 +146,7 @@ core::Result sampleLine(const Line& line, const WeldSegment& seg, double n, doub
   for (int j = 1, b = 1; j <= last; ++j) {
     const int k = (j - 1) % LineBlock::kSize;
     if (k == 0) {  // the next block's frames, solved together
+      if (tick && j > 1) tick();
       b = std::min(LineBlock::kSize, last - j + 1);
       for (int m = 0; m < b; ++m) {
         block.u[m] = j + m == last ? 1.0 : seg.profile.position((j + m) * h);
@@ -206,7 +207,7 @@ WeldPath startWeldPath(const KDL::JntArray& home) {
 }
 
 core::Result planPtpMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& qa, const KDL::JntArray& qb,
-                         WeldRobot& robot, const WeldCell& cell) {
+                         WeldRobot& robot, const WeldCell& cell, const std::function<void()>& tick) {
   const std::size_t first = path.samples.size() - 1;  // the move starts at the last sample
   const int segment_index = static_cast<int>(path.segments.size());
   seg.start_time = path.duration;
@@ -226,6 +227,7 @@ core::Result planPtpMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& q
   const double h = n > 0 ? seg.profile.duration / n : 0;
   reserveFor(path.samples, static_cast<std::size_t>(n));
   for (int j = 1; j <= static_cast<int>(n); ++j) {
+    if (tick && j % 4096 == 0) tick();
     const double t = j * h;
     WeldSample s;
     s.segment = segment_index;
@@ -248,7 +250,8 @@ core::Result planPtpMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& q
 }
 
 core::Result planLinMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& qa, const KDL::Frame& target,
-                         double speed, int status, WeldRobot& robot, const WeldCell& cell) {
+                         double speed, int status, WeldRobot& robot, const WeldCell& cell,
+                         const std::function<void()>& tick) {
   const std::size_t first = path.samples.size() - 1;  // the move starts at the last sample
   Line line;
   line.qa = qa;
@@ -271,7 +274,7 @@ core::Result planLinMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& q
     const double n = seg.profile.duration > 0 ? sampleCount(seg.profile.duration, cell.dt, geometric_steps) : 0;
     if (first + n > kMaxWeldSamples) return tooManySamples(seg, n);
     const double h = n > 0 ? seg.profile.duration / n : 0;
-    if (core::Result r = sampleLine(line, seg, n, h, robot, path.samples); !r) return r;
+    if (core::Result r = sampleLine(line, seg, n, h, robot, path.samples, tick); !r) return r;
     if (n > 0) differentiate(path.samples, first, static_cast<std::size_t>(n), h);
     const double ratio = limitRatio(path.samples, first, robot.axes);
     if (ratio <= 1) break;
@@ -313,10 +316,16 @@ void arrive(WeldPoint& point, const KDL::JntArray& qb, const ik::IkSolution& cho
 }  // namespace
 
 core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
-                          const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell) {
+                          const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell,
+                          const std::function<void(std::size_t, std::size_t)>& progress) {
   const int stops = static_cast<int>(points.size()) + 2;  // HOME, the points, HOME
+  const std::size_t moves = points.size() + 1;
   KDL::JntArray qa = cell.home;
+  std::size_t done = 0;
+  std::function<void()> within;  // within a move: the moves done so far again
+  if (progress) within = [&progress, &done, moves] { progress(done, moves); };
   for (int k = 0; k + 1 < stops; ++k) {
+    if (k > 0 && progress) progress(done = static_cast<std::size_t>(k), moves);
     WeldSegment seg;
     seg.from = k == 0 ? 0 : points[k - 1].index;
     seg.to = k + 1 < stops - 1 ? points[k].index : 0;
@@ -327,10 +336,10 @@ core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const 
     core::Result r;
     if (seg.motion == Motion::ptp) {
       if (point) pickConfiguration(branches[k], status, robot.axes, qa, qb, &chosen);
-      r = planPtpMove(path, seg, qa, qb, robot, cell);
+      r = planPtpMove(path, seg, qa, qb, robot, cell, within);
     } else {
       const double speed = program.points[k].speed.value_or(program.lin_speed);
-      r = planLinMove(path, seg, qa, point->target, speed, status, robot, cell);
+      r = planLinMove(path, seg, qa, point->target, speed, status, robot, cell, within);
       if (!r) return r;
       // The arrival: the branch nearest the last sample (the same values, chosen from the point's own set).
       pickConfiguration(branches[k], status, robot.axes, path.samples.back().q, qb, &chosen);
@@ -340,6 +349,7 @@ core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const 
     if (point) arrive(*point, qb, *chosen, robot);
     qa = qb;
   }
+  if (progress) progress(moves, moves);
   return core::Result::success();
 }
 

@@ -32,6 +32,10 @@ constexpr double kRoundTripJointTol = 1e-6;  // rad or m: the generating q among
 constexpr double kDynamicsTolerance = 1e-8;  // relative
 constexpr double kTorqueFloor = 1e-6;        // N·m: the denominator for (nearly) unloaded states
 constexpr unsigned kMaxDynamicsDof = 24;     // longer chains skip the RNE vs Lagrange-Euler comparison
+// States between two progress calls: well under 50 ms each (fidelity: ~2 µs a state; dynamics: ~20 µs a
+// state of 6 joints, ~2 ms of 24).
+constexpr int kFidelityBlock = 1024;
+constexpr int kDynamicsBlock = 16;
 
 // Uniform random joint states inside the URDF limits (joints without limits: ±π, or ±1 m).
 class Sampler {
@@ -178,7 +182,8 @@ void merge(RoundTrips& r, const RoundTrips& later) {
 
 // \p n round trips: random q in limits -> FK -> every IK branch (seeded with q), in blocks: the IK through
 // ik::solveAllBatch on all cores, the checks split among the cores; the findings are those of one loop.
-RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long n) {
+// Progress: within a block as the batch reports its IK, each block counted after its checks.
+RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long n, Progress& progress) {
   constexpr long kBlock = 8192;
   const ChainIkSolverPos_OPW solver(kc.chain, kc.lowerLimits(), kc.upperLimits());
   KDL::ChainFkSolverPos_recursive fk(kc.chain);
@@ -188,6 +193,7 @@ RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long 
   std::vector<int> codes(size);
   ik::BatchOptions options;
   options.threads = 0;
+  if (progress.callback()) options.progress = [&progress](std::size_t done, std::size_t) { progress.within(done); };
   const unsigned parts = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
   KDL::JntArray q(6);
   RoundTrips r;
@@ -219,13 +225,20 @@ RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long 
     for (const std::exception_ptr& e : errors)
       if (e) std::rethrow_exception(e);
     for (const RoundTrips& f : found) merge(r, f);
+    progress.advance(m);
   }
   return r;
 }
 
 }  // namespace
 
-void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain& kc, const Options& options, Report& report) {
+std::size_t sampledItems(const Options& options, bool fidelity) {
+  const std::size_t states = options.states > 0 ? static_cast<std::size_t>(options.states) : 0;
+  return (fidelity ? states : 0) + 10 * states + states;
+}
+
+void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain& kc, const Options& options,
+                   Report& report, Progress& progress) {
   const auto base_path = pathFromRoot(urdf, kc.base), tip_path = pathFromRoot(urdf, kc.tip);
   std::unordered_map<std::string, unsigned> index;  // chain joint name -> q index
   for (unsigned i = 0; i < kc.joints.size(); ++i) index.emplace(kc.joints[i].name, i);
@@ -244,6 +257,7 @@ void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain
   KDL::JntArray worst = q;
   const int n = std::max(1, options.states);
   for (int s = 0; s < n; ++s) {
+    if (s > 0 && s % kFidelityBlock == 0) progress.advance(kFidelityBlock);
     sampler.position(q);
     KDL::Frame f;
     fk.JntToCart(q, f);
@@ -267,6 +281,7 @@ void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain
     max_p = std::max(max_p, ep);
     max_r = std::max(max_r, er);
   }
+  progress.advance(static_cast<std::size_t>((n - 1) % kFidelityBlock + 1));  // a break's rest: finish()
   report.metrics["fidelity.configurations"] = n;
   report.metrics["fidelity.fk_max_position_error"] = max_p;
   report.metrics["fidelity.fk_max_rotation_error"] = max_r;
@@ -280,7 +295,7 @@ void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain
         "KDL chain FK differs from the URDF's pose composition on " + figures + " (worst at " + qText(worst) + ")");
 }
 
-void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Report& report) {
+void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Report& report, Progress& progress) {
   const ik::OpwExtraction ex = ik::extractOpwModel(kc.chain);
   if (!ex.ok) {
     report.add("ik.not_opw", "",
@@ -309,7 +324,7 @@ void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Re
   if (options.states <= 0) return;
 
   const long n = 10L * options.states;
-  const RoundTrips trips = roundTrips(kc, options.seed + 1, n);
+  const RoundTrips trips = roundTrips(kc, options.seed + 1, n, progress);
   const long missed = trips.missed;
   const double residual = trips.residual;
   const std::string& first_miss = trips.first_miss_q;
@@ -325,7 +340,7 @@ void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Re
                    (missed ? " (first: " + first_miss + ")" : std::string()) + ", largest residual " + core::general(residual));
 }
 
-void checkDynamics(const model::KinematicChain& kc, const Options& options, Report& report) {
+void checkDynamics(const model::KinematicChain& kc, const Options& options, Report& report, Progress& progress) {
   if (options.states <= 0) return;
   if (kc.dof() > kMaxDynamicsDof) {  // the trace model's h_ikm is O(n⁴) per state
     report.add("structure.checks_skipped", "",
@@ -344,6 +359,7 @@ void checkDynamics(const model::KinematicChain& kc, const Options& options, Repo
   double worst = 0;
   KDL::JntArray worst_q = q;
   for (int s = 0; s < options.states; ++s) {
+    if (s > 0 && s % kDynamicsBlock == 0) progress.advance(kDynamicsBlock);
     sampler.position(q);
     sampler.velocity(qd);
     sampler.acceleration(qdd);
@@ -363,6 +379,7 @@ void checkDynamics(const model::KinematicChain& kc, const Options& options, Repo
       worst_q = q;
     }
   }
+  progress.advance(static_cast<std::size_t>((options.states - 1) % kDynamicsBlock + 1));
   report.metrics["dynamics.states"] = options.states;
   report.metrics["dynamics.max_rel_diff"] = worst;
   const std::string summary = std::to_string(options.states) +

@@ -8,6 +8,9 @@
 #include <urdf_model/model.h>
 #include <urdf_world/types.h>
 
+#include <algorithm>
+#include <cstddef>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,11 +47,42 @@ bool kinematicsOnly(const model::RobotModel& model);
 std::optional<model::KinematicChain> checkChain(const model::RobotModel& model, const Options& options, Report& report);
 
 // ---- chain_checks.cpp: sampled comparisons of independent computations on the chain ----
+/// The sampled checks' progress (Options::progress): one count over all of them, fixed before the first
+/// (the states of the fidelity and dynamics checks, the IK round trips); a check that does not run skips
+/// its share (finish()), so that done reaches total. Each call tells the callback, on the calling thread;
+/// an exception from it propagates.
+class Progress {
+ public:
+  using Callback = std::function<void(std::size_t done, std::size_t total)>;
+  Progress(const Callback& callback, std::size_t total) : callback_(callback), total_(total) {}
+  /// \p n more items done.
+  void advance(std::size_t n) {
+    done_ = std::min(total_, done_ + n);
+    if (callback_) callback_(done_, total_);
+  }
+  /// Done so far plus \p offset (at most the total), told without counting it: progress within a block.
+  void within(std::size_t offset) const {
+    if (callback_) callback_(std::min(total_, done_ + offset), total_);
+  }
+  /// The rest done: the last call, done == total.
+  void finish() { advance(total_ - std::min(done_, total_)); }
+  const Callback& callback() const noexcept { return callback_; }
+
+ private:
+  Callback callback_;  // a copy: the caller may pass a temporary
+  std::size_t done_ = 0, total_ = 0;
+};
+
+/// The items the sampled checks count for \p options: the fidelity states (when \p fidelity), the IK
+/// round trips and the dynamics states.
+std::size_t sampledItems(const Options& options, bool fidelity);
+
 /// KDL's chain FK against urdfdom's own pose algebra (urdf::Rotation quaternion products).
-void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain& kc, const Options& options, Report& report);
+void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain& kc, const Options& options,
+                   Report& report, Progress& progress);
 /// OPW class and parameters (ik::extractOpwModel), and FK -> all-solutions IK round trips.
-void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Report& report);
+void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Report& report, Progress& progress);
 /// KDL's recursive Newton-Euler against the Lagrange-Euler trace model.
-void checkDynamics(const model::KinematicChain& kc, const Options& options, Report& report);
+void checkDynamics(const model::KinematicChain& kc, const Options& options, Report& report, Progress& progress);
 
 }  // namespace kuka_kdl::validation::detail

@@ -12,8 +12,8 @@ namespace kuka_kdl::validation {
 namespace {
 
 /// \p urdf: urdfdom's model of the same text, for the fidelity check (null: no text, no fidelity check).
-void checkLoaded(const model::RobotModel& model, const urdf::ModelInterface* urdf, const Options& options,
-                 Report& report) {
+void checkSampled(const model::RobotModel& model, const urdf::ModelInterface* urdf, const Options& options,
+                  Report& report, detail::Progress& progress) {
   report.robot_name = model.name();
   detail::checkNames(model, report);
   const std::optional<model::KinematicChain> kc = detail::checkChain(model, options, report);
@@ -24,9 +24,17 @@ void checkLoaded(const model::RobotModel& model, const urdf::ModelInterface* urd
     report.add("structure.checks_skipped", "", "the chain has no movable joint: no fidelity, IK or dynamics checks");
     return;
   }
-  if (urdf && options.states > 0) detail::checkFidelity(*urdf, *kc, options, report);
-  detail::checkAnalyticIk(*kc, options, report);
-  if (!detail::kinematicsOnly(model)) detail::checkDynamics(*kc, options, report);
+  if (urdf && options.states > 0) detail::checkFidelity(*urdf, *kc, options, report, progress);
+  detail::checkAnalyticIk(*kc, options, report, progress);
+  if (!detail::kinematicsOnly(model)) detail::checkDynamics(*kc, options, report, progress);
+}
+
+// The checks of a loaded model, with the progress of the sampled ones (a check skipped counts as done).
+void checkLoaded(const model::RobotModel& model, const urdf::ModelInterface* urdf, const Options& options,
+                 Report& report) {
+  detail::Progress progress(options.progress, detail::sampledItems(options, urdf != nullptr));
+  checkSampled(model, urdf, options, report, progress);
+  progress.finish();
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <kuka_kdl/task/trajectory_study.hpp>
 
 #include "support/test_support.hpp"
+#include "task/progress_probe.hpp"
 
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -71,6 +72,21 @@ TEST(StudyErrors, UnreachablePathAndBadOptions) {
   const KinematicChain short_chain = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "link_3");
   EXPECT_FALSE(task::runTrajectoryStudy(short_chain).result.ok());
   EXPECT_EQ(task::runTrajectoryStudy(short_chain).result.where, "chain");
+}
+
+TEST(StudyProgress, ToldAlongEveryStageAndStoppedByAnException) {
+  // The samples count once in each stage (IK, torques, control): a callback every 256 of them; one that
+  // throws stops the study at once (Python's Ctrl-C), in whichever stage it is.
+  const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "flange");
+  std::size_t samples = 0;
+  test::expectProgressAndStop(
+      [&](const std::function<void(std::size_t, std::size_t)>& callback) {
+        task::StudyOptions o;
+        o.progress = callback;
+        samples = task::runTrajectoryStudy(kc, o).samples.size();
+      },
+      3 * 2000 / 256);
+  EXPECT_GT(samples, 2000u);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // inside every axis limit, LIN moves straight, torques by RNE confirmed by the Lagrange-Euler model,
 // the default placement's margins, and clear failures for a cell that cannot work.
 #include "support/test_support.hpp"
+#include "task/progress_probe.hpp"
 
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/norm.hpp>
@@ -327,6 +328,19 @@ TEST(WeldJobKr6, TheSameProgramRunsOnTheKr6) {
   const task::WeldResult r = task::runWeldJob(m.chain("base_link", "flange"), task::paperProgram(), task::defaultWeldCell());
   EXPECT_TRUE(r.result.ok()) << r.result.message;
   EXPECT_EQ(r.points.size(), 11u);
+}
+
+TEST_F(WeldJob, ProgressIsToldAlongThePathAndAnExceptionStopsTheJob) {
+  // Told between the moves, within them, and along the evaluation of the samples; an exception from the
+  // callback (Python's Ctrl-C) stops the job where it is and comes out of runWeldJob.
+  task::WeldCell cell = task::defaultWeldCell();
+  cell.dt = 0.001;  // ~10^4 samples: calls within the moves and the evaluation too
+  test::expectProgressAndStop(
+      [&](const std::function<void(std::size_t, std::size_t)>& callback) {
+        const task::WeldResult r = task::runWeldJob(*chain_, task::paperProgram(), cell, callback);
+        EXPECT_TRUE(r.solved()) << r.result.message;
+      },
+      2 * 12 + 10000 / 256);
 }
 
 }  // namespace

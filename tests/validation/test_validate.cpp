@@ -9,6 +9,7 @@
 
 #include "read_file.hpp"
 #include "support/test_support.hpp"
+#include "task/progress_probe.hpp"
 
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
@@ -105,9 +106,10 @@ TEST(Validate, FidelityCheckFindsAChainThatIsNotTheUrdf) {
   const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(xml);
   ASSERT_TRUE(u);
   Report good, bad;
-  detail::checkFidelity(*u, kc, sampled(50), good);
+  detail::Progress progress({}, 0);
+  detail::checkFidelity(*u, kc, sampled(50), good, progress);
   kc.chain = bent;
-  detail::checkFidelity(*u, kc, sampled(50), bad);
+  detail::checkFidelity(*u, kc, sampled(50), bad, progress);
   EXPECT_TRUE(good.has("fidelity.fk")) << good.toJson();
   EXPECT_TRUE(bad.has("fidelity.fk_mismatch")) << bad.toJson();
   EXPECT_GT(bad.metrics.at("fidelity.fk_max_position_error"), 1e-4);
@@ -122,6 +124,26 @@ TEST(Validate, NonOpwChainNamesTheProperty) {
   EXPECT_FALSE(r.has("ik.round_trip"));
   EXPECT_TRUE(r.has("dynamics.rne_vs_lagrange")) << r.toJson();
   EXPECT_TRUE(r.valid(true)) << r.toJson();
+}
+
+TEST(Validate, ProgressIsToldAlongTheSampledChecksAndAnExceptionStopsThem) {
+  // 1200 states: the fidelity states, 12,000 IK round trips (the batch's calls within each block) and the
+  // dynamics states; the calls stop in each when the callback throws (Python's Ctrl-C).
+  const std::string path = test::urdfPath("kr16ks.urdf");
+  test::expectProgressAndStop(
+      [&](const std::function<void(std::size_t, std::size_t)>& callback) {
+        Options o = sampled(1200);
+        o.progress = callback;
+        EXPECT_TRUE(validateFile(path, o).valid(true));
+      },
+      1200 / 1024 + 12000 / 8192 + 1200 / 16);
+  // A model without the sampled checks (no states) still ends with done == total.
+  test::ProgressProbe none;
+  Options o = sampled(0);
+  o.progress = none.callback();
+  validateFile(path, o);
+  EXPECT_EQ(none.calls(), 1u);
+  EXPECT_EQ(none.done(), none.total());
 }
 
 TEST(Validate, FindingsCarryTheLineOfTheirElement) {

@@ -22,6 +22,8 @@
 
 #include <kdl/chainfksolverpos_recursive.hpp>
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -120,9 +122,10 @@ constexpr double kMaxWeldSamples = 2e6;
 ///        synchronised (trapezoids at cell.ptp_override of the speed limits), sampled every cell.dt or
 ///        less. \p move gives from, to and motion; its profile, start time, length and rotation are set
 ///        here, and it is appended with its samples. invalid_input (where "cell.dt") when the path would
-///        exceed kMaxWeldSamples.
+///        exceed kMaxWeldSamples. \p tick, if given, is called every few thousand samples (an exception
+///        from it propagates: the move is then incomplete).
 core::Result planPtpMove(WeldPath& path, WeldSegment move, const KDL::JntArray& qa, const KDL::JntArray& qb,
-                         WeldRobot& robot, const WeldCell& cell);
+                         WeldRobot& robot, const WeldCell& cell, const std::function<void()>& tick = {});
 
 /// \brief Stage 4b: a LIN move from the last sample of \p path (joint values \p qa) to the TCP frame \p target:
 ///        a straight TCP line and a rotation about one axis on one path parameter, IK at every sample
@@ -132,15 +135,20 @@ core::Result planPtpMove(WeldPath& path, WeldSegment move, const KDL::JntArray& 
 ///        violation (the move is kept). no_solution (where = the move, "LIN point 3 -> point 4") when the
 ///        line leaves the configuration or an axis jumps (a singularity); invalid_input (where "cell.dt")
 ///        for too many samples. The last sample is at \p target; the caller picks the arrival branch.
+///        \p tick as planPtpMove's (every 64 samples).
 core::Result planLinMove(WeldPath& path, WeldSegment move, const KDL::JntArray& qa, const KDL::Frame& target,
-                         double speed, int status, WeldRobot& robot, const WeldCell& cell);
+                         double speed, int status, WeldRobot& robot, const WeldCell& cell,
+                         const std::function<void()>& tick = {});
 
 /// \brief Stage 4: the moves HOME -> 1 -> ... -> N -> HOME (planPtpMove, planLinMove) in configuration
 ///        \p status; fills each point's q, status, turn, singularity bits, FK errors and limit margin. Each
 ///        point's joint values are the branch of \p status whose 2π variant of every axis continues the
 ///        motion arriving there: nearest the previous point after a PTP, nearest the last sample of a LIN.
+///        \p progress, if given, is called with the moves planned and their number (points + 1), between
+///        the moves and within each as its tick; an exception from it propagates (the path incomplete).
 core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
-                          const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell);
+                          const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell,
+                          const std::function<void(std::size_t moves_done, std::size_t moves)>& progress = {});
 
 /// \brief Stage 5's output.
 struct PathEvaluation {
@@ -155,9 +163,11 @@ struct PathEvaluation {
 /// \brief Stage 5: torques of every sample by KDL's RNE on robot.loaded_chain with core::uprightGravity()
 ///        (sets each sample's tau and tcp), the use of every axis against its limits, and the margins:
 ///        axis limits along the whole path; |A5|, wrist centre to the A1 axis and reach at the points and
-///        along LIN moves.
+///        along LIN moves. \p progress, if given, is called with the samples done and their number every
+///        few hundred samples; an exception from it propagates.
 PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& samples,
-                                const std::vector<WeldSegment>& segments, const std::vector<WeldPoint>& points);
+                                const std::vector<WeldSegment>& segments, const std::vector<WeldPoint>& points,
+                                const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 /// \brief The acceptance limits of a path's wrist margins (PlacementGrid's).
 struct PathLimits {
