@@ -37,6 +37,8 @@ static_assert(sizeof(bool) == 1 && sizeof(unsigned) == 4 && sizeof(std::array<do
 static_assert(static_cast<int>(DistanceMetric::l2) == 0 && static_cast<int>(DistanceMetric::max_abs) == 1 &&
               static_cast<int>(DistanceMetric::time) == 2);  // a value this far outside a limit is on it (rounding)
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMinSpeed = 0x1p-500;
+constexpr int kPlainDistanceExponent = 500;  // distances below 2^500: their squares and sums are finite
 }  // namespace
 
 /// The best choice found so far by nearest(); cost is +infinity until one is found.
@@ -68,7 +70,9 @@ ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(detail::Method method, cons
   for (unsigned i = 0; i < 6; ++i) {
     q_min_[i] = i < q_min.rows() ? q_min(i) : -kInf;
     q_max_[i] = i < q_max.rows() ? q_max(i) : kInf;
-    v_max_[i] = i < v_max.rows() && v_max(i) > 0 ? v_max(i) : 1.0;
+    // A speed limit below 2^-500 rad/s (a hostile model's) counts as 2^-500: the time metric's d / v
+    // then stays finite for every distance of distanceScale()'s size.
+    v_max_[i] = i < v_max.rows() && v_max(i) > 0 ? std::max(v_max(i), kMinSpeed) : 1.0;
     // A range that contains (−π, π] holds every wrapped value; one inside (−π, π) holds none of
     // their 2π variants (both up to kLimitTol). Only the others need the variant search in describe().
     const double lo = q_min_[i] - kLimitTol, hi = q_max_[i] + kLimitTol;
@@ -228,7 +232,22 @@ void ChainIkSolverPos_Analytic::describe(const Branch& b, int index, IkSolution&
   s.status = conventions::kukaStatus(b.overhead, s.q[2] >= q3_stretched_, s.q[4] < 0);
 }
 
+double ChainIkSolverPos_Analytic::distanceScale(const double* seed) const noexcept {
+  // |q − seed| < 2^e for every candidate q: q is inside the finite limits or within π of the seed.
+  int e = 0;
+  for (int i = 0; i < 6; ++i) {
+    double b = std::max(std::abs(seed[i]), 4.0);
+    if (std::isfinite(q_min_[i])) b = std::max(b, std::abs(q_min_[i]));
+    if (std::isfinite(q_max_[i])) b = std::max(b, std::abs(q_max_[i]));
+    e = std::max(e, std::ilogb(b) + 3);
+  }
+  return e <= kPlainDistanceExponent ? 1.0 : std::ldexp(1.0, -e);
+}
+
 namespace {
+// |a − b|·scale without overflow (scale a power of two; 1: exactly |a − b|).
+inline double scaledDistance(double a, double b, double scale) noexcept { return std::abs(a * scale - b * scale); }
+
 // One joint's distance added to a metric's running cost: every metric only grows joint by joint.
 inline double addDistance(DistanceMetric metric, double cost, double d, double v) noexcept {
   switch (metric) {
@@ -249,8 +268,8 @@ double ChainIkSolverPos_Analytic::wristSigma(const Branch& b) const noexcept {
   return std::cos(m.sign[4] * b.q[4] + m.offset[4]) >= 0 ? wrist_sigma_ : -wrist_sigma_;
 }
 
-bool ChainIkSolverPos_Analytic::splitWrist(double q4, double q6, double sg, double s4, double s6, double* o4,
-                                           double* o6) const noexcept {
+bool ChainIkSolverPos_Analytic::splitWrist(double q4, double q6, double sg, double s4, double s6, double scale,
+                                           double* o4, double* o6) const noexcept {
   // The aligned wrist's solutions: A4 = x (any real), A6 = a_m + σ·x with a_m = a0 + 2πm. For each line m
   // the metric on (x, A6) is convex in x, so its minimiser inside the limits is the free minimiser
   // clamped to the feasible interval; and the best cost over the lines is convex in m (a distance to
@@ -272,12 +291,15 @@ bool ChainIkSolverPos_Analytic::splitWrist(double q4, double q6, double sg, doub
     if (!(x_lo <= x_hi)) return kInf;
     const double p = sg * (s6 - a);  // the A4 value at which A6 equals the seed's
     double x = options_.metric == DistanceMetric::time ? (s4 * v6 + p * v4) / (v4 + v6) : 0.5 * (s4 + p);
+    if (!std::isfinite(x))  // seeds near the largest doubles: the same weighted means, without overflow
+      x = options_.metric == DistanceMetric::time ? s4 * (v6 / (v4 + v6)) + p * (v4 / (v4 + v6)) : 0.5 * s4 + 0.5 * p;
     x = std::min(x_hi, std::max(x_lo, x));
     *x_out = x;
-    const double d4 = std::abs(x - s4), d6 = std::abs(a + sg * x - s6);
+    const double d4 = scaledDistance(x, s4, scale), d6 = scaledDistance(a + sg * x, s6, scale);
     return addDistance(options_.metric, addDistance(options_.metric, 0.0, d4, v4), d6, v6);
   };
   double m = std::round((s6 - sg * s4 - a0) * kInvTwoPi);
+  if (!std::isfinite(m)) m = std::round(s6 * kInvTwoPi - sg * s4 * kInvTwoPi - a0 * kInvTwoPi);  // huge seeds
   m = std::min(m_hi, std::max(m_lo, m));
   double x = 0;
   double best = solveLine(m, &x);
@@ -297,22 +319,22 @@ bool ChainIkSolverPos_Analytic::splitWrist(double q4, double q6, double sg, doub
   return true;
 }
 
-bool ChainIkSolverPos_Analytic::nearestSplit(const Branch& br, const double* seed, double* q,
+bool ChainIkSolverPos_Analytic::nearestSplit(const Branch& br, const double* seed, double scale, double* q,
                                              double* cost) const noexcept {
   // The aligned wrist: A4 and A6 chosen together, the other joints as usual.
-  if (!splitWrist(br.q[3], br.q[5], wristSigma(br), seed[3], seed[5], &q[3], &q[5])) return false;
+  if (!splitWrist(br.q[3], br.q[5], wristSigma(br), seed[3], seed[5], scale, &q[3], &q[5])) return false;
   double c = 0;
   for (int i = 0; i < 6; ++i) {
     if (i != 3 && i != 5 && !nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]))
       return false;
-    c = addDistance(options_.metric, c, std::abs(q[i] - seed[i]), v_max_[i]);
+    c = addDistance(options_.metric, c, scaledDistance(q[i], seed[i], scale), v_max_[i]);
   }
   *cost = c;
   return true;
 }
 
 // Inlined into CartToJnt, its hot caller (the rare aligned wrist is a call to nearestSplit).
-inline void ChainIkSolverPos_Analytic::nearest(const Branches& branches, const double* seed, double a1,
+inline void ChainIkSolverPos_Analytic::nearest(const Branches& branches, const double* seed, double scale, double a1,
                                                Nearest& best) const noexcept {
   for (int b = 0; b < 8; ++b) {
     const Branch& br = branches[static_cast<std::size_t>(b)];
@@ -321,12 +343,12 @@ inline void ChainIkSolverPos_Analytic::nearest(const Branches& branches, const d
     double cost = 0;
     bool ok = true;
     if (br.free & kWristSingular) {
-      ok = nearestSplit(br, seed, q, &cost) && cost < best.cost;
+      ok = nearestSplit(br, seed, scale, q, &cost) && cost < best.cost;
     } else {
       for (int i = 0; i < 6 && ok; ++i) {
         ok = nearestVariant(br.q[static_cast<std::size_t>(i)], seed[i], q_min_[i], q_max_[i], &q[i]);
         if (!ok) break;
-        cost = addDistance(options_.metric, cost, std::abs(q[i] - seed[i]), v_max_[i]);
+        cost = addDistance(options_.metric, cost, scaledDistance(q[i], seed[i], scale), v_max_[i]);
         ok = cost < best.cost;  // every metric only grows joint by joint: this branch can no longer win
       }
     }
@@ -339,7 +361,7 @@ inline void ChainIkSolverPos_Analytic::nearest(const Branches& branches, const d
   }
 }
 
-void ChainIkSolverPos_Analytic::searchFreeA1(const Eigen::Isometry3d& tip, const double* seed,
+void ChainIkSolverPos_Analytic::searchFreeA1(const Eigen::Isometry3d& tip, const double* seed, double scale,
                                              Nearest& best) const noexcept {
   // \p best already holds the seed's own A1. Every candidate is solved exactly by the kernel (which
   // takes the free A1 from the seed it is given); the cost is measured from the real seed.
@@ -349,7 +371,7 @@ void ChainIkSolverPos_Analytic::searchFreeA1(const Eigen::Isometry3d& tip, const
   const auto cost = [&](double x) {
     Nearest local{kInf, {0, 0, 0, 0, 0, 0}, x, 0};
     s[0] = x;
-    if (solveBranches(tip, s, branches) > 0) nearest(branches, seed, x, local);
+    if (solveBranches(tip, s, branches) > 0) nearest(branches, seed, scale, x, local);
     if (local.cost < best.cost) best = local;
     return local.cost;
   };
@@ -397,10 +419,11 @@ void ChainIkSolverPos_Analytic::chooseFreeJoints(const Eigen::Isometry3d& tip, c
                                                  Branches& branches, int& valid_count) const noexcept {
   static constexpr double kZero[6] = {0, 0, 0, 0, 0, 0};
   const double* ref = seed_data ? seed_data : kZero;
+  const double scale = distanceScale(ref);
   if (free & kShoulderSingular) {
     Nearest best{kInf, {0, 0, 0, 0, 0, 0}, ref[0], 0};
-    nearest(branches, ref, ref[0], best);
-    searchFreeA1(tip, ref, best);
+    nearest(branches, ref, scale, ref[0], best);
+    searchFreeA1(tip, ref, scale, best);
     double s[6];
     for (int i = 0; i < 6; ++i) s[i] = ref[i];
     s[0] = best.a1;
@@ -409,7 +432,7 @@ void ChainIkSolverPos_Analytic::chooseFreeJoints(const Eigen::Isometry3d& tip, c
   for (Branch& b : branches) {
     if (!b.valid || !(b.free & kWristSingular)) continue;
     double q4, q6;
-    if (splitWrist(b.q[3], b.q[5], wristSigma(b), ref[3], ref[5], &q4, &q6)) {
+    if (splitWrist(b.q[3], b.q[5], wristSigma(b), ref[3], ref[5], scale, &q4, &q6)) {
       b.q[3] = wrapAngle(q4);
       b.q[5] = wrapAngle(q6);
     } else {
@@ -519,8 +542,10 @@ int ChainIkSolverPos_Analytic::nearestFromBranches(const KDL::Frame& p_in, const
   Nearest best{kInf, {0, 0, 0, 0, 0, 0}, seed[0], 0};
   unsigned free = 0;
   for (const Branch& b : branches) free |= b.free;
+  const double scale = distanceScale(seed);
 #if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
-  if (level == SimdLevel::avx2 && !(free & kWristSingular)) {  // an aligned wrist's split stays scalar
+  // An aligned wrist's split and seeds of extreme size (scaled distances) stay scalar.
+  if (level == SimdLevel::avx2 && !(free & kWristSingular) && scale == 1.0) {
     const int k = detail::nearestBranchAvx2(branchLimits(), reinterpret_cast<const unsigned char*>(branches.data()),
                                             seed, best.q, &best.cost);
     if (k >= 0) best.singular = branches[static_cast<std::size_t>(k)].singular;
@@ -528,10 +553,10 @@ int ChainIkSolverPos_Analytic::nearestFromBranches(const KDL::Frame& p_in, const
 #endif
   {
     (void)level;
-    nearest(branches, seed, seed[0], best);
+    nearest(branches, seed, scale, seed[0], best);
   }
   // A1 is free for all branches or none (the wrist centre on the A1 axis); invalid branches have no bits.
-  if (free & kShoulderSingular) searchFreeA1(core::toEigen(p_in), seed, best);
+  if (free & kShoulderSingular) searchFreeA1(core::toEigen(p_in), seed, scale, best);
   if (!std::isfinite(best.cost)) return E_NO_SOLUTION_IN_LIMITS;
   for (unsigned i = 0; i < 6; ++i) q[i] = best.q[i];
   return best.singular ? W_SINGULAR + static_cast<int>(best.singular) : E_NOERROR;

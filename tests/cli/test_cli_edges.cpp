@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace kuka_kdl {
 namespace {
@@ -155,6 +157,37 @@ TEST_F(CliEdges, AKinematicsOnlyModelIsValidWithOneWarning) {
   EXPECT_TRUE(warned);
   r = run("validate " + urdf + " --states 20 --strict");
   EXPECT_EQ(r.code, 1);
+}
+
+TEST_F(CliEdges, AHugeFiniteSeedStillGivesTheNearestSolution) {
+  // Issue 23: a seed of 1e154 made the L2 distances overflow and the answer -102 (no solution in limits);
+  // max-abs gave 0. Every distance to such a seed ties in double precision, so every metric takes the
+  // same branch (the first in branch order); the one-target and the batch paths agree.
+  const std::string pose = "ik kr16ks --tip flange --pose 1088,0,1320,0,30,0 --json";
+  for (const std::string seed : {"1e154", "1e300", "-1e300", "1.7976931348623157e308"}) {
+    SCOPED_TRACE(seed);
+    const std::string seeds = seed + "," + seed + "," + seed + "," + seed + "," + seed + "," + seed;
+    std::vector<std::vector<double>> answers;
+    for (const std::string metric : {"l2", "max-abs", "time"}) {
+      const test::CliResult r = run(pose + " --seed " + seeds + " --metric " + metric);
+      EXPECT_EQ(r.code, 0) << metric << ": " << r.out << r.err;
+      const nlohmann::json j = nlohmann::json::parse(r.out);
+      EXPECT_EQ(j["error_code"], 0) << metric;
+      ASSERT_EQ(j["solutions"].size(), 1u) << metric;
+      answers.push_back(j["solutions"][0]["q"].get<std::vector<double>>());
+    }
+    EXPECT_EQ(answers[0], answers[1]);
+    EXPECT_EQ(answers[0], answers[2]);
+    test::CliRun batch;
+    batch.args = {"ik", "kr16ks", "--tip", "flange", "--batch", write("t.txt", "1088,0,1320,0,30,0\n"),
+                  "--pose-format", "kuka", "--json", "--seed", seeds};
+    batch.out_dir = dir_.string();
+    const test::CliResult b = test::runCli(batch);
+    EXPECT_EQ(b.code, 0) << b.out << b.err;
+    const nlohmann::json line = nlohmann::json::parse(b.out.substr(0, b.out.find('\n')));
+    EXPECT_EQ(line["error_code"], 0) << b.out;
+    EXPECT_EQ(line["solutions"][0]["q"].get<std::vector<double>>(), answers[0]) << b.out;
+  }
 }
 
 }  // namespace

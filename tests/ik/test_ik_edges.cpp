@@ -2,6 +2,8 @@
 // closed form leaves free (never a false E_NO_SOLUTION_IN_LIMITS), the order of their checks, and
 // the chains the factory refuses. The expected choices come from brute force over the free joint,
 // which shares no selection code with the solver (only the kernel that solves a given A1).
+#include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
@@ -15,9 +17,11 @@
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace kuka_kdl {
 namespace {
@@ -78,13 +82,16 @@ KDL::Chain opwChain(double a1, double a2, bool a6_reversed = false) {
   return c;
 }
 
-double metricCost(ik::DistanceMetric m, const double* q, const double* seed, const KDL::JntArray& v) {
-  double c = 0;
+// The metric of \p q from \p seed; in long double (F), the sums and ratios of doubles up to the largest
+// do not overflow.
+template <class F = double>
+F metricCost(ik::DistanceMetric m, const double* q, const double* seed, const KDL::JntArray& v) {
+  F c = 0;
   for (unsigned i = 0; i < 6; ++i) {
-    const double d = std::abs(q[i] - seed[i]);
+    const F d = std::abs(static_cast<F>(q[i]) - static_cast<F>(seed[i]));
     c = m == ik::DistanceMetric::l2        ? c + d * d
         : m == ik::DistanceMetric::max_abs ? std::max(c, d)
-                                           : std::max(c, d / v(i));
+                                           : std::max(c, d / static_cast<F>(v(i)));
   }
   return c;
 }
@@ -480,6 +487,87 @@ TEST(IkFreeJoints, TripleSingularity) {
     // Neither A1 nor A4 is simply the seed's: the motion is shared by the three coaxial joints.
     EXPECT_GT(std::abs(out(0) - seed[0]), 1e-6);
     EXPECT_GT(std::abs(out(3) - seed[3]), 1e-6);
+  }
+}
+
+// The smallest metric (long double) over every in-limit candidate of \p all: each branch with each joint
+// at any of its 2π variants inside the limits.
+long double smallestCost(const ik::IkSolutionSet& all, const double* seed, const Arm& arm, ik::DistanceMetric m) {
+  long double best = kInf;
+  for (const ik::IkSolution& s : all.solutions) {
+    if (!s.valid || !s.in_limits) continue;
+    double q[6];
+    for (int i = 0; i < 6; ++i) {  // per joint, the variant of smallest distance (every metric is monotone in each)
+      const unsigned u = static_cast<unsigned>(i);
+      q[i] = s.q[u];
+      for (int k = -3; k <= 3; ++k) {
+        const double c = s.q[u] + k * core::kTwoPi;
+        if (c >= arm.lo(u) && c <= arm.hi(u) &&
+            std::abs(static_cast<long double>(c) - seed[i]) < std::abs(static_cast<long double>(q[i]) - seed[i]))
+          q[i] = c;
+      }
+    }
+    best = std::min(best, metricCost<long double>(m, q, seed, arm.v));
+  }
+  return best;
+}
+
+TEST(IkSeeds, HugeFiniteSeedsGiveTheNearestSolutionInEveryMetric) {
+  // Issue 23: with seeds of 1e154 and more, the squared distances overflowed (l2: Σd² = inf, as did
+  // d / v of the time metric for a speed limit below 1 rad/s), no branch was cheaper than infinity, and
+  // CartToJnt said E_NO_SOLUTION_IN_LIMITS. The answer must be the candidate of least metric, measured
+  // here in long double; the batch (every SIMD level) gives the same answer.
+  Arm arm("kr16ks", "flange");
+  for (unsigned i = 0; i < 6; ++i) arm.v(i) = 0.25 + 0.1 * i;  // below 1 rad/s: d / v overflows near 1.8e308
+  const double q0[6] = {0.3, -1.2, 1.1, 0.7, 0.9, -0.4};
+  const KDL::Frame target = arm.fk(q0);
+  const double big = std::numeric_limits<double>::max();
+  const std::vector<std::array<double, 6>> seeds = {
+      {1e154, 1e154, 1e154, 1e154, 1e154, 1e154}, {1e200, 1e200, 1e200, 1e200, 1e200, 1e200},
+      {1e300, 1e300, 1e300, 1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300, -1e300, -1e300, -1e300},
+      {1e300, 0.3, -1e300, 0.7, 1e154, -0.4},     {0.3, -1.2, 1.1, 0.7, 0.9, 1e200},
+      {big, -big, big, -big, big, -big}};
+  for (const ik::DistanceMetric m : {ik::DistanceMetric::l2, ik::DistanceMetric::max_abs, ik::DistanceMetric::time}) {
+    IkSolverHandle h = arm.make("opw", m);
+    for (const auto& seed : seeds) {
+      SCOPED_TRACE("metric " + std::to_string(static_cast<int>(m)) + ", seed " + std::to_string(seed[0]) + " ...");
+      KDL::JntArray js(6), out(6);
+      for (unsigned i = 0; i < 6; ++i) js(i) = seed[i];
+      ASSERT_GE(h.solver->CartToJnt(js, target, out), 0);
+      EXPECT_LT(test::translationError(arm.fk(out), target), 1e-9);
+      ik::IkSolutionSet all;
+      ASSERT_GE(h.analytic()->CartToJntAll(target, all), 0);
+      const long double best = smallestCost(all, seed.data(), arm, m);
+      EXPECT_LE(metricCost<long double>(m, out.data.data(), seed.data(), arm.v), best * (1 + 1e-12L));
+      for (const ik::SimdLevel level : {ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2}) {
+        ik::BatchOptions o;
+        o.simd = level;
+        double q[6];
+        int code = -1;
+        ik::solveNearestBatch(*h.analytic(), &target, 1, {seed.data(), 1}, q, &code, o);
+        ASSERT_GE(code, 0) << ik::simdLevelName(level);
+        for (unsigned i = 0; i < 6; ++i) EXPECT_EQ(q[i], out(i)) << ik::simdLevelName(level) << " joint " << i;
+      }
+    }
+  }
+}
+
+TEST(IkSeeds, HugeSeedsOnTheAlignedWristSplitIt) {
+  // A5 = 0: A4 and A6 are chosen together on their line (splitWrist), whose distances overflowed too.
+  Arm arm(opwChain(0.26, 0.035), 6.0);
+  const double q0[6] = {0.2, -1.0, 0.8, 0.5, 0.0, -0.3};
+  const KDL::Frame target = arm.fk(q0);
+  IkSolverHandle h = arm.make("opw");
+  for (const double big : {1e154, 1e200, -1e300, std::numeric_limits<double>::max()}) {
+    SCOPED_TRACE(big);
+    KDL::JntArray js(6), out(6);
+    for (unsigned i = 0; i < 6; ++i) js(i) = i == 3 || i == 5 ? big : q0[i];
+    ASSERT_GE(h.solver->CartToJnt(js, target, out), 0);
+    EXPECT_LT(test::translationError(arm.fk(out), target), 1e-9);
+    EXPECT_LT(test::rotationError(arm.fk(out), target), 1e-9);
+    for (unsigned i = 0; i < 6; ++i) EXPECT_TRUE(out(i) >= arm.lo(i) && out(i) <= arm.hi(i)) << i;
+    ik::IkSolutionSet all;
+    EXPECT_GE(h.analytic()->CartToJntAll(target, all, &js), 0);
   }
 }
 

@@ -184,18 +184,24 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
   int solveBranches(const Eigen::Isometry3d& tip, const double* seed, Branches& out) const noexcept;
   int checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept;
   void describe(const Branch& b, int index, IkSolution& s) const noexcept;
+  /// The power of two every distance to \p seed is multiplied by before the metric (its squares and
+  /// sums then finite, whatever the seed and the limits): 1 (the plain distances) unless a seed value or
+  /// a finite limit is beyond 2^497.
+  double distanceScale(const double* seed) const noexcept;
   /// Updates \p best with the branch of \p branches nearest to \p seed (2π variants and the wrist
-  /// split inside the limits); \p a1 is recorded with it.
-  void nearest(const Branches& branches, const double* seed, double a1, Nearest& best) const noexcept;
+  /// split inside the limits; distances times \p scale, distanceScale()); \p a1 is recorded with it.
+  void nearest(const Branches& branches, const double* seed, double scale, double a1, Nearest& best) const noexcept;
   /// nearest() for a branch with an aligned wrist: \p q and \p cost of its best choice; false if none.
-  bool nearestSplit(const Branch& br, const double* seed, double* q, double* cost) const noexcept;
+  bool nearestSplit(const Branch& br, const double* seed, double scale, double* q, double* cost) const noexcept;
   /// The split of an aligned wrist (A4 = \p q4, A6 = \p q6 solve it; A6 moves by \p sigma per unit of
-  /// A4 along the solutions) nearest to (\p s4, \p s6) inside the limits. \return false if none is inside.
-  bool splitWrist(double q4, double q6, double sigma, double s4, double s6, double* o4, double* o6) const noexcept;
+  /// A4 along the solutions) nearest to (\p s4, \p s6) inside the limits (distances times \p scale).
+  /// \return false if none is inside.
+  bool splitWrist(double q4, double q6, double sigma, double s4, double s6, double scale, double* o4,
+                  double* o6) const noexcept;
   /// dA6/dA4 along the aligned wrist of branch \p b (its sign depends on whether A5 is at 0 or π).
   double wristSigma(const Branch& b) const noexcept;
   /// Where A1 is free: searches it over a full turn around \p seed[0] and updates \p best.
-  void searchFreeA1(const Eigen::Isometry3d& tip, const double* seed, Nearest& best) const noexcept;
+  void searchFreeA1(const Eigen::Isometry3d& tip, const double* seed, double scale, Nearest& best) const noexcept;
   /// CartToJntAll's free joints (Singularity bits \p free) of \p branches, chosen nearest to \p seed (or
   /// zero) as CartToJnt chooses them; \p valid_count is updated when A1 is re-solved.
   void chooseFreeJoints(const Eigen::Isometry3d& tip, const double* seed, unsigned free, Branches& branches,
