@@ -3,7 +3,8 @@ inertias, KDL fidelity, analytic IK and dynamics, as ``kuka-kdl validate``.
 
 ``validate(path_or_text)`` never raises for a bad model or an unreadable file: the Report says what is
 wrong (``report.valid``, ``report.findings``, ``report.io_error``). It raises TypeError only for an
-argument that is neither a path nor URDF text. The validation runs with the GIL released.
+argument that is neither a path nor URDF text. The validation runs with the GIL released; Ctrl-C stops it
+(KeyboardInterrupt).
 """
 import dataclasses as _dataclasses
 import json as _json
@@ -100,10 +101,7 @@ def _options(base, tip, chain_checks, states, seed):
     for name, v in (("states", states), ("seed", seed)):
         if isinstance(v, bool) or not isinstance(v, int):
             raise TypeError(f"validate: {name}: expected an int, got {type(v).__name__}")
-    if states < 0:
-        raise ValueError(f"validate: states must be >= 0, got {states}")
-    if not 0 <= seed < 2 ** 64:
-        raise ValueError(f"validate: seed must be in [0, 2**64), got {seed}")
+    # (their ranges: the bindings' one int check, "validate: states: must be in 0..2147483647, got ...")
     # As the CLI's --tip '': an empty tip turns the chain checks off.
     if tip == "":
         chain_checks = False

@@ -64,9 +64,10 @@ PyIkSolver::PyIkSolver(const PyChain& chain, const std::string& method, const st
 
 Analytic& PyIkSolver::requireAnalytic(const char* call) const {
   if (!analytic_)
-    throw py::type_error(std::string(call) + ": '" + method() +
-                         "' is one of KDL's numeric solvers; only the analytic ones (opw, paul, quadratic) give "
-                         "every branch, Status and Turn");
+    raiseText(std::string(call) + ": '" + method() +
+                  "' is one of KDL's numeric solvers; only the analytic ones (opw, paul, quadratic) give every "
+                  "branch, Status and Turn",
+              PyExc_TypeError);
   return *analytic_;
 }
 

@@ -34,14 +34,14 @@ const char* reasonName(ik::PluginFailure f) {
   return "unknown";
 }
 
-std::vector<std::string> loadPlugin(py::handle path) {
+py::list loadPlugin(py::handle path) {
   const std::string file = pathArgument(path, "load_solver_plugin");
   ik::PluginLoad r;
   {
     py::gil_scoped_release released;  // dlopen and the plugin's constructors may take a while
     r = ik::loadSolverPlugin(file);
   }
-  if (r) return r.names;
+  if (r) return messageTexts(r.names);
   py::dict attributes;
   attributes["reason"] = reasonName(r.failure);
   attributes["path"] = pathObject(file);

@@ -291,7 +291,7 @@ def test_max_targets_caps_the_map():
     assert reach.DEFAULT_MAX_TARGETS == 100_000_000
     m = reach.compute("kr16ks", **COARSE)
     targets = m.summary["targets"]
-    with pytest.raises(ValueError, match="max_targets"):
+    with pytest.raises(ValueError, match="targets"):
         reach.compute("kr16ks", **COARSE, max_targets=targets // 2)
     assert reach.compute("kr16ks", **COARSE, max_targets=targets).summary == m.summary
 

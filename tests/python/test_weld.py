@@ -497,7 +497,7 @@ def test_ctrl_c_stops_a_long_job():
 def test_max_samples_caps_the_job():
     assert weld.DEFAULT_MAX_SAMPLES == 1000000
     j = weld.run(dt=0.01, max_samples=50)
-    assert not j.ok and j.outcome == "invalid_input" and "max_samples" in j.message
+    assert not j.ok and not j.solved and "samples" in j.message  # (with the estimate)
     assert weld.run(dt=0.01, max_samples=10 ** 7).ok
     with pytest.raises(ValueError, match=r"weld.run: max_samples: must be in 1\.\."):
         weld.run(max_samples=-1)
@@ -515,8 +515,13 @@ def test_a_nul_byte_path_is_a_program_error_with_a_message():
 
 
 def test_non_utf8_names_in_the_job_and_its_krl(tmp_path):
-    j = weld.run(robot=str(non_utf8_model(tmp_path)))
-    assert j.to_dict()["robot"] == "kr16ks-\ufffdt\ufffd"
-    if j.solved:
-        src, dat = j.krl()
-        assert isinstance(src, str) and isinstance(dat, str)
+    """A program file whose name line is Latin-1 and a model with Latin-1 names: the KRL (which carries the
+    program's name) raised UnicodeDecodeError; every text comes out with U+FFFD."""
+    program = tmp_path / "latin1.weld"
+    text = open(PAPER, "rb").read()
+    program.write_bytes(text.replace(b"program: KR-16KS welding paper", b"program: Schwei\xdfnaht \xe9t\xe9", 1))
+    j = weld.run(program, robot=str(non_utf8_model(tmp_path)))
+    assert j.solved and j.to_dict()["robot"] == "kr16ks-\ufffdt\ufffd"
+    assert j.program_name.startswith("Schwei\ufffdnaht \ufffdt\ufffd")
+    src, dat = j.krl()
+    assert "Schwei\ufffdnaht \ufffdt\ufffd" in src and isinstance(dat, str)
