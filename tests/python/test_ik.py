@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import kuka_kdl
-from conftest import child_ok, random_q, rss_bytes, rss_grew_less_than, run_child
+from conftest import child_ok, interrupt_delay, random_q, rss_bytes, rss_grew_less_than, run_child
 
 ANALYTIC = ("opw", "paul", "quadratic")
 
@@ -445,3 +445,13 @@ def test_numeric_solvers_give_the_non_finite_code_for_nan_targets(kr16ks, method
     stack = np.stack([kr16ks.fk(np.full(6, 0.2)), bad, np.full((4, 4), np.inf)])
     q, codes = solver.solve(stack, np.full(6, 0.2))
     assert codes.tolist()[1:] == [kuka_kdl.IkSolver.E_NON_FINITE_INPUT] * 2 and codes[0] >= 0
+
+
+def test_ctrl_c_stops_a_long_stack():
+    """SIGINT 1 s into a stack of 2e5 targets for KDL's LMA (~1e-4 s each: many seconds) reaches Python
+    within 0.5 s (the analytic solvers' chunks are shorter still)."""
+    setup = ("import numpy as np\nc = kuka_kdl.load_model('kr16ks').chain()\n"
+             "s = kuka_kdl.IkSolver(c, 'kdl-lma')\n"
+             "T = np.ascontiguousarray(np.broadcast_to(c.fk(np.full(6, 0.3)), (200000, 4, 4)))")
+    delay = interrupt_delay("s.solve(T, np.full(6, 0.29))", setup=setup)
+    assert delay < 0.5, f"KeyboardInterrupt {delay:.2f} s after the signal"

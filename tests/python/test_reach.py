@@ -12,7 +12,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import reach
 
-from conftest import non_utf8_model, random_q, traced_growth
+from conftest import interrupt_delay, non_utf8_model, random_q, traced_growth
 from helpers_rest import cli, runs_without_gil, stub_mismatches
 
 COARSE = dict(resolution=0.25, directions=8, turns=2)
@@ -299,3 +299,9 @@ def test_max_targets_caps_the_map():
 def test_non_utf8_names_in_the_reports(tmp_path):
     m = reach.compute(str(non_utf8_model(tmp_path)), **COARSE)
     assert json.loads(m.to_json())["robot"] == "kr16ks-\ufffdt\ufffd" and "kr16ks-\ufffd" in m.summary_text()
+
+
+def test_ctrl_c_stops_a_long_map():
+    """SIGINT 1 s into a map of ~4e7 targets on one thread (~8 s of work) reaches Python within 0.5 s."""
+    delay = interrupt_delay("kuka_kdl.reach.compute('kr16ks', resolution=0.04, threads=1)")
+    assert delay < 0.5, f"KeyboardInterrupt {delay:.2f} s after the signal"
