@@ -288,7 +288,7 @@ def test_int_arguments_beyond_their_type_name_the_range():
 
 
 def test_max_targets_caps_the_map():
-    assert reach.DEFAULT_MAX_TARGETS == 100_000_000
+    assert reach.compute.__kwdefaults__["max_targets"] == reach.DEFAULT_MAX_TARGETS > 0  # the library's
     m = reach.compute("kr16ks", **COARSE)
     targets = m.summary["targets"]
     with pytest.raises(ValueError, match="targets"):

@@ -230,7 +230,7 @@ def test_ctrl_c_stops_a_long_study():
 
 
 def test_max_samples_caps_the_study():
-    assert trajectory.DEFAULT_MAX_SAMPLES == 1000000
+    assert trajectory.run.__kwdefaults__["max_samples"] == trajectory.DEFAULT_MAX_SAMPLES > 0  # the library's
     with pytest.raises(ValueError, match="samples"):
         trajectory.run(dt=0.002, max_samples=100)  # ~3000 samples
     assert len(trajectory.run(dt=0.02, max_samples=1000).samples) <= 1000

@@ -495,7 +495,7 @@ def test_ctrl_c_stops_a_long_job():
 
 
 def test_max_samples_caps_the_job():
-    assert weld.DEFAULT_MAX_SAMPLES == 1000000
+    assert weld.run.__kwdefaults__["max_samples"] == weld.DEFAULT_MAX_SAMPLES > 0  # the library's
     j = weld.run(dt=0.01, max_samples=50)
     assert not j.ok and not j.solved and "samples" in j.message  # (with the estimate)
     assert weld.run(dt=0.01, max_samples=10 ** 7).ok
