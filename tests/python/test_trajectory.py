@@ -159,7 +159,8 @@ def test_out_of_reach_is_an_outcome_with_the_cli_message(tmp_path):
     (dict(payload=-1.0), ValueError, "options.payload"),
     (dict(payload_cog=(0, float("inf"), 0)), ValueError, "options.payload"),
     (dict(gain=float("nan")), ValueError, "options.payload"),
-    (dict(dt=1e-7), ValueError, "options.dt"),
+    (dict(dt=100.0), ValueError, "options.dt: the path would have 2 samples"),
+    (dict(dt=1e-7), ValueError, "the path would have 5.9.*e\\+07 samples"),  # (the cap: max_samples)
     (dict(start=(1.0, 2.0)), ValueError, "start"),
     (dict(end=np.zeros((2, 3))), ValueError, "end"),
     (dict(payload_cog="0,0,0"), TypeError, "payload_cog"),

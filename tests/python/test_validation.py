@@ -82,7 +82,7 @@ def test_broken_manifest_codes_found():
         path = os.path.join(BROKEN_DIR, name)
         if not os.path.exists(path):
             continue
-        r = validation.validate(path, states=0)
+        r = validation.validate(path, states=10 if code.startswith("fidelity.") else 0)  # (FK states: fidelity)
         assert r.has(code), (name, code, r)
         assert r.valid == (exit_code == "0"), name
 
