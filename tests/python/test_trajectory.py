@@ -11,7 +11,7 @@ import pytest
 import kuka_kdl
 from kuka_kdl import dynamics, trajectory
 
-from conftest import traced_growth
+from conftest import interrupt_delay, non_utf8_model, traced_growth
 from helpers_rest import cli, runs_without_gil, stub_mismatches
 
 FAST = dict(dt=0.01)
@@ -159,7 +159,8 @@ def test_out_of_reach_is_an_outcome_with_the_cli_message(tmp_path):
     (dict(payload=-1.0), ValueError, "options.payload"),
     (dict(payload_cog=(0, float("inf"), 0)), ValueError, "options.payload"),
     (dict(gain=float("nan")), ValueError, "options.payload"),
-    (dict(dt=1e-7), ValueError, "options.dt"),
+    (dict(dt=100.0), ValueError, "options.dt: the path would have 2 samples"),
+    (dict(dt=1e-7), ValueError, "the path would have 5.9.*e\\+07 samples"),  # (the cap: max_samples)
     (dict(start=(1.0, 2.0)), ValueError, "start"),
     (dict(end=np.zeros((2, 3))), ValueError, "end"),
     (dict(payload_cog="0,0,0"), TypeError, "payload_cog"),
@@ -220,3 +221,25 @@ def test_no_leak_over_many_calls():
 def test_stub_matches_the_module():
     assert stub_mismatches(kuka_kdl.trajectory) == []
     assert all(getattr(trajectory, n).__doc__ for n in ("run", "Study"))
+
+
+def test_ctrl_c_stops_a_long_study():
+    """StudyOptions::progress bound: SIGINT 1 s into a study of ~6e5 samples (~20 s of work)
+    reaches Python as KeyboardInterrupt within 0.5 s."""
+    delay = interrupt_delay("trajectory.run(dt=0.00001)")
+    assert delay < 0.5, f"KeyboardInterrupt {delay:.2f} s after the signal"
+
+
+def test_max_samples_caps_the_study():
+    assert trajectory.run.__kwdefaults__["max_samples"] == trajectory.DEFAULT_MAX_SAMPLES > 0  # the library's
+    with pytest.raises(ValueError, match="samples"):
+        trajectory.run(dt=0.002, max_samples=100)  # ~3000 samples
+    assert len(trajectory.run(dt=0.02, max_samples=1000).samples) <= 1000
+    with pytest.raises(ValueError, match=r"trajectory.run: max_samples: must be in 1\.\."):
+        trajectory.run(max_samples=0)
+
+
+def test_non_utf8_names_in_the_reports(tmp_path):
+    s = trajectory.run(str(non_utf8_model(tmp_path)))
+    assert s.ok and s.joint_names[0] == "a\ufffd1"
+    assert "kr16ks-\ufffdt\ufffd" in s.to_json() and "kr16ks-\ufffdt\ufffd" in s.summary_text()
