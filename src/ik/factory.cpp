@@ -12,6 +12,7 @@
 #include <kdl/chainiksolvervel_pinv.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -60,6 +61,27 @@ IkSolverHandle makeAnalytic(IkSolverHandle h, const KDL::Chain& chain, const IkL
   return h;
 }
 
+// KDL's numeric solvers iterate on a NaN or Inf target or seed and end with their own failure code (−5):
+// the wrappers refuse those inputs first with the documented E_NON_FINITE_INPUT, once the sizes are
+// right (a size mismatch stays KDL's E_SIZE_MISMATCH).
+int checkNumericInputs(const KDL::Chain& chain, const KDL::JntArray& q_init, const KDL::Frame& p_in,
+                       const KDL::JntArray& q_out) {
+  const unsigned n = chain.getNrOfJoints();
+  if (q_init.rows() != n || q_out.rows() != n) return KDL::SolverI::E_NOERROR;
+  bool finite = q_init.data.allFinite();
+  for (int i = 0; i < 3; ++i) finite = finite && std::isfinite(p_in.p(i));
+  for (const double m : p_in.M.data) finite = finite && std::isfinite(m);
+  return finite ? KDL::SolverI::E_NOERROR : ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT;
+}
+
+// The text of E_NON_FINITE_INPUT (the analytic solvers' table), else \p kdl's own.
+const char* numericStrError(int e, const KDL::SolverI& kdl) {
+  if (e == ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT)
+    for (const auto& c : ChainIkSolverPos_Analytic::kCodes)
+      if (c.code == e) return c.text;
+  return kdl.strError(e);
+}
+
 class OwningNrJl : private ChainHolder, public KDL::ChainIkSolverPos {
  public:
   OwningNrJl(const KDL::Chain& c, const IkLimits& l)
@@ -69,6 +91,7 @@ class OwningNrJl : private ChainHolder, public KDL::ChainIkSolverPos {
         nr_(chain, filled(l.lower, chain.getNrOfJoints(), -kInf), filled(l.upper, chain.getNrOfJoints(), kInf), fk_,
             vel_, 500, 1e-12) {}
   int CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) override {
+    if (const int e = checkNumericInputs(chain, q_init, p_in, q_out)) return (error = e);
     return (error = nr_.CartToJnt(q_init, p_in, q_out));
   }
   void updateInternalDataStructures() override {
@@ -76,7 +99,7 @@ class OwningNrJl : private ChainHolder, public KDL::ChainIkSolverPos {
     vel_.updateInternalDataStructures();
     nr_.updateInternalDataStructures();
   }
-  const char* strError(const int e) const override { return nr_.strError(e); }
+  const char* strError(const int e) const override { return numericStrError(e, nr_); }
 
  private:
   KDL::ChainFkSolverPos_recursive fk_;
@@ -88,10 +111,11 @@ class OwningLma : private ChainHolder, public KDL::ChainIkSolverPos {
  public:
   explicit OwningLma(const KDL::Chain& c) : ChainHolder(c), lma_(chain, 1e-12, 500) {}
   int CartToJnt(const KDL::JntArray& q_init, const KDL::Frame& p_in, KDL::JntArray& q_out) override {
+    if (const int e = checkNumericInputs(chain, q_init, p_in, q_out)) return (error = e);
     return (error = lma_.CartToJnt(q_init, p_in, q_out));
   }
   void updateInternalDataStructures() override { lma_.updateInternalDataStructures(); }
-  const char* strError(const int e) const override { return lma_.strError(e); }
+  const char* strError(const int e) const override { return numericStrError(e, lma_); }
 
  private:
   KDL::ChainIkSolverPos_LMA lma_;

@@ -1,6 +1,7 @@
 // Solvers by name: every one reaches the target, they agree with each other, and KUKA Status/Turn
 // selects the configuration a controller would take.
 #include <kuka_kdl/conventions/status_turn.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 
 #include "support/test_support.hpp"
@@ -9,6 +10,8 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include <cstdio>
+#include <limits>
+#include <string>
 #include <random>
 
 namespace kuka_kdl {
@@ -51,6 +54,42 @@ TEST(IkFactory, SolversOwnTheirChain) {
   seed(0) += 0.05;
   EXPECT_GE(h.solver->CartToJnt(seed, target, out), 0);
   EXPECT_LT(test::translationError(fk(again.chain, out), target), 1e-9);
+}
+
+TEST(IkFactory, EveryBuiltinSolverSaysNonFiniteInputForNanOrInfTargetsAndSeeds) {
+  // Issue 23: KDL's numeric solvers (kdl-nr-jl, kdl-lma) iterated on NaN and returned their own -5;
+  // every built-in method returns the documented E_NON_FINITE_INPUT (-104) and its text, and leaves the
+  // output as it was. A size mismatch is still E_SIZE_MISMATCH.
+  const KinematicChain kc = chainOf("kr16ks");
+  KDL::JntArray q(6);
+  q(1) = -1.2, q(2) = 1.0, q(4) = 0.5;
+  const KDL::Frame good = fk(kc.chain, q);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const std::string name : {"opw", "paul", "quadratic", "kdl-nr-jl", "kdl-lma"}) {
+    SCOPED_TRACE(name);
+    const IkSolverHandle h = makeIkSolver(name, kc);
+    ASSERT_TRUE(h) << h.error;
+    for (const double bad : {nan, inf, -inf}) {
+      KDL::Frame target = good;
+      target.p(2) = bad;
+      KDL::Frame rotation = good;
+      rotation.M(1, 1) = bad;
+      KDL::JntArray seed = q, out(6);
+      out(0) = 7;
+      for (const KDL::Frame* f : {&target, &rotation}) {
+        EXPECT_EQ(h.solver->CartToJnt(q, *f, out), ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT);
+        EXPECT_EQ(h.solver->getError(), ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT);
+      }
+      seed(3) = bad;
+      EXPECT_EQ(h.solver->CartToJnt(seed, good, out), ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT);
+      EXPECT_EQ(out(0), 7);
+      EXPECT_NE(std::string(h.solver->strError(ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT)).find("NaN or Inf"),
+                std::string::npos);
+    }
+    KDL::JntArray small(5), out(6);
+    EXPECT_EQ(h.solver->CartToJnt(small, good, out), KDL::SolverI::E_SIZE_MISMATCH);
+    EXPECT_GE(h.solver->CartToJnt(q, good, out), 0);  // the same solver still solves
+  }
 }
 
 class AllSolvers : public ::testing::TestWithParam<std::string> {};

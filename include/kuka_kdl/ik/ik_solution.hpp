@@ -56,7 +56,8 @@ inline RotationCheck checkRotation(const KDL::Rotation& r) noexcept {
   for (int i = 0; i < 3; ++i)
     for (int k = i; k < 3; ++k) {
       const double e = std::abs(r(0, i) * r(0, k) + r(1, i) * r(1, k) + r(2, i) * r(2, k) - (i == k ? 1.0 : 0.0));
-      if (!(e <= c.orthonormality_error)) c.orthonormality_error = e;  // Inf sticks; NaN also makes det NaN
+      // NaN (0·Inf, Inf − Inf) and Inf stick: a later finite error must not replace them.
+      if (e > c.orthonormality_error || e != e) c.orthonormality_error = e;
     }
   c.det = r(0, 0) * (r(1, 1) * r(2, 2) - r(1, 2) * r(2, 1)) - r(0, 1) * (r(1, 0) * r(2, 2) - r(1, 2) * r(2, 0)) +
           r(0, 2) * (r(1, 0) * r(2, 1) - r(1, 1) * r(2, 0));
