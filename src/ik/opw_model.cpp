@@ -293,6 +293,19 @@ double fkResidual(const KDL::Chain& chain, const OpwModel& m) {
   return residual;
 }
 
+// The arm lengths the closed form divides by (opw_kernel.cpp: 1 / (2·c2·√(c3² + a2²))): with A3 on the
+// A2 axis (c2 = 0) or the wrist centre on the A3 axis (c3 = a2 = 0) the wrist centre does not fix A2
+// and A3 (a joint is free on every pose), which the closed form cannot serve.
+OpwExtraction checkArmLengths(const OpwModel& m) {
+  if (!(m.g.c2 > 0))
+    return fail("upper_arm_length", "the upper arm has zero length (c2 = 0: axis 3 on axis 2), so the wrist "
+                                    "centre does not fix A2 and A3 apart");
+  if (!(m.forearmLength() > 0))
+    return fail("forearm_length", "the forearm has zero length (c3 = a2 = 0: the wrist centre on axis 3), so "
+                                  "the wrist centre does not fix A3");
+  return {};
+}
+
 }  // namespace
 
 OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
@@ -308,6 +321,7 @@ OpwExtraction extractOpwModel(const KDL::Chain& shared_chain, double tol) {
   const double theta23 = deriveArm(j0, cb, tol, m, x_fore);
   deriveWrist(chain, j0, cb, theta23, x_fore, tol, m);
   snapAndFrame(j0, cb, tol, m);
+  if (OpwExtraction e = checkArmLengths(m); !e.property.empty()) return e;
   OpwExtraction e;
   e.fk_residual = fkResidual(chain, m);
   e.model = m;

@@ -101,7 +101,7 @@ UPose inverse(const UPose& a) {
 UPose jointPose(const urdf::Joint& j, double q) {
   UPose motion;
   const urdf::Vector3& ax = j.axis;
-  const double n = std::sqrt(ax.x * ax.x + ax.y * ax.y + ax.z * ax.z);
+  const double n = std::hypot(ax.x, ax.y, ax.z);  // no overflow for an axis of length 1e155 or more
   if (n > 0 && (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS)) {
     const double s = std::sin(q / 2) / n;
     motion.r = urdf::Rotation(ax.x * s, ax.y * s, ax.z * s, std::cos(q / 2));
@@ -262,15 +262,13 @@ void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain
     KDL::Frame f;
     fk.JntToCart(q, f);
     const UPose u = compose(inverse(poseOf(base_path, q)), poseOf(tip_path, q));
-    const double ep =
-        std::sqrt(std::pow(f.p.x() - u.p.x, 2) + std::pow(f.p.y() - u.p.y, 2) + std::pow(f.p.z() - u.p.z, 2));
+    const double ep = std::hypot(f.p.x() - u.p.x, f.p.y() - u.p.y, f.p.z() - u.p.z);  // scaled: no overflow
     double er = 0;
     const KDL::Vector cols[3] = {f.M.UnitX(), f.M.UnitY(), f.M.UnitZ()};
     const urdf::Vector3 units[3] = {urdf::Vector3(1, 0, 0), urdf::Vector3(0, 1, 0), urdf::Vector3(0, 0, 1)};
     for (int k = 0; k < 3; ++k) {
       const urdf::Vector3 c = u.r * units[k];
-      er = std::max(er, std::sqrt(std::pow(cols[k].x() - c.x, 2) + std::pow(cols[k].y() - c.y, 2) +
-                                  std::pow(cols[k].z() - c.z, 2)));
+      er = std::max(er, std::hypot(cols[k].x() - c.x, cols[k].y() - c.y, cols[k].z() - c.z));
     }
     if (std::isnan(ep) || std::isnan(er)) {
       max_p = max_r = std::numeric_limits<double>::quiet_NaN();

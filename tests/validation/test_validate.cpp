@@ -1,6 +1,8 @@
 // The validator: the shipped models are valid and their sampled checks agree to rounding; each defect
 // is found, named and located; every code is in the code table and in docs/validator.md; one validation
 // parses the text once with each parser.
+#include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
+#include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/validation/codes.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 
@@ -144,6 +146,54 @@ TEST(Validate, ProgressIsToldAlongTheSampledChecksAndAnExceptionStopsThem) {
   validateFile(path, o);
   EXPECT_EQ(none.calls(), 1u);
   EXPECT_EQ(none.done(), none.total());
+}
+
+TEST(Validate, DegenerateArmsAreRefusedByTheOpwExtractionByName) {
+  // Issue 23: an OPW-shaped arm whose upper arm or forearm has zero length was accepted as OPW-class
+  // and then failed its own round trips (the wrist centre does not fix A2/A3). The extraction refuses
+  // it, naming the property; the solver made on it says E_NOT_OPW_CHAIN, and a numeric solver serves it.
+  for (const auto& [file, property] : {std::pair<const char*, const char*>{"zero_length_arm.urdf", "upper_arm_length"},
+                                       {"zero_forearm.urdf", "forearm_length"}}) {
+    SCOPED_TRACE(file);
+    const std::string path = test::dataPath(std::string("urdf_broken/") + file);
+    const KinematicChain kc = RobotModel::fromFile(path).chain("base_link", "tool0");
+    const ChainIkSolverPos_OPW solver(kc.chain, kc.lowerLimits(), kc.upperLimits());
+    EXPECT_FALSE(solver.extraction().ok);
+    EXPECT_EQ(solver.extraction().property, property) << solver.extraction().message;
+    EXPECT_NE(solver.extraction().message.find("zero length"), std::string::npos) << solver.extraction().message;
+    ChainIkSolverPos_OPW copy = solver;
+    KDL::JntArray q(6), out(6);
+    q(1) = -1.0, q(2) = 0.5, q(4) = 0.7;
+    const KDL::Frame reachable = test::fk(kc.chain, q);  // a pose of the arm itself
+    EXPECT_EQ(copy.CartToJnt(q, reachable, out), ChainIkSolverPos_Analytic::E_NOT_OPW_CHAIN);
+    const IkSolverHandle h = makeIkSolver("opw", kc);
+    EXPECT_FALSE(h);
+    EXPECT_EQ(h.property, property);
+    const Report r = validateFile(path, sampled(50));
+    EXPECT_TRUE(r.valid(true)) << r.toJson();
+    EXPECT_FALSE(r.has("ik.round_trip_failed")) << r.toJson();
+    bool named = false;
+    for (const Finding& f : r.findings) named = named || (f.code == "ik.not_opw" && f.message.find(property) != std::string::npos);
+    EXPECT_TRUE(named) << r.toJson();
+  }
+}
+
+TEST(Validate, HugeAxisVectorsAndOriginsDoNotOverflowTheFidelityCheck) {
+  // Issue 23: an axis of length 1e155 or more overflowed the validator's own pose algebra (|axis|² and
+  // the squared position differences): a correct model was INVALID (fidelity.fk_mismatch).
+  const std::string path = test::dataPath("urdf_broken/huge_axis.urdf");
+  const Report r = validateFile(path, sampled(200));
+  EXPECT_TRUE(r.valid(true)) << r.toJson();
+  EXPECT_TRUE(r.has("fidelity.fk")) << r.toJson();
+  EXPECT_LT(r.metrics.at("fidelity.fk_max_position_error"), 1e-12);
+  EXPECT_TRUE(r.has("ik.round_trip")) << r.toJson();
+  // The same arm with axes of ordinary length measures the same.
+  std::string xml = test::readFile(path);
+  for (std::size_t at; (at = xml.find("1e300")) != std::string::npos;) xml.replace(at, 5, "1");
+  const Report plain = validateString(xml, "plain", sampled(200));
+  EXPECT_TRUE(plain.has("fidelity.fk")) << plain.toJson();
+  EXPECT_EQ(plain.metrics.at("ik.a1"), r.metrics.at("ik.a1"));
+  EXPECT_EQ(plain.metrics.at("ik.c3"), r.metrics.at("ik.c3"));
 }
 
 TEST(Validate, FindingsCarryTheLineOfTheirElement) {

@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<!-- an OPW-shaped 6R arm whose links all have zero length: every pose of the wrist centre is the origin, A2 and A3 are not fixed by it (the OPW closed form refuses it: upper_arm_length) -->
+<robot name="zero_length_arm">
+  <link name="base_link"/>
+  <link name="link_1"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="link_2"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="link_3"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="link_4"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="link_5"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="link_6"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="tool0"/>
+  <joint name="a1" type="revolute"><parent link="base_link"/><child link="link_1"/><origin xyz="0 0 0"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="2" effort="50"/></joint>
+  <joint name="a2" type="revolute"><parent link="link_1"/><child link="link_2"/><origin xyz="0 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="2" effort="50"/></joint>
+  <joint name="a3" type="revolute"><parent link="link_2"/><child link="link_3"/><origin xyz="0 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="2" effort="50"/></joint>
+  <joint name="a4" type="revolute"><parent link="link_3"/><child link="link_4"/><origin xyz="0 0 0"/><axis xyz="1 0 0"/><limit lower="-3" upper="3" velocity="2" effort="50"/></joint>
+  <joint name="a5" type="revolute"><parent link="link_4"/><child link="link_5"/><origin xyz="0 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="2" effort="50"/></joint>
+  <joint name="a6" type="revolute"><parent link="link_5"/><child link="link_6"/><origin xyz="0 0 0"/><axis xyz="1 0 0"/><limit lower="-3" upper="3" velocity="2" effort="50"/></joint>
+  <joint name="tool0_joint" type="fixed"><parent link="link_6"/><child link="tool0"/><origin xyz="0 0 0"/></joint>
+</robot>
