@@ -155,9 +155,37 @@ double distanceFromShoulderCircle(const Setup& s, const Eigen::Vector3d& pb) {
   return std::hypot(std::hypot(pb.x(), pb.y()) - s.geometry.shoulder_radius, pb.z() - s.geometry.shoulder_height);
 }
 
-// The grid: voxel centres at integer multiples of the resolution inside the envelope's bounding box
-// (the canonical cylinder around A1, in the chain base frame) and the region.
-Result makeGrid(const Setup& s, const ReachOptions& o, ReachMap& map) {
+// The cap on the work (ReachOptions::max_targets), before any IK: the targets of the candidate voxels,
+// with what they would take (time at the measured rate, memory of the map and its CSV).
+Result checkWork(std::size_t candidates, std::size_t orientations, std::size_t voxels, const ReachOptions& o) {
+  constexpr double kTargetsPerSecond = 4e6;  // measured: the default map's 2.67 million targets in 0.6 s (2 cores, AVX2)
+  constexpr double kBytesPerVoxel = 40 + 60;  // ReachVoxel, and its line of the CSV
+  const double targets = static_cast<double>(candidates) * static_cast<double>(orientations);
+  if (targets <= static_cast<double>(o.max_targets)) return Result::success();
+  const double seconds = targets / kTargetsPerSecond;
+  const std::string time = seconds < 3600 ? core::general(seconds / 60, 2) + " min" : core::general(seconds / 3600, 2) + " h";
+  return Result::failure(Outcome::invalid_input,
+                         "the map would solve " + core::general(targets, 3) + " IK targets (" + std::to_string(candidates) +
+                             " voxels x " + std::to_string(orientations) + " orientations): about " + time +
+                             " at ~4e6 targets/s, " + core::general(voxels * kBytesPerVoxel / 1e6, 3) +
+                             " MB; the cap is " + std::to_string(o.max_targets) +
+                             " targets: use a coarser resolution, fewer orientations or a region, or raise "
+                             "max_targets (kuka-kdl reach --max-targets N)",
+                         "max_targets");
+}
+
+// The grid's extent: voxel centres at integer multiples of the resolution inside the envelope's bounding
+// box (the canonical cylinder around A1, in the chain base frame) and the region.
+struct GridExtent {
+  long first[3], count[3];
+  double res;
+  KDL::Vector centre(long i, long j, long k) const {
+    return KDL::Vector((first[0] + i) * res, (first[1] + j) * res, (first[2] + k) * res);
+  }
+  std::size_t voxels() const { return static_cast<std::size_t>(count[0] * count[1] * count[2]); }
+};
+
+Result gridExtent(const Setup& s, const ReachOptions& o, GridExtent& grid) {
   const ReachGeometry& g = s.geometry;
   const double rho = g.shoulder_radius + s.bound, z0 = g.shoulder_height - s.bound, z1 = g.shoulder_height + s.bound;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf), hi = -lo;
@@ -186,14 +214,30 @@ Result makeGrid(const Setup& s, const ReachOptions& o, ReachMap& map) {
     if (!(std::abs(first_d[i]) < 1e15))  // a resolution far below the region's coordinates
       return Result::failure(Outcome::invalid_input, "the resolution is too fine for the grid's coordinates",
                              "resolution");
-  long first[3], count[3];  // each count <= kMaxReachVoxels, each first within the envelope box / res
-  for (int i = 0; i < 3; ++i) first[i] = static_cast<long>(first_d[i]), count[i] = static_cast<long>(count_d[i]);
-  map.nx = static_cast<int>(count[0]), map.ny = static_cast<int>(count[1]), map.nz = static_cast<int>(count[2]);
-  map.voxels.reserve(static_cast<std::size_t>(total));
-  for (long k = 0; k < count[2]; ++k)
-    for (long j = 0; j < count[1]; ++j)
-      for (long i = 0; i < count[0]; ++i)
-        map.voxels.push_back({KDL::Vector((first[0] + i) * res, (first[1] + j) * res, (first[2] + k) * res), 0, 0});
+  // each count <= kMaxReachVoxels, each first within the envelope box / res
+  for (int i = 0; i < 3; ++i) grid.first[i] = static_cast<long>(first_d[i]), grid.count[i] = static_cast<long>(count_d[i]);
+  grid.res = res;
+  return Result::success();
+}
+
+bool isCandidate(const Setup& s, const KDL::Vector& centre) {
+  return distanceFromShoulderCircle(s, canonical(s, centre)) <= s.bound;
+}
+
+// The grid (gridExtent), once its IK work is within the cap (checkWork): nothing is allocated before.
+Result makeGrid(const Setup& s, const ReachOptions& o, ReachMap& map) {
+  GridExtent grid{};
+  if (Result r = gridExtent(s, o, grid); !r) return r;
+  std::size_t candidates = 0;
+  for (long k = 0; k < grid.count[2]; ++k)
+    for (long j = 0; j < grid.count[1]; ++j)
+      for (long i = 0; i < grid.count[0]; ++i) candidates += isCandidate(s, grid.centre(i, j, k));
+  if (Result r = checkWork(candidates, s.orientations.size(), grid.voxels(), o); !r) return r;
+  map.nx = static_cast<int>(grid.count[0]), map.ny = static_cast<int>(grid.count[1]), map.nz = static_cast<int>(grid.count[2]);
+  map.voxels.reserve(grid.voxels());
+  for (long k = 0; k < grid.count[2]; ++k)
+    for (long j = 0; j < grid.count[1]; ++j)
+      for (long i = 0; i < grid.count[0]; ++i) map.voxels.push_back({grid.centre(i, j, k), 0, 0});
   return Result::success();
 }
 
@@ -346,12 +390,12 @@ void summarise(const Setup& s, const Stats& st, std::size_t candidates, ReachMap
 std::vector<std::size_t> candidateVoxels(const Setup& s, const ReachMap& map) {
   std::vector<std::size_t> ids;
   for (std::size_t i = 0; i < map.voxels.size(); ++i)
-    if (distanceFromShoulderCircle(s, canonical(s, map.voxels[i].centre)) <= s.bound) ids.push_back(i);
+    if (isCandidate(s, map.voxels[i].centre)) ids.push_back(i);
   return ids;
 }
 
-void solveAll(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const ReachOptions& o, ReachMap& map) {
-  const std::vector<std::size_t> ids = candidateVoxels(s, map);
+void solveAll(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const ReachOptions& o,
+              const std::vector<std::size_t>& ids, ReachMap& map) {
   const std::size_t k = s.orientations.size(), per_chunk = std::max<std::size_t>(1, kChunkTargets / k);
   const std::size_t total = ids.size() * k;
   Batch b;
@@ -431,7 +475,7 @@ ReachMap computeReachMap(const KinematicChain& chain, const ReachOptions& o) {
   map.orientations = s.orientations;
   map.result = makeGrid(s, o, map);
   if (!map.result) return map;
-  solveAll(s, solver, o, map);
+  solveAll(s, solver, o, candidateVoxels(s, map), map);
   return map;
 }
 

@@ -4,6 +4,8 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+
+#include <chrono>
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
@@ -154,6 +156,31 @@ TEST_F(CliReach, UsageErrorsAreExitTwoAndWriteNothing) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << c.args;
   }
+}
+
+TEST_F(CliReach, TooMuchWorkIsRefusedAtOnceAndMaxTargetsRaisesTheCap) {
+  // Issue 23: 6.4e10 targets were accepted (hours). Refused before any work, exit 2, the estimate and the
+  // option in the message; --max-targets below a small map's targets refuses it too, at its count runs it.
+  const fs::path out = dir_ / "none";
+  const auto start = std::chrono::steady_clock::now();
+  const ReachRun r = run("kr16ks --resolution 0.022 --orientations 32768 --turns 1 --no-plot --out " + out.string());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  EXPECT_EQ(r.code, 2) << r.err;
+  for (const char* part : {"--max-targets: the map would solve 6.42e+10 IK targets", " h at ", " MB", "--max-targets N"})
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " in: " << r.err;
+  EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
+  const ReachRun small = run("kr16ks" + kCoarse + " --no-plot --json --out " + (dir_ / "a").string());
+  ASSERT_EQ(small.code, 0) << small.err;
+  const std::size_t targets = nlohmann::json::parse(small.out)["targets"].get<std::size_t>();
+  EXPECT_EQ(run("kr16ks" + kCoarse + " --no-plot --max-targets " + std::to_string(targets - 1) + " --out " +
+                (dir_ / "b").string())
+                .code,
+            2);
+  EXPECT_EQ(run("kr16ks" + kCoarse + " --no-plot --max-targets " + std::to_string(targets) + " --out " +
+                (dir_ / "c").string())
+                .code,
+            0);
+  EXPECT_EQ(run("kr16ks --max-targets 0 --no-plot --out " + out.string()).code, 2);
 }
 
 TEST_F(CliReach, AFailedRunLeavesTheEarlierSetAndARerunReplacesIt) {

@@ -8,6 +8,8 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+
+#include <chrono>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
@@ -293,6 +295,33 @@ TEST(ReachMap, CsvHasOneRowPerVoxel) {
   }
   EXPECT_EQ(rows, map.voxels.size());
   EXPECT_EQ(reached, map.summary.reachable);
+}
+
+TEST(ReachMap, TooMuchWorkIsRefusedAtOnceWithTheEstimate) {
+  // Issue 23: 0.022 m x 32768 orientations (6.4e10 IK targets, hours) was accepted. The cap is checked
+  // before the grid is allocated; the message gives the targets, time and memory and how to raise it.
+  const KinematicChain kc = kr16();
+  task::ReachOptions o;
+  o.resolution = 0.022, o.directions = 32768, o.turns = 1;
+  const auto start = std::chrono::steady_clock::now();
+  const task::ReachMap refused = task::computeReachMap(kc, o);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  EXPECT_EQ(refused.result.outcome, core::Outcome::invalid_input);
+  EXPECT_EQ(refused.result.where, "max_targets");
+  for (const char* part : {"6.42e+10 IK targets", "x 32768 orientations", " h at ", " MB", "1000000000", "max_targets",
+                           "--max-targets"})
+    EXPECT_NE(refused.result.message.find(part), std::string::npos) << part << " in: " << refused.result.message;
+  EXPECT_TRUE(refused.voxels.empty());
+  // The cap counts the targets solved: a cap of exactly those of a coarse map lets it run, one less not.
+  o = coarse();
+  const task::ReachMap ran = task::computeReachMap(kc, o);
+  ASSERT_TRUE(ran.result.ok()) << ran.result.message;
+  o.max_targets = ran.summary.targets;
+  EXPECT_TRUE(task::computeReachMap(kc, o).result.ok());
+  o.max_targets = ran.summary.targets - 1;
+  EXPECT_EQ(task::computeReachMap(kc, o).result.where, "max_targets");
+  // The default cap allows the default map (2.7 million targets).
+  EXPECT_GT(task::ReachOptions().max_targets, 100 * ran.summary.targets);
 }
 
 TEST(ReachMap, BadOptionsSayWhich) {

@@ -29,6 +29,7 @@ struct ReachArgs {
   std::optional<double> slice_z;
   bool wrist_centre = false;
   unsigned threads = 0;
+  std::size_t max_targets = task::ReachOptions().max_targets;
   std::string out;
   bool no_plot = false;
   bool json = false;
@@ -67,6 +68,7 @@ task::ReachOptions reachOptions(const ReachArgs& a) {
   o.directions = a.directions;
   o.turns = a.turns;
   o.threads = a.threads;
+  o.max_targets = a.max_targets;
   o.point = a.wrist_centre ? task::ReachPoint::wrist_centre : task::ReachPoint::tip;
   if (!a.orientation.empty()) {
     const auto v = parseNumberList(a.orientation, "--orientation");
@@ -87,7 +89,8 @@ task::ReachOptions reachOptions(const ReachArgs& a) {
 [[noreturn]] void throwOptionError(const core::Result& r) {
   static const std::pair<const char*, const char*> options[] = {
       {"resolution", "--resolution"}, {"directions", "--orientations"}, {"turns", "--turns"},
-      {"orientation", "--orientation"}, {"region", "--region"}, {"grid", "--resolution"}};
+      {"orientation", "--orientation"}, {"region", "--region"}, {"grid", "--resolution"},
+      {"max_targets", "--max-targets"}};
   for (const auto& [field, option] : options)
     if (r.where == field) throw UsageError(std::string(option) + ": " + r.message);
   throw UsageError(r.message);
@@ -169,6 +172,10 @@ Action addReachCommand(CLI::App& app) {
   sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0u, 1024u));
+  sub->add_option("--max-targets", args->max_targets,
+                  "the most IK targets (voxels x orientations) to solve; a larger map is refused before any work")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--out", args->out, "output folder (default reach_<robot>)");
   sub->add_flag("--no-plot", args->no_plot, "skip the PNG slices (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the summary as JSON");

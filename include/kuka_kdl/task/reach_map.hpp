@@ -44,9 +44,11 @@ struct ReachOptions {
   ReachPoint point = ReachPoint::tip;
   std::optional<ReachBox> region;  ///< only this box (clipped to the envelope); default: the whole envelope
   unsigned threads = 0;            ///< ik::BatchOptions::threads (0 = all cores)
-  /// The most IK targets (voxels × orientations) the map may solve, checked before any work: more is
-  /// refused with the estimate (targets, time, memory) and how to raise this cap.
-  std::size_t max_targets = 100000000;
+  /// The most IK targets (candidate voxels × orientations) the map may solve, checked before any work
+  /// (before the grid is allocated): more is refused (invalid_input, where "max_targets") with the
+  /// estimate (targets, time at ~4 million targets/s on two cores, memory) and how to raise this cap.
+  /// The default, 10⁹, is about 4 minutes on two cores (the default map solves 2.7 million).
+  std::size_t max_targets = 1000000000;
   /// Called on the calling thread with the targets done and the total; may be empty. An exception from
   /// it cancels the map: computeReachMap rethrows it (ik::BatchOptions::progress).
   std::function<void(std::size_t done, std::size_t total)> progress;
@@ -96,7 +98,8 @@ struct ReachSummary {
 };
 
 /// \brief A computed map. result: ok, or invalid_input (where: "resolution", "directions", "turns",
-///        "orientation", "region", "chain" for a chain that is not OPW-class, "grid" for too many voxels).
+///        "orientation", "region", "chain" for a chain that is not OPW-class, "grid" for too many voxels,
+///        "max_targets" for more IK work than ReachOptions::max_targets).
 struct ReachMap {
   core::Result result;
   double resolution = 0;
