@@ -201,10 +201,20 @@ core::Result validateStudyOptions(const StudyOptions& o) {
                    "the payload needs a finite mass >= 0 and a finite centre of mass, the gain and initial error finite",
                    "options.payload");
   const double samples = sampleCount(o);
-  if (samples < 3 || samples > 1e7)
+  if (samples < 3)
     return failure(core::Outcome::invalid_input,
-                   "the path would have " + text(samples) + " samples (3 to 10,000,000 allowed): adjust speed or dt",
-                   "options.dt");
+                   "the path would have " + text(samples) + " samples (at least 3): adjust speed or dt", "options.dt");
+  if (samples > static_cast<double>(o.max_samples)) {
+    // Measured (kuka-kdl trajectory kr6 --dt 0.00002: 298,000 samples, 690 MB, 12.5 s): ~2.3 KB and
+    // ~42 µs a sample, the CSV and the page of the CLI included.
+    return failure(core::Outcome::invalid_input,
+                   "the path would have " + core::general(samples, 3) + " samples (" +
+                       core::general(core::norm(o.to - o.from), 3) + " m at " + text(o.speed) + " m/s every " +
+                       text(o.dt) + " s): about " + core::general(samples * 2.3e3 / 1e9, 2) + " GB and " +
+                       core::general(samples * 42e-6, 2) + " s; the cap is " + std::to_string(o.max_samples) +
+                       " samples: raise dt or the speed, or raise max_samples (kuka-kdl trajectory --max-samples N)",
+                   "options.max_samples");
+  }
   return core::Result::success();
 }
 

@@ -35,12 +35,25 @@ double sampleCount(double duration, double dt, double extra) {
   return std::max({1.0, std::ceil(duration / dt - 1e-9), extra});
 }
 
-core::Result tooManySamples(const WeldSegment& seg, double n) {
+// Measured (kuka-kdl weld --dt 0.0001: 623,000 samples, 1.35 GB, 13.7 s): ~2.2 KB and ~22 µs a sample,
+// the CSV, the page and the KRL of the CLI included.
+std::string weldEstimate(double samples) {
+  return "about " + core::general(samples * 2.2e3 / 1e9, 2) + " GB and " + core::general(samples * 22e-6, 2) + " s";
+}
+
+std::string raiseCap(const WeldCell& cell) {
+  return "the cap is " + std::to_string(cell.max_samples) +
+         " samples: raise dt or the speed, or raise max_samples (kuka-kdl weld --max-samples N)";
+}
+
+// A move that would take the path past the cap (a LIN slowed down more than the estimate foresaw).
+core::Result tooManySamples(const WeldSegment& seg, double n, double total, const WeldCell& cell) {
   return core::Result::failure(core::Outcome::invalid_input,
                                std::string(toString(seg.motion)) + " " + stopName(seg.from) + " -> " +
                                    stopName(seg.to) + " would take " + fmt(seg.profile.duration, 1) + " s in " + fmt(n, 0) +
-                                   " samples (at most " + fmt(kMaxWeldSamples, 0) + " in all): raise dt or the speed",
-                               "cell.dt");
+                                   " samples, the path " + fmt(total, 0) + " (" + weldEstimate(total) + "); " +
+                                   raiseCap(cell),
+                               "cell.max_samples");
 }
 
 // Differentiates the q of samples [first, first + n] (uniform step h, at rest at both ends).
@@ -91,6 +104,30 @@ TrapezoidProfile linProfile(const WeldSegment& seg, double speed, const WeldCell
   const double vs = *std::min_element(limits_v.begin(), limits_v.end());
   const double as = *std::min_element(limits_a.begin(), limits_a.end());
   return synchronizedProfile({1.0}, {vs}, {as});
+}
+
+// The PTP move's profile from qa to qb (every axis synchronised at cell.ptp_override of its speed limit)
+// and the joint distances \p dq.
+TrapezoidProfile ptpProfile(const KDL::JntArray& qa, const KDL::JntArray& qb, const WeldAxes& axes,
+                            const WeldCell& cell, std::vector<double>& dq) {
+  std::vector<double> v_ptp(6);
+  dq.assign(6, 0.0);
+  for (unsigned i = 0; i < 6; ++i) {
+    dq[i] = std::abs(qb(i) - qa(i)) < kNoMotion ? 0.0 : qb(i) - qa(i);
+    v_ptp[i] = axes.v_max[i] * cell.ptp_override;
+  }
+  return synchronizedProfile(dq, v_ptp, axes.a_max);
+}
+
+// A LIN move's length and rotation from fa to fb (below kNoMotion: none), its profile at \p speed, and
+// its geometric sample count (1 mm, 1°).
+double linGeometry(WeldSegment& seg, const KDL::Frame& fa, const KDL::Frame& fb, double speed, const WeldCell& cell) {
+  seg.length_m = core::norm(fb.p - fa.p);
+  seg.rotation_rad = detail::rotationAngle(fa.M, fb.M);
+  if (seg.length_m < kNoMotion) seg.length_m = 0;  // the same point again (up to FK rounding)
+  if (seg.rotation_rad < kNoMotion) seg.rotation_rad = 0;
+  seg.profile = linProfile(seg, speed, cell);
+  return std::ceil(std::max(seg.length_m / kLinStep, seg.rotation_rad / kLinAngleStep));
 }
 
 // One LIN line as the stage samples it.
@@ -216,14 +253,11 @@ core::Result planPtpMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& q
   robot.fk.JntToCart(qb, fb);
   seg.length_m = core::norm(fb.p - fa.p);
   seg.rotation_rad = detail::rotationAngle(fa.M, fb.M);
-  std::vector<double> dq(6), v_ptp(6);
-  for (unsigned i = 0; i < 6; ++i) {
-    dq[i] = std::abs(qb(i) - qa(i)) < kNoMotion ? 0.0 : qb(i) - qa(i);
-    v_ptp[i] = robot.axes.v_max[i] * cell.ptp_override;
-  }
-  seg.profile = synchronizedProfile(dq, v_ptp, robot.axes.a_max);
+  std::vector<double> dq;
+  seg.profile = ptpProfile(qa, qb, robot.axes, cell, dq);
   const double n = seg.profile.duration > 0 ? sampleCount(seg.profile.duration, cell.dt, 0) : 0;  // none if no motion
-  if (path.samples.size() + n > kMaxWeldSamples) return tooManySamples(seg, n);
+  if (path.samples.size() + n > static_cast<double>(cell.max_samples))
+    return tooManySamples(seg, n, static_cast<double>(path.samples.size()) + n, cell);
   const double h = n > 0 ? seg.profile.duration / n : 0;
   reserveFor(path.samples, static_cast<std::size_t>(n));
   for (int j = 1; j <= static_cast<int>(n); ++j) {
@@ -260,19 +294,14 @@ core::Result planLinMove(WeldPath& path, WeldSegment seg, const KDL::JntArray& q
   line.segment = static_cast<int>(path.segments.size());
   line.t0 = seg.start_time = path.duration;
   robot.fk.JntToCart(qa, line.fa);
-  seg.length_m = core::norm(line.fb.p - line.fa.p);
-  seg.rotation_rad = detail::rotationAngle(line.fa.M, line.fb.M);
-  if (seg.length_m < kNoMotion) seg.length_m = 0;  // the same point again (up to FK rounding)
-  if (seg.rotation_rad < kNoMotion) seg.rotation_rad = 0;
+  const double geometric_steps = linGeometry(seg, line.fa, line.fb, speed, cell);
   if (seg.rotation_rad > 0) line.axis = rotationAxis(line.fa.M, line.fb.M);
-  seg.profile = linProfile(seg, speed, cell);
-  const double geometric_steps = std::ceil(std::max(seg.length_m / kLinStep, seg.rotation_rad / kLinAngleStep));
   // Slowed down until every axis is within its speed and acceleration limits.
   bool capped = false;
   for (int round = 0;; ++round) {
     path.samples.resize(first + 1);
     const double n = seg.profile.duration > 0 ? sampleCount(seg.profile.duration, cell.dt, geometric_steps) : 0;
-    if (first + n > kMaxWeldSamples) return tooManySamples(seg, n);
+    if (first + n > static_cast<double>(cell.max_samples)) return tooManySamples(seg, n, first + n, cell);
     const double h = n > 0 ? seg.profile.duration / n : 0;
     if (core::Result r = sampleLine(line, seg, n, h, robot, path.samples, tick); !r) return r;
     if (n > 0) differentiate(path.samples, first, static_cast<std::size_t>(n), h);
@@ -313,6 +342,33 @@ void arrive(WeldPoint& point, const KDL::JntArray& qb, const ik::IkSolution& cho
   point.limit_margin_deg = robot.axes.limitMarginDeg(qb);
 }
 
+// The samples the path takes at least, before any is made: each move's profile every dt (a LIN move at
+// its programmed speed, before any slow-down), the arrivals picked as planWeldPath picks them (a LIN's
+// nearest the move's start rather than its last sample: the same branch).
+double estimateSamples(const std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
+                       const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell) {
+  double total = 1;  // HOME
+  KDL::JntArray qa = cell.home;
+  for (std::size_t k = 0; k <= points.size(); ++k) {
+    const WeldPoint* point = k < points.size() ? &points[k] : nullptr;
+    KDL::JntArray qb = cell.home;
+    if (point) pickConfiguration(branches[k], status, robot.axes, qa, qb);
+    WeldSegment seg;
+    double steps = 0;
+    if (!point || point->motion == Motion::ptp) {
+      std::vector<double> dq;
+      seg.profile = ptpProfile(qa, qb, robot.axes, cell, dq);
+    } else {
+      KDL::Frame fa;
+      robot.fk.JntToCart(qa, fa);
+      steps = linGeometry(seg, fa, point->target, program.points[k].speed.value_or(program.lin_speed), cell);
+    }
+    total += seg.profile.duration > 0 ? sampleCount(seg.profile.duration, cell.dt, steps) : 0;
+    qa = qb;
+  }
+  return total;
+}
+
 }  // namespace
 
 core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
@@ -320,6 +376,13 @@ core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const 
                           const std::function<void(std::size_t, std::size_t)>& progress) {
   const int stops = static_cast<int>(points.size()) + 2;  // HOME, the points, HOME
   const std::size_t moves = points.size() + 1;
+  const double estimate = estimateSamples(points, branches, program, status, robot, cell);
+  if (estimate > static_cast<double>(cell.max_samples))  // before any sample is made
+    return core::Result::failure(core::Outcome::invalid_input,
+                                 "the path would have at least " + core::general(estimate, 3) + " samples every " +
+                                     core::general(cell.dt, 3) + " s (" + weldEstimate(estimate) + "); " +
+                                     raiseCap(cell),
+                                 "cell.max_samples");
   KDL::JntArray qa = cell.home;
   std::size_t done = 0;
   std::function<void()> within;  // within a move: the moves done so far again

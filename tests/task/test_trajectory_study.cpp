@@ -10,6 +10,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include <algorithm>
+#include <chrono>
 
 namespace kuka_kdl {
 namespace {
@@ -65,6 +66,8 @@ TEST(StudyErrors, UnreachablePathAndBadOptions) {
   EXPECT_TRUE(task::validateStudyOptions(task::StudyOptions()).ok());
   o = task::StudyOptions();
   o.dt = 1e-12;  // 10^12 samples
+  EXPECT_EQ(task::validateStudyOptions(o).where, "options.max_samples");
+  o.dt = 10;  // 2 samples
   EXPECT_EQ(task::validateStudyOptions(o).where, "options.dt");
   o = task::StudyOptions();
   o.payload = -1;
@@ -87,6 +90,31 @@ TEST(StudyProgress, ToldAlongEveryStageAndStoppedByAnException) {
       },
       3 * 2000 / 256);
   EXPECT_GT(samples, 2000u);
+}
+
+TEST(StudyErrors, TooManySamplesAreRefusedAtOnceWithTheEstimate) {
+  // Issue 23: dt = 3 µs (2 million samples) took 4.4 GB; the allowed 10 million would have needed ~22 GB.
+  // The cap (StudyOptions::max_samples) is checked before any work, the message with the estimate.
+  const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "flange");
+  task::StudyOptions o;
+  o.dt = 0.000003;
+  const auto start = std::chrono::steady_clock::now();
+  const task::StudyResult r = task::runTrajectoryStudy(kc, o);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  EXPECT_EQ(r.result.outcome, core::Outcome::invalid_input);
+  EXPECT_EQ(r.result.where, "options.max_samples");
+  EXPECT_TRUE(r.samples.empty());
+  for (const char* part : {"1.99e+06 samples", " GB and ", "the cap is 800000", "max_samples", "--max-samples N"})
+    EXPECT_NE(r.result.message.find(part), std::string::npos) << part << " in: " << r.result.message;
+  // The cap at the exact count of a path lets it run, one below refuses it.
+  o = task::StudyOptions();
+  o.dt = 0.02;
+  const std::size_t n = task::runTrajectoryStudy(kc, o).samples.size();
+  ASSERT_GT(n, 2u);
+  o.max_samples = n;
+  EXPECT_TRUE(task::validateStudyOptions(o).ok());
+  o.max_samples = n - 1;
+  EXPECT_EQ(task::validateStudyOptions(o).where, "options.max_samples");
 }
 
 }  // namespace

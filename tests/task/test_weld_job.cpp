@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
+#include <chrono>
 #include <cmath>
 
 namespace kuka_kdl {
@@ -273,8 +274,8 @@ TEST_F(WeldJob, AbsurdSpeedsOrStepsAreRefusedNotRun) {
   task::WeldProgram p = task::parseProgram("lin_speed: 1e-9\npoint 1 ptp start x=0 y=1 z=1.3\npoint 2 lin cartesian x=0.1\n", "slow");
   task::WeldResult r = task::runWeldJob(*chain_, p, task::defaultWeldCell());
   EXPECT_FALSE(r.result.ok());
-  EXPECT_NE(r.result.message.find("samples (at most"), std::string::npos) << r.result.message;
-  EXPECT_EQ(r.result.where, "cell.dt");
+  EXPECT_NE(r.result.message.find("the path would have at least"), std::string::npos) << r.result.message;
+  EXPECT_EQ(r.result.where, "cell.max_samples");
   EXPECT_FALSE(r.solved());
   task::WeldCell coarse = task::defaultWeldCell();
   coarse.dt = 1;  // LIN steps are still at most 1 mm and 1°
@@ -284,6 +285,30 @@ TEST_F(WeldJob, AbsurdSpeedsOrStepsAreRefusedNotRun) {
   int lin_samples = 0;
   for (const task::WeldSample& s : r.samples) lin_samples += s.segment == 1;
   EXPECT_GE(lin_samples, 100);
+}
+
+TEST_F(WeldJob, TooManySamplesAreRefusedBeforeThePathIsSampled) {
+  // Issue 23: the cap (WeldCell::max_samples) is checked on the moves' profiles before any sample is
+  // made: refused at once with the estimate (samples, memory, time) and how to raise it.
+  task::WeldCell cell = task::defaultWeldCell();
+  cell.dt = 0.00003;  // 2 million samples
+  const auto start = std::chrono::steady_clock::now();
+  const task::WeldResult r = task::runWeldJob(*chain_, task::paperProgram(), cell);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  EXPECT_EQ(r.result.outcome, core::Outcome::invalid_input);
+  EXPECT_EQ(r.result.where, "cell.max_samples");
+  EXPECT_TRUE(r.samples.size() <= 1) << r.samples.size();
+  for (const char* part : {"the path would have at least 2.08e+06 samples every 3e-05 s", " GB and ", "the cap is 800000",
+                           "max_samples", "--max-samples N"})
+    EXPECT_NE(r.result.message.find(part), std::string::npos) << part << " in: " << r.result.message;
+  // The estimate is the sample count of the path (PTP exact; LIN before any slow-down): the cap at the
+  // default path's own count lets it run, far below refuses it.
+  const std::size_t n = result_->samples.size();
+  cell = task::defaultWeldCell();
+  cell.max_samples = n;
+  EXPECT_TRUE(task::runWeldJob(*chain_, task::paperProgram(), cell).solved());
+  cell.max_samples = n / 2;
+  EXPECT_EQ(task::runWeldJob(*chain_, task::paperProgram(), cell).result.where, "cell.max_samples");
 }
 
 TEST_F(WeldJob, AnUnreachablePointStillReportsEveryFrameAndErratum) {

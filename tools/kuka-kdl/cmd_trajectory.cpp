@@ -28,6 +28,7 @@ struct TrajectoryArgs {
   double dt = 0.002;
   double payload = 16;
   double gain = 20;
+  std::size_t max_samples = task::StudyOptions().max_samples;
   std::string out;
   bool plot = false;
   bool json = false;
@@ -65,6 +66,10 @@ task::StudyOptions studyOptions(const TrajectoryArgs& a) {
   o.dt = a.dt;
   o.payload = a.payload;
   o.gain = a.gain;
+  o.max_samples = a.max_samples;
+  // The work cap is an option's limit: a usage error before anything is written.
+  if (const core::Result v = task::validateStudyOptions(o); v.where == "options.max_samples")
+    throw UsageError("--max-samples: " + v.message);
   return o;
 }
 
@@ -124,6 +129,10 @@ Action addTrajectoryCommand(CLI::App& app) {
   sub->add_option("--dt", args->dt, "sample period (s)")->capture_default_str()->check(finiteNumber());
   sub->add_option("--payload", args->payload, "payload at the tip (kg)")->capture_default_str()->check(finiteNumber());
   sub->add_option("--gain", args->gain, "resolved-rate gain K (1/s)")->capture_default_str()->check(finiteNumber());
+  sub->add_option("--max-samples", args->max_samples,
+                  "the most path samples; a longer study (length / speed / dt) is refused before any work")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--out", args->out, "output folder (default trajectory_<robot>)");
   sub->add_flag("--plot", args->plot, "also write PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the summary as JSON");

@@ -35,8 +35,10 @@ struct StudyOptions {
   double gain = 20;                                       ///< K of the resolved-rate control (1/s)
   double initial_error = 0.005;                           ///< the control run starts this far (m) off the path, along x
   /// The most samples the study may take (its length / speed / dt, checked before any work): more is
-  /// refused with the estimate (samples, memory) and how to raise this cap.
-  std::size_t max_samples = 1000000;
+  /// refused (invalid_input, where "options.max_samples") with the estimate (samples, memory, time) and
+  /// how to raise this cap. The default, 800,000, is about 1.8 GB and half a minute with the CLI's files
+  /// (~2.3 KB and ~42 µs a sample); the default path has 2,980 samples.
+  std::size_t max_samples = 800000;
   /// Called on the calling thread with the samples done and their total, at least every ~50 ms of work;
   /// may be empty. An exception from it stops the study: runTrajectoryStudy rethrows it.
   std::function<void(std::size_t done, std::size_t total)> progress;
@@ -68,7 +70,8 @@ struct StudyResult {
 
 /// \brief The options alone: distinct finite end points, finite speed > 0 and dt > 0 (where
 ///        "options.path"), a finite payload mass >= 0 and centre of mass, a finite gain and initial error
-///        (where "options.payload"), and 3 to 10,000,000 samples (where "options.dt"). ok or invalid_input.
+///        (where "options.payload"), at least 3 samples (where "options.dt") and at most max_samples (where
+///        "options.max_samples", the message with the estimate). ok or invalid_input.
 core::Result validateStudyOptions(const StudyOptions& options);
 
 /// \brief Runs the study on \p chain (6 joints, OPW-class). Never throws for a bad path: \c result says

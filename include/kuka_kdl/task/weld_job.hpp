@@ -41,9 +41,12 @@ struct WeldCell {
   double ori_acceleration = 2.0;  ///< LIN orientation acceleration (rad/s²)
   double dt = 0.01;               ///< sample period of the path (s)
   int status = -1;                ///< KUKA Status for every point; −1: the one with the largest margins
-  /// The most path samples the job may take (its duration / dt, checked before the path is sampled):
-  /// more is refused (WeldResult says why, with the estimate and how to raise this cap).
-  std::size_t max_samples = 1000000;
+  /// The most path samples the job may take (its duration / dt, checked before the path is sampled, and
+  /// again for each move as it is slowed down): more is refused (invalid_input, where
+  /// "cell.max_samples", the message with the estimate of samples, memory and time and how to raise this
+  /// cap). The default, 800,000, is about 1.8 GB and 20 s with the CLI's files (~2.2 KB and ~22 µs a
+  /// sample); the paper program has 6,236 samples at the default dt, 623,000 at dt = 0.1 ms.
+  std::size_t max_samples = 800000;
 };
 
 /// \brief The documented default cell (docs/welding.md): the placement chosen for reach with
@@ -99,8 +102,8 @@ struct JointUsage {
 ///     limits, or a LIN move leaves the configuration or passes a singularity (\c where names the point
 ///     or the move); the fields after the failing stage are incomplete;
 ///   - invalid_input: the chain (not 6 axes, not OPW-class, a joint without a speed limit), the program
-///     (no points) or a cell field (validateWeldCell(), \c where = "cell.<field>"), or a path of too many
-///     samples (\c where = "cell.dt").
+///     (no points) or a cell field (validateWeldCell(), \c where = "cell.<field>"), or a path of more
+///     samples than cell.max_samples (\c where = "cell.max_samples").
 struct WeldResult {
   core::Result result;  ///< outcome, message (empty when ok) and where (weld_stages.hpp)
   /// Every point solved and the whole path sampled: ok or limits_exceeded (the CLI writes the files).

@@ -115,14 +115,14 @@ struct WeldPath {
 /// \brief A path with one sample, at rest at \p home.
 WeldPath startWeldPath(const KDL::JntArray& home);
 
-/// \brief The limits on a path: at most this many samples in all.
+/// \brief The cap on a path's samples before WeldCell::max_samples (0.6); no stage uses it now.
 constexpr double kMaxWeldSamples = 2e6;
 
 /// \brief Stage 4a: a PTP move from the last sample of \p path (joint values \p qa) to \p qb, every axis
 ///        synchronised (trapezoids at cell.ptp_override of the speed limits), sampled every cell.dt or
 ///        less. \p move gives from, to and motion; its profile, start time, length and rotation are set
-///        here, and it is appended with its samples. invalid_input (where "cell.dt") when the path would
-///        exceed kMaxWeldSamples. \p tick, if given, is called every few thousand samples (an exception
+///        here, and it is appended with its samples. invalid_input (where "cell.max_samples") when the path
+///        would exceed cell.max_samples. \p tick, if given, is called every few thousand samples (an exception
 ///        from it propagates: the move is then incomplete).
 core::Result planPtpMove(WeldPath& path, WeldSegment move, const KDL::JntArray& qa, const KDL::JntArray& qb,
                          WeldRobot& robot, const WeldCell& cell, const std::function<void()>& tick = {});
@@ -133,8 +133,8 @@ core::Result planPtpMove(WeldPath& path, WeldSegment move, const KDL::JntArray& 
 ///        accelerations, then slowed down (at most 6 rounds, at most 100x) until every axis is within its
 ///        speed and acceleration limits. A move slowed adds a note; one that cannot be slowed enough a
 ///        violation (the move is kept). no_solution (where = the move, "LIN point 3 -> point 4") when the
-///        line leaves the configuration or an axis jumps (a singularity); invalid_input (where "cell.dt")
-///        for too many samples. The last sample is at \p target; the caller picks the arrival branch.
+///        line leaves the configuration or an axis jumps (a singularity); invalid_input (where
+///        "cell.max_samples") for more samples than cell.max_samples (a move slowed down). The last sample is at \p target; the caller picks the arrival branch.
 ///        \p tick as planPtpMove's (every 64 samples).
 core::Result planLinMove(WeldPath& path, WeldSegment move, const KDL::JntArray& qa, const KDL::Frame& target,
                          double speed, int status, WeldRobot& robot, const WeldCell& cell,
@@ -144,7 +144,9 @@ core::Result planLinMove(WeldPath& path, WeldSegment move, const KDL::JntArray& 
 ///        \p status; fills each point's q, status, turn, singularity bits, FK errors and limit margin. Each
 ///        point's joint values are the branch of \p status whose 2π variant of every axis continues the
 ///        motion arriving there: nearest the previous point after a PTP, nearest the last sample of a LIN.
-///        \p progress, if given, is called with the moves planned and their number (points + 1), between
+///        First, before any sample: invalid_input (where "cell.max_samples", the message with the estimate
+///        of samples, memory and time) when the moves at their programmed speeds already need more than
+///        cell.max_samples samples. \p progress, if given, is called with the moves planned and their number (points + 1), between
 ///        the moves and within each as its tick; an exception from it propagates (the path incomplete).
 core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
                           const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell,
