@@ -8,6 +8,7 @@
 #include <kuka_kdl/core/conversions.hpp>
 #include <kuka_kdl/core/norm.hpp>
 #include <kuka_kdl/dynamics/revolute_rne.hpp>
+#include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
 #include "wrist_geometry.hpp"
@@ -37,6 +38,7 @@ constexpr std::size_t kMaxReserve = 1 << 17;  // samples reserved for a path at 
 struct Verdict {
   bool accepted = false;
   double score = 0;
+  bool capped = false;  // the path was refused by the sample cap (WeldCell::max_samples)
 };
 
 // The grid's placements in the order of the sequential loop: A, X, Y, Z (Z fastest).
@@ -125,7 +127,8 @@ Verdict evaluatePlacement(const SearchContext& ctx, Worker& w, long i) {
   path.samples.reserve(w.samples);
   const core::Result planned = planWeldPath(path, solved.points, solved.branches, ctx.program, choice.status, robot, c);
   w.samples = std::min(kMaxReserve, std::max(w.samples, path.samples.size()));
-  if (!planned || !path.violations.empty()) return {};
+  if (!planned) return {false, 0, planned.where == "cell.max_samples"};
+  if (!path.violations.empty()) return {};
   // Stage 5 without KDL where the verdict is clear (the score then bit for bit evaluateWeldPath's); only a
   // path with a number within the screen's slack of a limit is evaluated in full.
   const ScreenedPath screened = screenWeldPath(robot, w.rne, path.samples, path.segments, solved.points,
@@ -205,11 +208,16 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
   };
   const double counts[4] = {count(g.a_min, g.a_max, g.a_step), count(g.x_min, g.x_max, g.step),
                             count(g.y_min, g.y_max, g.step), count(g.z_min, g.z_max, g.step)};
-  if (!(counts[0] * counts[1] * counts[2] * counts[3] <= static_cast<double>(kMaxPlacements))) {
-    best.result = core::Result::failure(core::Outcome::invalid_input,
-                                        "the grid would have more than " + std::to_string(kMaxPlacements) +
-                                            " placements (or its bounds are not finite)",
-                                        "grid");
+  const double placements = counts[0] * counts[1] * counts[2] * counts[3];
+  if (!(placements <= static_cast<double>(kMaxPlacements))) {
+    // Measured: the default grid's 80,325 placements in ~10 s on 2 cores (most rejected early).
+    best.result = core::Result::failure(
+        core::Outcome::invalid_input,
+        "the grid would have " + core::general(placements, 3) + " placements" +
+            (std::isfinite(placements) ? " (about " + core::general(placements * 125e-6 / 60, 2) + " min on 2 cores)"
+                                       : std::string(" (its bounds are not finite)")) +
+            "; at most " + std::to_string(kMaxPlacements) + ": use larger steps or a smaller box",
+        "grid");
     return best;
   }
   SearchContext ctx{kc, program, g, cell, {}, {}};
@@ -222,6 +230,15 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
   for (const Eigen::Matrix4d& f : composeFrames(program)) ctx.frames.push_back(core::toKdl(f));
   std::vector<Verdict> verdicts(static_cast<std::size_t>(best.evaluated));
   evaluateAll(ctx, verdicts);
+  for (long i = 0; i < best.evaluated; ++i)  // a path too long for the cap at some placement: say so
+    if (verdicts[static_cast<std::size_t>(i)].capped) {
+      best.result = core::Result::failure(core::Outcome::invalid_input,
+                                          "the job's path at placement " + std::to_string(i) + " has more samples "
+                                          "than the cap (WeldCell::max_samples = " + std::to_string(cell.max_samples) +
+                                          ") at the grid's dt of " + core::general(g.dt, 3) + " s: raise dt or the cap",
+                                          "cell.max_samples");
+      return best;
+    }
   // The sequential loop's choice: the first accepted, then only a strictly larger score.
   long chosen = -1;
   for (long i = 0; i < best.evaluated; ++i) {

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -167,6 +169,29 @@ TEST_F(PlacementSearch, AGridTooFineIsRefusedNotOverflowed) {
   g.step = 50;
   g.x_max = std::numeric_limits<double>::infinity();
   EXPECT_EQ(task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g).result.where, "grid");
+  // Issue 23: 1.7e7 placements (about 36 minutes) were accepted below the old cap of 1e8; refused at once
+  // now, with the estimate.
+  g = task::PlacementGrid();
+  g.step = 8;  // 126 x 151 x 101 x 9 placements
+  const auto start = std::chrono::steady_clock::now();
+  const task::PlacementSearchResult fine = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  EXPECT_EQ(fine.result.where, "grid");
+  for (const char* part : {"1.73e+07 placements", " min on 2 cores", "at most 10000000"})
+    EXPECT_NE(fine.result.message.find(part), std::string::npos) << part << " in: " << fine.result.message;
+}
+
+TEST_F(PlacementSearch, APathBeyondTheSampleCapIsNamedNotARejection) {
+  // A grid dt so fine that every job's path exceeds WeldCell::max_samples: the search says so (it was
+  // "no placement accepted"), each job refused before its path is sampled.
+  task::PlacementGrid g;
+  g.x_min = 700, g.x_max = 800, g.y_min = -1800, g.y_max = -1700, g.z_min = -900, g.z_max = -800;
+  g.a_min = 45, g.a_max = 45;
+  g.dt = 0.00001;
+  const task::PlacementSearchResult s = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  EXPECT_EQ(s.result.outcome, core::Outcome::invalid_input);
+  EXPECT_EQ(s.result.where, "cell.max_samples");
+  EXPECT_NE(s.result.message.find("raise dt or the cap"), std::string::npos) << s.result.message;
 }
 
 TEST_F(PlacementSearch, ProgressIsReportedUpToTheTotal) {

@@ -23,12 +23,15 @@ struct PlacementGrid {
   std::function<void(long done, long total)> progress;
 };
 
-/// Most placements a grid may have (a verdict of 16 bytes each is kept): a finer grid is invalid_input.
-inline constexpr long kMaxPlacements = 100'000'000;
+/// Most placements a grid may have (each a weld job, ~125 µs on average on 2 cores: about 20 minutes;
+/// a verdict of 24 bytes each is kept): a finer grid is invalid_input with the estimate (where "grid").
+inline constexpr long kMaxPlacements = 10'000'000;
 
 struct PlacementSearchResult {
   /// ok: a placement was accepted (placement, score, job); no_solution: none of the grid's (where
-  /// "grid"); invalid_input: a step that is not finite and > 0 (where "grid.step" or "grid.a_step").
+  /// "grid"); invalid_input: a step that is not finite and > 0 (where "grid.step" or "grid.a_step"), more
+  /// than kMaxPlacements (where "grid"), a job whose path at the grid's dt exceeds the cell's sample cap
+  /// at some placement (where "cell.max_samples").
   core::Result result = core::Result::failure(core::Outcome::no_solution, "no placement of the grid is accepted", "grid");
   bool found() const noexcept { return result.ok(); }
   KDL::Frame placement;
