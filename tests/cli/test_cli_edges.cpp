@@ -192,19 +192,19 @@ TEST_F(CliEdges, AHugeFiniteSeedStillGivesTheNearestSolution) {
 }
 
 TEST_F(CliEdges, ATrajectoryOfTooManySamplesIsRefusedAtOnceAndMaxSamplesRaisesTheCap) {
-  // Issue 23: --dt 0.000003 (2 million samples) took 4.4 GB. Refused before any work (exit 2, nothing
-  // written) with the estimate and the option; --max-samples moves the cap both ways.
+  // Issue 23: --dt 0.000003 (2 million samples) took 4.4 GB. Refused before any work (exit 1, as a study
+  // that cannot run; nothing written) with the estimate and the option; --max-samples moves the cap.
   const fs::path out = dir_ / "t";
   const auto start = std::chrono::steady_clock::now();
   test::CliResult r = run("trajectory kr6 --dt 0.000003 --out " + out.string());
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
-  EXPECT_EQ(r.code, 2) << r.err;
-  for (const char* part : {"--max-samples: the path would have 1.99e+06 samples", " GB and ", "the cap is 800000",
+  EXPECT_EQ(r.code, 1) << r.err;
+  for (const char* part : {"the path would have 1.99e+06 samples", " GB and ", "the cap is 800000",
                            "--max-samples N"})
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " in: " << r.err;
   EXPECT_FALSE(fs::exists(out));
   // The default path at dt = 0.02 s has 299 samples.
-  EXPECT_EQ(run("trajectory kr6 --dt 0.02 --max-samples 298 --out " + out.string()).code, 2);
+  EXPECT_EQ(run("trajectory kr6 --dt 0.02 --max-samples 298 --out " + out.string()).code, 1);
   EXPECT_FALSE(fs::exists(out));
   r = run("trajectory kr6 --dt 0.02 --max-samples 299 --out " + out.string());
   EXPECT_EQ(r.code, 0) << r.err;

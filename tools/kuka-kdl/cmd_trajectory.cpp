@@ -66,10 +66,7 @@ task::StudyOptions studyOptions(const TrajectoryArgs& a) {
   o.dt = a.dt;
   o.payload = a.payload;
   o.gain = a.gain;
-  o.max_samples = a.max_samples;
-  // The work cap is an option's limit: a usage error before anything is written.
-  if (const core::Result v = task::validateStudyOptions(o); v.where == "options.max_samples")
-    throw UsageError("--max-samples: " + v.message);
+  o.max_samples = a.max_samples;  // a longer study is refused before any work (exit 1, as a too-fine dt was)
   return o;
 }
 
