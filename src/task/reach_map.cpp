@@ -510,8 +510,9 @@ std::string reachSummaryText(const ReportHeader& header, const ReachMap& map) {
   const ReachSummary& s = map.summary;
   const ReachGeometry& g = map.geometry;
   std::ostringstream t;
-  t << "Reachability map of " << header.robot << " (" << header.model << "), chain " << header.base << " -> "
-    << header.tip << "\n"
+  using core::printableText;  // names and paths from the user's files: one line each, no control characters
+  t << "Reachability map of " << printableText(header.robot) << " (" << printableText(header.model) << "), chain "
+    << printableText(header.base) << " -> " << printableText(header.tip) << "\n"
     << "  grid: " << map.nx << " x " << map.ny << " x " << map.nz << " voxels of " << metres(map.resolution) << " ("
     << s.voxels << ", " << s.candidates << " inside the geometric bound); voxel centre = "
     << (map.point == ReachPoint::tip ? "tip frame origin" : "wrist centre") << "\n"

@@ -32,13 +32,14 @@ double joint2Rpm(const StudyResult& r) { return r.max_abs_qd[1] * 60 / core::kTw
 std::string trajectorySummaryText(const ReportHeader& header, const StudyOptions& o, const StudyResult& r) {
   const std::size_t worst = worstTorqueJoint(r);
   std::ostringstream text;
-  text << "trajectory study: " << header.robot << ", " << r.samples.size() << " samples, " << core::general(o.speed)
+  using core::printableText;  // names from the user's files: one line each, no control characters
+  text << "trajectory study: " << printableText(header.robot) << ", " << r.samples.size() << " samples, " << core::general(o.speed)
        << " m/s, payload " << core::general(o.payload) << " kg\n";
   for (std::size_t i = 0; i < 6; ++i)
-    text << "  " << r.joint_names[i] << ": max |tau| " << num(r.max_abs_tau[i], 1) << " N·m, max |qd| "
+    text << "  " << printableText(r.joint_names[i]) << ": max |tau| " << num(r.max_abs_tau[i], 1) << " N·m, max |qd| "
          << num(r.max_abs_qd[i] * 180 / core::kPi, 1) << " deg/s (limit " << num(r.velocity_limit[i] * 180 / core::kPi, 0) << ")"
          << (r.max_abs_qd[i] > r.velocity_limit[i] ? "  OVER THE LIMIT" : "") << "\n";
-  text << "  largest torque " << num(r.max_abs_tau[worst], 1) << " N·m at " << r.joint_names[worst]
+  text << "  largest torque " << num(r.max_abs_tau[worst], 1) << " N·m at " << printableText(r.joint_names[worst])
        << " (chapter: about 1250 N·m); joint 2 up to " << num(joint2Rpm(r), 2) << " rpm (chapter: 12.7 rpm)\n";
   text << "  RNE vs Lagrange-Euler: max relative difference " << core::general(r.max_rel_diff_le) << "\n";
   text << "  smallest manipulability " << core::general(r.min_manipulability) << "; resolved-rate control (K = "

@@ -406,6 +406,23 @@ std::vector<Hostile> cases() {
          EXPECT_NE(test::slurp(d / "ctrl" / "ctrl.src").find("; \\x1B[31m\\x7F"), std::string::npos);
          EXPECT_NE(r.out.find("\\x1B[2J\\x08\\x08KR-16KS"), std::string::npos) << r.out.substr(0, 200);
        }},
+      {"trajectory_non_utf8_name_out",
+       {"trajectory", "@D/bad_name.urdf", "--speed", "1", "--dt", "0.01", "--out", "@D/tr"},
+       0,
+       {},
+       "/dev/null",
+       false,
+       {},
+       [](const fs::path& d, const CliResult&) { expectPrintable(test::slurp(d / "tr" / "summary.txt"), "summary.txt"); }},
+      {"reach_non_utf8_name_out",
+       {"reach", "@D/bad_name.urdf", "--resolution", "0.4", "--no-plot", "--out", "@D/rc"},
+       0,
+       {},
+       "/dev/null",
+       false,
+       {},
+       [](const fs::path& d, const CliResult&) { expectPrintable(test::slurp(d / "rc" / "summary.txt"), "summary.txt"); }},
+      {"dynamics_non_utf8_names_text", {"dynamics", "@D/bad_name.urdf", "--joints", "0,0,0,0,0,0"}, 0, {}},
       // --out - : a folder is not a stream
       {"weld_out_dash", {"weld", "--no-plot", "--out", "-"}, 2, {"--out -", "not a stream"}},
       {"reach_out_dash", {"reach", "kr6", "--resolution", "0.4", "--out", "-"}, 2, {"--out -", "not a stream"}},

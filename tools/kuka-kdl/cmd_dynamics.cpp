@@ -122,11 +122,11 @@ void printJson(const LoadedChain& loaded, double payload_kg, const Torques& t, d
 }
 
 void printText(const KinematicChain& kc, const Torques& t, double max_rel) {
-  std::printf("%-6s %14s %14s %14s %14s\n", "joint", "tau RNE [Nm]", "tau L-E [Nm]", "coriolis", "gravity");
+  std::cout << formatted("%-6s %14s %14s %14s %14s\n", "joint", "tau RNE [Nm]", "tau L-E [Nm]", "coriolis", "gravity");
   for (unsigned i = 0; i < kc.dof(); ++i)
-    std::printf("%-6s %14.6f %14.6f %14.6f %14.6f\n", kc.joints[i].name.c_str(), t.tau_rne(i), t.tau_le(i), t.h(i),
-                t.c(i));
-  std::printf("max relative difference RNE vs Lagrange-Euler: %.3g\n", max_rel);
+    std::cout << formatted("%-6s %14.6f %14.6f %14.6f %14.6f\n", kc.joints[i].name.c_str(), t.tau_rne(i), t.tau_le(i),
+                           t.h(i), t.c(i));
+  std::cout << formatted("max relative difference RNE vs Lagrange-Euler: %.3g\n", max_rel);
 }
 
 int runDynamics(const DynamicsArgs& a) {
