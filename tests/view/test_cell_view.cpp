@@ -365,15 +365,18 @@ TEST_F(ViewWeldFiles, ReadBackAsWritten) {
   EXPECT_EQ(s["path"]["points"].size(), 11u);
 }
 
+// What weldPathFromFiles says of \p j and \p c ("no error" if it reads them).
+std::string weldFilesMessage(const std::string& j, const std::string& c) {
+  try {
+    view::weldPathFromFiles(j, c, "out");
+  } catch (const view::ViewInputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST_F(ViewWeldFiles, BadFilesSayWhereAndWhat) {
-  const auto message = [](const std::string& j, const std::string& c) {
-    try {
-      view::weldPathFromFiles(j, c, "out");
-    } catch (const view::ViewInputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = weldFilesMessage;
   EXPECT_EQ(message("[1]", csv_), "out/summary.json: not a JSON object");
   EXPECT_EQ(message("{\"placement\": {}}", csv_), "out/summary.json: placement: no field 'x'");
   std::string bad = csv_;
@@ -389,14 +392,7 @@ TEST_F(ViewWeldFiles, BadFilesSayWhereAndWhat) {
 // Whole-number fields out of int's range (or not finite) are refused with the file, line or point and
 // field named, never converted (a float -> int conversion out of range is undefined behaviour).
 TEST_F(ViewWeldFiles, WholeNumberFieldsOutOfRangeAreRefused) {
-  const auto message = [](const std::string& j, const std::string& c) {
-    try {
-      view::weldPathFromFiles(j, c, "out");
-    } catch (const view::ViewInputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = weldFilesMessage;
   const char* const values[] = {"1e300", "-1e300", "1e999", "-1e999", "2147483648", "-2147483649", "nan", "inf"};
   for (const char* field : {"index", "status", "turn"})
     for (const char* v : values) {
