@@ -298,7 +298,8 @@ def test_max_targets_caps_the_map():
 
 def test_non_utf8_names_in_the_reports(tmp_path):
     m = reach.compute(str(non_utf8_model(tmp_path)), **COARSE)
-    assert json.loads(m.to_json())["robot"] == "kr16ks-\ufffdt\ufffd" and "kr16ks-\ufffd" in m.summary_text()
+    # JSON replaces the bytes by U+FFFD; the text reports write them as \xHH (core::printableText)
+    assert json.loads(m.to_json())["robot"] == "kr16ks-\ufffdt\ufffd" and "kr16ks-\\xE9t\\xE9" in m.summary_text()
 
 
 def test_ctrl_c_stops_a_long_map():

@@ -242,4 +242,4 @@ def test_max_samples_caps_the_study():
 def test_non_utf8_names_in_the_reports(tmp_path):
     s = trajectory.run(str(non_utf8_model(tmp_path)))
     assert s.ok and s.joint_names[0] == "a\ufffd1"
-    assert "kr16ks-\ufffdt\ufffd" in s.to_json() and "kr16ks-\ufffdt\ufffd" in s.summary_text()
+    assert "kr16ks-\ufffdt\ufffd" in s.to_json() and "kr16ks-\\xE9t\\xE9" in s.summary_text()

@@ -516,7 +516,8 @@ def test_a_nul_byte_path_is_a_program_error_with_a_message():
 
 def test_non_utf8_names_in_the_job_and_its_krl(tmp_path):
     """A program file whose name line is Latin-1 and a model with Latin-1 names: the KRL (which carries the
-    program's name) raised UnicodeDecodeError; every text comes out with U+FFFD."""
+    program's name) raised UnicodeDecodeError; the names come out with U+FFFD, and the KRL (a text
+    report) writes the bytes as \\xHH."""
     program = tmp_path / "latin1.weld"
     text = open(PAPER, "rb").read()
     program.write_bytes(text.replace(b"program: KR-16KS welding paper", b"program: Schwei\xdfnaht \xe9t\xe9", 1))
@@ -524,4 +525,4 @@ def test_non_utf8_names_in_the_job_and_its_krl(tmp_path):
     assert j.solved and j.to_dict()["robot"] == "kr16ks-\ufffdt\ufffd"
     assert j.program_name.startswith("Schwei\ufffdnaht \ufffdt\ufffd")
     src, dat = j.krl()
-    assert "Schwei\ufffdnaht \ufffdt\ufffd" in src and isinstance(dat, str)
+    assert "Schwei\\xDFnaht \\xE9t\\xE9" in src and isinstance(dat, str)
