@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -121,7 +122,10 @@ void checkField(OutField& f, const std::string& who) {
   using api = py::detail::npy_api;
   std::string problems;
   if (!(flags & api::NPY_ARRAY_C_CONTIGUOUS_)) problems += " not C-contiguous";
-  if (!(flags & api::NPY_ARRAY_ALIGNED_)) problems += " not aligned";
+  // numpy's ALIGNED flag is not enough: the writes need the C type's alignment at the pointer itself.
+  const auto alignment = f.dtype.attr("alignment").cast<std::uintptr_t>();
+  if (!(flags & api::NPY_ARRAY_ALIGNED_) || reinterpret_cast<std::uintptr_t>(a.data()) % alignment != 0)
+    problems += " not aligned";
   if (!(flags & api::NPY_ARRAY_WRITEABLE_)) problems += " not writable";
   const std::string got = shapeOf(shape) + " " + std::string(py::str(a.dtype())) + problems;
   if (!api::get().PyArray_EquivTypes_(a.dtype().ptr(), f.dtype.ptr())) throw py::type_error(expected + got);
