@@ -41,7 +41,7 @@ Result readFile(const std::string& path, std::string& contents, std::size_t max_
     std::string shown;  // a NUL in a message would end it (what() is a C string)
     for (const char c : path) shown += c == '\0' ? std::string("\\0") : std::string(1, c);
     return Result::failure(Outcome::io_error,
-                           (what.empty() ? "" : what + " '" + shown + "': ") + "the file name holds a NUL byte", shown);
+                           (what.empty() ? "" : what + " '" + shown + "': ") + "its name holds a NUL byte", shown);
   }
   const std::string name = what.empty() ? "" : what + " '" + path + "'" + (is_stdin ? " (stdin)" : "") + ": ";
   const auto fail = [&](const std::string& why) {

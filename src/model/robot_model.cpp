@@ -70,7 +70,7 @@ std::string readUrdfFile(const std::string& path) {
   std::string xml;
   const core::Result read = core::readFile(path, xml, core::kUrdfCap, "");  // the bare reason: the error names the file
   if (read) return xml;
-  throw ModelError(ModelError::Code::io, path, "", read.message);
+  throw ModelError(ModelError::Code::io, read.where, "", read.message);  // where: the path, a NUL shown as \0
 }
 
 const LinkInfo* RobotModel::findLink(const std::string& name) const noexcept {

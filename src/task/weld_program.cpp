@@ -290,9 +290,6 @@ Eigen::Matrix4d moveMatrix(const Move& m) {
 WeldProgram parseProgram(const std::string& text, const std::string& source) { return Parser(text, source).run(); }
 
 WeldProgram loadProgram(const std::string& path) {
-  // The system would open the name up to its first NUL byte: another file, or none.
-  if (path.find('\0') != std::string::npos)
-    throw ProgramError(path, 0, "cannot open the program file: its name holds a NUL byte");
   std::string text;  // the bare reason from core::readFile: ProgramError names the path
   if (const core::Result r = core::readFile(path, text, core::kProgramCap, ""); !r)
     throw ProgramError(path, 0, "cannot open the program file: " + r.message);

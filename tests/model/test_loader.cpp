@@ -191,6 +191,20 @@ TEST(Loader, MissingFileIsAnIoErrorNamingTheFile) {
   }
 }
 
+// A name holding a NUL byte (possible from Python and the C++ API): refused, never opened up to the NUL
+// (another file), and the message shows it as \0 (what() is a C string: a raw NUL would end it).
+TEST(Loader, AFileNameHoldingANulByteIsRefusedAndShown) {
+  const std::string kr6 = test::urdfPath("kr6.urdf");
+  try {
+    RobotModel::fromFile(kr6 + std::string("\0.bak", 5));
+    FAIL() << "opened " << kr6;
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.code(), ModelError::Code::io);
+    EXPECT_NE(std::string(e.what()).find(kr6 + "\\0.bak"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("its name holds a NUL byte"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Loader, MalformedXmlGivesTheLine) {
   std::string msg;
   EXPECT_EQ(loadError("<robot name=\"x\">\n<link name=\"a\">\n</robot>", &msg), ModelError::Code::xml);

@@ -155,3 +155,12 @@ def test_non_utf8_names_are_replacement_characters(tmp_path):
     assert "link_\ufffd1" in c.segment_names and c.joint_names[0] == "a\ufffd1" and c.joints[0]["name"] == "a\ufffd1"
     assert "'a\ufffd1'" in repr(c)
     assert "'base_link' -> 'tool0'" in repr(kuka_kdl.IkSolver(c))
+
+
+def test_a_nul_byte_path_is_a_model_error_with_a_message():
+    """A name holding a NUL byte would be opened up to the NUL (another file); what() is a C string, so
+    the message lost everything after it (an empty ModelError for b'\\x00'). Refused, the NUL shown as \\0."""
+    with pytest.raises(kuka_kdl.ModelError, match=r"\\0: its name holds a NUL byte"):
+        kuka_kdl.RobotModel.from_file(b"\x00")
+    with pytest.raises(kuka_kdl.ModelError, match=r"kr6\.urdf\\0\.bak: its name holds a NUL byte"):
+        kuka_kdl.RobotModel.from_file(kuka_kdl.model_path("kr6").encode() + b"\x00.bak")

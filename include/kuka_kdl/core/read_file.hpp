@@ -17,7 +17,8 @@ constexpr std::size_t kProgramCap = 8 * kMiB;  ///< a weld program (the paper's 
 constexpr std::size_t kSolidsCap = 64 * kMiB;  ///< a solid model
 
 /// \brief Reads the whole of \p path into \p contents, at most \p max_bytes. Anything that is not a regular
-///        file (a directory, a device, a FIFO, a socket) is refused without blocking.
+///        file (a directory, a device, a FIFO, a socket) is refused without blocking, and so is a \p path
+///        holding a NUL byte (the system would open the name up to it: another file), shown as \0.
 /// \param what names the input in the message ("MODEL", "PROGRAM"); empty: the message is the bare reason.
 /// \param dash_is_stdin when true, \p path "-" is standard input (a pipe, a terminal or a device; read
 ///        until its end), the command line's convention; otherwise "-" is a file of that name.
