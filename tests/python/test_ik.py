@@ -3,6 +3,7 @@ import gc
 import sys
 import threading
 import time
+import warnings
 
 import numpy as np
 import pytest
@@ -273,6 +274,14 @@ def test_misaligned_and_odd_dtypes(kr16ks, rng):
     assert not odd.flags.aligned and odd.flags.c_contiguous
     np.testing.assert_array_equal(solver.solve_all(odd).q, solver.solve_all(t).q)
     np.testing.assert_array_equal(kr16ks.fk(np.frombuffer(bytearray(49), np.float64, 6, 1)), kr16ks.fk(np.zeros(6)))
+    # numpy keeps the ALIGNED flag set when .data is given a buffer at an odd address: read through a copy
+    # all the same (UBSan: a misaligned load otherwise)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        stale = t.copy()
+        stale.data = memoryview(bytearray(t.nbytes + 1))[1:]
+        stale[...] = t
+    np.testing.assert_array_equal(solver.solve_all(stale).q, solver.solve_all(t).q)
     for bad in (np.array(["0"] * 6), np.zeros(6, dtype=complex), np.array([object()] * 6)):
         with pytest.raises(TypeError, match="expected an array of numbers"):
             kr16ks.fk(bad)
