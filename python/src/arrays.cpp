@@ -1,5 +1,6 @@
 #include "arrays.hpp"
 
+#include <cstdint>
 #include <cstring>
 #include <sstream>
 
@@ -36,12 +37,18 @@ DoubleArray toDoubleArray(py::handle obj, const std::string& what) {
     notNumbers(obj, what, "");
   }
   // A C-contiguous float64 view at an odd address is read in place by ensure(): copy it to aligned memory.
-  if (!(a.flags() & py::detail::npy_api::NPY_ARRAY_ALIGNED_)) {
+  if (misaligned(a)) {
     DoubleArray aligned(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
     std::memcpy(aligned.mutable_data(), static_cast<const void*>(a.data()), static_cast<std::size_t>(a.nbytes()));
     return aligned;
   }
   return a;
+}
+
+bool misaligned(const py::array& a) {
+  const auto alignment = a.dtype().attr("alignment").cast<std::uintptr_t>();
+  return !(a.flags() & py::detail::npy_api::NPY_ARRAY_ALIGNED_) ||
+         reinterpret_cast<std::uintptr_t>(a.data()) % alignment != 0;
 }
 
 std::string shapeText(const py::array& a) {

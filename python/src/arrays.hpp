@@ -26,6 +26,10 @@ DoubleArray toDoubleArray(py::handle obj, const std::string& what);
 /// "(4, 4)", "(N, 6)": the shape of \p a as Python prints it.
 std::string shapeText(const py::array& a);
 
+/// Whether \p a's data is not at its dtype's alignment: numpy's ALIGNED flag, and the pointer itself
+/// (numpy keeps the flag set when `.data` is assigned a buffer at an odd address).
+bool misaligned(const py::array& a);
+
 /// The frames of \p obj: one (4, 4) matrix or a stack (N, 4, 4), row-major homogeneous (the last row
 /// is not read). \p batch is set to whether a stack was given.
 /// \throws py::value_error naming \p what for any other shape.

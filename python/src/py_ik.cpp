@@ -122,10 +122,7 @@ void checkField(OutField& f, const std::string& who) {
   using api = py::detail::npy_api;
   std::string problems;
   if (!(flags & api::NPY_ARRAY_C_CONTIGUOUS_)) problems += " not C-contiguous";
-  // numpy's ALIGNED flag is not enough: the writes need the C type's alignment at the pointer itself.
-  const auto alignment = f.dtype.attr("alignment").cast<std::uintptr_t>();
-  if (!(flags & api::NPY_ARRAY_ALIGNED_) || reinterpret_cast<std::uintptr_t>(a.data()) % alignment != 0)
-    problems += " not aligned";
+  if (misaligned(a)) problems += " not aligned";
   if (!(flags & api::NPY_ARRAY_WRITEABLE_)) problems += " not writable";
   const std::string got = shapeOf(shape) + " " + std::string(py::str(a.dtype())) + problems;
   if (!api::get().PyArray_EquivTypes_(a.dtype().ptr(), f.dtype.ptr())) throw py::type_error(expected + got);
