@@ -72,8 +72,10 @@ std::vector<UnitHint> UnitCheck::joints(const double* q) const {
     h.name = names_[i];
     h.value = q[i];
     h.bound = q[i] < lo_[i] ? limit_lo_[i] : limit_hi_[i];
-    h.message = "joint '" + names_[i] + "' = " + rad(q[i]) + " (" + core::general(q[i] * 180 / core::kPi, 6) +
-                " deg) is more than a turn outside its limits [" + core::general(limit_lo_[i], 6) + ", " +
+    const double deg = q[i] * 180 / core::kPi;  // beyond about 3e306 rad no double holds it: left out
+    h.message = "joint '" + names_[i] + "' = " + rad(q[i]) +
+                (std::isfinite(deg) ? " (" + core::general(deg, 6) + " deg)" : std::string()) +
+                " is more than a turn outside its limits [" + core::general(limit_lo_[i], 6) + ", " +
                 core::general(limit_hi_[i], 6) + "] rad: degrees given as radians?";
     hints.push_back(std::move(h));
   }

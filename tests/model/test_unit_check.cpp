@@ -71,6 +71,17 @@ TEST(UnitCheck, DegreesGivenAsRadiansAreFlaggedPerJoint) {
   }
 }
 
+// A value whose degrees no double holds (beyond about 3e306 rad) is named in rad only, never "inf deg".
+TEST(UnitCheck, AValueBeyondAnyDegreeIsShownInRadOnly) {
+  const UnitCheck check(chainOf("kr16ks"));
+  const double q[6] = {1e308, 0, 0, 0, 0, -1e300};
+  const std::vector<UnitHint> hints = check.joints(q);
+  ASSERT_EQ(hints.size(), 2u);
+  EXPECT_EQ(hints[0].message.find("inf"), std::string::npos) << hints[0].message;
+  EXPECT_EQ(hints[0].message.find(" deg)"), std::string::npos) << hints[0].message;
+  EXPECT_NE(hints[1].message.find("(-5.72958e+301 deg)"), std::string::npos) << hints[1].message;
+}
+
 TEST(UnitCheck, TheBoundIsOneTurnBeyondEachLimit) {
   const KinematicChain kc = chainOf("kr6");
   const UnitCheck check(kc);
