@@ -171,6 +171,7 @@ add_executable(kuka-kdl
   tools/kuka-kdl/cmd_weld.cpp
   tools/kuka-kdl/cmd_reach.cpp
   tools/kuka-kdl/cmd_view.cpp
+  tools/kuka-kdl/view_page.cpp
 )
 target_link_libraries(kuka-kdl PRIVATE kuka_kdl CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(kuka-kdl PRIVATE -Wall -Wextra -Wpedantic)

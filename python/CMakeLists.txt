@@ -16,7 +16,7 @@ pybind11_add_module(_kuka_kdl MODULE
   src/py_ik_plugins.cpp
   src/py_dynamics.cpp
   src/py_validation.cpp
-  src/py_task.cpp
+  src/py_weld.cpp
   src/py_reach.cpp
   src/py_trajectory.cpp
 )

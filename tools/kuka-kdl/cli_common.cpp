@@ -158,6 +158,12 @@ nlohmann::ordered_json frameToJson(const KDL::Frame& f) {
   return rows;
 }
 
+std::string asciiLower(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
 std::string formatted(const char* format, ...) {
   std::va_list args, again;
   va_start(args, format);

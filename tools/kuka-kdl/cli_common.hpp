@@ -82,6 +82,9 @@ void addDeprecatedAlias(CLI::App* sub, const std::string& old_name, CLI::Option*
 /// deprecated spelling and its option were both given.
 bool printDeprecationNotes();
 
+/// \p s with the ASCII letters in lower case (file extensions, option values; no locale).
+std::string asciiLower(std::string s);
+
 /// printf-style text for the CLI's tables, which go through std::cout like everything on stdout (a
 /// PrintableStdout escapes what they hold; printf would bypass it and reorder the output).
 std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));

@@ -1,17 +1,12 @@
 // kuka-kdl view: one self-contained HTML page with the arm, its frames, joint sliders, and optionally
 // a weld job's or a trajectory study's path and the validator's findings (docs/view.md).
 #include "commands.hpp"
-#include "data_dirs.hpp"
 #include "view_page.hpp"
 
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdlib>
-#include <filesystem>
-#include <map>
 #include <iostream>
 #include <memory>
 
@@ -32,199 +27,8 @@ struct ViewArgs {
   std::size_t max_page_mib = PageOptions().max_page_bytes / kMiB;
 };
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-namespace fs = std::filesystem;
-
-constexpr std::size_t kMeshCap = 64 * kMiB;  // one mesh file
-
-std::string mib(std::uintmax_t bytes) {
-  return std::to_string((bytes + kMiB - 1) / kMiB) + " MiB";
-}
-
-// The folders a mesh may be read from (canonical): the URDF's (the current folder for stdin), the
-// --package-path roots, and per package name the folders package://PKG/ resolves to.
-struct MeshRoots {
-  fs::path model_dir;
-  std::vector<fs::path> package_paths;
-};
-
-std::optional<fs::path> canonicalDirectory(const fs::path& p) {
-  std::error_code ec;
-  const fs::path c = fs::canonical(p, ec);
-  if (ec || !fs::is_directory(c, ec)) return std::nullopt;
-  return c;
-}
-
-MeshRoots meshRoots(const std::string& urdf_path, const std::vector<std::string>& package_paths) {
-  MeshRoots r;
-  const std::size_t slash = urdf_path.rfind('/');
-  const std::string dir = urdf_path == "-" || slash == std::string::npos ? "." : urdf_path.substr(0, slash + 1);
-  r.model_dir = canonicalDirectory(dir).value_or(fs::path(dir));
-  for (const std::string& p : package_paths) {
-    const std::optional<fs::path> c = canonicalDirectory(p);
-    if (!c) throw UsageError("--package-path '" + p + "': not a folder");
-    r.package_paths.push_back(*c);
-  }
-  return r;
-}
-
-// package://PKG/: the URDF's folder or one of the two above it when named PKG (a ROS package's urdf/ or
-// urdf/robots/ folder), and per --package-path ROOT, ROOT/PKG, or ROOT itself when named PKG.
-std::vector<fs::path> packageFolders(const std::string& pkg, const MeshRoots& r) {
-  std::vector<fs::path> out;
-  fs::path p = r.model_dir;
-  for (int up = 0; up < 3 && !pkg.empty(); ++up, p = p.parent_path()) {
-    if (p.filename() == pkg) {
-      out.push_back(p);
-      break;
-    }
-    if (p == p.parent_path()) break;
-  }
-  for (const fs::path& root : r.package_paths) {
-    if (const std::optional<fs::path> d = canonicalDirectory(root / pkg); d && !pkg.empty())
-      out.push_back(*d);
-    else if (root.filename() == pkg)
-      out.push_back(root);
-  }
-  return out;
-}
-
-bool inside(const fs::path& file, const fs::path& root) {
-  const std::string f = file.string(), d = root.string();
-  return f.size() > d.size() && f.compare(0, d.size(), d) == 0 && (d.back() == '/' || f[d.size()] == '/');
-}
-
-// A mesh name's candidate paths on disk and the roots it may be in.
-struct MeshPlace {
-  std::vector<fs::path> candidates, roots;
-  std::string not_found;  // the note when no candidate exists
-};
-
-MeshPlace meshPlace(const std::string& name, const MeshRoots& r) {
-  MeshPlace m;
-  m.roots = r.package_paths;
-  m.roots.push_back(r.model_dir);
-  if (name.rfind("package://", 0) == 0) {
-    const std::size_t slash = name.find('/', 10);
-    const std::string pkg = name.substr(10, slash == std::string::npos ? std::string::npos : slash - 10);
-    const std::string rest = slash == std::string::npos ? "" : name.substr(slash + 1);
-    for (const fs::path& folder : packageFolders(pkg, r)) {
-      m.candidates.push_back(folder / rest);
-      m.roots.push_back(folder);
-    }
-    m.not_found = m.candidates.empty() ? "is not drawn: no folder for package '" + pkg +
-                                             "' (the URDF's folder or one or two above it named so, or --package-path)"
-                                       : "is not found in package '" + pkg + "'";
-    return m;
-  }
-  m.candidates.push_back(name.rfind("file://", 0) == 0 ? fs::path(name.substr(7)) : r.model_dir / name);
-  m.not_found = "is not found beside the URDF";
-  return m;
-}
-
-// One mesh file read for the page, once per real path (later spellings refer to the first).
-struct MeshReader {
-  const MeshRoots& roots;
-  const PageOptions& options;
-  std::map<std::string, std::string> first_name;  // real path -> the first mesh name that read it
-  std::uintmax_t embedded = 0;                    // bytes embedded so far
-
-  view::MeshFile read(const std::string& name);
-  view::MeshFile readReal(const std::string& name, const fs::path& real, bool outside);
-};
-
-view::MeshFile MeshReader::read(const std::string& name) {
-  view::MeshFile m;
-  const std::string file = name.substr(name.rfind('/') == std::string::npos ? 0 : name.rfind('/') + 1);
-  const std::size_t dot = file.rfind('.');
-  m.format = dot == std::string::npos || dot == 0 ? "" : lower(file.substr(dot + 1));
-  if (m.format.empty()) {
-    m.note = "has no file extension: only STL and DAE are drawn";
-    return m;
-  }
-  if (m.format != "stl" && m.format != "dae") {
-    m.note = view::meshProblem(m.format, "");
-    return m;
-  }
-  const MeshPlace place = meshPlace(name, roots);
-  for (const fs::path& candidate : place.candidates) {
-    std::error_code ec;
-    const fs::path real = fs::canonical(candidate, ec);
-    if (ec) continue;
-    const bool out =
-        std::none_of(place.roots.begin(), place.roots.end(), [&](const fs::path& root) { return inside(real, root); });
-    if (out && !options.allow_outside_mesh) {
-      m.note = "is outside the model's folder and the package folders: not embedded (--allow-outside-mesh embeds it)";
-      return m;
-    }
-    const auto seen = first_name.find(real.string());
-    if (seen != first_name.end()) {
-      m.same_as = seen->second;
-      return m;
-    }
-    first_name.emplace(real.string(), name);
-    return readReal(name, real, out);
-  }
-  m.note = place.not_found;
-  return m;
-}
-
-view::MeshFile MeshReader::readReal(const std::string& name, const fs::path& real, bool outside) {
-  view::MeshFile m;
-  m.format = lower(name.substr(name.rfind('.') + 1));
-  const std::string reason = nonRegularReason(real.string());
-  std::error_code ec;
-  const std::uintmax_t size = reason.empty() ? fs::file_size(real, ec) : 0;
-  if (!reason.empty() || ec) {
-    m.note = reason.empty() ? "cannot be read (" + ec.message() + ")" : reason;
-    return m;
-  }
-  if (size > kMeshCap) {
-    m.note = "is " + mib(size) + ", over the " + mib(kMeshCap) + " mesh cap";
-    return m;
-  }
-  try {
-    m.bytes = readInput(real.string(), kMeshCap, "mesh");
-  } catch (const UsageError& e) {
-    m.note = "cannot be read (" + std::string(e.what()) + ")";
-    return m;
-  }
-  m.note = view::meshProblem(m.format, m.bytes);
-  if (!m.note.empty()) {
-    m.bytes.clear();
-    return m;
-  }
-  embedded += size;
-  if ((embedded + 2) / 3 * 4 > options.max_page_bytes) throw PageTooLarge((embedded + 2) / 3 * 4, options);
-  if (outside) m.outside = real.string();
-  return m;
-}
-
-// $KUKA_KDL_THREE_DIR, else the copy installed with the tool (three/ in its data), else Debian's libjs-three.
-std::string threeDir() {
-  const char* env = std::getenv("KUKA_KDL_THREE_DIR");
-  if (env != nullptr && *env != '\0') return env;
-  if (const std::optional<std::string> bundled = findDataFile("three/three.min.js"))
-    return bundled->substr(0, bundled->size() - std::string("/three.min.js").size());
-  return "/usr/share/javascript/three";
-}
-
-std::string readThreeFile(const std::string& path) {
-  try {
-    return readInput(path, 64 * kMiB, "three.js");
-  } catch (const UsageError& e) {
-    throw UsageError(std::string(e.what()) +
-                     " (install Debian's libjs-three, or set KUKA_KDL_THREE_DIR to a folder with three.min.js and "
-                     "examples/js/controls/OrbitControls.js)");
-  }
 }
 
 std::vector<double> initialJoints(const ViewArgs& a, const KinematicChain& kc) {
@@ -258,7 +62,7 @@ std::optional<view::PathView> readPath(ViewArgs& a) {
 }
 
 int runView(ViewArgs a) {
-  if (!endsWith(lower(a.out), ".html") && !endsWith(lower(a.out), ".htm"))
+  if (!endsWith(asciiLower(a.out), ".html") && !endsWith(asciiLower(a.out), ".htm"))
     throw UsageError("--out '" + a.out + "': give a file name ending in .html");
   if (a.validate && a.model == "-") throw UsageError("--validate reads the model twice: give MODEL as a file, not '-'");
   a.page.max_page_bytes = a.max_page_mib * kMiB;
@@ -289,78 +93,6 @@ int runView(ViewArgs a) {
 }
 
 }  // namespace
-
-ThreeJs readThreeJs() {
-  const std::string dir = threeDir();
-  return {readThreeFile(dir + "/three.min.js"), readThreeFile(dir + "/examples/js/controls/OrbitControls.js")};
-}
-
-// three.js' ColladaLoader when the page has a DAE mesh to draw; without it those meshes are noted.
-void addColladaLoader(view::PageInputs& in) {
-  bool dae = false;
-  for (const auto& [name, file] : in.meshes) dae = dae || (file.format == "dae" && !file.bytes.empty());
-  if (!dae) return;
-  const std::string path = threeDir() + "/examples/js/loaders/ColladaLoader.js";
-  try {
-    in.collada_loader_js = readInput(path, 64 * kMiB, "three.js");
-  } catch (const UsageError&) {
-    for (auto& [name, file] : in.meshes)
-      if (file.format == "dae") {
-        file.bytes.clear();
-        file.note = "not drawn: " + path + " (libjs-three) not found";
-      }
-  }
-}
-
-PageTooLarge::PageTooLarge(std::uintmax_t bytes, const PageOptions& options)
-    : UsageError("the page would be " + mib(bytes) + ", over the " + mib(options.max_page_bytes) + " cap on a page" +
-                 (options.cap_option.empty() ? "" : " (" + options.cap_option + " MIB raises it)") +
-                 "; nothing written") {}
-
-std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
-                     const std::optional<view::PathView>& path, const validation::Report* report,
-                     const ThreeJs& three, const PageOptions& options) {
-  view::PageInputs in;
-  in.model = loaded.model.get();
-  in.chain = &loaded.chain;
-  in.joints = joints;
-  in.path = path;
-  in.report = report;
-  const MeshRoots roots = meshRoots(loaded.path, options.package_paths);
-  MeshReader reader{roots, options, {}, 0};
-  for (const std::string& name : view::meshFilenames(*loaded.model)) in.meshes[name] = reader.read(name);
-  addColladaLoader(in);
-  in.three_js = three.three;
-  in.orbit_controls_js = three.orbit_controls;
-  std::string page;
-  try {
-    page = view::buildPage(in);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  if (page.size() > options.max_page_bytes) throw PageTooLarge(page.size(), options);
-  return page;
-}
-
-void writePathPage(OutputDir& out, const std::string& file, const std::string& who, const LoadedChain& loaded,
-                   const std::function<view::PathView()>& path) {
-  std::optional<ThreeJs> three;
-  try {
-    three = readThreeJs();
-  } catch (const UsageError& e) {
-    std::cerr << who << ": " << file << " not written: " << printable(e.what()) << "\n";
-    return;
-  }
-  PageOptions options;
-  options.cap_option.clear();  // weld and trajectory have no option for it: the page is left out
-  try {
-    out.write(file, viewPage(loaded, {}, path(), nullptr, *three, options));
-  } catch (const view::ViewInputError& e) {
-    throw UsageError(file + ": " + e.what());
-  } catch (const PageTooLarge& e) {
-    std::cerr << who << ": " << file << " not written: " << printable(e.what()) << "\n";
-  }
-}
 
 Action addViewCommand(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
