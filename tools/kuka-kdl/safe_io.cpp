@@ -56,7 +56,10 @@ std::string randomSuffix() {
   return buf;
 }
 
-bool processGone(const std::string& pid_text) {
+// Whether \p name is a temporary "<prefix>PID.<rest>" whose process is gone (a killed run's).
+bool leftByAGoneProcess(const std::string& name, const std::string& prefix) {
+  if (name.compare(0, prefix.size(), prefix) != 0) return false;
+  const std::string pid_text = name.substr(prefix.size(), name.find('.', prefix.size()) - prefix.size());
   char* end = nullptr;
   const long pid = std::strtol(pid_text.c_str(), &end, 10);
   if (end == pid_text.c_str() || pid <= 0) return false;
@@ -137,8 +140,7 @@ void removeStaleTemporaries(const std::string& target) {
     std::error_code e;
     bool stale = false;
     if (n.compare(0, ours.size(), ours) == 0) {
-      const std::string rest = n.substr(ours.size());
-      stale = processGone(rest.substr(0, rest.find('.')));
+      stale = leftByAGoneProcess(n, ours);
     } else if (n.size() == old.size() + 6 && n.compare(0, old.size(), old) == 0) {
       stale = it->is_regular_file(e) && it->last_write_time(e) < hour_ago && !e;
     }
@@ -245,9 +247,7 @@ OutputDir::OutputDir(const std::string& dir, std::string option, std::function<b
   const std::string prefix = "." + p.filename().string().substr(0, 100) + kStagingTag;
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string rest = name.substr(prefix.size());
-    if (processGone(rest.substr(0, rest.find('.')))) {
+    if (leftByAGoneProcess(name, prefix)) {
       std::error_code ignored;
       fs::remove_all(it->path(), ignored);
     }
