@@ -115,9 +115,6 @@ struct WeldPath {
 /// \brief A path with one sample, at rest at \p home.
 WeldPath startWeldPath(const KDL::JntArray& home);
 
-/// \brief The cap on a path's samples before WeldCell::max_samples (0.6); no stage uses it now.
-constexpr double kMaxWeldSamples = 2e6;
-
 /// \brief Stage 4a: a PTP move from the last sample of \p path (joint values \p qa) to \p qb, every axis
 ///        synchronised (trapezoids at cell.ptp_override of the speed limits), sampled every cell.dt or
 ///        less. \p move gives from, to and motion; its profile, start time, length and rotation are set
