@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -195,9 +194,8 @@ TEST_F(CliEdges, ATrajectoryOfTooManySamplesIsRefusedAtOnceAndMaxSamplesRaisesTh
   // Issue 23: --dt 0.000003 (2 million samples) took 4.4 GB. Refused before any work (exit 1, as a study
   // that cannot run; nothing written) with the estimate and the option; --max-samples moves the cap.
   const fs::path out = dir_ / "t";
-  const auto start = std::chrono::steady_clock::now();
   test::CliResult r = run("trajectory kr6 --dt 0.000003 --out " + out.string());
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  // No clock: the work refused takes minutes and GBs, and run() fails a run past the runner's 60 s.
   EXPECT_EQ(r.code, 1) << r.err;
   for (const char* part : {"the path would have 1.99e+06 samples", " GB and ", "the cap is 800000",
                            "--max-samples N"})

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
@@ -42,7 +41,7 @@ class CliReach : public ::testing::Test {
 
   ReachRun run(const std::string& args) const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string(KUKA_KDL_CLI) + " reach " + args + " </dev/null >" + out.string() + " 2>" +
+    const std::string cmd = "timeout 120 " + std::string(KUKA_KDL_CLI) + " reach " + args + " </dev/null >" + out.string() + " 2>" +
                             err.string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
@@ -162,9 +161,8 @@ TEST_F(CliReach, TooMuchWorkIsRefusedAtOnceAndMaxTargetsRaisesTheCap) {
   // Issue 23: 6.4e10 targets were accepted (hours). Refused before any work, exit 2, the estimate and the
   // option in the message; --max-targets below a small map's targets refuses it too, at its count runs it.
   const fs::path out = dir_ / "none";
-  const auto start = std::chrono::steady_clock::now();
   const ReachRun r = run("kr16ks --resolution 0.022 --orientations 32768 --turns 1 --no-plot --out " + out.string());
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  // No clock: the work refused takes hours, and run() stops any run after 120 s (exit 124, not 2).
   EXPECT_EQ(r.code, 2) << r.err;
   for (const char* part : {"--max-targets: the map would solve 6.42e+10 IK targets", " h at ", " MB", "--max-targets N"})
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " in: " << r.err;

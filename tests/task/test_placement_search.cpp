@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <stdexcept>
 
 #include <algorithm>
 #include <cmath>
@@ -173,9 +173,11 @@ TEST_F(PlacementSearch, AGridTooFineIsRefusedNotOverflowed) {
   // now, with the estimate.
   g = task::PlacementGrid();
   g.step = 8;  // 126 x 151 x 101 x 9 placements
-  const auto start = std::chrono::steady_clock::now();
+  // "At once" without a clock: the first report of placements searched would throw out of searchPlacement.
+  g.progress = [](long done, long) {
+    if (done > 0) throw std::logic_error("work began");
+  };
   const task::PlacementSearchResult fine = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
   EXPECT_EQ(fine.result.where, "grid");
   for (const char* part : {"1.73e+07 placements", " min on 2 cores", "at most 10000000"})
     EXPECT_NE(fine.result.message.find(part), std::string::npos) << part << " in: " << fine.result.message;

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <stdexcept>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
@@ -303,9 +303,11 @@ TEST(ReachMap, TooMuchWorkIsRefusedAtOnceWithTheEstimate) {
   const KinematicChain kc = kr16();
   task::ReachOptions o;
   o.resolution = 0.022, o.directions = 32768, o.turns = 1;
-  const auto start = std::chrono::steady_clock::now();
+  // "At once" without a clock: the first report of any target solved would throw out of computeReachMap.
+  o.progress = [](std::size_t done, std::size_t) {
+    if (done > 0) throw std::logic_error("work began");
+  };
   const task::ReachMap refused = task::computeReachMap(kc, o);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
   EXPECT_EQ(refused.result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(refused.result.where, "max_targets");
   for (const char* part : {"6.42e+10 IK targets", "x 32768 orientations", " h at ", " MB", "1000000000", "max_targets",

@@ -10,7 +10,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include <algorithm>
-#include <chrono>
+#include <stdexcept>
 
 namespace kuka_kdl {
 namespace {
@@ -98,9 +98,11 @@ TEST(StudyErrors, TooManySamplesAreRefusedAtOnceWithTheEstimate) {
   const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "flange");
   task::StudyOptions o;
   o.dt = 0.000003;
-  const auto start = std::chrono::steady_clock::now();
+  // "At once" without a clock: any report before the study's last one would throw out of it.
+  o.progress = [](std::size_t done, std::size_t total) {
+    if (done != total) throw std::logic_error("work began");
+  };
   const task::StudyResult r = task::runTrajectoryStudy(kc, o);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
   EXPECT_EQ(r.result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(r.result.where, "options.max_samples");
   EXPECT_TRUE(r.samples.empty());

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
-#include <chrono>
+#include <stdexcept>
 #include <cmath>
 
 namespace kuka_kdl {
@@ -292,9 +292,12 @@ TEST_F(WeldJob, TooManySamplesAreRefusedBeforeThePathIsSampled) {
   // made: refused at once with the estimate (samples, memory, time) and how to raise it.
   task::WeldCell cell = task::defaultWeldCell();
   cell.dt = 0.00003;  // 2 million samples
-  const auto start = std::chrono::steady_clock::now();
-  const task::WeldResult r = task::runWeldJob(*chain_, task::paperProgram(), cell);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  // "At once" without a clock: any report before the job's last one (a move planned, samples evaluated)
+  // would throw out of runWeldJob.
+  const auto no_work = [](std::size_t done, std::size_t total) {
+    if (done != total) throw std::logic_error("work began: " + std::to_string(done) + " of " + std::to_string(total));
+  };
+  const task::WeldResult r = task::runWeldJob(*chain_, task::paperProgram(), cell, no_work);
   EXPECT_EQ(r.result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(r.result.where, "cell.max_samples");
   EXPECT_TRUE(r.samples.size() <= 1) << r.samples.size();
