@@ -45,6 +45,7 @@ add_library(kuka_kdl
   src/core/read_file.cpp
   src/core/result.cpp
   src/core/version.cpp
+  src/core/parallel_for.cpp
   src/model/robot_model.cpp
   src/model/urdf_to_kdl.cpp
   src/model/urdf_structure.cpp
@@ -60,35 +61,41 @@ add_library(kuka_kdl
   src/dynamics/payload.cpp
   src/dynamics/revolute_rne.cpp
   src/conventions/kuka_pose.cpp
-  src/ik/opw_model.cpp
-  src/ik/opw_kernel.cpp
+  src/ik/opw_model.cpp                       # ik: the solvers' facade, the factory, plugins, the batch
   src/ik/chainiksolverpos_analytic.cpp
-  src/ik/paul_kernel.cpp
-  src/ik/quadratic_kernel.cpp
   src/ik/factory.cpp
   src/ik/solver_registry.cpp
   src/ik/solver_plugin.cpp
   src/ik/batch.cpp
-  src/ik/opw_batch_dispatch.cpp
-  src/ik/opw_batch_sse2.cpp
+  src/ik/batch_io.cpp
+  src/ik/kernels/opw_kernel.cpp              # ik/kernels: the three closed forms, one pose at a time
+  src/ik/kernels/paul_kernel.cpp
+  src/ik/kernels/quadratic_kernel.cpp
+  src/ik/simd/opw_batch_dispatch.cpp         # ik/simd: the OPW kernel on SIMD lanes (+ AVX2 files below)
+  src/ik/simd/opw_batch_sse2.cpp
   src/validation/codes.cpp
   src/validation/report.cpp
   src/validation/validate.cpp
   src/validation/xml_checks.cpp
   src/validation/model_checks.cpp
   src/validation/chain_checks.cpp
-  src/task/weld_program.cpp
-  src/task/motion_profile.cpp
-  src/task/weld_job.cpp
-  src/task/weld_path.cpp
-  src/task/weld_evaluate.cpp
-  src/task/weld_report.cpp
-  src/task/krl.cpp
-  src/task/placement_search.cpp
-  src/task/trajectory_study.cpp
-  src/task/trajectory_report.cpp
-  src/task/reach_map.cpp
+  src/task/weld/weld_program.cpp             # task/weld: the welding job, its placement search, KRL
+  src/task/weld/motion_profile.cpp
+  src/task/weld/weld_job.cpp
+  src/task/weld/weld_path.cpp
+  src/task/weld/weld_evaluate.cpp
+  src/task/weld/weld_report.cpp
+  src/task/weld/krl.cpp
+  src/task/weld/placement_search.cpp
+  src/task/reach/reach_map.cpp               # task/reach: the reachability map
+  src/task/trajectory/trajectory_study.cpp   # task/trajectory: the chapter's torque study
+  src/task/trajectory/trajectory_report.cpp
+  src/report/fk_report.cpp                   # report: the CLI's and Python's text and JSON of fk, ik,
+  src/report/ik_report.cpp                   # dynamics and inertia
+  src/report/dynamics_report.cpp
+  src/report/inertia_report.cpp
   src/view/scene_json.cpp
+  src/view/result_paths.cpp
   src/view/path_files.cpp
   src/view/page.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_program.cpp
@@ -99,7 +106,7 @@ add_library(kuka_kdl::kuka_kdl ALIAS kuka_kdl)
 # re-configures when the file changes.
 file(READ programs/kr16ks_welding_paper.weld KUKA_KDL_PAPER_PROGRAM)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS programs/kr16ks_welding_paper.weld)
-configure_file(src/task/paper_program.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_program.cpp @ONLY)
+configure_file(src/task/weld/paper_program.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_program.cpp @ONLY)
 # The page template and viewer script of kuka-kdl view (view::buildPage), built in the same way.
 file(READ src/view/viewer.html KUKA_KDL_VIEWER_HTML)
 file(READ src/view/viewer.js KUKA_KDL_VIEWER_JS)
@@ -143,10 +150,10 @@ target_compile_options(kuka_kdl PRIVATE -Wall -Wextra -Wpedantic
 configure_file(cmake/version_number.hpp.in ${PROJECT_BINARY_DIR}/generated/include/kuka_kdl/core/version_number.hpp @ONLY)
 target_include_directories(kuka_kdl PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>)
 # The 4-lane batch IK kernel and the batch's describe step: the two files built for AVX2 (without FMA, so that they round as the scalar
-# kernel does), run only on CPUs that have it (src/ik/opw_batch.hpp); the rest stays x86-64 baseline.
+# kernel does), run only on CPUs that have it (src/ik/simd/opw_batch.hpp); the rest stays x86-64 baseline.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(kuka_kdl PRIVATE src/ik/opw_batch_avx2.cpp src/ik/branches_avx2.cpp)
-  set_source_files_properties(src/ik/opw_batch_avx2.cpp src/ik/branches_avx2.cpp PROPERTIES
+  target_sources(kuka_kdl PRIVATE src/ik/simd/opw_batch_avx2.cpp src/ik/simd/branches_avx2.cpp)
+  set_source_files_properties(src/ik/simd/opw_batch_avx2.cpp src/ik/simd/branches_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(kuka_kdl PRIVATE KUKA_KDL_HAVE_AVX2_KERNEL=1)
 endif()

@@ -14,7 +14,8 @@ function(kuka_kdl_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-kuka_kdl_test(test_core core/test_format.cpp)
+kuka_kdl_test(test_core core/test_format.cpp core/test_parallel_for.cpp)
+target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR})  # the private src/core/parallel_for.hpp
 kuka_kdl_test(test_model
   model/test_loader.cpp
   model/test_kdl_parser_equivalence.cpp
@@ -31,8 +32,8 @@ kuka_kdl_test(test_kinematics
   kinematics/test_paper_dh_table.cpp)
 kuka_kdl_test(test_conventions conventions/test_kuka_pose.cpp)
 kuka_kdl_test(test_ik ik/test_opw.cpp ik/test_ik_edges.cpp ik/test_factory.cpp ik/test_paper_methods.cpp
-  ik/test_fast_math.cpp ik/test_ik_api.cpp ik/test_batch.cpp ik/test_batch_kernel.cpp)
-# The kernels' own tests include the private src/ik/*.hpp (opw_kernel, quadratic_kernel, fast_math): the
+  ik/test_fast_math.cpp ik/test_ik_api.cpp ik/test_batch.cpp ik/test_batch_kernel.cpp ik/test_batch_io.cpp)
+# The kernels' own tests include the private src/ik/kernels/*.hpp (opw_kernel, quadratic_kernel, fast_math): the
 # source root is an include path for test_ik only, never for the library's users or the CLI.
 target_include_directories(test_ik PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
@@ -100,6 +101,7 @@ kuka_kdl_test(test_dynamics dynamics/test_lagrange_euler.cpp dynamics/test_kr6_c
 kuka_kdl_test(test_task task/test_weld_program.cpp task/test_motion_profile.cpp task/test_weld_job.cpp
   task/test_krl.cpp task/test_trajectory_study.cpp task/test_weld_stages.cpp task/test_weld_report.cpp
   task/test_reach_map.cpp task/test_placement_search.cpp)
+kuka_kdl_test(test_report report/test_ik_report.cpp report/test_reports.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp cli/test_cli_edges.cpp cli/test_cli_robust.cpp cli/test_cli_kill.cpp
   cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp)
 add_dependencies(test_cli kuka-kdl)

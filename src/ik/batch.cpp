@@ -3,7 +3,7 @@
 // on worker threads that take chunks from a shared counter.
 #include <kuka_kdl/ik/batch.hpp>
 
-#include "kernel.hpp"
+#include "kernels/kernel.hpp"
 
 #include <algorithm>
 #include <atomic>

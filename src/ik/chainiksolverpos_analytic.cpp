@@ -3,9 +3,9 @@
 #include <kuka_kdl/conventions/status_turn.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
-#include "branches_avx2.hpp"
-#include "fast_math.hpp"
-#include "kernel.hpp"
+#include "simd/branches_avx2.hpp"
+#include "kernels/fast_math.hpp"
+#include "kernels/kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@ using core::kTwoPi;
 
 namespace {
 constexpr double kLimitTol = 1e-12;
-// The layouts src/ik/branches_avx2.cpp reads and writes as bytes, and the metric's numbers there.
+// The layouts src/ik/simd/branches_avx2.cpp reads and writes as bytes, and the metric's numbers there.
 namespace layout = detail::layout;
 static_assert(sizeof(Branch) == layout::kBranchSize && offsetof(Branch, q) == layout::kBranchQ &&
               offsetof(Branch, valid) == layout::kBranchValid && offsetof(Branch, overhead) == layout::kBranchOverhead &&

@@ -7,7 +7,7 @@
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
-#include "src/ik/opw_kernel.hpp"
+#include "src/ik/kernels/opw_kernel.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>

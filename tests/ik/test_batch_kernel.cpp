@@ -1,4 +1,4 @@
-// The SIMD batch kernel (src/ik/opw_batch_*.cpp) against the one-pose kernel opwSolve: every branch,
+// The SIMD batch kernel (src/ik/simd/opw_batch_*.cpp) against the one-pose kernel opwSolve: every branch,
 // flag and singularity bit equal, the joint values bit-identical on x86-64 (the same operations in the
 // same order; at most 1e-12 rad elsewhere), on more than a million seeded targets of five arms (KR 16 KS,
 // KR 6, a Stäubli TX2-60 with b != 0, a FANUC M-10iA with negative signs and offsets, and a synthetic arm
@@ -10,7 +10,7 @@
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 
-#include "src/ik/opw_batch.hpp"
+#include "src/ik/simd/opw_batch.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>

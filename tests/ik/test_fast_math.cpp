@@ -1,7 +1,7 @@
-// The private math kernels of the closed forms (src/ik/fast_math.hpp) against libm: the atan table,
+// The private math kernels of the closed forms (src/ik/kernels/fast_math.hpp) against libm: the atan table,
 // atan2 on special values and on a million seeded random pairs spanning 600 decades, lane
 // independence of the two-lane call, and the angle wrap.
-#include "src/ik/fast_math.hpp"
+#include "src/ik/kernels/fast_math.hpp"
 
 #include <gtest/gtest.h>
 

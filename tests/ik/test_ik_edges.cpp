@@ -7,10 +7,10 @@
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
-// The private kernel (src/ik/opw_kernel.hpp): tests/CMakeLists.txt gives the IK tests the source
+// The private kernel (src/ik/kernels/opw_kernel.hpp): tests/CMakeLists.txt gives the IK tests the source
 // root as an include path, for the kernels' own tests only.
 #include <kuka_kdl/core/conversions.hpp>
-#include "src/ik/opw_kernel.hpp"
+#include "src/ik/kernels/opw_kernel.hpp"
 
 #include "support/test_support.hpp"
 

@@ -2,11 +2,11 @@
 // singularities, limits and 2π variants, metrics, and KDL's error-code contract.
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
-// The private kernel's model (src/ik/opw_kernel.hpp: what a solver derives from the public OpwModel):
+// The private kernel's model (src/ik/kernels/opw_kernel.hpp: what a solver derives from the public OpwModel):
 // tests/CMakeLists.txt gives the IK tests the source root as an include path for the kernels' tests.
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
-#include "src/ik/opw_kernel.hpp"
+#include "src/ik/kernels/opw_kernel.hpp"
 
 #include "support/test_support.hpp"
 

@@ -6,10 +6,10 @@
 #include <kuka_kdl/ik/chainiksolverpos_quadratic.hpp>
 #include <kuka_kdl/kinematics/dh.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
-// quadraticArm is the private kernel's (src/ik/quadratic_kernel.hpp): tests/CMakeLists.txt gives the IK
+// quadraticArm is the private kernel's (src/ik/kernels/quadratic_kernel.hpp): tests/CMakeLists.txt gives the IK
 // tests the source root as an include path, for the kernels' own tests only.
 #include <kuka_kdl/core/constants.hpp>
-#include "src/ik/quadratic_kernel.hpp"
+#include "src/ik/kernels/quadratic_kernel.hpp"
 
 #include "support/test_support.hpp"
 

@@ -11,7 +11,7 @@ import kuka_kdl
 from kuka_kdl import dynamics
 
 from conftest import traced_growth
-from helpers_rest import cli_json, runs_without_gil, source_model
+from support import cli_json, runs_without_gil, source_model
 
 MODELS = ("kr16ks", "kr6")
 
@@ -398,5 +398,5 @@ def test_odd_inputs_raise_cleanly(kr16, fn):
 
 
 def test_stub_matches_the_module():
-    from helpers_rest import stub_mismatches
+    from support import stub_mismatches
     assert stub_mismatches(kuka_kdl.dynamics) == []

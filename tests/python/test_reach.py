@@ -13,7 +13,7 @@ import kuka_kdl
 from kuka_kdl import reach
 
 from conftest import interrupt_delay, non_utf8_model, random_q, traced_growth
-from helpers_rest import cli, runs_without_gil, stub_mismatches
+from support import cli, runs_without_gil, stub_mismatches
 
 COARSE = dict(resolution=0.25, directions=8, turns=2)
 COARSE_ARGS = ("--resolution=0.25", "--orientations=8", "--turns=2")

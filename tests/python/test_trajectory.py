@@ -12,7 +12,7 @@ import kuka_kdl
 from kuka_kdl import dynamics, trajectory
 
 from conftest import interrupt_delay, non_utf8_model, traced_growth
-from helpers_rest import cli, runs_without_gil, stub_mismatches
+from support import cli, runs_without_gil, stub_mismatches
 
 FAST = dict(dt=0.01)
 

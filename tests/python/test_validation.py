@@ -12,7 +12,7 @@ import kuka_kdl
 from kuka_kdl import validation
 
 from conftest import interrupt_delay, non_utf8_model, traced_growth
-from helpers_rest import BROKEN_DIR, THIRD_PARTY_DIR, cli, runs_without_gil, source_model
+from support import BROKEN_DIR, THIRD_PARTY_DIR, cli, runs_without_gil, source_model
 
 STATES = 100
 
@@ -202,7 +202,7 @@ def test_package_level_validate_if_exported():
 def test_example_validate_directory(tmp_path):
     import subprocess
     import sys
-    from helpers_rest import EXAMPLES_DIR
+    from support import EXAMPLES_DIR
     script = os.path.join(EXAMPLES_DIR, "validate_directory.py")
     env = dict(os.environ, KUKA_KDL_EXAMPLE_OUT=str(tmp_path))
     p = subprocess.run([sys.executable, script, BROKEN_DIR, "--states", "0"], capture_output=True, text=True,
@@ -244,7 +244,7 @@ def test_no_leak_over_many_calls():
 
 
 def test_stub_matches_the_module():
-    from helpers_rest import stub_mismatches
+    from support import stub_mismatches
     assert stub_mismatches(kuka_kdl.validation) == []
 
 

@@ -12,7 +12,7 @@ import kuka_kdl
 from kuka_kdl import weld
 
 from conftest import interrupt_delay, non_utf8_model, traced_growth
-from helpers_rest import SOURCE_DIR, cli, runs_without_gil, source_model
+from support import SOURCE_DIR, cli, runs_without_gil, source_model
 
 PAPER = os.path.join(SOURCE_DIR, "programs", "kr16ks_welding_paper.weld")
 
@@ -235,7 +235,7 @@ def test_run_releases_the_gil():
 def test_example_weld_joint_plot(tmp_path, default_job):
     import subprocess
     import sys
-    from helpers_rest import EXAMPLES_DIR
+    from support import EXAMPLES_DIR
     script = os.path.join(EXAMPLES_DIR, "weld_joint_plot.py")
     env = dict(os.environ, KUKA_KDL_EXAMPLE_OUT=str(tmp_path), MPLBACKEND="Agg")
     env.pop("DISPLAY", None)
@@ -269,7 +269,7 @@ def test_limits_exceeded_equals_cli():
 
 
 def test_stub_matches_the_module():
-    from helpers_rest import stub_mismatches
+    from support import stub_mismatches
     assert stub_mismatches(kuka_kdl.weld) == []
 
 

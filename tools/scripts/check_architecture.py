@@ -4,7 +4,9 @@
   1. dependencies: a file of area A (include/kuka_kdl/A/, src/A/) includes only headers of A and of the
      areas A may use; the command-line tool (tools/kuka-kdl/) and the Python bindings (python/src/) only
      public headers;
-  2. private headers: a header under src/A/ is included only from src/A/ (and from tests);
+  2. private headers: a header under src/A/ is included only from src/A/ (and from tests), one under
+     src/core/ from any src/ area (the library's private utilities); inside an area that has product
+     folders (SUBFOLDERS), a header of src/A/S/ only from src/A/S/, src/A/ itself and the folders S may use;
   3. namespaces: a public header of area A declares its names in kuka_kdl::A; a block of plain
      `namespace kuka_kdl {` may hold nothing but using-declarations (the documented top-level names);
   4. function length: no function body in src/, tools/kuka-kdl/ or python/src/ longer than MAX_BODY_LINES lines.
@@ -28,7 +30,14 @@ ALLOWED = {
     "dynamics": {"core", "model", "kinematics"},
     "task": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics"},
     "validation": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics"},
+    "report": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "task", "validation"},
     "view": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "task", "validation"},
+}
+
+# area -> its product folders -> the sibling folders whose private headers each may include.
+SUBFOLDERS = {
+    "ik": {"kernels": {"simd"}, "simd": {"kernels"}},  # the OPW kernel dispatches to its SIMD lanes and back
+    "task": {"weld": set(), "reach": set(), "trajectory": set()},
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
@@ -99,10 +108,29 @@ def check_includes(root, rel, text, problems):
             except ValueError:
                 continue
             if resolved_rel.parts and resolved_rel.parts[0] == "src":
+                target_area = area_of(resolved_rel)
                 if in_tool:
                     problems.append(f"{rel}: includes the private header {resolved_rel}")
-                elif area_of(resolved_rel) != area:
-                    problems.append(f"{rel}: includes {resolved_rel}, private to src/{area_of(resolved_rel)}")
+                elif target_area != area and not (target_area == "core" and area is not None):
+                    problems.append(f"{rel}: includes {resolved_rel}, private to src/{target_area}")
+                elif target_area == area:
+                    check_subfolder(rel, resolved_rel, problems)
+
+
+def subfolder_of(rel):
+    """The product folder S of src/A/S/file, if A has product folders; None for src/A/file."""
+    parts = rel.parts
+    if len(parts) >= 4 and parts[0] == "src" and parts[2] in SUBFOLDERS.get(parts[1], {}):
+        return parts[2]
+    return None
+
+
+def check_subfolder(rel, target, problems):
+    mine, theirs = subfolder_of(rel), subfolder_of(target)
+    if theirs is None or mine is None or theirs == mine:
+        return
+    if theirs not in SUBFOLDERS[rel.parts[1]][mine]:
+        problems.append(f"{rel}: includes {target}, private to src/{target.parts[1]}/{theirs}")
 
 
 def blocks(code, opener):
@@ -210,6 +238,18 @@ def self_test():
     cases.append(("a parameter of type struct X does not make a class; a class's member functions are measured",
                   [(s[0], s[2]) for s in function_spans(strip_comments_and_strings(struct_param))] ==
                   [("void Foo::f(const struct stat& s)", 1), ("int h()", 1)]))
+    root = pathlib.Path("/nonexistent/kuka_kdl")
+    for rel, include, expected in (
+            ("src/task/reach/a.cpp", "../weld/weld_detail.hpp", 1),    # one product's private header in another
+            ("src/task/reach/a.cpp", "../json_text.hpp", 0),           # the area's shared header
+            ("src/ik/simd/a.cpp", "../kernels/opw_kernel.hpp", 0),     # a folder it may use
+            ("src/ik/batch.cpp", "kernels/kernel.hpp", 0),             # the area's top uses its folders
+            ("src/task/weld/a.cpp", "../../core/json_text.hpp", 0),    # the library's private utilities
+            ("tools/kuka-kdl/a.cpp", "../../src/core/json_text.hpp", 1),
+            ("src/view/a.cpp", "../task/json_text.hpp", 1)):
+        p = []
+        check_includes(root, pathlib.Path(rel), f'#include "{include}"\n', p)
+        cases.append((f"{rel} including {include}: {expected} problem(s)", len(p) == expected))
     for name, ok in cases:
         print(("ok     " if ok else "FAILED ") + name)
     return 0 if all(ok for _, ok in cases) else 1

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The ODR check of the files built with -mavx2 (src/ik/opw_batch_avx2.cpp, src/ik/branches_avx2.cpp): each
+# The ODR check of the files built with -mavx2 (src/ik/simd/opw_batch_avx2.cpp, src/ik/simd/branches_avx2.cpp): each
 # object must define no global or weak symbol except its entry points, so that the linker can never pick an
 # AVX2 copy of a shared inline function (Eigen, KDL, std, fast_math.hpp) for the baseline code (SIGILL on a
 # CPU without AVX2), and it must have no static initializer (code that runs at load time on every CPU).

@@ -19,12 +19,12 @@
 
 namespace kuka_kdl::ik {
 
-struct Branch;  // one branch of a kernel (private: src/ik/opw_kernel.hpp)
+struct Branch;  // one branch of a kernel (private: src/ik/kernels/opw_kernel.hpp)
 
 namespace detail {
-class Kernel;  // the private interface of a method's kernel (src/ik/kernel.hpp)
+class Kernel;  // the private interface of a method's kernel (src/ik/kernels/kernel.hpp)
 struct BatchAccess;   // the batch functions' door to the solver (src/ik/batch.cpp, batch.hpp)
-struct BranchLimits;  // the solver's limits for the AVX2 steps after the kernel (src/ik/branches_avx2.hpp)
+struct BranchLimits;  // the solver's limits for the AVX2 steps after the kernel (src/ik/simd/branches_avx2.hpp)
 }  // namespace detail
 enum class SimdLevel;  // kuka_kdl/ik/batch.hpp
 namespace detail {
@@ -179,7 +179,7 @@ class ChainIkSolverPos_Analytic : public KDL::ChainIkSolverPos {
   /// chosen at \p level (the same result at every level).
   int nearestFromBranches(const KDL::Frame& p_in, const double* seed, const Branches& branches, int valid_count,
                           double* q, SimdLevel level) const noexcept;
-  /// What src/ik/branches_avx2.cpp needs of this solver.
+  /// What src/ik/simd/branches_avx2.cpp needs of this solver.
   detail::BranchLimits branchLimits() const noexcept;
   int solveBranches(const Eigen::Isometry3d& tip, const double* seed, Branches& out) const noexcept;
   int checkInputs(const KDL::Frame& p_in, const double* seed) const noexcept;

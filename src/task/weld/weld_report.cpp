@@ -4,7 +4,7 @@
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/task/weld_report.hpp>
 
-#include "json_text.hpp"
+#include "../json_text.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -3,7 +3,7 @@
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/task/trajectory_report.hpp>
 
-#include "json_text.hpp"
+#include "../json_text.hpp"
 
 #include <sstream>
 #include <vector>

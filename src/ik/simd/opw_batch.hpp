@@ -6,7 +6,7 @@
 #pragma once
 
 #include <kuka_kdl/ik/batch.hpp>
-#include "opw_kernel.hpp"
+#include "../kernels/opw_kernel.hpp"
 
 #include <kdl/frames.hpp>
 

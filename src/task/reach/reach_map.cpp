@@ -7,7 +7,7 @@
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 
-#include "json_text.hpp"
+#include "../json_text.hpp"
 
 #include <algorithm>
 #include <cmath>

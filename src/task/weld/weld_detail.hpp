@@ -1,4 +1,4 @@
-// Private to src/task: small helpers the weld job's stages share.
+// Private to src/task/weld: small helpers the weld job's stages share.
 #pragma once
 
 #include <kdl/frames.hpp>

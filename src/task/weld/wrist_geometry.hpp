@@ -1,5 +1,5 @@
 /// \file
-/// \brief Private (src/task only): the wrist-centre geometry of the weld job's Cartesian margins, shared by
+/// \brief Private (src/task/weld only): the wrist-centre geometry of the weld job's Cartesian margins, shared by
 ///        the path evaluation (weld_evaluate.cpp) and the placement search's early rejection
 ///        (placement_search.cpp), so that both measure with the same operations.
 #pragma once

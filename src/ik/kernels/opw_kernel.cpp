@@ -3,7 +3,7 @@
 #include <kuka_kdl/core/constants.hpp>
 #include "fast_math.hpp"
 #include "kernel.hpp"
-#include "opw_batch.hpp"
+#include "../simd/opw_batch.hpp"
 
 #include <algorithm>
 #include <cmath>

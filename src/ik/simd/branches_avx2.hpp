@@ -1,6 +1,6 @@
 /// \file
 /// \brief Private (src/ik only): the solver's two steps after the kernel, on the eight branches of a target
-///        at once with AVX2 (src/ik/branches_avx2.cpp, built with -mavx2 and run only on CPUs that have
+///        at once with AVX2 (src/ik/simd/branches_avx2.cpp, built with -mavx2 and run only on CPUs that have
 ///        it): describing them (limits and 2π variants, Turn, Status: ChainIkSolverPos_Analytic::describe)
 ///        and choosing the one nearest to a seed (ChainIkSolverPos_Analytic::nearest). The same operations
 ///        as those, lane by lane: bit-identical results. The batch uses them at its level avx2.

@@ -1,4 +1,4 @@
-"""Shared helpers of test_dynamics.py, test_validation.py and test_weld.py: where the source tree and the
+"""What the pytest files share (the C++ tests' tests/support/ for Python): where the source tree and the
 CLI are (KUKA_KDL_SOURCE_DIR, KUKA_KDL_CLI, else this checkout and its build/kuka-kdl), running the CLI,
 and a thread that proves the GIL is released during a call."""
 import json
