@@ -12,6 +12,7 @@ endif()
 option(BUILD_SHARED_LIBS "Build kuka_kdl as a shared library" ON)
 option(KUKA_KDL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(KUKA_KDL_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+option(KUKA_KDL_WERROR "Warnings are errors in the library and the CLI (tools/dev.sh builds with it)" OFF)
 option(KUKA_KDL_FUZZ "Build the libFuzzer targets fuzz_validate and fuzz_view_path (clang++), everything with ASan and UBSan" OFF)
 
 if(KUKA_KDL_SANITIZE)
@@ -182,6 +183,10 @@ add_executable(kuka-kdl
 )
 target_link_libraries(kuka-kdl PRIVATE kuka_kdl CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(kuka-kdl PRIVATE -Wall -Wextra -Wpedantic)
+if(KUKA_KDL_WERROR)
+  target_compile_options(kuka_kdl PRIVATE -Werror)
+  target_compile_options(kuka-kdl PRIVATE -Werror)
+endif()
 # The tool finds its data (models, plot scripts, a copy of three.js) relative to its own executable:
 # <bindir>/<KUKA_KDL_BIN_TO_DATA>/kuka_kdl when installed, <build>/share/kuka_kdl in the build tree
 # (tools/kuka-kdl/data_dirs.hpp). Only relative paths are compiled in, so the installed tree can move.

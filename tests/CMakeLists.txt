@@ -1,5 +1,28 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Labels (docs/testing.md): `unit` (a GoogleTest of fixed inputs), `property` (one that draws seeded random
+# samples, whose count $KUKA_KDL_TEST_SCALE scales: `tools/dev.sh sanitize` runs them at a tenth),
+# `static` (checks of the files, not of a build), `slow` (a minute or more: packaging, pip), `browser`
+# (headless Chromium), `python`, `packaging`, `threads`. tools/scripts/property_tests.py finds the property
+# tests in the sources: each executable's tests are discovered twice, once with that filter, once without.
+function(kuka_kdl_discover_tests name)
+  get_target_property(_sources ${name} SOURCES)
+  list(TRANSFORM _sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_sources})
+  execute_process(COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/scripts/property_tests.py ${_sources}
+                  OUTPUT_VARIABLE _property RESULT_VARIABLE _failed)
+  if(_failed)
+    message(FATAL_ERROR "tools/scripts/property_tests.py failed on the sources of ${name}")
+  endif()
+  if(_property STREQUAL "")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${ARGN}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${_property}" PROPERTIES LABELS "property;${ARGN}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${_property}" PROPERTIES LABELS "unit;${ARGN}")
+  endif()
+endfunction()
 
 # One test executable per area, mirroring include/kuka_kdl/<area> and src/<area>.
 function(kuka_kdl_test name)
@@ -11,7 +34,7 @@ function(kuka_kdl_test name)
     KUKA_KDL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     KUKA_KDL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     KUKA_KDL_CLI="$<TARGET_FILE:kuka-kdl>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  kuka_kdl_discover_tests(${name})
 endfunction()
 
 kuka_kdl_test(test_core core/test_format.cpp core/test_parallel_for.cpp)
@@ -40,12 +63,13 @@ find_package(Threads REQUIRED)
 target_link_libraries(test_ik PRIVATE Threads::Threads)
 # A CPU without AVX2, simulated: the batch kernel's and the batch API's tests with the level lowered to SSE2.
 add_test(NAME ik.batch_without_avx2 COMMAND test_ik --gtest_filter=BatchKernel.*:*BatchApi*)
-set_tests_properties(ik.batch_without_avx2 PROPERTIES ENVIRONMENT KUKA_KDL_SIMD=sse2)
+set_tests_properties(ik.batch_without_avx2 PROPERTIES ENVIRONMENT KUKA_KDL_SIMD=sse2 LABELS property)
 # The files built with -mavx2 define nothing the baseline code could bind to (tools/scripts/check_avx2_object.sh).
 # Not with sanitizers or the fuzzer: their instrumentation adds a module constructor to every object.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT KUKA_KDL_SANITIZE AND NOT KUKA_KDL_FUZZ)
   add_test(NAME ik.avx2_object_symbols
     COMMAND sh ${PROJECT_SOURCE_DIR}/tools/scripts/check_avx2_object.sh $<TARGET_OBJECTS:kuka_kdl>)
+  set_tests_properties(ik.avx2_object_symbols PROPERTIES LABELS unit)
 endif()
 # Separate solver instances on separate threads; `bash tools/dev.sh tsan` runs the tests labelled "threads"
 # under ThreadSanitizer.
@@ -54,7 +78,7 @@ target_link_libraries(test_solver_threads PRIVATE kuka_kdl GTest::gtest_main Thr
 target_include_directories(test_solver_threads PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_solver_threads PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf"
   KUKA_KDL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(test_solver_threads DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
+kuka_kdl_discover_tests(test_solver_threads threads)
 # Your own solver by name (ik/solver_registry.hpp, ik/solver_plugin.hpp): the registry, the plugin loader
 # and `kuka-kdl ik --plugin`, with the test plugins in tests/ik/plugin (MODULE libraries in
 # build/tests/plugins): lma_plugin.cpp is docs/ik.md's example; the others are refused, each for one reason.
@@ -88,7 +112,7 @@ add_test(NAME ik.plugin_installed
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plugin_installed -DPLUGIN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/ik/plugin
     -DSANITIZE=${KUKA_KDL_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/ik/plugin/run_installed_plugin.cmake)
-set_tests_properties(ik.plugin_installed PROPERTIES TIMEOUT 600)
+set_tests_properties(ik.plugin_installed PROPERTIES TIMEOUT 600 LABELS "packaging;slow")
 
 kuka_kdl_test(test_validation validation/test_validate.cpp validation/test_fixtures.cpp
   validation/test_readme_snippet.cpp)
@@ -107,7 +131,6 @@ kuka_kdl_test(test_cli cli/test_cli.cpp cli/test_cli_edges.cpp cli/test_cli_robu
 add_dependencies(test_cli kuka-kdl)
 # Published third-party arms (tests/data/third_party, written by tools/scripts/write_third_party_corpus.py).
 kuka_kdl_test(test_third_party third_party/test_third_party_arms.cpp)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME third_party.corpus_up_to_date  # the committed files are exactly what the script writes
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/write_third_party_corpus.py --check)
 
@@ -126,8 +149,25 @@ add_test(NAME architecture.checker_self_test
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/check_architecture.py --self-test)
 # Label `static`: checks of the files, not of a build; `tools/dev.sh sanitize` leaves them out (the
 # `test` step runs them once).
+add_test(NAME tests.property_list_self_test
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/property_tests.py --self-test)
 set_tests_properties(third_party.corpus_up_to_date architecture.rules docs.links architecture.checker_self_test
-  PROPERTIES LABELS static)
+  docs.cli_options_self_test tests.property_list_self_test PROPERTIES LABELS static)
+set_tests_properties(docs.cli_options PROPERTIES LABELS unit)  # runs the built CLI's --help
+
+# The C++ of the tree is as .clang-format formats it (Debian's clang-format; `clang-format -i FILE` mends a
+# file). Not registered where clang-format is missing (tools/dev.sh installs it).
+find_program(KUKA_KDL_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(KUKA_KDL_CLANG_FORMAT)
+  file(GLOB_RECURSE _formatted CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp
+    ${PROJECT_SOURCE_DIR}/tools/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.hpp ${PROJECT_SOURCE_DIR}/python/src/*.cpp
+    ${PROJECT_SOURCE_DIR}/python/src/*.hpp ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+  add_test(NAME format.clang_format COMMAND ${KUKA_KDL_CLANG_FORMAT} --dry-run --Werror --style=file ${_formatted})
+  set_tests_properties(format.clang_format PROPERTIES LABELS static)
+else()
+  message(STATUS "format.clang_format not registered: no clang-format (Debian package clang-format)")
+endif()
 
 # A consumer compiled with AVX (Eigen's fixed-size types aligned to 32) is refused at compile time, and
 # accepted with the library's alignment (core/eigen_abi.hpp; docs/ik.md "Building with AVX").
@@ -152,7 +192,7 @@ add_test(NAME packaging.consumer
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer
     -DSANITIZE=${KUKA_KDL_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_consumer.cmake)
-set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(packaging.consumer PROPERTIES TIMEOUT 600 LABELS "packaging;slow")
 add_test(NAME packaging.versions
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_versions.cmake)
@@ -250,6 +290,7 @@ add_executable(bench_validate bench/bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE kuka_kdl benchmark::benchmark)
 target_compile_definitions(bench_validate PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
 add_test(NAME bench_validate.smoke COMMAND bench_validate --benchmark_filter=kr6/1000 --benchmark_min_time=0.01)
+set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke PROPERTIES LABELS "unit;bench")
 
 # ---------------------------------------------------------------- kuka-kdl view (headless Chromium)
 # The library's part (the scene data, the page, the path files) as GoogleTests; the pages themselves in

@@ -2,9 +2,11 @@
 # Set-up and entry points for developers and CI, on a fresh Debian bookworm machine.
 #
 #   bash tools/dev.sh main       install what the build needs, build, run the main job (the welding task)
-#   bash tools/dev.sh test       install, build, run the whole test suite (CTest)
+#   bash tools/dev.sh test       install, build (warnings are errors), run the whole test suite (CTest): the
+#                                static checks first (label `static`), then the rest
 #   bash tools/dev.sh sanitize   the same suite built with AddressSanitizer + UBSan (build-asan/), less the
-#                                static checks (label `static`) and the packaging tests
+#                                static checks and the packaging tests, the property tests at a tenth of
+#                                their samples ($KUKA_KDL_TEST_SCALE)
 #   bash tools/dev.sh tsan       the thread tests (CTest label "threads") built with ThreadSanitizer (build-tsan/)
 #   bash tools/dev.sh fuzz       libFuzzer on the validator and the view's path files, $KUKA_KDL_FUZZ_SECONDS
 #                                (default 60) s each (build-fuzz/)
@@ -24,6 +26,7 @@ PACKAGES=(
   chromium chromium-driver libjs-three  # kuka-kdl view: three.js, and the pages' tests in headless Chromium
   lintian file help2man  # the Debian packages (file for dpkg-shlibdeps, lintian checks them) and the man page
   ccache  # every build below goes through it (one cache for the builds of one machine)
+  clang-format  # the static check format.clang_format (.clang-format)
 )
 JOBS=2  # the reference machine has 2 cores
 
@@ -60,19 +63,24 @@ main_job() {
 case "${1:-}" in
   main)
     install_packages
-    build build kuka-kdl >/dev/null
+    build build kuka-kdl -DKUKA_KDL_WERROR=ON >/dev/null
     main_job
     ;;
   test)
     install_packages
-    build build all
-    ctest --test-dir build --output-on-failure -j "$JOBS"
+    build build all -DKUKA_KDL_WERROR=ON
+    # The pyramid's base first: checks of the files (architecture, links, format, stubs) fail in seconds.
+    ctest --test-dir build --output-on-failure -j "$JOBS" -L static
+    ctest --test-dir build --output-on-failure -j "$JOBS" -LE static
     ;;
   sanitize)
     install_packages
     build build-asan all -DKUKA_KDL_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
     # The static checks (label `static`: files, not the build) ran in `test` already.
-    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    # The property tests draw a tenth of their samples: the instrumented code is what matters, not the count
+    # (the Release suite of `test` draws them all).
+    KUKA_KDL_TEST_SCALE=0.1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" -LE static
     ;;
   tsan)

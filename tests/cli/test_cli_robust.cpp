@@ -146,25 +146,26 @@ TEST_P(Robust, ExitCodeCulpritNoAbortNoHangOutputIntact) {
 
 const std::string kZero = "/dev/zero";
 
-std::vector<Hostile> cases() {
-  const auto noEscape = [](const fs::path& d, const CliResult&) {
-    EXPECT_FALSE(fs::exists(d.parent_path().parent_path() / "escaped"));
-    EXPECT_FALSE(fs::exists(d.parent_path() / "escaped"));
-    EXPECT_TRUE(fs::exists(d / "trajectory__.._.._escaped" / "summary.json"));
+const auto noEscape = [](const fs::path& d, const CliResult&) {
+  EXPECT_FALSE(fs::exists(d.parent_path().parent_path() / "escaped"));
+  EXPECT_FALSE(fs::exists(d.parent_path() / "escaped"));
+  EXPECT_TRUE(fs::exists(d / "trajectory__.._.._escaped" / "summary.json"));
+};
+const auto jsonFile = [](const std::string& file) {
+  return [file](const fs::path& d, const CliResult&) {
+    EXPECT_TRUE(nlohmann::json::accept(test::slurp(d / file))) << file;
   };
-  const auto jsonFile = [](const std::string& file) {
-    return [file](const fs::path& d, const CliResult&) {
-      EXPECT_TRUE(nlohmann::json::accept(test::slurp(d / file))) << file;
-    };
-  };
-  const auto shortNumbers = [](const fs::path&, const CliResult& r) {
-    std::size_t run = 0, longest = 0;
-    for (const char c : r.err)
-      longest = std::max(longest, run = std::isdigit(static_cast<unsigned char>(c)) ? run + 1 : 0);
-    EXPECT_LT(longest, 20u) << "a number of " << longest << " digits";
-  };
+};
+const auto shortNumbers = [](const fs::path&, const CliResult& r) {
+  std::size_t run = 0, longest = 0;
+  for (const char c : r.err)
+    longest = std::max(longest, run = std::isdigit(static_cast<unsigned char>(c)) ? run + 1 : 0);
+  EXPECT_LT(longest, 20u) << "a number of " << longest << " digits";
+};
+
+// MODEL: not a regular file, endless stdin, binary and non-UTF-8 names.
+std::vector<Hostile> modelCases() {
   return {
-      // MODEL: not a regular file, endless stdin, binary and non-UTF-8 names.
       {"fk_model_directory", {"fk", "@D/dir", "-q", "0"}, 2, {"dir'", "is a directory"}},
       {"fk_model_device", {"fk", kZero, "-q", "0"}, 2, {"'/dev/zero'", "is a device"}},
       {"fk_model_fifo", {"fk", "@D/fifo", "-q", "0"}, 2, {"fifo'", "FIFO"}},
@@ -183,7 +184,12 @@ std::vector<Hostile> cases() {
       {"fk_joint_hex", {"fk", "kr6", "-q", "0,0x10,0,0,0,0"}, 2, {"--joints", "'0x10'"}},
       {"fk_joint_subnormal", {"fk", "kr6", "-q", "0,1e-310,0,0,0,0", "--json"}, 0, {}, "/dev/null", true},
       {"fk_joint_long_binary", {"fk", "kr6", "-q", std::string(100000, '\xff')}, 2, {"--joints", "\\xFF"}},
-      // ik
+  };
+}
+
+// ik and dynamics
+std::vector<Hostile> ikAndDynamicsCases() {
+  return {
       {"ik_negative_status_turn",
        {"ik", "kr6", "--pose", "1000,0,1000,0,90,0", "--status", "-3", "--turn", "-3"},
        2,
@@ -220,7 +226,12 @@ std::vector<Hostile> cases() {
        "/dev/null",
        true},
       {"dynamics_model_device", {"dynamics", kZero, "--joints", "0"}, 2, {"is a device"}},
-      // trajectory
+  };
+}
+
+// trajectory
+std::vector<Hostile> trajectoryCases() {
+  return {
       {"trajectory_non_utf8_out",
        {"trajectory", "kr6", "--speed", "1", "--dt", "0.01", "--out", "@D/d\xff", "--json"},
        0,
@@ -283,7 +294,12 @@ std::vector<Hostile> cases() {
        [](const fs::path& d, const CliResult&) { EXPECT_EQ(test::slurp(d / "foreign" / "notes.txt"), "mine\n"); }},
       {"trajectory_out_is_a_file", {"trajectory", "kr6", "--out", "@D/afile"}, 2, {"afile", "not a folder"}},
       {"trajectory_out_root", {"trajectory", "kr6", "--out", "/"}, 2, {"--out /"}},
-      // validate: I/O errors on stderr, stdout empty
+  };
+}
+
+// validate: I/O errors on stderr, stdout empty
+std::vector<Hostile> validateAndInertiaCases() {
+  return {
       {"validate_endless_stdin",
        {"validate", "-"},
        2,
@@ -328,7 +344,12 @@ std::vector<Hostile> cases() {
       {"inertia_solids_directory", {"inertia", "kr6", "--solids", "@D/dir"}, 2, {"--solids", "is a directory"}},
       {"inertia_solids_fifo", {"inertia", "kr6", "--solids", "@D/fifo"}, 2, {"--solids", "FIFO"}},
       {"inertia_urdf_device", {"inertia", kZero}, 2, {"is a device"}},
-      // weld
+  };
+}
+
+// weld
+std::vector<Hostile> weldCases() {
+  return {
       {"weld_program_device", {"weld", kZero, "--out", "@WELD"}, 2, {"PROGRAM", "is a device"}},
       {"weld_program_directory", {"weld", "@D/dir"}, 2, {"PROGRAM", "is a directory"}},
       {"weld_program_fifo", {"weld", "@D/fifo", "--out", "@WELD"}, 2, {"PROGRAM", "FIFO"}},
@@ -389,7 +410,12 @@ std::vector<Hostile> cases() {
        false,
        {},
        shortNumbers},
-      // terminal controls and invalid UTF-8 from the user's files: escaped in every text output
+  };
+}
+
+// terminal controls and invalid UTF-8 from the user's files: escaped in every text output
+std::vector<Hostile> terminalCases() {
+  return {
       {"fk_non_utf8_names_text", {"fk", "@D/bad_name.urdf", "-q", "0,0,0,0,0,0", "--tip", "flange"}, 0, {}},
       {"validate_non_utf8_names_text", {"validate", "@D/bad_name.urdf", "--states", "10"}, 1, {}},
       {"weld_controls_text", {"weld", "@D/controls.weld", "--no-plot", "--dt", "0.05"}, 0, {}},
@@ -423,7 +449,12 @@ std::vector<Hostile> cases() {
        {},
        [](const fs::path& d, const CliResult&) { expectPrintable(test::slurp(d / "rc" / "summary.txt"), "summary.txt"); }},
       {"dynamics_non_utf8_names_text", {"dynamics", "@D/bad_name.urdf", "--joints", "0,0,0,0,0,0"}, 0, {}},
-      // --out - : a folder is not a stream
+  };
+}
+
+// --out - : a folder is not a stream
+std::vector<Hostile> outDashAndCommandLineCases() {
+  return {
       {"weld_out_dash", {"weld", "--no-plot", "--out", "-"}, 2, {"--out -", "not a stream"}},
       {"reach_out_dash", {"reach", "kr6", "--resolution", "0.4", "--out", "-"}, 2, {"--out -", "not a stream"}},
       // the command line itself
@@ -434,6 +465,14 @@ std::vector<Hostile> cases() {
        {"\\xFF\\x1B"}},
       {"unknown_option_binary", {"weld", "--\x01\xfe"}, 2, {"\\x01\\xFE"}},
   };
+}
+
+std::vector<Hostile> cases() {
+  std::vector<Hostile> all;
+  for (auto group : {modelCases, ikAndDynamicsCases, trajectoryCases, validateAndInertiaCases, weldCases, terminalCases,
+                     outDashAndCommandLineCases})
+    for (Hostile& h : group()) all.push_back(std::move(h));
+  return all;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, Robust, ::testing::ValuesIn(cases()),

@@ -12,6 +12,7 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -50,10 +51,13 @@ inline std::uint64_t testSeed() {
   return 20261212;
 }
 
-/// How many random samples a property test draws: $KUKA_KDL_TEST_SAMPLES or \p fallback.
+/// How many random samples a property test draws: $KUKA_KDL_TEST_SAMPLES, else \p fallback times
+/// $KUKA_KDL_TEST_SCALE (default 1; `tools/dev.sh sanitize` sets 0.1), at least 1.
 inline int testSamples(int fallback) {
   if (const char* s = std::getenv("KUKA_KDL_TEST_SAMPLES")) return std::atoi(s);
-  return fallback;
+  const char* scale = std::getenv("KUKA_KDL_TEST_SCALE");
+  const double f = scale ? std::strtod(scale, nullptr) : 1.0;
+  return fallback > 0 && f > 0 && f < 1 ? std::max(1, static_cast<int>(fallback * f)) : fallback;
 }
 
 inline std::string seedTrace() {

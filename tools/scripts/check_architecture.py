@@ -9,10 +9,12 @@
      folders (SUBFOLDERS), a header of src/A/S/ only from src/A/S/, src/A/ itself and the folders S may use;
   3. namespaces: a public header of area A declares its names in kuka_kdl::A; a block of plain
      `namespace kuka_kdl {` may hold nothing but using-declarations (the documented top-level names);
-  4. function length: no function body in src/, tools/kuka-kdl/ or python/src/ longer than MAX_BODY_LINES lines.
+  4. function length: no function body longer than MAX_BODY_LINES lines anywhere: the C++ of src/, tools/,
+     python/src/, tests/ and examples/, every Python file, and the functions of the shell scripts.
 
 Usage: check_architecture.py [SOURCE_DIR] | --self-test. Prints one line per violation; exit 0 if none, 1 otherwise.
 """
+import ast
 import pathlib
 import re
 import sys
@@ -250,9 +252,53 @@ def self_test():
         p = []
         check_includes(root, pathlib.Path(rel), f'#include "{include}"\n', p)
         cases.append((f"{rel} including {include}: {expected} problem(s)", len(p) == expected))
+    long_py = "def f():\n" + "    x = 1\n" * (MAX_BODY_LINES + 1)
+    p = []
+    check_python_lengths(pathlib.Path("tests/python/x.py"), long_py, p)
+    cases.append(("a long Python function is found", len(p) == 1 and f"{MAX_BODY_LINES + 1} lines" in p[0]))
+    p = []
+    check_python_lengths(pathlib.Path("tests/python/x.py"), "def f():\n" + "    x = 1\n" * MAX_BODY_LINES, p)
+    cases.append(("a Python function of the limit passes", not p))
+    long_sh = "f() {\n" + "  echo\n" * (MAX_BODY_LINES + 1) + "}\ng() {  # short\n  echo\n}\n"
+    p = []
+    check_shell_lengths(pathlib.Path("tools/x.sh"), long_sh, p)
+    cases.append(("a long shell function is found, a short one passes", len(p) == 1 and "function f " in p[0]))
     for name, ok in cases:
         print(("ok     " if ok else "FAILED ") + name)
     return 0 if all(ok for _, ok in cases) else 1
+
+
+def check_python_lengths(rel, text, problems):
+    for node in ast.walk(ast.parse(text, filename=str(rel))):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.end_lineno - node.body[0].lineno + 1
+            if body > MAX_BODY_LINES:
+                problems.append(f"{rel}:{node.lineno}: function {node.name} has {body} lines (at most {MAX_BODY_LINES})")
+
+
+SHELL_FUNCTION = re.compile(r"^([ \t]*)([A-Za-z_][\w-]*)\s*\(\)\s*\{\s*(#.*)?$")
+
+
+def check_shell_lengths(rel, text, problems):
+    """A shell function runs from `name() {` to the first `}` line indented as its head."""
+    lines = text.split("\n")
+    for i, line in enumerate(lines):
+        m = SHELL_FUNCTION.match(line)
+        if not m:
+            continue
+        end = next((j for j in range(i + 1, len(lines)) if lines[j].rstrip() == m.group(1) + "}"), len(lines))
+        if end - i - 1 > MAX_BODY_LINES:
+            problems.append(f"{rel}:{i + 1}: function {m.group(2)} has {end - i - 1} lines (at most {MAX_BODY_LINES})")
+
+
+def source_files(root):
+    """(C++, Python, shell) files of the tree, without build folders."""
+    dirs = [root / d for d in ("include", "src", "tools", "python", "tests", "examples")]
+    every = sorted(p for d in dirs for p in d.rglob("*") if p.is_file())
+    cpp = [p for p in every if p.suffix in (".hpp", ".cpp")]
+    python = [p for p in every if p.suffix == ".py"]
+    shell = [p for p in every if p.suffix == ".sh"] + [root / ".ci" / "run"]
+    return cpp, python, [p for p in shell if p.exists()]
 
 
 def main():
@@ -260,10 +306,8 @@ def main():
         return self_test()
     root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[2]).resolve()
     problems = []
-    files = sorted(
-        p for d in ("include", "src", "tools/kuka-kdl", "python/src") for p in (root / d).rglob("*") if p.suffix in (".hpp", ".cpp")
-    )
-    for path in files:
+    cpp, python, shell = source_files(root)
+    for path in cpp:
         rel = path.relative_to(root)
         text = path.read_text(encoding="utf-8")
         code = strip_comments_and_strings(text)
@@ -272,6 +316,11 @@ def main():
             check_namespaces(rel, code, problems)
         else:
             check_lengths(rel, code, problems)
+    for path in python:
+        check_python_lengths(path.relative_to(root), path.read_text(encoding="utf-8"), problems)
+    for path in shell:
+        check_shell_lengths(path.relative_to(root), path.read_text(encoding="utf-8"), problems)
+    files = cpp + python + shell
     for p in problems:
         print(p)
     print(f"check_architecture: {len(files)} files, {len(problems)} violation(s)")

@@ -4,6 +4,7 @@
 ///        kuka_kdl/ik/opw_model.hpp. Also the branch type and the model form all three kernels share.
 #pragma once
 
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/ik/ik_solution.hpp>
 #include <kuka_kdl/ik/options.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
@@ -28,6 +29,26 @@ struct Branch {
 
 /// \brief The eight branches in the fixed order of IkSolutionSet (index = 4·shoulder + 2·elbow + wrist).
 using Branches = std::array<Branch, 8>;
+
+/// \brief Both wrists of one arm solution into their slots 4·\p shoulder + 2·\p elbow (+ 1) of \p out:
+///        \p th holds θ1…θ6 in the canonical form with θ5 >= 0; the other wrist is θ4 + π, −θ5, θ6 + π.
+///        \p joint(i, θ) is joint i's chain value of canonical angle θ. The one branch emission of the
+///        Paul and quadratic kernels; the OPW kernel forms the other wrist from the first one's chain
+///        values instead (its SIMD lanes repeat those operations bit for bit).
+template <class JointOf>
+inline void emitWristPair(Branches& out, int shoulder, int elbow, const double (&th)[6], const JointOf& joint,
+                          bool overhead, unsigned singular, unsigned free) noexcept {
+  for (int wr = 0; wr < 2; ++wr) {
+    Branch& b = out[static_cast<std::size_t>(4 * shoulder + 2 * elbow + wr)];
+    const double w[6] = {th[0], th[1], th[2], wr ? th[3] + core::kPi : th[3], wr ? -th[4] : th[4],
+                         wr ? th[5] + core::kPi : th[5]};
+    for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = joint(i, w[i]);
+    b.valid = true;
+    b.overhead = overhead;
+    b.singular = singular;
+    b.free = free;
+  }
+}
 
 /// \brief An OpwModel with what the kernels derive from it, computed once when a solver is built (the
 ///        public OpwModel holds only parameters, so a user cannot make these inconsistent).

@@ -119,16 +119,10 @@ int paulSolve(const DhArm& arm, const Eigen::Isometry3d& tip, const double* seed
       const double q3 = joint(2, t3);
       const int elbow = first_elbow < 0 ? (q3 >= arm.q3_stretched ? 1 : 0) : 1 - first_elbow;
       if (first_elbow < 0) first_elbow = elbow;
-      for (int wr = 0; wr < 2; ++wr) {
-        Branch& b = out[static_cast<std::size_t>(4 * sh + 2 * elbow + wr)];
-        const double th[6] = {t1, t2, t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};
-        for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = joint(i, th[i]);
-        b.valid = true;
-        b.overhead = c1 * pw.x() + s1 * pw.y() < 0;
-        b.singular = shoulder_flag | elbow_flag | wrist_flag;
-        b.free = (rho < 1e-12 * scale ? kShoulderSingular : 0u) | (s5 < 1e-12 ? kWristSingular : 0u);
-        ++count;
-      }
+      const double th[6] = {t1, t2, t3, t4, t5, t6};
+      emitWristPair(out, sh, elbow, th, joint, c1 * pw.x() + s1 * pw.y() < 0, shoulder_flag | elbow_flag | wrist_flag,
+                    (rho < 1e-12 * scale ? kShoulderSingular : 0u) | (s5 < 1e-12 ? kWristSingular : 0u));
+      count += 2;
     }
   }
   return count;

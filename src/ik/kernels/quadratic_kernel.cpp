@@ -119,16 +119,13 @@ int quadraticSolve(const KernelModel& m, const Eigen::Isometry3d& tip, const dou
       const double q3 = wrapAngle(m.sign[2] * (t3 - m.offset[2]));
       const int elbow = first_elbow < 0 ? (q3 >= m.q3_stretched ? 1 : 0) : 1 - first_elbow;
       if (first_elbow < 0) first_elbow = elbow;
-      for (int wr = 0; wr < 2; ++wr) {
-        Branch& b = out[static_cast<std::size_t>(4 * sh + 2 * elbow + wr)];
-        const double th[6] = {t1, t2, t3, wr ? t4 + kPi : t4, wr ? -t5 : t5, wr ? t6 + kPi : t6};
-        for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = wrapAngle(m.sign[i] * (th[i] - m.offset[i]));
-        b.valid = true;
-        b.overhead = r < 0;
-        b.singular = shoulder_flag | elbow_flag | wrist_flag;
-        b.free = (rho < 1e-12 * scale ? kShoulderSingular : 0u) | (wrist_free ? kWristSingular : 0u);
-        ++count;
-      }
+      const double th[6] = {t1, t2, t3, t4, t5, t6};
+      const auto joint = [&m](int i, double angle) {
+        return wrapAngle(m.sign[static_cast<std::size_t>(i)] * (angle - m.offset[static_cast<std::size_t>(i)]));
+      };
+      emitWristPair(out, sh, elbow, th, joint, r < 0, shoulder_flag | elbow_flag | wrist_flag,
+                    (rho < 1e-12 * scale ? kShoulderSingular : 0u) | (wrist_free ? kWristSingular : 0u));
+      count += 2;
     }
   }
   return count;
