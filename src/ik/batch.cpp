@@ -1,19 +1,19 @@
 // Batch IK (kuka_kdl/ik/batch.hpp): targets in chunks through the method's batch kernel, then the
 // solver's own post-kernel steps (free joints, limits, Status and Turn, the nearest branch) per target,
-// on worker threads that take chunks from a shared counter.
+// on the library's worker pool (core::detail::parallelFor); the results written where the caller asked
+// (solution sets, or plain arrays) on the worker that solved them.
+#include <kuka_kdl/conventions/status_turn.hpp>
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/ik/batch.hpp>
 
+#include "../core/parallel_for.hpp"
 #include "kernels/kernel.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <thread>
-#include <vector>
 
 namespace kuka_kdl::ik {
 
@@ -33,26 +33,34 @@ struct detail::BatchAccess {
                      double* q, SimdLevel level) noexcept {
     return s.nearestFromBranches(f, seed, b, count, q, level);
   }
+  static bool inLimits(const Solver& s, const double* q) noexcept {
+    bool in = true;
+    for (unsigned j = 0; j < 6 && in; ++j) in = !(q[j] < s.q_min_[j] || q[j] > s.q_max_[j]);
+    return in;
+  }
 };
 
 namespace {
 
 using Access = detail::BatchAccess;
 
+
 constexpr std::size_t kChunk = 32;         // targets per kernel call: their branches stay in L1 (16 KiB)
 constexpr std::size_t kTask = 8 * kChunk;  // targets a worker takes at a time
 
 // One batch's inputs and outputs; a worker solves [begin, end) of it.
 struct Job {
-  const ChainIkSolverPos_Analytic* solver;
-  const KDL::Frame* targets;
-  std::size_t n;
+  const ChainIkSolverPos_Analytic* solver = nullptr;
+  const KDL::Frame* frames = nullptr;  // the targets as frames, or
+  FrameRows rows;                      // as matrices
+  std::size_t n = 0;
   BatchSeeds seeds;
-  IkSolutionSet* all_out;  // solveAllBatch
-  double* q_out;           // solveNearestBatch
-  int* codes;
-  SimdLevel level;
-  double one_seed[6];  // the single seed, copied: q_out may be the caller's seed array (solved in place)
+  IkSolutionSet* all_sets = nullptr;   // solveAllBatch into sets, or
+  const BranchArrays* all_arrays = nullptr;  // into arrays
+  const NearestArrays* nearest = nullptr;    // solveNearestBatch
+  int* codes = nullptr;
+  SimdLevel level = SimdLevel::scalar;
+  double one_seed[6] = {};  // the single seed, copied: q may be the caller's seed array (solved in place)
   const double* seed(std::size_t i) const noexcept {
     return seeds.count == 0 ? nullptr : seeds.count == 1 ? one_seed : seeds.q + 6 * i;
   }
@@ -61,32 +69,109 @@ struct Job {
 // A worker's scratch, made once per worker (not per target).
 struct Workspace {
   std::size_t index[kChunk];
+  KDL::Frame frames[kChunk];  // the chunk's targets made from rows
   KDL::Frame tips[kChunk];
   double seeds[6 * kChunk];
   Branches branches[kChunk];
   int counts[kChunk];
+  IkSolutionSet set;  // one target's set on its way into the caller's arrays
 };
+
+KDL::Frame frameOfRow(const double* m) noexcept {
+  return KDL::Frame(KDL::Rotation(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]),
+                    KDL::Vector(m[3], m[7], m[11]));
+}
+
+// Set \p set of target \p i into the caller's arrays.
+void scatter(const BranchArrays& a, std::size_t i, const IkSolutionSet& set) noexcept {
+  for (std::size_t b = 0; b < 8; ++b) {
+    const IkSolution& s = set.solutions[b];
+    const std::size_t k = 8 * i + b;
+    if (a.q)
+      for (std::size_t j = 0; j < 6; ++j) a.q[6 * k + j] = s.valid ? s.q[j] : a.invalid_q;
+    if (a.valid) a.valid[k] = s.valid;
+    if (a.in_limits) a.in_limits[k] = s.in_limits;
+    if (a.status) a.status[k] = s.status;
+    if (a.turn) a.turn[k] = s.turn;
+    if (a.singular) a.singular[k] = static_cast<std::uint8_t>(s.singular);
+  }
+}
+
+// What a target whose inputs or solver fail gets (besides its code).
+void writeFailure(const Job& job, std::size_t i, Workspace& w) noexcept {
+  if (job.all_sets) job.all_sets[i] = IkSolutionSet{};
+  if (job.all_arrays) scatter(*job.all_arrays, i, w.set = IkSolutionSet{});
+  if (const NearestArrays* a = job.nearest) {
+    if (a->status) a->status[i] = -1;
+    if (a->branch) a->branch[i] = -1;
+    if (a->turn) a->turn[i] = 0;
+    if (a->in_limits) a->in_limits[i] = false;
+  }
+}
+
+// The Status and branch of nearest solution \p q: the branch of CartToJntAll seeded with q that q is (mod 2π).
+// The kernel's branches depend on the seed only through the free joints: re-solved only when there are any.
+void classifyNearest(const Job& job, std::size_t i, const KDL::Frame& tip, const double* q, Branches& branches,
+                     int count, Workspace& w) noexcept {
+  const ChainIkSolverPos_Analytic& s = *job.solver;
+  unsigned free = 0;
+  for (const Branch& b : branches) free |= b.free;
+  if (free) Access::kernel(s).solveBatch(job.level, &tip, 1, q, 6, &branches, &count, Access::tolerances(s));
+  Access::all(s, tip, q, branches, count, w.set, job.level);
+  int status = -1, branch = -1;
+  for (const IkSolution& sol : w.set.solutions) {
+    bool same = sol.valid;
+    for (unsigned j = 0; j < 6 && same; ++j) same = std::abs(std::remainder(sol.q[j] - q[j], core::kTwoPi)) < 1e-6;
+    if (same) status = sol.status, branch = sol.branch;
+  }
+  if (job.nearest->status) job.nearest->status[i] = static_cast<std::int8_t>(status);
+  if (job.nearest->branch) job.nearest->branch[i] = static_cast<std::int8_t>(branch);
+}
+
+// Target \p i after the kernel: its code, and its results where the caller wants them.
+void finish(const Job& job, std::size_t i, const KDL::Frame& tip, Branches& branches, int count,
+            Workspace& w) noexcept {
+  const ChainIkSolverPos_Analytic& s = *job.solver;
+  const double* seed = job.seed(i);
+  if (job.all_sets) {
+    job.codes[i] = Access::all(s, tip, seed, branches, count, job.all_sets[i], job.level);
+  } else if (job.all_arrays) {
+    job.codes[i] = Access::all(s, tip, seed, branches, count, w.set, job.level);
+    scatter(*job.all_arrays, i, w.set);
+  } else {
+    const NearestArrays& a = *job.nearest;
+    double* q = a.q + 6 * i;
+    job.codes[i] = Access::nearest(s, tip, seed, branches, count, q, job.level);
+    if (job.codes[i] < 0) return writeFailure(job, i, w);
+    if (a.turn) a.turn[i] = conventions::kukaTurn(q);
+    if (a.in_limits) a.in_limits[i] = Access::inLimits(s, q);
+    if (a.status || a.branch) classifyNearest(job, i, tip, q, branches, count, w);
+  }
+}
 
 // Solves targets [begin, end) (at most kChunk): the inputs checked, the good ones through the kernel
 // together (in place when all are good, the common case; else gathered into \p w).
 void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w) noexcept {
   const ChainIkSolverPos_Analytic& s = *job.solver;
+  const KDL::Frame* targets = job.frames ? job.frames + begin : w.frames;
+  if (!job.frames)
+    for (std::size_t i = begin; i < end; ++i) w.frames[i - begin] = frameOfRow(job.rows.data + job.rows.stride * i);
   std::size_t m = 0;
   for (std::size_t i = begin; i < end; ++i) {
-    if (const int e = Access::checkInputs(s, job.targets[i], job.seed(i))) {
+    if (const int e = Access::checkInputs(s, targets[i - begin], job.seed(i))) {
       job.codes[i] = e;
-      if (job.all_out) job.all_out[i] = IkSolutionSet{};
+      writeFailure(job, i, w);
       continue;
     }
     w.index[m++] = i;
   }
   const bool seeded = job.seeds.count != 0;
-  const KDL::Frame* tips = job.targets + begin;
+  const KDL::Frame* tips = targets;
   const double* seeds = seeded ? job.seed(begin) : nullptr;
   std::size_t stride = job.seeds.count == 1 ? 0 : 6;
   if (m < end - begin) {  // some failed their check: gather the others
     for (std::size_t k = 0; k < m; ++k) {
-      w.tips[k] = job.targets[w.index[k]];
+      w.tips[k] = targets[w.index[k] - begin];
       if (seeded) std::copy(job.seed(w.index[k]), job.seed(w.index[k]) + 6, w.seeds + 6 * k);
     }
     tips = w.tips;
@@ -94,73 +179,21 @@ void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w
     stride = 6;
   }
   Access::kernel(s).solveBatch(job.level, tips, m, seeds, stride, w.branches, w.counts, Access::tolerances(s));
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t i = w.index[k];
-    const double* seed = job.seed(i);
-    job.codes[i] = job.all_out ? Access::all(s, tips[k], seed, w.branches[k], w.counts[k], job.all_out[i], job.level)
-                               : Access::nearest(s, tips[k], seed, w.branches[k], w.counts[k], job.q_out + 6 * i,
-                                                 job.level);
-  }
+  for (std::size_t k = 0; k < m; ++k) finish(job, w.index[k], tips[k], w.branches[k], w.counts[k], w);
 }
 
-void solveRange(const Job& job, std::size_t begin, std::size_t end, Workspace& w) noexcept {
-  for (std::size_t c = begin; c < end; c += kChunk) solveChunk(job, c, std::min(end, c + kChunk), w);
-}
-
-unsigned workerCount(unsigned requested, std::size_t n) {
-  unsigned w = requested == 0 ? std::max(1u, std::thread::hardware_concurrency()) : requested;
-  const std::size_t tasks = (n + kTask - 1) / kTask;  // no more workers than tasks
-  return static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(w, tasks)));
-}
-
-// Runs \p job on the workers: each takes the next kTask targets until none is left; the calling thread
-// is one of them and reports progress between its tasks.
+// Runs \p job on the pool, kTask targets at a time, in chunks of kChunk.
 unsigned runJob(const Job& job, const BatchOptions& options) {
-  std::atomic<std::size_t> next{0}, done{0};
-  const unsigned wanted = workerCount(options.threads, job.n);
   // Every worker's scratch made here, so that a failed allocation is the caller's exception.
-  const std::unique_ptr<Workspace[]> space(new Workspace[wanted]);
-  const auto work = [&job, &next, &done](Workspace* w, const std::function<void()>& between) {
-    for (;;) {
-      const std::size_t b = next.fetch_add(kTask, std::memory_order_relaxed);
-      if (b >= job.n) return;
-      const std::size_t e = std::min(job.n, b + kTask);
-      solveRange(job, b, e, *w);
-      done.fetch_add(e - b, std::memory_order_relaxed);
-      if (between) between();
-    }
+  const std::unique_ptr<Workspace[]> space(new Workspace[core::detail::parallelWorkers(job.n, options.threads, kTask)]);
+  const auto body = [&job, &space](std::size_t begin, std::size_t end, unsigned worker) {
+    for (std::size_t c = begin; c < end; c += kChunk) solveChunk(job, c, std::min(end, c + kChunk), space[worker]);
   };
-  std::size_t reported = 0;
-  const std::size_t step = std::max<std::size_t>(1, job.n / 100);
-  const std::function<void()> report = [&] {
-    const std::size_t d = done.load(std::memory_order_relaxed);
-    if (d >= reported + step && d < job.n) options.progress(reported = d, job.n);
-  };
-  const std::function<void()> mine = options.progress ? report : std::function<void()>();
-  std::vector<std::thread> workers;
-  workers.reserve(wanted);
-  for (unsigned t = 1; t < wanted; ++t) {
-    try {
-      workers.emplace_back(work, &space[t], std::function<void()>());
-    } catch (...) {  // no more threads to be had: the ones running share the work
-      break;
-    }
-  }
-  std::exception_ptr failure;  // from the progress callback: the workers stop after their task, then it is rethrown
-  try {
-    work(&space[0], mine);
-  } catch (...) {
-    failure = std::current_exception();
-    next.store(job.n);
-  }
-  for (std::thread& t : workers) t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (options.progress) options.progress(job.n, job.n);
-  return static_cast<unsigned>(workers.size() + 1);
+  return core::detail::parallelFor(job.n, options.threads, kTask, body, options.progress);
 }
 
-void checkArrays(const KDL::Frame* targets, std::size_t n, const BatchSeeds& seeds, const void* out,
-                 const int* codes, const char* what) {
+void checkArrays(const void* targets, std::size_t n, const BatchSeeds& seeds, const void* out, const int* codes,
+                 const char* what) {
   if (n == 0) return;
   if (!targets || !out || !codes)
     throw std::invalid_argument(std::string("kuka_kdl::ik::") + what + ": null targets, output or codes array");
@@ -170,15 +203,27 @@ void checkArrays(const KDL::Frame* targets, std::size_t n, const BatchSeeds& see
   if (seeds.count != 0 && !seeds.q) throw std::invalid_argument(std::string("kuka_kdl::ik::") + what + ": null seeds");
 }
 
+void checkRows(const FrameRows& rows, std::size_t n, const char* what) {
+  if (n > 0 && rows.stride < 16)
+    throw std::invalid_argument(std::string("kuka_kdl::ik::") + what + ": a stride of " + std::to_string(rows.stride) +
+                                " doubles between 4x4 targets (at least 16)");
+}
+
+void checkNeedsSeed(std::size_t n, const BatchSeeds& seeds) {
+  if (n > 0 && seeds.count == 0)
+    throw std::invalid_argument("kuka_kdl::ik::solveNearestBatch: a seed is needed (one, or one per target)");
+}
+
 BatchSummary run(Job& job, const BatchOptions& options) {
   if (job.seeds.count == 1) std::copy(job.seeds.q, job.seeds.q + 6, job.one_seed);
   BatchSummary summary;
   summary.simd = job.level = effectiveSimdLevel(options.simd);
   summary.threads = 0;
   if (const int e = Access::readiness(*job.solver)) {
+    const auto w = std::make_unique<Workspace>();
     for (std::size_t i = 0; i < job.n; ++i) {
       job.codes[i] = e;
-      if (job.all_out) job.all_out[i] = IkSolutionSet{};
+      writeFailure(job, i, *w);
     }
     if (options.progress) options.progress(job.n, job.n);
   } else {
@@ -193,16 +238,37 @@ BatchSummary run(Job& job, const BatchOptions& options) {
 BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
                            IkSolutionSet* out, int* codes, const BatchSeeds& seeds, const BatchOptions& options) {
   checkArrays(targets, n, seeds, out, codes, "solveAllBatch");
-  Job job{&solver, targets, n, seeds, out, nullptr, codes, SimdLevel::scalar, {}};
+  Job job;
+  job.solver = &solver, job.frames = targets, job.n = n, job.seeds = seeds, job.all_sets = out, job.codes = codes;
   return run(job, options);
 }
 
 BatchSummary solveNearestBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
                                const BatchSeeds& seeds, double* q_out, int* codes, const BatchOptions& options) {
   checkArrays(targets, n, seeds, q_out, codes, "solveNearestBatch");
-  if (n > 0 && seeds.count == 0)
-    throw std::invalid_argument("kuka_kdl::ik::solveNearestBatch: a seed is needed (one, or one per target)");
-  Job job{&solver, targets, n, seeds, nullptr, q_out, codes, SimdLevel::scalar, {}};
+  checkNeedsSeed(n, seeds);
+  const NearestArrays arrays{q_out, codes};
+  Job job;
+  job.solver = &solver, job.frames = targets, job.n = n, job.seeds = seeds, job.nearest = &arrays, job.codes = codes;
+  return run(job, options);
+}
+
+BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const FrameRows& targets, std::size_t n,
+                           const BranchArrays& out, const BatchSeeds& seeds, const BatchOptions& options) {
+  checkArrays(targets.data, n, seeds, out.codes, out.codes, "solveAllBatch");
+  checkRows(targets, n, "solveAllBatch");
+  Job job;
+  job.solver = &solver, job.rows = targets, job.n = n, job.seeds = seeds, job.all_arrays = &out, job.codes = out.codes;
+  return run(job, options);
+}
+
+BatchSummary solveNearestBatch(const ChainIkSolverPos_Analytic& solver, const FrameRows& targets, std::size_t n,
+                               const BatchSeeds& seeds, const NearestArrays& out, const BatchOptions& options) {
+  checkArrays(targets.data, n, seeds, out.q, out.codes, "solveNearestBatch");
+  checkRows(targets, n, "solveNearestBatch");
+  checkNeedsSeed(n, seeds);
+  Job job;
+  job.solver = &solver, job.rows = targets, job.n = n, job.seeds = seeds, job.nearest = &out, job.codes = out.codes;
   return run(job, options);
 }
 

@@ -3,6 +3,7 @@
 // out of reach or outside the limits, non-finite and improper frames) solveAllBatch equals CartToJntAll
 // and solveNearestBatch equals CartToJnt, at every SIMD level and thread count, with no seed, one seed
 // and a seed per target. The SIMD kernel itself is tested against opwSolve in test_batch_kernel.cpp.
+#include <kuka_kdl/conventions/status_turn.hpp>
 #include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
@@ -213,6 +214,147 @@ TEST_P(BatchApi, NearestEqualsCartToJnt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, BatchApi, ::testing::Values("kr16ks.urdf", "kr6.urdf"));
+
+// The targets as 4x4 row-major matrices, \p stride doubles apart (the padding NaN: never read).
+std::vector<double> matrixRows(const std::vector<KDL::Frame>& frames, std::size_t stride) {
+  std::vector<double> rows(stride * frames.size(), kNaN);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    double* m = rows.data() + stride * k;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[4 * r + c] = frames[k].M(r, c);
+      m[4 * r + 3] = frames[k].p(r);
+    }
+  }
+  return rows;
+}
+
+// The plain-data solveAllBatch: bit for bit the solution sets of the frame call (and CartToJntAll's codes).
+TEST_P(BatchApi, PlainArraysEqualTheSolutionSets) {
+  SCOPED_TRACE(test::seedTrace());
+  Fixture fx(GetParam());
+  const std::size_t n = static_cast<std::size_t>(test::testSamples(2000));
+  const Targets t = mixedTargets(fx.kc, fx.solver, static_cast<int>(n), test::testSeed() + 2);
+  for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}, n}) {
+    std::vector<IkSolutionSet> sets(n);
+    std::vector<int> set_codes(n);
+    ik::solveAllBatch(fx.solver, t.frames.data(), n, sets.data(), set_codes.data(), {t.seeds.data(), seed_count});
+    for (std::size_t k = 0; k < n; k += 97) {  // and the scalar solver's own call, on a sample
+      IkSolutionSet one;
+      KDL::JntArray s(6);
+      for (unsigned j = 0; j < 6; ++j) s(j) = t.seeds[6 * (seed_count == 1 ? 0 : k) + j];
+      ASSERT_EQ(fx.solver.CartToJntAll(t.frames[k], one, seed_count ? &s : nullptr), set_codes[k]) << k;
+      expectSameSet(sets[k], one, "target " + std::to_string(k));
+    }
+    for (const unsigned threads : {1u, 3u}) {
+      const std::size_t stride = threads == 1 ? 16 : 19;
+      const std::vector<double> rows = matrixRows(t.frames, stride);
+      std::vector<double> q(48 * n, -7.0);
+      std::vector<std::uint8_t> valid(8 * n, 2), in_limits(8 * n, 2), status(8 * n, 99), turn(8 * n, 99),
+          singular(8 * n, 99);
+      std::vector<int> codes(n, 12345);
+      ik::BranchArrays out;
+      out.q = q.data(), out.codes = codes.data(), out.status = status.data(), out.turn = turn.data();
+      out.valid = reinterpret_cast<bool*>(valid.data()), out.in_limits = reinterpret_cast<bool*>(in_limits.data());
+      out.singular = singular.data(), out.invalid_q = kNaN;
+      BatchOptions o;
+      o.threads = threads;
+      ik::solveAllBatch(fx.solver, ik::FrameRows{rows.data(), stride}, n, out, {t.seeds.data(), seed_count}, o);
+      for (std::size_t k = 0; k < n; ++k) {
+        ASSERT_EQ(codes[k], set_codes[k]) << "target " << k;
+        for (std::size_t b = 0; b < 8; ++b) {
+          const ik::IkSolution& x = sets[k].solutions[b];
+          const std::size_t e = 8 * k + b;
+          ASSERT_EQ(valid[e], x.valid) << k << " " << b;
+          ASSERT_EQ(in_limits[e], x.in_limits) << k << " " << b;
+          ASSERT_EQ(status[e], x.status) << k << " " << b;
+          ASSERT_EQ(turn[e], x.turn) << k << " " << b;
+          ASSERT_EQ(singular[e], x.singular) << k << " " << b;
+          for (std::size_t j = 0; j < 6; ++j)
+            if (x.valid) ASSERT_EQ(q[6 * e + j], x.q[j]) << k << " " << b << " " << j;  // bit for bit
+            else ASSERT_TRUE(std::isnan(q[6 * e + j])) << k << " " << b << " " << j;
+        }
+      }
+    }
+  }
+}
+
+// The plain-data solveNearestBatch: bit for bit the frame call's q and codes, CartToJnt's on a sample, and
+// the Status and branch of CartToJntAll seeded with the answer (what `ik --batch` used a second solve for).
+TEST_P(BatchApi, PlainNearestEqualsTheFrameCallAndClassifiesIt) {
+  SCOPED_TRACE(test::seedTrace());
+  Fixture fx(GetParam());
+  const std::size_t n = static_cast<std::size_t>(test::testSamples(2000));
+  const Targets t = mixedTargets(fx.kc, fx.solver, static_cast<int>(n), test::testSeed() + 3);
+  const KDL::JntArray lo = fx.kc.lowerLimits(), hi = fx.kc.upperLimits();
+  for (const std::size_t seed_count : {std::size_t{1}, n}) {
+    std::vector<double> expected(6 * n, -99.0);
+    std::vector<int> expected_codes(n);
+    ik::solveNearestBatch(fx.solver, t.frames.data(), n, {t.seeds.data(), seed_count}, expected.data(),
+                          expected_codes.data());
+    const std::vector<double> rows = matrixRows(t.frames, 16);
+    std::vector<double> q(6 * n, -99.0);
+    std::vector<int> codes(n);
+    std::vector<std::int8_t> status(n, 55), branch(n, 55);
+    std::vector<std::uint8_t> turn(n, 99), in_limits(n, 2);
+    const ik::NearestArrays out{q.data(), codes.data(), status.data(), branch.data(), turn.data(),
+                                reinterpret_cast<bool*>(in_limits.data())};
+    BatchOptions o;
+    o.threads = 2;
+    ik::solveNearestBatch(fx.solver, ik::FrameRows{rows.data(), 16}, n, {t.seeds.data(), seed_count}, out, o);
+    std::size_t classified = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      ASSERT_EQ(codes[k], expected_codes[k]) << "target " << k;
+      for (std::size_t j = 0; j < 6; ++j) ASSERT_EQ(q[6 * k + j], expected[6 * k + j]) << "target " << k;
+      KDL::JntArray seed(6), qk(6);
+      for (unsigned j = 0; j < 6; ++j) seed(j) = t.seeds[6 * (seed_count == 1 ? 0 : k) + j];
+      if (k % 97 == 0) {
+        ASSERT_EQ(fx.solver.CartToJnt(seed, t.frames[k], qk), codes[k]) << k;
+        if (codes[k] >= 0)
+          for (unsigned j = 0; j < 6; ++j) ASSERT_NEAR(qk(j), q[6 * k + j], 1e-12) << k;
+      }
+      if (codes[k] < 0) {
+        EXPECT_EQ(status[k], -1);
+        EXPECT_EQ(branch[k], -1);
+        EXPECT_EQ(in_limits[k], 0);
+        continue;
+      }
+      for (unsigned j = 0; j < 6; ++j) qk(j) = q[6 * k + j];
+      IkSolutionSet set;
+      fx.solver.CartToJntAll(t.frames[k], set, &qk);
+      int want_status = -1, want_branch = -1;
+      for (const auto& sol : set.solutions) {
+        bool same = sol.valid;
+        for (unsigned j = 0; j < 6 && same; ++j) same = std::abs(std::remainder(sol.q[j] - qk(j), 2 * M_PI)) < 1e-6;
+        if (same) want_status = sol.status, want_branch = sol.branch;
+      }
+      ASSERT_EQ(status[k], want_status) << "target " << k;
+      ASSERT_EQ(branch[k], want_branch) << "target " << k;
+      classified += want_status >= 0;
+      ASSERT_EQ(turn[k], conventions::kukaTurn(&q[6 * k])) << "target " << k;
+      bool in = true;
+      for (unsigned j = 0; j < 6; ++j) in = in && !(q[6 * k + j] < lo(j) || q[6 * k + j] > hi(j));
+      ASSERT_EQ(in_limits[k] != 0, in) << "target " << k;
+    }
+    EXPECT_GT(classified, n / 2);
+  }
+}
+
+TEST(BatchApiErrors, PlainDataPreconditionsThrow) {
+  Fixture fx("kr16ks.urdf");
+  std::vector<double> rows(32, 0.0), q(12);
+  std::vector<int> codes(2);
+  const double seed[6] = {};
+  ik::BranchArrays all;
+  EXPECT_THROW(ik::solveAllBatch(fx.solver, ik::FrameRows{rows.data(), 16}, 2, all), std::invalid_argument);
+  all.codes = codes.data();
+  EXPECT_THROW(ik::solveAllBatch(fx.solver, ik::FrameRows{rows.data(), 12}, 2, all), std::invalid_argument);
+  EXPECT_THROW(ik::solveAllBatch(fx.solver, ik::FrameRows{nullptr, 16}, 2, all), std::invalid_argument);
+  const ik::NearestArrays near{q.data(), codes.data()};
+  EXPECT_THROW(ik::solveNearestBatch(fx.solver, ik::FrameRows{rows.data(), 16}, 2, {}, near), std::invalid_argument);
+  EXPECT_THROW(ik::solveNearestBatch(fx.solver, ik::FrameRows{rows.data(), 16}, 2, {seed, 1}, ik::NearestArrays{}),
+               std::invalid_argument);
+  EXPECT_NO_THROW(ik::solveAllBatch(fx.solver, ik::FrameRows{nullptr, 0}, 0, ik::BranchArrays{}));
+}
 
 // Ranges that reach beyond ±π on one side only (the 2π-variant search of the describe step, also with an
 // infinite side): the batch's describe at every level equals CartToJntAll's.

@@ -11,6 +11,7 @@
 #include <kdl/frames.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 
 namespace kuka_kdl::ik {
@@ -72,5 +73,52 @@ BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const KDL::F
 /// \throws std::invalid_argument as solveAllBatch, and for a seed count of 0.
 BatchSummary solveNearestBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
                                const BatchSeeds& seeds, double* q_out, int* codes, const BatchOptions& options = {});
+
+/// \brief Targets as plain data: target i is the homogeneous 4x4 matrix, row-major (metres), at
+///        data + stride·i; its last row is not read.
+struct FrameRows {
+  const double* data = nullptr;
+  std::size_t stride = 16;  ///< doubles from one target to the next (16: contiguous)
+};
+
+/// \brief Where the plain-data solveAllBatch writes, in caller-provided arrays (nothing is allocated per
+///        target). Branch b of target i is entry 8i + b (its joint values at q + 6·(8i + b)), in the fixed
+///        order of IkSolutionSet; each field is that of IkSolution. A null array is not written, except
+///        \c codes, which is required.
+struct BranchArrays {
+  double* q = nullptr;              ///< n·8·6 joint values (rad); those of a branch that is not valid are invalid_q
+  bool* valid = nullptr;            ///< n·8
+  bool* in_limits = nullptr;        ///< n·8
+  std::uint8_t* status = nullptr;   ///< n·8, KUKA Status
+  std::uint8_t* turn = nullptr;     ///< n·8, KUKA Turn
+  std::uint8_t* singular = nullptr; ///< n·8, Singularity bits
+  int* codes = nullptr;             ///< n, what CartToJntAll returns
+  double invalid_q = 0.0;           ///< the joint values of a branch that does not reach the target (IkSolution: 0)
+};
+
+/// \brief Where the plain-data solveNearestBatch writes: \c q and \c codes are required, the others may be
+///        null (not written, and not computed: the Status costs the description of the eight branches).
+struct NearestArrays {
+  double* q = nullptr;              ///< n·6 joint values; on an error code the six values are left unchanged
+  int* codes = nullptr;             ///< n, what CartToJnt returns
+  /// n: the KUKA Status of the branch this q is a 2π variant of (within 1e-6 rad; the highest such branch
+  /// of CartToJntAll seeded with q), -1 on an error code or when no branch matches.
+  std::int8_t* status = nullptr;
+  std::int8_t* branch = nullptr;    ///< n: that branch's index (0 … 7), -1 as for status
+  std::uint8_t* turn = nullptr;     ///< n: the KUKA Turn of q (conventions::kukaTurn), 0 on an error code
+  bool* in_limits = nullptr;        ///< n: q inside every joint limit of the solver, false on an error code
+};
+
+/// \brief solveAllBatch on plain data: the same results, bit for bit, written into \p out (the scatter
+///        runs on the worker threads).
+/// \throws std::invalid_argument as solveAllBatch, and for a stride below 16.
+BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const FrameRows& targets, std::size_t n,
+                           const BranchArrays& out, const BatchSeeds& seeds = {}, const BatchOptions& options = {});
+
+/// \brief solveNearestBatch on plain data: the same joint values and codes, bit for bit, and with them the
+///        Status, branch, Turn and limit check of each solution (no second solve needed to classify it).
+/// \throws std::invalid_argument as solveNearestBatch, and for a stride below 16.
+BatchSummary solveNearestBatch(const ChainIkSolverPos_Analytic& solver, const FrameRows& targets, std::size_t n,
+                               const BatchSeeds& seeds, const NearestArrays& out, const BatchOptions& options = {});
 
 }  // namespace kuka_kdl::ik
