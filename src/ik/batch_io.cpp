@@ -1,1 +1,421 @@
-// Placeholder of the 0.8 work in progress (issue 24): filled before the merge.
+// Batch IK files (kuka_kdl/ik/batch_io.hpp): the reader of `ik --batch` inputs (its messages those the CLI
+// has always given, with the line and field), one solve per block, and the CSV / JSON Lines text of the
+// results, formatted in parts on the library's pool and handed over in input order.
+#include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/core/format.hpp>
+#include <kuka_kdl/core/read_file.hpp>
+#include <kuka_kdl/ik/batch_io.hpp>
+
+#include "../core/parallel_for.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <system_error>
+
+namespace kuka_kdl::ik {
+
+namespace {
+
+constexpr std::size_t kReadBuffer = 1 << 20;    // bytes read at a time
+constexpr std::size_t kMaxLineBytes = 1 << 16;  // a longer line is refused: no line of numbers is that long
+constexpr const char* kTooLong = ": longer than 65,536 bytes (not a target line)";
+static_assert(kMaxLineBytes == 65536, "kTooLong names the limit");
+
+// \p text as it may be shown, at most \p max bytes of it (the CLI's printable()).
+std::string shown(std::string_view text, std::size_t max) {
+  std::string out;
+  core::appendPrintable(out, text.substr(0, max), core::Lines::kept);
+  if (text.size() > max) out += "... (" + std::to_string(text.size() - max) + " more bytes)";
+  return out;
+}
+
+}  // namespace
+
+std::string frameRowsProblem(const double* v) {
+  if (std::abs(v[12]) + std::abs(v[13]) + std::abs(v[14]) + std::abs(v[15] - 1) > 1e-9)
+    return "the last row must be 0,0,0,1";
+  // The solvers' own rule (checkRotation: orthonormal within 1e-6, det +1), said with the target's name.
+  const RotationCheck check = checkRotation(KDL::Rotation(v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10]));
+  if (!(check.orthonormality_error <= Tolerances().target))
+    return "the rotation part is not orthonormal (largest error of RᵀR − I is " +
+           core::general(check.orthonormality_error, 3) + ", tolerance 1e-6)";
+  if (!(check.det > 0))
+    return "the rotation part has determinant " + core::fixedNoNegativeZero(check.det, 3) +
+           ": a mirror frame, not a proper rotation (no arm reaches it)";
+  return {};
+}
+
+// The lines of the input, kReadBuffer bytes at a time.
+class detail::BatchLines {
+ public:
+  explicit BatchLines(const std::string& path) : label_(path == "-" ? "stdin" : shown(path, 200)) {
+    if (path != "-") {
+      if (const std::string why = core::nonRegularReason(path); !why.empty())
+        throw BatchInputError(label_ + ": " + why + "; give a regular file (or '-' for stdin)", 0);
+      // O_NONBLOCK: a FIFO put there after the check does not block the open; refused just below.
+      fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+      if (fd_ < 0) throw BatchInputError(label_ + ": " + (errno == ENOENT ? "no such file" : std::strerror(errno)), 0);
+      own_ = true;
+    }
+    struct stat st {};
+    if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode)) size_ = static_cast<std::uint64_t>(st.st_size);
+    if (own_ && !S_ISREG(st.st_mode)) {
+      ::close(fd_);
+      throw BatchInputError(label_ + ": not a regular file; give a regular file (or '-' for stdin)", 0);
+    }
+    buf_.resize(kReadBuffer);
+  }
+  ~BatchLines() {
+    if (own_) ::close(fd_);
+  }
+  BatchLines(const BatchLines&) = delete;
+  BatchLines& operator=(const BatchLines&) = delete;
+
+  // The next line without its end ("\n" or "\r\n"); false at the end. \p line lives until the next call.
+  bool next(std::string_view& line) {
+    for (;;) {
+      const char* b = buf_.data() + begin_;
+      if (const void* nl = std::memchr(b, '\n', end_ - begin_))
+        return take(line, static_cast<std::size_t>(static_cast<const char*>(nl) - b), 1);
+      if (eof_) return begin_ < end_ && take(line, end_ - begin_, 0);
+      if (end_ - begin_ > kMaxLineBytes) throw BatchInputError(where(line_ + 1) + kTooLong, line_ + 1);
+      fill();
+    }
+  }
+  std::string where(std::size_t line) const { return label_ + ":" + std::to_string(line); }
+  std::size_t lineNumber() const noexcept { return line_; }
+  std::uint64_t bytesRead() const noexcept { return bytes_ - (end_ - begin_); }
+  std::uint64_t size() const noexcept { return size_; }
+
+ private:
+  bool take(std::string_view& line, std::size_t len, std::size_t skip) {
+    if (len > kMaxLineBytes) throw BatchInputError(where(line_ + 1) + kTooLong, line_ + 1);
+    line = std::string_view(buf_.data() + begin_, len);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    begin_ += len + skip;
+    ++line_;
+    return true;
+  }
+  void fill() {
+    if (begin_ > 0) {
+      std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+      end_ -= begin_;
+      begin_ = 0;
+    }
+    for (;;) {
+      const ssize_t n = ::read(fd_, buf_.data() + end_, buf_.size() - end_);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw BatchInputError(label_ + ": read error (" + std::strerror(errno) + ")", 0);
+      eof_ = n == 0;
+      end_ += static_cast<std::size_t>(n);
+      bytes_ += static_cast<std::uint64_t>(n);
+      return;
+    }
+  }
+  std::string label_;
+  int fd_ = 0;  // stdin unless a file was opened
+  bool own_ = false;
+  std::vector<char> buf_;
+  std::size_t begin_ = 0, end_ = 0, line_ = 0;
+  bool eof_ = false;
+  std::uint64_t bytes_ = 0, size_ = 0;
+};
+
+namespace {
+
+// A field std::from_chars did not take, by the rules of the CLI's numbers: strtod of the field without
+// its spaces, no hex, nan or inf, finite (a subnormal or an underflow to zero is a number: "+1", "1e-400").
+double slowNumber(std::string_view f, const std::string& what, std::size_t line) {
+  const std::size_t b = f.find_first_not_of(' '), e = f.find_last_not_of(' ');
+  const std::string item(b == std::string_view::npos ? std::string_view() : f.substr(b, e - b + 1));
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(item.c_str(), &end);
+  const bool word = item.find_first_of("xXnNiI") != std::string::npos;  // 0x1p3, nan, inf
+  const std::string text = what + ": '" + shown(item, 40) + "'";
+  if (item.empty() || end != item.c_str() + item.size() || word)
+    throw BatchInputError(text + " is not a finite number", line);
+  if (errno == ERANGE && std::abs(v) > 1) throw BatchInputError(text + " is out of range (beyond 1.8e308)", line);
+  return v;
+}
+
+double fieldNumber(std::string_view f, const detail::BatchLines& in, int field) {
+  double v = 0;
+  const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+  if (r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(v)) return v;
+  return slowNumber(f, in.where(in.lineNumber()) + ": field " + std::to_string(field), in.lineNumber());
+}
+
+bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r';
+}
+
+[[noreturn]] void emptyField(const detail::BatchLines& in, int field) {
+  throw BatchInputError(in.where(in.lineNumber()) + ": field " + std::to_string(field) + " is empty", in.lineNumber());
+}
+
+// The numbers of \p line (separated by a comma, blanks, or both) into v[0 .. max): their count (the
+// ones beyond max are only counted), or -1 for a blank line or a comment ('#' to the end of the line).
+int splitNumbers(std::string_view line, const detail::BatchLines& in, double* v, int max) {
+  if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+  std::size_t i = 0;
+  const std::size_t n = line.size();
+  const auto skip = [&] {
+    while (i < n && isBlank(line[i])) ++i;
+  };
+  skip();
+  if (i == n) return -1;
+  int count = 0;
+  for (;;) {
+    const std::size_t b = i;
+    while (i < n && !isBlank(line[i]) && line[i] != ',') ++i;
+    if (b == i) emptyField(in, count + 1);
+    if (count < max) v[count] = fieldNumber(line.substr(b, i - b), in, count + 1);
+    ++count;
+    skip();
+    if (i == n) return count;
+    if (line[i] == ',') {
+      ++i;
+      skip();
+      if (i == n) emptyField(in, count + 1);
+    }
+  }
+}
+
+// The target of one line into \p m (16 row-major numbers): as given, or from KUKA X,Y,Z,A,B,C (mm, deg).
+bool parseTargetLine(std::string_view line, const detail::BatchLines& in, PoseFormat format, double* m) {
+  double v[16];
+  const bool kuka = format == PoseFormat::kuka;
+  const int want = kuka ? 6 : 16;
+  const int got = splitNumbers(line, in, v, want);
+  if (got < 0) return false;
+  const std::string where = in.where(in.lineNumber());
+  if (got != want)
+    throw BatchInputError(where + ": expected " +
+                              (kuka ? "6 numbers X,Y,Z,A,B,C (mm, deg)" : "16 numbers (the 4x4 frame row-major, m)") +
+                              ", got " + std::to_string(got),
+                          in.lineNumber());
+  if (!kuka) {
+    if (const std::string why = frameRowsProblem(v); !why.empty()) throw BatchInputError(where + ": " + why, in.lineNumber());
+    std::copy(v, v + 16, m);
+    return true;
+  }
+  const KDL::Frame f = conventions::fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m[4 * r + c] = f.M(r, c);
+    m[4 * r + 3] = f.p(r);
+  }
+  m[12] = m[13] = m[14] = 0.0, m[15] = 1.0;
+  return true;
+}
+
+}  // namespace
+
+BatchReader::BatchReader(const std::string& path, PoseFormat format)
+    : in_(std::make_unique<detail::BatchLines>(path)), format_(format) {}
+BatchReader::~BatchReader() = default;
+std::uint64_t BatchReader::bytesRead() const noexcept {
+  return in_->bytesRead();
+}
+std::uint64_t BatchReader::size() const noexcept {
+  return in_->size();
+}
+
+bool BatchReader::read(BatchBlock& block, std::size_t max_targets) {
+  block.rows.clear();
+  block.lines.clear();
+  std::string_view line;
+  double m[16];
+  while (block.lines.size() < max_targets && in_->next(line)) {
+    if (!parseTargetLine(line, *in_, format_, m)) continue;
+    block.rows.insert(block.rows.end(), m, m + 16);
+    block.lines.push_back(in_->lineNumber());
+  }
+  return !block.lines.empty();
+}
+
+BatchSummary solveBatchBlock(const ChainIkSolverPos_Analytic& solver, bool all, const double* seed,
+                             const BatchOptions& options, BatchBlock& b) {
+  const std::size_t n = b.size();
+  const FrameRows rows{b.rows.data(), 16};
+  b.all = all;
+  b.codes.resize(n);
+  if (all) {
+    b.q.resize(48 * n), b.valid.resize(8 * n), b.in_limits.resize(8 * n), b.branch_status.resize(8 * n),
+        b.turn.resize(8 * n);
+    BranchArrays out;
+    out.q = b.q.data(), out.codes = b.codes.data(), out.status = b.branch_status.data(), out.turn = b.turn.data();
+    out.valid = reinterpret_cast<bool*>(b.valid.data()), out.in_limits = reinterpret_cast<bool*>(b.in_limits.data());
+    return solveAllBatch(solver, rows, n, out, {seed, seed ? 1u : 0u}, options);
+  }
+  static const double kZero[6] = {};
+  b.q.assign(6 * n, 0.0), b.status.resize(n), b.turn.resize(n), b.in_limits.resize(n);
+  const NearestArrays out{b.q.data(), b.codes.data(), b.status.data(), nullptr, b.turn.data(),
+                          reinterpret_cast<bool*>(b.in_limits.data())};
+  return solveNearestBatch(solver, rows, n, {seed ? seed : kZero, 1}, out, options);
+}
+
+namespace {
+
+// Appends \p v as the shortest text that reads back to it, as the JSON writer prints a double ("1.0").
+void appendNumber(std::string& s, double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const std::string_view t(buf, static_cast<std::size_t>(r.ptr - buf));
+  s += t;
+  if (t.find_first_of(".eEn") == std::string_view::npos) s += ".0";
+}
+
+// What is written for one solution: q, Status, Turn, in limits, the branch (-1: none, not --all).
+struct Solution {
+  const double* q;
+  int status, turn;
+  bool in_limits;
+  int branch;
+};
+
+// The solutions of target \p i into \p out (none when it has no solution); true if solved.
+bool solutionsOf(const BatchBlock& b, std::size_t i, std::vector<Solution>& out) {
+  out.clear();
+  if (b.codes[i] < 0) return false;
+  if (!b.all) {
+    out.push_back({b.q.data() + 6 * i, b.status[i], b.turn[i], b.in_limits[i] != 0, -1});
+    return true;
+  }
+  for (std::size_t k = 8 * i; k < 8 * i + 8; ++k)
+    if (b.valid[k])
+      out.push_back({b.q.data() + 6 * k, b.branch_status[k], b.turn[k], b.in_limits[k] != 0, static_cast<int>(k % 8)});
+  return !out.empty();
+}
+
+void appendCsv(bool all, std::size_t line, int code, const std::vector<Solution>& sols, std::string& s) {
+  if (sols.empty()) {
+    s += std::to_string(line) + "," + std::to_string(code) + std::string(all ? 10 : 9, ',') + "\n";
+    return;
+  }
+  for (const Solution& x : sols) {
+    s += std::to_string(line) + "," + std::to_string(code);
+    if (all) s += "," + std::to_string(x.branch);
+    for (unsigned j = 0; j < 6; ++j) {
+      s += ',';
+      appendNumber(s, x.q[j]);
+    }
+    s += "," + std::to_string(x.status) + "," + std::to_string(x.turn) + (x.in_limits ? ",1\n" : ",0\n");
+  }
+}
+
+// The fields of `ik --json` (in its order) after "line"; \p fixed_fields are the ones every target shares
+// (model ... joint_names), \p message the JSON string of the code's message.
+void appendJson(const std::string& fixed_fields, std::size_t line, const double* m, int code,
+                const std::string& message, const std::vector<Solution>& sols, std::string& s) {
+  s += "{\"line\":" + std::to_string(line) + "," + fixed_fields + "\"target\":[";
+  for (int r = 0; r < 3; ++r) {
+    s += '[';
+    for (int c = 0; c < 4; ++c) {
+      if (c) s += ',';
+      appendNumber(s, m[4 * r + c]);
+    }
+    s += "],";
+  }
+  s += "[0.0,0.0,0.0,1.0]],\"error_code\":" + std::to_string(code) + ",\"message\":" + message + ",\"solutions\":[";
+  for (std::size_t k = 0; k < sols.size(); ++k) {
+    s += k ? ",{\"q\":[" : "{\"q\":[";
+    for (unsigned j = 0; j < 6; ++j) {
+      if (j) s += ',';
+      appendNumber(s, sols[k].q[j]);
+    }
+    s += "],\"status\":" + std::to_string(sols[k].status) + ",\"turn\":" + std::to_string(sols[k].turn) +
+         ",\"in_limits\":" + (sols[k].in_limits ? "true" : "false");
+    if (sols[k].branch >= 0) s += ",\"branch\":" + std::to_string(sols[k].branch);
+    s += '}';
+  }
+  s += "]}\n";
+}
+
+std::string compactJson(const nlohmann::ordered_json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace
+
+// One part of a block's text (a range of its targets) with its scratch and its cache of the codes'
+// messages (as JSON strings), kept from block to block (its memory mapped once).
+struct BatchWriter::Impl {
+  struct Part {
+    std::string text;
+    std::vector<Solution> sols;
+    std::map<int, std::string> messages;
+    std::uint64_t failed = 0;
+  };
+  const ChainIkSolverPos_Analytic& solver;
+  BatchTextOptions o;
+  std::string fixed_fields;
+  std::vector<Part> parts;
+
+  Impl(const ChainIkSolverPos_Analytic& s, BatchTextOptions options)
+      : solver(s), o(std::move(options)), parts(core::detail::parallelWorkers(~std::size_t{0}, o.threads, 1)) {
+    nlohmann::ordered_json j;
+    j["model"] = o.model, j["robot"] = o.robot, j["base"] = o.base, j["tip"] = o.tip, j["solver"] = o.solver;
+    j["joint_names"] = o.joint_names;
+    const std::string text = compactJson(j);
+    fixed_fields = text.substr(1, text.size() - 2) + ",";
+  }
+  const std::string& message(Part& p, int code) const {
+    auto m = p.messages.find(code);
+    if (m == p.messages.end()) m = p.messages.emplace(code, compactJson(solver.strError(code))).first;
+    return m->second;
+  }
+  // Targets [begin, end) of the block into part \p p.
+  void formatRange(const BatchBlock& b, std::size_t begin, std::size_t end, Part& p) const {
+    p.text.clear();
+    p.failed = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const bool solved = solutionsOf(b, i, p.sols);
+      p.failed += !solved;
+      if (!solved) p.sols.clear();
+      if (o.json)
+        appendJson(fixed_fields, b.lines[i], b.rows.data() + 16 * i, b.codes[i], message(p, b.codes[i]), p.sols, p.text);
+      else
+        appendCsv(b.all, b.lines[i], b.codes[i], p.sols, p.text);
+    }
+  }
+};
+
+BatchWriter::BatchWriter(const ChainIkSolverPos_Analytic& solver, BatchTextOptions options)
+    : impl_(std::make_unique<Impl>(solver, std::move(options))) {}
+BatchWriter::~BatchWriter() = default;
+
+std::string BatchWriter::header(bool all) const {
+  if (impl_->o.json) return {};
+  std::string h = all ? "line,error_code,branch" : "line,error_code";
+  for (const std::string& name : impl_->o.joint_names) h += ",q_" + name;
+  return h + ",status,turn,in_limits\n";
+}
+
+std::uint64_t BatchWriter::format(const BatchBlock& b, const std::function<void(std::string_view)>& write) {
+  const std::size_t n = b.size();
+  std::vector<Impl::Part>& parts = impl_->parts;
+  const std::size_t used = std::min(parts.size(), n / 1024 + 1);  // a small block: one part
+  core::detail::parallelFor(used, impl_->o.threads, 1, [&](std::size_t k, std::size_t, unsigned) {
+    impl_->formatRange(b, k * n / used, (k + 1) * n / used, parts[k]);
+  });
+  std::uint64_t failed = 0;
+  for (std::size_t k = 0; k < used; ++k) {
+    write(parts[k].text);
+    failed += parts[k].failed;
+  }
+  return failed;
+}
+
+}  // namespace kuka_kdl::ik

@@ -2,6 +2,7 @@
 // urdfdom's pose algebra, the chain with its analytic (OPW) model and IK, KDL's RNE with the
 // Lagrange-Euler trace model. Seeded: the same model and options give the same report.
 #include "checks.hpp"
+#include "../core/parallel_for.hpp"
 
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
 #include <kuka_kdl/ik/batch.hpp>
@@ -19,8 +20,6 @@
 #include <limits>
 #include <random>
 #include <system_error>
-#include <exception>
-#include <thread>
 #include <unordered_map>
 
 namespace kuka_kdl::validation::detail {
@@ -194,7 +193,7 @@ RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long 
   ik::BatchOptions options;
   options.threads = 0;
   if (progress.callback()) options.progress = [&progress](std::size_t done, std::size_t) { progress.within(done); };
-  const unsigned parts = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  constexpr std::size_t kParts = 8;  // the checks' share of a block per task (each copies the chain)
   KDL::JntArray q(6);
   RoundTrips r;
   for (long b = 0; b < n; b += kBlock) {
@@ -205,25 +204,10 @@ RoundTrips roundTrips(const model::KinematicChain& kc, std::uint64_t seed, long 
       fk.JntToCart(q, block.targets[k]);
     }
     ik::solveAllBatch(solver, block.targets.data(), m, block.sets.data(), codes.data(), {block.q.data(), m}, options);
-    std::vector<RoundTrips> found(parts);
-    std::vector<std::exception_ptr> errors(parts);  // a part's exception (bad_alloc), rethrown after the join
-    std::vector<std::thread> workers;
-    const auto part = [&](unsigned p) {
-      try {
-        checkTrips(kc.chain, block, m * p / parts, m * (p + 1) / parts, b, found[p]);
-      } catch (...) {
-        errors[p] = std::current_exception();
-      }
-    };
-    try {
-      for (unsigned p = 1; p < parts; ++p) workers.emplace_back(part, p);
-    } catch (...) {  // no thread to be had: the rest of the parts here
-    }
-    part(0);
-    for (unsigned p = static_cast<unsigned>(workers.size()) + 1; p < parts; ++p) part(p);
-    for (std::thread& t : workers) t.join();
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
+    std::vector<RoundTrips> found(kParts);  // fixed parts, merged in order: the findings of one loop
+    core::detail::parallelFor(kParts, 0, 1, [&](std::size_t p, std::size_t, unsigned) {
+      checkTrips(kc.chain, block, m * p / kParts, m * (p + 1) / kParts, b, found[p]);
+    });
     for (const RoundTrips& f : found) merge(r, f);
     progress.advance(m);
   }

@@ -7,6 +7,7 @@
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 
+#include "../../core/parallel_for.hpp"
 #include "../json_text.hpp"
 
 #include <algorithm>
@@ -14,8 +15,6 @@
 #include <limits>
 #include <sstream>
 #include <system_error>
-#include <exception>
-#include <thread>
 
 namespace kuka_kdl::task {
 
@@ -305,38 +304,16 @@ void merge(Stats& into, const Stats& from) {
   into.min_a2 = std::min(into.min_a2, from.min_a2);
 }
 
-// recordVoxels on as many threads as the batch ran (the voxels are split into contiguous parts; the
-// statistics are maxima, minima and counts, so the result does not depend on the split). A thread that
-// cannot be started leaves its part to the calling thread.
+// recordVoxels on the library's pool, as many threads as the batch ran (the statistics are maxima, minima
+// and counts, one set per worker merged at the end: the result does not depend on the split).
 void recordInParallel(const Setup& s, const std::vector<std::size_t>& ids, const Batch& b, ReachMap& map, Stats& st) {
+  constexpr std::size_t kVoxelsPerTask = 64;
   const std::size_t n = ids.size();
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(b.summary.threads, n / 8));
-  const std::size_t per = (n + workers - 1) / workers;
-  std::vector<Stats> part(workers);
-  std::vector<std::exception_ptr> errors(workers);  // a part's exception, rethrown after the join
-  const auto record = [&](std::size_t t) {
-    try {
-      recordVoxels(s, ids, std::min(n, t * per), std::min(n, (t + 1) * per), b, map, part[t]);
-    } catch (...) {
-      errors[t] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  std::vector<std::size_t> left;  // parts no thread took
-  left.reserve(workers);
-  pool.reserve(workers);
-  for (std::size_t t = 1; t < workers; ++t) {
-    try {
-      pool.emplace_back(record, t);
-    } catch (...) {
-      left.push_back(t);
-    }
-  }
-  record(0);
-  for (std::size_t t : left) record(t);
-  for (std::thread& th : pool) th.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  const unsigned threads = std::max(1u, b.summary.threads);
+  std::vector<Stats> part(core::detail::parallelWorkers(n, threads, kVoxelsPerTask));
+  core::detail::parallelFor(n, threads, kVoxelsPerTask, [&](std::size_t begin, std::size_t end, unsigned worker) {
+    recordVoxels(s, ids, begin, end, b, map, part[worker]);
+  });
   for (const Stats& p : part) merge(st, p);
 }
 

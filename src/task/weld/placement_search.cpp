@@ -12,12 +12,11 @@
 #include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
 #include "wrist_geometry.hpp"
+#include "../../core/parallel_for.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -31,7 +30,7 @@ namespace {
 // Early rejection drops a placement only when a margin is exceeded by more than this (m, or the reach
 // ratio): everything nearer the limits is decided by the stages' own numbers.
 constexpr double kRejectSlack = 1e-9;
-constexpr long kTask = 4;  // placements a worker takes at a time
+constexpr std::size_t kTask = 4;  // placements a worker takes at a time
 constexpr std::size_t kMaxReserve = 1 << 17;  // samples reserved for a path at most (a worker's memory)
 
 // What the search keeps of one placement.
@@ -144,49 +143,29 @@ Verdict evaluatePlacement(const SearchContext& ctx, Worker& w, long i) {
   return {true, std::min(e.min_limit_margin_deg, e.min_abs_a5_deg)};
 }
 
-unsigned workerCount(unsigned requested, long total) {
-  constexpr unsigned kMaxWorkers = 256;  // each has its own robot and path
-  const unsigned all = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned w = std::min(kMaxWorkers, requested == 0 ? all : requested);
-  return static_cast<unsigned>(std::max(1L, std::min<long>(w, (total + kTask - 1) / kTask)));
+// The workers asked for, at most kMaxWorkers (each has its own robot and path); 0 = all cores.
+unsigned workerCount(unsigned requested) {
+  constexpr unsigned kMaxWorkers = 256;
+  return std::min(kMaxWorkers, requested == 0 ? std::max(1u, std::thread::hardware_concurrency()) : requested);
 }
 
-// Every placement's verdict (grid order) on the workers; each takes kTask placements at a time. The calling
-// thread is one of them and reports progress; the first exception of any worker is rethrown here.
+// Every placement's verdict (grid order) on the library's pool, kTask placements at a time; each worker makes
+// its Worker when it takes its first task. Progress on the calling thread; the first exception is rethrown here.
 void evaluateAll(const SearchContext& ctx, std::vector<Verdict>& verdicts) {
-  const long total = ctx.grid.total();
-  std::atomic<long> next{0}, done{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  long reported = 0;
-  const long step = std::max(1L, total / 100);
-  const auto work = [&](bool report) {
-    try {
-      Worker w(ctx);
-      for (long b; (b = next.fetch_add(kTask)) < total;) {
-        const long e = std::min(total, b + kTask);
-        for (long i = b; i < e; ++i) verdicts[static_cast<std::size_t>(i)] = evaluatePlacement(ctx, w, i);
-        const long d = done.fetch_add(e - b) + (e - b);
-        if (report && ctx.g.progress && d >= reported + step && d < total) ctx.g.progress(reported = d, total);
-      }
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next.store(total);  // the other workers stop at their next task
-    }
+  const auto total = static_cast<std::size_t>(ctx.grid.total());
+  const unsigned threads = workerCount(ctx.g.threads);
+  std::vector<std::optional<Worker>> workers(core::detail::parallelWorkers(total, threads, kTask));
+  const auto body = [&](std::size_t begin, std::size_t end, unsigned worker) {
+    std::optional<Worker>& w = workers[worker];
+    if (!w) w.emplace(ctx);
+    for (std::size_t i = begin; i < end; ++i) verdicts[i] = evaluatePlacement(ctx, *w, static_cast<long>(i));
   };
-  std::vector<std::thread> workers;
-  for (unsigned t = 1; t < workerCount(ctx.g.threads, total); ++t) {
-    try {
-      workers.emplace_back(work, false);
-    } catch (...) {  // no more threads to be had: the ones running share the work
-      break;
-    }
-  }
-  work(true);
-  for (std::thread& t : workers) t.join();
-  if (error) std::rethrow_exception(error);
-  if (ctx.g.progress) ctx.g.progress(total, total);
+  core::detail::ChunkProgress progress;
+  if (ctx.g.progress)
+    progress = [&ctx](std::size_t done, std::size_t all) {
+      ctx.g.progress(static_cast<long>(done), static_cast<long>(all));
+    };
+  core::detail::parallelFor(total, threads, kTask, body, progress);
 }
 
 }  // namespace
