@@ -6,7 +6,6 @@
 #include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/factory.hpp>
 
-#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -30,11 +29,6 @@ class PyIkSolver {
   /// Held around every call of a numeric solver (they keep state between calls; a batch runs without the GIL).
   std::mutex& numericMutex() const noexcept { return numeric_mutex_; }
   std::string codeText(int code) const { return handle_.solver->strError(code); }
-  /// The solution sets a stack is solved into before its numpy arrays are written, kept between calls (a
-  /// fresh one costs a page fault per 4 KiB every call). Taken by one call at a time (scratchBusy(): an
-  /// exchange(true) that finds false owns it); another, or a re-entrant one, uses its own.
-  std::vector<ik::IkSolutionSet>& scratch() const noexcept { return scratch_; }
-  std::atomic<bool>& scratchBusy() const noexcept { return scratch_busy_; }
 
  private:
   PyChain chain_;
@@ -42,8 +36,6 @@ class PyIkSolver {
   ik::ChainIkSolverPos_Analytic* analytic_ = nullptr;
   unsigned dof_ = 0;
   mutable std::mutex numeric_mutex_;
-  mutable std::vector<ik::IkSolutionSet> scratch_;
-  mutable std::atomic<bool> scratch_busy_{false};
 };
 
 /// The result of solve_all. A stack's arrays ((N, 8, 6), (N, 8) ...) are filled by the batch; one target's
@@ -74,9 +66,6 @@ struct SolutionBuffers {
 /// \throws TypeError (not an array, another dtype) or ValueError naming \p who and the field ("solve_all:
 /// out.q: expected shape (3, 8, 6) float64 C-contiguous writable, got (1, 8, 6) float64").
 SolutionBuffers checkedBuffers(const PyIkSolutions& s, std::size_t n, const std::string& who);
-/// Sets \p sets written into rows \p offset ... of \p out (from checkedBuffers, the GIL held since).
-void writeSolutions(const ik::IkSolutionSet* sets, const int* codes, std::size_t n, std::size_t offset,
-                    const SolutionBuffers& out) noexcept;
 
 /// kuka_kdl.load_solver_plugin and kuka_kdl.SolverPluginError (py_ik_plugins.cpp); bindIk calls it.
 void bindIkPlugins(py::module_& m);

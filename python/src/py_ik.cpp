@@ -193,23 +193,6 @@ py::object solutionsField(PyIkSolutions& r, py::object PyIkSolutions::*field) {
   return f;
 }
 
-void writeSolutions(const ik::IkSolutionSet* sets, const int* codes, std::size_t n, std::size_t offset,
-                    const SolutionBuffers& out) noexcept {
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t b = 0; b < 8; ++b) {
-      const ik::IkSolution& s = sets[i].solutions[b];
-      const std::size_t k = 8 * (offset + i) + b;
-      for (std::size_t j = 0; j < 6; ++j) out.q[6 * k + j] = s.valid ? s.q[j] : kNan;
-      out.valid[k] = s.valid;
-      out.in_limits[k] = s.in_limits;
-      out.status[k] = s.status;
-      out.turn[k] = s.turn;
-      out.singular[k] = static_cast<std::uint8_t>(s.singular);
-    }
-    out.code[offset + i] = codes[i];
-  }
-}
-
 namespace {
 
 // The (q, code) a one-target call returns: q as an array, NaN where the code is an error.

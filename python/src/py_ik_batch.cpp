@@ -1,10 +1,12 @@
-// IkSolver.solve and solve_all on stacks of targets: the library's batch IK (ik/batch.hpp) in chunks, the
-// GIL released while a chunk is solved, signals and the progress callback handled between chunks.
+// IkSolver.solve and solve_all on stacks of targets: the library's plain-data batch IK (ik/batch.hpp) in
+// chunks, reading the targets' array and writing the result arrays directly (on the worker threads), the GIL
+// released while a chunk is solved, signals and the progress callback handled between chunks.
 #include "ik_solver.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <vector>
 
 namespace kuka_kdl::python {
 
@@ -14,10 +16,6 @@ namespace {
 // solver on one core; KDL's numeric solvers take ~1 ms per target, so theirs is far smaller.
 constexpr std::size_t kChunk = 1 << 16;
 constexpr std::size_t kNumericChunk = 256;
-// Targets converted and solved at a time inside a chunk: their frames and solution sets (~20 MB) stay in
-// memory already mapped (the sets are the solver's, kept between calls; a fresh ~20 MB costs a page fault per
-// 4 KiB on every call).
-constexpr std::size_t kBlock = 1 << 15;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // Seeds of a stack: none, one (dof,) for every target, or one row per target (N, dof).
@@ -93,7 +91,6 @@ void numericChunk(PyIkSolver& s, const KDL::Frame* targets, std::size_t n, const
 py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o) {
   const auto n = static_cast<std::size_t>(targets.shape(0));
   const std::size_t chunk = s.analytic() ? kChunk : kNumericChunk;
-  std::vector<KDL::Frame> frames(std::min(kBlock, n));
   const unsigned dof = s.dof();
   Seeds seeds = seedsOf(seed, n, dof, "solve: seed");
   if (seeds.count == 0) {  // the batch needs a seed: zeros
@@ -105,20 +102,21 @@ py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed,
   py::array_t<int> codes(static_cast<py::ssize_t>(n));
   double* const q_data = q.mutable_data();
   int* const code_data = codes.mutable_data();
+  std::vector<KDL::Frame> frames(s.analytic() ? 0 : std::min(kNumericChunk, n));
   const ik::BatchOptions b = cppOptions(o);
   for (std::size_t done = 0; done < n;) {
-    const std::size_t end = std::min(done + chunk, n);
-    for (std::size_t i = done; i < end; i += kBlock) {
-      const std::size_t m = std::min(kBlock, end - i);
-      const ik::BatchSeeds sd = seeds.chunk(i, m);
-      framesOf(targets, i, m, frames.data());  // (the caller's array, read with the GIL)
+    const std::size_t end = std::min(done + chunk, n), m = end - done;
+    const ik::BatchSeeds sd = seeds.chunk(done, m);
+    if (s.analytic()) {
+      // The caller's targets read in place: \p targets holds the array (it cannot be resized meanwhile).
+      const ik::FrameRows rows{targets.data() + 16 * done, 16};
       py::gil_scoped_release nogil;
-      if (s.analytic()) {
-        std::fill_n(q_data + dof * i, dof * m, kNan);  // left unchanged on an error code
-        ik::solveNearestBatch(*s.analytic(), frames.data(), m, sd, q_data + dof * i, code_data + i, b);
-      } else {
-        numericChunk(s, frames.data(), m, sd, q_data + dof * i, code_data + i);
-      }
+      std::fill_n(q_data + dof * done, dof * m, kNan);  // left unchanged on an error code
+      ik::solveNearestBatch(*s.analytic(), rows, m, sd, ik::NearestArrays{q_data + dof * done, code_data + done}, b);
+    } else {
+      framesOf(targets, done, m, frames.data());  // (the caller's array, read with the GIL)
+      py::gil_scoped_release nogil;
+      numericChunk(s, frames.data(), m, sd, q_data + dof * done, code_data + done);
     }
     done = end;
     betweenChunks(o, done, n);
@@ -128,28 +126,24 @@ py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed,
 
 namespace {
 
-// The solver's scratch sets for one call (released at its end), or, when another call has them, a private set.
-class Scratch {
- public:
-  Scratch(const PyIkSolver& s, std::size_t size) {
-    if (!s.scratchBusy().exchange(true)) {
-      busy_ = &s.scratchBusy();
-      sets_ = &s.scratch();
-    }
-    if (sets_->size() < size) sets_->resize(size);
-  }
-  ~Scratch() {
-    if (busy_) busy_->store(false);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  ik::IkSolutionSet* data() noexcept { return sets_->data(); }
-
- private:
-  std::atomic<bool>* busy_ = nullptr;
-  std::vector<ik::IkSolutionSet> own_;
-  std::vector<ik::IkSolutionSet>* sets_ = &own_;
+// The arrays of a stack's solutions, held (a reference each) while the workers write into them without the
+// GIL: a progress callback or another thread that replaces out.q meanwhile does not free what is written.
+struct HeldArrays {
+  explicit HeldArrays(const PyIkSolutions& r)
+      : arrays{r.q, r.valid, r.in_limits, r.status, r.turn, r.singular, r.code} {}
+  py::object arrays[7];
 };
+
+// Rows \p offset … of \p out (from checkedBuffers, the GIL held since) as the batch's output arrays.
+ik::BranchArrays branchArrays(const SolutionBuffers& out, std::size_t offset) {
+  ik::BranchArrays a;
+  a.q = out.q + 48 * offset;
+  a.valid = out.valid + 8 * offset, a.in_limits = out.in_limits + 8 * offset;
+  a.status = out.status + 8 * offset, a.turn = out.turn + 8 * offset, a.singular = out.singular + 8 * offset;
+  a.codes = out.code + offset;
+  a.invalid_q = kNan;
+  return a;
+}
 
 }  // namespace
 
@@ -159,22 +153,17 @@ py::object solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle s
   const Seeds seeds = seedsOf(seed, n, s.dof(), "solve_all: seed");
   py::object result = o.out.is_none() ? py::cast(newSolutions(n)) : checkedOutput(o.out, n);
   PyIkSolutions& out = result.cast<PyIkSolutions&>();
-  std::vector<KDL::Frame> frames(std::min(kBlock, n));
-  Scratch sets(s, std::min(kBlock, n));
-  std::vector<int> codes(std::min(kBlock, n));
   const ik::BatchOptions b = cppOptions(o);
   ik::BatchSummary summary;
   for (std::size_t done = 0; done < n;) {
-    const std::size_t end = std::min(done + kChunk, n);
-    for (std::size_t i = done; i < end; i += kBlock) {
-      const std::size_t m = std::min(kBlock, end - i);
-      framesOf(targets, i, m, frames.data());  // (the caller's array, read with the GIL)
-      {
-        py::gil_scoped_release nogil;
-        summary = ik::solveAllBatch(a, frames.data(), m, sets.data(), codes.data(), seeds.chunk(i, m), b);
-      }
-      // With the GIL, the arrays as they are now: without it, another thread could have resized one.
-      writeSolutions(sets.data(), codes.data(), m, i, checkedBuffers(out, n, "solve_all"));
+    const std::size_t end = std::min(done + kChunk, n), m = end - done;
+    // With the GIL, the arrays as they are now: a progress callback could have replaced or resized one.
+    const ik::BranchArrays arrays = branchArrays(checkedBuffers(out, n, "solve_all"), done);
+    const HeldArrays held(out);
+    const ik::FrameRows rows{targets.data() + 16 * done, 16};  // (held by \p targets)
+    {
+      py::gil_scoped_release nogil;
+      summary = ik::solveAllBatch(a, rows, m, arrays, seeds.chunk(done, m), b);
     }
     done = end;
     betweenChunks(o, done, n);
