@@ -118,12 +118,8 @@ void classifyNearest(const Job& job, std::size_t i, const KDL::Frame& tip, const
   for (const Branch& b : branches) free |= b.free;
   if (free) Access::kernel(s).solveBatch(job.level, &tip, 1, q, 6, &branches, &count, Access::tolerances(s));
   Access::all(s, tip, q, branches, count, w.set, job.level);
-  int status = -1, branch = -1;
-  for (const IkSolution& sol : w.set.solutions) {
-    bool same = sol.valid;
-    for (unsigned j = 0; j < 6 && same; ++j) same = std::abs(std::remainder(sol.q[j] - q[j], core::kTwoPi)) < 1e-6;
-    if (same) status = sol.status, branch = sol.branch;
-  }
+  const int branch = branchOf(w.set, q);
+  const int status = branch < 0 ? -1 : w.set.solutions[static_cast<std::size_t>(branch)].status;
   if (job.nearest->status) job.nearest->status[i] = static_cast<std::int8_t>(status);
   if (job.nearest->branch) job.nearest->branch[i] = static_cast<std::int8_t>(branch);
 }
@@ -234,6 +230,27 @@ BatchSummary run(Job& job, const BatchOptions& options) {
 }
 
 }  // namespace
+
+namespace {
+
+// |remainder(d, 2π)| < 1e-6. remainder() is d itself for |d| <= π (the quotient rounds to 0): only a larger
+// difference pays for it, and the answer is the same bit for bit.
+bool sameAngle(double d) noexcept {
+  const double a = std::abs(d);
+  return a <= core::kPi ? a < 1e-6 : std::abs(std::remainder(d, core::kTwoPi)) < 1e-6;
+}
+
+}  // namespace
+
+int branchOf(const IkSolutionSet& set, const double* q) noexcept {
+  int branch = -1;
+  for (const IkSolution& sol : set.solutions) {
+    bool same = sol.valid;
+    for (unsigned j = 0; j < 6 && same; ++j) same = sameAngle(sol.q[j] - q[j]);
+    if (same) branch = sol.branch;
+  }
+  return branch;
+}
 
 BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
                            IkSolutionSet* out, int* codes, const BatchSeeds& seeds, const BatchOptions& options) {

@@ -418,11 +418,47 @@ void BM_Batch(benchmark::State& state, const std::string& set_name, bool all, ik
   state.SetLabel(std::string(ik::simdLevelName(summary.simd)) + ", " + std::to_string(threads) + " thread(s)");
 }
 
+// `ik --batch`'s nearest solution with its Status, one thread: as 0.7 did it (solveNearestBatch, then
+// solveAllBatch seeded with the answer to classify it: \p one_solve false) or by the plain-data call that
+// gives the Status with the answer (\p one_solve true, the targets as 4x4 rows).
+void BM_Classified(benchmark::State& state, bool one_solve) {
+  const TargetSet& set = targetSet("mix");
+  IkSolverHandle h = makeIkSolver("opw", workload().kc);
+  const ChainIkSolverPos_Analytic& opw = *h.analytic();
+  const std::size_t n = set.targets.size();
+  std::vector<double> rows(16 * n), q(6 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) rows[16 * i + 4 * r + c] = set.targets[i].M(r, c);
+      rows[16 * i + 4 * r + 3] = set.targets[i].p(r);
+    }
+  std::vector<int> codes(n), set_codes(n);
+  std::vector<std::int8_t> status(n);
+  std::vector<ik::IkSolutionSet> sets(one_solve ? 0 : n);
+  ik::BatchSummary summary;
+  for (auto _ : state) {
+    if (one_solve) {
+      const ik::NearestArrays out{q.data(), codes.data(), status.data()};
+      summary = ik::solveNearestBatch(opw, ik::FrameRows{rows.data(), 16}, n, {set.seeds.data(), n}, out);
+    } else {
+      summary = ik::solveNearestBatch(opw, set.targets.data(), n, {set.seeds.data(), n}, q.data(), codes.data());
+      ik::solveAllBatch(opw, set.targets.data(), n, sets.data(), set_codes.data(), {q.data(), n});
+      for (std::size_t i = 0; i < n; ++i)  // the classification 0.7's writer threads made from the sets
+        if (codes[i] >= 0) status[i] = static_cast<std::int8_t>(ik::branchOf(sets[i], q.data() + 6 * i));
+    }
+    benchmark::DoNotOptimize(q.data());
+  }
+  throughput(state, n, summary.solved);
+  state.SetLabel(one_solve ? "one plain-data solve" : "two solves (0.7)");
+}
+
 // The throughput cases; the SIMD levels this CPU lacks are left out (their names would lie).
 void registerThroughputCases() {
   const auto reg = [](const std::string& name, auto&& f) {
     benchmark::RegisterBenchmark(name.c_str(), f)->UseRealTime()->Unit(benchmark::kMicrosecond);
   };
+  reg("classified/nearest/mix/two_solves", [](benchmark::State& st) { BM_Classified(st, false); });
+  reg("classified/nearest/mix/one_solve", [](benchmark::State& st) { BM_Classified(st, true); });
   for (const char* set : {"uniform", "mix", "large_1M"})
     for (const bool all : {true, false}) {
       const std::string kind = all ? "all_solutions" : "nearest";

@@ -245,36 +245,41 @@ TEST_P(BatchApi, PlainArraysEqualTheSolutionSets) {
       ASSERT_EQ(fx.solver.CartToJntAll(t.frames[k], one, seed_count ? &s : nullptr), set_codes[k]) << k;
       expectSameSet(sets[k], one, "target " + std::to_string(k));
     }
-    for (const unsigned threads : {1u, 3u}) {
-      const std::size_t stride = threads == 1 ? 16 : 19;
-      const std::vector<double> rows = matrixRows(t.frames, stride);
-      std::vector<double> q(48 * n, -7.0);
-      std::vector<std::uint8_t> valid(8 * n, 2), in_limits(8 * n, 2), status(8 * n, 99), turn(8 * n, 99),
-          singular(8 * n, 99);
-      std::vector<int> codes(n, 12345);
-      ik::BranchArrays out;
-      out.q = q.data(), out.codes = codes.data(), out.status = status.data(), out.turn = turn.data();
-      out.valid = reinterpret_cast<bool*>(valid.data()), out.in_limits = reinterpret_cast<bool*>(in_limits.data());
-      out.singular = singular.data(), out.invalid_q = kNaN;
-      BatchOptions o;
-      o.threads = threads;
-      ik::solveAllBatch(fx.solver, ik::FrameRows{rows.data(), stride}, n, out, {t.seeds.data(), seed_count}, o);
-      for (std::size_t k = 0; k < n; ++k) {
-        ASSERT_EQ(codes[k], set_codes[k]) << "target " << k;
-        for (std::size_t b = 0; b < 8; ++b) {
-          const ik::IkSolution& x = sets[k].solutions[b];
-          const std::size_t e = 8 * k + b;
-          ASSERT_EQ(valid[e], x.valid) << k << " " << b;
-          ASSERT_EQ(in_limits[e], x.in_limits) << k << " " << b;
-          ASSERT_EQ(status[e], x.status) << k << " " << b;
-          ASSERT_EQ(turn[e], x.turn) << k << " " << b;
-          ASSERT_EQ(singular[e], x.singular) << k << " " << b;
-          for (std::size_t j = 0; j < 6; ++j)
-            if (x.valid) ASSERT_EQ(q[6 * e + j], x.q[j]) << k << " " << b << " " << j;  // bit for bit
-            else ASSERT_TRUE(std::isnan(q[6 * e + j])) << k << " " << b << " " << j;
+    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2})
+      for (const unsigned threads : {1u, 3u}) {
+        const std::size_t stride = threads == 1 ? 16 : 19;
+        const std::vector<double> rows = matrixRows(t.frames, stride);
+        std::vector<double> q(48 * n, -7.0);
+        std::vector<std::uint8_t> valid(8 * n, 2), in_limits(8 * n, 2), status(8 * n, 99), turn(8 * n, 99),
+            singular(8 * n, 99);
+        std::vector<int> codes(n, 12345);
+        ik::BranchArrays out;
+        out.q = q.data(), out.codes = codes.data(), out.status = status.data(), out.turn = turn.data();
+        out.valid = reinterpret_cast<bool*>(valid.data()), out.in_limits = reinterpret_cast<bool*>(in_limits.data());
+        out.singular = singular.data(), out.invalid_q = kNaN;
+        BatchOptions o;
+        o.threads = threads;
+        o.simd = level;
+        std::vector<IkSolutionSet> level_sets(n);  // the frame call at this level: the reference, bit for bit
+        ik::solveAllBatch(fx.solver, t.frames.data(), n, level_sets.data(), set_codes.data(), {t.seeds.data(), seed_count},
+                          o);
+        ik::solveAllBatch(fx.solver, ik::FrameRows{rows.data(), stride}, n, out, {t.seeds.data(), seed_count}, o);
+        for (std::size_t k = 0; k < n; ++k) {
+          ASSERT_EQ(codes[k], set_codes[k]) << "target " << k;
+          for (std::size_t b = 0; b < 8; ++b) {
+            const ik::IkSolution& x = level_sets[k].solutions[b];
+            const std::size_t e = 8 * k + b;
+            ASSERT_EQ(valid[e], x.valid) << k << " " << b;
+            ASSERT_EQ(in_limits[e], x.in_limits) << k << " " << b;
+            ASSERT_EQ(status[e], x.status) << k << " " << b;
+            ASSERT_EQ(turn[e], x.turn) << k << " " << b;
+            ASSERT_EQ(singular[e], x.singular) << k << " " << b;
+            for (std::size_t j = 0; j < 6; ++j)
+              if (x.valid) ASSERT_EQ(q[6 * e + j], x.q[j]) << k << " " << b << " " << j;  // bit for bit
+              else ASSERT_TRUE(std::isnan(q[6 * e + j])) << k << " " << b << " " << j;
+          }
         }
       }
-    }
   }
 }
 
@@ -329,6 +334,7 @@ TEST_P(BatchApi, PlainNearestEqualsTheFrameCallAndClassifiesIt) {
       }
       ASSERT_EQ(status[k], want_status) << "target " << k;
       ASSERT_EQ(branch[k], want_branch) << "target " << k;
+      ASSERT_EQ(ik::branchOf(set, &q[6 * k]), want_branch) << "target " << k;
       classified += want_status >= 0;
       ASSERT_EQ(turn[k], conventions::kukaTurn(&q[6 * k])) << "target " << k;
       bool in = true;

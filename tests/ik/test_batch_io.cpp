@@ -230,12 +230,8 @@ TEST_F(BatchIo, NearestLinesAreWhatIkGivesPerTarget) {
     EXPECT_EQ(s["turn"], conventions::kukaTurn(q.data.data()));
     ik::IkSolutionSet set;
     solver.CartToJntAll(f, set, &q);
-    int status = -1;
-    for (const auto& b : set.solutions)
-      if (b.valid && std::abs(std::remainder(b.q[0] - q(0), 2 * M_PI)) < 1e-6 &&
-          std::abs(std::remainder(b.q[2] - q(2), 2 * M_PI)) < 1e-6 && std::abs(std::remainder(b.q[4] - q(4), 2 * M_PI)) < 1e-6)
-        status = b.status;
-    EXPECT_EQ(s["status"], status) << n;
+    const int branch = ik::branchOf(set, q.data.data());
+    EXPECT_EQ(s["status"], branch < 0 ? -1 : set.solutions[static_cast<std::size_t>(branch)].status) << n;
   }
   EXPECT_EQ(n, 300u);
 }

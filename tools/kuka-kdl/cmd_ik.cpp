@@ -157,16 +157,11 @@ KDL::JntArray parseSeed(const IkArgs& a, unsigned n) {
 
 // The KUKA Status of \p q: the branch of the closed form that this q is (mod 2π); -1 without one.
 int classify(ChainIkSolverPos_Analytic* opw, const KDL::Frame& target, const KDL::JntArray& q) {
-  int status = -1;
-  if (!opw) return status;
+  if (!opw || q.rows() != 6) return -1;  // (a seed of another size: CartToJntAll has no branch either)
   ik::IkSolutionSet set;
   opw->CartToJntAll(target, set, &q);
-  for (const auto& s : set.solutions) {
-    bool same = s.valid;
-    for (unsigned i = 0; i < q.rows() && same; ++i) same = std::abs(std::remainder(s.q[i] - q(i), core::kTwoPi)) < 1e-6;
-    if (same) status = s.status;
-  }
-  return status;
+  const int branch = ik::branchOf(set, q.data.data());
+  return branch < 0 ? -1 : set.solutions[static_cast<std::size_t>(branch)].status;
 }
 
 // The code and the solutions of the target into \p out.

@@ -74,6 +74,11 @@ BatchSummary solveAllBatch(const ChainIkSolverPos_Analytic& solver, const KDL::F
 BatchSummary solveNearestBatch(const ChainIkSolverPos_Analytic& solver, const KDL::Frame* targets, std::size_t n,
                                const BatchSeeds& seeds, double* q_out, int* codes, const BatchOptions& options = {});
 
+/// \brief The branch of \p set that \p q (6 values) is: its joint values equal q's mod 2π within 1e-6 rad (the
+///        highest such valid branch), or -1. With the set of CartToJntAll seeded with q, this classifies a
+///        solution of any solver (its KUKA Status is that branch's).
+int branchOf(const IkSolutionSet& set, const double* q) noexcept;
+
 /// \brief Targets as plain data: target i is the homogeneous 4x4 matrix, row-major (metres), at
 ///        data + stride·i; its last row is not read.
 struct FrameRows {
