@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <initializer_list>
 #include <limits>
 #include <vector>
 
@@ -86,6 +87,34 @@ void numericChunk(PyIkSolver& s, const KDL::Frame* targets, std::size_t n, const
   }
 }
 
+// Arrays the workers read or write without the GIL, held for that time: a reference each (a progress
+// callback or another thread that replaces out.q meanwhile does not free it) and a weak reference each
+// (numpy refuses to resize an array that has one, even with refcheck=False). Made and ended with the GIL.
+class HeldArrays {
+ public:
+  explicit HeldArrays(std::initializer_list<py::handle> arrays) {
+    for (const py::handle a : arrays) {
+      strong_.push_back(py::reinterpret_borrow<py::object>(a));
+      weak_.emplace_back(a);
+    }
+  }
+
+ private:
+  std::vector<py::object> strong_;
+  std::vector<py::weakref> weak_;
+};
+
+// Rows \p offset … of \p out (from checkedBuffers, the GIL held since) as the batch's output arrays.
+ik::BranchArrays branchArrays(const SolutionBuffers& out, std::size_t offset) {
+  ik::BranchArrays a;
+  a.q = out.q + 48 * offset;
+  a.valid = out.valid + 8 * offset, a.in_limits = out.in_limits + 8 * offset;
+  a.status = out.status + 8 * offset, a.turn = out.turn + 8 * offset, a.singular = out.singular + 8 * offset;
+  a.codes = out.code + offset;
+  a.invalid_q = kNan;
+  return a;
+}
+
 }  // namespace
 
 py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o) {
@@ -108,7 +137,7 @@ py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed,
     const std::size_t end = std::min(done + chunk, n), m = end - done;
     const ik::BatchSeeds sd = seeds.chunk(done, m);
     if (s.analytic()) {
-      // The caller's targets read in place: \p targets holds the array (it cannot be resized meanwhile).
+      const HeldArrays held{targets};  // the caller's targets, read in place
       const ik::FrameRows rows{targets.data() + 16 * done, 16};
       py::gil_scoped_release nogil;
       std::fill_n(q_data + dof * done, dof * m, kNan);  // left unchanged on an error code
@@ -124,29 +153,6 @@ py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed,
   return py::make_tuple(std::move(q), std::move(codes));
 }
 
-namespace {
-
-// The arrays of a stack's solutions, held (a reference each) while the workers write into them without the
-// GIL: a progress callback or another thread that replaces out.q meanwhile does not free what is written.
-struct HeldArrays {
-  explicit HeldArrays(const PyIkSolutions& r)
-      : arrays{r.q, r.valid, r.in_limits, r.status, r.turn, r.singular, r.code} {}
-  py::object arrays[7];
-};
-
-// Rows \p offset … of \p out (from checkedBuffers, the GIL held since) as the batch's output arrays.
-ik::BranchArrays branchArrays(const SolutionBuffers& out, std::size_t offset) {
-  ik::BranchArrays a;
-  a.q = out.q + 48 * offset;
-  a.valid = out.valid + 8 * offset, a.in_limits = out.in_limits + 8 * offset;
-  a.status = out.status + 8 * offset, a.turn = out.turn + 8 * offset, a.singular = out.singular + 8 * offset;
-  a.codes = out.code + offset;
-  a.invalid_q = kNan;
-  return a;
-}
-
-}  // namespace
-
 py::object solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed, const PyBatchOptions& o) {
   const ik::ChainIkSolverPos_Analytic& a = s.requireAnalytic("solve_all");
   const auto n = static_cast<std::size_t>(targets.shape(0));
@@ -159,9 +165,9 @@ py::object solveAllStack(PyIkSolver& s, const DoubleArray& targets, py::handle s
     const std::size_t end = std::min(done + kChunk, n), m = end - done;
     // With the GIL, the arrays as they are now: a progress callback could have replaced or resized one.
     const ik::BranchArrays arrays = branchArrays(checkedBuffers(out, n, "solve_all"), done);
-    const HeldArrays held(out);
-    const ik::FrameRows rows{targets.data() + 16 * done, 16};  // (held by \p targets)
-    {
+    const ik::FrameRows rows{targets.data() + 16 * done, 16};
+    {  // (held only while solved: the progress callback may resize them, and the next check refuses that)
+      const HeldArrays held{targets, out.q, out.valid, out.in_limits, out.status, out.turn, out.singular, out.code};
       py::gil_scoped_release nogil;
       summary = ik::solveAllBatch(a, rows, m, arrays, seeds.chunk(done, m), b);
     }

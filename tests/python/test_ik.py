@@ -368,6 +368,46 @@ def test_out_resized_buffer_is_refused_not_overwritten():
                      "uint8"]
 
 
+# The workers write into the out= arrays and read the targets without the GIL: another thread that resizes
+# one of them meanwhile (refcheck=False) is refused by numpy while a chunk is solved (the batch holds a weak
+# reference to each), and between chunks the next check refuses the resized array. Never a crash.
+OUT_RACE = """
+import threading, numpy as np, kuka_kdl
+chain = kuka_kdl.load_model("kr16ks").chain()
+s = kuka_kdl.IkSolver(chain)
+T = chain.fk(np.random.default_rng(2).uniform(-1, 1, (300000, 6)))
+o = s.solve_all(T[:1000].repeat(300, axis=0))
+outcome = []
+started = threading.Event()  # the first chunk is solved: the next one is under way
+def solve():
+    try:
+        s.solve_all(T, out=o, threads=2, progress=lambda done, total: started.set())
+        outcome.append("done")
+    except ValueError as e:
+        outcome.append("refused")
+worker = threading.Thread(target=solve)
+worker.start()
+started.wait()
+refused = resized = 0
+while worker.is_alive():
+    try:
+        o.q.resize((300001, 8, 6), refcheck=False)
+        resized += 1
+        break
+    except ValueError:
+        refused += 1
+worker.join()
+print(outcome[0], refused, resized)
+"""
+
+
+def test_out_resized_by_another_thread_during_a_solve():
+    outcome, refused, resized = child_ok(run_child(OUT_RACE, timeout=600)).split()
+    # Refused while a chunk is solved (a resize between chunks, in a progress call, is refused by the next
+    # chunk's check; after the last one it is the caller's business): no crash, whatever the timing.
+    assert outcome in ("done", "refused") and int(refused) > 0, (outcome, refused, resized)
+
+
 # The fuzz step's Python half: seeded random out= objects (random shapes by resize, reshaped in place, other
 # dtypes, zero or negative strides, read-only flags, buffers replaced by another field's or a read-only
 # one's or an unaligned one, results of another size) given to solve_all. Each call must either succeed with
