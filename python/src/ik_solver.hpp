@@ -53,7 +53,8 @@ py::object solutionsField(PyIkSolutions& r, py::object PyIkSolutions::*field);
 /// The arrays of a stack of \p n solution sets ((n, 8, 6), (n, 8) ..., codes (n,)).
 PyIkSolutions newSolutions(std::size_t n);
 /// The data of the arrays of a stack's solutions, valid only while the GIL is held: another thread, or a
-/// progress callback, may resize or replace an array's memory whenever the GIL is released.
+/// progress callback, may resize or replace an array's memory whenever the GIL is released (unless the
+/// arrays are held meanwhile, as py_ik_batch.cpp does while the batch writes into them).
 struct SolutionBuffers {
   double* q;
   bool *valid, *in_limits;

@@ -44,7 +44,6 @@ namespace {
 
 using Access = detail::BatchAccess;
 
-
 constexpr std::size_t kChunk = 32;         // targets per kernel call: their branches stay in L1 (16 KiB)
 constexpr std::size_t kTask = 8 * kChunk;  // targets a worker takes at a time
 

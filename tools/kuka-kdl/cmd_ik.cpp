@@ -190,8 +190,8 @@ void solve(const IkArgs& a, const KinematicChain& kc, const IkSolvers& s, const 
 }
 
 // ---------------------------------------------------------------------------------------------------
-// ik --batch: targets streamed from a file or stdin in blocks, each block solved by the batch API
-// (ik::solveAllBatch / solveNearestBatch on all cores), written as CSV or JSON Lines, then the next.
+// ik --batch: targets streamed from a file or stdin in blocks (ik::BatchReader), each block solved once on
+// all cores (ik::solveBatchBlock) and its CSV or JSON Lines text (ik::BatchWriter) written here, then the next.
 
 std::string grouped(std::uint64_t v) {  // 1234567 -> "1,234,567"
   std::string s = std::to_string(v);
