@@ -76,11 +76,6 @@ struct Workspace {
   IkSolutionSet set;  // one target's set on its way into the caller's arrays
 };
 
-KDL::Frame frameOfRow(const double* m) noexcept {
-  return KDL::Frame(KDL::Rotation(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]),
-                    KDL::Vector(m[3], m[7], m[11]));
-}
-
 // Set \p set of target \p i into the caller's arrays.
 void scatter(const BranchArrays& a, std::size_t i, const IkSolutionSet& set) noexcept {
   for (std::size_t b = 0; b < 8; ++b) {
@@ -150,7 +145,7 @@ void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w
   const ChainIkSolverPos_Analytic& s = *job.solver;
   const KDL::Frame* targets = job.frames ? job.frames + begin : w.frames;
   if (!job.frames)
-    for (std::size_t i = begin; i < end; ++i) w.frames[i - begin] = frameOfRow(job.rows.data + job.rows.stride * i);
+    for (std::size_t i = begin; i < end; ++i) w.frames[i - begin] = frameFromRows(job.rows.data + job.rows.stride * i);
   std::size_t m = 0;
   for (std::size_t i = begin; i < end; ++i) {
     if (const int e = Access::checkInputs(s, targets[i - begin], job.seed(i))) {
@@ -240,6 +235,11 @@ bool sameAngle(double d) noexcept {
 }
 
 }  // namespace
+
+KDL::Frame frameFromRows(const double* m) noexcept {
+  return KDL::Frame(KDL::Rotation(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]),
+                    KDL::Vector(m[3], m[7], m[11]));
+}
 
 int branchOf(const IkSolutionSet& set, const double* q) noexcept {
   int branch = -1;

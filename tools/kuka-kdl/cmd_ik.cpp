@@ -58,7 +58,7 @@ struct IkArgs {
 // The frame of 16 row-major numbers \p v (ik::frameRowsProblem's rule); \p what names the argument.
 KDL::Frame checkedFrame(const double* v, const std::string& what) {
   if (const std::string why = ik::frameRowsProblem(v); !why.empty()) throw UsageError(what + ": " + why);
-  return KDL::Frame(KDL::Rotation(v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10]), KDL::Vector(v[3], v[7], v[11]));
+  return ik::frameFromRows(v);
 }
 
 KDL::Frame parseTarget(const IkArgs& a) {

@@ -86,6 +86,9 @@ struct FrameRows {
   std::size_t stride = 16;  ///< doubles from one target to the next (16: contiguous)
 };
 
+/// The frame of a 4x4 homogeneous matrix, row-major (16 values; the last row is not read), as FrameRows are read.
+KDL::Frame frameFromRows(const double* m) noexcept;
+
 /// \brief Where the plain-data solveAllBatch writes, in caller-provided arrays (nothing is allocated per
 ///        target). Branch b of target i is entry 8i + b (its joint values at q + 6·(8i + b)), in the fixed
 ///        order of IkSolutionSet; each field is that of IkSolution. A null array is not written, except
