@@ -81,11 +81,12 @@ Targets mixedTargets(const KinematicChain& kc, const ChainIkSolverPos_Analytic& 
     KDL::JntArray q = randomInLimits(kc, rng);
     const KDL::JntArray s = randomInLimits(kc, rng);
     KDL::Frame f;
-    const int kind = static_cast<int>(rng() % 40);
+    // The first 40 targets take every kind once, so that a scaled-down run (KUKA_KDL_TEST_SCALE) has each.
+    const int drawn = static_cast<int>(rng() % 40), kind = k < 40 ? k : drawn;
     if (kind == 0) q(4) = 0;                                        // exact wrist singularity
     if (kind == 1) q(4) = std::ldexp(1.0, -static_cast<int>(rng() % 40));  // near it
     if (kind == 2) q(2) = solver.model().q3Stretched();             // elbow stretched
-    if (kind == 3 && k % 7 == 0) q = onA1Axis(solver, fk, q(2));   // shoulder (slow: A1 searched)
+    if (kind == 3 && (k % 7 == 0 || k == 3)) q = onA1Axis(solver, fk, q(2));  // shoulder (slow: A1 searched)
     fk.JntToCart(q, f);
     if (kind == 4) f.p = f.p * 3.0;                                 // out of reach
     if (kind == 5) f.p.x(kNaN);                                     // non-finite

@@ -52,12 +52,14 @@ inline std::uint64_t testSeed() {
 }
 
 /// How many random samples a property test draws: $KUKA_KDL_TEST_SAMPLES, else \p fallback times
-/// $KUKA_KDL_TEST_SCALE (default 1; `tools/dev.sh sanitize` sets 0.1), at least 1.
+/// $KUKA_KDL_TEST_SCALE (default 1; `tools/dev.sh sanitize` sets 0.1) but never below min(\p fallback,
+/// 100): a test of a few cases that must each occur keeps them all.
 inline int testSamples(int fallback) {
   if (const char* s = std::getenv("KUKA_KDL_TEST_SAMPLES")) return std::atoi(s);
   const char* scale = std::getenv("KUKA_KDL_TEST_SCALE");
   const double f = scale ? std::strtod(scale, nullptr) : 1.0;
-  return fallback > 0 && f > 0 && f < 1 ? std::max(1, static_cast<int>(fallback * f)) : fallback;
+  if (!(f > 0 && f < 1) || fallback <= 100) return fallback;
+  return std::max(100, static_cast<int>(fallback * f));
 }
 
 inline std::string seedTrace() {

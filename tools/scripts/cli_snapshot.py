@@ -4,9 +4,9 @@
     tools/scripts/cli_snapshot.py KUKA_KDL OUT_DIR
 
 For each case of CASES, OUT_DIR/NN-name/ gets `exit`, `stdout`, `stderr` (of its last command) and the
-files its commands wrote (plots left out). A refactoring that keeps the behaviour keeps the snapshot: compare two with
-`diff -r` (docs/architecture.md, "Refactoring without changing behaviour"). The runs are deterministic
-(one thread where the output names the thread count; no clock in any output).
+files its commands wrote (plots left out). A refactoring that keeps the behaviour keeps the snapshot:
+compare two with `diff -r` (docs/architecture.md, "Refactoring without changing behaviour"). The runs
+are deterministic (one thread where the output names the thread count; no clock in any output).
 """
 import os
 import pathlib
@@ -49,9 +49,10 @@ FRAMES = "1 0 0 1.0 0 1 0 0.1 0 0 1 1.2 0 0 0 1\n0 0 1 0.9 0 1 0 0 -1 0 0 1.3 0 
 BROKEN = "<robot name='b'><link name='a'/><joint name='j' type='revolute'><parent link='a'/><child link='c'/></joint></robot>\n"
 
 
-def scrub(data, work):
-    """The work folder's name and the wall-clock times of progress lines ("in 0.1 s") made constant."""
-    data = data.replace(str(work).encode(), b"WORK")
+def scrub(data, work, cli):
+    """The work folder's and the build's names and the wall-clock times of progress lines ("in 0.1 s")
+    made constant."""
+    data = data.replace(str(work).encode(), b"WORK").replace(os.path.dirname(cli).encode(), b"BUILD")
     return re.sub(rb"solved in [0-9.]+ s", b"solved in T s", data)
 
 
@@ -65,13 +66,13 @@ def run_case(cli, work, dest, args):
     dest.mkdir(parents=True)
     (dest / "args").write_text(args + "\n")
     (dest / "exit").write_text(f"{r.returncode}\n")
-    (dest / "stdout").write_bytes(scrub(r.stdout, work))
-    (dest / "stderr").write_bytes(scrub(r.stderr, work))
+    (dest / "stdout").write_bytes(scrub(r.stdout, work, cli))
+    (dest / "stderr").write_bytes(scrub(r.stderr, work, cli))
     for f in sorted(out.rglob("*")):
         if f.is_file() and f.suffix not in (".png", ".svg"):
             target = dest / "files" / f.relative_to(out)
             target.parent.mkdir(parents=True, exist_ok=True)
-            target.write_bytes(scrub(f.read_bytes(), work))
+            target.write_bytes(scrub(f.read_bytes(), work, cli))
 
 
 def main(argv):
