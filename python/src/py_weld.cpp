@@ -139,9 +139,7 @@ struct PyWeldRun {
 };
 
 py::tuple krl(const PyWeldRun& w, const std::string& name) {
-  if (!task::isValidKrlName(name))
-    throw py::value_error("WeldJob.krl: name: '" + name +
-                          "': use letters, digits and '_', start with a letter, at most 24 characters");
+  if (!task::isValidKrlName(name)) throw py::value_error("WeldJob.krl: name: " + task::krlNameProblem(name));
   if (!w.result.solved())
     raiseText("WeldJob.krl: the job is not solved (" + w.result.result.message + "): nothing to export");
   const task::KrlModule k = task::writeKrl(name, w.program, w.cell, w.result);

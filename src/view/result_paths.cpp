@@ -1,1 +1,73 @@
-// Placeholder of the 0.8 work in progress (issue 24): filled before the merge.
+// The path of the page from the weld job's and trajectory study's results themselves, in full precision
+// (path_files.cpp reads the same back from the files, to their precision).
+#include <kuka_kdl/view/cell_view.hpp>
+
+#include <nlohmann/json.hpp>
+
+namespace kuka_kdl::view {
+
+namespace {
+
+// As KRL writes motion types (the files' "ptp" read back upper-cased).
+std::string krlMotion(task::Motion m) { return m == task::Motion::lin ? "LIN" : "PTP"; }
+
+std::vector<double> values(const KDL::JntArray& q) { return std::vector<double>(q.data.data(), q.data.data() + q.rows()); }
+
+PathPoint weldPoint(const task::WeldPoint& p, const task::WeldProgram& program) {
+  PathPoint pt;
+  pt.index = p.index;
+  pt.motion = krlMotion(p.motion);
+  pt.description = program.points.at(static_cast<std::size_t>(p.index - 1)).description;
+  pt.errata = p.paper.errata;
+  pt.target = p.target;
+  if (p.q.rows() == 6) {  // a solved point, as summary.json has q, status and turn only for those
+    pt.q = values(p.q);
+    pt.status = p.status;
+    pt.turn = p.turn;
+  }
+  return pt;
+}
+
+// The label trajectoryPathFromFiles makes of summary.json's from and to (nlohmann's compact arrays).
+std::string studyLabel(const task::StudyOptions& options) {
+  const auto vec = [](const KDL::Vector& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}).dump(); };
+  return "trajectory study " + vec(options.from) + " -> " + vec(options.to);
+}
+
+}  // namespace
+
+PathView pathOf(const task::WeldResult& result, const task::WeldProgram& program, const task::WeldCell& cell,
+                const std::string& program_label) {
+  PathView v;
+  v.kind = "weld";
+  v.label = program_label;
+  v.workpiece = cell.placement;
+  v.tool = cell.tool;
+  for (const task::WeldPoint& p : result.points) v.points.push_back(weldPoint(p, program));
+  for (const task::WeldSample& s : result.samples) {
+    PathSample ps;
+    ps.t = s.t;
+    ps.motion = krlMotion(result.segments.at(static_cast<std::size_t>(s.segment)).motion);
+    ps.segment = s.segment;
+    ps.tcp = s.tcp.p;
+    ps.q = values(s.q);
+    v.samples.push_back(std::move(ps));
+  }
+  return v;
+}
+
+PathView pathOf(const task::StudyResult& result, const task::StudyOptions& options) {
+  PathView v;
+  v.kind = "trajectory";
+  v.label = studyLabel(options);
+  for (const task::StudySample& s : result.samples) {
+    PathSample ps;
+    ps.t = s.t;
+    ps.tcp = s.desired.p;
+    ps.q = values(s.q);
+    v.samples.push_back(std::move(ps));
+  }
+  return v;
+}
+
+}  // namespace kuka_kdl::view

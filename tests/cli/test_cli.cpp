@@ -267,14 +267,24 @@ TEST_F(Cli, WeldErrorsNameTheLineAndLeaveNoFiles) {
   EXPECT_EQ(run("weld /nonexistent.weld").code, 2);
   EXPECT_EQ(run("weld --placement 1,2,3").code, 2);
   EXPECT_EQ(run("weld --robot nosuchrobot").code, 2);
-  EXPECT_EQ(run("weld --dt 0").code, 2);
+  r = run("weld --dt 0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("kuka-kdl weld: --dt must be in (0, 1] s\n"), std::string::npos) << r.err;
   EXPECT_EQ(run("weld --status 9").code, 2);
   const fs::path out = dir_ / "none";
   r = run("weld --krl-name 9lives --out " + out.string());
   EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--krl-name '9lives': use letters, digits and '_', start with a letter, at most 24 characters"),
+            std::string::npos)
+      << r.err;
   EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
-  EXPECT_EQ(run("weld --payload -3").code, 2);
-  EXPECT_EQ(run("weld --ptp-override 0.001").code, 2);
+  EXPECT_NE(run("weld --payload -3").err.find("kuka-kdl weld: --payload must be a finite mass >= 0 (kg)"),
+            std::string::npos);
+  r = run("weld --ptp-override 0.001");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("kuka-kdl weld: --ptp-override must be in [0.01, 1] (KUKA $VEL_AXIS 1 to 100 %)"),
+            std::string::npos)
+      << r.err;
   // A failed run into a folder leaves the earlier run's complete set there, and says so.
   const fs::path reuse = dir_ / "reuse";
   ASSERT_EQ(run("weld --no-plot --dt 0.05 --out " + reuse.string()).code, 0);

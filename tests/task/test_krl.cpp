@@ -7,6 +7,7 @@
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/task/krl.hpp>
+#include <kuka_kdl/task/weld_stages.hpp>
 
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -89,6 +90,38 @@ TEST(Krl, ExportParsesBackToTheSameJointValuesAndPoses) {
   EXPECT_NE(krl.dat.find("DEFDAT WELD_PAPER"), std::string::npos);
   EXPECT_NE(krl.src.find("$VEL.CP = 0.0200"), std::string::npos);
   EXPECT_EQ(decl.at("XWELD_HOME").at("A2"), -90);
+}
+
+// One check and one text of a bad module name, for writeKrl, the CLI (--krl-name) and Python (WeldJob.krl).
+TEST(Krl, NameProblemIsOneText) {
+  for (const char* good : {"a", "weld_paper", "A1_b2", "abcdefghijklmnopqrstuvwx"}) {
+    EXPECT_TRUE(task::isValidKrlName(good)) << good;
+    EXPECT_EQ(task::krlNameProblem(good), "") << good;
+  }
+  for (const char* bad : {"", "1abc", "a-b", "_a", "abcdefghijklmnopqrstuvwxy", "a b"}) {
+    EXPECT_FALSE(task::isValidKrlName(bad)) << bad;
+    EXPECT_EQ(task::krlNameProblem(bad),
+              "'" + std::string(bad) + "': use letters, digits and '_', start with a letter, at most 24 characters");
+  }
+  try {
+    task::writeKrl("9lives", task::paperProgram(), task::defaultWeldCell(), task::WeldResult{});
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "KRL module name " + task::krlNameProblem("9lives"));
+  }
+}
+
+// The cell's message names a field as the caller does: the CLI's options, else "invalid cell: <field>".
+TEST(Krl, CellMessagesNameTheCallersFields) {
+  task::WeldCell cell = task::defaultWeldCell();
+  cell.dt = 0;
+  const core::Result named = task::validateWeldCell(cell, {{"dt", "--dt"}});
+  EXPECT_EQ(named.message, "--dt must be in (0, 1] s");
+  EXPECT_EQ(named.where, "cell.dt");
+  EXPECT_EQ(task::validateWeldCell(cell, {{"payload", "--payload"}}).message, "invalid cell: dt must be in (0, 1] s");
+  EXPECT_EQ(task::validateWeldCell(cell).message, "invalid cell: dt must be in (0, 1] s");
+  cell = task::defaultWeldCell();
+  EXPECT_TRUE(task::validateWeldCell(cell, {{"dt", "--dt"}}).ok());
 }
 
 TEST(Krl, BadNamesAndBadDataAreRefused) {

@@ -2,6 +2,8 @@
 // weld job's and trajectory study's files read back, bad inputs give clear errors.
 #include <kuka_kdl/ik/opw_model.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/task/trajectory_report.hpp>
+#include <kuka_kdl/task/trajectory_study.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 #include <kuka_kdl/task/weld_report.hpp>
 #include <kuka_kdl/view/cell_view.hpp>
@@ -12,8 +14,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 
 namespace {
 
@@ -365,6 +369,47 @@ TEST_F(ViewWeldFiles, ReadBackAsWritten) {
   EXPECT_EQ(s["path"]["points"].size(), 11u);
 }
 
+// Every number within \p rel of its size (at least 1), every text and index the same.
+void expectSamePath(const view::PathView& a, const view::PathView& b, double rel) {
+  const auto near = [rel](double x, double y) { return std::abs(x - y) <= rel * std::max(1.0, std::abs(x)); };
+  const auto nearQ = [&](const std::vector<double>& x, const std::vector<double>& y) {
+    bool same = x.size() == y.size();
+    for (std::size_t k = 0; same && k < x.size(); ++k) same = near(x[k], y[k]);
+    return same;
+  };
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.label, b.label);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    const view::PathSample &s = a.samples[i], &t = b.samples[i];
+    EXPECT_TRUE(near(s.t, t.t) && near(s.tcp.x(), t.tcp.x()) && near(s.tcp.y(), t.tcp.y()) &&
+                near(s.tcp.z(), t.tcp.z()) && nearQ(s.q, t.q))
+        << "sample " << i;
+    EXPECT_EQ(s.motion, t.motion) << i;
+    EXPECT_EQ(s.segment, t.segment) << i;
+  }
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    const view::PathPoint &p = a.points[i], &r = b.points[i];
+    EXPECT_EQ(std::tie(p.index, p.motion, p.description, p.errata, p.status, p.turn),
+              std::tie(r.index, r.motion, r.description, r.errata, r.status, r.turn));
+    EXPECT_TRUE(KDL::Equal(p.target, r.target, rel) && nearQ(p.q, r.q)) << "point " << i;
+  }
+  ASSERT_EQ(a.workpiece.has_value(), b.workpiece.has_value());
+  ASSERT_EQ(a.tool.has_value(), b.tool.has_value());
+  if (a.workpiece) EXPECT_TRUE(KDL::Equal(*a.workpiece, *b.workpiece, rel));
+  if (a.tool) EXPECT_TRUE(KDL::Equal(*a.tool, *b.tool, rel));
+}
+
+// The page of `weld --out` is made from the result: the same path as the files give, to their 9 digits.
+TEST_F(ViewWeldFiles, PathOfTheResultIsTheFilesReadBack) {
+  const view::PathView of = view::pathOf(*result_, kuka_kdl::task::paperProgram(),
+                                         kuka_kdl::task::defaultWeldCell(), "built-in");
+  ASSERT_EQ(of.points.size(), 11u);
+  EXPECT_FALSE(of.points[0].q.empty());
+  expectSamePath(of, view::weldPathFromFiles(json_, csv_, "out"), 1e-8);
+}
+
 // What weldPathFromFiles says of \p j and \p c ("no error" if it reads them).
 std::string weldFilesMessage(const std::string& j, const std::string& c) {
   try {
@@ -422,6 +467,18 @@ TEST_F(ViewWeldFiles, WholeNumberFieldsOutOfRangeAreRefused) {
   json j = json::parse(json_);
   j["points"][2]["turn"] = 2147483647.0;
   EXPECT_EQ(view::weldPathFromFiles(j.dump(), csv_, "out").points[2].turn, 2147483647);
+}
+
+// The page of `trajectory --out` is made from the KR 6 study's result: the files' path, to their 10 digits.
+TEST(ViewTrajectoryFiles, PathOfTheResultIsTheFilesReadBack) {
+  const RobotModel kr6 = RobotModel::fromFile(KUKA_KDL_URDF_DIR "/kr6.urdf");
+  const kuka_kdl::task::StudyOptions options;
+  const kuka_kdl::task::StudyResult r = kuka_kdl::task::runTrajectoryStudy(kr6.chain("base_link", "flange"), options);
+  ASSERT_TRUE(r.result.ok()) << r.result.message;
+  const std::string json = kuka_kdl::task::trajectoryJson({"kr6", kr6.name(), "base_link", "flange"}, options, r, "t.csv");
+  const view::PathView of = view::pathOf(r, options);
+  EXPECT_EQ(of.samples.size(), r.samples.size());
+  expectSamePath(of, view::trajectoryPathFromFiles(json, kuka_kdl::task::trajectoryCsv(r), "t"), 1e-9);
 }
 
 TEST(ViewTrajectoryFiles, ReadBack) {

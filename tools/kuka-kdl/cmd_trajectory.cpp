@@ -87,13 +87,11 @@ int runTrajectory(const TrajectoryArgs& a) {
   const std::string json = task::trajectoryJson(header, o, r, dir + "/trajectory.csv");
   const std::string text = task::trajectorySummaryText(header, o, r);
   try {  // every file into the temporary folder, then swapped in for DIR
-    const std::string csv = task::trajectoryCsv(r);
-    out.write("trajectory.csv", csv);
+    out.write("trajectory.csv", task::trajectoryCsv(r));
     out.write("summary.json", json);
     out.write("summary.txt", text);
-    // kuka-kdl view of the study just written (docs/view.md).
-    writePathPage(out, "trajectory.html", "kuka-kdl trajectory", loaded,
-                  [&] { return view::trajectoryPathFromFiles(json, csv, dir); });
+    // kuka-kdl view of the study just run (docs/view.md), from its result in full precision.
+    writePathPage(out, "trajectory.html", "kuka-kdl trajectory", loaded, view::pathOf(r, o));
     if (a.plot) {
       runPlotScript("plot_trajectory.py", out.staging());
       for (const char* png : {"q.png", "qd.png", "qdd.png", "tau.png", "path_and_control.png"}) out.add(png);

@@ -74,19 +74,11 @@ std::pair<task::WeldProgram, std::string> weldProgram(const WeldArgs& a) {
   }
 }
 
-// The library's cell validation (task::validateWeldCell), its message naming the option that set the field:
-// "invalid cell: dt must be in (0, 1] s" -> "--dt must be in (0, 1] s".
+// The library's cell validation, its message naming the option that set the field ("--dt must be in (0, 1] s").
 void checkCell(const task::WeldCell& cell) {
-  const core::Result r = task::validateWeldCell(cell);
-  if (r) return;
-  static const std::pair<const char*, const char*> options[] = {
-      {"cell.payload", "--payload"}, {"cell.dt", "--dt"}, {"cell.ptp_override", "--ptp-override"},
-      {"cell.status", "--status"}};
-  for (const auto& [field, option] : options) {
-    const std::string prefix = "invalid cell: " + std::string(field).substr(5);
-    if (r.where == field && r.message.rfind(prefix, 0) == 0) throw UsageError(option + r.message.substr(prefix.size()));
-  }
-  throw UsageError(r.message);
+  const core::Result r = task::validateWeldCell(
+      cell, {{"payload", "--payload"}, {"dt", "--dt"}, {"ptp_override", "--ptp-override"}, {"status", "--status"}});
+  if (!r) throw UsageError(r.message);
 }
 
 task::WeldCell weldCell(const WeldArgs& a) {
@@ -139,19 +131,18 @@ int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program,
 
 // Every file of a solved job into the staging folder, then swapped in for DIR; the names written.
 std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const LoadedChain& loaded,
-                                        const task::WeldProgram& program, const task::WeldCell& cell,
-                                        const task::WeldResult& r, const std::string& text, const std::string& json) {
+                                        const task::WeldReportInputs& inputs, const task::WeldProgram& program,
+                                        const task::WeldCell& cell, const task::WeldResult& r, const std::string& text,
+                                        const std::string& json) {
   try {
     const task::KrlModule krl = task::writeKrl(a.krl_name, program, cell, r);
-    const std::string csv = task::weldSamplesCsv(r, loaded.chain.jointNames());
-    out.write("weld_path.csv", csv);
+    out.write("weld_path.csv", task::weldSamplesCsv(r, loaded.chain.jointNames()));
     out.write(krl.name + ".src", krl.src);
     out.write(krl.name + ".dat", krl.dat);
     out.write("summary.txt", text);
     out.write("summary.json", json);
-    // kuka-kdl view of the job just written (docs/view.md), read back from its summary.json and weld_path.csv.
-    writePathPage(out, "weld_cell.html", "kuka-kdl weld", loaded,
-                  [&] { return view::weldPathFromFiles(json, csv, a.out); });
+    // kuka-kdl view of the job just run (docs/view.md), from its result in full precision.
+    writePathPage(out, "weld_cell.html", "kuka-kdl weld", loaded, view::pathOf(r, program, cell, inputs.program_label));
     if (!a.no_plot) {
       runPlotScript("plot_weld.py", out.staging());
       for (const char* png : {"weld_joints.png", "weld_speeds.png", "weld_torques.png", "weld_tool_path.png"})
@@ -166,9 +157,7 @@ std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const
 
 int runWeld(const WeldArgs& a) {
   const auto [program, label] = weldProgram(a);
-  if (!task::isValidKrlName(a.krl_name))
-    throw UsageError("--krl-name '" + a.krl_name +
-                     "': use letters, digits and '_', start with a letter, at most 24 characters");
+  if (!task::isValidKrlName(a.krl_name)) throw UsageError("--krl-name " + task::krlNameProblem(a.krl_name));
   const LoadedChain loaded = loadChain(a.robot, "base_link", "flange");
   const task::WeldCell cell = weldCell(a);
   if (a.search_placement) return searchPlacement(loaded, program, cell, a.threads);
@@ -181,7 +170,7 @@ int runWeld(const WeldArgs& a) {
   const std::string text = task::weldSummaryText(inputs, program, cell, r);
   const std::string json = task::weldJson(inputs, program, cell, r);
   std::vector<std::string> written;
-  if (out && r.solved()) written = writeWeldFiles(*out, a, loaded, program, cell, r, text, json);
+  if (out && r.solved()) written = writeWeldFiles(*out, a, loaded, inputs, program, cell, r, text, json);
   if (a.json) {
     std::cout << json;
   } else {

@@ -257,7 +257,7 @@ std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joint
 }
 
 void writePathPage(OutputDir& out, const std::string& file, const std::string& who, const LoadedChain& loaded,
-                   const std::function<view::PathView()>& path) {
+                   const view::PathView& path) {
   std::optional<ThreeJs> three;
   try {
     three = readThreeJs();
@@ -268,9 +268,7 @@ void writePathPage(OutputDir& out, const std::string& file, const std::string& w
   PageOptions options;
   options.cap_option.clear();  // weld and trajectory have no option for it: the page is left out
   try {
-    out.write(file, viewPage(loaded, {}, path(), nullptr, *three, options));
-  } catch (const view::ViewInputError& e) {
-    throw UsageError(file + ": " + e.what());
+    out.write(file, viewPage(loaded, {}, path, nullptr, *three, options));
   } catch (const PageTooLarge& e) {
     std::cerr << who << ": " << file << " not written: " << printable(e.what()) << "\n";
   }

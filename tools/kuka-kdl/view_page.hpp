@@ -7,7 +7,6 @@
 #include <kuka_kdl/view/cell_view.hpp>
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,9 +47,10 @@ std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joint
                      const PageOptions& options = PageOptions());
 
 /// The page of a job's output (kuka-kdl weld's weld_cell.html, kuka-kdl trajectory's trajectory.html) as
-/// \p file into \p out, its path read back by \p path from the files just written; skipped with a note on
-/// stderr ("<who>: <file> not written: ...") when three.js is not installed. \throws UsageError.
+/// \p file into \p out, showing \p path (view::pathOf the job's result); skipped with a note on stderr
+/// ("<who>: <file> not written: ...") when three.js is not installed or the page would be too large.
+/// \throws UsageError.
 void writePathPage(OutputDir& out, const std::string& file, const std::string& who, const LoadedChain& loaded,
-                   const std::function<view::PathView()>& path);
+                   const view::PathView& path);
 
 }  // namespace kuka_kdl::cli

@@ -27,6 +27,11 @@ struct KrlModule {
 /// \brief A KRL module name: letters, digits and '_', starting with a letter, at most 24 characters.
 bool isValidKrlName(const std::string& name) noexcept;
 
+/// \brief Why \p name is not a KRL module name, for a message after what names it ("--krl-name " +
+///        krlNameProblem(name)): "'<name>': use letters, digits and '_', start with a letter, at most 24
+///        characters"; empty when isValidKrlName(\p name). The one text of the CLI, Python and writeKrl.
+std::string krlNameProblem(const std::string& name);
+
 /// \brief Writes the KRL module \p name (letters, digits and '_', starting with a letter, at most 24
 ///        characters) for \p result: $BASE and $TOOL from \p cell, PTP HOME, the points with their
 ///        motion (PTP or LIN, with $VEL.CP at each LIN speed), PTP HOME.

@@ -6,12 +6,15 @@
 ///        and the validator's findings. docs/view.md describes the page and its test interface
 ///        (window.kukaView).
 ///
-/// The library builds the page as text; the caller reads the files (three.js, meshes, the job's output)
-/// and writes the page. Nothing here prints.
+/// The library builds the page as text; the caller reads the files (three.js, meshes, and for `kuka-kdl view
+/// --weld DIR` the job's output) and writes the page. A job just run gives its path by pathOf. Nothing here
+/// prints.
 #pragma once
 
 #include <kuka_kdl/core/error.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/task/trajectory_study.hpp>
+#include <kuka_kdl/task/weld_job.hpp>
 #include <kuka_kdl/validation/report.hpp>
 
 #include <kdl/frames.hpp>
@@ -59,6 +62,18 @@ struct PathView {
   std::optional<KDL::Frame> workpiece;  ///< the workpiece (task) frame in the base, if known
   std::optional<KDL::Frame> tool;       ///< the flange -> TCP frame (the torch), if known
 };
+
+/// \brief The path of a solved weld job (task::WeldResult::solved) from the result itself, in full
+///        precision: the same as weldPathFromFiles reads back from the job's summary.json and
+///        weld_path.csv (which hold 9 significant digits). \p program and \p cell are the job's;
+///        \p program_label names the program in the page's panel (task::WeldReportInputs::program_label).
+/// \throws std::out_of_range for a result that is not \p program's (a point or segment index outside it).
+PathView pathOf(const task::WeldResult& result, const task::WeldProgram& program, const task::WeldCell& cell,
+                const std::string& program_label);
+
+/// \brief The path of a trajectory study from its result and its options, in full precision: the same as
+///        trajectoryPathFromFiles reads back from the study's summary.json and trajectory.csv.
+PathView pathOf(const task::StudyResult& result, const task::StudyOptions& options);
 
 /// \brief The weld job of `kuka-kdl weld --out DIR` from its summary.json and weld_path.csv texts.
 /// \p source names the folder in messages. \throws ViewInputError (not JSON, a field missing or of the

@@ -46,10 +46,13 @@ bool isValidKrlName(const std::string& name) noexcept {
   return ok;
 }
 
+std::string krlNameProblem(const std::string& name) {
+  if (isValidKrlName(name)) return {};
+  return "'" + name + "': use letters, digits and '_', start with a letter, at most 24 characters";
+}
+
 KrlModule writeKrl(const std::string& name, const WeldProgram& program, const WeldCell& cell, const WeldResult& result) {
-  if (!isValidKrlName(name))
-    throw std::invalid_argument("KRL module name '" + name +
-                                "': use letters, digits and '_', start with a letter, at most 24 characters");
+  if (!isValidKrlName(name)) throw std::invalid_argument("KRL module name " + krlNameProblem(name));
   bool solved = result.solved() && result.points.size() == program.points.size();
   for (const WeldPoint& p : result.points) solved = solved && p.q.rows() == 6;
   if (!solved) throw std::invalid_argument("the weld job is not solved: nothing to export");

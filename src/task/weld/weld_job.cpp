@@ -16,9 +16,12 @@ namespace {
 
 using core::kDeg;
 
-core::Result badCell(const std::string& field, const std::string& requirement) {
-  return core::Result::failure(core::Outcome::invalid_input, "invalid cell: " + field + " " + requirement,
-                               "cell." + field);
+// "invalid cell: dt must be ...", or "--dt must be ..." when the caller names the field.
+core::Result badCell(const std::string& field, const std::string& requirement,
+                     const std::map<std::string, std::string>& names) {
+  const auto name = names.find(field);
+  const std::string subject = name != names.end() ? name->second : "invalid cell: " + field;
+  return core::Result::failure(core::Outcome::invalid_input, subject + " " + requirement, "cell." + field);
 }
 
 bool positiveFinite(double v) { return v > 0 && std::isfinite(v); }
@@ -47,20 +50,25 @@ WeldCell defaultWeldCell() {
   return c;
 }
 
-core::Result validateWeldCell(const WeldCell& cell) {
-  if (!(cell.payload >= 0) || !std::isfinite(cell.payload)) return badCell("payload", "must be a finite mass >= 0 (kg)");
+core::Result validateWeldCell(const WeldCell& cell) { return validateWeldCell(cell, {}); }
+
+core::Result validateWeldCell(const WeldCell& cell, const std::map<std::string, std::string>& field_names) {
+  const auto bad = [&](const std::string& field, const std::string& requirement) {
+    return badCell(field, requirement, field_names);
+  };
+  if (!(cell.payload >= 0) || !std::isfinite(cell.payload)) return bad("payload", "must be a finite mass >= 0 (kg)");
   const KDL::Vector& cog = cell.payload_cog;
   if (!std::isfinite(cog.x()) || !std::isfinite(cog.y()) || !std::isfinite(cog.z()))
-    return badCell("payload_cog", "must be finite (m)");
-  if (!(cell.dt > 0 && cell.dt <= 1)) return badCell("dt", "must be in (0, 1] s");
+    return bad("payload_cog", "must be finite (m)");
+  if (!(cell.dt > 0 && cell.dt <= 1)) return bad("dt", "must be in (0, 1] s");
   if (!(cell.ptp_override >= 0.01 && cell.ptp_override <= 1))
-    return badCell("ptp_override", "must be in [0.01, 1] (KUKA $VEL_AXIS 1 to 100 %)");
-  if (!positiveFinite(cell.ramp_time)) return badCell("ramp_time", "must be finite and > 0 (s)");
-  if (!positiveFinite(cell.lin_acceleration)) return badCell("lin_acceleration", "must be finite and > 0 (m/s^2)");
-  if (!positiveFinite(cell.ori_speed)) return badCell("ori_speed", "must be finite and > 0 (rad/s)");
-  if (!positiveFinite(cell.ori_acceleration)) return badCell("ori_acceleration", "must be finite and > 0 (rad/s^2)");
-  if (cell.home.rows() != 6 || !cell.home.data.allFinite()) return badCell("home", "must be 6 finite axis values (rad)");
-  if (cell.status < -1 || cell.status > 7) return badCell("status", "must be -1 (the largest margins) or 0..7");
+    return bad("ptp_override", "must be in [0.01, 1] (KUKA $VEL_AXIS 1 to 100 %)");
+  if (!positiveFinite(cell.ramp_time)) return bad("ramp_time", "must be finite and > 0 (s)");
+  if (!positiveFinite(cell.lin_acceleration)) return bad("lin_acceleration", "must be finite and > 0 (m/s^2)");
+  if (!positiveFinite(cell.ori_speed)) return bad("ori_speed", "must be finite and > 0 (rad/s)");
+  if (!positiveFinite(cell.ori_acceleration)) return bad("ori_acceleration", "must be finite and > 0 (rad/s^2)");
+  if (cell.home.rows() != 6 || !cell.home.data.allFinite()) return bad("home", "must be 6 finite axis values (rad)");
+  if (cell.status < -1 || cell.status > 7) return bad("status", "must be -1 (the largest margins) or 0..7");
   return core::Result::success();
 }
 
