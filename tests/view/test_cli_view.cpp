@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -36,6 +38,37 @@ class CliView : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+// Numbers within \p rel of their size (at least 1), everything else equal.
+void expectNear(const nlohmann::json& a, const nlohmann::json& b, double rel, const std::string& where) {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    EXPECT_LE(std::abs(x - y), rel * std::max(1.0, std::abs(x))) << where;
+  } else if (a.is_structured() && a.type() == b.type() && a.size() == b.size()) {
+    if (a.is_array())
+      for (std::size_t i = 0; i < a.size(); ++i) expectNear(a[i], b[i], rel, where + "[" + std::to_string(i) + "]");
+    else
+      for (auto it = a.begin(); it != a.end(); ++it)
+        if (b.contains(it.key())) expectNear(*it, b[it.key()], rel, where + "." + it.key());
+        else ADD_FAILURE() << where << "." << it.key() << " missing";
+  } else {
+    EXPECT_EQ(a, b) << where;
+  }
+}
+
+// The page of a job just run (its path from the result, in full precision) is kuka-kdl view's page of the
+// job's folder (the path read back from the files) but for the precision of the scene's numbers.
+void expectSamePageToTheFilesPrecision(const std::string& job_page, const std::string& view_page) {
+  const std::string start = "window.KUKA_SCENE = ", end = ";</script>";
+  const std::size_t a = job_page.find(start), b = view_page.find(start);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_EQ(a, b) << "the pages differ before the scene";
+  const std::size_t a_end = job_page.find(end, a), b_end = view_page.find(end, b);
+  ASSERT_NE(a_end, std::string::npos);
+  EXPECT_EQ(job_page.substr(a_end), view_page.substr(b_end)) << "the pages differ after the scene";
+  expectNear(nlohmann::json::parse(job_page.substr(a + start.size(), a_end - a - start.size())),
+             nlohmann::json::parse(view_page.substr(b + start.size(), b_end - b - start.size())), 1e-8, "scene");
+}
 
 TEST_F(CliView, WritesOnePageWithEverythingInlined) {
   const std::string out = (dir_ / "kr6.html").string();
@@ -98,10 +131,10 @@ TEST_F(CliView, WeldWritesTheCellPageOrSaysWhyNot) {
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string page = slurp(dir_ / "w" / "weld_cell.html");
   EXPECT_NE(page.find("\"kind\":\"weld\""), std::string::npos);
-  // The same page as kuka-kdl view --weld of that folder.
+  // The same page as kuka-kdl view --weld of that folder, to the files' 9 digits.
   r = run({"view", "kr16ks", "--weld", (dir_ / "w").string(), "--out", (dir_ / "v.html").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(slurp(dir_ / "v.html"), page);
+  expectSamePageToTheFilesPrecision(page, slurp(dir_ / "v.html"));
   // Without three.js the job still succeeds, without the page, and says so.
   r = run({"weld", "--no-plot", "--dt", "0.05", "--out", (dir_ / "w2").string()}, {"KUKA_KDL_THREE_DIR=/nonexistent"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -117,7 +150,7 @@ TEST_F(CliView, TrajectoryWritesItsPageAsViewDoes) {
   EXPECT_NE(page.find("\"kind\":\"trajectory\""), std::string::npos);
   r = run({"view", "kr6", "--trajectory", (dir_ / "t").string(), "--out", (dir_ / "v.html").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(slurp(dir_ / "v.html"), page);
+  expectSamePageToTheFilesPrecision(page, slurp(dir_ / "v.html"));
 }
 
 // ---------------------------------------------------------------- meshes: what may be embedded

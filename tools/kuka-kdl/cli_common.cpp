@@ -6,7 +6,6 @@
 
 #include <sys/stat.h>
 #include <cerrno>
-#include <cstdarg>
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
@@ -56,6 +55,10 @@ nlohmann::ordered_json jsonHeader(const LoadedChain& loaded) {
   j["base"] = loaded.chain.base;
   j["tip"] = loaded.chain.tip;
   return j;
+}
+
+task::ReportHeader reportHeader(const LoadedChain& loaded) {
+  return {loaded.path, loaded.model->name(), loaded.chain.base, loaded.chain.tip};
 }
 
 double parseNumber(const std::string& text, const std::string& what) {
@@ -162,18 +165,6 @@ std::string asciiLower(std::string s) {
   for (char& c : s)
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
   return s;
-}
-
-std::string formatted(const char* format, ...) {
-  std::va_list args, again;
-  va_start(args, format);
-  va_copy(again, args);
-  const int n = std::vsnprintf(nullptr, 0, format, args);
-  va_end(args);
-  std::string out(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
-  if (n > 0) std::vsnprintf(out.data(), out.size() + 1, format, again);
-  va_end(again);
-  return out;
 }
 
 }  // namespace kuka_kdl::cli

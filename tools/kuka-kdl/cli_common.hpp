@@ -6,6 +6,7 @@
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/model/unit_check.hpp>
+#include <kuka_kdl/task/report_header.hpp>
 
 #include <CLI/CLI.hpp>
 #include <kdl/frames.hpp>
@@ -48,6 +49,9 @@ LoadedChain loadChain(const std::string& model_arg, const std::string& base, con
 /// The fields every chain subcommand's JSON starts with: model, robot, base, tip.
 nlohmann::ordered_json jsonHeader(const LoadedChain& loaded);
 
+/// The same four fields for the library's reports (task::weldJson, report::fkJson, ...).
+task::ReportHeader reportHeader(const LoadedChain& loaded);
+
 /// One number of an argument: finite and within the range of a double (subnormal numbers are
 /// numbers). \p what names the argument in messages. \throws UsageError.
 double parseNumber(const std::string& text, const std::string& what);
@@ -84,10 +88,6 @@ bool printDeprecationNotes();
 
 /// \p s with the ASCII letters in lower case (file extensions, option values; no locale).
 std::string asciiLower(std::string s);
-
-/// printf-style text for the CLI's tables, which go through std::cout like everything on stdout (a
-/// PrintableStdout escapes what they hold; printf would bypass it and reorder the output).
-std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
 
 /// Formats with a fixed precision, printing -0 as 0; beyond 1e15 in magnitude (and for NaN, Inf) with
 /// 6 significant digits ("1e+300"), never a 300-digit number: core::fixedNoNegativeZero, the one home.

@@ -3,15 +3,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
-#include <kuka_kdl/core/constants.hpp>
-#include <kuka_kdl/dynamics/lagrange_euler.hpp>
-#include <kuka_kdl/dynamics/payload.hpp>
-
-#include <kdl/chaindynparam.hpp>
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kuka_kdl/report/dynamics_report.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -30,19 +24,10 @@ struct DynamicsArgs {
   bool json = false;
 };
 
-std::vector<double> toVector(const Eigen::VectorXd& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
-}
-
 // The state and the payload of the arguments.
-struct DynamicsInput {
-  KDL::JntArray q, qd, qdd;
-  KDL::RigidBodyInertia payload = KDL::RigidBodyInertia::Zero();
-};
-
-DynamicsInput parseInput(const DynamicsArgs& a, unsigned n) {
+report::DynamicsInput parseInput(const DynamicsArgs& a, unsigned n) {
   if (a.joints.empty()) throw UsageError("--joints is required");
-  DynamicsInput in;
+  report::DynamicsInput in;
   in.q = parseJointValues(a.joints, "--joints", n, a.degrees);
   in.qd = parseJointValues(a.qd, "--qd", n, a.degrees);
   in.qdd = parseJointValues(a.qdd, "--qdd", n, a.degrees);
@@ -53,94 +38,18 @@ DynamicsInput parseInput(const DynamicsArgs& a, unsigned n) {
   return in;
 }
 
-// KDL's RNE and ChainDynParam (the payload as one more fixed segment) beside the Lagrange-Euler model.
-struct Torques {
-  KDL::JntArray tau_rne, coriolis, grav;  // KDL
-  Eigen::VectorXd tau_le, h, c;           // Lagrange-Euler
-  Eigen::MatrixXd d;
-};
-
-Torques computeTorques(const KDL::Chain& arm, const DynamicsInput& in) {
-  const unsigned n = arm.getNrOfJoints();
-  const KDL::Vector gravity = core::uprightGravity();
-  const KDL::Chain chain = dynamics::withPayload(arm, in.payload);
-  KDL::ChainIdSolver_RNE rne(chain, gravity);
-  KDL::ChainDynParam dyn(chain, gravity);
-  dynamics::LagrangeEuler le(arm, gravity);
-  if (in.payload.getMass() > 0) le.setPayload(in.payload);
-
-  Torques t{KDL::JntArray(n), KDL::JntArray(n), KDL::JntArray(n), {}, {}, {}, {}};
-  KDL::Wrenches none(chain.getNrOfSegments(), KDL::Wrench::Zero());
-  KDL::JntSpaceInertiaMatrix mass(n);
-  if (rne.CartToJnt(in.q, in.qd, in.qdd, none, t.tau_rne) < 0 || dyn.JntToMass(in.q, mass) < 0 ||
-      dyn.JntToCoriolis(in.q, in.qd, t.coriolis) < 0 || dyn.JntToGravity(in.q, t.grav) < 0)
-    throw UsageError("KDL's dynamics solvers failed on this chain");
-  le.inverseDynamics(in.q, in.qd, in.qdd, t.tau_le);
-  le.massMatrix(in.q, t.d);
-  le.coriolisCentrifugal(in.q, in.qd, t.h);
-  le.gravity(in.q, t.c);
-  return t;
-}
-
-// Huge finite inputs can overflow: a result that is not finite is an error naming the joint (printed
-// here); false then.
-bool allFinite(const KinematicChain& kc, const Torques& t) {
-  for (unsigned i = 0; i < kc.dof(); ++i) {
-    const std::pair<const char*, double> terms[] = {
-        {"tau RNE", t.tau_rne(i)}, {"tau Lagrange-Euler", t.tau_le(i)}, {"coriolis", t.h(i)},
-        {"gravity", t.c(i)},       {"KDL coriolis", t.coriolis(i)},     {"KDL gravity", t.grav(i)}};
-    for (const auto& [what, v] : terms)
-      if (!std::isfinite(v)) {
-        std::cerr << "kuka-kdl dynamics: joint '" << printable(kc.joints[i].name) << "': " << what << " is "
-                  << fixed(v, 0) << ", not a finite torque (the inputs are too large)\n";
-        return false;
-      }
-    if (!t.d.row(i).allFinite()) {
-      std::cerr << "kuka-kdl dynamics: joint '" << printable(kc.joints[i].name)
-                << "': the mass matrix row is not finite (the inputs are too large)\n";
-      return false;
-    }
-  }
-  return true;
-}
-
-void printJson(const LoadedChain& loaded, double payload_kg, const Torques& t, double max_rel) {
-  const KinematicChain& kc = loaded.chain;
-  nlohmann::ordered_json j = jsonHeader(loaded);
-  j["joint_names"] = kc.jointNames();
-  j["payload_kg"] = payload_kg;
-  j["tau_rne"] = toVector(t.tau_rne.data);
-  j["tau_lagrange"] = toVector(t.tau_le);
-  j["max_rel_diff"] = max_rel;
-  nlohmann::ordered_json m = nlohmann::ordered_json::array();
-  for (unsigned r = 0; r < kc.dof(); ++r) m.push_back(toVector(t.d.row(r).transpose()));
-  j["mass_matrix"] = m;
-  j["coriolis"] = toVector(t.h);
-  j["gravity"] = toVector(t.c);
-  j["kdl"] = {{"coriolis", toVector(t.coriolis.data)}, {"gravity", toVector(t.grav.data)}};
-  std::cout << jsonText(j);
-}
-
-void printText(const KinematicChain& kc, const Torques& t, double max_rel) {
-  std::cout << formatted("%-6s %14s %14s %14s %14s\n", "joint", "tau RNE [Nm]", "tau L-E [Nm]", "coriolis", "gravity");
-  for (unsigned i = 0; i < kc.dof(); ++i)
-    std::cout << formatted("%-6s %14.6f %14.6f %14.6f %14.6f\n", kc.joints[i].name.c_str(), t.tau_rne(i), t.tau_le(i),
-                           t.h(i), t.c(i));
-  std::cout << formatted("max relative difference RNE vs Lagrange-Euler: %.3g\n", max_rel);
-}
-
 int runDynamics(const DynamicsArgs& a) {
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
-  const DynamicsInput in = parseInput(a, loaded.chain.dof());
+  const report::DynamicsInput in = parseInput(a, loaded.chain.dof());
   warnJointUnits("kuka-kdl dynamics", "--joints", model::UnitCheck(loaded.chain), in.q, a.degrees);
-  const Torques t = computeTorques(loaded.chain.chain, in);
-  if (!allFinite(loaded.chain, t)) return kFindings;
-  const double scale = std::max(1e-12, t.tau_rne.data.cwiseAbs().maxCoeff());
-  const double max_rel = (t.tau_le - t.tau_rne.data).cwiseAbs().maxCoeff() / scale;
-  if (a.json)
-    printJson(loaded, a.payload, t, max_rel);
-  else
-    printText(loaded.chain, t, max_rel);
+  const report::DynamicsResult r = report::computeDynamics(loaded.chain, in);
+  if (r.result.outcome == core::Outcome::invalid_input) throw UsageError(r.result.message);
+  if (!r.result) {  // a term that is not finite (the inputs too large)
+    std::cerr << "kuka-kdl dynamics: " << printable(r.result.message) << "\n";
+    return kFindings;
+  }
+  std::cout << (a.json ? report::dynamicsJson(reportHeader(loaded), loaded.chain, r)
+                       : report::dynamicsText(loaded.chain, r));
   return kOk;
 }
 

@@ -4,11 +4,8 @@
 #include "commands.hpp"
 
 #include <kuka_kdl/mass/urdf_links.hpp>
-#include <kuka_kdl/model/inertia.hpp>
+#include <kuka_kdl/report/inertia_report.hpp>
 
-#include <Eigen/Eigenvalues>
-
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -48,39 +45,8 @@ int runInertia(const InertiaArgs& a) {
     throw UsageError(e.what());
   }
 
-  nlohmann::ordered_json links = nlohmann::ordered_json::array();
-  for (const auto& l : model.links) {
-    const mass::MassProperties mp = l.massProperties();
-    const model::InertiaCheck c = model::checkInertia(mp.mass, mp.com, mp.inertia);
-    links.push_back({{"name", l.name},
-                     {"mass", mp.mass},
-                     {"com", {mp.com.x(), mp.com.y(), mp.com.z()}},
-                     {"principal_moments", {c.principal_moments(0), c.principal_moments(1), c.principal_moments(2)}},
-                     {"source", l.cad ? "cad" : "solids"},
-                     {"physical", c.physical()}});
-  }
-  if (a.json) {
-    nlohmann::ordered_json j;
-    j["urdf"] = urdf_path;
-    j["solids"] = solids_path;
-    j["total_mass"] = model.sumOfLinkMasses();
-    j["published_total_mass"] = model.total_mass;
-    j["links"] = links;
-    j["changed"] = regen.changed;
-    std::cout << jsonText(j);
-  } else {
-    std::cout << "solid model " << solids_path << " -> " << urdf_path << "\n";
-    std::cout << "link          mass [kg]   com [m]                        principal moments [kg m^2]     from\n";
-    for (const auto& l : links) {
-      std::cout << formatted("%-12s %9.3f   %8.4f %8.4f %8.4f   %9.5f %9.5f %9.5f   %s%s\n", l["name"].get<std::string>().c_str(),
-                  l["mass"].get<double>(), l["com"][0].get<double>(), l["com"][1].get<double>(),
-                  l["com"][2].get<double>(), l["principal_moments"][0].get<double>(),
-                  l["principal_moments"][1].get<double>(), l["principal_moments"][2].get<double>(),
-                  l["source"].get<std::string>().c_str(), l["physical"].get<bool>() ? "" : "  NOT PHYSICAL");
-    }
-    std::cout << formatted("total        %9.3f   (published: %.3f, %s)\n", model.sumOfLinkMasses(),
-                           model.total_mass, model.total_mass_source.c_str());
-  }
+  const report::InertiaReportInputs files{urdf_path, solids_path};
+  std::cout << (a.json ? report::inertiaJson(files, model, regen) : report::inertiaText(files, model));
   if (a.write) {
     if (!regen.changed.empty()) writeFileAtomically(urdf_path, regen.text);
     std::cerr << "kuka-kdl inertia: " << regen.changed.size() << " link(s) rewritten in " << urdf_path << "\n";

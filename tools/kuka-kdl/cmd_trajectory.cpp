@@ -48,11 +48,6 @@ bool isTrajectoryOutput(const std::string& name) {
   return false;
 }
 
-// The same fields as cli::jsonHeader (to move into cli_common beside it).
-task::ReportHeader reportHeader(const LoadedChain& loaded) {
-  return {loaded.path, loaded.model->name(), loaded.chain.base, loaded.chain.tip};
-}
-
 task::StudyOptions studyOptions(const TrajectoryArgs& a) {
   task::StudyOptions o;
   o.from = vec3(a.from, "--from");

@@ -47,11 +47,6 @@ KDL::Frame kukaFrame(const std::string& text, const std::string& what) {
   return conventions::fromKukaXyzAbc({v[0], v[1], v[2], v[3], v[4], v[5]});
 }
 
-// The same fields as cli::jsonHeader (to move into cli_common beside it).
-task::ReportHeader reportHeader(const LoadedChain& loaded) {
-  return {loaded.path, loaded.model->name(), loaded.chain.base, loaded.chain.tip};
-}
-
 // The names a weld run writes into --out DIR (the KRL module under any --krl-name).
 bool isWeldOutput(const std::string& name) {
   static const char* const fixed_names[] = {"weld_path.csv",     "summary.txt",     "summary.json",
