@@ -7,10 +7,9 @@ inside the joint limits and the best manipulability, solved in bulk by the close
 with the same options and the same robot file (the JSON's "model" field is the path), and whose
 ``to_csv()`` is the CLI's ``reach.csv``.
 """
-import json as _json
 import os as _os
 
-from . import _kuka_kdl
+from . import _kuka_kdl, _report
 
 _c = _kuka_kdl._reach
 
@@ -53,7 +52,7 @@ def _float(value, what):
     return float(value)
 
 
-class ReachMap:
+class ReachMap(_report._Report):
     """A computed reachability map (task::ReachMap).
 
     Voxels in grid order (x fastest, then y, then z; ``shape`` is (nx, ny, nz)): ``centres`` (V, 3) float64
@@ -64,7 +63,7 @@ class ReachMap:
     ``to_json(slice_z=None)``, ``to_csv()``, ``summary_text()``: the CLI's reports.
     """
 
-    __slots__ = ("_native", "resolution", "point", "shape", "centres", "reached", "fraction", "manipulability",
+    __slots__ = ("resolution", "point", "shape", "centres", "reached", "fraction", "manipulability",
                  "orientations", "summary", "geometry")
 
     def __init__(self, native):
@@ -94,18 +93,6 @@ class ReachMap:
         if slice_z is not None:
             slice_z = float(slice_z)
         return self._native.json(slice_z)
-
-    def to_dict(self, slice_z=None):
-        """json.loads(self.to_json(slice_z))."""
-        return _json.loads(self.to_json(slice_z))
-
-    def to_csv(self):
-        """The CLI's reach.csv: x,y,z,reached,fraction,manipulability, one row per voxel (task::reachCsv)."""
-        return self._native.csv()
-
-    def summary_text(self):
-        """The CLI's summary.txt (task::reachSummaryText)."""
-        return self._native.text()
 
     def __repr__(self):
         s = self.summary

@@ -7,12 +7,11 @@ payload checked against the Lagrange-Euler model, and a simulated resolved-rate 
 --out DIR`` prints (csv = "DIR/trajectory.csv") with the same options and robot file, and whose
 ``to_csv()`` is the CLI's ``trajectory.csv``.
 """
-import json as _json
 import os as _os
 
 import numpy as _np
 
-from . import _kuka_kdl
+from . import _kuka_kdl, _report
 
 _c = _kuka_kdl._trajectory
 
@@ -45,25 +44,18 @@ def _chain(robot, base, tip):
                     f"got {type(robot).__name__}")
 
 
-class _Samples:
+class _Samples(_report._Samples):
     """The study's samples: t (M,) s; desired (M, 4, 4) the path frame; q, qd, qdd (M, 6) rad, rad/s, rad/s^2;
     tau (M, 6) N m by RNE, tau_le (M, 6) by Lagrange-Euler; manipulability (M,) sqrt(det(J J^T));
     control_error (M,) m, the simulated closed loop's position error."""
 
     __slots__ = ("t", "desired", "q", "qd", "qdd", "tau", "tau_le", "manipulability", "control_error")
 
-    def __init__(self, d):
-        for k in self.__slots__:
-            setattr(self, k, d[k])
-
-    def __len__(self):
-        return len(self.t)
-
     def __repr__(self):
         return f"Samples({len(self)} samples, q{self.q.shape}, tau{self.tau.shape})"
 
 
-class Study:
+class Study(_report._Report):
     """A trajectory study's result (task::StudyResult).
 
     ok: the study succeeded; outcome: 'ok' or 'no_solution' (a sample out of reach, the IK branch lost, a
@@ -74,7 +66,7 @@ class Study:
     ValueError when the study did not succeed).
     """
 
-    __slots__ = ("_native", "outcome", "message", "where", "samples", "joint_names", "max_abs_tau", "max_abs_qd",
+    __slots__ = ("outcome", "message", "where", "samples", "joint_names", "max_abs_tau", "max_abs_qd",
                  "velocity_limit", "max_rel_diff_le", "min_manipulability", "final_control_error")
 
     def __init__(self, native):
@@ -106,18 +98,6 @@ class Study:
         if not isinstance(csv, (str, _os.PathLike)):
             raise TypeError(f"Study.to_json: csv: expected a str, got {type(csv).__name__}")
         return self._native.json(_os.fspath(csv))
-
-    def to_dict(self, csv="trajectory.csv"):
-        """json.loads(self.to_json(csv))."""
-        return _json.loads(self.to_json(csv))
-
-    def to_csv(self):
-        """The CLI's trajectory.csv (task::trajectoryCsv)."""
-        return self._native.csv()
-
-    def summary_text(self):
-        """The CLI's summary.txt (task::trajectorySummaryText)."""
-        return self._native.text()
 
     def __bool__(self):
         return self.ok

@@ -6,12 +6,11 @@ and every limit checked.
 ``run()`` returns a WeldJob whose ``to_json()`` is byte for byte what ``kuka-kdl weld --json`` prints
 with the same options and the same robot file (``--robot PATH``: the JSON's "model" field is the path).
 """
-import json as _json
 import os as _os
 
 import numpy as _np
 
-from . import _kuka_kdl
+from . import _kuka_kdl, _report
 
 _c = _kuka_kdl._weld
 
@@ -32,26 +31,19 @@ def paper_program_text():
     return _c.paper_program_text()
 
 
-class _Samples:
+class _Samples(_report._Samples):
     """The path samples: t (M,) s, segment (M,) int32, q, qd, qdd (M, 6) rad, rad/s, rad/s^2, tau (M, 6) N m,
     tcp (M, 4, 4) the TCP frame (FK of q) in base_link."""
 
     __slots__ = ("t", "segment", "q", "qd", "qdd", "tau", "tcp")
-
-    def __init__(self, d):
-        for k in self.__slots__:
-            setattr(self, k, d[k])
-
-    def __len__(self):
-        return len(self.t)
 
     def __repr__(self):
         return (f"Samples({len(self)} samples, t={_np.array2string(self.t, threshold=6, precision=3)}, "
                 f"q{self.q.shape}, tau{self.tau.shape})")
 
 
-class WeldJob:
-    """The result of a welding job (task::WeldResult) with its JSON report.
+class WeldJob(_report._Report):
+    """The result of a welding job (task::WeldResult) with the CLI's reports.
 
     ok: solved and no limit exceeded. outcome: 'ok', 'limits_exceeded', 'no_solution' or 'invalid_input'.
     solved: every point solved and the path sampled (ok or limits_exceeded). message: why not ok (None when
@@ -60,17 +52,17 @@ class WeldJob:
     Turn, q in degrees, ...), joints (per-axis usage dicts), margins, violations, notes, duration (s).
     Arrays (float64): frames (P, 4, 4) the TCP targets in base_link; task_frames (P, 4, 4) the composed
     program frames; q (P, 6) the joint solutions (rad; NaN rows for points not solved); samples (see
-    _Samples). to_dict(): the parsed JSON; to_json(): the JSON text (indent 2, final newline). krl(name):
-    the KRL module (src, dat text) of a solved job; write_krl(directory, name) writes its two files.
+    _Samples). The fields come from the C++ result, as the JSON has them. to_dict(): the parsed JSON;
+    to_json(): the JSON text (indent 2, final newline); summary_text(), to_csv(): the CLI's summary.txt
+    and weld_path.csv. krl(name): the KRL module (src, dat text) of a solved job; write_krl(directory, name)
+    writes its two files.
     """
 
-    __slots__ = ("_json", "_dict", "_run", "outcome", "solved", "where", "status", "frames", "task_frames", "q",
-                 "samples")
+    __slots__ = ("_fields", "outcome", "solved", "where", "status", "frames", "task_frames", "q", "samples")
 
     def __init__(self, native):
-        self._json = native["json"]
-        self._dict = _json.loads(self._json)
-        self._run = native["native"]
+        self._native = native["native"]
+        self._fields = native["fields"]
         self.outcome = native["outcome"]
         self.solved = bool(native["solved"])
         self.where = native["where"]
@@ -80,26 +72,26 @@ class WeldJob:
         self.samples = _Samples(native["samples"])
 
     ok = property(lambda self: self.outcome == "ok")
-    message = property(lambda self: self._dict["message"])
-    program = property(lambda self: self._dict["program"], doc="the program's label (path or source name)")
-    program_name = property(lambda self: self._dict["program_name"])
-    model = property(lambda self: self._dict["model"], doc="the robot's URDF path")
-    feasible_statuses = property(lambda self: list(self._dict["feasible_statuses"]))
-    points = property(lambda self: self._dict["points"])
-    joints = property(lambda self: self._dict["joints"])
-    margins = property(lambda self: self._dict["margins"])
-    violations = property(lambda self: list(self._dict["violations"]))
-    notes = property(lambda self: list(self._dict["notes"]))
-    duration = property(lambda self: self._dict["duration_s"], doc="s")
-    payload = property(lambda self: self._dict["payload_kg"], doc="kg")
+    message = property(lambda self: self._fields["message"])
+    program = property(lambda self: self._fields["program"], doc="the program's label (path or source name)")
+    program_name = property(lambda self: self._fields["program_name"])
+    model = property(lambda self: self._fields["model"], doc="the robot's URDF path")
+    feasible_statuses = property(lambda self: list(self._fields["feasible_statuses"]))
+    points = property(lambda self: self._fields["points"])
+    joints = property(lambda self: self._fields["joints"])
+    margins = property(lambda self: self._fields["margins"])
+    violations = property(lambda self: list(self._fields["violations"]))
+    notes = property(lambda self: list(self._fields["notes"]))
+    duration = property(lambda self: self._fields["duration_s"], doc="s")
+    payload = property(lambda self: self._fields["payload_kg"], doc="kg")
 
     def to_json(self):
         """The JSON text of ``kuka-kdl weld --json`` (task::weldJson)."""
-        return self._json
+        return self._native.json()
 
     def to_dict(self):
         """json.loads(self.to_json()) (a fresh copy)."""
-        return _json.loads(self._json)
+        return super().to_dict()
 
     def krl(self, name=DEFAULT_KRL_NAME):
         """The KRL module of a solved job (task::writeKrl): (src, dat), the text of NAME.src and NAME.dat byte
@@ -111,7 +103,7 @@ class WeldJob:
         """
         if not isinstance(name, str):
             raise TypeError(f"WeldJob.krl: name: expected a str, got {type(name).__name__}")
-        return tuple(self._run.krl(name))
+        return tuple(self._native.krl(name))
 
     def write_krl(self, directory, name=DEFAULT_KRL_NAME):
         """Writes NAME.src and NAME.dat (see krl()) into directory (which must exist); returns their paths."""

@@ -28,6 +28,22 @@ inline py::list messageTexts(const std::vector<std::string>& v) {
   for (const std::string& s : v) l.append(messageText(s));
   return l;
 }
+/// Binds the three reports of a result class \p c, each the library's text as a str through messageText
+/// (the one shape of weld.WeldJob, reach.ReachMap and trajectory.Study, python/kuka_kdl/_report.py):
+/// json(\p json_args...) (the CLI's --json), text() (its summary.txt) and csv() (its samples' CSV).
+/// \p json_args: pybind11's names (and defaults) of \p json's arguments after the result.
+template <class T, class... JsonArgs, class... Names>
+void bindReport(py::class_<T>& c, std::string (*json)(const T&, JsonArgs...), std::string (*text)(const T&),
+                std::string (*csv)(const T&), const Names&... json_args) {
+  c.def(
+      "json", [json](const T& r, JsonArgs... a) { return messageText(json(r, a...)); }, json_args...,
+      "the JSON report (the CLI's --json)");
+  c.def(
+      "text", [text](const T& r) { return messageText(text(r)); }, "the summary text (the CLI's summary.txt)");
+  c.def(
+      "csv", [csv](const T& r) { return messageText(csv(r)); }, "the samples as CSV (the CLI's)");
+}
+
 /// Raises \p cls (default ValueError) with \p message through messageText (py::value_error would turn a
 /// message holding invalid UTF-8 into a UnicodeDecodeError).
 [[noreturn]] inline void raiseText(const std::string& message, PyObject* cls = PyExc_ValueError) {

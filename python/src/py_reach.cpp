@@ -157,8 +157,8 @@ py::object manipulability(const PyChain& c, py::handle q) {
 
 void bindReach(py::module_& m) {
   py::module_ r = m.def_submodule("_reach", "The C++ side of kuka_kdl.reach (use that module).");
-  py::class_<PyReachMap>(r, "Map", "A computed task::ReachMap with its report header.")
-      .def_property_readonly(
+  py::class_<PyReachMap> map(r, "Map", "A computed task::ReachMap with its report header.");
+  map.def_property_readonly(
           "resolution", [](const PyReachMap& p) { return p.map.resolution; }, "voxel edge (m)")
       .def_property_readonly(
           "point", [](const PyReachMap& p) { return p.map.point == task::ReachPoint::tip ? "tip" : "wrist_centre"; },
@@ -169,18 +169,15 @@ void bindReach(py::module_& m) {
       .def(
           "geometry", [](const PyReachMap& p) { return geometryDict(p.map.geometry); }, "task::ReachGeometry")
       .def(
-          "summary", [](const PyReachMap& p) { return summaryDict(p.map.summary); }, "task::ReachSummary")
-      .def(
-          "csv", [](const PyReachMap& p) { return messageText(task::reachCsv(p.map)); }, "task::reachCsv")
-      .def(
-          "text", [](const PyReachMap& p) { return messageText(task::reachSummaryText(p.header, p.map)); },
-          "task::reachSummaryText")
-      .def(
-          "json",
-          [](const PyReachMap& p, std::optional<double> slice_z) {
-            return messageText(task::reachJson(p.header, p.map, slice_z ? *slice_z : p.map.geometry.wrist_at_zero.z()));
-          },
-          "slice_z"_a = py::none(), "task::reachJson (slice_z None: the wrist centre's height at all axes 0)");
+          "summary", [](const PyReachMap& p) { return summaryDict(p.map.summary); }, "task::ReachSummary");
+  // task::reachJson (slice_z None: the wrist centre's height at all axes 0), reachSummaryText, reachCsv.
+  bindReport(
+      map,
+      +[](const PyReachMap& p, std::optional<double> slice_z) {
+        return task::reachJson(p.header, p.map, slice_z ? *slice_z : p.map.geometry.wrist_at_zero.z());
+      },
+      +[](const PyReachMap& p) { return task::reachSummaryText(p.header, p.map); },
+      +[](const PyReachMap& p) { return task::reachCsv(p.map); }, "slice_z"_a = py::none());
   r.def("compute", &compute, "chain"_a, "resolution"_a, "directions"_a, "turns"_a, "orientation"_a, "point"_a,
         "region"_a, "threads"_a, "progress"_a, "max_targets"_a,
         "task::computeReachMap with the GIL released; ValueError for bad options.");

@@ -148,36 +148,31 @@ py::dict summaryDict(const PyStudy& p) {
 
 void bindTrajectory(py::module_& m) {
   py::module_ t = m.def_submodule("_trajectory", "The C++ side of kuka_kdl.trajectory (use that module).");
-  py::class_<PyStudy>(t, "Study", "A task::StudyResult with its options and report header.")
-      .def_property_readonly(
+  py::class_<PyStudy> study(t, "Study", "A task::StudyResult with its options and report header.");
+  study.def_property_readonly(
           "outcome", [](const PyStudy& p) { return core::toString(p.result.result.outcome); }, "'ok' or 'no_solution'")
       .def_property_readonly(
           "message", [](const PyStudy& p) { return messageText(p.result.result.message); }, "why not ok")
       .def_property_readonly(
           "where", [](const PyStudy& p) { return messageText(p.result.result.where); }, "the sample concerned")
       .def("arrays", &sampleArrays, "the samples as new numpy arrays")
-      .def("summary", &summaryDict, "the per-joint extremes and the checks")
-      .def(
-          "json",
-          [](const PyStudy& p, const std::string& csv) {
-            requireOk(p);
-            return messageText(task::trajectoryJson(p.header, p.options, p.result, csv));
-          },
-          "csv"_a, "task::trajectoryJson")
-      .def(
-          "text",
-          [](const PyStudy& p) {
-            requireOk(p);
-            return messageText(task::trajectorySummaryText(p.header, p.options, p.result));
-          },
-          "task::trajectorySummaryText")
-      .def(
-          "csv",
-          [](const PyStudy& p) {
-            requireOk(p);
-            return messageText(task::trajectoryCsv(p.result));
-          },
-          "task::trajectoryCsv");
+      .def("summary", &summaryDict, "the per-joint extremes and the checks");
+  // task::trajectoryJson, trajectorySummaryText, trajectoryCsv: of a study that succeeded only.
+  bindReport(
+      study,
+      +[](const PyStudy& p, const std::string& csv) {
+        requireOk(p);
+        return task::trajectoryJson(p.header, p.options, p.result, csv);
+      },
+      +[](const PyStudy& p) {
+        requireOk(p);
+        return task::trajectorySummaryText(p.header, p.options, p.result);
+      },
+      +[](const PyStudy& p) {
+        requireOk(p);
+        return task::trajectoryCsv(p.result);
+      },
+      "csv"_a);
   t.def("run", &run, "chain"_a, "start"_a, "end"_a, "orientation"_a, "speed"_a, "dt"_a, "payload"_a, "payload_cog"_a,
         "gain"_a, "initial_error"_a, "max_samples"_a,
         "task::runTrajectoryStudy with the GIL released (Ctrl-C stops it); ValueError for bad options.");

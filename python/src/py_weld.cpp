@@ -1,8 +1,9 @@
 // kuka_kdl._kuka_kdl._weld: the welding job (task::runWeldJob) on a model's base_link -> flange chain,
 // with the cell built as `kuka-kdl weld` builds it (tools/kuka-kdl/cmd_weld.cpp), run with the GIL
-// released; the result as the CLI's JSON text (task::weldJson) and its arrays as numpy, and the job kept
-// for its KRL export (task::writeKrl, the NAME.src / NAME.dat of `kuka-kdl weld --out`). The Pythonic
-// layer (the program rule, the WeldJob object) is python/kuka_kdl/weld.py.
+// released; the result's fields bound from task::WeldResult (Python objects as the CLI's JSON has them, and
+// numpy arrays), the job kept for its reports (task::weldJson, weldSummaryText, weldSamplesCsv) and its KRL
+// export (task::writeKrl, the NAME.src / NAME.dat of `kuka-kdl weld --out`). The Pythonic layer (the
+// program rule, the WeldJob object) is python/kuka_kdl/weld.py.
 #include "bindings.hpp"
 
 #include <kuka_kdl/conventions/kuka_pose.hpp>
@@ -131,12 +132,97 @@ std::pair<task::WeldProgram, std::string> weldProgram(py::handle program, bool i
   return {task::loadProgram(value), value};
 }
 
-// A job's program, cell and result, kept for its KRL export (task::writeKrl).
+// A job's program, cell and result, kept for its reports and its KRL export (task::writeKrl).
 struct PyWeldRun {
   task::WeldProgram program;
   task::WeldCell cell;
   task::WeldResult result;
+  task::WeldReportInputs inputs;
+  std::vector<std::string> joint_names;
 };
+
+// A number as json.loads gives it back from the CLI's JSON: a float, or None where the JSON has null
+// (nlohmann writes NaN and +-inf, an unlimited joint's bounds, as null).
+py::object number(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none()); }
+
+py::list numbers(const double* v, std::size_t n) {
+  py::list l;
+  for (std::size_t i = 0; i < n; ++i) l.append(number(v[i]));
+  return l;
+}
+
+// A 4x4 matrix by rows, flat (16) or nested (4 x 4), as weldJson writes frames.
+py::list matrixRows(const Eigen::Matrix4d& m, bool nested) {
+  py::list l;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Matrix<double, 1, 4> row = m.row(i);
+    py::list r = numbers(row.data(), 4);
+    if (nested) l.append(r);
+    else
+      for (py::handle v : r) l.append(v);
+  }
+  return l;
+}
+
+Eigen::Matrix4d homogeneous(const KDL::Frame& f) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) m(i, k) = f.M(i, k);
+    m(i, 3) = f.p(i);
+  }
+  return m;
+}
+
+// One point as weldJson's "points" entry (task/weld/weld_report.cpp), field for field.
+py::dict pointDict(const task::WeldPoint& p, const task::ProgramPoint& pp) {
+  const bool printed = pp.paper_frame.has_value();
+  py::dict d("index"_a = p.index, "motion"_a = task::toString(p.motion), "move"_a = task::toString(pp.move.kind),
+             "description"_a = messageText(pp.description), "frame"_a = matrixRows(p.task_frame, false));
+  d["paper_frame"] = printed ? py::object(matrixRows(pp.paper_frame->m, false)) : py::object(py::none());
+  d["paper_reference"] = printed ? py::object(messageText(pp.paper_frame->reference)) : py::object(py::none());
+  d["max_abs_diff"] = printed ? number(p.paper.max_abs_diff) : py::object(py::none());
+  d["errata"] = p.paper.errata.empty() ? py::object(py::none()) : py::object(messageText(p.paper.errata));
+  d["target"] = matrixRows(homogeneous(p.target), true);
+  if (p.q.rows() != 6) {
+    d["q"] = py::none();
+    return d;
+  }
+  d["q"] = numbers(p.q.data.data(), 6);
+  d["status"] = int(p.status);
+  d["turn"] = int(p.turn);
+  d["fk_error_m"] = number(p.fk_error_m);
+  d["fk_error_rad"] = number(p.fk_error_rad);
+  return d;
+}
+
+py::dict jointDict(const task::JointUsage& u) {
+  return py::dict("name"_a = messageText(u.name), "min_q"_a = number(u.min_q), "max_q"_a = number(u.max_q),
+                  "lower"_a = number(u.lower), "upper"_a = number(u.upper), "max_abs_qd"_a = number(u.max_abs_qd),
+                  "velocity_limit"_a = number(u.velocity_limit), "max_abs_qdd"_a = number(u.max_abs_qdd),
+                  "acceleration_limit"_a = number(u.acceleration_limit), "max_abs_tau"_a = number(u.max_abs_tau),
+                  "effort_limit"_a = number(u.effort_limit));
+}
+
+// The fields of weld.WeldJob from the result itself (the values json.loads gives of weldJson's).
+py::dict fieldsDict(const PyWeldRun& w) {
+  const task::WeldResult& r = w.result;
+  py::list points, joints;
+  for (const task::WeldPoint& p : r.points) points.append(pointDict(p, w.program.points.at(p.index - 1)));
+  for (const task::JointUsage& u : r.joints) joints.append(jointDict(u));
+  py::dict margins("min_limit_margin_deg"_a = number(r.min_limit_margin_deg),
+                   "min_abs_a5_deg"_a = number(r.min_abs_a5_deg),
+                   "min_wrist_axis_distance_m"_a = number(r.min_wrist_axis_distance),
+                   "max_reach_ratio"_a = number(r.max_reach_ratio));
+  py::dict d("program"_a = messageText(w.inputs.program_label), "program_name"_a = messageText(w.program.name),
+             "model"_a = messageText(w.inputs.header.model), "feasible_statuses"_a = r.feasible_statuses,
+             "points"_a = points, "joints"_a = joints, "margins"_a = margins);
+  d["message"] = r.solved() ? py::object(py::none()) : py::object(messageText(r.result.message));
+  d["violations"] = messageTexts(r.violations);
+  d["notes"] = messageTexts(r.notes);
+  d["duration_s"] = number(r.duration);
+  d["payload_kg"] = number(w.cell.payload);
+  return d;
+}
 
 py::tuple krl(const PyWeldRun& w, const std::string& name) {
   if (!task::isValidKrlName(name)) throw py::value_error("WeldJob.krl: name: " + task::krlNameProblem(name));
@@ -146,12 +232,13 @@ py::tuple krl(const PyWeldRun& w, const std::string& name) {
   return py::make_tuple(messageText(k.src), messageText(k.dat));
 }
 
-// The dict of a job for weld.WeldJob: its JSON, outcome, arrays and the kept run (for its KRL export).
-py::dict jobDict(std::unique_ptr<PyWeldRun> w, const std::string& json, unsigned dof) {
+// The dict of a job for weld.WeldJob: its outcome, fields, arrays and the kept run (for its reports and KRL).
+py::dict jobDict(std::unique_ptr<PyWeldRun> w, unsigned dof) {
   const task::WeldResult& r = w->result;
-  py::dict out("json"_a = messageText(json), "outcome"_a = core::toString(r.result.outcome), "solved"_a = r.solved(),
+  py::dict out("outcome"_a = core::toString(r.result.outcome), "solved"_a = r.solved(),
                "where"_a = messageText(r.result.where), "status"_a = r.status, "samples"_a = sampleArrays(r, dof));
   out["points"] = pointArrays(r, dof);
+  out["fields"] = fieldsDict(*w);
   out["native"] = py::cast(std::move(w));
   return out;
 }
@@ -166,15 +253,13 @@ py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::
   w->cell = weldCell("weld.run", placement, tool, payload, status, dt, ptp_override);
   w->cell.max_samples = intArgument<std::size_t>(max_samples, "weld.run: max_samples", 1, SIZE_MAX);
   const auto progress = pythonProgress();  // Ctrl-C stops the job (KeyboardInterrupt)
-  const task::WeldReportInputs inputs{{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
-  const task::WeldResult& r = w->result;
-  std::string json;
+  w->inputs = {{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
+  w->joint_names = chain.jointNames();
   {
     py::gil_scoped_release release;
     w->result = task::runWeldJob(chain, w->program, w->cell, progress);
-    json = task::weldJson(inputs, w->program, w->cell, r);
   }
-  return jobDict(std::move(w), json, chain.dof());
+  return jobDict(std::move(w), chain.dof());
 }
 
 double gridValue(const py::dict& grid, const char* key, double value) {
@@ -215,16 +300,15 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
   grid.progress = [hook](long done, long total) {
     hook(static_cast<std::size_t>(done), static_cast<std::size_t>(total));
   };
-  const task::WeldReportInputs inputs{{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
+  w->inputs = {{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
+  w->joint_names = chain.jointNames();
   task::PlacementSearchResult s;
-  std::string json;
   {
     py::gil_scoped_release release;
     s = task::searchPlacement(chain, w->program, w->cell, grid);
     if (s.found()) {
       w->cell.placement = s.placement;
       w->result = std::move(s.job);
-      json = task::weldJson(inputs, w->program, w->cell, w->result);
     }
   }
   if (s.result.outcome == core::Outcome::invalid_input)
@@ -233,7 +317,7 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
                "message"_a = messageText(s.result.message),
                "score"_a = s.score, "evaluated"_a = s.evaluated, "accepted"_a = s.accepted,
                "placement"_a = matrixArray(s.placement));
-  out["job"] = s.found() ? py::object(jobDict(std::move(w), json, chain.dof())) : py::object(py::none());
+  out["job"] = s.found() ? py::object(jobDict(std::move(w), chain.dof())) : py::object(py::none());
   return out;
 }
 
@@ -241,13 +325,18 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
 
 void bindTask(py::module_& m) {
   py::module_ w = m.def_submodule("_weld", "The C++ side of kuka_kdl.weld (use that module).");
-  py::class_<PyWeldRun>(w, "Run", "A weld job's program, cell and result (for its KRL export).")
-      .def("krl", &krl, "name"_a, "task::writeKrl: (src, dat) text of the KRL module name (NAME.src, NAME.dat).");
+  py::class_<PyWeldRun> run_class(w, "Run", "A weld job's program, cell and result (for its reports and KRL export).");
+  run_class.def("krl", &krl, "name"_a, "task::writeKrl: (src, dat) text of the KRL module name (NAME.src, NAME.dat).");
+  // task::weldJson, weldSummaryText, weldSamplesCsv (summary.json, summary.txt, weld_path.csv of --out).
+  bindReport(
+      run_class, +[](const PyWeldRun& r) { return task::weldJson(r.inputs, r.program, r.cell, r.result); },
+      +[](const PyWeldRun& r) { return task::weldSummaryText(r.inputs, r.program, r.cell, r.result); },
+      +[](const PyWeldRun& r) { return task::weldSamplesCsv(r.result, r.joint_names); });
   w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a, "status"_a,
         "dt"_a, "ptp_override"_a,
         "max_samples"_a,
-        "task::runWeldJob on robot's base_link -> flange chain (Ctrl-C stops it): a dict of json (str: "
-        "task::weldJson), outcome, solved, where, status, samples and points arrays.");
+        "task::runWeldJob on robot's base_link -> flange chain (Ctrl-C stops it): a dict of outcome, solved, "
+        "where, status, fields (as json.loads of task::weldJson has them), samples and points arrays, native.");
   w.def("search_placement", &searchPlacement, "robot"_a, "program"_a, "is_text"_a, "source"_a, "tool"_a, "payload"_a,
         "status"_a, "ptp_override"_a, "grid"_a, "threads"_a, "progress"_a,
         "task::searchPlacement on robot's base_link -> flange chain with the GIL released: a dict of found, outcome, "

@@ -62,6 +62,26 @@ def test_fields_equal_the_json(default_job):
     assert all("errata" in p and "max_abs_diff" in p for p in job.points)
 
 
+def test_fields_come_from_the_result_in_the_json_order(default_job):
+    # Bound from task::WeldResult, not parsed from the JSON: the same values, keys in the same order.
+    j = default_job.to_dict()
+    assert [list(p) for p in default_job.points] == [list(p) for p in j["points"]]
+    assert [list(u) for u in default_job.joints] == [list(u) for u in j["joints"]]
+    assert list(default_job.margins) == list(j["margins"])
+    unsolved = weld.run(status=0)
+    assert unsolved.message == unsolved.to_dict()["message"] and unsolved.message
+    assert unsolved.points == unsolved.to_dict()["points"] and unsolved.joints == unsolved.to_dict()["joints"]
+
+
+def test_summary_and_csv_are_the_cli_files(tmp_path, default_job):
+    out = tmp_path / "w"
+    code, stdout, err = cli("weld", "--robot", kuka_kdl.model_path("kr16ks"), "--out", out, "--no-plot")
+    assert code == 0, err
+    assert default_job.summary_text() == (out / "summary.txt").read_text(encoding="utf-8")
+    assert default_job.to_csv() == (out / "weld_path.csv").read_text(encoding="utf-8")
+    assert stdout.startswith(default_job.summary_text())
+
+
 def read_csv(path):
     with open(path, newline="", encoding="utf-8") as f:
         rows = list(csv.reader(f))
@@ -343,10 +363,14 @@ def test_krl_of_an_unsolved_job_and_bad_names(tmp_path, default_job):
     code, files = cli_krl(tmp_path, "--status=0")
     assert code == 1 and files is None
     for bad in ("1abc", "a-b", "x" * 25, "", "weld paper"):
-        with pytest.raises(ValueError, match="name"):
+        with pytest.raises(ValueError, match="name") as e:
             default_job.krl(bad)
         code, _, err = cli("weld", f"--krl-name={bad}")
         assert code == 2 and "--krl-name" in err
+        # one check and one text (task::krlNameProblem) after what names the argument
+        problem = f"'{bad}': use letters, digits and '_', start with a letter, at most 24 characters"
+        assert str(e.value) == "WeldJob.krl: name: " + problem
+        assert bad == "" or "--krl-name " + problem in err  # (CLI11 itself refuses an empty value)
     assert default_job.krl("x" * 24)
     with pytest.raises(TypeError, match="name"):
         default_job.krl(3)
