@@ -314,11 +314,30 @@ def test_weld_cell(browser, pages):
     not_blank(browser, "view_weld_cell.png")
 
 
+def scene_split(page):
+    """The page without its scene data, and the scene (window.KUKA_SCENE) parsed."""
+    m = re.search(r"window\.KUKA_SCENE = (.*?);</script>", page, re.S)
+    return page[:m.start(1)] + page[m.end(1):], json.loads(m.group(1))
+
+
+def near_json(a, b, rel=1e-8):
+    """a and b equal but for numbers within rel of their size (at least 1)."""
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        return abs(a - b) <= rel * max(1.0, abs(a))
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(near_json(x, y, rel) for x, y in zip(a, b))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(near_json(a[k], b[k], rel) for k in a)
+    return a == b
+
+
 def test_view_of_weld_dir_equals_weld_cell(browser, pages, tmp_path):
+    # weld_cell.html is made from the job's result (full precision), view --weld from its files (9 digits).
     out = str(tmp_path / "w.html")
     run("view", "kr16ks", "--weld", pages["weld_dir"], "--out", out)
-    a, b = open(out).read(), open(pages["weld"]).read()
+    (a, scene_a), (b, scene_b) = scene_split(open(out).read()), scene_split(open(pages["weld"]).read())
     assert a == b
+    assert near_json(scene_a, scene_b)
 
 
 def test_validator_findings(browser, pages):
