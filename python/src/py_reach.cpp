@@ -159,7 +159,7 @@ void bindReach(py::module_& m) {
   py::module_ r = m.def_submodule("_reach", "The C++ side of kuka_kdl.reach (use that module).");
   py::class_<PyReachMap> map(r, "Map", "A computed task::ReachMap with its report header.");
   map.def_property_readonly(
-          "resolution", [](const PyReachMap& p) { return p.map.resolution; }, "voxel edge (m)")
+         "resolution", [](const PyReachMap& p) { return p.map.resolution; }, "voxel edge (m)")
       .def_property_readonly(
           "point", [](const PyReachMap& p) { return p.map.point == task::ReachPoint::tip ? "tip" : "wrist_centre"; },
           "what a voxel centre stands for")

@@ -149,7 +149,8 @@ py::dict summaryDict(const PyStudy& p) {
 void bindTrajectory(py::module_& m) {
   py::module_ t = m.def_submodule("_trajectory", "The C++ side of kuka_kdl.trajectory (use that module).");
   py::class_<PyStudy> study(t, "Study", "A task::StudyResult with its options and report header.");
-  study.def_property_readonly(
+  study
+      .def_property_readonly(
           "outcome", [](const PyStudy& p) { return core::toString(p.result.result.outcome); }, "'ok' or 'no_solution'")
       .def_property_readonly(
           "message", [](const PyStudy& p) { return messageText(p.result.result.message); }, "why not ok")

@@ -143,7 +143,9 @@ struct PyWeldRun {
 
 // A number as json.loads gives it back from the CLI's JSON: a float, or None where the JSON has null
 // (nlohmann writes NaN and +-inf, an unlimited joint's bounds, as null).
-py::object number(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none()); }
+py::object number(double v) {
+  return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none());
+}
 
 py::list numbers(const double* v, std::size_t n) {
   py::list l;
@@ -157,7 +159,8 @@ py::list matrixRows(const Eigen::Matrix4d& m, bool nested) {
   for (int i = 0; i < 4; ++i) {
     const Eigen::Matrix<double, 1, 4> row = m.row(i);
     py::list r = numbers(row.data(), 4);
-    if (nested) l.append(r);
+    if (nested)
+      l.append(r);
     else
       for (py::handle v : r) l.append(v);
   }

@@ -51,7 +51,7 @@ core::Result finiteTerms(const KinematicChain& kc, const DynamicsResult& t) {
     const std::string joint = "joint '" + kc.joints[i].name + "'";
     const std::pair<const char*, double> terms[] = {
         {"tau RNE", t.tau_rne(i)}, {"tau Lagrange-Euler", t.tau_lagrange(i)}, {"coriolis", t.coriolis(i)},
-        {"gravity", t.gravity(i)}, {"KDL coriolis", t.kdl_coriolis(i)},      {"KDL gravity", t.kdl_gravity(i)}};
+        {"gravity", t.gravity(i)}, {"KDL coriolis", t.kdl_coriolis(i)},       {"KDL gravity", t.kdl_gravity(i)}};
     for (const auto& [what, v] : terms)
       if (!std::isfinite(v))
         return core::Result::failure(core::Outcome::no_solution,
@@ -80,8 +80,8 @@ DynamicsResult computeDynamics(const KinematicChain& chain, const DynamicsInput&
     return r;
   }
   if (!computeTerms(chain.chain, input, r)) {
-    r.result = core::Result::failure(core::Outcome::invalid_input, "KDL's dynamics solvers failed on this chain",
-                                     "chain");
+    r.result =
+        core::Result::failure(core::Outcome::invalid_input, "KDL's dynamics solvers failed on this chain", "chain");
     return r;
   }
   r.result = finiteTerms(chain, r);

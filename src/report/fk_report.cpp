@@ -46,9 +46,9 @@ FkResult forwardKinematics(const KinematicChain& chain, const KDL::JntArray& q) 
   FkResult r;
   r.q = q;
   if (q.rows() != chain.dof()) {
-    r.result = core::Result::failure(core::Outcome::invalid_input,
-                                     std::to_string(q.rows()) + " joint values for " + std::to_string(chain.dof()) +
-                                         " joints", "q");
+    r.result = core::Result::failure(
+        core::Outcome::invalid_input,
+        std::to_string(q.rows()) + " joint values for " + std::to_string(chain.dof()) + " joints", "q");
     return r;
   }
   KDL::ChainFkSolverPos_recursive fk(chain.chain);

@@ -31,7 +31,8 @@ std::string inertiaText(const InertiaReportInputs& inputs, const mass::SolidMode
     const Eigen::Vector3d& c = l.properties.com;
     const Eigen::Vector3d& p = l.principal_moments;
     s += printed("%-12s %9.3f   %8.4f %8.4f %8.4f   %9.5f %9.5f %9.5f   %s%s\n", l.name.c_str(), l.properties.mass,
-                 c.x(), c.y(), c.z(), p(0), p(1), p(2), l.from_cad ? "cad" : "solids", l.physical ? "" : "  NOT PHYSICAL");
+                 c.x(), c.y(), c.z(), p(0), p(1), p(2), l.from_cad ? "cad" : "solids",
+                 l.physical ? "" : "  NOT PHYSICAL");
   }
   return s + printed("total        %9.3f   (published: %.3f, %s)\n", model.sumOfLinkMasses(), model.total_mass,
                      model.total_mass_source.c_str());

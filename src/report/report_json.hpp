@@ -19,7 +19,9 @@ inline nlohmann::ordered_json headerJson(const task::ReportHeader& h) {
   return {{"model", h.model}, {"robot", h.robot}, {"base", h.base}, {"tip", h.tip}};
 }
 
-inline std::vector<double> values(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+inline std::vector<double> values(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 // printf-style text of any length (table lines with names from the user's files).
 inline std::string printed(const char* format, ...) __attribute__((format(printf, 1, 2)));

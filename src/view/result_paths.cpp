@@ -9,9 +9,13 @@ namespace kuka_kdl::view {
 namespace {
 
 // As KRL writes motion types (the files' "ptp" read back upper-cased).
-std::string krlMotion(task::Motion m) { return m == task::Motion::lin ? "LIN" : "PTP"; }
+std::string krlMotion(task::Motion m) {
+  return m == task::Motion::lin ? "LIN" : "PTP";
+}
 
-std::vector<double> values(const KDL::JntArray& q) { return std::vector<double>(q.data.data(), q.data.data() + q.rows()); }
+std::vector<double> values(const KDL::JntArray& q) {
+  return std::vector<double>(q.data.data(), q.data.data() + q.rows());
+}
 
 PathPoint weldPoint(const task::WeldPoint& p, const task::WeldProgram& program) {
   PathPoint pt;

@@ -82,9 +82,9 @@ TEST(DynamicsReport, RneEqualsLagrangeEulerAndTheJsonHoldsEveryTerm) {
   EXPECT_EQ(r.payload_kg, 5);
   EXPECT_EQ(r.mass_matrix.rows(), 6);
   const json j = json::parse(report::dynamicsJson(kHeader, kc, r));
-  EXPECT_EQ(keys(j), (std::vector<std::string>{"model", "robot", "base", "tip", "joint_names", "payload_kg",
-                                               "tau_rne", "tau_lagrange", "max_rel_diff", "mass_matrix", "coriolis",
-                                               "gravity", "kdl"}));
+  EXPECT_EQ(keys(j),
+            (std::vector<std::string>{"model", "robot", "base", "tip", "joint_names", "payload_kg", "tau_rne",
+                                      "tau_lagrange", "max_rel_diff", "mass_matrix", "coriolis", "gravity", "kdl"}));
   for (unsigned i = 0; i < 6; ++i) {
     EXPECT_EQ(j["tau_rne"][i].get<double>(), r.tau_rne(i));
     EXPECT_EQ(j["mass_matrix"][i][5 - i].get<double>(), r.mass_matrix(i, 5 - i));
@@ -118,8 +118,8 @@ TEST(InertiaReport, EveryLinkOfTheSolidModelIsPhysicalAndReported) {
   EXPECT_NEAR(total, model.sumOfLinkMasses(), 1e-12);
   const report::InertiaReportInputs files{"kr6.urdf", "solids/kr6.json"};
   const json j = json::parse(report::inertiaJson(files, model, {"", {"link_2"}}));
-  EXPECT_EQ(keys(j), (std::vector<std::string>{"urdf", "solids", "total_mass", "published_total_mass", "links",
-                                               "changed"}));
+  EXPECT_EQ(keys(j),
+            (std::vector<std::string>{"urdf", "solids", "total_mass", "published_total_mass", "links", "changed"}));
   EXPECT_EQ(j["links"].size(), links.size());
   EXPECT_EQ(j["links"][0]["mass"].get<double>(), links[0].properties.mass);
   EXPECT_EQ(j["changed"], json::array({"link_2"}));

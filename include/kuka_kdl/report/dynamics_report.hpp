@@ -31,10 +31,10 @@ struct DynamicsResult {
   /// torque (the inputs are too large)", where "joint '<name>'").
   core::Result result;
   double payload_kg = 0;
-  KDL::JntArray tau_rne, kdl_coriolis, kdl_gravity;   ///< KDL: RNE and ChainDynParam (the payload a segment)
-  Eigen::VectorXd tau_lagrange, coriolis, gravity;    ///< Lagrange-Euler
-  Eigen::MatrixXd mass_matrix;                        ///< Lagrange-Euler
-  double max_rel_diff = 0;  ///< max |tau_lagrange - tau_rne| / max(1e-12, max |tau_rne|)
+  KDL::JntArray tau_rne, kdl_coriolis, kdl_gravity;  ///< KDL: RNE and ChainDynParam (the payload a segment)
+  Eigen::VectorXd tau_lagrange, coriolis, gravity;   ///< Lagrange-Euler
+  Eigen::MatrixXd mass_matrix;                       ///< Lagrange-Euler
+  double max_rel_diff = 0;                           ///< max |tau_lagrange - tau_rne| / max(1e-12, max |tau_rne|)
 };
 
 /// \brief Both models at \p input on \p chain (gravity core::uprightGravity()). Never throws for bad input.

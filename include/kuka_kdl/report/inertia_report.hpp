@@ -19,8 +19,8 @@ struct LinkInertia {
   std::string name;
   mass::MassProperties properties;  ///< mass (kg), centre of mass (m), inertia about it (kg·m²)
   Eigen::Vector3d principal_moments = Eigen::Vector3d::Zero();  ///< ascending (kg·m²)
-  bool from_cad = false;   ///< the inertial comes from a CAD mass report, else from the solids
-  bool physical = false;   ///< model::checkInertia's verdict
+  bool from_cad = false;  ///< the inertial comes from a CAD mass report, else from the solids
+  bool physical = false;  ///< model::checkInertia's verdict
 };
 
 /// \brief The links of \p model in its order.
