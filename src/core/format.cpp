@@ -1,7 +1,9 @@
 #include <kuka_kdl/core/format.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string_view>
 
 namespace kuka_kdl::core {
@@ -87,6 +89,31 @@ std::string printableText(std::string_view text, Lines lines) {
   std::string out;
   appendPrintable(out, text, lines);
   return out;
+}
+
+std::string shownText(std::string_view text, std::size_t max_bytes) {
+  std::string out;
+  appendPrintable(out, text.substr(0, max_bytes), Lines::kept);
+  if (text.size() > max_bytes) out += "... (" + std::to_string(text.size() - max_bytes) + " more bytes)";
+  return out;
+}
+
+std::optional<double> finiteNumber(std::string_view text, std::string& problem) {
+  const std::size_t b = text.find_first_not_of(' '), e = text.find_last_not_of(' ');
+  const std::string item(b == std::string_view::npos ? std::string_view() : text.substr(b, e - b + 1));
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(item.c_str(), &end);
+  const bool hex_or_word = item.find_first_of("xXnNiI") != std::string::npos;  // 0x1p3, nan, inf
+  if (item.empty() || end != item.c_str() + item.size() || hex_or_word) {
+    problem = "'" + shownText(item, 40) + "' is not a finite number";
+    return std::nullopt;
+  }
+  if (errno == ERANGE && std::abs(v) > 1) {
+    problem = "'" + shownText(item, 40) + "' is out of range (beyond 1.8e308)";
+    return std::nullopt;
+  }
+  return v;  // an underflow (ERANGE, |v| < DBL_MIN) is a subnormal number or zero: a number
 }
 
 }  // namespace kuka_kdl::core

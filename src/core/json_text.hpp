@@ -10,6 +10,12 @@
 
 namespace kuka_kdl::core::detail {
 
+// model, robot, base, tip: the header every chain report's JSON starts with (task::ReportHeader's fields).
+inline nlohmann::ordered_json headerJson(const std::string& model, const std::string& robot, const std::string& base,
+                                         const std::string& tip) {
+  return {{"model", model}, {"robot", robot}, {"base", base}, {"tip", tip}};
+}
+
 // A frame as its 4x4 homogeneous matrix, by rows.
 inline nlohmann::ordered_json frameJson(const KDL::Frame& f) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();

@@ -6,6 +6,7 @@
 #include <kuka_kdl/core/read_file.hpp>
 #include <kuka_kdl/ik/batch_io.hpp>
 
+#include "../core/json_text.hpp"
 #include "../core/parallel_for.hpp"
 
 #include <nlohmann/json.hpp>
@@ -32,14 +33,6 @@ constexpr std::size_t kMaxLineBytes = 1 << 16;  // a longer line is refused: no 
 constexpr const char* kTooLong = ": longer than 65,536 bytes (not a target line)";
 static_assert(kMaxLineBytes == 65536, "kTooLong names the limit");
 
-// \p text as it may be shown, at most \p max bytes of it (the CLI's printable()).
-std::string shown(std::string_view text, std::size_t max) {
-  std::string out;
-  core::appendPrintable(out, text.substr(0, max), core::Lines::kept);
-  if (text.size() > max) out += "... (" + std::to_string(text.size() - max) + " more bytes)";
-  return out;
-}
-
 }  // namespace
 
 std::string frameRowsProblem(const double* v) {
@@ -59,7 +52,7 @@ std::string frameRowsProblem(const double* v) {
 // The lines of the input, kReadBuffer bytes at a time.
 class detail::BatchLines {
  public:
-  explicit BatchLines(const std::string& path) : label_(path == "-" ? "stdin" : shown(path, 200)) {
+  explicit BatchLines(const std::string& path) : label_(path == "-" ? "stdin" : core::shownText(path, 200)) {
     if (path != "-") {
       if (const std::string why = core::nonRegularReason(path); !why.empty())
         throw BatchInputError(label_ + ": " + why + "; give a regular file (or '-' for stdin)", 0);
@@ -134,20 +127,12 @@ class detail::BatchLines {
 
 namespace {
 
-// A field std::from_chars did not take, by the rules of the CLI's numbers: strtod of the field without
-// its spaces, no hex, nan or inf, finite (a subnormal or an underflow to zero is a number: "+1", "1e-400").
+// A field std::from_chars did not take, by the rules of the CLI's numbers (core::finiteNumber).
 double slowNumber(std::string_view f, const std::string& what, std::size_t line) {
-  const std::size_t b = f.find_first_not_of(' '), e = f.find_last_not_of(' ');
-  const std::string item(b == std::string_view::npos ? std::string_view() : f.substr(b, e - b + 1));
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(item.c_str(), &end);
-  const bool word = item.find_first_of("xXnNiI") != std::string::npos;  // 0x1p3, nan, inf
-  const std::string text = what + ": '" + shown(item, 40) + "'";
-  if (item.empty() || end != item.c_str() + item.size() || word)
-    throw BatchInputError(text + " is not a finite number", line);
-  if (errno == ERANGE && std::abs(v) > 1) throw BatchInputError(text + " is out of range (beyond 1.8e308)", line);
-  return v;
+  std::string problem;
+  const std::optional<double> v = core::finiteNumber(f, problem);
+  if (!v) throw BatchInputError(what + ": " + problem, line);
+  return *v;
 }
 
 double fieldNumber(std::string_view f, const detail::BatchLines& in, int field) {
@@ -365,8 +350,8 @@ struct BatchWriter::Impl {
 
   Impl(const ChainIkSolverPos_Analytic& s, BatchTextOptions options)
       : solver(s), o(std::move(options)), parts(core::detail::parallelWorkers(~std::size_t{0}, o.threads, 1)) {
-    nlohmann::ordered_json j;
-    j["model"] = o.model, j["robot"] = o.robot, j["base"] = o.base, j["tip"] = o.tip, j["solver"] = o.solver;
+    nlohmann::ordered_json j = core::detail::headerJson(o.model, o.robot, o.base, o.tip);
+    j["solver"] = o.solver;
     j["joint_names"] = o.joint_names;
     const std::string text = compactJson(j);
     fixed_fields = text.substr(1, text.size() - 2) + ",";

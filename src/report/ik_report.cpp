@@ -22,11 +22,7 @@ std::string ikText(const IkReport& r) {
 }
 
 std::string ikJson(const IkReport& r) {
-  nlohmann::ordered_json j;
-  j["model"] = r.model;
-  j["robot"] = r.robot;
-  j["base"] = r.base;
-  j["tip"] = r.tip;
+  nlohmann::ordered_json j = core::detail::headerJson(r.model, r.robot, r.base, r.tip);
   j["solver"] = r.solver;
   j["joint_names"] = r.joint_names;
   j["target"] = core::detail::frameJson(r.target);

@@ -4,6 +4,8 @@
 
 #include <kuka_kdl/task/report_header.hpp>
 
+#include "../core/json_text.hpp"
+
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
@@ -16,7 +18,7 @@ namespace kuka_kdl::report::detail {
 
 // model, robot, base, tip: every chain report's JSON starts with them.
 inline nlohmann::ordered_json headerJson(const task::ReportHeader& h) {
-  return {{"model", h.model}, {"robot", h.robot}, {"base", h.base}, {"tip", h.tip}};
+  return core::detail::headerJson(h.model, h.robot, h.base, h.tip);
 }
 
 inline std::vector<double> values(const Eigen::VectorXd& v) {

@@ -12,14 +12,8 @@ using core::detail::csvNumber;
 using core::detail::frameJson;
 using core::detail::jsonText;
 
-// model, robot, base, tip: the CLI's JSON header.
 inline nlohmann::ordered_json headerJson(const ReportHeader& h) {
-  nlohmann::ordered_json j;
-  j["model"] = h.model;
-  j["robot"] = h.robot;
-  j["base"] = h.base;
-  j["tip"] = h.tip;
-  return j;
+  return core::detail::headerJson(h.model, h.robot, h.base, h.tip);
 }
 
 }  // namespace kuka_kdl::task::detail

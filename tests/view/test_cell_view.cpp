@@ -1,5 +1,7 @@
 // kuka_kdl::view: the scene data equals the KDL chain and tree, the page holds what it is given, the
 // weld job's and trajectory study's files read back, bad inputs give clear errors.
+#include "support/test_support.hpp"
+
 #include <kuka_kdl/ik/opw_model.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/task/trajectory_report.hpp>
@@ -288,7 +290,7 @@ TEST(ViewPage, NoNameCanEndOrCommentOutAScript) {
   const std::string empty = lowerCase(view::buildPage(inputs(kr16ks(), kc)));
   const char* const words[] = {"<!--", "<script", "</script"};
   std::mt19937_64 rng(2023);
-  for (int n = 0; n < 3000; ++n) {
+  for (int n = 0; n < kuka_kdl::test::testSamples(3000); ++n) {
     const std::string name = hostileName(rng);
     view::PageInputs in = inputs(kr16ks(), kc);
     view::PathView path;

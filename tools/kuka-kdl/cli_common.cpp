@@ -48,31 +48,15 @@ LoadedChain loadChain(const std::string& model_arg, const std::string& base, con
   return l;
 }
 
-nlohmann::ordered_json jsonHeader(const LoadedChain& loaded) {
-  nlohmann::ordered_json j;
-  j["model"] = loaded.path;
-  j["robot"] = loaded.model->name();
-  j["base"] = loaded.chain.base;
-  j["tip"] = loaded.chain.tip;
-  return j;
-}
-
 task::ReportHeader reportHeader(const LoadedChain& loaded) {
   return {loaded.path, loaded.model->name(), loaded.chain.base, loaded.chain.tip};
 }
 
 double parseNumber(const std::string& text, const std::string& what) {
-  std::size_t b = text.find_first_not_of(' '), e = text.find_last_not_of(' ');
-  const std::string item = b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
-  const std::string shown = "'" + printable(item, 40) + "'";
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(item.c_str(), &end);
-  const bool hex_or_word = item.find_first_of("xXnNiI") != std::string::npos;  // 0x1p3, nan, inf
-  if (item.empty() || end != item.c_str() + item.size() || hex_or_word)
-    throw UsageError(what + ": " + shown + " is not a finite number");
-  if (errno == ERANGE && std::abs(v) > 1) throw UsageError(what + ": " + shown + " is out of range (beyond 1.8e308)");
-  return v;  // an underflow (ERANGE, |v| < DBL_MIN) is a subnormal number or zero: a number
+  std::string problem;
+  const std::optional<double> v = core::finiteNumber(text, problem);
+  if (!v) throw UsageError(what + ": " + problem);
+  return *v;
 }
 
 std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
@@ -152,13 +136,6 @@ CLI::Validator finiteNumber() {
         return std::string();
       },
       "NUMBER");
-}
-
-nlohmann::ordered_json frameToJson(const KDL::Frame& f) {
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (int i = 0; i < 3; ++i) rows.push_back({f.M(i, 0), f.M(i, 1), f.M(i, 2), f.p(i)});
-  rows.push_back({0.0, 0.0, 0.0, 1.0});
-  return rows;
 }
 
 std::string asciiLower(std::string s) {

@@ -11,7 +11,6 @@
 #include <CLI/CLI.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
-#include <nlohmann/json.hpp>
 
 #include <memory>
 #include <stdexcept>
@@ -46,10 +45,8 @@ struct LoadedChain {
 /// \throws UsageError with the loader's message (file and element) on any model error.
 LoadedChain loadChain(const std::string& model_arg, const std::string& base, const std::string& tip);
 
-/// The fields every chain subcommand's JSON starts with: model, robot, base, tip.
-nlohmann::ordered_json jsonHeader(const LoadedChain& loaded);
-
-/// The same four fields for the library's reports (task::weldJson, report::fkJson, ...).
+/// The fields every chain subcommand's JSON starts with (model, robot, base, tip), for the library's
+/// reports (task::weldJson, report::fkJson, ...).
 task::ReportHeader reportHeader(const LoadedChain& loaded);
 
 /// One number of an argument: finite and within the range of a double (subnormal numbers are
@@ -61,8 +58,6 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 
 /// The CLI11 check of every floating-point option: parseNumber's rules, its message.
 CLI::Validator finiteNumber();
-
-nlohmann::ordered_json frameToJson(const KDL::Frame& f);  ///< row-major nested 4x4
 
 /// \p n joint values from "q1,...,qn" (each by parseNumber), in rad, or in degrees converted to rad
 /// (v·π/180) when \p degrees; "" is n zeros. \throws UsageError "<what>: K values for n joints".

@@ -6,6 +6,8 @@
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 #include <iostream>
 #include <memory>

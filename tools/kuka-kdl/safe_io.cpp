@@ -77,15 +77,8 @@ std::string readInput(const std::string& path, std::size_t cap, const std::strin
   return data;
 }
 
-std::string jsonText(const nlohmann::ordered_json& j) {
-  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
-}
-
 std::string printable(const std::string& text, std::size_t max_bytes) {
-  std::string out;
-  core::appendPrintable(out, std::string_view(text).substr(0, max_bytes), core::Lines::kept);
-  if (text.size() > max_bytes) out += "... (" + std::to_string(text.size() - max_bytes) + " more bytes)";
-  return out;
+  return core::shownText(text, max_bytes);
 }
 
 class PrintableStdout::Filter : public std::streambuf {

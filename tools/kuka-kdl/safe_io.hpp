@@ -1,11 +1,10 @@
 // The kuka-kdl tool's one place for input and output: a capped reader that refuses what is not a
-// regular file, the one JSON writer, atomic files, output folders swapped in whole, the plot
-// subprocess with a time bound, and messages made safe to print.
+// regular file, atomic files, output folders swapped in whole, the plot subprocess with a time bound,
+// and messages made safe to print. (The JSON is the library's: its reports render it.)
 #pragma once
 
 #include <kuka_kdl/core/read_file.hpp>
 
-#include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
 
@@ -30,9 +29,6 @@ using core::nonRegularReason;
 /// core::readFile for the CLI: \p what names the argument ("MODEL", "PROGRAM", "--solids").
 /// \throws UsageError with core::readFile's message.
 std::string readInput(const std::string& path, std::size_t cap, const std::string& what);
-
-/// The one JSON writer: indented by 2, invalid UTF-8 replaced by U+FFFD (never throws on bytes), "\n" ended.
-std::string jsonText(const nlohmann::ordered_json& j);
 
 /// \p text made safe for a terminal: valid UTF-8 kept, control characters (except newline and tab) and
 /// invalid bytes written as \xHH, and at most \p max_bytes of it (then "... (N more bytes)").

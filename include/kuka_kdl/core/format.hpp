@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -36,5 +37,16 @@ std::size_t appendPrintable(std::string& out, std::string_view text, Lines lines
 
 /// appendPrintable() of the whole of \p text into a new string.
 std::string printableText(std::string_view text, Lines lines = Lines::escaped);
+
+/// At most \p max_bytes of \p text, made printable (Lines::kept), then "... (N more bytes)" if it was
+/// longer: user text quoted in a message.
+std::string shownText(std::string_view text, std::size_t max_bytes);
+
+/// \brief A number as the CLI's arguments and the batch files take it: \p text without its surrounding
+///        spaces read by strtod, whole, no hex, nan or inf, finite (a subnormal or an underflow to zero is
+///        a number: "+1", "1e-400").
+/// \returns the value, or std::nullopt with \p problem set to the reason with the text quoted, e.g.
+///          "'abc' is not a finite number" or "'1e999' is out of range (beyond 1.8e308)".
+std::optional<double> finiteNumber(std::string_view text, std::string& problem);
 
 }  // namespace kuka_kdl::core

@@ -21,7 +21,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -53,12 +52,6 @@ struct WeldCell {
 /// \brief The documented default cell (docs/welding.md): the placement chosen for reach with
 ///        margin, a 22° bent MIG torch, HOME = {0, −90, 90, 0, 0, 0}°.
 WeldCell defaultWeldCell();
-
-/// \brief The cell's fields checked as validateWeldCell(cell) does (weld_stages.hpp), with the message
-///        naming a field as the caller sets it: a field of \p field_names ("dt" -> "--dt") is written as
-///        its name there ("--dt must be in (0, 1] s"), any other as "invalid cell: <field> <requirement>".
-///        \c where is "cell.<field>" either way.
-core::Result validateWeldCell(const WeldCell& cell, const std::map<std::string, std::string>& field_names);
 
 /// \brief One program point, solved.
 struct WeldPoint {

@@ -24,6 +24,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,12 @@ namespace kuka_kdl::task {
 ///        [0.01, 1] (KUKA $VEL_AXIS 1 to 100 %), ramp_time, lin_acceleration, ori_speed and ori_acceleration
 ///        finite > 0, home 6 finite axis values, status -1 (automatic) or 0..7.
 core::Result validateWeldCell(const WeldCell& cell);
+
+/// \brief The cell's fields checked as the one above does, with the message
+///        naming a field as the caller sets it: a field of \p field_names ("dt" -> "--dt") is written as
+///        its name there ("--dt must be in (0, 1] s"), any other as "invalid cell: <field> <requirement>".
+///        \c where is "cell.<field>" either way.
+core::Result validateWeldCell(const WeldCell& cell, const std::map<std::string, std::string>& field_names);
 
 /// \brief Stage 1: the chain (6 joints, each with a finite positive speed limit; where = "chain" or
 ///        "joint '<name>'"), the program (at least one point; where = "program") and the cell
