@@ -99,7 +99,7 @@ struct PyModel {
 /// A chain of a model: the KinematicChain (immutable once made; solvers and dynamics copy what they keep).
 struct PyChain {
   std::shared_ptr<const model::KinematicChain> chain;
-  std::shared_ptr<const model::RobotModel> model;  ///< the model it came from (may be null)
+  std::shared_ptr<const model::RobotModel> model;                   ///< the model it came from (may be null)
   mutable std::shared_ptr<const model::UnitCheck> units = nullptr;  ///< made on first use (with the GIL)
 
   /// The unit check of the chain (its limits and reach), measured once per PyChain.

@@ -78,8 +78,8 @@ ik::SimdLevel simdFromName(const std::string& name);
 struct PyBatchOptions {
   unsigned threads = 1;  ///< 0: all cores
   ik::SimdLevel simd = ik::SimdLevel::automatic;
-  py::object progress;   ///< None or a callable(done, total), called between chunks with the GIL
-  py::object out;        ///< None, or the IkSolutions of an earlier stack of the same size, overwritten
+  py::object progress;  ///< None or a callable(done, total), called between chunks with the GIL
+  py::object out;       ///< None, or the IkSolutions of an earlier stack of the same size, overwritten
 };
 
 /// solve() of a stack: (q (N, dof), codes (N,)), NaN rows where the code is an error; the GIL released

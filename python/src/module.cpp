@@ -15,9 +15,7 @@ PyObject* Exceptions::model_error = nullptr;
 PyObject* Exceptions::program_error = nullptr;
 PyObject* Exceptions::unit_warning = nullptr;
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 void raiseModelError(const model::ModelError& e) {
   py::dict a;
@@ -104,8 +102,9 @@ void bindErrors(py::module_& m) {
                    "A likely unit mistake (a UserWarning): joint values more than a turn outside the URDF limits "
                    "(degrees given as radians?) or a target farther from the base than twice the arm's reach "
                    "(millimetres given as metres?). Filter it with warnings.simplefilter('ignore', UnitWarning).");
-  Exceptions::input_error = newException(m, "InputError", PyExc_ValueError,
-                                         "A bad input file or text: the first problem found, with where it is (.where).");
+  Exceptions::input_error =
+      newException(m, "InputError", PyExc_ValueError,
+                   "A bad input file or text: the first problem found, with where it is (.where).");
   Exceptions::model_error = newException(
       m, "ModelError", Exceptions::input_error,
       "A URDF the loader refuses. Attributes: code ('io', 'xml', 'urdf', 'unsupported_joint', 'invalid_value', "

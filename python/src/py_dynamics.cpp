@@ -233,7 +233,8 @@ py::dict kdlDynParam(const PyChain& c, py::handle q, py::handle qd, double mass,
   const States s = toStates(q, qd, qd, py::none(), dof, "kdl_dynparam");
   warnJointUnits(c, s.q, "kdl_dynparam: q");
   const KDL::Vector g = toVector3(gravity, "kdl_dynparam: gravity");
-  const KDL::Chain chain = dynamics::withPayload(c.chain->chain, toPayload(mass, com, inertia, "kdl_dynparam: payload"));
+  const KDL::Chain chain =
+      dynamics::withPayload(c.chain->chain, toPayload(mass, com, inertia, "kdl_dynparam: payload"));
   py::array_t<double> m = newDoubles(rowShape(s, {n, n})), h = newDoubles(rowShape(s, {n})),
                       gc = newDoubles(rowShape(s, {n}));
   const Rows rows = rowsOf(s, dof);

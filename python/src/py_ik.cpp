@@ -29,7 +29,8 @@ ik::DistanceMetric metricFromName(const std::string& name) {
   if (name == "max-abs") return ik::DistanceMetric::max_abs;
   if (name == "time") return ik::DistanceMetric::time;
   if (name == "max_abs") {  // the spelling before 0.6: the CLI's --metric max-abs is the one name now
-    if (PyErr_WarnEx(PyExc_DeprecationWarning, "IkSolver: metric 'max_abs' is deprecated, use 'max-abs' (as the CLI's --metric)", 1) < 0)
+    if (PyErr_WarnEx(PyExc_DeprecationWarning,
+                     "IkSolver: metric 'max_abs' is deprecated, use 'max-abs' (as the CLI's --metric)", 1) < 0)
       throw py::error_already_set();
     return ik::DistanceMetric::max_abs;
   }
@@ -276,12 +277,14 @@ py::tuple solveStatusTurn(PyIkSolver& s, py::handle t, py::handle status_arg, py
   std::vector<KDL::Frame> frames(n);
   framesOf(targets, 0, n, frames.data());
   KDL::JntArray q(s.dof());
-  if (!batch) return jointsAndCode(q, a.CartToJntStatusTurn(frames[0], static_cast<std::uint8_t>(status),
-                                                            static_cast<std::uint8_t>(turn), q));
+  if (!batch)
+    return jointsAndCode(
+        q, a.CartToJntStatusTurn(frames[0], static_cast<std::uint8_t>(status), static_cast<std::uint8_t>(turn), q));
   py::array_t<double> qs({static_cast<py::ssize_t>(n), py::ssize_t{6}});
   py::array_t<int> codes(static_cast<py::ssize_t>(n));
   for (std::size_t i = 0; i < n; ++i) {
-    const int code = a.CartToJntStatusTurn(frames[i], static_cast<std::uint8_t>(status), static_cast<std::uint8_t>(turn), q);
+    const int code =
+        a.CartToJntStatusTurn(frames[i], static_cast<std::uint8_t>(status), static_cast<std::uint8_t>(turn), q);
     for (unsigned j = 0; j < 6; ++j) qs.mutable_data()[6 * i + j] = code < 0 ? kNan : q(j);
     codes.mutable_data()[i] = code;
   }
@@ -316,8 +319,10 @@ void bindSolutions(py::module_& m) {
   py::class_<PyIkSolutions>(m, "IkSolutions",
                             "Every branch of an analytic IK solution in the fixed order 4*shoulder + 2*elbow + wrist "
                             "(docs/ik.md). Unpacks as (q, valid, status, turn, in_limits, code).")
-      .def_property_readonly("q", field<&PyIkSolutions::q>(), "(8, 6) or (N, 8, 6) joint values (rad); NaN where not valid")
-      .def_property_readonly("valid", field<&PyIkSolutions::valid>(), "(8,) or (N, 8) bool: the branch reaches the target")
+      .def_property_readonly("q", field<&PyIkSolutions::q>(),
+                             "(8, 6) or (N, 8, 6) joint values (rad); NaN where not valid")
+      .def_property_readonly("valid", field<&PyIkSolutions::valid>(),
+                             "(8,) or (N, 8) bool: the branch reaches the target")
       .def_property_readonly("in_limits", field<&PyIkSolutions::in_limits>(), "... and is inside every joint limit")
       .def_property_readonly("status", field<&PyIkSolutions::status>(), "KUKA Status of each branch (uint8)")
       .def_property_readonly("turn", field<&PyIkSolutions::turn>(), "KUKA Turn of each branch (uint8)")
@@ -328,11 +333,10 @@ void bindSolutions(py::module_& m) {
       .def_readonly("threads", &PyIkSolutions::threads, "stacks: the threads that ran")
       .def("__iter__",
            [](PyIkSolutions& r) {
-             return py::iter(py::make_tuple(solutionsField(r, &PyIkSolutions::q),
-                                            solutionsField(r, &PyIkSolutions::valid),
-                                            solutionsField(r, &PyIkSolutions::status),
-                                            solutionsField(r, &PyIkSolutions::turn),
-                                            solutionsField(r, &PyIkSolutions::in_limits), r.code));
+             return py::iter(
+                 py::make_tuple(solutionsField(r, &PyIkSolutions::q), solutionsField(r, &PyIkSolutions::valid),
+                                solutionsField(r, &PyIkSolutions::status), solutionsField(r, &PyIkSolutions::turn),
+                                solutionsField(r, &PyIkSolutions::in_limits), r.code));
            })
       .def("__repr__", &solutionsRepr);
 }
@@ -383,15 +387,15 @@ void bindSolve(py::class_<PyIkSolver>& c) {
         "The solution nearest to the seed (KDL's CartToJnt): T (4, 4) -> (q (dof,), code); T (N, 4, 4) -> "
         "(q (N, dof), codes (N,)), seed (dof,) or (N, dof) (None: zeros). q is NaN where code < 0. Stacks run "
         "without the GIL on `threads` threads (0: all cores; analytic solvers; KDL's numeric ones run on one).");
-  c.def("solve_all", &solveAll, "T"_a, "seed"_a = py::none(), py::kw_only(), "threads"_a = 1,
-        "simd"_a = "automatic", "progress"_a = py::none(), "out"_a = py::none(),
+  c.def("solve_all", &solveAll, "T"_a, "seed"_a = py::none(), py::kw_only(), "threads"_a = 1, "simd"_a = "automatic",
+        "progress"_a = py::none(), "out"_a = py::none(),
         "Every branch (analytic solvers): T (4, 4) -> IkSolutions with q (8, 6), valid, status, turn, in_limits "
         "(8,) and code; T (N, 4, 4) -> (N, 8, 6), (N, 8) ... and codes (N,), on the C++ batch path without the GIL. "
         "seed: the reference for free joints at singularities. out: the IkSolutions of an earlier stack of the "
         "same size, overwritten and returned (no new memory: a fresh 1e6-target result is ~0.4 GB that the OS "
         "must map on first touch); a cancelled call leaves it partly overwritten.");
   c.def("solve_status_turn", &solveStatusTurn, "T"_a, "status"_a, "turn"_a,
-      "The configuration a KUKA controller takes for an E6POS with this Status and Turn: T (4, 4) -> (q, code); "
+        "The configuration a KUKA controller takes for an E6POS with this Status and Turn: T (4, 4) -> (q, code); "
         "T (N, 4, 4) -> (q (N, 6), codes (N,)), one Status and Turn for every target; q is NaN where code < 0.");
 }
 
@@ -413,10 +417,12 @@ void bindIk(py::module_& m) {
       "(with E_NOT_OPW_CHAIN: the failed property, e.g. 'axes_2_3_parallel'); str() is the library's message.",
       PyExc_ValueError, nullptr);
   m.add_object("IkSolverError", py::handle(g_solver_error));
-  m.def("ik_solver_names", [] { return messageTexts(ik::ikSolverNames()); },
-        "The methods IkSolver accepts: the five built-ins in a fixed order, then those of the loaded solver plugins.");
-  m.def("detected_simd_level", [] { return std::string(ik::simdLevelName(ik::detectedSimdLevel())); },
-        "The SIMD level the batch IK uses on this CPU ('avx2', 'sse2' or 'scalar'; env KUKA_KDL_SIMD lowers it).");
+  m.def(
+      "ik_solver_names", [] { return messageTexts(ik::ikSolverNames()); },
+      "The methods IkSolver accepts: the five built-ins in a fixed order, then those of the loaded solver plugins.");
+  m.def(
+      "detected_simd_level", [] { return std::string(ik::simdLevelName(ik::detectedSimdLevel())); },
+      "The SIMD level the batch IK uses on this CPU ('avx2', 'sse2' or 'scalar'; env KUKA_KDL_SIMD lowers it).");
   bindSolutions(m);
   py::class_<PyIkSolver> c(m, "IkSolver",
                            "A position IK solver for a chain: 'opw', 'paul', 'quadratic' (closed forms: every branch, "
@@ -424,14 +430,19 @@ void bindIk(py::module_& m) {
                            "metric: how solve() picks the solution nearest to the seed ('l2', 'max_abs', 'time').");
   c.def(py::init<const PyChain&, const std::string&, const std::string&>(), "chain"_a, "method"_a = "opw",
         "metric"_a = "l2")
-      .def_property_readonly("method", [](const PyIkSolver& s) { return messageText(s.method()); },
-                             "The method's name ('opw', ...).")
+      .def_property_readonly(
+          "method", [](const PyIkSolver& s) { return messageText(s.method()); }, "The method's name ('opw', ...).")
       .def_property_readonly("dof", &PyIkSolver::dof, "The chain's number of joints.")
       .def_property_readonly("chain", &PyIkSolver::chain, "The chain the solver was made for.")
-      .def_property_readonly("analytic", [](const PyIkSolver& s) { return s.analytic() != nullptr; }, "True for the closed forms (opw, paul, quadratic).")
-      .def("str_error", [](const PyIkSolver& s, py::handle code) {
-             return messageText(s.codeText(intArgument<int>(code, "str_error: code", INT_MIN, INT_MAX)));
-           }, "code"_a, "The solver's text for a code (KDL's strError).")
+      .def_property_readonly(
+          "analytic", [](const PyIkSolver& s) { return s.analytic() != nullptr; },
+          "True for the closed forms (opw, paul, quadratic).")
+      .def(
+          "str_error",
+          [](const PyIkSolver& s, py::handle code) {
+            return messageText(s.codeText(intArgument<int>(code, "str_error: code", INT_MIN, INT_MAX)));
+          },
+          "code"_a, "The solver's text for a code (KDL's strError).")
       .def("status_turn", &statusTurn, "q"_a,
            "(Status, Turn) of 6 joint values on this arm (analytic solvers); q (N, 6) -> two (N,) uint8 arrays.")
       .def_property_readonly(

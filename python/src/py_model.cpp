@@ -18,10 +18,10 @@ using namespace pybind11::literals;
 
 py::dict jointDict(const model::JointInfo& j) {
   return py::dict("name"_a = messageText(j.name), "type"_a = model::toString(j.type),
-                  "parent"_a = messageText(j.parent_link), "child"_a = messageText(j.child_link), "origin"_a = matrixArray(j.origin),
-                  "axis"_a = std::vector<double>{j.axis.x(), j.axis.y(), j.axis.z()},
-                  "lower"_a = j.limits.lower, "upper"_a = j.limits.upper, "velocity"_a = j.limits.velocity,
-                  "effort"_a = j.limits.effort);
+                  "parent"_a = messageText(j.parent_link), "child"_a = messageText(j.child_link),
+                  "origin"_a = matrixArray(j.origin),
+                  "axis"_a = std::vector<double>{j.axis.x(), j.axis.y(), j.axis.z()}, "lower"_a = j.limits.lower,
+                  "upper"_a = j.limits.upper, "velocity"_a = j.limits.velocity, "effort"_a = j.limits.effort);
 }
 
 py::dict linkDict(const model::LinkInfo& l) {
@@ -60,7 +60,8 @@ py::array_t<double> fk(const PyChain& c, py::handle q, py::handle segment_arg) {
   warnJointUnits(c, rows, "fk: q");
   const py::ssize_t n = batch ? rows.shape(0) : 1;
   py::array_t<double> out = batch ? newDoubles({n, 4, 4}) : newDoubles({4, 4});
-  for (py::ssize_t i = 0; i < n; ++i) fkRow(chain, rows.data() + i * c.chain->dof(), segment, out.mutable_data() + 16 * i);
+  for (py::ssize_t i = 0; i < n; ++i)
+    fkRow(chain, rows.data() + i * c.chain->dof(), segment, out.mutable_data() + 16 * i);
   return out;
 }
 
@@ -71,8 +72,8 @@ py::array_t<double> jacobian(const PyChain& c, py::handle q) {
   const DoubleArray rows = toJointRows(q, dof, "jacobian: q", &batch);
   warnJointUnits(c, rows, "jacobian: q");
   const py::ssize_t n = batch ? rows.shape(0) : 1;
-  py::array_t<double> out = batch ? newDoubles({n, 6, static_cast<py::ssize_t>(dof)})
-                                  : newDoubles({6, static_cast<py::ssize_t>(dof)});
+  py::array_t<double> out =
+      batch ? newDoubles({n, 6, static_cast<py::ssize_t>(dof)}) : newDoubles({6, static_cast<py::ssize_t>(dof)});
   KDL::ChainJntToJacSolver solver(chain);
   KDL::JntArray jq(dof);
   KDL::Jacobian jac(dof);
@@ -99,37 +100,50 @@ void bindChain(py::module_& m) {
   py::class_<PyChain>(m, "Chain",
                       "A KDL chain between two links of a model, with the URDF limits of its joints (chain order). "
                       "Units: m, rad.")
-      .def_property_readonly("base", [](const PyChain& c) { return messageText(c.chain->base); }, "The link the chain starts at (its frame is the base frame of fk).")
-      .def_property_readonly("tip", [](const PyChain& c) { return messageText(c.chain->tip); }, "The link the chain ends at (fk gives its frame).")
-      .def_property_readonly("dof", [](const PyChain& c) { return c.chain->dof(); }, "The number of movable joints.")
-      .def_property_readonly("joint_names", [](const PyChain& c) { return messageTexts(c.chain->jointNames()); }, "The movable joints, in chain order (the order of q).")
-      .def_property_readonly("segment_names",
-                             [](const PyChain& c) {
-                               std::vector<std::string> names;
-                               for (const auto& s : c.chain->chain.segments) names.push_back(s.getName());
-                               return messageTexts(names);
-                             },
-                             "The KDL segments (fixed ones too), named after their child links.")
-      .def_property_readonly("lower", [](const PyChain& c) { return jointsArray(c.chain->lowerLimits()); },
-                             "Lower position limits (rad or m); -inf where a joint has none.")
-      .def_property_readonly("upper", [](const PyChain& c) { return jointsArray(c.chain->upperLimits()); },
-                             "Upper position limits; +inf where a joint has none.")
-      .def_property_readonly("velocity", [](const PyChain& c) { return jointsArray(c.chain->velocityLimits()); },
-                             "Speed limits (rad/s or m/s); +inf where none is given.")
-      .def_property_readonly("effort",
-                             [](const PyChain& c) {
-                               KDL::JntArray e(c.chain->dof());
-                               for (unsigned i = 0; i < e.rows(); ++i) e(i) = c.chain->joints[i].limits.effort;
-                               return jointsArray(e);
-                             },
-                             "Effort limits (N m or N); +inf where none is given.")
-      .def_property_readonly("joints",
-                             [](const PyChain& c) {
-                               py::list l;
-                               for (const auto& j : c.chain->joints) l.append(jointDict(j));
-                               return l;
-                             },
-                             "The URDF data of each movable joint (dicts), in chain order.")
+      .def_property_readonly(
+          "base", [](const PyChain& c) { return messageText(c.chain->base); },
+          "The link the chain starts at (its frame is the base frame of fk).")
+      .def_property_readonly(
+          "tip", [](const PyChain& c) { return messageText(c.chain->tip); },
+          "The link the chain ends at (fk gives its frame).")
+      .def_property_readonly(
+          "dof", [](const PyChain& c) { return c.chain->dof(); }, "The number of movable joints.")
+      .def_property_readonly(
+          "joint_names", [](const PyChain& c) { return messageTexts(c.chain->jointNames()); },
+          "The movable joints, in chain order (the order of q).")
+      .def_property_readonly(
+          "segment_names",
+          [](const PyChain& c) {
+            std::vector<std::string> names;
+            for (const auto& s : c.chain->chain.segments) names.push_back(s.getName());
+            return messageTexts(names);
+          },
+          "The KDL segments (fixed ones too), named after their child links.")
+      .def_property_readonly(
+          "lower", [](const PyChain& c) { return jointsArray(c.chain->lowerLimits()); },
+          "Lower position limits (rad or m); -inf where a joint has none.")
+      .def_property_readonly(
+          "upper", [](const PyChain& c) { return jointsArray(c.chain->upperLimits()); },
+          "Upper position limits; +inf where a joint has none.")
+      .def_property_readonly(
+          "velocity", [](const PyChain& c) { return jointsArray(c.chain->velocityLimits()); },
+          "Speed limits (rad/s or m/s); +inf where none is given.")
+      .def_property_readonly(
+          "effort",
+          [](const PyChain& c) {
+            KDL::JntArray e(c.chain->dof());
+            for (unsigned i = 0; i < e.rows(); ++i) e(i) = c.chain->joints[i].limits.effort;
+            return jointsArray(e);
+          },
+          "Effort limits (N m or N); +inf where none is given.")
+      .def_property_readonly(
+          "joints",
+          [](const PyChain& c) {
+            py::list l;
+            for (const auto& j : c.chain->joints) l.append(jointDict(j));
+            return l;
+          },
+          "The URDF data of each movable joint (dicts), in chain order.")
       .def("fk", &fk, "q"_a, "segment"_a = -1,
            "Forward kinematics (KDL::ChainFkSolverPos_recursive): q of shape (dof,) -> the tip frame in the base "
            "frame as a 4x4 homogeneous matrix; q of shape (N, dof) -> (N, 4, 4). segment: the frame after that "
@@ -165,40 +179,51 @@ void bindModel(py::module_& m) {
           [](const std::string& text, const std::string& source) {
             return PyModel{std::make_shared<const model::RobotModel>(model::RobotModel::fromString(text, source))};
           },
-          "text"_a, "source"_a = "<string>", "Loads URDF text; source names it in messages. Raises kuka_kdl.ModelError.")
-      .def_property_readonly("name", [](const PyModel& p) { return messageText(p.model->name()); }, "The <robot name>.")
-      .def_property_readonly("source", [](const PyModel& p) { return pathObject(p.model->source()); }, "The file it was loaded from, or the source given to from_string.")
-      .def_property_readonly("root_link", [](const PyModel& p) { return messageText(p.model->rootLink()); }, "The root link of the tree.")
-      .def_property_readonly("warnings", [](const PyModel& p) { return messageTexts(p.model->warnings()); }, "Non-fatal remarks of the loader (e.g. the root link's inertia, which KDL ignores).")
-      .def_property_readonly("link_names",
-                             [](const PyModel& p) {
-                               std::vector<std::string> n;
-                               for (const auto& l : p.model->links()) n.push_back(l.name);
-                               return messageTexts(n);
-                             },
-                             "Every link's name, in tree order.")
-      .def_property_readonly("joint_names",
-                             [](const PyModel& p) {
-                               std::vector<std::string> n;
-                               for (const auto& j : p.model->joints()) n.push_back(j.name);
-                               return messageTexts(n);
-                             },
-                             "Every joint's name (fixed ones too), in tree order.")
-      .def_property_readonly("links",
-                             [](const PyModel& p) {
-                               py::list l;
-                               for (const auto& k : p.model->links()) l.append(linkDict(k));
-                               return l;
-                             },
-                             "Every link (dicts: name, parent_joint, mass, com, inertial_origin, inertia "
-                             "[ixx, ixy, ixz, iyy, iyz, izz] as written), in tree order.")
-      .def_property_readonly("joints",
-                             [](const PyModel& p) {
-                               py::list l;
-                               for (const auto& j : p.model->joints()) l.append(jointDict(j));
-                               return l;
-                             },
-                             "Every joint (dicts), in tree order.")
+          "text"_a, "source"_a = "<string>",
+          "Loads URDF text; source names it in messages. Raises kuka_kdl.ModelError.")
+      .def_property_readonly(
+          "name", [](const PyModel& p) { return messageText(p.model->name()); }, "The <robot name>.")
+      .def_property_readonly(
+          "source", [](const PyModel& p) { return pathObject(p.model->source()); },
+          "The file it was loaded from, or the source given to from_string.")
+      .def_property_readonly(
+          "root_link", [](const PyModel& p) { return messageText(p.model->rootLink()); }, "The root link of the tree.")
+      .def_property_readonly(
+          "warnings", [](const PyModel& p) { return messageTexts(p.model->warnings()); },
+          "Non-fatal remarks of the loader (e.g. the root link's inertia, which KDL ignores).")
+      .def_property_readonly(
+          "link_names",
+          [](const PyModel& p) {
+            std::vector<std::string> n;
+            for (const auto& l : p.model->links()) n.push_back(l.name);
+            return messageTexts(n);
+          },
+          "Every link's name, in tree order.")
+      .def_property_readonly(
+          "joint_names",
+          [](const PyModel& p) {
+            std::vector<std::string> n;
+            for (const auto& j : p.model->joints()) n.push_back(j.name);
+            return messageTexts(n);
+          },
+          "Every joint's name (fixed ones too), in tree order.")
+      .def_property_readonly(
+          "links",
+          [](const PyModel& p) {
+            py::list l;
+            for (const auto& k : p.model->links()) l.append(linkDict(k));
+            return l;
+          },
+          "Every link (dicts: name, parent_joint, mass, com, inertial_origin, inertia "
+          "[ixx, ixy, ixz, iyy, iyz, izz] as written), in tree order.")
+      .def_property_readonly(
+          "joints",
+          [](const PyModel& p) {
+            py::list l;
+            for (const auto& j : p.model->joints()) l.append(jointDict(j));
+            return l;
+          },
+          "Every joint (dicts), in tree order.")
       .def(
           "chain",
           [](const PyModel& p, const std::optional<std::string>& base, const std::optional<std::string>& tip) {

@@ -139,9 +139,10 @@ void requireOk(const PyStudy& p) {
 
 py::dict summaryDict(const PyStudy& p) {
   const task::StudyResult& r = p.result;
-  return py::dict("joint_names"_a = messageTexts(r.joint_names), "max_abs_tau"_a = r.max_abs_tau, "max_abs_qd"_a = r.max_abs_qd,
-                  "velocity_limit"_a = r.velocity_limit, "max_rel_diff_le"_a = r.max_rel_diff_le,
-                  "min_manipulability"_a = r.min_manipulability, "final_control_error"_a = r.final_control_error);
+  return py::dict("joint_names"_a = messageTexts(r.joint_names), "max_abs_tau"_a = r.max_abs_tau,
+                  "max_abs_qd"_a = r.max_abs_qd, "velocity_limit"_a = r.velocity_limit,
+                  "max_rel_diff_le"_a = r.max_rel_diff_le, "min_manipulability"_a = r.min_manipulability,
+                  "final_control_error"_a = r.final_control_error);
 }
 
 }  // namespace

@@ -291,8 +291,8 @@ task::PlacementGrid placementGrid(const py::dict& g, py::handle threads) {
 }
 
 py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text, const std::string& source,
-                         py::handle tool, py::handle payload, py::handle status, double ptp_override,
-                         const py::dict& g, py::handle threads, py::handle progress) {
+                         py::handle tool, py::handle payload, py::handle status, double ptp_override, const py::dict& g,
+                         py::handle threads, py::handle progress) {
   auto [prog, label] = weldProgram(program, is_text, source);
   const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
   task::PlacementGrid grid = placementGrid(g, threads);
@@ -317,9 +317,8 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
   if (s.result.outcome == core::Outcome::invalid_input)
     raiseText("weld.search_placement: " + s.result.where + ": " + s.result.message);
   py::dict out("found"_a = s.found(), "outcome"_a = core::toString(s.result.outcome),
-               "message"_a = messageText(s.result.message),
-               "score"_a = s.score, "evaluated"_a = s.evaluated, "accepted"_a = s.accepted,
-               "placement"_a = matrixArray(s.placement));
+               "message"_a = messageText(s.result.message), "score"_a = s.score, "evaluated"_a = s.evaluated,
+               "accepted"_a = s.accepted, "placement"_a = matrixArray(s.placement));
   out["job"] = s.found() ? py::object(jobDict(std::move(w), chain.dof())) : py::object(py::none());
   return out;
 }
@@ -336,8 +335,7 @@ void bindTask(py::module_& m) {
       +[](const PyWeldRun& r) { return task::weldSummaryText(r.inputs, r.program, r.cell, r.result); },
       +[](const PyWeldRun& r) { return task::weldSamplesCsv(r.result, r.joint_names); });
   w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a, "status"_a,
-        "dt"_a, "ptp_override"_a,
-        "max_samples"_a,
+        "dt"_a, "ptp_override"_a, "max_samples"_a,
         "task::runWeldJob on robot's base_link -> flange chain (Ctrl-C stops it): a dict of outcome, solved, "
         "where, status, fields (as json.loads of task::weldJson has them), samples and points arrays, native.");
   w.def("search_placement", &searchPlacement, "robot"_a, "program"_a, "is_text"_a, "source"_a, "tool"_a, "payload"_a,

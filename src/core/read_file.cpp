@@ -38,7 +38,7 @@ Result readFile(const std::string& path, std::string& contents, std::size_t max_
   contents.clear();
   const bool is_stdin = dash_is_stdin && path == "-";
   if (path.find('\0') != std::string::npos) {  // the system would open the name up to its NUL: another file
-    std::string shown;  // a NUL in a message would end it (what() is a C string)
+    std::string shown;                         // a NUL in a message would end it (what() is a C string)
     for (const char c : path) shown += c == '\0' ? std::string("\\0") : std::string(1, c);
     return Result::failure(Outcome::io_error,
                            (what.empty() ? "" : what + " '" + shown + "': ") + "its name holds a NUL byte", shown);

@@ -48,8 +48,7 @@ void LagrangeEuler::rebuildPseudoInertias() {
       if (k > 0) t = t * core::toMatrix4(seg.pose(0.0));  // fixed segment: its pose does not depend on q
       l.pseudo += t * model::pseudoInertia(seg.getInertia()) * t.transpose();
     }
-    if (&l == &links_.back() && payload_.getMass() != 0)
-      l.pseudo += t * model::pseudoInertia(payload_) * t.transpose();
+    if (&l == &links_.back() && payload_.getMass() != 0) l.pseudo += t * model::pseudoInertia(payload_) * t.transpose();
   }
 }
 

@@ -36,8 +36,10 @@ core::Result checkPayload(const KDL::RigidBodyInertia& payload) {
   const double tol = 1e-12 * std::max(about_origin.cwiseAbs().maxCoeff(), c.principal_moments.cwiseAbs().maxCoeff());
   const Eigen::Vector3d& p = c.principal_moments;  // ascending
   if ((about_com - about_com.transpose()).cwiseAbs().maxCoeff() > tol || p(0) < -tol)
-    return fail("the rotational inertia about the centre of mass is not symmetric positive semi-definite "
-                "(principal moments " + momentsText(p) + ")");
+    return fail(
+        "the rotational inertia about the centre of mass is not symmetric positive semi-definite "
+        "(principal moments " +
+        momentsText(p) + ")");
   if (p(0) + p(1) < p(2) - tol)
     return fail("the principal moments violate the triangle inequality I1 + I2 >= I3 (" + momentsText(p) + ")");
   return core::Result::success();

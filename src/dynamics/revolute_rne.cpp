@@ -71,7 +71,7 @@ RevoluteRne::RevoluteRne(const KDL::Chain& chain, const KDL::Vector& gravity) {
   for (int i = 0; i < 3; ++i) gravity_[i] = gravity(i);
   KDL::Frame to_here = KDL::Frame::Identity();  // the last body's frame (or the base) -> the current segment's root
   KDL::RigidBodyInertia inertia = KDL::RigidBodyInertia::Zero();  // the last body's, in its frame
-  const auto close = [&] {  // stores the last body's inertia
+  const auto close = [&] {                                        // stores the last body's inertia
     if (bodies_.empty()) return;
     Body& b = bodies_.back();
     b.mass = inertia.getMass();
@@ -91,8 +91,7 @@ RevoluteRne::RevoluteRne(const KDL::Chain& chain, const KDL::Vector& gravity) {
       continue;
     }
     const KDL::Joint::JointType type = joint.getType();
-    if (type != KDL::Joint::RotAxis && type != KDL::Joint::RotX && type != KDL::Joint::RotY &&
-        type != KDL::Joint::RotZ)
+    if (type != KDL::Joint::RotAxis && type != KDL::Joint::RotX && type != KDL::Joint::RotY && type != KDL::Joint::RotZ)
       return;
     const KDL::Vector axis = joint.JointAxis();
     const KDL::Vector origin = type == KDL::Joint::RotAxis ? joint.JointOrigin() : KDL::Vector::Zero();

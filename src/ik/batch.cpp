@@ -25,12 +25,12 @@ struct detail::BatchAccess {
   }
   static const Kernel& kernel(const Solver& s) noexcept { return s.kernel(); }
   static const Tolerances& tolerances(const Solver& s) noexcept { return s.options_.tolerances; }
-  static int all(const Solver& s, const KDL::Frame& f, const double* seed, Branches& b, int count,
-                 IkSolutionSet& out, SimdLevel level) noexcept {
+  static int all(const Solver& s, const KDL::Frame& f, const double* seed, Branches& b, int count, IkSolutionSet& out,
+                 SimdLevel level) noexcept {
     return s.allFromBranches(f, seed, b, count, out, level);
   }
-  static int nearest(const Solver& s, const KDL::Frame& f, const double* seed, const Branches& b, int count,
-                     double* q, SimdLevel level) noexcept {
+  static int nearest(const Solver& s, const KDL::Frame& f, const double* seed, const Branches& b, int count, double* q,
+                     SimdLevel level) noexcept {
     return s.nearestFromBranches(f, seed, b, count, q, level);
   }
   static bool inLimits(const Solver& s, const double* q) noexcept {
@@ -54,7 +54,7 @@ struct Job {
   FrameRows rows;                      // as matrices
   std::size_t n = 0;
   BatchSeeds seeds;
-  IkSolutionSet* all_sets = nullptr;   // solveAllBatch into sets, or
+  IkSolutionSet* all_sets = nullptr;         // solveAllBatch into sets, or
   const BranchArrays* all_arrays = nullptr;  // into arrays
   const NearestArrays* nearest = nullptr;    // solveNearestBatch
   int* codes = nullptr;

@@ -192,7 +192,8 @@ bool parseTargetLine(std::string_view line, const detail::BatchLines& in, PoseFo
                               ", got " + std::to_string(got),
                           in.lineNumber());
   if (!kuka) {
-    if (const std::string why = frameRowsProblem(v); !why.empty()) throw BatchInputError(where + ": " + why, in.lineNumber());
+    if (const std::string why = frameRowsProblem(v); !why.empty())
+      throw BatchInputError(where + ": " + why, in.lineNumber());
     std::copy(v, v + 16, m);
     return true;
   }
@@ -246,8 +247,8 @@ BatchSummary solveBatchBlock(const ChainIkSolverPos_Analytic& solver, bool all, 
   }
   static const double kZero[6] = {};
   b.q.assign(6 * n, 0.0), b.status.resize(n), b.turn.resize(n), b.in_limits.resize(n);
-  const NearestArrays out{b.q.data(), b.codes.data(), b.status.data(), nullptr, b.turn.data(),
-                          reinterpret_cast<bool*>(b.in_limits.data())};
+  const NearestArrays out{b.q.data(), b.codes.data(), b.status.data(),
+                          nullptr,    b.turn.data(),  reinterpret_cast<bool*>(b.in_limits.data())};
   return solveNearestBatch(solver, rows, n, {seed ? seed : kZero, 1}, out, options);
 }
 
@@ -370,7 +371,8 @@ struct BatchWriter::Impl {
       p.failed += !solved;
       if (!solved) p.sols.clear();
       if (o.json)
-        appendJson(fixed_fields, b.lines[i], b.rows.data() + 16 * i, b.codes[i], message(p, b.codes[i]), p.sols, p.text);
+        appendJson(fixed_fields, b.lines[i], b.rows.data() + 16 * i, b.codes[i], message(p, b.codes[i]), p.sols,
+                   p.text);
       else
         appendCsv(b.all, b.lines[i], b.codes[i], p.sols, p.text);
     }

@@ -23,7 +23,8 @@ constexpr double kLimitTol = 1e-12;
 // The layouts src/ik/simd/branches_avx2.cpp reads and writes as bytes, and the metric's numbers there.
 namespace layout = detail::layout;
 static_assert(sizeof(Branch) == layout::kBranchSize && offsetof(Branch, q) == layout::kBranchQ &&
-              offsetof(Branch, valid) == layout::kBranchValid && offsetof(Branch, overhead) == layout::kBranchOverhead &&
+              offsetof(Branch, valid) == layout::kBranchValid &&
+              offsetof(Branch, overhead) == layout::kBranchOverhead &&
               offsetof(Branch, singular) == layout::kBranchSingular && offsetof(Branch, free) == layout::kBranchFree);
 static_assert(sizeof(IkSolution) == layout::kSolutionSize && offsetof(IkSolution, q) == layout::kSolutionQ &&
               offsetof(IkSolution, valid) == layout::kSolutionValid &&
@@ -80,7 +81,7 @@ ChainIkSolverPos_Analytic::ChainIkSolverPos_Analytic(detail::Method method, cons
   }
   constructKernel(method, kernel_);
   try {
-    rebuild();  // complete: no second step
+    rebuild();     // complete: no second step
   } catch (...) {  // the destructor does not run for a constructor that throws: end the kernel here
     kernel().~Kernel();
     throw;
@@ -246,7 +247,9 @@ double ChainIkSolverPos_Analytic::distanceScale(const double* seed) const noexce
 
 namespace {
 // |a − b|·scale without overflow (scale a power of two; 1: exactly |a − b|).
-inline double scaledDistance(double a, double b, double scale) noexcept { return std::abs(a * scale - b * scale); }
+inline double scaledDistance(double a, double b, double scale) noexcept {
+  return std::abs(a * scale - b * scale);
+}
 
 // One joint's distance added to a metric's running cost: every metric only grows joint by joint.
 inline double addDistance(DistanceMetric metric, double cost, double d, double v) noexcept {
@@ -535,9 +538,8 @@ int ChainIkSolverPos_Analytic::CartToJnt(const KDL::JntArray& q_init, const KDL:
   return (error = nearestFromBranches(p_in, seed, branches, valid_count, q_out.data.data(), SimdLevel::scalar));
 }
 
-int ChainIkSolverPos_Analytic::nearestFromBranches(const KDL::Frame& p_in, const double* seed,
-                                                   const Branches& branches, int valid_count, double* q,
-                                                   SimdLevel level) const noexcept {
+int ChainIkSolverPos_Analytic::nearestFromBranches(const KDL::Frame& p_in, const double* seed, const Branches& branches,
+                                                   int valid_count, double* q, SimdLevel level) const noexcept {
   if (valid_count == 0) return E_OUT_OF_REACH;
   Nearest best{kInf, {0, 0, 0, 0, 0, 0}, seed[0], 0};
   unsigned free = 0;

@@ -298,11 +298,13 @@ double fkResidual(const KDL::Chain& chain, const OpwModel& m) {
 // and A3 (a joint is free on every pose), which the closed form cannot serve.
 OpwExtraction checkArmLengths(const OpwModel& m) {
   if (!(m.g.c2 > 0))
-    return fail("upper_arm_length", "the upper arm has zero length (c2 = 0: axis 3 on axis 2), so the wrist "
-                                    "centre does not fix A2 and A3 apart");
+    return fail("upper_arm_length",
+                "the upper arm has zero length (c2 = 0: axis 3 on axis 2), so the wrist "
+                "centre does not fix A2 and A3 apart");
   if (!(m.forearmLength() > 0))
-    return fail("forearm_length", "the forearm has zero length (c3 = a2 = 0: the wrist centre on axis 3), so "
-                                  "the wrist centre does not fix A3");
+    return fail("forearm_length",
+                "the forearm has zero length (c3 = a2 = 0: the wrist centre on axis 3), so "
+                "the wrist centre does not fix A3");
   return {};
 }
 

@@ -148,9 +148,9 @@ KinematicChain RobotModel::defaultChain(const std::string& base, const std::stri
   if (ends.tip.empty() && !ends.candidates.empty()) {
     std::string list;
     for (const std::string& c : ends.candidates) list += (list.empty() ? "" : ", ") + c;
-    throw ModelError(ModelError::Code::no_chain, source_, "link '" + ends.base + "'",
-                     "no 'tool0' and the tree branches below '" + ends.base + "': give the tip link (one of " + list +
-                         ")");
+    throw ModelError(
+        ModelError::Code::no_chain, source_, "link '" + ends.base + "'",
+        "no 'tool0' and the tree branches below '" + ends.base + "': give the tip link (one of " + list + ")");
   }
   return chain(ends.base, ends.tip);
 }

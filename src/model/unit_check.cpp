@@ -93,8 +93,9 @@ std::optional<UnitHint> UnitCheck::target(const KDL::Frame& target) const {
   h.kind = UnitHint::Kind::target_beyond_reach;
   h.value = target.p.Norm();
   h.bound = 2 * reach_;
-  h.message = "the target is " + core::general(h.value, 6) + " m from the base, farther than twice the arm's reach (2 x " +
-              core::general(reach_, 4) + " m): millimetres given as metres?";
+  h.message = "the target is " + core::general(h.value, 6) +
+              " m from the base, farther than twice the arm's reach (2 x " + core::general(reach_, 4) +
+              " m): millimetres given as metres?";
   return h;
 }
 

@@ -91,7 +91,8 @@ Tree buildTree(const Definitions& d, UrdfStructure& s) {
     for (const auto& [role, link] :
          {std::pair<const char*, const std::string&>{"parent", j.parent}, {"child", j.child}})
       if (link.empty()) {
-        s.problems.push_back({Kind::missing_link, jointElement(j.name), std::string("has no <") + role + " link=\"...\">"});
+        s.problems.push_back(
+            {Kind::missing_link, jointElement(j.name), std::string("has no <") + role + " link=\"...\">"});
         ok = false;
       } else if (!s.link_lines.count(link)) {
         s.problems.push_back(
@@ -101,7 +102,8 @@ Tree buildTree(const Definitions& d, UrdfStructure& s) {
     if (!ok) continue;
     if (t.parent_of.count(j.child)) {
       s.problems.push_back({Kind::multiple_parents, linkElement(j.child),
-                            "is the child of joint '" + j.name + "' and of another joint (a link has one parent)", j.line});
+                            "is the child of joint '" + j.name + "' and of another joint (a link has one parent)",
+                            j.line});
       continue;
     }
     t.parent_of[j.child] = j.parent;

@@ -136,9 +136,9 @@ double poseError(const KDL::Frame& a, const KDL::Frame& b) {
 // The round trips' findings over a range of trips.
 struct RoundTrips {
   long missed = 0;
-  double residual = 0;        // NaN once any residual is NaN (in any order: NaN sticks)
-  long first_miss = -1;       // the index of the first trip that did not find its q
-  std::string first_miss_q;   // and its q
+  double residual = 0;       // NaN once any residual is NaN (in any order: NaN sticks)
+  long first_miss = -1;      // the index of the first trip that did not find its q
+  std::string first_miss_q;  // and its q
 };
 
 // One block of drawn trips (q as seeds, FK targets, every IK branch).
@@ -176,7 +176,7 @@ void merge(RoundTrips& r, const RoundTrips& later) {
   if (r.missed == 0 && later.missed > 0) r.first_miss = later.first_miss, r.first_miss_q = later.first_miss_q;
   r.missed += later.missed;
   r.residual = std::isnan(r.residual) || std::isnan(later.residual) ? std::numeric_limits<double>::quiet_NaN()
-                                                                     : std::max(r.residual, later.residual);
+                                                                    : std::max(r.residual, later.residual);
 }
 
 // \p n round trips: random q in limits -> FK -> every IK branch (seeded with q), in blocks: the IK through
@@ -267,8 +267,8 @@ void checkFidelity(const urdf::ModelInterface& urdf, const model::KinematicChain
   report.metrics["fidelity.configurations"] = n;
   report.metrics["fidelity.fk_max_position_error"] = max_p;
   report.metrics["fidelity.fk_max_rotation_error"] = max_r;
-  const std::string figures =
-      std::to_string(n) + " random configurations: largest difference " + core::general(max_p) + " m, " + core::general(max_r) + " rad";
+  const std::string figures = std::to_string(n) + " random configurations: largest difference " + core::general(max_p) +
+                              " m, " + core::general(max_r) + " rad";
   if (max_p <= kFkTolerance && max_r <= kFkTolerance)
     report.add("fidelity.fk", "", "KDL chain FK equals the URDF's pose composition on " + figures);
   else
@@ -300,8 +300,9 @@ void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Re
     offsets += (i ? " " : "") + core::general(ex.model.offset[static_cast<std::size_t>(i)]);
   }
   report.add("ik.opw", "",
-             "OPW-class: a1 " + core::general(g.a1) + ", a2 " + core::general(g.a2) + ", b " + core::general(g.b) + ", c1 " + core::general(g.c1) + ", c2 " +
-                 core::general(g.c2) + ", c3 " + core::general(g.c3) + ", c4 " + core::general(g.c4) + " m; signs " + signs + "; offsets " + offsets +
+             "OPW-class: a1 " + core::general(g.a1) + ", a2 " + core::general(g.a2) + ", b " + core::general(g.b) +
+                 ", c1 " + core::general(g.c1) + ", c2 " + core::general(g.c2) + ", c3 " + core::general(g.c3) +
+                 ", c4 " + core::general(g.c4) + " m; signs " + signs + "; offsets " + offsets +
                  " rad; FK residual of the analytic model " + core::general(ex.fk_residual));
   if (options.states <= 0) return;
 
@@ -315,11 +316,13 @@ void checkAnalyticIk(const model::KinematicChain& kc, const Options& options, Re
   report.metrics["ik.round_trip_max_residual"] = residual;
   const std::string summary = std::to_string(n) + " round trips (random q in limits -> FK -> all IK branches): ";
   if (missed == 0 && residual <= kFkTolerance)
-    report.add("ik.round_trip", "", summary + "the generating q found every time, largest residual " + core::general(residual));
+    report.add("ik.round_trip", "",
+               summary + "the generating q found every time, largest residual " + core::general(residual));
   else
     report.add("ik.round_trip_failed", "",
                summary + std::to_string(missed) + " did not find the generating q" +
-                   (missed ? " (first: " + first_miss + ")" : std::string()) + ", largest residual " + core::general(residual));
+                   (missed ? " (first: " + first_miss + ")" : std::string()) + ", largest residual " +
+                   core::general(residual));
 }
 
 void checkDynamics(const model::KinematicChain& kc, const Options& options, Report& report, Progress& progress) {

@@ -19,7 +19,8 @@ std::string jointElement(const std::string& name) {
   return "joint '" + name + "'";
 }
 
-std::optional<model::KinematicChain> checkChain(const model::RobotModel& model, const Options& options, Report& report) {
+std::optional<model::KinematicChain> checkChain(const model::RobotModel& model, const Options& options,
+                                                Report& report) {
   if (!options.chain_checks) return std::nullopt;
   const model::RobotModel::ChainEnds ends = model.defaultChainEnds(options.base, options.tip);
   if (ends.tip.empty() && !ends.candidates.empty()) {
@@ -79,8 +80,10 @@ void checkLimits(const model::RobotModel& model, Report& report) {
       continue;
     }
     if (l.has_position_limits && !(l.lower < l.upper))
-      report.add("limits.order", el, "lower limit " + core::general(l.lower) + " is not below upper limit " + core::general(l.upper));
-    if (!(l.velocity > 0)) report.add("limits.velocity", el, "velocity limit " + core::general(l.velocity) + " is not positive");
+      report.add("limits.order", el,
+                 "lower limit " + core::general(l.lower) + " is not below upper limit " + core::general(l.upper));
+    if (!(l.velocity > 0))
+      report.add("limits.velocity", el, "velocity limit " + core::general(l.velocity) + " is not positive");
     if (l.effort < 0) report.add("limits.effort", el, "effort limit " + core::general(l.effort) + " is negative");
   }
 }
@@ -120,9 +123,11 @@ void checkCentreOfMass(const model::LinkInfo& link, const std::string& el, Repor
     }
     if (insideShape(s, com)) return;
   }
-  const std::string where = "(" + core::general(com.x()) + ", " + core::general(com.y()) + ", " + core::general(com.z()) + ") m";
-  const bool primitives = std::any_of(link.collisions.begin(), link.collisions.end(),
-                                      [](const model::CollisionShape& s) { return s.kind != model::CollisionShape::Kind::mesh; });
+  const std::string where =
+      "(" + core::general(com.x()) + ", " + core::general(com.y()) + ", " + core::general(com.z()) + ") m";
+  const bool primitives =
+      std::any_of(link.collisions.begin(), link.collisions.end(),
+                  [](const model::CollisionShape& s) { return s.kind != model::CollisionShape::Kind::mesh; });
   if (mesh)
     report.add(
         "inertia.com_mesh_skipped", el,
@@ -194,7 +199,8 @@ void checkInertias(const model::RobotModel& model, Report& report) {
     }
     const auto c = model::checkInertia(in);  // (found by ADL: model/inertia.hpp)
     const Eigen::Vector3d& p = c.principal_moments;
-    const std::string moments = "principal moments " + core::general(p(0)) + ", " + core::general(p(1)) + ", " + core::general(p(2)) + " kg·m²";
+    const std::string moments =
+        "principal moments " + core::general(p(0)) + ", " + core::general(p(1)) + ", " + core::general(p(2)) + " kg·m²";
     if (!c.positive_definite)
       report.add("inertia.not_positive_definite", el,
                  "inertia tensor is not symmetric positive definite (" + moments + ")");
@@ -203,8 +209,8 @@ void checkInertias(const model::RobotModel& model, Report& report) {
                  "principal moments violate the triangle inequality I1 + I2 >= I3 (" + moments + ")");
     if (!c.pseudo_inertia_pd)
       report.add("inertia.pseudo_inertia", el,
-                 "4x4 pseudo-inertia is not positive definite (smallest eigenvalue " + core::general(c.min_pseudo_eigenvalue) +
-                     "): no rigid body has these parameters");
+                 "4x4 pseudo-inertia is not positive definite (smallest eigenvalue " +
+                     core::general(c.min_pseudo_eigenvalue) + "): no rigid body has these parameters");
     checkCentreOfMass(link, el, report);
   }
 }

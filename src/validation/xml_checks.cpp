@@ -18,7 +18,6 @@ int lineAt(const std::string& xml, std::size_t pos) {
   return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
 }
 
-
 // "--" inside a comment is not well-formed XML (XML 1.0 §2.5): urdfdom and tinyxml2 accept it, but
 // strict parsers (libxml2, Python's, so xacro) reject the file.
 void checkComments(const std::string& xml, Report& report) {

@@ -162,8 +162,8 @@ TEST_F(Cli, IkNumericSolversAndFailures) {
 }
 
 TEST_F(Cli, DynamicsJsonAgreesBetweenRneAndLagrangeEuler) {
-  const RunResult r =
-      run("dynamics kr6 --joints 0.1,-1.2,1.4,0.3,0.6,-0.2 --qd 0.5,-0.4,0.3,1,1,1 --qdd 1,2,3,4,5,6 --payload 6 --json");
+  const RunResult r = run(
+      "dynamics kr6 --joints 0.1,-1.2,1.4,0.3,0.6,-0.2 --qd 0.5,-0.4,0.3,1,1,1 --qdd 1,2,3,4,5,6 --payload 6 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["tau_rne"].size(), 6u);
@@ -241,9 +241,9 @@ TEST_F(Cli, WeldOutWritesPathSummaryPlotsAndKrl) {
   const fs::path out = dir_ / "weld";
   const RunResult r = run("weld --dt 0.05 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"weld_path.csv", "summary.txt", "summary.json", "weld_paper.src", "weld_paper.dat",
-                        "weld_joints.png", "weld_speeds.png", "weld_torques.png", "weld_tool_path.png",
-                        "weld_cell.html"})
+  for (const char* f :
+       {"weld_path.csv", "summary.txt", "summary.json", "weld_paper.src", "weld_paper.dat", "weld_joints.png",
+        "weld_speeds.png", "weld_torques.png", "weld_tool_path.png", "weld_cell.html"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   EXPECT_EQ(slurp(out / "weld_cell.html").substr(0, 15), "<!DOCTYPE html>");  // kuka-kdl view's page, tests/view
   const std::string csv = slurp(out / "weld_path.csv");

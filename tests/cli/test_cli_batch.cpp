@@ -318,8 +318,8 @@ TEST_F(CliBatch, LongestLineSameFromAFileAndAPipe) {
     const std::string args = " ik kr6 --pose-format kuka --batch ";
     const CliRun from_file = run(args + file.string());
     const fs::path out = dir_ / "pipe_out", err = dir_ / "pipe_err";
-    const std::string cmd = "cat " + file.string() + " | " + KUKA_KDL_CLI + args + "- >" + out.string() + " 2>" +
-                            err.string();
+    const std::string cmd =
+        "cat " + file.string() + " | " + KUKA_KDL_CLI + args + "- >" + out.string() + " 2>" + err.string();
     const int status = std::system(cmd.c_str());
     const CliRun from_pipe{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
     SCOPED_TRACE(std::to_string(length) + " bytes");
@@ -327,7 +327,8 @@ TEST_F(CliBatch, LongestLineSameFromAFileAndAPipe) {
     EXPECT_EQ(from_pipe.code, from_file.code) << from_pipe.err;
     EXPECT_EQ(from_pipe.out, from_file.out);
     if (length == 65536) EXPECT_EQ(std::count(from_file.out.begin(), from_file.out.end(), '\n'), 3);
-    if (length > 65536) EXPECT_NE(from_pipe.err.find(":1: longer than 65,536 bytes"), std::string::npos) << from_pipe.err;
+    if (length > 65536)
+      EXPECT_NE(from_pipe.err.find(":1: longer than 65,536 bytes"), std::string::npos) << from_pipe.err;
   }
 }
 

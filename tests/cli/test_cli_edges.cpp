@@ -179,8 +179,9 @@ TEST_F(CliEdges, AHugeFiniteSeedStillGivesTheNearestSolution) {
     EXPECT_EQ(answers[0], answers[1]);
     EXPECT_EQ(answers[0], answers[2]);
     test::CliRun batch;
-    batch.args = {"ik", "kr16ks", "--tip", "flange", "--batch", write("t.txt", "1088,0,1320,0,30,0\n"),
-                  "--pose-format", "kuka", "--json", "--seed", seeds};
+    batch.args = {
+        "ik",   "kr16ks", "--tip",  "flange", "--batch", write("t.txt", "1088,0,1320,0,30,0\n"), "--pose-format",
+        "kuka", "--json", "--seed", seeds};
     batch.out_dir = dir_.string();
     const test::CliResult b = test::runCli(batch);
     EXPECT_EQ(b.code, 0) << b.out << b.err;
@@ -197,8 +198,7 @@ TEST_F(CliEdges, ATrajectoryOfTooManySamplesIsRefusedAtOnceAndMaxSamplesRaisesTh
   test::CliResult r = run("trajectory kr6 --dt 0.000003 --out " + out.string());
   // No clock: the work refused takes minutes and GBs, and run() fails a run past the runner's 60 s.
   EXPECT_EQ(r.code, 1) << r.err;
-  for (const char* part : {"the path would have 1.99e+06 samples", " GB and ", "the cap is 800000",
-                           "--max-samples N"})
+  for (const char* part : {"the path would have 1.99e+06 samples", " GB and ", "the cap is 800000", "--max-samples N"})
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " in: " << r.err;
   EXPECT_FALSE(fs::exists(out));
   // The default path at dt = 0.02 s has 299 samples.

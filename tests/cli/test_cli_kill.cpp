@@ -116,8 +116,8 @@ TEST(IkBatchKill, TheNextRunRemovesTheKilledRunsTemporary) {
   }
   const auto batch = [&](const char* input) {
     CliRun r;
-    r.args = {"ik", "kr6", "--pose-format", "kuka", "--threads", "1", "--batch", (d / input).string(), "--out",
-              (d / "res.csv").string()};
+    r.args = {"ik", "kr6",     "--pose-format",      "kuka",  "--threads",
+              "1",  "--batch", (d / input).string(), "--out", (d / "res.csv").string()};
     r.out_dir = (d / "io").string();
     return r;
   };

@@ -41,8 +41,8 @@ class CliReach : public ::testing::Test {
 
   ReachRun run(const std::string& args) const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = "timeout 120 " + std::string(KUKA_KDL_CLI) + " reach " + args + " </dev/null >" + out.string() + " 2>" +
-                            err.string();
+    const std::string cmd = "timeout 120 " + std::string(KUKA_KDL_CLI) + " reach " + args + " </dev/null >" +
+                            out.string() + " 2>" + err.string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readAll(out), readAll(err)};
   }
@@ -97,8 +97,10 @@ TEST_F(CliReach, JsonThreadsAndNoPlot) {
 
 TEST_F(CliReach, WristCentreFixedOrientationAndProgress) {
   const fs::path out = dir_ / "w";
-  const ReachRun r = run("kr16ks --resolution 0.2 --wrist-centre --orientation 0,90,0 --tip flange --progress "
-                         "--no-plot --json --out " + out.string());
+  const ReachRun r =
+      run("kr16ks --resolution 0.2 --wrist-centre --orientation 0,90,0 --tip flange --progress "
+          "--no-plot --json --out " +
+          out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["point"], "wrist_centre");
@@ -117,8 +119,8 @@ TEST_F(CliReach, SliceHeightAndThePlotScriptsOwnErrors) {
   // The script alone: a folder without the map is exit 2 with a message naming the file.
   fs::create_directories(dir_ / "empty");
   const std::string script = std::string(KUKA_KDL_SOURCE_DIR) + "/tools/scripts/plot_reach.py";
-  const std::string cmd = "/usr/bin/python3 " + script + " " + (dir_ / "empty").string() + " 2>" +
-                          (dir_ / "script_err").string();
+  const std::string cmd =
+      "/usr/bin/python3 " + script + " " + (dir_ / "empty").string() + " 2>" + (dir_ / "script_err").string();
   const int status = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);
   EXPECT_NE(readAll(dir_ / "script_err").find("reach.csv"), std::string::npos) << readAll(dir_ / "script_err");
@@ -164,7 +166,8 @@ TEST_F(CliReach, TooMuchWorkIsRefusedAtOnceAndMaxTargetsRaisesTheCap) {
   const ReachRun r = run("kr16ks --resolution 0.022 --orientations 32768 --turns 1 --no-plot --out " + out.string());
   // No clock: the work refused takes hours, and run() stops any run after 120 s (exit 124, not 2).
   EXPECT_EQ(r.code, 2) << r.err;
-  for (const char* part : {"--max-targets: the map would solve 6.42e+10 IK targets", " h at ", " MB", "--max-targets N"})
+  for (const char* part :
+       {"--max-targets: the map would solve 6.42e+10 IK targets", " h at ", " MB", "--max-targets N"})
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " in: " << r.err;
   EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
   const ReachRun small = run("kr16ks" + kCoarse + " --no-plot --json --out " + (dir_ / "a").string());

@@ -439,7 +439,9 @@ std::vector<Hostile> terminalCases() {
        "/dev/null",
        false,
        {},
-       [](const fs::path& d, const CliResult&) { expectPrintable(test::slurp(d / "tr" / "summary.txt"), "summary.txt"); }},
+       [](const fs::path& d, const CliResult&) {
+         expectPrintable(test::slurp(d / "tr" / "summary.txt"), "summary.txt");
+       }},
       {"reach_non_utf8_name_out",
        {"reach", "@D/bad_name.urdf", "--resolution", "0.4", "--no-plot", "--out", "@D/rc"},
        0,
@@ -447,7 +449,9 @@ std::vector<Hostile> terminalCases() {
        "/dev/null",
        false,
        {},
-       [](const fs::path& d, const CliResult&) { expectPrintable(test::slurp(d / "rc" / "summary.txt"), "summary.txt"); }},
+       [](const fs::path& d, const CliResult&) {
+         expectPrintable(test::slurp(d / "rc" / "summary.txt"), "summary.txt");
+       }},
       {"dynamics_non_utf8_names_text", {"dynamics", "@D/bad_name.urdf", "--joints", "0,0,0,0,0,0"}, 0, {}},
   };
 }
@@ -535,8 +539,14 @@ TEST(StaleTemporaries, RemovedByTheNextRunForTheSameFile) {
     const auto two_hours_ago = fs::file_time_type::clock::now() - std::chrono::hours(2);
     fs::last_write_time(d / stale[1], two_hours_ago);
     CliRun r;
-    r.args = out == "res.csv" ? std::vector<std::string>{"ik", "kr6", "--pose-format", "kuka", "--batch",
-                                                         (d / "targets.txt").string(), "--out", (d / out).string()}
+    r.args = out == "res.csv" ? std::vector<std::string>{"ik",
+                                                         "kr6",
+                                                         "--pose-format",
+                                                         "kuka",
+                                                         "--batch",
+                                                         (d / "targets.txt").string(),
+                                                         "--out",
+                                                         (d / out).string()}
                               : std::vector<std::string>{"view", "kr6", "--out", (d / out).string()};
     r.out_dir = d.string();
     const CliResult res = test::runCli(r);

@@ -179,8 +179,10 @@ TEST_F(CliUnits, IkBatchWarnsOncePerRunWithTheCount) {
   const RunResult r = run("ik kr16ks --tip flange --batch -", lines);
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(countOf(r.err, "warning"), 1u) << r.err;
-  EXPECT_TRUE(has(r.err, "kuka-kdl ik: warning: --batch: 5 of 50 targets are farther from the base than twice the "
-                         "arm's reach")) << r.err;
+  EXPECT_TRUE(has(r.err,
+                  "kuka-kdl ik: warning: --batch: 5 of 50 targets are farther from the base than twice the "
+                  "arm's reach"))
+      << r.err;
   std::string good;
   for (int k = 0; k < 50; ++k) good += "1 0 0 1.088 0 1 0 0 0 0 1 1.32 0 0 0 1\n";
   const RunResult g = run("ik kr16ks --tip flange --batch -", good);

@@ -20,12 +20,14 @@ using core::printableText;
 TEST(PrintableText, EscapesControlsAndInvalidBytesKeepsUtf8) {
   EXPECT_EQ(printableText("Grüße, 日本 🤖 ok"), "Grüße, 日本 🤖 ok");
   EXPECT_EQ(printableText("\x1b]0;owned\x07\x1b[2J\x08"), "\\x1B]0;owned\\x07\\x1B[2J\\x08");
-  EXPECT_EQ(printableText("a\x7f" "b"), "a\\x7Fb");
+  EXPECT_EQ(printableText("a\x7f"
+                          "b"),
+            "a\\x7Fb");
   EXPECT_EQ(printableText("nel \xc2\x85 csi \xc2\x9b"), "nel \\xC2\\x85 csi \\xC2\\x9B");  // C1 controls
-  EXPECT_EQ(printableText("\xc0\xaf"), "\\xC0\\xAF");                                    // overlong '/'
-  EXPECT_EQ(printableText("\xed\xa0\x80"), "\\xED\\xA0\\x80");                           // a surrogate
-  EXPECT_EQ(printableText("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");                  // above U+10FFFF
-  EXPECT_EQ(printableText("\xe2\x82"), "\\xE2\\x82");                                    // cut short
+  EXPECT_EQ(printableText("\xc0\xaf"), "\\xC0\\xAF");                                      // overlong '/'
+  EXPECT_EQ(printableText("\xed\xa0\x80"), "\\xED\\xA0\\x80");                             // a surrogate
+  EXPECT_EQ(printableText("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");                    // above U+10FFFF
+  EXPECT_EQ(printableText("\xe2\x82"), "\\xE2\\x82");                                      // cut short
   EXPECT_EQ(printableText(std::string("a\0b", 3)), "a\\x00b");
   EXPECT_EQ(printableText("one\ntwo\tthree\r"), "one\\x0Atwo\\x09three\\x0D");
   EXPECT_EQ(printableText("one\ntwo\tthree\r", Lines::kept), "one\ntwo\tthree\\x0D");
@@ -35,8 +37,8 @@ TEST(PrintableText, AStreamInPiecesGivesTheTextOfOnePiece) {
   SCOPED_TRACE(test::seedTrace());
   std::mt19937_64 rng(test::testSeed());
   // Bytes that make every class: ASCII, controls, UTF-8 leads and continuations, bytes never in UTF-8.
-  const std::string alphabet = std::string("aZ \n\t\r\x1b\x07\x7f", 9) + "\xc2\x85\xc3\xa9\xe2\x82\xac\xf0\x9f\xa4\x96" +
-                               "\xed\xa0\x80\xc0\xff\xfe\xf4\x90";
+  const std::string alphabet = std::string("aZ \n\t\r\x1b\x07\x7f", 9) +
+                               "\xc2\x85\xc3\xa9\xe2\x82\xac\xf0\x9f\xa4\x96" + "\xed\xa0\x80\xc0\xff\xfe\xf4\x90";
   const int rounds = test::testSamples(2000);
   for (int k = 0; k < rounds; ++k) {
     std::string text(std::uniform_int_distribution<std::size_t>(0, 64)(rng), ' ');

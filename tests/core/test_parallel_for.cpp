@@ -61,7 +61,8 @@ TEST(ParallelFor, ProgressOnTheCallingThreadIncreasingAndEndingAtN) {
   }
   std::vector<std::size_t> empty;
   parallelFor(
-      0, 2, 4, [](std::size_t, std::size_t, unsigned) {}, [&](std::size_t d, std::size_t t) { empty.push_back(d + t); });
+      0, 2, 4, [](std::size_t, std::size_t, unsigned) {},
+      [&](std::size_t d, std::size_t t) { empty.push_back(d + t); });
   EXPECT_EQ(empty, std::vector<std::size_t>{0});
 }
 

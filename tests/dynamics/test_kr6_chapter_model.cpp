@@ -74,9 +74,8 @@ KDL::Chain chapterChain(const Eigen::Matrix4d& j2_at_a2, double l4) {
   const Eigen::Matrix4d j3_tip =
       shifted(pointMass(m3, Eigen::Vector3d(r3.y(), -r3.x(), r3.z())), Eigen::Vector3d(l4, 0, 0));
   KDL::Chain c;
-  c.addSegment(
-      KDL::Segment("link1", KDL::Joint("theta0", KDL::Joint::RotZ), f1,
-                   dynamics::fromPseudoInertia(pointMass(m1, core::toEigen(r1_tip)))));
+  c.addSegment(KDL::Segment("link1", KDL::Joint("theta0", KDL::Joint::RotZ), f1,
+                            dynamics::fromPseudoInertia(pointMass(m1, core::toEigen(r1_tip)))));
   c.addSegment(KDL::Segment("link2", KDL::Joint("theta1", KDL::Joint::RotZ),
                             KDL::Frame(KDL::Vector(l3, 0, 0)) * KDL::Frame(KDL::Rotation::RotZ(-kPi / 2)),
                             dynamics::fromPseudoInertia(j2_tip)));

@@ -25,7 +25,9 @@ struct RneCase {
   std::string model;
   double payload;  // kg
 };
-void PrintTo(const RneCase& c, std::ostream* os) { *os << c.model << "_payload_" << c.payload; }
+void PrintTo(const RneCase& c, std::ostream* os) {
+  *os << c.model << "_payload_" << c.payload;
+}
 
 class RevoluteRneVsKdl : public ::testing::TestWithParam<RneCase> {
  protected:
@@ -73,8 +75,8 @@ TEST_P(RevoluteRneVsKdl, AgreesWithKdlOnRandomStates) {
   SCOPED_TRACE("seed " + std::to_string(seed));
   std::mt19937_64 rng(seed);
   EXPECT_LT(relativeDifference(core::uprightGravity(), rng, 1), 1e-11);
-  EXPECT_LT(relativeDifference(core::uprightGravity(), rng, 0), 1e-11);  // at rest: gravity alone
-  EXPECT_LT(relativeDifference(core::uprightGravity(), rng, 5), 1e-11);  // five times the speed limits
+  EXPECT_LT(relativeDifference(core::uprightGravity(), rng, 0), 1e-11);       // at rest: gravity alone
+  EXPECT_LT(relativeDifference(core::uprightGravity(), rng, 5), 1e-11);       // five times the speed limits
   EXPECT_LT(relativeDifference(KDL::Vector(3.1, -4.2, 7.7), rng, 1), 1e-11);  // a tilted base
   EXPECT_LT(relativeDifference(KDL::Vector::Zero(), rng, 1), 1e-11);          // motion alone
 }
@@ -91,7 +93,8 @@ TEST(RevoluteRne, RotorInertiaAndFixedSegmentsBetweenJointsAsKdl) {
   // segment with mass between the joints and one at the tip.
   KDL::Chain c;
   const KDL::RotationalInertia ri(0.1, 0.2, 0.3, 0.01, 0.02, 0.03);
-  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Rotation::RPY(0.1, 0.2, 0.3), KDL::Vector(0.1, 0, 0.4)),
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None),
+                            KDL::Frame(KDL::Rotation::RPY(0.1, 0.2, 0.3), KDL::Vector(0.1, 0, 0.4)),
                             KDL::RigidBodyInertia(5, KDL::Vector(0, 0, 0.1), ri)));
   c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ, 1, 0, 0.7), KDL::Frame(KDL::Vector(0.3, 0.1, 0)),
                             KDL::RigidBodyInertia(8, KDL::Vector(0.1, 0.02, 0), ri)));

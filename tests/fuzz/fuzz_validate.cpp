@@ -24,5 +24,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     loads = false;
   }
   if (loads != report.loaded) std::abort();  // the loader and the validator disagree
-  return json.empty() ? -1 : 0;  // (never empty) keeps the serialisation from being optimised away
+  return json.empty() ? -1 : 0;              // (never empty) keeps the serialisation from being optimised away
 }

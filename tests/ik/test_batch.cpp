@@ -83,15 +83,15 @@ Targets mixedTargets(const KinematicChain& kc, const ChainIkSolverPos_Analytic& 
     KDL::Frame f;
     // The first 40 targets take every kind once, so that a scaled-down run (KUKA_KDL_TEST_SCALE) has each.
     const int drawn = static_cast<int>(rng() % 40), kind = k < 40 ? k : drawn;
-    if (kind == 0) q(4) = 0;                                        // exact wrist singularity
-    if (kind == 1) q(4) = std::ldexp(1.0, -static_cast<int>(rng() % 40));  // near it
-    if (kind == 2) q(2) = solver.model().q3Stretched();             // elbow stretched
+    if (kind == 0) q(4) = 0;                                                  // exact wrist singularity
+    if (kind == 1) q(4) = std::ldexp(1.0, -static_cast<int>(rng() % 40));     // near it
+    if (kind == 2) q(2) = solver.model().q3Stretched();                       // elbow stretched
     if (kind == 3 && (k % 7 == 0 || k == 3)) q = onA1Axis(solver, fk, q(2));  // shoulder (slow: A1 searched)
     fk.JntToCart(q, f);
-    if (kind == 4) f.p = f.p * 3.0;                                 // out of reach
-    if (kind == 5) f.p.x(kNaN);                                     // non-finite
+    if (kind == 4) f.p = f.p * 3.0;                                  // out of reach
+    if (kind == 5) f.p.x(kNaN);                                      // non-finite
     if (kind == 6) f.M = KDL::Rotation(1, 0, 0, 0, 1, 0, 0, 0, -1);  // a mirror
-    if (kind == 7) f.M = KDL::Rotation::RPY(0.1, 0.2, 0.3) * f.M;  // often outside the limits
+    if (kind == 7) f.M = KDL::Rotation::RPY(0.1, 0.2, 0.3) * f.M;    // often outside the limits
     t.frames.push_back(f);
     for (unsigned j = 0; j < 6; ++j) t.seeds.push_back(s(j));
   }
@@ -110,7 +110,8 @@ void expectSameSet(const IkSolutionSet& a, const IkSolutionSet& b, const std::st
     ASSERT_EQ(x.turn, y.turn) << where << " branch " << k;
     ASSERT_EQ(x.singular, y.singular) << where << " branch " << k;
     ASSERT_EQ(x.free, y.free) << where << " branch " << k;
-    for (std::size_t i = 0; i < 6; ++i) ASSERT_NEAR(x.q[i], y.q[i], 1e-12) << where << " branch " << k << " joint " << i;
+    for (std::size_t i = 0; i < 6; ++i)
+      ASSERT_NEAR(x.q[i], y.q[i], 1e-12) << where << " branch " << k << " joint " << i;
   }
 }
 
@@ -165,9 +166,10 @@ TEST_P(BatchApi, AllSolutionsEqualCartToJntAll) {
         nan_frame.p.x(kNaN);
         IkSolutionSet scratch;
         fx.solver.CartToJntAll(nan_frame, scratch);  // the solver's last error is now E_NON_FINITE_INPUT
-        const ik::BatchSummary sum = ik::solveAllBatch(fx.solver, t.frames.data(), out.size(), out.data(),
-                                                       codes.data(), {t.seeds.data(), seed_count}, o);
-        EXPECT_EQ(fx.solver.getError(), ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT) << "the batch only reads the solver";
+        const ik::BatchSummary sum = ik::solveAllBatch(fx.solver, t.frames.data(), out.size(), out.data(), codes.data(),
+                                                       {t.seeds.data(), seed_count}, o);
+        EXPECT_EQ(fx.solver.getError(), ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT)
+            << "the batch only reads the solver";
         EXPECT_EQ(sum.simd, ik::effectiveSimdLevel(level));
         EXPECT_GE(sum.threads, 1u);
         std::size_t failed = 0;
@@ -262,8 +264,8 @@ TEST_P(BatchApi, PlainArraysEqualTheSolutionSets) {
         o.threads = threads;
         o.simd = level;
         std::vector<IkSolutionSet> level_sets(n);  // the frame call at this level: the reference, bit for bit
-        ik::solveAllBatch(fx.solver, t.frames.data(), n, level_sets.data(), set_codes.data(), {t.seeds.data(), seed_count},
-                          o);
+        ik::solveAllBatch(fx.solver, t.frames.data(), n, level_sets.data(), set_codes.data(),
+                          {t.seeds.data(), seed_count}, o);
         ik::solveAllBatch(fx.solver, ik::FrameRows{rows.data(), stride}, n, out, {t.seeds.data(), seed_count}, o);
         for (std::size_t k = 0; k < n; ++k) {
           ASSERT_EQ(codes[k], set_codes[k]) << "target " << k;
@@ -276,8 +278,10 @@ TEST_P(BatchApi, PlainArraysEqualTheSolutionSets) {
             ASSERT_EQ(turn[e], x.turn) << k << " " << b;
             ASSERT_EQ(singular[e], x.singular) << k << " " << b;
             for (std::size_t j = 0; j < 6; ++j)
-              if (x.valid) ASSERT_EQ(q[6 * e + j], x.q[j]) << k << " " << b << " " << j;  // bit for bit
-              else ASSERT_TRUE(std::isnan(q[6 * e + j])) << k << " " << b << " " << j;
+              if (x.valid)
+                ASSERT_EQ(q[6 * e + j], x.q[j]) << k << " " << b << " " << j;  // bit for bit
+              else
+                ASSERT_TRUE(std::isnan(q[6 * e + j])) << k << " " << b << " " << j;
           }
         }
       }
@@ -302,8 +306,8 @@ TEST_P(BatchApi, PlainNearestEqualsTheFrameCallAndClassifiesIt) {
     std::vector<int> codes(n);
     std::vector<std::int8_t> status(n, 55), branch(n, 55);
     std::vector<std::uint8_t> turn(n, 99), in_limits(n, 2);
-    const ik::NearestArrays out{q.data(), codes.data(), status.data(), branch.data(), turn.data(),
-                                reinterpret_cast<bool*>(in_limits.data())};
+    const ik::NearestArrays out{q.data(),      codes.data(), status.data(),
+                                branch.data(), turn.data(),  reinterpret_cast<bool*>(in_limits.data())};
     BatchOptions o;
     o.threads = 2;
     ik::solveNearestBatch(fx.solver, ik::FrameRows{rows.data(), 16}, n, {t.seeds.data(), seed_count}, out, o);

@@ -117,14 +117,28 @@ class Targets {
     const double psi = std::atan2(m_.g.a2, m_.g.c3);
     const double reach = m_.g.c2 + std::hypot(m_.g.c3, m_.g.a2) + std::abs(m_.g.a1);
     switch (c) {
-      case 0: th[4] = 0; break;                 // wrist exactly aligned (θ5 = 0)
-      case 1: th[4] = near; break;              // nearly aligned
-      case 2: th[4] = M_PI; break;              // aligned the other way
-      case 3: th[2] = -psi; break;              // stretched elbow
-      case 4: th[2] = M_PI - psi; break;        // folded elbow (the synthetic arm: at the A2 axis)
-      case 5: th[2] = -psi + near; break;       // nearly stretched
-      case 6: th[2] = M_PI - psi + near; break; // nearly folded
-      case 7: {                                 // wrist centre on the A1 axis (or at |b| from it)
+      case 0:
+        th[4] = 0;
+        break;  // wrist exactly aligned (θ5 = 0)
+      case 1:
+        th[4] = near;
+        break;  // nearly aligned
+      case 2:
+        th[4] = M_PI;
+        break;  // aligned the other way
+      case 3:
+        th[2] = -psi;
+        break;  // stretched elbow
+      case 4:
+        th[2] = M_PI - psi;
+        break;  // folded elbow (the synthetic arm: at the A2 axis)
+      case 5:
+        th[2] = -psi + near;
+        break;  // nearly stretched
+      case 6:
+        th[2] = M_PI - psi + near;
+        break;   // nearly folded
+      case 7: {  // wrist centre on the A1 axis (or at |b| from it)
         const double z = m_.g.c1 + (u(rng_) - 0.5) * reach;
         const double rad = std::abs(m_.g.b) + (u(rng_) < 0.5 ? 0.0 : near * reach);
         const double a = ang(rng_);
@@ -259,7 +273,8 @@ TEST(BatchKernel, MillionTargetsEqualTheScalarKernel) {
                                 arm.name + " " + ik::simdLevelName(level) + " target " + std::to_string(done + i));
           differ += d;
           if (d && bitIdenticalExpected())
-            ADD_FAILURE() << "not bit-identical: " << arm.name << " " << ik::simdLevelName(level) << " target " << done + i;
+            ADD_FAILURE() << "not bit-identical: " << arm.name << " " << ik::simdLevelName(level) << " target "
+                          << done + i;
           if (::testing::Test::HasFailure()) return;
         }
       }
@@ -294,12 +309,24 @@ TEST(BatchKernel, RarePosesAtEveryLanePosition) {
           gen.seed(&seeds[6 * i]);
         }
         switch (kind) {
-          case 0: tips[pos] = gen.next(7); break;  // A1 axis
-          case 1: tips[pos] = gen.next(0); break;  // aligned wrist
-          case 2: tips[pos] = gen.next(4); break;  // folded to the A2 axis
-          case 3: tips[pos].p.data[1] = nan; break;
-          case 4: tips[pos].M.data[4] = std::numeric_limits<double>::infinity(); break;
-          default: tips[pos].p.data[0] = 1e300; break;  // overflows to infinity in the products
+          case 0:
+            tips[pos] = gen.next(7);
+            break;  // A1 axis
+          case 1:
+            tips[pos] = gen.next(0);
+            break;  // aligned wrist
+          case 2:
+            tips[pos] = gen.next(4);
+            break;  // folded to the A2 axis
+          case 3:
+            tips[pos].p.data[1] = nan;
+            break;
+          case 4:
+            tips[pos].M.data[4] = std::numeric_limits<double>::infinity();
+            break;
+          default:
+            tips[pos].p.data[0] = 1e300;
+            break;  // overflows to infinity in the products
         }
         std::vector<ik::Branches> got(n);
         std::vector<int> got_n(n);

@@ -192,7 +192,9 @@ TEST_P(AllSolvers, StatusAndTurnGiveBackTheConfiguration) {
       if (same) status = sol.status;
     }
     ASSERT_GE(status, 0);
-    ASSERT_GE(opw.CartToJntStatusTurn(target, static_cast<std::uint8_t>(status), conventions::kukaTurn(q.data.data()), out), 0);
+    ASSERT_GE(
+        opw.CartToJntStatusTurn(target, static_cast<std::uint8_t>(status), conventions::kukaTurn(q.data.data()), out),
+        0);
     for (unsigned i = 0; i < 6; ++i) ASSERT_NEAR(out(i), q(i), 1e-8) << "sample " << s << " joint " << i;
   }
 }

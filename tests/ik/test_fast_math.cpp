@@ -36,11 +36,11 @@ TEST(FastMath, TableIsAtan) {
 TEST(FastMath, Atan2SpecialValues) {
   const double z = 0.0, nz = -0.0, tiny = std::numeric_limits<double>::denorm_min();
   const double big = std::numeric_limits<double>::max();
-  const double cases[][2] = {{z, z},     {nz, z},     {z, nz},      {nz, nz},     {z, 1},      {nz, 1},
-                             {z, -1},    {nz, -1},    {1, z},       {-1, z},      {1, nz},     {-1, nz},
-                             {1, 1},     {1, -1},     {-1, 1},      {-1, -1},     {tiny, 1},   {1, tiny},
-                             {-tiny, -1}, {big, 1},   {1, big},     {big, -big},  {tiny, tiny}, {1e-300, 1e300},
-                             {3, 4},     {-4, 3},     {1e-17, -1},  {-1e-17, -1}, {0.5, 1},    {1.0 / 32, 1}};
+  const double cases[][2] = {{z, z},      {nz, z},  {z, nz},     {nz, nz},     {z, 1},       {nz, 1},
+                             {z, -1},     {nz, -1}, {1, z},      {-1, z},      {1, nz},      {-1, nz},
+                             {1, 1},      {1, -1},  {-1, 1},     {-1, -1},     {tiny, 1},    {1, tiny},
+                             {-tiny, -1}, {big, 1}, {1, big},    {big, -big},  {tiny, tiny}, {1e-300, 1e300},
+                             {3, 4},      {-4, 3},  {1e-17, -1}, {-1e-17, -1}, {0.5, 1},     {1.0 / 32, 1}};
   for (const auto& c : cases) {
     const double got = fastAtan2(c[0], c[1]), ref = std::atan2(c[0], c[1]);
     EXPECT_NEAR(got, ref, 5e-16) << "atan2(" << c[0] << ", " << c[1] << ")";

@@ -10,7 +10,6 @@
 
 #include <gtest/gtest.h>
 
-
 namespace kuka_kdl::mass {
 namespace {
 

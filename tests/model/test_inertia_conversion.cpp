@@ -92,7 +92,7 @@ TEST(InertiaAlgebra, ParallelAxisRoundTripsAndMatchesKdl) {
   // Steiner term: m·(|c|²·1 − c·cᵀ), written out.
   Eigen::Matrix3d steiner;
   steiner << m * (c.y() * c.y() + c.z() * c.z()), -m * c.x() * c.y(), -m * c.x() * c.z(),  //
-      -m * c.x() * c.y(), m * (c.x() * c.x() + c.z() * c.z()), -m * c.y() * c.z(),        //
+      -m * c.x() * c.y(), m * (c.x() * c.x() + c.z() * c.z()), -m * c.y() * c.z(),         //
       -m * c.x() * c.z(), -m * c.y() * c.z(), m * (c.x() * c.x() + c.y() * c.y());
   EXPECT_LT((parallelAxis(m, c) - steiner).cwiseAbs().maxCoeff(), 1e-15);
   const Eigen::Matrix3d io = inertiaAboutOrigin(m, c, ic);
@@ -103,8 +103,7 @@ TEST(InertiaAlgebra, ParallelAxisRoundTripsAndMatchesKdl) {
   EXPECT_LT((toMatrix(body.getRotationalInertia()) - io).cwiseAbs().maxCoeff(), 1e-15);
   // Both pseudo-inertias agree, and fromPseudoInertia inverts them.
   EXPECT_LT((pseudoInertia(body) - pseudoInertia(m, c, ic)).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_LT((pseudoInertia(fromPseudoInertia(pseudoInertia(body))) - pseudoInertia(body)).cwiseAbs().maxCoeff(),
-            1e-14);
+  EXPECT_LT((pseudoInertia(fromPseudoInertia(pseudoInertia(body))) - pseudoInertia(body)).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 TEST(InertiaAlgebra, RotateTensorKeepsInvariantsAndMatchesKdl) {

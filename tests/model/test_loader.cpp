@@ -155,8 +155,9 @@ TEST_P(ShippedModel, EffortLimitsFollowTheStatedRule) {
     if (r[0] == GetParam()) payload = std::stod(r[2]);
   const KinematicChain kc = RobotModel::fromFile(test::urdfPath(GetParam() + ".urdf")).chain("base_link", "flange");
   KDL::Chain c = kc.chain;
-  c.addSegment(KDL::Segment("payload", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(),
-                            KDL::RigidBodyInertia(payload, KDL::Vector(0.1, 0, 0), KDL::RotationalInertia(0.05, 0.05, 0.05))));
+  c.addSegment(
+      KDL::Segment("payload", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(),
+                   KDL::RigidBodyInertia(payload, KDL::Vector(0.1, 0, 0), KDL::RotationalInertia(0.05, 0.05, 0.05))));
   KDL::ChainIdSolver_RNE rne(c, KDL::Vector(0, 0, -9.81));
   KDL::ChainDynParam dyn(c, KDL::Vector(0, 0, -9.81));
   std::mt19937_64 rng(1);
@@ -346,7 +347,8 @@ TEST(Loader, OneLoadParsesOnceWithEachParser) {
   EXPECT_EQ(after.xml - before.xml, 1);
   EXPECT_EQ(after.urdfdom - before.urdfdom, 1);
   std::string cycle = miniUrdf();
-  cycle.insert(cycle.find("</robot>"), R"(<joint name="back" type="fixed"><parent link="tip"/><child link="base_link"/></joint>)");
+  cycle.insert(cycle.find("</robot>"),
+               R"(<joint name="back" type="fixed"><parent link="tip"/><child link="base_link"/></joint>)");
   EXPECT_EQ(loadError(cycle), ModelError::Code::urdf);
   EXPECT_EQ(model::detail::parseCount().xml - after.xml, 1);
   EXPECT_EQ(model::detail::parseCount().urdfdom - after.urdfdom, 0);
@@ -377,9 +379,10 @@ TEST(Structure, EveryProblemWithItsElementAndLine) {
       {Kind::duplicate_name, "link 'a'", "defined twice (first at line 2)", 5},
       {Kind::duplicate_name, "joint 'j1'", "defined twice (first at line 9)", 12},
       {Kind::missing_link, "joint 'j2'", "child link 'ghost' is not defined", 0},
-      {Kind::multiple_parents, "link 'b'", "is the child of joint 'j3' and of another joint (a link has one parent)", 11},
-      {Kind::multiple_roots, "link 'stray'", "has no parent joint: a second root beside 'a' (1 link(s) not connected to it)",
-       0},
+      {Kind::multiple_parents, "link 'b'", "is the child of joint 'j3' and of another joint (a link has one parent)",
+       11},
+      {Kind::multiple_roots, "link 'stray'",
+       "has no parent joint: a second root beside 'a' (1 link(s) not connected to it)", 0},
       {Kind::cycle, "link 'r1'", "is on a cycle of joints: no root leads to it", 7},
   };
   ASSERT_EQ(s.problems.size(), expected.size());
@@ -417,8 +420,8 @@ TEST(Structure, ACycleIsNamedByALinkOnIt) {
 TEST(Structure, TooDeepNamesTheFirstLinkBeyondTheLimit) {
   std::string xml = "<robot name=\"deep\">\n<link name=\"l0\"/>\n";
   for (std::size_t i = 1; i <= RobotModel::kMaxTreeDepth + 5; ++i)
-    xml += "<link name=\"l" + std::to_string(i) + "\"/>" + joint("j" + std::to_string(i), "l" + std::to_string(i - 1),
-                                                                 "l" + std::to_string(i));
+    xml += "<link name=\"l" + std::to_string(i) + "\"/>" +
+           joint("j" + std::to_string(i), "l" + std::to_string(i - 1), "l" + std::to_string(i));
   xml += "</robot>\n";
   const model::ParsedUrdf p = model::parseUrdf(xml, "deep.urdf");
   ASSERT_EQ(p.structure.problems.size(), 1u);
@@ -437,8 +440,8 @@ TEST(Structure, TooDeepNamesTheFirstLinkBeyondTheLimit) {
 TEST(Structure, TooDeepDoesNotHideALaterCycle) {
   std::string xml = "<robot name=\"deep\">\n<link name=\"l0\"/>\n";
   for (std::size_t i = 1; i <= RobotModel::kMaxTreeDepth + 5; ++i)
-    xml += "<link name=\"l" + std::to_string(i) + "\"/>" + joint("j" + std::to_string(i), "l" + std::to_string(i - 1),
-                                                                 "l" + std::to_string(i));
+    xml += "<link name=\"l" + std::to_string(i) + "\"/>" +
+           joint("j" + std::to_string(i), "l" + std::to_string(i - 1), "l" + std::to_string(i));
   xml += "<link name=\"ca\"/><link name=\"cb\"/>" + joint("ja", "ca", "cb") + joint("jb", "cb", "ca") + "</robot>\n";
   const model::ParsedUrdf p = model::parseUrdf(xml, "deep_and_cycle.urdf");
   ASSERT_EQ(p.structure.problems.size(), 2u);

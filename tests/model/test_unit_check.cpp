@@ -141,9 +141,9 @@ TEST(UnitCheck, TargetsBeyondTwiceTheReachAreFlagged) {
   const KinematicChain kc = chainOf("kr16ks");
   const UnitCheck check(kc);
   const KDL::Rotation r = KDL::Rotation::RPY(0.1, 0.2, 0.3);
-  EXPECT_FALSE(check.target(KDL::Frame(r, KDL::Vector(1.088, 0, 1.32))));  // a reachable target
+  EXPECT_FALSE(check.target(KDL::Frame(r, KDL::Vector(1.088, 0, 1.32))));                  // a reachable target
   EXPECT_FALSE(check.target(KDL::Frame(r, KDL::Vector(2 * check.reach() - 1e-9, 0, 0))));  // far, no mistake
-  const auto h = check.target(KDL::Frame(r, KDL::Vector(1088, 0, 1320)));  // the same target in mm
+  const auto h = check.target(KDL::Frame(r, KDL::Vector(1088, 0, 1320)));                  // the same target in mm
   ASSERT_TRUE(h);
   EXPECT_EQ(h->kind, UnitHint::Kind::target_beyond_reach);
   EXPECT_DOUBLE_EQ(h->value, std::hypot(1088.0, 1320.0));
@@ -170,8 +170,9 @@ TEST(DefaultChain, IsTheChainOfTheDefaultEndsAndSaysWhichTipsABranchingTreeHas) 
     FAIL() << "no error";
   } catch (const kuka_kdl::model::ModelError& e) {
     EXPECT_EQ(e.code(), kuka_kdl::model::ModelError::Code::no_chain);
-    EXPECT_EQ(std::string(e.what()),
-              "b.urdf: link 'root': no 'tool0' and the tree branches below 'root': give the tip link (one of camera, l2)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "b.urdf: link 'root': no 'tool0' and the tree branches below 'root': give the tip link (one of camera, l2)");
   }
   EXPECT_EQ(b.defaultChain("", "l2").base, "root");
 }

@@ -26,7 +26,8 @@ class ProgressProbe {
 
   std::function<void(std::size_t, std::size_t)> callback() {
     return [this](std::size_t done, std::size_t total) {
-      if (calls_ > 0 && (done < done_ || total != total_)) problem_ = "went back: " + state() + " -> " + pair(done, total);
+      if (calls_ > 0 && (done < done_ || total != total_))
+        problem_ = "went back: " + state() + " -> " + pair(done, total);
       if (done > total && problem_.empty()) problem_ = "done > total: " + pair(done, total);
       if (thrown_ && problem_.empty()) problem_ = "called again after it threw";
       done_ = done;

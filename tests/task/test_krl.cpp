@@ -85,7 +85,8 @@ TEST(Krl, ExportParsesBackToTheSameJointValuesAndPoses) {
   EXPECT_EQ(moves.front(), "PTP XWELD_HOME");
   EXPECT_EQ(moves.back(), "PTP XWELD_HOME");
   for (const auto& pt : program.points)
-    EXPECT_EQ(moves[pt.index], std::string(pt.motion == task::Motion::ptp ? "PTP" : "LIN") + " XP" + std::to_string(pt.index));
+    EXPECT_EQ(moves[pt.index],
+              std::string(pt.motion == task::Motion::ptp ? "PTP" : "LIN") + " XP" + std::to_string(pt.index));
   EXPECT_NE(krl.src.find("DEF WELD_PAPER()"), std::string::npos);
   EXPECT_NE(krl.dat.find("DEFDAT WELD_PAPER"), std::string::npos);
   EXPECT_NE(krl.src.find("$VEL.CP = 0.0200"), std::string::npos);

@@ -38,7 +38,9 @@ struct Sequential {
 // The grid's placements in the order of the sequential loop (A, X, Y, Z; Z fastest), written here
 // independently of placement_search.cpp.
 std::vector<KDL::Frame> gridPlacements(const task::PlacementGrid& g) {
-  const auto n = [](double lo, double hi, double step) { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; };
+  const auto n = [](double lo, double hi, double step) {
+    return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1;
+  };
   std::vector<KDL::Frame> out;
   for (int ia = 0; ia < n(g.a_min, g.a_max, g.a_step); ++ia)
     for (int ix = 0; ix < n(g.x_min, g.x_max, g.step); ++ix)
@@ -57,9 +59,18 @@ Sequential sequentialSearch(const KinematicChain& kc, const task::WeldCell& cell
     c.placement = placement;
     const task::WeldResult r = task::runWeldJob(kc, task::paperProgram(), c);
     ++s.evaluated;
-    if (!r.result.ok()) { ++s.failed; continue; }
-    if (r.max_reach_ratio > g.max_reach_ratio) { ++s.reach; continue; }
-    if (r.min_wrist_axis_distance < g.min_wrist_axis_distance) { ++s.wrist; continue; }
+    if (!r.result.ok()) {
+      ++s.failed;
+      continue;
+    }
+    if (r.max_reach_ratio > g.max_reach_ratio) {
+      ++s.reach;
+      continue;
+    }
+    if (r.min_wrist_axis_distance < g.min_wrist_axis_distance) {
+      ++s.wrist;
+      continue;
+    }
     ++s.accepted;
     const double score = std::min(r.min_limit_margin_deg, r.min_abs_a5_deg);
     if (s.found && score == s.score) ++s.ties;
@@ -162,7 +173,8 @@ TEST_F(PlacementSearch, TiesKeepTheFirstPlacementInGridOrderWhateverTheThreads) 
 TEST_F(PlacementSearch, AGridTooFineIsRefusedNotOverflowed) {
   task::PlacementGrid g;
   g.step = 1e-300;  // the counts would overflow a long
-  const task::PlacementSearchResult r = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  const task::PlacementSearchResult r =
+      task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
   EXPECT_EQ(r.result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(r.result.where, "grid");
   EXPECT_EQ(r.evaluated, 0);
@@ -177,7 +189,8 @@ TEST_F(PlacementSearch, AGridTooFineIsRefusedNotOverflowed) {
   g.progress = [](long done, long) {
     if (done > 0) throw std::logic_error("work began");
   };
-  const task::PlacementSearchResult fine = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  const task::PlacementSearchResult fine =
+      task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
   EXPECT_EQ(fine.result.where, "grid");
   for (const char* part : {"1.73e+07 placements", " min on 2 cores", "at most 10000000"})
     EXPECT_NE(fine.result.message.find(part), std::string::npos) << part << " in: " << fine.result.message;
@@ -190,7 +203,8 @@ TEST_F(PlacementSearch, APathBeyondTheSampleCapIsNamedNotARejection) {
   g.x_min = 700, g.x_max = 800, g.y_min = -1800, g.y_max = -1700, g.z_min = -900, g.z_max = -800;
   g.a_min = 45, g.a_max = 45;
   g.dt = 0.00001;
-  const task::PlacementSearchResult s = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  const task::PlacementSearchResult s =
+      task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
   EXPECT_EQ(s.result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(s.result.where, "cell.max_samples");
   EXPECT_NE(s.result.message.find("raise dt or the cap"), std::string::npos) << s.result.message;
@@ -206,7 +220,8 @@ TEST_F(PlacementSearch, ProgressIsReportedUpToTheTotal) {
     EXPECT_EQ(total, 27);
     done.push_back(d);
   };
-  const task::PlacementSearchResult s = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  const task::PlacementSearchResult s =
+      task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
   EXPECT_TRUE(s.found());
   ASSERT_FALSE(done.empty());
   EXPECT_EQ(done.back(), 27);

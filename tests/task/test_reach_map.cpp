@@ -86,8 +86,8 @@ void expectManipulabilityMatchesKdl(const KinematicChain& kc, int samples) {
   KDL::Jacobian j(6);
   for (int n = 0; n < samples; ++n) {
     for (int i = 0; i < 6; ++i) q(i) = u(rng);
-    if (n == 0) q(4) = 0;                            // wrist singular
-    if (n == 1) q(2) = m.q3Stretched();              // elbow stretched
+    if (n == 0) q(4) = 0;                // wrist singular
+    if (n == 1) q(2) = m.q3Stretched();  // elbow stretched
     ASSERT_EQ(jac.JntToJac(q, j), 0);
     const double kdl = std::abs(j.data.determinant());
     const double closed = task::opwManipulability(m, q.data.data());
@@ -133,7 +133,7 @@ TEST(ReachOrientations, FibonacciSphereTimesTurns) {
     EXPECT_NEAR(c.det, 1, 1e-12);
     const KDL::Vector z = rs[k].UnitZ();
     EXPECT_NEAR(z.z(), 1 - (2.0 * static_cast<double>(k / 3) + 1) / 40, 1e-12);  // the Fibonacci heights
-    EXPECT_NEAR(KDL::dot(z, rs[k - k % 3].UnitZ()), 1, 1e-12);                 // turns share the axis
+    EXPECT_NEAR(KDL::dot(z, rs[k - k % 3].UnitZ()), 1, 1e-12);                   // turns share the axis
     if (k % 3) {
       EXPECT_NEAR(KDL::dot(rs[k].UnitX(), rs[k - 1].UnitX()), std::cos(2 * M_PI / 3), 1e-12);
     }
@@ -310,8 +310,8 @@ TEST(ReachMap, TooMuchWorkIsRefusedAtOnceWithTheEstimate) {
   const task::ReachMap refused = task::computeReachMap(kc, o);
   EXPECT_EQ(refused.result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(refused.result.where, "max_targets");
-  for (const char* part : {"6.42e+10 IK targets", "x 32768 orientations", " h at ", " MB", "1000000000", "max_targets",
-                           "--max-targets"})
+  for (const char* part :
+       {"6.42e+10 IK targets", "x 32768 orientations", " h at ", " MB", "1000000000", "max_targets", "--max-targets"})
     EXPECT_NE(refused.result.message.find(part), std::string::npos) << part << " in: " << refused.result.message;
   EXPECT_TRUE(refused.voxels.empty());
   // The cap counts the targets solved: a cap of exactly those of a coarse map lets it run, one less not.

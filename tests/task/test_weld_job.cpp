@@ -41,7 +41,9 @@ RobotModel* WeldJob::model_ = nullptr;
 KinematicChain* WeldJob::chain_ = nullptr;
 task::WeldResult* WeldJob::result_ = nullptr;
 
-int statusOf(const KDL::Chain& to_wrist, const KDL::JntArray& q) { return test::kukaStatusFromGeometry(to_wrist, q); }
+int statusOf(const KDL::Chain& to_wrist, const KDL::JntArray& q) {
+  return test::kukaStatusFromGeometry(to_wrist, q);
+}
 
 TEST_F(WeldJob, EveryPointIsReachedInOneConfiguration) {
   const task::WeldResult& r = *result_;
@@ -182,7 +184,8 @@ TEST_F(WeldJob, ACellThatCannotWorkSaysWhy) {
 
   task::WeldCell bad = task::defaultWeldCell();
   bad.dt = 0;
-  EXPECT_NE(task::runWeldJob(*chain_, task::paperProgram(), bad).result.message.find("invalid cell"), std::string::npos);
+  EXPECT_NE(task::runWeldJob(*chain_, task::paperProgram(), bad).result.message.find("invalid cell"),
+            std::string::npos);
   EXPECT_EQ(task::runWeldJob(*chain_, task::paperProgram(), bad).result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(task::runWeldJob(*chain_, task::paperProgram(), bad).result.where, "cell.dt");
   const KinematicChain short_chain = model_->chain("base_link", "link_3");
@@ -271,7 +274,8 @@ TEST_F(WeldJob, ZeroLengthMovesAddNoSamplesAndNoNaN) {
 }
 
 TEST_F(WeldJob, AbsurdSpeedsOrStepsAreRefusedNotRun) {
-  task::WeldProgram p = task::parseProgram("lin_speed: 1e-9\npoint 1 ptp start x=0 y=1 z=1.3\npoint 2 lin cartesian x=0.1\n", "slow");
+  task::WeldProgram p =
+      task::parseProgram("lin_speed: 1e-9\npoint 1 ptp start x=0 y=1 z=1.3\npoint 2 lin cartesian x=0.1\n", "slow");
   task::WeldResult r = task::runWeldJob(*chain_, p, task::defaultWeldCell());
   EXPECT_FALSE(r.result.ok());
   EXPECT_NE(r.result.message.find("the path would have at least"), std::string::npos) << r.result.message;
@@ -301,8 +305,8 @@ TEST_F(WeldJob, TooManySamplesAreRefusedBeforeThePathIsSampled) {
   EXPECT_EQ(r.result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(r.result.where, "cell.max_samples");
   EXPECT_TRUE(r.samples.size() <= 1) << r.samples.size();
-  for (const char* part : {"the path would have at least 2.08e+06 samples every 3e-05 s", " GB and ", "the cap is 800000",
-                           "max_samples", "--max-samples N"})
+  for (const char* part : {"the path would have at least 2.08e+06 samples every 3e-05 s", " GB and ",
+                           "the cap is 800000", "max_samples", "--max-samples N"})
     EXPECT_NE(r.result.message.find(part), std::string::npos) << part << " in: " << r.result.message;
   // The estimate is the sample count of the path (PTP exact; LIN before any slow-down): the cap at the
   // default path's own count lets it run, far below refuses it.
@@ -333,7 +337,8 @@ TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
   task::PlacementGrid g;
   g.x_min = 700, g.x_max = 800, g.y_min = -1800, g.y_max = -1700, g.z_min = -900, g.z_max = -800;
   g.a_min = 30, g.a_max = 60;
-  const task::PlacementSearchResult s = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  const task::PlacementSearchResult s =
+      task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
   ASSERT_TRUE(s.found());
   EXPECT_TRUE(s.result.ok());
   EXPECT_EQ(s.evaluated, 81);
@@ -344,7 +349,8 @@ TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
   EXPECT_LE(s.job.max_reach_ratio, g.max_reach_ratio);
   // An impossible acceptance limit finds nothing.
   g.max_reach_ratio = 0.1;
-  const task::PlacementSearchResult none = task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
+  const task::PlacementSearchResult none =
+      task::searchPlacement(*chain_, task::paperProgram(), task::defaultWeldCell(), g);
   EXPECT_FALSE(none.found());
   EXPECT_EQ(none.result.outcome, core::Outcome::no_solution);
   g.step = 0;
@@ -353,7 +359,8 @@ TEST_F(WeldJob, TheDefaultPlacementIsTheBestOfItsGridNeighbourhood) {
 
 TEST(WeldJobKr6, TheSameProgramRunsOnTheKr6) {
   const RobotModel m = RobotModel::fromFile(test::urdfPath("kr6.urdf"));
-  const task::WeldResult r = task::runWeldJob(m.chain("base_link", "flange"), task::paperProgram(), task::defaultWeldCell());
+  const task::WeldResult r =
+      task::runWeldJob(m.chain("base_link", "flange"), task::paperProgram(), task::defaultWeldCell());
   EXPECT_TRUE(r.result.ok()) << r.result.message;
   EXPECT_EQ(r.points.size(), 11u);
 }

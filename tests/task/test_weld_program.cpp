@@ -21,7 +21,8 @@ constexpr double kDeg = M_PI / 180;
 KDL::Frame kdlMove(const task::Move& m) {
   switch (m.kind) {
     case task::MoveKind::start:
-    case task::MoveKind::cartesian: return KDL::Frame(KDL::Vector(m.x, m.y, m.z));
+    case task::MoveKind::cartesian:
+      return KDL::Frame(KDL::Vector(m.x, m.y, m.z));
     case task::MoveKind::cylindrical:
       return KDL::Frame(KDL::Vector(0, 0, m.l)) * KDL::Frame(KDL::Rotation::RotZ(m.alpha * kDeg)) *
              KDL::Frame(KDL::Vector(m.r, 0, 0));
@@ -32,7 +33,9 @@ KDL::Frame kdlMove(const task::Move& m) {
   return KDL::Frame::Identity();
 }
 
-double element(const KDL::Frame& f, int i, int j) { return j == 3 ? f.p(i) : f.M(i, j); }
+double element(const KDL::Frame& f, int i, int j) {
+  return j == 3 ? f.p(i) : f.M(i, j);
+}
 
 std::vector<KDL::Frame> kdlFrames(const task::WeldProgram& p) {
   std::vector<KDL::Frame> f;
@@ -106,7 +109,8 @@ TEST(WeldProgram, PrintedMatricesAreReproducedToFourDecimalsWhereTheyAreRight) {
       const KDL::Frame m = kdlMove(pt.move);
       bool ok = true;
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 4; ++j) ok = ok && std::abs(std::round(element(m, i, j) * 1e4) / 1e4 - pt.paper_move->m(i, j)) <= 1.01e-4;
+        for (int j = 0; j < 4; ++j)
+          ok = ok && std::abs(std::round(element(m, i, j) * 1e4) / 1e4 - pt.paper_move->m(i, j)) <= 1.01e-4;
       // Eq. 8, 12 and 15 are right; Eq. 19 and 23 are errata (below).
       EXPECT_EQ(ok, pt.index != 8 && pt.index != 10) << "move of point " << pt.index;
     }

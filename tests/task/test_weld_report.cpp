@@ -12,11 +12,12 @@
 namespace kuka_kdl {
 namespace {
 
-std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+std::size_t lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
 
 const KinematicChain& kr16() {
-  static const KinematicChain kc =
-      RobotModel::fromFile(test::urdfPath("kr16ks.urdf")).chain("base_link", "flange");
+  static const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr16ks.urdf")).chain("base_link", "flange");
   return kc;
 }
 
@@ -29,7 +30,10 @@ TEST(WeldReport, TextJsonAndCsvOfASolvedAndAnUnsolvedJob) {
   const task::WeldReportInputs in{{"kr16ks.urdf", "kr16ks", "base_link", "flange"}, "built-in"};
   const std::string json = task::weldJson(in, program, cell, r);
   EXPECT_EQ(json.rfind("{\n  \"model\": \"kr16ks.urdf\",\n  \"robot\": \"kr16ks\",\n  \"base\": \"base_link\",\n"
-                       "  \"tip\": \"flange\",\n  \"program\": \"built-in\",", 0), 0u) << json.substr(0, 200);
+                       "  \"tip\": \"flange\",\n  \"program\": \"built-in\",",
+                       0),
+            0u)
+      << json.substr(0, 200);
   EXPECT_NE(json.find("\"ok\": true,\n  \"outcome\": \"ok\",\n  \"message\": null,"), std::string::npos);
   EXPECT_EQ(json.back(), '\n');
   const std::string text = task::weldSummaryText(in, program, cell, r);
@@ -63,8 +67,10 @@ TEST(TrajectoryReport, TextJsonAndCsv) {
   EXPECT_NE(json.find("\"csv\": \"out/trajectory.csv\"\n}\n"), std::string::npos);
   EXPECT_NE(json.find("\"chapter\": {\n    \"max_torque_nm\": 1250,"), std::string::npos);
   const std::string text = task::trajectorySummaryText(h, o, r);
-  EXPECT_EQ(text.rfind("trajectory study: kr6, " + std::to_string(r.samples.size()) + " samples, 1 m/s, payload 16 kg\n",
-                       0), 0u) << text;
+  EXPECT_EQ(
+      text.rfind("trajectory study: kr6, " + std::to_string(r.samples.size()) + " samples, 1 m/s, payload 16 kg\n", 0),
+      0u)
+      << text;
   EXPECT_EQ(lines(text), 10u);
   const std::string csv = task::trajectoryCsv(r);
   EXPECT_EQ(lines(csv), r.samples.size() + 1);

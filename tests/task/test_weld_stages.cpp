@@ -20,8 +20,7 @@ using core::kDeg;
 using core::Outcome;
 
 const KinematicChain& kr16() {
-  static const KinematicChain kc =
-      RobotModel::fromFile(test::urdfPath("kr16ks.urdf")).chain("base_link", "flange");
+  static const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr16ks.urdf")).chain("base_link", "flange");
   return kc;
 }
 

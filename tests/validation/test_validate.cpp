@@ -173,7 +173,8 @@ TEST(Validate, DegenerateArmsAreRefusedByTheOpwExtractionByName) {
     EXPECT_TRUE(r.valid(true)) << r.toJson();
     EXPECT_FALSE(r.has("ik.round_trip_failed")) << r.toJson();
     bool named = false;
-    for (const Finding& f : r.findings) named = named || (f.code == "ik.not_opw" && f.message.find(property) != std::string::npos);
+    for (const Finding& f : r.findings)
+      named = named || (f.code == "ik.not_opw" && f.message.find(property) != std::string::npos);
     EXPECT_TRUE(named) << r.toJson();
   }
 }

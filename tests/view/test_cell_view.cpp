@@ -271,8 +271,9 @@ std::size_t count(const std::string& text, const std::string& word) {
 // A random name from the pieces that switch HTML's script states, line terminators, quotes,
 // backslashes and random bytes (invalid UTF-8 too).
 std::string hostileName(std::mt19937_64& rng) {
-  static const char* const pieces[] = {"<!--", "-->", "<script", "</script", "<SCRIPT ", "</", ">", "\xE2\x80\xA8",
-                                       "\xE2\x80\xA9", "\"", "'", "\\", "<ScRiPt>", "</SCRIPT>", "a", "\\u003c"};
+  static const char* const pieces[] = {
+      "<!--",         "-->", "<script", "</script", "<SCRIPT ", "</",        ">", "\xE2\x80\xA8",
+      "\xE2\x80\xA9", "\"",  "'",       "\\",       "<ScRiPt>", "</SCRIPT>", "a", "\\u003c"};
   std::string s;
   const int n = std::uniform_int_distribution<int>(0, 12)(rng);
   for (int i = 0; i < n; ++i) {
@@ -405,8 +406,8 @@ void expectSamePath(const view::PathView& a, const view::PathView& b, double rel
 
 // The page of `weld --out` is made from the result: the same path as the files give, to their 9 digits.
 TEST_F(ViewWeldFiles, PathOfTheResultIsTheFilesReadBack) {
-  const view::PathView of = view::pathOf(*result_, kuka_kdl::task::paperProgram(),
-                                         kuka_kdl::task::defaultWeldCell(), "built-in");
+  const view::PathView of =
+      view::pathOf(*result_, kuka_kdl::task::paperProgram(), kuka_kdl::task::defaultWeldCell(), "built-in");
   ASSERT_EQ(of.points.size(), 11u);
   EXPECT_FALSE(of.points[0].q.empty());
   expectSamePath(of, view::weldPathFromFiles(json_, csv_, "out"), 1e-8);
@@ -449,8 +450,8 @@ TEST_F(ViewWeldFiles, WholeNumberFieldsOutOfRangeAreRefused) {
       text.replace(text.find("0.125"), 5, v);
       const std::string m = message(text, csv_);
       // JSON has no nan or inf, and nlohmann refuses 1e999: those never reach the conversion.
-      const bool json_number = std::string(v).find("e999") == std::string::npos && std::string(v) != "nan" &&
-                               std::string(v) != "inf";
+      const bool json_number =
+          std::string(v).find("e999") == std::string::npos && std::string(v) != "nan" && std::string(v) != "inf";
       EXPECT_NE(m.find(json_number ? std::string("out/summary.json: points[2]: field '") + field + "' is "
                                    : std::string("out/summary.json: not a JSON object")),
                 std::string::npos)
@@ -477,7 +478,8 @@ TEST(ViewTrajectoryFiles, PathOfTheResultIsTheFilesReadBack) {
   const kuka_kdl::task::StudyOptions options;
   const kuka_kdl::task::StudyResult r = kuka_kdl::task::runTrajectoryStudy(kr6.chain("base_link", "flange"), options);
   ASSERT_TRUE(r.result.ok()) << r.result.message;
-  const std::string json = kuka_kdl::task::trajectoryJson({"kr6", kr6.name(), "base_link", "flange"}, options, r, "t.csv");
+  const std::string json =
+      kuka_kdl::task::trajectoryJson({"kr6", kr6.name(), "base_link", "flange"}, options, r, "t.csv");
   const view::PathView of = view::pathOf(r, options);
   EXPECT_EQ(of.samples.size(), r.samples.size());
   expectSamePath(of, view::trajectoryPathFromFiles(json, kuka_kdl::task::trajectoryCsv(r), "t"), 1e-9);

@@ -49,8 +49,10 @@ void expectNear(const nlohmann::json& a, const nlohmann::json& b, double rel, co
       for (std::size_t i = 0; i < a.size(); ++i) expectNear(a[i], b[i], rel, where + "[" + std::to_string(i) + "]");
     else
       for (auto it = a.begin(); it != a.end(); ++it)
-        if (b.contains(it.key())) expectNear(*it, b[it.key()], rel, where + "." + it.key());
-        else ADD_FAILURE() << where << "." << it.key() << " missing";
+        if (b.contains(it.key()))
+          expectNear(*it, b[it.key()], rel, where + "." + it.key());
+        else
+          ADD_FAILURE() << where << "." << it.key() << " missing";
   } else {
     EXPECT_EQ(a, b) << where;
   }
@@ -229,7 +231,8 @@ TEST_F(CliViewMeshes, NothingOutsideTheModelsFolderIsEmbeddedWithoutTheFlag) {
   expectNoSecret(page);
   const nlohmann::json scene = sceneOf(page);
   for (const std::string& n : names) {
-    EXPECT_NE(scene["meshes"][n]["note"].get<std::string>().find("is outside the model's folder"), std::string::npos) << n;
+    EXPECT_NE(scene["meshes"][n]["note"].get<std::string>().find("is outside the model's folder"), std::string::npos)
+        << n;
     EXPECT_EQ(scene["meshes"][n]["size"], 0) << n;
   }
   // With --allow-outside-mesh: embedded, once, and named in the panel's data.
@@ -266,7 +269,7 @@ TEST_F(CliViewMeshes, OnlyMeshesAreEmbeddedAndEachSaysWhyNot) {
   std::ofstream(dir_ / "robot" / "meshes" / "huge.stl").close();
   fs::resize_file(dir_ / "robot" / "meshes" / "huge.stl", 65 * 1024 * 1024);  // sparse: 65 MiB
   const std::vector<std::string> names = {"meshes/text.stl", "meshes/page.dae", "meshes/cut.stl", "meshes/huge.stl",
-                                          "../etc/passwd", "meshes/none.stl", "meshes/m.obj"};
+                                          "../etc/passwd",   "meshes/none.stl", "meshes/m.obj"};
   writeUrdf(names);
   const std::string out = (dir_ / "p.html").string();
   const CliResult r = run({"view", (dir_ / "robot" / "m.urdf").string(), "--out", out});
@@ -291,9 +294,15 @@ TEST_F(CliViewMeshes, OneFileUnderTenSpellingsIsEmbeddedOnce) {
   fs::create_directories(meshes / "sub");
   fs::create_symlink("m.stl", meshes / "link.stl");
   const std::string abs = fs::canonical(meshes / "m.stl").string();
-  const std::vector<std::string> names = {"meshes/m.stl",       "./meshes/m.stl",       "meshes//m.stl",
-                                          "meshes/sub/../m.stl", "meshes/./m.stl",       "meshes/link.stl",
-                                          abs,                   "file://" + abs,        "package://kr_pkg/meshes/m.stl",
+  const std::vector<std::string> names = {"meshes/m.stl",
+                                          "./meshes/m.stl",
+                                          "meshes//m.stl",
+                                          "meshes/sub/../m.stl",
+                                          "meshes/./m.stl",
+                                          "meshes/link.stl",
+                                          abs,
+                                          "file://" + abs,
+                                          "package://kr_pkg/meshes/m.stl",
                                           "./meshes/sub/../link.stl"};
   writeUrdf(names, "kr_pkg/m.urdf");
   const std::string out = (dir_ / "p.html").string();

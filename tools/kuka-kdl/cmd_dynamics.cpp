@@ -59,7 +59,8 @@ Action addDynamicsCommand(CLI::App& app) {
   auto args = std::make_shared<DynamicsArgs>();
   CLI::App* sub = app.add_subcommand("dynamics", "Joint torques: KDL's RNE beside the Lagrange-Euler trace model");
   sub->add_option("MODEL", args->model, "URDF file, '-' for stdin, or a built-in model (kr16ks, kr6)")->required();
-  CLI::Option* joints = sub->add_option("--joints,-q", args->joints, "joint positions q1,...,qn (rad, or deg with --deg)");
+  CLI::Option* joints =
+      sub->add_option("--joints,-q", args->joints, "joint positions q1,...,qn (rad, or deg with --deg)");
   addDeprecatedAlias(sub, "--q", joints, args->joints);
   sub->add_option("--qd", args->qd, "joint velocities (rad/s, or deg/s); default 0");
   sub->add_option("--qdd", args->qdd, "joint accelerations (rad/s², or deg/s²); default 0");

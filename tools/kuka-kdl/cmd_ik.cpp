@@ -173,14 +173,14 @@ void solve(const IkArgs& a, const KinematicChain& kc, const IkSolvers& s, const 
     out.error_code = s.opw->CartToJntAll(target, set, a.seed.empty() ? nullptr : &seed);
     for (const auto& sol : set.solutions)
       if (sol.valid)
-        out.solutions.push_back({std::vector<double>(sol.q.begin(), sol.q.begin() + n), sol.status, sol.turn,
-                                 sol.in_limits, sol.branch});
+        out.solutions.push_back(
+            {std::vector<double>(sol.q.begin(), sol.q.begin() + n), sol.status, sol.turn, sol.in_limits, sol.branch});
     return;
   }
   KDL::JntArray q(n);
   out.error_code = a.status >= 0 ? s.opw->CartToJntStatusTurn(target, static_cast<std::uint8_t>(a.status),
-                                                        static_cast<std::uint8_t>(a.turn), q)
-                           : s.handle.solver->CartToJnt(seed, target, q);
+                                                              static_cast<std::uint8_t>(a.turn), q)
+                                 : s.handle.solver->CartToJnt(seed, target, q);
   if (out.error_code < 0) return;
   const KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
   bool in_limits = true;
@@ -285,7 +285,8 @@ int runBatch(const IkArgs& a) {
   const model::UnitCheck units(loaded.chain);
   if (!a.seed.empty()) warnJointUnits("kuka-kdl ik", "--seed", units, seed, a.degrees);
   const auto in = batchInput([&a] {
-    return std::make_unique<ik::BatchReader>(a.batch, a.pose_format == "kuka" ? ik::PoseFormat::kuka : ik::PoseFormat::frame);
+    return std::make_unique<ik::BatchReader>(a.batch,
+                                             a.pose_format == "kuka" ? ik::PoseFormat::kuka : ik::PoseFormat::frame);
   });
   BatchOutput out(a.out);
   ik::BatchWriter writer(opw, textOptions(a, loaded));
@@ -311,8 +312,8 @@ int runBatch(const IkArgs& a) {
   progress.update(done, failed, *in, true);
   if (far > 0)
     std::cerr << "kuka-kdl ik: warning: --batch: " << grouped(far) << " of " << grouped(done)
-              << " targets are farther from the base than twice the arm's reach (2 x " << core::general(units.reach(), 4)
-              << " m): millimetres given as metres?\n";
+              << " targets are farther from the base than twice the arm's reach (2 x "
+              << core::general(units.reach(), 4) << " m): millimetres given as metres?\n";
   if (failed == 0) return kOk;
   std::cerr << "ik --batch: " << grouped(failed) << " of " << grouped(done) << " targets have no solution\n";
   return kFindings;

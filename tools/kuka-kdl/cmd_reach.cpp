@@ -72,14 +72,15 @@ task::ReachOptions reachOptions(const ReachArgs& a) {
   o.point = a.wrist_centre ? task::ReachPoint::wrist_centre : task::ReachPoint::tip;
   if (!a.orientation.empty()) {
     const auto v = parseNumberList(a.orientation, "--orientation");
-    if (v.size() != 3) throw UsageError("--orientation: expected A,B,C (deg), found " + std::to_string(v.size()) +
-                                        " numbers");
+    if (v.size() != 3)
+      throw UsageError("--orientation: expected A,B,C (deg), found " + std::to_string(v.size()) + " numbers");
     o.orientation = conventions::fromKukaXyzAbc({0, 0, 0, v[0], v[1], v[2]}).M;
   }
   if (!a.region.empty()) {
     const auto v = parseNumberList(a.region, "--region");
-    if (v.size() != 6) throw UsageError("--region: expected xmin,ymin,zmin,xmax,ymax,zmax (m), found " +
-                                        std::to_string(v.size()) + " numbers");
+    if (v.size() != 6)
+      throw UsageError("--region: expected xmin,ymin,zmin,xmax,ymax,zmax (m), found " + std::to_string(v.size()) +
+                       " numbers");
     o.region = task::ReachBox{KDL::Vector(v[0], v[1], v[2]), KDL::Vector(v[3], v[4], v[5])};
   }
   return o;
@@ -88,8 +89,8 @@ task::ReachOptions reachOptions(const ReachArgs& a) {
 // The library's option check, its message naming the option that set the field.
 [[noreturn]] void throwOptionError(const core::Result& r) {
   static const std::pair<const char*, const char*> options[] = {
-      {"resolution", "--resolution"}, {"directions", "--orientations"}, {"turns", "--turns"},
-      {"orientation", "--orientation"}, {"region", "--region"}, {"grid", "--resolution"},
+      {"resolution", "--resolution"},   {"directions", "--orientations"}, {"turns", "--turns"},
+      {"orientation", "--orientation"}, {"region", "--region"},           {"grid", "--resolution"},
       {"max_targets", "--max-targets"}};
   for (const auto& [field, option] : options)
     if (r.where == field) throw UsageError(std::string(option) + ": " + r.message);

@@ -49,8 +49,8 @@ KDL::Frame kukaFrame(const std::string& text, const std::string& what) {
 
 // The names a weld run writes into --out DIR (the KRL module under any --krl-name).
 bool isWeldOutput(const std::string& name) {
-  static const char* const fixed_names[] = {"weld_path.csv",     "summary.txt",     "summary.json",
-                                            "weld_joints.png",   "weld_speeds.png", "weld_torques.png",
+  static const char* const fixed_names[] = {"weld_path.csv",      "summary.txt",     "summary.json",
+                                            "weld_joints.png",    "weld_speeds.png", "weld_torques.png",
                                             "weld_tool_path.png", "weld_cell.html"};
   for (const char* n : fixed_names)
     if (name == n) return true;
@@ -103,8 +103,8 @@ int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program,
   if (isatty(STDERR_FILENO)) grid.progress = showProgress;
   std::cerr << "kuka-kdl weld: searching the placement grid (X " << grid.x_min << ".." << grid.x_max << ", Y "
             << grid.y_min << ".." << grid.y_max << ", Z " << grid.z_min << ".." << grid.z_max << " mm step "
-            << grid.step << ", A " << grid.a_min << ".." << grid.a_max << " deg step " << grid.a_step
-            << ") on " << (threads == 0 ? "all cores" : std::to_string(threads) + " threads") << "...\n";
+            << grid.step << ", A " << grid.a_min << ".." << grid.a_max << " deg step " << grid.a_step << ") on "
+            << (threads == 0 ? "all cores" : std::to_string(threads) + " threads") << "...\n";
   const task::PlacementSearchResult s = task::searchPlacement(loaded.chain, program, cell, grid);
   if (!s.found()) {
     std::cout << "no placement of the grid solves the job within the limits and the margins (" << s.evaluated

@@ -92,7 +92,8 @@ class PrintableStdout::Filter : public std::streambuf {
     std::memmove(buf_, pbase() + used, rest);
     setp(buf_, buf_ + sizeof buf_);
     pbump(static_cast<int>(rest));
-    return sink_->sputn(out.data(), static_cast<std::streamsize>(out.size())) == static_cast<std::streamsize>(out.size());
+    return sink_->sputn(out.data(), static_cast<std::streamsize>(out.size())) ==
+           static_cast<std::streamsize>(out.size());
   }
 
  protected:
@@ -154,7 +155,8 @@ AtomicFile::AtomicFile(const std::string& path, std::string label) : label_(std:
     std::free(real);
   }
   existed_ = ::stat(target_.c_str(), &st_) == 0;
-  if (existed_ && !S_ISREG(st_.st_mode)) throw UsageError(label_ + ": " + core::nonRegularReason(target_) + ", not replaced");
+  if (existed_ && !S_ISREG(st_.st_mode))
+    throw UsageError(label_ + ": " + core::nonRegularReason(target_) + ", not replaced");
   removeStaleTemporaries(target_);
   tmp_ = dirOf(target_) + "/." + nameOf(target_).substr(0, 180) + kStagingTag + std::to_string(::getpid()) + ".XXXXXX";
   fd_ = ::mkostemp(tmp_.data(), O_CLOEXEC);

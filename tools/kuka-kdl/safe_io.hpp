@@ -5,7 +5,6 @@
 
 #include <kuka_kdl/core/read_file.hpp>
 
-
 #include <sys/stat.h>
 
 #include <cstddef>

@@ -225,15 +225,14 @@ ThreeJs readThreeJs() {
   return {readThreeFile(dir + "/three.min.js"), readThreeFile(dir + "/examples/js/controls/OrbitControls.js")};
 }
 
-
 PageTooLarge::PageTooLarge(std::uintmax_t bytes, const PageOptions& options)
     : UsageError("the page would be " + mib(bytes) + ", over the " + mib(options.max_page_bytes) + " cap on a page" +
                  (options.cap_option.empty() ? "" : " (" + options.cap_option + " MIB raises it)") +
                  "; nothing written") {}
 
 std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
-                     const std::optional<view::PathView>& path, const validation::Report* report,
-                     const ThreeJs& three, const PageOptions& options) {
+                     const std::optional<view::PathView>& path, const validation::Report* report, const ThreeJs& three,
+                     const PageOptions& options) {
   view::PageInputs in;
   in.model = loaded.model.get();
   in.chain = &loaded.chain;

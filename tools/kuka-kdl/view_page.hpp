@@ -25,9 +25,9 @@ ThreeJs readThreeJs();
 
 /// Where the page's meshes may come from, and its size cap (docs/view.md, "Meshes").
 struct PageOptions {
-  std::vector<std::string> package_paths;  ///< --package-path: more allowed folders, and package roots
-  bool allow_outside_mesh = false;         ///< --allow-outside-mesh: embed (and name) files outside them too
-  std::size_t max_page_bytes = 256 * kMiB;  ///< --max-page-size
+  std::vector<std::string> package_paths;      ///< --package-path: more allowed folders, and package roots
+  bool allow_outside_mesh = false;             ///< --allow-outside-mesh: embed (and name) files outside them too
+  std::size_t max_page_bytes = 256 * kMiB;     ///< --max-page-size
   std::string cap_option = "--max-page-size";  ///< the option that raises the cap, for the message; empty: none
 };
 

@@ -17,7 +17,8 @@ inline std::uint8_t kukaTurn(const double* q) noexcept {
 ///        coordinate system (overhead), bit 1 when A3 ≥ its stretched angle φ (φ = atan2(−a2, c3) on
 ///        KUKA arms, the A3 value that puts the wrist centre on the A2–A3 line), bit 2 when A5 < 0.
 inline std::uint8_t kukaStatus(bool overhead, bool a3_at_or_above_stretched, bool a5_negative) noexcept {
-  return static_cast<std::uint8_t>(static_cast<unsigned>(overhead) | static_cast<unsigned>(a3_at_or_above_stretched) << 1 |
+  return static_cast<std::uint8_t>(static_cast<unsigned>(overhead) |
+                                   static_cast<unsigned>(a3_at_or_above_stretched) << 1 |
                                    static_cast<unsigned>(a5_negative) << 2);
 }
 

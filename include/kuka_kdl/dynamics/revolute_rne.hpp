@@ -37,11 +37,11 @@ class RevoluteRne {
 
  private:
   struct Body {
-    double axis[3];       ///< the joint axis (unit), in the body frame and in the frame before the joint
-    double rot[9];        ///< parent body frame -> this body before the joint rotation (row major)
-    double pos[3];        ///< the body's origin (on the joint axis) in the parent body frame
+    double axis[3];                 ///< the joint axis (unit), in the body frame and in the frame before the joint
+    double rot[9];                  ///< parent body frame -> this body before the joint rotation (row major)
+    double pos[3];                  ///< the body's origin (on the joint axis) in the parent body frame
     double mass, h[3], inertia[6];  ///< about the body origin: m, m·c, I (xx yy zz xy xz yz)
-    double rotor;         ///< the joint's rotor inertia (KDL::Joint::getInertia)
+    double rotor;                   ///< the joint's rotor inertia (KDL::Joint::getInertia)
   };
   std::vector<Body> bodies_;
   double gravity_[3];

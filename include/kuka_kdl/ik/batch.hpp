@@ -33,8 +33,8 @@ const char* simdLevelName(SimdLevel level) noexcept;
 
 /// \brief How a batch runs.
 struct BatchOptions {
-  unsigned threads = 1;                    ///< worker threads; 0 = all cores (std::thread::hardware_concurrency)
-  SimdLevel simd = SimdLevel::automatic;   ///< a level above the CPU's is lowered to it
+  unsigned threads = 1;                   ///< worker threads; 0 = all cores (std::thread::hardware_concurrency)
+  SimdLevel simd = SimdLevel::automatic;  ///< a level above the CPU's is lowered to it
   /// Called on the calling thread now and then (about every 1 % of the targets, and once at the end)
   /// with the number of targets done; may be empty. An exception from it cancels the batch: the workers
   /// stop after their current 256 targets and the batch rethrows it (the outputs of the targets not yet
@@ -50,8 +50,8 @@ struct BatchSeeds {
 
 /// \brief What a batch did.
 struct BatchSummary {
-  std::size_t solved = 0;  ///< targets whose code is >= 0 (E_NOERROR or a W_SINGULAR warning)
-  std::size_t failed = 0;  ///< targets whose code is < 0
+  std::size_t solved = 0;              ///< targets whose code is >= 0 (E_NOERROR or a W_SINGULAR warning)
+  std::size_t failed = 0;              ///< targets whose code is < 0
   SimdLevel simd = SimdLevel::scalar;  ///< the level that ran
   unsigned threads = 1;                ///< the threads that ran
 };
@@ -94,27 +94,27 @@ KDL::Frame frameFromRows(const double* m) noexcept;
 ///        order of IkSolutionSet; each field is that of IkSolution. A null array is not written, except
 ///        \c codes, which is required.
 struct BranchArrays {
-  double* q = nullptr;              ///< n·8·6 joint values (rad); those of a branch that is not valid are invalid_q
-  bool* valid = nullptr;            ///< n·8
-  bool* in_limits = nullptr;        ///< n·8
-  std::uint8_t* status = nullptr;   ///< n·8, KUKA Status
-  std::uint8_t* turn = nullptr;     ///< n·8, KUKA Turn
-  std::uint8_t* singular = nullptr; ///< n·8, Singularity bits
-  int* codes = nullptr;             ///< n, what CartToJntAll returns
-  double invalid_q = 0.0;           ///< the joint values of a branch that does not reach the target (IkSolution: 0)
+  double* q = nullptr;               ///< n·8·6 joint values (rad); those of a branch that is not valid are invalid_q
+  bool* valid = nullptr;             ///< n·8
+  bool* in_limits = nullptr;         ///< n·8
+  std::uint8_t* status = nullptr;    ///< n·8, KUKA Status
+  std::uint8_t* turn = nullptr;      ///< n·8, KUKA Turn
+  std::uint8_t* singular = nullptr;  ///< n·8, Singularity bits
+  int* codes = nullptr;              ///< n, what CartToJntAll returns
+  double invalid_q = 0.0;            ///< the joint values of a branch that does not reach the target (IkSolution: 0)
 };
 
 /// \brief Where the plain-data solveNearestBatch writes: \c q and \c codes are required, the others may be
 ///        null (not written, and not computed: the Status costs the description of the eight branches).
 struct NearestArrays {
-  double* q = nullptr;              ///< n·6 joint values; on an error code the six values are left unchanged
-  int* codes = nullptr;             ///< n, what CartToJnt returns
+  double* q = nullptr;   ///< n·6 joint values; on an error code the six values are left unchanged
+  int* codes = nullptr;  ///< n, what CartToJnt returns
   /// n: the KUKA Status of the branch this q is a 2π variant of (within 1e-6 rad; the highest such branch
   /// of CartToJntAll seeded with q), -1 on an error code or when no branch matches.
   std::int8_t* status = nullptr;
-  std::int8_t* branch = nullptr;    ///< n: that branch's index (0 … 7), -1 as for status
-  std::uint8_t* turn = nullptr;     ///< n: the KUKA Turn of q (conventions::kukaTurn), 0 on an error code
-  bool* in_limits = nullptr;        ///< n: q inside every joint limit of the solver, false on an error code
+  std::int8_t* branch = nullptr;  ///< n: that branch's index (0 … 7), -1 as for status
+  std::uint8_t* turn = nullptr;   ///< n: the KUKA Turn of q (conventions::kukaTurn), 0 on an error code
+  bool* in_limits = nullptr;      ///< n: q inside every joint limit of the solver, false on an error code
 };
 
 /// \brief solveAllBatch on plain data: the same results, bit for bit, written into \p out (the scatter

@@ -45,15 +45,15 @@ std::string frameRowsProblem(const double* v);
 
 /// \brief One block of a batch: the targets, their input lines, and what the batch gave for them.
 struct BatchBlock {
-  std::vector<double> rows;        ///< 16 per target: the 4x4 frame, row-major (m)
-  std::vector<std::size_t> lines;  ///< the input line of each target (1-based)
-  std::vector<int> codes;          ///< per target: the code of CartToJnt (nearest) or CartToJntAll (all)
-  bool all = false;                ///< solved by solveAllBatch (the branch arrays), else by solveNearestBatch
-  std::vector<double> q;           ///< nearest: 6 per target; all: 8·6 per target
-  std::vector<std::int8_t> status;    ///< nearest: per target (-1: none); all: unused
-  std::vector<std::uint8_t> turn;     ///< nearest: per target; all: 8 per target
-  std::vector<std::uint8_t> in_limits;  ///< nearest: per target; all: 8 per target (0 or 1)
-  std::vector<std::uint8_t> valid;      ///< all: 8 per target (0 or 1)
+  std::vector<double> rows;                 ///< 16 per target: the 4x4 frame, row-major (m)
+  std::vector<std::size_t> lines;           ///< the input line of each target (1-based)
+  std::vector<int> codes;                   ///< per target: the code of CartToJnt (nearest) or CartToJntAll (all)
+  bool all = false;                         ///< solved by solveAllBatch (the branch arrays), else by solveNearestBatch
+  std::vector<double> q;                    ///< nearest: 6 per target; all: 8·6 per target
+  std::vector<std::int8_t> status;          ///< nearest: per target (-1: none); all: unused
+  std::vector<std::uint8_t> turn;           ///< nearest: per target; all: 8 per target
+  std::vector<std::uint8_t> in_limits;      ///< nearest: per target; all: 8 per target (0 or 1)
+  std::vector<std::uint8_t> valid;          ///< all: 8 per target (0 or 1)
   std::vector<std::uint8_t> branch_status;  ///< all: 8 per target
   std::size_t size() const noexcept { return lines.size(); }
 };
@@ -92,10 +92,10 @@ BatchSummary solveBatchBlock(const ChainIkSolverPos_Analytic& solver, bool all, 
 
 /// \brief What every line of a batch's JSON Lines output shares, and the form of the output.
 struct BatchTextOptions {
-  bool json = false;  ///< JSON Lines, else CSV
+  bool json = false;                            ///< JSON Lines, else CSV
   std::string model, robot, base, tip, solver;  ///< JSON: the fields of `kuka-kdl ik --json`
-  std::vector<std::string> joint_names;       ///< JSON: joint_names; CSV: the q_ columns (as given)
-  unsigned threads = 1;                       ///< the threads that format a block (0 = all cores)
+  std::vector<std::string> joint_names;         ///< JSON: joint_names; CSV: the q_ columns (as given)
+  unsigned threads = 1;                         ///< the threads that format a block (0 = all cores)
 };
 
 /// \brief The text of a batch's results: CSV (a header, then one row per solution, one row with the code

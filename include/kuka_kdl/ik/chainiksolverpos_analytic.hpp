@@ -22,7 +22,7 @@ namespace kuka_kdl::ik {
 struct Branch;  // one branch of a kernel (private: src/ik/kernels/opw_kernel.hpp)
 
 namespace detail {
-class Kernel;  // the private interface of a method's kernel (src/ik/kernels/kernel.hpp)
+class Kernel;         // the private interface of a method's kernel (src/ik/kernels/kernel.hpp)
 struct BatchAccess;   // the batch functions' door to the solver (src/ik/batch.cpp, batch.hpp)
 struct BranchLimits;  // the solver's limits for the AVX2 steps after the kernel (src/ik/simd/branches_avx2.hpp)
 }  // namespace detail

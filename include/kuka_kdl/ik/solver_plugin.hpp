@@ -46,21 +46,21 @@ inline constexpr const char* kPluginEntrySymbol = "kuka_kdl_register_solvers";
 
 /// \brief Defines the plugin's entry point; the block that follows is its body, with \p registrar a
 /// kuka_kdl::ik::SolverRegistrar& (see the file's comment).
-#define KUKA_KDL_SOLVER_PLUGIN(registrar)                                                                    \
-  static void kuka_kdl_solver_plugin_body(::kuka_kdl::ik::SolverRegistrar& registrar);                      \
-  extern "C" __attribute__((visibility("default"))) const char* kuka_kdl_solver_plugin_version() {          \
-    return KUKA_KDL_PLUGIN_VERSION;                                                                          \
-  }                                                                                                          \
-  extern "C" __attribute__((visibility("default"))) int kuka_kdl_register_solvers(                          \
-      ::kuka_kdl::ik::SolverRegistrar* r) {                                                                  \
-    try {                                                                                                    \
-      kuka_kdl_solver_plugin_body(*r);                                                                       \
-      return 0;                                                                                              \
-    } catch (const std::exception& e) {                                                                      \
-      r->fail(e.what());                                                                                     \
-    } catch (...) {                                                                                          \
-      r->fail("it threw an exception that is not a std::exception");                                         \
-    }                                                                                                        \
-    return 1;                                                                                                \
-  }                                                                                                          \
+#define KUKA_KDL_SOLVER_PLUGIN(registrar)                                                          \
+  static void kuka_kdl_solver_plugin_body(::kuka_kdl::ik::SolverRegistrar& registrar);             \
+  extern "C" __attribute__((visibility("default"))) const char* kuka_kdl_solver_plugin_version() { \
+    return KUKA_KDL_PLUGIN_VERSION;                                                                \
+  }                                                                                                \
+  extern "C" __attribute__((visibility("default"))) int kuka_kdl_register_solvers(                 \
+      ::kuka_kdl::ik::SolverRegistrar* r) {                                                        \
+    try {                                                                                          \
+      kuka_kdl_solver_plugin_body(*r);                                                             \
+      return 0;                                                                                    \
+    } catch (const std::exception& e) {                                                            \
+      r->fail(e.what());                                                                           \
+    } catch (...) {                                                                                \
+      r->fail("it threw an exception that is not a std::exception");                               \
+    }                                                                                              \
+    return 1;                                                                                      \
+  }                                                                                                \
   static void kuka_kdl_solver_plugin_body(::kuka_kdl::ik::SolverRegistrar& registrar)

@@ -40,8 +40,7 @@ Eigen::Matrix3d toMatrix(const KDL::RotationalInertia& inertia);
 
 /// \brief The 4x4 pseudo-inertia J = [[Σ, m·c],[m·cᵀ, m]] about the frame origin, with
 ///        Σ = ∫ r rᵀ dm = ½·tr(I_o)·1 − I_o, from the inertia \p inertia_origin about the origin.
-Eigen::Matrix4d pseudoInertiaFromOrigin(double mass, const Eigen::Vector3d& com,
-                                        const Eigen::Matrix3d& inertia_origin);
+Eigen::Matrix4d pseudoInertiaFromOrigin(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia_origin);
 
 /// \brief The 4x4 pseudo-inertia J = [[Σ, m·c],[m·cᵀ, m]] about the link frame origin, with
 ///        Σ = ∫ r rᵀ dm = ½·tr(I)·1 − I (I about the link origin), as in Fu, Gonzalez & Lee (1987)

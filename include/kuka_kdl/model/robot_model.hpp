@@ -97,11 +97,11 @@ struct InertialInfo {
 /// \brief Collision primitive of a link, for plausibility checks (mesh extents are unknown).
 struct CollisionShape {
   enum class Kind { box, cylinder, sphere, mesh } kind = Kind::box;
-  KDL::Frame origin;  ///< link frame -> shape frame
-  KDL::Vector size;   ///< box edge lengths
-  double radius = 0;  ///< cylinder, sphere
-  double length = 0;  ///< cylinder (along the shape's z)
-  std::string mesh_filename;                       ///< mesh: the filename attribute as written
+  KDL::Frame origin;                              ///< link frame -> shape frame
+  KDL::Vector size;                               ///< box edge lengths
+  double radius = 0;                              ///< cylinder, sphere
+  double length = 0;                              ///< cylinder (along the shape's z)
+  std::string mesh_filename;                      ///< mesh: the filename attribute as written
   KDL::Vector mesh_scale = KDL::Vector(1, 1, 1);  ///< mesh: the scale attribute
 };
 

@@ -20,8 +20,8 @@ namespace kuka_kdl::model {
 /// \brief One likely unit mistake in a caller's input.
 struct UnitHint {
   enum class Kind {
-    joint_beyond_limits,   ///< a revolute joint's value more than a turn (2π rad) outside its limits
-    target_beyond_reach,   ///< a target origin farther from the base than twice the arm's reach
+    joint_beyond_limits,  ///< a revolute joint's value more than a turn (2π rad) outside its limits
+    target_beyond_reach,  ///< a target origin farther from the base than twice the arm's reach
   };
   Kind kind = Kind::joint_beyond_limits;
   std::size_t joint = 0;  ///< joint_beyond_limits: the joint's index in chain order

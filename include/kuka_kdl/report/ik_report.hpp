@@ -16,7 +16,7 @@ struct IkSolutionRow {
   int status = -1;        ///< KUKA Status, -1: none (no closed form classifies it)
   int turn = -1;          ///< KUKA Turn, -1: none (not a 6-joint chain)
   bool in_limits = false;
-  int branch = -1;        ///< the closed form's branch index (all branches asked for), -1: not reported
+  int branch = -1;  ///< the closed form's branch index (all branches asked for), -1: not reported
 };
 
 /// \brief What `ik` answers for one target.

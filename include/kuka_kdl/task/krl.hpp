@@ -40,8 +40,8 @@ KrlModule writeKrl(const std::string& name, const WeldProgram& program, const We
 
 /// \brief One aggregate declaration of a .dat file, e.g. DECL E6POS XP1={X 1.0,Y 2.0,...}.
 struct KrlDeclaration {
-  std::string type;  ///< upper case: E6POS, E6AXIS, FRAME, POS, AXIS, ...
-  std::string name;  ///< upper case
+  std::string type;                      ///< upper case: E6POS, E6AXIS, FRAME, POS, AXIS, ...
+  std::string name;                      ///< upper case
   std::map<std::string, double> values;  ///< component (upper case) -> value
   int line = 0;
 

@@ -14,10 +14,10 @@ namespace kuka_kdl::task {
 struct PlacementGrid {
   double x_min = 700, x_max = 1700, y_min = -2100, y_max = -900, z_min = -1300, z_max = -500, step = 50;
   double a_min = 0, a_max = 120, a_step = 15;
-  double max_reach_ratio = 0.85;        ///< reject placements that stretch the arm further
-  double min_wrist_axis_distance = 0.3; ///< m; reject placements nearer the shoulder singularity
-  double dt = 0.05;                     ///< sample period of the evaluated jobs (s)
-  unsigned threads = 0;                 ///< worker threads (at most 256); 0 = all cores; the result does not depend on it
+  double max_reach_ratio = 0.85;         ///< reject placements that stretch the arm further
+  double min_wrist_axis_distance = 0.3;  ///< m; reject placements nearer the shoulder singularity
+  double dt = 0.05;                      ///< sample period of the evaluated jobs (s)
+  unsigned threads = 0;  ///< worker threads (at most 256); 0 = all cores; the result does not depend on it
   /// Called on the calling thread now and then (about every 1 % of the placements, and once at the end)
   /// with the number of placements done; may be empty.
   std::function<void(long done, long total)> progress;
@@ -32,7 +32,8 @@ struct PlacementSearchResult {
   /// "grid"); invalid_input: a step that is not finite and > 0 (where "grid.step" or "grid.a_step"), more
   /// than kMaxPlacements (where "grid"), a job whose path at the grid's dt exceeds the cell's sample cap
   /// at some placement (where "cell.max_samples").
-  core::Result result = core::Result::failure(core::Outcome::no_solution, "no placement of the grid is accepted", "grid");
+  core::Result result =
+      core::Result::failure(core::Outcome::no_solution, "no placement of the grid is accepted", "grid");
   bool found() const noexcept { return result.ok(); }
   KDL::Frame placement;
   double score = 0;  ///< min(limit margin along the path, |A5| at the points and LIN moves), deg

@@ -56,8 +56,8 @@ struct ReachOptions {
 
 /// \brief What the OPW geometry alone says (m, m³), measured on the chain (ik::extractOpwModel).
 struct ReachGeometry {
-  double envelope_radius = 0;  ///< c2 + √(c3² + a2²): the wrist centre's largest distance from the A2 axis
-  double inner_radius = 0;     ///< |c2 − √(c3² + a2²)|: its smallest (the folded arm)
+  double envelope_radius = 0;      ///< c2 + √(c3² + a2²): the wrist centre's largest distance from the A2 axis
+  double inner_radius = 0;         ///< |c2 − √(c3² + a2²)|: its smallest (the folded arm)
   double inner_radius_limits = 0;  ///< its smallest with A3 inside its limits (the arm folds only so far)
   double wrist_reach = 0;      ///< √((|a1| + envelope_radius)² + b²): the wrist centre's largest distance from A1
   double hole_radius = 0;      ///< |b|: no wrist centre is nearer the A1 axis
@@ -65,8 +65,8 @@ struct ReachGeometry {
   double shoulder_height = 0;  ///< ...at this height c1 above the canonical base frame (whose z is the A1 axis)
   KDL::Vector a1_point, a1_direction;  ///< the A1 axis (canonical z) in the chain base frame
   KDL::Vector wrist_at_zero;           ///< the wrist centre at all joints 0, chain base frame
-  double tip_offset = 0;       ///< the tip's constant distance from the wrist centre
-  double max_manipulability = 0;  ///< the largest |det J| without joint limits (the normalisation)
+  double tip_offset = 0;               ///< the tip's constant distance from the wrist centre
+  double max_manipulability = 0;       ///< the largest |det J| without joint limits (the normalisation)
 };
 
 /// \brief One voxel.
@@ -85,11 +85,11 @@ struct ReachSummary {
   std::size_t dexterous = 0;   ///< voxels with every orientation reached
   std::size_t targets = 0, reached_targets = 0;
   double voxel_volume = 0, reachable_volume = 0, dexterous_volume = 0;  ///< m³
-  double max_wrist_radius = 0;   ///< over the reached targets' wrist centres
+  double max_wrist_radius = 0;                                          ///< over the reached targets' wrist centres
   double min_wrist_radius = 0;   ///< the hole around A1 as observed (0 if nothing reached)
   double max_wrist_from_a2 = 0;  ///< over the in-limit solutions: wrist centre to the A2 axis
   double min_wrist_from_a2 = 0;
-  double max_point_radius = 0;   ///< over the reachable voxel centres (the tip's, or the wrist centre's, reach)
+  double max_point_radius = 0;  ///< over the reachable voxel centres (the tip's, or the wrist centre's, reach)
   double min_point_radius = 0;
   double max_manipulability = 0;  ///< the best voxel's value (m³)
   KDL::Vector best_voxel;         ///< its centre

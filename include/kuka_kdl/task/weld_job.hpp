@@ -3,10 +3,10 @@
 ///        the tool, closed-form IK of every point in one configuration, PTP and LIN motion under the
 ///        axis limits, the torques along the path by KDL's RNE, and every limit checked.
 ///
-/// Frames: the program's frames are task frames on the workpiece (z the surface normal). The torch's tool centre point (TCP) frame follows KUKA's convention (its x axis is the
-/// working direction, out of the torch); on each task frame it is turned by \c WeldCell::alignment,
-/// Rot(y, 90°) by default, so that the torch points into the work (x_TCP = −z_task). The robot sees
-/// base_link (KUKA $ROBROOT) → workpiece (\c placement, KUKA BASE) → task frame → TCP; and
+/// Frames: the program's frames are task frames on the workpiece (z the surface normal). The torch's tool centre point
+/// (TCP) frame follows KUKA's convention (its x axis is the working direction, out of the torch); on each task frame it
+/// is turned by \c WeldCell::alignment, Rot(y, 90°) by default, so that the torch points into the work (x_TCP =
+/// −z_task). The robot sees base_link (KUKA $ROBROOT) → workpiece (\c placement, KUKA BASE) → task frame → TCP; and
 /// flange → TCP (\c tool, KUKA TOOL).
 #pragma once
 
@@ -28,14 +28,14 @@ namespace kuka_kdl::task {
 
 /// \brief Everything about the cell that the paper does not give. Defaults: see defaultWeldCell().
 struct WeldCell {
-  KDL::Frame placement;  ///< the workpiece (task) frame in base_link (KUKA BASE data)
-  KDL::Frame tool;       ///< the TCP in the flange frame (KUKA TOOL data)
-  KDL::Frame alignment;  ///< the TCP frame relative to each task frame
-  double payload = 0;    ///< kg: the torch with its cable (RNE load at the flange)
-  KDL::Vector payload_cog;  ///< in the flange frame (m)
-  KDL::JntArray home;       ///< start and end of the job (rad)
-  double ptp_override = 1;  ///< PTP speed as a fraction of the axis speed limits (KUKA $VEL_AXIS)
-  double ramp_time = 0.5;   ///< axis acceleration limit = speed limit / ramp_time (ASSUMED; urdf/README.md)
+  KDL::Frame placement;           ///< the workpiece (task) frame in base_link (KUKA BASE data)
+  KDL::Frame tool;                ///< the TCP in the flange frame (KUKA TOOL data)
+  KDL::Frame alignment;           ///< the TCP frame relative to each task frame
+  double payload = 0;             ///< kg: the torch with its cable (RNE load at the flange)
+  KDL::Vector payload_cog;        ///< in the flange frame (m)
+  KDL::JntArray home;             ///< start and end of the job (rad)
+  double ptp_override = 1;        ///< PTP speed as a fraction of the axis speed limits (KUKA $VEL_AXIS)
+  double ramp_time = 0.5;         ///< axis acceleration limit = speed limit / ramp_time (ASSUMED; urdf/README.md)
   double lin_acceleration = 1.0;  ///< LIN path acceleration (m/s²)
   double ori_speed = 1.0;         ///< LIN orientation speed (rad/s)
   double ori_acceleration = 2.0;  ///< LIN orientation acceleration (rad/s²)
@@ -62,10 +62,10 @@ struct WeldPoint {
   KDL::Frame target;  ///< the TCP in base_link
   KDL::JntArray q;    ///< the joint solution (rad)
   std::uint8_t status = 0, turn = 0;
-  unsigned singular = 0;       ///< IK singularity bits
-  double fk_error_m = 0;       ///< |FK(q) − target| position
-  double fk_error_rad = 0;     ///< orientation
-  double limit_margin_deg = 0; ///< smallest distance of any axis to its limit
+  unsigned singular = 0;        ///< IK singularity bits
+  double fk_error_m = 0;        ///< |FK(q) − target| position
+  double fk_error_rad = 0;      ///< orientation
+  double limit_margin_deg = 0;  ///< smallest distance of any axis to its limit
 };
 
 /// \brief One motion between two consecutive stops (HOME, the points, HOME).
@@ -74,8 +74,8 @@ struct WeldSegment {
   Motion motion = Motion::ptp;
   TrapezoidProfile profile;
   double start_time = 0;
-  double slowdown = 1;   ///< LIN: how much the programmed speed was reduced to respect the axis limits
-  double length_m = 0;   ///< TCP path length (LIN: the straight line)
+  double slowdown = 1;      ///< LIN: how much the programmed speed was reduced to respect the axis limits
+  double length_m = 0;      ///< TCP path length (LIN: the straight line)
   double rotation_rad = 0;  ///< TCP orientation change
 };
 
@@ -117,13 +117,13 @@ struct WeldResult {
   std::vector<WeldSegment> segments;
   std::vector<WeldSample> samples;
   std::vector<JointUsage> joints;
-  int status = -1;                          ///< the configuration used for every point
-  std::vector<int> feasible_statuses;       ///< every Status that reaches all points in limits
-  double min_limit_margin_deg = 0;          ///< along the whole path
-  double min_abs_a5_deg = 0;                ///< at the points and along LIN moves (wrist singularity)
-  double min_wrist_axis_distance = 0;       ///< wrist centre to the A1 axis (m), along the path
-  double max_reach_ratio = 0;               ///< A2-to-wrist distance / its maximum, along the path
-  double duration = 0;                      ///< s
+  int status = -1;                     ///< the configuration used for every point
+  std::vector<int> feasible_statuses;  ///< every Status that reaches all points in limits
+  double min_limit_margin_deg = 0;     ///< along the whole path
+  double min_abs_a5_deg = 0;           ///< at the points and along LIN moves (wrist singularity)
+  double min_wrist_axis_distance = 0;  ///< wrist centre to the A1 axis (m), along the path
+  double max_reach_ratio = 0;          ///< A2-to-wrist distance / its maximum, along the path
+  double duration = 0;                 ///< s
 };
 
 /// \brief Runs \p program on \p flange_chain (base_link → flange, OPW-class, with the URDF limits).

@@ -98,18 +98,18 @@ std::vector<Eigen::Matrix4d> composeFrames(const WeldProgram& program);
 struct PaperCheck {
   int index = 0;
   bool has_paper_frame = false;
-  double max_abs_diff = 0;        ///< max |composed − printed| over the 12 printed elements
+  double max_abs_diff = 0;  ///< max |composed − printed| over the 12 printed elements
   int worst_row = 0, worst_col = 0;
   double worst_printed = 0, worst_correct = 0;
-  bool agrees = true;             ///< max_abs_diff ≤ tolerance
+  bool agrees = true;  ///< max_abs_diff ≤ tolerance
   /// The paper's frame against the paper's own previous frame times its move (the printed move
   /// matrix where there is one, else the exact move): large means a new slip at this point, small
   /// while !agrees means the error was inherited.
   double own_product_diff = 0;
-  double move_diff = 0;           ///< printed move matrix vs the exact one (0 when none printed)
+  double move_diff = 0;  ///< printed move matrix vs the exact one (0 when none printed)
   int move_worst_row = 0, move_worst_col = 0;
-  double orthonormality = 0;      ///< max |RᵀR − I| of the printed rotation
-  int inherited_from = 0;         ///< the earliest point whose error this one carries (0: none)
+  double orthonormality = 0;  ///< max |RᵀR − I| of the printed rotation
+  int inherited_from = 0;     ///< the earliest point whose error this one carries (0: none)
   /// Null (empty) when the printed frame agrees; otherwise what was measured and, from the program
   /// file, why.
   std::string errata;

@@ -75,7 +75,7 @@ struct WeldRobot {
   KDL::Chain tcp_chain;     ///< base_link -> flange -> TCP (cell.tool)
   KDL::Chain loaded_chain;  ///< base_link -> flange plus the payload (dynamics::withPayload), for RNE
   WeldAxes axes;
-  ChainIkSolverPos_OPW ik;  ///< on tcp_chain, with the URDF limits
+  ChainIkSolverPos_OPW ik;             ///< on tcp_chain, with the URDF limits
   KDL::ChainFkSolverPos_recursive fk;  ///< on tcp_chain
 };
 
@@ -97,9 +97,10 @@ bool pickConfiguration(const ik::IkSolutionSet& set, int status, const WeldAxes&
 
 /// \brief Stage 3's output.
 struct ConfigurationChoice {
-  core::Result result;  ///< no_solution: no Status reaches every point (where "program"), or the asked one does not (where "cell.status")
-  int status = -1;               ///< the Status used for every point
-  std::vector<int> feasible;     ///< every Status that reaches all points inside the limits
+  core::Result result;  ///< no_solution: no Status reaches every point (where "program"), or the asked one does not
+                        ///< (where "cell.status")
+  int status = -1;      ///< the Status used for every point
+  std::vector<int> feasible;  ///< every Status that reaches all points inside the limits
 };
 
 /// \brief Stage 3: one configuration (KUKA Status) for all points. \p requested_status < 0: the feasible
@@ -138,8 +139,8 @@ core::Result planPtpMove(WeldPath& path, WeldSegment move, const KDL::JntArray& 
 ///        speed and acceleration limits. A move slowed adds a note; one that cannot be slowed enough a
 ///        violation (the move is kept). no_solution (where = the move, "LIN point 3 -> point 4") when the
 ///        line leaves the configuration or an axis jumps (a singularity); invalid_input (where
-///        "cell.max_samples") for more samples than cell.max_samples (a move slowed down). The last sample is at \p target; the caller picks the arrival branch.
-///        \p tick as planPtpMove's (every 64 samples).
+///        "cell.max_samples") for more samples than cell.max_samples (a move slowed down). The last sample is at \p
+///        target; the caller picks the arrival branch. \p tick as planPtpMove's (every 64 samples).
 core::Result planLinMove(WeldPath& path, WeldSegment move, const KDL::JntArray& qa, const KDL::Frame& target,
                          double speed, int status, WeldRobot& robot, const WeldCell& cell,
                          const std::function<void()>& tick = {});
@@ -150,10 +151,11 @@ core::Result planLinMove(WeldPath& path, WeldSegment move, const KDL::JntArray& 
 ///        motion arriving there: nearest the previous point after a PTP, nearest the last sample of a LIN.
 ///        First, before any sample: invalid_input (where "cell.max_samples", the message with the estimate
 ///        of samples, memory and time) when the moves at their programmed speeds already need more than
-///        cell.max_samples samples. \p progress, if given, is called with the moves planned and their number (points + 1), between
-///        the moves and within each as its tick; an exception from it propagates (the path incomplete).
-core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
-                          const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell,
+///        cell.max_samples samples. \p progress, if given, is called with the moves planned and their number (points +
+///        1), between the moves and within each as its tick; an exception from it propagates (the path incomplete).
+core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points,
+                          const std::vector<ik::IkSolutionSet>& branches, const WeldProgram& program, int status,
+                          WeldRobot& robot, const WeldCell& cell,
                           const std::function<void(std::size_t moves_done, std::size_t moves)>& progress = {});
 
 /// \brief Stage 5's output.

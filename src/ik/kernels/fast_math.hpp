@@ -13,11 +13,23 @@ namespace kuka_kdl::ik {
 namespace detail {
 /// atan(k/16), k = 0…16: the doubles nearest the exact values (computed with mpmath at 200 bits;
 /// FastMath.TableIsAtan checks them against std::atan). Entries 17–31 are only indexed for NaN input.
-inline constexpr double kAtanTable[32] = {
-    0.0,                0.06241880999595735, 0.12435499454676144, 0.18534794999569476, 0.24497866312686414,
-    0.3028848683749714, 0.35877067027057225, 0.4124104415973873,  0.4636476090008061,  0.5123894603107377,
-    0.5585993153435624, 0.6022873461349642,  0.6435011087932844,  0.6823165548747481,  0.7188299996216245,
-    0.7531512809621944, 0.7853981633974483};
+inline constexpr double kAtanTable[32] = {0.0,
+                                          0.06241880999595735,
+                                          0.12435499454676144,
+                                          0.18534794999569476,
+                                          0.24497866312686414,
+                                          0.3028848683749714,
+                                          0.35877067027057225,
+                                          0.4124104415973873,
+                                          0.4636476090008061,
+                                          0.5123894603107377,
+                                          0.5585993153435624,
+                                          0.6022873461349642,
+                                          0.6435011087932844,
+                                          0.6823165548747481,
+                                          0.7188299996216245,
+                                          0.7531512809621944,
+                                          0.7853981633974483};
 
 // GCC/Clang generic vectors: element-wise arithmetic, comparisons give all-ones/all-zero lanes.
 using V2d = double __attribute__((vector_size(16)));
@@ -34,11 +46,11 @@ inline V2d select(V2m mask, V2d a, V2d b) noexcept {
 ///        u = (t − k/16)/(1 + t·k/16), |u| ≤ 1/32, and atan u by its Taylor series to u⁹ (next term
 ///        below 3e-18). Branch-free: the two lanes, and any number of calls, overlap in the pipeline.
 inline void fastAtan2x2(const double* y, const double* x, double* out) noexcept {
+  using core::kHalfPi;
+  using core::kPi;
   using detail::select;
   using detail::V2d;
   using detail::V2m;
-  using core::kHalfPi;
-  using core::kPi;
   constexpr double kRound = 6755399441055744.0;  // 1.5·2⁵²: (v + kRound) − kRound rounds v to an integer
   const V2m sign = {INT64_MIN, INT64_MIN};
   const V2d vy = {y[0], y[1]}, vx = {x[0], x[1]};

@@ -40,8 +40,8 @@ inline void emitWristPair(Branches& out, int shoulder, int elbow, const double (
                           bool overhead, unsigned singular, unsigned free) noexcept {
   for (int wr = 0; wr < 2; ++wr) {
     Branch& b = out[static_cast<std::size_t>(4 * shoulder + 2 * elbow + wr)];
-    const double w[6] = {th[0], th[1], th[2], wr ? th[3] + core::kPi : th[3], wr ? -th[4] : th[4],
-                         wr ? th[5] + core::kPi : th[5]};
+    const double w[6] = {
+        th[0], th[1], th[2], wr ? th[3] + core::kPi : th[3], wr ? -th[4] : th[4], wr ? th[5] + core::kPi : th[5]};
     for (int i = 0; i < 6; ++i) b.q[static_cast<std::size_t>(i)] = joint(i, w[i]);
     b.valid = true;
     b.overhead = overhead;

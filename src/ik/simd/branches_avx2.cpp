@@ -1,9 +1,9 @@
 // describeBranchesAvx2 and nearestBranchAvx2 (branches_avx2.hpp): the eight branches of a target as two
-// registers of four lanes per joint. Built with -mavx2 -mno-fma (CMakeLists.txt) and called only on CPUs with AVX2. Nothing here may be
-// an inline function that other files also use (the linker could pick this copy for them: SIGILL on a
-// CPU without AVX2): no library, Eigen or KDL header (the records are read and written as bytes, in the
-// layouts of branches_avx2.hpp), intrinsics and builtins only, and everything but the entry points in an
-// anonymous namespace (tools/scripts/check_avx2_object.sh checks the object).
+// registers of four lanes per joint. Built with -mavx2 -mno-fma (CMakeLists.txt) and called only on CPUs with AVX2.
+// Nothing here may be an inline function that other files also use (the linker could pick this copy for them: SIGILL on
+// a CPU without AVX2): no library, Eigen or KDL header (the records are read and written as bytes, in the layouts of
+// branches_avx2.hpp), intrinsics and builtins only, and everything but the entry points in an anonymous namespace
+// (tools/scripts/check_avx2_object.sh checks the object).
 #include "branches_avx2.hpp"
 
 #if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
@@ -46,7 +46,7 @@ inline __m256d variantInLimits(__m256d v, __m256d k, double q_min, double q_max,
   const __m256d lo = _mm256_set1_pd(q_min), hi = _mm256_set1_pd(q_max);
   const __m256d lo_t = _mm256_set1_pd(q_min - kLimitTol), hi_t = _mm256_set1_pd(q_max + kLimitTol);
   const __m256d inv = _mm256_set1_pd(1.0 / kTwoPi), one = _mm256_set1_pd(1.0);
-  if (q_min - q_min == 0) {  // finite
+  if (q_min - q_min == 0) {                                                             // finite
     const __m256d x = _mm256_mul_pd(_mm256_sub_pd(lo_t, v), inv), r = roundNearest(x);  // ceilFast
     k = maxStd(k, _mm256_blendv_pd(r, _mm256_add_pd(r, one), _mm256_cmp_pd(r, x, _CMP_LT_OQ)));
   }
@@ -144,8 +144,8 @@ inline __m256d nearestJoint(__m256d v, double reference, double q_min, double q_
 }
 
 // nearest()'s values and costs of branches \p b … b+3: q[i] (joint i, lane = branch), cost, ok.
-inline void nearestFour(const BranchLimits& lim, const unsigned char* b, const double* seed, __m256d* q,
-                        __m256d& cost, __m256d& ok) noexcept {
+inline void nearestFour(const BranchLimits& lim, const unsigned char* b, const double* seed, __m256d* q, __m256d& cost,
+                        __m256d& ok) noexcept {
   loadJoints(b, q);
   cost = _mm256_setzero_pd();
   ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));

@@ -17,8 +17,8 @@ namespace layout {
 inline constexpr std::size_t kBranchSize = 64, kBranchQ = 0, kBranchValid = 48, kBranchOverhead = 49,
                              kBranchSingular = 52, kBranchFree = 56;
 inline constexpr std::size_t kSolutionSize = 64, kSolutionQ = 0, kSolutionValid = 48, kSolutionInLimits = 49,
-                             kSolutionBranch = 50, kSolutionStatus = 51, kSolutionTurn = 52,
-                             kSolutionSingular = 56, kSolutionFree = 60;
+                             kSolutionBranch = 50, kSolutionStatus = 51, kSolutionTurn = 52, kSolutionSingular = 56,
+                             kSolutionFree = 60;
 }  // namespace layout
 
 /// \brief What the two steps need of a solver: its joint limits (±infinity for none), which joints need the
@@ -35,8 +35,7 @@ struct BranchLimits {
 
 /// \brief Every field of the eight IkSolutions at \p solutions (IkSolutionSet::solutions) from the eight
 ///        Branches at \p branches, as describe() writes them branch by branch.
-void describeBranchesAvx2(const BranchLimits& limits, const unsigned char* branches,
-                          unsigned char* solutions) noexcept;
+void describeBranchesAvx2(const BranchLimits& limits, const unsigned char* branches, unsigned char* solutions) noexcept;
 
 /// \brief nearest() of the eight Branches at \p branches for the seed \p seed (6 values), none of them with
 ///        an aligned wrist: the valid branch whose every joint has a 2π variant inside the limits with the

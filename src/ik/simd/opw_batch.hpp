@@ -21,9 +21,8 @@ namespace kuka_kdl::ik::detail {
 ///        wrist centre at the A2 axis, any lane with non-finite values) is solved by opwSolve itself.
 /// \param level scalar (opwSolve pose by pose), sse2 or avx2; lowered to what runs here (effectiveSimdLevel,
 ///        which also honours KUKA_KDL_SIMD).
-void opwSolveBatch(SimdLevel level, const KernelModel& m, const KDL::Frame* tips, std::size_t n,
-                   const double* seeds, std::size_t seed_stride, Branches* out, int* counts,
-                   const Tolerances& tol) noexcept;
+void opwSolveBatch(SimdLevel level, const KernelModel& m, const KDL::Frame* tips, std::size_t n, const double* seeds,
+                   std::size_t seed_stride, Branches* out, int* counts, const Tolerances& tol) noexcept;
 
 /// The lane count of \p level (1, 2 or 4).
 int simdLanes(SimdLevel level) noexcept;

@@ -31,8 +31,8 @@ struct LaneModel {
 
 /// The memory layout the lanes write and read (checked against Branch and KDL::Frame in
 /// opw_batch_dispatch.cpp): a Branch and a frame as byte offsets.
-inline constexpr std::size_t kLaneBranchBytes = 64, kLaneQ = 0, kLaneValid = 48, kLaneOverhead = 49,
-                             kLaneSingular = 52, kLaneFree = 56;
+inline constexpr std::size_t kLaneBranchBytes = 64, kLaneQ = 0, kLaneValid = 48, kLaneOverhead = 49, kLaneSingular = 52,
+                             kLaneFree = 56;
 inline constexpr std::size_t kLaneFrameDoubles = 12, kLaneFrameP = 0, kLaneFrameM = 3;
 /// The singularity bits (checked against kuka_kdl/ik/ik_solution.hpp in opw_batch_dispatch.cpp).
 inline constexpr unsigned kLaneWrist = 1, kLaneShoulder = 2, kLaneElbow = 4;
@@ -56,11 +56,23 @@ namespace {
 // (fast_math.hpp): local copies, since reading those inline variables could emit them here.
 constexpr double kLPi = 3.14159265358979323846, kLHalfPi = kLPi / 2, kLTwoPi = 2 * kLPi;
 constexpr double kLRound = 6755399441055744.0;  // 1.5·2⁵²
-constexpr double kLAtan[32] = {
-    0.0,                0.06241880999595735, 0.12435499454676144, 0.18534794999569476, 0.24497866312686414,
-    0.3028848683749714, 0.35877067027057225, 0.4124104415973873,  0.4636476090008061,  0.5123894603107377,
-    0.5585993153435624, 0.6022873461349642,  0.6435011087932844,  0.6823165548747481,  0.7188299996216245,
-    0.7531512809621944, 0.7853981633974483};
+constexpr double kLAtan[32] = {0.0,
+                               0.06241880999595735,
+                               0.12435499454676144,
+                               0.18534794999569476,
+                               0.24497866312686414,
+                               0.3028848683749714,
+                               0.35877067027057225,
+                               0.4124104415973873,
+                               0.4636476090008061,
+                               0.5123894603107377,
+                               0.5585993153435624,
+                               0.6022873461349642,
+                               0.6435011087932844,
+                               0.6823165548747481,
+                               0.7188299996216245,
+                               0.7531512809621944,
+                               0.7853981633974483};
 
 // V: a vector of doubles (one pose per lane); M: the integer vector of its comparisons.
 template <class V>
@@ -93,9 +105,15 @@ struct Lanes {
       return r;
     }
   }
-  static V abs(V a) noexcept { return asV(asM(a) & ~asM(splat(-0.0))); }
-  static V maxOf(double lo, V a) noexcept { return sel(splat(lo) < a, a, splat(lo)); }  // std::max(lo, a)
-  static V minOf(double hi, V a) noexcept { return sel(a < splat(hi), a, splat(hi)); }  // std::min(hi, a)
+  static V abs(V a) noexcept {
+    return asV(asM(a) & ~asM(splat(-0.0)));
+  }
+  static V maxOf(double lo, V a) noexcept {
+    return sel(splat(lo) < a, a, splat(lo));
+  }  // std::max(lo, a)
+  static V minOf(double hi, V a) noexcept {
+    return sel(a < splat(hi), a, splat(hi));
+  }  // std::min(hi, a)
   static bool any(M m) noexcept {
     for (int i = 0; i < n; ++i)
       if (m[i]) return true;
@@ -148,16 +166,16 @@ template <class V>
 struct Block {
   using L = Lanes<V>;
   using M = typename L::M;
-  V r[9], w[3];    // canonical flange rotation (row-major) and wrist centre
+  V r[9], w[3];  // canonical flange rotation (row-major) and wrist centre
   V ys[20], xs[20], angle[20];
-  V rad;           // t.r
-  V inv1;          // 1 / |e^{iθ1}| of the unnormalised direction
-  M reject;        // no branch (the cylinder test): count 0
-  M rare;          // solved by opwSolve
-  M pos_ok[2];     // shoulder sh reaches
-  bool active[2];  // some lane that is solved here needs shoulder sh (else its work is skipped)
-  M sing[4];       // the singularity bits (kLane*) of arm position k, per lane
-  M shoulder_flag; // kLaneShoulder or 0, per lane
+  V rad;            // t.r
+  V inv1;           // 1 / |e^{iθ1}| of the unnormalised direction
+  M reject;         // no branch (the cylinder test): count 0
+  M rare;           // solved by opwSolve
+  M pos_ok[2];      // shoulder sh reaches
+  bool active[2];   // some lane that is solved here needs shoulder sh (else its work is skipped)
+  M sing[4];        // the singularity bits (kLane*) of arm position k, per lane
+  M shoulder_flag;  // kLaneShoulder or 0, per lane
 };
 
 // Eigen's 3×3 products as opw_kernel.cpp's canonicalTarget gets them (Eigen 3.4, SSE2: rows 0 and 1 are
@@ -173,7 +191,8 @@ inline V dot3l(int row, double a0, double a1, double a2, V b0, V b1, V b2) noexc
 
 // Loads lanes [i, i + n) of the frames (the last pose repeated past \p count) into the canonical target.
 template <class V>
-inline void loadTarget(const LaneModel& m, const double* frames, std::size_t i, std::size_t count, Block<V>& b) noexcept {
+inline void loadTarget(const LaneModel& m, const double* frames, std::size_t i, std::size_t count,
+                       Block<V>& b) noexcept {
   using L = Lanes<V>;
   const double* f[L::n];  // the frames of the lanes
   for (int l = 0; l < L::n; ++l) {
@@ -237,8 +256,8 @@ inline void prepareLanes(const LaneModel& m, Block<V>& b) noexcept {
 
 // The wrist's atan2 arguments of arm position \p k (opw_kernel.cpp's wristArgs, non-free case).
 template <class V>
-inline typename Lanes<V>::M wristLanes(const LaneModel& m, const V n0[3], const V n1[3], const V* r2, CV<V> u23,
-                                       int k, Block<V>& b) noexcept {
+inline typename Lanes<V>::M wristLanes(const LaneModel& m, const V n0[3], const V n1[3], const V* r2, CV<V> u23, int k,
+                                       Block<V>& b) noexcept {
   const V c = u23.c, s = u23.s;
   const V m00 = c * n0[0] - s * r2[0];
   const V m10 = n1[0], m11 = n1[1], m12 = n1[2];
@@ -326,8 +345,12 @@ inline void jointLanes(const LaneModel& m, const Block<V>& b, V q[4][12]) noexce
     if (!b.active[sh]) continue;
     const bool positive = ((k % 2) == 1) == (m.sign[2] > 0);
     const V* t456 = b.angle + 8 + 3 * k;
-    const V th[6] = {b.angle[sh], b.angle[3 + k + sh],
-                     (positive ? b.angle[2 + 3 * sh] : -b.angle[2 + 3 * sh]) - m.psi, t456[0], t456[1], t456[2]};
+    const V th[6] = {b.angle[sh],
+                     b.angle[3 + k + sh],
+                     (positive ? b.angle[2 + 3 * sh] : -b.angle[2 + 3 * sh]) - m.psi,
+                     t456[0],
+                     t456[1],
+                     t456[2]};
     V* br = q[k];
     V* f = q[k] + 6;
     for (int i = 0; i < 6; ++i) br[i] = L::wrap(m.sign[i] * (th[i] - m.offset[i]));

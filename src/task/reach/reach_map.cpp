@@ -157,20 +157,22 @@ double distanceFromShoulderCircle(const Setup& s, const Eigen::Vector3d& pb) {
 // The cap on the work (ReachOptions::max_targets), before any IK: the targets of the candidate voxels,
 // with what they would take (time at the measured rate, memory of the map and its CSV).
 Result checkWork(std::size_t candidates, std::size_t orientations, std::size_t voxels, const ReachOptions& o) {
-  constexpr double kTargetsPerSecond = 4e6;  // measured: the default map's 2.67 million targets in 0.6 s (2 cores, AVX2)
+  constexpr double kTargetsPerSecond =
+      4e6;  // measured: the default map's 2.67 million targets in 0.6 s (2 cores, AVX2)
   constexpr double kBytesPerVoxel = 40 + 60;  // ReachVoxel, and its line of the CSV
   const double targets = static_cast<double>(candidates) * static_cast<double>(orientations);
   if (targets <= static_cast<double>(o.max_targets)) return Result::success();
   const double seconds = targets / kTargetsPerSecond;
-  const std::string time = seconds < 3600 ? core::general(seconds / 60, 2) + " min" : core::general(seconds / 3600, 2) + " h";
-  return Result::failure(Outcome::invalid_input,
-                         "the map would solve " + core::general(targets, 3) + " IK targets (" + std::to_string(candidates) +
-                             " voxels x " + std::to_string(orientations) + " orientations): about " + time +
-                             " at ~4e6 targets/s, " + core::general(voxels * kBytesPerVoxel / 1e6, 3) +
-                             " MB; the cap is " + std::to_string(o.max_targets) +
-                             " targets: use a coarser resolution, fewer orientations or a region, or raise "
-                             "max_targets (kuka-kdl reach --max-targets N)",
-                         "max_targets");
+  const std::string time =
+      seconds < 3600 ? core::general(seconds / 60, 2) + " min" : core::general(seconds / 3600, 2) + " h";
+  return Result::failure(
+      Outcome::invalid_input,
+      "the map would solve " + core::general(targets, 3) + " IK targets (" + std::to_string(candidates) + " voxels x " +
+          std::to_string(orientations) + " orientations): about " + time + " at ~4e6 targets/s, " +
+          core::general(voxels * kBytesPerVoxel / 1e6, 3) + " MB; the cap is " + std::to_string(o.max_targets) +
+          " targets: use a coarser resolution, fewer orientations or a region, or raise "
+          "max_targets (kuka-kdl reach --max-targets N)",
+      "max_targets");
 }
 
 // The grid's extent: voxel centres at integer multiples of the resolution inside the envelope's bounding
@@ -214,7 +216,8 @@ Result gridExtent(const Setup& s, const ReachOptions& o, GridExtent& grid) {
       return Result::failure(Outcome::invalid_input, "the resolution is too fine for the grid's coordinates",
                              "resolution");
   // each count <= kMaxReachVoxels, each first within the envelope box / res
-  for (int i = 0; i < 3; ++i) grid.first[i] = static_cast<long>(first_d[i]), grid.count[i] = static_cast<long>(count_d[i]);
+  for (int i = 0; i < 3; ++i)
+    grid.first[i] = static_cast<long>(first_d[i]), grid.count[i] = static_cast<long>(count_d[i]);
   grid.res = res;
   return Result::success();
 }
@@ -232,7 +235,8 @@ Result makeGrid(const Setup& s, const ReachOptions& o, ReachMap& map) {
     for (long j = 0; j < grid.count[1]; ++j)
       for (long i = 0; i < grid.count[0]; ++i) candidates += isCandidate(s, grid.centre(i, j, k));
   if (Result r = checkWork(candidates, s.orientations.size(), grid.voxels(), o); !r) return r;
-  map.nx = static_cast<int>(grid.count[0]), map.ny = static_cast<int>(grid.count[1]), map.nz = static_cast<int>(grid.count[2]);
+  map.nx = static_cast<int>(grid.count[0]), map.ny = static_cast<int>(grid.count[1]),
+  map.nz = static_cast<int>(grid.count[2]);
   map.voxels.reserve(grid.voxels());
   for (long k = 0; k < grid.count[2]; ++k)
     for (long j = 0; j < grid.count[1]; ++j)
@@ -443,8 +447,8 @@ ReachMap computeReachMap(const KinematicChain& chain, const ReachOptions& o) {
   if (!map.result) return map;
   const ik::ChainIkSolverPos_OPW solver(chain.chain, chain.lowerLimits(), chain.upperLimits(), chain.velocityLimits());
   if (!solver.extraction().ok || !solver.rebuildError().empty()) {
-    map.result = Result::failure(Outcome::invalid_input, "the chain is not OPW-class: " + solver.extraction().message,
-                                 "chain");
+    map.result =
+        Result::failure(Outcome::invalid_input, "the chain is not OPW-class: " + solver.extraction().message, "chain");
     return map;
   }
   const Setup s = makeSetup(solver.model(), o, chain.lowerLimits()(2), chain.upperLimits()(2));
@@ -494,11 +498,10 @@ std::string reachSummaryText(const ReportHeader& header, const ReachMap& map) {
     << s.voxels << ", " << s.candidates << " inside the geometric bound); voxel centre = "
     << (map.point == ReachPoint::tip ? "tip frame origin" : "wrist centre") << "\n"
     << "  orientations per voxel: " << map.orientations.size() << "; targets solved: " << s.targets << ", "
-    << s.reached_targets << " reached inside the joint limits (batch " << ik::simdLevelName(s.simd) << ", "
-    << s.threads << (s.threads == 1 ? " thread)\n" : " threads)\n")
-    << "  reachable: " << s.reachable << " voxels = " << core::fixedNoNegativeZero(s.reachable_volume, 3)
-    << " m^3; every orientation: " << s.dexterous << " voxels = " << core::fixedNoNegativeZero(s.dexterous_volume, 3)
-    << " m^3\n"
+    << s.reached_targets << " reached inside the joint limits (batch " << ik::simdLevelName(s.simd) << ", " << s.threads
+    << (s.threads == 1 ? " thread)\n" : " threads)\n") << "  reachable: " << s.reachable
+    << " voxels = " << core::fixedNoNegativeZero(s.reachable_volume, 3) << " m^3; every orientation: " << s.dexterous
+    << " voxels = " << core::fixedNoNegativeZero(s.dexterous_volume, 3) << " m^3\n"
     << "  wrist centre from the A1 axis: " << metres(s.min_wrist_radius) << " .. " << metres(s.max_wrist_radius)
     << " (geometry: >= " << metres(g.hole_radius) << " = |b|, <= " << metres(g.wrist_reach) << ")\n"
     << "  wrist centre from the A2 axis: " << metres(s.min_wrist_from_a2) << " .. " << metres(s.max_wrist_from_a2)
@@ -508,9 +511,9 @@ std::string reachSummaryText(const ReportHeader& header, const ReachMap& map) {
     << metres(s.max_point_radius) << "\n"
     << "  best manipulability |det J|: " << core::fixedNoNegativeZero(s.max_manipulability, 4) << " m^3 ("
     << percent(s.max_manipulability, g.max_manipulability) << " of the geometry's "
-    << core::fixedNoNegativeZero(g.max_manipulability, 4) << " m^3) at (" << core::fixedNoNegativeZero(s.best_voxel.x(), 3)
-    << ", " << core::fixedNoNegativeZero(s.best_voxel.y(), 3) << ", " << core::fixedNoNegativeZero(s.best_voxel.z(), 3)
-    << ") m\n";
+    << core::fixedNoNegativeZero(g.max_manipulability, 4) << " m^3) at ("
+    << core::fixedNoNegativeZero(s.best_voxel.x(), 3) << ", " << core::fixedNoNegativeZero(s.best_voxel.y(), 3) << ", "
+    << core::fixedNoNegativeZero(s.best_voxel.z(), 3) << ") m\n";
   return t.str();
 }
 
@@ -523,11 +526,15 @@ std::string reachJson(const ReportHeader& header, const ReachMap& map, double xy
   j["grid"] = {{"nx", map.nx}, {"ny", map.ny}, {"nz", map.nz}};
   j["orientations"] = map.orientations.size();
   j["xy_slice_z_m"] = xy_slice_z;
-  j["geometry"] = {{"envelope_radius_m", g.envelope_radius}, {"inner_radius_m", g.inner_radius},
+  j["geometry"] = {{"envelope_radius_m", g.envelope_radius},
+                   {"inner_radius_m", g.inner_radius},
                    {"inner_radius_limits_m", g.inner_radius_limits},
-                   {"wrist_reach_m", g.wrist_reach},         {"hole_radius_m", g.hole_radius},
-                   {"shoulder_radius_m", g.shoulder_radius}, {"shoulder_height_m", g.shoulder_height},
-                   {"tip_offset_m", g.tip_offset},           {"max_manipulability_m3", g.max_manipulability},
+                   {"wrist_reach_m", g.wrist_reach},
+                   {"hole_radius_m", g.hole_radius},
+                   {"shoulder_radius_m", g.shoulder_radius},
+                   {"shoulder_height_m", g.shoulder_height},
+                   {"tip_offset_m", g.tip_offset},
+                   {"max_manipulability_m3", g.max_manipulability},
                    {"a1_point", {g.a1_point.x(), g.a1_point.y(), g.a1_point.z()}},
                    {"a1_direction", {g.a1_direction.x(), g.a1_direction.y(), g.a1_direction.z()}},
                    {"wrist_at_zero", {g.wrist_at_zero.x(), g.wrist_at_zero.y(), g.wrist_at_zero.z()}}};

@@ -16,7 +16,9 @@ namespace {
 constexpr int kChapterMaxTorque = 1250;  // N·m
 constexpr double kChapterJoint2Rpm = 12.7;
 
-std::string num(double v, int decimals) { return core::fixedNoNegativeZero(v, decimals); }
+std::string num(double v, int decimals) {
+  return core::fixedNoNegativeZero(v, decimals);
+}
 
 std::size_t worstTorqueJoint(const StudyResult& r) {
   std::size_t worst = 0;
@@ -25,7 +27,9 @@ std::size_t worstTorqueJoint(const StudyResult& r) {
   return worst;
 }
 
-double joint2Rpm(const StudyResult& r) { return r.max_abs_qd[1] * 60 / core::kTwoPi; }
+double joint2Rpm(const StudyResult& r) {
+  return r.max_abs_qd[1] * 60 / core::kTwoPi;
+}
 
 }  // namespace
 
@@ -33,17 +37,19 @@ std::string trajectorySummaryText(const ReportHeader& header, const StudyOptions
   const std::size_t worst = worstTorqueJoint(r);
   std::ostringstream text;
   using core::printableText;  // names from the user's files: one line each, no control characters
-  text << "trajectory study: " << printableText(header.robot) << ", " << r.samples.size() << " samples, " << core::general(o.speed)
-       << " m/s, payload " << core::general(o.payload) << " kg\n";
+  text << "trajectory study: " << printableText(header.robot) << ", " << r.samples.size() << " samples, "
+       << core::general(o.speed) << " m/s, payload " << core::general(o.payload) << " kg\n";
   for (std::size_t i = 0; i < 6; ++i)
     text << "  " << printableText(r.joint_names[i]) << ": max |tau| " << num(r.max_abs_tau[i], 1) << " N·m, max |qd| "
-         << num(r.max_abs_qd[i] * 180 / core::kPi, 1) << " deg/s (limit " << num(r.velocity_limit[i] * 180 / core::kPi, 0) << ")"
+         << num(r.max_abs_qd[i] * 180 / core::kPi, 1) << " deg/s (limit "
+         << num(r.velocity_limit[i] * 180 / core::kPi, 0) << ")"
          << (r.max_abs_qd[i] > r.velocity_limit[i] ? "  OVER THE LIMIT" : "") << "\n";
   text << "  largest torque " << num(r.max_abs_tau[worst], 1) << " N·m at " << printableText(r.joint_names[worst])
        << " (chapter: about 1250 N·m); joint 2 up to " << num(joint2Rpm(r), 2) << " rpm (chapter: 12.7 rpm)\n";
   text << "  RNE vs Lagrange-Euler: max relative difference " << core::general(r.max_rel_diff_le) << "\n";
-  text << "  smallest manipulability " << core::general(r.min_manipulability) << "; resolved-rate control (K = "
-       << core::general(o.gain) << "/s) ends " << num(1000 * r.final_control_error, 6) << " mm off the path\n";
+  text << "  smallest manipulability " << core::general(r.min_manipulability)
+       << "; resolved-rate control (K = " << core::general(o.gain) << "/s) ends "
+       << num(1000 * r.final_control_error, 6) << " mm off the path\n";
   return text.str();
 }
 

@@ -22,7 +22,9 @@ namespace {
 using Twist6 = Eigen::Matrix<double, 6, 1>;
 
 // A number for a message: 6 significant digits ("1e+300", never 300 digits of %f).
-std::string text(double v) { return core::general(v); }
+std::string text(double v) {
+  return core::general(v);
+}
 
 core::Result failure(core::Outcome outcome, const std::string& message, const std::string& where) {
   return core::Result::failure(outcome, message, where);
@@ -60,7 +62,9 @@ class StudyProgress {
   std::size_t total_;
 };
 
-double sampleCount(const StudyOptions& o) { return std::ceil(core::norm(o.to - o.from) / o.speed / o.dt) + 1; }
+double sampleCount(const StudyOptions& o) {
+  return std::ceil(core::norm(o.to - o.from) / o.speed / o.dt) + 1;
+}
 
 // The solvers of one study, built once.
 struct StudySolvers {
@@ -197,9 +201,10 @@ core::Result validateStudyOptions(const StudyOptions& o) {
                    "the path needs distinct finite end points, a finite speed > 0 and a finite dt > 0", "options.path");
   if (!(o.payload >= 0) || !std::isfinite(o.payload) || !std::isfinite(o.gain) || !std::isfinite(o.initial_error) ||
       !std::isfinite(core::norm(o.payload_cog)))
-    return failure(core::Outcome::invalid_input,
-                   "the payload needs a finite mass >= 0 and a finite centre of mass, the gain and initial error finite",
-                   "options.payload");
+    return failure(
+        core::Outcome::invalid_input,
+        "the payload needs a finite mass >= 0 and a finite centre of mass, the gain and initial error finite",
+        "options.payload");
   const double samples = sampleCount(o);
   if (samples < 3)
     return failure(core::Outcome::invalid_input,
@@ -221,8 +226,8 @@ core::Result validateStudyOptions(const StudyOptions& o) {
 StudyResult runTrajectoryStudy(const KinematicChain& kc, const StudyOptions& o) {
   StudyResult r;
   if (kc.dof() != 6) {
-    r.result = failure(core::Outcome::invalid_input, "the chain has " + std::to_string(kc.dof()) + " joints, not 6",
-                       "chain");
+    r.result =
+        failure(core::Outcome::invalid_input, "the chain has " + std::to_string(kc.dof()) + " joints, not 6", "chain");
     return r;
   }
   StudySolvers s(kc, o);

@@ -16,7 +16,9 @@ namespace {
 using core::kDeg;
 
 // -0 written as 0 (KRL files read by people).
-std::string num(double v, int decimals) { return core::fixedNoNegativeZero(v, decimals); }
+std::string num(double v, int decimals) {
+  return core::fixedNoNegativeZero(v, decimals);
+}
 
 std::string frameAggregate(const conventions::KukaXyzAbc& p) {
   return "{X " + num(p.x, 4) + ",Y " + num(p.y, 4) + ",Z " + num(p.z, 4) + ",A " + num(p.a, 5) + ",B " + num(p.b, 5) +
@@ -36,7 +38,9 @@ std::string upper(std::string s) {
 
 // A comment's text: one line, no control character (a name could otherwise end the comment's line and
 // add KRL code, or retitle the terminal that shows the file).
-std::string oneLine(const std::string& s) { return core::printableText(s, core::Lines::escaped); }
+std::string oneLine(const std::string& s) {
+  return core::printableText(s, core::Lines::escaped);
+}
 
 }  // namespace
 
@@ -51,7 +55,8 @@ std::string krlNameProblem(const std::string& name) {
   return "'" + name + "': use letters, digits and '_', start with a letter, at most 24 characters";
 }
 
-KrlModule writeKrl(const std::string& name, const WeldProgram& program, const WeldCell& cell, const WeldResult& result) {
+KrlModule writeKrl(const std::string& name, const WeldProgram& program, const WeldCell& cell,
+                   const WeldResult& result) {
   if (!isValidKrlName(name)) throw std::invalid_argument("KRL module name " + krlNameProblem(name));
   bool solved = result.solved() && result.points.size() == program.points.size();
   for (const WeldPoint& p : result.points) solved = solved && p.q.rows() == 6;
@@ -110,18 +115,21 @@ KrlModule writeKrl(const std::string& name, const WeldProgram& program, const We
 
 double KrlDeclaration::at(const std::string& key) const {
   const auto it = values.find(key);
-  if (it == values.end()) throw std::out_of_range("DECL " + type + " " + name + " (line " + std::to_string(line) + ") has no " + key);
+  if (it == values.end())
+    throw std::out_of_range("DECL " + type + " " + name + " (line " + std::to_string(line) + ") has no " + key);
   return it->second;
 }
 
-conventions::KukaXyzAbc KrlDeclaration::pose() const { return {at("X"), at("Y"), at("Z"), at("A"), at("B"), at("C")}; }
+conventions::KukaXyzAbc KrlDeclaration::pose() const {
+  return {at("X"), at("Y"), at("Z"), at("A"), at("B"), at("C")};
+}
 
 std::map<std::string, KrlDeclaration> parseKrlDat(const std::string& text, const std::string& source) {
   std::map<std::string, KrlDeclaration> out;
   std::istringstream in(text);
   std::string raw;
   int line = 0;
-  const auto fail = [&](const std::string& what) { 
+  const auto fail = [&](const std::string& what) {
     throw KrlError(source + ":" + std::to_string(line) + ": " + what, source + ":" + std::to_string(line));
   };
   while (std::getline(in, raw)) {
@@ -157,7 +165,8 @@ std::map<std::string, KrlDeclaration> parseKrlDat(const std::string& text, const
       std::istringstream kv(item);
       std::string key, number, extra;
       kv >> key >> number >> extra;
-      if (key.empty() || number.empty() || !extra.empty()) fail("DECL " + d.name + ": malformed component '" + item + "'");
+      if (key.empty() || number.empty() || !extra.empty())
+        fail("DECL " + d.name + ": malformed component '" + item + "'");
       char* end = nullptr;
       const double v = std::strtod(number.c_str(), &end);
       if (end != number.c_str() + number.size() || !std::isfinite(v))

@@ -7,7 +7,9 @@ namespace kuka_kdl::task {
 
 // With cruise-plus-one-ramp time u = duration − ramp: peak ṡ = 1/u and peak s̈ = 1/(ramp·u).
 
-double TrapezoidProfile::peakVelocity() const noexcept { return duration > 0 ? 1 / (duration - ramp) : 0; }
+double TrapezoidProfile::peakVelocity() const noexcept {
+  return duration > 0 ? 1 / (duration - ramp) : 0;
+}
 
 double TrapezoidProfile::peakAcceleration() const noexcept {
   return duration > 0 ? 1 / (ramp * (duration - ramp)) : 0;

@@ -30,7 +30,7 @@ namespace {
 // Early rejection drops a placement only when a margin is exceeded by more than this (m, or the reach
 // ratio): everything nearer the limits is decided by the stages' own numbers.
 constexpr double kRejectSlack = 1e-9;
-constexpr std::size_t kTask = 4;  // placements a worker takes at a time
+constexpr std::size_t kTask = 4;              // placements a worker takes at a time
 constexpr std::size_t kMaxReserve = 1 << 17;  // samples reserved for a path at most (a worker's memory)
 
 // What the search keeps of one placement.
@@ -96,7 +96,9 @@ struct SearchContext {
 // One worker's robot and cell, built once.
 struct Worker {
   explicit Worker(const SearchContext& ctx)
-      : robot(ctx.kc, ctx.cell), margins(robot.ik.model(), ctx.g), rne(robot.loaded_chain, core::uprightGravity()),
+      : robot(ctx.kc, ctx.cell),
+        margins(robot.ik.model(), ctx.g),
+        rne(robot.loaded_chain, core::uprightGravity()),
         c(ctx.cell) {}
   WeldRobot robot;
   MarginCheck margins;
@@ -212,9 +214,11 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
   for (long i = 0; i < best.evaluated; ++i)  // a path too long for the cap at some placement: say so
     if (verdicts[static_cast<std::size_t>(i)].capped) {
       best.result = core::Result::failure(core::Outcome::invalid_input,
-                                          "the job's path at placement " + std::to_string(i) + " has more samples "
-                                          "than the cap (WeldCell::max_samples = " + std::to_string(cell.max_samples) +
-                                          ") at the grid's dt of " + core::general(g.dt, 3) + " s: raise dt or the cap",
+                                          "the job's path at placement " + std::to_string(i) +
+                                              " has more samples "
+                                              "than the cap (WeldCell::max_samples = " +
+                                              std::to_string(cell.max_samples) + ") at the grid's dt of " +
+                                              core::general(g.dt, 3) + " s: raise dt or the cap",
                                           "cell.max_samples");
       return best;
     }

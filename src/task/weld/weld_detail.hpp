@@ -10,14 +10,16 @@ namespace kuka_kdl::task::detail {
 
 constexpr double kNoMotion = 1e-9;  // m, rad: below this a move is no move
 
-inline std::string stopName(int index) { return index == 0 ? "HOME" : "point " + std::to_string(index); }
+inline std::string stopName(int index) {
+  return index == 0 ? "HOME" : "point " + std::to_string(index);
+}
 
 // The angle of the rotation from a to b, exact for all angles (KDL's GetRotAngle returns 0 below 1e-6 rad).
 inline double rotationAngle(const KDL::Rotation& a, const KDL::Rotation& b) {
   const KDL::Rotation r = a.Inverse() * b;
   const double c = (r(0, 0) + r(1, 1) + r(2, 2) - 1) / 2;
-  const double s = 0.5 * std::sqrt(std::pow(r(2, 1) - r(1, 2), 2) + std::pow(r(0, 2) - r(2, 0), 2) +
-                                   std::pow(r(1, 0) - r(0, 1), 2));
+  const double s =
+      0.5 * std::sqrt(std::pow(r(2, 1) - r(1, 2), 2) + std::pow(r(0, 2) - r(2, 0), 2) + std::pow(r(1, 0) - r(0, 1), 2));
   return std::atan2(s, c);
 }
 

@@ -19,7 +19,9 @@ namespace {
 
 using core::kDeg;
 
-std::string fmt(double v, int decimals) { return core::fixed(v, decimals); }
+std::string fmt(double v, int decimals) {
+  return core::fixed(v, decimals);
+}
 
 std::vector<JointUsage> emptyUsage(const WeldAxes& a) {
   std::vector<JointUsage> joints(6);
@@ -109,7 +111,9 @@ constexpr double kMarginSlack = 1e-6;
 // the exact stage), or certainly beyond one.
 enum class Finding { clear, near, beyond };
 
-Finding worse(Finding a, Finding b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
+Finding worse(Finding a, Finding b) {
+  return static_cast<int>(a) > static_cast<int>(b) ? a : b;
+}
 
 // limitViolations' range, speed and acceleration tests on one sample (the same comparisons), and its
 // finiteness: beyond when one fails (evaluateWeldPath reports it).

@@ -24,7 +24,9 @@ core::Result badCell(const std::string& field, const std::string& requirement,
   return core::Result::failure(core::Outcome::invalid_input, subject + " " + requirement, "cell." + field);
 }
 
-bool positiveFinite(double v) { return v > 0 && std::isfinite(v); }
+bool positiveFinite(double v) {
+  return v > 0 && std::isfinite(v);
+}
 
 KDL::Chain withTool(const KDL::Chain& chain, const KDL::Frame& tool) {
   KDL::Chain c = chain;
@@ -50,7 +52,9 @@ WeldCell defaultWeldCell() {
   return c;
 }
 
-core::Result validateWeldCell(const WeldCell& cell) { return validateWeldCell(cell, {}); }
+core::Result validateWeldCell(const WeldCell& cell) {
+  return validateWeldCell(cell, {});
+}
 
 core::Result validateWeldCell(const WeldCell& cell, const std::map<std::string, std::string>& field_names) {
   const auto bad = [&](const std::string& field, const std::string& requirement) {
@@ -75,14 +79,16 @@ core::Result validateWeldCell(const WeldCell& cell, const std::map<std::string, 
 core::Result validateWeldJob(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell) {
   using core::Outcome;
   if (kc.dof() != 6)
-    return core::Result::failure(Outcome::invalid_input, "the chain " + kc.base + " -> " + kc.tip + " has " +
-                                                             std::to_string(kc.dof()) + " joints, not 6", "chain");
+    return core::Result::failure(
+        Outcome::invalid_input,
+        "the chain " + kc.base + " -> " + kc.tip + " has " + std::to_string(kc.dof()) + " joints, not 6", "chain");
   if (program.points.empty())
     return core::Result::failure(Outcome::invalid_input, program.source + ": the program has no points", "program");
   if (core::Result r = validateWeldCell(cell); !r) return r;
   for (const model::JointInfo& j : kc.joints)
     if (!positiveFinite(j.limits.velocity))
-      return core::Result::failure(Outcome::invalid_input, "joint '" + j.name + "' has no finite positive velocity limit",
+      return core::Result::failure(Outcome::invalid_input,
+                                   "joint '" + j.name + "' has no finite positive velocity limit",
                                    "joint '" + j.name + "'");
   return core::Result::success();
 }
@@ -189,9 +195,10 @@ ConfigurationChoice chooseConfiguration(const std::vector<ik::IkSolutionSet>& br
   }
   if (requested_status >= 0) {
     if (std::find(c.feasible.begin(), c.feasible.end(), requested_status) == c.feasible.end()) {
-      c.result = core::Result::failure(core::Outcome::no_solution, "no solution with Status " +
-                                       std::to_string(requested_status) + " reaches every point inside the limits",
-                                       "cell.status");
+      c.result = core::Result::failure(
+          core::Outcome::no_solution,
+          "no solution with Status " + std::to_string(requested_status) + " reaches every point inside the limits",
+          "cell.status");
       return c;
     }
     c.status = requested_status;
@@ -242,10 +249,10 @@ WeldResult runStages(const KinematicChain& kc, const WeldProgram& program, const
   r.min_wrist_axis_distance = e.min_wrist_axis_distance;
   r.max_reach_ratio = e.max_reach_ratio;
   if (!r.violations.empty())
-    r.result = core::Result::failure(core::Outcome::limits_exceeded,
-                                     std::to_string(r.violations.size()) +
-                                         (r.violations.size() == 1 ? " limit" : " limits") +
-                                         " exceeded along the path (see violations)");
+    r.result =
+        core::Result::failure(core::Outcome::limits_exceeded, std::to_string(r.violations.size()) +
+                                                                  (r.violations.size() == 1 ? " limit" : " limits") +
+                                                                  " exceeded along the path (see violations)");
   return r;
 }
 

@@ -21,15 +21,19 @@ using detail::kNoMotion;
 using detail::stopName;
 
 constexpr int kMaxSlowdownRounds = 6;
-constexpr double kMaxSlowdown = 100;         // beyond this a LIN move is treated as passing a singularity
-constexpr double kLinStep = 0.001;           // LIN: at most 1 mm ...
-constexpr double kLinAngleStep = kDeg;       // ... and 1° of TCP motion between two IK samples
+constexpr double kMaxSlowdown = 100;            // beyond this a LIN move is treated as passing a singularity
+constexpr double kLinStep = 0.001;              // LIN: at most 1 mm ...
+constexpr double kLinAngleStep = kDeg;          // ... and 1° of TCP motion between two IK samples
 constexpr double kMaxStepJump = core::kHalfPi;  // an axis moving more between two LIN samples: a singularity
 
-std::string fmt(double v, int decimals) { return core::fixed(v, decimals); }
+std::string fmt(double v, int decimals) {
+  return core::fixed(v, decimals);
+}
 
 // "LIN point 3 -> point 4" (messages, notes and where of LIN moves).
-std::string linName(const WeldSegment& seg) { return "LIN " + stopName(seg.from) + " -> " + stopName(seg.to); }
+std::string linName(const WeldSegment& seg) {
+  return "LIN " + stopName(seg.from) + " -> " + stopName(seg.to);
+}
 
 double sampleCount(double duration, double dt, double extra) {
   return std::max({1.0, std::ceil(duration / dt - 1e-9), extra});
@@ -50,9 +54,9 @@ std::string raiseCap(const WeldCell& cell) {
 core::Result tooManySamples(const WeldSegment& seg, double n, double total, const WeldCell& cell) {
   return core::Result::failure(core::Outcome::invalid_input,
                                std::string(toString(seg.motion)) + " " + stopName(seg.from) + " -> " +
-                                   stopName(seg.to) + " would take " + fmt(seg.profile.duration, 1) + " s in " + fmt(n, 0) +
-                                   " samples, the path " + fmt(total, 0) + " (" + weldEstimate(total) + "); " +
-                                   raiseCap(cell),
+                                   stopName(seg.to) + " would take " + fmt(seg.profile.duration, 1) + " s in " +
+                                   fmt(n, 0) + " samples, the path " + fmt(total, 0) + " (" + weldEstimate(total) +
+                                   "); " + raiseCap(cell),
                                "cell.max_samples");
 }
 
@@ -371,8 +375,9 @@ double estimateSamples(const std::vector<WeldPoint>& points, const std::vector<i
 
 }  // namespace
 
-core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points, const std::vector<ik::IkSolutionSet>& branches,
-                          const WeldProgram& program, int status, WeldRobot& robot, const WeldCell& cell,
+core::Result planWeldPath(WeldPath& path, std::vector<WeldPoint>& points,
+                          const std::vector<ik::IkSolutionSet>& branches, const WeldProgram& program, int status,
+                          WeldRobot& robot, const WeldCell& cell,
                           const std::function<void(std::size_t, std::size_t)>& progress) {
   const int stops = static_cast<int>(points.size()) + 2;  // HOME, the points, HOME
   const std::size_t moves = points.size() + 1;

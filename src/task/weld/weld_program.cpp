@@ -35,15 +35,21 @@ ProgramError::ProgramError(std::string source, int line, const std::string& deta
 
 const char* toString(MoveKind kind) noexcept {
   switch (kind) {
-    case MoveKind::start: return "start";
-    case MoveKind::cartesian: return "cartesian";
-    case MoveKind::cylindrical: return "cylindrical";
-    case MoveKind::spherical: return "spherical";
+    case MoveKind::start:
+      return "start";
+    case MoveKind::cartesian:
+      return "cartesian";
+    case MoveKind::cylindrical:
+      return "cylindrical";
+    case MoveKind::spherical:
+      return "spherical";
   }
   return "?";
 }
 
-const char* toString(Motion motion) noexcept { return motion == Motion::ptp ? "ptp" : "lin"; }
+const char* toString(Motion motion) noexcept {
+  return motion == Motion::ptp ? "ptp" : "lin";
+}
 
 namespace {
 
@@ -66,7 +72,9 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
-std::string fmt(double v) { return core::fixed(v, 4); }
+std::string fmt(double v) {
+  return core::fixed(v, 4);
+}
 
 // Parses one program; every error names the line.
 class Parser {
@@ -149,7 +157,8 @@ class Parser {
     p.line = line_;
     const double index = number(index_text, "point number");
     const int expected = static_cast<int>(program_.points.size()) + 1;
-    if (index != expected) fail("point number " + index_text + " out of sequence: expected " + std::to_string(expected));
+    if (index != expected)
+      fail("point number " + index_text + " out of sequence: expected " + std::to_string(expected));
     p.index = expected;
     if (motion_text == "ptp")
       p.motion = Motion::ptp;
@@ -164,7 +173,8 @@ class Parser {
         {"spherical", {MoveKind::spherical, {"gamma", "beta", "r"}}},
     };
     const auto kind = kinds.find(kind_text);
-    if (kind == kinds.end()) fail("unknown move '" + kind_text + "' (expected start, cartesian, cylindrical or spherical)");
+    if (kind == kinds.end())
+      fail("unknown move '" + kind_text + "' (expected start, cartesian, cylindrical or spherical)");
     p.move.kind = kind->second.first;
     if (p.index == 1 && p.motion == Motion::lin) fail("point 1 is reached from HOME by a ptp move, not lin");
     if ((p.move.kind == MoveKind::start) != (p.index == 1))
@@ -185,8 +195,14 @@ class Parser {
       seen[name] = true;
       const double v = number(word.substr(eq + 1), "parameter '" + name + "'");
       Move& m = p.move;
-      double* slot = name == "x" ? &m.x : name == "y" ? &m.y : name == "z" ? &m.z : name == "l" ? &m.l
-                   : name == "alpha" ? &m.alpha : name == "gamma" ? &m.gamma : name == "beta" ? &m.beta : &m.r;
+      double* slot = name == "x"       ? &m.x
+                     : name == "y"     ? &m.y
+                     : name == "z"     ? &m.z
+                     : name == "l"     ? &m.l
+                     : name == "alpha" ? &m.alpha
+                     : name == "gamma" ? &m.gamma
+                     : name == "beta"  ? &m.beta
+                                       : &m.r;
       *slot = v;
     }
     program_.points.push_back(p);
@@ -209,8 +225,7 @@ class Parser {
              " numbers, not 4 (rows are separated by '/')");
       rows.push_back(row);
     }
-    if (rows.size() != 3 && rows.size() != 4)
-      fail(key + " has " + std::to_string(rows.size()) + " rows, not 3 or 4");
+    if (rows.size() != 3 && rows.size() != 4) fail(key + " has " + std::to_string(rows.size()) + " rows, not 3 or 4");
     for (int i = 0; i < static_cast<int>(rows.size()); ++i)
       for (int j = 0; j < 4; ++j) pm.m(i, j) = rows[i][j];
     if (rows.size() == 4 && !(pm.m.row(3) == Eigen::RowVector4d(0, 0, 0, 1)))
@@ -223,7 +238,8 @@ class Parser {
     if (program_.points.empty()) fail("indented line before the first 'point'");
     ProgramPoint& p = program_.points.back();
     std::string key, ref, value;
-    if (!splitKey(content, key, ref, value)) fail("expected 'key: value' or 'key (reference): value', found '" + content + "'");
+    if (!splitKey(content, key, ref, value))
+      fail("expected 'key: value' or 'key (reference): value', found '" + content + "'");
     const auto once = [&](bool present) {
       if (present) fail("'" + key + "' given twice for point " + std::to_string(p.index));
     };
@@ -279,15 +295,19 @@ std::string eqName(const PrintedMatrix& m, int index, const char* what) {
 Eigen::Matrix4d moveMatrix(const Move& m) {
   switch (m.kind) {
     case MoveKind::start:
-    case MoveKind::cartesian: return trans(m.x, m.y, m.z);
-    case MoveKind::cylindrical: return trans(0, 0, m.l) * rot(Eigen::Vector3d::UnitZ(), m.alpha) * trans(m.r, 0, 0);
+    case MoveKind::cartesian:
+      return trans(m.x, m.y, m.z);
+    case MoveKind::cylindrical:
+      return trans(0, 0, m.l) * rot(Eigen::Vector3d::UnitZ(), m.alpha) * trans(m.r, 0, 0);
     case MoveKind::spherical:
       return rot(Eigen::Vector3d::UnitZ(), m.gamma) * rot(Eigen::Vector3d::UnitY(), m.beta) * trans(0, 0, m.r);
   }
   return Eigen::Matrix4d::Identity();
 }
 
-WeldProgram parseProgram(const std::string& text, const std::string& source) { return Parser(text, source).run(); }
+WeldProgram parseProgram(const std::string& text, const std::string& source) {
+  return Parser(text, source).run();
+}
 
 WeldProgram loadProgram(const std::string& path) {
   std::string text;  // the bare reason from core::readFile: ProgramError names the path
@@ -296,7 +316,9 @@ WeldProgram loadProgram(const std::string& path) {
   return parseProgram(text, path);
 }
 
-WeldProgram paperProgram() { return parseProgram(paperProgramText(), "programs/kr16ks_welding_paper.weld"); }
+WeldProgram paperProgram() {
+  return parseProgram(paperProgramText(), "programs/kr16ks_welding_paper.weld");
+}
 
 std::vector<Eigen::Matrix4d> composeFrames(const WeldProgram& program) {
   std::vector<Eigen::Matrix4d> frames;
@@ -327,7 +349,7 @@ std::vector<PaperCheck> checkAgainstPaper(const WeldProgram& program, double tol
     c.agrees = c.max_abs_diff <= tolerance;
     const Eigen::Matrix4d move = p.paper_move ? p.paper_move->m : exact_move;
     const ProgramPoint* prev = k > 0 ? &program.points[k - 1] : nullptr;
-    const Eigen::Matrix4d before = !prev ? Eigen::Matrix4d::Identity()
+    const Eigen::Matrix4d before = !prev               ? Eigen::Matrix4d::Identity()
                                    : prev->paper_frame ? prev->paper_frame->m
                                                        : frames[k - 1];
     c.own_product_diff = maxAbs(before * move, printed);
@@ -340,20 +362,21 @@ std::vector<PaperCheck> checkAgainstPaper(const WeldProgram& program, double tol
     if (!c.agrees) {
       const std::string eq = eqName(*p.paper_frame, p.index, "the printed frame");
       std::string e = eq + " differs from the recomputed frame by " + fmt(c.max_abs_diff) + " (row " +
-                      std::to_string(c.worst_row + 1) + ", column " + std::to_string(c.worst_col + 1) +
-                      ": printed " + fmt(c.worst_printed) + ", correct " + fmt(c.worst_correct) + ")";
+                      std::to_string(c.worst_row + 1) + ", column " + std::to_string(c.worst_col + 1) + ": printed " +
+                      fmt(c.worst_printed) + ", correct " + fmt(c.worst_correct) + ")";
       if (c.move_diff > tolerance)
-        e += "; its move matrix " + eqName(*p.paper_move, p.index, "") + " is wrong by " + fmt(c.move_diff) +
-             " (row " + std::to_string(c.move_worst_row + 1) + ", column " + std::to_string(c.move_worst_col + 1) +
-             ": printed " + fmt(p.paper_move->m(c.move_worst_row, c.move_worst_col)) + ", correct " +
+        e += "; its move matrix " + eqName(*p.paper_move, p.index, "") + " is wrong by " + fmt(c.move_diff) + " (row " +
+             std::to_string(c.move_worst_row + 1) + ", column " + std::to_string(c.move_worst_col + 1) + ": printed " +
+             fmt(p.paper_move->m(c.move_worst_row, c.move_worst_col)) + ", correct " +
              fmt(exact_move(c.move_worst_row, c.move_worst_col)) + ")";
       if (c.own_product_diff > tolerance)
         e += "; it is not the product of the paper's own factors (off by " + fmt(c.own_product_diff) +
              "): an arithmetic slip at this point";
       if (c.inherited_from)
-        e += "; it starts from the wrong frame of point " + std::to_string(k) +
-             (c.inherited_from == static_cast<int>(k) ? std::string()
-                                                       : " (wrong since point " + std::to_string(c.inherited_from) + ")");
+        e +=
+            "; it starts from the wrong frame of point " + std::to_string(k) +
+            (c.inherited_from == static_cast<int>(k) ? std::string()
+                                                     : " (wrong since point " + std::to_string(c.inherited_from) + ")");
       if (c.orthonormality > 10 * tolerance)
         e += "; its rotation is not orthonormal (max |R'R - I| = " + fmt(c.orthonormality) +
              "): no rigid motion has this matrix";

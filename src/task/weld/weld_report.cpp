@@ -18,7 +18,9 @@ using core::kDeg;
 using Json = nlohmann::ordered_json;
 
 // Text people read: -0 written as 0.
-std::string num(double v, int decimals) { return core::fixedNoNegativeZero(v, decimals); }
+std::string num(double v, int decimals) {
+  return core::fixedNoNegativeZero(v, decimals);
+}
 
 std::string kukaText(const KDL::Frame& f) {
   const conventions::KukaXyzAbc p = conventions::toKukaXyzAbc(f);
@@ -101,10 +103,10 @@ void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
     std::snprintf(line, sizeof line,
                   "  %-4s %8.1f .. %6.1f   [%6.1f, %5.1f]   %6.1f / %5.1f (%3.0f %%)     %7.1f / %6.1f (%3.0f %%)     "
                   "%6.1f / %6.1f (%3.0f %%)\n",
-                  core::printableText(u.name).c_str(), u.min_q / kDeg, u.max_q / kDeg, u.lower / kDeg, u.upper / kDeg, u.max_abs_qd / kDeg,
-                  u.velocity_limit / kDeg, 100 * u.max_abs_qd / u.velocity_limit, u.max_abs_qdd / kDeg,
-                  u.acceleration_limit / kDeg, 100 * u.max_abs_qdd / u.acceleration_limit, u.max_abs_tau,
-                  u.effort_limit, u.effort_limit > 0 ? 100 * u.max_abs_tau / u.effort_limit : 0.0);
+                  core::printableText(u.name).c_str(), u.min_q / kDeg, u.max_q / kDeg, u.lower / kDeg, u.upper / kDeg,
+                  u.max_abs_qd / kDeg, u.velocity_limit / kDeg, 100 * u.max_abs_qd / u.velocity_limit,
+                  u.max_abs_qdd / kDeg, u.acceleration_limit / kDeg, 100 * u.max_abs_qdd / u.acceleration_limit,
+                  u.max_abs_tau, u.effort_limit, u.effort_limit > 0 ? 100 * u.max_abs_tau / u.effort_limit : 0.0);
     o << line;
   }
   o << "Margins: axis limits >= " << num(r.min_limit_margin_deg, 1) << " deg; |A5| >= " << num(r.min_abs_a5_deg, 1)

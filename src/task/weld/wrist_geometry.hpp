@@ -18,7 +18,9 @@ namespace kuka_kdl::task::detail {
 class WristGeometry {
  public:
   explicit WristGeometry(const ik::OpwModel& m)
-      : m_(m), base_inv_(core::toKdl(m.baseInverse())), tool_inv_(core::toKdl(m.toolInverse())),
+      : m_(m),
+        base_inv_(core::toKdl(m.baseInverse())),
+        tool_inv_(core::toKdl(m.toolInverse())),
         length_(m.g.c2 + m.forearmLength()) {}
 
   /// The wrist centre for the TCP frame \p tcp (in base_link), in the canonical base frame.
