@@ -6,8 +6,13 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # samples, whose count $KUKA_KDL_TEST_SCALE scales: `tools/dev.sh sanitize` runs them at a tenth),
 # `static` (checks of the files, not of a build), `slow` (a minute or more: packaging, pip), `browser`
 # (headless Chromium), `python`, `packaging`, `threads`. tools/scripts/property_tests.py finds the property
-# tests in the sources: each executable's tests are discovered twice, once with that filter, once without.
+# tests in the sources: each executable's tests are discovered twice, once with that filter, once without
+# (a label given to kuka_kdl_discover_tests instead labels all of them: test_solver_threads's `threads`).
 function(kuka_kdl_discover_tests name)
+  if(ARGN)  # one label for every test (a list would not survive gtest_discover_tests' PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARGN})
+    return()
+  endif()
   get_target_property(_sources ${name} SOURCES)
   list(TRANSFORM _sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_sources})
@@ -17,10 +22,10 @@ function(kuka_kdl_discover_tests name)
     message(FATAL_ERROR "tools/scripts/property_tests.py failed on the sources of ${name}")
   endif()
   if(_property STREQUAL "")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${ARGN}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${_property}" PROPERTIES LABELS "property;${ARGN}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${_property}" PROPERTIES LABELS "unit;${ARGN}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${_property}" PROPERTIES LABELS property)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${_property}" PROPERTIES LABELS unit)
   endif()
 endfunction()
 
