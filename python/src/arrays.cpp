@@ -1,5 +1,7 @@
 #include "arrays.hpp"
 
+#include <kuka_kdl/ik/batch.hpp>
+
 #include <cstdint>
 #include <cstring>
 #include <sstream>
@@ -59,15 +61,6 @@ std::string shapeText(const py::array& a) {
   return s.str();
 }
 
-namespace {
-
-KDL::Frame frameAt(const double* m) {
-  return KDL::Frame(KDL::Rotation(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]),
-                    KDL::Vector(m[3], m[7], m[11]));
-}
-
-}  // namespace
-
 DoubleArray toMatrixArray(py::handle obj, const std::string& what, bool* batch) {
   DoubleArray a = toDoubleArray(obj, what);
   const bool one = a.ndim() == 2 && a.shape(0) == 4 && a.shape(1) == 4;
@@ -81,7 +74,7 @@ DoubleArray toMatrixArray(py::handle obj, const std::string& what, bool* batch) 
 
 void framesOf(const DoubleArray& a, std::size_t offset, std::size_t n, KDL::Frame* out) noexcept {
   const double* d = a.data() + 16 * offset;
-  for (std::size_t i = 0; i < n; ++i) out[i] = frameAt(d + 16 * i);
+  for (std::size_t i = 0; i < n; ++i) out[i] = ik::frameFromRows(d + 16 * i);
 }
 
 std::vector<KDL::Frame> toFrames(py::handle obj, const std::string& what, bool* batch) {
