@@ -295,7 +295,11 @@ add_executable(bench_validate bench/bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE kuka_kdl benchmark::benchmark)
 target_compile_definitions(bench_validate PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
 add_test(NAME bench_validate.smoke COMMAND bench_validate --benchmark_filter=kr6/1000 --benchmark_min_time=0.01)
-set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke PROPERTIES LABELS "unit;bench")
+add_executable(bench_tasks bench/bench_tasks.cpp)
+target_link_libraries(bench_tasks PRIVATE kuka_kdl benchmark::benchmark)
+target_compile_definitions(bench_tasks PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
+add_test(NAME bench_tasks.smoke COMMAND bench_tasks --benchmark_filter=smoke --benchmark_min_time=0.01)
+set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke bench_tasks.smoke PROPERTIES LABELS "unit;bench")
 
 # ---------------------------------------------------------------- kuka-kdl view (headless Chromium)
 # The library's part (the scene data, the page, the path files) as GoogleTests; the pages themselves in
