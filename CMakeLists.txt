@@ -157,6 +157,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(src/ik/simd/opw_batch_avx2.cpp src/ik/simd/branches_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(kuka_kdl PRIVATE KUKA_KDL_HAVE_AVX2_KERNEL=1)
+  # The 8-lane fused batch (AVX-512 F and DQ), run only on CPUs that have it. Clang's -mno-fma also turns
+  # AVX-512 off: there -ffp-contract=off alone keeps FMA out. (GCC 12 warns of its own intrinsics' deliberately
+  # undefined operand, _mm512_undefined_pd: a false positive.)
+  target_sources(kuka_kdl PRIVATE src/ik/simd/opw_batch_avx512.cpp)
+  set_source_files_properties(src/ik/simd/opw_batch_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;$<$<CXX_COMPILER_ID:GNU>:-mno-fma;-Wno-maybe-uninitialized>")
+  target_compile_definitions(kuka_kdl PRIVATE KUKA_KDL_HAVE_AVX512_KERNEL=1)
 endif()
 find_package(Threads REQUIRED)
 target_link_libraries(kuka_kdl PRIVATE Threads::Threads ${CMAKE_DL_LIBS})  # dlopen: ik::loadSolverPlugin

@@ -69,6 +69,9 @@ target_link_libraries(test_ik PRIVATE Threads::Threads)
 # A CPU without AVX2, simulated: the batch kernel's and the batch API's tests with the level lowered to SSE2.
 add_test(NAME ik.batch_without_avx2 COMMAND test_ik --gtest_filter=BatchKernel.*:*BatchApi*)
 set_tests_properties(ik.batch_without_avx2 PROPERTIES ENVIRONMENT KUKA_KDL_SIMD=sse2 LABELS property)
+# And one without AVX-512 (an AVX2 CPU: what automatic then runs everywhere, not only where a level is asked for).
+add_test(NAME ik.batch_without_avx512 COMMAND test_ik --gtest_filter=BatchKernel.*:*BatchApi*)
+set_tests_properties(ik.batch_without_avx512 PROPERTIES ENVIRONMENT KUKA_KDL_SIMD=avx2 LABELS property)
 # The files built with -mavx2 define nothing the baseline code could bind to (tools/scripts/check_avx2_object.sh).
 # Not with sanitizers or the fuzzer: their instrumentation adds a module constructor to every object.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT KUKA_KDL_SANITIZE AND NOT KUKA_KDL_FUZZ)

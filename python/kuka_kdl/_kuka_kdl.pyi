@@ -11,7 +11,7 @@ __version__: str
 from numpy.typing import ArrayLike  # (not re-exported: a name of the stubs only)
 _Float = npt.NDArray[np.float64]
 _Method = Literal["opw", "paul", "quadratic", "kdl-nr-jl", "kdl-lma"]
-_Simd = Literal["automatic", "scalar", "sse2", "avx2"]
+_Simd = Literal["automatic", "scalar", "sse2", "avx2", "avx512"]
 
 class InputError(ValueError):
     where: str

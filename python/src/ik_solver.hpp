@@ -71,7 +71,7 @@ SolutionBuffers checkedBuffers(const PyIkSolutions& s, std::size_t n, const std:
 /// kuka_kdl.load_solver_plugin and kuka_kdl.SolverPluginError (py_ik_plugins.cpp); bindIk calls it.
 void bindIkPlugins(py::module_& m);
 
-/// "automatic", "scalar", "sse2", "avx2" -> the level; ValueError otherwise.
+/// "automatic", "scalar", "sse2", "avx2", "avx512" -> the level; ValueError otherwise.
 ik::SimdLevel simdFromName(const std::string& name);
 
 /// How a stack of targets runs (IkSolver.solve / solve_all with T of shape (N, 4, 4)).

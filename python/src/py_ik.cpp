@@ -74,9 +74,10 @@ Analytic& PyIkSolver::requireAnalytic(const char* call) const {
 }
 
 ik::SimdLevel simdFromName(const std::string& name) {
-  for (ik::SimdLevel l : {ik::SimdLevel::automatic, ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2})
+  for (ik::SimdLevel l : {ik::SimdLevel::automatic, ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2,
+                          ik::SimdLevel::avx512})
     if (name == ik::simdLevelName(l)) return l;
-  throw py::value_error("simd '" + name + "': expected 'automatic', 'scalar', 'sse2' or 'avx2'");
+  throw py::value_error("simd '" + name + "': expected 'automatic', 'scalar', 'sse2', 'avx2' or 'avx512'");
 }
 
 PyIkSolutions newSolutions(std::size_t n) {
@@ -422,7 +423,8 @@ void bindIk(py::module_& m) {
       "The methods IkSolver accepts: the five built-ins in a fixed order, then those of the loaded solver plugins.");
   m.def(
       "detected_simd_level", [] { return std::string(ik::simdLevelName(ik::detectedSimdLevel())); },
-      "The SIMD level the batch IK uses on this CPU ('avx2', 'sse2' or 'scalar'; env KUKA_KDL_SIMD lowers it).");
+      "The SIMD level the batch IK uses on this CPU ('avx512', 'avx2', 'sse2' or 'scalar'; env KUKA_KDL_SIMD lowers "
+      "it).");
   bindSolutions(m);
   py::class_<PyIkSolver> c(m, "IkSolver",
                            "A position IK solver for a chain: 'opw', 'paul', 'quadratic' (closed forms: every branch, "

@@ -8,6 +8,7 @@
 
 #include "../core/parallel_for.hpp"
 #include "kernels/kernel.hpp"
+#include "simd/opw_batch.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +34,7 @@ struct detail::BatchAccess {
                      SimdLevel level) noexcept {
     return s.nearestFromBranches(f, seed, b, count, q, level);
   }
+  static BranchLimits limits(const Solver& s) noexcept { return s.branchLimits(); }
   static bool inLimits(const Solver& s, const double* q) noexcept {
     bool in = true;
     for (unsigned j = 0; j < 6 && in; ++j) in = !(q[j] < s.q_min_[j] || q[j] > s.q_max_[j]);
@@ -60,6 +62,11 @@ struct Job {
   int* codes = nullptr;
   SimdLevel level = SimdLevel::scalar;
   double one_seed[6] = {};  // the single seed, copied: q may be the caller's seed array (solved in place)
+  // The fused SIMD kernel (OPW at level sse2 or avx2): its plan, where it reads and where it writes.
+  bool fused = false;
+  detail::FusedPlan plan;
+  detail::LaneInput lane_in{};
+  detail::LaneOutput lane_out{};
   const double* seed(std::size_t i) const noexcept {
     return seeds.count == 0 ? nullptr : seeds.count == 1 ? one_seed : seeds.q + 6 * i;
   }
@@ -67,6 +74,7 @@ struct Job {
 
 // A worker's scratch, made once per worker (not per target).
 struct Workspace {
+  std::uint32_t rare[kChunk];  // the targets the fused kernel leaves to the scalar solver
   std::size_t index[kChunk];
   KDL::Frame frames[kChunk];  // the chunk's targets made from rows
   KDL::Frame tips[kChunk];
@@ -139,9 +147,10 @@ void finish(const Job& job, std::size_t i, const KDL::Frame& tip, Branches& bran
   }
 }
 
-// Solves targets [begin, end) (at most kChunk): the inputs checked, the good ones through the kernel
-// together (in place when all are good, the common case; else gathered into \p w).
-void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w) noexcept {
+// Solves targets [begin, end) (at most kChunk) through the method's kernel: the inputs checked, the good ones
+// through the kernel together (in place when all are good, the common case; else gathered into \p w), then the
+// solver's steps after the kernel per target.
+void solveKernelChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w, SimdLevel level) noexcept {
   const ChainIkSolverPos_Analytic& s = *job.solver;
   const KDL::Frame* targets = job.frames ? job.frames + begin : w.frames;
   if (!job.frames)
@@ -168,8 +177,17 @@ void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w
     seeds = seeded ? w.seeds : nullptr;
     stride = 6;
   }
-  Access::kernel(s).solveBatch(job.level, tips, m, seeds, stride, w.branches, w.counts, Access::tolerances(s));
+  Access::kernel(s).solveBatch(level, tips, m, seeds, stride, w.branches, w.counts, Access::tolerances(s));
   for (std::size_t k = 0; k < m; ++k) finish(job, w.index[k], tips[k], w.branches[k], w.counts[k], w);
+}
+
+// Solves targets [begin, end) (at most kChunk): all in the fused SIMD kernel but the few it lists (solved as
+// the other methods' targets are), or through the method's kernel.
+void solveChunk(const Job& job, std::size_t begin, std::size_t end, Workspace& w) noexcept {
+  if (!job.fused) return solveKernelChunk(job, begin, end, w, job.level);
+  const std::size_t n_rare = detail::opwFusedBatch(job.plan, job.lane_in, job.lane_out, begin, end, w.rare);
+  for (std::size_t r = 0; r < n_rare; ++r)  // (rare for the SIMD kernel too: straight to the one-pose kernel)
+    solveKernelChunk(job, w.rare[r], w.rare[r] + 1, w, SimdLevel::scalar);
 }
 
 // Runs \p job on the pool, kTask targets at a time, in chunks of kChunk.
@@ -204,11 +222,45 @@ void checkNeedsSeed(std::size_t n, const BatchSeeds& seeds) {
     throw std::invalid_argument("kuka_kdl::ik::solveNearestBatch: a seed is needed (one, or one per target)");
 }
 
+// The fused kernel's plan and plain-data views of \p job, where the method has one (OPW) at this level.
+void planFused(Job& job) noexcept {
+  const ChainIkSolverPos_Analytic& s = *job.solver;
+  const KernelModel* model = Access::kernel(s).fusedModel();
+  job.fused = job.n > 0 && model &&
+              detail::makeFusedPlan(*model, Access::tolerances(s), Access::limits(s), job.level, job.plan);
+  if (!job.fused) return;
+  using Out = detail::LaneOutput;
+  const double* seeds = job.seeds.count == 0 ? nullptr : job.seeds.count == 1 ? job.one_seed : job.seeds.q;
+  const std::size_t seed_stride = job.seeds.count == 1 ? 0 : 6;
+  if (job.frames)
+    job.lane_in = {reinterpret_cast<const double*>(job.frames), sizeof(KDL::Frame) / sizeof(double), false, seeds,
+                   seed_stride};
+  else
+    job.lane_in = {job.rows.data, job.rows.stride, true, seeds, seed_stride};
+  Out& o = job.lane_out;
+  o = Out{};
+  o.codes = job.codes;
+  if (job.all_sets) {  // (the call's arrays: checked non-null for n > 0)
+    o.mode = Out::all_sets;
+    o.sets = reinterpret_cast<unsigned char*>(job.all_sets);
+  } else if (const BranchArrays* a = job.all_arrays) {
+    o.mode = Out::all_arrays;
+    o.q = a->q, o.invalid_q = a->invalid_q, o.valid = a->valid, o.in_limits = a->in_limits;
+    o.status = a->status, o.turn = a->turn, o.singular = a->singular;
+  } else {
+    const NearestArrays& n = *job.nearest;
+    o.mode = Out::nearest;
+    o.q = n.q, o.near_status = n.status, o.near_branch = n.branch, o.near_turn = n.turn;
+    o.near_in_limits = n.in_limits;
+  }
+}
+
 BatchSummary run(Job& job, const BatchOptions& options) {
   if (job.seeds.count == 1) std::copy(job.seeds.q, job.seeds.q + 6, job.one_seed);
   BatchSummary summary;
   summary.simd = job.level = effectiveSimdLevel(options.simd);
   summary.threads = 0;
+  planFused(job);
   if (const int e = Access::readiness(*job.solver)) {
     const auto w = std::make_unique<Workspace>();
     for (std::size_t i = 0; i < job.n; ++i) {

@@ -477,7 +477,7 @@ int ChainIkSolverPos_Analytic::allFromBranches(const KDL::Frame& p_in, const dou
   for (const Branch& b : branches) free |= b.free;  // invalid branches have none
   if (free) chooseFreeJoints(core::toEigen(p_in), seed_data, free, branches, out.valid_count);
 #if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
-  if (level == SimdLevel::avx2) {  // granted only on CPUs with AVX2 (effectiveSimdLevel)
+  if (level == SimdLevel::avx2 || level == SimdLevel::avx512) {  // granted only on CPUs with AVX2
     detail::describeBranchesAvx2(branchLimits(), reinterpret_cast<const unsigned char*>(branches.data()),
                                  reinterpret_cast<unsigned char*>(out.solutions.data()));
   } else
@@ -547,7 +547,7 @@ int ChainIkSolverPos_Analytic::nearestFromBranches(const KDL::Frame& p_in, const
   const double scale = distanceScale(seed);
 #if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
   // An aligned wrist's split and seeds of extreme size (scaled distances) stay scalar.
-  if (level == SimdLevel::avx2 && !(free & kWristSingular) && scale == 1.0) {
+  if ((level == SimdLevel::avx2 || level == SimdLevel::avx512) && !(free & kWristSingular) && scale == 1.0) {
     const int k = detail::nearestBranchAvx2(branchLimits(), reinterpret_cast<const unsigned char*>(branches.data()),
                                             seed, best.q, &best.cost);
     if (k >= 0) best.singular = branches[static_cast<std::size_t>(k)].singular;

@@ -274,7 +274,21 @@ constexpr std::size_t kSlice = 65536;  // solveAllBatch on the large set: output
 struct TargetSet {
   std::vector<KDL::Frame> targets;
   std::vector<double> seeds;  // 6 per target: the generating q ± 0.1 rad; random in the limits when out of reach
+  std::vector<double> rows;   // the targets as 4x4 row-major matrices (FrameRows)
 };
+
+// The 4x4 rows of \p set's targets.
+void fillRows(TargetSet& set) {
+  set.rows.assign(16 * set.targets.size(), 0.0);
+  for (std::size_t i = 0; i < set.targets.size(); ++i) {
+    double* m = set.rows.data() + 16 * i;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[4 * r + c] = set.targets[i].M(r, c);
+      m[4 * r + 3] = set.targets[i].p(r);
+    }
+    m[15] = 1;
+  }
+}
 
 // \p n targets of the mix, by i % 100: 0-79 joint values uniform in the limits; 80-87 out of reach (2.5 to
 // 4 m from the base, random orientation); 88-93 A5 exactly 0 (88) or ±10^-u, u uniform in [5, 13]
@@ -325,6 +339,7 @@ const TargetSet& targetSet(const std::string& name) {
     } else {
       *s = makeMix(name == "large_1M" ? kLarge : static_cast<std::size_t>(kTargets));
     }
+    fillRows(*s);
   }
   return *s;
 }
@@ -346,7 +361,9 @@ class ThroughputReporter : public benchmark::ConsoleReporter {
       const std::string name = r.run_name.function_name;
       const auto ips = r.counters.find("items_per_second");
       if (ips == r.counters.end() || ips->second.value <= 0 || name.find('/') == std::string::npos) continue;
-      if (name.rfind("scalar/", 0) != 0 && name.rfind("batch/", 0) != 0 && name.rfind("threads/", 0) != 0) continue;
+      if (name.rfind("scalar/", 0) != 0 && name.rfind("batch/", 0) != 0 && name.rfind("threads/", 0) != 0 &&
+          name.rfind("sets/", 0) != 0)
+        continue;
       const double ns = 1e9 / ips->second.value;
       if (r.run_type == Run::RT_Iteration) per_pose[name].push_back(ns);
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") median_of[name] = ns;
@@ -384,14 +401,33 @@ void BM_Scalar(benchmark::State& state, const std::string& set_name, bool all) {
   throughput(state, n, solved);
 }
 
-// The batch API: solveAllBatch (no seed; the large set in slices of kSlice into one reused output) or
-// solveNearestBatch (seed i), at SIMD level \p level on \p threads threads.
-void BM_Batch(benchmark::State& state, const std::string& set_name, bool all, ik::SimdLevel level, unsigned threads) {
+// Where a batch of all solutions writes: solution sets (the convenience view) or the plain arrays.
+struct AllOutput {
+  explicit AllOutput(std::size_t n, bool sets)
+      : sets(sets ? n : 0), q(sets ? 0 : 48 * n), flags(sets ? 0 : 4 * 8 * n), singular(sets ? 0 : 8 * n) {}
+  std::vector<ik::IkSolutionSet> sets;
+  std::vector<double> q;
+  std::vector<std::uint8_t> flags, singular;
+  ik::BatchSummary solve(const ChainIkSolverPos_Analytic& s, const TargetSet& set, std::size_t b, std::size_t m,
+                         int* codes, const ik::BatchOptions& options) {
+    if (!sets.empty()) return ik::solveAllBatch(s, set.targets.data() + b, m, sets.data(), codes, {}, options);
+    const std::size_t k = 8 * m;
+    bool* valid = reinterpret_cast<bool*>(flags.data());
+    ik::BranchArrays a{q.data(), valid, valid + k, flags.data() + 2 * k, flags.data() + 3 * k, singular.data(), codes};
+    return ik::solveAllBatch(s, ik::FrameRows{set.rows.data() + 16 * b, 16}, m, a, {}, options);
+  }
+};
+
+// The batch API: solveAllBatch (no seed; the large set in slices of kSlice into one reused output: solution
+// sets, or with \p sets false the plain arrays from 4x4 rows) or solveNearestBatch (seed i), at SIMD level
+// \p level on \p threads threads.
+void BM_Batch(benchmark::State& state, const std::string& set_name, bool all, ik::SimdLevel level, unsigned threads,
+              bool sets) {
   const TargetSet& set = targetSet(set_name);
   IkSolverHandle h = makeIkSolver("opw", workload().kc);
   const ChainIkSolverPos_Analytic& opw = *h.analytic();
   const std::size_t n = set.targets.size();
-  std::vector<ik::IkSolutionSet> out(all ? std::min(n, kSlice) : 0);
+  AllOutput out(all ? std::min(n, kSlice) : 0, sets);
   std::vector<double> q(all ? 0 : 6 * n);
   std::vector<int> codes(n);
   ik::BatchOptions options;
@@ -408,14 +444,15 @@ void BM_Batch(benchmark::State& state, const std::string& set_name, bool all, ik
     std::size_t solved = 0;
     for (std::size_t b = 0; b < n; b += kSlice) {
       const std::size_t m = std::min(kSlice, n - b);
-      solved += ik::solveAllBatch(opw, set.targets.data() + b, m, out.data(), codes.data() + b, {}, options).solved;
-      benchmark::DoNotOptimize(out.data());
+      solved += out.solve(opw, set, b, m, codes.data() + b, options).solved;
+      benchmark::ClobberMemory();
     }
     summary.solved = solved;
     summary.simd = ik::effectiveSimdLevel(level);
   }
   throughput(state, n, summary.solved);
-  state.SetLabel(std::string(ik::simdLevelName(summary.simd)) + ", " + std::to_string(threads) + " thread(s)");
+  state.SetLabel(std::string(ik::simdLevelName(summary.simd)) + ", " + std::to_string(threads) + " thread(s)" +
+                 (all ? sets ? ", solution sets" : ", plain arrays" : ""));
 }
 
 // `ik --batch`'s nearest solution with its Status, one thread: as 0.7 did it (solveNearestBatch, then
@@ -467,15 +504,20 @@ void registerThroughputCases() {
       reg(scalar, [=](benchmark::State& st) { BM_Scalar(st, s, all); });
       std::vector<ik::SimdLevel> levels{ik::SimdLevel::automatic};
       if (s != "large_1M")
-        for (const ik::SimdLevel l : {ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2})
+        for (const ik::SimdLevel l :
+             {ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2, ik::SimdLevel::avx512})
           if (ik::effectiveSimdLevel(l) == l) levels.push_back(l);
       for (const ik::SimdLevel l : levels) {
         const std::string name = "batch/" + kind + "/" + s + "/" + ik::simdLevelName(l) + "/threads:1";
-        reg(name, [=](benchmark::State& st) { BM_Batch(st, s, all, l, 1); });
+        reg(name, [=](benchmark::State& st) { BM_Batch(st, s, all, l, 1, false); });
+      }
+      if (all) {
+        const std::string sets = "sets/" + kind + "/" + s + "/automatic/threads:1";
+        reg(sets, [=](benchmark::State& st) { BM_Batch(st, s, all, ik::SimdLevel::automatic, 1, true); });
       }
       if (s == "uniform") continue;
       const std::string two = "threads/" + kind + "/" + s + "/automatic/threads:2";
-      reg(two, [=](benchmark::State& st) { BM_Batch(st, s, all, ik::SimdLevel::automatic, 2); });
+      reg(two, [=](benchmark::State& st) { BM_Batch(st, s, all, ik::SimdLevel::automatic, 2, false); });
     }
 }
 

@@ -15,6 +15,8 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <limits>
 #include <random>
 #include <set>
@@ -153,7 +155,8 @@ TEST_P(BatchApi, AllSolutionsEqualCartToJntAll) {
                            ChainIkSolverPos_Analytic::E_NON_FINITE_INPUT, ChainIkSolverPos_Analytic::E_INVALID_TARGET})
       EXPECT_EQ(kinds.count(code), 1u) << "no target with code " << code;
     EXPECT_EQ(free_bits, unsigned{ik::kWristSingular | ik::kShoulderSingular});
-    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::automatic})
+    for (const SimdLevel level :
+         {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512, SimdLevel::automatic})
       for (const unsigned threads : {1u, 2u, 0u}) {
         const std::string where = std::string(ik::simdLevelName(level)) + ", " + std::to_string(threads) +
                                   " threads, " + std::to_string(seed_count) + " seeds";
@@ -199,7 +202,7 @@ TEST_P(BatchApi, NearestEqualsCartToJnt) {
       expected_codes[k] = fx.solver.CartToJnt(s, t.frames[k], q);
       for (unsigned j = 0; j < 6; ++j) expected[6 * k + j] = q(j);  // -99 where CartToJnt left q unchanged
     }
-    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2})
+    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512})
       for (const unsigned threads : {1u, 2u}) {
         std::vector<double> q(expected.size(), -99.0);
         std::vector<int> codes(expected_codes.size());
@@ -248,7 +251,7 @@ TEST_P(BatchApi, PlainArraysEqualTheSolutionSets) {
       ASSERT_EQ(fx.solver.CartToJntAll(t.frames[k], one, seed_count ? &s : nullptr), set_codes[k]) << k;
       expectSameSet(sets[k], one, "target " + std::to_string(k));
     }
-    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2})
+    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512})
       for (const unsigned threads : {1u, 3u}) {
         const std::size_t stride = threads == 1 ? 16 : 19;
         const std::vector<double> rows = matrixRows(t.frames, stride);
@@ -388,7 +391,7 @@ TEST(BatchApiLimits, OneSidedWideRangesGiveTheSameVariants) {
       for (double v : sol.q) variants += sol.valid && std::abs(v) > 3.1416;
   }
   EXPECT_GT(variants, 1000);
-  for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2}) {
+  for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
     std::vector<IkSolutionSet> out(t.frames.size());
     std::vector<int> codes(t.frames.size());
     BatchOptions o;
@@ -426,7 +429,7 @@ TEST(BatchApiMetrics, NearestEqualsCartToJntForEveryMetric) {
         expected_codes[k] = solver.CartToJnt(s, t.frames[k], q);
         for (unsigned j = 0; j < 6; ++j) expected[6 * k + j] = q(j);
       }
-      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2}) {
+      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
         std::vector<double> q(expected.size(), -99.0);
         std::vector<int> codes(t.frames.size());
         BatchOptions o;
@@ -530,6 +533,105 @@ TEST(BatchApiProgress, ReportsOnTheCallingThreadInOrderAndAnExceptionCancels) {
   };
   EXPECT_THROW(ik::solveAllBatch(fx.solver, t.frames.data(), out.size(), out.data(), codes.data(), {}, o),
                std::runtime_error);
+}
+
+// What the solver's one-target calls give for a target: all branches, and the nearest solution to seed i with
+// its Status and branch (branchOf the set seeded with it), Turn and limit check.
+struct Reference {
+  std::vector<double> q_all, q_near;  // 48 and 6 per target
+  std::vector<std::uint8_t> flags;    // per branch: valid, in_limits, status, turn, singular
+  std::vector<int> code_all, code_near;
+  std::vector<std::int8_t> status, branch;
+  std::vector<std::uint8_t> turn, inside;
+};
+
+Reference referenceOf(ChainIkSolverPos_Analytic& solver, const KinematicChain& kc, const Targets& t, double invalid_q) {
+  const KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
+  const std::size_t n = t.frames.size();
+  Reference r;
+  r.q_all.assign(48 * n, 0), r.q_near.assign(6 * n, 0), r.flags.assign(40 * n, 0);
+  r.code_all.assign(n, 0), r.code_near.assign(n, 0), r.status.assign(n, -1), r.branch.assign(n, -1);
+  r.turn.assign(n, 0), r.inside.assign(n, 0);
+  IkSolutionSet set, seeded;
+  KDL::JntArray seed(6), q(6);
+  for (std::size_t i = 0; i < n; ++i) {
+    r.code_all[i] = solver.CartToJntAll(t.frames[i], set);
+    for (std::size_t b = 0; b < 8; ++b) {
+      const ik::IkSolution& x = set.solutions[b];
+      for (std::size_t j = 0; j < 6; ++j) r.q_all[48 * i + 6 * b + j] = x.valid ? x.q[j] : invalid_q;
+      const std::uint8_t f[5] = {x.valid, x.in_limits, x.status, x.turn, static_cast<std::uint8_t>(x.singular)};
+      for (std::size_t k = 0; k < 5; ++k) r.flags[40 * i + 5 * b + k] = f[k];
+    }
+    for (unsigned j = 0; j < 6; ++j) seed(j) = q(j) = t.seeds[6 * i + j];
+    r.code_near[i] = solver.CartToJnt(seed, t.frames[i], q);
+    for (unsigned j = 0; j < 6; ++j) r.q_near[6 * i + j] = q(j);
+    if (r.code_near[i] < 0) continue;
+    r.turn[i] = conventions::kukaTurn(q.data.data());
+    bool in = true;
+    for (unsigned j = 0; j < 6; ++j) in = in && !(q(j) < lo(j) || q(j) > hi(j));
+    r.inside[i] = in;
+    solver.CartToJntAll(t.frames[i], seeded, &q);
+    r.branch[i] = static_cast<std::int8_t>(ik::branchOf(seeded, q.data.data()));
+    r.status[i] =
+        r.branch[i] < 0 ? -1 : static_cast<std::int8_t>(seeded.solutions[static_cast<std::size_t>(r.branch[i])].status);
+  }
+  return r;
+}
+
+// The fused SIMD kernel against the scalar solver on a million seeded targets (half on each KUKA arm, every
+// edge kind of mixedTargets), at every level this CPU runs: every output of both plain-data calls bit for bit.
+TEST(BatchFused, AMillionTargetsEqualTheScalarSolverBitForBit) {
+  SCOPED_TRACE(test::seedTrace());
+  const double invalid_q = std::numeric_limits<double>::quiet_NaN();
+  for (const char* urdf : {"kr16ks.urdf", "kr6.urdf"}) {
+    Fixture fx(urdf);
+    const std::size_t n = static_cast<std::size_t>(test::testSamples(500000));
+    const Targets t = mixedTargets(fx.kc, fx.solver, static_cast<int>(n), test::testSeed() + 6);
+    std::vector<double> rows(16 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const KDL::Frame& f = t.frames[i];
+      const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
+                            f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
+      std::copy(m, m + 16, rows.data() + 16 * i);
+    }
+    const Reference ref = referenceOf(fx.solver, fx.kc, t, invalid_q);
+    for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
+      if (ik::effectiveSimdLevel(level) != level) continue;
+      SCOPED_TRACE(std::string(urdf) + " at " + ik::simdLevelName(level));
+      BatchOptions o;
+      o.simd = level;
+      o.threads = 2;
+      std::vector<double> q_all(48 * n);
+      std::vector<std::uint8_t> fl(5 * 8 * n);
+      std::vector<int> codes(n);
+      bool* valid = reinterpret_cast<bool*>(fl.data());
+      const ik::BranchArrays a{q_all.data(),       valid,        valid + 8 * n, fl.data() + 16 * n, fl.data() + 24 * n,
+                               fl.data() + 32 * n, codes.data(), invalid_q};
+      ik::solveAllBatch(fx.solver, ik::FrameRows{rows.data(), 16}, n, a, {}, o);
+      EXPECT_EQ(codes, ref.code_all);
+      EXPECT_EQ(std::memcmp(q_all.data(), ref.q_all.data(), sizeof(double) * q_all.size()), 0);
+      std::size_t flag_mismatches = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t b = 0; b < 8; ++b)
+          for (std::size_t k = 0; k < 5; ++k)
+            flag_mismatches += fl[k * 8 * n + 8 * i + b] != ref.flags[40 * i + 5 * b + k];
+      EXPECT_EQ(flag_mismatches, 0u);
+      std::vector<double> q_near(t.seeds);  // solved in place: the seeds are the output array
+      std::vector<std::int8_t> status(n), branch(n);
+      std::vector<std::uint8_t> turn(n);
+      std::unique_ptr<bool[]> inside(new bool[n]);
+      const ik::NearestArrays na{q_near.data(), codes.data(), status.data(), branch.data(), turn.data(), inside.get()};
+      ik::solveNearestBatch(fx.solver, ik::FrameRows{rows.data(), 16}, n, {q_near.data(), n}, na, o);
+      EXPECT_EQ(codes, ref.code_near);
+      EXPECT_EQ(std::memcmp(q_near.data(), ref.q_near.data(), sizeof(double) * q_near.size()), 0);
+      EXPECT_EQ(status, ref.status);
+      EXPECT_EQ(branch, ref.branch);
+      EXPECT_EQ(turn, ref.turn);
+      std::size_t inside_mismatches = 0;
+      for (std::size_t i = 0; i < n; ++i) inside_mismatches += inside[i] != (ref.inside[i] != 0);
+      EXPECT_EQ(inside_mismatches, 0u);
+    }
+  }
 }
 
 TEST(BatchApiLevels, NamesAndLowering) {

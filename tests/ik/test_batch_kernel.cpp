@@ -42,7 +42,7 @@ using ik::SimdLevel;
 // The levels this CPU runs (the environment's KUKA_KDL_SIMD lowers them).
 std::vector<SimdLevel> levels() {
   std::vector<SimdLevel> l{SimdLevel::scalar};
-  for (SimdLevel s : {SimdLevel::sse2, SimdLevel::avx2})
+  for (SimdLevel s : {SimdLevel::sse2, SimdLevel::avx2})  // (the branch kernel has no 8-lane form)
     if (ik::effectiveSimdLevel(s) == s) l.push_back(s);
   return l;
 }
@@ -220,6 +220,7 @@ TEST(BatchKernel, LevelsAndLanes) {
   EXPECT_EQ(ik::detail::simdLanes(SimdLevel::scalar), 1);
   EXPECT_EQ(ik::detail::simdLanes(SimdLevel::sse2), 2);
   EXPECT_EQ(ik::detail::simdLanes(SimdLevel::avx2), 4);
+  EXPECT_EQ(ik::detail::simdLanes(SimdLevel::avx512), 8);
   const SimdLevel d = ik::detectedSimdLevel();
   EXPECT_NE(d, SimdLevel::automatic);
   EXPECT_EQ(ik::effectiveSimdLevel(SimdLevel::automatic), d);
@@ -227,8 +228,14 @@ TEST(BatchKernel, LevelsAndLanes) {
   if (!ik::detail::cpuHasAvx2()) {
     EXPECT_NE(ik::effectiveSimdLevel(SimdLevel::avx2), SimdLevel::avx2);
   }
+  if (!ik::detail::cpuHasAvx512()) {
+    EXPECT_NE(ik::effectiveSimdLevel(SimdLevel::avx512), SimdLevel::avx512);
+  }
+  if (ik::detail::cpuHasAvx512()) {
+    EXPECT_TRUE(ik::detail::cpuHasAvx2());
+  }
   // Every level is lowered to the detected one at most, and the detected one runs.
-  for (SimdLevel s : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2})
+  for (SimdLevel s : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512})
     EXPECT_LE(ik::detail::simdLanes(ik::effectiveSimdLevel(s)), ik::detail::simdLanes(d));
   const char* env = std::getenv("KUKA_KDL_SIMD");
   if (env && std::string(env) == "scalar") {
@@ -237,10 +244,16 @@ TEST(BatchKernel, LevelsAndLanes) {
   if (env && std::string(env) == "sse2") {
     EXPECT_EQ(d, SimdLevel::sse2);
   }
-  if (!env && ik::detail::cpuHasAvx2()) {
-    EXPECT_EQ(d, SimdLevel::avx2);
+  if (env && std::string(env) == "avx2") {
+    EXPECT_EQ(d, ik::detail::cpuHasAvx2() ? SimdLevel::avx2 : SimdLevel::sse2);
+  }
+  if (!env) {
+    EXPECT_EQ(d, ik::detail::cpuHasAvx512() ? SimdLevel::avx512
+                 : ik::detail::cpuHasAvx2() ? SimdLevel::avx2
+                                            : SimdLevel::sse2);
   }
   EXPECT_STREQ(ik::simdLevelName(SimdLevel::avx2), "avx2");
+  EXPECT_STREQ(ik::simdLevelName(SimdLevel::avx512), "avx512");
 }
 
 // More than a million targets against opwSolve, at every level.

@@ -539,7 +539,8 @@ TEST(IkSeeds, HugeFiniteSeedsGiveTheNearestSolutionInEveryMetric) {
       ASSERT_GE(h.analytic()->CartToJntAll(target, all), 0);
       const long double best = smallestCost(all, seed.data(), arm, m);
       EXPECT_LE(metricCost<long double>(m, out.data.data(), seed.data(), arm.v), best * (1 + 1e-12L));
-      for (const ik::SimdLevel level : {ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2}) {
+      for (const ik::SimdLevel level :
+           {ik::SimdLevel::scalar, ik::SimdLevel::sse2, ik::SimdLevel::avx2, ik::SimdLevel::avx512}) {
         ik::BatchOptions o;
         o.simd = level;
         double q[6];

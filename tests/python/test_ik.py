@@ -127,7 +127,7 @@ def test_stack_options_simd_threads_seeds_out(kr16ks, rng):
     t = kr16ks.fk(q)
     ref = solver.solve_all(t, simd="scalar")
     assert ref.simd == "scalar" and ref.threads == 1
-    for simd in ("sse2", "avx2", "automatic"):
+    for simd in ("sse2", "avx2", "avx512", "automatic"):
         r = solver.solve_all(t, simd=simd, threads=0)
         np.testing.assert_allclose(r.q, ref.q, atol=1e-12, equal_nan=True)
         np.testing.assert_array_equal(r.code, ref.code)
@@ -137,8 +137,8 @@ def test_stack_options_simd_threads_seeds_out(kr16ks, rng):
     assert not np.allclose(one_seed, q)
     with pytest.raises(ValueError, match="3 seeds for 1000 targets"):
         solver.solve(t, q[:3])
-    with pytest.raises(ValueError, match="simd 'avx512'"):
-        solver.solve_all(t, simd="avx512")
+    with pytest.raises(ValueError, match="simd 'avx1024'"):
+        solver.solve_all(t, simd="avx1024")
     reused = solver.solve_all(t, out=ref)
     assert reused.q is ref.q
     with pytest.raises(ValueError, match=r"solve_all: out.q: expected shape \(10, 8, 6\) float64 C-contiguous"):

@@ -1,5 +1,6 @@
 #!/bin/sh
-# The ODR check of the files built with -mavx2 (src/ik/simd/opw_batch_avx2.cpp, src/ik/simd/branches_avx2.cpp): each
+# The ODR check of the files built with -mavx2 or -mavx512f (src/ik/simd/opw_batch_avx2.cpp,
+# src/ik/simd/opw_batch_avx512.cpp, src/ik/simd/branches_avx2.cpp): each
 # object must define no global or weak symbol except its entry points, so that the linker can never pick an
 # AVX2 copy of a shared inline function (Eigen, KDL, std, fast_math.hpp) for the baseline code (SIGILL on a
 # CPU without AVX2), and it must have no static initializer (code that runs at load time on every CPU).
@@ -11,7 +12,8 @@ command -v nm >/dev/null 2>&1 || { echo "check_avx2_object: nm not found" >&2; e
 command -v readelf >/dev/null 2>&1 || { echo "check_avx2_object: readelf not found" >&2; exit 2; }
 
 # The AVX2 objects and the mangled prefixes of their entry points (comma-separated).
-pairs="opw_batch_avx2:_ZN8kuka_kdl2ik6detail9opwLanes4E
+pairs="opw_batch_avx2:_ZN8kuka_kdl2ik6detail9opwLanes4E,_ZN8kuka_kdl2ik6detail9opwFused4E
+opw_batch_avx512:_ZN8kuka_kdl2ik6detail9opwFused8E
 branches_avx2:_ZN8kuka_kdl2ik6detail20describeBranchesAvx2E,_ZN8kuka_kdl2ik6detail17nearestBranchAvx2E"
 
 find_object() {  # find_object NAME ARGS...: the argument (or ;-list element) whose path contains NAME

@@ -23,12 +23,13 @@ enum class SimdLevel {
   scalar,     ///< the one-pose kernel, pose by pose
   sse2,       ///< 2 poses per register (x86-64 baseline; NEON on arm64)
   avx2,       ///< 4 poses per register (x86-64 CPUs with AVX2)
+  avx512,     ///< 8 poses per register (x86-64 CPUs with AVX-512 F and DQ); the OPW batch only, else as avx2
 };
 /// The level SimdLevel::automatic resolves to on this CPU.
 SimdLevel detectedSimdLevel() noexcept;
 /// \p level lowered to what this CPU and build support (automatic → detectedSimdLevel()).
 SimdLevel effectiveSimdLevel(SimdLevel level) noexcept;
-/// "scalar", "sse2", "avx2" ("automatic" for automatic).
+/// "scalar", "sse2", "avx2", "avx512" ("automatic" for automatic).
 const char* simdLevelName(SimdLevel level) noexcept;
 
 /// \brief How a batch runs.

@@ -38,6 +38,8 @@ class Kernel {
     for (std::size_t i = 0; i < n; ++i)
       counts[i] = solve(core::toEigen(tips[i]), seeds ? seeds + i * seed_stride : nullptr, out[i], tol);
   }
+  /// The model of the fused SIMD batch (src/ik/simd/opw_batch.hpp), or nullptr: only the OPW kernel has one.
+  virtual const KernelModel* fusedModel() const noexcept { return nullptr; }
   /// Copy-constructs this kernel into \p storage (detail::kKernelBytes, aligned as the solver's).
   virtual Kernel* copyInto(void* storage) const = 0;
 };

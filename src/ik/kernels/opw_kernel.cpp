@@ -276,6 +276,7 @@ class OpwKernel final : public detail::Kernel {
                   Branches* out, int* counts, const Tolerances& tol) const noexcept override {
     detail::opwSolveBatch(level, model_, tips, n, seeds, seed_stride, out, counts, tol);
   }
+  const KernelModel* fusedModel() const noexcept override { return &model_; }
   detail::Kernel* copyInto(void* storage) const override { return detail::emplace<OpwKernel>(storage, *this); }
 
  private:

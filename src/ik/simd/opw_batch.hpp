@@ -7,6 +7,8 @@
 
 #include <kuka_kdl/ik/batch.hpp>
 #include "../kernels/opw_kernel.hpp"
+#include "branches_avx2.hpp"
+#include "opw_fused_lanes.hpp"
 
 #include <kdl/frames.hpp>
 
@@ -24,10 +26,32 @@ namespace kuka_kdl::ik::detail {
 void opwSolveBatch(SimdLevel level, const KernelModel& m, const KDL::Frame* tips, std::size_t n, const double* seeds,
                    std::size_t seed_stride, Branches* out, int* counts, const Tolerances& tol) noexcept;
 
-/// The lane count of \p level (1, 2 or 4).
+/// \brief The fused batch kernel (opw_fused_lanes.hpp) of one solver, made once per batch: the kernel
+///        model and the solver's limits and codes as plain numbers, and the level (sse2 or avx2) it runs at.
+struct FusedPlan {
+  LaneModel model;
+  LaneLimits limits;
+  SimdLevel level = SimdLevel::sse2;
+};
+
+/// \brief The plan for kernel model \p m, tolerances \p tol and the solver's \p limits at \p level.
+/// \return false where the fused kernel does not run (level scalar after effectiveSimdLevel).
+bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimits& limits, SimdLevel level,
+                   FusedPlan& plan) noexcept;
+
+/// \brief Targets [begin, end) through the fused kernel at the plan's level: every output of \p out written
+///        as ChainIkSolverPos_Analytic's CartToJntAll or CartToJnt (with Status, Turn, branchOf) would, bit for
+///        bit, except for the targets listed in \p rare (room for end − begin), which the caller solves with the
+///        scalar solver (failed input checks, the kernel's rare poses, seeds beyond 2^498). \return their number.
+std::size_t opwFusedBatch(const FusedPlan& plan, const LaneInput& in, const LaneOutput& out, std::size_t begin,
+                          std::size_t end, std::uint32_t* rare) noexcept;
+
+/// The lane count of \p level (1, 2, 4 or 8).
 int simdLanes(SimdLevel level) noexcept;
 
 /// Whether this build has the AVX2 kernel and this CPU (and OS) runs it; KUKA_KDL_SIMD does not change it.
 bool cpuHasAvx2() noexcept;
+/// The same for the AVX-512 (F and DQ) fused kernel.
+bool cpuHasAvx512() noexcept;
 
 }  // namespace kuka_kdl::ik::detail

@@ -6,8 +6,11 @@
 #include "opw_batch.hpp"
 #include "opw_batch_lanes.hpp"
 
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
+#include <kuka_kdl/ik/chainiksolverpos_analytic.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <type_traits>
@@ -30,16 +33,28 @@ static_assert(sizeof(KDL::Frame) == kLaneFrameDoubles * sizeof(double) && std::i
 static_assert(offsetof(KDL::Frame, p) == kLaneFrameP * sizeof(double) &&
                   offsetof(KDL::Frame, M) == kLaneFrameM * sizeof(double),
               "KDL::Frame layout");
+static_assert(sizeof(IkSolution) == kLaneSolutionBytes && std::is_standard_layout_v<IkSolution> &&
+                  offsetof(IkSolution, q) == kLaneSolQ && offsetof(IkSolution, valid) == kLaneSolValid &&
+                  offsetof(IkSolution, in_limits) == kLaneSolInLimits &&
+                  offsetof(IkSolution, branch) == kLaneSolBranch && offsetof(IkSolution, status) == kLaneSolStatus &&
+                  offsetof(IkSolution, turn) == kLaneSolTurn && offsetof(IkSolution, singular) == kLaneSolSingular &&
+                  offsetof(IkSolution, free) == kLaneSolFree,
+              "IkSolution layout");
+static_assert(sizeof(IkSolutionSet) == kLaneSetBytes && std::is_standard_layout_v<IkSolutionSet> &&
+                  offsetof(IkSolutionSet, solutions) == 0 &&
+                  offsetof(IkSolutionSet, valid_count) == kLaneSetValidCount &&
+                  offsetof(IkSolutionSet, in_limits_count) == kLaneSetInLimitsCount,
+              "IkSolutionSet layout");
 static_assert(kLaneWrist == kWristSingular && kLaneShoulder == kShoulderSingular && kLaneElbow == kElbowSingular,
               "singularity bits");
 
 // What this build and CPU run, ignoring the environment.
 SimdLevel hardwareLevel() noexcept {
-  return cpuHasAvx2() ? SimdLevel::avx2 : SimdLevel::sse2;
+  return cpuHasAvx512() ? SimdLevel::avx512 : cpuHasAvx2() ? SimdLevel::avx2 : SimdLevel::sse2;
 }
 
 int rank(SimdLevel l) noexcept {
-  return l == SimdLevel::avx2 ? 3 : l == SimdLevel::sse2 ? 2 : 1;
+  return l == SimdLevel::avx512 ? 4 : l == SimdLevel::avx2 ? 3 : l == SimdLevel::sse2 ? 2 : 1;
 }
 
 // The cap: the hardware's level, lowered by KUKA_KDL_SIMD (an unknown value is ignored).
@@ -52,6 +67,7 @@ SimdLevel capLevel() noexcept {
     if (std::strcmp(env, "scalar") == 0) want = SimdLevel::scalar;
     if (std::strcmp(env, "sse2") == 0) want = SimdLevel::sse2;
     if (std::strcmp(env, "avx2") == 0) want = SimdLevel::avx2;
+    if (std::strcmp(env, "avx512") == 0) want = SimdLevel::avx512;
     return rank(want) < rank(hw) ? want : hw;
   }();
   return cap;
@@ -84,7 +100,19 @@ void solveOne(const KernelModel& m, const KDL::Frame& tip, const double* seed, B
 }  // namespace
 
 int simdLanes(SimdLevel level) noexcept {
-  return level == SimdLevel::avx2 ? 4 : level == SimdLevel::sse2 ? 2 : 1;
+  return level == SimdLevel::avx512 ? 8 : level == SimdLevel::avx2 ? 4 : level == SimdLevel::sse2 ? 2 : 1;
+}
+
+bool cpuHasAvx512() noexcept {
+#if defined(KUKA_KDL_HAVE_AVX512_KERNEL) && (defined(__GNUC__) || defined(__clang__))
+  static const bool has = [] {
+    __builtin_cpu_init();  // (libgcc also checks that the OS saves the ZMM state)
+    return cpuHasAvx2() && __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512dq") != 0;
+  }();
+  return has;
+#else
+  return false;
+#endif
 }
 
 bool cpuHasAvx2() noexcept {
@@ -114,8 +142,9 @@ void opwSolveBatch(SimdLevel level, const KernelModel& m, const KDL::Frame* tips
     const double* frames = reinterpret_cast<const double*>(tips + b);
     unsigned char* o = reinterpret_cast<unsigned char*>(out + b);
 #if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
-    const std::size_t n_rare = level == SimdLevel::avx2 ? opwLanes4(lanes, frames, k, o, counts + b, rare)
-                                                        : opwLanes2(lanes, frames, k, o, counts + b, rare);
+    const bool four = level == SimdLevel::avx2 || level == SimdLevel::avx512;  // (no 8-lane branch records)
+    const std::size_t n_rare =
+        four ? opwLanes4(lanes, frames, k, o, counts + b, rare) : opwLanes2(lanes, frames, k, o, counts + b, rare);
 #else
     const std::size_t n_rare = opwLanes2(lanes, frames, k, o, counts + b, rare);
 #endif
@@ -124,6 +153,46 @@ void opwSolveBatch(SimdLevel level, const KernelModel& m, const KDL::Frame* tips
       solveOne(m, tips[i], seed(i), out[i], counts[i], tol);
     }
   }
+}
+
+bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimits& limits, SimdLevel level,
+                   FusedPlan& plan) noexcept {
+  plan.level = effectiveSimdLevel(level);
+  if (plan.level == SimdLevel::scalar) return false;
+  plan.model = laneModel(m, tol);
+  LaneLimits& l = plan.limits;
+  // distanceScale is 1 when every seed value and every finite limit is below 2^498 (its exponent rule).
+  const double bound = 0x1p498;
+  l.seed_bound = bound;
+  for (int i = 0; i < 6; ++i) {
+    l.q_min[i] = limits.q_min[i], l.q_max[i] = limits.q_max[i], l.wraps[i] = limits.wraps[i];
+    l.lo_t[i] = limits.q_min[i] - 1e-12, l.hi_t[i] = limits.q_max[i] + 1e-12;  // (kLimitTol)
+    l.finite_min[i] = std::isfinite(limits.q_min[i]), l.finite_max[i] = std::isfinite(limits.q_max[i]);
+    // (wrapAngle's values may pass ±π by a few ulps: the margin keeps them inside, as the clamp would)
+    l.covers[i] = limits.q_min[i] <= -core::kPi - 1e-9 && limits.q_max[i] >= core::kPi + 1e-9;
+    l.v_max[i] = limits.v_max[i];
+    for (const double x : {limits.q_min[i], limits.q_max[i]})
+      if (std::isfinite(x) && !(std::abs(x) < bound)) l.seed_bound = 0;
+  }
+  l.q3_stretched = limits.q3_stretched;
+  l.metric = limits.metric;
+  l.tol_target = tol.target;
+  l.code_ok = KDL::SolverI::E_NOERROR;
+  l.code_singular = ChainIkSolverPos_Analytic::W_SINGULAR;
+  l.code_out_of_reach = ChainIkSolverPos_Analytic::E_OUT_OF_REACH;
+  l.code_no_solution_in_limits = ChainIkSolverPos_Analytic::E_NO_SOLUTION_IN_LIMITS;
+  return true;
+}
+
+std::size_t opwFusedBatch(const FusedPlan& plan, const LaneInput& in, const LaneOutput& out, std::size_t begin,
+                          std::size_t end, std::uint32_t* rare) noexcept {
+#if defined(KUKA_KDL_HAVE_AVX512_KERNEL)
+  if (plan.level == SimdLevel::avx512) return opwFused8(plan.model, plan.limits, in, out, begin, end, rare);
+#endif
+#if defined(KUKA_KDL_HAVE_AVX2_KERNEL)
+  if (plan.level == SimdLevel::avx2) return opwFused4(plan.model, plan.limits, in, out, begin, end, rare);
+#endif
+  return opwFused2(plan.model, plan.limits, in, out, begin, end, rare);
 }
 
 }  // namespace detail
@@ -148,6 +217,8 @@ const char* simdLevelName(SimdLevel level) noexcept {
       return "sse2";
     case SimdLevel::avx2:
       return "avx2";
+    case SimdLevel::avx512:
+      return "avx512";
   }
   return "scalar";
 }

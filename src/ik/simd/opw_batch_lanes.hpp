@@ -49,6 +49,9 @@ std::size_t opwLanes4(const LaneModel& m, const double* frames, std::size_t n, u
 }  // namespace kuka_kdl::ik::detail
 
 #ifdef KUKA_KDL_LANES_IMPLEMENTATION
+#if defined(__SSE2__)
+#include <immintrin.h>  // (its functions are always inlined: no symbol of their own)
+#endif
 namespace kuka_kdl::ik::detail {
 namespace {
 
@@ -87,10 +90,20 @@ struct Lanes {
   }
   static V asV(M m) noexcept { return reinterpret_cast<V>(m); }
   static M asM(V v) noexcept { return reinterpret_cast<M>(v); }
-  static V sel(M mask, V a, V b) noexcept { return asV((asM(a) & mask) | (asM(b) & ~mask)); }
-  static V sqrt(V a) noexcept {
+  static V sel(M mask, V a, V b) noexcept {  // (mask lanes all ones or all zeros)
 #if defined(__AVX__)
-    if constexpr (sizeof(V) == 32) {
+    if constexpr (sizeof(V) == 32) return _mm256_blendv_pd(b, a, asV(mask));
+#endif
+    return asV((asM(a) & mask) | (asM(b) & ~mask));
+  }
+  static V sqrt(V a) noexcept {
+#if defined(__AVX512F__)
+    if constexpr (sizeof(V) == 64) {
+      return _mm512_sqrt_pd(a);
+    } else
+#endif
+#if defined(__AVX__)
+        if constexpr (sizeof(V) == 32) {
       return __builtin_ia32_sqrtpd256(a);
     } else
 #endif
@@ -108,16 +121,54 @@ struct Lanes {
   static V abs(V a) noexcept {
     return asV(asM(a) & ~asM(splat(-0.0)));
   }
+  // x > y ? x : y and x < y ? x : y lane by lane: the semantics of MAXPD and MINPD, one instruction each.
+  static V vmax(V x, V y) noexcept {
+#if defined(__AVX512F__)
+    if constexpr (sizeof(V) == 64) return _mm512_max_pd(x, y);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return _mm256_max_pd(x, y);
+#endif
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return _mm_max_pd(x, y);
+#endif
+    return sel(x > y, x, y);
+  }
+  static V vmin(V x, V y) noexcept {
+#if defined(__AVX512F__)
+    if constexpr (sizeof(V) == 64) return _mm512_min_pd(x, y);
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return _mm256_min_pd(x, y);
+#endif
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return _mm_min_pd(x, y);
+#endif
+    return sel(x < y, x, y);
+  }
   static V maxOf(double lo, V a) noexcept {
-    return sel(splat(lo) < a, a, splat(lo));
-  }  // std::max(lo, a)
+    return vmax(a, splat(lo));
+  }  // std::max(lo, a) = lo < a ? a : lo
   static V minOf(double hi, V a) noexcept {
-    return sel(a < splat(hi), a, splat(hi));
-  }  // std::min(hi, a)
+    return vmin(a, splat(hi));
+  }  // std::min(hi, a) = a < hi ? a : hi
   static bool any(M m) noexcept {
     for (int i = 0; i < n; ++i)
       if (m[i]) return true;
     return false;
+  }
+
+  // kLAtan[k] per lane: one vector gather with AVX2 and AVX-512, lane by lane otherwise.
+  static V table(M k) noexcept {
+#if defined(__AVX512F__)
+    if constexpr (sizeof(V) == 64) return _mm512_i64gather_pd(reinterpret_cast<__m512i>(k), kLAtan, 8);
+#endif
+#if defined(__AVX2__)
+    if constexpr (sizeof(V) == 32) return _mm256_i64gather_pd(kLAtan, reinterpret_cast<__m256i>(k), 8);
+#endif
+    V t = {};
+    for (int i = 0; i < n; ++i) t[i] = kLAtan[k[i]];
+    return t;
   }
 
   // fastAtan2x2 lane by lane, the same operations.
@@ -134,9 +185,7 @@ struct Lanes {
     const V u2 = u * u;
     const V poly = u * (one + u2 * (-1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9)))));
     const M k = asM(shifted) & 31;
-    V table = one;
-    for (int i = 0; i < n; ++i) table[i] = kLAtan[k[i]];  // (an AVX2 gather measured no faster)
-    V a = table + poly;
+    V a = table(k) + poly;
     a = sel(swap, kLHalfPi - a, a);
     a = sel(asM(x) < 0, kLPi - a, a);  // x negative (also −0)
     return asV((asM(a) & ~sign) | (asM(y) & sign));
@@ -189,6 +238,32 @@ inline V dot3l(int row, double a0, double a1, double a2, V b0, V b1, V b2) noexc
   return row < 2 ? (a0 * b0 + a1 * b1) + a2 * b2 : a0 * b0 + (a1 * b1 + a2 * b2);
 }
 
+// The canonical target of lanes whose target rotation (row-major) and position are \p R and \p p: base⁻¹·tip
+// (when the base is not the identity), then ·tool⁻¹, in Eigen's product order.
+template <class V>
+inline void canonicalLanes(const LaneModel& m, const V (&R_in)[9], const V (&p_in)[3], Block<V>& b) noexcept {
+  V p[3], R[9];
+  for (int k = 0; k < 3; ++k) p[k] = p_in[k];
+  for (int k = 0; k < 9; ++k) R[k] = R_in[k];
+  if (!m.base_is_identity) {  // base⁻¹·tip first
+    V R2[9], p2[3];
+    for (int r = 0; r < 3; ++r) {
+      const double* a = m.base_r + 3 * r;
+      for (int c = 0; c < 3; ++c) R2[3 * r + c] = dot3l(r, a[0], a[1], a[2], R[c], R[3 + c], R[6 + c]);
+      p2[r] = dot3l(r, a[0], a[1], a[2], p[0], p[1], p[2]) + m.base_t[r];
+    }
+    for (int k = 0; k < 9; ++k) R[k] = R2[k];
+    for (int k = 0; k < 3; ++k) p[k] = p2[k];
+  }
+  const double* tl = m.tool_r;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c)
+      b.r[3 * r + c] = dot3(r, R[3 * r], R[3 * r + 1], R[3 * r + 2], tl[c], tl[3 + c], tl[6 + c]);
+    const V tr = dot3(r, R[3 * r], R[3 * r + 1], R[3 * r + 2], m.tool_t[0], m.tool_t[1], m.tool_t[2]) + p[r];
+    b.w[r] = tr - m.c4 * b.r[3 * r];
+  }
+}
+
 // Loads lanes [i, i + n) of the frames (the last pose repeated past \p count) into the canonical target.
 template <class V>
 inline void loadTarget(const LaneModel& m, const double* frames, std::size_t i, std::size_t count,
@@ -214,23 +289,7 @@ inline void loadTarget(const LaneModel& m, const double* frames, std::size_t i, 
   V p[3], R[9];
   for (int k = 0; k < 3; ++k) p[k] = v[kLaneFrameP + k];
   for (int k = 0; k < 9; ++k) R[k] = v[kLaneFrameM + k];
-  if (!m.base_is_identity) {  // base⁻¹·tip first
-    V R2[9], p2[3];
-    for (int r = 0; r < 3; ++r) {
-      const double* a = m.base_r + 3 * r;
-      for (int c = 0; c < 3; ++c) R2[3 * r + c] = dot3l(r, a[0], a[1], a[2], R[c], R[3 + c], R[6 + c]);
-      p2[r] = dot3l(r, a[0], a[1], a[2], p[0], p[1], p[2]) + m.base_t[r];
-    }
-    for (int k = 0; k < 9; ++k) R[k] = R2[k];
-    for (int k = 0; k < 3; ++k) p[k] = p2[k];
-  }
-  const double* tl = m.tool_r;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c)
-      b.r[3 * r + c] = dot3(r, R[3 * r], R[3 * r + 1], R[3 * r + 2], tl[c], tl[3 + c], tl[6 + c]);
-    const V tr = dot3(r, R[3 * r], R[3 * r + 1], R[3 * r + 2], m.tool_t[0], m.tool_t[1], m.tool_t[2]) + p[r];
-    b.w[r] = tr - m.c4 * b.r[3 * r];
-  }
+  canonicalLanes(m, R, p, b);
 }
 
 // Stage 1 of opwSolve (prepare): the radius, the cylinder test, the rare lanes so far.

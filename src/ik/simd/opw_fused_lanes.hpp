@@ -1,0 +1,643 @@
+/// \file
+/// \brief Private (src/ik only): the fused batch kernel. The OPW kernel of opw_batch_lanes.hpp, and after it,
+///        while the eight branches of each pose are still in vectors (one pose per lane), everything the
+///        solver does with them: the input check (checkInputs), the limits with their 2π variants, KUKA
+///        Turn and Status, the code (allFromBranches), or the branch nearest to the seed with its Turn,
+///        limit check and Status (nearestFromBranches, branchOf), written straight into the caller's
+///        arrays. The same operations as the scalar solver, lane by lane: the same bits.
+///
+/// Compiled with the lanes (opw_batch_sse2.cpp, opw_batch_avx2.cpp) under the same rules: no library header,
+/// plain data in, plain data out. The poses it leaves (a failed input check, the rare poses of the kernel,
+/// seeds beyond 2^498) are listed for the caller, which solves them with the scalar solver.
+#pragma once
+
+#include "opw_batch_lanes.hpp"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace kuka_kdl::ik::detail {
+
+/// \brief What the fused kernel needs of the solver besides the LaneModel: the checks and the codes.
+struct LaneLimits {
+  double q_min[6], q_max[6];  ///< ±infinity for none
+  double lo_t[6], hi_t[6];    ///< the limits widened by the solvers' 1e-12 rad (kLimitTol)
+  bool finite_min[6], finite_max[6];
+  bool covers[6];       ///< [q_min, q_max] contains [−π, π]: every kernel value (−π, π] is inside
+  bool wraps[6];        ///< describe's 2π-variant search (a range beyond ±π on one side only)
+  double q3_stretched;  ///< Status bit 1
+  double v_max[6];      ///< the time metric's axis speeds
+  int metric;           ///< DistanceMetric: 0 l2, 1 max_abs, 2 time
+  double tol_target;    ///< checkInputs: the orthonormality tolerance
+  /// |seed| below it for the distance scale 1 (distanceScale); 0: no lane qualifies (limits that large).
+  double seed_bound;
+  int code_ok, code_singular, code_out_of_reach, code_no_solution_in_limits;
+};
+
+/// \brief Where the targets and seeds are: target i's 12 values (a KDL::Frame: p then M row-major; or the
+///        first three rows of a row-major 4x4 matrix) at \p frames + \p stride·i; seed i (6 values) at \p seeds +
+///        \p seed_stride·i (stride 0: one seed for all; \p seeds nullptr: none).
+struct LaneInput {
+  const double* frames;
+  std::size_t stride;
+  bool rows;
+  const double* seeds;
+  std::size_t seed_stride;
+};
+
+/// \brief What the fused kernel writes, at the targets' own indices. \c codes is always written.
+///        all_arrays: BranchArrays' fields (8 entries per target; a null array is not written);
+///        all_sets: IkSolutionSets (kLaneSetBytes each, the layout of ik_solution.hpp);
+///        nearest: NearestArrays' fields (q, codes required; the others may be null).
+struct LaneOutput {
+  enum Mode { all_arrays, all_sets, nearest } mode;
+  int* codes;
+  double* q;  ///< all_arrays: n·8·6; nearest: n·6 (left unchanged on an error code)
+  double invalid_q;
+  bool *valid, *in_limits;
+  std::uint8_t *status, *turn, *singular;
+  unsigned char* sets;
+  std::int8_t *near_status, *near_branch;
+  std::uint8_t* near_turn;
+  bool* near_in_limits;
+};
+
+/// The layout of IkSolution and IkSolutionSet (checked against the real types in opw_batch_dispatch.cpp).
+inline constexpr std::size_t kLaneSolutionBytes = 64, kLaneSolQ = 0, kLaneSolValid = 48, kLaneSolInLimits = 49,
+                             kLaneSolBranch = 50, kLaneSolStatus = 51, kLaneSolTurn = 52, kLaneSolSingular = 56,
+                             kLaneSolFree = 60, kLaneSetValidCount = 512, kLaneSetInLimitsCount = 516,
+                             kLaneSetBytes = 520;
+
+/// \brief Targets [begin, end) (end − begin at most kLaneBlock) through the fused kernel into \p out; the
+///        indices it leaves to the scalar solver into \p rare. \return their number.
+std::size_t opwFused2(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, const LaneOutput& out,
+                      std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept;
+std::size_t opwFused4(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, const LaneOutput& out,
+                      std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept;
+std::size_t opwFused8(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, const LaneOutput& out,
+                      std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept;
+
+}  // namespace kuka_kdl::ik::detail
+
+#ifdef KUKA_KDL_LANES_IMPLEMENTATION
+namespace kuka_kdl::ik::detail {
+namespace {
+
+// Vector helpers beyond Lanes: loads, transposes, rounding.
+template <class V>
+struct FusedOps : Lanes<V> {
+  using L = Lanes<V>;
+  using M = typename L::M;
+  static V load(const double* p) noexcept {
+    V v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+  }
+  static void store(double* p, V v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
+  static V round(V x) noexcept { return (x + kLRound) - kLRound; }
+  static M selM(M mask, M a, M b) noexcept { return (a & mask) | (b & ~mask); }
+  static bool all(M m) noexcept {
+    for (int i = 0; i < L::n; ++i)
+      if (!m[i]) return false;
+    return true;
+  }
+  static V maxStd(V a, V b) noexcept { return L::vmax(b, a); }  // std::max(a, b) = a < b ? b : a
+  static V minStd(V a, V b) noexcept { return L::vmin(b, a); }  // std::min(a, b) = b < a ? b : a
+  // Rows (one per lane) to columns: a[k] = value k of every lane, for n values per row.
+  static void transpose(V* a) noexcept {
+    if constexpr (L::n == 8) {
+      V t[8], w[8];
+      for (int p = 0; p < 4; ++p) {  // pairs of rows: even and odd values interleaved
+        t[2 * p] = __builtin_shufflevector(a[2 * p], a[2 * p + 1], 0, 8, 2, 10, 4, 12, 6, 14);
+        t[2 * p + 1] = __builtin_shufflevector(a[2 * p], a[2 * p + 1], 1, 9, 3, 11, 5, 13, 7, 15);
+      }
+      for (int q = 0; q < 2; ++q)  // quads of rows: values c and c + 4 of four rows (w[4q + c])
+        for (int odd = 0; odd < 2; ++odd) {
+          const V x = t[4 * q + odd], y = t[4 * q + 2 + odd];
+          w[4 * q + odd] = __builtin_shufflevector(x, y, 0, 1, 8, 9, 4, 5, 12, 13);
+          w[4 * q + 2 + odd] = __builtin_shufflevector(x, y, 2, 3, 10, 11, 6, 7, 14, 15);
+        }
+      for (int c = 0; c < 4; ++c) {
+        a[c] = __builtin_shufflevector(w[c], w[4 + c], 0, 1, 2, 3, 8, 9, 10, 11);
+        a[c + 4] = __builtin_shufflevector(w[c], w[4 + c], 4, 5, 6, 7, 12, 13, 14, 15);
+      }
+    } else if constexpr (L::n == 4) {
+      const V t0 = __builtin_shufflevector(a[0], a[1], 0, 4, 2, 6),
+              t1 = __builtin_shufflevector(a[0], a[1], 1, 5, 3, 7);
+      const V t2 = __builtin_shufflevector(a[2], a[3], 0, 4, 2, 6),
+              t3 = __builtin_shufflevector(a[2], a[3], 1, 5, 3, 7);
+      a[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+      a[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+      a[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+      a[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+    } else {
+      static_assert(L::n == 2, "2, 4 or 8 lanes");
+      const V t0 = __builtin_shufflevector(a[0], a[1], 0, 2), t1 = __builtin_shufflevector(a[0], a[1], 1, 3);
+      a[0] = t0, a[1] = t1;
+    }
+  }
+  // \p count values from \p offset of each lane's row \p rows[l], as count vectors (whole-vector loads, the
+  // last group partial, transposed in registers).
+  static void loadColumns(const double* const* rows, std::size_t offset, int count, V* out) noexcept {
+    for (int g = 0; g < count; g += L::n) {
+      const int m = count - g < L::n ? count - g : L::n;
+      V a[L::n];
+      for (int l = 0; l < L::n; ++l) {
+        const double* p = rows[l] + offset + static_cast<std::size_t>(g);
+        if (m == L::n) {
+          a[l] = load(p);
+        } else {
+          a[l] = V{};
+          __builtin_memcpy(&a[l], p, sizeof(double) * static_cast<std::size_t>(m));
+        }
+      }
+      transpose(a);
+      for (int k = 0; k < m; ++k) out[g + k] = a[k];
+    }
+  }
+};
+
+// One block's inputs, its kernel results and what the solver derives from them.
+template <class V>
+struct Fused {
+  using M = typename Lanes<V>::M;
+  Block<V> b;
+  V seed[6];
+  M lane_rare;  // left to the scalar solver (any reason)
+  V q[4][12];   // the kernel's joint values: arm position k, wrist w at 6w
+  M valid[4];   // arm position k reaches (both wrists)
+  V c[8][6];    // the described joint values, for the nearest solution's branch (classifyFused)
+  M status[8];  // and their KUKA Status
+  M code;       // the code per lane (all solutions)
+};
+
+// The lanes' rows of [i, i + n), the last live one repeated past \p end.
+template <class V>
+inline void lanePointers(const double* base, std::size_t stride, std::size_t i, std::size_t end,
+                         const double** rows) noexcept {
+  for (int l = 0; l < Lanes<V>::n; ++l) {
+    const std::size_t j = i + static_cast<std::size_t>(l) < end ? i + static_cast<std::size_t>(l) : end - 1;
+    rows[l] = base + stride * j;
+  }
+}
+
+// checkInputs on the lanes (the same sums and products, as ik::checkRotation): all-ones where the target and
+// the seed pass.
+template <class V>
+inline typename Lanes<V>::M inputsPass(const LaneLimits& lim, const V (&R)[9], const V (&p)[3],
+                                       const V* seed) noexcept {
+  using L = Lanes<V>;
+  V zero = (p[0] - p[0]) + (p[1] - p[1]) + (p[2] - p[2]);
+  if (seed)
+    for (int i = 0; i < 6; ++i) zero = zero + (seed[i] - seed[i]);
+  auto ok = zero == 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int k = i; k < 3; ++k) {
+      const V dot = R[i] * R[k] + R[3 + i] * R[3 + k] + R[6 + i] * R[6 + k];
+      ok = ok & (L::abs(i == k ? dot - 1.0 : dot - 0.0) <= lim.tol_target);
+    }
+  const V det =
+      R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) + R[2] * (R[3] * R[7] - R[4] * R[6]);
+  return ok & (det > 0.0);
+}
+
+// The block's targets and seeds loaded as whole vectors (transposed in registers), checked, and made canonical.
+template <class V>
+inline void loadFused(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, std::size_t i, std::size_t end,
+                      Fused<V>& f) noexcept {
+  using O = FusedOps<V>;
+  const double* rows[O::n];
+  lanePointers<V>(in.frames, in.stride, i, end, rows);
+  V v[12];
+  O::loadColumns(rows, 0, 12, v);
+  V R[9], p[3];
+  if (in.rows) {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) R[3 * r + c] = v[4 * r + c];
+      p[r] = v[4 * r + 3];
+    }
+  } else {
+    for (int k = 0; k < 3; ++k) p[k] = v[k];
+    for (int k = 0; k < 9; ++k) R[k] = v[3 + k];
+  }
+  const V* seed = nullptr;
+  if (in.seeds && in.seed_stride == 0) {
+    for (int j = 0; j < 6; ++j) f.seed[j] = O::splat(in.seeds[j]);
+    seed = f.seed;
+  } else if (in.seeds) {
+    const double* s[O::n];
+    lanePointers<V>(in.seeds, in.seed_stride, i, end, s);
+    O::loadColumns(s, 0, 6, f.seed);
+    seed = f.seed;
+  }
+  f.lane_rare = ~inputsPass(lim, R, p, seed);
+  canonicalLanes(m, R, p, f.b);
+}
+
+// The kernel on the block (opw_batch_lanes.hpp's stages), with the arm positions that no lane reaches zeroed.
+template <class V>
+inline void kernelFused(const LaneModel& m, Fused<V>& f) noexcept {
+  using L = Lanes<V>;
+  Block<V>& b = f.b;
+  prepareLanes(m, b);
+  b.rare = b.rare | f.lane_rare;
+  for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b);
+  static constexpr int kSlots[2][10] = {{0, 2, 3, 4, 8, 9, 10, 11, 12, 13}, {1, 5, 6, 7, 14, 15, 16, 17, 18, 19}};
+  for (int sh = 0; sh < 2; ++sh) {
+    if (!b.active[sh]) continue;
+#pragma GCC unroll 10
+    for (int j = 0; j < 10; ++j) b.angle[kSlots[sh][j]] = L::atan2(b.ys[kSlots[sh][j]], b.xs[kSlots[sh][j]]);
+  }
+  jointLanes(m, b, f.q);
+  for (int k = 0; k < 4; ++k) {
+    const int sh = k / 2;
+    if (!b.active[sh]) {  // no lane solved here reaches it: defined values, never valid
+      for (V& x : f.q[k]) x = L::splat(0.0);
+      b.sing[k] = typename L::M{};
+    }
+    f.valid[k] = b.active[sh] ? b.pos_ok[sh] & ~b.reject : typename L::M{};
+  }
+  f.lane_rare = b.rare;
+}
+
+// ik::nearestVariant's search from the turn counts \p k for joint \p j: the variant clamped onto the limits,
+// \p ok = inside.
+template <class V>
+inline V variantFused(const LaneLimits& lim, int j, V v, V k, typename Lanes<V>::M& ok) noexcept {
+  using O = FusedOps<V>;
+  constexpr double inv = 1.0 / kLTwoPi;
+  if (lim.finite_min[j]) {  // ceilFast
+    const V x = (lim.lo_t[j] - v) * inv, r = O::round(x);
+    k = O::maxStd(k, O::sel(r < x, r + 1.0, r));
+  }
+  if (lim.finite_max[j]) {  // floorFast
+    const V x = (lim.hi_t[j] - v) * inv, r = O::round(x);
+    k = O::minStd(k, O::sel(r > x, r - 1.0, r));
+  }
+  const V w = v + kLTwoPi * k;
+  ok = ~((w < lim.lo_t[j]) | (w > lim.hi_t[j]));
+  return O::minStd(O::splat(lim.q_max[j]), O::maxStd(O::splat(lim.q_min[j]), w));
+}
+
+// describe()'s rule for joint \p j of a branch: the value stored, \p ok = inside the limits. The kernel's values
+// are in (−π, π]: for a joint whose limits cover that, the value is inside and unchanged (the same bits).
+template <class V>
+inline V describeFused(const LaneLimits& lim, int j, V v, typename Lanes<V>::M& ok) noexcept {
+  using O = FusedOps<V>;
+  if (lim.covers[j]) {
+    ok = ~typename O::M{};
+    return O::sel(O::abs(v) < 1e-12, O::splat(0.0), v);
+  }
+  const auto in = (v >= lim.lo_t[j]) & (v <= lim.hi_t[j]);
+  V c = O::sel(in, O::minStd(O::splat(lim.q_max[j]), O::maxStd(O::splat(lim.q_min[j]), v)), v);
+  ok = in;
+  if (lim.wraps[j] && !O::all(in)) {  // nearestVariant(v, v, lo, hi) outside: k = round(0) = 0
+    typename Lanes<V>::M w_ok;
+    const V w = variantFused(lim, j, v, O::splat(0.0), w_ok);
+    c = O::sel(in, c, O::sel(w_ok, w, c));
+    ok = in | w_ok;
+  }
+  return O::sel(O::abs(c) < 1e-12, O::splat(0.0), c);
+}
+
+// KUKA Turn bit \p j of a described value: its sign bit (c < 0; never −0: describe makes a residue +0).
+template <class V>
+inline typename Lanes<V>::M turnBit(V c, int j) noexcept {
+  typedef std::uint64_t U __attribute__((vector_size(sizeof(V))));
+  return reinterpret_cast<typename Lanes<V>::M>((reinterpret_cast<U>(c) >> 63) << j);
+}
+
+// The code of a lane: out of reach (no valid branch), no solution in the limits (\p found false), a
+// singularity warning (its bits), or none.
+template <class V, class M = typename Lanes<V>::M>
+inline M codeOf(const LaneLimits& lim, M valid_count, M found, M singular) noexcept {
+  using O = FusedOps<V>;
+  M code = M{} + lim.code_ok;
+  code = O::selM(singular != 0, singular + lim.code_singular, code);
+  code = O::selM(found, code, M{} + lim.code_no_solution_in_limits);
+  return O::selM(valid_count == 0, M{} + lim.code_out_of_reach, code);
+}
+
+// One described branch, as describe() leaves it in an IkSolution (all zero where !valid, but the values).
+template <class V>
+struct Described {
+  using M = typename Lanes<V>::M;
+  int index;
+  V c[6];                                      // the joint values (of a valid branch)
+  M valid, in_limits, status, turn, singular;  // masks (−1/0) and values, zero where not valid
+};
+
+// describe() of the eight branches, each handed to \p sink (a Described) as soon as it is made; and the code
+// of allFromBranches per lane into f.code.
+template <class V, class Sink>
+inline void describeAll(const LaneLimits& lim, Fused<V>& f, Sink&& sink) noexcept {
+  using L = Lanes<V>;
+  using M = typename L::M;
+  M valid_count{}, limits_count{}, singular{};
+  for (int k = 0; k < 4; ++k) {
+    Described<V> d;
+    d.valid = f.valid[k];
+    d.singular = f.b.sing[k] & d.valid;
+    M ok[3], base_turn{};
+    for (int j = 0; j < 3; ++j) {  // the same for both wrists
+      d.c[j] = describeFused(lim, j, f.q[k][j], ok[j]);
+      base_turn = base_turn | turnBit(d.c[j], j);
+    }
+    const M base_ok = ok[0] & ok[1] & ok[2] & d.valid;
+    M base_status = (d.c[2] >= lim.q3_stretched) & 2;
+    if (k >= 2) base_status = base_status | ((f.b.rad > 0.0) & 1);
+    for (int w = 0; w < 2; ++w) {
+      d.index = 2 * k + w;
+      M all_ok = base_ok, turn = base_turn;
+      for (int j = 3; j < 6; ++j) {
+        M j_ok;
+        d.c[j] = describeFused(lim, j, f.q[k][6 * w + j], j_ok);
+        all_ok = all_ok & j_ok;
+        turn = turn | turnBit(d.c[j], j);
+      }
+      d.in_limits = all_ok;
+      d.turn = turn & d.valid;
+      d.status = (base_status | ((d.c[4] < 0.0) & 4)) & d.valid;
+      limits_count = limits_count - all_ok;  // (a true lane is −1)
+      sink(d);
+    }
+    valid_count = valid_count + (d.valid & 2);
+    singular = singular | d.singular;
+  }
+  f.code = codeOf<V>(lim, valid_count, limits_count != 0, singular);
+}
+
+// ik::nearestVariant(v, reference, lo, hi) for joint \p j: the value stored, \p ok = a variant is inside.
+template <class V>
+inline V nearestFused(const LaneLimits& lim, int j, V v, V ref, typename Lanes<V>::M& ok) noexcept {
+  using O = FusedOps<V>;
+  const auto as_is = (v >= lim.q_min[j]) & (v <= lim.q_max[j]) & (O::abs(v - ref) <= 0.5 * kLTwoPi);
+  const V k = O::round((ref - v) * (1.0 / kLTwoPi));
+  typename Lanes<V>::M w_ok;
+  const V w = variantFused(lim, j, v, k, w_ok);
+  ok = as_is | w_ok;
+  return O::sel(as_is, v, w);
+}
+
+// One joint's distance added to the running cost (addDistance with the distance scale 1).
+template <class V>
+inline V addCost(const LaneLimits& lim, int j, V cost, V q, V seed) noexcept {
+  using O = FusedOps<V>;
+  const V d = O::abs(q - seed);
+  if (lim.metric == 0) return cost + d * d;
+  return O::maxStd(cost, lim.metric == 1 ? d : d / lim.v_max[j]);
+}
+
+// The nearest branch of each lane (nearest(): the valid branch whose joints all have a variant inside the
+// limits with the smallest cost, the lowest index among equal costs): its values, index, singularity, code.
+template <class V>
+struct Nearest {
+  using M = typename Lanes<V>::M;
+  V q[6];
+  M branch, singular, code;
+};
+template <class V>
+inline void nearestAll(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& best) noexcept {
+  using O = FusedOps<V>;
+  using M = typename O::M;
+  V best_cost = O::splat(__builtin_inf());
+  M valid_count{};
+  best.branch = M{} - 1, best.singular = M{};
+  for (V& x : best.q) x = O::splat(0.0);
+  for (int k = 0; k < 4; ++k) {
+    V qn[6], cost0 = O::splat(0.0);
+    M ok = f.valid[k];
+    for (int j = 0; j < 3; ++j) {  // the same for both wrists
+      M j_ok;
+      qn[j] = nearestFused(lim, j, f.q[k][j], f.seed[j], j_ok);
+      ok = ok & j_ok;
+      cost0 = addCost(lim, j, cost0, qn[j], f.seed[j]);
+    }
+    for (int w = 0; w < 2; ++w) {
+      V cost = cost0;
+      M all_ok = ok;
+      for (int j = 3; j < 6; ++j) {
+        M j_ok;
+        qn[j] = nearestFused(lim, j, f.q[k][6 * w + j], f.seed[j], j_ok);
+        all_ok = all_ok & j_ok;
+        cost = addCost(lim, j, cost, qn[j], f.seed[j]);
+      }
+      const M better = all_ok & (cost < best_cost);
+      best_cost = O::sel(better, cost, best_cost);
+      for (int j = 0; j < 6; ++j) best.q[j] = O::sel(better, qn[j], best.q[j]);
+      best.branch = O::selM(better, M{} + (2 * k + w), best.branch);
+      best.singular = O::selM(better, f.b.sing[k], best.singular);
+    }
+    valid_count = valid_count + (f.valid[k] & 2);
+  }
+  best.code = codeOf<V>(lim, valid_count, best_cost < __builtin_inf(), best.singular);
+}
+
+// branchOf for the lanes: the highest valid branch whose described values equal \p q's mod 2π within 1e-6
+// rad, −1 for none; \p status its Status. sameAngle's remainder is only called where the cheap reduction is
+// within 1e-9 of the threshold (never, in practice).
+template <class V>
+inline typename Lanes<V>::M sameAngles(V d) noexcept {
+  using O = FusedOps<V>;
+  const V a = O::abs(d);
+  const V r = O::abs(d - kLTwoPi * O::round(d * (1.0 / kLTwoPi)));
+  auto same = O::sel(a <= kLPi, a, r) < 1e-6;
+  const auto unsure = (a > kLPi) & (O::abs(r - 1e-6) < 1e-9);
+  if (O::any(unsure))
+    for (int l = 0; l < O::n; ++l)
+      if (unsure[l]) same[l] = __builtin_fabs(__builtin_remainder(d[l], kLTwoPi)) < 1e-6 ? -1 : 0;
+  return same;
+}
+template <class V>
+inline void classifyFused(const Fused<V>& f, const V (&q)[6], typename Lanes<V>::M& branch,
+                          typename Lanes<V>::M& status) noexcept {
+  using O = FusedOps<V>;
+  using M = typename O::M;
+  branch = M{} - 1, status = M{} - 1;
+  for (int br = 0; br < 8; ++br) {
+    M same = f.valid[br / 2];
+    for (int j = 0; j < 6; ++j) same = same & sameAngles(f.c[br][j] - q[j]);
+    branch = O::selM(same, M{} + br, branch);
+    status = O::selM(same, f.status[br], status);
+  }
+}
+
+// Values \p v[0 … count) of lane l < live into rows[l] (count 6 or 8; null rows are not written), through
+// transposes.
+template <class V>
+inline void storeRows(double* const* rows, const V* v, int count, int live) noexcept {
+  using O = FusedOps<V>;
+  constexpr int kGroups = (8 + O::n - 1) / O::n;
+  V a[kGroups * O::n];
+  for (int j = 0; j < kGroups * O::n; ++j) a[j] = j < count ? v[j] : O::splat(0.0);
+  for (int g = 0; g < count; g += O::n) O::transpose(a + g);
+  for (int l = 0; l < live; ++l) {
+    if (!rows[l]) continue;
+    int g = 0;
+    for (; g + O::n <= count; g += O::n) O::store(rows[l] + g, a[g + l]);
+    if (g == count) continue;
+    if constexpr (O::n == 4) {  // 6 values: the last two
+      const auto pair = __builtin_shufflevector(a[g + l], a[g + l], 0, 1);
+      __builtin_memcpy(rows[l] + g, &pair, sizeof pair);
+    } else if constexpr (O::n == 8) {  // 6 values
+      const auto four = __builtin_shufflevector(a[l], a[l], 0, 1, 2, 3);
+      const auto pair = __builtin_shufflevector(a[l], a[l], 4, 5);
+      __builtin_memcpy(rows[l], &four, sizeof four);
+      __builtin_memcpy(rows[l] + 4, &pair, sizeof pair);
+    }
+  }
+}
+
+// The eight flag bytes of each lane (byte b = branch b: a 64-bit lane per pose) to dst + 8·i.
+template <class M>
+inline void storeBytes(void* dst, std::size_t i, int live, M packed) noexcept {
+  if (!dst) return;
+  unsigned char* d = static_cast<unsigned char*>(dst) + 8 * i;
+  if (live == static_cast<int>(sizeof(M) / 8)) {
+    __builtin_memcpy(d, &packed, sizeof packed);
+    return;
+  }
+  for (int l = 0; l < live; ++l) {
+    const std::int64_t x = packed[l];
+    __builtin_memcpy(d + 8 * l, &x, 8);
+  }
+}
+
+// BranchArrays: each branch's joint values stored as it is described, its flags packed eight to a word.
+template <class V>
+inline void storeArrays(const LaneLimits& lim, const LaneOutput& out, Fused<V>& f, std::size_t i, int live) noexcept {
+  using O = FusedOps<V>;
+  using M = typename O::M;
+  double* rows[O::n];
+  for (int l = 0; l < O::n; ++l) rows[l] = l < live && out.q ? out.q + 48 * (i + static_cast<std::size_t>(l)) : nullptr;
+  const V invalid = O::splat(out.invalid_q);
+  M valid{}, in_limits{}, status{}, turn{}, singular{};
+  describeAll(lim, f, [&](const Described<V>& d) {
+    const int shift = 8 * d.index;
+    valid = valid | (d.valid & (std::int64_t{1} << shift));
+    in_limits = in_limits | (d.in_limits & (std::int64_t{1} << shift));
+    status = status | (d.status << shift), turn = turn | (d.turn << shift);
+    singular = singular | (d.singular << shift);
+    if (!out.q) return;
+    V q[6];
+    for (int j = 0; j < 6; ++j) q[j] = O::sel(d.valid, d.c[j], invalid);
+    double* at[O::n];
+    for (int l = 0; l < O::n; ++l) at[l] = rows[l] + 6 * d.index;  // (null rows: never used)
+    storeRows(at, q, 6, live);
+  });
+  storeBytes(out.valid, i, live, valid);
+  storeBytes(out.in_limits, i, live, in_limits);
+  storeBytes(out.status, i, live, status);
+  storeBytes(out.turn, i, live, turn);
+  storeBytes(out.singular, i, live, singular);
+  for (int l = 0; l < live; ++l) out.codes[i + static_cast<std::size_t>(l)] = static_cast<int>(f.code[l]);
+}
+
+// IkSolutionSets: each IkSolution as eight doubles (six joint values, then its flag bytes as two 64-bit words).
+template <class V>
+inline void storeSets(const LaneLimits& lim, const LaneOutput& out, Fused<V>& f, std::size_t i, int live) noexcept {
+  using O = FusedOps<V>;
+  using M = typename O::M;
+  static_assert(kLaneSolValid == 48 && kLaneSolInLimits == 49 && kLaneSolBranch == 50 && kLaneSolStatus == 51 &&
+                    kLaneSolTurn == 52 && kLaneSolSingular == 56 && kLaneSolFree == 60,
+                "the flag words below");
+  unsigned char* set[O::n];
+  for (int l = 0; l < O::n; ++l) set[l] = out.sets + kLaneSetBytes * (i + static_cast<std::size_t>(l));
+  M valid_count{}, limits_count{};
+  describeAll(lim, f, [&](const Described<V>& d) {
+    V s[8];
+    for (int j = 0; j < 6; ++j) s[j] = O::sel(d.valid, d.c[j], O::splat(0.0));
+    s[6] =
+        O::asV((d.valid & 1) | ((d.in_limits & 1) << 8) | (M{} + (d.index << 16)) | (d.status << 24) | (d.turn << 32));
+    s[7] = O::asV(d.singular);  // singular; free = 0
+    double* rows[O::n];
+    for (int l = 0; l < O::n; ++l)
+      rows[l] = l < live ? reinterpret_cast<double*>(set[l] + kLaneSolutionBytes * d.index) : nullptr;
+    storeRows(rows, s, 8, live);
+    valid_count = valid_count - d.valid;
+    limits_count = limits_count - d.in_limits;
+  });
+  for (int l = 0; l < live; ++l) {
+    const int counts[2] = {static_cast<int>(valid_count[l]), static_cast<int>(limits_count[l])};
+    __builtin_memcpy(set[l] + kLaneSetValidCount, counts, sizeof counts);
+    out.codes[i + static_cast<std::size_t>(l)] = static_cast<int>(f.code[l]);
+  }
+}
+
+// The nearest solution's outputs for the lanes solved here: q only where the code is not an error.
+template <class V>
+inline void storeNearest(const LaneLimits& lim, const LaneOutput& out, const Fused<V>& f, const Nearest<V>& best,
+                         std::size_t i, int live) noexcept {
+  using O = FusedOps<V>;
+  using M = typename O::M;
+  const M solved = (best.code >= 0) & ~f.lane_rare;
+  double* rows[O::n];
+  for (int l = 0; l < O::n; ++l)
+    rows[l] = l < live && solved[l] ? out.q + 6 * (i + static_cast<std::size_t>(l)) : nullptr;
+  storeRows(rows, best.q, 6, live);
+  M turn{}, inside = solved;
+  for (int j = 0; j < 6; ++j) {
+    turn = turn | ((best.q[j] < 0.0) & (std::int64_t{1} << j));
+    inside = inside & ~((best.q[j] < lim.q_min[j]) | (best.q[j] > lim.q_max[j]));
+  }
+  M branch{}, status{};
+  if (out.near_status || out.near_branch) classifyFused(f, best.q, branch, status);
+  for (int l = 0; l < live; ++l) {
+    if (f.lane_rare[l]) continue;
+    const std::size_t t = i + static_cast<std::size_t>(l);
+    out.codes[t] = static_cast<int>(best.code[l]);
+    const bool ok = solved[l] != 0;
+    if (out.near_turn) out.near_turn[t] = ok ? static_cast<std::uint8_t>(turn[l]) : 0;
+    if (out.near_in_limits) out.near_in_limits[t] = inside[l] != 0;
+    if (out.near_status) out.near_status[t] = ok ? static_cast<std::int8_t>(status[l]) : -1;
+    if (out.near_branch) out.near_branch[t] = ok ? static_cast<std::int8_t>(branch[l]) : -1;
+  }
+}
+
+template <class V, LaneOutput::Mode Mode>
+std::size_t fusedLanes(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, const LaneOutput& out,
+                       std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept {
+  using O = FusedOps<V>;
+  std::size_t n_rare = 0;
+  for (std::size_t i = begin; i < end; i += static_cast<std::size_t>(O::n)) {
+    const int live = end - i < static_cast<std::size_t>(O::n) ? static_cast<int>(end - i) : O::n;
+    Fused<V> f;
+    loadFused(m, lim, in, i, end, f);
+    if constexpr (Mode == LaneOutput::nearest)  // seeds beyond the plain distances: scaled, in the scalar solver
+      for (int j = 0; j < 6; ++j) f.lane_rare = f.lane_rare | ~(O::abs(f.seed[j]) < lim.seed_bound);
+    kernelFused(m, f);
+    if constexpr (Mode == LaneOutput::all_arrays) storeArrays(lim, out, f, i, live);
+    if constexpr (Mode == LaneOutput::all_sets) storeSets(lim, out, f, i, live);
+    if constexpr (Mode == LaneOutput::nearest) {
+      if (out.near_status || out.near_branch)
+        describeAll(lim, f, [&f](const Described<V>& d) {
+          for (int j = 0; j < 6; ++j) f.c[d.index][j] = d.c[j];
+          f.status[d.index] = d.status;
+        });
+      Nearest<V> best;
+      nearestAll(lim, f, best);
+      storeNearest(lim, out, f, best, i, live);
+    }
+    for (int l = 0; l < live; ++l)
+      if (f.lane_rare[l]) rare[n_rare++] = static_cast<std::uint32_t>(i + static_cast<std::size_t>(l));
+  }
+  return n_rare;
+}
+
+template <class V>
+std::size_t fusedEntry(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, const LaneOutput& out,
+                       std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept {
+  switch (out.mode) {
+    case LaneOutput::all_arrays:
+      return fusedLanes<V, LaneOutput::all_arrays>(m, lim, in, out, begin, end, rare);
+    case LaneOutput::all_sets:
+      return fusedLanes<V, LaneOutput::all_sets>(m, lim, in, out, begin, end, rare);
+    case LaneOutput::nearest:
+      return fusedLanes<V, LaneOutput::nearest>(m, lim, in, out, begin, end, rare);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace kuka_kdl::ik::detail
+#endif
