@@ -462,28 +462,29 @@ inline void classifyFused(const Fused<V>& f, const V (&q)[6], typename Lanes<V>:
   }
 }
 
-// Values \p v[0 … count) of lane l < live into rows[l] (count 6 or 8; null rows are not written), through
-// transposes.
-template <class V>
-inline void storeRows(double* const* rows, const V* v, int count, int live) noexcept {
+// Values \p v[0 … count) of lane l < live into rows[l] + offset (count 6 or 8; null rows skipped with
+// kSkipNull), through transposes.
+template <bool kSkipNull = false, class V>
+inline void storeRows(double* const* rows, std::size_t offset, const V* v, int count, int live) noexcept {
   using O = FusedOps<V>;
   constexpr int kGroups = (8 + O::n - 1) / O::n;
   V a[kGroups * O::n];
   for (int j = 0; j < kGroups * O::n; ++j) a[j] = j < count ? v[j] : O::splat(0.0);
   for (int g = 0; g < count; g += O::n) O::transpose(a + g);
   for (int l = 0; l < live; ++l) {
-    if (!rows[l]) continue;
+    if (kSkipNull && !rows[l]) continue;
+    double* row = rows[l] + offset;
     int g = 0;
-    for (; g + O::n <= count; g += O::n) O::store(rows[l] + g, a[g + l]);
+    for (; g + O::n <= count; g += O::n) O::store(row + g, a[g + l]);
     if (g == count) continue;
     if constexpr (O::n == 4) {  // 6 values: the last two
       const auto pair = __builtin_shufflevector(a[g + l], a[g + l], 0, 1);
-      __builtin_memcpy(rows[l] + g, &pair, sizeof pair);
+      __builtin_memcpy(row + g, &pair, sizeof pair);
     } else if constexpr (O::n == 8) {  // 6 values
       const auto four = __builtin_shufflevector(a[l], a[l], 0, 1, 2, 3);
       const auto pair = __builtin_shufflevector(a[l], a[l], 4, 5);
-      __builtin_memcpy(rows[l], &four, sizeof four);
-      __builtin_memcpy(rows[l] + 4, &pair, sizeof pair);
+      __builtin_memcpy(row, &four, sizeof four);
+      __builtin_memcpy(row + 4, &pair, sizeof pair);
     }
   }
 }
@@ -521,9 +522,7 @@ inline void storeArrays(const LaneLimits& lim, const LaneOutput& out, Fused<V>& 
     if (!out.q) return;
     V q[6];
     for (int j = 0; j < 6; ++j) q[j] = O::sel(d.valid, d.c[j], invalid);
-    double* at[O::n];
-    for (int l = 0; l < O::n; ++l) at[l] = rows[l] + 6 * d.index;  // (null rows: never used)
-    storeRows(at, q, 6, live);
+    storeRows(rows, 6 * static_cast<std::size_t>(d.index), q, 6, live);
   });
   storeBytes(out.valid, i, live, valid);
   storeBytes(out.in_limits, i, live, in_limits);
@@ -542,18 +541,19 @@ inline void storeSets(const LaneLimits& lim, const LaneOutput& out, Fused<V>& f,
                     kLaneSolTurn == 52 && kLaneSolSingular == 56 && kLaneSolFree == 60,
                 "the flag words below");
   unsigned char* set[O::n];
-  for (int l = 0; l < O::n; ++l) set[l] = out.sets + kLaneSetBytes * (i + static_cast<std::size_t>(l));
+  double* rows[O::n];
+  for (int l = 0; l < O::n; ++l) {
+    set[l] = out.sets + kLaneSetBytes * (i + static_cast<std::size_t>(l));
+    rows[l] = reinterpret_cast<double*>(set[l]);
+  }
   M valid_count{}, limits_count{};
   describeAll(lim, f, [&](const Described<V>& d) {
     V s[8];
     for (int j = 0; j < 6; ++j) s[j] = O::sel(d.valid, d.c[j], O::splat(0.0));
     s[6] =
         O::asV((d.valid & 1) | ((d.in_limits & 1) << 8) | (M{} + (d.index << 16)) | (d.status << 24) | (d.turn << 32));
-    s[7] = O::asV(d.singular);  // singular; free = 0
-    double* rows[O::n];
-    for (int l = 0; l < O::n; ++l)
-      rows[l] = l < live ? reinterpret_cast<double*>(set[l] + kLaneSolutionBytes * d.index) : nullptr;
-    storeRows(rows, s, 8, live);
+    s[7] = O::asV(d.singular);                                           // singular; free = 0
+    storeRows(rows, 8 * static_cast<std::size_t>(d.index), s, 8, live);  // (an IkSolution is 8 doubles)
     valid_count = valid_count - d.valid;
     limits_count = limits_count - d.in_limits;
   });
@@ -574,7 +574,7 @@ inline void storeNearest(const LaneLimits& lim, const LaneOutput& out, const Fus
   double* rows[O::n];
   for (int l = 0; l < O::n; ++l)
     rows[l] = l < live && solved[l] ? out.q + 6 * (i + static_cast<std::size_t>(l)) : nullptr;
-  storeRows(rows, best.q, 6, live);
+  storeRows<true>(rows, 0, best.q, 6, live);
   M turn{}, inside = solved;
   for (int j = 0; j < 6; ++j) {
     turn = turn | ((best.q[j] < 0.0) & (std::int64_t{1} << j));
@@ -595,9 +595,15 @@ inline void storeNearest(const LaneLimits& lim, const LaneOutput& out, const Fus
 }
 
 template <class V, LaneOutput::Mode Mode>
-std::size_t fusedLanes(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, const LaneOutput& out,
-                       std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept {
+std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const LaneInput& input,
+                       const LaneOutput& output, std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept {
   using O = FusedOps<V>;
+  // Local copies: the stores into the caller's arrays cannot alias them, so their fields stay in registers
+  // or are read once instead of after every store.
+  const LaneModel m = model;
+  const LaneLimits lim = limits;
+  const LaneInput in = input;
+  const LaneOutput out = output;
   std::size_t n_rare = 0;
   for (std::size_t i = begin; i < end; i += static_cast<std::size_t>(O::n)) {
     const int live = end - i < static_cast<std::size_t>(O::n) ? static_cast<int>(end - i) : O::n;
