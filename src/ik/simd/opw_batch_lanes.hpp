@@ -83,10 +83,8 @@ struct Lanes {
   using M = decltype(V{} < V{});
   static constexpr int n = static_cast<int>(sizeof(V) / sizeof(double));
 
-  static V splat(double x) noexcept {  // (not V{} + x: that turns −0 into +0)
-    V r = {};
-    for (int i = 0; i < n; ++i) r[i] = x;
-    return r;
+  static V splat(double x) noexcept {  // x's bits broadcast (not V{} + x: that turns −0 into +0)
+    return reinterpret_cast<V>(M{} + __builtin_bit_cast(std::int64_t, x));
   }
   static V asV(M m) noexcept { return reinterpret_cast<V>(m); }
   static M asM(V v) noexcept { return reinterpret_cast<M>(v); }
@@ -152,10 +150,23 @@ struct Lanes {
   static V minOf(double hi, V a) noexcept {
     return vmin(a, splat(hi));
   }  // std::min(hi, a) = a < hi ? a : hi
+  // Bit l set where lane l of the mask is (all ones or all zeros per lane): MOVMSKPD, or AVX-512 DQ's mask.
+  static unsigned bits(M m) noexcept {
+#if defined(__AVX512DQ__)
+    if constexpr (sizeof(V) == 64) return _mm512_movepi64_mask(reinterpret_cast<__m512i>(m));
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(V) == 32) return static_cast<unsigned>(_mm256_movemask_pd(asV(m)));
+#endif
+#if defined(__SSE2__)
+    if constexpr (sizeof(V) == 16) return static_cast<unsigned>(_mm_movemask_pd(asV(m)));
+#endif
+    unsigned b = 0;
+    for (int i = 0; i < n; ++i) b |= static_cast<unsigned>(m[i] != 0) << i;
+    return b;
+  }
   static bool any(M m) noexcept {
-    for (int i = 0; i < n; ++i)
-      if (m[i]) return true;
-    return false;
+    return bits(m) != 0;
   }
 
   // kLAtan[k] per lane: one vector gather with AVX2 and AVX-512, lane by lane otherwise.

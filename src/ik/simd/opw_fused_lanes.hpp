@@ -96,10 +96,21 @@ struct FusedOps : Lanes<V> {
   static void store(double* p, V v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
   static V round(V x) noexcept { return (x + kLRound) - kLRound; }
   static M selM(M mask, M a, M b) noexcept { return (a & mask) | (b & ~mask); }
-  static bool all(M m) noexcept {
-    for (int i = 0; i < L::n; ++i)
-      if (!m[i]) return false;
-    return true;
+  static bool all(M m) noexcept { return L::bits(m) == (1u << L::n) - 1; }
+  // The lanes' 64-bit values as ints (the codes), lanes [0, live) to dst.
+  static void storeInts(int* dst, M v, int live) noexcept {
+    typedef int I4 __attribute__((vector_size(16)));
+    typedef int I8 __attribute__((vector_size(32)));
+    if (live == L::n) {
+      if constexpr (L::n == 4) {
+        const I4 x = __builtin_convertvector(v, I4);
+        return __builtin_memcpy(dst, &x, sizeof x), void();
+      } else if constexpr (L::n == 8) {
+        const I8 x = __builtin_convertvector(v, I8);
+        return __builtin_memcpy(dst, &x, sizeof x), void();
+      }
+    }
+    for (int l = 0; l < live; ++l) dst[l] = static_cast<int>(v[l]);
   }
   static V maxStd(V a, V b) noexcept { return L::vmax(b, a); }  // std::max(a, b) = a < b ? b : a
   static V minStd(V a, V b) noexcept { return L::vmin(b, a); }  // std::min(a, b) = b < a ? b : a
@@ -529,7 +540,7 @@ inline void storeArrays(const LaneLimits& lim, const LaneOutput& out, Fused<V>& 
   storeBytes(out.status, i, live, status);
   storeBytes(out.turn, i, live, turn);
   storeBytes(out.singular, i, live, singular);
-  for (int l = 0; l < live; ++l) out.codes[i + static_cast<std::size_t>(l)] = static_cast<int>(f.code[l]);
+  O::storeInts(out.codes + i, f.code, live);
 }
 
 // IkSolutionSets: each IkSolution as eight doubles (six joint values, then its flag bytes as two 64-bit words).
@@ -624,8 +635,8 @@ std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const L
       nearestAll(lim, f, best);
       storeNearest(lim, out, f, best, i, live);
     }
-    for (int l = 0; l < live; ++l)
-      if (f.lane_rare[l]) rare[n_rare++] = static_cast<std::uint32_t>(i + static_cast<std::size_t>(l));
+    for (unsigned r = O::bits(f.lane_rare) & ((1u << live) - 1); r != 0; r &= r - 1)
+      rare[n_rare++] = static_cast<std::uint32_t>(i + static_cast<std::size_t>(__builtin_ctz(r)));
   }
   return n_rare;
 }
