@@ -431,6 +431,17 @@ inline void jointLanes(const LaneModel& m, const Block<V>& b, V q[4][12]) noexce
   }
 }
 
+// The atan2 of each active shoulder's slots (0, 2–4, 8–13; 1, 5–7, 14–19), unrolled: their chains overlap.
+template <class V>
+inline void angleLanes(Block<V>& b) noexcept {
+  static constexpr int kSlots[2][10] = {{0, 2, 3, 4, 8, 9, 10, 11, 12, 13}, {1, 5, 6, 7, 14, 15, 16, 17, 18, 19}};
+  for (int sh = 0; sh < 2; ++sh) {
+    if (!b.active[sh]) continue;
+#pragma GCC unroll 10
+    for (int j = 0; j < 10; ++j) b.angle[kSlots[sh][j]] = Lanes<V>::atan2(b.ys[kSlots[sh][j]], b.xs[kSlots[sh][j]]);
+  }
+}
+
 template <class V>
 std::size_t solveLanes(const LaneModel& m, const double* frames, std::size_t n, unsigned char* out, int* counts,
                        std::uint32_t* rare) noexcept {
@@ -441,13 +452,7 @@ std::size_t solveLanes(const LaneModel& m, const double* frames, std::size_t n, 
     loadTarget(m, frames, i, n, b);
     prepareLanes(m, b);
     for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b);
-    // The atan2 of each shoulder's slots (0, 2–4, 8–13; 1, 5–7, 14–19), unrolled: their chains overlap.
-    static constexpr int kSlots[2][10] = {{0, 2, 3, 4, 8, 9, 10, 11, 12, 13}, {1, 5, 6, 7, 14, 15, 16, 17, 18, 19}};
-    for (int sh = 0; sh < 2; ++sh) {
-      if (!b.active[sh]) continue;
-#pragma GCC unroll 10
-      for (int j = 0; j < 10; ++j) b.angle[kSlots[sh][j]] = L::atan2(b.ys[kSlots[sh][j]], b.xs[kSlots[sh][j]]);
-    }
+    angleLanes(b);
     V q[4][12];
     jointLanes(m, b, q);
     for (int l = 0; l < L::n && i + static_cast<std::size_t>(l) < n; ++l) {

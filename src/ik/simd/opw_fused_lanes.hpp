@@ -68,8 +68,8 @@ inline constexpr std::size_t kLaneSolutionBytes = 64, kLaneSolQ = 0, kLaneSolVal
                              kLaneSolFree = 60, kLaneSetValidCount = 512, kLaneSetInLimitsCount = 516,
                              kLaneSetBytes = 520;
 
-/// \brief Targets [begin, end) (end − begin at most kLaneBlock) through the fused kernel into \p out; the
-///        indices it leaves to the scalar solver into \p rare. \return their number.
+/// \brief Targets [begin, end) through the fused kernel into \p out; the indices it leaves to the scalar
+///        solver into \p rare (room for end − begin). \return their number.
 std::size_t opwFused2(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, const LaneOutput& out,
                       std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept;
 std::size_t opwFused4(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, const LaneOutput& out,
@@ -101,13 +101,17 @@ struct FusedOps : Lanes<V> {
   static void storeInts(int* dst, M v, int live) noexcept {
     typedef int I4 __attribute__((vector_size(16)));
     typedef int I8 __attribute__((vector_size(32)));
-    if (live == L::n) {
-      if constexpr (L::n == 4) {
+    if constexpr (L::n == 4) {
+      if (live == L::n) {
         const I4 x = __builtin_convertvector(v, I4);
-        return __builtin_memcpy(dst, &x, sizeof x), void();
-      } else if constexpr (L::n == 8) {
+        __builtin_memcpy(dst, &x, sizeof x);
+        return;
+      }
+    } else if constexpr (L::n == 8) {
+      if (live == L::n) {
         const I8 x = __builtin_convertvector(v, I8);
-        return __builtin_memcpy(dst, &x, sizeof x), void();
+        __builtin_memcpy(dst, &x, sizeof x);
+        return;
       }
     }
     for (int l = 0; l < live; ++l) dst[l] = static_cast<int>(v[l]);
@@ -253,12 +257,7 @@ inline void kernelFused(const LaneModel& m, Fused<V>& f) noexcept {
   prepareLanes(m, b);
   b.rare = b.rare | f.lane_rare;
   for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b);
-  static constexpr int kSlots[2][10] = {{0, 2, 3, 4, 8, 9, 10, 11, 12, 13}, {1, 5, 6, 7, 14, 15, 16, 17, 18, 19}};
-  for (int sh = 0; sh < 2; ++sh) {
-    if (!b.active[sh]) continue;
-#pragma GCC unroll 10
-    for (int j = 0; j < 10; ++j) b.angle[kSlots[sh][j]] = L::atan2(b.ys[kSlots[sh][j]], b.xs[kSlots[sh][j]]);
-  }
+  angleLanes(b);
   jointLanes(m, b, f.q);
   for (int k = 0; k < 4; ++k) {
     const int sh = k / 2;
