@@ -271,6 +271,32 @@ TEST(ReachMap, WholeKr16MapIsConsistentAndThreadIndependent) {
   EXPECT_EQ(task::reachCsv(a), task::reachCsv(b));
 }
 
+// The map is solved a few voxels per task on the pool: its CSV, summary text and JSON (but for the thread
+// count they name) are the same at 1, 2 and 3 threads, for the tip and for the wrist centre.
+TEST(ReachMap, TheMapAndItsSummaryDoNotDependOnTheThreads) {
+  const KinematicChain kc = kr16();
+  const task::ReportHeader header{"kr16ks.urdf", "kr16ks", "base_link", "tool0"};
+  for (const task::ReachPoint point : {task::ReachPoint::tip, task::ReachPoint::wrist_centre}) {
+    task::ReachOptions o = coarse();
+    o.directions = 16, o.turns = 3;  // 48 orientations: 5 voxels per task, tasks across voxel rows
+    o.point = point;
+    std::string first[3];
+    for (const unsigned threads : {1u, 2u, 3u}) {
+      o.threads = threads;
+      task::ReachMap map = task::computeReachMap(kc, o);
+      ASSERT_TRUE(map.result) << map.result.message;
+      EXPECT_EQ(map.summary.threads, threads);
+      map.summary.threads = 1;
+      const std::string text[3] = {task::reachCsv(map), task::reachSummaryText(header, map),
+                                   task::reachJson(header, map, 0.5)};
+      for (int k = 0; k < 3; ++k) {
+        if (threads == 1) first[k] = text[k];
+        EXPECT_EQ(text[k], first[k]) << threads << " threads, text " << k;
+      }
+    }
+  }
+}
+
 TEST(ReachMap, CsvHasOneRowPerVoxel) {
   task::ReachOptions o = coarse();
   o.orientation = KDL::Rotation::RotY(M_PI);  // tool0's z axis pointing down

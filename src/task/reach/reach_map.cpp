@@ -23,7 +23,7 @@ namespace {
 using core::Outcome;
 using core::Result;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::size_t kChunkTargets = 32768;  // targets per batch call: ~20 MB of solution sets
+constexpr std::size_t kTaskTargets = 256;  // targets a worker takes at a time: 130 kB of solution sets (its L2)
 
 // c2·L3·|sin γ|·(|a1| + |upper arm + forearm|): the largest |det J| with the angle γ = θ3 + ψ between
 // upper arm and forearm, θ2 turned so that the wrist centre is farthest along the arm from A1, A5 at 90°.
@@ -276,15 +276,18 @@ double evaluateTarget(const Setup& s, const ik::IkSolutionSet& set, const KDL::V
   return best;
 }
 
-// The buffers of one batch call, reused from chunk to chunk.
+// A worker's buffers of one batch call, reused from chunk to chunk: a few voxels' targets, whose solution
+// sets (520 bytes each) stay in the worker's cache until they are recorded.
 struct Batch {
   std::vector<KDL::Frame> targets;
   std::vector<ik::IkSolutionSet> sets;
   std::vector<int> codes;
   ik::BatchSummary summary;
+  bool ran = false;
+  Stats stats;
 };
 
-// Records the chunk's voxels [first, last) from the batch's solution sets.
+// Records voxels [first, last) of \p ids from the batch's solution sets (the first voxel's at index 0).
 void recordVoxels(const Setup& s, const std::vector<std::size_t>& ids, std::size_t first, std::size_t last,
                   const Batch& b, ReachMap& map, Stats& st) {
   const std::size_t k = s.orientations.size();
@@ -292,7 +295,7 @@ void recordVoxels(const Setup& s, const std::vector<std::size_t>& ids, std::size
     ReachVoxel& voxel = map.voxels[ids[v]];
     for (std::size_t r = 0; r < k; ++r) {
       const KDL::Vector wrist = s.point == ReachPoint::tip ? voxel.centre - s.offsets[r] : voxel.centre;
-      const double w = evaluateTarget(s, b.sets[v * k + r], wrist, st);
+      const double w = evaluateTarget(s, b.sets[(v - first) * k + r], wrist, st);
       if (w < 0) continue;
       ++voxel.reached;
       voxel.manipulability = std::max(voxel.manipulability, w);
@@ -308,27 +311,14 @@ void merge(Stats& into, const Stats& from) {
   into.min_a2 = std::min(into.min_a2, from.min_a2);
 }
 
-// recordVoxels on the library's pool, as many threads as the batch ran (the statistics are maxima, minima
-// and counts, one set per worker merged at the end: the result does not depend on the split).
-void recordInParallel(const Setup& s, const std::vector<std::size_t>& ids, const Batch& b, ReachMap& map, Stats& st) {
-  constexpr std::size_t kVoxelsPerTask = 64;
-  const std::size_t n = ids.size();
-  const unsigned threads = std::max(1u, b.summary.threads);
-  std::vector<Stats> part(core::detail::parallelWorkers(n, threads, kVoxelsPerTask));
-  core::detail::parallelFor(n, threads, kVoxelsPerTask, [&](std::size_t begin, std::size_t end, unsigned worker) {
-    recordVoxels(s, ids, begin, end, b, map, part[worker]);
-  });
-  for (const Stats& p : part) merge(st, p);
-}
-
-// Solves the voxels ids (all orientations each) in one batch and records them in map.
-void solveChunk(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const std::vector<std::size_t>& ids,
-                ReachMap& map, const ik::BatchOptions& bo, Batch& b, Stats& st) {
+// Solves voxels [first, last) of \p ids (all orientations each) in one batch on this thread, and records them.
+void solveVoxels(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const std::vector<std::size_t>& ids,
+                 std::size_t first, std::size_t last, ReachMap& map, Batch& b) {
   const std::size_t k = s.orientations.size();
   b.targets.clear();
-  for (std::size_t id : ids)
+  for (std::size_t v = first; v < last; ++v)
     for (std::size_t r = 0; r < k; ++r) {
-      const KDL::Vector& p = map.voxels[id].centre;
+      const KDL::Vector& p = map.voxels[ids[v]].centre;
       const bool tip = s.point == ReachPoint::tip;
       const Eigen::Vector3d wb = canonical(s, tip ? p - s.offsets[r] : p);
       const KDL::Vector nudge = std::hypot(wb.x(), wb.y()) < kAxisNudge ? s.nudge : KDL::Vector::Zero();
@@ -336,8 +326,10 @@ void solveChunk(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, con
     }
   b.sets.resize(b.targets.size());
   b.codes.resize(b.targets.size());
-  b.summary = ik::solveAllBatch(solver, b.targets.data(), b.targets.size(), b.sets.data(), b.codes.data(), {}, bo);
-  recordInParallel(s, ids, b, map, st);
+  ik::BatchOptions one;  // this thread alone: the map's workers are the pool's
+  b.summary = ik::solveAllBatch(solver, b.targets.data(), b.targets.size(), b.sets.data(), b.codes.data(), {}, one);
+  b.ran = true;
+  recordVoxels(s, ids, first, last, b, map, b.stats);
 }
 
 void summarise(const Setup& s, const Stats& st, std::size_t candidates, ReachMap& map) {
@@ -375,26 +367,30 @@ std::vector<std::size_t> candidateVoxels(const Setup& s, const ReachMap& map) {
   return ids;
 }
 
+// The candidate voxels on the library's pool, a few voxels per task: each worker builds their targets, solves
+// them and records them while they are in its cache (one batch for the whole map on the calling thread's
+// targets left the second core idle half of the time). Every voxel is solved and recorded by one worker,
+// and the statistics are maxima, minima and counts merged at the end: the map does not depend on the split.
 void solveAll(const Setup& s, const ik::ChainIkSolverPos_Analytic& solver, const ReachOptions& o,
               const std::vector<std::size_t>& ids, ReachMap& map) {
-  const std::size_t k = s.orientations.size(), per_chunk = std::max<std::size_t>(1, kChunkTargets / k);
+  const std::size_t k = s.orientations.size(), per_task = std::max<std::size_t>(1, kTaskTargets / k);
   const std::size_t total = ids.size() * k;
-  Batch b;
+  std::vector<Batch> batches(core::detail::parallelWorkers(ids.size(), o.threads, per_task));
+  core::detail::ChunkProgress progress;
+  if (o.progress) progress = [&](std::size_t d, std::size_t) { o.progress(d * k, total); };
+  const unsigned threads = core::detail::parallelFor(
+      ids.size(), o.threads, per_task,
+      [&](std::size_t first, std::size_t last, unsigned worker) {
+        solveVoxels(s, solver, ids, first, last, map, batches[worker]);
+      },
+      progress);  // (also the final (total, total), and (0, 0) for an empty map)
   Stats st;
-  std::size_t done = 0;
-  ik::BatchOptions bo;
-  bo.threads = o.threads;
-  if (o.progress) bo.progress = [&](std::size_t d, std::size_t) { o.progress(done + d, total); };
-  std::vector<std::size_t> chunk;
-  for (std::size_t first = 0; first < ids.size(); first += per_chunk) {
-    chunk.assign(ids.begin() + static_cast<std::ptrdiff_t>(first),
-                 ids.begin() + static_cast<std::ptrdiff_t>(std::min(ids.size(), first + per_chunk)));
-    solveChunk(s, solver, chunk, map, bo, b, st);
-    done += chunk.size() * k;
+  for (const Batch& b : batches) {
+    if (!b.ran) continue;
+    merge(st, b.stats);
     map.summary.simd = b.summary.simd;
-    map.summary.threads = b.summary.threads;
+    map.summary.threads = threads;
   }
-  if (o.progress && total == 0) o.progress(0, 0);
   summarise(s, st, ids.size(), map);
 }
 
