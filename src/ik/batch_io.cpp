@@ -1,6 +1,7 @@
 // Batch IK files (kuka_kdl/ik/batch_io.hpp): the reader of `ik --batch` inputs (its messages those the CLI
-// has always given, with the line and field), one solve per block, and the CSV / JSON Lines text of the
-// results, formatted in parts on the library's pool and handed over in input order.
+// has always given, with the line and field; the lines found on the calling thread, parsed on the library's
+// pool), one solve per block, and the CSV / JSON Lines text of the results, formatted in parts on the pool
+// and handed over in input order.
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/core/read_file.hpp>
@@ -22,6 +23,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <system_error>
 
 namespace kuka_kdl::ik {
@@ -87,6 +89,7 @@ class detail::BatchLines {
     }
   }
   std::string where(std::size_t line) const { return label_ + ":" + std::to_string(line); }
+  const std::string& label() const noexcept { return label_; }
   std::size_t lineNumber() const noexcept { return line_; }
   std::uint64_t bytesRead() const noexcept { return bytes_ - (end_ - begin_); }
   std::uint64_t size() const noexcept { return size_; }
@@ -123,9 +126,22 @@ class detail::BatchLines {
   std::size_t begin_ = 0, end_ = 0, line_ = 0;
   bool eof_ = false;
   std::uint64_t bytes_ = 0, size_ = 0;
+
+ public:
+  // The target lines of the block being read, as text (BatchReader::read): line k is
+  // text[ends[k - 1] .. ends[k]) (ends[-1] = 0), parsed on the workers.
+  std::string text;
+  std::vector<std::size_t> ends;
 };
 
 namespace {
+
+// The line being parsed, for the messages ("LABEL:LINE").
+struct LineRef {
+  const std::string& label;
+  std::size_t line;
+  std::string where() const { return label + ":" + std::to_string(line); }
+};
 
 // A field std::from_chars did not take, by the rules of the CLI's numbers (core::finiteNumber).
 double slowNumber(std::string_view f, const std::string& what, std::size_t line) {
@@ -135,24 +151,31 @@ double slowNumber(std::string_view f, const std::string& what, std::size_t line)
   return *v;
 }
 
-double fieldNumber(std::string_view f, const detail::BatchLines& in, int field) {
+double fieldNumber(std::string_view f, const LineRef& at, int field) {
   double v = 0;
   const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
   if (r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(v)) return v;
-  return slowNumber(f, in.where(in.lineNumber()) + ": field " + std::to_string(field), in.lineNumber());
+  return slowNumber(f, at.where() + ": field " + std::to_string(field), at.line);
 }
 
 bool isBlank(char c) {
   return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r';
 }
 
-[[noreturn]] void emptyField(const detail::BatchLines& in, int field) {
-  throw BatchInputError(in.where(in.lineNumber()) + ": field " + std::to_string(field) + " is empty", in.lineNumber());
+// Whether \p line holds no target: blanks only, or blanks and a comment ('#' to the end of the line).
+bool holdsNoTarget(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && isBlank(line[i])) ++i;
+  return i == line.size() || line[i] == '#';
+}
+
+[[noreturn]] void emptyField(const LineRef& at, int field) {
+  throw BatchInputError(at.where() + ": field " + std::to_string(field) + " is empty", at.line);
 }
 
 // The numbers of \p line (separated by a comma, blanks, or both) into v[0 .. max): their count (the
 // ones beyond max are only counted), or -1 for a blank line or a comment ('#' to the end of the line).
-int splitNumbers(std::string_view line, const detail::BatchLines& in, double* v, int max) {
+int splitNumbers(std::string_view line, const LineRef& at, double* v, int max) {
   if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
   std::size_t i = 0;
   const std::size_t n = line.size();
@@ -165,35 +188,34 @@ int splitNumbers(std::string_view line, const detail::BatchLines& in, double* v,
   for (;;) {
     const std::size_t b = i;
     while (i < n && !isBlank(line[i]) && line[i] != ',') ++i;
-    if (b == i) emptyField(in, count + 1);
-    if (count < max) v[count] = fieldNumber(line.substr(b, i - b), in, count + 1);
+    if (b == i) emptyField(at, count + 1);
+    if (count < max) v[count] = fieldNumber(line.substr(b, i - b), at, count + 1);
     ++count;
     skip();
     if (i == n) return count;
     if (line[i] == ',') {
       ++i;
       skip();
-      if (i == n) emptyField(in, count + 1);
+      if (i == n) emptyField(at, count + 1);
     }
   }
 }
 
 // The target of one line into \p m (16 row-major numbers): as given, or from KUKA X,Y,Z,A,B,C (mm, deg).
-bool parseTargetLine(std::string_view line, const detail::BatchLines& in, PoseFormat format, double* m) {
+bool parseTargetLine(std::string_view line, const LineRef& at, PoseFormat format, double* m) {
   double v[16];
   const bool kuka = format == PoseFormat::kuka;
   const int want = kuka ? 6 : 16;
-  const int got = splitNumbers(line, in, v, want);
+  const int got = splitNumbers(line, at, v, want);
   if (got < 0) return false;
-  const std::string where = in.where(in.lineNumber());
   if (got != want)
-    throw BatchInputError(where + ": expected " +
+    throw BatchInputError(at.where() + ": expected " +
                               (kuka ? "6 numbers X,Y,Z,A,B,C (mm, deg)" : "16 numbers (the 4x4 frame row-major, m)") +
                               ", got " + std::to_string(got),
-                          in.lineNumber());
+                          at.line);
   if (!kuka) {
     if (const std::string why = frameRowsProblem(v); !why.empty())
-      throw BatchInputError(where + ": " + why, in.lineNumber());
+      throw BatchInputError(at.where() + ": " + why, at.line);
     std::copy(v, v + 16, m);
     return true;
   }
@@ -206,10 +228,31 @@ bool parseTargetLine(std::string_view line, const detail::BatchLines& in, PoseFo
   return true;
 }
 
+// The first (in input order) of the lines' problems found by the workers.
+class FirstProblem {
+ public:
+  // Whether target \p i comes after the first problem found so far (its line need not be parsed).
+  bool after(std::size_t i) const noexcept { return i > first_.load(std::memory_order_relaxed); }
+  void found(std::size_t i, std::exception_ptr e) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (i < first_.load(std::memory_order_relaxed)) first_.store(i, std::memory_order_relaxed), problem_ = std::move(e);
+  }
+  void rethrow() const {
+    if (problem_) std::rethrow_exception(problem_);
+  }
+
+ private:
+  std::atomic<std::size_t> first_{~std::size_t{0}};
+  std::mutex mutex_;
+  std::exception_ptr problem_;
+};
+
+constexpr std::size_t kParseTask = 256;  // lines a worker parses at a time (~0.1 ms)
+
 }  // namespace
 
-BatchReader::BatchReader(const std::string& path, PoseFormat format)
-    : in_(std::make_unique<detail::BatchLines>(path)), format_(format) {}
+BatchReader::BatchReader(const std::string& path, PoseFormat format, unsigned threads)
+    : in_(std::make_unique<detail::BatchLines>(path)), format_(format), threads_(threads) {}
 BatchReader::~BatchReader() = default;
 std::uint64_t BatchReader::bytesRead() const noexcept {
   return in_->bytesRead();
@@ -218,17 +261,54 @@ std::uint64_t BatchReader::size() const noexcept {
   return in_->size();
 }
 
+namespace {
+
+// The block's target lines as text into in.text, their numbers into \p lines: only finding the lines' ends
+// (and leaving out blank and comment lines) is done here, on the calling thread. A problem of the input
+// (a line too long, a read error) ends the block early and is returned, to be thrown unless a line
+// before it is not a target (that one's message comes first, as when the lines were read one by one).
+std::exception_ptr readLines(detail::BatchLines& in, std::size_t max_targets, std::vector<std::size_t>& lines) {
+  in.text.clear();
+  in.ends.clear();
+  std::string_view line;
+  try {
+    while (lines.size() < max_targets && in.next(line)) {
+      if (holdsNoTarget(line)) continue;
+      in.text += line;
+      in.ends.push_back(in.text.size());
+      lines.push_back(in.lineNumber());
+    }
+  } catch (const BatchInputError&) {
+    return std::current_exception();
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 bool BatchReader::read(BatchBlock& block, std::size_t max_targets) {
   block.rows.clear();
   block.lines.clear();
-  std::string_view line;
-  double m[16];
-  while (block.lines.size() < max_targets && in_->next(line)) {
-    if (!parseTargetLine(line, *in_, format_, m)) continue;
-    block.rows.insert(block.rows.end(), m, m + 16);
-    block.lines.push_back(in_->lineNumber());
-  }
-  return !block.lines.empty();
+  const std::exception_ptr input_problem = readLines(*in_, max_targets, block.lines);
+  const std::size_t n = block.lines.size();
+  block.rows.resize(16 * n);
+  FirstProblem problem;
+  const detail::BatchLines& in = *in_;
+  core::detail::parallelFor(n, threads_, kParseTask, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t i = begin; i < end && !problem.after(i); ++i) {
+      const std::size_t b = i ? in.ends[i - 1] : 0;
+      try {
+        parseTargetLine(std::string_view(in.text).substr(b, in.ends[i] - b), {in.label(), block.lines[i]}, format_,
+                        block.rows.data() + 16 * i);
+      } catch (const BatchInputError&) {
+        problem.found(i, std::current_exception());
+        return;
+      }
+    }
+  });
+  problem.rethrow();
+  if (input_problem) std::rethrow_exception(input_problem);
+  return n > 0;
 }
 
 BatchSummary solveBatchBlock(const ChainIkSolverPos_Analytic& solver, bool all, const double* seed,

@@ -125,6 +125,68 @@ TEST_F(BatchIo, MalformedLinesNameTheLineAndTheField) {
   EXPECT_EQ(errorOf("+1000,0,1000,0,1e-400,0\n", PoseFormat::kuka), "");
 }
 
+// The lines of a block are parsed on the workers: the same targets and lines, and the same first error (in
+// input order, whichever worker finds which), for any thread count.
+TEST_F(BatchIo, TheLinesParsedOnWorkersGiveTheSameTargetsAndTheFirstError) {
+  std::string good;
+  std::mt19937 rng(25);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 3000; ++i) {
+    if (i % 7 == 3) good += "# comment\n \t\n";
+    const KDL::Frame f(KDL::Rotation::RPY(u(rng), u(rng), u(rng)), KDL::Vector(u(rng), u(rng), u(rng)));
+    good += frameText(f) + (i % 5 ? "\n" : "\r\n");
+  }
+  const auto readAll = [&](const std::string& path, unsigned threads, std::vector<double>& rows,
+                           std::vector<std::size_t>& lines) -> std::string {
+    BatchReader in(path, PoseFormat::frame, threads);
+    BatchBlock b;
+    try {
+      while (in.read(b, 2500)) {  // both errors below in the first block
+        rows.insert(rows.end(), b.rows.begin(), b.rows.end());
+        lines.insert(lines.end(), b.lines.begin(), b.lines.end());
+      }
+    } catch (const BatchInputError& e) {
+      return std::to_string(e.line()) + " " + e.what();
+    }
+    return {};
+  };
+  const std::string path = write(good);
+  std::vector<double> rows1;
+  std::vector<std::size_t> lines1;
+  ASSERT_EQ(readAll(path, 1, rows1, lines1), "");
+  ASSERT_EQ(lines1.size(), 3000u);
+  for (const unsigned threads : {2u, 3u, 0u}) {
+    std::vector<double> rows;
+    std::vector<std::size_t> lines;
+    EXPECT_EQ(readAll(path, threads, rows, lines), "") << threads;
+    EXPECT_EQ(rows, rows1) << threads;
+    EXPECT_EQ(lines, lines1) << threads;
+  }
+  // Two bad lines in one block (the later one in an earlier-parsed part is just as likely), and a bad line
+  // before a line too long: the first one's message, whatever the threads.
+  const std::string bad = "1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,1,1\n";
+  const std::size_t at = good.find('\n', good.size() / 3) + 1, late = good.find('\n', good.size() * 3 / 4) + 1;
+  const std::string twice = good.substr(0, at) + bad + good.substr(at, late - at) + "1,2\n" + good.substr(late);
+  const std::string too_long = good.substr(0, at) + bad + good.substr(at, late - at) + std::string(70000, '1');
+  for (const std::string* input : {&twice, &too_long}) {
+    const std::string p = write(*input);
+    std::vector<double> rows;
+    std::vector<std::size_t> lines;
+    const std::string first = readAll(p, 1, rows, lines);
+    ASSERT_NE(first.find("the last row must be 0,0,0,1"), std::string::npos) << first;
+    for (const unsigned threads : {2u, 3u}) {
+      std::vector<double> r;
+      std::vector<std::size_t> l;
+      EXPECT_EQ(readAll(p, threads, r, l), first) << threads;
+      EXPECT_EQ(r, rows) << threads;  // the blocks before the one with the error
+    }
+  }
+  std::vector<double> rows;
+  std::vector<std::size_t> lines;
+  const std::string tail = good.substr(0, late) + std::string(70000, '1');
+  EXPECT_NE(readAll(write(tail), 2, rows, lines).find("longer than 65,536 bytes"), std::string::npos);
+}
+
 TEST_F(BatchIo, AnInputThatIsNotAFileIsTheInputsError) {
   try {
     BatchReader in((dir_ / "none.txt").string(), PoseFormat::frame);

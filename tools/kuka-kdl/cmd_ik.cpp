@@ -190,8 +190,9 @@ void solve(const IkArgs& a, const KinematicChain& kc, const IkSolvers& s, const 
 }
 
 // ---------------------------------------------------------------------------------------------------
-// ik --batch: targets streamed from a file or stdin in blocks (ik::BatchReader), each block solved once on
-// all cores (ik::solveBatchBlock) and its CSV or JSON Lines text (ik::BatchWriter) written here, then the next.
+// ik --batch: targets streamed from a file or stdin in blocks (ik::BatchReader: the lines found here, parsed
+// on the workers), each block solved once on all cores (ik::solveBatchBlock) and its CSV or JSON Lines text
+// (ik::BatchWriter, formatted on the workers) written here, then the next.
 
 std::string grouped(std::uint64_t v) {  // 1234567 -> "1,234,567"
   std::string s = std::to_string(v);
@@ -284,15 +285,16 @@ int runBatch(const IkArgs& a) {
   const KDL::JntArray seed = parseSeed(a, 6);
   const model::UnitCheck units(loaded.chain);
   if (!a.seed.empty()) warnJointUnits("kuka-kdl ik", "--seed", units, seed, a.degrees);
-  const auto in = batchInput([&a] {
-    return std::make_unique<ik::BatchReader>(a.batch,
-                                             a.pose_format == "kuka" ? ik::PoseFormat::kuka : ik::PoseFormat::frame);
+  const unsigned threads = a.threads < 0 ? 0u : static_cast<unsigned>(a.threads);
+  const auto in = batchInput([&a, threads] {
+    return std::make_unique<ik::BatchReader>(
+        a.batch, a.pose_format == "kuka" ? ik::PoseFormat::kuka : ik::PoseFormat::frame, threads);
   });
   BatchOutput out(a.out);
   ik::BatchWriter writer(opw, textOptions(a, loaded));
   BatchProgress progress(a.progress);
   ik::BatchOptions options;
-  options.threads = a.threads < 0 ? 0u : static_cast<unsigned>(a.threads);
+  options.threads = threads;
   out.write(writer.header(a.all));
   ik::BatchBlock block;
   std::uint64_t done = 0, failed = 0, far = 0;  // far: targets (m) beyond twice the reach

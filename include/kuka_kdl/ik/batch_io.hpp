@@ -63,18 +63,21 @@ constexpr std::size_t kBatchBlockTargets = 65536;
 
 /// \brief The target lines of a batch file or of stdin, read 1 MiB at a time (bounded memory whatever the
 ///        size of the input). A line holds one target (numbers separated by a comma, blanks, or both); blank
-///        lines and comments ('#' to the end of the line) are skipped; "\r\n" ends a line too.
+///        lines and comments ('#' to the end of the line) are skipped; "\r\n" ends a line too. The calling
+///        thread only finds the lines of a block; they are parsed on the library's worker threads.
 class BatchReader {
  public:
-  /// \p path a regular file, or "-" for stdin. \throws BatchInputError (line 0): not a regular file, no such file.
-  BatchReader(const std::string& path, PoseFormat format);
+  /// \p path a regular file, or "-" for stdin; \p threads parse a block's lines (0 = all cores).
+  /// \throws BatchInputError (line 0): not a regular file, no such file.
+  BatchReader(const std::string& path, PoseFormat format, unsigned threads = 1);
   ~BatchReader();
   BatchReader(const BatchReader&) = delete;
   BatchReader& operator=(const BatchReader&) = delete;
 
   /// \brief The next targets, at most \p max_targets, into \p block (its targets and lines replaced).
   /// \return false when the input had no more target.
-  /// \throws BatchInputError for the first line that is not a target, or a read error.
+  /// \throws BatchInputError for the first line that is not a target, or a read error (whichever comes first
+  ///         in the input).
   bool read(BatchBlock& block, std::size_t max_targets = kBatchBlockTargets);
   std::uint64_t bytesRead() const noexcept;  ///< up to the end of the last line taken
   std::uint64_t size() const noexcept;       ///< a regular file's size, else 0
@@ -82,6 +85,7 @@ class BatchReader {
  private:
   std::unique_ptr<detail::BatchLines> in_;
   PoseFormat format_;
+  unsigned threads_;
 };
 
 /// \brief Solves \p block once: every branch (solveAllBatch with \p seed, or none) when \p all, else the
