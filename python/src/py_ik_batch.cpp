@@ -104,6 +104,14 @@ class HeldArrays {
   std::vector<py::weakref> weak_;
 };
 
+// NaN for the joint values of the targets with an error code, which the batch leaves as they were: a pass
+// over the codes after the batch (4 bytes a target, the rare failures written), not a fill of every q
+// before it (48 bytes a target, the fresh array's pages first touched on the calling thread).
+void invalidateFailures(double* q, unsigned dof, const int* codes, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i)
+    if (codes[i] < 0) std::fill_n(q + dof * i, dof, kNan);
+}
+
 // Rows \p offset … of \p out (from checkedBuffers, the GIL held since) as the batch's output arrays.
 ik::BranchArrays branchArrays(const SolutionBuffers& out, std::size_t offset) {
   ik::BranchArrays a;
@@ -140,8 +148,8 @@ py::tuple solveStack(PyIkSolver& s, const DoubleArray& targets, py::handle seed,
       const HeldArrays held{targets};  // the caller's targets, read in place
       const ik::FrameRows rows{targets.data() + 16 * done, 16};
       py::gil_scoped_release nogil;
-      std::fill_n(q_data + dof * done, dof * m, kNan);  // left unchanged on an error code
       ik::solveNearestBatch(*s.analytic(), rows, m, sd, ik::NearestArrays{q_data + dof * done, code_data + done}, b);
+      invalidateFailures(q_data + dof * done, dof, code_data + done, m);
     } else {
       framesOf(targets, done, m, frames.data());  // (the caller's array, read with the GIL)
       py::gil_scoped_release nogil;

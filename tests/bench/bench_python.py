@@ -6,7 +6,8 @@
   2. a batch of N targets (default 1,000,000): solve_all on an (N, 4, 4) array, with new result arrays
      and with out= (the arrays of an earlier result reused), against ik::solveAllBatch on the same frames
      already in C++ into buffers already touched, and into fresh ones (whose pages the OS maps on first
-     touch, as it must for new numpy arrays), on 1 thread and on all cores.
+     touch, as it must for new numpy arrays), on 1 and on 2 threads (the issue's targets are per thread count,
+     so 2 whatever the machine's cores).
 
 Every figure is the median of --repetitions runs (min and max beside it). Run with Debian's interpreter:
   PYTHONPATH=build/python /usr/bin/python3 tests/bench/bench_python.py [--targets N] [--repetitions R]
@@ -79,7 +80,7 @@ def main():
         print(f"  {name:28s} {med * 1e6:7.3f} {lo * 1e6:7.3f} {hi * 1e6:7.3f}   {over}")
 
     print(f"\n{args.targets} targets (s)                median    min     max    Python / C++ (median of the pairs)")
-    for threads in (1, 0):
+    for threads in (1, 2):
         cpp, cpp_alloc, py, py_out = [], [], [], []
         previous = solver.solve_all(targets, threads=threads)
         for _ in range(args.repetitions):
@@ -94,7 +95,7 @@ def main():
             py_out.append(time.perf_counter() - start)
         del previous
         result = solver.solve_all(targets[:1000], threads=threads)
-        label = "1 thread" if threads == 1 else f"all cores ({result.threads})"
+        label = "1 thread" if threads == 1 else f"{result.threads} threads"
         rows = ((f"C++ solveAllBatch, {label}", cpp, None),
                 (f"C++ with fresh outputs, {label}", cpp_alloc, None),
                 (f"Python solve_all, {label}", py, cpp),

@@ -119,6 +119,11 @@ def test_stacks_equal_one_target_calls(kr16ks, rng, method):
         assert c1 == codes[i]
         np.testing.assert_allclose(q1, qn[i], atol=1e-12, equal_nan=True)
     assert (r.code == kuka_kdl.IkSolver.E_OUT_OF_REACH).sum() >= 8
+    # NaN exactly for the targets with an error code (set after the batch), on 1 and 2 threads.
+    for threads in (1, 2):
+        qt, ct = solver.solve(t, q, threads=threads)
+        assert np.isnan(qt[ct < 0]).all() and not np.isnan(qt[ct >= 0]).any()
+        np.testing.assert_array_equal(qt, qn)
 
 
 def test_stack_options_simd_threads_seeds_out(kr16ks, rng):
