@@ -56,8 +56,9 @@ class Job {
     if (failure_) std::rethrow_exception(failure_);
   }
 
-  unsigned joined_ = 0, active_ = 0;  // workers that joined (their indices 1 …), and those still in it
-  std::condition_variable left_;      // active_ fell to 0
+  unsigned joined_ = 0;              // workers that joined (their indices 1 …)
+  std::atomic<unsigned> active_{0};  // those still in it (changed with the pool's mutex held)
+  std::condition_variable left_;     // active_ fell to 0
 
  private:
   void fail(std::exception_ptr e) noexcept {
@@ -87,6 +88,16 @@ inline void cpuRelax() noexcept {
 #endif
 }
 
+// Spins while \p busy() holds, for kSpin at most.
+template <class Busy>
+void spinWhile(const Busy& busy) noexcept {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (unsigned k = 1; busy(); ++k) {
+    cpuRelax();
+    if (k % 64 == 0 && std::chrono::steady_clock::now() > until) return;
+  }
+}
+
 // The worker threads and the jobs open to them. Made once and never destroyed (see pool()).
 class Pool {
  public:
@@ -104,7 +115,15 @@ class Pool {
     job.work(0, between);
     std::unique_lock<std::mutex> lock(mutex_);
     jobs_.erase(std::find(jobs_.begin(), jobs_.end(), &job));  // no worker joins it any more
-    job.left_.wait(lock, [&job] { return job.active_ == 0; });
+    if (job.active_.load(std::memory_order_relaxed) != 0) {
+      // The workers' last chunks: spun out first. Sleeping here, this thread would be woken onto the core of
+      // the worker that wakes it (the scheduler's wake-affinity), and the two would then share that core
+      // for the next calls (measured: 2 threads no faster than 1 on 10,000 targets).
+      lock.unlock();
+      spinWhile([&job] { return job.active_.load(std::memory_order_acquire) != 0; });
+      lock.lock();  // (the last worker holds the mutex until it is done with the job)
+      job.left_.wait(lock, [&job] { return job.active_.load(std::memory_order_relaxed) == 0; });
+    }
     return threads;
   }
   unsigned started() {
@@ -144,11 +163,7 @@ class Pool {
       }
       const std::uint64_t seen = posted_.load(std::memory_order_acquire);
       lock.unlock();
-      const auto until = std::chrono::steady_clock::now() + kSpin;
-      for (unsigned k = 1; posted_.load(std::memory_order_acquire) == seen; ++k) {
-        cpuRelax();
-        if (k % 64 == 0 && std::chrono::steady_clock::now() > until) break;
-      }
+      spinWhile([&] { return posted_.load(std::memory_order_acquire) == seen; });
       lock.lock();
       ++sleeping_;
       wake_.wait(lock, [&] { return posted_.load(std::memory_order_relaxed) != seen; });

@@ -413,6 +413,13 @@ std::string compactJson(const nlohmann::ordered_json& j) {
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
+// Parts of a block's text: one per thread, or four per thread when there are several, so that a worker
+// held up (by another process on its core) leaves its share to the others rather than keep them waiting.
+std::size_t partsFor(unsigned threads) {
+  const unsigned workers = core::detail::parallelWorkers(~std::size_t{0}, threads, 1);
+  return workers == 1 ? 1 : 4 * workers;
+}
+
 }  // namespace
 
 // One part of a block's text (a range of its targets) with its scratch and its cache of the codes'
@@ -430,7 +437,7 @@ struct BatchWriter::Impl {
   std::vector<Part> parts;
 
   Impl(const ChainIkSolverPos_Analytic& s, BatchTextOptions options)
-      : solver(s), o(std::move(options)), parts(core::detail::parallelWorkers(~std::size_t{0}, o.threads, 1)) {
+      : solver(s), o(std::move(options)), parts(partsFor(o.threads)) {
     nlohmann::ordered_json j = core::detail::headerJson(o.model, o.robot, o.base, o.tip);
     j["solver"] = o.solver;
     j["joint_names"] = o.joint_names;
@@ -473,7 +480,7 @@ std::string BatchWriter::header(bool all) const {
 std::uint64_t BatchWriter::format(const BatchBlock& b, const std::function<void(std::string_view)>& write) {
   const std::size_t n = b.size();
   std::vector<Impl::Part>& parts = impl_->parts;
-  const std::size_t used = std::min(parts.size(), n / 1024 + 1);  // a small block: one part
+  const std::size_t used = std::min(parts.size(), n / 1024 + 1);  // a small block: fewer parts
   core::detail::parallelFor(used, impl_->o.threads, 1, [&](std::size_t k, std::size_t, unsigned) {
     impl_->formatRange(b, k * n / used, (k + 1) * n / used, parts[k]);
   });
