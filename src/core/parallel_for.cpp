@@ -76,8 +76,9 @@ class Job {
   std::exception_ptr failure_;
 };
 
-// A worker that found no job spins this long for the next one before it sleeps: calls in a row (the blocks
-// of a batch file, the chunks of a map) then find it awake, and an idle process burns no CPU.
+// A worker that found no job spins this long for the next one before it sleeps, and a caller as long for
+// its workers' last chunks: calls in a row (the blocks of a batch file, the chunks of a Python stack) then
+// find the workers awake, and an idle process burns no CPU.
 constexpr auto kSpin = std::chrono::microseconds(50);
 
 inline void cpuRelax() noexcept {
@@ -116,9 +117,9 @@ class Pool {
     std::unique_lock<std::mutex> lock(mutex_);
     jobs_.erase(std::find(jobs_.begin(), jobs_.end(), &job));  // no worker joins it any more
     if (job.active_.load(std::memory_order_relaxed) != 0) {
-      // The workers' last chunks: spun out first. Sleeping here, this thread would be woken onto the core of
-      // the worker that wakes it (the scheduler's wake-affinity), and the two would then share that core
-      // for the next calls (measured: 2 threads no faster than 1 on 10,000 targets).
+      // The workers' last chunks: spun out first. A sleep here costs a wake-up per call (on the 2-vCPU
+      // reference machine tens of µs to milliseconds, the woken thread perhaps on the worker's core): with
+      // it, 10,000 indices of 60-190 ns on 2 threads took as long as on 1; with the spin 1.9x less.
       lock.unlock();
       spinWhile([&job] { return job.active_.load(std::memory_order_acquire) != 0; });
       lock.lock();  // (the last worker holds the mutex until it is done with the job)

@@ -78,12 +78,23 @@ TEST(ParallelFor, AWorkersExceptionStopsTheOthersAndIsRethrown) {
     std::atomic<std::size_t> after{0};
     std::atomic<bool> thrown{false};
     bool final_progress = false;
+    // Counted from when the exception has left the body (a guard's destructor while it unwinds): the
+    // pool's workers are running already, and the unwinding of a throw can take long enough for them to
+    // do many of these empty chunks; the first throw of a process most of all (done here beforehand).
+    try {
+      throw std::runtime_error("warm-up");
+    } catch (const std::runtime_error&) {
+    }
+    struct Left {
+      std::atomic<bool>& flag;
+      ~Left() { flag = true; }
+    };
     EXPECT_THROW(parallelFor(
                      100000, threads, 10,
                      [&](std::size_t b, std::size_t, unsigned) {
                        if (thrown) ++after;
                        if (b == 500) {
-                         thrown = true;
+                         const Left left{thrown};
                          throw std::runtime_error("chunk 50");
                        }
                      },
