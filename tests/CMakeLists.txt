@@ -300,6 +300,7 @@ target_compile_definitions(bench_validate PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_S
 add_test(NAME bench_validate.smoke COMMAND bench_validate --benchmark_filter=kr6/1000 --benchmark_min_time=0.01)
 add_executable(bench_tasks bench/bench_tasks.cpp)
 target_link_libraries(bench_tasks PRIVATE kuka_kdl benchmark::benchmark)
+target_include_directories(bench_tasks PRIVATE ${PROJECT_SOURCE_DIR})  # the private src/core/parallel_for.hpp
 target_compile_definitions(bench_tasks PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
 add_test(NAME bench_tasks.smoke COMMAND bench_tasks --benchmark_filter=smoke --benchmark_min_time=0.01)
 set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke bench_tasks.smoke PROPERTIES LABELS "unit;bench")

@@ -15,6 +15,8 @@
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/task/reach_map.hpp>
 
+#include "src/core/parallel_for.hpp"  // the library's private pool
+
 #include <benchmark/benchmark.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
@@ -29,16 +31,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-// The library's private pool (src/core/parallel_for.hpp), declared as there: this target has no include path
-// to src/, and the architecture rules keep src/core's headers to src/ and tests/core (a changed signature
-// fails to link here).
-namespace kuka_kdl::core::detail {
-using ChunkBody = std::function<void(std::size_t begin, std::size_t end, unsigned worker)>;
-using ChunkProgress = std::function<void(std::size_t done, std::size_t total)>;
-unsigned parallelFor(std::size_t n, unsigned threads, std::size_t chunk, const ChunkBody& body,
-                     const ChunkProgress& progress, const std::atomic<bool>* cancel);
-}  // namespace kuka_kdl::core::detail
 
 namespace {
 
