@@ -1,4 +1,5 @@
-// Batch IK (kuka_kdl/ik/batch.hpp): targets in chunks through the method's batch kernel, then the
+// Batch IK (kuka_kdl/ik/batch.hpp): targets in chunks through the fused SIMD kernel (the OPW method at a
+// SIMD level: src/ik/simd/opw_fused_lanes.hpp), or through the method's batch kernel and then the
 // solver's own post-kernel steps (free joints, limits, Status and Turn, the nearest branch) per target,
 // on the library's worker pool (core::detail::parallelFor); the results written where the caller asked
 // (solution sets, or plain arrays) on the worker that solved them.
@@ -62,7 +63,7 @@ struct Job {
   int* codes = nullptr;
   SimdLevel level = SimdLevel::scalar;
   double one_seed[6] = {};  // the single seed, copied: q may be the caller's seed array (solved in place)
-  // The fused SIMD kernel (OPW at level sse2 or avx2): its plan, where it reads and where it writes.
+  // The fused SIMD kernel (OPW at level sse2, avx2 or avx512): its plan, where it reads and where it writes.
   bool fused = false;
   detail::FusedPlan plan;
   detail::LaneInput lane_in{};
@@ -260,7 +261,6 @@ BatchSummary run(Job& job, const BatchOptions& options) {
   BatchSummary summary;
   summary.simd = job.level = effectiveSimdLevel(options.simd);
   summary.threads = 0;
-  planFused(job);
   if (const int e = Access::readiness(*job.solver)) {
     const auto w = std::make_unique<Workspace>();
     for (std::size_t i = 0; i < job.n; ++i) {
@@ -269,6 +269,7 @@ BatchSummary run(Job& job, const BatchOptions& options) {
     }
     if (options.progress) options.progress(job.n, job.n);
   } else {
+    planFused(job);
     summary.threads = runJob(job, options);
   }
   for (std::size_t i = 0; i < job.n; ++i) ++(job.codes[i] >= 0 ? summary.solved : summary.failed);

@@ -1,8 +1,10 @@
 /// \file
 /// \brief Private (src/ik only): the OPW kernel on several poses at once (SIMD lanes), with the results
-///        of opwSolve for each pose. The vector code is one template (opw_batch_lanes.hpp) compiled
-///        twice: 2 lanes with the x86-64 baseline (SSE2; NEON on arm64) in opw_batch_sse2.cpp, and
-///        4 lanes with -mavx2 in opw_batch_avx2.cpp, chosen at run time.
+///        of opwSolve for each pose, and the fused batch kernel after it (opw_fused_lanes.hpp: the solver's
+///        steps on the lanes, into the caller's arrays). The vector code is one template compiled per
+///        instruction set: 2 lanes with the x86-64 baseline (SSE2; NEON on arm64) in opw_batch_sse2.cpp,
+///        4 lanes with -mavx2 in opw_batch_avx2.cpp, 8 lanes (the fused kernel only) with -mavx512f in
+///        opw_batch_avx512.cpp, chosen at run time.
 #pragma once
 
 #include <kuka_kdl/ik/batch.hpp>
