@@ -144,12 +144,15 @@ struct Lanes {
 #endif
     return sel(x < y, x, y);
   }
-  static V maxOf(double lo, V a) noexcept {
-    return vmax(a, splat(lo));
-  }  // std::max(lo, a) = lo < a ? a : lo
-  static V minOf(double hi, V a) noexcept {
-    return vmin(a, splat(hi));
-  }  // std::min(hi, a) = a < hi ? a : hi
+  static V maxStd(V a, V b) noexcept {
+    return vmax(b, a);
+  }  // std::max(a, b) = a < b ? b : a
+  static V minStd(V a, V b) noexcept {
+    return vmin(b, a);
+  }  // std::min(a, b) = b < a ? b : a
+  static V round(V x) noexcept {
+    return (x + kLRound) - kLRound;
+  }  // to an integer (|x| < 2^51)
   // Bit l set where lane l of the mask is (all ones or all zeros per lane): MOVMSKPD, or AVX-512 DQ's mask.
   static unsigned bits(M m) noexcept {
 #if defined(__AVX512DQ__)
@@ -204,7 +207,7 @@ struct Lanes {
 
   // wrapAngle lane by lane.
   static V wrap(V a) noexcept {
-    const V k = (a * (1.0 / kLTwoPi) + kLRound) - kLRound;
+    const V k = round(a * (1.0 / kLTwoPi));
     const V r = a - kLTwoPi * k;
     return sel(r <= -kLPi, r + kLTwoPi, r);
   }
@@ -315,7 +318,7 @@ inline void prepareLanes(const LaneModel& m, Block<V>& b) noexcept {
   const V rho2 = b.w[0] * b.w[0] + b.w[1] * b.w[1];
   V r2 = rho2 - m.b * m.b;
   b.reject = finite & (r2 < -2 * m.tol_reach * scale * scale);
-  r2 = L::maxOf(0.0, r2);
+  r2 = L::maxStd(L::splat(0.0), r2);
   b.rad = L::sqrt(r2);
   const V mod1 = L::sqrt(rho2 * (r2 + m.b * m.b));
   const auto on_axis = (L::sqrt(rho2) < 1e-12 * scale) | ~(mod1 > 0.0);
@@ -358,8 +361,8 @@ inline void shoulderLanes(const LaneModel& m, int sh, Block<V>& b) noexcept {
   b.pos_ok[sh] = ok;
   b.active[sh] = L::any(ok & ~b.reject & ~b.rare);
   if (!b.active[sh]) return;  // (as opwSolve skips an unreachable shoulder)
-  const V cphi = L::minOf(1.0, L::maxOf(-1.0, dd));
-  const V sphi_abs = L::sqrt(L::maxOf(0.0, 1 - cphi * cphi));
+  const V cphi = L::minStd(L::splat(1.0), L::maxStd(L::splat(-1.0), dd));
+  const V sphi_abs = L::sqrt(L::maxStd(L::splat(0.0), 1 - cphi * cphi));
   b.ys[2 + 3 * sh] = sphi_abs, b.xs[2 + 3 * sh] = cphi;
   const CV<V> z{x, y}, v{m.c2 + m.len3 * cphi, m.len3 * sphi_abs};
   const V zv = z.norm2() * v.norm2();

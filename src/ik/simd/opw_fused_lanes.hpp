@@ -83,7 +83,7 @@ std::size_t opwFused8(const LaneModel& m, const LaneLimits& lim, const LaneInput
 namespace kuka_kdl::ik::detail {
 namespace {
 
-// Vector helpers beyond Lanes: loads, transposes, rounding.
+// Vector helpers beyond Lanes: loads, stores, transposes, masks.
 template <class V>
 struct FusedOps : Lanes<V> {
   using L = Lanes<V>;
@@ -94,7 +94,6 @@ struct FusedOps : Lanes<V> {
     return v;
   }
   static void store(double* p, V v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
-  static V round(V x) noexcept { return (x + kLRound) - kLRound; }
   static M selM(M mask, M a, M b) noexcept { return (a & mask) | (b & ~mask); }
   static bool all(M m) noexcept { return L::bits(m) == (1u << L::n) - 1; }
   // The lanes' 64-bit values as ints (the codes), lanes [0, live) to dst.
@@ -116,8 +115,6 @@ struct FusedOps : Lanes<V> {
     }
     for (int l = 0; l < live; ++l) dst[l] = static_cast<int>(v[l]);
   }
-  static V maxStd(V a, V b) noexcept { return L::vmax(b, a); }  // std::max(a, b) = a < b ? b : a
-  static V minStd(V a, V b) noexcept { return L::vmin(b, a); }  // std::min(a, b) = b < a ? b : a
   // Rows (one per lane) to columns: a[k] = value k of every lane, for n values per row.
   static void transpose(V* a) noexcept {
     if constexpr (L::n == 8) {
