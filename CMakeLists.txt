@@ -39,6 +39,7 @@ find_package(urdfdom REQUIRED)               # liburdfdom-dev
 find_package(nlohmann_json 3 REQUIRED)       # nlohmann-json3-dev (private, header-only)
 find_package(CLI11 REQUIRED)                 # libcli11-dev (command-line tool only)
 find_package(tinyxml2 REQUIRED)              # libtinyxml2-dev (private: well-formedness and line numbers)
+find_package(fcl 0.6 REQUIRED)               # libfcl-dev (private: the collision area)
 
 # ---------------------------------------------------------------- library
 add_library(kuka_kdl
@@ -54,6 +55,7 @@ add_library(kuka_kdl
   src/model/parse_count.cpp
   src/model/inertia.cpp
   src/model/unit_check.cpp
+  src/model/mesh_path.cpp
   src/mass/solids.cpp
   src/mass/solid_model.cpp
   src/mass/urdf_links.cpp
@@ -74,6 +76,12 @@ add_library(kuka_kdl
   src/ik/kernels/quadratic_kernel.cpp
   src/ik/simd/opw_batch_dispatch.cpp         # ik/simd: the OPW kernel on SIMD lanes (+ AVX2 files below)
   src/ik/simd/opw_batch_sse2.cpp
+  src/collision/geometry.cpp                 # collision: FCL on the KDL tree, the ACM, SRDF
+  src/collision/mesh_file.cpp
+  src/collision/fcl_shapes.cpp
+  src/collision/collision_model.cpp
+  src/collision/acm.cpp
+  src/collision/srdf.cpp
   src/validation/codes.cpp
   src/validation/report.cpp
   src/validation/validate.cpp
@@ -118,7 +126,7 @@ target_include_directories(kuka_kdl PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(kuka_kdl
   PUBLIC ${orocos_kdl_LIBRARIES} Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json fcl)
 # The alignment Eigen gives its fixed-size types in this build (16 on the x86-64 baseline, 32 with AVX):
 # a program must compile with the same to read the public structs that hold them; core/eigen_abi.hpp
 # checks it against KUKA_KDL_EIGEN_ALIGN, which every consumer of the target receives.

@@ -5,6 +5,7 @@
 #include "data_dirs.hpp"
 
 #include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/model/mesh_path.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -23,90 +24,9 @@ std::string mib(std::uintmax_t bytes) {
   return std::to_string((bytes + kMiB - 1) / kMiB) + " MiB";
 }
 
-// The folders a mesh may be read from (canonical): the URDF's (the current folder for stdin), the
-// --package-path roots, and per package name the folders package://PKG/ resolves to.
-struct MeshRoots {
-  fs::path model_dir;
-  std::vector<fs::path> package_paths;
-};
-
-std::optional<fs::path> canonicalDirectory(const fs::path& p) {
-  std::error_code ec;
-  const fs::path c = fs::canonical(p, ec);
-  if (ec || !fs::is_directory(c, ec)) return std::nullopt;
-  return c;
-}
-
-MeshRoots meshRoots(const std::string& urdf_path, const std::vector<std::string>& package_paths) {
-  MeshRoots r;
-  const std::size_t slash = urdf_path.rfind('/');
-  const std::string dir = urdf_path == "-" || slash == std::string::npos ? "." : urdf_path.substr(0, slash + 1);
-  r.model_dir = canonicalDirectory(dir).value_or(fs::path(dir));
-  for (const std::string& p : package_paths) {
-    const std::optional<fs::path> c = canonicalDirectory(p);
-    if (!c) throw UsageError("--package-path '" + p + "': not a folder");
-    r.package_paths.push_back(*c);
-  }
-  return r;
-}
-
-// package://PKG/: the URDF's folder or one of the two above it when named PKG (a ROS package's urdf/ or
-// urdf/robots/ folder), and per --package-path ROOT, ROOT/PKG, or ROOT itself when named PKG.
-std::vector<fs::path> packageFolders(const std::string& pkg, const MeshRoots& r) {
-  std::vector<fs::path> out;
-  fs::path p = r.model_dir;
-  for (int up = 0; up < 3 && !pkg.empty(); ++up, p = p.parent_path()) {
-    if (p.filename() == pkg) {
-      out.push_back(p);
-      break;
-    }
-    if (p == p.parent_path()) break;
-  }
-  for (const fs::path& root : r.package_paths) {
-    if (const std::optional<fs::path> d = canonicalDirectory(root / pkg); d && !pkg.empty())
-      out.push_back(*d);
-    else if (root.filename() == pkg)
-      out.push_back(root);
-  }
-  return out;
-}
-
-bool inside(const fs::path& file, const fs::path& root) {
-  const std::string f = file.string(), d = root.string();
-  return f.size() > d.size() && f.compare(0, d.size(), d) == 0 && (d.back() == '/' || f[d.size()] == '/');
-}
-
-// A mesh name's candidate paths on disk and the roots it may be in.
-struct MeshPlace {
-  std::vector<fs::path> candidates, roots;
-  std::string not_found;  // the note when no candidate exists
-};
-
-MeshPlace meshPlace(const std::string& name, const MeshRoots& r) {
-  MeshPlace m;
-  m.roots = r.package_paths;
-  m.roots.push_back(r.model_dir);
-  if (name.rfind("package://", 0) == 0) {
-    const std::size_t slash = name.find('/', 10);
-    const std::string pkg = name.substr(10, slash == std::string::npos ? std::string::npos : slash - 10);
-    const std::string rest = slash == std::string::npos ? "" : name.substr(slash + 1);
-    for (const fs::path& folder : packageFolders(pkg, r)) {
-      m.candidates.push_back(folder / rest);
-      m.roots.push_back(folder);
-    }
-    m.not_found = m.candidates.empty() ? "is not drawn: no folder for package '" + pkg +
-                                             "' (the URDF's folder or one or two above it named so, or --package-path)"
-                                       : "is not found in package '" + pkg + "'";
-    return m;
-  }
-  m.candidates.push_back(name.rfind("file://", 0) == 0 ? fs::path(name.substr(7)) : r.model_dir / name);
-  m.not_found = "is not found beside the URDF";
-  return m;
-}
-
 // One mesh file read for the page, once per real path (later spellings refer to the first).
 struct MeshReader {
-  const MeshRoots& roots;
+  const model::MeshSearch& roots;
   const PageOptions& options;
   std::map<std::string, std::string> first_name;  // real path -> the first mesh name that read it
   std::uintmax_t embedded = 0;                    // bytes embedded so far
@@ -128,13 +48,13 @@ view::MeshFile MeshReader::read(const std::string& name) {
     m.note = view::meshProblem(m.format, "");
     return m;
   }
-  const MeshPlace place = meshPlace(name, roots);
+  const model::MeshPlace place = model::meshPlace(name, roots);
   for (const fs::path& candidate : place.candidates) {
     std::error_code ec;
     const fs::path real = fs::canonical(candidate, ec);
     if (ec) continue;
-    const bool out =
-        std::none_of(place.roots.begin(), place.roots.end(), [&](const fs::path& root) { return inside(real, root); });
+    const bool out = std::none_of(place.roots.begin(), place.roots.end(),
+                                  [&](const fs::path& root) { return model::insideFolder(real, root); });
     if (out && !options.allow_outside_mesh) {
       m.note = "is outside the model's folder and the package folders: not embedded (--allow-outside-mesh embeds it)";
       return m;
@@ -239,7 +159,12 @@ std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joint
   in.joints = joints;
   in.path = path;
   in.report = report;
-  const MeshRoots roots = meshRoots(loaded.path, options.package_paths);
+  model::MeshSearch roots;
+  try {
+    roots = model::meshSearch(loaded.path, options.package_paths);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--" + std::string(e.what()));
+  }
   MeshReader reader{roots, options, {}, 0};
   for (const std::string& name : view::meshFilenames(*loaded.model)) in.meshes[name] = reader.read(name);
   addColladaLoader(in);

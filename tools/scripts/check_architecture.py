@@ -30,10 +30,11 @@ ALLOWED = {
     "mass": {"core", "model"},
     "ik": {"core", "model", "kinematics", "conventions"},
     "dynamics": {"core", "model", "kinematics"},
-    "task": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics"},
-    "validation": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics"},
-    "report": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "task", "validation"},
-    "view": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "task", "validation"},
+    "collision": {"core", "model"},
+    "task": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "collision"},
+    "validation": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "collision"},
+    "report": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "collision", "task", "validation"},
+    "view": {"core", "model", "kinematics", "conventions", "mass", "ik", "dynamics", "collision", "task", "validation"},
 }
 
 # area -> its product folders -> the sibling folders whose private headers each may include.
