@@ -322,3 +322,6 @@ set_tests_properties(view.browser PROPERTIES
   SKIP_RETURN_CODE 77
   TIMEOUT 300
   ENVIRONMENT "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>;KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
+kuka_kdl_test(test_collision collision/test_collision_model.cpp collision/test_mesh_brute_force.cpp
+  collision/test_acm.cpp)

@@ -142,6 +142,23 @@ void findBareLinks(const model::RobotModel& m, Impl& impl) {
   }
 }
 
+// The joint's transform at q. Not KDL::Joint::pose: it caches its last rotation in mutable members, a data
+// race when threads share the tree (check() is const and runs on many threads at once).
+KDL::Frame jointPose(const KDL::Joint& j, double q) {
+  switch (j.getType()) {
+    case KDL::Joint::RotAxis:
+      return KDL::Frame(KDL::Rotation::Rot2(j.JointAxis(), q), j.JointOrigin());
+    case KDL::Joint::TransAxis:
+      return KDL::Frame(j.JointOrigin() + j.JointAxis() * q);
+    case KDL::Joint::Fixed:
+      return KDL::Frame::Identity();
+    default: {
+      const KDL::Joint copy = j;  // the other kinds (never built from a URDF): a copy of this thread's own
+      return copy.pose(q);
+    }
+  }
+}
+
 }  // namespace
 
 void Impl::addBody(Body b, int segment, bool object) {
@@ -165,7 +182,8 @@ std::vector<KDL::Frame> Impl::linkFrames(const KDL::JntArray& q) const {
   std::vector<KDL::Frame> f(segments.size());
   for (std::size_t i = 1; i < segments.size(); ++i) {
     const Segment& s = segments[i];
-    f[i] = f[static_cast<std::size_t>(s.parent)] * s.segment.pose(s.q >= 0 ? q(static_cast<unsigned>(s.q)) : 0.0);
+    f[i] = f[static_cast<std::size_t>(s.parent)] * jointPose(s.segment.getJoint(), s.q >= 0 ? q(static_cast<unsigned>(s.q)) : 0.0) *
+           s.segment.getFrameToTip();
   }
   return f;
 }
