@@ -82,6 +82,7 @@ add_library(kuka_kdl
   src/collision/collision_model.cpp
   src/collision/acm.cpp
   src/collision/srdf.cpp
+  src/collision/collision_report.cpp
   src/validation/codes.cpp
   src/validation/report.cpp
   src/validation/validate.cpp
@@ -194,6 +195,7 @@ add_executable(kuka-kdl
   tools/kuka-kdl/cmd_weld.cpp
   tools/kuka-kdl/cmd_reach.cpp
   tools/kuka-kdl/cmd_view.cpp
+  tools/kuka-kdl/cmd_collisions.cpp
   tools/kuka-kdl/view_page.cpp
 )
 target_link_libraries(kuka-kdl PRIVATE kuka_kdl CLI11::CLI11 nlohmann_json::nlohmann_json)

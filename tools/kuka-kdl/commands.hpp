@@ -19,5 +19,6 @@ Action addInertiaCommand(CLI::App& app);
 Action addWeldCommand(CLI::App& app);
 Action addReachCommand(CLI::App& app);
 Action addViewCommand(CLI::App& app);
+Action addCollisionsCommand(CLI::App& app);
 
 }  // namespace kuka_kdl::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add(addWeldCommand);
   add(addReachCommand);
   add(addViewCommand);
+  add(addCollisionsCommand);
   const auto known = [&](const std::string& name) {
     for (CLI::App* sub : app.get_subcommands({}))
       if (sub->check_name(name)) return true;
