@@ -21,6 +21,7 @@
   <depend>eigen</depend>
   <build_depend>nlohmann-json-dev</build_depend>
   <build_depend>tinyxml2</build_depend>
+  <depend>fcl</depend>
   <build_depend>cli11</build_depend>
   <build_depend>pybind11-dev</build_depend>
   <build_depend>python3-dev</build_depend>

@@ -135,7 +135,7 @@ kuka_kdl_test(test_task task/test_weld_program.cpp task/test_motion_profile.cpp 
   task/test_reach_map.cpp task/test_placement_search.cpp)
 kuka_kdl_test(test_report report/test_ik_report.cpp report/test_reports.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp cli/test_cli_edges.cpp cli/test_cli_robust.cpp cli/test_cli_kill.cpp
-  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp)
+  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp cli/test_cli_collisions.cpp)
 add_dependencies(test_cli kuka-kdl)
 # Published third-party arms (tests/data/third_party, written by tools/scripts/write_third_party_corpus.py).
 kuka_kdl_test(test_third_party third_party/test_third_party_arms.cpp)

@@ -18,6 +18,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake pkg-config
   liborocos-kdl-dev liburdfdom-dev liburdfdom-tools libeigen3-dev libtinyxml2-dev
+  libfcl-dev  # the collision area (FCL 0.7)
   nlohmann-json3-dev libcli11-dev
   googletest libgtest-dev libbenchmark-dev
   python3 python3-matplotlib

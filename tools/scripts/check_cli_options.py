@@ -11,7 +11,7 @@ import re
 import subprocess
 import sys
 
-SUBCOMMANDS = ("fk", "ik", "validate", "inertia", "dynamics", "trajectory", "weld", "reach", "view")
+SUBCOMMANDS = ("fk", "ik", "validate", "inertia", "dynamics", "trajectory", "weld", "reach", "view", "collisions")
 HEADING = "## Every option"
 
 
