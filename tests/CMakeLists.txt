@@ -303,7 +303,12 @@ target_link_libraries(bench_tasks PRIVATE kuka_kdl benchmark::benchmark)
 target_include_directories(bench_tasks PRIVATE ${PROJECT_SOURCE_DIR})  # the private src/core/parallel_for.hpp
 target_compile_definitions(bench_tasks PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
 add_test(NAME bench_tasks.smoke COMMAND bench_tasks --benchmark_filter=smoke --benchmark_min_time=0.01)
-set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke bench_tasks.smoke PROPERTIES LABELS "unit;bench")
+add_executable(bench_collision bench/bench_collision.cpp)
+target_link_libraries(bench_collision PRIVATE kuka_kdl benchmark::benchmark)
+target_compile_definitions(bench_collision PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
+add_test(NAME bench_collision.smoke COMMAND bench_collision --benchmark_filter=smoke --benchmark_min_time=0.01)
+set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke bench_tasks.smoke bench_collision.smoke
+  PROPERTIES LABELS "unit;bench")
 
 # ---------------------------------------------------------------- kuka-kdl view (headless Chromium)
 # The library's part (the scene data, the page, the path files) as GoogleTests; the pages themselves in

@@ -7,6 +7,7 @@
 #include "../core/parallel_for.hpp"
 #include "fcl_shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -182,8 +183,8 @@ std::vector<KDL::Frame> Impl::linkFrames(const KDL::JntArray& q) const {
   std::vector<KDL::Frame> f(segments.size());
   for (std::size_t i = 1; i < segments.size(); ++i) {
     const Segment& s = segments[i];
-    f[i] = f[static_cast<std::size_t>(s.parent)] * jointPose(s.segment.getJoint(), s.q >= 0 ? q(static_cast<unsigned>(s.q)) : 0.0) *
-           s.segment.getFrameToTip();
+    f[i] = f[static_cast<std::size_t>(s.parent)] *
+           jointPose(s.segment.getJoint(), s.q >= 0 ? q(static_cast<unsigned>(s.q)) : 0.0) * s.segment.getFrameToTip();
   }
   return f;
 }
@@ -309,14 +310,23 @@ std::vector<std::pair<std::size_t, std::size_t>> checkedPairs(const Impl& impl, 
   return out;
 }
 
+// Collision: the pairs in order, those whose bounds overlap tested. Distance: the pairs by their bounds'
+// distance (stable: among overlapping pairs the group order stays), each computed unless its bound is above the
+// least distance so far, so the first pair found in collision is still the first in group order.
 StateCheck checkPosed(const Impl& impl, const std::vector<detail::Posed>& posed,
                       const std::vector<std::pair<std::size_t, std::size_t>>& pairs, Query query) {
   StateCheck out;
   const bool distances = query == Query::distance;
-  if (distances) out.min_distance = INFINITY;
-  for (const auto& [a, b] : pairs) {
-    if (distances && out.closest && detail::lowerBound(posed[a], posed[b]) >= out.min_distance) continue;
-    if (!distances && detail::lowerBound(posed[a], posed[b]) > 0) continue;
+  std::vector<std::pair<double, std::size_t>> order(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    order[k] = {detail::lowerBound(posed[pairs[k].first], posed[pairs[k].second]), k};
+  if (distances) {
+    out.min_distance = INFINITY;
+    std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  }
+  for (const auto& [bound, k] : order) {
+    if (bound > 0 && (!distances || bound >= out.min_distance)) continue;
+    const auto [a, b] = pairs[k];
     const detail::Separation s = detail::separation(posed[a], posed[b], distances);
     if (s.collision && !out.in_collision) {
       out.in_collision = true;

@@ -50,12 +50,12 @@ std::string stateText(const CollisionModel& model, const KDL::JntArray& q, const
     out << " " << core::printableText(model.jointNames()[i]) << "="
         << core::fixedNoNegativeZero(in.degrees ? q(i) / core::kDeg : q(i), in.degrees ? 3 : 6);
   out << "\ngroups: " << model.groups().size() << ", bodies: " << model.bodies().size()
-      << ", pairs checked: " << checkedPairCount(model, acm) << " (matrix: " << in.acm_source << ", "
-      << acm.size() << " pairs disabled)\n";
+      << ", pairs checked: " << checkedPairCount(model, acm) << " (matrix: " << in.acm_source << ", " << acm.size()
+      << " pairs disabled)\n";
   out << "in_collision: " << (check.in_collision ? "yes" : "no") << "\n";
   if (check.first_collision)
-    out << "first collision: " << check.first_collision->group_a << " - " << check.first_collision->group_b
-        << " at " << pointText(check.first_collision->point_a) << "\n";
+    out << "first collision: " << check.first_collision->group_a << " - " << check.first_collision->group_b << " at "
+        << pointText(check.first_collision->point_a) << "\n";
   if (!check.closest) {
     out << "min_distance: none (no pair is checked)\n";
     return out.str();
@@ -81,14 +81,17 @@ std::string stateJson(const CollisionModel& model, const KDL::JntArray& q, const
   j["in_collision"] = check.in_collision;
   j["first_collision"] = nullptr;
   if (const auto& f = check.first_collision)
-    j["first_collision"] = {{"group_a", f->group_a}, {"group_b", f->group_b}, {"depth", -f->distance},
-                            {"point", point(f->point_a)}};
+    j["first_collision"] = {
+        {"group_a", f->group_a}, {"group_b", f->group_b}, {"depth", -f->distance}, {"point", point(f->point_a)}};
   j["min_distance"] = nullptr;
   j["closest"] = nullptr;
   if (const auto& c = check.closest) {
     j["min_distance"] = c->distance;
-    j["closest"] = {{"group_a", c->group_a}, {"group_b", c->group_b}, {"distance", c->distance},
-                    {"point_a", point(c->point_a)}, {"point_b", point(c->point_b)}};
+    j["closest"] = {{"group_a", c->group_a},
+                    {"group_b", c->group_b},
+                    {"distance", c->distance},
+                    {"point_a", point(c->point_a)},
+                    {"point_b", point(c->point_b)}};
   }
   return core::detail::jsonText(j);
 }

@@ -59,10 +59,12 @@ TEST_F(CliCollisions, TheMatrixIsWrittenAsSrdfAndReadBack) {
 }
 
 TEST_F(CliCollisions, BadInputIsExit2WithTheElementAndNothingWritten) {
-  std::ofstream(dir_ / "bad.srdf") << "<robot name=\"kr16ks\">\n  <disable_collisions link1=\"link_1\" link2=\"arm\"/>\n</robot>\n";
+  std::ofstream(dir_ / "bad.srdf")
+      << "<robot name=\"kr16ks\">\n  <disable_collisions link1=\"link_1\" link2=\"arm\"/>\n</robot>\n";
   test::ShellRun r = run("collisions kr16ks --acm " + (dir_ / "bad.srdf").string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("bad.srdf: <disable_collisions> (line 2): 'arm' is not a link of robot 'kr16ks'"), std::string::npos)
+  EXPECT_NE(r.err.find("bad.srdf: <disable_collisions> (line 2): 'arm' is not a link of robot 'kr16ks'"),
+            std::string::npos)
       << r.err;
   std::ofstream(dir_ / "m.urdf") << R"(<robot name="m"><link name="a"><collision><geometry><mesh filename="gone.stl"/>)"
                                     R"(</geometry></collision></link></robot>)";

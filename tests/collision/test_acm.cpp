@@ -79,7 +79,8 @@ TEST(CollisionAcm, TheSrdfRoundTripsAndNamesBadElements) {
   EXPECT_THROW(parseSrdf("<srdf/>", "s", m), CollisionError);
   EXPECT_THROW(readSrdf("/nonexistent/x.srdf", m), CollisionError);
   // flange has no geometry but is a link: a matrix may name it
-  EXPECT_NO_THROW(parseSrdf("<robot><disable_collisions link1=\"flange\" link2=\"link_6\" reason=\"Adjacent\"/></robot>", "s", m));
+  EXPECT_NO_THROW(
+      parseSrdf("<robot><disable_collisions link1=\"flange\" link2=\"link_6\" reason=\"Adjacent\"/></robot>", "s", m));
   EXPECT_THROW(computeAcm(m, AcmOptions{0}), std::invalid_argument);
 }
 
@@ -153,8 +154,9 @@ TEST(CollisionInput, BadCollisionGeometryIsNamed) {
                        "b.urdf", "link 'l' <collision> 1: mesh 'garbage.stl': ");
   expectCollisionError(head + R"(<geometry><box size="0 0.1 0.1"/></geometry></collision></link></robot>)", "c.urdf",
                        "link 'l' <collision> 1: box size 0 0.1 0.1");
-  expectCollisionError(head + R"(<geometry><mesh filename="package://nopkg/m.stl"/></geometry></collision></link></robot>)",
-                       "d.urdf", "no folder for package 'nopkg'");
+  expectCollisionError(
+      head + R"(<geometry><mesh filename="package://nopkg/m.stl"/></geometry></collision></link></robot>)", "d.urdf",
+      "no folder for package 'nopkg'");
   std::filesystem::remove_all(std::filesystem::temp_directory_path() / "kuka_kdl_collision_bad");
 }
 

@@ -94,7 +94,8 @@ TEST(CollisionPrimitives, TheMatrixDisablesAPair) {
 // A unit cube's 12 triangles, edge `e`, centred.
 TriangleMesh cube(double e) {
   TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 1 ? e / 2 : -e / 2, i & 2 ? e / 2 : -e / 2, i & 4 ? e / 2 : -e / 2);
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back(i & 1 ? e / 2 : -e / 2, i & 2 ? e / 2 : -e / 2, i & 4 ? e / 2 : -e / 2);
   const std::size_t f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   for (const auto& t : f) m.triangles.push_back({t[0], t[1], t[2]});
@@ -122,7 +123,8 @@ std::string asciiStl(const TriangleMesh& m) {
   out << "solid cube\n";
   for (const auto& t : m.triangles) {
     out << " facet normal 0 0 0\n  outer loop\n";
-    for (const std::size_t i : t) out << "   vertex " << m.vertices[i].x() << " " << m.vertices[i].y() << " " << m.vertices[i].z() << "\n";
+    for (const std::size_t i : t)
+      out << "   vertex " << m.vertices[i].x() << " " << m.vertices[i].y() << " " << m.vertices[i].z() << "\n";
     out << "  endloop\n endfacet\n";
   }
   out << "endsolid cube\n";
@@ -138,8 +140,10 @@ TEST(CollisionMeshes, StlCubesReadAsTheirTriangles) {
       for (const std::size_t i : t) EXPECT_NEAR(std::abs(m.vertices[i].x()), 0.25, 1e-7);
   }
   EXPECT_THROW(parseStl(binaryStl(c).substr(0, 100), "cut.stl"), CollisionError);
-  EXPECT_THROW(parseStl("solid x\n facet normal 0 0 0\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n endloop\n endfacet\n", "two.stl"),
-               CollisionError);
+  EXPECT_THROW(
+      parseStl("solid x\n facet normal 0 0 0\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n endloop\n endfacet\n",
+               "two.stl"),
+      CollisionError);
   EXPECT_THROW(parseStl("solid x\n facet normal 0 0 0\n outer loop\n vertex 0 0 nan\n", "nan.stl"), CollisionError);
 }
 
@@ -149,7 +153,8 @@ TEST(CollisionMeshes, AMeshCubeIsAtTheDistanceOfTheBox) {
   std::ofstream(dir / "cube.stl", std::ios::binary) << binaryStl(cube(0.2));
   const std::string urdf = twoBodies(R"(<box size="0.4 0.2 0.2"/>)", R"(<mesh filename="cube.stl"/>)", "0.3 0.2 0.1");
   std::ofstream(dir / "mesh.urdf") << urdf;
-  std::ofstream(dir / "box.urdf") << twoBodies(R"(<box size="0.4 0.2 0.2"/>)", R"(<box size="0.2 0.2 0.2"/>)", "0.3 0.2 0.1");
+  std::ofstream(dir / "box.urdf") << twoBodies(R"(<box size="0.4 0.2 0.2"/>)", R"(<box size="0.2 0.2 0.2"/>)",
+                                               "0.3 0.2 0.1");
   const CollisionModel mesh = CollisionModel::fromModel(RobotModel::fromFile((dir / "mesh.urdf").string()));
   const CollisionModel box = CollisionModel::fromModel(RobotModel::fromFile((dir / "box.urdf").string()));
   for (const double x : {0.6, 0.45, 0.4, 0.35}) {

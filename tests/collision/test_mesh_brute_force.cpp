@@ -108,7 +108,8 @@ std::string stlText(const TriangleMesh& m) {
   out << "solid m\n";
   for (const auto& t : m.triangles) {
     out << "facet normal 0 0 0\nouter loop\n";
-    for (const std::size_t i : t) out << "vertex " << m.vertices[i].x() << " " << m.vertices[i].y() << " " << m.vertices[i].z() << "\n";
+    for (const std::size_t i : t)
+      out << "vertex " << m.vertices[i].x() << " " << m.vertices[i].y() << " " << m.vertices[i].z() << "\n";
     out << "endloop\nendfacet\n";
   }
   return out.str() + "endsolid m\n";
@@ -130,11 +131,12 @@ TEST(CollisionMeshes, FclAgreesWithABruteForceTriangleTestOnSmallMeshes) {
     urdf.precision(17);
     double r, p, y;
     rb.GetRPY(r, p, y);
-    urdf << R"(<robot name="m"><link name="fixed"><collision><geometry><mesh filename="a.stl"/></geometry></collision></link>)"
-         << R"(<link name="slider"><collision><origin xyz="0 )" << offset(rng) << " " << offset(rng) << R"(" rpy=")" << r
-         << " " << p << " " << y << R"("/><geometry><mesh filename="b.stl"/></geometry></collision></link>)"
-         << R"(<joint name="x" type="prismatic"><parent link="fixed"/><child link="slider"/><axis xyz="1 0 0"/>)"
-         << R"(<limit lower="-10" upper="10" effort="1" velocity="1"/></joint></robot>)";
+    urdf
+        << R"(<robot name="m"><link name="fixed"><collision><geometry><mesh filename="a.stl"/></geometry></collision></link>)"
+        << R"(<link name="slider"><collision><origin xyz="0 )" << offset(rng) << " " << offset(rng) << R"(" rpy=")" << r
+        << " " << p << " " << y << R"("/><geometry><mesh filename="b.stl"/></geometry></collision></link>)"
+        << R"(<joint name="x" type="prismatic"><parent link="fixed"/><child link="slider"/><axis xyz="1 0 0"/>)"
+        << R"(<limit lower="-10" upper="10" effort="1" velocity="1"/></joint></robot>)";
     std::ofstream(dir / "m.urdf") << urdf.str();
     const RobotModel model = RobotModel::fromFile((dir / "m.urdf").string());
     const CollisionModel cm = CollisionModel::fromModel(model);
@@ -143,7 +145,8 @@ TEST(CollisionMeshes, FclAgreesWithABruteForceTriangleTestOnSmallMeshes) {
       KDL::JntArray q(1);
       q(0) = at;
       const KDL::Frame fb = KDL::Frame(KDL::Vector(at, 0, 0)) * cm.bodies()[1].origin;
-      const Brute brute = bruteForce(*cm.bodies()[0].geometry.mesh, cm.bodies()[0].origin, *cm.bodies()[1].geometry.mesh, fb);
+      const Brute brute =
+          bruteForce(*cm.bodies()[0].geometry.mesh, cm.bodies()[0].origin, *cm.bodies()[1].geometry.mesh, fb);
       const StateCheck s = cm.check(q, {});
       if (brute.crossing) {
         ++crossing;

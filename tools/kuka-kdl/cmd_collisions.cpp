@@ -80,8 +80,8 @@ int runCollisions(const CollisionsArgs& a) {
   const collision::StateReportInputs in{path, source, a.degrees};
   std::cout << (a.json ? collision::stateJson(cm, q, acm, check, in) : collision::stateText(cm, q, acm, check, in));
   if (!a.srdf.empty())
-    std::cerr << "kuka-kdl collisions: wrote " << a.srdf << " (" << acm.size() << " pairs disabled: "
-              << acm.count(collision::AcmReason::adjacent) << " Adjacent, "
+    std::cerr << "kuka-kdl collisions: wrote " << a.srdf << " (" << acm.size()
+              << " pairs disabled: " << acm.count(collision::AcmReason::adjacent) << " Adjacent, "
               << acm.count(collision::AcmReason::default_state) << " Default, "
               << acm.count(collision::AcmReason::always) << " Always, " << acm.count(collision::AcmReason::never)
               << " Never)\n";
@@ -92,16 +92,17 @@ int runCollisions(const CollisionsArgs& a) {
 
 Action addCollisionsCommand(CLI::App& app) {
   auto args = std::make_shared<CollisionsArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "collisions", "Collision check of one state (FCL), and the allowed-collision matrix as SRDF");
+  CLI::App* sub =
+      app.add_subcommand("collisions", "Collision check of one state (FCL), and the allowed-collision matrix as SRDF");
   sub->add_option("MODEL", args->model, "URDF file, '-' for stdin, or a built-in model (kr16ks, kr6)")->required();
   sub->add_option("--joints,-q", args->joints,
                   "values of every moving joint of the model, in its tree order (rad, or deg with --deg); default: "
                   "each at 0 or its nearest limit");
   sub->add_flag("--deg", args->degrees, "joint values are in degrees");
   sub->add_flag("--json", args->json, "print JSON");
-  auto* acm = sub->add_option("--acm", args->acm, "SRDF whose <disable_collisions> pairs are not checked "
-                                                  "(default: only adjacent links are not)");
+  auto* acm = sub->add_option("--acm", args->acm,
+                              "SRDF whose <disable_collisions> pairs are not checked "
+                              "(default: only adjacent links are not)");
   sub->add_option("--srdf", args->srdf,
                   "compute the allowed-collision matrix (adjacent, default-state, always and never colliding pairs "
                   "over --samples random states) and write it as SRDF; the state is checked with it")
