@@ -90,6 +90,8 @@ add_library(kuka_kdl
   src/validation/model_checks.cpp
   src/validation/chain_checks.cpp
   src/task/weld/weld_program.cpp             # task/weld: the welding job, its placement search, KRL
+  src/task/weld/cell_shapes.cpp
+  src/task/weld/weld_collisions.cpp
   src/task/weld/motion_profile.cpp
   src/task/weld/weld_job.cpp
   src/task/weld/weld_path.cpp

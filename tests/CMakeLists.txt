@@ -132,7 +132,7 @@ kuka_kdl_test(test_dynamics dynamics/test_lagrange_euler.cpp dynamics/test_kr6_c
   dynamics/test_revolute_rne.cpp)
 kuka_kdl_test(test_task task/test_weld_program.cpp task/test_motion_profile.cpp task/test_weld_job.cpp
   task/test_krl.cpp task/test_trajectory_study.cpp task/test_weld_stages.cpp task/test_weld_report.cpp
-  task/test_reach_map.cpp task/test_placement_search.cpp)
+  task/test_reach_map.cpp task/test_placement_search.cpp task/test_weld_collisions.cpp)
 kuka_kdl_test(test_report report/test_ik_report.cpp report/test_reports.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp cli/test_cli_edges.cpp cli/test_cli_robust.cpp cli/test_cli_kill.cpp
   cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp cli/test_cli_collisions.cpp)

@@ -18,7 +18,8 @@ struct CollisionModel::Impl {
   struct Segment {
     int parent = -1;  // index into segments; -1: the root
     KDL::Segment segment;
-    int q = -1;  // index into a state, -1 for a fixed joint
+    int q = -1;      // index into a state, -1 for a fixed joint
+    KDL::Frame tip;  // after the joint's motion: KDL::Segment's own f_tip, joint.pose(0)^-1 * getFrameToTip()
   };
   std::string robot;
   std::vector<Segment> segments;          // parents first; segments[0] is the root link
@@ -48,10 +49,27 @@ namespace {
 
 using Impl = CollisionModel::Impl;
 
+// The joint's transform at q. Not KDL::Joint::pose: it caches its last rotation in mutable members, a data
+// race when threads share the tree (check() is const and runs on many threads at once).
+KDL::Frame jointPose(const KDL::Joint& j, double q) {
+  switch (j.getType()) {
+    case KDL::Joint::RotAxis:
+      return KDL::Frame(KDL::Rotation::Rot2(j.JointAxis(), q), j.JointOrigin());
+    case KDL::Joint::TransAxis:
+      return KDL::Frame(j.JointOrigin() + j.JointAxis() * q);
+    case KDL::Joint::Fixed:
+      return KDL::Frame::Identity();
+    default: {
+      const KDL::Joint copy = j;  // the other kinds (never built from a URDF): a copy of this thread's own
+      return copy.pose(q);
+    }
+  }
+}
+
 void buildTree(const model::RobotModel& m, Impl& impl) {
   const KDL::Tree& tree = m.tree();
   std::vector<KDL::SegmentMap::const_iterator> order{tree.getRootSegment()};
-  impl.segments.push_back({-1, GetTreeElementSegment(order[0]->second), -1});
+  impl.segments.push_back({-1, GetTreeElementSegment(order[0]->second), -1, KDL::Frame::Identity()});
   impl.link_index[order[0]->first] = 0;
   std::map<unsigned, std::string> joint_by_q;
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -59,7 +77,8 @@ void buildTree(const model::RobotModel& m, Impl& impl) {
       const KDL::Segment& s = GetTreeElementSegment(child->second);
       const bool moving = s.getJoint().getType() != KDL::Joint::Fixed;
       const unsigned q = GetTreeElementQNr(child->second);
-      impl.segments.push_back({static_cast<int>(i), s, moving ? static_cast<int>(q) : -1});
+      impl.segments.push_back({static_cast<int>(i), s, moving ? static_cast<int>(q) : -1,
+                               jointPose(s.getJoint(), 0).Inverse() * s.getFrameToTip()});
       impl.link_index[child->first] = static_cast<int>(order.size());
       impl.edges.emplace_back(order[i]->first, child->first);
       if (moving) joint_by_q[q] = s.getJoint().getName();
@@ -143,23 +162,6 @@ void findBareLinks(const model::RobotModel& m, Impl& impl) {
   }
 }
 
-// The joint's transform at q. Not KDL::Joint::pose: it caches its last rotation in mutable members, a data
-// race when threads share the tree (check() is const and runs on many threads at once).
-KDL::Frame jointPose(const KDL::Joint& j, double q) {
-  switch (j.getType()) {
-    case KDL::Joint::RotAxis:
-      return KDL::Frame(KDL::Rotation::Rot2(j.JointAxis(), q), j.JointOrigin());
-    case KDL::Joint::TransAxis:
-      return KDL::Frame(j.JointOrigin() + j.JointAxis() * q);
-    case KDL::Joint::Fixed:
-      return KDL::Frame::Identity();
-    default: {
-      const KDL::Joint copy = j;  // the other kinds (never built from a URDF): a copy of this thread's own
-      return copy.pose(q);
-    }
-  }
-}
-
 }  // namespace
 
 void Impl::addBody(Body b, int segment, bool object) {
@@ -184,7 +186,7 @@ std::vector<KDL::Frame> Impl::linkFrames(const KDL::JntArray& q) const {
   for (std::size_t i = 1; i < segments.size(); ++i) {
     const Segment& s = segments[i];
     f[i] = f[static_cast<std::size_t>(s.parent)] *
-           jointPose(s.segment.getJoint(), s.q >= 0 ? q(static_cast<unsigned>(s.q)) : 0.0) * s.segment.getFrameToTip();
+           jointPose(s.segment.getJoint(), s.q >= 0 ? q(static_cast<unsigned>(s.q)) : 0.0) * s.tip;
   }
   return f;
 }
@@ -221,9 +223,10 @@ void CollisionModel::attach(const std::string& link, const std::string& name, co
     throw std::invalid_argument("tool '" + name + "': a half-space can only be a cell object");
   if (const std::string p = geometry.problem(); !p.empty()) throw std::invalid_argument("tool '" + name + "': " + p);
   if (!finiteFrame(origin)) throw std::invalid_argument("tool '" + name + "': the origin is not finite");
+  const int segment = it->second;          // before the copy below: it may free what `it` points into
   impl_ = std::make_shared<Impl>(*impl_);  // copies made before share nothing that changes
   impl_->edges.emplace_back(link, name);
-  impl_->addBody(Body{name, link, origin, geometry, "tool '" + name + "'"}, it->second, false);
+  impl_->addBody(Body{name, link, origin, geometry, "tool '" + name + "'"}, segment, false);
 }
 
 void CollisionModel::addObject(const std::string& name, const Geometry& geometry, const KDL::Frame& pose) {
@@ -356,6 +359,12 @@ std::vector<StateCheck> CollisionModel::checkMany(const std::vector<KDL::JntArra
     for (std::size_t i = b; i < e; ++i) out[i] = checkPosed(*impl_, impl_->posedBodies(states[i]), pairs, query);
   });
   return out;
+}
+
+KDL::Frame CollisionModel::linkPose(const KDL::JntArray& q, const std::string& link) const {
+  const auto it = impl_->link_index.find(link);
+  if (it == impl_->link_index.end()) throw std::invalid_argument("no link '" + link + "'");
+  return impl_->linkFrames(q)[static_cast<std::size_t>(it->second)];
 }
 
 PairDistance CollisionModel::pairDistance(const KDL::JntArray& q, std::size_t a, std::size_t b) const {

@@ -6,6 +6,7 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <kdl/treefksolverpos_recursive.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -158,6 +159,34 @@ TEST(CollisionInput, BadCollisionGeometryIsNamed) {
       head + R"(<geometry><mesh filename="package://nopkg/m.stl"/></geometry></collision></link></robot>)", "d.urdf",
       "no folder for package 'nopkg'");
   std::filesystem::remove_all(std::filesystem::temp_directory_path() / "kuka_kdl_collision_bad");
+}
+
+}  // namespace
+}  // namespace kuka_kdl::collision
+
+namespace kuka_kdl::collision {
+namespace {
+
+TEST(CollisionKinematics, LinkPosesAreKdlsTreeForwardKinematics) {
+  for (const char* name : {"kr16ks.urdf", "kr6.urdf"}) {
+    const RobotModel model = RobotModel::fromFile(test::urdfPath(name));
+    const CollisionModel m = CollisionModel::fromModel(model);
+    KDL::TreeFkSolverPos_recursive fk(model.tree());
+    std::mt19937_64 rng(test::testSeed());
+    for (int k = 0; k < 50; ++k) {
+      KDL::JntArray q(static_cast<unsigned>(m.jointNames().size()));
+      for (unsigned i = 0; i < q.rows(); ++i) q(i) = std::uniform_real_distribution<double>(-3, 3)(rng);
+      KDL::JntArray tree_q(model.tree().getNrOfJoints());  // the tree's numbering is the state's
+      for (unsigned i = 0; i < q.rows(); ++i) tree_q(i) = q(i);
+      for (const model::LinkInfo& link : model.links()) {
+        KDL::Frame want;
+        ASSERT_GE(fk.JntToCart(tree_q, want, link.name), 0);
+        const KDL::Frame got = m.linkPose(q, link.name);
+        EXPECT_LT(test::translationError(got, want), 1e-12) << name << " " << link.name;
+        EXPECT_LT(test::rotationError(got, want), 1e-12) << name << " " << link.name;
+      }
+    }
+  }
 }
 
 }  // namespace

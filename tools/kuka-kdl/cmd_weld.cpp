@@ -4,6 +4,8 @@
 #include "commands.hpp"
 #include "view_page.hpp"
 
+#include <kuka_kdl/collision/acm.hpp>
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/task/krl.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
@@ -38,6 +40,9 @@ struct WeldArgs {
   bool no_plot = false;
   bool search_placement = false;
   unsigned threads = 0;  // --search-placement: 0 = all cores
+  bool no_collisions = false;
+  std::string acm;  // --acm FILE.srdf
+  std::vector<std::string> package_paths;
 };
 
 KDL::Frame kukaFrame(const std::string& text, const std::string& what) {
@@ -150,11 +155,27 @@ std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const
   return out.written();
 }
 
+// The robot's collision model (its links' <collision> shapes) and, with --acm, the SRDF's pairs.
+void addCollisionModel(const WeldArgs& a, const LoadedChain& loaded, task::WeldCell& cell) {
+  collision::MeshOptions meshes;
+  meshes.urdf_path = loaded.path;
+  meshes.package_paths = a.package_paths;
+  try {
+    auto model =
+        std::make_shared<collision::CollisionModel>(collision::CollisionModel::fromModel(*loaded.model, meshes));
+    if (!a.acm.empty()) cell.acm = collision::readSrdf(a.acm, *model);
+    cell.collision = std::move(model);
+  } catch (const collision::CollisionError& e) {
+    throw UsageError((a.acm.empty() ? "" : "--acm / ") + std::string(e.what()));
+  }
+}
+
 int runWeld(const WeldArgs& a) {
   const auto [program, label] = weldProgram(a);
   if (!task::isValidKrlName(a.krl_name)) throw UsageError("--krl-name " + task::krlNameProblem(a.krl_name));
   const LoadedChain loaded = loadChain(a.robot, "base_link", "flange");
-  const task::WeldCell cell = weldCell(a);
+  task::WeldCell cell = weldCell(a);
+  if (!a.no_collisions) addCollisionModel(a, loaded, cell);
   if (a.search_placement) return searchPlacement(loaded, program, cell, a.threads);
   // The folder is checked (and a fresh one made beside it) before the job runs; it replaces DIR only
   // when every file of this run is written.
@@ -208,6 +229,16 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_option("--krl-name", args->krl_name, "KRL module name (NAME.src, NAME.dat)")->capture_default_str();
   sub->add_flag("--no-plot", args->no_plot, "with --out: skip the PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the result as JSON");
+  auto* no_collisions = sub->add_flag("--no-collisions", args->no_collisions,
+                                      "do not check the path for collisions (the robot's links, the torch's shapes "
+                                      "and the program's objects)");
+  sub->add_option("--acm", args->acm,
+                  "SRDF whose <disable_collisions> robot pairs are not checked (default: only "
+                  "adjacent links and the program's allow_collision pairs are not)")
+      ->excludes(no_collisions);
+  sub->add_option("--package-path", args->package_paths,
+                  "a folder package://NAME/ collision meshes are looked for in; repeatable, before $ROS_PACKAGE_PATH")
+      ->excludes(no_collisions);
   sub->add_flag("--search-placement", args->search_placement,
                 "search the grid (docs/welding.md) of workpiece placements for the largest margins");
   CLI::Option* threads =

@@ -108,6 +108,10 @@ class CollisionModel {
   std::vector<StateCheck> checkMany(const std::vector<KDL::JntArray>& states, const AllowedCollisionMatrix& acm,
                                     Query query = Query::distance, unsigned threads = 0) const;
 
+  /// \brief The pose of \p link in state \p q, in the root link's frame (the forward kinematics the bodies are
+  ///        posed by). \throws std::invalid_argument for an unknown link or a bad state.
+  KDL::Frame linkPose(const KDL::JntArray& q, const std::string& link) const;
+
   /// \brief The signed distance of bodies \p a and \p b (indices into bodies()) in state \p q, with the points.
   PairDistance pairDistance(const KDL::JntArray& q, std::size_t a, std::size_t b) const;
 

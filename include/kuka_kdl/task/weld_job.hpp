@@ -10,6 +10,7 @@
 /// flange → TCP (\c tool, KUKA TOOL).
 #pragma once
 
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/core/result.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/task/motion_profile.hpp>
@@ -21,6 +22,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +50,12 @@ struct WeldCell {
   /// cap). The default, 800,000, is about 1.8 GB and 20 s with the CLI's files (~2.2 KB and ~22 µs a
   /// sample); the paper program has 6,236 samples at the default dt, 623,000 at dt = 0.1 ms.
   std::size_t max_samples = 800000;
+  /// The robot's collision model (its links' <collision> shapes; collision/collision_model.hpp). Null: the job
+  /// checks no collision. The program's tool shapes (on the chain's tip link) and objects are added to it.
+  std::shared_ptr<const collision::CollisionModel> collision;
+  /// Robot pairs that are not checked besides the adjacent links and the program's allow_collision pairs (an
+  /// SRDF's matrix, say).
+  collision::AllowedCollisionMatrix acm;
 };
 
 /// \brief The documented default cell (docs/welding.md): the placement chosen for reach with
@@ -84,6 +93,29 @@ struct WeldSample {
   int segment = 0;
   KDL::JntArray q, qd, qdd, tau;
   KDL::Frame tcp;  ///< FK of q, in base_link
+};
+
+/// \brief One pair at one path sample.
+struct PathContact {
+  std::size_t sample = 0;  ///< index into WeldResult::samples
+  double t = 0;            ///< s
+  int segment = 0;         ///< index into WeldResult::segments
+  std::string group_a, group_b;
+  double distance = 0;  ///< m; < 0: the penetration depth
+  KDL::Vector point;    ///< a closest (or contact) point, base_link
+};
+
+/// \brief The collision check of the whole path (every sample: self-collision with the matrix, robot and torch
+///        against the cell objects).
+struct PathCollisions {
+  bool checked = false;                  ///< WeldCell::collision was set
+  std::size_t pairs = 0;                 ///< group pairs checked per sample
+  std::size_t samples = 0;               ///< samples checked
+  std::size_t colliding = 0;             ///< samples in collision
+  std::optional<PathContact> first;      ///< the first sample in collision, with its first pair
+  std::optional<PathContact> clearance;  ///< the least signed distance of the path, where it is
+  std::vector<std::string> objects;      ///< the cell objects checked
+  std::vector<std::string> tool;         ///< the tool shapes checked
 };
 
 struct JointUsage {
@@ -124,6 +156,7 @@ struct WeldResult {
   double min_wrist_axis_distance = 0;  ///< wrist centre to the A1 axis (m), along the path
   double max_reach_ratio = 0;          ///< A2-to-wrist distance / its maximum, along the path
   double duration = 0;                 ///< s
+  PathCollisions collisions;           ///< with WeldCell::collision: every sample checked
 };
 
 /// \brief Runs \p program on \p flange_chain (base_link → flange, OPW-class, with the URDF limits).

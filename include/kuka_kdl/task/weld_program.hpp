@@ -8,6 +8,7 @@
 #include <kuka_kdl/core/error.hpp>
 
 #include <kuka_kdl/core/eigen_abi.hpp>
+#include <kdl/frames.hpp>
 #include <Eigen/Geometry>
 
 #include <optional>
@@ -72,12 +73,37 @@ struct ProgramPoint {
   std::string erratum;  ///< the program author's explanation; empty: none claimed
 };
 
+/// \brief A shape of the cell, declared in the program file: an object ("object: NAME SHAPE …") or a part of the
+///        torch ("tool_shape: NAME SHAPE …", in the flange frame). SHAPE is "box X Y Z", "cylinder R L",
+///        "sphere R", "half_space" (the solid below its frame's xy plane) or "mesh FILE" (relative to the program
+///        file); then "frame=robot|workpiece" (objects; default robot: base_link) and x= y= z= (m) a= b= c=
+///        (deg, KUKA's A about z, B about y, C about x) for its pose in that frame.
+struct CellShape {
+  enum class Frame { robot, workpiece, flange };
+  std::string name;
+  std::string shape;         ///< box, cylinder, sphere, half_space, mesh
+  std::vector<double> size;  ///< box: x y z; cylinder: radius length; sphere: radius (m)
+  std::string mesh_file;     ///< mesh: the path (relative ones resolved against the program's folder)
+  Frame frame = Frame::robot;
+  KDL::Frame pose;  ///< in \c frame
+  int line = 0;     ///< of the declaration
+};
+
 struct WeldProgram {
   std::string source;  ///< file path, or a name for text
   std::string name;
   double lin_speed = 0.02;  ///< default LIN tool speed (m/s)
   std::vector<ProgramPoint> points;
+  std::vector<CellShape> objects;      ///< "object:" lines: the cell's floor, table, fixtures
+  std::vector<CellShape> tool_shapes;  ///< "tool_shape:" lines: the torch's parts, on the flange
+  /// "allow_collision: A B" lines: pairs of groups (links, tool shapes, objects) never checked, e.g. the
+  /// robot's base on the floor it stands on
+  std::vector<std::pair<std::string, std::string>> allowed_collisions;
 };
+
+/// \brief One cell shape from the text after "object:" or "tool_shape:" (\p tool: no frame= option, the
+///        flange frame). \p program_dir resolves a relative mesh file. \return the problem, empty if none.
+std::string parseCellShape(const std::string& text, bool tool, const std::string& program_dir, CellShape& out);
 
 /// \brief Parses program text (format in programs/kr16ks_welding_paper.weld). Points must be numbered
 ///        1, 2, 3, ... and only point 1 may (and must) be a start move.

@@ -9,6 +9,7 @@
 ///   planWeldPath                         HOME -> points -> HOME: planPtpMove, planLinMove (slow-down loop)
 ///   evaluateWeldPath                     RNE torques with the payload, joint usage, violations, margins
 ///   (screenWeldPath                      stage 5's verdict for the placement search, where it is clear)
+///   weldCollisionModel, checkWeldCollisions  stage 6 (with cell.collision): every sample against the cell
 ///
 /// Outcomes (core::Result): invalid_input for a bad chain, program or cell; no_solution when well-formed
 /// but not solvable; the path stages return ok even when a limit is exceeded (the violations are listed,
@@ -176,6 +177,19 @@ struct PathEvaluation {
 PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& samples,
                                 const std::vector<WeldSegment>& segments, const std::vector<WeldPoint>& points,
                                 const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+
+/// \brief The cell's collision model for a job: cell.collision (the robot) with \p program's tool shapes on
+///        \p tool_link and its objects (frame=workpiece ones placed by cell.placement), and the matrix: cell.acm,
+///        the adjacent pairs, the program's allow_collision pairs. invalid_input (where names the program line
+///        or "cell.collision") for a mesh that cannot be read, a name used twice, an allowed pair naming no group.
+core::Result weldCollisionModel(const WeldProgram& program, const WeldCell& cell, const std::string& tool_link,
+                                collision::CollisionModel& model, collision::AllowedCollisionMatrix& acm);
+
+/// \brief Stage 6: every sample of the path checked against \p model with \p acm (distances; on all cores),
+///        the first sample in collision and the least clearance with where they are.
+PathCollisions checkWeldCollisions(const collision::CollisionModel& model, const collision::AllowedCollisionMatrix& acm,
+                                   const KinematicChain& chain, const std::vector<WeldSample>& samples,
+                                   unsigned threads = 0);
 
 /// \brief The acceptance limits of a path's wrist margins (PlacementGrid's).
 struct PathLimits {

@@ -3,6 +3,7 @@
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
+#include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/dynamics/payload.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
@@ -212,6 +213,18 @@ ConfigurationChoice chooseConfiguration(const std::vector<ik::IkSolutionSet>& br
 
 namespace {
 
+// The violation a collision is: the pair, the sample, its time and move, the depth.
+std::string collisionViolation(const PathContact& c, const WeldResult& r) {
+  const WeldSegment& m = r.segments[static_cast<std::size_t>(c.segment)];
+  return "collision: " + c.group_a + " - " + c.group_b + " at sample " + std::to_string(c.sample) +
+         " (t = " + core::fixed(c.t, 2) + " s, move " + std::to_string(c.segment + 1) + ": " +
+         (m.from == 0 ? std::string("HOME") : "P" + std::to_string(m.from)) + " -> " +
+         (m.to == 0 ? std::string("HOME") : "P" + std::to_string(m.to)) + " " +
+         (m.motion == Motion::ptp ? "PTP" : "LIN") + "), depth " + core::fixed(-c.distance * 1000, 1) + " mm; " +
+         std::to_string(r.collisions.colliding) + " of " + std::to_string(r.collisions.samples) +
+         " samples in collision";
+}
+
 // runWeldJob's stages; \p progress in moves (points + 1): each planned (the first half), then each move's
 // share of the samples evaluated.
 WeldResult runStages(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell,
@@ -220,6 +233,10 @@ WeldResult runStages(const KinematicChain& kc, const WeldProgram& program, const
   if ((r.result = validateWeldJob(kc, program, cell)), !r.result) return r;
   WeldRobot robot(kc, cell);
   if ((r.result = robot.check()), !r.result) return r;
+  collision::CollisionModel cell_model;
+  collision::AllowedCollisionMatrix cell_acm;
+  if (cell.collision && (r.result = weldCollisionModel(program, cell, kc.tip, cell_model, cell_acm), !r.result))
+    return r;
   SolvedPoints solved = solveWeldPoints(robot, program, cell);
   r.points = std::move(solved.points);
   if ((r.result = solved.result), !r.result) return r;
@@ -248,6 +265,10 @@ WeldResult runStages(const KinematicChain& kc, const WeldProgram& program, const
   r.min_abs_a5_deg = e.min_abs_a5_deg;
   r.min_wrist_axis_distance = e.min_wrist_axis_distance;
   r.max_reach_ratio = e.max_reach_ratio;
+  if (cell.collision) {
+    r.collisions = checkWeldCollisions(cell_model, cell_acm, kc, r.samples);
+    if (const std::optional<PathContact>& c = r.collisions.first) r.violations.push_back(collisionViolation(*c, r));
+  }
   if (!r.violations.empty())
     r.result =
         core::Result::failure(core::Outcome::limits_exceeded, std::to_string(r.violations.size()) +

@@ -143,8 +143,27 @@ class Parser {
     } else if (key == "lin_speed") {
       program_.lin_speed = number(value, "lin_speed");
       if (!(program_.lin_speed > 0)) fail("lin_speed must be positive (m/s), found " + value);
+    } else if (key == "object" || key == "tool_shape") {
+      CellShape shape;
+      const std::size_t slash = program_.source.rfind('/');
+      const std::string dir = slash == std::string::npos ? "." : program_.source.substr(0, slash);
+      if (const std::string problem = parseCellShape(value, key == "tool_shape", dir, shape); !problem.empty())
+        fail(key + ": " + problem);
+      shape.line = line_;
+      for (const auto* list : {&program_.objects, &program_.tool_shapes})
+        for (const CellShape& other : *list)
+          if (other.name == shape.name)
+            fail(key + ": the name '" + shape.name + "' is already used on line " + std::to_string(other.line));
+      (key == "object" ? program_.objects : program_.tool_shapes).push_back(shape);
+    } else if (key == "allow_collision") {
+      std::istringstream words(value);
+      std::string a, b, extra;
+      if (!(words >> a >> b) || (words >> extra) || a == b)
+        fail("allow_collision: expected two different group names (links, tool shapes or objects)");
+      program_.allowed_collisions.emplace_back(a, b);
     } else {
-      fail("unknown program key '" + key + "' (known: program, lin_speed; point attributes are indented)");
+      fail("unknown program key '" + key +
+           "' (known: program, lin_speed, object, tool_shape, allow_collision; point attributes are indented)");
     }
   }
 

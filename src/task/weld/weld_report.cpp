@@ -92,6 +92,36 @@ void pointsText(std::ostream& o, const WeldResult& r) {
   }
 }
 
+std::string moveName(const WeldResult& r, int segment) {
+  const WeldSegment& m = r.segments[static_cast<std::size_t>(segment)];
+  const auto stop = [](int i) { return i == 0 ? std::string("HOME") : "P" + std::to_string(i); };
+  return "move " + std::to_string(segment + 1) + " " + stop(m.from) + " -> " + stop(m.to) + " " +
+         (m.motion == Motion::ptp ? "PTP" : "LIN");
+}
+
+// What was checked for collisions, the least clearance and where, the first collision.
+void collisionsText(std::ostream& o, const WeldResult& r) {
+  const PathCollisions& c = r.collisions;
+  if (!c.checked) {
+    o << "Collisions: not checked (--no-collisions)\n";
+    return;
+  }
+  const auto names = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (const std::string& n : v) out += (out.empty() ? "" : ", ") + core::printableText(n);
+    return out.empty() ? std::string("none") : out;
+  };
+  o << "Collisions: " << c.samples << " samples x " << c.pairs << " pairs (self-collision without adjacent links; "
+    << "tool shapes: " << names(c.tool) << "; objects: " << names(c.objects) << ")";
+  if (c.clearance) {
+    const PathContact& m = *c.clearance;
+    o << (m.distance < 0 ? "; deepest penetration " : "; clearance >= ") << num(1000 * std::abs(m.distance), 1)
+      << " mm (" << core::printableText(m.group_a) << " - " << core::printableText(m.group_b) << ", t = " << num(m.t, 2)
+      << " s, " << moveName(r, m.segment) << ")";
+  }
+  o << (c.first ? "" : "; none in collision") << "\n";
+}
+
 // The path: the use of every axis, the margins, notes and violations.
 void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
   o << "\nPath: HOME -> points -> HOME, " << r.segments.size() << " moves, " << num(r.duration, 2) << " s, "
@@ -112,9 +142,33 @@ void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
   o << "Margins: axis limits >= " << num(r.min_limit_margin_deg, 1) << " deg; |A5| >= " << num(r.min_abs_a5_deg, 1)
     << " deg (wrist); wrist centre >= " << num(r.min_wrist_axis_distance, 3)
     << " m from the A1 axis (shoulder); reach <= " << num(100 * r.max_reach_ratio, 1) << " % (elbow)\n";
+  collisionsText(o, r);
   for (const std::string& n : r.notes) o << "note: " << core::printableText(n, core::Lines::kept) << "\n";
   if (r.violations.empty()) o << "Limits: all respected along the path\n";
   for (const std::string& v : r.violations) o << "VIOLATION: " << core::printableText(v, core::Lines::kept) << "\n";
+}
+
+Json contactJson(const std::optional<PathContact>& c) {
+  if (!c) return nullptr;
+  return {{"sample", c->sample},
+          {"t", c->t},
+          {"segment", c->segment},
+          {"group_a", c->group_a},
+          {"group_b", c->group_b},
+          {"distance_m", c->distance},
+          {"point", {c->point.x(), c->point.y(), c->point.z()}}};
+}
+
+Json collisionsJson(const PathCollisions& c) {
+  if (!c.checked) return {{"checked", false}};
+  return {{"checked", true},
+          {"samples", c.samples},
+          {"pairs", c.pairs},
+          {"colliding_samples", c.colliding},
+          {"tool_shapes", c.tool},
+          {"objects", c.objects},
+          {"first_collision", contactJson(c.first)},
+          {"min_clearance", contactJson(c.clearance)}};
 }
 
 Json pose(const KDL::Frame& f) {
@@ -212,6 +266,7 @@ std::string weldJson(const WeldReportInputs& inputs, const WeldProgram& program,
                   {"min_abs_a5_deg", r.min_abs_a5_deg},
                   {"min_wrist_axis_distance_m", r.min_wrist_axis_distance},
                   {"max_reach_ratio", r.max_reach_ratio}};
+  j["collisions"] = collisionsJson(r.collisions);
   j["violations"] = r.violations;
   j["notes"] = r.notes;
   return detail::jsonText(j);
