@@ -89,6 +89,7 @@ add_library(kuka_kdl
   src/validation/xml_checks.cpp
   src/validation/model_checks.cpp
   src/validation/chain_checks.cpp
+  src/validation/collision_checks.cpp
   src/task/weld/weld_program.cpp             # task/weld: the welding job, its placement search, KRL
   src/task/weld/cell_shapes.cpp
   src/task/weld/weld_collisions.cpp

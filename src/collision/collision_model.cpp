@@ -136,7 +136,7 @@ void addLinkBodies(const model::RobotModel& m, const MeshOptions& options, Impl&
   try {
     search = model::meshSearch(urdf, packages);
   } catch (const std::invalid_argument& e) {
-    throw CollisionError(urdf + ": " + e.what(), urdf);
+    throw CollisionError(urdf + ": package path " + e.what(), urdf);
   }
   std::map<std::string, std::shared_ptr<const TriangleMesh>> read;
   for (const model::LinkInfo& link : m.links()) {

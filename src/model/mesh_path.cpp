@@ -48,7 +48,7 @@ MeshSearch meshSearch(const std::string& urdf_path, const std::vector<std::strin
   s.model_dir = canonicalDirectory(dir).value_or(fs::path(dir));
   for (const std::string& p : package_paths) {
     const std::optional<fs::path> c = canonicalDirectory(p);
-    if (!c) throw std::invalid_argument("package path '" + p + "': not a folder");
+    if (!c) throw std::invalid_argument("'" + p + "': not a folder");
     s.package_paths.push_back(*c);
   }
   return s;

@@ -46,6 +46,10 @@ bool kinematicsOnly(const model::RobotModel& model);
 /// structure.chain or the reason there is none; the chain if it exists.
 std::optional<model::KinematicChain> checkChain(const model::RobotModel& model, const Options& options, Report& report);
 
+// ---- collision_checks.cpp: the collision geometry (collision area) ----
+/// collision.mesh_unreadable, collision.bad_shape, collision.no_geometry, collision.self_at_zero, collision.model.
+void checkCollisions(const model::RobotModel& model, Report& report);
+
 // ---- chain_checks.cpp: sampled comparisons of independent computations on the chain ----
 /// The sampled checks' progress (Options::progress): one count over all of them, fixed before the first
 /// (the states of the fidelity and dynamics checks, the IK round trips); a check that does not run skips

@@ -19,6 +19,7 @@ void checkSampled(const model::RobotModel& model, const urdf::ModelInterface* ur
   const std::optional<model::KinematicChain> kc = detail::checkChain(model, options, report);
   detail::checkLimits(model, report);
   detail::checkInertias(model, report);
+  detail::checkCollisions(model, report);
   if (!kc) return;
   if (kc->dof() == 0) {
     report.add("structure.checks_skipped", "", "the chain has no movable joint: no fidelity, IK or dynamics checks");

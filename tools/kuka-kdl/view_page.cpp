@@ -163,7 +163,7 @@ std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joint
   try {
     roots = model::meshSearch(loaded.path, options.package_paths);
   } catch (const std::invalid_argument& e) {
-    throw UsageError("--" + std::string(e.what()));
+    throw UsageError("--package-path " + std::string(e.what()));
   }
   MeshReader reader{roots, options, {}, 0};
   for (const std::string& name : view::meshFilenames(*loaded.model)) in.meshes[name] = reader.read(name);

@@ -20,7 +20,7 @@ struct MeshSearch {
 
 /// \brief The search folders of a URDF at \p urdf_path ("-" for stdin) with the package roots \p package_paths
 ///        (e.g. --package-path options, then the entries of ROS_PACKAGE_PATH).
-/// \throws std::invalid_argument naming a package root that is not a folder.
+/// \throws std::invalid_argument "'ROOT': not a folder" for a package root that is not a folder.
 MeshSearch meshSearch(const std::string& urdf_path, const std::vector<std::string>& package_paths);
 
 /// \brief The package roots in the environment variable ROS_PACKAGE_PATH (':'-separated; empty entries and
