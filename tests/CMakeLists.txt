@@ -135,7 +135,7 @@ kuka_kdl_test(test_task task/test_weld_program.cpp task/test_motion_profile.cpp 
   task/test_reach_map.cpp task/test_placement_search.cpp)
 kuka_kdl_test(test_report report/test_ik_report.cpp report/test_reports.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp cli/test_cli_edges.cpp cli/test_cli_robust.cpp cli/test_cli_kill.cpp
-  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp)
+  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp cli/test_cli_collisions.cpp)
 add_dependencies(test_cli kuka-kdl)
 # Published third-party arms (tests/data/third_party, written by tools/scripts/write_third_party_corpus.py).
 kuka_kdl_test(test_third_party third_party/test_third_party_arms.cpp)
@@ -303,7 +303,12 @@ target_link_libraries(bench_tasks PRIVATE kuka_kdl benchmark::benchmark)
 target_include_directories(bench_tasks PRIVATE ${PROJECT_SOURCE_DIR})  # the private src/core/parallel_for.hpp
 target_compile_definitions(bench_tasks PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
 add_test(NAME bench_tasks.smoke COMMAND bench_tasks --benchmark_filter=smoke --benchmark_min_time=0.01)
-set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke bench_tasks.smoke PROPERTIES LABELS "unit;bench")
+add_executable(bench_collision bench/bench_collision.cpp)
+target_link_libraries(bench_collision PRIVATE kuka_kdl benchmark::benchmark)
+target_compile_definitions(bench_collision PRIVATE KUKA_KDL_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
+add_test(NAME bench_collision.smoke COMMAND bench_collision --benchmark_filter=smoke --benchmark_min_time=0.01)
+set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke bench_tasks.smoke bench_collision.smoke
+  PROPERTIES LABELS "unit;bench")
 
 # ---------------------------------------------------------------- kuka-kdl view (headless Chromium)
 # The library's part (the scene data, the page, the path files) as GoogleTests; the pages themselves in
@@ -322,3 +327,6 @@ set_tests_properties(view.browser PROPERTIES
   SKIP_RETURN_CODE 77
   TIMEOUT 300
   ENVIRONMENT "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>;KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
+kuka_kdl_test(test_collision collision/test_collision_model.cpp collision/test_mesh_brute_force.cpp
+  collision/test_acm.cpp)
