@@ -141,6 +141,10 @@ add_dependencies(test_cli kuka-kdl)
 kuka_kdl_test(test_third_party third_party/test_third_party_arms.cpp)
 add_test(NAME third_party.corpus_up_to_date  # the committed files are exactly what the script writes
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/write_third_party_corpus.py --check)
+# A third-party arm's collision meshes and shipped SRDF pairs (tests/data/third_party/collision, written and
+# sha256-checked by tools/scripts/write_collision_corpus.py; compared in collision/test_acm_third_party.cpp).
+add_test(NAME collision.corpus_up_to_date
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/write_collision_corpus.py --check)
 
 # The architecture rules of docs/architecture.md (area dependencies, private headers, namespaces,
 # function length), and the checker's own self-test.
@@ -159,8 +163,8 @@ add_test(NAME architecture.checker_self_test
 # `test` step runs them once).
 add_test(NAME tests.property_list_self_test
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/property_tests.py --self-test)
-set_tests_properties(third_party.corpus_up_to_date architecture.rules docs.links architecture.checker_self_test
-  docs.cli_options_self_test tests.property_list_self_test PROPERTIES LABELS static)
+set_tests_properties(third_party.corpus_up_to_date collision.corpus_up_to_date architecture.rules docs.links
+  architecture.checker_self_test docs.cli_options_self_test tests.property_list_self_test PROPERTIES LABELS static)
 set_tests_properties(docs.cli_options PROPERTIES LABELS unit)  # runs the built CLI's --help
 
 # The C++ of the tree is as .clang-format formats it (Debian's clang-format; `clang-format -i FILE` mends a
@@ -329,4 +333,4 @@ set_tests_properties(view.browser PROPERTIES
   ENVIRONMENT "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>;KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 
 kuka_kdl_test(test_collision collision/test_collision_model.cpp collision/test_mesh_brute_force.cpp
-  collision/test_acm.cpp)
+  collision/test_acm.cpp collision/test_acm_third_party.cpp)
