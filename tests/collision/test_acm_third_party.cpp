@@ -100,13 +100,14 @@ const ExpectedDifference* expected(const std::string& a, const std::string& b) {
   return nullptr;
 }
 
-/// Body index of group \p g (one body per link here: each link has one <collision>).
-std::size_t bodyOf(const std::string& g) {
-  const auto& b = arm().bodies();
-  for (std::size_t i = 0; i < b.size(); ++i)
-    if (b[i].group == g) return i;
-  ADD_FAILURE() << "no body of " << g;
-  return 0;
+/// The matrix that disables every pair of groups but (\p a, \p b): a check of that pair alone.
+AllowedCollisionMatrix onlyPair(const std::string& a, const std::string& b) {
+  const std::vector<std::string> g = arm().groups();
+  AllowedCollisionMatrix acm;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (std::size_t j = i + 1; j < g.size(); ++j) acm.disable(g[i], g[j], AcmReason::user);
+  acm.enable(a, b);
+  return acm;
 }
 
 /// \p n fresh random states (uniform in the limits), of a seed other than the matrix's \p seed.
@@ -166,9 +167,11 @@ TEST(CollisionAcmThirdParty, EveryPairWeDisableIsInTheSrdfOrExplained) {
     ADD_FAILURE() << p.link1 << "-" << p.link2 << ": we disable it (" << toString(p.reason)
                   << "), the SRDF leaves it enabled";
   }
-  // A listed difference of a pair neither side disables is stale too.
-  for (const ExpectedDifference& d : kExpectedDifferences)
+  // A listed difference is stale too if neither side disables the pair or if the two reasons agree.
+  for (const ExpectedDifference& d : kExpectedDifferences) {
     EXPECT_TRUE(srdf.allowed(d.link1, d.link2) || ours(seed).allowed(d.link1, d.link2)) << d.link1 << "-" << d.link2;
+    EXPECT_FALSE(compatible(d.srdf, d.ours)) << d.link1 << "-" << d.link2 << ": not a difference";
+  }
 }
 
 TEST(CollisionAcmThirdParty, TheSrdfsNeverPairsStayApartOnFreshStates) {
@@ -180,8 +183,8 @@ TEST(CollisionAcmThirdParty, TheSrdfsNeverPairsStayApartOnFreshStates) {
   for (const DisabledPair& p : shipped().pairs()) {
     if (p.reason != AcmReason::never) continue;
     double least = std::numeric_limits<double>::infinity();
-    for (const KDL::JntArray& q : states)
-      least = std::min(least, arm().pairDistance(q, bodyOf(p.link1), bodyOf(p.link2)).distance);
+    for (const StateCheck& c : arm().checkMany(states, onlyPair(p.link1, p.link2), Query::distance))
+      least = std::min(least, c.min_distance);
     EXPECT_GT(least, 0.0) << p.link1 << "-" << p.link2;
     std::printf("[   info   ] %s-%s (Never): least distance %.4f m over %zu fresh states\n", p.link1.c_str(),
                 p.link2.c_str(), least, states.size());
@@ -190,7 +193,7 @@ TEST(CollisionAcmThirdParty, TheSrdfsNeverPairsStayApartOnFreshStates) {
 
 TEST(CollisionAcmThirdParty, ThePairsTheSrdfLeavesEnabledDoCollide) {
   // The other side of the same check: a pair the SRDF leaves enabled is in collision in some fresh states, so
-  // leaving it enabled (as we do) is right. One pair checked at a time, all others disabled.
+  // leaving it enabled (as we do) is right.
   const std::uint64_t seed = test::testSeed();
   SCOPED_TRACE(test::seedTrace());
   const AllowedCollisionMatrix srdf = shipped();
@@ -200,12 +203,9 @@ TEST(CollisionAcmThirdParty, ThePairsTheSrdfLeavesEnabledDoCollide) {
   for (std::size_t i = 0; i < g.size(); ++i)
     for (std::size_t j = i + 1; j < g.size(); ++j) {
       if (srdf.allowed(g[i], g[j])) continue;
-      AllowedCollisionMatrix only;
-      for (std::size_t a = 0; a < g.size(); ++a)
-        for (std::size_t b = a + 1; b < g.size(); ++b)
-          if (a != i || b != j) only.disable(g[a], g[b], AcmReason::user);
       std::size_t hits = 0;
-      for (const StateCheck& c : arm().checkMany(states, only, Query::collision)) hits += c.in_collision ? 1 : 0;
+      for (const StateCheck& c : arm().checkMany(states, onlyPair(g[i], g[j]), Query::collision))
+        hits += c.in_collision ? 1 : 0;
       EXPECT_GT(hits, 0u) << g[i] << "-" << g[j] << " never collides in " << states.size() << " fresh states";
       std::printf("[   info   ] %s-%s (enabled): in collision in %.2f%% of %zu fresh states\n", g[i].c_str(),
                   g[j].c_str(), 100.0 * static_cast<double>(hits) / static_cast<double>(states.size()), states.size());
