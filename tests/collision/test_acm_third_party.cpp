@@ -17,7 +17,6 @@
 #include <limits>
 #include <map>
 #include <random>
-#include <set>
 
 namespace kuka_kdl::collision {
 namespace {
@@ -94,9 +93,15 @@ bool compatible(const std::string& srdf, const std::string& ours) {
   return srdf == ours || (srdf == "Never" && ours == "Adjacent");
 }
 
+/// The listed difference of pair (\p a, \p b), printed with its reason, or nullptr.
 const ExpectedDifference* expected(const std::string& a, const std::string& b) {
   for (const ExpectedDifference& d : kExpectedDifferences)
-    if (d.link1 == std::min(a, b) && d.link2 == std::max(a, b)) return &d;
+    if (d.link1 == std::min(a, b) && d.link2 == std::max(a, b)) {
+      std::printf("[   info   ] %s-%s: expected difference (SRDF %s, ours %s): %s\n", a.c_str(), b.c_str(),
+                  d.srdf.empty() ? "enabled" : d.srdf.c_str(), d.ours.empty() ? "enabled" : d.ours.c_str(),
+                  d.why.c_str());
+      return &d;
+    }
   return nullptr;
 }
 
@@ -148,8 +153,8 @@ TEST(CollisionAcmThirdParty, EveryPairTheSrdfDisablesIsDisabledByUsOrExplained) 
                                           << (mine.empty() ? "enabled" : mine);
     same += compatible(theirs, mine) ? 1 : 0;
   }
-  std::printf("[   info   ] %s: %zu of the SRDF's %zu disabled pairs disabled by us for the same reason\n", kArm, same,
-              srdf.size());
+  std::printf("[   info   ] %s: %zu of the SRDF's %zu disabled pairs disabled by us for a compatible reason\n", kArm,
+              same, srdf.size());
 }
 
 TEST(CollisionAcmThirdParty, EveryPairWeDisableIsInTheSrdfOrExplained) {
