@@ -123,7 +123,7 @@ add_test(NAME ik.plugin_installed
 set_tests_properties(ik.plugin_installed PROPERTIES TIMEOUT 600 LABELS "packaging;slow")
 
 kuka_kdl_test(test_validation validation/test_validate.cpp validation/test_fixtures.cpp
-  validation/test_readme_snippet.cpp)
+  validation/test_readme_snippet.cpp validation/test_collision_checks.cpp)
 target_include_directories(test_validation PRIVATE ${PROJECT_SOURCE_DIR})  # the private checks.hpp
 target_compile_definitions(test_validation PRIVATE
   KUKA_KDL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KUKA_KDL_TEST_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")

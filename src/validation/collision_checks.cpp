@@ -58,10 +58,11 @@ void checkZeroState(const collision::CollisionModel& cm, Report& report) {
   const collision::StateCheck s = cm.check(q, acm);
   if (s.closest && s.min_distance >= 0)
     report.add("collision.model", "",
-               std::to_string(cm.groups().size()) + " links with collision geometry, " +
-                   std::to_string(bodies.size()) + " shapes; least distance of non-adjacent links at the zero "
-                   "configuration " + core::fixed(1000 * s.min_distance, 1) + " mm ('" +
-                   core::printableText(s.closest->group_a) + "' - '" + core::printableText(s.closest->group_b) + "')");
+               std::to_string(cm.groups().size()) + " links with collision geometry, " + std::to_string(bodies.size()) +
+                   " shapes; least distance of non-adjacent links at the zero "
+                   "configuration " +
+                   core::fixed(1000 * s.min_distance, 1) + " mm ('" + core::printableText(s.closest->group_a) +
+                   "' - '" + core::printableText(s.closest->group_b) + "')");
 }
 
 }  // namespace

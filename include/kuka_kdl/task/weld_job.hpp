@@ -116,6 +116,11 @@ struct PathCollisions {
   std::optional<PathContact> clearance;  ///< the least signed distance of the path, where it is
   std::vector<std::string> objects;      ///< the cell objects checked
   std::vector<std::string> tool;         ///< the tool shapes checked
+  /// Per sample (when checked): its least signed distance (m; +inf if no pair is checked) and the first pair
+  /// in collision as an index into \c pair_names (−1: none).
+  std::vector<double> sample_clearance;
+  std::vector<int> sample_collision;
+  std::vector<std::pair<std::string, std::string>> pair_names;  ///< the pairs sample_collision names
 };
 
 struct JointUsage {

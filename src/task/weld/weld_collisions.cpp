@@ -2,6 +2,8 @@
 // and every path sample checked against it (task/weld_stages.hpp).
 #include <kuka_kdl/task/weld_stages.hpp>
 
+#include <cmath>
+#include <map>
 #include <set>
 
 namespace kuka_kdl::task {
@@ -87,11 +89,19 @@ PathCollisions checkWeldCollisions(const collision::CollisionModel& model, const
   for (const WeldSample& s : samples) states.push_back(model.stateOf(chain, s.q));
   const std::vector<collision::StateCheck> checks = model.checkMany(states, acm, collision::Query::distance, threads);
   out.samples = checks.size();
+  out.sample_clearance.assign(checks.size(), INFINITY);
+  out.sample_collision.assign(checks.size(), -1);
+  std::map<std::pair<std::string, std::string>, int> pair_index;
   for (std::size_t i = 0; i < checks.size(); ++i) {
     const collision::StateCheck& c = checks[i];
+    out.sample_clearance[i] = c.min_distance;
     if (c.in_collision) {
       ++out.colliding;
       if (!out.first) out.first = contactAt(samples[i], i, *c.first_collision);
+      const auto key = std::make_pair(c.first_collision->group_a, c.first_collision->group_b);
+      const auto [it, added] = pair_index.emplace(key, static_cast<int>(out.pair_names.size()));
+      if (added) out.pair_names.push_back(key);
+      out.sample_collision[i] = it->second;
     }
     if (c.closest && (!out.clearance || c.min_distance < out.clearance->distance))
       out.clearance = contactAt(samples[i], i, *c.closest);

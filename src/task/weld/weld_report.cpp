@@ -272,19 +272,40 @@ std::string weldJson(const WeldReportInputs& inputs, const WeldProgram& program,
   return detail::jsonText(j);
 }
 
+// A group pair as one CSV field: names with a comma, a quote or a line break are quoted (RFC 4180).
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
 std::string weldSamplesCsv(const WeldResult& r, const std::vector<std::string>& names) {
   std::ostringstream csv;
   csv << "t,segment,from,to,motion,x,y,z";
   for (const char* p : {"q_", "qd_", "qdd_", "tau_"})
     for (const auto& n : names) csv << "," << p << n;
-  csv << "\n";
+  const PathCollisions& c = r.collisions;
+  const bool checked = c.checked && c.sample_clearance.size() == r.samples.size();
+  csv << (checked ? ",clearance,collision_a,collision_b\n" : "\n");
   const auto g = [](double v) { return detail::csvNumber(v, 9); };
-  for (const WeldSample& s : r.samples) {
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const WeldSample& s = r.samples[k];
     const WeldSegment& seg = r.segments[s.segment];
     csv << g(s.t) << "," << s.segment << "," << seg.from << "," << seg.to << "," << toString(seg.motion) << ","
         << g(s.tcp.p.x()) << "," << g(s.tcp.p.y()) << "," << g(s.tcp.p.z());
     for (const KDL::JntArray* v : {&s.q, &s.qd, &s.qdd, &s.tau})
       for (unsigned i = 0; i < 6; ++i) csv << "," << g((*v)(i));
+    if (checked) {
+      const int pair = c.sample_collision[k];
+      csv << "," << g(c.sample_clearance[k]) << ",";
+      if (pair >= 0) {
+        const auto& names_ab = c.pair_names[static_cast<std::size_t>(pair)];
+        csv << csvField(names_ab.first) << "," << csvField(names_ab.second);
+      } else {
+        csv << ",";
+      }
+    }
     csv << "\n";
   }
   return csv.str();
