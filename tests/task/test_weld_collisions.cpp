@@ -3,6 +3,7 @@
 // right pair, sample and move.
 #include "support/test_support.hpp"
 
+#include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 #include <kuka_kdl/task/weld_stages.hpp>
 
@@ -87,6 +88,39 @@ TEST(WeldCollisions, ATorchMountedBackwardsRunsIntoTheForearm) {
   EXPECT_EQ(r.collisions.first->group_a, "link_3");
   EXPECT_EQ(r.collisions.first->group_b, "torch_body");
   EXPECT_EQ(r.collisions.colliding, r.samples.size());
+}
+
+TEST(WeldCollisions, ThePlacementSearchRejectsPlacementsThatCollide) {
+  // A 0.3 m block fixed in the robot's frame where the default placement puts the seams.
+  const task::WeldProgram p =
+      edited("object: fixture", "object: block box 0.3 0.3 0.3 x=0.05 y=-1.2 z=-0.05\nobject: fixture");
+  task::PlacementGrid g;
+  g.step = 200;
+  g.a_step = 45;
+  const task::PlacementSearchResult with = task::searchPlacement(kr16().chain, p, kr16().cell(), g);
+  const task::PlacementSearchResult without = task::searchPlacement(kr16().chain, p, task::defaultWeldCell(), g);
+  ASSERT_TRUE(with.found()) << with.result.message;
+  ASSERT_TRUE(without.found());
+  const auto count = [](const task::PlacementSearchResult& s, const std::string& why) {
+    for (const auto& [name, n] : s.rejected)
+      if (name == why) return n;
+    return -1L;
+  };
+  EXPECT_GT(count(with, "collision"), 0);
+  EXPECT_EQ(count(without, "collision"), 0);
+  for (const task::PlacementSearchResult* s : {&with, &without}) {
+    long sum = s->accepted;
+    for (const auto& [name, n] : s->rejected) sum += n;
+    EXPECT_EQ(sum, s->evaluated);
+  }
+  EXPECT_EQ(with.accepted + count(with, "collision"), without.accepted);
+  EXPECT_FALSE(with.job.collisions.first);
+  EXPECT_TRUE(with.job.collisions.checked);
+  EXPECT_LE(with.score, without.score);
+  // Without the collision model the best placement drives the torch through the block.
+  task::WeldCell c = kr16().cell();
+  c.placement = without.placement;
+  EXPECT_TRUE(task::runWeldJob(kr16().chain, p, c).collisions.first);
 }
 
 TEST(WeldCollisions, BadCellDeclarationsAreNamed) {

@@ -111,9 +111,11 @@ int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program,
             << grid.step << ", A " << grid.a_min << ".." << grid.a_max << " deg step " << grid.a_step << ") on "
             << (threads == 0 ? "all cores" : std::to_string(threads) + " threads") << "...\n";
   const task::PlacementSearchResult s = task::searchPlacement(loaded.chain, program, cell, grid);
+  std::string reasons;
+  for (const auto& [why, n] : s.rejected) reasons += (reasons.empty() ? "" : ", ") + std::to_string(n) + " " + why;
   if (!s.found()) {
     std::cout << "no placement of the grid solves the job within the limits and the margins (" << s.evaluated
-              << " evaluated)\n";
+              << " evaluated; rejected: " << reasons << ")\n";
     return kFindings;
   }
   const conventions::KukaXyzAbc p = conventions::toKukaXyzAbc(s.placement);
@@ -125,7 +127,12 @@ int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program,
             << " m from A1; reach <= " << fixed(100 * s.job.max_reach_ratio, 1) << " %; Status " << s.job.status
             << "\n  " << s.accepted << " of " << s.evaluated
             << " placements accepted (reach <= " << fixed(100 * grid.max_reach_ratio, 0)
-            << " %, wrist >= " << fixed(grid.min_wrist_axis_distance, 2) << " m from A1, every limit respected)\n";
+            << " %, wrist >= " << fixed(grid.min_wrist_axis_distance, 2) << " m from A1, every limit respected)\n"
+            << "  rejected: " << reasons << "\n"
+            << (cell.collision
+                    ? "  collisions: the accepted placements run with the collision check in score order until one "
+                      "is free; those below it are not checked\n"
+                    : "  collisions: not checked (--no-collisions)\n");
   return kOk;
 }
 

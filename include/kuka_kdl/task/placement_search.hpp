@@ -38,7 +38,16 @@ struct PlacementSearchResult {
   KDL::Frame placement;
   double score = 0;  ///< min(limit margin along the path, |A5| at the points and LIN moves), deg
   WeldResult job;    ///< the job at the best placement (with the grid's dt)
-  long evaluated = 0, accepted = 0;
+  long evaluated = 0;
+  long accepted = 0;  ///< the placements within every limit and margin (less those found in collision)
+  /// The placements rejected, per reason, in this order (every placement is accepted or in one of them):
+  /// "out of reach" (a point has no IK solution), "no configuration" (no single Status reaches every point in
+  /// the limits), "shoulder margin" (a wrist centre nearer the A1 axis than the grid's limit), "reach ratio"
+  /// (the arm stretched beyond the grid's limit), "path limits" (an axis range, speed, acceleration or torque
+  /// exceeded along the path, or a margin there), "collision" (with cell.collision: the placements that pass
+  /// every limit are run with stage 6 in score order until one is collision-free; the ones found in collision
+  /// are counted here and not in \c accepted, the ones after the chosen one are not checked).
+  std::vector<std::pair<std::string, long>> rejected;
 };
 
 /// \brief Evaluates runWeldJob at every grid placement (B = C = 0) with \p cell otherwise, and returns

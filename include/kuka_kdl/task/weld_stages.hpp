@@ -185,11 +185,11 @@ PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& sampl
 core::Result weldCollisionModel(const WeldProgram& program, const WeldCell& cell, const std::string& tool_link,
                                 collision::CollisionModel& model, collision::AllowedCollisionMatrix& acm);
 
-/// \brief Stage 6: every sample of the path checked against \p model with \p acm (distances; on all cores),
-///        the first sample in collision and the least clearance with where they are.
+/// \brief Stage 6: every sample of the path checked against \p model with \p acm (on \p threads, 0: all cores),
+///        the first sample in collision and, with Query::distance, the least clearance with where it is.
 PathCollisions checkWeldCollisions(const collision::CollisionModel& model, const collision::AllowedCollisionMatrix& acm,
                                    const KinematicChain& chain, const std::vector<WeldSample>& samples,
-                                   unsigned threads = 0);
+                                   unsigned threads = 0, collision::Query query = collision::Query::distance);
 
 /// \brief The acceptance limits of a path's wrist margins (PlacementGrid's).
 struct PathLimits {

@@ -34,11 +34,21 @@ constexpr std::size_t kTask = 4;              // placements a worker takes at a 
 constexpr std::size_t kMaxReserve = 1 << 17;  // samples reserved for a path at most (a worker's memory)
 
 // What the search keeps of one placement.
+// Why a placement is rejected (PlacementSearchResult::rejected, same order).
+enum class Reject : std::uint8_t { none, out_of_reach, configuration, shoulder, reach_ratio, path_limits, collision };
+constexpr const char* kRejectNames[] = {"out of reach", "no configuration", "shoulder margin",
+                                        "reach ratio",  "path limits",      "collision"};
+
 struct Verdict {
   bool accepted = false;
   double score = 0;
   bool capped = false;  // the path was refused by the sample cap (WeldCell::max_samples)
+  Reject reason = Reject::none;
 };
+
+Verdict rejected(Reject why) {
+  return {false, 0, false, why};
+}
 
 // The grid's placements in the order of the sequential loop: A, X, Y, Z (Z fastest).
 struct GridIndex {
@@ -114,35 +124,37 @@ Verdict evaluatePlacement(const SearchContext& ctx, Worker& w, long i) {
   WeldCell& c = w.c;
   c.placement = ctx.grid.placement(ctx.g, i);
   for (const KDL::Frame& f : ctx.frames)
-    if (margins.tooNearAxis(c.placement * f * c.alignment)) return {};
+    if (margins.tooNearAxis(c.placement * f * c.alignment)) return rejected(Reject::shoulder);
   SolvedPoints solved = solveWeldPoints(robot, ctx.program, c);
-  if (!solved.result) return {};
+  if (!solved.result) return rejected(Reject::out_of_reach);
   const ConfigurationChoice choice = chooseConfiguration(solved.branches, robot.axes, c.home, c.status);
-  if (!choice.result) return {};
+  if (!choice.result) return rejected(Reject::configuration);
   KDL::JntArray q;
   for (std::size_t k = 0; k < solved.points.size(); ++k)
     if (pickConfiguration(solved.branches[k], choice.status, robot.axes, c.home, q) &&
         margins.tooFar(q(0), solved.points[k].target))
-      return {};
+      return rejected(Reject::reach_ratio);
   WeldPath path = startWeldPath(c.home);
   path.samples.reserve(w.samples);
   const core::Result planned = planWeldPath(path, solved.points, solved.branches, ctx.program, choice.status, robot, c);
   w.samples = std::min(kMaxReserve, std::max(w.samples, path.samples.size()));
-  if (!planned) return {false, 0, planned.where == "cell.max_samples"};
-  if (!path.violations.empty()) return {};
+  if (!planned) return {false, 0, planned.where == "cell.max_samples", Reject::path_limits};
+  if (!path.violations.empty()) return rejected(Reject::path_limits);
   // Stage 5 without KDL where the verdict is clear (the score then bit for bit evaluateWeldPath's); only a
   // path with a number within the screen's slack of a limit is evaluated in full.
   const ScreenedPath screened = screenWeldPath(robot, w.rne, path.samples, path.segments, solved.points,
                                                {ctx.g.max_reach_ratio, ctx.g.min_wrist_axis_distance});
-  if (screened.verdict == PathScreen::rejected) return {};
-  if (screened.verdict == PathScreen::accepted)
-    return {true, std::min(screened.min_limit_margin_deg, screened.min_abs_a5_deg)};
-  if (axisViolation(path.samples, robot.axes)) return {};
-  const PathEvaluation e = evaluateWeldPath(robot, path.samples, path.segments, solved.points);
-  if (!e.violations.empty() || e.max_reach_ratio > ctx.g.max_reach_ratio ||
-      e.min_wrist_axis_distance < ctx.g.min_wrist_axis_distance)
-    return {};
-  return {true, std::min(e.min_limit_margin_deg, e.min_abs_a5_deg)};
+  if (screened.verdict == PathScreen::rejected) return rejected(Reject::path_limits);
+  Verdict v{true, std::min(screened.min_limit_margin_deg, screened.min_abs_a5_deg)};
+  if (screened.verdict != PathScreen::accepted) {
+    if (axisViolation(path.samples, robot.axes)) return rejected(Reject::path_limits);
+    const PathEvaluation e = evaluateWeldPath(robot, path.samples, path.segments, solved.points);
+    if (!e.violations.empty() || e.max_reach_ratio > ctx.g.max_reach_ratio ||
+        e.min_wrist_axis_distance < ctx.g.min_wrist_axis_distance)
+      return rejected(Reject::path_limits);
+    v.score = std::min(e.min_limit_margin_deg, e.min_abs_a5_deg);
+  }
+  return v;
 }
 
 // The workers asked for, at most kMaxWorkers (each has its own robot and path); 0 = all cores.
@@ -222,21 +234,35 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
                                           "cell.max_samples");
       return best;
     }
-  // The sequential loop's choice: the first accepted, then only a strictly larger score.
-  long chosen = -1;
+  // The sequential loop's choice: the largest score, the first in grid order among equal ones. With a collision
+  // model, the candidates are run in that order with stage 6 until one is collision-free.
+  std::vector<long> counts_by_reason(std::size(kRejectNames), 0), candidates;
   for (long i = 0; i < best.evaluated; ++i) {
     const Verdict& v = verdicts[static_cast<std::size_t>(i)];
-    if (!v.accepted) continue;
-    ++best.accepted;
-    if (chosen >= 0 && !(v.score > best.score)) continue;
-    chosen = i;
-    best.score = v.score;
+    if (v.accepted) candidates.push_back(i);
+    if (!v.accepted && v.reason != Reject::none) ++counts_by_reason[static_cast<std::size_t>(v.reason) - 1];
   }
-  if (chosen < 0) return best;
-  WeldCell c = ctx.cell;
-  c.placement = best.placement = ctx.grid.placement(g, chosen);
-  best.job = runWeldJob(kc, program, c);
-  best.result = core::Result::success();
+  std::stable_sort(candidates.begin(), candidates.end(), [&](long a, long b) {
+    return verdicts[static_cast<std::size_t>(a)].score > verdicts[static_cast<std::size_t>(b)].score;
+  });
+  best.accepted = static_cast<long>(candidates.size());
+  for (const long i : candidates) {
+    WeldCell c = ctx.cell;
+    c.placement = ctx.grid.placement(g, i);
+    WeldResult job = runWeldJob(kc, program, c);
+    if (job.collisions.first || (c.collision && !job.result && job.result.outcome == core::Outcome::invalid_input)) {
+      ++counts_by_reason[static_cast<std::size_t>(Reject::collision) - 1];
+      --best.accepted;
+      continue;
+    }
+    best.placement = c.placement;
+    best.score = verdicts[static_cast<std::size_t>(i)].score;
+    best.job = std::move(job);
+    best.result = core::Result::success();
+    break;
+  }
+  for (std::size_t r = 0; r < counts_by_reason.size(); ++r)
+    best.rejected.emplace_back(kRejectNames[r], counts_by_reason[r]);
   return best;
 }
 

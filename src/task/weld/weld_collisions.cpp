@@ -76,7 +76,7 @@ PathContact contactAt(const WeldSample& s, std::size_t i, const collision::PairD
 
 PathCollisions checkWeldCollisions(const collision::CollisionModel& model, const collision::AllowedCollisionMatrix& acm,
                                    const KinematicChain& chain, const std::vector<WeldSample>& samples,
-                                   unsigned threads) {
+                                   unsigned threads, collision::Query query) {
   PathCollisions out;
   out.checked = true;
   for (const std::string& g : model.groups())
@@ -87,7 +87,7 @@ PathCollisions checkWeldCollisions(const collision::CollisionModel& model, const
   std::vector<KDL::JntArray> states;
   states.reserve(samples.size());
   for (const WeldSample& s : samples) states.push_back(model.stateOf(chain, s.q));
-  const std::vector<collision::StateCheck> checks = model.checkMany(states, acm, collision::Query::distance, threads);
+  const std::vector<collision::StateCheck> checks = model.checkMany(states, acm, query, threads);
   out.samples = checks.size();
   out.sample_clearance.assign(checks.size(), INFINITY);
   out.sample_collision.assign(checks.size(), -1);
