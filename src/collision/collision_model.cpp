@@ -251,6 +251,16 @@ bool CollisionModel::isObject(const std::string& group) const {
   const std::size_t g = impl_->groupIndex(group);
   return g < impl_->groups.size() && impl_->group_object[g];
 }
+bool CollisionModel::isFixed(const std::string& group) const {
+  for (std::size_t b = 0; b < impl_->bodies.size(); ++b) {
+    if (impl_->bodies[b].group != group) continue;
+    for (int s = impl_->body_segment[b]; s >= 0; s = impl_->segments[static_cast<std::size_t>(s)].parent)
+      if (impl_->segments[static_cast<std::size_t>(s)].q >= 0) return false;
+    return true;
+  }
+  return false;
+}
+
 std::vector<std::string> CollisionModel::linksWithoutCollision() const {
   return impl_->bare_moving_links;
 }
@@ -348,6 +358,16 @@ StateCheck checkPosed(const Impl& impl, const std::vector<detail::Posed>& posed,
 
 StateCheck CollisionModel::check(const KDL::JntArray& q, const AllowedCollisionMatrix& acm, Query query) const {
   return checkPosed(*impl_, impl_->posedBodies(q), checkedPairs(*impl_, acm), query);
+}
+
+CheckedPairs CollisionModel::pairsFor(const AllowedCollisionMatrix& acm) const {
+  return {checkedPairs(*impl_, acm), impl_->groups.size()};
+}
+
+StateCheck CollisionModel::check(const KDL::JntArray& q, const CheckedPairs& pairs, Query query) const {
+  if (pairs.groups != impl_->groups.size())
+    throw std::invalid_argument("check: the pairs were made for a model with other groups");
+  return checkPosed(*impl_, impl_->posedBodies(q), pairs.bodies, query);
 }
 
 std::vector<StateCheck> CollisionModel::checkMany(const std::vector<KDL::JntArray>& states,

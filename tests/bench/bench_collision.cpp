@@ -44,10 +44,10 @@ std::vector<KDL::JntArray> states(std::size_t n) {
 
 void check(benchmark::State& state, collision::Query query) {
   const std::vector<KDL::JntArray> qs = states(1024);
-  const collision::AllowedCollisionMatrix& acm = matrix(static_cast<int>(state.range(0)));
+  const collision::CheckedPairs pairs = kr16().pairsFor(matrix(static_cast<int>(state.range(0))));
   std::size_t i = 0, hits = 0;
   for (auto _ : state) {
-    hits += kr16().check(qs[i++ & 1023], acm, query).in_collision ? 1 : 0;
+    hits += kr16().check(qs[i++ & 1023], pairs, query).in_collision ? 1 : 0;
     benchmark::DoNotOptimize(hits);
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));

@@ -3,6 +3,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/task/reach_map.hpp>
 
@@ -34,6 +35,11 @@ struct ReachArgs {
   bool no_plot = false;
   bool json = false;
   bool progress = false;
+  bool collisions = false;
+  double floor = 0;
+  bool no_floor = false;
+  std::string acm;
+  std::vector<std::string> package_paths;
 };
 
 bool isReachOutput(const std::string& name) {
@@ -113,9 +119,36 @@ void writeReachFiles(OutputDir& out, const ReachArgs& a, const task::ReachMap& m
   }
 }
 
+// --collisions: the robot's collision model with a floor (a half-space at --floor, touched by the links that
+// no joint moves, which are allowed to) and the matrix (adjacent links, --acm's pairs).
+void addCollisions(const ReachArgs& a, const LoadedChain& loaded, task::ReachOptions& o) {
+  collision::MeshOptions meshes;
+  meshes.urdf_path = loaded.path;
+  meshes.package_paths = a.package_paths;
+  try {
+    auto model =
+        std::make_shared<collision::CollisionModel>(collision::CollisionModel::fromModel(*loaded.model, meshes));
+    if (!a.acm.empty()) o.acm = collision::readSrdf(a.acm, *model);
+    if (!a.no_floor) {
+      // z = --floor in the chain's base frame (at the zero state, if a joint moves the base)
+      const KDL::JntArray zero(static_cast<unsigned>(model->jointNames().size()));
+      model->addObject("floor", collision::Geometry::halfSpace(),
+                       model->linkPose(zero, loaded.chain.base) * KDL::Frame(KDL::Vector(0, 0, a.floor)));
+      for (const std::string& g : model->groups())
+        if (g != "floor" && model->isFixed(g)) o.acm.disable(g, "floor", collision::AcmReason::user);
+    }
+    for (const collision::DisabledPair& p : collision::adjacentPairs(*model).pairs())
+      o.acm.disable(p.link1, p.link2, p.reason);
+    o.collision = std::move(model);
+  } catch (const collision::CollisionError& e) {
+    throw UsageError((a.acm.empty() ? "" : "--acm / ") + std::string(e.what()));
+  }
+}
+
 int runReach(const ReachArgs& a) {
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
   task::ReachOptions o = reachOptions(a);
+  if (a.collisions) addCollisions(a, loaded, o);
   const std::string dir = a.out.empty() ? "reach_" + safeFileName(loaded.model->name()) : a.out;
   OutputDir out(dir, a.out.empty() ? "output folder" : "--out", isReachOutput);
   ProgressBar bar(a.progress);
@@ -170,6 +203,21 @@ Action addReachCommand(CLI::App& app) {
   sub->add_flag("--wrist-centre", args->wrist_centre, "voxel centres are wrist centres (KUKA's envelope drawings)");
   sub->add_option("--slice-z", args->slice_z, "height of the XY slice (m); default: the wrist centre at all axes 0")
       ->check(finiteNumber());
+  auto* collisions = sub->add_flag(
+      "--collisions", args->collisions,
+      "count a solution only if its state is collision-free: self-collision (not adjacent links) and a floor");
+  sub->add_option("--floor", args->floor,
+                  "with --collisions: the floor's height in the chain's base frame (m); the links no joint moves may "
+                  "touch it")
+      ->capture_default_str()
+      ->check(finiteNumber())
+      ->needs(collisions);
+  sub->add_flag("--no-floor", args->no_floor, "with --collisions: self-collision only")->needs(collisions);
+  sub->add_option("--acm", args->acm, "with --collisions: an SRDF whose <disable_collisions> pairs are not checked")
+      ->needs(collisions);
+  sub->add_option("--package-path", args->package_paths,
+                  "with --collisions: a folder package://NAME/ collision meshes are looked for in; repeatable")
+      ->needs(collisions);
   sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0u, 1024u));

@@ -66,6 +66,13 @@ enum class Query {
   distance,   ///< also the least signed distance over all checked pairs, with the pair and its points
 };
 
+/// \brief The body pairs a matrix leaves checked, made once for many checks (CollisionModel::pairsFor); valid
+///        for the model that made it (and copies of it without added groups).
+struct CheckedPairs {
+  std::vector<std::pair<std::size_t, std::size_t>> bodies;  ///< indices into bodies(), in group order
+  std::size_t groups = 0;                                   ///< the model's group count when made
+};
+
 /// \brief A robot's collision model. Immutable once built, except by attach() and addObject(); const access
 ///        from several threads is safe (check() keeps no state).
 class CollisionModel {
@@ -88,6 +95,8 @@ class CollisionModel {
   /// Every group: the links with geometry (tree order), the tools, the objects.
   std::vector<std::string> groups() const;
   bool isObject(const std::string& group) const;  ///< a cell object (fixed in the cell)
+  /// A group that no joint moves: a cell object, or a link (or a tool on it) fixed to the root link.
+  bool isFixed(const std::string& group) const;
   /// The links of the model that have visuals but no collision geometry and move (a joint not fixed above them).
   std::vector<std::string> linksWithoutCollision() const;
   /// The moving joints of the tree, in the order of a state's values (KDL's tree numbering).
@@ -104,6 +113,10 @@ class CollisionModel {
   /// \brief The groups' pairs that \p acm does not disable, in state \p q. \p q must have jointNames().size()
   ///        finite values (std::invalid_argument otherwise).
   StateCheck check(const KDL::JntArray& q, const AllowedCollisionMatrix& acm, Query query = Query::distance) const;
+  /// \brief The pairs \p acm leaves checked: check(q, pairsFor(acm)) is check(q, acm) without working them out.
+  CheckedPairs pairsFor(const AllowedCollisionMatrix& acm) const;
+  /// \brief check() with pairs made by pairsFor (std::invalid_argument if made for a model with other groups).
+  StateCheck check(const KDL::JntArray& q, const CheckedPairs& pairs, Query query = Query::distance) const;
   /// \brief check() of every state, on \p threads workers (0: all cores); the results do not depend on threads.
   std::vector<StateCheck> checkMany(const std::vector<KDL::JntArray>& states, const AllowedCollisionMatrix& acm,
                                     Query query = Query::distance, unsigned threads = 0) const;

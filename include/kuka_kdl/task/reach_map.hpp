@@ -5,6 +5,7 @@
 ///        cell designer runs first; docs/reach.md has the sampling, the definitions and the checks.
 #pragma once
 
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/core/result.hpp>
 #include <kuka_kdl/ik/batch.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
@@ -16,6 +17,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +54,11 @@ struct ReachOptions {
   /// Called on the calling thread with the targets done and the total; may be empty. An exception from
   /// it cancels the map: computeReachMap rethrows it (ik::BatchOptions::progress).
   std::function<void(std::size_t done, std::size_t total)> progress;
+  /// With a collision model (the chain's robot, with any cell objects added): a solution counts as reached only
+  /// if its state is collision-free (the model's pairs that \c acm leaves checked: self-collision, and the
+  /// robot against the objects, e.g. a floor). Null: collisions are not checked (the default).
+  std::shared_ptr<const collision::CollisionModel> collision;
+  collision::AllowedCollisionMatrix acm;
 };
 
 /// \brief What the OPW geometry alone says (m, m³), measured on the chain (ik::extractOpwModel).
@@ -95,6 +102,9 @@ struct ReachSummary {
   KDL::Vector best_voxel;         ///< its centre
   ik::SimdLevel simd = ik::SimdLevel::scalar;
   unsigned threads = 1;
+  bool collisions_checked = false;             ///< ReachOptions::collision was set
+  std::size_t collision_rejected = 0;          ///< in-limit solutions left out because their state collides
+  std::vector<std::string> collision_objects;  ///< the cell objects checked (e.g. "floor")
 };
 
 /// \brief A computed map. result: ok, or invalid_input (where: "resolution", "directions", "turns",

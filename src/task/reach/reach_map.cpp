@@ -124,6 +124,10 @@ struct Setup {
   // A wrist centre on the A1 axis leaves A1 free, and the solver then searches it (~1 ms a target):
   // such targets are moved kAxisNudge off the axis, inside the solver's warning band (unique, exact).
   KDL::Vector nudge;
+  // With ReachOptions::collision: the model, its matrix, and per chain joint its index in the model's state.
+  const collision::CollisionModel* collision = nullptr;
+  collision::CheckedPairs pairs;
+  std::vector<unsigned> state_index;
 };
 constexpr double kAxisNudge = 1e-9;  // m
 
@@ -246,12 +250,33 @@ Result makeGrid(const Setup& s, const ReachOptions& o, ReachMap& map) {
 
 struct Stats {
   std::size_t reached_targets = 0;
+  std::size_t collision_rejected = 0;
+  KDL::JntArray state;  // scratch: a solution as the collision model's state
   double max_wrist_radius = 0, min_wrist_radius = kInf, max_a2 = 0, min_a2 = kInf;
 };
 
 // One target's solutions inside the limits: the best manipulability (−1 if none) and the wrist statistics.
+// Is this in-limit solution's state free of collisions? (Always, without a collision model.)
+bool collisionFree(const Setup& s, const ik::IkSolution& sol, Stats& st) {
+  if (s.collision == nullptr) return true;
+  if (st.state.rows() != s.collision->jointNames().size())
+    st.state.resize(static_cast<unsigned>(s.collision->jointNames().size()));
+  for (std::size_t i = 0; i < s.state_index.size(); ++i) st.state(s.state_index[i]) = sol.q[i];
+  if (!s.collision->check(st.state, s.pairs, collision::Query::collision).in_collision) return true;
+  ++st.collision_rejected;
+  return false;
+}
+
 double evaluateTarget(const Setup& s, const ik::IkSolutionSet& set, const KDL::Vector& wrist, Stats& st) {
   if (set.in_limits_count == 0) return -1;
+  bool any = s.collision == nullptr;
+  std::array<bool, 16> free{};
+  for (std::size_t k = 0; k < set.solutions.size() && k < free.size(); ++k) {
+    const ik::IkSolution& sol = set.solutions[k];
+    free[k] = sol.valid && sol.in_limits && collisionFree(s, sol, st);
+    any = any || free[k];
+  }
+  if (!any) return -1;
   const Eigen::Vector3d wb = canonical(s, wrist);
   const double rho = std::hypot(wb.x(), wb.y());
   ++st.reached_targets;
@@ -259,8 +284,9 @@ double evaluateTarget(const Setup& s, const ik::IkSolutionSet& set, const KDL::V
   st.min_wrist_radius = std::min(st.min_wrist_radius, rho);
   const ik::OpwModel& m = s.model;
   double best = -1, arm = 0, q1 = kInf, q2 = kInf, q0 = kInf;
-  for (const ik::IkSolution& sol : set.solutions) {
-    if (!sol.valid || !sol.in_limits) continue;
+  for (std::size_t k = 0; k < set.solutions.size(); ++k) {
+    const ik::IkSolution& sol = set.solutions[k];
+    if (!sol.valid || !sol.in_limits || (s.collision != nullptr && (k >= free.size() || !free[k]))) continue;
     if (sol.q[1] != q1 || sol.q[2] != q2) {  // the two wrist branches share the arm (and |sin θ5|)
       q1 = sol.q[1], q2 = sol.q[2];
       arm = armFactor(m, s.forearm, s.forearm_angle, sol.q.data());
@@ -305,6 +331,7 @@ void recordVoxels(const Setup& s, const std::vector<std::size_t>& ids, std::size
 
 void merge(Stats& into, const Stats& from) {
   into.reached_targets += from.reached_targets;
+  into.collision_rejected += from.collision_rejected;
   into.max_wrist_radius = std::max(into.max_wrist_radius, from.max_wrist_radius);
   into.min_wrist_radius = std::min(into.min_wrist_radius, from.min_wrist_radius);
   into.max_a2 = std::max(into.max_a2, from.max_a2);
@@ -338,6 +365,7 @@ void summarise(const Setup& s, const Stats& st, std::size_t candidates, ReachMap
   sum.candidates = candidates;
   sum.targets = candidates * s.orientations.size();
   sum.reached_targets = st.reached_targets;
+  sum.collision_rejected = st.collision_rejected;
   sum.max_wrist_radius = st.max_wrist_radius;
   sum.min_wrist_radius = st.reached_targets ? st.min_wrist_radius : 0;
   sum.max_wrist_from_a2 = st.max_a2;
@@ -447,7 +475,25 @@ ReachMap computeReachMap(const KinematicChain& chain, const ReachOptions& o) {
         Result::failure(Outcome::invalid_input, "the chain is not OPW-class: " + solver.extraction().message, "chain");
     return map;
   }
-  const Setup s = makeSetup(solver.model(), o, chain.lowerLimits()(2), chain.upperLimits()(2));
+  Setup s = makeSetup(solver.model(), o, chain.lowerLimits()(2), chain.upperLimits()(2));
+  if (o.collision) {
+    s.collision = o.collision.get();
+    s.pairs = o.collision->pairsFor(o.acm);
+    const std::vector<std::string>& names = o.collision->jointNames();
+    for (const model::JointInfo& j : chain.joints) {
+      const auto at = std::find(names.begin(), names.end(), j.name);
+      if (at == names.end()) {
+        map.result = Result::failure(Outcome::invalid_input,
+                                     "joint '" + j.name + "' of the chain is not a moving joint of the collision model",
+                                     "collision");
+        return map;
+      }
+      s.state_index.push_back(static_cast<unsigned>(at - names.begin()));
+    }
+    map.summary.collisions_checked = true;
+    for (const std::string& g : o.collision->groups())
+      if (o.collision->isObject(g)) map.summary.collision_objects.push_back(g);
+  }
   map.geometry = s.geometry;
   map.orientations = s.orientations;
   map.result = makeGrid(s, o, map);
@@ -483,6 +529,17 @@ std::string percent(double part, double whole) {
 
 }  // namespace
 
+// What the map checked besides the joint limits (the summary's and the plots' line).
+std::string collisionNote(const ReachSummary& s) {
+  if (!s.collisions_checked)
+    return "not checked (joint limits only: self-collision, a floor and cell objects are ignored)";
+  std::string objects;
+  for (const std::string& o : s.collision_objects) objects += (objects.empty() ? "" : ", ") + core::printableText(o);
+  return "checked: self-collision (adjacent links not checked) and the objects " +
+         (objects.empty() ? std::string("(none)") : objects) + "; " + std::to_string(s.collision_rejected) +
+         " in-limit solutions left out as colliding";
+}
+
 std::string reachSummaryText(const ReportHeader& header, const ReachMap& map) {
   const ReachSummary& s = map.summary;
   const ReachGeometry& g = map.geometry;
@@ -509,7 +566,8 @@ std::string reachSummaryText(const ReportHeader& header, const ReachMap& map) {
     << percent(s.max_manipulability, g.max_manipulability) << " of the geometry's "
     << core::fixedNoNegativeZero(g.max_manipulability, 4) << " m^3) at ("
     << core::fixedNoNegativeZero(s.best_voxel.x(), 3) << ", " << core::fixedNoNegativeZero(s.best_voxel.y(), 3) << ", "
-    << core::fixedNoNegativeZero(s.best_voxel.z(), 3) << ") m\n";
+    << core::fixedNoNegativeZero(s.best_voxel.z(), 3) << ") m\n"
+    << "  collisions: " << collisionNote(s) << "\n";
   return t.str();
 }
 
@@ -549,6 +607,10 @@ std::string reachJson(const ReportHeader& header, const ReachMap& map, double xy
   j["best_voxel"] = {s.best_voxel.x(), s.best_voxel.y(), s.best_voxel.z()};
   j["simd"] = ik::simdLevelName(s.simd);
   j["threads"] = s.threads;
+  j["collisions"] = {{"checked", s.collisions_checked},
+                     {"objects", s.collision_objects},
+                     {"rejected_solutions", s.collision_rejected},
+                     {"note", collisionNote(s)}};
   return detail::jsonText(j);
 }
 
