@@ -183,8 +183,11 @@ std::vector<KDL::Frame> Impl::linkFrames(const KDL::JntArray& q) const {
   std::vector<KDL::Frame> f(segments.size());
   for (std::size_t i = 1; i < segments.size(); ++i) {
     const Segment& s = segments[i];
-    f[i] = f[static_cast<std::size_t>(s.parent)] *
-           jointPose(s.segment.getJoint(), s.q >= 0 ? q(static_cast<unsigned>(s.q)) : 0.0) * s.segment.getFrameToTip();
+    // KDL::Segment::pose(q) = joint.pose(q) * joint.pose(0)^-1 * getFrameToTip(): the joint's origin is in both
+    // joint.pose and getFrameToTip (the URDF joint's origin), so it is taken out of the latter once.
+    const KDL::Joint& j = s.segment.getJoint();
+    f[i] = f[static_cast<std::size_t>(s.parent)] * jointPose(j, s.q >= 0 ? q(static_cast<unsigned>(s.q)) : 0.0) *
+           jointPose(j, 0.0).Inverse() * s.segment.getFrameToTip();
   }
   return f;
 }
@@ -221,9 +224,10 @@ void CollisionModel::attach(const std::string& link, const std::string& name, co
     throw std::invalid_argument("tool '" + name + "': a half-space can only be a cell object");
   if (const std::string p = geometry.problem(); !p.empty()) throw std::invalid_argument("tool '" + name + "': " + p);
   if (!finiteFrame(origin)) throw std::invalid_argument("tool '" + name + "': the origin is not finite");
+  const int segment = it->second;          // (it points into the Impl that the copy below may free)
   impl_ = std::make_shared<Impl>(*impl_);  // copies made before share nothing that changes
   impl_->edges.emplace_back(link, name);
-  impl_->addBody(Body{name, link, origin, geometry, "tool '" + name + "'"}, it->second, false);
+  impl_->addBody(Body{name, link, origin, geometry, "tool '" + name + "'"}, segment, false);
 }
 
 void CollisionModel::addObject(const std::string& name, const Geometry& geometry, const KDL::Frame& pose) {

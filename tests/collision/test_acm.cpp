@@ -1,7 +1,10 @@
 // The allowed-collision matrix of the shipped models: adjacency derived by hand, the sampled reasons, thread
 // independence, SRDF round trips and the bad inputs of the collision area.
 #include <kuka_kdl/collision/collision_model.hpp>
+#include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+
+#include <kdl/chainfksolverpos_recursive.hpp>
 
 #include "support/test_support.hpp"
 
@@ -126,11 +129,39 @@ TEST(CollisionAcm, ToolsAndObjectsAreGroups) {
   EXPECT_NEAR(base.distance, 0.01, 1e-12);
   EXPECT_NEAR(base.point_a.z(), 0.0, 1e-12);
   EXPECT_NEAR(base.point_b.z(), -0.01, 1e-12);
-  // The KR 16 KS hangs from a shelf: at the zero state its wrist and torch are below the base, in this floor.
+  // At the zero state the torch, along link_6's z axis (across the wrist), is in link_5.
   const StateCheck s = m.check(KDL::JntArray(6), adjacentPairs(m));
   EXPECT_TRUE(s.in_collision);
+  ASSERT_TRUE(s.first_collision);
+  EXPECT_EQ(s.first_collision->group_a + "-" + s.first_collision->group_b, "link_5-torch");
   ASSERT_TRUE(s.closest);
   EXPECT_LT(s.min_distance, 0);
+}
+
+// Every link's frame where KDL's FK puts it (joints with origins: KR 16 KS), and each tool on its own link after
+// several attach() calls (each copies the model): a small sphere on every moving link's origin against a sphere
+// fixed in the cell at ChainFkSolverPos_recursive's position of that link.
+TEST(CollisionAcm, LinksAndToolsAreWhereKdlsFkPutsThem) {
+  const RobotModel robot = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
+  CollisionModel m = CollisionModel::fromModel(robot);
+  const std::vector<std::string> links = {"link_1", "link_2", "link_3", "link_4", "link_5", "link_6", "tool0"};
+  for (const std::string& l : links) m.attach(l, "probe_" + l, Geometry::sphere(0.01), KDL::Frame());
+  KDL::JntArray q(6);
+  const double deg[6] = {10, -30, 60, 20, 60, 30};
+  for (unsigned i = 0; i < 6; ++i) q(i) = deg[i] * core::kDeg;
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const model::KinematicChain chain = robot.chain("base_link", links[k]);
+    KDL::JntArray qc(chain.dof());
+    for (unsigned i = 0; i < chain.dof(); ++i) qc(i) = q(i);
+    KDL::Frame fk;
+    ASSERT_GE(KDL::ChainFkSolverPos_recursive(chain.chain).JntToCart(qc, fk), 0);
+    CollisionModel probe = m;
+    probe.addObject("at_fk", Geometry::sphere(0.01), KDL::Frame(fk.p));
+    std::size_t b = 0;
+    while (m.bodies()[b].group != "probe_" + links[k]) ++b;
+    const PairDistance d = probe.pairDistance(q, b, probe.bodies().size() - 1);
+    EXPECT_NEAR(d.distance, -0.02, 1e-9) << links[k];
+  }
 }
 
 void expectCollisionError(const std::string& urdf, const std::string& file, const std::string& fragment) {
