@@ -19,6 +19,7 @@ pybind11_add_module(_kuka_kdl MODULE
   src/py_weld.cpp
   src/py_reach.cpp
   src/py_trajectory.cpp
+  src/py_collision.cpp
 )
 target_link_libraries(_kuka_kdl PRIVATE kuka_kdl)
 target_compile_options(_kuka_kdl PRIVATE -Wall -Wextra)
@@ -30,7 +31,7 @@ set_target_properties(_kuka_kdl PROPERTIES
 # The pure-Python files and the two models, copied into the package folder at build time.
 set(_py_sources __init__.py __init__.pyi _kuka_kdl.pyi py.typed
   dynamics.py dynamics.pyi validation.py validation.pyi weld.py weld.pyi
-  reach.py reach.pyi trajectory.py trajectory.pyi _report.py)
+  reach.py reach.pyi trajectory.py trajectory.pyi collision.py collision.pyi _report.py)
 set(_py_outputs "")
 foreach(_f ${_py_sources})
   add_custom_command(OUTPUT ${KUKA_KDL_PYTHON_PACKAGE_DIR}/${_f}

@@ -245,7 +245,8 @@ if(KUKA_KDL_PYTHON)
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND _py_env "LD_PRELOAD=${_libasan}:${_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  foreach(_t model conventions ik ik_plugins dynamics validation weld reach trajectory examples package units)
+  foreach(_t model conventions ik ik_plugins dynamics validation weld reach trajectory collision examples package
+             units)
     add_test(NAME python.${_t}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_t}.py)
     set_tests_properties(python.${_t} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 900)

@@ -7,7 +7,7 @@ import os as _os
 
 from ._kuka_kdl import *  # noqa: F401,F403
 from ._kuka_kdl import __version__  # noqa: F401
-from . import dynamics, reach, trajectory, validation, weld  # noqa: F401
+from . import collision, dynamics, reach, trajectory, validation, weld  # noqa: F401
 from .validation import Finding, Report, validate  # noqa: F401
 
 _MODELS = ("kr16ks", "kr6")

@@ -3,6 +3,7 @@
 from os import PathLike
 from typing import Union
 
+from . import collision as collision
 from . import dynamics as dynamics
 from . import reach as reach
 from . import trajectory as trajectory
@@ -11,6 +12,7 @@ from . import weld as weld
 from .validation import Finding as Finding, Report as Report, validate as validate
 from ._kuka_kdl import (
     Chain as Chain,
+    CollisionError as CollisionError,
     IkSolutions as IkSolutions,
     IkSolver as IkSolver,
     IkSolverError as IkSolverError,

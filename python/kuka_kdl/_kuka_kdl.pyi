@@ -26,6 +26,8 @@ class ProgramError(InputError):
     source: str
     line: int
 
+class CollisionError(InputError): ...
+
 class IkSolverError(ValueError):
     code: int
     property: str

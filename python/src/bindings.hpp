@@ -7,6 +7,7 @@
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/model/unit_check.hpp>
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -28,18 +29,25 @@ inline py::list messageTexts(const std::vector<std::string>& v) {
   for (const std::string& s : v) l.append(messageText(s));
   return l;
 }
-/// Binds the three reports of a result class \p c, each the library's text as a str through messageText
-/// (the one shape of weld.WeldJob, reach.ReachMap and trajectory.Study, python/kuka_kdl/_report.py):
-/// json(\p json_args...) (the CLI's --json), text() (its summary.txt) and csv() (its samples' CSV).
+/// Binds the reports of a result class \p c that has no samples (collision.StateCheck): json(\p json_args...)
+/// (the CLI's --json) and text() (its text), each the library's text as a str through messageText.
 /// \p json_args: pybind11's names (and defaults) of \p json's arguments after the result.
 template <class T, class... JsonArgs, class... Names>
 void bindReport(py::class_<T>& c, std::string (*json)(const T&, JsonArgs...), std::string (*text)(const T&),
-                std::string (*csv)(const T&), const Names&... json_args) {
+                std::nullptr_t /*no csv*/, const Names&... json_args) {
   c.def(
       "json", [json](const T& r, JsonArgs... a) { return messageText(json(r, a...)); }, json_args...,
       "the JSON report (the CLI's --json)");
   c.def(
       "text", [text](const T& r) { return messageText(text(r)); }, "the summary text (the CLI's summary.txt)");
+}
+/// Binds the three reports of a result class \p c, each the library's text as a str through messageText
+/// (the one shape of weld.WeldJob, reach.ReachMap and trajectory.Study, python/kuka_kdl/_report.py):
+/// json(\p json_args...) (the CLI's --json), text() (its summary.txt) and csv() (its samples' CSV).
+template <class T, class... JsonArgs, class... Names>
+void bindReport(py::class_<T>& c, std::string (*json)(const T&, JsonArgs...), std::string (*text)(const T&),
+                std::string (*csv)(const T&), const Names&... json_args) {
+  bindReport(c, json, text, nullptr, json_args...);
   c.def(
       "csv", [csv](const T& r) { return messageText(csv(r)); }, "the samples as CSV (the CLI's)");
 }
@@ -111,10 +119,11 @@ struct PyChain {
 
 /// The exception classes of the module (set by bindErrors, used by every area).
 struct Exceptions {
-  static PyObject* input_error;    ///< kuka_kdl.InputError (base of the file loaders' errors)
-  static PyObject* model_error;    ///< kuka_kdl.ModelError (code, source, element, detail)
-  static PyObject* program_error;  ///< kuka_kdl.ProgramError (a weld program that does not parse)
-  static PyObject* unit_warning;   ///< kuka_kdl.UnitWarning (a UserWarning: a likely unit mistake)
+  static PyObject* input_error;      ///< kuka_kdl.InputError (base of the file loaders' errors)
+  static PyObject* model_error;      ///< kuka_kdl.ModelError (code, source, element, detail)
+  static PyObject* program_error;    ///< kuka_kdl.ProgramError (a weld program that does not parse)
+  static PyObject* collision_error;  ///< kuka_kdl.CollisionError (a mesh, shape or SRDF the collision model refuses)
+  static PyObject* unit_warning;     ///< kuka_kdl.UnitWarning (a UserWarning: a likely unit mistake)
 };
 
 /// Warns with kuka_kdl.UnitWarning of the hints of model::UnitCheck for joint values \p q ((dof,) or
@@ -137,5 +146,6 @@ void bindValidation(py::module_& m);
 void bindTask(py::module_& m);
 void bindReach(py::module_& m);
 void bindTrajectory(py::module_& m);
+void bindCollision(py::module_& m);
 
 }  // namespace kuka_kdl::python

@@ -3,6 +3,7 @@
 #include "bindings.hpp"
 #include "exceptions.hpp"
 
+#include <kuka_kdl/collision/geometry.hpp>
 #include <kuka_kdl/core/version.hpp>
 #include <kuka_kdl/task/weld_program.hpp>
 
@@ -13,6 +14,7 @@ namespace kuka_kdl::python {
 PyObject* Exceptions::input_error = nullptr;
 PyObject* Exceptions::model_error = nullptr;
 PyObject* Exceptions::program_error = nullptr;
+PyObject* Exceptions::collision_error = nullptr;
 PyObject* Exceptions::unit_warning = nullptr;
 
 namespace {}  // namespace
@@ -111,6 +113,11 @@ void bindErrors(py::module_& m) {
       "'no_such_link', 'no_chain'), source, element, detail, where; str() is the C++ what().");
   Exceptions::program_error = newException(m, "ProgramError", Exceptions::input_error,
                                            "A weld program that does not parse. Attributes: source, line, where.");
+  Exceptions::collision_error =
+      newException(m, "CollisionError", Exceptions::input_error,
+                   "Collision input the collision model refuses: a mesh that cannot be found or read, a URDF "
+                   "<collision> of zero size or not finite, an SRDF that is not well formed or names a link the "
+                   "model does not have. Attribute: where (the file and the element).");
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -133,8 +140,9 @@ void bindErrors(py::module_& m) {
     } catch (const core::InputError& e) {
       py::dict a;
       a["where"] = messageText(e.where());
+      const bool collision = dynamic_cast<const collision::CollisionError*>(&e) != nullptr;
       try {
-        raiseWith(Exceptions::input_error, e.what(), a);
+        raiseWith(collision ? Exceptions::collision_error : Exceptions::input_error, e.what(), a);
       } catch (py::error_already_set& set) {
         set.restore();
       }
@@ -157,4 +165,5 @@ PYBIND11_MODULE(_kuka_kdl, m) {
   kp::bindTask(m);
   kp::bindReach(m);
   kp::bindTrajectory(m);
+  kp::bindCollision(m);
 }
