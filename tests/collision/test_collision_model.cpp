@@ -158,11 +158,11 @@ TEST(CollisionMeshes, AMeshCubeIsAtTheDistanceOfTheBox) {
   const CollisionModel mesh = CollisionModel::fromModel(RobotModel::fromFile((dir / "mesh.urdf").string()));
   const CollisionModel box = CollisionModel::fromModel(RobotModel::fromFile((dir / "box.urdf").string()));
   for (const double x : {0.6, 0.45, 0.4, 0.35}) {
-    const StateCheck a = mesh.check(at(x), {}), b = box.check(at(x), {});
+    const StateCheck a = mesh.check(at(x), AllowedCollisionMatrix{}), b = box.check(at(x), AllowedCollisionMatrix{});
     EXPECT_FALSE(a.in_collision);
     EXPECT_NEAR(a.min_distance, b.min_distance, 1e-6) << x;  // the STL holds floats
   }
-  EXPECT_TRUE(mesh.check(at(0.2), {}).in_collision);
+  EXPECT_TRUE(mesh.check(at(0.2), AllowedCollisionMatrix{}).in_collision);
   std::filesystem::remove_all(dir);
 }
 

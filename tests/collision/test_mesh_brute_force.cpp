@@ -147,7 +147,7 @@ TEST(CollisionMeshes, FclAgreesWithABruteForceTriangleTestOnSmallMeshes) {
       const KDL::Frame fb = KDL::Frame(KDL::Vector(at, 0, 0)) * cm.bodies()[1].origin;
       const Brute brute =
           bruteForce(*cm.bodies()[0].geometry.mesh, cm.bodies()[0].origin, *cm.bodies()[1].geometry.mesh, fb);
-      const StateCheck s = cm.check(q, {});
+      const StateCheck s = cm.check(q, AllowedCollisionMatrix{});
       if (brute.crossing) {
         ++crossing;
         EXPECT_TRUE(s.in_collision) << "mesh " << k << " x " << at << test::seedTrace();
