@@ -82,6 +82,8 @@ class WeldJob(_report._Report):
     margins = property(lambda self: self._fields["margins"])
     violations = property(lambda self: list(self._fields["violations"]))
     notes = property(lambda self: list(self._fields["notes"]))
+    collisions = property(lambda self: self._fields["collisions"],
+                          doc="stage 6: the path's collision check (checked, first_collision, min_clearance, ...)")
     duration = property(lambda self: self._fields["duration_s"], doc="s")
     payload = property(lambda self: self._fields["payload_kg"], doc="kg")
 
@@ -161,8 +163,14 @@ def _number(value, what, kind=float, fn="weld.run"):
     return float(value)
 
 
+def _paths(paths, fn):
+    if isinstance(paths, (str, bytes, _os.PathLike)):
+        raise TypeError(f"{fn}: package_paths: expected a sequence of folders, got one {type(paths).__name__}")
+    return [_os.fspath(p) for p in paths]
+
+
 def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None, status=-1, dt=0.01,
-        ptp_override=1.0, source="<string>", max_samples=DEFAULT_MAX_SAMPLES):
+        ptp_override=1.0, source="<string>", max_samples=DEFAULT_MAX_SAMPLES, collisions=True, package_paths=()):
     """Runs a welding job, as ``kuka-kdl weld --json``.
 
     program: None (the built-in paper program), a path (os.PathLike, or a str without a newline), or the
@@ -175,7 +183,10 @@ def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None
     ptp_override: PTP speed as a fraction of the axis limits (0.01..1, rounded to whole percent).
     max_samples: the most path samples the job may take (task::WeldCell::max_samples): a
     longer path (duration / dt) is refused before it is sampled, the WeldJob's message
-    giving the estimate. Ctrl-C stops the job (KeyboardInterrupt) within a fraction of a second.
+    giving the estimate. collisions: check every path sample for collisions (the robot's links without the
+    adjacent pairs, the program's tool_shape and object lines), as the CLI does; False: as --no-collisions.
+    package_paths: folders package:// collision meshes are looked for in (then $ROS_PACKAGE_PATH).
+    Ctrl-C stops the job (KeyboardInterrupt) within a fraction of a second.
 
     Raises kuka_kdl.ProgramError (source, line) for a program that does not parse or cannot be read,
     kuka_kdl.ModelError for a robot that does not load, ValueError with the library's message for an
@@ -189,7 +200,8 @@ def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None
     if payload is not None:
         payload = _number(payload, "payload")
     native = _c.run(model, value, is_text, source, placement, tool, payload, _number(status, "status", int),
-                    _number(dt, "dt"), _number(ptp_override, "ptp_override"), max_samples)
+                    _number(dt, "dt"), _number(ptp_override, "ptp_override"), max_samples, bool(collisions),
+                    _paths(package_paths, "weld.run"))
     return WeldJob(native)
 
 
@@ -208,11 +220,13 @@ class PlacementSearch:
     found: a placement was accepted; outcome: 'ok' or 'no_solution' (message: why). placement: KUKA X, Y, Z,
     A, B, C (mm, deg) of the best workpiece BASE (B = C = 0), placement_frame its 4x4 matrix (m); score: the
     smaller of the axis-limit margin along the path and |A5| (deg); evaluated, accepted: placements counted;
-    job: the WeldJob at the best placement (with the grid's dt), None when none is found.
+    rejected: the placements rejected per reason (a dict: "out of reach", "no configuration", "shoulder margin",
+    "reach ratio", "path limits", "collision"); job: the WeldJob at the best placement (with the grid's dt),
+    None when none is found.
     """
 
     __slots__ = ("found", "outcome", "message", "placement", "placement_frame", "score", "evaluated", "accepted",
-                 "job")
+                 "rejected", "job")
 
     def __init__(self, native):
         self.found = bool(native["found"])
@@ -220,6 +234,7 @@ class PlacementSearch:
         self.message = native["message"] or None
         self.score = native["score"] if self.found else None
         self.evaluated, self.accepted = native["evaluated"], native["accepted"]
+        self.rejected = dict(native["rejected"])
         self.job = WeldJob(native["job"]) if self.found else None
         self.placement_frame = native["placement"] if self.found else None
         self.placement = tuple(_kuka_kdl.to_kuka_xyzabc(self.placement_frame).tolist()) if self.found else None
@@ -251,7 +266,7 @@ def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEF
                      a_step=DEFAULT_GRID["a_step"], max_reach_ratio=DEFAULT_GRID["max_reach_ratio"],
                      min_wrist_axis_distance=DEFAULT_GRID["min_wrist_axis_distance"], dt=DEFAULT_GRID["dt"],
                      tool=None, payload=None, status=-1, ptp_override=1.0, threads=0, progress=None,
-                     source="<string>"):
+                     source="<string>", collisions=True, package_paths=()):
     """Searches the grid of workpiece placements for the one that gives the job the largest margins, as
     ``kuka-kdl weld --search-placement`` (task::searchPlacement; docs/welding.md).
 
@@ -260,7 +275,9 @@ def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEF
     job is solved within every limit, the reach ratio is at most max_reach_ratio and the wrist centre at least
     min_wrist_axis_distance (m) from A1; dt: the evaluated jobs' sample period (s). threads: workers (0 = all
     cores, at most 256); the result does not depend on it. progress: callable(done, total) called with the
-    GIL now and then; an exception from it, and Ctrl-C, stop the search and propagate.
+    GIL now and then; an exception from it, and Ctrl-C, stop the search and propagate. collisions,
+    package_paths: as run(); with collisions the accepted placements are run with the collision check in score
+    order until one is collision-free. PlacementSearch.rejected counts the placements rejected per reason.
 
     Raises ValueError for a bad grid (a step not finite and > 0, more than MAX_PLACEMENTS placements) or cell,
     TypeError for arguments of the wrong type, as run(). No accepted placement is not an exception:
@@ -284,5 +301,5 @@ def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEF
     status = _number(status, "status", int, _SEARCH)
     ptp_override = _number(ptp_override, "ptp_override", fn=_SEARCH)
     native = _c.search_placement(model, value, is_text, source, tool, payload, status, ptp_override, grid, threads,
-                                 progress)
+                                 progress, bool(collisions), _paths(package_paths, _SEARCH))
     return PlacementSearch(native)

@@ -58,6 +58,8 @@ class WeldJob:
     @property
     def notes(self) -> List[str]: ...
     @property
+    def collisions(self) -> Dict[str, Any]: ...
+    @property
     def duration(self) -> float: ...
     @property
     def payload(self) -> float: ...
@@ -83,6 +85,8 @@ def run(
     ptp_override: float = ...,
     source: str = ...,
     max_samples: int = ...,
+    collisions: bool = ...,
+    package_paths: Sequence[Union[str, "os.PathLike[str]"]] = ...,
 ) -> WeldJob: ...
 
 DEFAULT_GRID: Dict[str, Any]
@@ -98,6 +102,7 @@ class PlacementSearch:
     score: Optional[float]
     evaluated: int
     accepted: int
+    rejected: Dict[str, int]
     job: Optional[WeldJob]
     def __bool__(self) -> bool: ...
 
@@ -121,4 +126,6 @@ def search_placement(
     threads: int = ...,
     progress: Optional[Callable[[int, int], Any]] = ...,
     source: str = ...,
+    collisions: bool = ...,
+    package_paths: Sequence[Union[str, "os.PathLike[str]"]] = ...,
 ) -> PlacementSearch: ...

@@ -6,6 +6,7 @@
 // program rule, the WeldJob object) is python/kuka_kdl/weld.py.
 #include "bindings.hpp"
 
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/task/krl.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
@@ -17,6 +18,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cstdint>
 #include <cmath>
@@ -206,6 +208,22 @@ py::dict jointDict(const task::JointUsage& u) {
                   "effort_limit"_a = number(u.effort_limit));
 }
 
+py::object contactDict(const std::optional<task::PathContact>& c) {
+  if (!c) return py::none();
+  return py::dict("sample"_a = c->sample, "t"_a = number(c->t), "segment"_a = c->segment,
+                  "group_a"_a = messageText(c->group_a), "group_b"_a = messageText(c->group_b),
+                  "distance_m"_a = number(c->distance),
+                  "point"_a = numbers(std::array<double, 3>{c->point.x(), c->point.y(), c->point.z()}.data(), 3));
+}
+
+// weldJson's "collisions" as json.loads gives it back.
+py::dict collisionsDict(const task::PathCollisions& c) {
+  if (!c.checked) return py::dict("checked"_a = false);
+  return py::dict("checked"_a = true, "samples"_a = c.samples, "pairs"_a = c.pairs, "colliding_samples"_a = c.colliding,
+                  "tool_shapes"_a = messageTexts(c.tool), "objects"_a = messageTexts(c.objects),
+                  "first_collision"_a = contactDict(c.first), "min_clearance"_a = contactDict(c.clearance));
+}
+
 // The fields of weld.WeldJob from the result itself (the values json.loads gives of weldJson's).
 py::dict fieldsDict(const PyWeldRun& w) {
   const task::WeldResult& r = w.result;
@@ -220,6 +238,7 @@ py::dict fieldsDict(const PyWeldRun& w) {
              "model"_a = messageText(w.inputs.header.model), "feasible_statuses"_a = r.feasible_statuses,
              "points"_a = points, "joints"_a = joints, "margins"_a = margins);
   d["message"] = r.solved() ? py::object(py::none()) : py::object(messageText(r.result.message));
+  d["collisions"] = collisionsDict(r.collisions);
   d["violations"] = messageTexts(r.violations);
   d["notes"] = messageTexts(r.notes);
   d["duration_s"] = number(r.duration);
@@ -246,15 +265,27 @@ py::dict jobDict(std::unique_ptr<PyWeldRun> w, unsigned dof) {
   return out;
 }
 
+// The robot's collision model for the job's stage 6 (collisions=True: the CLI's default), its meshes read
+// beside the URDF and in package_paths (then $ROS_PACKAGE_PATH).
+void addCollisionModel(const PyModel& robot, bool collisions, const std::vector<std::string>& package_paths,
+                       task::WeldCell& cell) {
+  if (!collisions) return;
+  collision::MeshOptions meshes;
+  meshes.package_paths = package_paths;
+  cell.collision =
+      std::make_shared<collision::CollisionModel>(collision::CollisionModel::fromModel(*robot.model, meshes));
+}
+
 py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::string& source, py::handle placement,
              py::handle tool, py::handle payload, py::handle status, double dt, double ptp_override,
-             py::handle max_samples) {
+             py::handle max_samples, bool collisions, const std::vector<std::string>& package_paths) {
   auto [prog, label] = weldProgram(program, is_text, source);
   const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
   auto w = std::make_unique<PyWeldRun>();
   w->program = std::move(prog);
   w->cell = weldCell("weld.run", placement, tool, payload, status, dt, ptp_override);
   w->cell.max_samples = intArgument<std::size_t>(max_samples, "weld.run: max_samples", 1, SIZE_MAX);
+  addCollisionModel(robot, collisions, package_paths, w->cell);
   const auto progress = pythonProgress();  // Ctrl-C stops the job (KeyboardInterrupt)
   w->inputs = {{robot.model->source(), robot.model->name(), chain.base, chain.tip}, label};
   w->joint_names = chain.jointNames();
@@ -292,13 +323,15 @@ task::PlacementGrid placementGrid(const py::dict& g, py::handle threads) {
 
 py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text, const std::string& source,
                          py::handle tool, py::handle payload, py::handle status, double ptp_override, const py::dict& g,
-                         py::handle threads, py::handle progress) {
+                         py::handle threads, py::handle progress, bool collisions,
+                         const std::vector<std::string>& package_paths) {
   auto [prog, label] = weldProgram(program, is_text, source);
   const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
   task::PlacementGrid grid = placementGrid(g, threads);
   auto w = std::make_unique<PyWeldRun>();
   w->program = std::move(prog);
   w->cell = weldCell("weld.search_placement", py::none(), tool, payload, status, grid.dt, ptp_override);
+  addCollisionModel(robot, collisions, package_paths, w->cell);
   const auto hook = pythonProgress(progress);
   grid.progress = [hook](long done, long total) {
     hook(static_cast<std::size_t>(done), static_cast<std::size_t>(total));
@@ -319,6 +352,9 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
   py::dict out("found"_a = s.found(), "outcome"_a = core::toString(s.result.outcome),
                "message"_a = messageText(s.result.message), "score"_a = s.score, "evaluated"_a = s.evaluated,
                "accepted"_a = s.accepted, "placement"_a = matrixArray(s.placement));
+  py::dict rejected;
+  for (const auto& [why, n] : s.rejected) rejected[py::str(why)] = n;
+  out["rejected"] = rejected;
   out["job"] = s.found() ? py::object(jobDict(std::move(w), chain.dof())) : py::object(py::none());
   return out;
 }
@@ -335,13 +371,13 @@ void bindTask(py::module_& m) {
       +[](const PyWeldRun& r) { return task::weldSummaryText(r.inputs, r.program, r.cell, r.result); },
       +[](const PyWeldRun& r) { return task::weldSamplesCsv(r.result, r.joint_names); });
   w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a, "status"_a,
-        "dt"_a, "ptp_override"_a, "max_samples"_a,
+        "dt"_a, "ptp_override"_a, "max_samples"_a, "collisions"_a, "package_paths"_a,
         "task::runWeldJob on robot's base_link -> flange chain (Ctrl-C stops it): a dict of outcome, solved, "
         "where, status, fields (as json.loads of task::weldJson has them), samples and points arrays, native.");
   w.def("search_placement", &searchPlacement, "robot"_a, "program"_a, "is_text"_a, "source"_a, "tool"_a, "payload"_a,
-        "status"_a, "ptp_override"_a, "grid"_a, "threads"_a, "progress"_a,
+        "status"_a, "ptp_override"_a, "grid"_a, "threads"_a, "progress"_a, "collisions"_a, "package_paths"_a,
         "task::searchPlacement on robot's base_link -> flange chain with the GIL released: a dict of found, outcome, "
-        "message, score, evaluated, accepted, placement (4x4) and job (run's dict, or None).");
+        "message, score, evaluated, accepted, rejected (per reason), placement (4x4) and job (run's dict, or None).");
   w.attr("MAX_PLACEMENTS") = task::kMaxPlacements;
   w.attr("DEFAULT_MAX_SAMPLES") = task::WeldCell{}.max_samples;
   w.def(

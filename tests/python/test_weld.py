@@ -46,7 +46,7 @@ def test_fields_equal_the_json(default_job):
     assert job.status == j["status"] and job.feasible_statuses == j["feasible_statuses"]
     assert job.message is None and j["message"] is None
     assert job.points == j["points"] and job.joints == j["joints"] and job.margins == j["margins"]
-    assert job.violations == j["violations"] and job.notes == j["notes"]
+    assert job.violations == j["violations"] and job.notes == j["notes"] and job.collisions == j["collisions"]
     assert job.duration == j["duration_s"] and job.payload == j["payload_kg"]
     assert job.program == weld.PAPER_PROGRAM_LABEL == j["program"]
     assert len(job.samples) == j["samples"]
@@ -98,8 +98,9 @@ def test_samples_equal_the_cli_csv(default_job, tmp_path):
     for name in ("q", "qd", "qdd", "tau"):
         assert getattr(s, name).shape == (m, 6) and getattr(s, name).dtype == np.float64
     assert s.tcp.shape == (m, 4, 4)
-    data = np.array([[float(r[i]) for i in range(len(header)) if header[i] != "motion"] for r in rows])
-    numeric = [h for h in header if h != "motion"]
+    text = ("motion", "collision_a", "collision_b")  # the columns that are not numbers
+    data = np.array([[float(r[i]) for i in range(len(header)) if header[i] not in text] for r in rows])
+    numeric = [h for h in header if h not in text]
     c = {h: data[:, i] for i, h in enumerate(numeric)}
 
     def close(a, b):
@@ -550,3 +551,20 @@ def test_non_utf8_names_in_the_job_and_its_krl(tmp_path):
     assert j.program_name.startswith("Schwei\ufffdnaht \ufffdt\ufffd")
     src, dat = j.krl()
     assert "Schwei\\xDFnaht \\xE9t\\xE9" in src and isinstance(dat, str)
+
+
+def test_the_path_is_checked_for_collisions_as_the_cli_does():
+    job = weld.run()
+    c = job.collisions
+    assert c["checked"] and c["first_collision"] is None and c["min_clearance"]["distance_m"] > 0.01
+    assert c["objects"] == ["floor", "table", "fixture"] and c["tool_shapes"] == ["torch_body", "torch_neck"]
+    assert weld.run(collisions=False).collisions == {"checked": False}
+    # a block around point 3: the torch runs into it on the seam P2 -> P3 (move 3), exit 1 like the CLI's
+    text = weld.paper_program_text().replace(
+        "object: fixture", "object: block box 0.1 0.1 0.1 frame=workpiece x=-0.109 y=0.87 z=0.8\nobject: fixture", 1)
+    blocked = weld.run(text, source="block.weld")
+    first = blocked.collisions["first_collision"]
+    assert blocked.outcome == "limits_exceeded" and first["group_a"] == "block" and first["segment"] == 2
+    assert blocked.violations[-1].startswith("collision: block - torch_")
+    with pytest.raises(TypeError, match="package_paths"):
+        weld.run(package_paths="/tmp")
