@@ -95,6 +95,28 @@ TEST_F(CliReach, JsonThreadsAndNoPlot) {
   EXPECT_EQ(readAll(a / "reach.csv"), readAll(b / "reach.csv"));
 }
 
+TEST_F(CliReach, CollisionsAreCheckedOnlyWhenAskedAndSaidEitherWay) {
+  const std::string model = test::urdfPath("kr16ks.urdf");
+  const ReachRun plain = run(model + kCoarse + " --no-plot --json --out " + (dir_ / "a").string());
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  const ReachRun checked =
+      run(model + kCoarse + " --collisions --floor -0.2 --no-plot --json --out " + (dir_ / "b").string());
+  ASSERT_EQ(checked.code, 0) << checked.err;
+  const auto a = nlohmann::json::parse(plain.out), b = nlohmann::json::parse(checked.out);
+  EXPECT_FALSE(a["collisions"]["checked"].get<bool>());
+  EXPECT_TRUE(b["collisions"]["checked"].get<bool>());
+  EXPECT_EQ(b["collisions"]["objects"], nlohmann::json::array({"floor"}));
+  EXPECT_GT(b["collisions"]["rejected_solutions"].get<long>(), 0);
+  EXPECT_LT(b["reachable"].get<long>(), a["reachable"].get<long>());
+  EXPECT_NE(readAll(dir_ / "b" / "summary.txt").find("collisions: checked"), std::string::npos);
+  const ReachRun self =
+      run(model + kCoarse + " --collisions --no-floor --no-plot --json --out " + (dir_ / "c").string());
+  ASSERT_EQ(self.code, 0) << self.err;
+  EXPECT_EQ(nlohmann::json::parse(self.out)["collisions"]["objects"], nlohmann::json::array());
+  EXPECT_EQ(run(model + kCoarse + " --floor -0.2 --no-plot --out " + (dir_ / "d").string()).code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "d"));
+}
+
 TEST_F(CliReach, WristCentreFixedOrientationAndProgress) {
   const fs::path out = dir_ / "w";
   const ReachRun r =

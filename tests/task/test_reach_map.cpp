@@ -2,6 +2,7 @@
 // the hole around A1 from the OPW geometry, the KUKA data-sheet reach of the KR 16 (1611 mm at the wrist
 // centre), the manipulability's closed form against KDL's Jacobian, and the map's own consistency
 // (threads, progress, CSV, option errors). Coarse grids and small regions keep it fast.
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/ik/chainiksolverpos_opw.hpp>
 #include <kuka_kdl/task/reach_map.hpp>
 
@@ -388,6 +389,41 @@ TEST(ReachMap, BadOptionsSayWhich) {
   const task::ReachMap m = task::computeReachMap(four, coarse());
   EXPECT_EQ(m.result.outcome, core::Outcome::invalid_input);
   EXPECT_EQ(m.result.where, "chain");
+}
+
+// --collisions: a solution counts only if its state is collision-free. A floor 0.3 m below the base: no
+// voxel below it is reached, no voxel is reached more often than without collisions, solutions are left out,
+// and the map does not depend on the threads.
+TEST(ReachMap, WithCollisionsASolutionCountsOnlyIfItsStateIsFree) {
+  const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
+  const KinematicChain kc = kr16();
+  task::ReachOptions plain = coarse();
+  task::ReachOptions o = coarse();
+  auto cm = std::make_shared<collision::CollisionModel>(collision::CollisionModel::fromModel(model));
+  cm->addObject("floor", collision::Geometry::halfSpace(), KDL::Frame(KDL::Vector(0, 0, -0.3)));
+  o.acm = collision::adjacentPairs(*cm);
+  o.acm.disable("base", "floor", collision::AcmReason::user);
+  o.collision = cm;
+  const task::ReachMap a = task::computeReachMap(kc, plain);
+  task::ReachMap b = task::computeReachMap(kc, o);
+  ASSERT_TRUE(b.result) << b.result.message;
+  EXPECT_TRUE(b.summary.collisions_checked);
+  EXPECT_FALSE(a.summary.collisions_checked);
+  EXPECT_EQ(b.summary.collision_objects, std::vector<std::string>{"floor"});
+  EXPECT_GT(b.summary.collision_rejected, 0u);
+  EXPECT_LT(b.summary.reachable, a.summary.reachable);
+  EXPECT_LT(b.summary.reached_targets, a.summary.reached_targets);
+  for (std::size_t i = 0; i < a.voxels.size(); ++i) {
+    EXPECT_LE(b.voxels[i].reached, a.voxels[i].reached);
+    if (b.voxels[i].centre.z() < -0.3) EXPECT_EQ(b.voxels[i].reached, 0u) << "a voxel below the floor";
+  }
+  const task::ReportHeader header{"kr16ks.urdf", "kr16ks", "base_link", "tool0"};
+  EXPECT_NE(task::reachSummaryText(header, b).find("collisions: checked: self-collision"), std::string::npos);
+  EXPECT_NE(task::reachSummaryText(header, a).find("collisions: not checked"), std::string::npos);
+  o.threads = 1;
+  task::ReachMap one = task::computeReachMap(kc, o);
+  EXPECT_EQ(task::reachCsv(one), task::reachCsv(b));
+  EXPECT_EQ(one.summary.collision_rejected, b.summary.collision_rejected);
 }
 
 }  // namespace

@@ -66,7 +66,10 @@ def slice_figure(plt, rows, i, j, res, title, labels, summary, overlay):
         ax.set_title(name, fontsize=10)
         ax.grid(alpha=0.2)
     fig.suptitle(title)
-    fig.tight_layout()
+    note = summary.get("collisions", {}).get("note")
+    if note:  # what was and was not checked, on the figure itself
+        fig.text(0.5, 0.01, "collisions: " + note, ha="center", fontsize=8, wrap=True)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     return fig
 
 

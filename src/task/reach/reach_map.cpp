@@ -535,8 +535,8 @@ std::string collisionNote(const ReachSummary& s) {
     return "not checked (joint limits only: self-collision, a floor and cell objects are ignored)";
   std::string objects;
   for (const std::string& o : s.collision_objects) objects += (objects.empty() ? "" : ", ") + core::printableText(o);
-  return "checked: self-collision (adjacent links not checked) and the objects " +
-         (objects.empty() ? std::string("(none)") : objects) + "; " + std::to_string(s.collision_rejected) +
+  return "checked: self-collision (adjacent links not checked), objects: " +
+         (objects.empty() ? std::string("none") : objects) + "; " + std::to_string(s.collision_rejected) +
          " in-limit solutions left out as colliding";
 }
 
