@@ -110,6 +110,7 @@ add_library(kuka_kdl
   src/view/scene_json.cpp
   src/view/result_paths.cpp
   src/view/path_files.cpp
+  src/view/state_collisions.cpp
   src/view/page.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_program.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_assets.cpp

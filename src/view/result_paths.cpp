@@ -38,6 +38,34 @@ std::string studyLabel(const task::StudyOptions& options) {
   return "trajectory study " + vec(options.from) + " -> " + vec(options.to);
 }
 
+std::optional<ContactView> contactView(const std::optional<task::PathContact>& c) {
+  if (!c) return std::nullopt;
+  return ContactView{c->sample, c->t, c->group_a, c->group_b, c->distance};
+}
+
+PathCollisionsView collisionsView(const task::PathCollisions& c, std::size_t samples) {
+  PathCollisionsView v;
+  if (!c.checked || c.sample_clearance.size() != samples) return v;  // as weld_path.csv has no columns then
+  v.checked = true;
+  v.clearance = c.sample_clearance;
+  v.collision = c.sample_collision;
+  v.pairs = c.pair_names;
+  v.first = contactView(c.first);
+  v.least = contactView(c.clearance);
+  return v;
+}
+
+// A program's shape in the base (\p placement composes a frame=workpiece one) or, for a tool shape, the flange.
+ShapeView shapeView(const task::CellShape& s, const KDL::Frame& placement) {
+  ShapeView v;
+  v.name = s.name;
+  v.shape = s.shape;
+  v.size = s.size;
+  v.mesh_file = s.mesh_file;
+  v.pose = s.frame == task::CellShape::Frame::workpiece ? placement * s.pose : s.pose;
+  return v;
+}
+
 }  // namespace
 
 PathView pathOf(const task::WeldResult& result, const task::WeldProgram& program, const task::WeldCell& cell,
@@ -57,6 +85,10 @@ PathView pathOf(const task::WeldResult& result, const task::WeldProgram& program
     ps.q = values(s.q);
     v.samples.push_back(std::move(ps));
   }
+  v.collisions = collisionsView(result.collisions, result.samples.size());
+  for (const task::CellShape& s : program.objects) v.objects.push_back(shapeView(s, cell.placement));
+  for (const task::CellShape& s : program.tool_shapes) v.tool_shapes.push_back(shapeView(s, cell.placement));
+  v.allowed = program.allowed_collisions;
   return v;
 }
 

@@ -171,6 +171,41 @@ Json opwJson(const model::KinematicChain& kc) {
           {"c3", m.g.c3}, {"c4", m.g.c4}, {"sign", m.sign}, {"offset", m.offset}, {"q3_stretched", m.q3Stretched()}};
 }
 
+Json contactJson(const std::optional<ContactView>& c) {
+  if (!c) return nullptr;
+  return {{"sample", c->sample}, {"t", c->t}, {"a", c->group_a}, {"b", c->group_b}, {"distance", number(c->distance)}};
+}
+
+Json pairsJson(const std::vector<std::pair<std::string, std::string>>& pairs) {
+  Json a = Json::array();
+  for (const auto& [x, y] : pairs) a.push_back({x, y});
+  return a;
+}
+
+// Per sample its clearance (null: +inf, no pair checked) and the index of its pair in collision (-1: none).
+Json collisionsJson(const PathCollisionsView& c) {
+  if (!c.checked) return nullptr;
+  Json clearance = Json::array();
+  for (double d : c.clearance) clearance.push_back(number(d));
+  return {{"clearance", std::move(clearance)},
+          {"pair", c.collision},
+          {"pairs", pairsJson(c.pairs)},
+          {"first", contactJson(c.first)},
+          {"least", contactJson(c.least)}};
+}
+
+Json shapesJson(const std::vector<ShapeView>& shapes) {
+  Json a = Json::array();
+  for (const ShapeView& s : shapes)
+    a.push_back(
+        {{"name", s.name}, {"shape", s.shape}, {"size", s.size}, {"mesh", s.mesh_file}, {"pose", frame(s.pose)}});
+  return a;
+}
+
+Json stateCollisionsJson(const StateCollisionsView& s) {
+  return {{"q", s.q}, {"pairs", pairsJson(s.pairs)}, {"least", contactJson(s.least)}, {"checked", s.checked}};
+}
+
 Json pathJson(const PathView& p) {
   Json o;
   o["kind"] = p.kind;
@@ -201,6 +236,9 @@ Json pathJson(const PathView& p) {
   o["points"] = std::move(points);
   o["workpiece"] = p.workpiece ? frame(*p.workpiece) : Json();
   o["tool"] = p.tool ? frame(*p.tool) : Json();
+  o["collisions"] = collisionsJson(p.collisions);
+  o["objects"] = shapesJson(p.objects);
+  o["tool_shapes"] = shapesJson(p.tool_shapes);
   return o;
 }
 
@@ -270,6 +308,7 @@ std::string sceneJson(const PageInputs& in) {
   j["meshes"] = meshesJson(in);
   j["opw"] = opwJson(kc);
   j["path"] = in.path ? pathJson(*in.path) : Json();
+  j["state_collisions"] = in.state_collisions ? stateCollisionsJson(*in.state_collisions) : Json();
   j["findings"] = in.report ? findingsJson(*in.report) : Json();
   j["valid"] = in.report ? Json(in.report->valid()) : Json();
   return j.dump(-1, ' ', false, Json::error_handler_t::replace);

@@ -274,18 +274,22 @@
 
   // ---------------------------------------------------------------- links, frames, joint axes
   var linkGroups = {}, linkMeshes = {}, frameHelpers = [], axisHelpers = [], comObjects = [], collisionObjects = [];
+  var groupMaterials = {};  // collision group (link, tool shape, cell object) -> the materials to colour red
   var showFindings = S.findings !== null;
+  var COLLISION_BLUE = 0x3355aa, COLLISION_RED = 0xff0000;
   S.links.forEach(function (link) {
     var group = new THREE.Group();
     group.name = link.name;
     scene.add(group);
     linkGroups[link.name] = group;
     linkMeshes[link.name] = [];
+    groupMaterials[link.name] = [];
     link.visuals.forEach(function (v) {
       var c = v.rgba || [0.75, 0.75, 0.75, 1];
       var mat = new THREE.MeshLambertMaterial({ color: new THREE.Color(c[0], c[1], c[2]), transparent: showFindings || c[3] < 1,
                                                  opacity: showFindings ? 0.45 : c[3] });
       var o = shapeObject(v, mat);
+      groupMaterials[link.name].push({ material: mat, colour: mat.color.getHex() });  // red in a collision
       o.mesh.userData.link = link.name;
       group.add(o.holder);
       linkMeshes[link.name].push(o.mesh);
@@ -294,12 +298,15 @@
     axes.visible = false;
     group.add(axes);
     frameHelpers.push(axes);
+    link.collisions.forEach(function (c) {  // shown with the "collision shapes" toggle
+      if (c.kind === 'mesh' && !S.meshes[c.mesh]) return;  // a mesh no visual names: not in the page
+      var mat = new THREE.MeshBasicMaterial({ color: COLLISION_BLUE, wireframe: true });
+      var o = shapeObject(c, mat);
+      group.add(o.holder);
+      collisionObjects.push(o.holder);
+      groupMaterials[link.name].push({ material: mat, colour: COLLISION_BLUE });
+    });
     if (showFindings) {
-      link.collisions.forEach(function (c) {
-        var o = shapeObject(c, new THREE.MeshBasicMaterial({ color: 0x3355aa, wireframe: true }));
-        group.add(o.holder);
-        collisionObjects.push(o.holder);
-      });
       if (link.inertial && link.inertial.mass > 0) {
         var r = 0.025 * Math.cbrt(link.inertial.mass);  // volume in proportion to the mass
         var com = new THREE.Mesh(new Sph(r, 16, 12), new THREE.MeshLambertMaterial({ color: 0x1a7f37 }));
@@ -342,7 +349,7 @@
     row.querySelector('label').textContent = j.name;
     var input = row.querySelector('input');
     input.min = r.lo; input.max = r.hi; input.step = 'any'; input.value = j.q0;
-    input.addEventListener('input', function () { q[i] = +input.value; update(); });
+    input.addEventListener('input', function () { q[i] = +input.value; sampleShown = null; update(); });
     jointsBox.appendChild(row);
     sliders.push({ row: row, input: input, value: row.querySelector('.value'), rot: rot });
   });
@@ -369,8 +376,9 @@
     kv.q = q.slice();
     kv.nearLimitSliders = sliders.filter(function (s) { return s.row.classList.contains('near'); }).length;
     if (torch && F[S.tip]) setMatrix(torch, F[S.tip]);
+    showCollisions();
   }
-  kv.setJoints = function (values) { q = values.slice(); update(); render(); return kv.fk(q); };
+  kv.setJoints = function (values) { q = values.slice(); sampleShown = null; update(); render(); return kv.fk(q); };
 
   // ---------------------------------------------------------------- the path (weld job, trajectory)
   var P = S.path, torch = null, cursor = null, pathLine = null, pathColours = {};
@@ -464,7 +472,7 @@
   function drawTorch() {
     if (!P.tool) return;
     var tcp = P.tool, len = Math.hypot(tcp[3], tcp[7], tcp[11]);
-    torch = new THREE.Group();
+    torch = torch || new THREE.Group();
     var g = new Cyl(0.008, 0.025, len, 16);
     g.rotateX(Math.PI / 2);
     var body = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: 0x555555 }));
@@ -484,7 +492,7 @@
     scrub.value = i;
     document.getElementById('time').textContent = 't = ' + P.t[i].toFixed(2) + ' s of ' + P.t[P.t.length - 1].toFixed(2) + ' s' +
         (P.motion[i] ? '  ' + P.motion[i].toUpperCase() : '');
-    if (P.q[i].length === S.joints.length) { q = P.q[i].slice(); update(); }
+    if (P.q[i].length === S.joints.length) { q = P.q[i].slice(); sampleShown = i; update(); }
     cursor.position.set(P.xyz[i][0], P.xyz[i][1], P.xyz[i][2]);
     kv.sample = i;
   }
@@ -503,7 +511,9 @@
     document.getElementById('pathlabel').textContent = (P.kind === 'weld' ? 'Weld job: ' : 'Trajectory: ') + P.label;
     drawPath();
     drawPoints();
+    drawCellShapes();
     drawTorch();
+    setupPathCollisions();
     cursor = new THREE.Mesh(new Sph(0.018, 12, 8), new THREE.MeshBasicMaterial({ color: 0xffcc00 }));
     scene.add(cursor);
     var scrub = document.getElementById('scrub');
@@ -520,6 +530,117 @@
     });
     kv.showSample = function (i) { showSample(i); render(); return kv.q; };
     showSample(0);
+  }
+
+  // ---------------------------------------------------------------- collisions (computed in C++, FCL)
+  // The page has no collision code: it shows what kuka-kdl computed, at the --joints state
+  // (S.state_collisions) and at each sample of a weld path (P.collisions), and draws the program's cell
+  // objects (in the base) and torch shapes (on the flange, in the torch group).
+  var cellObjects = [], redGroups = [], sampleShown = null, SC = S.state_collisions;
+  var Plane = THREE.PlaneBufferGeometry || THREE.PlaneGeometry;
+  function cellShapeObject(s, mat) {
+    if (s.shape === 'half_space') {  // the solid below its frame's xy plane: its top as a 6 m quad
+      var holder = new THREE.Group();
+      setMatrix(holder, s.pose);
+      holder.add(new THREE.Mesh(new Plane(6, 6), mat));
+      return holder;
+    }
+    if (s.shape === 'mesh') {
+      notes.push('cell shape \'' + s.name + '\': mesh \'' + s.mesh + '\' is not drawn (drawn as a 0.1 m box)');
+      return shapeObject({ kind: 'box', size: [0.1, 0.1, 0.1], origin: s.pose }, mat).holder;
+    }
+    return shapeObject({ kind: s.shape, size: s.size, radius: s.size[0], length: s.size[1], origin: s.pose }, mat).holder;
+  }
+  function addCellShape(s, parent, floor) {
+    var colour = floor ? 0x99998a : 0x8c7a66;
+    var mat = new THREE.MeshLambertMaterial({ color: colour, transparent: true, opacity: floor ? 0.25 : 0.6,
+                                              side: THREE.DoubleSide, depthWrite: !floor });
+    var o = cellShapeObject(s, mat);
+    parent.add(o);
+    cellObjects.push(o);
+    groupMaterials[s.name] = [{ material: mat, colour: colour }];
+  }
+  function drawCellShapes() {
+    (P.objects || []).forEach(function (s) { addCellShape(s, scene, s.shape === 'half_space'); });
+    if ((P.tool_shapes || []).length) {
+      torch = torch || new THREE.Group();
+      P.tool_shapes.forEach(function (s) { addCellShape(s, torch, false); });
+      scene.add(torch);
+    }
+    kv.cellObjects = (P.objects || []).length;
+    kv.toolShapes = (P.tool_shapes || []).length;
+  }
+  function restingTint(name) {
+    return name === selected ? 0xffaa00 : findingLinks && findingLinks[name] ? 0x880000 : 0x000000;
+  }
+  function paint(name, red) {
+    (groupMaterials[name] || []).forEach(function (m) { m.material.color.setHex(red ? COLLISION_RED : m.colour); });
+    if (linkMeshes[name]) tint(name, red ? 0x660000 : restingTint(name));
+  }
+  // The groups shown red: those of the state's pairs in collision.
+  function setRed(groups) {
+    redGroups.forEach(function (g) { paint(g, false); });
+    redGroups = groups.filter(function (g, i) { return groups.indexOf(g) === i && groupMaterials[g]; }).sort();
+    redGroups.forEach(function (g) { paint(g, true); });
+    kv.collidingGroups = redGroups.slice();
+  }
+  function mm(d) { return (1000 * d).toFixed(1) + ' mm'; }
+  function pairText(p) { return p[0] + ' \u2013 ' + p[1]; }
+  function sameQ(a, b) {
+    if (a.length !== b.length) return false;
+    for (var i = 0; i < a.length; i++) if (Math.abs(a[i] - b[i]) > 1e-9) return false;
+    return true;
+  }
+  function sampleCollisions(i) {
+    var C = P.collisions, k = C.pair[i], d = C.clearance[i], at = 'at t = ' + P.t[i].toFixed(2) + ' s: ';
+    if (k >= 0) return { groups: C.pairs[k].slice(), text: at + 'in collision: ' + pairText(C.pairs[k]) };
+    return { groups: [], text: at + (d === null ? 'no pair checked' : 'clearance ' + mm(d)) };
+  }
+  function jointsCollisions() {
+    var groups = [];
+    SC.pairs.forEach(function (p) { groups.push(p[0], p[1]); });
+    var text = SC.pairs.length ? 'at --joints: in collision: ' + SC.pairs.map(pairText).join('; ')
+                               : 'at --joints: no collision' + (SC.least ? '; least distance ' + mm(SC.least.distance) +
+                                                                 ': ' + pairText([SC.least.a, SC.least.b]) : '');
+    return { groups: groups, text: text };
+  }
+  // What is known of the sliders' state: a checked path sample's pair, the --joints state's pairs, or nothing.
+  function showCollisions() {
+    var r, state;
+    if (sampleShown !== null && P && P.collisions) {
+      r = sampleCollisions(sampleShown); state = 'sample';
+    } else if (SC && sameQ(q, SC.q)) {
+      r = jointsCollisions(); state = 'joints';
+    } else if (SC || (P && P.collisions)) {
+      r = { groups: [], text: 'collisions are known only at the --joints state and along the path: not here' };
+      state = 'unknown';
+    } else {
+      r = { groups: [], text: 'collisions: not checked (kuka-kdl view --joints checks that state, kuka-kdl weld its path)' };
+      state = 'none';
+    }
+    setRed(r.groups);
+    document.getElementById('collisionstate').textContent = r.text;
+    kv.collisionState = state;
+    kv.collisionText = r.text;
+  }
+  // The path's line: its first collision (with the depth) or its least clearance, and a button to go there.
+  function setupPathCollisions() {
+    var C = P.collisions, line = document.getElementById('pathclearance'), jump = document.getElementById('clearancejump');
+    var c = C ? C.first || C.least : null, text;
+    if (!C) text = P.kind === 'weld' ? 'collisions: not checked along this path' : '';
+    else if (C.first) text = 'first collision at t = ' + c.t.toFixed(2) + ' s: ' + pairText([c.a, c.b]) + ', depth ' + mm(-c.distance);
+    else if (C.least) text = 'least clearance ' + mm(c.distance) + ': ' + pairText([c.a, c.b]) + ' at t = ' + c.t.toFixed(2) + ' s';
+    else text = 'collisions: no pair checked';
+    line.textContent = text;
+    jump.style.display = c ? 'inline' : 'none';
+    jump.addEventListener('click', function () {
+      anim.playing = false;
+      document.getElementById('play').textContent = 'Play';
+      showSample(c.sample);
+      render();
+    });
+    kv.pathClearance = text;
+    kv.clearanceSample = c ? c.sample : null;
   }
 
   // ---------------------------------------------------------------- validator findings
@@ -589,6 +710,12 @@
   if (S.findings) setupFindings();
   toggle('frames', frameHelpers);
   toggle('axes', axisHelpers);
+  document.getElementById('collision').checked = showFindings;  // the validator's view shows them at first
+  toggle('collision', collisionObjects);
+  toggle('cell', cellObjects);
+  document.getElementById('cellbox').style.display = cellObjects.length ? 'inline' : 'none';
+  kv.visibleCollisionShapes = function () { return collisionObjects.filter(function (o) { return o.visible; }).length; };
+  kv.visibleCellShapes = function () { return cellObjects.filter(function (o) { return o.visible; }).length; };
   document.getElementById('notes').textContent = notes.join('\n');
   resetView();
   update();
@@ -601,6 +728,7 @@
   kv.linkMeshes = meshCount;
   kv.frames = frameHelpers.length;
   kv.jointAxes = axisHelpers.length;
+  kv.collisionShapes = collisionObjects.length;
   kv.notes = notes;
   kv.scene = scene;
   kv.resetView = function () { resetView(); render(); };

@@ -2,6 +2,7 @@
 // weld job's and trajectory study's files read back, bad inputs give clear errors.
 #include "support/test_support.hpp"
 
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/ik/opw_model.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/task/trajectory_report.hpp>
@@ -18,6 +19,7 @@
 #include <cctype>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <tuple>
 
@@ -494,6 +496,207 @@ TEST(ViewTrajectoryFiles, ReadBack) {
   EXPECT_EQ(p.samples[1].tcp, KDL::Vector(1, 2, 3.1));
   EXPECT_EQ(p.label, "trajectory study [1,2,3] -> [1,2,3.1]");
   EXPECT_THROW(view::trajectoryPathFromFiles("{", csv, "t"), view::ViewInputError);
+}
+
+// ---------------------------------------------------------------- collisions (issue 26)
+
+// The paper program with a block in the path (before the fixture): the job's first collision is the block's.
+std::string blockedProgramText() {
+  std::string text = kuka_kdl::task::paperProgramText();
+  const std::size_t at = text.find("object: fixture");
+  return text.insert(at, "object: block box 0.1 0.1 0.1 frame=workpiece x=-0.109 y=0.87 z=0.8\n");
+}
+
+class ViewCollisions : public ::testing::Test {
+ protected:
+  struct Job {
+    kuka_kdl::task::WeldProgram program;
+    kuka_kdl::task::WeldResult result;
+    std::string json, csv;
+  };
+  static Job run(const kuka_kdl::task::WeldProgram& program) {
+    Job j{program, kuka_kdl::task::runWeldJob(chain(), program, cell()), "", ""};
+    j.json = kuka_kdl::task::weldJson({{"kr16ks", kr16ks().name(), "base_link", "flange"}, "p.weld"}, program, cell(),
+                                      j.result);
+    j.csv = kuka_kdl::task::weldSamplesCsv(j.result, chain().jointNames());
+    return j;
+  }
+  static const kuka_kdl::KinematicChain& chain() {
+    static const auto kc = kr16ks().chain("base_link", "flange");
+    return kc;
+  }
+  static const kuka_kdl::collision::CollisionModel& robot() {
+    static const auto m = kuka_kdl::collision::CollisionModel::fromModel(kr16ks());
+    return m;
+  }
+  static const kuka_kdl::task::WeldCell& cell() {
+    static const kuka_kdl::task::WeldCell c = [] {
+      kuka_kdl::task::WeldCell cell = kuka_kdl::task::defaultWeldCell();
+      cell.collision = std::make_shared<kuka_kdl::collision::CollisionModel>(robot());
+      return cell;
+    }();
+    return c;
+  }
+  static void SetUpTestSuite() {
+    free_ = new Job(run(kuka_kdl::task::paperProgram()));
+    blocked_ = new Job(run(kuka_kdl::task::parseProgram(blockedProgramText(), "blocked.weld")));
+  }
+  static void TearDownTestSuite() {
+    delete free_;
+    delete blocked_;
+  }
+  static Job *free_, *blocked_;
+};
+ViewCollisions::Job* ViewCollisions::free_ = nullptr;
+ViewCollisions::Job* ViewCollisions::blocked_ = nullptr;
+
+void expectSameContact(const std::optional<view::ContactView>& a, const std::optional<view::ContactView>& b) {
+  ASSERT_EQ(a.has_value(), b.has_value());
+  if (!a) return;
+  EXPECT_EQ(std::tie(a->sample, a->group_a, a->group_b), std::tie(b->sample, b->group_a, b->group_b));
+  EXPECT_NEAR(a->t, b->t, 1e-12);
+  EXPECT_NEAR(a->distance, b->distance, 1e-12);
+}
+
+void expectSameShapes(const std::vector<view::ShapeView>& a, const std::vector<view::ShapeView>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(std::tie(a[i].name, a[i].shape, a[i].size, a[i].mesh_file),
+              std::tie(b[i].name, b[i].shape, b[i].size, b[i].mesh_file));
+    EXPECT_TRUE(KDL::Equal(a[i].pose, b[i].pose, 1e-9)) << a[i].name;
+  }
+}
+
+// pathOf and weldPathFromFiles give the same collisions: per sample to the CSV's 9 digits, the rest exactly.
+void expectSameCollisions(const view::PathView& of, const view::PathView& files) {
+  const view::PathCollisionsView &a = of.collisions, &b = files.collisions;
+  ASSERT_TRUE(a.checked && b.checked);
+  ASSERT_EQ(a.clearance.size(), of.samples.size());
+  ASSERT_EQ(b.clearance.size(), a.clearance.size());
+  for (std::size_t i = 0; i < a.clearance.size(); ++i)
+    ASSERT_NEAR(a.clearance[i], b.clearance[i], 1e-8 * std::max(1.0, std::abs(a.clearance[i]))) << i;
+  EXPECT_EQ(a.collision, b.collision);
+  EXPECT_EQ(a.pairs, b.pairs);
+  expectSameContact(a.first, b.first);
+  expectSameContact(a.least, b.least);
+  expectSameShapes(of.objects, files.objects);
+  expectSameShapes(of.tool_shapes, files.tool_shapes);
+  EXPECT_EQ(of.allowed, files.allowed);
+}
+
+TEST_F(ViewCollisions, TheFreePathHasItsClearanceAndNoCollision) {
+  ASSERT_TRUE(free_->result.solved()) << free_->result.result.message;
+  const view::PathView of = view::pathOf(free_->result, free_->program, cell(), "p.weld");
+  ASSERT_TRUE(of.collisions.checked);
+  EXPECT_FALSE(of.collisions.first);
+  ASSERT_TRUE(of.collisions.least);
+  EXPECT_GT(of.collisions.least->distance, 0);
+  EXPECT_EQ(of.collisions.least->distance, free_->result.collisions.clearance->distance);
+  EXPECT_TRUE(std::all_of(of.collisions.collision.begin(), of.collisions.collision.end(), [](int k) { return k < 0; }));
+  // The objects in the base: frame=workpiece ones composed with the placement; the tool shapes on the flange.
+  ASSERT_EQ(of.objects.size(), 3u);
+  EXPECT_EQ(of.objects[1].name, "table");
+  EXPECT_TRUE(KDL::Equal(of.objects[1].pose, cell().placement * KDL::Frame(KDL::Vector(-0.15, 1.0, 0.3)), 1e-12));
+  ASSERT_EQ(of.tool_shapes.size(), 2u);
+  EXPECT_EQ(of.tool_shapes[0].pose, free_->program.tool_shapes[0].pose);
+  expectSameCollisions(of, view::weldPathFromFiles(free_->json, free_->csv, "out"));
+}
+
+TEST_F(ViewCollisions, TheBlockedPathCollidesWithTheBlock) {
+  ASSERT_TRUE(blocked_->result.solved()) << blocked_->result.result.message;
+  const view::PathView of = view::pathOf(blocked_->result, blocked_->program, cell(), "p.weld");
+  ASSERT_TRUE(of.collisions.first);
+  const view::ContactView& first = *of.collisions.first;
+  EXPECT_TRUE(first.group_a == "block" || first.group_b == "block") << first.group_a << " " << first.group_b;
+  EXPECT_LT(first.distance, 0);
+  const int k = of.collisions.collision.at(first.sample);
+  ASSERT_GE(k, 0);
+  EXPECT_EQ(of.collisions.pairs[static_cast<std::size_t>(k)], std::make_pair(first.group_a, first.group_b));
+  for (std::size_t i = 0; i < first.sample; ++i) EXPECT_LT(of.collisions.collision[i], 0) << i;
+  const view::PathView files = view::weldPathFromFiles(blocked_->json, blocked_->csv, "out");
+  expectSameCollisions(of, files);
+  // The scene has them for the page.
+  view::PageInputs in = inputs(kr16ks(), chain());
+  in.path = files;
+  const json s = json::parse(view::sceneJson(in));
+  EXPECT_EQ(s["path"]["collisions"]["first"]["sample"], first.sample);
+  EXPECT_EQ(s["path"]["collisions"]["pair"][first.sample], k);
+  EXPECT_EQ(s["path"]["collisions"]["clearance"].size(), of.samples.size());
+  EXPECT_EQ(s["path"]["objects"].size(), 4u);
+  EXPECT_EQ(s["path"]["tool_shapes"].size(), 2u);
+  EXPECT_TRUE(s["state_collisions"].is_null());
+}
+
+// Files from before the collision check (no columns, no keys) still load, with nothing checked.
+TEST_F(ViewCollisions, OldFilesWithoutTheColumnsLoad) {
+  std::istringstream in(free_->csv);
+  std::string line, old_csv;
+  while (std::getline(in, line)) {
+    for (int n = 0; n < 3; ++n) line.erase(line.rfind(','));
+    old_csv += line + "\n";
+  }
+  json j = json::parse(free_->json);
+  j.erase("collisions");
+  j.erase("cell_shapes");
+  const view::PathView p = view::weldPathFromFiles(j.dump(), old_csv, "out");
+  EXPECT_EQ(p.samples.size(), free_->result.samples.size());
+  EXPECT_FALSE(p.collisions.checked);
+  EXPECT_TRUE(p.collisions.clearance.empty() && p.objects.empty() && p.tool_shapes.empty());
+  view::PageInputs pi = inputs(kr16ks(), chain());
+  pi.path = p;
+  EXPECT_TRUE(json::parse(view::sceneJson(pi))["path"]["collisions"].is_null());
+  // A job run with --no-collisions writes no columns either: nothing checked.
+  kuka_kdl::task::WeldResult unchecked = free_->result;
+  unchecked.collisions = {};
+  EXPECT_FALSE(view::pathOf(unchecked, free_->program, cell(), "p").collisions.checked);
+}
+
+// Group names with commas and quotes are quoted in the CSV (RFC 4180) and read back; inf is no pair checked.
+TEST(ViewCollisionFiles, QuotedPairNamesAndInfiniteClearance) {
+  const std::string summary =
+      R"({"placement": {"x": 0, "y": 0, "z": 0, "a": 0, "b": 0, "c": 0}, "tool": {"x": 0, "y": 0, "z": 0, "a": 0,)"
+      R"( "b": 0, "c": 0}, "points": [], "collisions": {"checked": true, "first_collision": {"sample": 1, "t": 0.01,)"
+      R"( "group_a": "a,\"b\"", "group_b": "c", "distance_m": -0.002}, "min_clearance": null}})";
+  const std::string csv =
+      "t,x,y,z,q_a1,clearance,collision_a,collision_b\n0,0,0,0,0,inf,,\n"
+      "0.01,0,0,0,0,-0.002,\"a,\"\"b\"\"\",c\n";
+  const view::PathView p = view::weldPathFromFiles(summary, csv, "w");
+  ASSERT_TRUE(p.collisions.checked);
+  EXPECT_TRUE(std::isinf(p.collisions.clearance[0]));
+  EXPECT_EQ(p.collisions.collision, (std::vector<int>{-1, 0}));
+  ASSERT_EQ(p.collisions.pairs.size(), 1u);
+  EXPECT_EQ(p.collisions.pairs[0].first, "a,\"b\"");
+  ASSERT_TRUE(p.collisions.first);
+  EXPECT_EQ(p.collisions.first->group_a, "a,\"b\"");
+  EXPECT_FALSE(p.collisions.least);
+  EXPECT_THROW(
+      view::weldPathFromFiles(summary, "t,x,y,z,q_a1,clearance,collision_a,collision_b\n0,0,0,0,0,1,a,\n", "w"),
+      view::ViewInputError);
+}
+
+// The --joints state's check: FCL through the collision model, every pair in collision, the least distance.
+TEST_F(ViewCollisions, TheJointsStateIsCheckedWithTheCellShapes) {
+  const view::StateCollisionsView zero = view::stateCollisions(robot(), chain(), std::vector<double>(6, 0.0));
+  EXPECT_TRUE(zero.pairs.empty());
+  ASSERT_TRUE(zero.least);
+  EXPECT_GT(zero.least->distance, 0);
+  // The blocked job's first colliding sample, with the program's shapes: the job's pair is among those found.
+  const view::PathView path = view::pathOf(blocked_->result, blocked_->program, cell(), "p.weld");
+  const view::ContactView& first = *path.collisions.first;
+  const std::vector<double> q = path.samples[first.sample].q;
+  const view::StateCollisionsView s = view::stateCollisions(robot(), chain(), q, &path);
+  EXPECT_EQ(s.q, q);
+  EXPECT_NE(std::find(s.pairs.begin(), s.pairs.end(), std::make_pair(first.group_a, first.group_b)), s.pairs.end());
+  ASSERT_TRUE(s.least);
+  EXPECT_LT(s.least->distance, 0);
+  EXPECT_NE(s.checked.find("objects: floor, table, block, fixture"), std::string::npos) << s.checked;
+  view::PageInputs in = inputs(kr16ks(), chain());
+  in.joints = q;
+  in.state_collisions = s;
+  const json scene = json::parse(view::sceneJson(in));
+  EXPECT_EQ(scene["state_collisions"]["pairs"].size(), s.pairs.size());
+  EXPECT_EQ(scene["state_collisions"]["q"].get<std::vector<double>>(), q);
+  EXPECT_THROW(view::stateCollisions(robot(), chain(), {0, 0}), std::invalid_argument);
 }
 
 }  // namespace

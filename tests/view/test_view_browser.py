@@ -492,3 +492,132 @@ def test_broken_meshes_are_noted_not_logged(browser, tmp_path):
     assert "mesh 'package://kr6_test/meshes/cut.stl' is not an STL file" in notes, notes
     assert "mesh 'meshes/nan.stl' is not an STL file the viewer can read" in notes, notes
     assert "mesh 'meshes/bad.dae' is not a COLLADA file three.js can read" in notes, notes
+
+
+# ---------------------------------------------------------------- collisions (issue 26)
+
+def red_meshes(browser):
+    """The meshes drawn in the collision red (a material colour 0xff0000), by their collision group."""
+    return browser.js("var n = 0; window.kukaView.scene.traverse(function (o) {"
+                      " if (o.isMesh && o.material && o.material.color && o.material.color.getHex() === 0xff0000) n++; });"
+                      " return n;")
+
+
+def dash(a, b):
+    return "%s \u2013 %s" % (a, b)
+
+
+def test_collision_toggle_hides_and_shows(browser, pages):
+    load(browser, pages["kr16ks"])
+    urdf = os.path.join(SRC, "urdf", "kr16ks.urdf")
+    shapes = sum(len(l.findall("collision")) for l in ET.parse(urdf).getroot().iter("link"))
+    k = browser.js("var k = window.kukaView; return [k.collisionShapes, k.visibleCollisionShapes(), k.collisionState,"
+                   " k.collisionText];")
+    assert k[0] == shapes == 31 and k[1] == 0
+    assert k[2] == "none" and "not checked" in k[3]
+    browser.click("#collision")
+    assert browser.js("return window.kukaView.visibleCollisionShapes();") == shapes
+    not_blank(browser, "view_collision_shapes.png")
+    browser.click("#collision")
+    assert browser.js("return window.kukaView.visibleCollisionShapes();") == 0
+
+
+def blocked_weld(tmp_path):
+    """The paper program with a 0.1 m block in the torch's way (before the fixture), run with --out."""
+    text = open(os.path.join(SRC, "programs", "kr16ks_welding_paper.weld")).read()
+    at = text.index("object: fixture")
+    program = tmp_path / "blocked.weld"
+    program.write_text(text[:at] + "object: block box 0.1 0.1 0.1 frame=workpiece x=-0.109 y=0.87 z=0.8\n" + text[at:])
+    out = tmp_path / "blocked"
+    run("weld", str(program), "--out", str(out), "--no-plot", ok=(1,))  # exit 1: a collision is a violation
+    return out
+
+
+def test_weld_path_in_collision_shows_red_at_the_first_colliding_sample(browser, tmp_path):
+    out = blocked_weld(tmp_path)
+    summary = json.load(open(out / "summary.json"))
+    first = summary["collisions"]["first_collision"]
+    with open(out / "weld_path.csv") as f:
+        rows = list(csv.DictReader(f))
+    s = load(browser, str(out / "weld_cell.html"))
+    k = browser.js("var k = window.kukaView; return {text: k.pathClearance, sample: k.clearanceSample,"
+                   " objects: k.cellObjects, tools: k.toolShapes, state: k.collisionState, red: k.collidingGroups};")
+    assert k["text"] == "first collision at t = %.2f s: %s, depth %.1f mm" % (
+        first["t"], dash(first["group_a"], first["group_b"]), -1000 * first["distance_m"]), k["text"]
+    assert k["sample"] == first["sample"]
+    assert k["objects"] == len(summary["cell_shapes"]["objects"]) == 4 and k["tools"] == 2
+    assert k["state"] == "sample" and k["red"] == [] and red_meshes(browser) == 0  # sample 0 is free
+    assert browser.js("return document.getElementById('pathclearance').textContent;") == k["text"]
+    browser.click("#clearancejump")
+    got = browser.js("var k = window.kukaView; return {sample: k.sample, red: k.collidingGroups, text: k.collisionText};")
+    assert got["sample"] == first["sample"]
+    assert got["red"] == sorted([first["group_a"], first["group_b"]]) == ["block", "torch_neck"]
+    assert red_meshes(browser) == 2  # the block and the torch's neck (the links' collision shapes are hidden)
+    assert "in collision: " + dash(first["group_a"], first["group_b"]) in got["text"]
+    # Every sample's pair is the CSV's.
+    pairs = browser.js("var C = window.KUKA_SCENE.path.collisions; return C.pair.map(function (k) {"
+                       " return k < 0 ? '' : C.pairs[k].join(' '); });")
+    assert pairs == [(r["collision_a"] + " " + r["collision_b"]).strip() for r in rows]
+    assert sum(1 for p in pairs if p) == summary["collisions"]["colliding_samples"] > 0
+    not_blank(browser, "view_weld_collision.png")
+    # The sliders moved off the sample: nothing is known there, nothing is red.
+    browser.js("var s = document.querySelectorAll('#joints input')[0]; s.value = +s.value + 0.1;"
+               " s.dispatchEvent(new Event('input'));")
+    got = browser.js("var k = window.kukaView; return [k.collisionState, k.collidingGroups, k.collisionText];")
+    assert got[0] == "unknown" and got[1] == []
+    assert "known only at the --joints state and along the path" in got[2]
+    assert red_meshes(browser) == 0
+    # view --weld of the folder reads the same collisions from the files.
+    page = str(tmp_path / "w.html")
+    run("view", "kr16ks", "--weld", str(out), "--out", page)
+    (a, scene_a), (b, scene_b) = scene_split(open(page).read()), scene_split(open(out / "weld_cell.html").read())
+    assert a == b and near_json(scene_a, scene_b)
+
+
+def test_default_weld_shows_its_clearance_and_no_red(browser, pages):
+    load(browser, pages["weld"])
+    summary = json.load(open(os.path.join(pages["weld_dir"], "summary.json")))
+    m = summary["collisions"]["min_clearance"]
+    assert summary["collisions"]["first_collision"] is None
+    want = "least clearance %.1f mm: %s at t = %.2f s" % (1000 * m["distance_m"], dash(m["group_a"], m["group_b"]), m["t"])
+    k = browser.js("var k = window.kukaView; return [k.pathClearance, k.cellObjects, k.toolShapes,"
+                   " window.KUKA_SCENE.path.collisions.pair.filter(function (p) { return p >= 0; }).length];")
+    assert k[0] == want, (k[0], want)
+    assert k[1] == 3 and k[2] == 2 and k[3] == 0
+    browser.click("#clearancejump")
+    got = browser.js("var k = window.kukaView; return [k.sample, k.collidingGroups, k.collisionText];")
+    assert got[0] == m["sample"] and got[1] == []
+    assert "clearance %.1f mm" % (1000 * m["distance_m"]) in got[2]
+    assert red_meshes(browser) == 0
+    browser.click("#cell")
+    assert browser.js("return window.kukaView.visibleCellShapes();") == 0
+    browser.click("#cell")
+    assert browser.js("return window.kukaView.visibleCellShapes();") == 5
+
+
+def test_joints_state_in_collision_is_red_only_there(browser, tmp_path):
+    q = "0,-90,154,0,0,0"
+    out = str(tmp_path / "q.html")
+    run("view", "kr16ks", "--joints", q, "--deg", "--out", out)
+    ref = json.loads(run("collisions", "kr16ks", "--joints", q, "--deg", "--json", ok=(1,)).stdout)
+    load(browser, out)
+    first = ref["first_collision"]
+    k = browser.js("var k = window.kukaView; return [k.collisionState, k.collidingGroups, k.collisionText, k.q];")
+    assert k[0] == "joints"
+    assert sorted([first["group_a"], first["group_b"]]) == ["link_2", "link_4"]
+    assert set(["link_2", "link_4"]) <= set(k[1])
+    assert "at --joints: in collision: " in k[2] and dash("link_2", "link_4") in k[2]
+    red = browser.js("var n = {}; window.kukaView.scene.traverse(function (o) { if (o.isMesh && o.userData.link &&"
+                     " o.material.color.getHex() === 0xff0000) n[o.userData.link] = (n[o.userData.link] || 0) + 1; });"
+                     " return n;")
+    urdf = ET.parse(os.path.join(SRC, "urdf", "kr16ks.urdf")).getroot()
+    visuals = {l.get("name"): len(l.findall("visual")) for l in urdf.iter("link")}
+    assert {g: red.get(g, 0) for g in k[1]} == {g: visuals[g] for g in k[1]}  # every visual of each group red
+    assert set(red) == set(k[1])
+    state_q = k[3]
+    browser.js("window.kukaView.setJoints([0, -1.2, 1.3, 0, 0.5, 0]);")
+    k = browser.js("var k = window.kukaView; return [k.collisionState, k.collidingGroups, k.collisionText];")
+    assert k[0] == "unknown" and k[1] == [] and "known only at the --joints state" in k[2]
+    browser.js("window.kukaView.setJoints(arguments[0]);", state_q)
+    assert browser.js("return window.kukaView.collisionState;") == "joints"
+    not_blank(browser, "view_joints_collision.png")

@@ -1,8 +1,10 @@
 // kuka-kdl view: one self-contained HTML page with the arm, its frames, joint sliders, and optionally
 // a weld job's or a trajectory study's path and the validator's findings (docs/view.md).
 #include "commands.hpp"
+#include "safe_io.hpp"
 #include "view_page.hpp"
 
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/validation/validate.hpp>
 
@@ -63,6 +65,24 @@ std::optional<view::PathView> readPath(ViewArgs& a) {
   }
 }
 
+// The collision check of the --joints state (the page shows it while the sliders are there); a model whose
+// collision geometry cannot be read gives a note on stderr and no check.
+std::optional<view::StateCollisionsView> jointsCollisions(const ViewArgs& a, const LoadedChain& loaded,
+                                                          const std::vector<double>& q,
+                                                          const std::optional<view::PathView>& path) {
+  if (q.empty()) return std::nullopt;
+  try {
+    collision::MeshOptions meshes;
+    meshes.urdf_path = loaded.path;
+    meshes.package_paths = a.page.package_paths;
+    const collision::CollisionModel model = collision::CollisionModel::fromModel(*loaded.model, meshes);
+    return view::stateCollisions(model, loaded.chain, q, path ? &*path : nullptr);
+  } catch (const std::exception& e) {  // CollisionError (a mesh), invalid_argument (a shape, a name)
+    std::cerr << "kuka-kdl view: collisions at --joints not checked: " << printable(e.what()) << "\n";
+    return std::nullopt;
+  }
+}
+
 int runView(ViewArgs a) {
   if (!endsWith(asciiLower(a.out), ".html") && !endsWith(asciiLower(a.out), ".htm"))
     throw UsageError("--out '" + a.out + "': give a file name ending in .html");
@@ -82,8 +102,9 @@ int runView(ViewArgs a) {
     options.states = a.states;
     report = validation::validateString(readInput(loaded.path, kUrdfCap, "MODEL"), loaded.path, options);
   }
+  const std::vector<double> q = initialJoints(a, loaded.chain);
   const std::string page =
-      viewPage(loaded, initialJoints(a, loaded.chain), path, report ? &*report : nullptr, three, a.page);
+      viewPage(loaded, q, path, report ? &*report : nullptr, three, a.page, jointsCollisions(a, loaded, q, path));
   writeFileAtomically(a.out, page);
   std::cout << "written: " << a.out << " (" << page.size() / 1024 << " KiB)";
   if (report)

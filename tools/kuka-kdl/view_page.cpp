@@ -152,8 +152,9 @@ PageTooLarge::PageTooLarge(std::uintmax_t bytes, const PageOptions& options)
 
 std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
                      const std::optional<view::PathView>& path, const validation::Report* report, const ThreeJs& three,
-                     const PageOptions& options) {
+                     const PageOptions& options, const std::optional<view::StateCollisionsView>& state_collisions) {
   view::PageInputs in;
+  in.state_collisions = state_collisions;
   in.model = loaded.model.get();
   in.chain = &loaded.chain;
   in.joints = joints;

@@ -44,7 +44,8 @@ class PageTooLarge : public UsageError {
 /// \throws UsageError (a bad --package-path), PageTooLarge, before anything is written.
 std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joints,
                      const std::optional<view::PathView>& path, const validation::Report* report, const ThreeJs& three,
-                     const PageOptions& options = PageOptions());
+                     const PageOptions& options = PageOptions(),
+                     const std::optional<view::StateCollisionsView>& state_collisions = std::nullopt);
 
 /// The page of a job's output (kuka-kdl weld's weld_cell.html, kuka-kdl trajectory's trajectory.html) as
 /// \p file into \p out, showing \p path (view::pathOf the job's result); skipped with a note on stderr

@@ -11,6 +11,7 @@
 /// prints.
 #pragma once
 
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/core/error.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/task/trajectory_study.hpp>
@@ -22,6 +23,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kuka_kdl::view {
@@ -53,6 +55,34 @@ struct PathSample {
   std::vector<double> q;
 };
 
+/// \brief A pair of collision groups (links, tool shapes, cell objects) at one sample of a path.
+struct ContactView {
+  std::size_t sample = 0;  ///< index into PathView::samples
+  double t = 0;            ///< s
+  std::string group_a, group_b;
+  double distance = 0;  ///< m; < 0: the penetration depth
+};
+
+/// \brief A weld program's cell object or tool shape (task::CellShape) as the page draws it.
+struct ShapeView {
+  std::string name;
+  std::string shape;         ///< box, cylinder, sphere, half_space, mesh (a mesh is drawn as its name only)
+  std::vector<double> size;  ///< box: x y z; cylinder: radius length; sphere: radius (m)
+  std::string mesh_file;     ///< mesh: the file
+  KDL::Frame pose;           ///< an object: in the chain's base (frame=workpiece composed with the placement);
+                             ///< a tool shape: in the flange frame
+};
+
+/// \brief The weld job's collision check along its path (task::PathCollisions), per sample.
+struct PathCollisionsView {
+  bool checked = false;           ///< the job checked collisions (and the files have the columns)
+  std::vector<double> clearance;  ///< per sample when checked: least signed distance (m; +inf: no pair)
+  std::vector<int> collision;     ///< per sample when checked: index into pairs of its first pair in collision, -1
+  std::vector<std::pair<std::string, std::string>> pairs;  ///< the pairs \c collision names
+  std::optional<ContactView> first;                        ///< the first sample in collision, with its pair
+  std::optional<ContactView> least;                        ///< the least clearance of the path, where it is
+};
+
 /// \brief A path to show: a weld job (kind "weld") or a trajectory study (kind "trajectory").
 struct PathView {
   std::string kind = "weld";
@@ -61,6 +91,11 @@ struct PathView {
   std::vector<PathPoint> points;
   std::optional<KDL::Frame> workpiece;  ///< the workpiece (task) frame in the base, if known
   std::optional<KDL::Frame> tool;       ///< the flange -> TCP frame (the torch), if known
+  PathCollisionsView collisions;        ///< a weld job's collision check (not checked: empty)
+  std::vector<ShapeView> objects;       ///< a weld program's cell objects, in the base
+  std::vector<ShapeView> tool_shapes;   ///< a weld program's torch shapes, in the flange frame
+  /// A weld program's allow_collision pairs (for the --joints state's check, stateCollisions).
+  std::vector<std::pair<std::string, std::string>> allowed;
 };
 
 /// \brief The path of a solved weld job (task::WeldResult::solved) from the result itself, in full
@@ -86,6 +121,24 @@ PathView weldPathFromFiles(const std::string& summary_json, const std::string& w
 PathView trajectoryPathFromFiles(const std::string& summary_json, const std::string& trajectory_csv,
                                  const std::string& source);
 
+/// \brief The collision check of the sliders' initial state (`kuka-kdl view --joints`): the page has no
+///        collision code, so it shows these only while the sliders are at \c q.
+struct StateCollisionsView {
+  std::vector<double> q;                                   ///< the chain's joint values checked (rad)
+  std::vector<std::pair<std::string, std::string>> pairs;  ///< every pair of groups in collision
+  std::optional<ContactView> least;                        ///< the pair of least signed distance (sample 0, t 0)
+  std::string checked;  ///< what was checked ("self-collision without adjacent links; ...")
+};
+
+/// \brief State \p q of \p chain in \p model (FCL, collision::CollisionModel::check): the links'
+///        self-collision without adjacent pairs (collision::adjacentPairs) and, given \p path, its tool shapes
+///        (on the chain's tip) and cell objects, its allowed pairs not checked. Every pair in collision (the
+///        check repeated with each pair found disabled) and the least distance.
+/// \throws std::invalid_argument (a chain joint the model does not have, a wrong number of values),
+///         collision::CollisionError (a path's mesh that cannot be read).
+StateCollisionsView stateCollisions(const collision::CollisionModel& model, const model::KinematicChain& chain,
+                                    const std::vector<double>& q, const PathView* path = nullptr);
+
 /// \brief A mesh file a visual refers to, as the caller found it. The page embeds \p bytes only when they
 ///        pass meshProblem (a structural STL or COLLADA check), each file once.
 struct MeshFile {
@@ -109,12 +162,13 @@ struct PageInputs {
   const model::KinematicChain* chain = nullptr;  ///< required: the chain of the sliders and of fk(q)
   std::vector<double> joints;                    ///< initial joint values (rad); empty: zeros
   std::optional<PathView> path;
-  const validation::Report* report = nullptr;  ///< the validator's findings, if any
-  std::map<std::string, MeshFile> meshes;      ///< by the filename as written in the URDF
-  std::string three_js;                        ///< three.min.js (Debian libjs-three), required
-  std::string orbit_controls_js;               ///< examples/js/controls/OrbitControls.js, required
-  std::string collada_loader_js;               ///< examples/js/loaders/ColladaLoader.js: only to draw DAE meshes
-  std::string title;                           ///< the page's title; empty: "kuka-kdl view: <robot>"
+  std::optional<StateCollisionsView> state_collisions;  ///< the check of \c joints (stateCollisions), if made
+  const validation::Report* report = nullptr;           ///< the validator's findings, if any
+  std::map<std::string, MeshFile> meshes;               ///< by the filename as written in the URDF
+  std::string three_js;                                 ///< three.min.js (Debian libjs-three), required
+  std::string orbit_controls_js;                        ///< examples/js/controls/OrbitControls.js, required
+  std::string collada_loader_js;  ///< examples/js/loaders/ColladaLoader.js: only to draw DAE meshes
+  std::string title;              ///< the page's title; empty: "kuka-kdl view: <robot>"
 };
 
 /// \brief The mesh filenames the model's visuals refer to, each once, in order of appearance.

@@ -224,6 +224,28 @@ Json jointsJson(const std::vector<JointUsage>& joints) {
   return a;
 }
 
+// The program's cell objects and tool shapes as written (frame: robot, workpiece or flange; pose in it), and
+// its allow_collision pairs: what the view draws and checks (view::weldPathFromFiles).
+Json cellShapesJson(const WeldProgram& program) {
+  const auto shapes = [](const std::vector<CellShape>& list) {
+    static const char* const frames[] = {"robot", "workpiece", "flange"};
+    Json a = Json::array();
+    for (const CellShape& s : list)
+      a.push_back({{"name", s.name},
+                   {"shape", s.shape},
+                   {"size", s.size},
+                   {"mesh", s.mesh_file},
+                   {"frame", frames[static_cast<int>(s.frame)]},
+                   {"pose", detail::frameJson(s.pose)}});
+    return a;
+  };
+  Json allowed = Json::array();
+  for (const auto& [a, b] : program.allowed_collisions) allowed.push_back({a, b});
+  return {{"objects", shapes(program.objects)},
+          {"tool_shapes", shapes(program.tool_shapes)},
+          {"allowed_collisions", allowed}};
+}
+
 }  // namespace
 
 std::string weldSummaryText(const WeldReportInputs& inputs, const WeldProgram& program, const WeldCell& cell,
@@ -267,6 +289,7 @@ std::string weldJson(const WeldReportInputs& inputs, const WeldProgram& program,
                   {"min_wrist_axis_distance_m", r.min_wrist_axis_distance},
                   {"max_reach_ratio", r.max_reach_ratio}};
   j["collisions"] = collisionsJson(r.collisions);
+  j["cell_shapes"] = cellShapesJson(program);
   j["violations"] = r.violations;
   j["notes"] = r.notes;
   return detail::jsonText(j);
