@@ -600,8 +600,9 @@
     var groups = [];
     SC.pairs.forEach(function (p) { groups.push(p[0], p[1]); });
     var text = SC.pairs.length ? 'at --joints: in collision: ' + SC.pairs.map(pairText).join('; ')
-                               : 'at --joints: no collision' + (SC.least ? '; least distance ' + mm(SC.least.distance) +
-                                                                 ': ' + pairText([SC.least.a, SC.least.b]) : '');
+             : SC.least ? 'at --joints: no collision; least distance ' + mm(SC.least.distance) + ': ' +
+                          pairText([SC.least.a, SC.least.b])
+             : 'at --joints: no pair checked (no collision geometry)';
     return { groups: groups, text: text };
   }
   // What is known of the sliders' state: a checked path sample's pair, the --joints state's pairs, or nothing.
@@ -612,7 +613,8 @@
     } else if (SC && sameQ(q, SC.q)) {
       r = jointsCollisions(); state = 'joints';
     } else if (SC || (P && P.collisions)) {
-      r = { groups: [], text: 'collisions are known only at the --joints state and along the path: not here' };
+      r = { groups: [], text: 'collisions: not known here: they are known only at the --joints state and along ' +
+                              'the path (computed by kuka-kdl with FCL; the page computes none)' };
       state = 'unknown';
     } else {
       r = { groups: [], text: 'collisions: not checked (kuka-kdl view --joints checks that state, kuka-kdl weld its path)' };

@@ -84,6 +84,38 @@ TEST_F(CliView, WritesOnePageWithEverythingInlined) {
   EXPECT_EQ(page.find("<script src"), std::string::npos);
 }
 
+// The scene data of the page \p path.
+nlohmann::json sceneOfFile(const std::string& path) {
+  const std::string page = slurp(path), start = "window.KUKA_SCENE = ";
+  const std::size_t a = page.find(start) + start.size();
+  return nlohmann::json::parse(page.substr(a, page.find(";</script>", a) - a));
+}
+
+// --joints is checked for collisions in C++ (FCL): the page shows the pairs while the sliders are there.
+TEST_F(CliView, TheJointsStateIsCheckedForCollisions) {
+  const std::string out = (dir_ / "q.html").string();
+  CliResult r = run({"view", "kr16ks", "--joints", "0,-90,154,0,0,0", "--deg", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json s = sceneOfFile(out)["state_collisions"];
+  ASSERT_TRUE(s.is_object());
+  EXPECT_EQ(s["pairs"][0], nlohmann::json({"link_2", "link_4"}));
+  EXPECT_LT(s["least"]["distance"].get<double>(), 0);
+  EXPECT_NEAR(s["q"][2].get<double>(), 154 * M_PI / 180, 1e-12);
+  r = run({"view", "kr16ks", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(sceneOfFile(out)["state_collisions"].is_null());
+  // A collision mesh that cannot be read: the page is still written, without the check, and stderr says why.
+  std::string urdf = slurp(KUKA_KDL_URDF_DIR "/kr16ks.urdf");
+  const std::size_t at = urdf.find("<collision>");
+  ASSERT_NE(at, std::string::npos);
+  urdf.insert(at, "<collision><geometry><mesh filename=\"missing.stl\"/></geometry></collision>");
+  std::ofstream(dir_ / "m.urdf") << urdf;
+  r = run({"view", (dir_ / "m.urdf").string(), "--joints", "0,0,0,0,0,0", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("kuka-kdl view: collisions at --joints not checked: "), std::string::npos) << r.err;
+  EXPECT_TRUE(sceneOfFile(out)["state_collisions"].is_null());
+}
+
 TEST_F(CliView, UsageAndInputErrorsExit2AndWriteNothing) {
   const std::string out = (dir_ / "p.html").string();
   CliResult r = run({"view", "kr16ks", "--out", out}, {"KUKA_KDL_THREE_DIR=/nonexistent/three"});
