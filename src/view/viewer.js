@@ -406,6 +406,16 @@
     for (var i = 0; i < qs.length && i < S.joints.length; i++) if (nearLimit(i, qs[i])) return true;
     return false;
   }
+  // A checked weld path by clearance: red in collision, yellow (0 mm) to green (100 mm and more), grey
+  // where no pair was checked.
+  function byClearance(n) {
+    var c = new Float32Array(3 * n), C = P.collisions;
+    for (var i = 0; i < n; i++) {
+      var d = C.clearance[i], f = d === null ? 0 : Math.min(1, Math.max(0, d / 0.1));
+      c.set(C.pair[i] >= 0 ? [0.9, 0, 0] : d === null ? [0.5, 0.5, 0.5] : [1 - 0.8 * f, 0.8, 0.1], 3 * i);
+    }
+    return c;
+  }
   function drawPath() {
     var n = P.t.length, pos = new Float32Array(3 * n);
     // A loop, not Math.max.apply or a spread: those pass every sample as an argument, which overflows the
@@ -423,6 +433,7 @@
       if (P.q[i].length === S.joints.length && nearLimitSample(P.q[i])) near.push(i);
     }
     pathColours = { motion: byMotion, speed: bySpeed };
+    if (P.collisions) pathColours.clearance = byClearance(n);
     var g = new THREE.BufferGeometry();
     var attr = function (name, a) { g.setAttribute ? g.setAttribute(name, new THREE.BufferAttribute(a, 3)) : g.addAttribute(name, new THREE.BufferAttribute(a, 3)); };
     attr('position', pos);
@@ -524,6 +535,12 @@
       if (anim.playing && anim.i >= P.t.length - 1) anim.i = 0;
       this.textContent = anim.playing ? 'Pause' : 'Play';
     });
+    if (P.collisions) {
+      var option = document.createElement('option');
+      option.value = 'clearance';
+      option.textContent = 'clearance (red: in collision)';
+      document.getElementById('colour').appendChild(option);
+    }
     document.getElementById('colour').addEventListener('change', function () {
       pathLine.geometry.attributes.color.array.set(pathColours[this.value]);
       pathLine.geometry.attributes.color.needsUpdate = true;
