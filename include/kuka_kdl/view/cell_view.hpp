@@ -110,7 +110,10 @@ PathView pathOf(const task::WeldResult& result, const task::WeldProgram& program
 ///        trajectoryPathFromFiles reads back from the study's summary.json and trajectory.csv.
 PathView pathOf(const task::StudyResult& result, const task::StudyOptions& options);
 
-/// \brief The weld job of `kuka-kdl weld --out DIR` from its summary.json and weld_path.csv texts.
+/// \brief The weld job of `kuka-kdl weld --out DIR` from its summary.json and weld_path.csv texts: with the
+///        collision check when the CSV has the columns clearance, collision_a, collision_b (RFC 4180 quoting)
+///        and summary.json the key collisions, and the cell's shapes from its key cell_shapes (folders from
+///        before the check, without them, load with nothing checked and no shapes).
 /// \p source names the folder in messages. \throws ViewInputError (not JSON, a field missing or of the
 ///        wrong type, a CSV row with the wrong number of fields or a non-number, no samples).
 PathView weldPathFromFiles(const std::string& summary_json, const std::string& weld_path_csv,
@@ -177,7 +180,8 @@ std::vector<std::string> meshFilenames(const model::RobotModel& model);
 /// \brief The scene data the page embeds, as JSON text: robot, base, tip, tree (every segment of the
 ///        KDL tree with its parent, joint and f_tip), chain (the chain's segments as KDL stores them:
 ///        joint type, origin, axis, scale, offset, f_tip), joints (names, limits), links (visuals,
-///        collisions, centre of mass), opw (the constants of Status, or null), path, findings.
+///        collisions, centre of mass), opw (the constants of Status, or null), path (with its collisions,
+///        objects and tool_shapes), state_collisions, findings.
 /// \throws std::invalid_argument for a missing model or chain, or a wrong number of initial joints.
 std::string sceneJson(const PageInputs& inputs);
 
