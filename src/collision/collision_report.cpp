@@ -76,7 +76,10 @@ std::string stateJson(const CollisionModel& model, const KDL::JntArray& q, const
   Json values = Json::array();
   for (unsigned i = 0; i < q.rows(); ++i) values.push_back(q(i));
   j["joints"] = {{"names", model.jointNames()}, {"values", values}};
-  j["acm"] = {{"source", in.acm_source}, {"disabled", acm.size()}, {"by_reason", byReason(acm)}};
+  Json pairs = Json::array();
+  for (const DisabledPair& p : acm.pairs())
+    pairs.push_back({{"link1", p.link1}, {"link2", p.link2}, {"reason", toString(p.reason)}});
+  j["acm"] = {{"source", in.acm_source}, {"disabled", acm.size()}, {"by_reason", byReason(acm)}, {"pairs", pairs}};
   j["pairs_checked"] = checkedPairCount(model, acm);
   j["in_collision"] = check.in_collision;
   j["first_collision"] = nullptr;

@@ -49,7 +49,8 @@ const std::vector<CodeInfo>& codeTable() {
       {"collision.self_at_zero", S::warning,
        "two links that are not adjacent are in collision at the zero configuration (the pair and the depth)"},
       {"collision.model", S::info,
-       "the collision model's links and shapes, and the least distance of non-adjacent links at the zero configuration"},
+       "the collision model's links and shapes, and the least distance of non-adjacent links at the zero "
+       "configuration"},
       {"inertia.massless_leaf", S::info, "a massless frame (e.g. `tool0`)"},
       {"fidelity.fk", S::info, "KDL chain FK equals the URDF's own pose composition (largest error)"},
       {"fidelity.fk_mismatch", S::error, "KDL chain FK differs from the URDF's pose composition"},

@@ -73,6 +73,20 @@ TEST_F(CliCollisions, BadInputIsExit2WithTheElementAndNothingWritten) {
   EXPECT_NE(r.err.find("link 'a' <collision> 1: mesh 'gone.stl' is not found beside the URDF"), std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out.srdf"));
+  // A zero-size box and a NaN in a collision origin (urdfdom would leave that <collision> out): named, exit 2.
+  std::ofstream(dir_ / "zero.urdf") << R"(<robot name="z"><link name="a"><collision><geometry><box size="0 0.1 0.1"/>)"
+                                       R"(</geometry></collision></link></robot>)";
+  r = run("collisions " + (dir_ / "zero.urdf").string() + " --srdf " + (dir_ / "out.srdf").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("link 'a' <collision> 1: box size 0 0.1 0.1"), std::string::npos) << r.err;
+  std::ofstream(dir_ / "nan.urdf") << R"(<robot name="n"><link name="a"><collision><origin xyz="nan 0 0"/>)"
+                                      R"(<geometry><box size="0.1 0.1 0.1"/></geometry></collision></link></robot>)";
+  r = run("collisions " + (dir_ / "nan.urdf").string() + " --srdf " + (dir_ / "out.srdf").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("link 'a': <origin xyz=\"nan 0 0\">: 'nan' is not a finite number"), std::string::npos) << r.err;
+  r = run("weld --robot " + (dir_ / "nan.urdf").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "out.srdf"));
   r = run("collisions kr16ks -q 0,0,0");
   EXPECT_EQ(r.code, 2);
   r = run("collisions kr16ks --acm a.srdf --srdf b.srdf");

@@ -113,6 +113,21 @@ TEST_F(CliReach, CollisionsAreCheckedOnlyWhenAskedAndSaidEitherWay) {
       run(model + kCoarse + " --collisions --no-floor --no-plot --json --out " + (dir_ / "c").string());
   ASSERT_EQ(self.code, 0) << self.err;
   EXPECT_EQ(nlohmann::json::parse(self.out)["collisions"]["objects"], nlohmann::json::array());
+  // --cell: a program file's objects and tool shapes are checked too; frame=workpiece ones are refused.
+  std::ofstream(dir_ / "cell.weld") << "program: cell\npoint 1 ptp start x=0 y=0 z=0\nobject: wall box 0.2 4 4 x=1.0\n"
+                                       "tool_shape: torch cylinder 0.02 0.3 x=0.15 b=90\n";
+  const ReachRun cell = run(model + kCoarse + " --collisions --cell " + (dir_ / "cell.weld").string() +
+                            " --no-plot --json --out " + (dir_ / "e").string());
+  ASSERT_EQ(cell.code, 0) << cell.err;
+  const auto e = nlohmann::json::parse(cell.out);
+  EXPECT_EQ(e["collisions"]["objects"], nlohmann::json::array({"floor", "wall"}));
+  EXPECT_GT(e["collisions"]["rejected_solutions"].get<long>(), b["collisions"]["rejected_solutions"].get<long>());
+  std::ofstream(dir_ / "bad.weld")
+      << "program: cell\npoint 1 ptp start x=0 y=0 z=0\nobject: wall box 1 1 1 frame=workpiece\n";
+  const ReachRun bad = run(model + kCoarse + " --collisions --cell " + (dir_ / "bad.weld").string() +
+                           " --no-plot --out " + (dir_ / "f").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("bad.weld:3: object 'wall' is in frame=workpiece"), std::string::npos) << bad.err;
   EXPECT_EQ(run(model + kCoarse + " --floor -0.2 --no-plot --out " + (dir_ / "d").string()).code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "d"));
 }

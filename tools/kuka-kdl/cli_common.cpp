@@ -3,6 +3,7 @@
 #include "data_dirs.hpp"
 
 #include <kuka_kdl/core/constants.hpp>
+#include <kuka_kdl/validation/validate.hpp>
 
 #include <sys/stat.h>
 #include <cerrno>
@@ -46,6 +47,18 @@ LoadedChain loadChain(const std::string& model_arg, const std::string& base, con
     throw UsageError(e.what());
   }
   return l;
+}
+
+void refuseBadCollisionInput(const std::string& path) {
+  validation::Options quick;
+  quick.chain_checks = false;
+  quick.states = 0;
+  const validation::Report r = validation::validateString(readInput(path, kUrdfCap, "MODEL"), path, quick);
+  for (const validation::Finding& f : r.findings)
+    if (f.severity == validation::Severity::error &&
+        (f.code == "xml.non_finite" || f.code == "collision.mesh_unreadable" || f.code == "collision.bad_shape"))
+      throw UsageError(path + (f.line > 0 ? ":" + std::to_string(f.line) : "") + ": " +
+                       (f.element.empty() ? "" : f.element + ": ") + f.message);
 }
 
 task::ReportHeader reportHeader(const LoadedChain& loaded) {

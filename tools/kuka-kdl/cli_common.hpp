@@ -45,6 +45,12 @@ struct LoadedChain {
 /// \throws UsageError with the loader's message (file and element) on any model error.
 LoadedChain loadChain(const std::string& model_arg, const std::string& base, const std::string& tip);
 
+/// Before a collision check of the model at \p path (resolved): a number that is not finite anywhere in it
+/// (urdfdom leaves out a <collision> whose origin has one) or a collision mesh that cannot be read is a usage
+/// error naming the element, as the validator's xml.non_finite and collision.* errors say it.
+/// \throws UsageError.
+void refuseBadCollisionInput(const std::string& path);
+
 /// The fields every chain subcommand's JSON starts with (model, robot, base, tip), for the library's
 /// reports (task::weldJson, report::fkJson, ...).
 task::ReportHeader reportHeader(const LoadedChain& loaded);

@@ -31,6 +31,7 @@ struct CollisionsArgs {
 collision::CollisionModel loadCollisionModel(const CollisionsArgs& a, std::string& path) {
   path = resolveModel(a.model);
   const std::string text = readInput(path, core::kUrdfCap, "MODEL");
+  if (path != "-") refuseBadCollisionInput(path);
   try {
     const RobotModel model = RobotModel::fromString(text, path);
     collision::MeshOptions meshes;

@@ -6,6 +6,8 @@
 #include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/task/reach_map.hpp>
+#include <kuka_kdl/task/weld_stages.hpp>
+#include <kuka_kdl/task/weld_program.hpp>
 
 #include <unistd.h>
 
@@ -39,6 +41,7 @@ struct ReachArgs {
   double floor = 0;
   bool no_floor = false;
   std::string acm;
+  std::string cell;  // --cell FILE.weld: its object:, tool_shape:, allow_collision: lines
   std::vector<std::string> package_paths;
 };
 
@@ -119,9 +122,34 @@ void writeReachFiles(OutputDir& out, const ReachArgs& a, const task::ReachMap& m
   }
 }
 
+// --cell FILE: the program file's objects (in the chain's base frame: frame=robot only, the map has no
+// workpiece placement), its tool shapes on the chain's tip and its allow_collision pairs (task::weldCollisionModel).
+std::shared_ptr<collision::CollisionModel> withCell(const std::string& file, const LoadedChain& loaded,
+                                                    const std::shared_ptr<collision::CollisionModel>& robot,
+                                                    collision::AllowedCollisionMatrix& acm) {
+  task::WeldProgram program;
+  try {
+    program = task::loadProgram(file);
+  } catch (const task::ProgramError& e) {
+    throw UsageError(std::string("--cell: ") + e.what());
+  }
+  for (const task::CellShape& shape : program.objects)
+    if (shape.frame != task::CellShape::Frame::robot)
+      throw UsageError("--cell: " + file + ":" + std::to_string(shape.line) + ": object '" + shape.name +
+                       "' is in frame=workpiece: the reach map has no workpiece placement (use frame=robot)");
+  task::WeldCell cell;
+  cell.collision = robot;
+  cell.acm = acm;
+  auto model = std::make_shared<collision::CollisionModel>();
+  const core::Result r = task::weldCollisionModel(program, cell, loaded.chain.tip, *model, acm);
+  if (!r) throw UsageError("--cell: " + r.where + ": " + r.message);
+  return model;
+}
+
 // --collisions: the robot's collision model with a floor (a half-space at --floor, touched by the links that
 // no joint moves, which are allowed to) and the matrix (adjacent links, --acm's pairs).
 void addCollisions(const ReachArgs& a, const LoadedChain& loaded, task::ReachOptions& o) {
+  if (loaded.path != "-") refuseBadCollisionInput(loaded.path);
   collision::MeshOptions meshes;
   meshes.urdf_path = loaded.path;
   meshes.package_paths = a.package_paths;
@@ -139,6 +167,7 @@ void addCollisions(const ReachArgs& a, const LoadedChain& loaded, task::ReachOpt
     }
     for (const collision::DisabledPair& p : collision::adjacentPairs(*model).pairs())
       o.acm.disable(p.link1, p.link2, p.reason);
+    if (!a.cell.empty()) model = withCell(a.cell, loaded, model, o.acm);
     o.collision = std::move(model);
   } catch (const collision::CollisionError& e) {
     throw UsageError((a.acm.empty() ? "" : "--acm / ") + std::string(e.what()));
@@ -148,6 +177,7 @@ void addCollisions(const ReachArgs& a, const LoadedChain& loaded, task::ReachOpt
 int runReach(const ReachArgs& a) {
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
   task::ReachOptions o = reachOptions(a);
+  if (a.no_floor && !a.collisions) throw UsageError("--no-floor: only with --collisions");
   if (a.collisions) addCollisions(a, loaded, o);
   const std::string dir = a.out.empty() ? "reach_" + safeFileName(loaded.model->name()) : a.out;
   OutputDir out(dir, a.out.empty() ? "output folder" : "--out", isReachOutput);
@@ -203,7 +233,7 @@ Action addReachCommand(CLI::App& app) {
   sub->add_flag("--wrist-centre", args->wrist_centre, "voxel centres are wrist centres (KUKA's envelope drawings)");
   sub->add_option("--slice-z", args->slice_z, "height of the XY slice (m); default: the wrist centre at all axes 0")
       ->check(finiteNumber());
-  auto* collisions = sub->add_flag(
+  CLI::Option* collisions = sub->add_flag(
       "--collisions", args->collisions,
       "count a solution only if its state is collision-free: self-collision (not adjacent links) and a floor");
   sub->add_option("--floor", args->floor,
@@ -212,8 +242,12 @@ Action addReachCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(finiteNumber())
       ->needs(collisions);
-  sub->add_flag("--no-floor", args->no_floor, "with --collisions: self-collision only")->needs(collisions);
+  sub->add_flag("--no-floor", args->no_floor, "with --collisions: self-collision only (no floor)");
   sub->add_option("--acm", args->acm, "with --collisions: an SRDF whose <disable_collisions> pairs are not checked")
+      ->needs(collisions);
+  sub->add_option("--cell", args->cell,
+                  "with --collisions: a weld program file whose object: (frame=robot), tool_shape: (on the chain's "
+                  "tip) and allow_collision: lines are checked too")
       ->needs(collisions);
   sub->add_option("--package-path", args->package_paths,
                   "with --collisions: a folder package://NAME/ collision meshes are looked for in; repeatable")

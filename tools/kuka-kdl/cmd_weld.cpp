@@ -164,6 +164,7 @@ std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const
 
 // The robot's collision model (its links' <collision> shapes) and, with --acm, the SRDF's pairs.
 void addCollisionModel(const WeldArgs& a, const LoadedChain& loaded, task::WeldCell& cell) {
+  if (loaded.path != "-") refuseBadCollisionInput(loaded.path);
   collision::MeshOptions meshes;
   meshes.urdf_path = loaded.path;
   meshes.package_paths = a.package_paths;
@@ -182,6 +183,8 @@ int runWeld(const WeldArgs& a) {
   if (!task::isValidKrlName(a.krl_name)) throw UsageError("--krl-name " + task::krlNameProblem(a.krl_name));
   const LoadedChain loaded = loadChain(a.robot, "base_link", "flange");
   task::WeldCell cell = weldCell(a);
+  if (a.no_collisions && (!a.acm.empty() || !a.package_paths.empty()))
+    throw UsageError("--no-collisions: not with --acm or --package-path (they are for the collision check)");
   if (!a.no_collisions) addCollisionModel(a, loaded, cell);
   if (a.search_placement) return searchPlacement(loaded, program, cell, a.threads);
   // The folder is checked (and a fresh one made beside it) before the job runs; it replaces DIR only
@@ -236,16 +239,14 @@ Action addWeldCommand(CLI::App& app) {
   sub->add_option("--krl-name", args->krl_name, "KRL module name (NAME.src, NAME.dat)")->capture_default_str();
   sub->add_flag("--no-plot", args->no_plot, "with --out: skip the PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the result as JSON");
-  auto* no_collisions = sub->add_flag("--no-collisions", args->no_collisions,
-                                      "do not check the path for collisions (the robot's links, the torch's shapes "
-                                      "and the program's objects)");
+  sub->add_flag("--no-collisions", args->no_collisions,
+                "do not check the path for collisions (the robot's links, the torch's shapes and the program's "
+                "objects); not with --acm or --package-path");
   sub->add_option("--acm", args->acm,
                   "SRDF whose <disable_collisions> robot pairs are not checked (default: only "
-                  "adjacent links and the program's allow_collision pairs are not)")
-      ->excludes(no_collisions);
+                  "adjacent links and the program's allow_collision pairs are not)");
   sub->add_option("--package-path", args->package_paths,
-                  "a folder package://NAME/ collision meshes are looked for in; repeatable, before $ROS_PACKAGE_PATH")
-      ->excludes(no_collisions);
+                  "a folder package://NAME/ collision meshes are looked for in; repeatable, before $ROS_PACKAGE_PATH");
   sub->add_flag("--search-placement", args->search_placement,
                 "search the grid (docs/welding.md) of workpiece placements for the largest margins");
   CLI::Option* threads =

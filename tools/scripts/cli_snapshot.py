@@ -38,6 +38,10 @@ CASES = [
     ("weld-json", "weld --no-plot --json"),
     ("weld-out", "weld --no-plot --out out/weld"),
     ("reach-out", "reach kr16ks --resolution 0.25 --orientations 6 --turns 1 --threads 1 --no-plot --out out/reach"),
+    ("reach-collisions", "reach kr16ks --resolution 0.25 --orientations 6 --turns 1 --threads 1 --collisions "
+                         "--floor -0.3 --no-plot --out out/reach"),
+    ("collisions-text", "collisions kr16ks --joints 0,30,120,0,0,0 --deg"),
+    ("collisions-srdf-json", "collisions kr16ks --samples 500 --threads 1 --srdf out/kr16ks.srdf --json"),
     ("trajectory-out", "trajectory kr6 --out out/trajectory"),
     ("trajectory-json", "trajectory kr6 --json --out out/t"),
     ("view-model", "view kr6 --out out/kr6.html"),

@@ -18,7 +18,7 @@ struct StateReportInputs {
 /// "in_collision: yes/no", "min_distance: … m (A – B)", the closest points, the first pair in collision.
 std::string stateText(const CollisionModel& model, const KDL::JntArray& q, const AllowedCollisionMatrix& acm,
                       const StateCheck& check, const StateReportInputs& in);
-/// The same as JSON: model, robot, joints {names, values (rad)}, acm {source, disabled, by_reason},
+/// The same as JSON: model, robot, joints {names, values (rad)}, acm {source, disabled, by_reason, pairs},
 /// pairs_checked, in_collision, first_collision, min_distance (null if no pair is checked), closest.
 std::string stateJson(const CollisionModel& model, const KDL::JntArray& q, const AllowedCollisionMatrix& acm,
                       const StateCheck& check, const StateReportInputs& in);
