@@ -12,39 +12,12 @@
 
 namespace kuka_kdl::collision {
 
-namespace {
-
-std::string xmlAttribute(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 std::string toSrdf(const AllowedCollisionMatrix& acm, const std::string& robot_name) {
   std::string out = "<?xml version=\"1.0\" ?>\n<!-- the allowed-collision matrix, written by kuka-kdl collisions -->\n";
-  out += "<robot name=\"" + xmlAttribute(robot_name) + "\">\n";
+  out += "<robot name=\"" + core::markupEscaped(robot_name) + "\">\n";
   for (const DisabledPair& p : acm.pairs())
-    out += "  <disable_collisions link1=\"" + xmlAttribute(p.link1) + "\" link2=\"" + xmlAttribute(p.link2) +
-           "\" reason=\"" + toString(p.reason) + "\" />\n";
+    out += "  <disable_collisions link1=\"" + core::markupEscaped(p.link1) + "\" link2=\"" +
+           core::markupEscaped(p.link2) + "\" reason=\"" + toString(p.reason) + "\" />\n";
   return out + "</robot>\n";
 }
 

@@ -116,4 +116,28 @@ std::optional<double> finiteNumber(std::string_view text, std::string& problem) 
   return v;  // an underflow (ERANGE, |v| < DBL_MIN) is a subnormal number or zero: a number
 }
 
+std::string markupEscaped(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace kuka_kdl::core

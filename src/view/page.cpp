@@ -1,4 +1,5 @@
 // The page: the template with three.js, OrbitControls, the scene, the meshes and the viewer inlined.
+#include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/view/cell_view.hpp>
 
 #include "viewer_assets.hpp"
@@ -56,29 +57,6 @@ std::string codeScriptSafe(const std::string& code, const char* what) {
                                   "', which cannot be inlined in the page");
     out += code[i];
     if (code[i] == '<' && i + 1 < code.size() && code[i + 1] == '/') out += '\\';
-  }
-  return out;
-}
-
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
   }
   return out;
 }
@@ -193,7 +171,8 @@ std::string buildPage(const PageInputs& in) {
   fill(page, "/*KUKA_KDL:COLLADA*/", codeScriptSafe(in.collada_loader_js, "ColladaLoader.js"));
   fill(page, "/*KUKA_KDL:ORBIT*/", codeScriptSafe(in.orbit_controls_js, "OrbitControls.js"));
   fill(page, "/*KUKA_KDL:THREE*/", codeScriptSafe(in.three_js, "three.js"));
-  fill(page, "{{KUKA_KDL:TITLE}}", htmlEscape(in.title.empty() ? "kuka-kdl view: " + in.model->name() : in.title));
+  fill(page, "{{KUKA_KDL:TITLE}}",
+       core::markupEscaped(in.title.empty() ? "kuka-kdl view: " + in.model->name() : in.title));
   return page;
 }
 

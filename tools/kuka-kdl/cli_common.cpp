@@ -61,6 +61,24 @@ void refuseBadCollisionInput(const std::string& path) {
                        (f.element.empty() ? "" : f.element + ": ") + f.message);
 }
 
+std::shared_ptr<collision::CollisionModel> loadCollisionModel(const LoadedChain& loaded,
+                                                              const std::vector<std::string>& package_paths,
+                                                              const std::string& acm_file,
+                                                              collision::AllowedCollisionMatrix& acm) {
+  if (loaded.path != "-") refuseBadCollisionInput(loaded.path);
+  collision::MeshOptions meshes;
+  meshes.urdf_path = loaded.path;
+  meshes.package_paths = package_paths;
+  try {
+    auto model =
+        std::make_shared<collision::CollisionModel>(collision::CollisionModel::fromModel(*loaded.model, meshes));
+    if (!acm_file.empty()) acm = collision::readSrdf(acm_file, *model);
+    return model;
+  } catch (const collision::CollisionError& e) {
+    throw UsageError((acm_file.empty() ? "" : "--acm / ") + std::string(e.what()));
+  }
+}
+
 task::ReportHeader reportHeader(const LoadedChain& loaded) {
   return {loaded.path, loaded.model->name(), loaded.chain.base, loaded.chain.tip};
 }

@@ -3,6 +3,7 @@
 
 #include "safe_io.hpp"
 
+#include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
 #include <kuka_kdl/model/unit_check.hpp>
@@ -50,6 +51,14 @@ LoadedChain loadChain(const std::string& model_arg, const std::string& base, con
 /// error naming the element, as the validator's xml.non_finite and collision.* errors say it.
 /// \throws UsageError.
 void refuseBadCollisionInput(const std::string& path);
+
+/// The robot's collision model of \p loaded (its meshes beside the URDF, in \p package_paths, then in
+/// $ROS_PACKAGE_PATH), after refuseBadCollisionInput; with \p acm_file (--acm) its SRDF pairs disabled in \p acm.
+/// \throws UsageError naming the file and element.
+std::shared_ptr<collision::CollisionModel> loadCollisionModel(const LoadedChain& loaded,
+                                                              const std::vector<std::string>& package_paths,
+                                                              const std::string& acm_file,
+                                                              collision::AllowedCollisionMatrix& acm);
 
 /// The fields every chain subcommand's JSON starts with (model, robot, base, tip), for the library's
 /// reports (task::weldJson, report::fkJson, ...).

@@ -149,29 +149,19 @@ std::shared_ptr<collision::CollisionModel> withCell(const std::string& file, con
 // --collisions: the robot's collision model with a floor (a half-space at --floor, touched by the links that
 // no joint moves, which are allowed to) and the matrix (adjacent links, --acm's pairs).
 void addCollisions(const ReachArgs& a, const LoadedChain& loaded, task::ReachOptions& o) {
-  if (loaded.path != "-") refuseBadCollisionInput(loaded.path);
-  collision::MeshOptions meshes;
-  meshes.urdf_path = loaded.path;
-  meshes.package_paths = a.package_paths;
-  try {
-    auto model =
-        std::make_shared<collision::CollisionModel>(collision::CollisionModel::fromModel(*loaded.model, meshes));
-    if (!a.acm.empty()) o.acm = collision::readSrdf(a.acm, *model);
-    if (!a.no_floor) {
-      // z = --floor in the chain's base frame (at the zero state, if a joint moves the base)
-      const KDL::JntArray zero(static_cast<unsigned>(model->jointNames().size()));
-      model->addObject("floor", collision::Geometry::halfSpace(),
-                       model->linkPose(zero, loaded.chain.base) * KDL::Frame(KDL::Vector(0, 0, a.floor)));
-      for (const std::string& g : model->groups())
-        if (g != "floor" && model->isFixed(g)) o.acm.disable(g, "floor", collision::AcmReason::user);
-    }
-    for (const collision::DisabledPair& p : collision::adjacentPairs(*model).pairs())
-      o.acm.disable(p.link1, p.link2, p.reason);
-    if (!a.cell.empty()) model = withCell(a.cell, loaded, model, o.acm);
-    o.collision = std::move(model);
-  } catch (const collision::CollisionError& e) {
-    throw UsageError((a.acm.empty() ? "" : "--acm / ") + std::string(e.what()));
+  std::shared_ptr<collision::CollisionModel> model = loadCollisionModel(loaded, a.package_paths, a.acm, o.acm);
+  if (!a.no_floor) {
+    // z = --floor in the chain's base frame (at the zero state, if a joint moves the base)
+    const KDL::JntArray zero(static_cast<unsigned>(model->jointNames().size()));
+    model->addObject("floor", collision::Geometry::halfSpace(),
+                     model->linkPose(zero, loaded.chain.base) * KDL::Frame(KDL::Vector(0, 0, a.floor)));
+    for (const std::string& g : model->groups())
+      if (g != "floor" && model->isFixed(g)) o.acm.disable(g, "floor", collision::AcmReason::user);
   }
+  for (const collision::DisabledPair& p : collision::adjacentPairs(*model).pairs())
+    o.acm.disable(p.link1, p.link2, p.reason);
+  if (!a.cell.empty()) model = withCell(a.cell, loaded, model, o.acm);
+  o.collision = std::move(model);
 }
 
 int runReach(const ReachArgs& a) {

@@ -162,22 +162,6 @@ std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const
   return out.written();
 }
 
-// The robot's collision model (its links' <collision> shapes) and, with --acm, the SRDF's pairs.
-void addCollisionModel(const WeldArgs& a, const LoadedChain& loaded, task::WeldCell& cell) {
-  if (loaded.path != "-") refuseBadCollisionInput(loaded.path);
-  collision::MeshOptions meshes;
-  meshes.urdf_path = loaded.path;
-  meshes.package_paths = a.package_paths;
-  try {
-    auto model =
-        std::make_shared<collision::CollisionModel>(collision::CollisionModel::fromModel(*loaded.model, meshes));
-    if (!a.acm.empty()) cell.acm = collision::readSrdf(a.acm, *model);
-    cell.collision = std::move(model);
-  } catch (const collision::CollisionError& e) {
-    throw UsageError((a.acm.empty() ? "" : "--acm / ") + std::string(e.what()));
-  }
-}
-
 int runWeld(const WeldArgs& a) {
   const auto [program, label] = weldProgram(a);
   if (!task::isValidKrlName(a.krl_name)) throw UsageError("--krl-name " + task::krlNameProblem(a.krl_name));
@@ -185,7 +169,7 @@ int runWeld(const WeldArgs& a) {
   task::WeldCell cell = weldCell(a);
   if (a.no_collisions && (!a.acm.empty() || !a.package_paths.empty()))
     throw UsageError("--no-collisions: not with --acm or --package-path (they are for the collision check)");
-  if (!a.no_collisions) addCollisionModel(a, loaded, cell);
+  if (!a.no_collisions) cell.collision = loadCollisionModel(loaded, a.package_paths, a.acm, cell.acm);
   if (a.search_placement) return searchPlacement(loaded, program, cell, a.threads);
   // The folder is checked (and a fresh one made beside it) before the job runs; it replaces DIR only
   // when every file of this run is written.

@@ -87,7 +87,6 @@ COLLISION_ARMS = [
 
 def urdf_text(collision_arm):
     module, arm = third_party_arm(collision_arm['name'])
-    num, triple = module.num, module.triple
     krepo, kpath, kcommit = arm['source']
     meshes = {m.link: m for m in collision_arm['meshes']}
     out = ['<?xml version="1.0"?>',
@@ -107,17 +106,7 @@ def urdf_text(collision_arm):
                 f'      <geometry><mesh filename="meshes/{link}.stl"/></geometry>',
                 '    </collision>',
                 '  </link>']
-    for j in arm['joints']:
-        out.append(f'  <joint name="{j.name}" type="{j.type}">')
-        out.append(f'    <parent link="{j.parent}"/>')
-        out.append(f'    <child link="{j.child}"/>')
-        out.append(f'    <origin xyz="{triple(j.xyz)}" rpy="{triple(j.rpy)}"/>')
-        if j.axis is not None:
-            out.append(f'    <axis xyz="{triple(j.axis)}"/>')
-        if j.limit is not None:
-            lo, hi, vel, eff = j.limit
-            out.append(f'    <limit lower="{num(lo)}" upper="{num(hi)}" velocity="{num(vel)}" effort="{num(eff)}"/>')
-        out.append('  </joint>')
+    out += module.joint_lines(arm['joints'])
     out.append('</robot>')
     return '\n'.join(out) + '\n'
 

@@ -567,7 +567,15 @@ def urdf_text(arm):
            f'<robot name="{arm["file"]}">']
     for link in arm['links']:
         out.append(f'  <link name="{link}"/>')
-    for j in arm['joints']:
+    out += joint_lines(arm['joints'])
+    out.append('</robot>')
+    return '\n'.join(out) + '\n'
+
+
+def joint_lines(joints):
+    """The URDF <joint> elements of `joints` (also write_collision_corpus.py's)."""
+    out = []
+    for j in joints:
         out.append(f'  <joint name="{j.name}" type="{j.type}">')
         out.append(f'    <parent link="{j.parent}"/>')
         out.append(f'    <child link="{j.child}"/>')
@@ -578,8 +586,7 @@ def urdf_text(arm):
             lo, hi, vel, eff = j.limit
             out.append(f'    <limit lower="{num(lo)}" upper="{num(hi)}" velocity="{num(vel)}" effort="{num(eff)}"/>')
         out.append('  </joint>')
-    out.append('</robot>')
-    return '\n'.join(out) + '\n'
+    return out
 
 
 def matmul(a, b):

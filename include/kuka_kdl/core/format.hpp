@@ -42,6 +42,10 @@ std::string printableText(std::string_view text, Lines lines = Lines::escaped);
 /// longer: user text quoted in a message.
 std::string shownText(std::string_view text, std::size_t max_bytes);
 
+/// \p text with &, <, > and " written as XML/HTML entities: safe as element text and as a double-quoted
+/// attribute value (the page's HTML, SRDF files).
+std::string markupEscaped(std::string_view text);
+
 /// \brief A number as the CLI's arguments and the batch files take it: \p text without its surrounding
 ///        spaces read by strtod, whole, no hex, nan or inf, finite (a subnormal or an underflow to zero is
 ///        a number: "+1", "1e-400").
