@@ -91,11 +91,13 @@ case "${1:-}" in
     tsan_flags="-fsanitize=thread -fno-omit-frame-pointer"
     build build-tsan test_solver_threads -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$tsan_flags" \
       -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread
-    cmake --build build-tsan -j "$JOBS" --target test_core  # the worker pool's own tests (ParallelFor.*)
+    # the worker pool's own tests (ParallelFor.*), and the collision checks of many states on it
+    cmake --build build-tsan -j "$JOBS" --target test_core test_collision
     TSAN_OPTIONS=halt_on_error=1:exitcode=66 setarch "$(uname -m)" -R \
       ctest --test-dir build-tsan -L threads --output-on-failure -j "$JOBS" --no-tests=error
     TSAN_OPTIONS=halt_on_error=1:exitcode=66 setarch "$(uname -m)" -R \
-      ctest --test-dir build-tsan -R '^ParallelFor[.]' --output-on-failure -j "$JOBS" --no-tests=error
+      ctest --test-dir build-tsan -R '^(ParallelFor[.]|CollisionAcm[.](ChecksOfManyStates|SampledReasons))' \
+      --output-on-failure -j "$JOBS" --no-tests=error
     ;;
   fuzz)
     PACKAGES+=(clang libclang-rt-14-dev)  # clang++ and libFuzzer's runtime
