@@ -1,5 +1,6 @@
 // The collision check of the page's initial slider state (kuka-kdl view --joints): FCL through
 // collision::CollisionModel, as the weld job checks its path (the page itself has no collision code).
+#include <kuka_kdl/task/weld_stages.hpp>
 #include <kuka_kdl/view/cell_view.hpp>
 
 #include <stdexcept>
@@ -8,25 +9,14 @@ namespace kuka_kdl::view {
 
 namespace {
 
+// The library's reading of a declared shape (task::cellGeometry), for a shape the page was given.
 collision::Geometry geometryOf(const ShapeView& s) {
-  const auto size = [&](std::size_t n) {
-    if (s.size.size() != n)
-      throw std::invalid_argument("shape '" + s.name + "': " + s.shape + " needs " + std::to_string(n) + " sizes");
-  };
-  if (s.shape == "box") {
-    size(3);
-    return collision::Geometry::box(s.size[0], s.size[1], s.size[2]);
-  }
-  if (s.shape == "cylinder") {
-    size(2);
-    return collision::Geometry::cylinder(s.size[0], s.size[1]);
-  }
-  if (s.shape == "sphere") {
-    size(1);
-    return collision::Geometry::sphere(s.size[0]);
-  }
-  if (s.shape == "half_space") return collision::Geometry::halfSpace();
-  return collision::Geometry::fromMesh(collision::readMesh(s.mesh_file), s.mesh_file);
+  task::CellShape c;
+  c.name = s.name;
+  c.shape = s.shape;
+  c.size = s.size;
+  c.mesh_file = s.mesh_file;
+  return task::cellGeometry(c);
 }
 
 std::string names(const std::vector<ShapeView>& shapes) {

@@ -178,6 +178,11 @@ PathEvaluation evaluateWeldPath(WeldRobot& robot, std::vector<WeldSample>& sampl
                                 const std::vector<WeldSegment>& segments, const std::vector<WeldPoint>& points,
                                 const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
+/// \brief The collision shape a program's `object:` or `tool_shape:` line declares (a mesh read from its file).
+/// \throws std::invalid_argument for an unknown shape or the wrong number of sizes, collision::CollisionError
+///         for a mesh that cannot be read.
+collision::Geometry cellGeometry(const CellShape& shape);
+
 /// \brief The cell's collision model for a job: cell.collision (the robot) with \p program's tool shapes on
 ///        \p tool_link and its objects (frame=workpiece ones placed by cell.placement), and the matrix: cell.acm,
 ///        the adjacent pairs, the program's allow_collision pairs. invalid_input (where names the program line

@@ -5,24 +5,40 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 namespace kuka_kdl::task {
 
 namespace {
-
-collision::Geometry geometryOf(const CellShape& s) {
-  if (s.shape == "box") return collision::Geometry::box(s.size[0], s.size[1], s.size[2]);
-  if (s.shape == "cylinder") return collision::Geometry::cylinder(s.size[0], s.size[1]);
-  if (s.shape == "sphere") return collision::Geometry::sphere(s.size[0]);
-  if (s.shape == "half_space") return collision::Geometry::halfSpace();
-  return collision::Geometry::fromMesh(collision::readMesh(s.mesh_file), s.mesh_file);
-}
 
 std::string lineOf(const WeldProgram& program, const CellShape& s) {
   return program.source + ":" + std::to_string(s.line);
 }
 
 }  // namespace
+
+collision::Geometry cellGeometry(const CellShape& s) {
+  const auto sizes = [&](std::size_t n) {
+    if (s.size.size() != n)
+      throw std::invalid_argument("shape '" + s.name + "': a " + s.shape + " needs " + std::to_string(n) +
+                                  " sizes, not " + std::to_string(s.size.size()));
+  };
+  if (s.shape == "box") {
+    sizes(3);
+    return collision::Geometry::box(s.size[0], s.size[1], s.size[2]);
+  }
+  if (s.shape == "cylinder") {
+    sizes(2);
+    return collision::Geometry::cylinder(s.size[0], s.size[1]);
+  }
+  if (s.shape == "sphere") {
+    sizes(1);
+    return collision::Geometry::sphere(s.size[0]);
+  }
+  if (s.shape == "half_space") return collision::Geometry::halfSpace();
+  if (s.shape == "mesh") return collision::Geometry::fromMesh(collision::readMesh(s.mesh_file), s.mesh_file);
+  throw std::invalid_argument("shape '" + s.name + "': unknown shape '" + s.shape + "'");
+}
 
 core::Result weldCollisionModel(const WeldProgram& program, const WeldCell& cell, const std::string& tool_link,
                                 collision::CollisionModel& model, collision::AllowedCollisionMatrix& acm) {
@@ -33,11 +49,12 @@ core::Result weldCollisionModel(const WeldProgram& program, const WeldCell& cell
   try {
     for (const CellShape& s : program.tool_shapes) {
       at = &s;
-      model.attach(tool_link, s.name, geometryOf(s), s.pose);
+      model.attach(tool_link, s.name, cellGeometry(s), s.pose);
     }
     for (const CellShape& s : program.objects) {
       at = &s;
-      model.addObject(s.name, geometryOf(s), s.frame == CellShape::Frame::workpiece ? cell.placement * s.pose : s.pose);
+      model.addObject(s.name, cellGeometry(s),
+                      s.frame == CellShape::Frame::workpiece ? cell.placement * s.pose : s.pose);
     }
   } catch (const std::exception& e) {  // CollisionError (a mesh) or invalid_argument (a name, a shape)
     return core::Result::failure(core::Outcome::invalid_input, e.what(), lineOf(program, *at));
