@@ -109,11 +109,15 @@ AllowedCollisionMatrix withoutObjects(const CollisionModel& model, AllowedCollis
   return acm;
 }
 
-KDL::JntArray defaultState(const CollisionModel& model) {
-  KDL::JntArray q(static_cast<unsigned>(model.jointNames().size()));
-  for (unsigned i = 0; i < q.rows(); ++i)
-    q(i) = std::clamp(0.0, model.jointLimits()[i].first, model.jointLimits()[i].second);
-  return q;
+// The body pairs of groups a and b alone: check() with them asks about that one pair.
+CheckedPairs onlyPair(const CollisionModel& model, const std::string& a, const std::string& b) {
+  CheckedPairs p;
+  p.groups = model.groups().size();
+  const std::vector<Body>& bodies = model.bodies();
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    for (std::size_t j = 0; j < bodies.size(); ++j)
+      if (bodies[i].group == a && bodies[j].group == b) p.bodies.emplace_back(i, j);
+  return p;
 }
 
 std::vector<KDL::JntArray> randomStates(const CollisionModel& model, const AcmOptions& o) {
@@ -141,10 +145,7 @@ std::map<std::pair<std::string, std::string>, std::size_t> collisionCounts(const
   std::vector<std::atomic<std::size_t>> counts(pairs.size());
   core::detail::parallelFor(pairs.size(), threads, 1, [&](std::size_t b, std::size_t e, unsigned) {
     for (std::size_t p = b; p < e; ++p) {
-      AllowedCollisionMatrix only;  // every pair but this one disabled
-      for (std::size_t i = 0; i < g.size(); ++i)
-        for (std::size_t j = i + 1; j < g.size(); ++j)
-          if (key(g[i], g[j]) != pairs[p]) only.disable(g[i], g[j], AcmReason::user);
+      const CheckedPairs only = onlyPair(model, pairs[p].first, pairs[p].second);
       std::size_t n = 0;
       for (const KDL::JntArray& q : states) n += model.check(q, only, Query::collision).in_collision ? 1 : 0;
       counts[p] = n;
@@ -163,16 +164,11 @@ AllowedCollisionMatrix computeAcm(const CollisionModel& model, const AcmOptions&
     throw std::invalid_argument("always_fraction must be in (0, 1]");
   AllowedCollisionMatrix acm = withoutObjects(model, adjacentPairs(model));
   const std::vector<std::string> g = model.groups();
+  const KDL::JntArray home = model.defaultState();
   for (std::size_t i = 0; i < g.size(); ++i)  // in collision at the default state: one pair at a time
-    for (std::size_t j = i + 1; j < g.size(); ++j) {
-      if (acm.allowed(g[i], g[j])) continue;
-      AllowedCollisionMatrix only;
-      for (std::size_t a = 0; a < g.size(); ++a)
-        for (std::size_t b = a + 1; b < g.size(); ++b)
-          if (!(a == i && b == j)) only.disable(g[a], g[b], AcmReason::user);
-      if (model.check(defaultState(model), only, Query::collision).in_collision)
+    for (std::size_t j = i + 1; j < g.size(); ++j)
+      if (!acm.allowed(g[i], g[j]) && model.check(home, onlyPair(model, g[i], g[j]), Query::collision).in_collision)
         acm.disable(g[i], g[j], AcmReason::default_state);
-    }
   const auto counts = collisionCounts(model, acm, randomStates(model, options), options.threads);
   const double always = options.always_fraction * static_cast<double>(options.samples);
   for (const auto& [pair, n] : counts) {

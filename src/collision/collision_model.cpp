@@ -270,6 +270,12 @@ const std::vector<std::string>& CollisionModel::jointNames() const noexcept {
 const std::vector<std::pair<double, double>>& CollisionModel::jointLimits() const noexcept {
   return impl_->limits;
 }
+KDL::JntArray CollisionModel::defaultState() const {
+  KDL::JntArray q(static_cast<unsigned>(impl_->limits.size()));
+  for (unsigned i = 0; i < q.rows(); ++i) q(i) = std::clamp(0.0, impl_->limits[i].first, impl_->limits[i].second);
+  return q;
+}
+
 const std::vector<std::pair<std::string, std::string>>& CollisionModel::linkEdges() const noexcept {
   return impl_->edges;
 }

@@ -37,8 +37,7 @@ bool checkMeshes(const model::RobotModel& model, Report& report) {
 
 // Every pair of groups that the adjacency leaves checked and that overlaps at the zero configuration.
 void checkZeroState(const collision::CollisionModel& cm, Report& report) {
-  KDL::JntArray q(static_cast<unsigned>(cm.jointNames().size()));
-  for (unsigned i = 0; i < q.rows(); ++i) q(i) = std::clamp(0.0, cm.jointLimits()[i].first, cm.jointLimits()[i].second);
+  const KDL::JntArray q = cm.defaultState();
   const collision::AllowedCollisionMatrix acm = collision::adjacentPairs(cm);
   const std::vector<collision::Body>& bodies = cm.bodies();
   std::map<std::pair<std::string, std::string>, double> deepest;  // pair -> penetration depth

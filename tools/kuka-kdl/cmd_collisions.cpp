@@ -72,9 +72,7 @@ int runCollisions(const CollisionsArgs& a) {
   std::string path;
   const collision::CollisionModel cm = loadCollisionModel(a, path);
   const unsigned n = static_cast<unsigned>(cm.jointNames().size());
-  KDL::JntArray q = parseJointValues(a.joints, "--joints", n, a.degrees);
-  if (a.joints.empty())  // the default state: every joint at 0, or its nearest limit
-    for (unsigned i = 0; i < n; ++i) q(i) = std::clamp(0.0, cm.jointLimits()[i].first, cm.jointLimits()[i].second);
+  const KDL::JntArray q = a.joints.empty() ? cm.defaultState() : parseJointValues(a.joints, "--joints", n, a.degrees);
   std::string source;
   const collision::AllowedCollisionMatrix acm = matrixOf(a, cm, source);
   const collision::StateCheck check = cm.check(q, acm);

@@ -103,6 +103,8 @@ class CollisionModel {
   const std::vector<std::string>& jointNames() const noexcept;
   /// Per joint of jointNames(): its position limits (±inf where none).
   const std::vector<std::pair<double, double>>& jointLimits() const noexcept;
+  /// The default state: every joint at 0, or its nearest limit (the matrix's "Default", the CLI's state).
+  KDL::JntArray defaultState() const;
   /// The links joined by a joint (parent, child), with whether each has collision geometry: for adjacentPairs.
   const std::vector<std::pair<std::string, std::string>>& linkEdges() const noexcept;
 
