@@ -64,6 +64,7 @@ add_library(kuka_kdl
   src/dynamics/payload.cpp
   src/dynamics/revolute_rne.cpp
   src/conventions/kuka_pose.cpp
+  src/conventions/kuka_axes.cpp
   src/ik/opw_model.cpp                       # ik: the solvers' facade, the factory, plugins, the batch
   src/ik/chainiksolverpos_analytic.cpp
   src/ik/factory.cpp

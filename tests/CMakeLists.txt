@@ -58,7 +58,7 @@ kuka_kdl_test(test_kinematics
   kinematics/test_fk_reference.cpp
   kinematics/test_fk_dh.cpp
   kinematics/test_paper_dh_table.cpp)
-kuka_kdl_test(test_conventions conventions/test_kuka_pose.cpp)
+kuka_kdl_test(test_conventions conventions/test_kuka_pose.cpp conventions/test_kuka_axes.cpp)
 kuka_kdl_test(test_ik ik/test_opw.cpp ik/test_ik_edges.cpp ik/test_factory.cpp ik/test_paper_methods.cpp
   ik/test_fast_math.cpp ik/test_ik_api.cpp ik/test_batch.cpp ik/test_batch_kernel.cpp ik/test_batch_io.cpp)
 # The kernels' own tests include the private src/ik/kernels/*.hpp (opw_kernel, quadratic_kernel, fast_math): the
@@ -132,10 +132,11 @@ kuka_kdl_test(test_dynamics dynamics/test_lagrange_euler.cpp dynamics/test_kr6_c
   dynamics/test_revolute_rne.cpp)
 kuka_kdl_test(test_task task/test_weld_program.cpp task/test_motion_profile.cpp task/test_weld_job.cpp
   task/test_krl.cpp task/test_trajectory_study.cpp task/test_weld_stages.cpp task/test_weld_report.cpp
-  task/test_reach_map.cpp task/test_placement_search.cpp task/test_weld_collisions.cpp)
+  task/test_reach_map.cpp task/test_placement_search.cpp task/test_weld_collisions.cpp task/test_weld_any_arm.cpp)
 kuka_kdl_test(test_report report/test_ik_report.cpp report/test_reports.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp cli/test_cli_edges.cpp cli/test_cli_robust.cpp cli/test_cli_kill.cpp
-  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp cli/test_cli_collisions.cpp)
+  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp cli/test_cli_collisions.cpp
+  cli/test_cli_weld_any_arm.cpp)
 add_dependencies(test_cli kuka-kdl)
 # Published third-party arms (tests/data/third_party, written by tools/scripts/write_third_party_corpus.py).
 kuka_kdl_test(test_third_party third_party/test_third_party_arms.cpp)

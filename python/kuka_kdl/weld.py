@@ -101,11 +101,19 @@ class WeldJob(_report._Report):
         PTP HOME, every point as an E6POS (in BASE with TOOL, with Status and Turn) and an E6AXIS, PTP HOME.
 
         name: letters, digits and '_', starting with a letter, at most 24 characters (else ValueError).
-        Raises ValueError for a job that is not solved (outcome no_solution or invalid_input).
+        Raises ValueError for a job that is not solved (outcome no_solution or invalid_input), and for an arm
+        whose joints are not KUKA axes (KRL's axis values would be wrong; the message says which joint):
+        joint_program() is for those.
         """
         if not isinstance(name, str):
             raise TypeError(f"WeldJob.krl: name: expected a str, got {type(name).__name__}")
         return tuple(self._native.krl(name))
+
+    def joint_program(self):
+        """(csv, json): the job as a joint-space program, as ``kuka-kdl weld --out`` writes weld_program.csv and
+        weld_program.json for an arm without KRL: HOME, every point with its motion, LIN speed (m/s), joint values
+        (deg) and configuration, HOME. Raises ValueError for a job that is not solved."""
+        return tuple(self._native.joint_program())
 
     def write_krl(self, directory, name=DEFAULT_KRL_NAME):
         """Writes NAME.src and NAME.dat (see krl()) into directory (which must exist); returns their paths."""
@@ -169,16 +177,45 @@ def _paths(paths, fn):
     return [_os.fspath(p) for p in paths]
 
 
-def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None, status=-1, dt=0.01,
-        ptp_override=1.0, source="<string>", max_samples=DEFAULT_MAX_SAMPLES, collisions=True, package_paths=()):
+def _cell_and_robot(program, robot, cell, source, fn):
+    """(program value, is_text, cell path or None, RobotModel): robot None takes the program's (or the cell
+    file's) robot: line, else 'kr16ks'."""
+    value, is_text = _program(program, source)
+    if not isinstance(source, str):
+        raise TypeError(f"{fn}: source: expected str, got {type(source).__name__}")
+    if cell is not None:
+        if not isinstance(cell, (str, bytes, _os.PathLike)):
+            raise TypeError(f"{fn}: cell: expected a path or None, got {type(cell).__name__}")
+        cell = _os.fsencode(cell)
+    if robot is None:
+        robot = _c.program_robot(value, is_text, source, cell) or "kr16ks"
+    return value, is_text, cell, _robot(robot)
+
+
+def _link(name, what, fn):
+    if name is None:
+        return ""
+    if not isinstance(name, str):
+        raise TypeError(f"{fn}: {what}: expected a link name (str) or None, got {type(name).__name__}")
+    return name
+
+
+def run(program=None, robot=None, *, cell=None, base=None, tip=None, home=None, placement=None, tool=None,
+        payload=None, status=-1, dt=0.01, ptp_override=1.0, source="<string>", max_samples=DEFAULT_MAX_SAMPLES,
+        collisions=True, package_paths=()):
     """Runs a welding job, as ``kuka-kdl weld --json``.
 
     program: None (the built-in paper program), a path (os.PathLike, or a str without a newline), or the
     text of a program (a str with a newline; ``source`` names it in messages and in the result).
-    robot: 'kr16ks' or 'kr6' (the package's models), a URDF path, or a RobotModel; the job runs on its
-    base_link -> flange chain. placement: the workpiece (task) frame in base_link, tool: the TCP in the
-    flange frame, each as KUKA X, Y, Z, A, B, C (mm, deg) or a 4x4 matrix (m; its rotation orthonormal to
-    1e-6 with determinant +1); None: the documented defaults (docs/welding.md). payload: torch mass at the flange (kg; None: the default 4). status: the
+    cell: a cell file (docs/welding.md#your-own-arm) whose cell lines replace the program's, or None.
+    robot: 'kr16ks' or 'kr6' (the package's models), a URDF path, or a RobotModel; None: the program's (or the
+    cell file's) robot: line, else 'kr16ks'. base, tip: the chain's ends (None: the cell's base:/tip:, else
+    base_link or the root, and flange, else tool0 or the end of the serial chain); the tool is on the tip.
+    home: the job's start and end, n joint values (rad); None: the cell's home:, else KUKA's HOME on a KUKA arm,
+    else 0 (or the middle of the range) per axis. placement: the workpiece (task) frame in the base, tool: the
+    TCP in the tip frame, each as KUKA X, Y, Z, A, B, C (mm, deg) or a 4x4 matrix (m; its rotation orthonormal to
+    1e-6 with determinant +1); None: the cell's, else the documented defaults (docs/welding.md). payload: the
+    tool's mass at the tip (kg; None: the cell's, else the default 4). status: the
     KUKA Status of every point (0..7; -1: the one with the largest margins). dt: sample period (s).
     ptp_override: PTP speed as a fraction of the axis limits (0.01..1, rounded to whole percent).
     max_samples: the most path samples the job may take (task::WeldCell::max_samples): a
@@ -188,19 +225,18 @@ def run(program=None, robot="kr16ks", *, placement=None, tool=None, payload=None
     package_paths: folders package:// collision meshes are looked for in (then $ROS_PACKAGE_PATH).
     Ctrl-C stops the job (KeyboardInterrupt) within a fraction of a second.
 
-    Raises kuka_kdl.ProgramError (source, line) for a program that does not parse or cannot be read,
-    kuka_kdl.ModelError for a robot that does not load, ValueError with the library's message for an
-    invalid cell field (task::validateWeldCell), TypeError for arguments of the wrong type. A job that
-    is not solvable is not an exception: see WeldJob.outcome. The job runs with the GIL released.
+    Raises kuka_kdl.ProgramError (source, line) for a program or cell file that does not parse or cannot be
+    read, kuka_kdl.ModelError for a robot that does not load or a link it does not have, ValueError with the
+    library's message for an invalid cell field (task::validateWeldCell; a HOME outside the limits or of the
+    wrong length), TypeError for arguments of the wrong type. A job that is not solvable is not an exception:
+    see WeldJob.outcome. The job runs with the GIL released.
     """
-    value, is_text = _program(program, source)
-    if not isinstance(source, str):
-        raise TypeError(f"weld.run: source: expected str, got {type(source).__name__}")
-    model = _robot(robot)
+    value, is_text, cell, model = _cell_and_robot(program, robot, cell, source, "weld.run")
     if payload is not None:
         payload = _number(payload, "payload")
-    native = _c.run(model, value, is_text, source, placement, tool, payload, _number(status, "status", int),
-                    _number(dt, "dt"), _number(ptp_override, "ptp_override"), max_samples, bool(collisions),
+    native = _c.run(model, value, is_text, source, cell, _link(base, "base", "weld.run"), _link(tip, "tip", "weld.run"),
+                    home, placement, tool, payload, _number(status, "status", int), _number(dt, "dt"),
+                    _number(ptp_override, "ptp_override"), max_samples, bool(collisions),
                     _paths(package_paths, "weld.run"))
     return WeldJob(native)
 
@@ -221,12 +257,13 @@ class PlacementSearch:
     A, B, C (mm, deg) of the best workpiece BASE (B = C = 0), placement_frame its 4x4 matrix (m); score: the
     smaller of the axis-limit margin along the path and |A5| (deg); evaluated, accepted: placements counted;
     rejected: the placements rejected per reason (a dict: "out of reach", "no configuration", "shoulder margin",
-    "reach ratio", "path limits", "collision"); job: the WeldJob at the best placement (with the grid's dt),
-    None when none is found.
+    "reach ratio", "path limits", "effort limit", "collision"); best_rejected: when none is found, a dict of the placement that
+    came nearest (placement as KUKA X, Y, Z, A, B, C), its reason and detail (the numbers that decide); else None;
+    job: the WeldJob at the best placement (with the grid's dt), None when none is found.
     """
 
     __slots__ = ("found", "outcome", "message", "placement", "placement_frame", "score", "evaluated", "accepted",
-                 "rejected", "job")
+                 "rejected", "best_rejected", "job")
 
     def __init__(self, native):
         self.found = bool(native["found"])
@@ -235,6 +272,9 @@ class PlacementSearch:
         self.score = native["score"] if self.found else None
         self.evaluated, self.accepted = native["evaluated"], native["accepted"]
         self.rejected = dict(native["rejected"])
+        b = native["best_rejected"]
+        self.best_rejected = None if b is None else dict(
+            placement=tuple(_kuka_kdl.to_kuka_xyzabc(b["placement"]).tolist()), reason=b["reason"], detail=b["detail"])
         self.job = WeldJob(native["job"]) if self.found else None
         self.placement_frame = native["placement"] if self.found else None
         self.placement = tuple(_kuka_kdl.to_kuka_xyzabc(self.placement_frame).tolist()) if self.found else None
@@ -261,7 +301,7 @@ def _range(value, what):
     return _number(lo, what, fn=_SEARCH), _number(hi, what, fn=_SEARCH)
 
 
-def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEFAULT_GRID["y"],
+def search_placement(program=None, robot=None, *, cell=None, base=None, tip=None, home=None, x=DEFAULT_GRID["x"], y=DEFAULT_GRID["y"],
                      z=DEFAULT_GRID["z"], step=DEFAULT_GRID["step"], a=DEFAULT_GRID["a"],
                      a_step=DEFAULT_GRID["a_step"], max_reach_ratio=DEFAULT_GRID["max_reach_ratio"],
                      min_wrist_axis_distance=DEFAULT_GRID["min_wrist_axis_distance"], dt=DEFAULT_GRID["dt"],
@@ -270,23 +310,21 @@ def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEF
     """Searches the grid of workpiece placements for the one that gives the job the largest margins, as
     ``kuka-kdl weld --search-placement`` (task::searchPlacement; docs/welding.md).
 
-    program, robot, tool, payload, status, ptp_override, source: as run(). The grid (inclusive): x, y, z
+    program, robot, cell, base, tip, home, tool, payload, status, ptp_override, source: as run(). The grid (inclusive): x, y, z
     (min, max) in mm with step, a (min, max) in deg with a_step (B = C = 0); a placement is accepted when the
     job is solved within every limit, the reach ratio is at most max_reach_ratio and the wrist centre at least
     min_wrist_axis_distance (m) from A1; dt: the evaluated jobs' sample period (s). threads: workers (0 = all
     cores, at most 256); the result does not depend on it. progress: callable(done, total) called with the
     GIL now and then; an exception from it, and Ctrl-C, stop the search and propagate. collisions,
     package_paths: as run(); with collisions the accepted placements are run with the collision check in score
-    order until one is collision-free. PlacementSearch.rejected counts the placements rejected per reason.
+    order until one is collision-free. PlacementSearch.rejected counts the placements rejected per reason;
+    PlacementSearch.best_rejected is, when none is accepted, the one that came nearest and why.
 
     Raises ValueError for a bad grid (a step not finite and > 0, more than MAX_PLACEMENTS placements) or cell,
     TypeError for arguments of the wrong type, as run(). No accepted placement is not an exception:
     PlacementSearch.found is False. Runs with the GIL released.
     """
-    value, is_text = _program(program, source)
-    if not isinstance(source, str):
-        raise TypeError(f"weld.search_placement: source: expected str, got {type(source).__name__}")
-    model = _robot(robot)
+    value, is_text, cell, model = _cell_and_robot(program, robot, cell, source, _SEARCH)
     if payload is not None:
         payload = _number(payload, "payload", fn=_SEARCH)
     if progress is not None and not callable(progress):
@@ -300,6 +338,7 @@ def search_placement(program=None, robot="kr16ks", *, x=DEFAULT_GRID["x"], y=DEF
     threads = _number(threads, "threads", int, _SEARCH)
     status = _number(status, "status", int, _SEARCH)
     ptp_override = _number(ptp_override, "ptp_override", fn=_SEARCH)
-    native = _c.search_placement(model, value, is_text, source, tool, payload, status, ptp_override, grid, threads,
+    native = _c.search_placement(model, value, is_text, source, cell, _link(base, "base", _SEARCH),
+                                 _link(tip, "tip", _SEARCH), home, tool, payload, status, ptp_override, grid, threads,
                                  progress, bool(collisions), _paths(package_paths, _SEARCH))
     return PlacementSearch(native)

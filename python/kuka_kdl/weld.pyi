@@ -68,6 +68,7 @@ class WeldJob:
     def to_csv(self) -> str: ...
     def summary_text(self) -> str: ...
     def krl(self, name: str = ...) -> Tuple[str, str]: ...
+    def joint_program(self) -> Tuple[str, str]: ...
     def write_krl(self, directory: Union[str, "os.PathLike[str]"], name: str = ...) -> Tuple[str, str]: ...
     def __bool__(self) -> bool: ...
 
@@ -75,8 +76,12 @@ _Frame = Union[Sequence[float], npt.ArrayLike]
 
 def run(
     program: Union[None, str, "os.PathLike[str]"] = ...,
-    robot: Union[str, "os.PathLike[str]", RobotModel] = ...,
+    robot: Union[None, str, "os.PathLike[str]", RobotModel] = ...,
     *,
+    cell: Union[None, str, bytes, "os.PathLike[str]"] = ...,
+    base: Optional[str] = ...,
+    tip: Optional[str] = ...,
+    home: Optional[Sequence[float]] = ...,
     placement: Optional[_Frame] = ...,
     tool: Optional[_Frame] = ...,
     payload: Optional[float] = ...,
@@ -103,13 +108,18 @@ class PlacementSearch:
     evaluated: int
     accepted: int
     rejected: Dict[str, int]
+    best_rejected: Optional[Dict[str, Any]]
     job: Optional[WeldJob]
     def __bool__(self) -> bool: ...
 
 def search_placement(
     program: Union[None, str, "os.PathLike[str]"] = ...,
-    robot: Union[str, "os.PathLike[str]", RobotModel] = ...,
+    robot: Union[None, str, "os.PathLike[str]", RobotModel] = ...,
     *,
+    cell: Union[None, str, bytes, "os.PathLike[str]"] = ...,
+    base: Optional[str] = ...,
+    tip: Optional[str] = ...,
+    home: Optional[Sequence[float]] = ...,
     x: Tuple[float, float] = ...,
     y: Tuple[float, float] = ...,
     z: Tuple[float, float] = ...,

@@ -1,4 +1,4 @@
-// kuka_kdl._kuka_kdl._weld: the welding job (task::runWeldJob) on a model's base_link -> flange chain,
+// kuka_kdl._kuka_kdl._weld: the welding job (task::runWeldJob) on a model's chain (task::weldChainEnds),
 // with the cell built as `kuka-kdl weld` builds it (tools/kuka-kdl/cmd_weld.cpp), run with the GIL
 // released; the result's fields bound from task::WeldResult (Python objects as the CLI's JSON has them, and
 // numpy arrays), the job kept for its reports (task::weldJson, weldSummaryText, weldSamplesCsv) and its KRL
@@ -60,10 +60,25 @@ KDL::Frame toCellFrame(py::handle obj, const std::string& what) {
                         shapeText(a));
 }
 
-// The cell of the options, checked by task::validateWeldCell (its message as the ValueError).
-task::WeldCell weldCell(const std::string& who, py::handle placement, py::handle tool, py::handle payload,
-                        py::handle status, double dt, double ptp_override) {
-  task::WeldCell cell = task::defaultWeldCell();
+// The cell of the options over the program's (or cell file's) robot lines over the defaults for the chain,
+// checked by task::validateWeldCell (its message as the ValueError) and HOME against the chain's limits.
+task::WeldCell weldCell(const std::string& who, const task::WeldProgram& program, const model::KinematicChain& chain,
+                        py::handle home, py::handle placement, py::handle tool, py::handle payload, py::handle status,
+                        double dt, double ptp_override) {
+  task::WeldCell cell = task::defaultWeldCell(chain);
+  task::applyCellRobot(program.robot, cell);
+  if (!program.robot.home_deg.empty() && program.robot.home_deg.size() != chain.dof())
+    throw py::value_error(who + ": " + program.robot.source + ":" + std::to_string(program.robot.line("home")) +
+                          ": home: " + std::to_string(program.robot.home_deg.size()) + " values for the " +
+                          std::to_string(chain.dof()) + " joints of " + chain.base + " -> " + chain.tip);
+  if (!home.is_none()) {
+    const DoubleArray q = toDoubleArray(home, who + ": home");
+    if (q.ndim() != 1 || q.shape(0) != static_cast<py::ssize_t>(chain.dof()))
+      throw py::value_error(who + ": home: expected " + std::to_string(chain.dof()) +
+                            " joint values (rad), got shape " + shapeText(q));
+    cell.home.resize(chain.dof());
+    for (unsigned i = 0; i < chain.dof(); ++i) cell.home(i) = q.data()[i];
+  }
   if (!placement.is_none()) cell.placement = toCellFrame(placement, "weld.run: placement");
   if (!tool.is_none()) cell.tool = toCellFrame(tool, "weld.run: tool");
   if (!payload.is_none()) cell.payload = payload.cast<double>();
@@ -72,8 +87,19 @@ task::WeldCell weldCell(const std::string& who, py::handle placement, py::handle
   cell.status = intArgument<int>(status, who + ": status", INT_MIN, INT_MAX);  // (its range: validateWeldCell)
   const core::Result r = task::validateWeldCell(cell);
   if (!r) raiseText(r.message);
+  if (const core::Result j = task::validateWeldJob(chain, program, cell); !j && j.where == "cell.home")
+    raiseText(who + ": " + j.message);
   cell.ptp_override = std::round(ptp_override * 100) / 100;  // whole percent, as the CLI ($VEL_AXIS)
   return cell;
+}
+
+// The chain of the job: base and tip as given, else the program's (or cell file's) base:/tip:, else
+// task::weldChainEnds (flange when the model has it).
+model::KinematicChain weldChain(const PyModel& robot, const task::WeldProgram& program, const std::string& base,
+                                const std::string& tip) {
+  const auto ends = task::weldChainEnds(*robot.model, base.empty() ? program.robot.base : base,
+                                        tip.empty() ? program.robot.tip : tip);
+  return robot.model->chain(ends.base, ends.tip);  // this call's own copy
 }
 
 py::array_t<double> framesArray(const std::vector<KDL::Frame>& frames) {
@@ -126,12 +152,26 @@ py::dict sampleArrays(const task::WeldResult& r, unsigned dof) {
                   "tcp"_a = framesArray(tcp));
 }
 
-// program: None (the built-in paper program), or a path (is_text false) or program text named source.
-std::pair<task::WeldProgram, std::string> weldProgram(py::handle program, bool is_text, const std::string& source) {
-  if (program.is_none()) return {task::paperProgram(), "built-in: programs/kr16ks_welding_paper.weld"};
-  const std::string value = program.cast<std::string>();
-  if (is_text) return {task::parseProgram(value, source), source};
-  return {task::loadProgram(value), value};
+// program: None (the built-in paper program), or a path (is_text false) or program text named source; with a
+// cell file (a path, or None), its cell lines in place of the program's.
+std::pair<task::WeldProgram, std::string> weldProgram(py::handle program, bool is_text, const std::string& source,
+                                                      py::handle cell) {
+  std::pair<task::WeldProgram, std::string> p;
+  if (program.is_none()) {
+    p = {task::paperProgram(), "built-in: programs/kr16ks_welding_paper.weld"};
+  } else {
+    const std::string value = program.cast<std::string>();
+    p = is_text ? std::pair{task::parseProgram(value, source), source} : std::pair{task::loadProgram(value), value};
+  }
+  if (cell.is_none()) return p;
+  const std::string path = cell.cast<std::string>();
+  return {task::withCell(std::move(p.first), task::loadCellFile(path)), p.second + ", cell " + path};
+}
+
+// The model the program's (or cell file's) robot: line names (a built-in name or a resolved path), or None.
+py::object programRobot(py::handle program, bool is_text, const std::string& source, py::handle cell) {
+  const std::string model = weldProgram(program, is_text, source, cell).first.robot.model;
+  return model.empty() ? py::object(py::none()) : py::object(py::str(model));
 }
 
 // A job's program, cell and result, kept for its reports and its KRL export (task::writeKrl).
@@ -141,6 +181,7 @@ struct PyWeldRun {
   task::WeldResult result;
   task::WeldReportInputs inputs;
   std::vector<std::string> joint_names;
+  KDL::Chain chain;  ///< the job's chain (whether KRL can be written: task::krlProblem)
 };
 
 // A number as json.loads gives it back from the CLI's JSON: a float, or None where the JSON has null
@@ -250,8 +291,18 @@ py::tuple krl(const PyWeldRun& w, const std::string& name) {
   if (!task::isValidKrlName(name)) throw py::value_error("WeldJob.krl: name: " + task::krlNameProblem(name));
   if (!w.result.solved())
     raiseText("WeldJob.krl: the job is not solved (" + w.result.result.message + "): nothing to export");
+  if (const std::string why = task::krlProblem(w.chain); !why.empty())
+    raiseText("WeldJob.krl: " + why + "; WeldJob.joint_program() gives the joint-space program");
   const task::KrlModule k = task::writeKrl(name, w.program, w.cell, w.result);
   return py::make_tuple(messageText(k.src), messageText(k.dat));
+}
+
+// task::jointProgramCsv, jointProgramJson: the weld_program.csv / .json of `kuka-kdl weld --out` on any arm.
+py::tuple jointProgram(const PyWeldRun& w) {
+  if (!w.result.solved())
+    raiseText("WeldJob.joint_program: the job is not solved (" + w.result.result.message + "): nothing to export");
+  return py::make_tuple(messageText(task::jointProgramCsv(w.program, w.cell, w.result, w.joint_names)),
+                        messageText(task::jointProgramJson(w.inputs, w.program, w.cell, w.result, w.joint_names)));
 }
 
 // The dict of a job for weld.WeldJob: its outcome, fields, arrays and the kept run (for its reports and KRL).
@@ -276,14 +327,16 @@ void addCollisionModel(const PyModel& robot, bool collisions, const std::vector<
       std::make_shared<collision::CollisionModel>(collision::CollisionModel::fromModel(*robot.model, meshes));
 }
 
-py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::string& source, py::handle placement,
-             py::handle tool, py::handle payload, py::handle status, double dt, double ptp_override,
-             py::handle max_samples, bool collisions, const std::vector<std::string>& package_paths) {
-  auto [prog, label] = weldProgram(program, is_text, source);
-  const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
+py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::string& source, py::handle cell,
+             const std::string& base, const std::string& tip, py::handle home, py::handle placement, py::handle tool,
+             py::handle payload, py::handle status, double dt, double ptp_override, py::handle max_samples,
+             bool collisions, const std::vector<std::string>& package_paths) {
+  auto [prog, label] = weldProgram(program, is_text, source, cell);
+  const model::KinematicChain chain = weldChain(robot, prog, base, tip);
   auto w = std::make_unique<PyWeldRun>();
   w->program = std::move(prog);
-  w->cell = weldCell("weld.run", placement, tool, payload, status, dt, ptp_override);
+  w->chain = chain.chain;
+  w->cell = weldCell("weld.run", w->program, chain, home, placement, tool, payload, status, dt, ptp_override);
   w->cell.max_samples = intArgument<std::size_t>(max_samples, "weld.run: max_samples", 1, SIZE_MAX);
   addCollisionModel(robot, collisions, package_paths, w->cell);
   const auto progress = pythonProgress();  // Ctrl-C stops the job (KeyboardInterrupt)
@@ -322,15 +375,18 @@ task::PlacementGrid placementGrid(const py::dict& g, py::handle threads) {
 }
 
 py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text, const std::string& source,
+                         py::handle cell, const std::string& base, const std::string& tip, py::handle home,
                          py::handle tool, py::handle payload, py::handle status, double ptp_override, const py::dict& g,
                          py::handle threads, py::handle progress, bool collisions,
                          const std::vector<std::string>& package_paths) {
-  auto [prog, label] = weldProgram(program, is_text, source);
-  const model::KinematicChain chain = robot.model->chain("base_link", "flange");  // this call's own copy
+  auto [prog, label] = weldProgram(program, is_text, source, cell);
+  const model::KinematicChain chain = weldChain(robot, prog, base, tip);
   task::PlacementGrid grid = placementGrid(g, threads);
   auto w = std::make_unique<PyWeldRun>();
   w->program = std::move(prog);
-  w->cell = weldCell("weld.search_placement", py::none(), tool, payload, status, grid.dt, ptp_override);
+  w->chain = chain.chain;
+  w->cell = weldCell("weld.search_placement", w->program, chain, home, py::none(), tool, payload, status, grid.dt,
+                     ptp_override);
   addCollisionModel(robot, collisions, package_paths, w->cell);
   const auto hook = pythonProgress(progress);
   grid.progress = [hook](long done, long total) {
@@ -355,6 +411,12 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
   py::dict rejected;
   for (const auto& [why, n] : s.rejected) rejected[py::str(why)] = n;
   out["rejected"] = rejected;
+  if (s.best_rejected)
+    out["best_rejected"] =
+        py::dict("placement"_a = matrixArray(s.best_rejected->placement), "reason"_a = s.best_rejected->reason,
+                 "detail"_a = messageText(s.best_rejected->detail));
+  else
+    out["best_rejected"] = py::none();
   out["job"] = s.found() ? py::object(jobDict(std::move(w), chain.dof())) : py::object(py::none());
   return out;
 }
@@ -365,19 +427,25 @@ void bindTask(py::module_& m) {
   py::module_ w = m.def_submodule("_weld", "The C++ side of kuka_kdl.weld (use that module).");
   py::class_<PyWeldRun> run_class(w, "Run", "A weld job's program, cell and result (for its reports and KRL export).");
   run_class.def("krl", &krl, "name"_a, "task::writeKrl: (src, dat) text of the KRL module name (NAME.src, NAME.dat).");
+  run_class.def("joint_program", &jointProgram,
+                "task::jointProgramCsv, jointProgramJson: (csv, json) text of the joint-space program.");
   // task::weldJson, weldSummaryText, weldSamplesCsv (summary.json, summary.txt, weld_path.csv of --out).
   bindReport(
       run_class, +[](const PyWeldRun& r) { return task::weldJson(r.inputs, r.program, r.cell, r.result); },
       +[](const PyWeldRun& r) { return task::weldSummaryText(r.inputs, r.program, r.cell, r.result); },
       +[](const PyWeldRun& r) { return task::weldSamplesCsv(r.result, r.joint_names); });
-  w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "placement"_a, "tool"_a, "payload"_a, "status"_a,
-        "dt"_a, "ptp_override"_a, "max_samples"_a, "collisions"_a, "package_paths"_a,
-        "task::runWeldJob on robot's base_link -> flange chain (Ctrl-C stops it): a dict of outcome, solved, "
+  w.def("program_robot", &programRobot, "program"_a, "is_text"_a, "source"_a, "cell"_a,
+        "The model the program's (or the cell file's) robot: line names, or None.");
+  w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "cell"_a, "base"_a, "tip"_a, "home"_a,
+        "placement"_a, "tool"_a, "payload"_a, "status"_a, "dt"_a, "ptp_override"_a, "max_samples"_a, "collisions"_a,
+        "package_paths"_a,
+        "task::runWeldJob on robot's chain (task::weldChainEnds) (Ctrl-C stops it): a dict of outcome, solved, "
         "where, status, fields (as json.loads of task::weldJson has them), samples and points arrays, native.");
-  w.def("search_placement", &searchPlacement, "robot"_a, "program"_a, "is_text"_a, "source"_a, "tool"_a, "payload"_a,
-        "status"_a, "ptp_override"_a, "grid"_a, "threads"_a, "progress"_a, "collisions"_a, "package_paths"_a,
-        "task::searchPlacement on robot's base_link -> flange chain with the GIL released: a dict of found, outcome, "
-        "message, score, evaluated, accepted, rejected (per reason), placement (4x4) and job (run's dict, or None).");
+  w.def("search_placement", &searchPlacement, "robot"_a, "program"_a, "is_text"_a, "source"_a, "cell"_a, "base"_a,
+        "tip"_a, "home"_a, "tool"_a, "payload"_a, "status"_a, "ptp_override"_a, "grid"_a, "threads"_a, "progress"_a,
+        "collisions"_a, "package_paths"_a,
+        "task::searchPlacement on robot's chain with the GIL released: a dict of found, outcome, message, score, "
+        "evaluated, accepted, rejected (per reason), best_rejected, placement (4x4) and job (run's dict, or None).");
   w.attr("MAX_PLACEMENTS") = task::kMaxPlacements;
   w.attr("DEFAULT_MAX_SAMPLES") = task::WeldCell{}.max_samples;
   w.def(

@@ -17,6 +17,12 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
+int distinctDecimals(double a, double b, int at_least) {
+  int d = at_least;
+  while (d < 9 && fixedNoNegativeZero(a, d) == fixedNoNegativeZero(b, d)) ++d;
+  return d;
+}
+
 std::string fixedNoNegativeZero(double v, int decimals) {
   std::string s = fixed(v, decimals);
   if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);

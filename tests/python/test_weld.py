@@ -568,3 +568,53 @@ def test_the_path_is_checked_for_collisions_as_the_cli_does():
     assert blocked.violations[-1].startswith("collision: block - torch_")
     with pytest.raises(TypeError, match="package_paths"):
         weld.run(package_paths="/tmp")
+
+
+# -------------------------------------------------------------------------------- your own arm (issue 27)
+
+CELLS = os.path.join(SOURCE_DIR, "tests", "data", "third_party", "weld")
+
+
+@pytest.mark.parametrize("cell", ["abb_irb2400.cell", "staubli_tx2_90xl.cell"])
+def test_a_cell_file_names_the_robot_and_matches_the_cli(cell):
+    path = os.path.join(CELLS, cell)
+    job = weld.run(cell=path, dt=0.05)
+    assert job.ok and not job.violations, job.message
+    code, out, err = cli("weld", "--json", "--cell", path, "--dt", "0.05")
+    assert code == 0, err
+    assert job.to_json() == out
+    with pytest.raises(ValueError, match="KRL is written for KUKA arms only .*joint 'joint_1' turns about"):
+        job.krl()
+    csv_text, json_text = job.joint_program()
+    rows = list(csv.reader(csv_text.splitlines()))
+    assert rows[0][:4] == ["stop", "point", "motion", "speed"] and len(rows) == 1 + 13
+    stops = json.loads(json_text)["stops"]
+    assert [s["point"] for s in stops] == [0] + list(range(1, 12)) + [0]
+    for s, q in zip(stops[1:-1], job.q):
+        np.testing.assert_allclose(np.radians(s["q"]), q, atol=1e-12)
+
+
+def test_base_tip_and_home_override_the_cell():
+    fanuc = os.path.join(SOURCE_DIR, "tests", "data", "third_party", "fanuc_m10ia.urdf")
+    job = weld.run(robot=fanuc, tip="flange", home=[0, 0, 0, 0, -np.pi / 2, 0], collisions=False, dt=0.05)
+    assert job.to_dict()["home_deg"] == pytest.approx([0, 0, 0, 0, -90, 0])
+    assert job.to_dict()["tip"] == "flange"
+    with pytest.raises(ValueError, match=r"HOME puts joint 'joint_2' at -100\.0 deg, 10 deg below its range"):
+        weld.run(robot=fanuc, home=np.radians([0, -100, 0, 0, 0, 0]), collisions=False)
+    with pytest.raises(ValueError, match=r"home: expected 6 joint values \(rad\)"):
+        weld.run(robot=fanuc, home=[0, 0, 0], collisions=False)
+    with pytest.raises(kuka_kdl.ModelError, match="nosuch"):
+        weld.run(robot=fanuc, tip="nosuch", collisions=False)
+    with pytest.raises(TypeError, match="tip: expected a link name"):
+        weld.run(robot=fanuc, tip=3)
+
+
+def test_search_placement_reports_the_nearest_rejection():
+    s = weld.search_placement(x=(4000.0, 4100.0), step=100.0, y=(-1750.0, -1750.0), z=(-850.0, -850.0),
+                              a=(45.0, 45.0), threads=1)
+    assert not s.found and s.rejected["out of reach"] == 2
+    assert s.best_rejected["reason"] == "out of reach"
+    assert s.best_rejected["placement"][:3] == pytest.approx((4000.0, -1750.0, -850.0))
+    assert "point 1 (line" in s.best_rejected["detail"]
+    assert weld.search_placement(x=(750.0, 750.0), y=(-1750.0, -1750.0), z=(-850.0, -850.0), a=(45.0, 45.0),
+                                 threads=1, collisions=False).best_rejected is None

@@ -122,14 +122,14 @@ void writeReachFiles(OutputDir& out, const ReachArgs& a, const task::ReachMap& m
   }
 }
 
-// --cell FILE: the program file's objects (in the chain's base frame: frame=robot only, the map has no
+// --cell FILE: the cell or program file's objects (in the chain's base frame: frame=robot only, the map has no
 // workpiece placement), its tool shapes on the chain's tip and its allow_collision pairs (task::weldCollisionModel).
 std::shared_ptr<collision::CollisionModel> withCell(const std::string& file, const LoadedChain& loaded,
                                                     const std::shared_ptr<collision::CollisionModel>& robot,
                                                     collision::AllowedCollisionMatrix& acm) {
   task::WeldProgram program;
   try {
-    program = task::loadProgram(file);
+    program = task::loadCellLines(file);  // a cell file or a program file
   } catch (const task::ProgramError& e) {
     throw UsageError(std::string("--cell: ") + e.what());
   }
@@ -236,7 +236,7 @@ Action addReachCommand(CLI::App& app) {
   sub->add_option("--acm", args->acm, "with --collisions: an SRDF whose <disable_collisions> pairs are not checked")
       ->needs(collisions);
   sub->add_option("--cell", args->cell,
-                  "with --collisions: a weld program file whose object: (frame=robot), tool_shape: (on the chain's "
+                  "with --collisions: a weld cell or program file whose object: (frame=robot), tool_shape: (on the chain's "
                   "tip) and allow_collision: lines are checked too")
       ->needs(collisions);
   sub->add_option("--package-path", args->package_paths,

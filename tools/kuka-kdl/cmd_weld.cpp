@@ -27,7 +27,10 @@ namespace {
 
 struct WeldArgs {
   std::string program;  // empty: the built-in paper program
-  std::string robot = "kr16ks";
+  std::string cell;     // --cell FILE: the cell lines of FILE instead of the program's
+  std::string robot;    // empty: the cell's robot:, else kr16ks
+  std::string base, tip, home;
+  bool degrees = false;  // --home in degrees
   std::string placement, tool;
   std::optional<double> payload;  // none: the cell's default
   int status = -1;
@@ -43,6 +46,9 @@ struct WeldArgs {
   bool no_collisions = false;
   std::string acm;  // --acm FILE.srdf
   std::vector<std::string> package_paths;
+  bool krl_name_given = false;
+  std::string grid_x, grid_y, grid_z, grid_a;  // --grid-x MIN,MAX ...
+  std::optional<double> grid_step, grid_a_step, max_reach_ratio, min_wrist_distance;
 };
 
 KDL::Frame kukaFrame(const std::string& text, const std::string& what) {
@@ -54,9 +60,9 @@ KDL::Frame kukaFrame(const std::string& text, const std::string& what) {
 
 // The names a weld run writes into --out DIR (the KRL module under any --krl-name).
 bool isWeldOutput(const std::string& name) {
-  static const char* const fixed_names[] = {"weld_path.csv",      "summary.txt",     "summary.json",
-                                            "weld_joints.png",    "weld_speeds.png", "weld_torques.png",
-                                            "weld_tool_path.png", "weld_cell.html"};
+  static const char* const fixed_names[] = {
+      "weld_path.csv",    "summary.txt",        "summary.json",   "weld_joints.png",  "weld_speeds.png",
+      "weld_torques.png", "weld_tool_path.png", "weld_cell.html", "weld_program.csv", "weld_program.json"};
   for (const char* n : fixed_names)
     if (name == n) return true;
   const std::size_t dot = name.rfind('.');
@@ -65,13 +71,25 @@ bool isWeldOutput(const std::string& name) {
   return (ext == ".src" || ext == ".dat") && task::isValidKrlName(stem);
 }
 
+// The program, its label, and with --cell the cell file's lines in place of the program's.
 std::pair<task::WeldProgram, std::string> weldProgram(const WeldArgs& a) {
   try {
-    if (a.program.empty()) return {task::paperProgram(), "built-in: programs/kr16ks_welding_paper.weld"};
-    return {task::parseProgram(readInput(a.program, kProgramCap, "PROGRAM"), a.program), a.program};
+    task::WeldProgram program = a.program.empty()
+                                    ? task::paperProgram()
+                                    : task::parseProgram(readInput(a.program, kProgramCap, "PROGRAM"), a.program);
+    const std::string label = a.program.empty() ? "built-in: programs/kr16ks_welding_paper.weld" : a.program;
+    if (a.cell.empty()) return {program, label};
+    const task::WeldProgram cell = task::parseCellFile(readInput(a.cell, kProgramCap, "--cell"), a.cell);
+    return {task::withCell(std::move(program), cell), label + ", cell " + a.cell};
   } catch (const task::ProgramError& e) {
     throw UsageError(e.what());
   }
+}
+
+// "FILE:LINE: " of the program or cell line that set \p key (for messages about its value), else "".
+std::string cellLine(const task::WeldProgram& program, const std::string& key) {
+  const int line = program.robot.line(key);
+  return line > 0 ? printable(program.robot.source) + ":" + std::to_string(line) + ": " : "";
 }
 
 // The library's cell validation, its message naming the option that set the field ("--dt must be in (0, 1] s").
@@ -81,8 +99,45 @@ void checkCell(const task::WeldCell& cell) {
   if (!r) throw UsageError(r.message);
 }
 
-task::WeldCell weldCell(const WeldArgs& a) {
-  task::WeldCell cell = task::defaultWeldCell();
+// HOME inside the chain's limits (validateWeldJob's check), said before the job as a usage error naming where
+// HOME came from: --home, the cell's home: line, or the default.
+void checkHome(const WeldArgs& a, const task::WeldProgram& program, const LoadedChain& loaded,
+               const task::WeldCell& cell) {
+  const core::Result r = task::validateWeldJob(loaded.chain, program, cell);
+  if (r || r.where != "cell.home") return;
+  const std::string origin = !a.home.empty()                   ? "--home: "
+                             : !program.robot.home_deg.empty() ? cellLine(program, "home")
+                                                               : "the default HOME: ";
+  throw UsageError(origin + r.message);
+}
+
+// The chain: --robot, else the cell's robot:, else kr16ks; its ends --base/--tip, else the cell's, else
+// task::weldChainEnds (flange when the model has it).
+LoadedChain weldChain(const WeldArgs& a, const task::WeldProgram& program) {
+  const task::CellRobot& r = program.robot;
+  const std::string robot = !a.robot.empty() ? a.robot : !r.model.empty() ? r.model : "kr16ks";
+  const std::string base = !a.base.empty() ? a.base : r.base, tip = !a.tip.empty() ? a.tip : r.tip;
+  LoadedChain loaded = loadChain(robot, base, tip.empty() ? "" : tip);
+  if (tip.empty()) {
+    const auto ends = task::weldChainEnds(*loaded.model, base, "");
+    try {
+      if (ends.tip != loaded.chain.tip) loaded.chain = loaded.model->chain(ends.base, ends.tip);
+    } catch (const ModelError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  return loaded;
+}
+
+task::WeldCell weldCell(const WeldArgs& a, const task::WeldProgram& program, const LoadedChain& loaded) {
+  task::WeldCell cell = task::defaultWeldCell(loaded.chain);
+  task::applyCellRobot(program.robot, cell);
+  const unsigned dof = loaded.chain.dof();
+  if (!program.robot.home_deg.empty() && program.robot.home_deg.size() != dof)
+    throw UsageError(cellLine(program, "home") + "home: " + std::to_string(program.robot.home_deg.size()) +
+                     " values for the " + std::to_string(dof) + " joints of " + loaded.chain.base + " -> " +
+                     loaded.chain.tip);
+  if (!a.home.empty()) cell.home = parseJointValues(a.home, "--home", dof, a.degrees);
   if (!a.placement.empty()) cell.placement = kukaFrame(a.placement, "--placement");
   if (!a.tool.empty()) cell.tool = kukaFrame(a.tool, "--tool");
   if (a.payload) cell.payload = *a.payload;
@@ -101,21 +156,62 @@ void showProgress(long done, long total) {
             << ")" << (done == total ? "\n" : "") << std::flush;
 }
 
-int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program, const task::WeldCell& cell,
-                    unsigned threads) {
+// MIN,MAX of a --grid-* option.
+void gridRange(const std::string& text, const char* what, double& lo, double& hi) {
+  if (text.empty()) return;
+  const std::vector<double> v = parseNumberList(text, what);
+  if (v.size() != 2 || !(v[0] <= v[1]))
+    throw UsageError(std::string(what) + ": expected MIN,MAX with MIN <= MAX, found '" + printable(text) + "'");
+  lo = v[0];
+  hi = v[1];
+}
+
+task::PlacementGrid placementGrid(const WeldArgs& a) {
   task::PlacementGrid grid;
-  grid.threads = threads;
+  gridRange(a.grid_x, "--grid-x", grid.x_min, grid.x_max);
+  gridRange(a.grid_y, "--grid-y", grid.y_min, grid.y_max);
+  gridRange(a.grid_z, "--grid-z", grid.z_min, grid.z_max);
+  gridRange(a.grid_a, "--grid-a", grid.a_min, grid.a_max);
+  for (const auto& [value, field, what] :
+       {std::tuple{a.grid_step, &grid.step, "--grid-step"}, std::tuple{a.grid_a_step, &grid.a_step, "--grid-a-step"}})
+    if (value) {
+      if (!(*value > 0)) throw UsageError(std::string(what) + " must be > 0");
+      *field = *value;
+    }
+  if (a.max_reach_ratio) {
+    if (!(*a.max_reach_ratio > 0 && *a.max_reach_ratio <= 1)) throw UsageError("--max-reach-ratio must be in (0, 1]");
+    grid.max_reach_ratio = *a.max_reach_ratio;
+  }
+  if (a.min_wrist_distance) {
+    if (!(*a.min_wrist_distance >= 0)) throw UsageError("--min-wrist-distance must be >= 0 (m)");
+    grid.min_wrist_axis_distance = *a.min_wrist_distance;
+  }
+  grid.threads = a.threads;
+  return grid;
+}
+
+int searchPlacement(const LoadedChain& loaded, const task::WeldProgram& program, const task::WeldCell& cell,
+                    const WeldArgs& a) {
+  task::PlacementGrid grid = placementGrid(a);
+  const unsigned threads = a.threads;
   if (isatty(STDERR_FILENO)) grid.progress = showProgress;
   std::cerr << "kuka-kdl weld: searching the placement grid (X " << grid.x_min << ".." << grid.x_max << ", Y "
             << grid.y_min << ".." << grid.y_max << ", Z " << grid.z_min << ".." << grid.z_max << " mm step "
             << grid.step << ", A " << grid.a_min << ".." << grid.a_max << " deg step " << grid.a_step << ") on "
             << (threads == 0 ? "all cores" : std::to_string(threads) + " threads") << "...\n";
   const task::PlacementSearchResult s = task::searchPlacement(loaded.chain, program, cell, grid);
+  if (s.result.outcome == core::Outcome::invalid_input) throw UsageError(s.result.message);
   std::string reasons;
   for (const auto& [why, n] : s.rejected) reasons += (reasons.empty() ? "" : ", ") + std::to_string(n) + " " + why;
   if (!s.found()) {
     std::cout << "no placement of the grid solves the job within the limits and the margins (" << s.evaluated
               << " evaluated; rejected: " << reasons << ")\n";
+    if (s.best_rejected) {
+      const conventions::KukaXyzAbc p = conventions::toKukaXyzAbc(s.best_rejected->placement);
+      std::cout << "  nearest: --placement " << fixed(p.x, 0) << "," << fixed(p.y, 0) << "," << fixed(p.z, 0) << ","
+                << fixed(p.a, 0) << ",0,0 (" << s.best_rejected->reason << "): " << printable(s.best_rejected->detail)
+                << "\n";
+    }
     return kFindings;
   }
   const conventions::KukaXyzAbc p = conventions::toKukaXyzAbc(s.placement);
@@ -142,10 +238,16 @@ std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const
                                         const task::WeldCell& cell, const task::WeldResult& r, const std::string& text,
                                         const std::string& json) {
   try {
-    const task::KrlModule krl = task::writeKrl(a.krl_name, program, cell, r);
     out.write("weld_path.csv", task::weldSamplesCsv(r, loaded.chain.jointNames()));
-    out.write(krl.name + ".src", krl.src);
-    out.write(krl.name + ".dat", krl.dat);
+    if (task::krlProblem(loaded.chain.chain).empty()) {
+      const task::KrlModule krl = task::writeKrl(a.krl_name, program, cell, r);
+      out.write(krl.name + ".src", krl.src);
+      out.write(krl.name + ".dat", krl.dat);
+    } else {  // any other arm: the joint-space program
+      const std::vector<std::string> names = loaded.chain.jointNames();
+      out.write("weld_program.csv", task::jointProgramCsv(program, cell, r, names));
+      out.write("weld_program.json", task::jointProgramJson(inputs, program, cell, r, names));
+    }
     out.write("summary.txt", text);
     out.write("summary.json", json);
     // kuka-kdl view of the job just run (docs/view.md), from its result in full precision.
@@ -165,12 +267,18 @@ std::vector<std::string> writeWeldFiles(OutputDir& out, const WeldArgs& a, const
 int runWeld(const WeldArgs& a) {
   const auto [program, label] = weldProgram(a);
   if (!task::isValidKrlName(a.krl_name)) throw UsageError("--krl-name " + task::krlNameProblem(a.krl_name));
-  const LoadedChain loaded = loadChain(a.robot, "base_link", "flange");
-  task::WeldCell cell = weldCell(a);
+  const LoadedChain loaded = weldChain(a, program);
+  if (const std::string why = task::krlProblem(loaded.chain.chain); a.krl_name_given && !why.empty())
+    throw UsageError("--krl-name: " + why + "; --out writes the joint-space program (weld_program.csv, .json)");
+  if (!a.search_placement && (!a.grid_x.empty() || !a.grid_y.empty() || !a.grid_z.empty() || !a.grid_a.empty() ||
+                              a.grid_step || a.grid_a_step || a.max_reach_ratio || a.min_wrist_distance))
+    throw UsageError("--grid-*, --max-reach-ratio and --min-wrist-distance are for --search-placement");
+  task::WeldCell cell = weldCell(a, program, loaded);
+  checkHome(a, program, loaded, cell);
   if (a.no_collisions && (!a.acm.empty() || !a.package_paths.empty()))
     throw UsageError("--no-collisions: not with --acm or --package-path (they are for the collision check)");
   if (!a.no_collisions) cell.collision = loadCollisionModel(loaded, a.package_paths, a.acm, cell.acm);
-  if (a.search_placement) return searchPlacement(loaded, program, cell, a.threads);
+  if (a.search_placement) return searchPlacement(loaded, program, cell, a);
   // The folder is checked (and a fresh one made beside it) before the job runs; it replaces DIR only
   // when every file of this run is written.
   std::unique_ptr<OutputDir> out;
@@ -203,7 +311,19 @@ Action addWeldCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "weld", "The welding paper's 11-point program (or PROGRAM): frames checked, solved, timed, exported");
   sub->add_option("PROGRAM", args->program, "weld program file ('-' for stdin); default: the built-in paper program");
-  sub->add_option("--robot", args->robot, "URDF file or built-in model (kr16ks, kr6)")->capture_default_str();
+  sub->add_option("--cell", args->cell,
+                  "cell file: robot, base, tip, home, tool, placement, payload, objects and tool shapes in the "
+                  "program format (docs/welding.md), instead of the program's own cell lines");
+  sub->add_option("--robot", args->robot,
+                  "URDF file or built-in model (kr16ks, kr6); default: the cell's robot:, else kr16ks");
+  sub->add_option("--base", args->base, "the chain's base link; default: the cell's base:, else base_link or the root");
+  sub->add_option("--tip", args->tip,
+                  "the chain's tip link, which carries the tool; default: the cell's tip:, else flange, else tool0 "
+                  "or the end of the serial chain");
+  sub->add_option("--home", args->home,
+                  "HOME, the job's start and end, as q1,...,qn (rad, or deg with --deg); default: the cell's "
+                  "home:, else KUKA's 0,-90,90,0,0,0 deg on a KUKA arm, else 0 (or mid-range) per axis");
+  sub->add_flag("--deg", args->degrees, "--home is in degrees");
   sub->add_option("--placement", args->placement,
                   "workpiece (task) frame in base_link as KUKA BASE X,Y,Z,A,B,C (mm, deg); default: docs/welding.md");
   sub->add_option("--tool", args->tool, "torch TCP in the flange frame as KUKA TOOL X,Y,Z,A,B,C (mm, deg)");
@@ -220,7 +340,10 @@ Action addWeldCommand(CLI::App& app) {
       ->check(finiteNumber());
   sub->add_option("--out", args->out,
                   "write weld_path.csv, summary.txt/.json, plots, weld_cell.html and the KRL module here");
-  sub->add_option("--krl-name", args->krl_name, "KRL module name (NAME.src, NAME.dat)")->capture_default_str();
+  sub->add_option("--krl-name", args->krl_name,
+                  "KRL module name (NAME.src, NAME.dat); KUKA arms only (other arms get weld_program.csv, .json)")
+      ->capture_default_str()
+      ->each([args](const std::string&) { args->krl_name_given = true; });
   sub->add_flag("--no-plot", args->no_plot, "with --out: skip the PNG plots (python3-matplotlib)");
   sub->add_flag("--json", args->json, "print the result as JSON");
   sub->add_flag("--no-collisions", args->no_collisions,
@@ -233,6 +356,21 @@ Action addWeldCommand(CLI::App& app) {
                   "a folder package://NAME/ collision meshes are looked for in; repeatable, before $ROS_PACKAGE_PATH");
   sub->add_flag("--search-placement", args->search_placement,
                 "search the grid (docs/welding.md) of workpiece placements for the largest margins");
+  sub->add_option("--grid-x", args->grid_x, "with --search-placement: X range MIN,MAX (mm); default 700,1700");
+  sub->add_option("--grid-y", args->grid_y, "with --search-placement: Y range MIN,MAX (mm); default -2100,-900");
+  sub->add_option("--grid-z", args->grid_z, "with --search-placement: Z range MIN,MAX (mm); default -1300,-500");
+  sub->add_option("--grid-step", args->grid_step, "with --search-placement: X, Y, Z step (mm); default 50")
+      ->check(finiteNumber());
+  sub->add_option("--grid-a", args->grid_a, "with --search-placement: A range MIN,MAX (deg); default 0,120");
+  sub->add_option("--grid-a-step", args->grid_a_step, "with --search-placement: A step (deg); default 15")
+      ->check(finiteNumber());
+  sub->add_option("--max-reach-ratio", args->max_reach_ratio,
+                  "with --search-placement: reject placements that stretch the arm beyond this (default 0.85)")
+      ->check(finiteNumber());
+  sub->add_option("--min-wrist-distance", args->min_wrist_distance,
+                  "with --search-placement: reject placements with the wrist centre nearer the A1 axis (m; "
+                  "default 0.3)")
+      ->check(finiteNumber());
   CLI::Option* threads =
       sub->add_option("--threads", args->threads, "with --search-placement: worker threads (0 = all cores)")
           ->capture_default_str()

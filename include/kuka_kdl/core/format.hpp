@@ -22,6 +22,10 @@ std::string fixedNoNegativeZero(double v, int decimals);
 /// \p v with \p significant significant digits ("%.*g"); −0 written as "0".
 std::string general(double v, int significant = 6);
 
+/// The fewest decimals, from \p at_least up to 9, with which fixedNoNegativeZero() writes \p a and \p b
+/// differently (9 when even those agree): a value and the limit it exceeds, in one message, never both "190.2".
+int distinctDecimals(double a, double b, int at_least = 1);
+
 /// How printableText() treats line breaks.
 enum class Lines {
   kept,     ///< newline and tab kept (a report, a message of several lines)

@@ -9,6 +9,8 @@
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 
+#include <kdl/chain.hpp>
+
 #include <array>
 #include <map>
 #include <stdexcept>
@@ -31,6 +33,12 @@ bool isValidKrlName(const std::string& name) noexcept;
 ///        krlNameProblem(name)): "'<name>': use letters, digits and '_', start with a letter, at most 24
 ///        characters"; empty when isValidKrlName(\p name). The one text of the CLI, Python and writeKrl.
 std::string krlNameProblem(const std::string& name);
+
+/// \brief Why a KRL module of a job on \p chain would be wrong, empty when it would not: KRL's axis values are
+///        KUKA's, so the chain's joints must be KUKA axes (conventions::kukaAxisProblem), e.g. "KRL is written for
+///        KUKA arms only (their joint values are the controller's axis angles): joint 'joint_1' turns about
+///        (0, 0, 1) in the zero pose, KUKA's A1 about (0, 0, -1)". Other arms get jointProgramCsv / Json.
+std::string krlProblem(const KDL::Chain& chain);
 
 /// \brief Writes the KRL module \p name (letters, digits and '_', starting with a letter, at most 24
 ///        characters) for \p result: $BASE and $TOOL from \p cell, PTP HOME, the points with their

@@ -7,6 +7,8 @@
 #include <kuka_kdl/task/weld_job.hpp>
 
 #include <functional>
+#include <optional>
+#include <string>
 
 namespace kuka_kdl::task {
 
@@ -43,11 +45,23 @@ struct PlacementSearchResult {
   /// The placements rejected, per reason, in this order (every placement is accepted or in one of them):
   /// "out of reach" (a point has no IK solution), "no configuration" (no single Status reaches every point in
   /// the limits), "shoulder margin" (a wrist centre nearer the A1 axis than the grid's limit), "reach ratio"
-  /// (the arm stretched beyond the grid's limit), "path limits" (an axis range, speed, acceleration or torque
-  /// exceeded along the path, or a margin there), "collision" (with cell.collision: the placements that pass
+  /// (the arm stretched beyond the grid's limit), "path limits" (an axis range, speed or acceleration
+  /// exceeded along the path, or a margin there), "effort limit" (a torque beyond its joint's effort limit, every
+  /// other check passed), "collision" (with cell.collision: the placements that pass
   /// every limit are run with stage 6 in score order until one is collision-free; the ones found in collision
   /// are counted here and not in \c accepted, the ones after the chosen one are not checked).
   std::vector<std::pair<std::string, long>> rejected;
+  /// \brief A rejected placement and why, with the numbers that decide.
+  struct Rejection {
+    KDL::Frame placement;
+    std::string reason;  ///< one of \c rejected's reasons
+    std::string detail;  ///< e.g. "axis joint_2 leaves its range [...]: reaches ..., 0.0286 deg below its lower limit"
+  };
+  /// When none is accepted (and the grid was searched): the rejected placement that came nearest, by the latest
+  /// of these that it passed — collision (every limit respected), effort limit, path limits, reach ratio, no
+  /// configuration, shoulder margin, out of reach — the first in grid order among those, its detail from runWeldJob
+  /// there.
+  std::optional<Rejection> best_rejected;
 };
 
 /// \brief Evaluates runWeldJob at every grid placement (B = C = 0) with \p cell otherwise, and returns

@@ -62,6 +62,24 @@ struct WeldCell {
 ///        margin, a 22° bent MIG torch, HOME = {0, −90, 90, 0, 0, 0}°.
 WeldCell defaultWeldCell();
 
+/// \brief defaultWeldCell() with a HOME for \p chain: KUKA's {0, −90, 90, 0, 0, 0}° when the chain's joints are
+///        KUKA axes (conventions::kukaAxisProblem) and it is inside their limits; otherwise every axis at 0, or
+///        at the middle of its range where 0 is outside it (docs/welding.md#your-own-arm).
+WeldCell defaultWeldCell(const KinematicChain& chain);
+
+/// \brief The fields \p robot sets (tool, placement, payload and its centre of mass, HOME from degrees) written
+///        into \p cell; the others are left as they are.
+void applyCellRobot(const CellRobot& robot, WeldCell& cell);
+
+/// \brief The chain ends of a weld job when the caller names none: \p base as model::RobotModel::defaultChainEnds
+///        gives it; \p tip as given, else "flange" when the model has that link (KUKA's and ROS-Industrial's
+///        flange frame, x out of the flange: the frame the default torch is given in), else defaultChainEnds'.
+model::RobotModel::ChainEnds weldChainEnds(const model::RobotModel& model, const std::string& base = "",
+                                           const std::string& tip = "");
+
+/// \brief KUKA's HOME {0, −90, 90, 0, 0, 0}° (rad).
+KDL::JntArray kukaHome();
+
 /// \brief One program point, solved.
 struct WeldPoint {
   int index = 0;

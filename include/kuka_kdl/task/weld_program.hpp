@@ -89,6 +89,24 @@ struct CellShape {
   int line = 0;     ///< of the declaration
 };
 
+/// \brief The robot and its tool as a program or cell file names them (robot:, base:, tip:, home:, tool:,
+///        placement: and payload: lines). Each one left out is the caller's: the CLI's options, else the defaults
+///        (defaultWeldCell(chain): KR 16 KS's torch, placement and payload, KUKA's HOME on a KUKA arm).
+struct CellRobot {
+  /// "robot: MODEL": a bare name (no '/' or '.') is a built-in model (kr16ks, kr6); anything else a URDF file,
+  /// a relative one resolved against the file's folder.
+  std::string model;
+  std::string base, tip;                   ///< "base: LINK", "tip: LINK": the chain's ends (the tool is on the tip)
+  std::vector<double> home_deg;            ///< "home: A1 A2 … An" (deg): the job's start and end
+  std::optional<KDL::Frame> tool;          ///< "tool: x= y= z= a= b= c=": the TCP in the tip frame (m, deg)
+  std::optional<KDL::Frame> placement;     ///< "placement: x= … c=": the workpiece frame in the base frame (m, deg)
+  std::optional<double> payload;           ///< "payload: KG [x= y= z=]": the tool's mass (kg)
+  std::optional<KDL::Vector> payload_cog;  ///< its centre of mass in the tip frame (m)
+  std::string source;                      ///< the file these lines are in (the program's or the cell file's)
+  int line(const std::string& key) const;  ///< the line that set \p key ("home", "tool", …); 0: none
+  std::vector<std::pair<std::string, int>> lines;  ///< key -> line, in file order
+};
+
 struct WeldProgram {
   std::string source;  ///< file path, or a name for text
   std::string name;
@@ -99,6 +117,7 @@ struct WeldProgram {
   /// "allow_collision: A B" lines: pairs of groups (links, tool shapes, objects) never checked, e.g. the
   /// robot's base on the floor it stands on
   std::vector<std::pair<std::string, std::string>> allowed_collisions;
+  CellRobot robot;  ///< robot:, base:, tip:, home:, tool:, placement:, payload: lines
 };
 
 /// \brief One cell shape from the text after "object:" or "tool_shape:" (\p tool: no frame= option, the
@@ -109,6 +128,19 @@ std::string parseCellShape(const std::string& text, bool tool, const std::string
 ///        1, 2, 3, ... and only point 1 may (and must) be a start move.
 /// \throws ProgramError naming \p source and the line.
 WeldProgram parseProgram(const std::string& text, const std::string& source);
+/// \brief Parses a cell file: a program file's cell lines only (robot:, base:, tip:, home:, tool:, placement:,
+///        payload:, object:, tool_shape:, allow_collision:, program:); a point line is refused.
+/// \throws ProgramError naming \p source and the line.
+WeldProgram parseCellFile(const std::string& text, const std::string& source);
+/// \brief Reads and parses a cell file (as loadProgram). \throws ProgramError.
+WeldProgram loadCellFile(const std::string& path);
+/// \brief The cell lines of a cell file or of a program file (its points, if any, read too: not required, not
+///        refused), for a tool that needs only the cell (kuka-kdl reach --cell). \throws ProgramError.
+WeldProgram loadCellLines(const std::string& path);
+/// \brief \p program with its cell replaced by \p cell's: the robot lines, objects, tool shapes and allowed
+///        pairs are those of \p cell (parseCellFile); the points, name and LIN speed stay \p program's.
+WeldProgram withCell(WeldProgram program, const WeldProgram& cell);
+
 /// \brief Reads and parses a program file. \throws ProgramError (also when the file cannot be read, or
 ///        when \p path holds a NUL byte: the system would open the name up to it).
 WeldProgram loadProgram(const std::string& path);

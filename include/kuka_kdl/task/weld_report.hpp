@@ -36,4 +36,18 @@ std::string weldJson(const WeldReportInputs& inputs, const WeldProgram& program,
 ///        each joint of \p joint_names ("%.9g").
 std::string weldSamplesCsv(const WeldResult& result, const std::vector<std::string>& joint_names);
 
+/// \brief The job as a joint-space program, for a controller that takes no KRL (any arm): one row per stop —
+///        HOME, the points, HOME — with its motion (ptp or lin; HOME's first row "home"), the LIN speed (m/s;
+///        empty for PTP), the joint values of \p joint_names (deg, "%.9g") and the points' configuration (Status,
+///        Turn; empty for HOME). \throws std::invalid_argument when \p result is not solved.
+///        Header: stop,point,motion,speed,<joint names>_deg…,status,turn. Every stop of a solved \p result.
+std::string jointProgramCsv(const WeldProgram& program, const WeldCell& cell, const WeldResult& result,
+                            const std::vector<std::string>& joint_names);
+
+/// \brief The same program as JSON (indent 2, final "\n"): the header's model, robot, base and tip, then
+///        program_name, joint_names, units {"q": "deg", "speed": "m/s"}, ptp_override, tool and placement (KUKA
+///        X, Y, Z, A, B, C in mm and deg) and stops: [{stop, point (0 for HOME), motion, speed, q, status, turn}].
+std::string jointProgramJson(const WeldReportInputs& inputs, const WeldProgram& program, const WeldCell& cell,
+                             const WeldResult& result, const std::vector<std::string>& joint_names);
+
 }  // namespace kuka_kdl::task

@@ -209,6 +209,7 @@ struct ScreenedPath {
   PathScreen verdict = PathScreen::undecided;
   double min_limit_margin_deg = 0;  ///< when accepted: evaluateWeldPath's, bit for bit
   double min_abs_a5_deg = 0;        ///< when accepted: evaluateWeldPath's, bit for bit
+  bool by_torque = false;           ///< when rejected: by an effort limit (every other check passed)
 };
 
 /// \brief Stage 5 as the placement search asks it, without KDL where the answer is clear: whether

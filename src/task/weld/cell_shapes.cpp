@@ -3,6 +3,8 @@
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/task/weld_program.hpp>
 
+#include "weld_detail.hpp"
+
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -40,33 +42,6 @@ std::string readSize(std::istringstream& words, CellShape& out) {
   return "";
 }
 
-// frame=…, x= y= z= (m), a= b= c= (deg).
-std::string readPose(std::istringstream& words, bool tool, CellShape& out) {
-  std::map<std::string, double> v;
-  std::string word;
-  while (words >> word) {
-    const std::size_t eq = word.find('=');
-    const std::string key = eq == std::string::npos ? word : word.substr(0, eq);
-    const std::string value = eq == std::string::npos ? "" : word.substr(eq + 1);
-    if (key == "frame" && !tool) {
-      if (value != "robot" && value != "workpiece")
-        return "frame must be robot (base_link) or workpiece (the program's frames), found '" +
-               core::printableText(value) + "'";
-      out.frame = value == "robot" ? CellShape::Frame::robot : CellShape::Frame::workpiece;
-      continue;
-    }
-    if (key.size() != 1 || std::string("xyzabc").find(key) == std::string::npos || v.count(key))
-      return "expected x= y= z= (m) a= b= c= (deg)" + std::string(tool ? "" : " or frame=") + ", each once, found '" +
-             core::printableText(word) + "'";
-    std::string problem;
-    const std::optional<double> n = core::finiteNumber(value, problem);
-    if (!n) return key + ": " + problem;
-    v[key] = *n;
-  }
-  out.pose = conventions::fromKukaXyzAbc({v["x"] * 1000, v["y"] * 1000, v["z"] * 1000, v["a"], v["b"], v["c"]});
-  return "";
-}
-
 }  // namespace
 
 std::string parseCellShape(const std::string& text, bool tool, const std::string& program_dir, CellShape& out) {
@@ -82,7 +57,48 @@ std::string parseCellShape(const std::string& text, bool tool, const std::string
       return "a mesh needs its FILE (STL or DAE, relative to the program file)";
     if (out.mesh_file[0] != '/' && !program_dir.empty()) out.mesh_file = program_dir + "/" + out.mesh_file;
   }
-  return readPose(words, tool, out);
+  std::string rest, word;
+  while (words >> word) rest += word + " ";
+  std::string frame_problem;
+  const std::string problem = detail::readCellPose(
+      rest, out.pose,
+      [&](const std::string& key, const std::string& value) {
+        if (key != "frame" || tool) return false;
+        if (value != "robot" && value != "workpiece")
+          frame_problem = "frame must be robot (base_link) or workpiece (the program's frames), found '" +
+                          core::printableText(value) + "'";
+        out.frame = value == "robot" ? CellShape::Frame::robot : CellShape::Frame::workpiece;
+        return true;
+      },
+      tool ? "" : " or frame=");
+  return frame_problem.empty() ? problem : frame_problem;
 }
+
+namespace detail {
+
+std::string readCellPose(const std::string& text, KDL::Frame& out,
+                         const std::function<bool(const std::string& key, const std::string& value)>& extra,
+                         const std::string& extra_names) {
+  std::istringstream words(text);
+  std::map<std::string, double> v;
+  std::string word;
+  while (words >> word) {
+    const std::size_t eq = word.find('=');
+    const std::string key = eq == std::string::npos ? word : word.substr(0, eq);
+    const std::string value = eq == std::string::npos ? "" : word.substr(eq + 1);
+    if (extra && extra(key, value)) continue;
+    if (key.size() != 1 || std::string("xyzabc").find(key) == std::string::npos || v.count(key))
+      return "expected x= y= z= (m) a= b= c= (deg)" + extra_names + ", each once, found '" + core::printableText(word) +
+             "'";
+    std::string problem;
+    const std::optional<double> n = core::finiteNumber(value, problem);
+    if (!n) return key + ": " + problem;
+    v[key] = *n;
+  }
+  out = conventions::fromKukaXyzAbc({v["x"] * 1000, v["y"] * 1000, v["z"] * 1000, v["a"], v["b"], v["c"]});
+  return "";
+}
+
+}  // namespace detail
 
 }  // namespace kuka_kdl::task

@@ -1,5 +1,7 @@
 #include <kuka_kdl/task/krl.hpp>
 
+#include <kuka_kdl/conventions/kuka_axes.hpp>
+
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/format.hpp>
 
@@ -43,6 +45,12 @@ std::string oneLine(const std::string& s) {
 }
 
 }  // namespace
+
+std::string krlProblem(const KDL::Chain& chain) {
+  const std::string problem = conventions::kukaAxisProblem(chain);
+  if (problem.empty()) return "";
+  return "KRL is written for KUKA arms only (their joint values are the controller's axis angles): " + problem;
+}
 
 bool isValidKrlName(const std::string& name) noexcept {
   bool ok = !name.empty() && name.size() <= 24 && std::isalpha(static_cast<unsigned char>(name[0]));

@@ -35,9 +35,18 @@ constexpr std::size_t kMaxReserve = 1 << 17;  // samples reserved for a path at 
 
 // What the search keeps of one placement.
 // Why a placement is rejected (PlacementSearchResult::rejected, same order).
-enum class Reject : std::uint8_t { none, out_of_reach, configuration, shoulder, reach_ratio, path_limits, collision };
-constexpr const char* kRejectNames[] = {"out of reach", "no configuration", "shoulder margin",
-                                        "reach ratio",  "path limits",      "collision"};
+enum class Reject : std::uint8_t {
+  none,
+  out_of_reach,
+  configuration,
+  shoulder,
+  reach_ratio,
+  path_limits,
+  effort,
+  collision
+};
+constexpr const char* kRejectNames[] = {"out of reach", "no configuration", "shoulder margin", "reach ratio",
+                                        "path limits",  "effort limit",     "collision"};
 
 struct Verdict {
   bool accepted = false;
@@ -144,13 +153,14 @@ Verdict evaluatePlacement(const SearchContext& ctx, Worker& w, long i) {
   // path with a number within the screen's slack of a limit is evaluated in full.
   const ScreenedPath screened = screenWeldPath(robot, w.rne, path.samples, path.segments, solved.points,
                                                {ctx.g.max_reach_ratio, ctx.g.min_wrist_axis_distance});
-  if (screened.verdict == PathScreen::rejected) return rejected(Reject::path_limits);
+  if (screened.verdict == PathScreen::rejected)
+    return rejected(screened.by_torque ? Reject::effort : Reject::path_limits);
   Verdict v{true, std::min(screened.min_limit_margin_deg, screened.min_abs_a5_deg)};
   if (screened.verdict != PathScreen::accepted) {
     if (axisViolation(path.samples, robot.axes)) return rejected(Reject::path_limits);
     const PathEvaluation e = evaluateWeldPath(robot, path.samples, path.segments, solved.points);
-    if (!e.violations.empty() || e.max_reach_ratio > ctx.g.max_reach_ratio ||
-        e.min_wrist_axis_distance < ctx.g.min_wrist_axis_distance)
+    if (!e.violations.empty()) return rejected(Reject::effort);  // the axis checks passed above: a torque
+    if (e.max_reach_ratio > ctx.g.max_reach_ratio || e.min_wrist_axis_distance < ctx.g.min_wrist_axis_distance)
       return rejected(Reject::path_limits);
     v.score = std::min(e.min_limit_margin_deg, e.min_abs_a5_deg);
   }
@@ -182,18 +192,69 @@ void evaluateAll(const SearchContext& ctx, std::vector<Verdict>& verdicts) {
   core::detail::parallelFor(total, threads, kTask, body, progress);
 }
 
+// A placement's first collision, as the job's summary names it.
+std::string collisionDetail(const WeldResult& job) {
+  if (!job.collisions.first) return job.result.message;
+  const PathContact& c = *job.collisions.first;
+  return c.group_a + " and " + c.group_b + " collide at t = " + core::fixed(c.t, 2) + " s (depth " +
+         core::general(1000 * -c.distance, 3) + " mm) on move " + std::to_string(c.segment + 1);
+}
+
+// The rejected placement that came nearest (PlacementSearchResult::best_rejected) and its numbers, from
+// runWeldJob there. \p collided: the first placement found in collision, with its detail.
+std::optional<PlacementSearchResult::Rejection> bestRejection(
+    const SearchContext& ctx, const std::vector<Verdict>& verdicts,
+    const std::optional<std::pair<long, std::string>>& collided) {
+  const KinematicChain& kc = ctx.kc;
+  if (collided)
+    return PlacementSearchResult::Rejection{ctx.grid.placement(ctx.g, collided->first), "collision", collided->second};
+  static const Reject kNearestFirst[] = {Reject::effort,        Reject::path_limits, Reject::reach_ratio,
+                                         Reject::configuration, Reject::shoulder,    Reject::out_of_reach};
+  for (const Reject why : kNearestFirst)
+    for (std::size_t i = 0; i < verdicts.size(); ++i) {
+      if (verdicts[i].accepted || verdicts[i].reason != why) continue;
+      WeldCell c = ctx.cell;
+      c.placement = ctx.grid.placement(ctx.g, static_cast<long>(i));
+      c.collision.reset();
+      const WeldResult job = runWeldJob(kc, ctx.program, c);
+      std::string detail = !job.violations.empty() ? job.violations.front() : job.result.message;
+      if (why == Reject::shoulder)  // the early check: a point's wrist centre (the job does not reject on it)
+        detail = "a point's wrist centre is nearer the A1 axis than the grid's " +
+                 core::fixed(ctx.g.min_wrist_axis_distance, 3) + " m" +
+                 (job.solved() ? " (the path comes within " + core::fixed(job.min_wrist_axis_distance, 3) + " m)"
+                               : "; the job there: " + job.result.message);
+      else if (why == Reject::reach_ratio)
+        detail = "the arm reaches " + core::fixed(100 * job.max_reach_ratio, 1) + " % of its length; the grid allows " +
+                 core::fixed(100 * ctx.g.max_reach_ratio, 1) + " %";
+      else if (why == Reject::path_limits && job.violations.empty() && job.solved())
+        detail = "a margin along the path: the wrist centre " + core::fixed(job.min_wrist_axis_distance, 3) +
+                 " m from the A1 axis (at least " + core::fixed(ctx.g.min_wrist_axis_distance, 3) + "), reach " +
+                 core::fixed(100 * job.max_reach_ratio, 1) + " % (at most " +
+                 core::fixed(100 * ctx.g.max_reach_ratio, 1) + ")";
+      return PlacementSearchResult::Rejection{c.placement, kRejectNames[static_cast<std::size_t>(why) - 1], detail};
+    }
+  return std::nullopt;
+}
+
+// invalid_input for a step that is not finite and > 0 (where "grid.step" or "grid.a_step").
+core::Result stepsProblem(const PlacementGrid& g) {
+  for (const auto& [step, name] : {std::pair{g.step, "step"}, std::pair{g.a_step, "a_step"}})
+    if (!(step > 0) || !std::isfinite(step))
+      return core::Result::failure(core::Outcome::invalid_input,
+                                   std::string("the grid's ") + name + " must be finite and > 0",
+                                   std::string("grid.") + name);
+  return core::Result::success();
+}
+
 }  // namespace
 
 PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgram& program, const WeldCell& cell,
                                       const PlacementGrid& g) {
   PlacementSearchResult best;
-  for (const auto& [step, name] : {std::pair{g.step, "step"}, std::pair{g.a_step, "a_step"}})
-    if (!(step > 0) || !std::isfinite(step)) {
-      best.result = core::Result::failure(core::Outcome::invalid_input,
-                                          std::string("the grid's ") + name + " must be finite and > 0",
-                                          std::string("grid.") + name);
-      return best;
-    }
+  if (core::Result r = stepsProblem(g); !r) {
+    best.result = r;
+    return best;
+  }
   // Counts instead of accumulated floating-point steps, so that the end points are on the grid; in double
   // first, so that a grid too fine meets the cap instead of overflowing.
   const auto count = [](double lo, double hi, double step) {
@@ -246,6 +307,7 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
     return verdicts[static_cast<std::size_t>(a)].score > verdicts[static_cast<std::size_t>(b)].score;
   });
   best.accepted = static_cast<long>(candidates.size());
+  std::optional<std::pair<long, std::string>> collided;  // the first placement found in collision, and why
   for (const long i : candidates) {
     WeldCell c = ctx.cell;
     c.placement = ctx.grid.placement(g, i);
@@ -253,6 +315,7 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
     if (job.collisions.first || (c.collision && !job.result && job.result.outcome == core::Outcome::invalid_input)) {
       ++counts_by_reason[static_cast<std::size_t>(Reject::collision) - 1];
       --best.accepted;
+      if (!collided) collided.emplace(i, collisionDetail(job));
       continue;
     }
     best.placement = c.placement;
@@ -263,6 +326,7 @@ PlacementSearchResult searchPlacement(const KinematicChain& kc, const WeldProgra
   }
   for (std::size_t r = 0; r < counts_by_reason.size(); ++r)
     best.rejected.emplace_back(kRejectNames[r], counts_by_reason[r]);
+  if (!best.found()) best.best_rejected = bestRejection(ctx, verdicts, collided);
   return best;
 }
 

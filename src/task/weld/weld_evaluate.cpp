@@ -83,20 +83,33 @@ class CartesianMargins {
   detail::WristGeometry geometry_;
 };
 
+// "a exceeds b" with both written so that they differ (a value a hair over its limit is not "190.2 exceeds 190.2").
+std::string overLimit(double value, double limit, const char* unit) {
+  const int d = core::distinctDecimals(value, limit);
+  return core::fixedNoNegativeZero(value, d) + " " + unit + " exceeds " + core::fixedNoNegativeZero(limit, d) + " by " +
+         core::general(100 * (value - limit) / limit, 3) + " %";
+}
+
 void limitViolations(const std::vector<JointUsage>& joints, std::vector<std::string>& out) {
   for (const JointUsage& u : joints) {
-    if (u.min_q < u.lower - 1e-9 || u.max_q > u.upper + 1e-9)
-      out.push_back("axis " + u.name + " leaves its range [" + fmt(u.lower / kDeg, 1) + ", " + fmt(u.upper / kDeg, 1) +
-                    "] deg: reaches " + fmt(u.min_q / kDeg, 1) + " .. " + fmt(u.max_q / kDeg, 1));
+    if (u.min_q < u.lower - 1e-9 || u.max_q > u.upper + 1e-9) {
+      // The value, the limit it passes and by how much, in degrees with enough decimals to differ.
+      const bool below = u.min_q < u.lower - 1e-9;
+      const double q = (below ? u.min_q : u.max_q) / kDeg, limit = (below ? u.lower : u.upper) / kDeg;
+      const int d = core::distinctDecimals(q, limit);
+      out.push_back("axis " + u.name + " leaves its range [" + core::fixedNoNegativeZero(u.lower / kDeg, d) + ", " +
+                    core::fixedNoNegativeZero(u.upper / kDeg, d) + "] deg: reaches " + core::fixedNoNegativeZero(q, d) +
+                    ", " + core::general(std::abs(q - limit), 3) + " deg " + (below ? "below" : "above") + " its " +
+                    (below ? "lower" : "upper") + " limit");
+    }
     if (u.max_abs_qd > u.velocity_limit * (1 + 1e-6))
-      out.push_back("axis " + u.name + " speed " + fmt(u.max_abs_qd / kDeg, 1) + " deg/s exceeds " +
-                    fmt(u.velocity_limit / kDeg, 1));
+      out.push_back("axis " + u.name + " speed " + overLimit(u.max_abs_qd / kDeg, u.velocity_limit / kDeg, "deg/s"));
     if (u.max_abs_qdd > u.acceleration_limit * (1 + 1e-3))
-      out.push_back("axis " + u.name + " acceleration " + fmt(u.max_abs_qdd / kDeg, 1) + " deg/s^2 exceeds " +
-                    fmt(u.acceleration_limit / kDeg, 1));
+      out.push_back("axis " + u.name + " acceleration " +
+                    overLimit(u.max_abs_qdd / kDeg, u.acceleration_limit / kDeg, "deg/s^2"));
     if (u.effort_limit > 0 && u.max_abs_tau > u.effort_limit)
-      out.push_back("axis " + u.name + " torque " + fmt(u.max_abs_tau, 1) + " N·m exceeds its effort limit " +
-                    fmt(u.effort_limit, 1));
+      out.push_back("axis " + u.name + " torque " + overLimit(u.max_abs_tau, u.effort_limit, "N·m") +
+                    " (its effort limit)");
   }
 }
 
@@ -215,7 +228,7 @@ ScreenedPath screenWeldPath(const WeldRobot& robot, const dynamics::RevoluteRne&
   // The torques last: the most work, and a path already rejected needs none.
   for (const WeldSample& s : samples) {
     f = worse(f, torqueFinding(rne, s, robot.axes));
-    if (f == Finding::beyond) return {PathScreen::rejected};
+    if (f == Finding::beyond) return {PathScreen::rejected, 0, 0, true};
   }
   if (f == Finding::near) return out;
   // evaluateWeldPath's running minima over the same values: the same numbers.

@@ -1,5 +1,6 @@
 // The weld job: its composition (runWeldJob) and its first stages (validation, the robot, the points,
 // the configuration). The path stages are in weld_path.cpp, the evaluation in weld_evaluate.cpp.
+#include <kuka_kdl/conventions/kuka_axes.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/conversions.hpp>
@@ -47,10 +48,53 @@ WeldCell defaultWeldCell() {
   c.alignment = KDL::Frame(KDL::Rotation::RotY(core::kHalfPi));
   c.payload = 4.0;  // torch, neck, collision sensor and cable share (ASSUMED)
   c.payload_cog = KDL::Vector(0.15, 0, -0.03);
-  c.home.resize(6);
-  const double home_deg[6] = {0, -90, 90, 0, 0, 0};
-  for (unsigned i = 0; i < 6; ++i) c.home(i) = home_deg[i] * kDeg;
+  c.home = kukaHome();
   return c;
+}
+
+KDL::JntArray kukaHome() {
+  KDL::JntArray home(6);
+  const double home_deg[6] = {0, -90, 90, 0, 0, 0};
+  for (unsigned i = 0; i < 6; ++i) home(i) = home_deg[i] * kDeg;
+  return home;
+}
+
+namespace {
+
+bool inLimits(const model::JointInfo& j, double q) {
+  return !j.limits.has_position_limits || (q >= j.limits.lower && q <= j.limits.upper);
+}
+
+}  // namespace
+
+WeldCell defaultWeldCell(const KinematicChain& kc) {
+  WeldCell c = defaultWeldCell();
+  bool kuka_home = kc.dof() == 6 && conventions::kukaAxisProblem(kc.chain).empty();
+  for (unsigned i = 0; kuka_home && i < 6; ++i) kuka_home = inLimits(kc.joints[i], c.home(i));
+  if (kuka_home) return c;
+  c.home.resize(kc.dof());
+  for (unsigned i = 0; i < kc.dof(); ++i) {
+    const model::JointInfo& j = kc.joints[i];
+    c.home(i) = inLimits(j, 0) ? 0.0 : 0.5 * (j.limits.lower + j.limits.upper);
+  }
+  return c;
+}
+
+model::RobotModel::ChainEnds weldChainEnds(const model::RobotModel& model, const std::string& base,
+                                           const std::string& tip) {
+  const bool flange = tip.empty() && model.findLink("flange") != nullptr;
+  return model.defaultChainEnds(base, flange ? "flange" : tip);
+}
+
+void applyCellRobot(const CellRobot& r, WeldCell& cell) {
+  if (r.tool) cell.tool = *r.tool;
+  if (r.placement) cell.placement = *r.placement;
+  if (r.payload) cell.payload = *r.payload;
+  if (r.payload_cog) cell.payload_cog = *r.payload_cog;
+  if (!r.home_deg.empty()) {
+    cell.home.resize(static_cast<unsigned>(r.home_deg.size()));
+    for (std::size_t i = 0; i < r.home_deg.size(); ++i) cell.home(static_cast<unsigned>(i)) = r.home_deg[i] * kDeg;
+  }
 }
 
 core::Result validateWeldCell(const WeldCell& cell) {
@@ -86,6 +130,19 @@ core::Result validateWeldJob(const KinematicChain& kc, const WeldProgram& progra
   if (program.points.empty())
     return core::Result::failure(Outcome::invalid_input, program.source + ": the program has no points", "program");
   if (core::Result r = validateWeldCell(cell); !r) return r;
+  for (unsigned i = 0; i < 6; ++i)
+    if (const model::JointInfo& j = kc.joints[i]; !inLimits(j, cell.home(i))) {
+      const double q = cell.home(i) / kDeg, lo = j.limits.lower / kDeg, hi = j.limits.upper / kDeg;
+      const double limit = q < lo ? lo : hi;
+      const int d = core::distinctDecimals(q, limit);
+      const auto n = [d](double v) { return core::fixedNoNegativeZero(v, d); };
+      return core::Result::failure(Outcome::invalid_input,
+                                   "HOME puts joint '" + j.name + "' at " + n(q) + " deg, " +
+                                       core::general(std::abs(q - limit), 3) + " deg " + (q < lo ? "below" : "above") +
+                                       " its range [" + n(lo) + ", " + n(hi) +
+                                       "] deg: give a HOME inside the limits (home: in the cell file, --home)",
+                                   "cell.home");
+    }
   for (const model::JointInfo& j : kc.joints)
     if (!positiveFinite(j.limits.velocity))
       return core::Result::failure(Outcome::invalid_input,

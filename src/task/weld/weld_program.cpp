@@ -4,6 +4,8 @@
 #include <kuka_kdl/core/format.hpp>
 #include <kuka_kdl/core/read_file.hpp>
 
+#include "weld_detail.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -79,7 +81,11 @@ std::string fmt(double v) {
 // Parses one program; every error names the line.
 class Parser {
  public:
-  Parser(const std::string& text, std::string source) : text_(text) { program_.source = std::move(source); }
+  enum class Kind { program, cell, either };  // points required, refused, or optional
+  Parser(const std::string& text, std::string source, Kind kind) : text_(text), kind_(kind) {
+    program_.robot.source = source;
+    program_.source = std::move(source);
+  }
 
   WeldProgram run() {
     std::istringstream in(text_);
@@ -92,14 +98,18 @@ class Parser {
       const std::string content = trim(no_comment);
       if (content.empty()) continue;
       const bool indented = no_comment[0] == ' ' || no_comment[0] == '\t';
+      const bool point =
+          content.rfind("point", 0) == 0 && (content.size() == 5 || content[5] == ' ' || content[5] == '\t');
+      if (kind_ == Kind::cell && (indented || point))
+        fail("a cell file has no points (its program does: kuka-kdl weld PROGRAM --cell FILE)");
       if (indented)
         pointAttribute(content);
-      else if (content.rfind("point", 0) == 0 && (content.size() == 5 || content[5] == ' ' || content[5] == '\t'))
+      else if (point)
         pointLine(content);
       else
         header(content);
     }
-    if (program_.points.empty()) fail(0, "no points (a program needs at least 'point 1 ptp start ...')");
+    if (program_.points.empty() && kind_ == Kind::program) fail(0, "no points (a program needs at least 'point 1 ptp start ...')");
     return program_;
   }
 
@@ -145,9 +155,7 @@ class Parser {
       if (!(program_.lin_speed > 0)) fail("lin_speed must be positive (m/s), found " + value);
     } else if (key == "object" || key == "tool_shape") {
       CellShape shape;
-      const std::size_t slash = program_.source.rfind('/');
-      const std::string dir = slash == std::string::npos ? "." : program_.source.substr(0, slash);
-      if (const std::string problem = parseCellShape(value, key == "tool_shape", dir, shape); !problem.empty())
+      if (const std::string problem = parseCellShape(value, key == "tool_shape", programDir(), shape); !problem.empty())
         fail(key + ": " + problem);
       shape.line = line_;
       for (const auto* list : {&program_.objects, &program_.tool_shapes})
@@ -161,10 +169,71 @@ class Parser {
       if (!(words >> a >> b) || (words >> extra) || a == b)
         fail("allow_collision: expected two different group names (links, tool shapes or objects)");
       program_.allowed_collisions.emplace_back(a, b);
-    } else {
+    } else if (!robotLine(key, value)) {
       fail("unknown program key '" + key +
-           "' (known: program, lin_speed, object, tool_shape, allow_collision; point attributes are indented)");
+           "' (known: program, lin_speed, robot, base, tip, home, tool, placement, payload, object, tool_shape, "
+           "allow_collision; point attributes are indented)");
     }
+  }
+
+  // robot:, base:, tip:, home:, tool:, placement:, payload: (CellRobot); false for another key.
+  bool robotLine(const std::string& key, const std::string& value) {
+    static const char* const keys[] = {"robot", "base", "tip", "home", "tool", "placement", "payload"};
+    if (std::find(std::begin(keys), std::end(keys), key) == std::end(keys)) return false;
+    CellRobot& r = program_.robot;
+    if (const int before = r.line(key))
+      fail("'" + key + "' given twice (first on line " + std::to_string(before) + ")");
+    r.lines.emplace_back(key, line_);
+    const auto word = [&](const char* what) {
+      std::istringstream words(value);
+      std::string w, extra;
+      if (!(words >> w) || (words >> extra)) fail(key + ": expected one " + what + ", found '" + value + "'");
+      return w;
+    };
+    const auto pose = [&](const std::string& text) {
+      KDL::Frame f;
+      if (const std::string problem = detail::readCellPose(text, f); !problem.empty()) fail(key + ": " + problem);
+      return f;
+    };
+    if (key == "robot") {
+      r.model = word("model (a built-in name or a URDF file)");
+      const bool file = r.model.find_first_of("/.") != std::string::npos;
+      if (file && r.model[0] != '/') r.model = programDir() + "/" + r.model;
+    } else if (key == "base") {
+      r.base = word("link name");
+    } else if (key == "tip") {
+      r.tip = word("link name");
+    } else if (key == "home") {
+      std::istringstream words(value);
+      std::string w;
+      while (words >> w) r.home_deg.push_back(number(w, "home axis " + std::to_string(r.home_deg.size() + 1)));
+      if (r.home_deg.empty()) fail("home: expected the axis values A1 … An (deg)");
+    } else if (key == "tool") {
+      r.tool = pose(value);
+    } else if (key == "placement") {
+      r.placement = pose(value);
+    } else {  // payload: KG [x= y= z=]
+      std::istringstream words(value);
+      std::string mass, rest, w;
+      words >> mass;
+      while (words >> w) rest += w + " ";
+      r.payload = number(mass, "payload (kg)");
+      if (!(*r.payload >= 0)) fail("payload must be a mass >= 0 (kg), found " + mass);
+      KDL::Frame cog;
+      const auto turn = [&](const std::string& k, const std::string&) {
+        if (k == "a" || k == "b" || k == "c") fail("payload: the centre of mass is a point: x= y= z= (m) only");
+        return false;
+      };
+      if (const std::string problem = detail::readCellPose(rest, cog, turn); !problem.empty())
+        fail("payload: " + problem + " (the centre of mass: x= y= z= in m, in the tip frame)");
+      r.payload_cog = cog.p;
+    }
+    return true;
+  }
+
+  std::string programDir() const {
+    const std::size_t slash = program_.source.rfind('/');
+    return slash == std::string::npos ? "." : program_.source.substr(0, slash);
   }
 
   void pointLine(const std::string& content) {
@@ -287,6 +356,7 @@ class Parser {
   }
 
   const std::string& text_;
+  Kind kind_;
   WeldProgram program_;
   int line_ = 0;
 };
@@ -324,15 +394,49 @@ Eigen::Matrix4d moveMatrix(const Move& m) {
   return Eigen::Matrix4d::Identity();
 }
 
-WeldProgram parseProgram(const std::string& text, const std::string& source) {
-  return Parser(text, source).run();
+int CellRobot::line(const std::string& key) const {
+  for (const auto& [k, l] : lines)
+    if (k == key) return l;
+  return 0;
 }
 
-WeldProgram loadProgram(const std::string& path) {
+WeldProgram parseProgram(const std::string& text, const std::string& source) {
+  return Parser(text, source, Parser::Kind::program).run();
+}
+
+WeldProgram parseCellFile(const std::string& text, const std::string& source) {
+  return Parser(text, source, Parser::Kind::cell).run();
+}
+
+namespace {
+
+std::string readProgramFile(const std::string& path, const char* what) {
   std::string text;  // the bare reason from core::readFile: ProgramError names the path
   if (const core::Result r = core::readFile(path, text, core::kProgramCap, ""); !r)
-    throw ProgramError(path, 0, "cannot open the program file: " + r.message);
-  return parseProgram(text, path);
+    throw ProgramError(path, 0, std::string("cannot open the ") + what + ": " + r.message);
+  return text;
+}
+
+}  // namespace
+
+WeldProgram loadProgram(const std::string& path) {
+  return parseProgram(readProgramFile(path, "program file"), path);
+}
+
+WeldProgram loadCellFile(const std::string& path) {
+  return parseCellFile(readProgramFile(path, "cell file"), path);
+}
+
+WeldProgram loadCellLines(const std::string& path) {
+  return Parser(readProgramFile(path, "cell file"), path, Parser::Kind::either).run();
+}
+
+WeldProgram withCell(WeldProgram program, const WeldProgram& cell) {
+  program.objects = cell.objects;
+  program.tool_shapes = cell.tool_shapes;
+  program.allowed_collisions = cell.allowed_collisions;
+  program.robot = cell.robot;
+  return program;
 }
 
 WeldProgram paperProgram() {

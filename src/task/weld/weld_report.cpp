@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 namespace kuka_kdl::task {
 
@@ -37,6 +39,10 @@ std::string matrixRow(const Eigen::Matrix4d& m, int i) {
   return s + " ]";
 }
 
+bool isKukaHome(const KDL::JntArray& home) {
+  return home.rows() == 6 && home.data == kukaHome().data;
+}
+
 // The program, the robot, the cell, every frame beside the paper's, and the errata.
 void framesText(std::ostream& o, const WeldReportInputs& in, const WeldProgram& program, const WeldCell& cell,
                 const WeldResult& r) {
@@ -46,7 +52,13 @@ void framesText(std::ostream& o, const WeldReportInputs& in, const WeldProgram& 
   o << "robot: " << printableText(in.header.model) << " (" << printableText(in.header.robot) << "), "
     << printableText(in.header.base) << " -> " << printableText(in.header.tip) << " + torch TCP\n";
   o << "workpiece BASE: " << kukaText(cell.placement) << "\n";
-  o << "torch TOOL:     " << kukaText(cell.tool) << ", payload " << num(cell.payload, 1) << " kg\n\n";
+  o << "torch TOOL:     " << kukaText(cell.tool) << ", payload " << num(cell.payload, 1) << " kg\n";
+  if (!isKukaHome(cell.home)) {  // KUKA's HOME, the default of the KR 16 KS job, is not repeated
+    o << "HOME:          ";
+    for (unsigned i = 0; i < cell.home.rows(); ++i) o << " " << num(cell.home(i) / kDeg, 2);
+    o << " deg\n";
+  }
+  o << "\n";
   o << "Frames: composed (left) and as printed in the paper (right); tolerance " << num(kPaperTolerance, 5) << "\n";
   int wrong = 0, printed = 0;
   for (const WeldPoint& p : r.points) {
@@ -122,6 +134,14 @@ void collisionsText(std::ostream& o, const WeldResult& r) {
   o << (c.first ? "" : "; none in collision") << "\n";
 }
 
+// "2070.0 ( 12 %)", or "none" for a joint without an effort limit (most third-party URDFs give 0).
+std::string effortText(const JointUsage& u) {
+  if (!(u.effort_limit > 0)) return "  none";
+  char text[64];
+  std::snprintf(text, sizeof text, "%6.1f (%3.0f %%)", u.effort_limit, 100 * u.max_abs_tau / u.effort_limit);
+  return text;
+}
+
 // The path: the use of every axis, the margins, notes and violations.
 void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
   o << "\nPath: HOME -> points -> HOME, " << r.segments.size() << " moves, " << num(r.duration, 2) << " s, "
@@ -132,11 +152,11 @@ void pathText(std::ostream& o, const WeldCell& cell, const WeldResult& r) {
     char line[256];
     std::snprintf(line, sizeof line,
                   "  %-4s %8.1f .. %6.1f   [%6.1f, %5.1f]   %6.1f / %5.1f (%3.0f %%)     %7.1f / %6.1f (%3.0f %%)     "
-                  "%6.1f / %6.1f (%3.0f %%)\n",
+                  "%6.1f / %s\n",
                   core::printableText(u.name).c_str(), u.min_q / kDeg, u.max_q / kDeg, u.lower / kDeg, u.upper / kDeg,
                   u.max_abs_qd / kDeg, u.velocity_limit / kDeg, 100 * u.max_abs_qd / u.velocity_limit,
                   u.max_abs_qdd / kDeg, u.acceleration_limit / kDeg, 100 * u.max_abs_qdd / u.acceleration_limit,
-                  u.max_abs_tau, u.effort_limit, u.effort_limit > 0 ? 100 * u.max_abs_tau / u.effort_limit : 0.0);
+                  u.max_abs_tau, effortText(u).c_str());
     o << line;
   }
   o << "Margins: axis limits >= " << num(r.min_limit_margin_deg, 1) << " deg; |A5| >= " << num(r.min_abs_a5_deg, 1)
@@ -276,6 +296,11 @@ std::string weldJson(const WeldReportInputs& inputs, const WeldProgram& program,
   j["placement"] = pose(cell.placement);
   j["tool"] = pose(cell.tool);
   j["payload_kg"] = cell.payload;
+  j["home_deg"] = [&] {
+    std::vector<double> v;
+    for (unsigned i = 0; i < cell.home.rows(); ++i) v.push_back(cell.home(i) / kDeg);
+    return v;
+  }();
   j["status"] = r.status;
   j["feasible_statuses"] = r.feasible_statuses;
   Json points = Json::array();
@@ -332,6 +357,84 @@ std::string weldSamplesCsv(const WeldResult& r, const std::vector<std::string>& 
     csv << "\n";
   }
   return csv.str();
+}
+
+}  // namespace kuka_kdl::task
+
+namespace kuka_kdl::task {
+
+namespace {
+
+// HOME, the points, HOME: (point index, 0 for HOME; motion name; LIN speed or none; joint values).
+struct Stop {
+  int point = 0;
+  std::string motion;
+  std::optional<double> speed;
+  const KDL::JntArray* q = nullptr;
+  std::optional<int> status, turn;  ///< the points' configuration; none for HOME (a joint position, not a pose)
+};
+
+std::vector<Stop> stopsOf(const WeldProgram& program, const WeldCell& cell, const WeldResult& r) {
+  bool solved = r.solved() && r.points.size() == program.points.size();
+  for (const WeldPoint& p : r.points) solved = solved && p.q.rows() == cell.home.rows();
+  if (!solved) throw std::invalid_argument("the weld job is not solved: no joint program to write");
+  std::vector<Stop> stops;
+  stops.push_back({0, "home", std::nullopt, &cell.home, std::nullopt, std::nullopt});
+  for (std::size_t k = 0; k < r.points.size(); ++k) {
+    const WeldPoint& p = r.points[k];
+    const ProgramPoint& pp = program.points[k];
+    const bool lin = p.motion == Motion::lin;
+    stops.push_back({p.index, toString(p.motion),
+                     lin ? std::optional<double>(pp.speed.value_or(program.lin_speed)) : std::nullopt, &p.q, p.status,
+                     p.turn});
+  }
+  stops.push_back({0, "ptp", std::nullopt, &cell.home, std::nullopt, std::nullopt});
+  return stops;
+}
+
+}  // namespace
+
+std::string jointProgramCsv(const WeldProgram& program, const WeldCell& cell, const WeldResult& r,
+                            const std::vector<std::string>& joint_names) {
+  const std::vector<Stop> stops = stopsOf(program, cell, r);
+  std::ostringstream csv;
+  csv << "stop,point,motion,speed";
+  for (const std::string& n : joint_names) csv << "," << csvField(n + "_deg");
+  csv << ",status,turn\n";
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    const Stop& s = stops[k];
+    csv << k << "," << s.point << "," << s.motion << "," << (s.speed ? detail::csvNumber(*s.speed, 9) : "");
+    for (unsigned i = 0; i < s.q->rows(); ++i) csv << "," << detail::csvNumber((*s.q)(i) / kDeg, 9);
+    csv << "," << (s.status ? std::to_string(*s.status) : "") << "," << (s.turn ? std::to_string(*s.turn) : "") << "\n";
+  }
+  return csv.str();
+}
+
+std::string jointProgramJson(const WeldReportInputs& inputs, const WeldProgram& program, const WeldCell& cell,
+                             const WeldResult& r, const std::vector<std::string>& joint_names) {
+  const std::vector<Stop> stops = stopsOf(program, cell, r);
+  Json j = detail::headerJson(inputs.header);
+  j["program_name"] = program.name;
+  j["joint_names"] = joint_names;
+  j["units"] = {{"q", "deg"}, {"speed", "m/s"}};
+  j["ptp_override"] = cell.ptp_override;
+  j["tool"] = pose(cell.tool);
+  j["placement"] = pose(cell.placement);
+  Json a = Json::array();
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    const Stop& s = stops[k];
+    std::vector<double> q;
+    for (unsigned i = 0; i < s.q->rows(); ++i) q.push_back((*s.q)(i) / kDeg);
+    a.push_back({{"stop", k},
+                 {"point", s.point},
+                 {"motion", s.motion},
+                 {"speed", s.speed ? Json(*s.speed) : Json()},
+                 {"q", q},
+                 {"status", s.status ? Json(*s.status) : Json()},
+                 {"turn", s.turn ? Json(*s.turn) : Json()}});
+  }
+  j["stops"] = a;
+  return detail::jsonText(j);
 }
 
 }  // namespace kuka_kdl::task
