@@ -63,6 +63,7 @@ add_library(kuka_kdl
   src/dynamics/lagrange_euler.cpp
   src/dynamics/payload.cpp
   src/dynamics/revolute_rne.cpp
+  src/dynamics/massless.cpp
   src/conventions/kuka_pose.cpp
   src/ik/opw_model.cpp                       # ik: the solvers' facade, the factory, plugins, the batch
   src/ik/chainiksolverpos_analytic.cpp
@@ -103,6 +104,7 @@ add_library(kuka_kdl
   src/task/reach/reach_map.cpp               # task/reach: the reachability map
   src/task/trajectory/trajectory_study.cpp   # task/trajectory: the chapter's torque study
   src/task/trajectory/trajectory_report.cpp
+  src/task/assumptions.cpp                   # task: the reports' assumed values (weld and trajectory)
   src/report/fk_report.cpp                   # report: the CLI's and Python's text and JSON of fk, ik,
   src/report/ik_report.cpp                   # dynamics and inertia
   src/report/dynamics_report.cpp

@@ -129,13 +129,14 @@ target_compile_definitions(test_validation PRIVATE
   KUKA_KDL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KUKA_KDL_TEST_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_validation kuka-kdl)
 kuka_kdl_test(test_dynamics dynamics/test_lagrange_euler.cpp dynamics/test_kr6_chapter_model.cpp
-  dynamics/test_revolute_rne.cpp)
+  dynamics/test_revolute_rne.cpp dynamics/test_massless.cpp)
 kuka_kdl_test(test_task task/test_weld_program.cpp task/test_motion_profile.cpp task/test_weld_job.cpp
   task/test_krl.cpp task/test_trajectory_study.cpp task/test_weld_stages.cpp task/test_weld_report.cpp
   task/test_reach_map.cpp task/test_placement_search.cpp task/test_weld_collisions.cpp)
 kuka_kdl_test(test_report report/test_ik_report.cpp report/test_reports.cpp)
 kuka_kdl_test(test_cli cli/test_cli.cpp cli/test_cli_edges.cpp cli/test_cli_robust.cpp cli/test_cli_kill.cpp
-  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp cli/test_cli_collisions.cpp)
+  cli/test_cli_batch.cpp cli/test_cli_reach.cpp cli/test_cli_units.cpp cli/test_cli_collisions.cpp
+  cli/test_cli_massless.cpp)
 add_dependencies(test_cli kuka-kdl)
 # Published third-party arms (tests/data/third_party, written by tools/scripts/write_third_party_corpus.py).
 kuka_kdl_test(test_third_party third_party/test_third_party_arms.cpp)
@@ -250,7 +251,7 @@ if(KUKA_KDL_PYTHON)
     list(APPEND _py_env "LD_PRELOAD=${_libasan}:${_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
   foreach(_t model conventions ik ik_plugins dynamics validation weld reach trajectory collision examples package
-             units)
+             units plots)
     add_test(NAME python.${_t}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${_t}.py)
     set_tests_properties(python.${_t} PROPERTIES ENVIRONMENT "${_py_env}" LABELS python TIMEOUT 900)

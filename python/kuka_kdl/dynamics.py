@@ -7,20 +7,53 @@ The two models share no code: RNE equals Lagrange-Euler to rounding (the project
 Units: SI (m, kg, kg m^2, rad, rad/s, rad/s^2, N, N m). Joint arrays are float64 numpy arrays of shape
 (dof,) for one state or (N, dof) for N states (computed with the GIL released). NaN inputs are not
 rejected: they propagate (NaN torques), as in numpy.
+
+A chain whose links have no mass (most third-party URDFs have no <inertial>) gets zero torques from gravity
+and inertia: every function here then warns with MasslessWarning (a RuntimeWarning), the text of
+``kuka-kdl dynamics``'s warning (dynamics::masslessWarning), and still returns the torques.
 """
 import math as _math
+import os as _os
+import sys as _sys
+import warnings as _warnings
 
 import numbers as _numbers_abc
 
 import numpy as _np
 
+from ._kuka_kdl import Chain as _Chain
 from ._kuka_kdl import _dynamics as _c
 
-__all__ = ["GRAVITY", "Payload", "LagrangeEuler", "rne", "lagrange_euler", "mass_matrix", "gravity_torques",
-           "kdl_dynparam"]
+__all__ = ["GRAVITY", "Payload", "LagrangeEuler", "MasslessWarning", "rne", "lagrange_euler", "mass_matrix",
+           "gravity_torques", "kdl_dynparam"]
 
 #: The gravity of an upright robot in its base frame (m/s^2): (0, 0, -9.81), core::uprightGravity().
 GRAVITY = tuple(_c.UPRIGHT_GRAVITY)
+
+
+class MasslessWarning(RuntimeWarning):
+    """The chain's dynamics leave out links without mass (dynamics::masslessWarning): a kinematics-only model
+    (no moving link has mass: the torques are zeros, or only a payload's; `kuka-kdl validate` reports
+    inertia.kinematics_only) or some massless links among massive ones (inertia.massless_moving_link).
+    Filter it with warnings.simplefilter("ignore", MasslessWarning), or "error" to make it an exception."""
+
+
+_PACKAGE_DIR = _os.path.dirname(_os.path.abspath(__file__)) + _os.sep
+
+
+def _warn_massless(chain):
+    """Warns with MasslessWarning when a link of chain that a joint moves has no mass, attributed to the first
+    caller outside the package. Leaves a chain of the wrong type to the call's own check."""
+    if not isinstance(chain, _Chain):
+        return
+    text = _c.massless_warning(chain)
+    if not text:
+        return
+    level, frame = 1, _sys._getframe(0)
+    while frame is not None and _os.path.abspath(frame.f_code.co_filename).startswith(_PACKAGE_DIR):
+        level += 1
+        frame = frame.f_back
+    _warnings.warn(text, MasslessWarning, stacklevel=level)
 
 
 def _numbers(value, what):
@@ -115,6 +148,7 @@ def rne(chain, q, qd=None, qdd=None, payload=None, gravity=GRAVITY, wrench=None)
     Raises TypeError for non-numeric input and ValueError (naming the argument) for wrong shapes.
     """
     m, c, i = _payload_args(payload)
+    _warn_massless(chain)
     return _c.rne(chain, q, _zeros_like_q(q, qd), _zeros_like_q(q, qdd), m, c, i, gravity, wrench)
 
 
@@ -155,6 +189,7 @@ def lagrange_euler(chain, q, qd=None, qdd=None, payload=None, gravity=GRAVITY, w
     coriolis_tensor: also compute the H tensor (O(dof^4)). Returns a LagrangeEuler.
     """
     m, c, i = _payload_args(payload)
+    _warn_massless(chain)
     return LagrangeEuler(_c.lagrange_euler(chain, q, _zeros_like_q(q, qd), _zeros_like_q(q, qdd), m, c, i, gravity,
                                            wrench, bool(coriolis_tensor)))
 
@@ -172,4 +207,5 @@ def gravity_torques(chain, q, payload=None, gravity=GRAVITY):
 def kdl_dynparam(chain, q, qd=None, payload=None, gravity=GRAVITY):
     """KDL::ChainDynParam's terms: a dict of mass_matrix, coriolis (the torques, not a matrix) and gravity."""
     m, c, i = _payload_args(payload)
+    _warn_massless(chain)
     return _c.kdl_dynparam(chain, q, _zeros_like_q(q, qd), m, c, i, gravity)

@@ -10,6 +10,8 @@ _F64 = npt.NDArray[np.float64]
 
 GRAVITY: Tuple[float, float, float]
 
+class MasslessWarning(RuntimeWarning): ...
+
 class Payload:
     def __init__(
         self,

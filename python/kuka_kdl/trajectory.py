@@ -12,6 +12,7 @@ import os as _os
 import numpy as _np
 
 from . import _kuka_kdl, _report
+from .dynamics import _warn_massless
 
 _c = _kuka_kdl._trajectory
 
@@ -60,14 +61,18 @@ class Study(_report._Report):
 
     ok: the study succeeded; outcome: 'ok' or 'no_solution' (a sample out of reach, the IK branch lost, a
     torque not finite; ``message`` and ``where`` say which); samples (see _Samples; on failure the samples
-    up to it, possibly none). joint_names, max_abs_tau (N m), max_abs_qd (rad/s), velocity_limit (rad/s):
-    (6,) per joint; joints_over_speed_limit; max_rel_diff_le (RNE vs Lagrange-Euler), min_manipulability,
-    final_control_error (m). to_json(csv), to_dict(csv), to_csv(), summary_text(): the CLI's reports (a
-    ValueError when the study did not succeed).
+    up to it, possibly none). joint_names, max_abs_tau (N m), max_abs_qd (rad/s), velocity_limit (rad/s),
+    effort_limit (N m, inf where the URDF gives none; not checked): (6,) per joint; joints_over_speed_limit;
+    max_rel_diff_le (RNE vs Lagrange-Euler), min_manipulability, final_control_error (m); assumed: the
+    report's "assumed" object as a dict (key "effort_limits" for the shipped models' limits, "payload" for
+    the default payload, each with its one-line explanation; empty when nothing is assumed).
+    to_json(csv), to_dict(csv), to_csv(), summary_text(): the CLI's reports (a ValueError when the study did
+    not succeed).
     """
 
     __slots__ = ("outcome", "message", "where", "samples", "joint_names", "max_abs_tau", "max_abs_qd",
-                 "velocity_limit", "max_rel_diff_le", "min_manipulability", "final_control_error")
+                 "velocity_limit", "effort_limit", "max_rel_diff_le", "min_manipulability", "final_control_error",
+                 "assumed")
 
     def __init__(self, native):
         self._native = native
@@ -77,8 +82,9 @@ class Study(_report._Report):
         self.samples = _Samples(native.arrays())
         s = native.summary()
         self.joint_names = list(s["joint_names"])
-        for k in ("max_abs_tau", "max_abs_qd", "velocity_limit"):
+        for k in ("max_abs_tau", "max_abs_qd", "velocity_limit", "effort_limit"):
             setattr(self, k, _np.array(s[k], dtype=_np.float64))
+        self.assumed = dict(s["assumed"])
         self.max_rel_diff_le = s["max_rel_diff_le"]
         self.min_manipulability = s["min_manipulability"]
         self.final_control_error = s["final_control_error"]
@@ -122,12 +128,15 @@ def run(robot="kr6", *, base=None, tip=None, start=DEFAULT_START, end=DEFAULT_EN
     resolved-rate K (1/s); initial_error: the control run's start offset along x (m). max_samples: the most
     samples the study may take (task::StudyOptions::max_samples): a longer path (length / speed / dt) is
     refused before any work (ValueError with the estimate). Ctrl-C stops the study (KeyboardInterrupt).
+    A chain with links that have no mass warns with kuka_kdl.dynamics.MasslessWarning (its torques leave them
+    out), as ``kuka-kdl trajectory`` does on stderr.
 
     Raises ValueError with the library's message for invalid options (task::validateStudyOptions, naming the
     field) or a chain that is not 6-joint OPW-class, TypeError for arguments of the wrong type. A path the arm
     cannot follow is not an exception: Study.outcome is 'no_solution'. Runs with the GIL released.
     """
     c = _chain(robot, base, tip)
+    _warn_massless(c)
     native = _c.run(c, start, end, orientation, _number(speed, "speed"), _number(dt, "dt"),
                     _number(payload, "payload"), payload_cog, _number(gain, "gain"),
                     _number(initial_error, "initial_error"), max_samples)

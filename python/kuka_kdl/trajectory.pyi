@@ -35,9 +35,11 @@ class Study:
     max_abs_tau: _F64
     max_abs_qd: _F64
     velocity_limit: _F64
+    effort_limit: _F64
     max_rel_diff_le: float
     min_manipulability: float
     final_control_error: float
+    assumed: Dict[str, str]
     @property
     def ok(self) -> bool: ...
     @property

@@ -6,6 +6,7 @@
 
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/dynamics/lagrange_euler.hpp>
+#include <kuka_kdl/dynamics/massless.hpp>
 #include <kuka_kdl/dynamics/payload.hpp>
 
 #include <kdl/chaindynparam.hpp>
@@ -260,6 +261,10 @@ void bindDynamics(py::module_& m) {
       "payload_mass"_a, "payload_com"_a, "payload_inertia"_a,
       "dynamics::checkPayload: ValueError unless the payload is a physical rigid body (mass >= 0, inertia about "
       "the centre of mass positive semi-definite, principal moments satisfying I1 + I2 >= I3).");
+  d.def(
+      "massless_warning", [](const PyChain& c) { return messageText(dynamics::masslessWarning(*c.chain)); }, "chain"_a,
+      "dynamics::masslessWarning: '' when every link a joint moves has mass, else the warning (kuka_kdl.dynamics "
+      "warns with it, MasslessWarning).");
   d.def("rne", &rne, "chain"_a, "q"_a, "qd"_a, "qdd"_a, "payload_mass"_a, "payload_com"_a, "payload_inertia"_a,
         "gravity"_a, "wrench"_a,
         "KDL::ChainIdSolver_RNE on the chain with the payload as one more fixed segment; rows without the GIL.");

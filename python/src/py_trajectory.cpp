@@ -139,10 +139,14 @@ void requireOk(const PyStudy& p) {
 
 py::dict summaryDict(const PyStudy& p) {
   const task::StudyResult& r = p.result;
+  py::dict assumed;  // the report's "assumed" (task::trajectoryAssumptions)
+  for (const auto& [key, why] : task::trajectoryAssumptions(p.header, p.options).entries())
+    assumed[messageText(key)] = messageText(why);
   return py::dict("joint_names"_a = messageTexts(r.joint_names), "max_abs_tau"_a = r.max_abs_tau,
                   "max_abs_qd"_a = r.max_abs_qd, "velocity_limit"_a = r.velocity_limit,
-                  "max_rel_diff_le"_a = r.max_rel_diff_le, "min_manipulability"_a = r.min_manipulability,
-                  "final_control_error"_a = r.final_control_error);
+                  "effort_limit"_a = r.effort_limit, "max_rel_diff_le"_a = r.max_rel_diff_le,
+                  "min_manipulability"_a = r.min_manipulability, "final_control_error"_a = r.final_control_error,
+                  "assumed"_a = assumed);
 }
 
 }  // namespace

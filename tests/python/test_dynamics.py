@@ -2,7 +2,9 @@
 share no code), both equal `kuka-kdl dynamics --json`, a payload and a wrench change the torques as statics
 says, bad input is a clear TypeError/ValueError, NaN propagates, the GIL is released, nothing leaks."""
 import gc
+import os
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -11,7 +13,7 @@ import kuka_kdl
 from kuka_kdl import dynamics
 
 from conftest import traced_growth
-from support import cli_json, runs_without_gil, source_model
+from support import THIRD_PARTY_DIR, cli, cli_json, runs_without_gil, source_model
 
 MODELS = ("kr16ks", "kr6")
 
@@ -400,3 +402,44 @@ def test_odd_inputs_raise_cleanly(kr16, fn):
 def test_stub_matches_the_module():
     from support import stub_mismatches
     assert stub_mismatches(kuka_kdl.dynamics) == []
+
+
+# ---------------------------------------------------------------- a massless model (issue 27 part 6)
+
+THIRD_PARTY = os.path.join(THIRD_PARTY_DIR, "kuka_kr6r900_2.urdf")
+
+
+def test_a_massless_chain_warns_with_the_cli_text_and_its_torques_are_zeros():
+    chain = kuka_kdl.load_model(THIRD_PARTY).chain("base_link", "flange")
+    q = [0.1, -1.2, 1.4, 0.3, 0.6, -0.2]
+    assert issubclass(dynamics.MasslessWarning, RuntimeWarning)
+    with pytest.warns(dynamics.MasslessWarning, match="no link that a joint moves has mass") as caught:
+        tau = dynamics.rne(chain, q, qd=np.ones(6))
+    assert np.all(tau == 0)
+    assert len(caught) == 1 and caught[0].filename == __file__  # attributed to the caller, not the package
+    _, _, err = cli("dynamics", THIRD_PARTY, "--joints", ",".join(map(str, q)), check=0)
+    assert err == f"kuka-kdl dynamics: warning: {caught[0].message}\n"
+    for call in (lambda: dynamics.lagrange_euler(chain, q), lambda: dynamics.mass_matrix(chain, q),
+                 lambda: dynamics.gravity_torques(chain, q), lambda: dynamics.kdl_dynparam(chain, q)):
+        with pytest.warns(dynamics.MasslessWarning) as one:
+            call()
+        assert len(one) == 1 and one[0].filename == __file__
+    # a payload's torques alone, still with the warning
+    with pytest.warns(dynamics.MasslessWarning):
+        assert np.abs(dynamics.rne(chain, q, payload=5.0)).sum() > 1
+
+
+def test_the_shipped_models_and_a_partly_massless_one(chain, tmp_path):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", dynamics.MasslessWarning)  # none: it would raise
+        dynamics.rne(chain, np.zeros(6))
+        dynamics.lagrange_euler(chain, np.zeros(6))
+    text = open(source_model("kr6"), encoding="utf-8").read()
+    begin = text.index("<inertial>", text.index('<link name="link_2">'))
+    partial = tmp_path / "kr6_partial.urdf"
+    partial.write_text(text[:begin] + text[text.index("</inertial>", begin) + len("</inertial>"):], encoding="utf-8")
+    c = kuka_kdl.load_model(str(partial)).chain("base_link", "flange")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", dynamics.MasslessWarning)
+        with pytest.raises(dynamics.MasslessWarning, match=r"1 of 6 links .* \(link_2\).*massless_moving_link"):
+            dynamics.rne(c, np.zeros(6))

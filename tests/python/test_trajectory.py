@@ -3,7 +3,9 @@ same options and robot file, the numpy samples against the CSV and against FK, t
 dynamics of the package, a path out of reach as an outcome (the CLI's message), bad options as ValueError /
 TypeError naming the argument, the GIL released, no leak."""
 import gc
+import os
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -12,7 +14,7 @@ import kuka_kdl
 from kuka_kdl import dynamics, trajectory
 
 from conftest import interrupt_delay, non_utf8_model, traced_growth
-from support import cli, runs_without_gil, stub_mismatches
+from support import THIRD_PARTY_DIR, cli, runs_without_gil, stub_mismatches
 
 FAST = dict(dt=0.01)
 
@@ -243,3 +245,29 @@ def test_non_utf8_names_in_the_reports(tmp_path):
     s = trajectory.run(str(non_utf8_model(tmp_path)))
     assert s.ok and s.joint_names[0] == "a\ufffd1"
     assert "kr16ks-\ufffdt\ufffd" in s.to_json() and "kr16ks-\\xE9t\\xE9" in s.summary_text()
+
+
+# ---------------------------------------------------------------- assumed values and a massless model (issue 27)
+
+def test_assumed_values_and_effort_limits_as_the_json_says(kr6_study):
+    s, d = kr6_study, kr6_study.to_dict()
+    assert s.assumed == d["assumed"] and set(s.assumed) == {"effort_limits", "payload"}
+    assert "kr6" in s.assumed["effort_limits"] and "16 kg" in s.assumed["payload"]
+    assert s.effort_limit.tolist() == d["effort_limit"] == [1270, 1300, 290, 30, 30, 10]  # urdf/README.md
+    own = trajectory.run("kr6", payload=5.0, **FAST)
+    assert set(own.assumed) == {"effort_limits"} and own.to_dict()["assumed"] == own.assumed
+
+
+def test_a_massless_chain_warns_as_the_cli_does(tmp_path):
+    model = os.path.join(THIRD_PARTY_DIR, "kuka_kr6r900_2.urdf")
+    line = dict(start=(0.5, -0.1, 0.5), end=(0.5, 0.1, 0.5), dt=0.01)
+    with pytest.warns(dynamics.MasslessWarning, match="no link that a joint moves has mass") as caught:
+        s = trajectory.run(model, **line)
+    assert s.ok and len(caught) == 1 and caught[0].filename == __file__
+    assert set(s.assumed) == {"payload"}  # a third-party model's effort limits are its author's
+    stdout, out, err = cli_trajectory(tmp_path, model, "--from=0.5,-0.1,0.5", "--to=0.5,0.1,0.5", "--dt=0.01")
+    assert f"kuka-kdl trajectory: warning: {caught[0].message}\n" in err
+    assert s.to_json(csv=str(out) + "/trajectory.csv") == stdout
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", dynamics.MasslessWarning)
+        trajectory.run("kr6", **FAST)  # the shipped models: none

@@ -1,6 +1,8 @@
 // The trajectory study: the path is followed exactly, velocities by J⁻¹ agree with differentiated IK
 // positions, RNE and Lagrange–Euler agree along it, the default path respects the speed limits, and
 // the resolved-rate control converges.
+#include <kuka_kdl/task/assumptions.hpp>
+#include <kuka_kdl/task/trajectory_report.hpp>
 #include <kuka_kdl/task/trajectory_study.hpp>
 
 #include "support/test_support.hpp"
@@ -8,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <stdexcept>
@@ -48,6 +51,44 @@ TEST_P(Study, DefaultObliquePath) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Study, ::testing::Values("kr16ks", "kr6"));
+
+TEST(StudyAssumptions, TheShippedModelsEffortLimitsAndTheDefaultPayloadAreAssumed) {
+  EXPECT_TRUE(task::effortLimitsAssumed("kr16ks"));
+  EXPECT_TRUE(task::effortLimitsAssumed("kr6"));
+  for (const char* other : {"", "kr16", "KR6", "kuka_kr6r900_2", "kr6 "})
+    EXPECT_FALSE(task::effortLimitsAssumed(other));
+  EXPECT_EQ(task::effortLimitsAssumption("abb_irb2400"), "");
+  EXPECT_NE(task::effortLimitsAssumption("kr6").find("urdf/README.md"), std::string::npos);
+  EXPECT_NE(task::accelerationLimitsAssumption(0.5).find("speed limit / 0.5 s"), std::string::npos);
+  EXPECT_EQ(task::payloadAssumption(0, KDL::Vector::Zero(), "the flange frame", "nothing"), "");
+
+  const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "flange");
+  task::StudyOptions o;
+  o.dt = 0.02;
+  const task::StudyResult r = task::runTrajectoryStudy(kc, o);
+  ASSERT_TRUE(r.result.ok()) << r.result.message;
+  for (unsigned i = 0; i < 6; ++i) EXPECT_EQ(r.effort_limit[i], kc.joints[i].limits.effort);
+  const auto json = [&](const std::string& robot, const task::StudyOptions& opt) {
+    return nlohmann::json::parse(task::trajectoryJson({"m.urdf", robot, "base_link", "flange"}, opt, r, "t.csv"));
+  };
+  const auto j = json("kr6", o);
+  EXPECT_EQ(j["effort_limit"][1].get<double>(), 1300.0);  // urdf/README.md
+  ASSERT_EQ(j["assumed"].size(), 2u) << j["assumed"];
+  EXPECT_EQ(j["assumed"]["effort_limits"], task::effortLimitsAssumption("kr6"));
+  EXPECT_NE(j["assumed"]["payload"].get<std::string>().find("16 kg at (0, 0, 0.1) m"), std::string::npos);
+  // Another robot's limits are its own; a payload other than the default (mass or centre) is the user's.
+  task::StudyOptions own = o;
+  own.payload_cog = KDL::Vector(0, 0, 0.2);
+  EXPECT_EQ(json("abb_irb2400", own)["assumed"], nlohmann::json::object());
+  own = o;
+  own.payload = 5;
+  EXPECT_EQ(json("kr6", own)["assumed"].size(), 1u);
+  EXPECT_TRUE(task::trajectoryAssumptions({"", "kr6", "", ""}, own).payload.empty());
+  const auto entries = task::trajectoryAssumptions({"", "kr6", "", ""}, o).entries();
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[0].first, "effort_limits");
+  EXPECT_EQ(entries[1].first, "payload");
+}
 
 TEST(StudyErrors, UnreachablePathAndBadOptions) {
   const KinematicChain kc = RobotModel::fromFile(test::urdfPath("kr6.urdf")).chain("base_link", "flange");

@@ -3,6 +3,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
+#include <kuka_kdl/dynamics/massless.hpp>
 #include <kuka_kdl/report/dynamics_report.hpp>
 
 #include <cmath>
@@ -42,6 +43,8 @@ int runDynamics(const DynamicsArgs& a) {
   const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
   const report::DynamicsInput in = parseInput(a, loaded.chain.dof());
   warnJointUnits("kuka-kdl dynamics", "--joints", model::UnitCheck(loaded.chain), in.q, a.degrees);
+  if (const std::string w = dynamics::masslessWarning(loaded.chain); !w.empty())
+    std::cerr << "kuka-kdl dynamics: warning: " << printable(w) << "\n";
   const report::DynamicsResult r = report::computeDynamics(loaded.chain, in);
   if (r.result.outcome == core::Outcome::invalid_input) throw UsageError(r.result.message);
   if (!r.result) {  // a term that is not finite (the inputs too large)

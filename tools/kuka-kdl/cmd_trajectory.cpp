@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "view_page.hpp"
 
+#include <kuka_kdl/dynamics/massless.hpp>
 #include <kuka_kdl/task/trajectory_report.hpp>
 #include <kuka_kdl/task/trajectory_study.hpp>
 #include <kuka_kdl/core/constants.hpp>
@@ -71,6 +72,8 @@ int runTrajectory(const TrajectoryArgs& a) {
   // The default folder's name comes from the URDF: only safe characters of it reach the path.
   const std::string dir = a.out.empty() ? "trajectory_" + safeFileName(loaded.model->name()) : a.out;
   OutputDir out(dir, a.out.empty() ? "output folder" : "--out", isTrajectoryOutput);
+  if (const std::string w = dynamics::masslessWarning(loaded.chain); !w.empty())
+    std::cerr << "kuka-kdl trajectory: warning: " << printable(w) << "\n";
   std::cerr << "kuka-kdl trajectory: " << fixed(std::ceil(core::norm(o.to - o.from) / o.speed / o.dt) + 1, 0)
             << " samples...\n";
   const task::StudyResult r = task::runTrajectoryStudy(loaded.chain, o);

@@ -1,11 +1,20 @@
-"""What the kuka-kdl plot scripts share: the command line (one output folder), matplotlib without a
-display, reading a CSV of samples decimated to what a figure can show, and saving a figure through a
-temporary file and a rename. Every failure is a message on stderr and exit code 2."""
+"""What the kuka-kdl plot scripts share: the command line (one output folder, and --describe), matplotlib
+without a display, reading a CSV of samples decimated to what a figure can show, the values a job's summary
+says are assumed, and saving a figure through a temporary file and a rename. Every failure is a message on
+stderr and exit code 2.
+
+With --describe after the folder, each saved figure is also described on stdout, one JSON object a line:
+its file, title, the texts written on the figure, every axes' title, axis labels and legend entries, and the
+label of every colour bar (what the tests check: labels with units, "assumed" exactly where the summary says
+so)."""
 import csv
+import json
 import os
 import sys
+import textwrap
 
 MAX_POINTS = 4000  # rows kept per curve: a figure is about 1000 pixels wide
+_describe = False  # --describe: save() also prints what each figure says
 
 
 class PlotError(Exception):
@@ -13,9 +22,57 @@ class PlotError(Exception):
 
 
 def output_dir(argv, script):
-    if len(argv) != 2:
-        raise PlotError(f"usage: {script} DIR")
-    return argv[1]
+    """The folder of `script DIR [--describe]`."""
+    global _describe
+    args = argv[1:]
+    _describe = "--describe" in args[1:]
+    if len(args) not in (1, 2) or (len(args) == 2 and not _describe) or args[0].startswith("--"):
+        raise PlotError(f"usage: {script} DIR [--describe]")
+    return args[0]
+
+
+def read_json(path):
+    """The object of a JSON file; PlotError if it cannot be read."""
+    try:
+        with open(path) as f:
+            value = json.load(f)
+    except (OSError, ValueError) as e:
+        raise PlotError(f"{path}: {e}")
+    if not isinstance(value, dict):
+        raise PlotError(f"{path}: not a JSON object")
+    return value
+
+
+def assumed(summary):
+    """The summary's "assumed" object (key -> one-line explanation), {} when it has none (older folders)."""
+    a = summary.get("assumed") if isinstance(summary, dict) else None
+    return {str(k): str(v) for k, v in a.items()} if isinstance(a, dict) else {}
+
+
+def assumed_suffix(what, key, assumptions):
+    """what + " (assumed)" when the summary says the value `key` is assumed, else what."""
+    return f"{what} (assumed)" if key in assumptions else what
+
+
+def assumed_lines(assumptions, keys=None):
+    """The explanations of the assumed values among keys (or all), each "assumed: ..."."""
+    return [f"assumed: {assumptions[k]}" for k in (keys or sorted(assumptions)) if k in assumptions]
+
+
+def foot_note(fig, lines, fontsize=7):
+    """Writes lines at the foot of fig, wrapped to its width; returns the fraction of its height they take
+    (0 for none), for tight_layout's rect."""
+    if not lines:
+        return 0.0
+    width = max(20, int(fig.get_figwidth() * 72 / (0.55 * fontsize)))  # characters a line holds
+    wrapped = [w for line in lines for w in textwrap.wrap(line, width, subsequent_indent="  ")]
+    fig.text(0.01, 0.005, "\n".join(wrapped), ha="left", va="bottom", fontsize=fontsize, color="0.3")
+    return (len(wrapped) * 1.25 * fontsize / 72 + 0.05) / fig.get_figheight()
+
+
+def note_assumed(fig, assumptions, keys=None):
+    """foot_note of the assumed values among keys (or all)."""
+    return foot_note(fig, assumed_lines(assumptions, keys))
 
 
 def pyplot():
@@ -58,8 +115,36 @@ def read_samples(path, group=None, max_points=MAX_POINTS):
     return list(csv.DictReader(kept, fieldnames=header))
 
 
+def _axes_text(ax):
+    """The words of one axes: title, axis labels (z too for 3-D), legend entries."""
+    d = {"title": ax.get_title(), "xlabel": ax.get_xlabel(), "ylabel": ax.get_ylabel()}
+    if hasattr(ax, "get_zlabel"):
+        d["zlabel"] = ax.get_zlabel()
+    legend = ax.get_legend()
+    d["legend"] = [t.get_text() for t in legend.get_texts()] if legend else []
+    return d
+
+
+def describe(fig, path):
+    """What the figure says, as a dict: file, title, texts, axes (not the colour bars'), colorbars (labels)."""
+    colorbars, axes = [], []
+    for ax in fig.axes:
+        cb = getattr(ax, "_colorbar", None)
+        if cb is not None:
+            colorbars.append(ax.get_ylabel() if cb.orientation == "vertical" else ax.get_xlabel())
+        else:
+            axes.append(_axes_text(ax))
+    title = fig._suptitle.get_text() if fig._suptitle is not None else ""
+    return {"file": os.path.basename(path), "title": title, "texts": [t.get_text() for t in fig.texts if t is not
+                                                                      fig._suptitle],
+            "axes": axes, "colorbars": colorbars}
+
+
 def save(plt, fig, path, dpi=110):
-    """Writes the figure to a temporary name beside path and renames it: a kill never leaves a partial PNG."""
+    """Writes the figure to a temporary name beside path and renames it: a kill never leaves a partial PNG.
+    With --describe, also prints describe(fig) as one JSON line."""
+    if _describe:
+        print(json.dumps(describe(fig, path)), flush=True)
     tmp = os.path.join(os.path.dirname(path) or ".", f".{os.path.basename(path)}.tmp.{os.getpid()}")
     try:
         fig.savefig(tmp, dpi=dpi, format="png")

@@ -3,11 +3,12 @@
 plane (the layer nearest the summary's xy_slice_z_m), each as two panels, the fraction of orientations
 reached and the best manipulability relative to the geometry's largest.
 
-    python3 plot_reach.py DIR      # reads DIR/reach.csv and DIR/summary.json, writes DIR/reach_xz.png, reach_xy.png
+    python3 plot_reach.py DIR [--describe]  # reads DIR/reach.csv, summary.json; writes DIR/reach_xz.png, reach_xy.png
 
 Needs python3-matplotlib (Debian). Exits 2 with a message if an input or matplotlib is missing. Where the
 A1 axis is the z axis of the chain's base frame, the wrist centre's outer bound (the envelope radius
-around the A2 axis) is drawn dashed in the XZ slice.
+around the A2 axis) is drawn dashed in the XZ slice. Each colour bar says what its colour is and its unit;
+--describe prints what each figure says (plot_common.describe).
 """
 import csv
 import json
@@ -49,15 +50,22 @@ def grid(rows, i, j, k, res, scale):
     return a, extent
 
 
+def panels(summary):
+    """The two panels: (CSV column, scale, title, colour bar label with its unit in brackets)."""
+    wmax = summary["geometry"]["max_manipulability_m3"] or 1.0
+    n = summary.get("orientations")
+    of = f"the {n} orientations" if isinstance(n, int) else "the orientations"
+    return ((3, 1.0, "fraction of orientations reached", f"fraction of {of} reached [dimensionless]"),
+            (4, 1.0 / wmax, "best manipulability / geometry's max",
+             f"best |det J| / {wmax:.4g} m³ (the geometry's max) [dimensionless]"))
+
+
 def slice_figure(plt, rows, i, j, res, title, labels, summary, overlay):
-    g = summary["geometry"]
-    wmax = g["max_manipulability_m3"] or 1.0
     fig, axes = plt.subplots(1, 2, figsize=(12, 5.5))
-    for ax, (k, scale, name) in zip(axes, ((3, 1.0, "fraction of orientations reached"),
-                                           (4, 1.0 / wmax, "best manipulability / geometry's max"))):
+    for ax, (k, scale, name, bar) in zip(axes, panels(summary)):
         a, extent = grid(rows, i, j, k, res, scale)
         im = ax.imshow(a, origin="lower", extent=extent, vmin=0, vmax=1, cmap="viridis", interpolation="nearest")
-        fig.colorbar(im, ax=ax, shrink=0.85)
+        fig.colorbar(im, ax=ax, shrink=0.85).set_label(bar, fontsize=8)
         if overlay:
             overlay(ax)
         ax.set_aspect("equal")

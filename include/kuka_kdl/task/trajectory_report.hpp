@@ -3,12 +3,19 @@
 ///        `kuka-kdl trajectory` prints and writes these (summary.txt, summary.json, trajectory.csv).
 #pragma once
 
+#include <kuka_kdl/task/assumptions.hpp>
 #include <kuka_kdl/task/report_header.hpp>
 #include <kuka_kdl/task/trajectory_study.hpp>
 
 #include <string>
 
 namespace kuka_kdl::task {
+
+/// \brief The values the study's report takes as assumed: the effort limits of the shipped models
+///        (effortLimitsAssumption of \p header.robot) and the payload when it is StudyOptions' default
+///        (16 kg at (0, 0, 0.1) m in the tip frame, mass and centre of mass both equal to the default's,
+///        given or not); the study checks no acceleration limits, so none are assumed.
+Assumptions trajectoryAssumptions(const ReportHeader& header, const StudyOptions& options);
 
 /// \brief The summary of a study that succeeded (\p result.result ok, 6 joints): per joint the largest
 ///        torque and speed against its limit, the largest torque and joint 2's speed against the
@@ -18,8 +25,10 @@ std::string trajectorySummaryText(const ReportHeader& header, const StudyOptions
 
 /// \brief The same as JSON (indent 2, invalid UTF-8 replaced, a final "\n"): the header's model, robot,
 ///        base, tip, then from, to, speed, payload_kg, samples, max_abs_tau, max_abs_qd, velocity_limit,
-///        joints_over_speed_limit, max_rel_diff_rne_lagrange, min_manipulability, final_control_error_m,
-///        chapter, ours, and csv = \p csv_path.
+///        effort_limit (null where none), joints_over_speed_limit, max_rel_diff_rne_lagrange,
+///        min_manipulability, final_control_error_m, chapter, ours, assumed (an object of
+///        trajectoryAssumptions' entries, key -> one-line explanation; {} when nothing is assumed), and
+///        csv = \p csv_path.
 std::string trajectoryJson(const ReportHeader& header, const StudyOptions& options, const StudyResult& result,
                            const std::string& csv_path);
 

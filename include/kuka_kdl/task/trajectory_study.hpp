@@ -63,6 +63,7 @@ struct StudyResult {
   std::vector<double> max_abs_tau;     ///< per joint (N·m)
   std::vector<double> max_abs_qd;      ///< per joint (rad/s)
   std::vector<double> velocity_limit;  ///< per joint (rad/s)
+  std::vector<double> effort_limit;    ///< per joint (N·m; +inf where the URDF gives none), not checked
   double max_rel_diff_le = 0;          ///< RNE vs Lagrange–Euler over the path
   double min_manipulability = 0;
   double final_control_error = 0;

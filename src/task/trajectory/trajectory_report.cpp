@@ -1,6 +1,7 @@
 // The trajectory study's result as text, JSON and CSV (trajectory_report.hpp).
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/format.hpp>
+#include <kuka_kdl/task/assumptions.hpp>
 #include <kuka_kdl/task/trajectory_report.hpp>
 
 #include "../json_text.hpp"
@@ -32,6 +33,16 @@ double joint2Rpm(const StudyResult& r) {
 }
 
 }  // namespace
+
+Assumptions trajectoryAssumptions(const ReportHeader& header, const StudyOptions& o) {
+  Assumptions a;
+  a.effort_limits = effortLimitsAssumption(header.robot);
+  const StudyOptions defaults;
+  if (o.payload == defaults.payload && o.payload_cog == defaults.payload_cog)
+    a.payload = payloadAssumption(o.payload, o.payload_cog, "the tip frame",
+                                  "the chapter's 16 kg, at a centre of mass it does not give");
+  return a;  // the study checks no acceleration limits: none assumed
+}
 
 std::string trajectorySummaryText(const ReportHeader& header, const StudyOptions& o, const StudyResult& r) {
   const std::size_t worst = worstTorqueJoint(r);
@@ -68,6 +79,7 @@ std::string trajectoryJson(const ReportHeader& header, const StudyOptions& o, co
   j["max_abs_tau"] = r.max_abs_tau;
   j["max_abs_qd"] = r.max_abs_qd;
   j["velocity_limit"] = r.velocity_limit;
+  j["effort_limit"] = r.effort_limit;
   j["joints_over_speed_limit"] = over;
   j["max_rel_diff_rne_lagrange"] = r.max_rel_diff_le;
   j["min_manipulability"] = r.min_manipulability;
@@ -76,6 +88,8 @@ std::string trajectoryJson(const ReportHeader& header, const StudyOptions& o, co
   j["ours"] = {{"max_torque_nm", r.max_abs_tau[worst]},
                {"max_torque_joint", r.joint_names[worst]},
                {"max_speed_joint2_rpm", joint2Rpm(r)}};
+  j["assumed"] = nlohmann::ordered_json::object();
+  for (const auto& [key, why] : trajectoryAssumptions(header, o).entries()) j["assumed"][key] = why;
   j["csv"] = csv_path;
   return detail::jsonText(j);
 }

@@ -129,7 +129,11 @@ core::Result computeTorques(StudySolvers& s, const KinematicChain& kc, const Stu
   r.max_abs_tau.assign(6, 0);
   r.max_abs_qd.assign(6, 0);
   r.velocity_limit.assign(6, 0);
-  for (unsigned i = 0; i < 6; ++i) r.velocity_limit[i] = kc.joints[i].limits.velocity;
+  r.effort_limit.assign(6, 0);
+  for (unsigned i = 0; i < 6; ++i) {
+    r.velocity_limit[i] = kc.joints[i].limits.velocity;
+    r.effort_limit[i] = kc.joints[i].limits.effort;
+  }
   r.min_manipulability = 1e300;
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
     progress.at(1, k);
