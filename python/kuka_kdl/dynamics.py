@@ -46,7 +46,12 @@ def _warn_massless(chain):
     caller outside the package. Leaves a chain of the wrong type to the call's own check."""
     if not isinstance(chain, _Chain):
         return
-    text = _c.massless_warning(chain)
+    _warn_massless_text(_c.massless_warning(chain))
+
+
+def _warn_massless_text(text):
+    """Warns with MasslessWarning and text (dynamics::masslessWarning's; nothing when empty), attributed to the
+    first caller outside the package."""
     if not text:
         return
     level, frame = 1, _sys._getframe(0)

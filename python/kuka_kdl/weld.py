@@ -11,6 +11,7 @@ import os as _os
 import numpy as _np
 
 from . import _kuka_kdl, _report
+from .dynamics import _warn_massless_text
 
 _c = _kuka_kdl._weld
 
@@ -238,6 +239,7 @@ def run(program=None, robot=None, *, cell=None, base=None, tip=None, home=None, 
                     home, placement, tool, payload, _number(status, "status", int), _number(dt, "dt"),
                     _number(ptp_override, "ptp_override"), max_samples, bool(collisions),
                     _paths(package_paths, "weld.run"))
+    _warn_massless_text(native["massless_warning"])
     return WeldJob(native)
 
 
@@ -341,4 +343,5 @@ def search_placement(program=None, robot=None, *, cell=None, base=None, tip=None
     native = _c.search_placement(model, value, is_text, source, cell, _link(base, "base", _SEARCH),
                                  _link(tip, "tip", _SEARCH), home, tool, payload, status, ptp_override, grid, threads,
                                  progress, bool(collisions), _paths(package_paths, _SEARCH))
+    _warn_massless_text(native["massless_warning"])
     return PlacementSearch(native)

@@ -8,6 +8,7 @@
 
 #include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/dynamics/massless.hpp>
 #include <kuka_kdl/task/krl.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
@@ -181,7 +182,8 @@ struct PyWeldRun {
   task::WeldResult result;
   task::WeldReportInputs inputs;
   std::vector<std::string> joint_names;
-  KDL::Chain chain;  ///< the job's chain (whether KRL can be written: task::krlProblem)
+  KDL::Chain chain;              ///< the job's chain (whether KRL can be written: task::krlProblem)
+  std::string massless_warning;  ///< dynamics::masslessWarning of the chain ("" when its moving links have mass)
 };
 
 // A number as json.loads gives it back from the CLI's JSON: a float, or None where the JSON has null
@@ -311,6 +313,7 @@ py::dict jobDict(std::unique_ptr<PyWeldRun> w, unsigned dof) {
   py::dict out("outcome"_a = core::toString(r.result.outcome), "solved"_a = r.solved(),
                "where"_a = messageText(r.result.where), "status"_a = r.status, "samples"_a = sampleArrays(r, dof));
   out["points"] = pointArrays(r, dof);
+  out["massless_warning"] = messageText(w->massless_warning);
   out["fields"] = fieldsDict(*w);
   out["native"] = py::cast(std::move(w));
   return out;
@@ -336,6 +339,7 @@ py::dict run(const PyModel& robot, py::handle program, bool is_text, const std::
   auto w = std::make_unique<PyWeldRun>();
   w->program = std::move(prog);
   w->chain = chain.chain;
+  w->massless_warning = dynamics::masslessWarning(chain);
   w->cell = weldCell("weld.run", w->program, chain, home, placement, tool, payload, status, dt, ptp_override);
   w->cell.max_samples = intArgument<std::size_t>(max_samples, "weld.run: max_samples", 1, SIZE_MAX);
   addCollisionModel(robot, collisions, package_paths, w->cell);
@@ -385,6 +389,7 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
   auto w = std::make_unique<PyWeldRun>();
   w->program = std::move(prog);
   w->chain = chain.chain;
+  w->massless_warning = dynamics::masslessWarning(chain);
   w->cell = weldCell("weld.search_placement", w->program, chain, home, py::none(), tool, payload, status, grid.dt,
                      ptp_override);
   addCollisionModel(robot, collisions, package_paths, w->cell);
@@ -411,6 +416,7 @@ py::dict searchPlacement(const PyModel& robot, py::handle program, bool is_text,
   py::dict rejected;
   for (const auto& [why, n] : s.rejected) rejected[py::str(why)] = n;
   out["rejected"] = rejected;
+  out["massless_warning"] = messageText(w->massless_warning);
   if (s.best_rejected)
     out["best_rejected"] =
         py::dict("placement"_a = matrixArray(s.best_rejected->placement), "reason"_a = s.best_rejected->reason,

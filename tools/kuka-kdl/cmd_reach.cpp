@@ -235,9 +235,10 @@ Action addReachCommand(CLI::App& app) {
   sub->add_flag("--no-floor", args->no_floor, "with --collisions: self-collision only (no floor)");
   sub->add_option("--acm", args->acm, "with --collisions: an SRDF whose <disable_collisions> pairs are not checked")
       ->needs(collisions);
-  sub->add_option("--cell", args->cell,
-                  "with --collisions: a weld cell or program file whose object: (frame=robot), tool_shape: (on the chain's "
-                  "tip) and allow_collision: lines are checked too")
+  sub->add_option(
+         "--cell", args->cell,
+         "with --collisions: a weld cell or program file whose object: (frame=robot), tool_shape: (on the chain's "
+         "tip) and allow_collision: lines are checked too")
       ->needs(collisions);
   sub->add_option("--package-path", args->package_paths,
                   "with --collisions: a folder package://NAME/ collision meshes are looked for in; repeatable")

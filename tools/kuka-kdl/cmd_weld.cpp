@@ -7,6 +7,7 @@
 #include <kuka_kdl/collision/acm.hpp>
 #include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/conventions/kuka_pose.hpp>
+#include <kuka_kdl/dynamics/massless.hpp>
 #include <kuka_kdl/task/krl.hpp>
 #include <kuka_kdl/task/placement_search.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
@@ -275,6 +276,8 @@ int runWeld(const WeldArgs& a) {
     throw UsageError("--grid-*, --max-reach-ratio and --min-wrist-distance are for --search-placement");
   task::WeldCell cell = weldCell(a, program, loaded);
   checkHome(a, program, loaded, cell);
+  if (const std::string w = dynamics::masslessWarning(loaded.chain); !w.empty())  // torques without the arm's
+    std::cerr << "kuka-kdl weld: warning: " << printable(w) << "\n";
   if (a.no_collisions && (!a.acm.empty() || !a.package_paths.empty()))
     throw UsageError("--no-collisions: not with --acm or --package-path (they are for the collision check)");
   if (!a.no_collisions) cell.collision = loadCollisionModel(loaded, a.package_paths, a.acm, cell.acm);

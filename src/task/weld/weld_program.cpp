@@ -109,7 +109,8 @@ class Parser {
       else
         header(content);
     }
-    if (program_.points.empty() && kind_ == Kind::program) fail(0, "no points (a program needs at least 'point 1 ptp start ...')");
+    if (program_.points.empty() && kind_ == Kind::program)
+      fail(0, "no points (a program needs at least 'point 1 ptp start ...')");
     return program_;
   }
 

@@ -2,6 +2,7 @@
 #include <kuka_kdl/conventions/kuka_pose.hpp>
 #include <kuka_kdl/core/constants.hpp>
 #include <kuka_kdl/core/format.hpp>
+#include <kuka_kdl/task/assumptions.hpp>
 #include <kuka_kdl/task/weld_report.hpp>
 
 #include "../json_text.hpp"
@@ -227,6 +228,20 @@ Json pointJson(const WeldPoint& p, const ProgramPoint& pp) {
   return o;
 }
 
+// The values the job took as given (task/assumptions.hpp): the plots mark them as assumed.
+Json assumedJson(const WeldReportInputs& in, const WeldCell& cell) {
+  Assumptions a;
+  a.effort_limits = effortLimitsAssumption(in.header.robot);
+  a.acceleration_limits = accelerationLimitsAssumption(cell.ramp_time);
+  const WeldCell d = defaultWeldCell();
+  if (cell.payload == d.payload && cell.payload_cog == d.payload_cog)
+    a.payload = payloadAssumption(cell.payload, cell.payload_cog, "the tip (flange) frame",
+                                  "the torch, its neck, collision sensor and cable share");
+  Json o = Json::object();
+  for (const auto& [key, text] : a.entries()) o[key] = text;
+  return o;
+}
+
 Json jointsJson(const std::vector<JointUsage>& joints) {
   Json a = Json::array();
   for (const JointUsage& u : joints)
@@ -301,6 +316,7 @@ std::string weldJson(const WeldReportInputs& inputs, const WeldProgram& program,
     for (unsigned i = 0; i < cell.home.rows(); ++i) v.push_back(cell.home(i) / kDeg);
     return v;
   }();
+  j["assumed"] = assumedJson(inputs, cell);
   j["status"] = r.status;
   j["feasible_statuses"] = r.feasible_statuses;
   Json points = Json::array();
