@@ -320,6 +320,11 @@ set_tests_properties(bench_ik.smoke bench_dynamics.smoke bench_validate.smoke be
 # headless Chromium through chromedriver (pytest, Debian's python3: label `browser`; SKIP, exit 77,
 # when Chromium cannot run). docs/view.md.
 kuka_kdl_test(test_view view/test_cell_view.cpp view/test_cli_view.cpp)
+# A third-party arm with its real visual meshes (tests/data/third_party/view, written and sha256-checked by
+# tools/scripts/write_view_corpus.py): the committed files are exactly what the script writes.
+add_test(NAME view.corpus_up_to_date
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/scripts/write_view_corpus.py --check)
+set_tests_properties(view.corpus_up_to_date PROPERTIES LABELS static)
 find_program(KUKA_KDL_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT KUKA_KDL_DEBIAN_PYTHON3)
   find_program(KUKA_KDL_DEBIAN_PYTHON3 python3)
@@ -330,7 +335,7 @@ add_test(NAME view.browser
 set_tests_properties(view.browser PROPERTIES
   LABELS browser
   SKIP_RETURN_CODE 77
-  TIMEOUT 300
+  TIMEOUT 600
   ENVIRONMENT "KUKA_KDL_CLI=$<TARGET_FILE:kuka-kdl>;KUKA_KDL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 
 kuka_kdl_test(test_collision collision/test_collision_model.cpp collision/test_mesh_brute_force.cpp

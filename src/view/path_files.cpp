@@ -292,6 +292,7 @@ PathView weldPathFromFiles(const std::string& summary_json, const std::string& w
   v.label = program != j.end() && program->is_string() ? program->get<std::string>() : "weld job";
   v.workpiece = kukaPose(field(j, "placement", js), js + ": placement");
   v.tool = kukaPose(field(j, "tool", js), js + ": tool");
+  if (j.contains("payload_kg")) v.payload = numberField(j, "payload_kg", js);
   const Json& points = field(j, "points", js);
   if (!points.is_array()) fail(js, "field 'points' is not an array");
   for (std::size_t i = 0; i < points.size(); ++i)

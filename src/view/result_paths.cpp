@@ -75,6 +75,7 @@ PathView pathOf(const task::WeldResult& result, const task::WeldProgram& program
   v.label = program_label;
   v.workpiece = cell.placement;
   v.tool = cell.tool;
+  v.payload = cell.payload;
   for (const task::WeldPoint& p : result.points) v.points.push_back(weldPoint(p, program));
   for (const task::WeldSample& s : result.samples) {
     PathSample ps;

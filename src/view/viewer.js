@@ -133,18 +133,42 @@
   var camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
   camera.up.set(0, 0, 1);
   var controls = new THREE.OrbitControls(camera, renderer.domElement);
-  var HOME = { eye: new THREE.Vector3(2.6, -2.4, 1.9), target: new THREE.Vector3(0.5, 0, 0.6) };
-  // With a weld job: the home view looks at the middle between the arm and the programmed points.
-  if (S.path && S.path.points.length) {
-    var c = new THREE.Vector3();
-    S.path.points.forEach(function (p) { c.add(new THREE.Vector3(p.target[3], p.target[7], p.target[11])); });
-    c.multiplyScalar(1 / S.path.points.length);
-    HOME.target.copy(c).add(new THREE.Vector3(0, 0, 0.6)).multiplyScalar(0.5);
-    HOME.eye.copy(HOME.target).add(new THREE.Vector3(2.1, -2.4, 1.6));
-  }
+  // The home view: from the front right and above, aimed and at the distance that fit the points of what
+  // must be seen (homePoints: the corners of each link mesh's box, the path, the points, the torch, the cell
+  // objects; measured once drawn) into the canvas with a margin.
+  var VIEW_DIR = new THREE.Vector3(0.62, -0.62, 0.48).normalize(), FIT_MARGIN = 0.9, homePoints = null;
   function resetView() {
-    camera.position.copy(HOME.eye);
-    controls.target.copy(HOME.target);
+    var pts = homePoints && homePoints.length ? homePoints : [new THREE.Vector3(-0.5, -0.5, 0), new THREE.Vector3(1, 0.5, 1.5)];
+    var right = new THREE.Vector3().crossVectors(VIEW_DIR.clone().negate(), camera.up).normalize();
+    var up = new THREE.Vector3().crossVectors(right, VIEW_DIR.clone().negate()).normalize();
+    var tanV = Math.tan(camera.fov * Math.PI / 360) * FIT_MARGIN, tanH = tanV * camera.aspect;
+    var target = new THREE.Box3().setFromPoints(pts).getCenter(new THREE.Vector3()), dist = 0.3;
+    for (var pass = 0; pass < 4; pass++) {
+      // Each point inside the frustum: |x| <= tanH·(dist − z), |y| <= tanV·(dist − z) in the camera's axes.
+      dist = 0.3;
+      pts.forEach(function (p) {
+        var c = p.clone().sub(target), z = c.dot(VIEW_DIR);
+        dist = Math.max(dist, z + Math.abs(c.dot(right)) / tanH, z + Math.abs(c.dot(up)) / tanV);
+      });
+      // Then aim at the middle of what is seen, so that the margins left and right (and top, bottom) are equal.
+      var lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
+      pts.forEach(function (p) {
+        var c = p.clone().sub(target), d = dist - c.dot(VIEW_DIR), x = c.dot(right) / (d * tanH), y = c.dot(up) / (d * tanV);
+        lo = [Math.min(lo[0], x), Math.min(lo[1], y)];
+        hi = [Math.max(hi[0], x), Math.max(hi[1], y)];
+      });
+      target.addScaledVector(right, 0.5 * (lo[0] + hi[0]) * dist * tanH).addScaledVector(up, 0.5 * (lo[1] + hi[1]) * dist * tanV);
+    }
+    dist = 0.3;
+    pts.forEach(function (p) {
+      var c = p.clone().sub(target), z = c.dot(VIEW_DIR);
+      dist = Math.max(dist, z + Math.abs(c.dot(right)) / tanH, z + Math.abs(c.dot(up)) / tanV);
+    });
+    camera.position.copy(target).addScaledVector(VIEW_DIR, dist);
+    camera.near = Math.max(0.005, dist / 500);
+    camera.far = Math.max(100, 10 * dist);
+    camera.updateProjectionMatrix();
+    controls.target.copy(target);
     controls.update();
   }
   scene.add(new THREE.HemisphereLight(0xffffff, 0x666655, 0.9));
@@ -218,12 +242,14 @@
   }
 
   var notes = [], meshBytes = {};
+  function note(text) { if (notes.indexOf(text) < 0) notes.push(text); }
   function meshFile(name) {
     var k = (window.KUKA_MESHES || {})[name];
     if (typeof k !== 'number' || !window.KUKA_MESH_DATA || k >= window.KUKA_MESH_DATA.length) return null;
     if (!meshBytes[k]) meshBytes[k] = decodeBase64(window.KUKA_MESH_DATA[k]);
     return meshBytes[k];
   }
+  // A mesh's geometry or object, or { reason } when it cannot be drawn (the caller draws the link's stick).
   function meshGeometry(shape) {
     var bytes = meshFile(shape.mesh);
     var info = S.meshes[shape.mesh] || {}, reason = info.note || 'is not drawn';
@@ -237,11 +263,10 @@
       if (o.object) return { object: o.object, scale: shape.scale };
       reason = o.reason;
     }
-    notes.push('mesh \'' + shape.mesh + '\' ' + reason + ' (drawn as a 0.1 m box)');
-    return { geometry: new Box(0.1, 0.1, 0.1), scale: [1, 1, 1], placeholder: true };
+    return { reason: reason };
   }
   Object.keys(S.meshes).forEach(function (name) {
-    if (S.meshes[name].outside) notes.push('mesh \'' + name + '\' is outside the model\'s folder: ' + S.meshes[name].outside);
+    if (S.meshes[name].outside) note('mesh \'' + name + '\' is outside the model\'s folder: ' + S.meshes[name].outside);
   });
 
   function shapeGeometry(shape) {
@@ -255,17 +280,62 @@
     return meshGeometry(shape);
   }
 
+  // ---------------------------------------------------------------- sticks (links without geometry)
+  // A link drawn as a stick: a cylinder from its origin to each child joint's origin (where the child's
+  // axis is, in this link's frame), a sphere at its own joint, a disc under the root; sized from the
+  // arm's reach (the farthest link origin from the base with every joint at 0).
+  var REACH = (function () {
+    var F = linkFrames(S.joints.map(function () { return 0; })), r = 0;
+    Object.keys(F).forEach(function (k) { r = Math.max(r, Math.hypot(F[k][3], F[k][7], F[k][11])); });
+    return Math.max(r, 0.2);
+  })();
+  var STICK = Math.min(0.05, Math.max(0.004, 0.014 * REACH));  // the cylinders' radius (m)
+  var movableChild = {}, children = {};
+  S.tree.forEach(function (s) {
+    if (s.joint.type !== 'none') movableChild[s.name] = true;
+    (children[s.parent] = children[s.parent] || []).push(s.joint.origin);
+  });
+  // The stick of a link (a group), or null when it has nothing to draw (a frame at its parent's joint, with
+  // no child away from it) unless \p always (a mesh that cannot be drawn: at least the joint's sphere).
+  function stickObject(name, material, jointMaterial, always) {
+    var group = new THREE.Group(), seen = [];
+    (children[name] || []).forEach(function (o) {
+      var len = Math.hypot(o[0], o[1], o[2]);
+      if (len < 1e-6 || seen.some(function (e) { return Math.hypot(e[0] - o[0], e[1] - o[1], e[2] - o[2]) < 1e-6; })) return;
+      seen.push(o);
+      var c = new THREE.Mesh(new Cyl(STICK, STICK, len, 16), material);
+      c.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(o[0] / len, o[1] / len, o[2] / len));
+      c.position.set(o[0] / 2, o[1] / 2, o[2] / 2);
+      group.add(c);
+    });
+    if (movableChild[name] || always) group.add(new THREE.Mesh(new Sph(1.7 * STICK, 20, 14), jointMaterial));
+    if (name === S.root) {
+      var disc = new Cyl(4 * STICK, 4 * STICK, STICK, 32);
+      disc.rotateX(Math.PI / 2);
+      var base = new THREE.Mesh(disc, jointMaterial);
+      base.position.z = STICK / 2;
+      group.add(base);
+    }
+    return group.children.length ? group : null;
+  }
+
   // The drawn object of a shape (a mesh, or a DAE's group with the given material on every mesh of it)
-  // in a holder at the shape's origin.
-  function shapeObject(shape, material) {
-    var made = shapeGeometry(shape), mesh;
+  // in a holder at the shape's origin; a mesh that cannot be drawn is the link's stick (noted).
+  function shapeObject(shape, material, link) {
+    var made = shapeGeometry(shape), mesh, holder = new THREE.Group();
+    if (made.reason !== undefined) {
+      note('mesh \'' + shape.mesh + '\' ' + made.reason + ' (drawn as ' + (link ? 'the stick of link \'' + link + '\'' : 'a 0.1 m box') + ')');
+      mesh = link ? stickObject(link, material, material, true) : new THREE.Mesh(new Box(0.1, 0.1, 0.1), material);
+      mesh.userData.placeholder = true;
+      holder.add(mesh);
+      return { holder: holder, mesh: mesh, placeholder: true };
+    }
     if (made.object) {
       mesh = made.object;
       mesh.traverse(function (o) { if (o.isMesh) o.material = material; });
     } else {
-      mesh = new THREE.Mesh(made.geometry, made.placeholder ? new THREE.MeshBasicMaterial({ color: 0xaa00aa, wireframe: true }) : material);
+      mesh = new THREE.Mesh(made.geometry, material);
     }
-    var holder = new THREE.Group();
     setMatrix(holder, shape.origin);
     if (made.scale) mesh.scale.multiply(new THREE.Vector3(made.scale[0], made.scale[1], made.scale[2]));
     holder.add(mesh);
@@ -276,7 +346,20 @@
   var linkGroups = {}, linkMeshes = {}, frameHelpers = [], axisHelpers = [], comObjects = [], collisionObjects = [];
   var groupMaterials = {};  // collision group (link, tool shape, cell object) -> the materials to colour red
   var showFindings = S.findings !== null;
-  var COLLISION_BLUE = 0x3355aa, COLLISION_RED = 0xff0000;
+  var COLLISION_BLUE = 0x3355aa, COLLISION_RED = 0xff0000, PLACEHOLDER = 0xb03cb0;
+  // A URDF without any <visual>: every link is drawn as its stick (noted in the panel).
+  var kinematicsOnly = S.links.every(function (l) { return l.visuals.length === 0; });
+  var stickLinks = [], placeholders = 0;
+  function lambert(colour, opacity) {
+    var transparent = showFindings || opacity < 1;
+    return new THREE.MeshLambertMaterial({ color: colour, transparent: transparent, opacity: showFindings ? 0.45 : opacity });
+  }
+  function addLinkMesh(link, object, material) {
+    object.userData.link = link;
+    object.traverse(function (o) { o.userData.link = link; });
+    linkMeshes[link].push(object);
+    groupMaterials[link].push({ material: material, colour: material.color.getHex() });  // red in a collision
+  }
   S.links.forEach(function (link) {
     var group = new THREE.Group();
     group.name = link.name;
@@ -286,14 +369,22 @@
     groupMaterials[link.name] = [];
     link.visuals.forEach(function (v) {
       var c = v.rgba || [0.75, 0.75, 0.75, 1];
-      var mat = new THREE.MeshLambertMaterial({ color: new THREE.Color(c[0], c[1], c[2]), transparent: showFindings || c[3] < 1,
-                                                 opacity: showFindings ? 0.45 : c[3] });
-      var o = shapeObject(v, mat);
-      groupMaterials[link.name].push({ material: mat, colour: mat.color.getHex() });  // red in a collision
-      o.mesh.userData.link = link.name;
+      var mat = lambert(new THREE.Color(c[0], c[1], c[2]), c[3]);
+      var o = shapeObject(v, mat, link.name);
+      if (o.placeholder) { mat.color.setHex(PLACEHOLDER); placeholders++; }
       group.add(o.holder);
-      linkMeshes[link.name].push(o.mesh);
+      addLinkMesh(link.name, o.mesh, mat);
     });
+    if (kinematicsOnly) {
+      var stickMat = lambert(new THREE.Color(0.62, 0.64, 0.67), 1), jointMat = lambert(new THREE.Color(0.93, 0.55, 0.12), 1);
+      var stick = stickObject(link.name, stickMat, jointMat, false);
+      if (stick) {
+        group.add(stick);
+        addLinkMesh(link.name, stick, stickMat);
+        groupMaterials[link.name].push({ material: jointMat, colour: jointMat.color.getHex() });
+        stickLinks.push(link.name);
+      }
+    }
     var axes = new THREE.AxesHelper(0.12);
     axes.visible = false;
     group.add(axes);
@@ -301,7 +392,7 @@
     link.collisions.forEach(function (c) {  // shown with the "collision shapes" toggle
       if (c.kind === 'mesh' && !S.meshes[c.mesh]) return;  // a mesh no visual names: not in the page
       var mat = new THREE.MeshBasicMaterial({ color: COLLISION_BLUE, wireframe: true });
-      var o = shapeObject(c, mat);
+      var o = shapeObject(c, mat, link.name);
       group.add(o.holder);
       collisionObjects.push(o.holder);
       groupMaterials[link.name].push({ material: mat, colour: COLLISION_BLUE });
@@ -317,12 +408,18 @@
       }
     }
   });
-  // The joint axes: an arrow at the joint origin along its axis, in the parent link's frame.
+  if (kinematicsOnly)
+    note('kinematics only (the URDF has no <visual>): ' + stickLinks.length + ' of ' + S.links.length +
+         ' links drawn as sticks, joint origin to joint origin, with spheres at the joints (' +
+         (1000 * 2 * STICK).toFixed(0) + ' mm thick, from the reach ' + REACH.toFixed(2) + ' m)');
+  // The joint axes: an arrow at the joint origin along its axis, in the parent link's frame; 0.25 m, or
+  // 15 % of the reach for a smaller arm.
+  var ARROW = Math.min(0.25, Math.max(0.05, 0.15 * REACH));
   S.tree.forEach(function (s) {
     if (s.joint.type === 'none') return;
     var a = s.joint.axis, o = s.joint.origin;
-    var arrow = new THREE.ArrowHelper(new THREE.Vector3(a[0], a[1], a[2]), new THREE.Vector3(o[0], o[1], o[2]), 0.25,
-                                      s.joint.type === 'rot' ? 0x0077cc : 0xcc7700, 0.06, 0.03);
+    var arrow = new THREE.ArrowHelper(new THREE.Vector3(a[0], a[1], a[2]), new THREE.Vector3(o[0], o[1], o[2]), ARROW,
+                                      s.joint.type === 'rot' ? 0x0077cc : 0xcc7700, 0.24 * ARROW, 0.12 * ARROW);
     (linkGroups[s.parent] || scene).add(arrow);
     axisHelpers.push(arrow);
   });
@@ -340,13 +437,49 @@
     var margin = 0.1 * (j.upper - j.lower);
     return value - j.lower < margin || j.upper - value < margin;
   }
+  // ---------------------------------------------------------------- assumed values
+  // What the model's own comments call ASSUMED (per joint: its quantity, e.g. the shipped models' effort
+  // limits), and a weld job's torch when it is kuka-kdl weld's assumed default.
+  function assumedOf(joint) { return S.assumed.filter(function (a) { return a.joint === joint; }); }
+  function jointTitle(j) {
+    var rot = j.type !== 'prismatic', k = rot ? DEG : 1000, unit = rot ? '\u00b0' : ' mm';
+    var parts = [j.name];
+    if (j.lower !== null && j.upper !== null) parts.push((j.lower * k).toFixed(1) + ' to ' + (j.upper * k).toFixed(1) + unit);
+    if (j.velocity !== null && j.velocity > 0) parts.push((j.velocity * k).toFixed(1) + unit + '/s');
+    if (j.effort !== null && j.effort > 0) parts.push(j.effort + (rot ? ' N\u00b7m' : ' N'));
+    var a = assumedOf(j.name).map(function (x) { return x.text; });
+    return parts.join(', ') + (a.length ? ' (' + a.join('; ') + ')' : '');
+  }
+  function assumedLines() {
+    var lines = [], groups = {}, order = [];
+    S.assumed.forEach(function (a) {
+      var key = a.joint ? a.quantity + '\u0000' + a.text : '\u0001' + a.text;
+      if (!groups[key]) { groups[key] = { a: a, joints: [] }; order.push(key); }
+      if (a.joint) groups[key].joints.push(a.joint);
+    });
+    order.forEach(function (key) {
+      var g = groups[key];
+      lines.push(g.a.joint ? (g.a.quantity ? g.a.quantity + ' limit of ' : '') + g.joints.join(', ') + ': ' + g.a.text
+                           : 'model: ' + g.a.text);
+    });
+    if (S.path && (S.path.tool_assumed || S.path.payload_assumed)) {
+      var what = [];
+      if (S.path.tool_assumed) what.push('TOOL ' + poseText(xyzabc(S.path.tool)).replace('\n', ' '));
+      if (S.path.payload_assumed) what.push('payload ' + S.path.payload.toFixed(1) + ' kg');
+      lines.push('torch ' + what.join(', ') + ': ASSUMED (kuka-kdl weld\'s default torch; its --tool and --payload give yours)');
+    }
+    return lines;
+  }
+
   var jointsBox = document.getElementById('joints');
   S.joints.forEach(function (j, i) {
     var row = document.createElement('div');
     row.className = 'joint';
     var r = jointRange(j), rot = j.type !== 'prismatic';
     row.innerHTML = '<label></label><input type="range"><span class="value"></span>';
-    row.querySelector('label').textContent = j.name;
+    var name = row.querySelector('label');
+    name.textContent = j.name;
+    name.title = jointTitle(j);  // the whole name, its limits and what of them is assumed
     var input = row.querySelector('input');
     input.min = r.lo; input.max = r.hi; input.step = 'any'; input.value = j.q0;
     input.addEventListener('input', function () { q[i] = +input.value; sampleShown = null; update(); });
@@ -355,6 +488,10 @@
   });
 
   function fmt(v, d) { return (Math.abs(v) < 0.5 * Math.pow(10, -d) ? 0 : v).toFixed(d); }
+  function poseText(p) {
+    return 'X ' + fmt(p.x, 1) + '  Y ' + fmt(p.y, 1) + '  Z ' + fmt(p.z, 1) + ' mm\nA ' + fmt(p.a, 2) + '  B ' +
+           fmt(p.b, 2) + '  C ' + fmt(p.c, 2) + ' \u00b0';
+  }
 
   function update() {
     var F = linkFrames(q);
@@ -365,23 +502,21 @@
       if (+s.input.value !== q[i]) s.input.value = q[i];
     });
     var r = kv.fk(q);
-    var pose = function (p) {
-      return 'X ' + fmt(p.x, 1) + '  Y ' + fmt(p.y, 1) + '  Z ' + fmt(p.z, 1) + ' mm\nA ' + fmt(p.a, 2) + '  B ' +
-             fmt(p.b, 2) + '  C ' + fmt(p.c, 2) + ' °';
-    };
-    document.getElementById('tip').textContent = pose(r.xyzabc) +
+    document.getElementById('tip').textContent = poseText(r.xyzabc) +
         '\nS ' + (r.status === null ? 'n/a' : '\'B' + ('00' + r.status.toString(2)).slice(-3) + '\'') +
         '  T ' + (r.turn === null ? 'n/a' : '\'B' + ('00000' + r.turn.toString(2)).slice(-6) + '\'') +
-        (S.path && S.path.tool ? '\nTCP (torch) in ' + S.base + ':\n' + pose(xyzabc(mul(r.frame, S.path.tool))) : '');
+        (S.path && S.path.tool ? '\nTCP (' + (S.path.tool_assumed ? 'assumed torch' : 'torch') + ') in ' + S.base + ':\n' +
+                                 poseText(xyzabc(mul(r.frame, S.path.tool))) : '');
     kv.q = q.slice();
     kv.nearLimitSliders = sliders.filter(function (s) { return s.row.classList.contains('near'); }).length;
     if (torch && F[S.tip]) setMatrix(torch, F[S.tip]);
     showCollisions();
+    dirty = true;  // drawn on the next frame
   }
   kv.setJoints = function (values) { q = values.slice(); sampleShown = null; update(); render(); return kv.fk(q); };
 
   // ---------------------------------------------------------------- the path (weld job, trajectory)
-  var P = S.path, torch = null, cursor = null, pathLine = null, pathColours = {};
+  var P = S.path, torch = null, cursor = null, pathLine = null, pathColours = {}, motionsSeen = {};
   function speeds() {
     var v = [];
     for (var i = 0; i < P.t.length; i++) {
@@ -391,28 +526,22 @@
     }
     return v;
   }
-  function label(text, colour) {
-    var canvas = document.createElement('canvas');
-    canvas.width = 256; canvas.height = 64;
-    var ctx = canvas.getContext('2d');
-    ctx.font = 'bold 30px sans-serif';
-    ctx.fillStyle = colour;
-    ctx.fillText(text, 4, 42);
-    var sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(canvas), depthTest: false }));
-    sprite.scale.set(0.24, 0.06, 1);
-    return sprite;
-  }
   function nearLimitSample(qs) {
     for (var i = 0; i < qs.length && i < S.joints.length; i++) if (nearLimit(i, qs[i])) return true;
     return false;
   }
-  // A checked weld path by clearance: red in collision, yellow (0 mm) to green (100 mm and more), grey
-  // where no pair was checked.
+  // ---------------------------------------------------------------- colourings and their legend
+  // Each colouring is one function of a sample, used for the path and for its legend's scale.
+  var CLEAR_MM = 100;  // clearance colouring: yellow at 0 mm to green at CLEAR_MM and more
+  function motionColour(mt) { return mt === 'PTP' ? [0.15, 0.35, 0.9] : mt === 'LIN' ? [0.1, 0.65, 0.2] : [0.4, 0.4, 0.4]; }
+  function speedColour(f) { return [f, 0.2, 1 - f]; }  // f: the speed / the largest speed
+  function clearanceColour(mm) { var f = Math.min(1, Math.max(0, mm / CLEAR_MM)); return [1 - 0.8 * f, 0.8, 0.1]; }
+  var IN_COLLISION = [0.9, 0, 0], NOT_CHECKED = [0.5, 0.5, 0.5];
   function byClearance(n) {
     var c = new Float32Array(3 * n), C = P.collisions;
     for (var i = 0; i < n; i++) {
-      var d = C.clearance[i], f = d === null ? 0 : Math.min(1, Math.max(0, d / 0.1));
-      c.set(C.pair[i] >= 0 ? [0.9, 0, 0] : d === null ? [0.5, 0.5, 0.5] : [1 - 0.8 * f, 0.8, 0.1], 3 * i);
+      var d = C.clearance[i];
+      c.set(C.pair[i] >= 0 ? IN_COLLISION : d === null ? NOT_CHECKED : clearanceColour(1000 * d), 3 * i);
     }
     return c;
   }
@@ -420,16 +549,15 @@
     var n = P.t.length, pos = new Float32Array(3 * n);
     // A loop, not Math.max.apply or a spread: those pass every sample as an argument, which overflows the
     // stack for long paths (~120k samples).
-    var v = speeds(), vmax = 1e-9;
-    for (var j = 0; j < v.length; j++) if (v[j] > vmax) vmax = v[j];
+    var v = speeds(), vmax = 1e-9, vmaxAt = 0;
+    for (var j = 0; j < v.length; j++) if (v[j] > vmax) { vmax = v[j]; vmaxAt = j; }
     var byMotion = new Float32Array(3 * n), bySpeed = new Float32Array(3 * n), near = [];
     for (var i = 0; i < n; i++) {
       pos.set(P.xyz[i], 3 * i);
       var mt = P.motion[i].toUpperCase();
-      var m = mt === 'PTP' ? [0.15, 0.35, 0.9] : mt === 'LIN' ? [0.1, 0.65, 0.2] : [0.4, 0.4, 0.4];
-      byMotion.set(m, 3 * i);
-      var s = v[i] / vmax;
-      bySpeed.set([s, 0.2, 1 - s], 3 * i);
+      motionsSeen[mt] = true;
+      byMotion.set(motionColour(mt), 3 * i);
+      bySpeed.set(speedColour(v[i] / vmax), 3 * i);
       if (P.q[i].length === S.joints.length && nearLimitSample(P.q[i])) near.push(i);
     }
     pathColours = { motion: byMotion, speed: bySpeed };
@@ -442,6 +570,7 @@
     scene.add(pathLine);
     kv.pathPoints = n;
     kv.maxSpeed = vmax;
+    kv.maxSpeedSample = vmaxAt;
     // A marker where an axis is within 10 % of its range from a limit: the first sample of each run.
     kv.nearLimitSamples = near.length;
     var markers = 0;
@@ -454,6 +583,118 @@
     });
     kv.nearLimitMarkers = markers;
   }
+  // The legend of the colouring shown: its swatches, or its scale with units (a gradient drawn from the
+  // colouring's own function, with the values at its ends and middle), and the marks that are always drawn.
+  function css(c) { return 'rgb(' + c.map(function (x) { return Math.round(255 * x); }).join(',') + ')'; }
+  function swatch(c, text) { return { colour: c, text: text }; }
+  function scale(title, f, ticks, unit) {
+    var stops = [0, 0.25, 0.5, 0.75, 1].map(function (x) { return css(f(x)); });
+    return { title: title, gradient: 'linear-gradient(to right,' + stops.join(',') + ')', ticks: ticks, unit: unit,
+             low: f(0), high: f(1) };
+  }
+  function legendOf(colouring) {
+    var L = { colouring: colouring, swatches: [], scale: null };
+    if (colouring === 'motion') {
+      if (motionsSeen.PTP) L.swatches.push(swatch(motionColour('PTP'), 'PTP'));
+      if (motionsSeen.LIN) L.swatches.push(swatch(motionColour('LIN'), 'LIN'));
+      if (motionsSeen['']) L.swatches.push(swatch(motionColour(''), 'no motion type'));
+    } else if (colouring === 'speed') {
+      var v = kv.maxSpeed;
+      L.scale = scale((P.kind === 'weld' ? 'TCP' : 'path') + ' speed', speedColour, ['0', (v / 2).toFixed(3), v.toFixed(3)], 'm/s');
+    } else {
+      L.scale = scale('least clearance', function (x) { return clearanceColour(x * CLEAR_MM); },
+                      ['0', String(CLEAR_MM / 2), '\u2265 ' + CLEAR_MM], 'mm');
+      L.swatches.push(swatch(IN_COLLISION, 'in collision'), swatch(NOT_CHECKED, 'no pair checked'));
+    }
+    L.swatches.push(swatch([1, 0.53, 0], 'marker: an axis within 10 % of a limit'));
+    if (P.points.length) {
+      L.swatches.push(swatch([1, 0.33, 0], 'weld seam (the move between two points)'), swatch([0.13, 0.13, 0.13], 'programmed point'));
+      if (P.points.some(function (p) { return p.errata !== ''; })) L.swatches.push(swatch([0.8, 0, 0], 'point with errata'));
+    }
+    return L;
+  }
+  function showLegend(colouring) {
+    var L = legendOf(colouring), box = document.getElementById('legend');
+    box.textContent = '';
+    if (L.scale) {
+      var title = document.createElement('div');
+      title.textContent = L.scale.title + ' (' + L.scale.unit + ')';
+      var bar = document.createElement('div');
+      bar.className = 'bar';
+      bar.style.background = L.scale.gradient;
+      var ticks = document.createElement('div');
+      ticks.className = 'ticks';
+      L.scale.ticks.forEach(function (t, i) {
+        var span = document.createElement('span');
+        span.textContent = t + (i === L.scale.ticks.length - 1 ? ' ' + L.scale.unit : '');
+        ticks.appendChild(span);
+      });
+      box.appendChild(title); box.appendChild(bar); box.appendChild(ticks);
+    }
+    L.swatches.forEach(function (w) {
+      var item = document.createElement('div'), mark = document.createElement('span');
+      mark.className = 'swatch';
+      mark.style.background = css(w.colour);
+      item.appendChild(mark);
+      item.appendChild(document.createTextNode(w.text));
+      box.appendChild(item);
+    });
+    L.text = box.innerText || box.textContent;
+    kv.legend = L;
+  }
+
+  // ---------------------------------------------------------------- point labels
+  // HTML labels over the canvas, placed each frame so that no two overlap: each tries a few places around
+  // its point (errata first, then in order) and is hidden when none is free; hovering a point shows its
+  // label and description.
+  var pointLabels = [];
+  function addPointLabel(p) {
+    var el = document.createElement('div'), flag = p.errata !== '';
+    el.className = 'plabel' + (flag ? ' errata' : '');
+    el.textContent = 'P' + p.index + (flag ? ' errata' : '');
+    document.getElementById('labels').appendChild(el);
+    pointLabels.push({ el: el, at: new THREE.Vector3(p.target[3], p.target[7], p.target[11]), flag: flag,
+                       hover: 'P' + p.index + ' ' + p.motion + (p.description ? ': ' + p.description : '') +
+                              (flag ? '\nerrata: ' + p.errata : ''), w: 0, h: 0 });
+  }
+  function overlaps(a, b) { return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h; }
+  function placeLabels() {
+    if (!pointLabels.length) return;
+    var W = host.clientWidth, H = host.clientHeight, placed = [];
+    var order = pointLabels.slice().sort(function (a, b) { return (b.flag ? 1 : 0) - (a.flag ? 1 : 0); });
+    order.forEach(function (l) {
+      if (!l.w) { l.el.style.display = 'block'; l.w = l.el.offsetWidth; l.h = l.el.offsetHeight; }
+      var p = l.at.clone().project(camera), x = (p.x + 1) / 2 * W, y = (1 - p.y) / 2 * H, w = l.w, h = l.h;
+      var tries = [[6, -h - 4], [6, 4], [-w - 6, -h - 4], [-w - 6, 4], [-w / 2, -h - 10], [-w / 2, 10],
+                   [6, -2 * h - 8], [-w - 6, -2 * h - 8], [6, h + 8], [-w - 6, h + 8]];
+      var spot = null;
+      if (p.z < 1) {
+        for (var k = 0; k < tries.length && !spot; k++) {
+          var r = { x: x + tries[k][0], y: y + tries[k][1], w: w, h: h };
+          if (r.x < 0 || r.y < 0 || r.x + w > W || r.y + h > H) continue;
+          if (!placed.some(function (o) { return overlaps(r, o); })) spot = r;
+        }
+      }
+      l.screen = { x: x, y: y };
+      l.el.style.display = spot ? 'block' : 'none';
+      if (spot) { l.el.style.left = spot.x + 'px'; l.el.style.top = spot.y + 'px'; placed.push(spot); }
+    });
+    kv.labelsShown = placed.length;
+    kv.labelsHidden = pointLabels.length - placed.length;
+  }
+  function setupHover() {
+    var tip = document.getElementById('hover');
+    renderer.domElement.addEventListener('mousemove', function (e) {
+      var box = renderer.domElement.getBoundingClientRect(), x = e.clientX - box.left, y = e.clientY - box.top, best = null, bd = 12;
+      pointLabels.forEach(function (l) {
+        var d = l.screen ? Math.hypot(l.screen.x - x, l.screen.y - y) : Infinity;
+        if (d < bd) { bd = d; best = l; }
+      });
+      tip.style.display = best ? 'block' : 'none';
+      if (best) { tip.textContent = best.hover; tip.style.left = (x + 14) + 'px'; tip.style.top = (y + 10) + 'px'; }
+    });
+    renderer.domElement.addEventListener('mouseleave', function () { tip.style.display = 'none'; });
+  }
   function drawPoints() {
     kv.points = P.points.length;
     var prev = null;
@@ -465,9 +706,7 @@
       var frame = new THREE.AxesHelper(0.06);  // the point's TCP frame as programmed
       setMatrix(frame, t);
       scene.add(frame);
-      var l = label('P' + p.index + (flag ? ' errata' : ''), flag ? '#c00' : '#222');
-      l.position.set(t[3], t[7], t[11] + 0.05);
-      scene.add(l);
+      addPointLabel(p);
       if (prev && p.motion.toUpperCase() === 'LIN') {  // a seam: the LIN motion from the previous point
         var g = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(prev[3], prev[7], prev[11]), new THREE.Vector3(t[3], t[7], t[11])]);
         scene.add(new THREE.Line(g, new THREE.LineBasicMaterial({ color: 0xff5500 })));
@@ -479,6 +718,7 @@
       setMatrix(wp, P.workpiece);
       scene.add(wp);
     }
+    setupHover();
   }
   function drawTorch() {
     if (!P.tool) return;
@@ -535,16 +775,22 @@
       if (anim.playing && anim.i >= P.t.length - 1) anim.i = 0;
       this.textContent = anim.playing ? 'Pause' : 'Play';
     });
+    var menu = document.getElementById('colour');
+    if (!motionsSeen.PTP && !motionsSeen.LIN) menu.removeChild(menu.querySelector('option[value=motion]'));  // a study
     if (P.collisions) {
       var option = document.createElement('option');
       option.value = 'clearance';
       option.textContent = 'clearance (red: in collision)';
-      document.getElementById('colour').appendChild(option);
+      menu.appendChild(option);
     }
-    document.getElementById('colour').addEventListener('change', function () {
-      pathLine.geometry.attributes.color.array.set(pathColours[this.value]);
+    var colourBy = function () {
+      pathLine.geometry.attributes.color.array.set(pathColours[menu.value]);
       pathLine.geometry.attributes.color.needsUpdate = true;
-    });
+      showLegend(menu.value);
+      render();
+    };
+    menu.addEventListener('change', colourBy);
+    colourBy();
     kv.showSample = function (i) { showSample(i); render(); return kv.q; };
     showSample(0);
   }
@@ -563,7 +809,7 @@
       return holder;
     }
     if (s.shape === 'mesh') {
-      notes.push('cell shape \'' + s.name + '\': mesh \'' + s.mesh + '\' is not drawn (drawn as a 0.1 m box)');
+      note('cell shape \'' + s.name + '\': mesh \'' + s.mesh + '\' is not drawn (drawn as a 0.1 m box)');
       return shapeObject({ kind: 'box', size: [0.1, 0.1, 0.1], origin: s.pose }, mat).holder;
     }
     return shapeObject({ kind: s.shape, size: s.size, radius: s.size[0], length: s.size[1], origin: s.pose }, mat).holder;
@@ -573,6 +819,7 @@
     var mat = new THREE.MeshLambertMaterial({ color: colour, transparent: true, opacity: floor ? 0.25 : 0.6,
                                               side: THREE.DoubleSide, depthWrite: !floor });
     var o = cellShapeObject(s, mat);
+    o.userData.floor = floor;
     parent.add(o);
     cellObjects.push(o);
     groupMaterials[s.name] = [{ material: mat, colour: colour }];
@@ -708,7 +955,32 @@
   }
 
   // ---------------------------------------------------------------- controls, resizing, rendering
-  function render() { renderer.render(scene, camera); }
+  // The points the home view must show: the corners of the box of every link mesh (visuals, sticks), of
+  // the torch, of each cell object (not a floor: a 6 m square) and of each joint axis arrow shown, as drawn now; the path's samples and the
+  // programmed points; the base's origin.
+  function fitPoints() {
+    scene.updateMatrixWorld(true);
+    var objects = [], pts = [new THREE.Vector3(0, 0, 0)];
+    Object.keys(linkMeshes).forEach(function (k) { objects = objects.concat(linkMeshes[k]); });
+    if (torch) objects.push(torch);
+    cellObjects.forEach(function (o) { if (!o.userData.floor) objects.push(o); });
+    axisHelpers.forEach(function (o) { if (o.visible) objects.push(o); });
+    objects.forEach(function (o) {
+      var b = new THREE.Box3().setFromObject(o);
+      if (b.isEmpty()) return;
+      for (var k = 0; k < 8; k++)
+        pts.push(new THREE.Vector3(k & 1 ? b.max.x : b.min.x, k & 2 ? b.max.y : b.min.y, k & 4 ? b.max.z : b.min.z));
+    });
+    if (P) {
+      var step = Math.max(1, Math.floor(P.xyz.length / 2000));  // a long path: every step-th sample and the last
+      for (var i = 0; i < P.xyz.length; i += step) pts.push(new THREE.Vector3(P.xyz[i][0], P.xyz[i][1], P.xyz[i][2]));
+      var e = P.xyz[P.xyz.length - 1];
+      if (e) pts.push(new THREE.Vector3(e[0], e[1], e[2]));
+      P.points.forEach(function (p) { pts.push(new THREE.Vector3(p.target[3], p.target[7], p.target[11])); });
+    }
+    return pts;
+  }
+  function render() { renderer.render(scene, camera); placeLabels(); }
   function resize() {
     var w = host.clientWidth || 800, h = host.clientHeight || 600;
     renderer.setSize(w, h);
@@ -736,10 +1008,24 @@
   kv.visibleCollisionShapes = function () { return collisionObjects.filter(function (o) { return o.visible; }).length; };
   kv.visibleCellShapes = function () { return cellObjects.filter(function (o) { return o.visible; }).length; };
   document.getElementById('notes').textContent = notes.join('\n');
-  resetView();
+  var assumed = assumedLines();
+  document.getElementById('assumedbox').style.display = assumed.length ? 'block' : 'none';
+  document.getElementById('assumed').textContent = assumed.join('\n');
   update();
   resize();
-  function loop(now) { step(now); controls.update(); render(); requestAnimationFrame(loop); }
+  homePoints = fitPoints();
+  resetView();
+  render();
+  // Drawn again only when something changed (the mouse moved the camera, a slider, the animation): an idle
+  // page costs no CPU (software WebGL redrawing every frame slowed the whole machine).
+  var dirty = true;
+  controls.addEventListener('change', function () { dirty = true; });
+  window.addEventListener('resize', function () { dirty = true; });
+  function loop(now) {
+    step(now);
+    if (dirty || anim.playing) { dirty = false; render(); }
+    requestAnimationFrame(loop);
+  }
   requestAnimationFrame(loop);
   var meshCount = 0;
   Object.keys(linkMeshes).forEach(function (k) { meshCount += linkMeshes[k].length; });
@@ -749,7 +1035,18 @@
   kv.jointAxes = axisHelpers.length;
   kv.collisionShapes = collisionObjects.length;
   kv.notes = notes;
+  kv.stickLinks = stickLinks;
+  kv.placeholderSticks = placeholders;
+  kv.assumed = assumed;
+  kv.camera = camera;
   kv.scene = scene;
   kv.resetView = function () { resetView(); render(); };
+  // The camera f times as far from its target (the tests crowd the labels), and a point's screen position.
+  kv.zoom = function (f) {
+    camera.position.sub(controls.target).multiplyScalar(f).add(controls.target);
+    controls.update();
+    render();
+  };
+  kv.pointScreen = function (i) { var l = pointLabels[i]; return l && l.screen ? [l.screen.x, l.screen.y] : null; };
   kv.ready = true;
 })();

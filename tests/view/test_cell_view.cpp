@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -107,6 +108,50 @@ TEST(ViewScene, JointsLimitsAndOpwConstants) {
   EXPECT_EQ(s["opw"]["a2"].get<double>(), x.model.g.a2);
   EXPECT_TRUE(s["path"].is_null());
   EXPECT_TRUE(s["findings"].is_null());
+}
+
+// What a URDF's comments call ASSUMED: per joint (the word before it: the quantity) or of the model, each
+// comment's sentence; a self-closing joint holds no comment, lower-case "assumed" is not the mark.
+TEST(ViewScene, AssumedValuesAreReadFromTheComments) {
+  const std::string text = R"(<?xml version="1.0"?>
+<!-- A model. The base column is ASSUMED equal to the floor one; the rest is measured. -->
+<robot name="r"><joint name='j1' type="revolute"><parent link="a"/>
+  <!-- J1: 156 deg/s; effort ASSUMED (README) --><limit effort="1"/></joint>
+  <joint name="j2" type="fixed"/><!-- velocity ASSUMED after j2 -->
+  <joint name="j3"><!-- assumed in lower case; nothing here --></joint>
+  <!-- unterminated ASSUMED)";
+  const std::vector<view::AssumedValue> a = view::assumedValues(text);
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[0].joint, "");
+  EXPECT_EQ(a[0].quantity, "");
+  EXPECT_EQ(a[0].text, "The base column is ASSUMED equal to the floor one;");
+  EXPECT_EQ(a[1].joint, "j1");
+  EXPECT_EQ(a[1].quantity, "effort");
+  EXPECT_EQ(a[1].text, "effort ASSUMED (README)");
+  EXPECT_EQ(a[2].joint, "");  // after a self-closing joint: the model's
+  EXPECT_EQ(a[2].text, "velocity ASSUMED after j2");
+  EXPECT_TRUE(view::assumedValues("").empty());
+  EXPECT_TRUE(view::assumedValues("<!--").empty());
+  // The shipped models: every axis' effort, and the KR 16 KS base column.
+  std::ifstream file(KUKA_KDL_URDF_DIR "/kr16ks.urdf");
+  std::stringstream urdf;
+  urdf << file.rdbuf();
+  const std::vector<view::AssumedValue> k = view::assumedValues(urdf.str());
+  std::vector<std::string> effort;
+  for (const view::AssumedValue& v : k)
+    if (v.quantity == "effort") effort.push_back(v.joint);
+  EXPECT_EQ(effort, (std::vector<std::string>{"a1", "a2", "a3", "a4", "a5", "a6"}));
+  EXPECT_TRUE(std::any_of(k.begin(), k.end(), [](const view::AssumedValue& v) {
+    return v.joint.empty() && v.text.find("base column (c1, a1) is ASSUMED") != std::string::npos;
+  }));
+  // In the scene: the page's "assumed" list, and each joint's effort limit.
+  const auto kc = kr16ks().chain("base_link", "tool0");
+  view::PageInputs in = inputs(kr16ks(), kc);
+  in.assumed = k;
+  const json s = json::parse(view::sceneJson(in));
+  ASSERT_EQ(s["assumed"].size(), k.size());
+  EXPECT_EQ(s["assumed"][1]["joint"], k[1].joint);
+  EXPECT_EQ(s["joints"][0]["effort"].get<double>(), kc.joints[0].limits.effort);
 }
 
 TEST(ViewScene, TreeAndLinksAreTheWholeModel) {

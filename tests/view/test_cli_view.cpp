@@ -373,6 +373,92 @@ TEST_F(CliViewMeshes, PackagePathsAreRoots) {
   EXPECT_NE(r.err.find("--package-path"), std::string::npos) << r.err;
 }
 
+// $ROS_PACKAGE_PATH is searched after the --package-path folders, its entries in order, those that are not
+// folders left out; a name found in neither says where it was looked for.
+TEST_F(CliViewMeshes, RosPackagePathIsSearchedAfterThePackagePaths) {
+  for (const char* ws : {"ws1", "ws2"}) fs::create_directories(dir_ / ws / "other_pkg" / "meshes");
+  std::ofstream(dir_ / "ws1" / "other_pkg" / "meshes" / "p.stl", std::ios::binary) << binaryStl("ws1", 1);
+  std::ofstream(dir_ / "ws2" / "other_pkg" / "meshes" / "p.stl", std::ios::binary) << binaryStl("ws2", 3);
+  writeUrdf({"package://other_pkg/meshes/p.stl", "package://other_pkg/meshes/none.stl"});
+  const std::string out = (dir_ / "p.html").string(), urdf = (dir_ / "robot" / "m.urdf").string();
+  const std::string ros = "ROS_PACKAGE_PATH=" + (dir_ / "nowhere").string() + ":" + (dir_ / "ws2").string() + ":";
+  const auto size = [&]() { return sceneOf(slurp(out))["meshes"]["package://other_pkg/meshes/p.stl"]["size"]; };
+  CliResult r = run({"view", urdf, "--out", out}, {ros});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(size(), 84 + 3 * 50);
+  const std::string none = sceneOf(slurp(out))["meshes"]["package://other_pkg/meshes/none.stl"]["note"];
+  EXPECT_EQ(none.rfind("is not found in package 'other_pkg' (looked for: ", 0), 0u) << none;
+  EXPECT_NE(none.find((fs::canonical(dir_ / "ws2") / "other_pkg" / "meshes" / "none.stl").string()), std::string::npos)
+      << none;
+  r = run({"view", urdf, "--package-path", (dir_ / "ws1").string(), "--out", out}, {ros});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(size(), 84 + 1 * 50);  // --package-path first
+  r = run({"view", urdf, "--out", out}, {"ROS_PACKAGE_PATH=" + (dir_ / "nowhere").string()});
+  ASSERT_EQ(r.code, 0) << r.err;  // an entry that is not a folder is no error (as in ROS)
+  const std::string note = sceneOf(slurp(out))["meshes"]["package://other_pkg/meshes/p.stl"]["note"];
+  EXPECT_NE(note.find("no folder for package 'other_pkg'"), std::string::npos) << note;
+  EXPECT_NE(note.find("$ROS_PACKAGE_PATH"), std::string::npos) << note;
+}
+
+// A ROS-Industrial support package's own visual meshes (tests/data/third_party/view): the URDF lies beside
+// the package, so its package:// names resolve through --package-path or $ROS_PACKAGE_PATH only.
+TEST_F(CliView, ASupportPackagesMeshesAreEmbeddedThroughItsPackagePath) {
+  const std::string root = KUKA_KDL_TEST_DATA_DIR "/third_party/view", urdf = root + "/fanuc_m10ia.urdf";
+  const std::string out = (dir_ / "f.html").string();
+  const std::vector<std::string> links = {"base_link", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6"};
+  const auto meshes = [&]() { return sceneOf(slurp(out))["meshes"]; };
+  const auto name = [](const std::string& link) {
+    return "package://fanuc_m10ia_support/meshes/m10ia/visual/" + link + ".stl";
+  };
+  CliResult r = run({"view", urdf, "--out", out}, {"ROS_PACKAGE_PATH="});
+  ASSERT_EQ(r.code, 0) << r.err;  // written, each mesh noted
+  for (const std::string& l : links)
+    EXPECT_EQ(meshes()[name(l)]["note"].get<std::string>().rfind(
+                  "is not found: no folder for package 'fanuc_m10ia_support'", 0),
+              0u)
+        << l;
+  for (const std::vector<std::string>& how :
+       {std::vector<std::string>{"--package-path", root}, std::vector<std::string>{}}) {
+    std::vector<std::string> args = {"view", urdf, "--out", out};
+    args.insert(args.end(), how.begin(), how.end());
+    r = run(args, {how.empty() ? "ROS_PACKAGE_PATH=" + root : "ROS_PACKAGE_PATH="});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json m = meshes();
+    ASSERT_EQ(m.size(), links.size());
+    for (const std::string& l : links) {
+      EXPECT_EQ(m[name(l)]["note"], "") << l;
+      EXPECT_EQ(m[name(l)]["size"], fs::file_size(root + "/fanuc_m10ia_support/meshes/m10ia/visual/" + l + ".stl"))
+          << l;
+    }
+  }
+}
+
+// The shipped models' ASSUMED values reach the page: every axis' effort limit, the KR 16 KS base column, and
+// the weld job's default torch (its TOOL and payload), which --tool and --payload replace.
+TEST_F(CliView, AssumedValuesAreInThePage) {
+  const std::string out = (dir_ / "a.html").string();
+  CliResult r = run({"view", "kr16ks", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json a = sceneOfFile(out)["assumed"];
+  int effort = 0;
+  for (const nlohmann::json& v : a) effort += v["quantity"] == "effort";
+  EXPECT_EQ(effort, 6) << a;
+  r = run({"weld", "--no-plot", "--dt", "0.05", "--out", (dir_ / "w").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json path = sceneOfFile((dir_ / "w" / "weld_cell.html").string())["path"];
+  EXPECT_EQ(path["tool_assumed"], true);
+  EXPECT_EQ(path["payload_assumed"], true);
+  EXPECT_EQ(path["payload"], 4.0);
+  r = run({"weld", "--no-plot", "--dt", "0.05", "--payload", "5", "--out", (dir_ / "w5").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run({"view", "kr16ks", "--weld", (dir_ / "w5").string(), "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  path = sceneOfFile(out)["path"];
+  EXPECT_EQ(path["tool_assumed"], true);
+  EXPECT_EQ(path["payload_assumed"], false);
+  EXPECT_EQ(path["payload"], 5.0);
+}
+
 TEST_F(CliViewMeshes, ThePageSizeCapRefusesBeforeWriting) {
   std::ofstream(dir_ / "robot" / "meshes" / "big.stl", std::ios::binary) << binaryStl("big", 30000);  // 1.5 MB
   writeUrdf({"meshes/big.stl"});

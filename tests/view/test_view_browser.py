@@ -63,6 +63,9 @@ def pages(tmp_path_factory):
     p["traj"] = str(d / "traj.html")
     run("view", "kr6", "--trajectory", str(traj), "--out", p["traj"])
     p["mesh"] = mesh_model(d)
+    p["fanuc"] = str(d / "fanuc.html")
+    run("view", os.path.join(SRC, "tests", "data", "third_party", "view", "fanuc_m10ia.urdf"), "--package-path",
+        os.path.join(SRC, "tests", "data", "third_party", "view"), "--out", p["fanuc"])
     return p
 
 
@@ -144,7 +147,7 @@ def load(browser, path, timeout=30):
 
 def not_blank(browser, name):
     png = browser.screenshot()
-    if SHOTS:
+    if SHOTS and name:
         os.makedirs(SHOTS, exist_ok=True)
         with open(os.path.join(SHOTS, name), "wb") as f:
             f.write(png)
@@ -160,6 +163,31 @@ def not_blank(browser, name):
     samples = ((h + 3) // 4) * ((w - 340 + 3) // 4)
     assert len(colours) > 50, "%d distinct colours: a blank view" % len(colours)
     assert differing > 0.03 * samples, "only %d of %d pixels differ from the background" % (differing, samples)
+
+
+# The 3-D view's own pixels (the WebGL canvas, drawn with preserveDrawingBuffer), sampled as not_blank
+# samples a screenshot: much faster than a PNG decoded in Python, for the many arms of the corpus.
+CANVAS_PIXELS_JS = """
+var src = document.querySelector('#view canvas'), c = document.createElement('canvas');
+c.width = src.width; c.height = src.height;
+var g = c.getContext('2d'); g.drawImage(src, 0, 0);
+var d = g.getImageData(0, 0, c.width, c.height).data, w = c.width, colours = {}, n = 0, differ = 0;
+var bg = 4 * (5 * w + (w >> 1)), step = 4 * Math.max(1, Math.round(window.devicePixelRatio || 1));
+for (var y = 0; y < c.height; y += step)
+  for (var x = 0; x < w; x += step) {
+    var k = 4 * (y * w + x);
+    colours[d[k] + ',' + d[k + 1] + ',' + d[k + 2]] = 1;
+    n++;
+    if (d[k] !== d[bg] || d[k + 1] !== d[bg + 1] || d[k + 2] !== d[bg + 2]) differ++;
+  }
+return [Object.keys(colours).length, differ, n];
+"""
+
+
+def canvas_not_blank(browser, what):
+    colours, differing, samples = browser.js(CANVAS_PIXELS_JS)
+    assert colours > 50, "%s: %d distinct colours: a blank view" % (what, colours)
+    assert differing > 0.03 * samples, "%s: only %d of %d pixels differ from the background" % (what, differing, samples)
 
 
 def near_limit_samples(rows, limits):
@@ -303,7 +331,7 @@ def test_weld_cell(browser, pages):
                          " return [0, 1, 2].map(function (r) {"
                          " return f[4 * r] * T[3] + f[4 * r + 1] * T[7] + f[4 * r + 2] * T[11] + f[4 * r + 3]; });")
         assert max(abs(a - float(samples[i][k])) for a, k in zip(tcp, "xyz")) < 1e-6, (i, tcp)
-    assert "TCP (torch) in base_link" in browser.js("return document.getElementById('tip').textContent;")
+    assert "TCP (assumed torch) in base_link" in browser.js("return document.getElementById('tip').textContent;")
     browser.js("window.kukaView.showSample(arguments[0]);", last)
     assert "t = %.2f s" % float(samples[last]["t"]) in browser.js("return document.getElementById('time').textContent;")
     browser.js("window.kukaView.showSample(0);")
@@ -629,3 +657,234 @@ def test_joints_state_in_collision_is_red_only_there(browser, tmp_path):
     browser.js("window.kukaView.setJoints(arguments[0]);", state_q)
     assert browser.js("return window.kukaView.collisionState;") == "joints"
     not_blank(browser, "view_joints_collision.png")
+
+
+# ---------------------------------------------------------------- any arm (issue 27)
+
+THIRD_PARTY = os.path.join(SRC, "tests", "data", "third_party")
+SUPPORT = os.path.join(THIRD_PARTY, "view")  # the root holding fanuc_m10ia_support/ (a package folder)
+FANUC = os.path.join(SUPPORT, "fanuc_m10ia.urdf")
+
+
+def mesh_links(urdf):
+    return [l.get("name") for l in ET.parse(urdf).getroot().iter("link") if l.find("visual/geometry/mesh") is not None]
+
+
+def stl_triangles(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    return struct.unpack("<I", data[80:84])[0]
+
+
+# What the home view must show (the corners of each visible link mesh's box, every path sample) projected
+# to page pixels, and the canvas's and panel's rectangles.
+FRAMING_JS = """
+var k = window.kukaView, cam = k.camera, pts = [];
+k.resetView();
+k.scene.updateMatrixWorld(true);
+function shown(o) { for (; o; o = o.parent) if (!o.visible) return false; return true; }
+k.scene.traverse(function (o) {
+  if (o.isMesh && o.userData.link && shown(o)) {
+    var b = new THREE.Box3().setFromObject(o);
+    for (var i = 0; i < 8; i++)
+      pts.push(new THREE.Vector3(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z));
+  }
+  if (o.isLine && o.geometry.attributes.color && o.geometry.attributes.position.count === k.pathPoints) {
+    var a = o.geometry.attributes.position;
+    for (var j = 0; j < a.count; j++) pts.push(new THREE.Vector3(a.getX(j), a.getY(j), a.getZ(j)));
+  }
+});
+var c = document.querySelector('#view canvas').getBoundingClientRect();
+var panel = document.getElementById('panel').getBoundingClientRect();
+return {points: pts.map(function (v) { var p = v.clone().project(cam);
+                                       return [c.left + (p.x + 1) / 2 * c.width, c.top + (1 - p.y) / 2 * c.height, p.z]; }),
+        canvas: [c.left, c.top, c.right, c.bottom], panel: [panel.left, panel.top, panel.right, panel.bottom]};
+"""
+
+
+def assert_framed(browser, what):
+    f = browser.js(FRAMING_JS)
+    assert len(f["points"]) > 8, what
+    left, top, right, bottom = f["canvas"]
+    assert right <= f["panel"][0] + 0.5, (what, f)  # the canvas is beside the panel, not under it
+    for x, y, z in f["points"]:
+        assert left <= x <= right and top <= y <= bottom and -1 < z < 1, (what, x, y, f)
+    # ... and uses the view: the box spans at least a third of the canvas' width or height.
+    xs, ys = [p[0] for p in f["points"]], [p[1] for p in f["points"]]
+    assert max(xs) - min(xs) > (right - left) / 3 or max(ys) - min(ys) > (bottom - top) / 3, (what, f)
+
+
+def test_support_package_meshes_are_drawn(browser, pages):
+    """FANUC M-10iA with its ROS-Industrial package's visual meshes (package://, through --package-path)."""
+    s = load(browser, pages["fanuc"])
+    links = mesh_links(FANUC)
+    assert len(links) == 7
+    assert s["linkMeshes"] == len(links) == visual_count(FANUC)
+    assert s["notes"] == [], s["notes"]
+    k = browser.js("var k = window.kukaView; return [k.stickLinks, k.placeholderSticks];")
+    assert k == [[], 0]
+    # Each link's mesh is its STL: 3 vertices a triangle.
+    got = browser.js("var n = {}; window.kukaView.scene.traverse(function (o) {"
+                     " if (o.isMesh && o.userData.link && !o.geometry.index) n[o.userData.link] = o.geometry.attributes.position.count; });"
+                     " return n;")
+    for link in links:
+        path = os.path.join(SUPPORT, "fanuc_m10ia_support", "meshes", "m10ia", "visual", link + ".stl")
+        assert got.get(link) == 3 * stl_triangles(path), (link, got)
+    assert_framed(browser, "fanuc")
+    not_blank(browser, "view_fanuc_m10ia_meshes.png")
+
+
+def test_a_missing_mesh_is_its_links_stick(browser, tmp_path):
+    text = open(FANUC).read().replace("visual/link_3.stl", "visual/link_3_gone.stl")
+    urdf = tmp_path / "fanuc_missing.urdf"
+    urdf.write_text(text)
+    out = str(tmp_path / "missing.html")
+    run("view", str(urdf), "--package-path", SUPPORT, "--out", out)
+    s = load(browser, out)
+    assert s["linkMeshes"] == 7
+    name = "package://fanuc_m10ia_support/meshes/m10ia/visual/link_3_gone.stl"
+    assert len(s["notes"]) == 1, s["notes"]
+    assert s["notes"][0].startswith("mesh '%s' is not found in package 'fanuc_m10ia_support'" % name), s["notes"]
+    assert s["notes"][0].endswith("(drawn as the stick of link 'link_3')"), s["notes"]
+    k = browser.js("var k = window.kukaView, n = 0; k.scene.traverse(function (o) {"
+                   " if (o.userData.placeholder && o.userData.link === 'link_3') n++; }); return [k.placeholderSticks, n];")
+    assert k == [1, 1]
+    # The stick reaches from link_3's origin to its child joint's (joint_4, 0.2 m up).
+    length = browser.js("var len = 0; window.kukaView.scene.traverse(function (o) {"
+                        " if (o.isMesh && o.userData.link === 'link_3' && o.geometry.parameters && o.geometry.parameters.height)"
+                        " len = Math.max(len, o.geometry.parameters.height); }); return len;")
+    assert abs(length - 0.2) < 1e-9
+
+
+def third_party_arms():
+    return sorted(f for f in os.listdir(THIRD_PARTY) if f.endswith(".urdf"))
+
+
+def movable_children(urdf):
+    return {j.find("child").get("link") for j in ET.parse(urdf).getroot().iter("joint") if j.get("type") != "fixed"}
+
+
+def test_every_third_party_arm_is_drawn_as_sticks(browser, tmp_path):
+    """The kinematics-only arms of the corpus: every link that a joint moves or that reaches to a child
+    drawn as its stick, the note in the panel, a framed, non-blank view."""
+    arms = third_party_arms()
+    assert len(arms) == 26, arms
+    for arm in arms:
+        urdf = os.path.join(THIRD_PARTY, arm)
+        out = str(tmp_path / (arm + ".html"))
+        # The UR5 in a working pose (its zero lies flat), also for docs/images/view_ur5_sticks.png.
+        pose = ["--joints", "30,-110,100,-80,-90,0", "--deg"] if arm == "ur_ur5.urdf" else []
+        run("view", urdf, *pose, "--out", out)
+        s = load(browser, out)
+        sticks = browser.js("return window.kukaView.stickLinks;")
+        assert s["linkMeshes"] == len(sticks) > 0, arm
+        assert movable_children(urdf) <= set(sticks), (arm, sticks)
+        stick_note = [n for n in s["notes"] if n.startswith("kinematics only")]
+        assert len(stick_note) == 1 and (" %d of " % len(sticks)) in stick_note[0], (arm, s["notes"])
+        assert_framed(browser, arm)
+        if arm == "ur_ur5.urdf":
+            not_blank(browser, "view_ur5_sticks.png")  # a screenshot, also for docs/view.md
+        else:
+            canvas_not_blank(browser, arm)
+
+
+def test_point_labels_never_overlap(browser, pages):
+    load(browser, pages["weld"])
+    for zoom in (1.0, 0.4, 2.5):  # the home view, zoomed in, and far out (the labels crowd)
+        browser.js("window.kukaView.resetView(); window.kukaView.zoom(arguments[0]);", zoom)
+        rects = browser.js("return Array.from(document.querySelectorAll('.plabel')).filter(function (e) {"
+                           " return getComputedStyle(e).display !== 'none'; }).map(function (e) {"
+                           " var r = e.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom, e.textContent]; });")
+        k = browser.js("var k = window.kukaView; return [k.labelsShown, k.labelsHidden];")
+        assert k[0] == len(rects) and k[0] + k[1] == 11, (zoom, k)
+        assert len(rects) >= 1
+        for i in range(len(rects)):
+            for j in range(i):
+                a, b = rects[i], rects[j]
+                assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1], (zoom, a, b)
+    # Hovering a point shows its label and description, shown or hidden.
+    browser.js("window.kukaView.resetView();")
+    hover = browser.js("var k = window.kukaView, c = document.querySelector('#view canvas'), r = c.getBoundingClientRect();"
+                       " var s = k.pointScreen(arguments[0]);"
+                       " c.dispatchEvent(new MouseEvent('mousemove', {clientX: r.left + s[0], clientY: r.top + s[1], bubbles: true}));"
+                       " var h = document.getElementById('hover'); return [getComputedStyle(h).display, h.textContent];", 4)
+    summary = json.load(open(os.path.join(pages["weld_dir"], "summary.json")))
+    p5 = summary["points"][4]
+    assert hover[0] == "block" and hover[1].startswith("P5 "), hover
+    if p5["errata"]:
+        assert "errata: " in hover[1], hover
+
+
+def set_colouring(browser, value):
+    browser.js("var s = document.getElementById('colour'); s.value = arguments[0]; s.dispatchEvent(new Event('change'));",
+               value)
+    return browser.js("var L = window.kukaView.legend; return {colouring: L.colouring, text: L.text,"
+                      " scale: L.scale, shown: document.getElementById('legend').innerText};")
+
+
+def path_colour(browser, i):
+    return browser.js("var n = window.kukaView.pathPoints, i = arguments[0];"
+                      " var a = window.kukaView.scene.children.filter(function (o) { return o.isLine &&"
+                      " o.geometry.attributes.color && o.geometry.attributes.position.count === n; })[0]"
+                      ".geometry.attributes.color.array; return [a[3 * i], a[3 * i + 1], a[3 * i + 2]];", i)
+
+
+def test_legend_matches_the_colouring_with_units(browser, pages):
+    load(browser, pages["weld"])
+    L = set_colouring(browser, "motion")
+    assert L["colouring"] == "motion" and "PTP" in L["shown"] and "LIN" in L["shown"] and L["scale"] is None
+    assert "(m/s)" not in L["shown"] and "(mm)" not in L["shown"] and L["shown"] == L["text"]
+    L = set_colouring(browser, "speed")
+    vmax, at = browser.js("var k = window.kukaView; return [k.maxSpeed, k.maxSpeedSample];")
+    assert "TCP speed (m/s)" in L["shown"] and "PTP" not in L["shown"] and "LIN" not in L["shown"], L["shown"]
+    assert L["scale"]["unit"] == "m/s" and L["scale"]["ticks"][-1] == "%.3f" % vmax
+    assert "%.3f m/s" % vmax in L["shown"]
+    assert max(abs(a - b) for a, b in zip(path_colour(browser, at), L["scale"]["high"])) < 1e-6  # the scale's end
+    L = set_colouring(browser, "clearance")
+    assert "least clearance (mm)" in L["shown"] and "in collision" in L["shown"] and "PTP" not in L["shown"]
+    assert L["scale"]["unit"] == "mm" and L["scale"]["ticks"][-1] == "\u2265 100"
+    # A study has no motion types: colour by speed at first, no "motion type" choice, no PTP/LIN anywhere.
+    load(browser, pages["traj"])
+    menu = browser.js("return Array.from(document.querySelectorAll('#colour option')).map(function (o) { return o.value; });")
+    assert menu == ["speed"]
+    L = browser.js("var L = window.kukaView.legend; return {colouring: L.colouring, shown: document.getElementById('legend').innerText};")
+    assert L["colouring"] == "speed" and "path speed (m/s)" in L["shown"] and "PTP" not in L["shown"]
+
+
+def test_slider_labels_never_overlap(browser, tmp_path):
+    out = str(tmp_path / "ur5.html")
+    urdf = os.path.join(THIRD_PARTY, "ur_ur5.urdf")
+    run("view", urdf, "--out", out)
+    load(browser, out)
+    rows = browser.js("return Array.from(document.querySelectorAll('#joints .joint')).map(function (r) {"
+                      " var l = r.querySelector('label'), i = r.querySelector('input'), v = r.querySelector('.value');"
+                      " var a = l.getBoundingClientRect(), b = i.getBoundingClientRect(), c = v.getBoundingClientRect();"
+                      " return {name: l.textContent, title: l.title, label: [a.left, a.right], input: [b.left, b.right],"
+                      " value: [c.left, c.right], row: [r.getBoundingClientRect().top, r.getBoundingClientRect().bottom],"
+                      " cut: l.scrollWidth > l.clientWidth}; });")
+    names = [j.get("name") for j in ET.parse(urdf).getroot().iter("joint") if j.get("type") != "fixed"]
+    assert [r["name"] for r in rows] == names
+    assert any(r["cut"] for r in rows)  # the UR5's long names are cut with an ellipsis ...
+    for i, r in enumerate(rows):
+        assert r["title"].startswith(r["name"] + ","), r  # ... and whole in the title, with the limits
+        assert r["label"][1] <= r["input"][0] + 0.5 and r["input"][1] <= r["value"][0] + 0.5, r
+        if i:
+            assert rows[i - 1]["row"][1] <= r["row"][0] + 0.5, (rows[i - 1], r)
+
+
+def test_assumed_values_are_marked(browser, pages):
+    load(browser, pages["kr16ks"])
+    k = browser.js("return [window.kukaView.assumed, document.getElementById('assumed').textContent,"
+                   " getComputedStyle(document.getElementById('assumedbox')).display,"
+                   " document.querySelector('#joints .joint label').title];")
+    assert k[2] == "block"
+    assert "effort limit of a1, a2, a3, a4, a5, a6: effort ASSUMED (urdf/README.md)" in k[0], k[0]
+    assert any(line.startswith("model: ") and "base column (c1, a1) is ASSUMED" in line for line in k[0]), k[0]
+    assert "2010 N\u00b7m (effort ASSUMED (urdf/README.md))" in k[3], k[3]
+    load(browser, pages["weld"])
+    lines = browser.js("return window.kukaView.assumed;")
+    assert any(l.startswith("torch TOOL X 470.0") and "payload 4.0 kg: ASSUMED" in l for l in lines), lines
+    # A model whose comments call nothing assumed: no such box.
+    load(browser, pages["fanuc"])
+    assert browser.js("return [window.kukaView.assumed.length,"
+                      " getComputedStyle(document.getElementById('assumedbox')).display];") == [0, "none"]

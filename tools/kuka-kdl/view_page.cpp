@@ -24,6 +24,22 @@ std::string mib(std::uintmax_t bytes) {
   return std::to_string((bytes + kMiB - 1) / kMiB) + " MiB";
 }
 
+// Why a mesh was not found, with where it was looked for: a package:// name's folders (or, when there was
+// none, where a package folder is looked for), a relative name's path beside the URDF.
+std::string notFound(const std::string& name, const model::MeshPlace& place) {
+  const std::string no_folder = "(the URDF's folder or one or two above it named so, or --package-path)";
+  std::string note = place.not_found;
+  const std::size_t at = note.find(no_folder);
+  if (at != std::string::npos)
+    return note.replace(at, no_folder.size(),
+                        "(looked for as the URDF's folder or one or two above it named so, then as DIR/PKG or DIR "
+                        "itself for each --package-path DIR and each $ROS_PACKAGE_PATH entry)");
+  std::string where;
+  for (const fs::path& c : place.candidates) where += (where.empty() ? "" : ", ") + c.lexically_normal().string();
+  if (name.rfind("package://", 0) == 0 && !where.empty()) note += " (looked for: " + where + ")";
+  return note;
+}
+
 // One mesh file read for the page, once per real path (later spellings refer to the first).
 struct MeshReader {
   const model::MeshSearch& roots;
@@ -67,7 +83,7 @@ view::MeshFile MeshReader::read(const std::string& name) {
     first_name.emplace(real.string(), name);
     return readReal(name, real, out);
   }
-  m.note = place.not_found;
+  m.note = notFound(name, place);
   return m;
 }
 
@@ -138,6 +154,14 @@ void addColladaLoader(view::PageInputs& in) {
   }
 }
 
+// The package roots: the --package-path folders, then those of $ROS_PACKAGE_PATH (entries that are not
+// folders left out, as ROS does), in that order.
+std::vector<std::string> packageRoots(const PageOptions& options) {
+  std::vector<std::string> roots = options.package_paths;
+  for (const std::string& p : model::rosPackagePath()) roots.push_back(p);
+  return roots;
+}
+
 }  // namespace
 
 ThreeJs readThreeJs() {
@@ -160,9 +184,16 @@ std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joint
   in.joints = joints;
   in.path = path;
   in.report = report;
+  if (loaded.path != "-") {  // the model's own ASSUMED notes (stdin cannot be read twice)
+    try {
+      in.assumed = view::assumedValues(readInput(loaded.path, kUrdfCap, "MODEL"));
+    } catch (const UsageError&) {
+      // the model was read a moment ago: a file gone since leaves the page without the notes
+    }
+  }
   model::MeshSearch roots;
   try {
-    roots = model::meshSearch(loaded.path, options.package_paths);
+    roots = model::meshSearch(loaded.path, packageRoots(options));
   } catch (const std::invalid_argument& e) {
     throw UsageError("--package-path " + std::string(e.what()));
   }

@@ -91,6 +91,7 @@ struct PathView {
   std::vector<PathPoint> points;
   std::optional<KDL::Frame> workpiece;  ///< the workpiece (task) frame in the base, if known
   std::optional<KDL::Frame> tool;       ///< the flange -> TCP frame (the torch), if known
+  std::optional<double> payload;        ///< the torch's mass at the flange (kg), if known
   PathCollisionsView collisions;        ///< a weld job's collision check (not checked: empty)
   std::vector<ShapeView> objects;       ///< a weld program's cell objects, in the base
   std::vector<ShapeView> tool_shapes;   ///< a weld program's torch shapes, in the flange frame
@@ -159,6 +160,19 @@ struct MeshFile {
 ///        STL ("solid" first, with facet and vertex lines) or XML whose root element is COLLADA.
 std::string meshProblem(const std::string& format, const std::string& bytes);
 
+/// \brief A value the URDF's own comments call ASSUMED (the shipped kr16ks and kr6 say so of their effort
+///        limits and of the KR 16 KS base column): the page marks it as assumed where it shows it.
+struct AssumedValue {
+  std::string joint;     ///< the joint whose element holds the comment, or empty (a comment about the model)
+  std::string quantity;  ///< the word before ASSUMED in a joint's comment ("effort"), or empty
+  std::string text;      ///< the comment's sentence that says ASSUMED, whitespace collapsed
+};
+
+/// \brief The ASSUMED values that the XML comments of \p urdf_text name: each comment holding the word
+///        ASSUMED (upper case), in document order; a comment inside a <joint> element is that joint's.
+///        Never throws: text that is not XML gives what its comments say, or nothing.
+std::vector<AssumedValue> assumedValues(const std::string& urdf_text);
+
 /// \brief What the page shows.
 struct PageInputs {
   const model::RobotModel* model = nullptr;      ///< required
@@ -167,6 +181,7 @@ struct PageInputs {
   std::optional<PathView> path;
   std::optional<StateCollisionsView> state_collisions;  ///< the check of \c joints (stateCollisions), if made
   const validation::Report* report = nullptr;           ///< the validator's findings, if any
+  std::vector<AssumedValue> assumed;                    ///< the model's ASSUMED values (assumedValues), if known
   std::map<std::string, MeshFile> meshes;               ///< by the filename as written in the URDF
   std::string three_js;                                 ///< three.min.js (Debian libjs-three), required
   std::string orbit_controls_js;                        ///< examples/js/controls/OrbitControls.js, required
@@ -181,7 +196,8 @@ std::vector<std::string> meshFilenames(const model::RobotModel& model);
 ///        KDL tree with its parent, joint and f_tip), chain (the chain's segments as KDL stores them:
 ///        joint type, origin, axis, scale, offset, f_tip), joints (names, limits), links (visuals,
 ///        collisions, centre of mass), opw (the constants of Status, or null), path (with its collisions,
-///        objects and tool_shapes), state_collisions, findings.
+///        objects and tool_shapes, the torch's payload, and whether its tool and payload are the assumed
+///        defaults of task::defaultWeldCell), state_collisions, findings, assumed (PageInputs::assumed).
 /// \throws std::invalid_argument for a missing model or chain, or a wrong number of initial joints.
 std::string sceneJson(const PageInputs& inputs);
 
