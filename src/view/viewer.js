@@ -134,24 +134,27 @@
   camera.up.set(0, 0, 1);
   var controls = new THREE.OrbitControls(camera, renderer.domElement);
   // The home view: from the front right and above, aimed and at the distance that fit the points of what
-  // must be seen (homePoints: the corners of each link mesh's box, the path, the points, the torch, the cell
-  // objects; measured once drawn) into the canvas with a margin.
-  var VIEW_DIR = new THREE.Vector3(0.62, -0.62, 0.48).normalize(), FIT_MARGIN = 0.9, homePoints = null;
+  // must be seen (fitPoints: the corners of each link mesh's box, the path, the points, the torch, the cell
+  // objects, as drawn now) into the canvas with a margin.
+  var VIEW_DIR = new THREE.Vector3(0.62, -0.62, 0.48).normalize(), FIT_MARGIN = 0.9;
   function resetView() {
-    var pts = homePoints && homePoints.length ? homePoints : [new THREE.Vector3(-0.5, -0.5, 0), new THREE.Vector3(1, 0.5, 1.5)];
+    var pts = fitPoints();
     var right = new THREE.Vector3().crossVectors(VIEW_DIR.clone().negate(), camera.up).normalize();
     var up = new THREE.Vector3().crossVectors(right, VIEW_DIR.clone().negate()).normalize();
     var tanV = Math.tan(camera.fov * Math.PI / 360) * FIT_MARGIN, tanH = tanV * camera.aspect;
-    var target = new THREE.Box3().setFromPoints(pts).getCenter(new THREE.Vector3()), dist = 0.3;
-    for (var pass = 0; pass < 4; pass++) {
-      // Each point inside the frustum: |x| <= tanH·(dist − z), |y| <= tanV·(dist − z) in the camera's axes.
-      dist = 0.3;
+    // The least distance from target that has each point inside the frustum: |x| <= tanH·(dist − z),
+    // |y| <= tanV·(dist − z) in the camera's axes.
+    var fitDistance = function (target) {
+      var dist = 0.3;
       pts.forEach(function (p) {
         var c = p.clone().sub(target), z = c.dot(VIEW_DIR);
         dist = Math.max(dist, z + Math.abs(c.dot(right)) / tanH, z + Math.abs(c.dot(up)) / tanV);
       });
-      // Then aim at the middle of what is seen, so that the margins left and right (and top, bottom) are equal.
-      var lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
+      return dist;
+    };
+    var target = new THREE.Box3().setFromPoints(pts).getCenter(new THREE.Vector3());
+    for (var pass = 0; pass < 4; pass++) {  // aim at the middle of what is seen: equal margins on opposite sides
+      var dist = fitDistance(target), lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
       pts.forEach(function (p) {
         var c = p.clone().sub(target), d = dist - c.dot(VIEW_DIR), x = c.dot(right) / (d * tanH), y = c.dot(up) / (d * tanV);
         lo = [Math.min(lo[0], x), Math.min(lo[1], y)];
@@ -159,11 +162,7 @@
       });
       target.addScaledVector(right, 0.5 * (lo[0] + hi[0]) * dist * tanH).addScaledVector(up, 0.5 * (lo[1] + hi[1]) * dist * tanV);
     }
-    dist = 0.3;
-    pts.forEach(function (p) {
-      var c = p.clone().sub(target), z = c.dot(VIEW_DIR);
-      dist = Math.max(dist, z + Math.abs(c.dot(right)) / tanH, z + Math.abs(c.dot(up)) / tanV);
-    });
+    dist = fitDistance(target);
     camera.position.copy(target).addScaledVector(VIEW_DIR, dist);
     camera.near = Math.max(0.005, dist / 500);
     camera.far = Math.max(100, 10 * dist);
@@ -956,8 +955,8 @@
 
   // ---------------------------------------------------------------- controls, resizing, rendering
   // The points the home view must show: the corners of the box of every link mesh (visuals, sticks), of
-  // the torch, of each cell object (not a floor: a 6 m square) and of each joint axis arrow shown, as drawn now; the path's samples and the
-  // programmed points; the base's origin.
+  // the torch, of each cell object (not a floor: a 6 m square) and of each joint axis arrow shown, as drawn
+  // now; the path's samples and the programmed points; the base's origin.
   function fitPoints() {
     scene.updateMatrixWorld(true);
     var objects = [], pts = [new THREE.Vector3(0, 0, 0)];
@@ -1013,7 +1012,6 @@
   document.getElementById('assumed').textContent = assumed.join('\n');
   update();
   resize();
-  homePoints = fitPoints();
   resetView();
   render();
   // Drawn again only when something changed (the mouse moved the camera, a slider, the animation): an idle

@@ -680,7 +680,7 @@ def stl_triangles(path):
 # to page pixels, and the canvas's and panel's rectangles.
 FRAMING_JS = """
 var k = window.kukaView, cam = k.camera, pts = [];
-k.resetView();
+if (arguments[0]) k.resetView();
 k.scene.updateMatrixWorld(true);
 function shown(o) { for (; o; o = o.parent) if (!o.visible) return false; return true; }
 k.scene.traverse(function (o) {
@@ -702,8 +702,8 @@ return {points: pts.map(function (v) { var p = v.clone().project(cam);
 """
 
 
-def assert_framed(browser, what):
-    f = browser.js(FRAMING_JS)
+def assert_framed(browser, what, reset=True):
+    f = browser.js(FRAMING_JS, reset)
     assert len(f["points"]) > 8, what
     left, top, right, bottom = f["canvas"]
     assert right <= f["panel"][0] + 0.5, (what, f)  # the canvas is beside the panel, not under it
@@ -786,6 +786,17 @@ def test_every_third_party_arm_is_drawn_as_sticks(browser, tmp_path):
             not_blank(browser, "view_ur5_sticks.png")  # a screenshot, also for docs/view.md
         else:
             canvas_not_blank(browser, arm)
+
+
+def test_home_view_frames_the_arm_and_its_path(browser, pages):
+    """The home view of the shipped models, a weld job (the arm, torch, path and cell) and a study: all of
+    it inside the canvas, which lies beside the panel; and again after Reset view from elsewhere."""
+    for name in ("kr16ks", "kr6", "weld", "traj", "mesh"):
+        load(browser, pages[name])
+        assert_framed(browser, name)
+    browser.js("window.kukaView.zoom(0.2); window.kukaView.setJoints([1, -1, 1, 0.5, 0.5, 0.5]);")
+    browser.click("#reset")
+    assert_framed(browser, "mesh after Reset view", reset=False)
 
 
 def test_point_labels_never_overlap(browser, pages):

@@ -136,7 +136,7 @@ Action addViewCommand(CLI::App& app) {
       ->check(CLI::Range(0, 1000000));
   sub->add_option("--package-path", args->page.package_paths,
                   "a folder meshes may be read from, and where package://PKG/ names are looked for (as DIR/PKG, "
-                  "or DIR itself when named PKG); repeatable")
+                  "or DIR itself when named PKG), before $ROS_PACKAGE_PATH; repeatable")
       ->allow_extra_args(false);
   sub->add_flag("--allow-outside-mesh", args->page.allow_outside_mesh,
                 "embed mesh files outside the model's folder and the package folders too (each named in the page)");
