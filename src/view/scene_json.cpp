@@ -12,6 +12,7 @@
 #include <kdl/segment.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
@@ -298,14 +299,19 @@ std::string collapsed(const std::string& text) {
   return out;
 }
 
-// The sentence of \p comment that holds \p at: from after the last ". " or ";" before it to the next.
+// The sentence of \p comment that holds \p at: from after the last ". " (any white space after the full stop)
+// or ";" before it to the next, whitespace collapsed.
 std::string sentenceAt(const std::string& comment, std::size_t at) {
+  const auto ends = [&](std::size_t i) {
+    return comment[i] == ';' || (comment[i] == '.' && (i + 1 == comment.size() ||
+                                                       std::isspace(static_cast<unsigned char>(comment[i + 1])) != 0));
+  };
   std::size_t begin = 0;
-  for (std::size_t i = 0; i + 1 < at; ++i)
-    if ((comment[i] == '.' && comment[i + 1] == ' ') || comment[i] == ';') begin = i + 1;
+  for (std::size_t i = 0; i < at; ++i)
+    if (ends(i)) begin = i + 1;
   std::size_t end = comment.size();
   for (std::size_t i = at; i < comment.size(); ++i)
-    if ((comment[i] == '.' && (i + 1 == comment.size() || comment[i + 1] == ' ')) || comment[i] == ';') {
+    if (ends(i)) {
       end = i + 1;
       break;
     }
@@ -339,6 +345,11 @@ std::string nameAttribute(const std::string& text, std::size_t at, std::size_t e
   return "";
 }
 
+// The first ASSUMED or INFERRED in \p comment from \p from on.
+std::size_t nextMark(const std::string& comment, std::size_t from) {
+  return std::min(comment.find("ASSUMED", from), comment.find("INFERRED", from));
+}
+
 // The joint element that \p at lies in: its name, or empty.
 std::string enclosingJoint(const std::string& text, std::size_t at) {
   const std::size_t open = text.rfind("<joint", at);
@@ -357,7 +368,7 @@ std::vector<AssumedValue> assumedValues(const std::string& text) {
     const std::size_t close = text.find("-->", open + 4);
     if (close == std::string::npos) break;
     const std::string comment = text.substr(open + 4, close - open - 4);
-    for (std::size_t at = comment.find("ASSUMED"); at != std::string::npos; at = comment.find("ASSUMED", at + 7)) {
+    for (std::size_t at = nextMark(comment, 0); at != std::string::npos; at = nextMark(comment, at + 1)) {
       AssumedValue v;
       v.joint = enclosingJoint(text, open);
       v.quantity = v.joint.empty() ? "" : wordBefore(comment, at);

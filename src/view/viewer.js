@@ -437,8 +437,8 @@
     return value - j.lower < margin || j.upper - value < margin;
   }
   // ---------------------------------------------------------------- assumed values
-  // What the model's own comments call ASSUMED (per joint: its quantity, e.g. the shipped models' effort
-  // limits), and a weld job's torch when it is kuka-kdl weld's assumed default.
+  // What the model's own comments call ASSUMED or INFERRED (per joint: its quantity, e.g. the shipped
+  // models' effort limits), and a weld job's torch when it is kuka-kdl weld's assumed default.
   function assumedOf(joint) { return S.assumed.filter(function (a) { return a.joint === joint; }); }
   function jointTitle(j) {
     var rot = j.type !== 'prismatic', k = rot ? DEG : 1000, unit = rot ? '\u00b0' : ' mm';

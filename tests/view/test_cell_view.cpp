@@ -119,9 +119,13 @@ TEST(ViewScene, AssumedValuesAreReadFromTheComments) {
   <!-- J1: 156 deg/s; effort ASSUMED (README) --><limit effort="1"/></joint>
   <joint name="j2" type="fixed"/><!-- velocity ASSUMED after j2 -->
   <joint name="j3"><!-- assumed in lower case; nothing here --></joint>
+  <joint name="j4"><!-- lower INFERRED from a drawing --></joint>
   <!-- unterminated ASSUMED)";
   const std::vector<view::AssumedValue> a = view::assumedValues(text);
-  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_EQ(a[3].joint, "j4");
+  EXPECT_EQ(a[3].quantity, "lower");
+  EXPECT_EQ(a[3].text, "lower INFERRED from a drawing");
   EXPECT_EQ(a[0].joint, "");
   EXPECT_EQ(a[0].quantity, "");
   EXPECT_EQ(a[0].text, "The base column is ASSUMED equal to the floor one;");

@@ -443,6 +443,13 @@ TEST_F(CliView, AssumedValuesAreInThePage) {
   int effort = 0;
   for (const nlohmann::json& v : a) effort += v["quantity"] == "effort";
   EXPECT_EQ(effort, 6) << a;
+  r = run({"view", "kr6", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json kr6 = sceneOfFile(out)["assumed"];
+  bool inferred = false;
+  for (const nlohmann::json& v : kr6)
+    inferred = inferred || v["text"] == "c4 = 0.115 m and the A4..A6 speeds are INFERRED from ARTE KR6_2 only.";
+  EXPECT_TRUE(inferred) << kr6;
   r = run({"weld", "--no-plot", "--dt", "0.05", "--out", (dir_ / "w").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   nlohmann::json path = sceneOfFile((dir_ / "w" / "weld_cell.html").string())["path"];

@@ -734,14 +734,34 @@ def test_support_package_meshes_are_drawn(browser, pages):
     not_blank(browser, "view_fanuc_m10ia_meshes.png")
 
 
+def ascii_stl(binary, name):
+    """The binary STL's triangles as an ASCII STL."""
+    n = struct.unpack("<I", binary[80:84])[0]
+    lines = ["solid " + name]
+    for t in range(n):
+        v = struct.unpack("<12f", binary[84 + 50 * t:84 + 50 * t + 48])
+        lines += ["facet normal %r %r %r" % v[0:3], "outer loop"]
+        lines += ["vertex %r %r %r" % v[3 + 3 * k:6 + 3 * k] for k in range(3)]
+        lines += ["endloop", "endfacet"]
+    return "\n".join(lines + ["endsolid " + name]) + "\n"
+
+
 def test_a_missing_mesh_is_its_links_stick(browser, tmp_path):
-    text = open(FANUC).read().replace("visual/link_3.stl", "visual/link_3_gone.stl")
+    """link_3's mesh missing: its stick and a note naming the file; link_6's as an ASCII STL by file://."""
+    six = os.path.join(SUPPORT, "fanuc_m10ia_support", "meshes", "m10ia", "visual", "link_6.stl")
+    (tmp_path / "link_6_ascii.stl").write_text(ascii_stl(open(six, "rb").read(), "link_6"))
+    text = open(FANUC).read().replace("visual/link_3.stl", "visual/link_3_gone.stl").replace(
+        "package://fanuc_m10ia_support/meshes/m10ia/visual/link_6.stl", "file://%s" % (tmp_path / "link_6_ascii.stl"))
     urdf = tmp_path / "fanuc_missing.urdf"
     urdf.write_text(text)
     out = str(tmp_path / "missing.html")
     run("view", str(urdf), "--package-path", SUPPORT, "--out", out)
     s = load(browser, out)
     assert s["linkMeshes"] == 7
+    got = browser.js("var n = 0; window.kukaView.scene.traverse(function (o) {"
+                     " if (o.isMesh && o.userData.link === 'link_6' && !o.geometry.index) n = o.geometry.attributes.position.count; });"
+                     " return n;")
+    assert got == 3 * stl_triangles(six)
     name = "package://fanuc_m10ia_support/meshes/m10ia/visual/link_3_gone.stl"
     assert len(s["notes"]) == 1, s["notes"]
     assert s["notes"][0].startswith("mesh '%s' is not found in package 'fanuc_m10ia_support'" % name), s["notes"]

@@ -160,16 +160,17 @@ struct MeshFile {
 ///        STL ("solid" first, with facet and vertex lines) or XML whose root element is COLLADA.
 std::string meshProblem(const std::string& format, const std::string& bytes);
 
-/// \brief A value the URDF's own comments call ASSUMED (the shipped kr16ks and kr6 say so of their effort
-///        limits and of the KR 16 KS base column): the page marks it as assumed where it shows it.
+/// \brief A value the URDF's own comments call ASSUMED or INFERRED (the shipped kr16ks and kr6 say so of
+///        their effort limits, the KR 16 KS base column, the KR 6's c4 and wrist speeds): the page marks it
+///        where it shows it.
 struct AssumedValue {
   std::string joint;     ///< the joint whose element holds the comment, or empty (a comment about the model)
-  std::string quantity;  ///< the word before ASSUMED in a joint's comment ("effort"), or empty
-  std::string text;      ///< the comment's sentence that says ASSUMED, whitespace collapsed
+  std::string quantity;  ///< the word before the mark in a joint's comment ("effort"), or empty
+  std::string text;      ///< the comment's sentence that holds the mark, whitespace collapsed
 };
 
-/// \brief The ASSUMED values that the XML comments of \p urdf_text name: each comment holding the word
-///        ASSUMED (upper case), in document order; a comment inside a <joint> element is that joint's.
+/// \brief The values that the XML comments of \p urdf_text call ASSUMED or INFERRED (upper case): one per
+///        mark, in document order; a comment inside a <joint> element is that joint's.
 ///        Never throws: text that is not XML gives what its comments say, or nothing.
 std::vector<AssumedValue> assumedValues(const std::string& urdf_text);
 
