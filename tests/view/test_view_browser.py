@@ -588,12 +588,8 @@ def test_weld_path_in_collision_shows_red_at_the_first_colliding_sample(browser,
     assert pairs == [(r["collision_a"] + " " + r["collision_b"]).strip() for r in rows]
     assert sum(1 for p in pairs if p) == summary["collisions"]["colliding_samples"] > 0
     # Colour by clearance: the path red at the colliding samples.
-    browser.js("var s = document.getElementById('colour'); s.value = 'clearance'; s.dispatchEvent(new Event('change'));")
-    colours = browser.js("var n = arguments[0], i = arguments[1];"
-                         " var a = window.kukaView.scene.children.filter(function (o) { return o.isLine &&"
-                         " o.geometry.attributes.color && o.geometry.attributes.position.count === n; })[0]"
-                         ".geometry.attributes.color.array; return [a[3 * i], a[3 * i + 1]];",
-                         len(rows), first["sample"])
+    assert set_colouring(browser, "clearance")["colouring"] == "clearance"
+    colours = path_colour(browser, first["sample"])
     assert abs(colours[0] - 0.9) < 1e-6 and colours[1] == 0
     not_blank(browser, "view_weld_collision.png")
     # The sliders moved off the sample: nothing is known there, nothing is red.
