@@ -64,8 +64,7 @@ def pages(tmp_path_factory):
     run("view", "kr6", "--trajectory", str(traj), "--out", p["traj"])
     p["mesh"] = mesh_model(d)
     p["fanuc"] = str(d / "fanuc.html")
-    run("view", os.path.join(SRC, "tests", "data", "third_party", "view", "fanuc_m10ia.urdf"), "--package-path",
-        os.path.join(SRC, "tests", "data", "third_party", "view"), "--out", p["fanuc"])
+    run("view", FANUC, "--package-path", SUPPORT, "--out", p["fanuc"])  # its support package's meshes
     return p
 
 
