@@ -1,4 +1,4 @@
-// kuka_kdl._kuka_kdl._weld: the welding job (task::runWeldJob) on a model's chain (task::weldChainEnds),
+// kuka_kdl._kuka_kdl._weld: the welding job (task::runWeldJob) on a model's chain (RobotModel::toolChainEnds),
 // with the cell built as `kuka-kdl weld` builds it (tools/kuka-kdl/cmd_weld.cpp), run with the GIL
 // released; the result's fields bound from task::WeldResult (Python objects as the CLI's JSON has them, and
 // numpy arrays), the job kept for its reports (task::weldJson, weldSummaryText, weldSamplesCsv) and its KRL
@@ -95,11 +95,11 @@ task::WeldCell weldCell(const std::string& who, const task::WeldProgram& program
 }
 
 // The chain of the job: base and tip as given, else the program's (or cell file's) base:/tip:, else
-// task::weldChainEnds (flange when the model has it).
+// RobotModel::toolChainEnds (flange when the model has it).
 model::KinematicChain weldChain(const PyModel& robot, const task::WeldProgram& program, const std::string& base,
                                 const std::string& tip) {
-  const auto ends = task::weldChainEnds(*robot.model, base.empty() ? program.robot.base : base,
-                                        tip.empty() ? program.robot.tip : tip);
+  const auto ends =
+      robot.model->toolChainEnds(base.empty() ? program.robot.base : base, tip.empty() ? program.robot.tip : tip);
   return robot.model->chain(ends.base, ends.tip);  // this call's own copy
 }
 
@@ -445,7 +445,7 @@ void bindTask(py::module_& m) {
   w.def("run", &run, "robot"_a, "program"_a, "is_text"_a, "source"_a, "cell"_a, "base"_a, "tip"_a, "home"_a,
         "placement"_a, "tool"_a, "payload"_a, "status"_a, "dt"_a, "ptp_override"_a, "max_samples"_a, "collisions"_a,
         "package_paths"_a,
-        "task::runWeldJob on robot's chain (task::weldChainEnds) (Ctrl-C stops it): a dict of outcome, solved, "
+        "task::runWeldJob on robot's chain (RobotModel::toolChainEnds) (Ctrl-C stops it): a dict of outcome, solved, "
         "where, status, fields (as json.loads of task::weldJson has them), samples and points arrays, native.");
   w.def("search_placement", &searchPlacement, "robot"_a, "program"_a, "is_text"_a, "source"_a, "cell"_a, "base"_a,
         "tip"_a, "home"_a, "tool"_a, "payload"_a, "status"_a, "ptp_override"_a, "grid"_a, "threads"_a, "progress"_a,

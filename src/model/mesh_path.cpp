@@ -80,9 +80,13 @@ MeshPlace meshPlace(const std::string& name, const MeshSearch& s) {
       m.candidates.push_back(folder / rest);
       m.roots.push_back(folder);
     }
-    m.not_found = m.candidates.empty() ? "is not found: no folder for package '" + pkg +
-                                             "' (the URDF's folder or one or two above it named so, or --package-path)"
-                                       : "is not found in package '" + pkg + "'";
+    std::string where;
+    for (const fs::path& c : m.candidates) where += (where.empty() ? "" : ", ") + c.lexically_normal().string();
+    m.not_found = m.candidates.empty()
+                      ? "is not found: no folder for package '" + pkg +
+                            "' (looked for as the URDF's folder or one or two above it named so, then as DIR/PKG or "
+                            "DIR itself for each --package-path DIR and each $ROS_PACKAGE_PATH entry)"
+                      : "is not found in package '" + pkg + "' (looked for: " + where + ")";
     return m;
   }
   m.candidates.push_back(name.rfind("file://", 0) == 0 ? fs::path(name.substr(7)) : s.model_dir / name);

@@ -111,6 +111,10 @@ KinematicChain RobotModel::chain(const std::string& base, const std::string& tip
   return kc;
 }
 
+RobotModel::ChainEnds RobotModel::toolChainEnds(const std::string& base, const std::string& tip) const {
+  return defaultChainEnds(base, tip.empty() && findLink("flange") ? "flange" : tip);
+}
+
 RobotModel::ChainEnds RobotModel::defaultChainEnds(const std::string& base, const std::string& tip) const {
   ChainEnds e;
   e.base = !base.empty() ? base : findLink("base_link") ? "base_link" : root_link_;

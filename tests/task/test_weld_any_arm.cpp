@@ -107,11 +107,11 @@ TEST(CellFile, HasNoPointsAndReplacesTheProgramsCell) {
 
 TEST(WeldDefaults, ChainEndsTakeTheFlangeWhereThereIsOne) {
   const RobotModel kr16 = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
-  EXPECT_EQ(task::weldChainEnds(kr16).tip, "flange");
-  EXPECT_EQ(task::weldChainEnds(kr16).base, "base_link");
-  EXPECT_EQ(task::weldChainEnds(kr16, "", "tool0").tip, "tool0");
-  EXPECT_EQ(task::weldChainEnds(RobotModel::fromFile(thirdParty("fanuc_m10ia.urdf"))).tip, "flange");
-  EXPECT_EQ(task::weldChainEnds(RobotModel::fromFile(thirdParty("abb_irb2400.urdf"))).tip, "tool0");  // no flange
+  EXPECT_EQ(kr16.toolChainEnds().tip, "flange");
+  EXPECT_EQ(kr16.toolChainEnds().base, "base_link");
+  EXPECT_EQ(kr16.toolChainEnds("", "tool0").tip, "tool0");
+  EXPECT_EQ(RobotModel::fromFile(thirdParty("fanuc_m10ia.urdf")).toolChainEnds().tip, "flange");
+  EXPECT_EQ(RobotModel::fromFile(thirdParty("abb_irb2400.urdf")).toolChainEnds().tip, "tool0");  // no flange
 }
 
 TEST(WeldDefaults, HomeIsKukasOnAKukaArmAndZeroElsewhere) {
@@ -158,7 +158,7 @@ TEST_P(ThirdPartyWeld, ThePaperProgramRunsPlacedInTheArmsReach) {
   const task::WeldProgram program =
       task::withCell(task::paperProgram(), task::loadCellFile(thirdParty(std::string("weld/") + arm.cell)));
   const RobotModel model = RobotModel::fromFile(program.robot.model);
-  const auto ends = task::weldChainEnds(model, program.robot.base, program.robot.tip);
+  const auto ends = model.toolChainEnds(program.robot.base, program.robot.tip);
   EXPECT_EQ(ends.tip, arm.tip);
   const KinematicChain chain = model.chain(ends.base, ends.tip);
   task::WeldCell cell = task::defaultWeldCell(chain);

@@ -36,17 +36,29 @@ std::string resolveModel(const std::string& arg) {
                    (bare_name ? " (nor a built-in model: kr16ks, kr6)" : std::string()));
 }
 
-LoadedChain loadChain(const std::string& model_arg, const std::string& base, const std::string& tip) {
+namespace {
+
+LoadedChain loadChainOf(const std::string& model_arg, const std::string& base, const std::string& tip, bool tool) {
   LoadedChain l;
   l.path = resolveModel(model_arg);
   const std::string text = readInput(l.path, kUrdfCap, "MODEL");
   try {
     l.model = std::make_unique<RobotModel>(RobotModel::fromString(text, l.path));
-    l.chain = l.model->defaultChain(base, tip);
+    l.chain = l.model->defaultChain(base, tool ? l.model->toolChainEnds(base, tip).tip : tip);
   } catch (const ModelError& e) {
     throw UsageError(e.what());
   }
   return l;
+}
+
+}  // namespace
+
+LoadedChain loadChain(const std::string& model_arg, const std::string& base, const std::string& tip) {
+  return loadChainOf(model_arg, base, tip, false);
+}
+
+LoadedChain loadToolChain(const std::string& model_arg, const std::string& base, const std::string& tip) {
+  return loadChainOf(model_arg, base, tip, true);
 }
 
 void refuseBadCollisionInput(const std::string& path) {

@@ -46,6 +46,10 @@ struct LoadedChain {
 /// \throws UsageError with the loader's message (file and element) on any model error.
 LoadedChain loadChain(const std::string& model_arg, const std::string& base, const std::string& tip);
 
+/// As loadChain, for a chain that carries a tool or a payload (weld, trajectory, dynamics): an empty tip is
+/// "flange" when the model has that link (RobotModel::toolChainEnds), else as loadChain's.
+LoadedChain loadToolChain(const std::string& model_arg, const std::string& base, const std::string& tip);
+
 /// Before a collision check of the model at \p path (resolved): a number that is not finite anywhere in it
 /// (urdfdom leaves out a <collision> whose origin has one) or a collision mesh that cannot be read is a usage
 /// error naming the element, as the validator's xml.non_finite and collision.* errors say it.

@@ -17,8 +17,8 @@ namespace {
 struct DynamicsArgs {
   std::string model;
   std::string joints, qd, qdd;
-  std::string base = "base_link";
-  std::string tip = "flange";
+  std::string base;  // empty: base_link or the root
+  std::string tip;   // empty: flange, else tool0 or the end of the serial chain (loadToolChain)
   double payload = 0;
   std::string payload_cog = "0,0,0";
   bool degrees = false;
@@ -40,7 +40,7 @@ report::DynamicsInput parseInput(const DynamicsArgs& a, unsigned n) {
 }
 
 int runDynamics(const DynamicsArgs& a) {
-  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
+  const LoadedChain loaded = loadToolChain(a.model, a.base, a.tip);
   const report::DynamicsInput in = parseInput(a, loaded.chain.dof());
   warnJointUnits("kuka-kdl dynamics", "--joints", model::UnitCheck(loaded.chain), in.q, a.degrees);
   if (const std::string w = dynamics::masslessWarning(loaded.chain); !w.empty())
@@ -67,8 +67,10 @@ Action addDynamicsCommand(CLI::App& app) {
   addDeprecatedAlias(sub, "--q", joints, args->joints);
   sub->add_option("--qd", args->qd, "joint velocities (rad/s, or deg/s); default 0");
   sub->add_option("--qdd", args->qdd, "joint accelerations (rad/s², or deg/s²); default 0");
-  sub->add_option("--base", args->base, "base link of the chain")->capture_default_str();
-  sub->add_option("--tip", args->tip, "tip link of the chain (the payload is fixed to it)")->capture_default_str();
+  sub->add_option("--base", args->base, "base link of the chain; default: base_link, else the root");
+  sub->add_option("--tip", args->tip,
+                  "tip link of the chain (the payload is fixed to it); default: flange, else tool0 or the end of the "
+                  "serial chain");
   sub->add_option("--payload", args->payload, "payload mass at the tip (kg)")->check(finiteNumber());
   sub->add_option("--payload-cog", args->payload_cog, "payload centre of mass in the tip frame (m)")
       ->capture_default_str();

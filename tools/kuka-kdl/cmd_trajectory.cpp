@@ -20,8 +20,8 @@ namespace {
 
 struct TrajectoryArgs {
   std::string model;
-  std::string base = "base_link";
-  std::string tip = "flange";
+  std::string base;  // empty: base_link or the root
+  std::string tip;   // empty: flange, else tool0 or the end of the serial chain (loadToolChain)
   std::string from = "1.1,-0.4,1.5";
   std::string to = "-0.2,0.3,1.7";
   std::string rpy = "0,0,0";
@@ -67,7 +67,7 @@ task::StudyOptions studyOptions(const TrajectoryArgs& a) {
 }
 
 int runTrajectory(const TrajectoryArgs& a) {
-  const LoadedChain loaded = loadChain(a.model, a.base, a.tip);
+  const LoadedChain loaded = loadToolChain(a.model, a.base, a.tip);
   const task::StudyOptions o = studyOptions(a);
   // The default folder's name comes from the URDF: only safe characters of it reach the path.
   const std::string dir = a.out.empty() ? "trajectory_" + safeFileName(loaded.model->name()) : a.out;
@@ -111,8 +111,9 @@ Action addTrajectoryCommand(CLI::App& app) {
   auto args = std::make_shared<TrajectoryArgs>();
   CLI::App* sub = app.add_subcommand("trajectory", "The chapter's trajectory torque study and kinematic control");
   sub->add_option("MODEL", args->model, "URDF file, '-' for stdin, or a built-in model (kr16ks, kr6)")->required();
-  sub->add_option("--base", args->base, "base link of the chain")->capture_default_str();
-  sub->add_option("--tip", args->tip, "tip link (the payload is fixed to it)")->capture_default_str();
+  sub->add_option("--base", args->base, "base link of the chain; default: base_link, else the root");
+  sub->add_option("--tip", args->tip,
+                  "tip link (the payload is fixed to it); default: flange, else tool0 or the end of the serial chain");
   sub->add_option("--from", args->from, "path start x,y,z (m)")->capture_default_str();
   sub->add_option("--to", args->to, "path end x,y,z (m)")->capture_default_str();
   sub->add_option("--rpy", args->rpy, "fixed tip orientation roll,pitch,yaw (rad, or deg with --deg)")

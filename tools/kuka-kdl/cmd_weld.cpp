@@ -113,21 +113,12 @@ void checkHome(const WeldArgs& a, const task::WeldProgram& program, const Loaded
 }
 
 // The chain: --robot, else the cell's robot:, else kr16ks; its ends --base/--tip, else the cell's, else
-// task::weldChainEnds (flange when the model has it).
+// loadToolChain (flange when the model has it).
 LoadedChain weldChain(const WeldArgs& a, const task::WeldProgram& program) {
   const task::CellRobot& r = program.robot;
   const std::string robot = !a.robot.empty() ? a.robot : !r.model.empty() ? r.model : "kr16ks";
   const std::string base = !a.base.empty() ? a.base : r.base, tip = !a.tip.empty() ? a.tip : r.tip;
-  LoadedChain loaded = loadChain(robot, base, tip.empty() ? "" : tip);
-  if (tip.empty()) {
-    const auto ends = task::weldChainEnds(*loaded.model, base, "");
-    try {
-      if (ends.tip != loaded.chain.tip) loaded.chain = loaded.model->chain(ends.base, ends.tip);
-    } catch (const ModelError& e) {
-      throw UsageError(e.what());
-    }
-  }
-  return loaded;
+  return loadToolChain(robot, base, tip);
 }
 
 task::WeldCell weldCell(const WeldArgs& a, const task::WeldProgram& program, const LoadedChain& loaded) {
@@ -328,9 +319,13 @@ Action addWeldCommand(CLI::App& app) {
                   "home:, else KUKA's 0,-90,90,0,0,0 deg on a KUKA arm, else 0 (or mid-range) per axis");
   sub->add_flag("--deg", args->degrees, "--home is in degrees");
   sub->add_option("--placement", args->placement,
-                  "workpiece (task) frame in base_link as KUKA BASE X,Y,Z,A,B,C (mm, deg); default: docs/welding.md");
-  sub->add_option("--tool", args->tool, "torch TCP in the flange frame as KUKA TOOL X,Y,Z,A,B,C (mm, deg)");
-  sub->add_option("--payload", args->payload, "torch mass at the flange (kg); default 4")->check(finiteNumber());
+                  "workpiece (task) frame in the base as KUKA BASE X,Y,Z,A,B,C (mm, deg); default: the cell's "
+                  "placement:, else docs/welding.md");
+  sub->add_option("--tool", args->tool,
+                  "torch TCP in the tip frame as KUKA TOOL X,Y,Z,A,B,C (mm, deg); default: the cell's tool:, else "
+                  "the 22 deg torch");
+  sub->add_option("--payload", args->payload, "torch mass at the tip (kg); default: the cell's payload:, else 4")
+      ->check(finiteNumber());
   sub->add_option("--status", args->status, "KUKA Status for every point (0..7); default: the one with most margin")
       ->check(CLI::Range(0, 7));
   sub->add_option("--dt", args->dt, "path sample period (s)")->capture_default_str()->check(finiteNumber());

@@ -24,22 +24,6 @@ std::string mib(std::uintmax_t bytes) {
   return std::to_string((bytes + kMiB - 1) / kMiB) + " MiB";
 }
 
-// Why a mesh was not found, with where it was looked for: a package:// name's folders (or, when there was
-// none, where a package folder is looked for), a relative name's path beside the URDF.
-std::string notFound(const std::string& name, const model::MeshPlace& place) {
-  const std::string no_folder = "(the URDF's folder or one or two above it named so, or --package-path)";
-  std::string note = place.not_found;
-  const std::size_t at = note.find(no_folder);
-  if (at != std::string::npos)
-    return note.replace(at, no_folder.size(),
-                        "(looked for as the URDF's folder or one or two above it named so, then as DIR/PKG or DIR "
-                        "itself for each --package-path DIR and each $ROS_PACKAGE_PATH entry)");
-  std::string where;
-  for (const fs::path& c : place.candidates) where += (where.empty() ? "" : ", ") + c.lexically_normal().string();
-  if (name.rfind("package://", 0) == 0 && !where.empty()) note += " (looked for: " + where + ")";
-  return note;
-}
-
 // One mesh file read for the page, once per real path (later spellings refer to the first).
 struct MeshReader {
   const model::MeshSearch& roots;
@@ -83,7 +67,7 @@ view::MeshFile MeshReader::read(const std::string& name) {
     first_name.emplace(real.string(), name);
     return readReal(name, real, out);
   }
-  m.note = notFound(name, place);
+  m.note = place.not_found;
   return m;
 }
 

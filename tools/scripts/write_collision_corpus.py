@@ -19,28 +19,17 @@ at the recorded commit (git must be installed), then checks them.
 Standard library only; re-running it gives byte-identical files.
 Usage: python3 tools/scripts/write_collision_corpus.py [--out DIR] [--check] [--copy-meshes-from GIT_DIR]
 """
-import argparse
 import collections
-import hashlib
-import importlib.util
 import os
-import subprocess
 import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ beside the scripts
+import corpus_files  # noqa: E402  (tools/scripts/corpus_files.py)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 Mesh = collections.namedtuple('Mesh', 'link path sha256')  # path: in the source repository
 Pair = collections.namedtuple('Pair', 'link1 link2 reason')
-
-
-def third_party_arm(name):
-    """The arm `name` of write_third_party_corpus.py: one transcription of the kinematic numbers."""
-    sys.dont_write_bytecode = True  # no __pycache__ beside the scripts
-    spec = importlib.util.spec_from_file_location('write_third_party_corpus',
-                                                  os.path.join(HERE, 'write_third_party_corpus.py'))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module, next(arm for arm in module.ARMS if arm['file'] == name)
 
 
 FANUC_REPO = 'ros-industrial/fanuc'
@@ -86,7 +75,7 @@ COLLISION_ARMS = [
 
 
 def urdf_text(collision_arm):
-    module, arm = third_party_arm(collision_arm['name'])
+    module, arm = corpus_files.third_party_arm(collision_arm['name'])
     krepo, kpath, kcommit = arm['source']
     meshes = {m.link: m for m in collision_arm['meshes']}
     out = ['<?xml version="1.0"?>',
@@ -131,81 +120,19 @@ def texts():
 def copy_meshes(out, git_dir):
     """Extracts each arm's collision meshes from the git repository at git_dir at the recorded commit."""
     for arm in COLLISION_ARMS:
-        folder = os.path.join(out, arm['name'], 'meshes')
-        os.makedirs(folder, exist_ok=True)
         for m in arm['meshes']:
-            blob = subprocess.run(['git', '--git-dir', git_dir, 'show', f'{arm["commit"]}:{m.path}'],
-                                  check=True, stdout=subprocess.PIPE).stdout
-            with open(os.path.join(folder, m.link + '.stl'), 'wb') as f:
-                f.write(blob)
+            corpus_files.extract(git_dir, arm['commit'], m.path, os.path.join(out, arm['name'], 'meshes', m.link + '.stl'))
 
 
-def mesh_problems(out):
-    """The meshes missing or not as recorded, and those README.md does not list."""
-    problems = []
-    try:
-        with open(os.path.join(out, 'README.md'), encoding='utf-8') as f:
-            readme = f.read()
-    except FileNotFoundError:
-        readme = ''
-        problems.append('README.md is missing')
-    for arm in COLLISION_ARMS:
-        for m in arm['meshes']:
-            name = os.path.join(arm['name'], 'meshes', m.link + '.stl')
-            try:
-                with open(os.path.join(out, name), 'rb') as f:
-                    digest = hashlib.sha256(f.read()).hexdigest()
-            except FileNotFoundError:
-                problems.append(f'{name} is missing')
-                continue
-            if digest != m.sha256:
-                problems.append(f'{name} has sha256 {digest}, expected {m.sha256}')
-            if m.sha256 not in readme:
-                problems.append(f'README.md does not list the sha256 of {name}')
-    return problems
-
-
-def stale_files(out, files):
-    stale = []
-    for name, text in sorted(files.items()):
-        try:
-            with open(os.path.join(out, name), encoding='utf-8', newline='') as f:
-                if f.read() != text:
-                    stale.append(name)
-        except FileNotFoundError:
-            stale.append(name)
-    return stale
-
-
-def write_files(out, files):
-    for name, text in sorted(files.items()):
-        path = os.path.join(out, name)
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        with open(path, 'w', encoding='utf-8', newline='\n') as f:
-            f.write(text)
+def copied():
+    """The copied meshes: (name in the corpus folder, sha256)."""
+    return [(os.path.join(arm['name'], 'meshes', m.link + '.stl'), m.sha256)
+            for arm in COLLISION_ARMS for m in arm['meshes']]
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--out', default=os.path.join(HERE, '..', '..', 'tests', 'data', 'third_party', 'collision'))
-    ap.add_argument('--check', action='store_true', help='compare with the files on disk, write nothing')
-    ap.add_argument('--copy-meshes-from', metavar='GIT_DIR',
-                    help='extract the meshes from this git repository (a clone of the source) first')
-    args = ap.parse_args()
-    files = texts()
-    if args.check:
-        problems = [f'stale: {name}' for name in stale_files(args.out, files)] + mesh_problems(args.out)
-        for p in problems:
-            print(p, file=sys.stderr)
-        return 1 if problems else 0
-    write_files(args.out, files)
-    if args.copy_meshes_from:
-        copy_meshes(args.out, args.copy_meshes_from)
-    problems = mesh_problems(args.out)
-    for p in problems:
-        print(p, file=sys.stderr)
-    print(f'wrote {len(files)} files to {os.path.normpath(args.out)}')
-    return 1 if problems else 0
+    return corpus_files.run(__doc__.splitlines()[0], os.path.join(HERE, '..', '..', 'tests', 'data', 'third_party',
+                                                                  'collision'), texts, copied, copy_meshes)
 
 
 if __name__ == '__main__':

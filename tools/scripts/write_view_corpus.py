@@ -18,13 +18,12 @@ script does not write them but checks their sha256 (and that README.md lists eac
 Standard library only; re-running it gives byte-identical files.
 Usage: python3 tools/scripts/write_view_corpus.py [--out DIR] [--check] [--copy-meshes-from GIT_DIR]
 """
-import argparse
 import collections
-import hashlib
-import importlib.util
 import os
-import subprocess
 import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ beside the scripts
+import corpus_files  # noqa: E402  (tools/scripts/corpus_files.py)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -54,23 +53,13 @@ MESHES = [
 ]
 
 
-def third_party_arm(name):
-    """The arm `name` of write_third_party_corpus.py: one transcription of the kinematic numbers."""
-    sys.dont_write_bytecode = True  # no __pycache__ beside the scripts
-    spec = importlib.util.spec_from_file_location('write_third_party_corpus',
-                                                  os.path.join(HERE, 'write_third_party_corpus.py'))
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module, next(arm for arm in module.ARMS if arm['file'] == name)
-
-
 def mesh_file(link):
     """The mesh's path in the corpus folder (and, after the package name, in the repository)."""
     return os.path.join(PACKAGE, MESH_DIR, link + '.stl')
 
 
 def urdf_text():
-    module, arm = third_party_arm('fanuc_m10ia')
+    module, arm = corpus_files.third_party_arm('fanuc_m10ia')
     krepo, kpath, kcommit = arm['source']
     meshes = {m.link: m for m in MESHES}
     materials = sorted({m.colour for m in MESHES})
@@ -113,75 +102,17 @@ def texts():
 def copy_meshes(out, git_dir):
     """Extracts the meshes from the git repository at git_dir at the recorded commit."""
     for m in MESHES:
-        path = os.path.join(out, mesh_file(m.link))
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        blob = subprocess.run(['git', '--git-dir', git_dir, 'show', f'{FANUC_COMMIT}:{mesh_file(m.link)}'],
-                              check=True, stdout=subprocess.PIPE).stdout
-        with open(path, 'wb') as f:
-            f.write(blob)
+        corpus_files.extract(git_dir, FANUC_COMMIT, mesh_file(m.link), os.path.join(out, mesh_file(m.link)))
 
 
-def mesh_problems(out):
-    """The meshes missing or not as recorded, and those README.md does not list."""
-    problems = []
-    try:
-        with open(os.path.join(out, 'README.md'), encoding='utf-8') as f:
-            readme = f.read()
-    except FileNotFoundError:
-        readme = ''
-        problems.append('README.md is missing')
-    for m in MESHES:
-        name = mesh_file(m.link)
-        try:
-            with open(os.path.join(out, name), 'rb') as f:
-                digest = hashlib.sha256(f.read()).hexdigest()
-        except FileNotFoundError:
-            problems.append(f'{name} is missing')
-            continue
-        if digest != m.sha256:
-            problems.append(f'{name} has sha256 {digest}, expected {m.sha256}')
-        if m.sha256 not in readme:
-            problems.append(f'README.md does not list the sha256 of {name}')
-    return problems
-
-
-def stale_files(out, files):
-    stale = []
-    for name, text in sorted(files.items()):
-        try:
-            with open(os.path.join(out, name), encoding='utf-8', newline='') as f:
-                if f.read() != text:
-                    stale.append(name)
-        except FileNotFoundError:
-            stale.append(name)
-    return stale
+def copied():
+    """The copied meshes: (name in the corpus folder, sha256)."""
+    return [(mesh_file(m.link), m.sha256) for m in MESHES]
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--out', default=os.path.join(HERE, '..', '..', 'tests', 'data', 'third_party', 'view'))
-    ap.add_argument('--check', action='store_true', help='compare with the files on disk, write nothing')
-    ap.add_argument('--copy-meshes-from', metavar='GIT_DIR',
-                    help='extract the meshes from this git repository (a clone of the source) first')
-    args = ap.parse_args()
-    files = texts()
-    if args.check:
-        problems = [f'stale: {name}' for name in stale_files(args.out, files)] + mesh_problems(args.out)
-        for p in problems:
-            print(p, file=sys.stderr)
-        return 1 if problems else 0
-    for name, text in sorted(files.items()):
-        path = os.path.join(args.out, name)
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        with open(path, 'w', encoding='utf-8', newline='\n') as f:
-            f.write(text)
-    if args.copy_meshes_from:
-        copy_meshes(args.out, args.copy_meshes_from)
-    problems = mesh_problems(args.out)
-    for p in problems:
-        print(p, file=sys.stderr)
-    print(f'wrote {len(files)} file(s) to {os.path.normpath(args.out)}')
-    return 1 if problems else 0
+    return corpus_files.run(__doc__.splitlines()[0], os.path.join(HERE, '..', '..', 'tests', 'data', 'third_party',
+                                                                  'view'), texts, copied, copy_meshes)
 
 
 if __name__ == '__main__':

@@ -31,7 +31,7 @@ std::vector<std::string> rosPackagePath();
 struct MeshPlace {
   std::vector<std::filesystem::path> candidates;  ///< the first that exists is the mesh
   std::vector<std::filesystem::path> roots;       ///< the file must lie inside one of these
-  std::string not_found;                          ///< the note when no candidate exists ("is not found …")
+  std::string not_found;  ///< the note when no candidate exists ("is not found …", with where it was looked for)
 };
 
 /// \brief Where mesh \p name may be. package://PKG/REST: REST in the URDF's folder or one of the two above it

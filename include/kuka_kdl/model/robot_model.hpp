@@ -193,6 +193,12 @@ class RobotModel {
   ///        a link: chain() then reports it).
   ChainEnds defaultChainEnds(const std::string& base = "", const std::string& tip = "") const;
 
+  /// \brief The ends of a chain that carries a tool or a payload (kuka-kdl weld, trajectory, dynamics): as
+  ///        defaultChainEnds, but the tip "flange" when none is given and the model has that link (KUKA's and
+  ///        ROS-Industrial's flange frame, x out of the flange: the frame the default torch and payloads are
+  ///        given in).
+  ChainEnds toolChainEnds(const std::string& base = "", const std::string& tip = "") const;
+
   /// \brief The chain between the ends of defaultChainEnds(base, tip): what kuka-kdl and Python's
   ///        RobotModel.chain() take when the user names no end (one function, one message).
   /// \throws ModelError Code::no_chain, element the base link, when no tip is given, the model has no

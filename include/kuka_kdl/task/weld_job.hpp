@@ -71,12 +71,6 @@ WeldCell defaultWeldCell(const KinematicChain& chain);
 ///        into \p cell; the others are left as they are.
 void applyCellRobot(const CellRobot& robot, WeldCell& cell);
 
-/// \brief The chain ends of a weld job when the caller names none: \p base as model::RobotModel::defaultChainEnds
-///        gives it; \p tip as given, else "flange" when the model has that link (KUKA's and ROS-Industrial's
-///        flange frame, x out of the flange: the frame the default torch is given in), else defaultChainEnds'.
-model::RobotModel::ChainEnds weldChainEnds(const model::RobotModel& model, const std::string& base = "",
-                                           const std::string& tip = "");
-
 /// \brief KUKA's HOME {0, −90, 90, 0, 0, 0}° (rad).
 KDL::JntArray kukaHome();
 

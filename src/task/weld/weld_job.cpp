@@ -80,12 +80,6 @@ WeldCell defaultWeldCell(const KinematicChain& kc) {
   return c;
 }
 
-model::RobotModel::ChainEnds weldChainEnds(const model::RobotModel& model, const std::string& base,
-                                           const std::string& tip) {
-  const bool flange = tip.empty() && model.findLink("flange") != nullptr;
-  return model.defaultChainEnds(base, flange ? "flange" : tip);
-}
-
 void applyCellRobot(const CellRobot& r, WeldCell& cell) {
   if (r.tool) cell.tool = *r.tool;
   if (r.placement) cell.placement = *r.placement;

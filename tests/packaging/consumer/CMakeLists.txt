@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(kuka_kdl_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(kuka_kdl 0.10 REQUIRED)
+find_package(kuka_kdl 0.11 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE kuka_kdl::kuka_kdl)
 target_compile_definitions(consumer PRIVATE URDF_DIR="${kuka_kdl_URDF_DIR}")
