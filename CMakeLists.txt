@@ -51,6 +51,7 @@ add_library(kuka_kdl
   src/model/robot_model.cpp
   src/model/urdf_to_kdl.cpp
   src/model/urdf_structure.cpp
+  src/model/urdf_comments.cpp
   src/model/urdf_parse.cpp
   src/model/parse_count.cpp
   src/model/inertia.cpp

@@ -13,7 +13,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -281,104 +280,14 @@ Json meshesJson(const PageInputs& in) {
   return o;
 }
 
-Json assumedJson(const std::vector<AssumedValue>& assumed) {
+Json assumedJson(const std::vector<model::AssumedValue>& assumed) {
   Json a = Json::array();
-  for (const AssumedValue& v : assumed) a.push_back({{"joint", v.joint}, {"quantity", v.quantity}, {"text", v.text}});
+  for (const model::AssumedValue& v : assumed)
+    a.push_back({{"joint", v.joint}, {"quantity", v.quantity}, {"text", v.text}});
   return a;
 }
 
-// The text of a comment with its whitespace collapsed.
-std::string collapsed(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    const bool space = std::isspace(static_cast<unsigned char>(c)) != 0;
-    if (space && (out.empty() || out.back() == ' ')) continue;
-    out += space ? ' ' : c;
-  }
-  while (!out.empty() && out.back() == ' ') out.pop_back();
-  return out;
-}
-
-// The sentence of \p comment that holds \p at: from after the last ". " (any white space after the full stop)
-// or ";" before it to the next, whitespace collapsed.
-std::string sentenceAt(const std::string& comment, std::size_t at) {
-  const auto ends = [&](std::size_t i) {
-    return comment[i] == ';' || (comment[i] == '.' && (i + 1 == comment.size() ||
-                                                       std::isspace(static_cast<unsigned char>(comment[i + 1])) != 0));
-  };
-  std::size_t begin = 0;
-  for (std::size_t i = 0; i < at; ++i)
-    if (ends(i)) begin = i + 1;
-  std::size_t end = comment.size();
-  for (std::size_t i = at; i < comment.size(); ++i)
-    if (ends(i)) {
-      end = i + 1;
-      break;
-    }
-  return collapsed(comment.substr(begin, end - begin));
-}
-
-// The word before \p at in \p text (letters only), lower case.
-std::string wordBefore(const std::string& text, std::size_t at) {
-  std::size_t end = at;
-  while (end > 0 && text[end - 1] == ' ') --end;
-  std::size_t begin = end;
-  while (begin > 0 && std::isalpha(static_cast<unsigned char>(text[begin - 1]))) --begin;
-  std::string w = text.substr(begin, end - begin);
-  for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return w;
-}
-
-// The name="..." of the element starting at \p at, or empty.
-std::string nameAttribute(const std::string& text, std::size_t at, std::size_t end) {
-  std::size_t i = text.find("name", at);
-  while (i != std::string::npos && i < end) {
-    std::size_t k = text.find_first_not_of(" \t\r\n", i + 4);
-    if (k != std::string::npos && text[k] == '=') {
-      k = text.find_first_not_of(" \t\r\n", k + 1);
-      if (k == std::string::npos || (text[k] != '"' && text[k] != '\'')) return "";
-      const std::size_t close = text.find(text[k], k + 1);
-      return close == std::string::npos || close > end ? "" : text.substr(k + 1, close - k - 1);
-    }
-    i = text.find("name", i + 4);
-  }
-  return "";
-}
-
-// The first ASSUMED or INFERRED in \p comment from \p from on.
-std::size_t nextMark(const std::string& comment, std::size_t from) {
-  return std::min(comment.find("ASSUMED", from), comment.find("INFERRED", from));
-}
-
-// The joint element that \p at lies in: its name, or empty.
-std::string enclosingJoint(const std::string& text, std::size_t at) {
-  const std::size_t open = text.rfind("<joint", at);
-  if (open == std::string::npos) return "";
-  const std::size_t close = text.find("</joint>", open);
-  const std::size_t tag_end = text.find('>', open);
-  if (close == std::string::npos || close < at || tag_end == std::string::npos || text[tag_end - 1] == '/') return "";
-  return nameAttribute(text, open, tag_end);
-}
-
 }  // namespace
-
-std::vector<AssumedValue> assumedValues(const std::string& text) {
-  std::vector<AssumedValue> out;
-  for (std::size_t open = text.find("<!--"); open != std::string::npos; open = text.find("<!--", open + 4)) {
-    const std::size_t close = text.find("-->", open + 4);
-    if (close == std::string::npos) break;
-    const std::string comment = text.substr(open + 4, close - open - 4);
-    for (std::size_t at = nextMark(comment, 0); at != std::string::npos; at = nextMark(comment, at + 1)) {
-      AssumedValue v;
-      v.joint = enclosingJoint(text, open);
-      v.quantity = v.joint.empty() ? "" : wordBefore(comment, at);
-      v.text = sentenceAt(comment, at);
-      out.push_back(std::move(v));
-    }
-    open = close;
-  }
-  return out;
-}
 
 std::vector<std::string> meshFilenames(const model::RobotModel& model) {
   std::vector<std::string> names;

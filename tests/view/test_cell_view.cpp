@@ -120,8 +120,8 @@ TEST(ViewScene, AssumedValuesAreReadFromTheComments) {
   <joint name="j2" type="fixed"/><!-- velocity ASSUMED after j2 -->
   <joint name="j3"><!-- assumed in lower case; nothing here --></joint>
   <joint name="j4"><!-- lower INFERRED from a drawing --></joint>
-  <!-- unterminated ASSUMED)";
-  const std::vector<view::AssumedValue> a = view::assumedValues(text);
+</robot>)";
+  const std::vector<kuka_kdl::model::AssumedValue> a = kuka_kdl::model::assumedValues(text);
   ASSERT_EQ(a.size(), 4u);
   EXPECT_EQ(a[3].joint, "j4");
   EXPECT_EQ(a[3].quantity, "lower");
@@ -134,18 +134,18 @@ TEST(ViewScene, AssumedValuesAreReadFromTheComments) {
   EXPECT_EQ(a[1].text, "effort ASSUMED (README)");
   EXPECT_EQ(a[2].joint, "");  // after a self-closing joint: the model's
   EXPECT_EQ(a[2].text, "velocity ASSUMED after j2");
-  EXPECT_TRUE(view::assumedValues("").empty());
-  EXPECT_TRUE(view::assumedValues("<!--").empty());
+  EXPECT_TRUE(kuka_kdl::model::assumedValues("").empty());
+  EXPECT_TRUE(kuka_kdl::model::assumedValues("<robot><!-- unterminated ASSUMED").empty());  // not XML: nothing
   // The shipped models: every axis' effort, and the KR 16 KS base column.
   std::ifstream file(KUKA_KDL_URDF_DIR "/kr16ks.urdf");
   std::stringstream urdf;
   urdf << file.rdbuf();
-  const std::vector<view::AssumedValue> k = view::assumedValues(urdf.str());
+  const std::vector<kuka_kdl::model::AssumedValue> k = kuka_kdl::model::assumedValues(urdf.str());
   std::vector<std::string> effort;
-  for (const view::AssumedValue& v : k)
+  for (const kuka_kdl::model::AssumedValue& v : k)
     if (v.quantity == "effort") effort.push_back(v.joint);
   EXPECT_EQ(effort, (std::vector<std::string>{"a1", "a2", "a3", "a4", "a5", "a6"}));
-  EXPECT_TRUE(std::any_of(k.begin(), k.end(), [](const view::AssumedValue& v) {
+  EXPECT_TRUE(std::any_of(k.begin(), k.end(), [](const kuka_kdl::model::AssumedValue& v) {
     return v.joint.empty() && v.text.find("base column (c1, a1) is ASSUMED") != std::string::npos;
   }));
   // In the scene: the page's "assumed" list, and each joint's effort limit.

@@ -170,7 +170,7 @@ std::string viewPage(const LoadedChain& loaded, const std::vector<double>& joint
   in.report = report;
   if (loaded.path != "-") {  // the model's own ASSUMED notes (stdin cannot be read twice)
     try {
-      in.assumed = view::assumedValues(readInput(loaded.path, kUrdfCap, "MODEL"));
+      in.assumed = model::assumedValues(readInput(loaded.path, kUrdfCap, "MODEL"));
     } catch (const UsageError&) {
       // the model was read a moment ago: a file gone since leaves the page without the notes
     }

@@ -14,6 +14,7 @@
 #include <kuka_kdl/collision/collision_model.hpp>
 #include <kuka_kdl/core/error.hpp>
 #include <kuka_kdl/model/robot_model.hpp>
+#include <kuka_kdl/model/urdf_comments.hpp>
 #include <kuka_kdl/task/trajectory_study.hpp>
 #include <kuka_kdl/task/weld_job.hpp>
 #include <kuka_kdl/validation/report.hpp>
@@ -160,20 +161,6 @@ struct MeshFile {
 ///        STL ("solid" first, with facet and vertex lines) or XML whose root element is COLLADA.
 std::string meshProblem(const std::string& format, const std::string& bytes);
 
-/// \brief A value the URDF's own comments call ASSUMED or INFERRED (the shipped kr16ks and kr6 say so of
-///        their effort limits, the KR 16 KS base column, the KR 6's c4 and wrist speeds): the page marks it
-///        where it shows it.
-struct AssumedValue {
-  std::string joint;     ///< the joint whose element holds the comment, or empty (a comment about the model)
-  std::string quantity;  ///< the word before the mark in a joint's comment ("effort"), or empty
-  std::string text;      ///< the comment's sentence that holds the mark, whitespace collapsed
-};
-
-/// \brief The values that the XML comments of \p urdf_text call ASSUMED or INFERRED (upper case): one per
-///        mark, in document order; a comment inside a <joint> element is that joint's.
-///        Never throws: text that is not XML gives what its comments say, or nothing.
-std::vector<AssumedValue> assumedValues(const std::string& urdf_text);
-
 /// \brief What the page shows.
 struct PageInputs {
   const model::RobotModel* model = nullptr;      ///< required
@@ -182,7 +169,7 @@ struct PageInputs {
   std::optional<PathView> path;
   std::optional<StateCollisionsView> state_collisions;  ///< the check of \c joints (stateCollisions), if made
   const validation::Report* report = nullptr;           ///< the validator's findings, if any
-  std::vector<AssumedValue> assumed;                    ///< the model's ASSUMED values (assumedValues), if known
+  std::vector<model::AssumedValue> assumed;             ///< the model's ASSUMED values (model::assumedValues), if known
   std::map<std::string, MeshFile> meshes;               ///< by the filename as written in the URDF
   std::string three_js;                                 ///< three.min.js (Debian libjs-three), required
   std::string orbit_controls_js;                        ///< examples/js/controls/OrbitControls.js, required
