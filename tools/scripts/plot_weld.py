@@ -13,6 +13,7 @@ what each figure says (plot_common.describe).
 """
 import itertools
 import math
+import re
 import os
 
 from plot_common import assumed, assumed_suffix, note_assumed, output_dir, pyplot, read_json, read_samples, run, save
@@ -80,8 +81,8 @@ def main(argv):
             label = limit_label
             for key in limit_key:
                 value = j.get(key)
-                if value is None or not math.isfinite(value):
-                    continue
+                if value is None or not math.isfinite(value) or (key not in ("lower", "upper") and value <= 0):
+                    continue  # a speed or effort limit of 0 is a URDF that gives none
                 for s in ((1,) if key in ("lower", "upper") else (1, -1)):
                     ax.axhline(s * scale * value, color="r", lw=0.7, ls="--", label=label)
                     label = None  # one legend entry per panel
@@ -89,7 +90,7 @@ def main(argv):
                 ax.legend(loc="upper right", fontsize=6)
             for ts, label in stops:
                 ax.axvline(ts, color="0.8", lw=0.5)
-            ax.set_title(j["name"].upper(), fontsize=9)
+            ax.set_title(j["name"].upper() if re.fullmatch(r"a\d", j["name"]) else j["name"], fontsize=9)  # A1..A6
             ax.set_ylabel(unit)
             ax.grid(alpha=0.3)
         top = axes[0][0]
@@ -110,9 +111,10 @@ def main(argv):
           f"{robot} weld job: joint speeds (limits dashed)")
     effort = assumed_suffix("effort limit", "effort_limits", assumptions)
     torch = assumed_suffix(f"{summary.get('payload_kg', 0)} kg torch", "payload", assumptions)
+    limits = ("no effort limits in the URDF" if not any((j.get("effort_limit") or 0) > 0 for j in joints)
+              else "effort limits dashed, assumed" if "effort_limits" in assumptions else "effort limits dashed")
     panel("tau_", 1, "N·m", ("effort_limit",), effort, "weld_torques.png",
-          f"{robot} weld job: joint torques by RNE with {torch} "
-          f"({'effort limits dashed, assumed' if 'effort_limits' in assumptions else 'effort limits dashed'})")
+          f"{robot} weld job: joint torques by RNE with {torch} ({limits})")
 
     tool_path(plt, rows, summary, robot, os.path.join(out, "weld_tool_path.png"))
     return 0
