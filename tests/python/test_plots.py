@@ -122,3 +122,17 @@ def test_describe_is_only_an_option_after_the_folder(tmp_path):
     p = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plot_reach.py"), "--describe"], capture_output=True,
                        text=True, timeout=60)
     assert p.returncode == 2 and "usage: plot_reach.py DIR [--describe]" in p.stderr
+
+
+def test_an_arm_without_effort_limits_gets_no_limit_line_at_zero(tmp_path):
+    # The ABB IRB 2400's URDF gives effort="0" (none): no dashed line at 0 N·m, the title says why; its joint
+    # names as the URDF spells them.
+    out = tmp_path / "abb"
+    cell = os.path.join(SOURCE_DIR, "tests", "data", "third_party", "weld", "abb_irb2400.cell")
+    cli("weld", "--cell", cell, "--dt", "0.05", "--out", out, "--no-plot", "--no-collisions", check=0)
+    torques = describe("plot_weld.py", out)["weld_torques.png"]
+    assert "no effort limits in the URDF" in torques["title"]
+    assert all(not ax["legend"] for ax in torques["axes"]), torques["axes"]
+    assert [ax["title"] for ax in torques["axes"]] == [f"joint_{i}" for i in range(1, 7)]
+    speeds = describe("plot_weld.py", out)["weld_speeds.png"]
+    assert all(ax["legend"] == ["speed limit"] for ax in speeds["axes"])  # its speed limits are given
