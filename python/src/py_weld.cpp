@@ -67,11 +67,8 @@ task::WeldCell weldCell(const std::string& who, const task::WeldProgram& program
                         py::handle home, py::handle placement, py::handle tool, py::handle payload, py::handle status,
                         double dt, double ptp_override) {
   task::WeldCell cell = task::defaultWeldCell(chain);
-  task::applyCellRobot(program.robot, cell);
-  if (!program.robot.home_deg.empty() && program.robot.home_deg.size() != chain.dof())
-    throw py::value_error(who + ": " + program.robot.source + ":" + std::to_string(program.robot.line("home")) +
-                          ": home: " + std::to_string(program.robot.home_deg.size()) + " values for the " +
-                          std::to_string(chain.dof()) + " joints of " + chain.base + " -> " + chain.tip);
+  if (const core::Result r = task::applyCellRobot(program.robot, chain, cell); !r)
+    throw py::value_error(who + ": " + r.message);
   if (!home.is_none()) {
     const DoubleArray q = toDoubleArray(home, who + ": home");
     if (q.ndim() != 1 || q.shape(0) != static_cast<py::ssize_t>(chain.dof()))

@@ -162,7 +162,7 @@ TEST_P(ThirdPartyWeld, ThePaperProgramRunsPlacedInTheArmsReach) {
   EXPECT_EQ(ends.tip, arm.tip);
   const KinematicChain chain = model.chain(ends.base, ends.tip);
   task::WeldCell cell = task::defaultWeldCell(chain);
-  task::applyCellRobot(program.robot, cell);
+  ASSERT_TRUE(task::applyCellRobot(program.robot, chain, cell));
   cell.dt = 0.05;  // a fifth of the CLI's samples: the M-10iA's mesh distances take about 2 ms a sample
   collision::MeshOptions meshes;
   meshes.urdf_path = program.robot.model;

@@ -123,13 +123,8 @@ LoadedChain weldChain(const WeldArgs& a, const task::WeldProgram& program) {
 
 task::WeldCell weldCell(const WeldArgs& a, const task::WeldProgram& program, const LoadedChain& loaded) {
   task::WeldCell cell = task::defaultWeldCell(loaded.chain);
-  task::applyCellRobot(program.robot, cell);
-  const unsigned dof = loaded.chain.dof();
-  if (!program.robot.home_deg.empty() && program.robot.home_deg.size() != dof)
-    throw UsageError(cellLine(program, "home") + "home: " + std::to_string(program.robot.home_deg.size()) +
-                     " values for the " + std::to_string(dof) + " joints of " + loaded.chain.base + " -> " +
-                     loaded.chain.tip);
-  if (!a.home.empty()) cell.home = parseJointValues(a.home, "--home", dof, a.degrees);
+  if (const core::Result r = task::applyCellRobot(program.robot, loaded.chain, cell); !r) throw UsageError(r.message);
+  if (!a.home.empty()) cell.home = parseJointValues(a.home, "--home", loaded.chain.dof(), a.degrees);
   if (!a.placement.empty()) cell.placement = kukaFrame(a.placement, "--placement");
   if (!a.tool.empty()) cell.tool = kukaFrame(a.tool, "--tool");
   if (a.payload) cell.payload = *a.payload;

@@ -68,8 +68,10 @@ WeldCell defaultWeldCell();
 WeldCell defaultWeldCell(const KinematicChain& chain);
 
 /// \brief The fields \p robot sets (tool, placement, payload and its centre of mass, HOME from degrees) written
-///        into \p cell; the others are left as they are.
-void applyCellRobot(const CellRobot& robot, WeldCell& cell);
+///        into \p cell; the others are left as they are. invalid_input (where "cell.home", \p cell.home left as
+///        it was) for a home: line whose number of values is not \p chain's joints: "SOURCE:LINE: home: 5 values
+///        for the 6 joints of base_link -> flange".
+core::Result applyCellRobot(const CellRobot& robot, const KinematicChain& chain, WeldCell& cell);
 
 /// \brief KUKA's HOME {0, −90, 90, 0, 0, 0}° (rad).
 KDL::JntArray kukaHome();

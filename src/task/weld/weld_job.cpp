@@ -80,15 +80,22 @@ WeldCell defaultWeldCell(const KinematicChain& kc) {
   return c;
 }
 
-void applyCellRobot(const CellRobot& r, WeldCell& cell) {
+core::Result applyCellRobot(const CellRobot& r, const KinematicChain& kc, WeldCell& cell) {
   if (r.tool) cell.tool = *r.tool;
   if (r.placement) cell.placement = *r.placement;
   if (r.payload) cell.payload = *r.payload;
   if (r.payload_cog) cell.payload_cog = *r.payload_cog;
+  if (!r.home_deg.empty() && r.home_deg.size() != kc.dof())
+    return core::Result::failure(core::Outcome::invalid_input,
+                                 r.source + ":" + std::to_string(r.line("home")) +
+                                     ": home: " + std::to_string(r.home_deg.size()) + " values for the " +
+                                     std::to_string(kc.dof()) + " joints of " + kc.base + " -> " + kc.tip,
+                                 "cell.home");
   if (!r.home_deg.empty()) {
     cell.home.resize(static_cast<unsigned>(r.home_deg.size()));
     for (std::size_t i = 0; i < r.home_deg.size(); ++i) cell.home(static_cast<unsigned>(i)) = r.home_deg[i] * kDeg;
   }
+  return core::Result::success();
 }
 
 core::Result validateWeldCell(const WeldCell& cell) {
