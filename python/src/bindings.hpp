@@ -131,8 +131,12 @@ struct Exceptions {
 /// first row's hints and how many rows have one, attributed to the first caller outside the package.
 /// \p what names the argument ("fk: q"). Raises (error_already_set) when warnings are errors.
 void warnJointUnits(const PyChain& chain, py::handle q, const std::string& what);
-/// The same for targets (m): \p frames (4, 4) or (N, 4, 4) from toMatrixArray.
-void warnTargetUnits(const PyChain& chain, const DoubleArray& frames, const std::string& what);
+/// The same for targets (m): \p frames (4, 4) or (N, 4, 4) from toMatrixArray. With \p codes (one per target,
+/// from a solve of \p frames), only the targets whose code is negative are looked at: a target beyond twice
+/// the reach has no solution (every solution's tip lies within the reach), so the warning is the same, and a
+/// stack of reachable targets costs a pass over its codes instead of over its frames.
+void warnTargetUnits(const PyChain& chain, const DoubleArray& frames, const std::string& what,
+                     const int* codes = nullptr);
 
 /// Raises kuka_kdl.ModelError for \p e (message what(), attributes code, source, element, detail, where).
 [[noreturn]] void raiseModelError(const model::ModelError& e);

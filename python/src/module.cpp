@@ -80,14 +80,14 @@ void warnJointUnits(const PyChain& chain, py::handle q, const std::string& what)
   warnUnits(what + ": " + text + " (np.radians converts degrees)" + rowsNote(first, count, a.ndim() == 2, "row"));
 }
 
-void warnTargetUnits(const PyChain& chain, const DoubleArray& frames, const std::string& what) {
+void warnTargetUnits(const PyChain& chain, const DoubleArray& frames, const std::string& what, const int* codes) {
   if (chain.chain->dof() == 0) return;
   const model::UnitCheck& check = chain.unitCheck();
   const std::size_t n = frames.ndim() == 3 ? static_cast<std::size_t>(frames.shape(0)) : 1;
   std::size_t first = n, count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double* m = frames.data() + 16 * i;
-    if (!check.targetPlausible(KDL::Vector(m[3], m[7], m[11]))) {
+    if ((!codes || codes[i] < 0) && !check.targetPlausible(KDL::Vector(m[3], m[7], m[11]))) {
       first = std::min(first, i);
       ++count;
     }

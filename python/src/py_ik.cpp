@@ -350,19 +350,31 @@ PyBatchOptions batchOptions(const std::string& who, py::handle threads, const st
   return PyBatchOptions{n, simdFromName(simd), std::move(progress), std::move(out)};
 }
 
+// The codes of a stack's solve, one per target; null (check every target) if a progress callback replaced
+// the result's array with one of another size.
+const int* codesFor(const py::array_t<int>& codes, const DoubleArray& targets) {
+  return codes.ndim() == 1 && codes.shape(0) == targets.shape(0) ? codes.data() : nullptr;
+}
+
 py::object solve(PyIkSolver& s, py::handle t, py::handle seed, py::handle threads, const std::string& simd,
                  py::object progress) {
   PyBatchOptions o = batchOptions("solve", threads, simd, std::move(progress));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve: T", &batch);
-  warnTargetUnits(s.chain(), targets, "solve: T");
+  const bool after = batch && s.analytic();  // a stack: its targets checked after the solve, by their codes
+  if (!after) warnTargetUnits(s.chain(), targets, "solve: T");
   if (!seed.is_none()) warnJointUnits(s.chain(), seed, "solve: seed");
   if (!batch) {
     KDL::Frame f;
     framesOf(targets, 0, 1, &f);
     return solveOne(s, f, seed);
   }
-  return solveStack(s, targets, seed, o);
+  py::tuple result = solveStack(s, targets, seed, o);
+  if (after) {
+    const auto codes = result[1].cast<py::array_t<int>>();
+    warnTargetUnits(s.chain(), targets, "solve: T", codesFor(codes, targets));
+  }
+  return result;
 }
 
 py::object solveAll(PyIkSolver& s, py::handle t, py::handle seed, py::handle threads, const std::string& simd,
@@ -371,7 +383,7 @@ py::object solveAll(PyIkSolver& s, py::handle t, py::handle seed, py::handle thr
   PyBatchOptions o = batchOptions("solve_all", threads, simd, std::move(progress), std::move(out));
   bool batch = false;
   const DoubleArray targets = toMatrixArray(t, "solve_all: T", &batch);
-  warnTargetUnits(s.chain(), targets, "solve_all: T");
+  if (!batch) warnTargetUnits(s.chain(), targets, "solve_all: T");
   if (!seed.is_none()) warnJointUnits(s.chain(), seed, "solve_all: seed");
   if (!batch) {
     if (!o.out.is_none()) throw py::value_error("solve_all: out: only for a stack of targets (N, 4, 4)");
@@ -379,7 +391,11 @@ py::object solveAll(PyIkSolver& s, py::handle t, py::handle seed, py::handle thr
     framesOf(targets, 0, 1, &f);
     return py::cast(solveAllOne(s, f, seed));
   }
-  return solveAllStack(s, targets, seed, o);
+  py::object result = solveAllStack(s, targets, seed, o);
+  // A stack's targets checked after the solve, by their codes (warnTargetUnits): no pass over the frames.
+  const auto codes = result.cast<PyIkSolutions&>().code.cast<py::array_t<int>>();
+  warnTargetUnits(s.chain(), targets, "solve_all: T", codesFor(codes, targets));
+  return result;
 }
 
 void bindSolve(py::class_<PyIkSolver>& c) {

@@ -92,6 +92,15 @@ def test_targets_in_millimetres_and_seeds_in_degrees_warn_in_solve_and_solve_all
             call(T[0], seed=HOME_DEG)
         with pytest.warns(kuka_kdl.UnitWarning, match=name + r": seed:"):
             call(T, seed=np.tile(HOME_DEG, (20, 1)))
+    # A stack's targets are checked after the solve, by their codes (those in reach cannot be beyond twice the
+    # reach): the same first target and count when only some are in millimetres, and with several threads.
+    some = T.copy()
+    some[[3, 7], :3, 3] *= 1000
+    for call in (solver.solve, solver.solve_all):
+        for threads in (1, 2):
+            with pytest.warns(kuka_kdl.UnitWarning, match=r"target 3 of the stack; 2 targets have such values") as rec:
+                call(some, threads=threads)
+            assert len(rec) == 1
     with pytest.warns(kuka_kdl.UnitWarning, match=r"solve_status_turn: T: the target is"):
         solver.solve_status_turn(mm[0], 2, 0)
 
