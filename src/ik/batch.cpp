@@ -36,6 +36,7 @@ struct detail::BatchAccess {
     return s.nearestFromBranches(f, seed, b, count, q, level);
   }
   static BranchLimits limits(const Solver& s) noexcept { return s.branchLimits(); }
+  static double wristSigma(const Solver& s) noexcept { return s.wrist_sigma_; }
   static bool inLimits(const Solver& s, const double* q) noexcept {
     bool in = true;
     for (unsigned j = 0; j < 6 && in; ++j) in = !(q[j] < s.q_min_[j] || q[j] > s.q_max_[j]);
@@ -238,6 +239,7 @@ void planFused(Job& job) noexcept {
                    seed_stride};
   else
     job.lane_in = {job.rows.data, job.rows.stride, true, seeds, seed_stride};
+  if (!job.nearest && job.seeds.count <= 1) detail::planFreeWrist(job.plan, seeds, Access::wristSigma(s));
   Out& o = job.lane_out;
   o = Out{};
   o.codes = job.codes;

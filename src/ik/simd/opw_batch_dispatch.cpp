@@ -181,7 +181,25 @@ bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimi
   l.code_singular = ChainIkSolverPos_Analytic::W_SINGULAR;
   l.code_out_of_reach = ChainIkSolverPos_Analytic::E_OUT_OF_REACH;
   l.code_no_solution_in_limits = ChainIkSolverPos_Analytic::E_NO_SOLUTION_IN_LIMITS;
+  l.free_split = false;  // (planFreeWrist)
   return true;
+}
+
+void planFreeWrist(FusedPlan& plan, const double* seed, double wrist_sigma) noexcept {
+  LaneLimits& l = plan.limits;
+  const LaneModel& m = plan.model;
+  static constexpr double kNoSeed[6] = {0, 0, 0, 0, 0, 0};
+  const double* ref = seed ? seed : kNoSeed;  // (chooseFreeJoints' reference)
+  bool ok = l.seed_bound > 0;                 // distanceScale(ref) is 1
+  for (int j = 0; j < 6; ++j) ok = ok && std::abs(ref[j]) < l.seed_bound;
+  for (const int j : {3, 5})  // the lanes' ceil and floor of the lines' range are exact below 2^51
+    ok = ok && std::abs(l.q_min[j]) < 1e6 && std::abs(l.q_max[j]) < 1e6;
+  const double seed4 = seed ? m.sign[3] * seed[3] + m.offset[3] : m.offset[3];  // (canonicalTarget)
+  l.free_split = ok;
+  l.free_c4 = std::cos(seed4), l.free_s4 = std::sin(seed4);
+  l.free_ref4 = ref[3], l.free_ref6 = ref[5];
+  l.wrist_sigma = wrist_sigma;
+  l.a5_sign = m.sign[4], l.a5_offset = m.offset[4];
 }
 
 std::size_t opwFusedBatch(const FusedPlan& plan, const LaneInput& in, const LaneOutput& out, std::size_t begin,

@@ -97,7 +97,8 @@ struct Lanes {
   static V sqrt(V a) noexcept {
 #if defined(__AVX512F__)
     if constexpr (sizeof(V) == 64) {
-      return _mm512_sqrt_pd(a);
+      return __builtin_ia32_sqrtpd512_mask(a, a, static_cast<__mmask8>(0xFF),
+                                           _MM_FROUND_CUR_DIRECTION);  // (as vmax below)
     } else
 #endif
 #if defined(__AVX__)
@@ -120,9 +121,12 @@ struct Lanes {
     return asV(asM(a) & ~asM(splat(-0.0)));
   }
   // x > y ? x : y and x < y ? x : y lane by lane: the semantics of MAXPD and MINPD, one instruction each.
+  // (AVX-512: the builtins with every lane of the mask set, not _mm512_max_pd, whose undefined pass-through
+  // operand GCC 12 reports as uninitialized once it is inlined into some functions.)
   static V vmax(V x, V y) noexcept {
 #if defined(__AVX512F__)
-    if constexpr (sizeof(V) == 64) return _mm512_max_pd(x, y);
+    if constexpr (sizeof(V) == 64)
+      return __builtin_ia32_maxpd512_mask(x, y, x, static_cast<__mmask8>(0xFF), _MM_FROUND_CUR_DIRECTION);
 #endif
 #if defined(__AVX__)
     if constexpr (sizeof(V) == 32) return _mm256_max_pd(x, y);
@@ -134,7 +138,8 @@ struct Lanes {
   }
   static V vmin(V x, V y) noexcept {
 #if defined(__AVX512F__)
-    if constexpr (sizeof(V) == 64) return _mm512_min_pd(x, y);
+    if constexpr (sizeof(V) == 64)
+      return __builtin_ia32_minpd512_mask(x, y, x, static_cast<__mmask8>(0xFF), _MM_FROUND_CUR_DIRECTION);
 #endif
 #if defined(__AVX__)
     if constexpr (sizeof(V) == 32) return _mm256_min_pd(x, y);
@@ -238,6 +243,7 @@ struct Block {
   M pos_ok[2];      // shoulder sh reaches
   bool active[2];   // some lane that is solved here needs shoulder sh (else its work is skipped)
   M sing[4];        // the singularity bits (kLane*) of arm position k, per lane
+  M free[4];        // arm position k's wrist is aligned (A4 free), where the caller takes A4 from the seed
   M shoulder_flag;  // kLaneShoulder or 0, per lane
 };
 
@@ -327,27 +333,41 @@ inline void prepareLanes(const LaneModel& m, Block<V>& b) noexcept {
   b.shoulder_flag = (b.rad < m.tol_singular * scale) & static_cast<std::int64_t>(kLaneShoulder);
 }
 
-// The wrist's atan2 arguments of arm position \p k (opw_kernel.cpp's wristArgs, non-free case).
+// The wrist's atan2 arguments of arm position \p k (opw_kernel.cpp's wristArgs). An aligned wrist (A4 free)
+// takes A4 from the seed, whose cosine and sine are \p free_cs (the same for every lane); without them
+// (null) its lanes are returned as rare.
 template <class V>
 inline typename Lanes<V>::M wristLanes(const LaneModel& m, const V n0[3], const V n1[3], const V* r2, CV<V> u23, int k,
-                                       Block<V>& b) noexcept {
+                                       Block<V>& b, const V* free_cs) noexcept {
+  using L = Lanes<V>;
   const V c = u23.c, s = u23.s;
   const V m00 = c * n0[0] - s * r2[0];
   const V m10 = n1[0], m11 = n1[1], m12 = n1[2];
   const V m20 = s * n0[0] + c * r2[0], m21 = s * n0[1] + c * r2[1], m22 = s * n0[2] + c * r2[2];
-  const V sb = Lanes<V>::sqrt(m10 * m10 + m20 * m20);
+  const V sb = L::sqrt(m10 * m10 + m20 * m20);
   V* y = b.ys + 8 + 3 * k;
   V* x = b.xs + 8 + 3 * k;
   y[0] = m10, x[0] = -m20;
   y[1] = sb, x[1] = m00;
   y[2] = m20 * m12 - m10 * m22, x[2] = m10 * m21 - m20 * m11;
   b.sing[k] = b.sing[k] | ((sb < m.tol_singular) & static_cast<std::int64_t>(kLaneWrist));
-  return ~(sb >= 1e-12);  // A4 free: rare
+  const auto free = ~(sb >= 1e-12);
+  b.free[k] = free_cs ? free : typename L::M{};
+  if (!free_cs) return free;  // rare
+  if (L::any(free)) {
+    const V c4 = free_cs[0], s4 = free_cs[1];
+    y[0] = L::sel(free, s4, y[0]), x[0] = L::sel(free, c4, x[0]);
+    y[1] = L::sel(free, s4 * m10 - c4 * m20, y[1]);
+    y[2] = L::sel(free, -(c4 * m12 + s4 * m22), y[2]), x[2] = L::sel(free, c4 * m11 + s4 * m21, x[2]);
+  }
+  return typename L::M{};
 }
 
-// Stage 2 of opwSolve (shoulderArgs) for shoulder \p sh on all lanes.
+// Stage 2 of opwSolve (shoulderArgs) for shoulder \p sh on all lanes (\p free_cs: as wristLanes). Always
+// inlined: called out of line (GCC 12's choice once it grew), the kernel ran 5 % slower.
 template <class V>
-inline void shoulderLanes(const LaneModel& m, int sh, Block<V>& b) noexcept {
+[[gnu::always_inline]] inline void shoulderLanes(const LaneModel& m, int sh, Block<V>& b,
+                                                 const V* free_cs = nullptr) noexcept {
   using L = Lanes<V>;
   using M = typename L::M;
   const V rr = sh == 0 ? b.rad : -b.rad;
@@ -382,7 +402,7 @@ inline void shoulderLanes(const LaneModel& m, int sh, Block<V>& b) noexcept {
     b.ys[3 + 3 * sh + el] = w2.s, b.xs[3 + 3 * sh + el] = w2.c;
     const CV<V> u23 = w2 * e_phi * upsi_conj * inv;
     b.sing[k] = b.shoulder_flag | ((sphi_abs < m.tol_singular) & static_cast<std::int64_t>(kLaneElbow));
-    rare = rare | wristLanes(m, n0, n1, b.r + 6, u23, k, b);
+    rare = rare | wristLanes(m, n0, n1, b.r + 6, u23, k, b, free_cs);
   }
   b.rare = b.rare | (~b.reject & ok & rare);
 }

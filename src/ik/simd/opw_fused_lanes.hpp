@@ -32,6 +32,14 @@ struct LaneLimits {
   /// |seed| below it for the distance scale 1 (distanceScale); 0: no lane qualifies (limits that large).
   double seed_bound;
   int code_ok, code_singular, code_out_of_reach, code_no_solution_in_limits;
+  /// The aligned wrist (|sin A5| < 1e-12, A4 free) solved in the lanes, as the solver's chooseFreeJoints and
+  /// splitWrist do: only for all solutions with no seed or one seed for all, of distance scale 1, and A4's and
+  /// A6's limits finite below 1e6 rad (planFreeWrist); else such lanes are left to the scalar solver.
+  bool free_split;
+  double free_c4, free_s4;      ///< cos and sin of the kernel's A4 from the seed (canonicalTarget's seed4)
+  double free_ref4, free_ref6;  ///< the reference of the split: the seed's A4 and A6 (0 without a seed)
+  double wrist_sigma;           ///< dA6/dA4 along the aligned wrist at A5 = 0 (the solver's wrist_sigma_)
+  double a5_sign, a5_offset;    ///< A5's sign and offset of the kernel model (wristSigma)
 };
 
 /// \brief Where the targets and seeds are: target i's 12 values (a KDL::Frame: p then M row-major; or the
@@ -175,12 +183,14 @@ struct Fused {
   using M = typename Lanes<V>::M;
   Block<V> b;
   V seed[6];
-  M lane_rare;  // left to the scalar solver (any reason)
-  V q[4][12];   // the kernel's joint values: arm position k, wrist w at 6w
-  M valid[4];   // arm position k reaches (both wrists)
-  V c[8][6];    // the described joint values, for the nearest solution's branch (classifyFused)
-  M status[8];  // and their KUKA Status
-  M code;       // the code per lane (all solutions)
+  M lane_rare;     // left to the scalar solver (any reason)
+  V q[4][12];      // the kernel's joint values: arm position k, wrist w at 6w
+  M valid[4];      // arm position k reaches (both wrists)
+  V c[8][6];       // the described joint values, for the nearest solution's branch (classifyFused)
+  M status[8];     // and their KUKA Status
+  M code;          // the code per lane (all solutions)
+  bool any_split;  // an aligned wrist in the block, split in the lanes:
+  M split[8];      // branch b's free bit, by splitAligned
 };
 
 // The lanes' rows of [i, i + n), the last live one repeated past \p end.
@@ -246,24 +256,29 @@ inline void loadFused(const LaneModel& m, const LaneLimits& lim, const LaneInput
   canonicalLanes(m, R, p, f.b);
 }
 
-// The kernel on the block (opw_batch_lanes.hpp's stages), with the arm positions that no lane reaches zeroed.
+// The kernel on the block (opw_batch_lanes.hpp's stages), with the arm positions that no lane reaches zeroed;
+// an aligned wrist taken from the seed in the lanes where \p free_split (else left to the scalar solver).
 template <class V>
-inline void kernelFused(const LaneModel& m, Fused<V>& f) noexcept {
+[[gnu::always_inline]] inline void kernelFused(const LaneModel& m, const LaneLimits& lim, bool free_split,
+                                               Fused<V>& f) noexcept {
   using L = Lanes<V>;
   Block<V>& b = f.b;
   prepareLanes(m, b);
   b.rare = b.rare | f.lane_rare;
-  for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b);
+  const V free_cs[2] = {L::splat(lim.free_c4), L::splat(lim.free_s4)};
+  for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b, free_split ? free_cs : nullptr);
   angleLanes(b);
   jointLanes(m, b, f.q);
   for (int k = 0; k < 4; ++k) {
     const int sh = k / 2;
     if (!b.active[sh]) {  // no lane solved here reaches it: defined values, never valid
       for (V& x : f.q[k]) x = L::splat(0.0);
-      b.sing[k] = typename L::M{};
+      b.sing[k] = b.free[k] = typename L::M{};
     }
     f.valid[k] = b.active[sh] ? b.pos_ok[sh] & ~b.reject : typename L::M{};
+    b.free[k] = b.free[k] & f.valid[k];
   }
+  f.any_split = free_split && L::any(b.free[0] | b.free[1] | b.free[2] | b.free[3]);
   f.lane_rare = b.rare;
 }
 
@@ -330,12 +345,119 @@ template <class V>
 struct Described {
   using M = typename Lanes<V>::M;
   int index;
-  V c[6];                                      // the joint values (of a valid branch)
-  M valid, in_limits, status, turn, singular;  // masks (−1/0) and values, zero where not valid
+  V c[6];                                            // the joint values (of a valid branch)
+  M valid, in_limits, status, turn, singular, free;  // masks (−1/0) and values, zero where not valid
 };
 
+// One joint's distance added to the running cost (addDistance with the distance scale 1).
+template <class V>
+inline V addCost(const LaneLimits& lim, int j, V cost, V q, V seed) noexcept {
+  using O = FusedOps<V>;
+  const V d = O::abs(q - seed);
+  if (lim.metric == 0) return cost + d * d;
+  return O::maxStd(cost, lim.metric == 1 ? d : d / lim.v_max[j]);
+}
+
+// std::round, std::ceil and std::floor for |x| < 2^51 and ±inf (the sign of x kept, as theirs: −0 for (−0.5, 0]).
+template <class V>
+inline V signOf(V r, V x) noexcept {
+  using O = FusedOps<V>;
+  return O::asV(O::asM(r) | (O::asM(x) & O::asM(O::splat(-0.0))));
+}
+template <class V>
+inline V roundAway(V x) noexcept {  // ties away from zero (FusedOps::round: to even)
+  using O = FusedOps<V>;
+  const V r = O::round(x), d = x - r;
+  return signOf(r + O::sel((d == 0.5) & (x > 0.0), O::splat(1.0), O::splat(0.0)) -
+                    O::sel((d == -0.5) & (x < 0.0), O::splat(1.0), O::splat(0.0)),
+                x);
+}
+template <class V>
+inline V ceilV(V x) noexcept {
+  using O = FusedOps<V>;
+  const V r = O::round(x);
+  return signOf(O::sel(r < x, r + 1.0, r), x);
+}
+template <class V>
+inline V floorV(V x) noexcept {
+  using O = FusedOps<V>;
+  const V r = O::round(x);
+  return signOf(O::sel(r > x, r - 1.0, r), x);
+}
+
+// The solver's splitWrist on the lanes (distance scale 1, the reference lim.free_ref4/6): an aligned wrist's
+// A4 and A6 (kernel values \p q4, \p q6; A5 \p q5) chosen together, the nearest to the reference inside the
+// limits, clamped onto them, into \p o4 and \p o6. \return where one exists. wristSigma's test cos(A5) >= 0
+// is |A5 wrapped| <= π/2: an aligned wrist's A5 is within 1e-12 of 0 or π (mod 2π), far from the boundary.
+template <class V>
+inline typename Lanes<V>::M splitFused(const LaneLimits& lim, V q4, V q5, V q6, V& o4, V& o6) noexcept {
+  using O = FusedOps<V>;
+  using M = typename O::M;
+  constexpr double inv = 1.0 / kLTwoPi;
+  const V sg = O::sel(O::abs(O::wrap(lim.a5_sign * q5 + lim.a5_offset)) <= kLHalfPi, O::splat(lim.wrist_sigma),
+                      O::splat(-lim.wrist_sigma));
+  const V a0 = q6 - sg * q4;
+  const double lo4 = lim.lo_t[3], hi4 = lim.hi_t[3], lo6 = lim.lo_t[5], hi6 = lim.hi_t[5];
+  const double s4 = lim.free_ref4, s6 = lim.free_ref6, v4 = lim.v_max[3], v6 = lim.v_max[5];
+  const V a_min = lo6 - O::maxStd(sg * lo4, sg * hi4), a_max = hi6 - O::minStd(sg * lo4, sg * hi4);
+  const V m_lo = ceilV((a_min - a0) * inv), m_hi = floorV((a_max - a0) * inv);
+  const M lines = m_lo <= m_hi;
+  const M up = sg > 0.0;
+  const auto solveLine = [&](V mm, V& x_out) {  // the best point of line mm (infinity: the line misses the box)
+    const V a = a0 + kLTwoPi * mm;
+    V x_lo = O::sel(up, lo6 - a, a - hi6), x_hi = O::sel(up, hi6 - a, a - lo6);
+    x_lo = O::maxStd(x_lo, O::splat(lo4));
+    x_hi = O::minStd(x_hi, O::splat(hi4));
+    const V p = sg * (s6 - a);
+    V x = lim.metric == 2 ? (s4 * v6 + p * v4) / (v4 + v6) : 0.5 * (s4 + p);
+    x = O::minStd(x_hi, O::maxStd(x_lo, x));
+    x_out = x;
+    const V cost = addCost(lim, 5, addCost(lim, 3, O::splat(0.0), x, O::splat(s4)), a + sg * x, O::splat(s6));
+    return O::sel(x_lo <= x_hi, cost, O::splat(__builtin_inf()));
+  };
+  V mm = O::minStd(m_hi, O::maxStd(m_lo, roundAway((s6 - sg * s4 - a0) * inv)));
+  V x = O::splat(0.0), best = solveLine(mm, x);
+  for (int pass = 0; pass < 2;
+       ++pass) {  // the descent of splitWrist (up, then down), each lane until its cost stops falling
+    const double dir = pass == 0 ? 1.0 : -1.0;
+    M going = lines;
+    for (int step = 0; step < 64; ++step) {
+      const V k = mm + dir;
+      going = going & ~((k < m_lo) | (k > m_hi));
+      if (!O::any(going)) break;
+      V xk;
+      const V c = solveLine(k, xk);
+      going = going & (c < best);
+      best = O::sel(going, c, best), mm = O::sel(going, k, mm), x = O::sel(going, xk, x);
+    }
+  }
+  o4 = O::minStd(O::splat(lim.q_max[3]), O::maxStd(O::splat(lim.q_min[3]), x));
+  o6 = O::minStd(O::splat(lim.q_max[5]), O::maxStd(O::splat(lim.q_min[5]), a0 + kLTwoPi * mm + sg * x));
+  return lines & (best < __builtin_inf());
+}
+
+// chooseFreeJoints for the aligned wrists of the block: A4 and A6 of each such branch replaced by the split's
+// (wrapped), f.split its free bit (kLaneWrist where a split exists). Before describeAll, for a block with an
+// aligned wrist (f.any_split): out of line, so that the other blocks pay one branch.
+template <class V>
+[[gnu::noinline]] void splitAligned(const LaneLimits& lim, Fused<V>& f) noexcept {
+  using L = Lanes<V>;
+  for (auto& x : f.split) x = typename L::M{};
+  for (int k = 0; k < 4; ++k) {
+    if (!L::any(f.b.free[k])) continue;
+    for (int w = 0; w < 2; ++w) {
+      V* q = f.q[k] + 6 * w;
+      V o4, o6;
+      const auto done = f.b.free[k] & splitFused(lim, q[3], q[4], q[5], o4, o6);
+      q[3] = L::sel(done, L::wrap(o4), q[3]);
+      q[5] = L::sel(done, L::wrap(o6), q[5]);
+      f.split[2 * k + w] = done & static_cast<std::int64_t>(kLaneWrist);
+    }
+  }
+}
+
 // describe() of the eight branches, each handed to \p sink (a Described) as soon as it is made; and the code
-// of allFromBranches per lane into f.code.
+// of allFromBranches per lane into f.code (after splitAligned).
 template <class V, class Sink>
 inline void describeAll(const LaneLimits& lim, Fused<V>& f, Sink&& sink) noexcept {
   using L = Lanes<V>;
@@ -356,6 +478,7 @@ inline void describeAll(const LaneLimits& lim, Fused<V>& f, Sink&& sink) noexcep
     for (int w = 0; w < 2; ++w) {
       d.index = 2 * k + w;
       M all_ok = base_ok, turn = base_turn;
+      d.free = f.any_split ? f.split[d.index] : M{};
       for (int j = 3; j < 6; ++j) {
         M j_ok;
         d.c[j] = describeFused(lim, j, f.q[k][6 * w + j], j_ok);
@@ -384,15 +507,6 @@ inline V nearestFused(const LaneLimits& lim, int j, V v, V ref, typename Lanes<V
   const V w = variantFused(lim, j, v, k, w_ok);
   ok = as_is | w_ok;
   return O::sel(as_is, v, w);
-}
-
-// One joint's distance added to the running cost (addDistance with the distance scale 1).
-template <class V>
-inline V addCost(const LaneLimits& lim, int j, V cost, V q, V seed) noexcept {
-  using O = FusedOps<V>;
-  const V d = O::abs(q - seed);
-  if (lim.metric == 0) return cost + d * d;
-  return O::maxStd(cost, lim.metric == 1 ? d : d / lim.v_max[j]);
 }
 
 // The nearest branch of each lane (nearest(): the valid branch whose joints all have a variant inside the
@@ -559,7 +673,7 @@ inline void storeSets(const LaneLimits& lim, const LaneOutput& out, Fused<V>& f,
     for (int j = 0; j < 6; ++j) s[j] = O::sel(d.valid, d.c[j], O::splat(0.0));
     s[6] =
         O::asV((d.valid & 1) | ((d.in_limits & 1) << 8) | (M{} + (d.index << 16)) | (d.status << 24) | (d.turn << 32));
-    s[7] = O::asV(d.singular);                                           // singular; free = 0
+    s[7] = O::asV(d.singular | (d.free << 32));                          // singular, free
     storeRows(rows, 8 * static_cast<std::size_t>(d.index), s, 8, live);  // (an IkSolution is 8 doubles)
     valid_count = valid_count - d.valid;
     limits_count = limits_count - d.in_limits;
@@ -618,7 +732,8 @@ std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const L
     loadFused(m, lim, in, i, end, f);
     if constexpr (Mode == LaneOutput::nearest)  // seeds beyond the plain distances: scaled, in the scalar solver
       for (int j = 0; j < 6; ++j) f.lane_rare = f.lane_rare | ~(O::abs(f.seed[j]) < lim.seed_bound);
-    kernelFused(m, f);
+    kernelFused(m, lim, Mode != LaneOutput::nearest && lim.free_split, f);
+    if (f.any_split) splitAligned(lim, f);  // (never in the nearest mode: its aligned wrists are rare lanes)
     if constexpr (Mode == LaneOutput::all_arrays) storeArrays(lim, out, f, i, live);
     if constexpr (Mode == LaneOutput::all_sets) storeSets(lim, out, f, i, live);
     if constexpr (Mode == LaneOutput::nearest) {
