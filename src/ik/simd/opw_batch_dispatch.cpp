@@ -86,8 +86,11 @@ LaneModel laneModel(const KernelModel& m, const Tolerances& tol) noexcept {
   l.base_is_identity = m.base_is_identity;
   l.a1 = m.g.a1, l.a2 = m.g.a2, l.b = m.g.b, l.c1 = m.g.c1, l.c2 = m.g.c2, l.c3 = m.g.c3, l.c4 = m.g.c4;
   l.len3 = m.len3, l.psi = m.psi;
-  for (int i = 0; i < 6; ++i)
+  l.atan_joints = true;
+  for (int i = 0; i < 6; ++i) {
     l.sign[i] = m.sign[static_cast<std::size_t>(i)], l.offset[i] = m.offset[static_cast<std::size_t>(i)];
+    l.atan_joints = l.atan_joints && l.offset[i] == 0.0 && (l.sign[i] == 1.0 || l.sign[i] == -1.0);
+  }
   l.tol_singular = tol.singular, l.tol_reach = tol.reach;
   return l;
 }

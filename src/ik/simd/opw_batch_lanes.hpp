@@ -26,6 +26,7 @@ struct LaneModel {
   double a1, a2, b, c1, c2, c3, c4;
   double len3, psi;
   double sign[6], offset[6];
+  bool atan_joints;  ///< every offset 0 and every sign ±1: each joint but A3 is ± an atan2's value (|θ| <= π)
   double tol_singular, tol_reach;
 };
 
@@ -215,6 +216,12 @@ struct Lanes {
     const V k = round(a * (1.0 / kLTwoPi));
     const V r = a - kLTwoPi * k;
     return sel(r <= -kLPi, r + kLTwoPi, r);
+  }
+  // wrap(a) for |a| <= π (an atan2's value, or its negation), bit for bit: the turn count k rounds to +0, so
+  // r = a − 2π·(+0) is a itself (−0 included); at a = π the product may round k to 1, and r = −π then wraps
+  // back to π.
+  static V wrapSmall(V a) noexcept {
+    return sel(a <= -kLPi, a + kLTwoPi, a);
   }
 };
 
@@ -429,9 +436,10 @@ inline int storeLane(const LaneModel& m, const Block<V>& b, const V q[4][12], in
   return count;
 }
 
-// The joint values of both wrists of each arm position (assemble's arithmetic), all lanes.
-template <class V>
-inline void jointLanes(const LaneModel& m, const Block<V>& b, V q[4][12]) noexcept {
+// The joint values of both wrists of each arm position (assemble's arithmetic), all lanes; \p kAtanJoints for a
+// model whose offsets are 0 and signs ±1 (LaneModel::atan_joints).
+template <bool kAtanJoints, class V>
+inline void jointLanesOf(const LaneModel& m, const Block<V>& b, V q[4][12]) noexcept {
   using L = Lanes<V>;
   for (int k = 0; k < 4; ++k) {
     const int sh = k / 2;
@@ -446,10 +454,15 @@ inline void jointLanes(const LaneModel& m, const Block<V>& b, V q[4][12]) noexce
                      t456[2]};
     V* br = q[k];
     V* f = q[k] + 6;
-    for (int i = 0; i < 6; ++i) br[i] = L::wrap(m.sign[i] * (th[i] - m.offset[i]));
+    // kAtanJoints: each joint but A3 (φ − ψ) is ± an atan2's value, |θ| <= π: wrapSmall.
+    for (int i = 0; i < 6; ++i) {
+      const V a = m.sign[i] * (th[i] - m.offset[i]);
+      br[i] = kAtanJoints && i != 2 ? L::wrapSmall(a) : L::wrap(a);
+    }
     for (int i = 0; i < 6; ++i) f[i] = br[i];
     f[3] = L::wrap(br[3] + kLPi);
-    f[4] = L::wrap(m.sign[4] * (-th[4] - m.offset[4]));
+    const V a4 = m.sign[4] * (-th[4] - m.offset[4]);
+    f[4] = kAtanJoints ? L::wrapSmall(a4) : L::wrap(a4);
     f[5] = L::wrap(br[5] + kLPi);
   }
 }
@@ -463,6 +476,14 @@ inline void angleLanes(Block<V>& b) noexcept {
 #pragma GCC unroll 10
     for (int j = 0; j < 10; ++j) b.angle[kSlots[sh][j]] = Lanes<V>::atan2(b.ys[kSlots[sh][j]], b.xs[kSlots[sh][j]]);
   }
+}
+
+template <class V>
+inline void jointLanes(const LaneModel& m, const Block<V>& b, V q[4][12]) noexcept {
+  if (m.atan_joints)
+    jointLanesOf<true>(m, b, q);
+  else
+    jointLanesOf<false>(m, b, q);
 }
 
 template <class V>
