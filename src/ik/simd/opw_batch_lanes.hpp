@@ -98,8 +98,7 @@ struct Lanes {
   static V sqrt(V a) noexcept {
 #if defined(__AVX512F__)
     if constexpr (sizeof(V) == 64) {
-      return __builtin_ia32_sqrtpd512_mask(a, a, static_cast<__mmask8>(0xFF),
-                                           _MM_FROUND_CUR_DIRECTION);  // (as vmax below)
+      return _mm512_mask_sqrt_pd(a, static_cast<__mmask8>(0xFF), a);  // (as vmax below)
     } else
 #endif
 #if defined(__AVX__)
@@ -122,12 +121,11 @@ struct Lanes {
     return asV(asM(a) & ~asM(splat(-0.0)));
   }
   // x > y ? x : y and x < y ? x : y lane by lane: the semantics of MAXPD and MINPD, one instruction each.
-  // (AVX-512: the builtins with every lane of the mask set, not _mm512_max_pd, whose undefined pass-through
-  // operand GCC 12 reports as uninitialized once it is inlined into some functions.)
+  // (AVX-512: the masked forms with every lane of the mask set, not _mm512_max_pd, whose undefined
+  // pass-through operand GCC 12 reports as uninitialized once it is inlined into some functions.)
   static V vmax(V x, V y) noexcept {
 #if defined(__AVX512F__)
-    if constexpr (sizeof(V) == 64)
-      return __builtin_ia32_maxpd512_mask(x, y, x, static_cast<__mmask8>(0xFF), _MM_FROUND_CUR_DIRECTION);
+    if constexpr (sizeof(V) == 64) return _mm512_mask_max_pd(x, static_cast<__mmask8>(0xFF), x, y);
 #endif
 #if defined(__AVX__)
     if constexpr (sizeof(V) == 32) return _mm256_max_pd(x, y);
@@ -139,8 +137,7 @@ struct Lanes {
   }
   static V vmin(V x, V y) noexcept {
 #if defined(__AVX512F__)
-    if constexpr (sizeof(V) == 64)
-      return __builtin_ia32_minpd512_mask(x, y, x, static_cast<__mmask8>(0xFF), _MM_FROUND_CUR_DIRECTION);
+    if constexpr (sizeof(V) == 64) return _mm512_mask_min_pd(x, static_cast<__mmask8>(0xFF), x, y);
 #endif
 #if defined(__AVX__)
     if constexpr (sizeof(V) == 32) return _mm256_min_pd(x, y);
