@@ -175,10 +175,17 @@ struct Lanes {
     return bits(m) != 0;
   }
 
-  // kLAtan[k] per lane: one vector gather with AVX2 and AVX-512, lane by lane otherwise.
+  // kLAtan[k] per lane (k in 0 … 16): a two-register permute with AVX-512, one vector gather with AVX2, lane
+  // by lane otherwise.
   static V table(M k) noexcept {
 #if defined(__AVX512F__)
-    if constexpr (sizeof(V) == 64) return _mm512_i64gather_pd(reinterpret_cast<__m512i>(k), kLAtan, 8);
+    if constexpr (sizeof(V) == 64) {  // entries 0–15 from two registers (one two-source permute), 16 selected
+      V lo, hi;
+      __builtin_memcpy(&lo, kLAtan, sizeof lo);
+      __builtin_memcpy(&hi, kLAtan + 8, sizeof hi);
+      const V t = _mm512_permutex2var_pd(lo, reinterpret_cast<__m512i>(k), hi);
+      return sel(k == 16, splat(kLAtan[16]), t);
+    }
 #endif
 #if defined(__AVX2__)
     if constexpr (sizeof(V) == 32) return _mm256_i64gather_pd(kLAtan, reinterpret_cast<__m256i>(k), 8);
