@@ -636,52 +636,60 @@ TEST(BatchFused, AMillionTargetsEqualTheScalarSolverBitForBit) {
 
 // Aligned wrists (A5 = 0 exactly or within 1e-13: A4 free) are split in the lanes for all solutions with no
 // seed or one seed (splitWrist on vectors): every field of every set bit for bit CartToJntAll's, for each
-// distance metric, on both arms, at every level; the free bit shows that the split ran.
+// distance metric (the time metric also with an A4 speed of 1e308 rad/s, where splitWrist's weighted mean
+// overflows and the scalar solver takes the target), on both arms, at every level; the free bit shows that
+// the split ran.
 TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
   SCOPED_TRACE(test::seedTrace());
   for (const char* urdf : {"kr16ks.urdf", "kr6.urdf"})
     for (const ik::DistanceMetric metric :
          {ik::DistanceMetric::l2, ik::DistanceMetric::max_abs, ik::DistanceMetric::time}) {
-      const RobotModel model = RobotModel::fromFile(test::urdfPath(urdf));
-      const KinematicChain kc = model.chain("base_link", "tool0");
-      ik::SolverOptions options;
-      options.metric = metric;
-      const ik::IkSolverHandle h = ik::makeIkSolver("opw", kc, options);
-      ASSERT_TRUE(h) << h.error;
-      ChainIkSolverPos_Analytic& solver = *h.analytic();
-      const std::size_t n = static_cast<std::size_t>(test::testSamples(4000));
-      std::mt19937_64 rng(test::testSeed() + 7);
-      KDL::ChainFkSolverPos_recursive fk(kc.chain);
-      std::vector<KDL::Frame> frames(n);
-      for (std::size_t k = 0; k < n; ++k) {
-        KDL::JntArray q = randomInLimits(kc, rng);
-        q(4) = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 1e-13 : -3e-14);
-        fk.JntToCart(q, frames[k]);
-      }
-      const KDL::JntArray one_seed = randomInLimits(kc, rng);
-      for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}}) {
-        std::vector<IkSolutionSet> expected(n);
-        std::vector<int> expected_codes(n);
-        unsigned free_bits = 0;
+      for (const bool huge_speed : {false, true}) {  // an A4 of 1e308 rad/s: the split's overflow fallback
+        if (huge_speed && metric != ik::DistanceMetric::time) continue;
+        const RobotModel model = RobotModel::fromFile(test::urdfPath(urdf));
+        KinematicChain kc = model.chain("base_link", "tool0");
+        if (huge_speed) kc.joints[3].limits.velocity = 1e308;
+        ik::SolverOptions options;
+        options.metric = metric;
+        const ik::IkSolverHandle h = ik::makeIkSolver("opw", kc, options);
+        ASSERT_TRUE(h) << h.error;
+        ChainIkSolverPos_Analytic& solver = *h.analytic();
+        const std::size_t n = static_cast<std::size_t>(test::testSamples(4000));
+        std::mt19937_64 rng(test::testSeed() + 7);
+        KDL::ChainFkSolverPos_recursive fk(kc.chain);
+        std::vector<KDL::Frame> frames(n);
         for (std::size_t k = 0; k < n; ++k) {
-          expected_codes[k] = solver.CartToJntAll(frames[k], expected[k], seed_count ? &one_seed : nullptr);
-          for (const ik::IkSolution& sol : expected[k].solutions) free_bits |= sol.free;
+          KDL::JntArray q = randomInLimits(kc, rng);
+          q(4) = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 1e-13 : -3e-14);
+          fk.JntToCart(q, frames[k]);
         }
-        ASSERT_EQ(free_bits & ik::kWristSingular, unsigned{ik::kWristSingular}) << "no aligned wrist was split";
-        for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
-          if (ik::effectiveSimdLevel(level) != level) continue;
-          SCOPED_TRACE(std::string(urdf) + " at " + ik::simdLevelName(level) + ", metric " +
-                       std::to_string(static_cast<int>(metric)) + ", " + std::to_string(seed_count) + " seeds");
-          std::vector<IkSolutionSet> out(n);
-          std::vector<int> codes(n);
-          BatchOptions o;
-          o.simd = level;
-          ik::solveAllBatch(solver, frames.data(), n, out.data(), codes.data(), {one_seed.data.data(), seed_count}, o);
-          EXPECT_EQ(codes, expected_codes);
-          std::size_t mismatches = 0;
-          for (std::size_t k = 0; k < n; ++k)
-            mismatches += std::memcmp(&out[k], &expected[k], sizeof(IkSolutionSet)) != 0;
-          EXPECT_EQ(mismatches, 0u);
+        const KDL::JntArray one_seed = randomInLimits(kc, rng);
+        for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}}) {
+          std::vector<IkSolutionSet> expected(n);
+          std::vector<int> expected_codes(n);
+          unsigned free_bits = 0;
+          for (std::size_t k = 0; k < n; ++k) {
+            expected_codes[k] = solver.CartToJntAll(frames[k], expected[k], seed_count ? &one_seed : nullptr);
+            for (const ik::IkSolution& sol : expected[k].solutions) free_bits |= sol.free;
+          }
+          ASSERT_EQ(free_bits & ik::kWristSingular, unsigned{ik::kWristSingular}) << "no aligned wrist was split";
+          for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
+            if (ik::effectiveSimdLevel(level) != level) continue;
+            SCOPED_TRACE(std::string(urdf) + " at " + ik::simdLevelName(level) + ", metric " +
+                         std::to_string(static_cast<int>(metric)) + ", " + std::to_string(seed_count) + " seeds" +
+                         (huge_speed ? ", A4 at 1e308 rad/s" : ""));
+            std::vector<IkSolutionSet> out(n);
+            std::vector<int> codes(n);
+            BatchOptions o;
+            o.simd = level;
+            ik::solveAllBatch(solver, frames.data(), n, out.data(), codes.data(), {one_seed.data.data(), seed_count},
+                              o);
+            EXPECT_EQ(codes, expected_codes);
+            std::size_t mismatches = 0;
+            for (std::size_t k = 0; k < n; ++k)
+              mismatches += std::memcmp(&out[k], &expected[k], sizeof(IkSolutionSet)) != 0;
+            EXPECT_EQ(mismatches, 0u);
+          }
         }
       }
     }

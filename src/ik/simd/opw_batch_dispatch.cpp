@@ -197,6 +197,9 @@ void planFreeWrist(FusedPlan& plan, const double* seed, double wrist_sigma) noex
   for (int j = 0; j < 6; ++j) ok = ok && std::abs(ref[j]) < l.seed_bound;
   for (const int j : {3, 5})  // the lanes' ceil and floor of the lines' range are exact below 2^51
     ok = ok && std::abs(l.q_min[j]) < 1e6 && std::abs(l.q_max[j]) < 1e6;
+  // The time metric's weighted mean of A4 and A6 stays finite (|s|·v < 2^998 + 2^999), so splitWrist never
+  // takes its overflow fallback, which the lanes do not have.
+  if (l.metric == 2) ok = ok && l.v_max[3] < 0x1p500 && l.v_max[5] < 0x1p500;
   const double seed4 = seed ? m.sign[3] * seed[3] + m.offset[3] : m.offset[3];  // (canonicalTarget)
   l.free_split = ok;
   l.free_c4 = std::cos(seed4), l.free_s4 = std::sin(seed4);
