@@ -33,8 +33,9 @@ struct LaneLimits {
   double seed_bound;
   int code_ok, code_singular, code_out_of_reach, code_no_solution_in_limits;
   /// The aligned wrist (|sin A5| < 1e-12, A4 free) solved in the lanes, as the solver's chooseFreeJoints and
-  /// splitWrist do: only for all solutions with no seed or one seed for all, of distance scale 1, and A4's and
-  /// A6's limits finite below 1e6 rad (planFreeWrist); else such lanes are left to the scalar solver.
+  /// splitWrist do: only for all solutions with no seed or one seed for all, of distance scale 1, A4's and
+  /// A6's limits finite below 1e6 rad and, under the time metric, their speeds below 2^500 rad/s
+  /// (planFreeWrist); else such lanes are left to the scalar solver.
   bool free_split;
   double free_c4, free_s4;      ///< cos and sin of the kernel's A4 from the seed (canonicalTarget's seed4)
   double free_ref4, free_ref6;  ///< the reference of the split: the seed's A4 and A6 (0 without a seed)
@@ -358,7 +359,9 @@ inline V addCost(const LaneLimits& lim, int j, V cost, V q, V seed) noexcept {
   return O::maxStd(cost, lim.metric == 1 ? d : d / lim.v_max[j]);
 }
 
-// std::round, std::ceil and std::floor for |x| < 2^51 and ±inf (the sign of x kept, as theirs: −0 for (−0.5, 0]).
+// std::round, std::ceil and std::floor for |x| < 2^51 and ±inf (the sign of x kept, as theirs: −0 for (−0.5, 0]),
+// which splitWrist calls. (variantFused's inline ceil and floor are nearestVariant's ceilFast and floorFast,
+// whose zero is always +0: not these.)
 template <class V>
 inline V signOf(V r, V x) noexcept {
   using O = FusedOps<V>;
@@ -417,8 +420,8 @@ inline typename Lanes<V>::M splitFused(const LaneLimits& lim, V q4, V q5, V q6, 
   };
   V mm = O::minStd(m_hi, O::maxStd(m_lo, roundAway((s6 - sg * s4 - a0) * inv)));
   V x = O::splat(0.0), best = solveLine(mm, x);
-  for (int pass = 0; pass < 2;
-       ++pass) {  // the descent of splitWrist (up, then down), each lane until its cost stops falling
+  // The descent of splitWrist (up, then down), each lane until its cost stops falling.
+  for (int pass = 0; pass < 2; ++pass) {
     const double dir = pass == 0 ? 1.0 : -1.0;
     M going = lines;
     for (int step = 0; step < 64; ++step) {
