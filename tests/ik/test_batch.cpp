@@ -634,65 +634,144 @@ TEST(BatchFused, AMillionTargetsEqualTheScalarSolverBitForBit) {
   }
 }
 
-// Aligned wrists (A5 = 0 exactly or within 1e-13: A4 free) are split in the lanes for all solutions with no
-// seed or one seed (splitWrist on vectors): every field of every set bit for bit CartToJntAll's, for each
-// distance metric (the time metric also with an A4 speed of 1e308 rad/s, where splitWrist's weighted mean
-// overflows and the scalar solver takes the target), on both arms, at every level; the free bit shows that
-// the split ran.
-TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
-  SCOPED_TRACE(test::seedTrace());
+// A solver of \p urdf with \p metric (an A4 speed of 1e308 rad/s where \p huge_speed: splitWrist's weighted mean
+// overflows there), and \p n targets whose wrist is aligned (A5 = 0 exactly, 1e-13 or −3e-14: A4 free).
+struct AlignedCase {
+  KinematicChain kc;
+  ik::IkSolverHandle h;
+  std::vector<KDL::Frame> frames;
+  AlignedCase(const char* urdf, ik::DistanceMetric metric, bool huge_speed, std::size_t n, std::mt19937_64& rng)
+      : kc(RobotModel::fromFile(test::urdfPath(urdf)).chain("base_link", "tool0")), frames(n) {
+    if (huge_speed) kc.joints[3].limits.velocity = 1e308;
+    ik::SolverOptions options;
+    options.metric = metric;
+    h = ik::makeIkSolver("opw", kc, options);
+    KDL::ChainFkSolverPos_recursive fk(kc.chain);
+    for (std::size_t k = 0; k < n; ++k) {
+      KDL::JntArray q = randomInLimits(kc, rng);
+      q(4) = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 1e-13 : -3e-14);
+      fk.JntToCart(q, frames[k]);
+    }
+  }
+  std::string trace(SimdLevel level, ik::DistanceMetric metric, bool huge_speed, std::size_t seeds) const {
+    return std::string(ik::simdLevelName(level)) + ", metric " + std::to_string(static_cast<int>(metric)) + ", " +
+           std::to_string(seeds) + " seeds" + (huge_speed ? ", A4 at 1e308 rad/s" : "");
+  }
+};
+
+// The cases of the aligned-wrist tests: both arms, every distance metric, the time metric also with the huge A4
+// speed.
+template <class Body>
+void forAlignedCases(Body&& body) {
   for (const char* urdf : {"kr16ks.urdf", "kr6.urdf"})
     for (const ik::DistanceMetric metric :
-         {ik::DistanceMetric::l2, ik::DistanceMetric::max_abs, ik::DistanceMetric::time}) {
-      for (const bool huge_speed : {false, true}) {  // an A4 of 1e308 rad/s: the split's overflow fallback
-        if (huge_speed && metric != ik::DistanceMetric::time) continue;
-        const RobotModel model = RobotModel::fromFile(test::urdfPath(urdf));
-        KinematicChain kc = model.chain("base_link", "tool0");
-        if (huge_speed) kc.joints[3].limits.velocity = 1e308;
-        ik::SolverOptions options;
-        options.metric = metric;
-        const ik::IkSolverHandle h = ik::makeIkSolver("opw", kc, options);
-        ASSERT_TRUE(h) << h.error;
-        ChainIkSolverPos_Analytic& solver = *h.analytic();
-        const std::size_t n = static_cast<std::size_t>(test::testSamples(4000));
-        std::mt19937_64 rng(test::testSeed() + 7);
-        KDL::ChainFkSolverPos_recursive fk(kc.chain);
-        std::vector<KDL::Frame> frames(n);
-        for (std::size_t k = 0; k < n; ++k) {
-          KDL::JntArray q = randomInLimits(kc, rng);
-          q(4) = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 1e-13 : -3e-14);
-          fk.JntToCart(q, frames[k]);
+         {ik::DistanceMetric::l2, ik::DistanceMetric::max_abs, ik::DistanceMetric::time})
+      for (const bool huge_speed : {false, true})
+        if (!huge_speed || metric == ik::DistanceMetric::time) {
+          SCOPED_TRACE(urdf);
+          body(urdf, metric, huge_speed);
         }
-        const KDL::JntArray one_seed = randomInLimits(kc, rng);
-        for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}}) {
-          std::vector<IkSolutionSet> expected(n);
-          std::vector<int> expected_codes(n);
-          unsigned free_bits = 0;
-          for (std::size_t k = 0; k < n; ++k) {
-            expected_codes[k] = solver.CartToJntAll(frames[k], expected[k], seed_count ? &one_seed : nullptr);
-            for (const ik::IkSolution& sol : expected[k].solutions) free_bits |= sol.free;
-          }
-          ASSERT_EQ(free_bits & ik::kWristSingular, unsigned{ik::kWristSingular}) << "no aligned wrist was split";
-          for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
-            if (ik::effectiveSimdLevel(level) != level) continue;
-            SCOPED_TRACE(std::string(urdf) + " at " + ik::simdLevelName(level) + ", metric " +
-                         std::to_string(static_cast<int>(metric)) + ", " + std::to_string(seed_count) + " seeds" +
-                         (huge_speed ? ", A4 at 1e308 rad/s" : ""));
-            std::vector<IkSolutionSet> out(n);
-            std::vector<int> codes(n);
-            BatchOptions o;
-            o.simd = level;
-            ik::solveAllBatch(solver, frames.data(), n, out.data(), codes.data(), {one_seed.data.data(), seed_count},
-                              o);
-            EXPECT_EQ(codes, expected_codes);
-            std::size_t mismatches = 0;
-            for (std::size_t k = 0; k < n; ++k)
-              mismatches += std::memcmp(&out[k], &expected[k], sizeof(IkSolutionSet)) != 0;
-            EXPECT_EQ(mismatches, 0u);
-          }
-        }
+}
+
+// Aligned wrists are split in the lanes for all solutions with no seed or one seed (splitWrist on vectors):
+// every field of every set bit for bit CartToJntAll's, in every case of forAlignedCases, at every level; the free
+// bit shows that the targets have aligned wrists.
+TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
+  SCOPED_TRACE(test::seedTrace());
+  std::mt19937_64 rng(test::testSeed() + 7);
+  forAlignedCases([&](const char* urdf, ik::DistanceMetric metric, bool huge_speed) {
+    const std::size_t n = static_cast<std::size_t>(test::testSamples(4000));
+    AlignedCase c(urdf, metric, huge_speed, n, rng);
+    ASSERT_TRUE(c.h) << c.h.error;
+    ChainIkSolverPos_Analytic& solver = *c.h.analytic();
+    const KDL::JntArray one_seed = randomInLimits(c.kc, rng);
+    for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}}) {
+      std::vector<IkSolutionSet> expected(n);
+      std::vector<int> expected_codes(n);
+      unsigned free_bits = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        expected_codes[k] = solver.CartToJntAll(c.frames[k], expected[k], seed_count ? &one_seed : nullptr);
+        for (const ik::IkSolution& sol : expected[k].solutions) free_bits |= sol.free;
+      }
+      ASSERT_EQ(free_bits & ik::kWristSingular, unsigned{ik::kWristSingular}) << "no aligned wrist was split";
+      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
+        if (ik::effectiveSimdLevel(level) != level) continue;
+        SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count));
+        std::vector<IkSolutionSet> out(n);
+        std::vector<int> codes(n);
+        BatchOptions o;
+        o.simd = level;
+        ik::solveAllBatch(solver, c.frames.data(), n, out.data(), codes.data(), {one_seed.data.data(), seed_count}, o);
+        EXPECT_EQ(codes, expected_codes);
+        std::size_t mismatches = 0;
+        for (std::size_t k = 0; k < n; ++k)
+          mismatches += std::memcmp(&out[k], &expected[k], sizeof(IkSolutionSet)) != 0;
+        EXPECT_EQ(mismatches, 0u);
       }
     }
+  });
+}
+
+// The nearest solution of aligned wrists is split in the lanes from each target's own seed (nearestSplit on
+// vectors) when neither Status nor branch is asked for: joint values, codes, Turn and the limit flag bit for bit
+// CartToJnt's, for one seed per target (a third of them with A4 and A6 moved by ±2π, some beyond the limits) and
+// one seed for all, in every case of forAlignedCases, at every level.
+TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
+  SCOPED_TRACE(test::seedTrace());
+  std::mt19937_64 rng(test::testSeed() + 8);
+  forAlignedCases([&](const char* urdf, ik::DistanceMetric metric, bool huge_speed) {
+    const std::size_t n = static_cast<std::size_t>(test::testSamples(4000));
+    AlignedCase c(urdf, metric, huge_speed, n, rng);
+    ASSERT_TRUE(c.h) << c.h.error;
+    ChainIkSolverPos_Analytic& solver = *c.h.analytic();
+    std::vector<double> seeds(6 * n), rows(16 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const KDL::Frame& f = c.frames[k];
+      const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
+                            f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
+      std::copy(m, m + 16, rows.data() + 16 * k);
+      const KDL::JntArray s = randomInLimits(c.kc, rng);
+      const double turn = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 2 * M_PI : -2 * M_PI);
+      for (unsigned j = 0; j < 6; ++j) seeds[6 * k + j] = s(j) + (j == 3 || j == 5 ? turn : 0.0);
+    }
+    for (const std::size_t seed_count : {n, std::size_t{1}}) {
+      std::vector<double> expected(6 * n);
+      std::vector<int> expected_codes(n);
+      std::vector<std::uint8_t> expected_turn(n), expected_inside(n);
+      KDL::JntArray seed(6), q(6);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double* s = seeds.data() + (seed_count == 1 ? 0 : 6 * k);
+        for (unsigned j = 0; j < 6; ++j) seed(j) = s[j];
+        expected_codes[k] = solver.CartToJnt(seed, c.frames[k], q);
+        if (expected_codes[k] < 0) continue;
+        for (unsigned j = 0; j < 6; ++j) expected[6 * k + j] = q(j);
+        expected_turn[k] = conventions::kukaTurn(q.data.data());
+        bool in = true;
+        for (unsigned j = 0; j < 6; ++j)
+          in = in && !(q(j) < c.kc.joints[j].limits.lower || q(j) > c.kc.joints[j].limits.upper);
+        expected_inside[k] = in;
+      }
+      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
+        if (ik::effectiveSimdLevel(level) != level) continue;
+        SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count));
+        std::vector<double> out(6 * n);
+        std::vector<int> codes(n);
+        std::vector<std::uint8_t> turn(n);
+        std::unique_ptr<bool[]> inside(new bool[n]);
+        BatchOptions o;
+        o.simd = level;
+        const ik::NearestArrays a{out.data(), codes.data(), nullptr, nullptr, turn.data(), inside.get()};
+        ik::solveNearestBatch(solver, ik::FrameRows{rows.data(), 16}, n, {seeds.data(), seed_count}, a, o);
+        EXPECT_EQ(codes, expected_codes);
+        std::size_t mismatches = 0;
+        for (std::size_t k = 0; k < n; ++k)
+          if (expected_codes[k] >= 0)
+            mismatches += std::memcmp(&out[6 * k], &expected[6 * k], 6 * sizeof(double)) != 0 ||
+                          turn[k] != expected_turn[k] || inside[k] != (expected_inside[k] != 0);
+        EXPECT_EQ(mismatches, 0u);
+      }
+    }
+  });
 }
 
 TEST(BatchApiLevels, NamesAndLowering) {

@@ -41,10 +41,12 @@ struct FusedPlan {
 bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimits& limits, SimdLevel level,
                    FusedPlan& plan) noexcept;
 
-/// \brief Lets the plan's all-solutions kernel solve aligned wrists (LaneLimits::free_split) for \p seed (one
-///        seed for every target, 6 values; nullptr: none), where the solver's split of A4 and A6 can run in
-///        the lanes; \p wrist_sigma is the solver's dA6/dA4 at A5 = 0.
-void planFreeWrist(FusedPlan& plan, const double* seed, double wrist_sigma) noexcept;
+/// \brief Lets the plan's kernel solve aligned wrists (LaneLimits::free_split), where the solver's split of A4
+///        and A6 can run in the lanes: for all solutions, with \p seed (one seed for every target, 6 values;
+///        nullptr: none); for the nearest solution (\p lane_seeds; \p seed unused), with each lane's own seed
+///        (those beyond the distance scale 1 are the scalar solver's already). \p wrist_sigma is the solver's
+///        dA6/dA4 at A5 = 0.
+void planFreeWrist(FusedPlan& plan, const double* seed, bool lane_seeds, double wrist_sigma) noexcept;
 
 /// \brief Targets [begin, end) through the fused kernel at the plan's level: every output of \p out written
 ///        as ChainIkSolverPos_Analytic's CartToJntAll or CartToJnt (with Status, Turn, branchOf) would, bit for

@@ -188,10 +188,11 @@ bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimi
   return true;
 }
 
-void planFreeWrist(FusedPlan& plan, const double* seed, double wrist_sigma) noexcept {
+void planFreeWrist(FusedPlan& plan, const double* seed, bool lane_seeds, double wrist_sigma) noexcept {
   LaneLimits& l = plan.limits;
   const LaneModel& m = plan.model;
   static constexpr double kNoSeed[6] = {0, 0, 0, 0, 0, 0};
+  if (lane_seeds) seed = nullptr;
   const double* ref = seed ? seed : kNoSeed;  // (chooseFreeJoints' reference)
   bool ok = l.seed_bound > 0;                 // distanceScale(ref) is 1
   for (int j = 0; j < 6; ++j) ok = ok && std::abs(ref[j]) < l.seed_bound;

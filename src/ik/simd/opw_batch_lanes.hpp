@@ -344,12 +344,25 @@ inline void prepareLanes(const LaneModel& m, Block<V>& b) noexcept {
   b.shoulder_flag = (b.rad < m.tol_singular * scale) & static_cast<std::int64_t>(kLaneShoulder);
 }
 
+// Where an aligned wrist's A4 comes from: the cosine and sine of the seed's kernel A4 (canonicalTarget's
+// seed4), the same for every lane (\c cs set, \c seed4 null), or each lane's own, made from \c seed4 on first
+// use (the solver's cos and sin, lane by lane: only blocks with an aligned wrist pay for them).
+template <class V>
+struct FreeA4 {
+  V cs[2];
+  const V* seed4;
+  void need() noexcept {
+    if (!seed4) return;
+    for (int l = 0; l < Lanes<V>::n; ++l) cs[0][l] = __builtin_cos((*seed4)[l]), cs[1][l] = __builtin_sin((*seed4)[l]);
+    seed4 = nullptr;
+  }
+};
+
 // The wrist's atan2 arguments of arm position \p k (opw_kernel.cpp's wristArgs). An aligned wrist (A4 free)
-// takes A4 from the seed, whose cosine and sine are \p free_cs (the same for every lane); without them
-// (null) its lanes are returned as rare.
+// takes A4 from the seed, through \p free; without it (null) its lanes are returned as rare.
 template <class V>
 inline typename Lanes<V>::M wristLanes(const LaneModel& m, const V n0[3], const V n1[3], const V* r2, CV<V> u23, int k,
-                                       Block<V>& b, const V* free_cs) noexcept {
+                                       Block<V>& b, FreeA4<V>* free_a4) noexcept {
   using L = Lanes<V>;
   const V c = u23.c, s = u23.s;
   const V m00 = c * n0[0] - s * r2[0];
@@ -363,10 +376,11 @@ inline typename Lanes<V>::M wristLanes(const LaneModel& m, const V n0[3], const 
   y[2] = m20 * m12 - m10 * m22, x[2] = m10 * m21 - m20 * m11;
   b.sing[k] = b.sing[k] | ((sb < m.tol_singular) & static_cast<std::int64_t>(kLaneWrist));
   const auto free = ~(sb >= 1e-12);
-  b.free[k] = free_cs ? free : typename L::M{};
-  if (!free_cs) return free;  // rare
+  b.free[k] = free_a4 ? free : typename L::M{};
+  if (!free_a4) return free;  // rare
   if (L::any(free)) {
-    const V c4 = free_cs[0], s4 = free_cs[1];
+    free_a4->need();
+    const V c4 = free_a4->cs[0], s4 = free_a4->cs[1];
     y[0] = L::sel(free, s4, y[0]), x[0] = L::sel(free, c4, x[0]);
     y[1] = L::sel(free, s4 * m10 - c4 * m20, y[1]);
     y[2] = L::sel(free, -(c4 * m12 + s4 * m22), y[2]), x[2] = L::sel(free, c4 * m11 + s4 * m21, x[2]);
@@ -374,11 +388,11 @@ inline typename Lanes<V>::M wristLanes(const LaneModel& m, const V n0[3], const 
   return typename L::M{};
 }
 
-// Stage 2 of opwSolve (shoulderArgs) for shoulder \p sh on all lanes (\p free_cs: as wristLanes). Always
+// Stage 2 of opwSolve (shoulderArgs) for shoulder \p sh on all lanes (\p free_a4: as wristLanes). Always
 // inlined: called out of line (GCC 12's choice once it grew), the kernel ran 5 % slower.
 template <class V>
 [[gnu::always_inline]] inline void shoulderLanes(const LaneModel& m, int sh, Block<V>& b,
-                                                 const V* free_cs = nullptr) noexcept {
+                                                 FreeA4<V>* free_a4 = nullptr) noexcept {
   using L = Lanes<V>;
   using M = typename L::M;
   const V rr = sh == 0 ? b.rad : -b.rad;
@@ -413,7 +427,7 @@ template <class V>
     b.ys[3 + 3 * sh + el] = w2.s, b.xs[3 + 3 * sh + el] = w2.c;
     const CV<V> u23 = w2 * e_phi * upsi_conj * inv;
     b.sing[k] = b.shoulder_flag | ((sphi_abs < m.tol_singular) & static_cast<std::int64_t>(kLaneElbow));
-    rare = rare | wristLanes(m, n0, n1, b.r + 6, u23, k, b, free_cs);
+    rare = rare | wristLanes(m, n0, n1, b.r + 6, u23, k, b, free_a4);
   }
   b.rare = b.rare | (~b.reject & ok & rare);
 }

@@ -33,10 +33,12 @@ struct LaneLimits {
   double seed_bound;
   int code_ok, code_singular, code_out_of_reach, code_no_solution_in_limits;
   /// The aligned wrist (|sin A5| < 1e-12, A4 free) solved in the lanes, as the solver's chooseFreeJoints and
-  /// splitWrist do: only for all solutions with no seed or one seed for all, of distance scale 1, A4's and
-  /// A6's limits finite below 1e6 rad and, under the time metric, their speeds below 2^500 rad/s
-  /// (planFreeWrist); else such lanes are left to the scalar solver.
+  /// splitWrist do (all solutions with no seed or one seed for all), or its nearestSplit (the nearest solution
+  /// without Status and branch, each lane's own seed): only of distance scale 1, A4's and A6's limits finite
+  /// below 1e6 rad and, under the time metric, their speeds below 2^500 rad/s (planFreeWrist); else such lanes
+  /// are left to the scalar solver.
   bool free_split;
+  // All solutions only (the nearest mode's lanes take them from their seeds):
   double free_c4, free_s4;      ///< cos and sin of the kernel's A4 from the seed (canonicalTarget's seed4)
   double free_ref4, free_ref6;  ///< the reference of the split: the seed's A4 and A6 (0 without a seed)
   double wrist_sigma;           ///< dA6/dA4 along the aligned wrist at A5 = 0 (the solver's wrist_sigma_)
@@ -258,16 +260,14 @@ inline void loadFused(const LaneModel& m, const LaneLimits& lim, const LaneInput
 }
 
 // The kernel on the block (opw_batch_lanes.hpp's stages), with the arm positions that no lane reaches zeroed;
-// an aligned wrist taken from the seed in the lanes where \p free_split (else left to the scalar solver).
+// an aligned wrist's A4 taken from the seed through \p free_a4 (null: such lanes left to the scalar solver).
 template <class V>
-[[gnu::always_inline]] inline void kernelFused(const LaneModel& m, const LaneLimits& lim, bool free_split,
-                                               Fused<V>& f) noexcept {
+[[gnu::always_inline]] inline void kernelFused(const LaneModel& m, FreeA4<V>* free_a4, Fused<V>& f) noexcept {
   using L = Lanes<V>;
   Block<V>& b = f.b;
   prepareLanes(m, b);
   b.rare = b.rare | f.lane_rare;
-  const V free_cs[2] = {L::splat(lim.free_c4), L::splat(lim.free_s4)};
-  for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b, free_split ? free_cs : nullptr);
+  for (int sh = 0; sh < 2; ++sh) shoulderLanes(m, sh, b, free_a4);
   angleLanes(b);
   jointLanes(m, b, f.q);
   for (int k = 0; k < 4; ++k) {
@@ -279,7 +279,7 @@ template <class V>
     f.valid[k] = b.active[sh] ? b.pos_ok[sh] & ~b.reject : typename L::M{};
     b.free[k] = b.free[k] & f.valid[k];
   }
-  f.any_split = free_split && L::any(b.free[0] | b.free[1] | b.free[2] | b.free[3]);
+  f.any_split = free_a4 && L::any(b.free[0] | b.free[1] | b.free[2] | b.free[3]);
   f.lane_rare = b.rare;
 }
 
@@ -388,12 +388,12 @@ inline V floorV(V x) noexcept {
   return signOf(O::sel(r > x, r - 1.0, r), x);
 }
 
-// The solver's splitWrist on the lanes (distance scale 1, the reference lim.free_ref4/6): an aligned wrist's
+// The solver's splitWrist on the lanes (distance scale 1, the reference \p s4 and \p s6): an aligned wrist's
 // A4 and A6 (kernel values \p q4, \p q6; A5 \p q5) chosen together, the nearest to the reference inside the
 // limits, clamped onto them, into \p o4 and \p o6. \return where one exists. wristSigma's test cos(A5) >= 0
 // is |A5 wrapped| <= π/2: an aligned wrist's A5 is within 1e-12 of 0 or π (mod 2π), far from the boundary.
 template <class V>
-inline typename Lanes<V>::M splitFused(const LaneLimits& lim, V q4, V q5, V q6, V& o4, V& o6) noexcept {
+inline typename Lanes<V>::M splitFused(const LaneLimits& lim, V q4, V q5, V q6, V s4, V s6, V& o4, V& o6) noexcept {
   using O = FusedOps<V>;
   using M = typename O::M;
   constexpr double inv = 1.0 / kLTwoPi;
@@ -401,7 +401,7 @@ inline typename Lanes<V>::M splitFused(const LaneLimits& lim, V q4, V q5, V q6, 
                       O::splat(-lim.wrist_sigma));
   const V a0 = q6 - sg * q4;
   const double lo4 = lim.lo_t[3], hi4 = lim.hi_t[3], lo6 = lim.lo_t[5], hi6 = lim.hi_t[5];
-  const double s4 = lim.free_ref4, s6 = lim.free_ref6, v4 = lim.v_max[3], v6 = lim.v_max[5];
+  const double v4 = lim.v_max[3], v6 = lim.v_max[5];
   const V a_min = lo6 - O::maxStd(sg * lo4, sg * hi4), a_max = hi6 - O::minStd(sg * lo4, sg * hi4);
   const V m_lo = ceilV((a_min - a0) * inv), m_hi = floorV((a_max - a0) * inv);
   const M lines = m_lo <= m_hi;
@@ -415,7 +415,7 @@ inline typename Lanes<V>::M splitFused(const LaneLimits& lim, V q4, V q5, V q6, 
     V x = lim.metric == 2 ? (s4 * v6 + p * v4) / (v4 + v6) : 0.5 * (s4 + p);
     x = O::minStd(x_hi, O::maxStd(x_lo, x));
     x_out = x;
-    const V cost = addCost(lim, 5, addCost(lim, 3, O::splat(0.0), x, O::splat(s4)), a + sg * x, O::splat(s6));
+    const V cost = addCost(lim, 5, addCost(lim, 3, O::splat(0.0), x, s4), a + sg * x, s6);
     return O::sel(x_lo <= x_hi, cost, O::splat(__builtin_inf()));
   };
   V mm = O::minStd(m_hi, O::maxStd(m_lo, roundAway((s6 - sg * s4 - a0) * inv)));
@@ -445,13 +445,14 @@ inline typename Lanes<V>::M splitFused(const LaneLimits& lim, V q4, V q5, V q6, 
 template <class V>
 [[gnu::noinline]] void splitAligned(const LaneLimits& lim, Fused<V>& f) noexcept {
   using L = Lanes<V>;
+  const V s4 = L::splat(lim.free_ref4), s6 = L::splat(lim.free_ref6);
   for (auto& x : f.split) x = typename L::M{};
   for (int k = 0; k < 4; ++k) {
     if (!L::any(f.b.free[k])) continue;
     for (int w = 0; w < 2; ++w) {
       V* q = f.q[k] + 6 * w;
       V o4, o6;
-      const auto done = f.b.free[k] & splitFused(lim, q[3], q[4], q[5], o4, o6);
+      const auto done = f.b.free[k] & splitFused(lim, q[3], q[4], q[5], s4, s6, o4, o6);
       q[3] = L::sel(done, L::wrap(o4), q[3]);
       q[5] = L::sel(done, L::wrap(o6), q[5]);
       f.split[2 * k + w] = done & static_cast<std::int64_t>(kLaneWrist);
@@ -520,7 +521,9 @@ struct Nearest {
   V q[6];
   M branch, singular, code;
 };
-template <class V>
+// kSplit: the block has aligned wrists (f.any_split), whose A4 and A6 are split from the lane's seed as
+// nearestSplit does (the other joints as usual, the cost in the same order).
+template <bool kSplit, class V>
 inline void nearestAll(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& best) noexcept {
   using O = FusedOps<V>;
   using M = typename O::M;
@@ -546,6 +549,20 @@ inline void nearestAll(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& bes
         all_ok = all_ok & j_ok;
         cost = addCost(lim, j, cost, qn[j], f.seed[j]);
       }
+      if constexpr (kSplit)
+        if (O::any(f.b.free[k])) {
+          const V* q = f.q[k] + 6 * w;
+          V o4, o6;
+          M ok5;
+          const M split = splitFused(lim, q[3], q[4], q[5], f.seed[3], f.seed[5], o4, o6);
+          const V q5 = nearestFused(lim, 4, q[4], f.seed[4], ok5);
+          const V c =
+              addCost(lim, 5, addCost(lim, 4, addCost(lim, 3, cost0, o4, f.seed[3]), q5, f.seed[4]), o6, f.seed[5]);
+          const M free = f.b.free[k];
+          qn[3] = O::sel(free, o4, qn[3]), qn[4] = O::sel(free, q5, qn[4]), qn[5] = O::sel(free, o6, qn[5]);
+          cost = O::sel(free, c, cost);
+          all_ok = O::selM(free, ok & ok5 & split, all_ok);
+        }
       const M better = all_ok & (cost < best_cost);
       best_cost = O::sel(better, cost, best_cost);
       for (int j = 0; j < 6; ++j) best.q[j] = O::sel(better, qn[j], best.q[j]);
@@ -555,6 +572,12 @@ inline void nearestAll(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& bes
     valid_count = valid_count + (f.valid[k] & 2);
   }
   best.code = codeOf<V>(lim, valid_count, best_cost < __builtin_inf(), best.singular);
+}
+
+// nearestAll of a block with aligned wrists: out of line, so that the other blocks pay one branch.
+template <class V>
+[[gnu::noinline]] void nearestAllSplit(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& best) noexcept {
+  nearestAll<true>(lim, f, best);
 }
 
 // branchOf for the lanes: the highest valid branch whose described values equal \p q's mod 2π within 1e-6
@@ -735,8 +758,13 @@ std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const L
     loadFused(m, lim, in, i, end, f);
     if constexpr (Mode == LaneOutput::nearest)  // seeds beyond the plain distances: scaled, in the scalar solver
       for (int j = 0; j < 6; ++j) f.lane_rare = f.lane_rare | ~(O::abs(f.seed[j]) < lim.seed_bound);
-    kernelFused(m, lim, Mode != LaneOutput::nearest && lim.free_split, f);
-    if (f.any_split) splitAligned(lim, f);  // (never in the nearest mode: its aligned wrists are rare lanes)
+    // An aligned wrist's A4: from the one seed (all solutions), or each lane's seed (the nearest solution).
+    FreeA4<V> free_a4{{O::splat(lim.free_c4), O::splat(lim.free_s4)}, nullptr};
+    V seed4;
+    if constexpr (Mode == LaneOutput::nearest) seed4 = m.sign[3] * f.seed[3] + m.offset[3], free_a4.seed4 = &seed4;
+    kernelFused(m, lim.free_split ? &free_a4 : nullptr, f);
+    if constexpr (Mode != LaneOutput::nearest)  // (the nearest mode splits in nearestAll, from the lanes' seeds)
+      if (f.any_split) splitAligned(lim, f);
     if constexpr (Mode == LaneOutput::all_arrays) storeArrays(lim, out, f, i, live);
     if constexpr (Mode == LaneOutput::all_sets) storeSets(lim, out, f, i, live);
     if constexpr (Mode == LaneOutput::nearest) {
@@ -746,7 +774,10 @@ std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const L
           f.status[d.index] = d.status;
         });
       Nearest<V> best;
-      nearestAll(lim, f, best);
+      if (f.any_split)
+        nearestAllSplit(lim, f, best);
+      else
+        nearestAll<false>(lim, f, best);
       storeNearest(lim, out, f, best, i, live);
     }
     for (unsigned r = O::bits(f.lane_rare) & ((1u << live) - 1); r != 0; r &= r - 1)
