@@ -673,9 +673,9 @@ void forAlignedCases(Body&& body) {
         }
 }
 
-// Aligned wrists are split in the lanes for all solutions with no seed or one seed (splitWrist on vectors):
-// every field of every set bit for bit CartToJntAll's, in every case of forAlignedCases, at every level; the free
-// bit shows that the targets have aligned wrists.
+// Aligned wrists are split in the lanes for all solutions (splitWrist on vectors) with no seed, one seed, or one
+// per target: every field of every set bit for bit CartToJntAll's, in every case of forAlignedCases, at every
+// level; the free bit shows that the targets have aligned wrists.
 TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
   SCOPED_TRACE(test::seedTrace());
   std::mt19937_64 rng(test::testSeed() + 7);
@@ -684,13 +684,20 @@ TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
     AlignedCase c(urdf, metric, huge_speed, n, rng);
     ASSERT_TRUE(c.h) << c.h.error;
     ChainIkSolverPos_Analytic& solver = *c.h.analytic();
-    const KDL::JntArray one_seed = randomInLimits(c.kc, rng);
-    for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}}) {
+    std::vector<double> seeds(6 * n);  // the first is also the one seed; some beyond the distance scale 1
+    for (std::size_t k = 0; k < n; ++k) {
+      const KDL::JntArray s = randomInLimits(c.kc, rng);
+      std::copy(s.data.data(), s.data.data() + 6, seeds.data() + 6 * k);
+      if (k % 101 == 5) seeds[6 * k + 3] = 0x1p1000;
+    }
+    for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}, n}) {
       std::vector<IkSolutionSet> expected(n);
       std::vector<int> expected_codes(n);
       unsigned free_bits = 0;
+      KDL::JntArray seed(6);
       for (std::size_t k = 0; k < n; ++k) {
-        expected_codes[k] = solver.CartToJntAll(c.frames[k], expected[k], seed_count ? &one_seed : nullptr);
+        for (unsigned j = 0; j < 6; ++j) seed(j) = seeds[(seed_count == n ? 6 * k : 0) + j];
+        expected_codes[k] = solver.CartToJntAll(c.frames[k], expected[k], seed_count ? &seed : nullptr);
         for (const ik::IkSolution& sol : expected[k].solutions) free_bits |= sol.free;
       }
       ASSERT_EQ(free_bits & ik::kWristSingular, unsigned{ik::kWristSingular}) << "no aligned wrist was split";
@@ -701,7 +708,7 @@ TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
         std::vector<int> codes(n);
         BatchOptions o;
         o.simd = level;
-        ik::solveAllBatch(solver, c.frames.data(), n, out.data(), codes.data(), {one_seed.data.data(), seed_count}, o);
+        ik::solveAllBatch(solver, c.frames.data(), n, out.data(), codes.data(), {seeds.data(), seed_count}, o);
         EXPECT_EQ(codes, expected_codes);
         std::size_t mismatches = 0;
         for (std::size_t k = 0; k < n; ++k)
@@ -714,8 +721,8 @@ TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
 
 // The nearest solution of aligned wrists is split in the lanes from each target's own seed (nearestSplit on
 // vectors) when neither Status nor branch is asked for: joint values, codes, Turn and the limit flag bit for bit
-// CartToJnt's, for one seed per target (a third of them with A4 and A6 moved by ±2π, some beyond the limits) and
-// one seed for all, in every case of forAlignedCases, at every level.
+// CartToJnt's, for one seed per target (a third of them with A4 and A6 moved by ±2π, some beyond the limits, a
+// few near the largest doubles) and one seed for all, in every case of forAlignedCases, at every level.
 TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
   SCOPED_TRACE(test::seedTrace());
   std::mt19937_64 rng(test::testSeed() + 8);
@@ -733,6 +740,7 @@ TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
       const KDL::JntArray s = randomInLimits(c.kc, rng);
       const double turn = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 2 * M_PI : -2 * M_PI);
       for (unsigned j = 0; j < 6; ++j) seeds[6 * k + j] = s(j) + (j == 3 || j == 5 ? turn : 0.0);
+      if (k % 101 == 5) seeds[6 * k + 5] = -0x1p1000;  // a scaled distance (2^498 and more): the scalar solver
     }
     for (const std::size_t seed_count : {n, std::size_t{1}}) {
       std::vector<double> expected(6 * n);

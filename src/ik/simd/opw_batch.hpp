@@ -42,10 +42,10 @@ bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimi
                    FusedPlan& plan) noexcept;
 
 /// \brief Lets the plan's kernel solve aligned wrists (LaneLimits::free_split), where the solver's split of A4
-///        and A6 can run in the lanes: for all solutions, with \p seed (one seed for every target, 6 values;
-///        nullptr: none); for the nearest solution (\p lane_seeds; \p seed unused), with each lane's own seed
-///        (those beyond the distance scale 1 are the scalar solver's already). \p wrist_sigma is the solver's
-///        dA6/dA4 at A5 = 0.
+///        and A6 can run in the lanes: with \p seed (one seed for every target, 6 values; nullptr: none), or,
+///        where \p lane_seeds (one seed per target, or the nearest solution; \p seed unused), with each lane's
+///        own (the lanes leave seeds beyond the distance scale 1 to the scalar solver). \p wrist_sigma is the
+///        solver's dA6/dA4 at A5 = 0.
 void planFreeWrist(FusedPlan& plan, const double* seed, bool lane_seeds, double wrist_sigma) noexcept;
 
 /// \brief Targets [begin, end) through the fused kernel at the plan's level: every output of \p out written

@@ -170,7 +170,6 @@ bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimi
   for (int i = 0; i < 6; ++i) {
     l.q_min[i] = limits.q_min[i], l.q_max[i] = limits.q_max[i], l.wraps[i] = limits.wraps[i];
     l.lo_t[i] = limits.q_min[i] - 1e-12, l.hi_t[i] = limits.q_max[i] + 1e-12;  // (kLimitTol)
-    l.finite_min[i] = std::isfinite(limits.q_min[i]), l.finite_max[i] = std::isfinite(limits.q_max[i]);
     // (wrapAngle's values may pass ±π by a few ulps: the margin keeps them inside, as the clamp would)
     l.covers[i] = limits.q_min[i] <= -core::kPi - 1e-9 && limits.q_max[i] >= core::kPi + 1e-9;
     l.v_max[i] = limits.v_max[i];
@@ -204,7 +203,6 @@ void planFreeWrist(FusedPlan& plan, const double* seed, bool lane_seeds, double 
   const double seed4 = seed ? m.sign[3] * seed[3] + m.offset[3] : m.offset[3];  // (canonicalTarget)
   l.free_split = ok;
   l.free_c4 = std::cos(seed4), l.free_s4 = std::sin(seed4);
-  l.free_ref4 = ref[3], l.free_ref6 = ref[5];
   l.wrist_sigma = wrist_sigma;
   l.a5_sign = m.sign[4], l.a5_offset = m.offset[4];
 }

@@ -22,13 +22,12 @@ namespace kuka_kdl::ik::detail {
 struct LaneLimits {
   double q_min[6], q_max[6];  ///< ±infinity for none
   double lo_t[6], hi_t[6];    ///< the limits widened by the solvers' 1e-12 rad (kLimitTol)
-  bool finite_min[6], finite_max[6];
-  bool covers[6];       ///< [q_min, q_max] contains [−π, π]: every kernel value (−π, π] is inside
-  bool wraps[6];        ///< describe's 2π-variant search (a range beyond ±π on one side only)
-  double q3_stretched;  ///< Status bit 1
-  double v_max[6];      ///< the time metric's axis speeds
-  int metric;           ///< DistanceMetric: 0 l2, 1 max_abs, 2 time
-  double tol_target;    ///< checkInputs: the orthonormality tolerance
+  bool covers[6];             ///< [q_min, q_max] contains [−π, π]: every kernel value (−π, π] is inside
+  bool wraps[6];              ///< describe's 2π-variant search (a range beyond ±π on one side only)
+  double q3_stretched;        ///< Status bit 1
+  double v_max[6];            ///< the time metric's axis speeds
+  int metric;                 ///< DistanceMetric: 0 l2, 1 max_abs, 2 time
+  double tol_target;          ///< checkInputs: the orthonormality tolerance
   /// |seed| below it for the distance scale 1 (distanceScale); 0: no lane qualifies (limits that large).
   double seed_bound;
   int code_ok, code_singular, code_out_of_reach, code_no_solution_in_limits;
@@ -38,11 +37,11 @@ struct LaneLimits {
   /// below 1e6 rad and, under the time metric, their speeds below 2^500 rad/s (planFreeWrist); else such lanes
   /// are left to the scalar solver.
   bool free_split;
-  // All solutions only (the nearest mode's lanes take them from their seeds):
-  double free_c4, free_s4;      ///< cos and sin of the kernel's A4 from the seed (canonicalTarget's seed4)
-  double free_ref4, free_ref6;  ///< the reference of the split: the seed's A4 and A6 (0 without a seed)
-  double wrist_sigma;           ///< dA6/dA4 along the aligned wrist at A5 = 0 (the solver's wrist_sigma_)
-  double a5_sign, a5_offset;    ///< A5's sign and offset of the kernel model (wristSigma)
+  /// cos and sin of the kernel's A4 from the one seed or none (canonicalTarget's seed4); unused where each lane
+  /// has its own seed.
+  double free_c4, free_s4;
+  double wrist_sigma;         ///< dA6/dA4 along the aligned wrist at A5 = 0 (the solver's wrist_sigma_)
+  double a5_sign, a5_offset;  ///< A5's sign and offset of the kernel model (wristSigma)
 };
 
 /// \brief Where the targets and seeds are: target i's 12 values (a KDL::Frame: p then M row-major; or the
@@ -284,19 +283,16 @@ template <class V>
 }
 
 // ik::nearestVariant's search from the turn counts \p k for joint \p j: the variant clamped onto the limits,
-// \p ok = inside.
+// \p ok = inside. nearestVariant skips the bound of an infinite limit; here its ceilFast or floorFast is ∓inf,
+// which leaves k as it is: the same k without a branch per call.
 template <class V>
 inline V variantFused(const LaneLimits& lim, int j, V v, V k, typename Lanes<V>::M& ok) noexcept {
   using O = FusedOps<V>;
   constexpr double inv = 1.0 / kLTwoPi;
-  if (lim.finite_min[j]) {  // ceilFast
-    const V x = (lim.lo_t[j] - v) * inv, r = O::round(x);
-    k = O::maxStd(k, O::sel(r < x, r + 1.0, r));
-  }
-  if (lim.finite_max[j]) {  // floorFast
-    const V x = (lim.hi_t[j] - v) * inv, r = O::round(x);
-    k = O::minStd(k, O::sel(r > x, r - 1.0, r));
-  }
+  const V x_lo = (lim.lo_t[j] - v) * inv, r_lo = O::round(x_lo);  // ceilFast
+  k = O::maxStd(k, O::sel(r_lo < x_lo, r_lo + 1.0, r_lo));
+  const V x_hi = (lim.hi_t[j] - v) * inv, r_hi = O::round(x_hi);  // floorFast
+  k = O::minStd(k, O::sel(r_hi > x_hi, r_hi - 1.0, r_hi));
   const V w = v + kLTwoPi * k;
   ok = ~((w < lim.lo_t[j]) | (w > lim.hi_t[j]));
   return O::minStd(O::splat(lim.q_max[j]), O::maxStd(O::splat(lim.q_min[j]), w));
@@ -350,13 +346,15 @@ struct Described {
   M valid, in_limits, status, turn, singular, free;  // masks (−1/0) and values, zero where not valid
 };
 
-// One joint's distance added to the running cost (addDistance with the distance scale 1).
-template <class V>
+// One joint's distance added to the running cost (addDistance with the distance scale 1), for the metric
+// \p kMetric (DistanceMetric; −1: lim.metric's).
+template <int kMetric = -1, class V>
 inline V addCost(const LaneLimits& lim, int j, V cost, V q, V seed) noexcept {
   using O = FusedOps<V>;
+  const int metric = kMetric < 0 ? lim.metric : kMetric;
   const V d = O::abs(q - seed);
-  if (lim.metric == 0) return cost + d * d;
-  return O::maxStd(cost, lim.metric == 1 ? d : d / lim.v_max[j]);
+  if (metric == 0) return cost + d * d;
+  return O::maxStd(cost, metric == 1 ? d : d / lim.v_max[j]);
 }
 
 // std::round, std::ceil and std::floor for |x| < 2^51 and ±inf (the sign of x kept, as theirs: −0 for (−0.5, 0]),
@@ -443,9 +441,9 @@ inline typename Lanes<V>::M splitFused(const LaneLimits& lim, V q4, V q5, V q6, 
 // (wrapped), f.split its free bit (kLaneWrist where a split exists). Before describeAll, for a block with an
 // aligned wrist (f.any_split): out of line, so that the other blocks pay one branch.
 template <class V>
-[[gnu::noinline]] void splitAligned(const LaneLimits& lim, Fused<V>& f) noexcept {
+[[gnu::noinline]] void splitAligned(const LaneLimits& lim, Fused<V>& f, bool seeded) noexcept {
   using L = Lanes<V>;
-  const V s4 = L::splat(lim.free_ref4), s6 = L::splat(lim.free_ref6);
+  const V s4 = seeded ? f.seed[3] : L::splat(0.0), s6 = seeded ? f.seed[5] : L::splat(0.0);
   for (auto& x : f.split) x = typename L::M{};
   for (int k = 0; k < 4; ++k) {
     if (!L::any(f.b.free[k])) continue;
@@ -522,8 +520,8 @@ struct Nearest {
   M branch, singular, code;
 };
 // kSplit: the block has aligned wrists (f.any_split), whose A4 and A6 are split from the lane's seed as
-// nearestSplit does (the other joints as usual, the cost in the same order).
-template <bool kSplit, class V>
+// nearestSplit does (the other joints as usual, the cost in the same order). kMetric: lim.metric.
+template <bool kSplit, int kMetric, class V>
 inline void nearestAll(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& best) noexcept {
   using O = FusedOps<V>;
   using M = typename O::M;
@@ -538,7 +536,7 @@ inline void nearestAll(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& bes
       M j_ok;
       qn[j] = nearestFused(lim, j, f.q[k][j], f.seed[j], j_ok);
       ok = ok & j_ok;
-      cost0 = addCost(lim, j, cost0, qn[j], f.seed[j]);
+      cost0 = addCost<kMetric>(lim, j, cost0, qn[j], f.seed[j]);
     }
     for (int w = 0; w < 2; ++w) {
       V cost = cost0;
@@ -547,7 +545,7 @@ inline void nearestAll(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& bes
         M j_ok;
         qn[j] = nearestFused(lim, j, f.q[k][6 * w + j], f.seed[j], j_ok);
         all_ok = all_ok & j_ok;
-        cost = addCost(lim, j, cost, qn[j], f.seed[j]);
+        cost = addCost<kMetric>(lim, j, cost, qn[j], f.seed[j]);
       }
       if constexpr (kSplit)
         if (O::any(f.b.free[k])) {
@@ -574,10 +572,18 @@ inline void nearestAll(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& bes
   best.code = codeOf<V>(lim, valid_count, best_cost < __builtin_inf(), best.singular);
 }
 
+// nearestAll with the metric a template argument (no test per joint).
+template <bool kSplit, class V>
+inline void nearestByMetric(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& best) noexcept {
+  if (lim.metric == 0) return nearestAll<kSplit, 0>(lim, f, best);
+  if (lim.metric == 1) return nearestAll<kSplit, 1>(lim, f, best);
+  nearestAll<kSplit, 2>(lim, f, best);
+}
+
 // nearestAll of a block with aligned wrists: out of line, so that the other blocks pay one branch.
 template <class V>
 [[gnu::noinline]] void nearestAllSplit(const LaneLimits& lim, const Fused<V>& f, Nearest<V>& best) noexcept {
-  nearestAll<true>(lim, f, best);
+  nearestByMetric<true>(lim, f, best);
 }
 
 // branchOf for the lanes: the highest valid branch whose described values equal \p q's mod 2π within 1e-6
@@ -751,20 +757,23 @@ std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const L
   const LaneLimits lim = limits;
   const LaneInput in = input;
   const LaneOutput out = output;
+  const bool lane_seeds = Mode == LaneOutput::nearest || (in.seeds && in.seed_stride != 0);  // (else one or none)
   std::size_t n_rare = 0;
   for (std::size_t i = begin; i < end; i += static_cast<std::size_t>(O::n)) {
     const int live = end - i < static_cast<std::size_t>(O::n) ? static_cast<int>(end - i) : O::n;
     Fused<V> f;
     loadFused(m, lim, in, i, end, f);
-    if constexpr (Mode == LaneOutput::nearest)  // seeds beyond the plain distances: scaled, in the scalar solver
+    // Seeds beyond the plain distances (scaled, in the scalar solver): where the nearest solution or an aligned
+    // wrist's split measures from the lane's own seed.
+    if (Mode == LaneOutput::nearest || (lane_seeds && lim.free_split))
       for (int j = 0; j < 6; ++j) f.lane_rare = f.lane_rare | ~(O::abs(f.seed[j]) < lim.seed_bound);
-    // An aligned wrist's A4: from the one seed (all solutions), or each lane's seed (the nearest solution).
+    // An aligned wrist's A4: from the one seed or none (all solutions), or each lane's own.
     FreeA4<V> free_a4{{O::splat(lim.free_c4), O::splat(lim.free_s4)}, nullptr};
     V seed4;
-    if constexpr (Mode == LaneOutput::nearest) seed4 = m.sign[3] * f.seed[3] + m.offset[3], free_a4.seed4 = &seed4;
+    if (lane_seeds) seed4 = m.sign[3] * f.seed[3] + m.offset[3], free_a4.seed4 = &seed4;
     kernelFused(m, lim.free_split ? &free_a4 : nullptr, f);
-    if constexpr (Mode != LaneOutput::nearest)  // (the nearest mode splits in nearestAll, from the lanes' seeds)
-      if (f.any_split) splitAligned(lim, f);
+    if constexpr (Mode != LaneOutput::nearest)  // (the nearest mode splits in nearestAll)
+      if (f.any_split) splitAligned(lim, f, in.seeds != nullptr);
     if constexpr (Mode == LaneOutput::all_arrays) storeArrays(lim, out, f, i, live);
     if constexpr (Mode == LaneOutput::all_sets) storeSets(lim, out, f, i, live);
     if constexpr (Mode == LaneOutput::nearest) {
@@ -777,7 +786,7 @@ std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const L
       if (f.any_split)
         nearestAllSplit(lim, f, best);
       else
-        nearestAll<false>(lim, f, best);
+        nearestByMetric<false>(lim, f, best);
       storeNearest(lim, out, f, best, i, live);
     }
     for (unsigned r = O::bits(f.lane_rare) & ((1u << live) - 1); r != 0; r &= r - 1)
