@@ -404,6 +404,55 @@ TEST(BatchApiLimits, OneSidedWideRangesGiveTheSameVariants) {
   }
 }
 
+// Limits no joint value can meet: a lower limit of +∞ (and upper +∞), an upper limit of −∞, NaN on one side.
+// nearestVariant skips a bound that is not finite and then finds no variant inside; the batch's describe and
+// nearest step at every level give the same sets, codes and joint values as the scalar solver.
+TEST(BatchApiLimits, DegenerateLimitsGiveTheScalarSolversAnswers) {
+  SCOPED_TRACE(test::seedTrace());
+  const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
+  const KinematicChain kc = model.chain("base_link", "tool0");
+  constexpr double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const struct {
+    unsigned joint;
+    double lo, hi;
+  } cases[] = {{1, inf, inf}, {2, -inf, -inf}, {4, nan, 1.0}, {0, -1.0, nan}, {3, inf, nan}, {5, nan, -inf}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE("A" + std::to_string(c.joint + 1) + " in [" + std::to_string(c.lo) + ", " + std::to_string(c.hi) +
+                 "]");
+    KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
+    lo(c.joint) = c.lo, hi(c.joint) = c.hi;
+    ChainIkSolverPos_OPW solver(kc.chain, lo, hi);
+    const Targets t = mixedTargets(kc, solver, 1000, test::testSeed() + 9);
+    const std::size_t n = t.frames.size();
+    std::vector<IkSolutionSet> expected(n);
+    std::vector<int> expected_all(n), expected_near(n);
+    std::vector<double> expected_q(6 * n, -99.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      expected_all[k] = solver.CartToJntAll(t.frames[k], expected[k]);
+      KDL::JntArray s(6), q(6);
+      for (unsigned j = 0; j < 6; ++j) s(j) = t.seeds[6 * k + j], q(j) = -99.0;
+      expected_near[k] = solver.CartToJnt(s, t.frames[k], q);
+      for (unsigned j = 0; j < 6; ++j) expected_q[6 * k + j] = q(j);
+    }
+    for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
+      SCOPED_TRACE(ik::simdLevelName(level));
+      BatchOptions o;
+      o.simd = level;
+      std::vector<IkSolutionSet> out(n);
+      std::vector<int> codes(n);
+      ik::solveAllBatch(solver, t.frames.data(), n, out.data(), codes.data(), {}, o);
+      EXPECT_EQ(codes, expected_all);
+      std::size_t mismatches = 0;
+      for (std::size_t k = 0; k < n; ++k) mismatches += std::memcmp(&out[k], &expected[k], sizeof(IkSolutionSet)) != 0;
+      EXPECT_EQ(mismatches, 0u);
+      std::vector<double> q(6 * n, -99.0);
+      ik::solveNearestBatch(solver, t.frames.data(), n, {t.seeds.data(), n}, q.data(), codes.data(), o);
+      EXPECT_EQ(codes, expected_near);
+      EXPECT_EQ(std::memcmp(q.data(), expected_q.data(), sizeof(double) * q.size()), 0);
+    }
+  }
+}
+
 // Every metric (with the arm's axis speeds for the time metric), on plain and on one-sided wide ranges:
 // the batch's nearest step at every level equals CartToJnt's choice.
 TEST(BatchApiMetrics, NearestEqualsCartToJntForEveryMetric) {
@@ -635,7 +684,8 @@ TEST(BatchFused, AMillionTargetsEqualTheScalarSolverBitForBit) {
 }
 
 // A solver of \p urdf with \p metric (an A4 speed of 1e308 rad/s where \p huge_speed: splitWrist's weighted mean
-// overflows there), and \p n targets whose wrist is aligned (A5 = 0 exactly, 1e-13 or −3e-14: A4 free).
+// overflows there), and \p n targets whose wrist is aligned (A4 free: A5 = 0 exactly, 1e-13, −3e-14, π or
+// π − 1e-13). The KR 6's A5 range is widened to ±3.3 rad, so that its nearest solutions include A5 near π.
 struct AlignedCase {
   KinematicChain kc;
   ik::IkSolverHandle h;
@@ -643,13 +693,15 @@ struct AlignedCase {
   AlignedCase(const char* urdf, ik::DistanceMetric metric, bool huge_speed, std::size_t n, std::mt19937_64& rng)
       : kc(RobotModel::fromFile(test::urdfPath(urdf)).chain("base_link", "tool0")), frames(n) {
     if (huge_speed) kc.joints[3].limits.velocity = 1e308;
+    if (std::string(urdf) == "kr6.urdf") kc.joints[4].limits.lower = -3.3, kc.joints[4].limits.upper = 3.3;
     ik::SolverOptions options;
     options.metric = metric;
     h = ik::makeIkSolver("opw", kc, options);
     KDL::ChainFkSolverPos_recursive fk(kc.chain);
     for (std::size_t k = 0; k < n; ++k) {
       KDL::JntArray q = randomInLimits(kc, rng);
-      q(4) = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 1e-13 : -3e-14);
+      const double a5[5] = {0.0, 1e-13, -3e-14, M_PI, M_PI - 1e-13};  // (near π: the split's line turns the other way)
+      q(4) = a5[k % 5];
       fk.JntToCart(q, frames[k]);
     }
   }

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 namespace kuka_kdl::ik {
@@ -170,6 +171,8 @@ bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimi
   for (int i = 0; i < 6; ++i) {
     l.q_min[i] = limits.q_min[i], l.q_max[i] = limits.q_max[i], l.wraps[i] = limits.wraps[i];
     l.lo_t[i] = limits.q_min[i] - 1e-12, l.hi_t[i] = limits.q_max[i] + 1e-12;  // (kLimitTol)
+    l.k_lo[i] = std::isfinite(limits.q_min[i]) ? l.lo_t[i] : -std::numeric_limits<double>::infinity();
+    l.k_hi[i] = std::isfinite(limits.q_max[i]) ? l.hi_t[i] : std::numeric_limits<double>::infinity();
     // (wrapAngle's values may pass ±π by a few ulps: the margin keeps them inside, as the clamp would)
     l.covers[i] = limits.q_min[i] <= -core::kPi - 1e-9 && limits.q_max[i] >= core::kPi + 1e-9;
     l.v_max[i] = limits.v_max[i];

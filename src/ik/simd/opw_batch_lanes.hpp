@@ -352,7 +352,9 @@ struct FreeA4 {
   V cs[2];
   const V* seed4;
   void need() noexcept {
-    if (!seed4) return;
+    if (seed4) fill();
+  }
+  [[gnu::noinline, gnu::cold]] void fill() noexcept {  // (out of line: the kernel around it keeps its registers)
     for (int l = 0; l < Lanes<V>::n; ++l) cs[0][l] = __builtin_cos((*seed4)[l]), cs[1][l] = __builtin_sin((*seed4)[l]);
     seed4 = nullptr;
   }
@@ -378,7 +380,7 @@ inline typename Lanes<V>::M wristLanes(const LaneModel& m, const V n0[3], const 
   const auto free = ~(sb >= 1e-12);
   b.free[k] = free_a4 ? free : typename L::M{};
   if (!free_a4) return free;  // rare
-  if (L::any(free)) {
+  if (__builtin_expect(L::any(free), 0)) {
     free_a4->need();
     const V c4 = free_a4->cs[0], s4 = free_a4->cs[1];
     y[0] = L::sel(free, s4, y[0]), x[0] = L::sel(free, c4, x[0]);

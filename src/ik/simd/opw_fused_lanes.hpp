@@ -22,12 +22,15 @@ namespace kuka_kdl::ik::detail {
 struct LaneLimits {
   double q_min[6], q_max[6];  ///< ±infinity for none
   double lo_t[6], hi_t[6];    ///< the limits widened by the solvers' 1e-12 rad (kLimitTol)
-  bool covers[6];             ///< [q_min, q_max] contains [−π, π]: every kernel value (−π, π] is inside
-  bool wraps[6];              ///< describe's 2π-variant search (a range beyond ±π on one side only)
-  double q3_stretched;        ///< Status bit 1
-  double v_max[6];            ///< the time metric's axis speeds
-  int metric;                 ///< DistanceMetric: 0 l2, 1 max_abs, 2 time
-  double tol_target;          ///< checkInputs: the orthonormality tolerance
+  /// The bounds of nearestVariant's turn count: lo_t and hi_t where the limit is finite, else −inf and +inf
+  /// (the bound nearestVariant skips; also for a degenerate +inf lower or −inf upper limit, and NaN).
+  double k_lo[6], k_hi[6];
+  bool covers[6];       ///< [q_min, q_max] contains [−π, π]: every kernel value (−π, π] is inside
+  bool wraps[6];        ///< describe's 2π-variant search (a range beyond ±π on one side only)
+  double q3_stretched;  ///< Status bit 1
+  double v_max[6];      ///< the time metric's axis speeds
+  int metric;           ///< DistanceMetric: 0 l2, 1 max_abs, 2 time
+  double tol_target;    ///< checkInputs: the orthonormality tolerance
   /// |seed| below it for the distance scale 1 (distanceScale); 0: no lane qualifies (limits that large).
   double seed_bound;
   int code_ok, code_singular, code_out_of_reach, code_no_solution_in_limits;
@@ -283,15 +286,15 @@ template <class V>
 }
 
 // ik::nearestVariant's search from the turn counts \p k for joint \p j: the variant clamped onto the limits,
-// \p ok = inside. nearestVariant skips the bound of an infinite limit; here its ceilFast or floorFast is ∓inf,
-// which leaves k as it is: the same k without a branch per call.
+// \p ok = inside. nearestVariant skips the bound of a limit that is not finite; here that bound is −inf or +inf
+// (k_lo, k_hi), whose ceilFast or floorFast leaves k as it is: the same k without a branch per call.
 template <class V>
 inline V variantFused(const LaneLimits& lim, int j, V v, V k, typename Lanes<V>::M& ok) noexcept {
   using O = FusedOps<V>;
   constexpr double inv = 1.0 / kLTwoPi;
-  const V x_lo = (lim.lo_t[j] - v) * inv, r_lo = O::round(x_lo);  // ceilFast
+  const V x_lo = (lim.k_lo[j] - v) * inv, r_lo = O::round(x_lo);  // ceilFast
   k = O::maxStd(k, O::sel(r_lo < x_lo, r_lo + 1.0, r_lo));
-  const V x_hi = (lim.hi_t[j] - v) * inv, r_hi = O::round(x_hi);  // floorFast
+  const V x_hi = (lim.k_hi[j] - v) * inv, r_hi = O::round(x_hi);  // floorFast
   k = O::minStd(k, O::sel(r_hi > x_hi, r_hi - 1.0, r_hi));
   const V w = v + kLTwoPi * k;
   ok = ~((w < lim.lo_t[j]) | (w > lim.hi_t[j]));
