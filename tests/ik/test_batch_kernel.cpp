@@ -14,6 +14,7 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -430,6 +431,63 @@ TEST(BatchKernel, SolveAllBatchEqualsCartToJntAllAtEveryLevel) {
       }
     }
   }
+}
+
+// Where the fused lanes solve an aligned wrist (A5 = 0: A4 free) themselves: the list of targets they leave to
+// the scalar solver (opwFusedBatch's return) is empty once planFreeWrist allows the split, for the nearest
+// solution and for all solutions with one seed per target, at every fused level; without it every target is
+// listed. (The AlignedWrists* tests of test_batch.cpp check the answers bit for bit; this checks who gives them.)
+TEST(BatchFusedRouting, AlignedWristsAreSolvedInTheLanes) {
+  SCOPED_TRACE(test::seedTrace());
+  const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
+  const KinematicChain kc = model.chain("base_link", "tool0");
+  const ik::IkSolverHandle h = ik::makeIkSolver("opw", kc);
+  ASSERT_TRUE(h) << h.error;
+  const ik::KernelModel km(h.analytic()->model());
+  const std::size_t n = 1000;
+  std::mt19937_64 rng(test::testSeed() + 11);
+  KDL::ChainFkSolverPos_recursive fk(kc.chain);
+  std::vector<KDL::Frame> frames(n);
+  std::vector<double> seeds(6 * n);
+  double q_min[6], q_max[6], v_max[6];
+  const bool wraps[6] = {false, false, false, false, false, false};
+  for (unsigned j = 0; j < 6; ++j)
+    q_min[j] = kc.joints[j].limits.lower, q_max[j] = kc.joints[j].limits.upper, v_max[j] = 1.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    KDL::JntArray q(6);
+    for (unsigned j = 0; j < 6; ++j) {
+      std::uniform_real_distribution<double> d(0.9 * q_min[j], 0.9 * q_max[j]);
+      q(j) = d(rng), seeds[6 * k + j] = d(rng);
+    }
+    q(4) = 0.0;
+    fk.JntToCart(q, frames[k]);
+  }
+  const ik::detail::BranchLimits limits{q_min, q_max, wraps, 2.0, v_max, 0};
+  std::vector<double> q_out(48 * n);
+  std::vector<int> codes(n);
+  std::vector<ik::IkSolutionSet> sets(n);
+  std::vector<std::uint32_t> rare(n);
+  int fused_levels = 0;
+  for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
+    if (ik::effectiveSimdLevel(level) != level) continue;
+    ++fused_levels;
+    for (const ik::detail::LaneOutput::Mode mode :
+         {ik::detail::LaneOutput::nearest, ik::detail::LaneOutput::all_sets}) {
+      SCOPED_TRACE(std::string(ik::simdLevelName(level)) +
+                   (mode == ik::detail::LaneOutput::nearest ? ", nearest" : ", all"));
+      ik::detail::FusedPlan plan;
+      ASSERT_TRUE(ik::detail::makeFusedPlan(km, ik::Tolerances{}, limits, level, plan));
+      const ik::detail::LaneInput in{reinterpret_cast<const double*>(frames.data()),
+                                     sizeof(KDL::Frame) / sizeof(double), false, seeds.data(), 6};
+      ik::detail::LaneOutput out{};
+      out.mode = mode, out.codes = codes.data(), out.q = q_out.data();
+      out.sets = reinterpret_cast<unsigned char*>(sets.data());
+      EXPECT_EQ(ik::detail::opwFusedBatch(plan, in, out, 0, n, rare.data()), n) << "without planFreeWrist";
+      ik::detail::planFreeWrist(plan, nullptr, true, 1.0);
+      EXPECT_EQ(ik::detail::opwFusedBatch(plan, in, out, 0, n, rare.data()), 0u);
+    }
+  }
+  EXPECT_GT(fused_levels, 0);
 }
 
 }  // namespace
