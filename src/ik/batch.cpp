@@ -239,10 +239,8 @@ void planFused(Job& job) noexcept {
                    seed_stride};
   else
     job.lane_in = {job.rows.data, job.rows.stride, true, seeds, seed_stride};
-  // Aligned wrists in the lanes: all solutions; the nearest solution without its Status and branch
-  // (classifyNearest re-solves such a target seeded with its solution).
-  if (!job.nearest || (!job.nearest->status && !job.nearest->branch))
-    detail::planFreeWrist(job.plan, seeds, job.nearest || job.seeds.count > 1, Access::wristSigma(s));
+  // Aligned wrists in the lanes (each lane's own seed for the nearest solution or per-target seeds).
+  detail::planFreeWrist(job.plan, seeds, job.nearest || job.seeds.count > 1, Access::wristSigma(s));
   Out& o = job.lane_out;
   o = Out{};
   o.codes = job.codes;

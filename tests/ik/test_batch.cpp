@@ -771,10 +771,46 @@ TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
   });
 }
 
+// What CartToJnt gives each target of \p c from its seed (\p seed_count 1: the first for all), with the Turn,
+// the limit flag and branchOf's branch and Status in CartToJntAll seeded with the answer, as NearestArrays holds.
+struct NearestExpected {
+  std::vector<double> q;
+  std::vector<int> codes;
+  std::vector<std::uint8_t> turn, inside;
+  std::vector<std::int8_t> status, branch;
+};
+NearestExpected nearestExpected(ChainIkSolverPos_Analytic& solver, const AlignedCase& c,
+                                const std::vector<double>& seeds, std::size_t seed_count) {
+  const std::size_t n = c.frames.size();
+  NearestExpected e{std::vector<double>(6 * n),      std::vector<int>(n),
+                    std::vector<std::uint8_t>(n),    std::vector<std::uint8_t>(n),
+                    std::vector<std::int8_t>(n, -1), std::vector<std::int8_t>(n, -1)};
+  KDL::JntArray seed(6), q(6);
+  IkSolutionSet seeded;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* s = seeds.data() + (seed_count == 1 ? 0 : 6 * k);
+    for (unsigned j = 0; j < 6; ++j) seed(j) = s[j];
+    e.codes[k] = solver.CartToJnt(seed, c.frames[k], q);
+    if (e.codes[k] < 0) continue;
+    for (unsigned j = 0; j < 6; ++j) e.q[6 * k + j] = q(j);
+    e.turn[k] = conventions::kukaTurn(q.data.data());
+    bool in = true;
+    for (unsigned j = 0; j < 6; ++j)
+      in = in && !(q(j) < c.kc.joints[j].limits.lower || q(j) > c.kc.joints[j].limits.upper);
+    e.inside[k] = in;
+    solver.CartToJntAll(c.frames[k], seeded, &q);
+    e.branch[k] = static_cast<std::int8_t>(ik::branchOf(seeded, q.data.data()));
+    if (e.branch[k] >= 0)
+      e.status[k] = static_cast<std::int8_t>(seeded.solutions[static_cast<std::size_t>(e.branch[k])].status);
+  }
+  return e;
+}
+
 // The nearest solution of aligned wrists is split in the lanes from each target's own seed (nearestSplit on
-// vectors) when neither Status nor branch is asked for: joint values, codes, Turn and the limit flag bit for bit
-// CartToJnt's, for one seed per target (a third of them with A4 and A6 moved by ±2π, some beyond the limits, a
-// few near the largest doubles) and one seed for all, in every case of forAlignedCases, at every level.
+// vectors), and with Status and branch asked for, the block solved again seeded with its answers
+// (classifyNearest): joint values, codes, Turn, the limit flag, Status and branch bit for bit the scalar
+// solver's, for one seed per target (a third of them with A4 and A6 moved by ±2π, some beyond the limits, a few
+// near the largest doubles) and one seed for all, in every case of forAlignedCases, at every level.
 TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
   SCOPED_TRACE(test::seedTrace());
   std::mt19937_64 rng(test::testSeed() + 8);
@@ -795,41 +831,31 @@ TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
       if (k % 101 == 5) seeds[6 * k + 5] = -0x1p1000;  // a scaled distance (2^498 and more): the scalar solver
     }
     for (const std::size_t seed_count : {n, std::size_t{1}}) {
-      std::vector<double> expected(6 * n);
-      std::vector<int> expected_codes(n);
-      std::vector<std::uint8_t> expected_turn(n), expected_inside(n);
-      KDL::JntArray seed(6), q(6);
-      for (std::size_t k = 0; k < n; ++k) {
-        const double* s = seeds.data() + (seed_count == 1 ? 0 : 6 * k);
-        for (unsigned j = 0; j < 6; ++j) seed(j) = s[j];
-        expected_codes[k] = solver.CartToJnt(seed, c.frames[k], q);
-        if (expected_codes[k] < 0) continue;
-        for (unsigned j = 0; j < 6; ++j) expected[6 * k + j] = q(j);
-        expected_turn[k] = conventions::kukaTurn(q.data.data());
-        bool in = true;
-        for (unsigned j = 0; j < 6; ++j)
-          in = in && !(q(j) < c.kc.joints[j].limits.lower || q(j) > c.kc.joints[j].limits.upper);
-        expected_inside[k] = in;
-      }
-      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
-        if (ik::effectiveSimdLevel(level) != level) continue;
-        SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count));
-        std::vector<double> out(6 * n);
-        std::vector<int> codes(n);
-        std::vector<std::uint8_t> turn(n);
-        std::unique_ptr<bool[]> inside(new bool[n]);
-        BatchOptions o;
-        o.simd = level;
-        const ik::NearestArrays a{out.data(), codes.data(), nullptr, nullptr, turn.data(), inside.get()};
-        ik::solveNearestBatch(solver, ik::FrameRows{rows.data(), 16}, n, {seeds.data(), seed_count}, a, o);
-        EXPECT_EQ(codes, expected_codes);
-        std::size_t mismatches = 0;
-        for (std::size_t k = 0; k < n; ++k)
-          if (expected_codes[k] >= 0)
-            mismatches += std::memcmp(&out[6 * k], &expected[6 * k], 6 * sizeof(double)) != 0 ||
-                          turn[k] != expected_turn[k] || inside[k] != (expected_inside[k] != 0);
-        EXPECT_EQ(mismatches, 0u);
-      }
+      const NearestExpected e = nearestExpected(solver, c, seeds, seed_count);
+      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512})
+        for (const bool classify : {false, true}) {
+          if (ik::effectiveSimdLevel(level) != level) continue;
+          SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count) + (classify ? ", with Status" : ""));
+          std::vector<double> out(6 * n);
+          std::vector<int> codes(n);
+          std::vector<std::uint8_t> turn(n);
+          std::vector<std::int8_t> status(n, -1), branch(n, -1);
+          std::unique_ptr<bool[]> inside(new bool[n]);
+          BatchOptions o;
+          o.simd = level;
+          const ik::NearestArrays a{
+              out.data(),  codes.data(), classify ? status.data() : nullptr, classify ? branch.data() : nullptr,
+              turn.data(), inside.get()};
+          ik::solveNearestBatch(solver, ik::FrameRows{rows.data(), 16}, n, {seeds.data(), seed_count}, a, o);
+          EXPECT_EQ(codes, e.codes);
+          std::size_t mismatches = 0;
+          for (std::size_t k = 0; k < n; ++k)
+            if (e.codes[k] >= 0)
+              mismatches += std::memcmp(&out[6 * k], &e.q[6 * k], 6 * sizeof(double)) != 0 || turn[k] != e.turn[k] ||
+                            inside[k] != (e.inside[k] != 0) ||
+                            (classify && (status[k] != e.status[k] || branch[k] != e.branch[k]));
+          EXPECT_EQ(mismatches, 0u);
+        }
     }
   });
 }

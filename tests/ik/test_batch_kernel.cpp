@@ -435,8 +435,9 @@ TEST(BatchKernel, SolveAllBatchEqualsCartToJntAllAtEveryLevel) {
 
 // Where the fused lanes solve an aligned wrist (A5 = 0: A4 free) themselves: the list of targets they leave to
 // the scalar solver (opwFusedBatch's return) is empty once planFreeWrist allows the split, for the nearest
-// solution and for all solutions with one seed per target, at every fused level; without it every target is
-// listed. (The AlignedWrists* tests of test_batch.cpp check the answers bit for bit; this checks who gives them.)
+// solution (also with Status and branch) and for all solutions with one seed per target, at every fused level; without
+// it every target is listed. (The AlignedWrists* tests of test_batch.cpp check the answers bit for bit; this checks who
+// gives them.)
 TEST(BatchFusedRouting, AlignedWristsAreSolvedInTheLanes) {
   SCOPED_TRACE(test::seedTrace());
   const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
@@ -467,14 +468,14 @@ TEST(BatchFusedRouting, AlignedWristsAreSolvedInTheLanes) {
   std::vector<int> codes(n);
   std::vector<ik::IkSolutionSet> sets(n);
   std::vector<std::uint32_t> rare(n);
+  std::vector<std::int8_t> status(n), branch(n);
   int fused_levels = 0;
   for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
     if (ik::effectiveSimdLevel(level) != level) continue;
     ++fused_levels;
-    for (const ik::detail::LaneOutput::Mode mode :
-         {ik::detail::LaneOutput::nearest, ik::detail::LaneOutput::all_sets}) {
-      SCOPED_TRACE(std::string(ik::simdLevelName(level)) +
-                   (mode == ik::detail::LaneOutput::nearest ? ", nearest" : ", all"));
+    for (const int kind : {0, 1, 2}) {  // nearest, nearest with Status and branch, all solutions
+      const auto mode = kind < 2 ? ik::detail::LaneOutput::nearest : ik::detail::LaneOutput::all_sets;
+      SCOPED_TRACE(std::string(ik::simdLevelName(level)) + ", case " + std::to_string(kind));
       ik::detail::FusedPlan plan;
       ASSERT_TRUE(ik::detail::makeFusedPlan(km, ik::Tolerances{}, limits, level, plan));
       const ik::detail::LaneInput in{reinterpret_cast<const double*>(frames.data()),
@@ -482,6 +483,7 @@ TEST(BatchFusedRouting, AlignedWristsAreSolvedInTheLanes) {
       ik::detail::LaneOutput out{};
       out.mode = mode, out.codes = codes.data(), out.q = q_out.data();
       out.sets = reinterpret_cast<unsigned char*>(sets.data());
+      if (kind == 1) out.near_status = status.data(), out.near_branch = branch.data();
       EXPECT_EQ(ik::detail::opwFusedBatch(plan, in, out, 0, n, rare.data()), n) << "without planFreeWrist";
       ik::detail::planFreeWrist(plan, nullptr, true, 1.0);
       EXPECT_EQ(ik::detail::opwFusedBatch(plan, in, out, 0, n, rare.data()), 0u);

@@ -35,8 +35,8 @@ struct LaneLimits {
   double seed_bound;
   int code_ok, code_singular, code_out_of_reach, code_no_solution_in_limits;
   /// The aligned wrist (|sin A5| < 1e-12, A4 free) solved in the lanes, as the solver's chooseFreeJoints and
-  /// splitWrist do (all solutions with no seed or one seed for all), or its nearestSplit (the nearest solution
-  /// without Status and branch, each lane's own seed): only of distance scale 1, A4's and A6's limits finite
+  /// splitWrist do (all solutions), or its nearestSplit (the nearest solution; its Status and branch from the
+  /// block solved again, seeded with the answers): only of distance scale 1, A4's and A6's limits finite
   /// below 1e6 rad and, under the time metric, their speeds below 2^500 rad/s (planFreeWrist); else such lanes
   /// are left to the scalar solver.
   bool free_split;
@@ -750,6 +750,29 @@ inline void storeNearest(const LaneLimits& lim, const LaneOutput& out, const Fus
   }
 }
 
+// A described branch kept for classifyFused.
+template <class V>
+inline void keepDescribed(const Described<V>& d, Fused<V>& f) noexcept {
+  for (int j = 0; j < 6; ++j) f.c[d.index][j] = d.c[j];
+  f.status[d.index] = d.status;
+}
+
+// classifyNearest's branches for a block with an aligned wrist: the block solved again seeded with its nearest
+// solutions \p q (A4 from q, the split's reference q: CartToJntAll seeded with q), described into f.c and
+// f.status. The other lanes' branches do not depend on the seed. Out of line: rare.
+template <class V>
+[[gnu::noinline]] void describeSeededBy(const LaneModel& m, const LaneLimits& lim, const LaneInput& in, std::size_t i,
+                                        std::size_t end, const V (&q)[6], Fused<V>& f) noexcept {
+  Fused<V> g;
+  loadFused(m, lim, in, i, end, g);
+  for (int j = 0; j < 6; ++j) g.seed[j] = q[j];
+  const V seed4 = m.sign[3] * q[3] + m.offset[3];
+  FreeA4<V> free_a4{{}, &seed4};
+  kernelFused(m, &free_a4, g);
+  if (g.any_split) splitAligned(lim, g, true);
+  describeAll(lim, g, [&f](const Described<V>& d) { keepDescribed(d, f); });
+}
+
 template <class V, LaneOutput::Mode Mode>
 std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const LaneInput& input,
                        const LaneOutput& output, std::size_t begin, std::size_t end, std::uint32_t* rare) noexcept {
@@ -780,16 +803,17 @@ std::size_t fusedLanes(const LaneModel& model, const LaneLimits& limits, const L
     if constexpr (Mode == LaneOutput::all_arrays) storeArrays(lim, out, f, i, live);
     if constexpr (Mode == LaneOutput::all_sets) storeSets(lim, out, f, i, live);
     if constexpr (Mode == LaneOutput::nearest) {
-      if (out.near_status || out.near_branch)
-        describeAll(lim, f, [&f](const Described<V>& d) {
-          for (int j = 0; j < 6; ++j) f.c[d.index][j] = d.c[j];
-          f.status[d.index] = d.status;
-        });
       Nearest<V> best;
       if (f.any_split)
         nearestAllSplit(lim, f, best);
       else
         nearestByMetric<false>(lim, f, best);
+      if (out.near_status || out.near_branch) {  // the branches classifyFused compares the answer with
+        if (f.any_split)
+          describeSeededBy(m, lim, in, i, end, best.q, f);
+        else
+          describeAll(lim, f, [&f](const Described<V>& d) { keepDescribed(d, f); });
+      }
       storeNearest(lim, out, f, best, i, live);
     }
     for (unsigned r = O::bits(f.lane_rare) & ((1u << live) - 1); r != 0; r &= r - 1)
