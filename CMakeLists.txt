@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(kuka_kdl VERSION 0.11.1 LANGUAGES CXX
+project(kuka_kdl VERSION 0.11.2 LANGUAGES CXX
         DESCRIPTION "KUKA KR 16 KS and KR 6 models, analytic kinematics and dynamics on orocos KDL")
 
 set(CMAKE_CXX_STANDARD 17)

@@ -2,7 +2,7 @@
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <package format="3">
   <name>kuka_kdl</name>
-  <version>0.11.1</version>
+  <version>0.11.2</version>
   <description>
     The KUKA KR 16 KS and KR 6 for orocos KDL: URDF models with solid-model inertias, a urdfdom to KDL
     loader that builds what kdl_parser builds, closed-form inverse kinematics as KDL::ChainIkSolverPos
