@@ -711,17 +711,20 @@ struct AlignedCase {
   }
 };
 
-// The cases of the aligned-wrist tests: both arms, every distance metric, the time metric also with the huge A4
-// speed.
+// The cases of the aligned-wrist tests, each an AlignedCase of 4,000 targets drawn from \p rng handed to \p body
+// with its solver: both arms, every distance metric, the time metric also with the huge A4 speed.
 template <class Body>
-void forAlignedCases(Body&& body) {
+void forAlignedCases(std::mt19937_64& rng, Body&& body) {
+  const std::size_t n = static_cast<std::size_t>(test::testSamples(4000));
   for (const char* urdf : {"kr16ks.urdf", "kr6.urdf"})
     for (const ik::DistanceMetric metric :
          {ik::DistanceMetric::l2, ik::DistanceMetric::max_abs, ik::DistanceMetric::time})
       for (const bool huge_speed : {false, true})
         if (!huge_speed || metric == ik::DistanceMetric::time) {
           SCOPED_TRACE(urdf);
-          body(urdf, metric, huge_speed);
+          AlignedCase c(urdf, metric, huge_speed, n, rng);
+          ASSERT_TRUE(c.h) << c.h.error;
+          body(c, *c.h.analytic(), metric, huge_speed);
         }
 }
 
@@ -731,44 +734,42 @@ void forAlignedCases(Body&& body) {
 TEST(BatchFused, AlignedWristsSplitInTheLanesEqualTheScalarSolverBitForBit) {
   SCOPED_TRACE(test::seedTrace());
   std::mt19937_64 rng(test::testSeed() + 7);
-  forAlignedCases([&](const char* urdf, ik::DistanceMetric metric, bool huge_speed) {
-    const std::size_t n = static_cast<std::size_t>(test::testSamples(4000));
-    AlignedCase c(urdf, metric, huge_speed, n, rng);
-    ASSERT_TRUE(c.h) << c.h.error;
-    ChainIkSolverPos_Analytic& solver = *c.h.analytic();
-    std::vector<double> seeds(6 * n);  // the first is also the one seed; some beyond the distance scale 1
-    for (std::size_t k = 0; k < n; ++k) {
-      const KDL::JntArray s = randomInLimits(c.kc, rng);
-      std::copy(s.data.data(), s.data.data() + 6, seeds.data() + 6 * k);
-      if (k % 101 == 5) seeds[6 * k + 3] = 0x1p1000;
-    }
-    for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}, n}) {
-      std::vector<IkSolutionSet> expected(n);
-      std::vector<int> expected_codes(n);
-      unsigned free_bits = 0;
-      KDL::JntArray seed(6);
-      for (std::size_t k = 0; k < n; ++k) {
-        for (unsigned j = 0; j < 6; ++j) seed(j) = seeds[(seed_count == n ? 6 * k : 0) + j];
-        expected_codes[k] = solver.CartToJntAll(c.frames[k], expected[k], seed_count ? &seed : nullptr);
-        for (const ik::IkSolution& sol : expected[k].solutions) free_bits |= sol.free;
-      }
-      ASSERT_EQ(free_bits & ik::kWristSingular, unsigned{ik::kWristSingular}) << "no aligned wrist was split";
-      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
-        if (ik::effectiveSimdLevel(level) != level) continue;
-        SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count));
-        std::vector<IkSolutionSet> out(n);
-        std::vector<int> codes(n);
-        BatchOptions o;
-        o.simd = level;
-        ik::solveAllBatch(solver, c.frames.data(), n, out.data(), codes.data(), {seeds.data(), seed_count}, o);
-        EXPECT_EQ(codes, expected_codes);
-        std::size_t mismatches = 0;
-        for (std::size_t k = 0; k < n; ++k)
-          mismatches += std::memcmp(&out[k], &expected[k], sizeof(IkSolutionSet)) != 0;
-        EXPECT_EQ(mismatches, 0u);
-      }
-    }
-  });
+  forAlignedCases(
+      rng, [&](const AlignedCase& c, ChainIkSolverPos_Analytic& solver, ik::DistanceMetric metric, bool huge_speed) {
+        const std::size_t n = c.frames.size();
+        std::vector<double> seeds(6 * n);  // the first is also the one seed; some beyond the distance scale 1
+        for (std::size_t k = 0; k < n; ++k) {
+          const KDL::JntArray s = randomInLimits(c.kc, rng);
+          std::copy(s.data.data(), s.data.data() + 6, seeds.data() + 6 * k);
+          if (k % 101 == 5) seeds[6 * k + 3] = 0x1p1000;
+        }
+        for (const std::size_t seed_count : {std::size_t{0}, std::size_t{1}, n}) {
+          std::vector<IkSolutionSet> expected(n);
+          std::vector<int> expected_codes(n);
+          unsigned free_bits = 0;
+          KDL::JntArray seed(6);
+          for (std::size_t k = 0; k < n; ++k) {
+            for (unsigned j = 0; j < 6; ++j) seed(j) = seeds[(seed_count == n ? 6 * k : 0) + j];
+            expected_codes[k] = solver.CartToJntAll(c.frames[k], expected[k], seed_count ? &seed : nullptr);
+            for (const ik::IkSolution& sol : expected[k].solutions) free_bits |= sol.free;
+          }
+          ASSERT_EQ(free_bits & ik::kWristSingular, unsigned{ik::kWristSingular}) << "no aligned wrist was split";
+          for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
+            if (ik::effectiveSimdLevel(level) != level) continue;
+            SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count));
+            std::vector<IkSolutionSet> out(n);
+            std::vector<int> codes(n);
+            BatchOptions o;
+            o.simd = level;
+            ik::solveAllBatch(solver, c.frames.data(), n, out.data(), codes.data(), {seeds.data(), seed_count}, o);
+            EXPECT_EQ(codes, expected_codes);
+            std::size_t mismatches = 0;
+            for (std::size_t k = 0; k < n; ++k)
+              mismatches += std::memcmp(&out[k], &expected[k], sizeof(IkSolutionSet)) != 0;
+            EXPECT_EQ(mismatches, 0u);
+          }
+        }
+      });
 }
 
 // What CartToJnt gives each target of \p c from its seed (\p seed_count 1: the first for all), with the Turn,
@@ -814,50 +815,48 @@ NearestExpected nearestExpected(ChainIkSolverPos_Analytic& solver, const Aligned
 TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
   SCOPED_TRACE(test::seedTrace());
   std::mt19937_64 rng(test::testSeed() + 8);
-  forAlignedCases([&](const char* urdf, ik::DistanceMetric metric, bool huge_speed) {
-    const std::size_t n = static_cast<std::size_t>(test::testSamples(4000));
-    AlignedCase c(urdf, metric, huge_speed, n, rng);
-    ASSERT_TRUE(c.h) << c.h.error;
-    ChainIkSolverPos_Analytic& solver = *c.h.analytic();
-    std::vector<double> seeds(6 * n), rows(16 * n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const KDL::Frame& f = c.frames[k];
-      const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
-                            f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
-      std::copy(m, m + 16, rows.data() + 16 * k);
-      const KDL::JntArray s = randomInLimits(c.kc, rng);
-      const double turn = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 2 * M_PI : -2 * M_PI);
-      for (unsigned j = 0; j < 6; ++j) seeds[6 * k + j] = s(j) + (j == 3 || j == 5 ? turn : 0.0);
-      if (k % 101 == 5) seeds[6 * k + 5] = -0x1p1000;  // a scaled distance (2^498 and more): the scalar solver
-    }
-    for (const std::size_t seed_count : {n, std::size_t{1}}) {
-      const NearestExpected e = nearestExpected(solver, c, seeds, seed_count);
-      for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512})
-        for (const bool classify : {false, true}) {
-          if (ik::effectiveSimdLevel(level) != level) continue;
-          SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count) + (classify ? ", with Status" : ""));
-          std::vector<double> out(6 * n);
-          std::vector<int> codes(n);
-          std::vector<std::uint8_t> turn(n);
-          std::vector<std::int8_t> status(n, -1), branch(n, -1);
-          std::unique_ptr<bool[]> inside(new bool[n]);
-          BatchOptions o;
-          o.simd = level;
-          const ik::NearestArrays a{
-              out.data(),  codes.data(), classify ? status.data() : nullptr, classify ? branch.data() : nullptr,
-              turn.data(), inside.get()};
-          ik::solveNearestBatch(solver, ik::FrameRows{rows.data(), 16}, n, {seeds.data(), seed_count}, a, o);
-          EXPECT_EQ(codes, e.codes);
-          std::size_t mismatches = 0;
-          for (std::size_t k = 0; k < n; ++k)
-            if (e.codes[k] >= 0)
-              mismatches += std::memcmp(&out[6 * k], &e.q[6 * k], 6 * sizeof(double)) != 0 || turn[k] != e.turn[k] ||
-                            inside[k] != (e.inside[k] != 0) ||
-                            (classify && (status[k] != e.status[k] || branch[k] != e.branch[k]));
-          EXPECT_EQ(mismatches, 0u);
+  forAlignedCases(
+      rng, [&](const AlignedCase& c, ChainIkSolverPos_Analytic& solver, ik::DistanceMetric metric, bool huge_speed) {
+        const std::size_t n = c.frames.size();
+        std::vector<double> seeds(6 * n), rows(16 * n);
+        for (std::size_t k = 0; k < n; ++k) {
+          const KDL::Frame& f = c.frames[k];
+          const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
+                                f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
+          std::copy(m, m + 16, rows.data() + 16 * k);
+          const KDL::JntArray s = randomInLimits(c.kc, rng);
+          const double turn = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 2 * M_PI : -2 * M_PI);
+          for (unsigned j = 0; j < 6; ++j) seeds[6 * k + j] = s(j) + (j == 3 || j == 5 ? turn : 0.0);
+          if (k % 101 == 5) seeds[6 * k + 5] = -0x1p1000;  // a scaled distance (2^498 and more): the scalar solver
         }
-    }
-  });
+        for (const std::size_t seed_count : {n, std::size_t{1}}) {
+          const NearestExpected e = nearestExpected(solver, c, seeds, seed_count);
+          for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512})
+            for (const bool classify : {false, true}) {
+              if (ik::effectiveSimdLevel(level) != level) continue;
+              SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count) + (classify ? ", with Status" : ""));
+              std::vector<double> out(6 * n);
+              std::vector<int> codes(n);
+              std::vector<std::uint8_t> turn(n);
+              std::vector<std::int8_t> status(n, -1), branch(n, -1);
+              std::unique_ptr<bool[]> inside(new bool[n]);
+              BatchOptions o;
+              o.simd = level;
+              const ik::NearestArrays a{
+                  out.data(),  codes.data(), classify ? status.data() : nullptr, classify ? branch.data() : nullptr,
+                  turn.data(), inside.get()};
+              ik::solveNearestBatch(solver, ik::FrameRows{rows.data(), 16}, n, {seeds.data(), seed_count}, a, o);
+              EXPECT_EQ(codes, e.codes);
+              std::size_t mismatches = 0;
+              for (std::size_t k = 0; k < n; ++k)
+                if (e.codes[k] >= 0)
+                  mismatches += std::memcmp(&out[6 * k], &e.q[6 * k], 6 * sizeof(double)) != 0 ||
+                                turn[k] != e.turn[k] || inside[k] != (e.inside[k] != 0) ||
+                                (classify && (status[k] != e.status[k] || branch[k] != e.branch[k]));
+              EXPECT_EQ(mismatches, 0u);
+            }
+        }
+      });
 }
 
 TEST(BatchApiLevels, NamesAndLowering) {
