@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -453,6 +454,57 @@ TEST(BatchApiLimits, DegenerateLimitsGiveTheScalarSolversAnswers) {
   }
 }
 
+// Joint values far beyond ±π (A1 without limits, seeds up to 1e13 rad): the nearest solution's Status and branch
+// in the batch at every level are branchOf's in CartToJntAll seeded with the answer, whose remainder is exact
+// where a cheap reduction of such a difference is not.
+TEST(BatchApiLimits, HugeJointValuesClassifyAsTheScalarSolver) {
+  SCOPED_TRACE(test::seedTrace());
+  const RobotModel model = RobotModel::fromFile(test::urdfPath("kr16ks.urdf"));
+  const KinematicChain kc = model.chain("base_link", "tool0");
+  KDL::JntArray lo = kc.lowerLimits(), hi = kc.upperLimits();
+  lo(0) = -std::numeric_limits<double>::infinity(), hi(0) = std::numeric_limits<double>::infinity();
+  ChainIkSolverPos_OPW solver(kc.chain, lo, hi);
+  const Targets t = mixedTargets(kc, solver, 2000, test::testSeed() + 10);
+  const std::size_t n = t.frames.size();
+  std::vector<double> seeds = t.seeds;
+  for (std::size_t k = 0; k < n; ++k) seeds[6 * k] += (k % 2 ? 1.0 : -1.0) * std::pow(10.0, 6.0 + 7.0 * (k % 8) / 7.0);
+  std::vector<int> expected_codes(n);
+  std::vector<std::int8_t> expected_status(n, -1), expected_branch(n, -1);
+  IkSolutionSet seeded;
+  for (std::size_t k = 0; k < n; ++k) {
+    KDL::JntArray s(6), q(6);
+    for (unsigned j = 0; j < 6; ++j) s(j) = seeds[6 * k + j];
+    expected_codes[k] = solver.CartToJnt(s, t.frames[k], q);
+    if (expected_codes[k] < 0) continue;
+    solver.CartToJntAll(t.frames[k], seeded, &q);
+    expected_branch[k] = static_cast<std::int8_t>(ik::branchOf(seeded, q.data.data()));
+    if (expected_branch[k] >= 0)
+      expected_status[k] =
+          static_cast<std::int8_t>(seeded.solutions[static_cast<std::size_t>(expected_branch[k])].status);
+  }
+  EXPECT_GT(std::count(expected_branch.begin(), expected_branch.end(), -1), 0) << "no answer beyond the exact range";
+  for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
+    SCOPED_TRACE(ik::simdLevelName(level));
+    BatchOptions o;
+    o.simd = level;
+    std::vector<double> q(6 * n);
+    std::vector<int> codes(n);
+    std::vector<std::int8_t> status(n, 99), branch(n, 99);
+    const ik::NearestArrays a{q.data(), codes.data(), status.data(), branch.data()};
+    std::vector<double> rows(16 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const KDL::Frame& f = t.frames[k];
+      const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
+                            f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
+      std::copy(m, m + 16, rows.data() + 16 * k);
+    }
+    ik::solveNearestBatch(solver, ik::FrameRows{rows.data(), 16}, n, {seeds.data(), n}, a, o);
+    EXPECT_EQ(codes, expected_codes);
+    EXPECT_EQ(status, expected_status);
+    EXPECT_EQ(branch, expected_branch);
+  }
+}
+
 // Every metric (with the arm's axis speeds for the time metric), on plain and on one-sided wide ranges:
 // the batch's nearest step at every level equals CartToJnt's choice.
 TEST(BatchApiMetrics, NearestEqualsCartToJntForEveryMetric) {
@@ -783,9 +835,9 @@ struct NearestExpected {
 NearestExpected nearestExpected(ChainIkSolverPos_Analytic& solver, const AlignedCase& c,
                                 const std::vector<double>& seeds, std::size_t seed_count) {
   const std::size_t n = c.frames.size();
-  NearestExpected e{std::vector<double>(6 * n),      std::vector<int>(n),
-                    std::vector<std::uint8_t>(n),    std::vector<std::uint8_t>(n),
-                    std::vector<std::int8_t>(n, -1), std::vector<std::int8_t>(n, -1)};
+  NearestExpected e{std::vector<double>(6 * n, -77.0), std::vector<int>(n),
+                    std::vector<std::uint8_t>(n),      std::vector<std::uint8_t>(n),
+                    std::vector<std::int8_t>(n, -1),   std::vector<std::int8_t>(n, -1)};
   KDL::JntArray seed(6), q(6);
   IkSolutionSet seeded;
   for (std::size_t k = 0; k < n; ++k) {
@@ -835,11 +887,12 @@ TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
             for (const bool classify : {false, true}) {
               if (ik::effectiveSimdLevel(level) != level) continue;
               SCOPED_TRACE(c.trace(level, metric, huge_speed, seed_count) + (classify ? ", with Status" : ""));
-              std::vector<double> out(6 * n);
+              std::vector<double> out(6 * n, -77.0);  // (left as it is on an error code)
               std::vector<int> codes(n);
-              std::vector<std::uint8_t> turn(n);
-              std::vector<std::int8_t> status(n, -1), branch(n, -1);
+              std::vector<std::uint8_t> turn(n, 99);
+              std::vector<std::int8_t> status(n, 99), branch(n, 99);
               std::unique_ptr<bool[]> inside(new bool[n]);
+              std::fill(inside.get(), inside.get() + n, true);  // (an error code's is false)
               BatchOptions o;
               o.simd = level;
               const ik::NearestArrays a{
@@ -848,11 +901,10 @@ TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
               ik::solveNearestBatch(solver, ik::FrameRows{rows.data(), 16}, n, {seeds.data(), seed_count}, a, o);
               EXPECT_EQ(codes, e.codes);
               std::size_t mismatches = 0;
-              for (std::size_t k = 0; k < n; ++k)
-                if (e.codes[k] >= 0)
-                  mismatches += std::memcmp(&out[6 * k], &e.q[6 * k], 6 * sizeof(double)) != 0 ||
-                                turn[k] != e.turn[k] || inside[k] != (e.inside[k] != 0) ||
-                                (classify && (status[k] != e.status[k] || branch[k] != e.branch[k]));
+              for (std::size_t k = 0; k < n; ++k)  // (every target: an error code's outputs too)
+                mismatches += std::memcmp(&out[6 * k], &e.q[6 * k], 6 * sizeof(double)) != 0 || turn[k] != e.turn[k] ||
+                              inside[k] != (e.inside[k] != 0) ||
+                              (classify && (status[k] != e.status[k] || branch[k] != e.branch[k]));
               EXPECT_EQ(mismatches, 0u);
             }
         }

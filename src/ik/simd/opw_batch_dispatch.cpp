@@ -168,6 +168,7 @@ bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimi
   // distanceScale is 1 when every seed value and every finite limit is below 2^498 (its exponent rule).
   const double bound = 0x1p498;
   l.seed_bound = bound;
+  l.wide_angles = false;
   for (int i = 0; i < 6; ++i) {
     l.q_min[i] = limits.q_min[i], l.q_max[i] = limits.q_max[i], l.wraps[i] = limits.wraps[i];
     l.lo_t[i] = limits.q_min[i] - 1e-12, l.hi_t[i] = limits.q_max[i] + 1e-12;  // (kLimitTol)
@@ -176,8 +177,10 @@ bool makeFusedPlan(const KernelModel& m, const Tolerances& tol, const BranchLimi
     // (wrapAngle's values may pass ±π by a few ulps: the margin keeps them inside, as the clamp would)
     l.covers[i] = limits.q_min[i] <= -core::kPi - 1e-9 && limits.q_max[i] >= core::kPi + 1e-9;
     l.v_max[i] = limits.v_max[i];
-    for (const double x : {limits.q_min[i], limits.q_max[i]})
+    for (const double x : {limits.q_min[i], limits.q_max[i]}) {
       if (std::isfinite(x) && !(std::abs(x) < bound)) l.seed_bound = 0;
+      if (!(std::abs(x) < 0x1p19)) l.wide_angles = true;  // (also NaN and the infinities)
+    }
   }
   l.q3_stretched = limits.q3_stretched;
   l.metric = limits.metric;

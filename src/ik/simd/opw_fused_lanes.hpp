@@ -25,6 +25,9 @@ struct LaneLimits {
   /// The bounds of nearestVariant's turn count: lo_t and hi_t where the limit is finite, else −inf and +inf
   /// (the bound nearestVariant skips; also for a degenerate +inf lower or −inf upper limit, and NaN).
   double k_lo[6], k_hi[6];
+  /// Some limit is not finite below 2^19 rad: a described value and a nearest answer may differ by more than
+  /// 2^20 rad, where classifyFused needs the exact remainder (sameAngles).
+  bool wide_angles;
   bool covers[6];       ///< [q_min, q_max] contains [−π, π]: every kernel value (−π, π] is inside
   bool wraps[6];        ///< describe's 2π-variant search (a range beyond ±π on one side only)
   double q3_stretched;  ///< Status bit 1
@@ -591,20 +594,23 @@ template <class V>
 
 // branchOf for the lanes: the highest valid branch whose described values equal \p q's mod 2π within 1e-6
 // rad, −1 for none; \p status its Status. sameAngle's remainder is only called where the cheap reduction is
-// within 1e-9 of the threshold (never, in practice).
-template <class V>
+// within 1e-9 of the threshold, or a difference beyond 2^20 rad (limits that large) leaves it unsure.
+template <bool kWide, class V>
 inline typename Lanes<V>::M sameAngles(V d) noexcept {
   using O = FusedOps<V>;
   const V a = O::abs(d);
   const V r = O::abs(d - kLTwoPi * O::round(d * (1.0 / kLTwoPi)));
   auto same = O::sel(a <= kLPi, a, r) < 1e-6;
-  const auto unsure = (a > kLPi) & (O::abs(r - 1e-6) < 1e-9);
+  // Up to 2^20 the cheap reduction is within 1.2e-10 of remainder's; beyond (kWide: some limit is not finite
+  // below 2^19), only remainder is exact.
+  auto unsure = (a > kLPi) & (O::abs(r - 1e-6) < 1e-9);
+  if constexpr (kWide) unsure = unsure | (a > 0x1p20);
   if (O::any(unsure))
     for (int l = 0; l < O::n; ++l)
       if (unsure[l]) same[l] = __builtin_fabs(__builtin_remainder(d[l], kLTwoPi)) < 1e-6 ? -1 : 0;
   return same;
 }
-template <class V>
+template <bool kWide, class V>
 inline void classifyFused(const Fused<V>& f, const V (&q)[6], typename Lanes<V>::M& branch,
                           typename Lanes<V>::M& status) noexcept {
   using O = FusedOps<V>;
@@ -612,7 +618,7 @@ inline void classifyFused(const Fused<V>& f, const V (&q)[6], typename Lanes<V>:
   branch = M{} - 1, status = M{} - 1;
   for (int br = 0; br < 8; ++br) {
     M same = f.valid[br / 2];
-    for (int j = 0; j < 6; ++j) same = same & sameAngles(f.c[br][j] - q[j]);
+    for (int j = 0; j < 6; ++j) same = same & sameAngles<kWide>(f.c[br][j] - q[j]);
     branch = O::selM(same, M{} + br, branch);
     status = O::selM(same, f.status[br], status);
   }
@@ -737,7 +743,12 @@ inline void storeNearest(const LaneLimits& lim, const LaneOutput& out, const Fus
     inside = inside & ~((best.q[j] < lim.q_min[j]) | (best.q[j] > lim.q_max[j]));
   }
   M branch{}, status{};
-  if (out.near_status || out.near_branch) classifyFused(f, best.q, branch, status);
+  if (out.near_status || out.near_branch) {
+    if (lim.wide_angles)
+      classifyFused<true>(f, best.q, branch, status);
+    else
+      classifyFused<false>(f, best.q, branch, status);
+  }
   for (int l = 0; l < live; ++l) {
     if (f.lane_rare[l]) continue;
     const std::size_t t = i + static_cast<std::size_t>(l);
