@@ -41,6 +41,18 @@ struct Targets {
   std::vector<double> seeds;  // 6 per target
 };
 
+// The targets as row-major 4x4 matrices (ik::FrameRows with stride 16).
+std::vector<double> rowsOf(const std::vector<KDL::Frame>& frames) {
+  std::vector<double> rows(16 * frames.size());
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const KDL::Frame& f = frames[k];
+    const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
+                          f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
+    std::copy(m, m + 16, rows.data() + 16 * k);
+  }
+  return rows;
+}
+
 KDL::JntArray randomInLimits(const KinematicChain& kc, std::mt19937_64& rng) {
   KDL::JntArray q(6);
   for (unsigned j = 0; j < 6; ++j) {
@@ -483,6 +495,7 @@ TEST(BatchApiLimits, HugeJointValuesClassifyAsTheScalarSolver) {
           static_cast<std::int8_t>(seeded.solutions[static_cast<std::size_t>(expected_branch[k])].status);
   }
   EXPECT_GT(std::count(expected_branch.begin(), expected_branch.end(), -1), 0) << "no answer beyond the exact range";
+  const std::vector<double> rows = rowsOf(t.frames);
   for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
     SCOPED_TRACE(ik::simdLevelName(level));
     BatchOptions o;
@@ -491,13 +504,6 @@ TEST(BatchApiLimits, HugeJointValuesClassifyAsTheScalarSolver) {
     std::vector<int> codes(n);
     std::vector<std::int8_t> status(n, 99), branch(n, 99);
     const ik::NearestArrays a{q.data(), codes.data(), status.data(), branch.data()};
-    std::vector<double> rows(16 * n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const KDL::Frame& f = t.frames[k];
-      const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
-                            f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
-      std::copy(m, m + 16, rows.data() + 16 * k);
-    }
     ik::solveNearestBatch(solver, ik::FrameRows{rows.data(), 16}, n, {seeds.data(), n}, a, o);
     EXPECT_EQ(codes, expected_codes);
     EXPECT_EQ(status, expected_status);
@@ -688,13 +694,7 @@ TEST(BatchFused, AMillionTargetsEqualTheScalarSolverBitForBit) {
     Fixture fx(urdf);
     const std::size_t n = static_cast<std::size_t>(test::testSamples(500000));
     const Targets t = mixedTargets(fx.kc, fx.solver, static_cast<int>(n), test::testSeed() + 6);
-    std::vector<double> rows(16 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const KDL::Frame& f = t.frames[i];
-      const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
-                            f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
-      std::copy(m, m + 16, rows.data() + 16 * i);
-    }
+    const std::vector<double> rows = rowsOf(t.frames);
     const Reference ref = referenceOf(fx.solver, fx.kc, t, invalid_q);
     for (const SimdLevel level : {SimdLevel::scalar, SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512}) {
       if (ik::effectiveSimdLevel(level) != level) continue;
@@ -870,12 +870,9 @@ TEST(BatchFused, AlignedWristsNearestInTheLanesEqualTheScalarSolverBitForBit) {
   forAlignedCases(
       rng, [&](const AlignedCase& c, ChainIkSolverPos_Analytic& solver, ik::DistanceMetric metric, bool huge_speed) {
         const std::size_t n = c.frames.size();
-        std::vector<double> seeds(6 * n), rows(16 * n);
+        const std::vector<double> rows = rowsOf(c.frames);
+        std::vector<double> seeds(6 * n);
         for (std::size_t k = 0; k < n; ++k) {
-          const KDL::Frame& f = c.frames[k];
-          const double m[16] = {f.M(0, 0), f.M(0, 1), f.M(0, 2), f.p(0), f.M(1, 0), f.M(1, 1), f.M(1, 2), f.p(1),
-                                f.M(2, 0), f.M(2, 1), f.M(2, 2), f.p(2), 0,         0,         0,         1};
-          std::copy(m, m + 16, rows.data() + 16 * k);
           const KDL::JntArray s = randomInLimits(c.kc, rng);
           const double turn = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 2 * M_PI : -2 * M_PI);
           for (unsigned j = 0; j < 6; ++j) seeds[6 * k + j] = s(j) + (j == 3 || j == 5 ? turn : 0.0);
