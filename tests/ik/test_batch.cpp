@@ -737,7 +737,8 @@ TEST(BatchFused, AMillionTargetsEqualTheScalarSolverBitForBit) {
 
 // A solver of \p urdf with \p metric (an A4 speed of 1e308 rad/s where \p huge_speed: splitWrist's weighted mean
 // overflows there), and \p n targets whose wrist is aligned (A4 free: A5 = 0 exactly, 1e-13, −3e-14, π or
-// π − 1e-13). The KR 6's A5 range is widened to ±3.3 rad, so that its nearest solutions include A5 near π.
+// π − 1e-13), among them in the same blocks a few that are not, and a few out of reach. The KR 6's A5 range is
+// widened to ±3.3 rad, so that its nearest solutions include A5 near π.
 struct AlignedCase {
   KinematicChain kc;
   ik::IkSolverHandle h;
@@ -753,8 +754,9 @@ struct AlignedCase {
     for (std::size_t k = 0; k < n; ++k) {
       KDL::JntArray q = randomInLimits(kc, rng);
       const double a5[5] = {0.0, 1e-13, -3e-14, M_PI, M_PI - 1e-13};  // (near π: the split's line turns the other way)
-      q(4) = a5[k % 5];
+      q(4) = k % 11 == 4 ? 0.5 : a5[k % 5];  // (and some wrists not aligned, in the same blocks)
       fk.JntToCart(q, frames[k]);
+      if (k % 13 == 6) frames[k].p += KDL::Vector(5.0, 0.0, 0.0);  // (and some out of reach)
     }
   }
   std::string trace(SimdLevel level, ik::DistanceMetric metric, bool huge_speed, std::size_t seeds) const {
